@@ -89,7 +89,10 @@ status::HealthSnapshot Daemon::snapshot() {
     h.config_hash = config_hash_;
     h.state = state_name();
     const auto not_configured = [](const char* name, const std::string& key) {
-      return status::SensorStatus{name, thermolio_msg_SENSOR_NOT_CONFIGURED, key + " is none", 0, 0, 0, 0, 0};
+      status::SensorStatus s;
+      s.name = name;
+      s.detail = key + " is none";
+      return s;
     };
     h.sensors = {not_configured("lidar", "sensors.lidar.driver"), not_configured("imu", "sensors.lidar.driver"),
                  not_configured("thermal", "sensors.camera.driver")};

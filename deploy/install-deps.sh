@@ -14,6 +14,8 @@ runtime_packages=(
   libddsc0debian cyclonedds-tools   # Eclipse Cyclone DDS (and ddsperf, idlc)
   libdraco7                         # Draco point-cloud compression
   libyaml-cpp0.7 libspdlog1.10 libzstd1 liblz4-1 libsystemd0 libssl3
+  libaravis-0.8-0 aravis-tools      # GigE Vision camera driver (and the stock arv-fake-gv-camera-0.8)
+  libembree3-3 libassimp5           # simulator: ray casting, OBJ/PLY meshes
 )
 # What building and testing needs in addition.
 build_packages=(
@@ -21,6 +23,7 @@ build_packages=(
   clang lld libclang-rt-14-dev      # fuzzing (libFuzzer) and the sanitizer build
   cyclonedds-dev libdraco-dev libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   libzstd-dev liblz4-dev libsystemd-dev libssl-dev libeigen3-dev
+  libaravis-dev libembree-dev libassimp-dev libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3                           # small helpers in the test scripts
 )

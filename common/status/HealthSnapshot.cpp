@@ -11,6 +11,8 @@ std::string_view to_string(thermolio_msg_SensorState state) {
     case thermolio_msg_SENSOR_NOT_CONFIGURED: return "not configured";
     case thermolio_msg_SENSOR_SEARCHING: return "searching";
     case thermolio_msg_SENSOR_CONNECTING: return "connecting";
+    case thermolio_msg_SENSOR_CONNECTED: return "connected";
+    case thermolio_msg_SENSOR_LOST: return "lost";
     case thermolio_msg_SENSOR_STREAMING: return "streaming";
     case thermolio_msg_SENSOR_STALLED: return "stalled";
     case thermolio_msg_SENSOR_ERROR: return "error";
@@ -34,8 +36,9 @@ nlohmann::json to_json(const HealthSnapshot& h) {
   nlohmann::json sensors = nlohmann::json::array();
   for (const auto& s : h.sensors) {
     sensors.push_back({{"name", s.name}, {"state", to_string(s.state)}, {"detail", s.detail}, {"rate_hz", s.rate_hz},
-                       {"received", s.received}, {"dropped", s.dropped}, {"sync_offset_s", s.sync_offset_s},
-                       {"sync_residual_s", s.sync_residual_s}});
+                       {"received", s.received}, {"dropped", s.dropped}, {"malformed", s.malformed},
+                       {"reconnects", s.reconnects}, {"sync_offset_s", s.sync_offset_s},
+                       {"sync_drift_ppm", s.sync_drift_ppm}, {"sync_residual_s", s.sync_residual_s}});
   }
   nlohmann::json queues = nlohmann::json::array();
   for (const auto& q : h.queues) {
@@ -64,7 +67,8 @@ HealthSnapshot from_message(const thermolio_msg_Health& m) {
   h.disk_free_bytes = m.disk_free_bytes;
   for (const auto& s : dds::elements(m.sensors)) {
     h.sensors.push_back({std::string(dds::view(s.name)), s.state, std::string(dds::view(s.detail)), s.rate_hz,
-                         s.received, s.dropped, s.sync_offset_s, s.sync_residual_s});
+                         s.received, s.dropped, s.malformed, s.reconnects, s.sync_offset_s, s.sync_drift_ppm,
+                         s.sync_residual_s});
   }
   for (const auto& q : dds::elements(m.queues)) {
     h.queues.push_back({std::string(dds::view(q.name)), q.depth, q.capacity, q.dropped});

@@ -18,7 +18,10 @@ struct SensorStatus {
   double rate_hz = 0;
   uint64_t received = 0;
   uint64_t dropped = 0;
+  uint64_t malformed = 0;
+  uint32_t reconnects = 0;
   double sync_offset_s = 0;
+  double sync_drift_ppm = 0;
   double sync_residual_s = 0;
 };
 

@@ -9,7 +9,7 @@ void HealthPublisher::publish(const status::HealthSnapshot& h) {
   sensors.reserve(h.sensors.size());
   for (const auto& s : h.sensors) {
     sensors.push_back({dds::borrow(s.name), s.state, dds::borrow(s.detail), s.rate_hz, s.received, s.dropped,
-                       s.sync_offset_s, s.sync_residual_s});
+                       s.malformed, s.reconnects, s.sync_offset_s, s.sync_drift_ppm, s.sync_residual_s});
   }
   std::vector<thermolio_msg_QueueHealth> queues;
   queues.reserve(h.queues.size());

@@ -33,7 +33,7 @@ class HealthMessage {
   explicit HealthMessage(status::HealthSnapshot snapshot) : snapshot_(std::move(snapshot)) {
     for (const auto& s : snapshot_.sensors) {
       sensors_.push_back({borrow(s.name), s.state, borrow(s.detail), s.rate_hz, s.received, s.dropped,
-                          s.sync_offset_s, s.sync_residual_s});
+                          s.malformed, s.reconnects, s.sync_offset_s, s.sync_drift_ppm, s.sync_residual_s});
     }
     for (const auto& q : snapshot_.queues)
       queues_.push_back({borrow(q.name), q.depth, q.capacity, q.dropped});
@@ -77,9 +77,9 @@ status::HealthSnapshot sample_health() {
   h.rss_bytes = 123'456'789'012ull;
   h.disk_free_bytes = 9'876'543'210'987ull;
   h.sensors = {
-      {"lidar", thermolio_msg_SENSOR_STREAMING, "Mid-70 at 192.168.1.3", 10.0, 36000, 2, 1e-4, 2e-6},
-      {"imu", thermolio_msg_SENSOR_STALLED, "", 0.0, 720000, 0, -3.5e-3, 0.0},
-      {"thermal", thermolio_msg_SENSOR_ERROR, std::string(300, 'x'), 30.0, 108000, 17, 0.0125, 1e-5}};
+      {"lidar", thermolio_msg_SENSOR_STREAMING, "Mid-70 at 192.168.1.3", 10.0, 36000, 2, 7, 1, 1e-4, 12.5, 2e-6},
+      {"imu", thermolio_msg_SENSOR_LOST, "", 0.0, 720000, 0, 0, 3, -3.5e-3, -0.25, 0.0},
+      {"thermal", thermolio_msg_SENSOR_ERROR, std::string(300, 'x'), 30.0, 108000, 17, 99, 0, 0.0125, 0, 1e-5}};
   h.queues = {{"lio", 3, 16, 0}, {"fusion", 16, 16, 12345678901ull}};
   h.lio_status = thermolio_msg_LIO_DEGENERATE;
   return h;
@@ -164,11 +164,14 @@ TEST_F(PubSub, HealthRoundTripsStringsAndSequences) {
   ASSERT_EQ(out.sensors.size(), 3u);
   EXPECT_EQ(out.sensors[0].name, "lidar");
   EXPECT_EQ(out.sensors[0].detail, "Mid-70 at 192.168.1.3");
-  EXPECT_EQ(out.sensors[1].state, thermolio_msg_SENSOR_STALLED);
+  EXPECT_EQ(out.sensors[1].state, thermolio_msg_SENSOR_LOST);
+  EXPECT_EQ(out.sensors[1].reconnects, 3u);
+  EXPECT_EQ(out.sensors[1].sync_drift_ppm, -0.25);
   EXPECT_EQ(out.sensors[1].detail, "");
   EXPECT_EQ(out.sensors[1].sync_offset_s, -3.5e-3);
   EXPECT_EQ(out.sensors[2].detail, std::string(300, 'x'));
   EXPECT_EQ(out.sensors[2].dropped, 17u);
+  EXPECT_EQ(out.sensors[2].malformed, 99u);
   ASSERT_EQ(out.queues.size(), 2u);
   EXPECT_EQ(out.queues[1].name, "fusion");
   EXPECT_EQ(out.queues[1].dropped, 12345678901ull);
