@@ -14,4 +14,5 @@ thermolio_unit_test(test_dds
     SerializedReaderTest.cpp
     TopicSpecTest.cpp
     WaitSetTest.cpp
+    CdrTest.cpp
   LINK thermolio_common_dds thermolio_common_status thermolio_test_dds_idl GTest::gmock)
