@@ -1,0 +1,8 @@
+# thermolio_common_rig: the rig calibration file (intrinsics, radiometry, extrinsics, clock offsets) and the
+# strict YAML reader it and the simulator's trajectory files use.
+find_package(Eigen3 REQUIRED)
+thermolio_library(thermolio_common_rig
+  SOURCES
+    StrictYaml.cpp
+    RigCalibration.cpp
+  PUBLIC_LINK thermolio_common_config yaml-cpp Eigen3::Eigen)

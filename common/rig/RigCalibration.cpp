@@ -1,0 +1,370 @@
+#include "common/rig/RigCalibration.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "common/rig/StrictYaml.hpp"
+
+namespace thermolio::rig {
+
+namespace {
+
+constexpr double kQuaternionNormTolerance = 1e-6;
+
+std::string format_double(double v) {
+  // Shortest text that reads back as the same double: save -> load is exact.
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
+  std::string s(buf, ec == std::errc() ? end : buf);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof(esc), "\\x%02x", c);
+      out += esc;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+Eigen::Isometry3d read_transform(const StrictMap& parent, const std::string& key) {
+  const StrictMap m = parent.map(key);
+  const std::vector<double> t = m.numbers("translation_m", 3);
+  const std::vector<double> q = m.numbers("rotation_xyzw", 4);
+  Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);  // Eigen's constructor takes w first
+  const double norm = quat.norm();
+  if (std::abs(norm - 1.0) > kQuaternionNormTolerance) {
+    m.fail("rotation_xyzw", "quaternion norm is " + format_double(norm) + "; expected 1 (within 1e-6)");
+  }
+  quat.normalize();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = quat.toRotationMatrix();
+  T.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+  return T;
+}
+
+std::optional<DeviceClockTruth> read_true_clock(const StrictMap& parent) {
+  parent.raw("true_clock");
+  if (!parent.has("true_clock")) return std::nullopt;
+  const StrictMap m = parent.map("true_clock");
+  DeviceClockTruth c;
+  c.offset_s = m.number("offset_s");
+  c.drift_ppm = m.number("drift_ppm");
+  return c;
+}
+
+void write_transform(std::ostringstream& out, const std::string& name, const Eigen::Isometry3d& T,
+                     const std::string& comment) {
+  Eigen::Quaterniond q(T.linear());
+  q.normalize();
+  const Eigen::Vector3d t = T.translation();
+  out << "  # " << comment << "\n";
+  out << "  " << name << ":\n";
+  out << "    translation_m: [" << format_double(t.x()) << ", " << format_double(t.y()) << ", "
+      << format_double(t.z()) << "]\n";
+  out << "    rotation_xyzw: [" << format_double(q.x()) << ", " << format_double(q.y()) << ", "
+      << format_double(q.z()) << ", " << format_double(q.w()) << "]\n";
+}
+
+void write_true_clock(std::ostringstream& out, const std::optional<DeviceClockTruth>& c) {
+  if (!c) return;
+  out << "  # Ground truth of the simulated device clock: device_s = offset_s + (1 + drift_ppm*1e-6) * true_s\n";
+  out << "  true_clock:\n";
+  out << "    offset_s: " << format_double(c->offset_s) << "\n";
+  out << "    drift_ppm: " << format_double(c->drift_ppm) << "\n";
+}
+
+[[noreturn]] void invalid(const std::string& source, const std::string& key, const std::string& why) {
+  throw ConfigError(source, key, why);
+}
+
+void check_transform(const std::string& source, const std::string& key, const Eigen::Isometry3d& T) {
+  if (!T.matrix().allFinite()) invalid(source, key, "transform has non-finite elements");
+  const Eigen::Matrix3d R = T.linear();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 || R.determinant() < 0) {
+    invalid(source, key, "rotation is not orthonormal with determinant +1");
+  }
+}
+
+}  // namespace
+
+void RigCalibration::validate(const std::string& source) const {
+  if (version != kRigFormatVersion) {
+    invalid(source, "version", "unsupported version '" + version + "'; this build reads \"" +
+                                   std::string(kRigFormatVersion) + "\"");
+  }
+  if (lidar.model.empty()) invalid(source, "lidar.model", "must not be empty");
+  auto finite = [&](const std::string& key, double v) {
+    if (!std::isfinite(v)) invalid(source, key, "must be finite");
+  };
+  finite("lidar.fixed_offset_s", lidar.fixed_offset_s);
+  finite("camera.fixed_offset_s", camera.fixed_offset_s);
+  for (const auto& [key, clock] : {std::pair{std::string("lidar.true_clock"), lidar.true_clock},
+                                   std::pair{std::string("camera.true_clock"), camera.true_clock}}) {
+    if (!clock) continue;
+    finite(key + ".offset_s", clock->offset_s);
+    finite(key + ".drift_ppm", clock->drift_ppm);
+    if (std::abs(clock->drift_ppm) >= 1e5) invalid(source, key + ".drift_ppm", "must be within +-1e5 ppm");
+  }
+  const camera::CameraIntrinsics& k = camera.intrinsics;
+  if (k.width_px <= 0) invalid(source, "camera.intrinsics.width_px", "must be positive");
+  if (k.height_px <= 0) invalid(source, "camera.intrinsics.height_px", "must be positive");
+  if (!(k.fx_px > 0) || !std::isfinite(k.fx_px)) invalid(source, "camera.intrinsics.fx_px", "focal length must be positive");
+  if (!(k.fy_px > 0) || !std::isfinite(k.fy_px)) invalid(source, "camera.intrinsics.fy_px", "focal length must be positive");
+  finite("camera.intrinsics.cx_px", k.cx_px);
+  finite("camera.intrinsics.cy_px", k.cy_px);
+  finite("camera.intrinsics.k1", k.k1);
+  finite("camera.intrinsics.k2", k.k2);
+  finite("camera.intrinsics.p1", k.p1);
+  finite("camera.intrinsics.p2", k.p2);
+  finite("camera.intrinsics.k3", k.k3);
+  const radiometry::RadiometricParameters& r = camera.radiometry;
+  if (!(r.gain_k > 0) || !std::isfinite(r.gain_k)) invalid(source, "camera.radiometry.gain_k", "must be positive (DN per W/(m^2 sr))");
+  finite("camera.radiometry.offset_b", r.offset_b);
+  if (!(r.band_min_um > 0) || !std::isfinite(r.band_min_um)) invalid(source, "camera.radiometry.band_min_um", "must be positive");
+  if (!(r.band_max_um > r.band_min_um) || !std::isfinite(r.band_max_um)) {
+    invalid(source, "camera.radiometry.band_max_um", "must be finite and greater than band_min_um");
+  }
+  if (!(r.default_emissivity > 0 && r.default_emissivity <= 1)) {
+    invalid(source, "camera.radiometry.default_emissivity", "must be in (0, 1]");
+  }
+  check_transform(source, "extrinsics.T_cam_lidar", T_cam_lidar);
+  check_transform(source, "extrinsics.T_imu_lidar", T_imu_lidar);
+}
+
+RigCalibration RigCalibration::from_yaml(const std::string& text, const std::string& source) {
+  const StrictMap root(parse_yaml_text(text, source), source);
+  RigCalibration rig;
+  rig.version = root.string("version");
+  if (rig.version != kRigFormatVersion) {
+    root.fail("version", "unsupported version '" + rig.version + "'; this build reads \"" +
+                             std::string(kRigFormatVersion) + "\"");
+  }
+
+  const StrictMap lidar = root.map("lidar");
+  rig.lidar.model = lidar.string("model");
+  rig.lidar.fixed_offset_s = lidar.number_or("fixed_offset_s", 0.0);
+  rig.lidar.true_clock = read_true_clock(lidar);
+
+  const StrictMap cam = root.map("camera");
+  rig.camera.serial = cam.string_or("serial", "");
+  rig.camera.ip = cam.string_or("ip", "");
+  rig.camera.fixed_offset_s = cam.number_or("fixed_offset_s", 0.0);
+  rig.camera.true_clock = read_true_clock(cam);
+  const StrictMap in = cam.map("intrinsics");
+  camera::CameraIntrinsics& k = rig.camera.intrinsics;
+  auto int_in_range = [&](const char* key) {
+    const int64_t v = in.integer(key);
+    if (v <= 0 || v > 100000) in.fail(key, "must be in 1 .. 100000, got " + std::to_string(v));
+    return static_cast<int>(v);
+  };
+  k.width_px = int_in_range("width_px");
+  k.height_px = int_in_range("height_px");
+  k.fx_px = in.number("fx_px");
+  if (!(k.fx_px > 0)) in.fail("fx_px", "focal length must be positive, got " + format_double(k.fx_px));
+  k.fy_px = in.number("fy_px");
+  if (!(k.fy_px > 0)) in.fail("fy_px", "focal length must be positive, got " + format_double(k.fy_px));
+  k.cx_px = in.number("cx_px");
+  k.cy_px = in.number("cy_px");
+  k.k1 = in.number_or("k1", 0.0);
+  k.k2 = in.number_or("k2", 0.0);
+  k.p1 = in.number_or("p1", 0.0);
+  k.p2 = in.number_or("p2", 0.0);
+  k.k3 = in.number_or("k3", 0.0);
+
+  const StrictMap rad = cam.map("radiometry");
+  radiometry::RadiometricParameters& r = rig.camera.radiometry;
+  r.gain_k = rad.number("gain_k");
+  r.offset_b = rad.number("offset_b");
+  r.band_min_um = rad.number_or("band_min_um", r.band_min_um);
+  r.band_max_um = rad.number_or("band_max_um", r.band_max_um);
+  r.default_emissivity = rad.number_or("default_emissivity", r.default_emissivity);
+
+  const StrictMap ext = root.map("extrinsics");
+  rig.T_cam_lidar = read_transform(ext, "T_cam_lidar");
+  rig.T_imu_lidar = read_transform(ext, "T_imu_lidar");
+  root.finish();
+  rig.validate(source);
+  return rig;
+}
+
+RigCalibration RigCalibration::load_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "", "cannot open the rig file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_yaml(text.str(), path);
+}
+
+std::string RigCalibration::to_yaml() const {
+  validate("rig");
+  const camera::CameraIntrinsics& k = camera.intrinsics;
+  const radiometry::RadiometricParameters& r = camera.radiometry;
+  std::ostringstream out;
+  out << "# Thermo-LIO rig calibration (format: common/rig/README.md).\n"
+         "# Frames: LiDAR and IMU x forward, y left, z up; camera optical z forward, x right, y down.\n"
+         "version: " << quote(version) << "\n\n";
+  out << "lidar:\n";
+  out << "  model: " << quote(lidar.model) << "\n";
+  out << "  # Added to every mapped LiDAR/IMU stamp by the time sync (the IMU runs on the LiDAR's clock).\n";
+  out << "  fixed_offset_s: " << format_double(lidar.fixed_offset_s) << "\n";
+  write_true_clock(out, lidar.true_clock);
+  out << "\ncamera:\n";
+  if (!camera.serial.empty()) out << "  serial: " << quote(camera.serial) << "\n";
+  if (!camera.ip.empty()) out << "  ip: " << quote(camera.ip) << "\n";
+  out << "  fixed_offset_s: " << format_double(camera.fixed_offset_s) << "\n";
+  write_true_clock(out, camera.true_clock);
+  out << "  # Pinhole + OpenCV distortion (k1, k2, p1, p2, k3); pixel (0, 0) is the centre of the top-left pixel.\n";
+  out << "  intrinsics:\n";
+  out << "    width_px: " << k.width_px << "\n";
+  out << "    height_px: " << k.height_px << "\n";
+  out << "    fx_px: " << format_double(k.fx_px) << "\n";
+  out << "    fy_px: " << format_double(k.fy_px) << "\n";
+  out << "    cx_px: " << format_double(k.cx_px) << "\n";
+  out << "    cy_px: " << format_double(k.cy_px) << "\n";
+  out << "    k1: " << format_double(k.k1) << "\n";
+  out << "    k2: " << format_double(k.k2) << "\n";
+  out << "    p1: " << format_double(k.p1) << "\n";
+  out << "    p2: " << format_double(k.p2) << "\n";
+  out << "    k3: " << format_double(k.k3) << "\n";
+  out << "  # DN = gain_k * L(T) + offset_b, L = blackbody band radiance in W/(m^2 sr) (paper section 3.2).\n";
+  out << "  radiometry:\n";
+  out << "    gain_k: " << format_double(r.gain_k) << "\n";
+  out << "    offset_b: " << format_double(r.offset_b) << "\n";
+  out << "    band_min_um: " << format_double(r.band_min_um) << "\n";
+  out << "    band_max_um: " << format_double(r.band_max_um) << "\n";
+  out << "    default_emissivity: " << format_double(r.default_emissivity) << "\n";
+  out << "\nextrinsics:\n";
+  write_transform(out, "T_cam_lidar", T_cam_lidar, "p_cam = T_cam_lidar * p_lidar");
+  write_transform(out, "T_imu_lidar", T_imu_lidar, "p_imu = T_imu_lidar * p_lidar (FAST-LIO extrinsic_T/R)");
+  return out.str();
+}
+
+void RigCalibration::save_file(const std::string& path) const {
+  const std::string text = to_yaml();
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw ConfigError(path, "", "cannot open the rig file for writing");
+    out << text;
+    out.flush();
+    if (!out) throw ConfigError(path, "", "write error");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw ConfigError(path, "", "cannot replace the rig file: " + ec.message());
+  }
+}
+
+bool approx_equal(const RigCalibration& a, const RigCalibration& b, double tol) {
+  auto near = [tol](double x, double y) { return std::abs(x - y) <= tol; };
+  auto clocks = [&](const std::optional<DeviceClockTruth>& x, const std::optional<DeviceClockTruth>& y) {
+    if (x.has_value() != y.has_value()) return false;
+    return !x || (near(x->offset_s, y->offset_s) && near(x->drift_ppm, y->drift_ppm));
+  };
+  const camera::CameraIntrinsics& ka = a.camera.intrinsics;
+  const camera::CameraIntrinsics& kb = b.camera.intrinsics;
+  const radiometry::RadiometricParameters& ra = a.camera.radiometry;
+  const radiometry::RadiometricParameters& rb = b.camera.radiometry;
+  return a.version == b.version && a.lidar.model == b.lidar.model &&
+         near(a.lidar.fixed_offset_s, b.lidar.fixed_offset_s) && clocks(a.lidar.true_clock, b.lidar.true_clock) &&
+         a.camera.serial == b.camera.serial && a.camera.ip == b.camera.ip &&
+         near(a.camera.fixed_offset_s, b.camera.fixed_offset_s) && clocks(a.camera.true_clock, b.camera.true_clock) &&
+         ka.width_px == kb.width_px && ka.height_px == kb.height_px && near(ka.fx_px, kb.fx_px) &&
+         near(ka.fy_px, kb.fy_px) && near(ka.cx_px, kb.cx_px) && near(ka.cy_px, kb.cy_px) && near(ka.k1, kb.k1) &&
+         near(ka.k2, kb.k2) && near(ka.p1, kb.p1) && near(ka.p2, kb.p2) && near(ka.k3, kb.k3) &&
+         near(ra.gain_k, rb.gain_k) && near(ra.offset_b, rb.offset_b) && near(ra.band_min_um, rb.band_min_um) &&
+         near(ra.band_max_um, rb.band_max_um) && near(ra.default_emissivity, rb.default_emissivity) &&
+         (a.T_cam_lidar.matrix() - b.T_cam_lidar.matrix()).cwiseAbs().maxCoeff() <= tol &&
+         (a.T_imu_lidar.matrix() - b.T_imu_lidar.matrix()).cwiseAbs().maxCoeff() <= tol;
+}
+
+Eigen::Isometry3d make_transform(const Eigen::Vector3d& translation_m, double roll_deg, double pitch_deg,
+                                 double yaw_deg) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(pitch_deg * kDeg, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(roll_deg * kDeg, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = translation_m;
+  return T;
+}
+
+Eigen::Matrix3d optical_from_lidar_rotation() {
+  // Rows are the optical axes written in LiDAR coordinates: x_cam = right = -y_lidar, y_cam = down =
+  // -z_lidar, z_cam = forward = x_lidar.
+  Eigen::Matrix3d R;
+  R << 0, -1, 0,  //
+      0, 0, -1,   //
+      1, 0, 0;
+  return R;
+}
+
+RigCalibration default_rig() {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  RigCalibration rig;
+  rig.lidar.model = "avia";
+
+  camera::CameraIntrinsics& k = rig.camera.intrinsics;
+  k.width_px = 640;
+  k.height_px = 512;
+  // Paper Table 1: FoV 88.5 x 73.2 deg over 640 x 512 px: half width over tan(half FoV).
+  k.fx_px = 320.0 / std::tan(44.25 * kDeg);  // 328.3 px
+  k.fy_px = 256.0 / std::tan(36.6 * kDeg);   // 344.6 px
+  // Image centre in OpenCV's pixel convention (centre of pixel (0, 0) at 0, 0).
+  k.cx_px = 319.5;
+  k.cy_px = 255.5;
+  // Mild barrel distortion typical of a wide-angle LWIR lens: -8.6 % radial at the image corners (normalised
+  // radius 1.22, about 35 px), tangential terms from a slightly tilted sensor.
+  k.k1 = -0.08;
+  k.k2 = 0.015;
+  k.p1 = 0.0004;
+  k.p2 = -0.0003;
+  k.k3 = 0.0;
+
+  // DN = K L(T) + B over 8-14 um: L is 15.2 W/(m^2 sr) at -40 C, 49.4 at 20 C, 215.7 at 150 C, so -40..150 C
+  // spans DN 5800..55900 of 16 bits, and NETD 35 mK (dL/dT = 0.79 at 20 C) is about 7 DN.
+  rig.camera.radiometry.gain_k = 250.0;
+  rig.camera.radiometry.offset_b = 2000.0;
+  rig.camera.radiometry.band_min_um = 8.0;
+  rig.camera.radiometry.band_max_um = 14.0;
+  rig.camera.radiometry.default_emissivity = 0.95;
+
+  // Camera 10 cm to the right of the LiDAR (y = -0.10), 2 cm behind and 3 cm lower, looking the same way,
+  // with the small mounting misalignment a printed bracket has (0.4, -0.6, 0.8 deg roll/pitch/yaw) so that
+  // calibration tools never see the exactly axis-aligned case.
+  const Eigen::Vector3d camera_in_lidar_m(-0.02, -0.10, -0.03);
+  const Eigen::Isometry3d mount = make_transform(Eigen::Vector3d::Zero(), 0.4, -0.6, 0.8);
+  // Camera orientation in LiDAR coordinates: R_lidar_cam = R_mount * R_optical^T.
+  Eigen::Isometry3d T_lidar_cam = Eigen::Isometry3d::Identity();
+  T_lidar_cam.linear() = mount.linear() * optical_from_lidar_rotation().transpose();
+  T_lidar_cam.translation() = camera_in_lidar_m;
+  rig.T_cam_lidar = T_lidar_cam.inverse();
+
+  // Livox Avia: the built-in IMU's axes are parallel to the LiDAR's, and the LiDAR origin lies at
+  // (0.04165, 0.02326, -0.0284) m in the IMU frame — FAST-LIO's config/avia.yaml extrinsic_T with identity
+  // extrinsic_R, i.e. the IMU sits at (-0.04165, -0.02326, 0.0284) m in LiDAR coordinates.
+  rig.T_imu_lidar = Eigen::Isometry3d::Identity();
+  rig.T_imu_lidar.translation() = Eigen::Vector3d(0.04165, 0.02326, -0.0284);
+  return rig;
+}
+
+}  // namespace thermolio::rig

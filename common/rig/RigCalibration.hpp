@@ -1,0 +1,100 @@
+#pragma once
+// The rig file: everything that ties the sensors of one rig together — camera intrinsics and radiometry,
+// the LiDAR -> camera and LiDAR -> IMU extrinsics, the LiDAR model, the clock offsets the time sync applies
+// and, in a simulator's ground-truth rig, the true device clocks. The calibration tools write it, the daemon
+// and the simulator read it, and the simulator writes the one it used beside each run.
+//
+// Frames (DESIGN.md): LiDAR and IMU x forward, y left, z up; camera optical z forward, x right, y down.
+// T_cam_lidar maps a point from LiDAR into camera coordinates (p_cam = T_cam_lidar * p_lidar); T_imu_lidar
+// maps LiDAR into IMU coordinates (FAST-LIO's extrinsic_T / extrinsic_R are this transform's translation and
+// rotation). In the file a transform is `translation_m: [x, y, z]` and `rotation_xyzw: [qx, qy, qz, qw]`
+// (Eigen's / ROS's component order, unit norm within 1e-6, stored normalised). The format is in
+// common/rig/README.md.
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+
+#include "common/camera/CameraIntrinsics.hpp"
+#include "common/config/ConfigSchema.hpp"
+#include "common/radiometry/RadiometricParameters.hpp"
+
+namespace thermolio::rig {
+
+// The only rig format version this code reads and writes.
+inline constexpr const char* kRigFormatVersion = "1";
+
+// A device clock as the simulator runs it (ground truth only):
+//   device_time_s = offset_s + (1 + drift_ppm * 1e-6) * true_time_s
+// where true_time_s is the simulation's time since the start of the run (the time axis of trajectory.tum
+// minus its first stamp's epoch, see the simulator's docs). Positive drift: the device clock runs fast.
+struct DeviceClockTruth {
+  double offset_s = 0.0;
+  double drift_ppm = 0.0;
+  double device_time_s(double true_time_s) const { return offset_s + (1.0 + drift_ppm * 1e-6) * true_time_s; }
+  double true_time_s(double device_time_s) const { return (device_time_s - offset_s) / (1.0 + drift_ppm * 1e-6); }
+  bool operator==(const DeviceClockTruth&) const = default;
+};
+
+struct LidarCalibration {
+  // Livox model: "mid70", "avia", "horizon" (others accepted: the file records what the rig carries).
+  std::string model = "avia";
+  // Added by the time sync to the mapped host time of every LiDAR and IMU stamp (ClockSyncConfig's
+  // fixed_offset_s): a measured constant latency. The Avia's IMU runs on the LiDAR's clock.
+  double fixed_offset_s = 0.0;
+  std::optional<DeviceClockTruth> true_clock;  // simulator ground truth only
+  bool operator==(const LidarCalibration&) const = default;
+};
+
+struct CameraCalibration {
+  camera::CameraIntrinsics intrinsics;
+  radiometry::RadiometricParameters radiometry;
+  double fixed_offset_s = 0.0;  // as LidarCalibration::fixed_offset_s, for frame stamps
+  std::optional<DeviceClockTruth> true_clock;
+  // Optional hints for finding the camera (empty: not given); the daemon config may override them.
+  std::string serial;
+  std::string ip;
+  bool operator==(const CameraCalibration&) const = default;
+};
+
+struct RigCalibration {
+  std::string version = kRigFormatVersion;
+  LidarCalibration lidar;
+  CameraCalibration camera;
+  Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();
+
+  // Throws config::ConfigError(file, key, why) on an unknown key, a missing key, a wrong type or an invalid
+  // value (non-positive focal length or image size, non-unit quaternion, bad band, emissivity outside
+  // (0, 1], non-positive gain, an unsupported version).
+  static RigCalibration load_file(const std::string& path);
+  static RigCalibration from_yaml(const std::string& text, const std::string& source);
+
+  // Commented YAML that from_yaml() reads back to exactly the same doubles (shortest round-trip text).
+  // Throws ConfigError(source "rig", key, why) when the rig itself is invalid (see validate()).
+  std::string to_yaml() const;
+  // Writes to_yaml() to `path` (replaced atomically: written beside it, then renamed). Throws ConfigError
+  // naming the path when it cannot be written.
+  void save_file(const std::string& path) const;
+
+  // The checks load applies, on a rig built in code; `source` names it in the message.
+  void validate(const std::string& source = "rig") const;
+};
+
+// Equal within `tolerance` in every number (transforms compared element-wise as 4x4 matrices); strings and
+// the presence of optional parts exactly.
+bool approx_equal(const RigCalibration& a, const RigCalibration& b, double tolerance);
+
+// The paper's rig (Table 1): a 640x512 LWIR camera with a 88.5 x 73.2 deg FoV beside a Livox Avia, see the
+// definition for the numbers and where they come from.
+RigCalibration default_rig();
+
+// A transform from translation and rotation given as roll/pitch/yaw in degrees about the fixed x, y, z
+// axes (R = Rz(yaw) Ry(pitch) Rx(roll)): how the default rig and tests write transforms readably.
+Eigen::Isometry3d make_transform(const Eigen::Vector3d& translation_m, double roll_deg, double pitch_deg,
+                                 double yaw_deg);
+
+// Rotation taking LiDAR/body axes (x fwd, y left, z up) into camera optical axes (z fwd, x right, y down):
+// the T_cam_lidar rotation of a camera looking exactly where the LiDAR looks.
+Eigen::Matrix3d optical_from_lidar_rotation();
+
+}  // namespace thermolio::rig

@@ -1,0 +1,195 @@
+#include "common/rig/RigCalibration.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <regex>
+#include <unistd.h>
+
+namespace thermolio::rig {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string temp_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("thermolio_rig_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+RigCalibration truth_rig() {
+  RigCalibration rig = default_rig();
+  rig.lidar.true_clock = DeviceClockTruth{12.345678901234567, 37.5};
+  rig.camera.true_clock = DeviceClockTruth{-0.1234567, -12.25};
+  rig.lidar.fixed_offset_s = 1e-4;
+  rig.camera.fixed_offset_s = -2.5e-3;
+  rig.camera.serial = "MV-CI003 \"sim\"";
+  rig.camera.ip = "127.0.0.1";
+  // An arbitrary rotation whose quaternion has no short decimal form.
+  rig.T_imu_lidar = make_transform(Eigen::Vector3d(0.1 / 3.0, -std::sqrt(2.0) / 100, 1e-7), 1.1, -2.2, 3.3);
+  return rig;
+}
+
+// Replaces the first line matching `pattern` (a regex over one line) by `replacement`.
+std::string edit(std::string text, const std::string& pattern, const std::string& replacement) {
+  const std::string out = std::regex_replace(text, std::regex(pattern), replacement,
+                                             std::regex_constants::format_first_only);
+  EXPECT_NE(out, text) << "pattern not found: " << pattern;
+  return out;
+}
+
+void expect_error(const std::string& text, const std::string& key, const std::string& what) {
+  try {
+    RigCalibration::from_yaml(text, "rig-under-test.yaml");
+    ADD_FAILURE() << "no error for " << key;
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.source(), "rig-under-test.yaml");
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(RigCalibration, SaveLoadRoundTripIsExactWithinTolerance) {
+  const RigCalibration rig = truth_rig();
+  const std::string path = temp_path("rig.yaml");
+  rig.save_file(path);
+  const RigCalibration back = RigCalibration::load_file(path);
+  EXPECT_TRUE(approx_equal(rig, back, 1e-12));
+  // Everything but the rotations (which pass through a quaternion) is bit-exact.
+  EXPECT_EQ(back.camera.intrinsics, rig.camera.intrinsics);
+  EXPECT_EQ(back.camera.radiometry, rig.camera.radiometry);
+  EXPECT_EQ(back.lidar.true_clock, rig.lidar.true_clock);
+  EXPECT_EQ(back.camera.serial, rig.camera.serial);
+  EXPECT_EQ(back.T_imu_lidar.translation(), rig.T_imu_lidar.translation());
+  // Saving the loaded rig again changes nothing beyond the last bit of a quaternion component.
+  EXPECT_TRUE(approx_equal(RigCalibration::from_yaml(back.to_yaml(), "again"), back, 1e-15));
+  // approx_equal is not trivially true.
+  RigCalibration other = back;
+  other.T_cam_lidar.translation().x() += 1e-9;
+  EXPECT_FALSE(approx_equal(rig, other, 1e-12));
+  other = back;
+  other.camera.true_clock.reset();
+  EXPECT_FALSE(approx_equal(rig, other, 1e-12));
+}
+
+TEST(RigCalibration, OptionalPartsMayBeOmitted) {
+  const RigCalibration rig = default_rig();
+  const std::string text = rig.to_yaml();
+  EXPECT_EQ(text.find("true_clock"), std::string::npos);
+  EXPECT_EQ(text.find("serial"), std::string::npos);
+  const RigCalibration back = RigCalibration::from_yaml(text, "default");
+  EXPECT_FALSE(back.lidar.true_clock.has_value());
+  EXPECT_TRUE(approx_equal(rig, back, 1e-12));
+}
+
+TEST(RigCalibration, DefaultRigMatchesPaperTable1) {
+  const RigCalibration rig = default_rig();
+  const auto& k = rig.camera.intrinsics;
+  EXPECT_EQ(k.width_px, 640);
+  EXPECT_EQ(k.height_px, 512);
+  // The undistorted FoV from the focal lengths, recomputed independently.
+  EXPECT_NEAR(2 * std::atan(320.0 / k.fx_px) / kDeg, 88.5, 1e-9);
+  EXPECT_NEAR(2 * std::atan(256.0 / k.fy_px) / kDeg, 73.2, 1e-9);
+  EXPECT_DOUBLE_EQ(k.cx_px, 319.5);
+  EXPECT_DOUBLE_EQ(k.cy_px, 255.5);
+
+  // Camera looks where the LiDAR looks: LiDAR +x maps to optical +z (within the 1 deg misalignment),
+  // LiDAR +y (left) to optical -x, LiDAR +z (up) to optical -y.
+  const Eigen::Matrix3d R = rig.T_cam_lidar.linear();
+  EXPECT_GT((R * Eigen::Vector3d::UnitX()).dot(Eigen::Vector3d::UnitZ()), std::cos(1.5 * kDeg));
+  EXPECT_GT((R * Eigen::Vector3d::UnitY()).dot(-Eigen::Vector3d::UnitX()), std::cos(1.5 * kDeg));
+  EXPECT_GT((R * Eigen::Vector3d::UnitZ()).dot(-Eigen::Vector3d::UnitY()), std::cos(1.5 * kDeg));
+  // ...but not exactly (a calibration must find the misalignment).
+  EXPECT_GT((R - optical_from_lidar_rotation()).cwiseAbs().maxCoeff(), 1e-3);
+  // Camera centre in LiDAR coordinates: about 10 cm to the right.
+  const Eigen::Vector3d c = rig.T_cam_lidar.inverse().translation();
+  EXPECT_NEAR(c.y(), -0.10, 1e-12);
+  EXPECT_LT(c.norm(), 0.15);
+
+  // A point 10 m ahead of the LiDAR projects near the image centre (through OpenCV, with its distortion):
+  // off by the camera's 10 cm offset and < 1 deg misalignment only.
+  const Eigen::Vector3d p_cam = rig.T_cam_lidar * Eigen::Vector3d(10, 0, 0);
+  std::vector<cv::Point3d> object{{p_cam.x(), p_cam.y(), p_cam.z()}};
+  std::vector<cv::Point2d> image;
+  const cv::Matx33d K(k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1);
+  const std::vector<double> dist{k.k1, k.k2, k.p1, k.p2, k.k3};
+  cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, dist, image);
+  EXPECT_NEAR(image[0].x, k.cx_px, 8.0);
+  EXPECT_NEAR(image[0].y, k.cy_px, 8.0);
+  // Mild distortion: the corner moves by less than 10 % of its radius.
+  std::vector<cv::Point3d> corner{{320.0 / k.fx_px, 256.0 / k.fy_px, 1.0}};
+  cv::projectPoints(corner, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, dist, image);
+  const double moved = std::hypot(image[0].x - (k.cx_px + 320), image[0].y - (k.cy_px + 256));
+  EXPECT_GT(moved, 5.0);
+  EXPECT_LT(moved, 0.1 * std::hypot(320, 256));
+
+  // Avia IMU: axes parallel, LiDAR origin at FAST-LIO's extrinsic_T in IMU coordinates.
+  EXPECT_TRUE(rig.T_imu_lidar.linear().isIdentity(0));
+  EXPECT_TRUE(rig.T_imu_lidar.translation().isApprox(Eigen::Vector3d(0.04165, 0.02326, -0.0284)));
+  EXPECT_TRUE(rig.T_imu_lidar.inverse().translation().isApprox(Eigen::Vector3d(-0.04165, -0.02326, 0.0284)));
+  EXPECT_NO_THROW(rig.validate());
+}
+
+TEST(RigCalibration, DeviceClockTruthInverts) {
+  const DeviceClockTruth c{3.5, 40.0};
+  EXPECT_DOUBLE_EQ(c.device_time_s(0.0), 3.5);
+  EXPECT_NEAR(c.device_time_s(1000.0), 3.5 + 1000.04, 1e-9);
+  EXPECT_NEAR(c.true_time_s(c.device_time_s(123.456)), 123.456, 1e-12);
+}
+
+TEST(RigCalibration, ErrorsNameFileAndKey) {
+  const std::string good = truth_rig().to_yaml();
+  ASSERT_NO_THROW(RigCalibration::from_yaml(good, "x"));
+  expect_error(edit(good, "    fx_px: .*", "    fx_px: 0.0"), "camera.intrinsics.fx_px", "positive");
+  expect_error(edit(good, "    fy_px: .*", "    fy_px: -300"), "camera.intrinsics.fy_px", "positive");
+  expect_error(edit(good, "    fx_px: .*", "    fx_px: abc"), "camera.intrinsics.fx_px", "number");
+  expect_error(edit(good, "    width_px: .*", "    width_px: 640.5"), "camera.intrinsics.width_px", "integer");
+  expect_error(edit(good, "    fx_px: .*", "    fx_px: [1, 2]"), "camera.intrinsics.fx_px", "number");
+  expect_error(edit(good, "    rotation_xyzw: .*", "    rotation_xyzw: [0, 0, 0, 1.01]"),
+               "extrinsics.T_cam_lidar.rotation_xyzw", "norm");
+  expect_error(edit(good, "    rotation_xyzw: .*", "    rotation_xyzw: [0, 0, 1]"),
+               "extrinsics.T_cam_lidar.rotation_xyzw", "4 numbers");
+  expect_error(edit(good, "    translation_m: .*", "    translation_m: [0, .nan, 1]"),
+               "extrinsics.T_cam_lidar.translation_m[1]", "finite");
+  expect_error(edit(good, "  model: .*", "  model: \"avia\"\n  modle: mid70"), "lidar.modle", "unknown key");
+  expect_error(edit(good, "version: .*", "version: \"2\""), "version", "unsupported");
+  expect_error(edit(good, "    gain_k: .*", "    gain_k: 0"), "camera.radiometry.gain_k", "positive");
+  expect_error(edit(good, "    band_max_um: .*", "    band_max_um: 7"), "camera.radiometry.band_max_um", "greater");
+  expect_error(edit(good, "    default_emissivity: .*", "    default_emissivity: 1.5"),
+               "camera.radiometry.default_emissivity", "(0, 1]");
+  expect_error(edit(good, "    drift_ppm: .*", "    drift_ppm: \"fast\""), "lidar.true_clock.drift_ppm", "number");
+  expect_error(edit(good, "\nlidar:", "\nextra: 1\nlidar:"), "extra", "unknown key");
+  expect_error(edit(good, "  T_imu_lidar:", "  T_imu_lidar_typo:"), "extrinsics.T_imu_lidar", "missing");
+  expect_error("version: [", "", "not valid YAML");
+  expect_error("- 1\n- 2\n", "", "mapping");
+}
+
+TEST(RigCalibration, LoadFileErrorsNameThePath) {
+  const std::string missing = temp_path("does-not-exist.yaml");
+  try {
+    RigCalibration::load_file(missing);
+    ADD_FAILURE();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.source(), missing);
+  }
+  RigCalibration bad = default_rig();
+  bad.camera.intrinsics.fx_px = -1;
+  EXPECT_THROW(bad.save_file(temp_path("bad.yaml")), config::ConfigError);
+  EXPECT_FALSE(std::filesystem::exists(temp_path("bad.yaml")));
+  EXPECT_THROW(default_rig().save_file(temp_path("no/such/dir/rig.yaml")), config::ConfigError);
+}
+
+TEST(RigCalibration, MakeTransformIsFixedAxisRollPitchYaw) {
+  const Eigen::Isometry3d T = make_transform(Eigen::Vector3d(1, 2, 3), 0, 0, 90);
+  EXPECT_TRUE((T.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY()));
+  const Eigen::Isometry3d P = make_transform(Eigen::Vector3d::Zero(), 0, 90, 0);
+  // Positive pitch about y (left) turns x forward to pointing down.
+  EXPECT_TRUE((P.linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitZ()));
+}
+
+}  // namespace
+}  // namespace thermolio::rig
