@@ -1,0 +1,78 @@
+# A university hall's west facade with its entrance, after the Thermo-LIO paper's second site (Suzhou).
+# Geometry: /work/helpers/GEOMETRY.md; format: sim/scenes/README.md. World: x east, y north, z up, metres.
+name: hall
+location:
+  latitude_deg: 31.3
+  longitude_deg: 120.7
+  day_of_year: 200
+  utc_offset_h: 8
+  world_x_bearing_deg: 90  # the facade (x = 12, facing -x) faces west: afternoon sun
+ambient_temperature_c: [[5, 26.0], [9, 28.5], [14.5, 33.0], [18, 31.5], [22, 28.5]]
+sky_temperature_c: [[5, 14.0], [14, 19.0], [22, 16.0]]
+
+materials:
+  brick:
+    emissivity: 0.92
+    reflectivity: 0.35
+    temperature_c: [[5.5, 27.0], [9, 28.3], [15.5, 33.0], [19.5, 32.0], [23, 29.5]]
+    sun_response_c: 14
+  glass:                   # emissive, but it mirrors the sky and the surroundings
+    emissivity: 0.90
+    reflectivity: 0.06
+    specular: true
+    temperature_c: [[5, 26.0], [14.5, 32.0], [22, 28.0]]
+    sun_response_c: 5
+  concrete:
+    emissivity: 0.94
+    reflectivity: 0.35
+    temperature_c: [[5.5, 26.8], [9, 28.0], [15, 32.5], [19, 32.0], [23, 29.3]]
+    sun_response_c: 16
+  paving:                  # granite / ceramic tiles
+    emissivity: 0.92
+    reflectivity: 0.30
+    temperature_c: [[5.5, 26.5], [15, 33.0], [23, 29.0]]
+    sun_response_c: 16
+
+surfaces:
+  - {name: ground, material: paving, shape: plane, size_m: [17, 40], position_m: [3.5, 0, 0]}
+  # Wall 0.4 m thick; its front face is the facade x = 12, y in [-18, 18], z in [0, 9].
+  - {name: facade, material: brick, shape: box, size_m: [0.4, 36, 9], position_m: [12.2, 0, 4.5]}
+  # Glass 1 cm in front of the facade. A plane's normal is local +z; pitch -90 turns it to -x, and then
+  # size_m is [height (z), width (y)].
+  - {name: door, material: glass, shape: plane, size_m: [2.4, 2.0], position_m: [11.99, 0, 1.8], rotation_deg: [0, -90, 0]}
+  - {name: windows_g_south, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, -16.5, 1.9], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: windows_g_north, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 4.5, 1.9], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: windows_1_south, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, -16.5, 5.0], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: windows_1_north, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 4.5, 5.0], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: windows_1_middle, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 0, 5.0], rotation_deg: [0, -90, 0]}
+  - {name: windows_2, material: glass, shape: plane, size_m: [1.4, 2.0], position_m: [11.99, -16.5, 8.0], rotation_deg: [0, -90, 0], repeat: {count: 9, step_m: [0, 4.125, 0]}}
+  # Entrance: landing 0.6 m high in front of the door, a stair down towards -x, a 1:12 ramp towards +y.
+  - {name: landing, material: concrete, shape: box, size_m: [1.5, 4.0, 0.6], position_m: [11.25, 0, 0.3]}
+  - {name: stair, material: concrete, shape: mesh, file: meshes/stair_flight.obj, position_m: [10.5, 0, 0]}
+  - name: ramp
+    material: concrete
+    shape: box
+    size_m: [1.5, 7.225, 0.2]
+    position_m: [11.25, 5.5917, 0.2003]
+    rotation_deg: [-4.764, 0, 0]
+  - {name: canopy, material: concrete, shape: box, size_m: [1.2, 3.0, 0.15], position_m: [11.4, 0, 3.3]}
+
+defects:
+  # Cracks from window corners and near the door (facade face x = 12, normal -x).
+  - {kind: crack, surface: facade, from_m: [12, -9.8, 2.7], to_m: [12, -9.1, 4.2], width_m: 0.02, delta_t_c: -0.9, normal: [-1, 0, 0]}
+  - {kind: crack, surface: facade, from_m: [12, 6.3, 0.2], to_m: [12, 6.6, 1.1], width_m: 0.015, delta_t_c: -0.7, normal: [-1, 0, 0]}
+  - {kind: crack, surface: facade, from_m: [12, 13.2, 5.8], to_m: [12, 12.6, 7.3], width_m: 0.02, delta_t_c: -0.8, normal: [-1, 0, 0]}
+  - {kind: crack, surface: facade, from_m: [12, 1.1, 3.05], to_m: [12, 1.7, 4.1], width_m: 0.025, delta_t_c: -1.0, normal: [-1, 0, 0]}
+  # Water-seepage stains: streaks running down from the parapet and a window sill, rising damp at the base.
+  - {kind: moisture, surface: facade, from_m: [12, -14.4, 8.9], to_m: [12, -14.3, 6.2], radius_m: 0.35, edge_softness_m: 0.25, delta_t_c: -1.5, normal: [-1, 0, 0]}
+  - {kind: moisture, surface: facade, from_m: [12, 10.5, 4.1], to_m: [12, 10.6, 2.9], radius_m: 0.3, edge_softness_m: 0.2, delta_t_c: -1.2, normal: [-1, 0, 0]}
+  - {kind: moisture, surface: facade, centre_m: [12, -3.0, 0.4], radius_m: 0.8, edge_softness_m: 0.4, delta_t_c: -1.8, normal: [-1, 0, 0]}
+  - {kind: moisture, surface: facade, centre_m: [12, 14.5, 3.6], radius_m: 0.5, edge_softness_m: 0.2, delta_t_c: -1.0, normal: [-1, 0, 0]}
+  # Hollow (delaminated) render patch.
+  - {kind: delamination, surface: facade, centre_m: [12, -15.0, 3.4], radius_m: 0.6, edge_softness_m: 0.2, delta_t_c: 1.0, normal: [-1, 0, 0]}
+  # A wet patch on the landing's front.
+  - {kind: moisture, surface: landing, centre_m: [10.5, -1.0, 0.3], radius_m: 0.3, delta_t_c: -1.0, normal: [-1, 0, 0]}
+
+shade_regions:
+  # Trees south of the square (not modelled) shade its south-west corner all afternoon.
+  - {name: trees_south_west, min_m: [-5, -20, -0.1], max_m: [4, -14, 3], hours: [13, 19], sun_fraction: 0.3}
