@@ -232,6 +232,7 @@ DefectSpec parse_defect(Fields& f, const std::unordered_map<std::string, std::si
     d.kind = kind == "moisture" ? DefectKind::kMoisture : DefectKind::kDelamination;
     // A round patch at centre_m, or a streak (water running down a wall) from from_m to to_m.
     if (f.has("centre_m")) {
+      if (f.has("from_m") || f.has("to_m")) f.fail(f.key("centre_m"), "give either centre_m or from_m and to_m");
       d.from_m = d.to_m = f.vec3("centre_m", d.from_m, true);
     } else {
       d.from_m = f.vec3("from_m", d.from_m, true);

@@ -49,6 +49,8 @@ TemperatureField::TemperatureField(const Scene& scene, const RayCaster& caster, 
       c.outer_m = static_cast<float>(spec.half_width_m + 0.5 * spec.edge_softness_m);
       c.delta_t_c = static_cast<float>(spec.delta_t_c);
       c.normal = spec.normal.cast<float>();
+      c.box_min = (spec.from_m.cwiseMin(spec.to_m).array() - (c.outer_m + 1e-4)).matrix().cast<float>();
+      c.box_max = (spec.from_m.cwiseMax(spec.to_m).array() + (c.outer_m + 1e-4)).matrix().cast<float>();
       defects_.push_back(c);
     }
     cs.defect_count = static_cast<std::uint32_t>(defects_.size()) - cs.first_defect;
@@ -120,6 +122,7 @@ SurfaceSample TemperatureField::Snapshot::unshadowed(std::size_t surface_id, con
   float t = material_c_[cs.material];
   for (std::uint32_t i = 0; i < cs.defect_count; ++i) {
     const CompiledDefect& d = f.defects_[cs.first_defect + i];
+    if ((p.array() < d.box_min.array()).any() || (p.array() > d.box_max.array()).any()) continue;
     if (d.normal.x() != 0.0f || d.normal.y() != 0.0f || d.normal.z() != 0.0f)
       if (n.dot(d.normal) < kDefectFaceCos) continue;
     const Eigen::Vector3f ap = p - d.from;

@@ -87,6 +87,7 @@ class TemperatureField {
     float inner_m, outer_m;       // weight 1 inside inner, 0 beyond outer
     float delta_t_c;
     Eigen::Vector3f normal;  // zero: any face
+    Eigen::Vector3f box_min, box_max;  // where the weight can be non-zero (cheap early out)
   };
   struct CompiledSurface {
     std::uint32_t material;
