@@ -4,6 +4,7 @@
 #include <arv.h>
 #include <ifaddrs.h>
 #include <netinet/in.h>
+#include <pthread.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -185,6 +186,7 @@ struct GigECameraServer::Impl {
   // (g_get_real_time) and checked that its data holds Width * Height * bpp / 8 bytes (it calls us only
   // then); it sends the buffer's data and timestamp after we return.
   void fill(ArvBuffer* buffer, ArvPixelFormat pixel_format) noexcept {
+    if (frame_index == 0) pthread_setname_np(pthread_self(), "gige-sim-cam");  // for top -H and profiles
     const int64_t host_ns = static_cast<int64_t>(arv_buffer_get_timestamp(buffer));
     const int64_t device_ns = clock.device_ns(host_ns);
     arv_buffer_set_timestamp(buffer, static_cast<guint64>(std::max<int64_t>(device_ns, 0)));

@@ -1,6 +1,7 @@
 #include "daemon/drivers/camera/AravisCamera.hpp"
 
 #include <arv.h>
+#include <pthread.h>
 
 #include <algorithm>
 #include <bit>
@@ -176,6 +177,7 @@ void AravisCamera::sleep_unless_stopped(double seconds) {
 }
 
 void AravisCamera::run() {
+  pthread_setname_np(pthread_self(), "arv-camera");  // visible in top -H beside Aravis's own threads
   while (!stop_requested_) {
     std::unique_ptr<Session> session;
     try {

@@ -1,0 +1,6 @@
+if(NOT TARGET thermolio_daemon_camera OR NOT TARGET thermolio_sim_gige)
+  return()
+endif()
+add_executable(bench_gige bench_gige.cpp)
+target_link_libraries(bench_gige PRIVATE thermolio_sim_gige thermolio_daemon_camera CLI11::CLI11 spdlog::spdlog)
+thermolio_target_defaults(bench_gige)
