@@ -64,7 +64,8 @@ void validate(const CameraIntrinsics& in) {
     throw std::invalid_argument(field_error("fy_px", "must be positive and finite", in.fy_px));
   }
   if (!std::isfinite(in.cx_px) || in.cx_px < -0.5 || in.cx_px > in.width_px - 0.5) {
-    throw std::invalid_argument(field_error("cx_px", "must lie inside the image (-0.5 .. width - 0.5)", in.cx_px));
+    throw std::invalid_argument(
+        field_error("cx_px", "must lie inside the image (-0.5 .. width - 0.5)", in.cx_px));
   }
   if (!std::isfinite(in.cy_px) || in.cy_px < -0.5 || in.cy_px > in.height_px - 0.5) {
     throw std::invalid_argument(
@@ -89,9 +90,9 @@ void validate(const CameraIntrinsics& in) {
     if (corner_r >= max_distorted_r) {
       throw std::invalid_argument(
           "CameraIntrinsics.k1/k2/k3: radial distortion is not monotone over the image: it folds back at "
-          "undistorted radius " + std::to_string(std::sqrt(fold_s)) + " (distorted " +
-          std::to_string(max_distorted_r) + "), before the image corner at distorted radius " +
-          std::to_string(corner_r));
+          "undistorted radius " +
+          std::to_string(std::sqrt(fold_s)) + " (distorted " + std::to_string(max_distorted_r) +
+          "), before the image corner at distorted radius " + std::to_string(corner_r));
     }
   }
 }
@@ -99,7 +100,8 @@ void validate(const CameraIntrinsics& in) {
 CameraIntrinsics intrinsics_from_field_of_view(int width_px, int height_px, double horizontal_fov_deg,
                                                double vertical_fov_deg, const DistortionCoefficients& d) {
   if (width_px <= 0) throw std::invalid_argument("intrinsics_from_field_of_view: width_px must be positive");
-  if (height_px <= 0) throw std::invalid_argument("intrinsics_from_field_of_view: height_px must be positive");
+  if (height_px <= 0)
+    throw std::invalid_argument("intrinsics_from_field_of_view: height_px must be positive");
   const double fold_s = radial_fold_radius_squared(d.k1, d.k2, d.k3);
   auto focal = [&](double fov_deg, int size_px, const char* name) {
     if (!std::isfinite(fov_deg) || fov_deg <= 0.0 || fov_deg >= 180.0) {

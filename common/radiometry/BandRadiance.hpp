@@ -1,9 +1,10 @@
 #pragma once
 // Band radiance L(T) = integral of R(lambda) B(lambda, T) d lambda over a spectral response (paper §3.2), in
-// W / (m^2 sr), by Gauss-Legendre quadrature: 8 nodes per panel, panels between the response's knots (where
-// R is linear, so the integrand is smooth on each), geometrically spaced at about 48 per e-fold of
-// wavelength. Relative error below 1e-12 for any band between 0.1 um and 1 mm. This is the exact, slow
-// path (~0.1 ms for a band); per-pixel work uses BandRadianceTable.
+// W / (m^2 sr), by Gauss-Legendre quadrature on panels between the response's knots (where R is linear, so
+// the integrand is smooth on each), geometrically spaced at about 48 per e-fold of wavelength with 8 nodes
+// each; a knot interval narrower than that (a finely tabulated curve) is one panel of 4 nodes, whose error
+// there is still ~(width/lambda)^8. Relative error below 1e-11 for any band between 0.1 um and 1 mm. This is
+// the exact, slow path (tens of microseconds); per-pixel work uses BandRadianceTable.
 #include "common/radiometry/SpectralResponse.hpp"
 
 namespace thermolio::radiometry {
@@ -12,5 +13,13 @@ namespace thermolio::radiometry {
 double band_radiance_w_m2_sr(const SpectralResponse& response, double temperature_k);
 // dL/dT in W / (m^2 sr K), by the same quadrature of dB/dT.
 double band_radiance_derivative_w_m2_sr_k(const SpectralResponse& response, double temperature_k);
+
+struct BandRadianceWithDerivative {
+  double radiance_w_m2_sr = 0;
+  double derivative_w_m2_sr_k = 0;
+};
+// Both at once (one exponential per node): what building a table needs.
+BandRadianceWithDerivative band_radiance_with_derivative(const SpectralResponse& response,
+                                                         double temperature_k);
 
 }  // namespace thermolio::radiometry

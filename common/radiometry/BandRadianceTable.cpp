@@ -10,36 +10,42 @@ namespace thermolio::radiometry {
 BandRadianceTable::BandRadianceTable(const SpectralResponse& response, const BandRadianceTableConfig& config)
     : response_(response), config_(config) {
   if (!std::isfinite(config.min_temperature_c) || kelvin_from_celsius(config.min_temperature_c) <= 0.0) {
-    throw std::invalid_argument("BandRadianceTableConfig.min_temperature_c must be finite and above -273.15, got " +
-                                std::to_string(config.min_temperature_c));
+    throw std::invalid_argument(
+        "BandRadianceTableConfig.min_temperature_c must be finite and above -273.15, got " +
+        std::to_string(config.min_temperature_c));
   }
   if (!std::isfinite(config.max_temperature_c) || config.max_temperature_c <= config.min_temperature_c) {
-    throw std::invalid_argument("BandRadianceTableConfig.max_temperature_c must be finite and above "
-                                "min_temperature_c, got " + std::to_string(config.max_temperature_c));
+    throw std::invalid_argument(
+        "BandRadianceTableConfig.max_temperature_c must be finite and above "
+        "min_temperature_c, got " +
+        std::to_string(config.max_temperature_c));
   }
   const double span_k = config.max_temperature_c - config.min_temperature_c;
   if (!std::isfinite(config.step_k) || config.step_k <= 0.0 || span_k / config.step_k > 1e7) {
-    throw std::invalid_argument("BandRadianceTableConfig.step_k must be positive and give at most 1e7 nodes, got " +
-                                std::to_string(config.step_k));
+    throw std::invalid_argument(
+        "BandRadianceTableConfig.step_k must be positive and give at most 1e7 nodes, got " +
+        std::to_string(config.step_k));
   }
   const std::size_t intervals = static_cast<std::size_t>(std::ceil(span_k / config.step_k - 1e-9));
   radiance_.resize(intervals + 1);
   step_slope_.resize(intervals + 1);
   for (std::size_t i = 0; i <= intervals; ++i) {
     const double t_k = kelvin_from_celsius(config.min_temperature_c + static_cast<double>(i) * config.step_k);
-    radiance_[i] = band_radiance_w_m2_sr(response_, t_k);
-    step_slope_[i] = band_radiance_derivative_w_m2_sr_k(response_, t_k) * config.step_k;
+    const auto node = band_radiance_with_derivative(response_, t_k);
+    radiance_[i] = node.radiance_w_m2_sr;
+    step_slope_[i] = node.derivative_w_m2_sr_k * config.step_k;
   }
   inverse_step_ = 1.0 / config.step_k;
   last_index_ = static_cast<double>(intervals);
+  last_interval_ = static_cast<std::int64_t>(intervals);
   max_temperature_c_ = config.min_temperature_c + static_cast<double>(intervals) * config.step_k;
   for (std::size_t i = 1; i < radiance_.size(); ++i) {
     if (!(radiance_[i] > radiance_[i - 1])) {
       // Planck radiance rises with temperature at every wavelength; equal values mean the band sees nothing
       // at these temperatures (e.g. a visible band at -100 C), where no temperature can be read.
       throw std::invalid_argument("BandRadianceTable: band radiance does not increase between " +
-                                  std::to_string(config.min_temperature_c + (i - 1) * config.step_k) + " and " +
-                                  std::to_string(config.min_temperature_c + i * config.step_k) +
+                                  std::to_string(config.min_temperature_c + (i - 1) * config.step_k) +
+                                  " and " + std::to_string(config.min_temperature_c + i * config.step_k) +
                                   " C; the response is too narrow or too short for this range");
     }
   }
@@ -73,10 +79,10 @@ double BandRadianceTable::radiance_derivative_w_m2_sr_k(double temperature_c) co
 
 double BandRadianceTable::temperature_c_from_radiance(double radiance) const {
   if (!(radiance >= radiance_.front() && radiance <= radiance_.back())) {
-    throw std::out_of_range("BandRadianceTable: radiance " + std::to_string(radiance) +
-                            " W/(m^2 sr) is outside the table " + std::to_string(radiance_.front()) + " .. " +
-                            std::to_string(radiance_.back()) + " (" + std::to_string(config_.min_temperature_c) +
-                            " .. " + std::to_string(max_temperature_c_) + " C)");
+    throw std::out_of_range(
+        "BandRadianceTable: radiance " + std::to_string(radiance) + " W/(m^2 sr) is outside the table " +
+        std::to_string(radiance_.front()) + " .. " + std::to_string(radiance_.back()) + " (" +
+        std::to_string(config_.min_temperature_c) + " .. " + std::to_string(max_temperature_c_) + " C)");
   }
   const auto upper = std::upper_bound(radiance_.begin(), radiance_.end(), radiance);
   std::size_t i = upper == radiance_.end() ? radiance_.size() - 2

@@ -7,6 +7,7 @@
 // solves the same Hermite cubic by Newton, so inverse(forward(T)) == T to rounding.
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,13 +41,16 @@ class BandRadianceTable {
   double radiance_w_m2_sr(double temperature_c) const {
     const double position = (temperature_c - config_.min_temperature_c) * inverse_step_;
     if (!(position >= 0.0 && position <= last_index_)) throw_outside(temperature_c);
-    std::size_t i = static_cast<std::size_t>(position);
-    if (i >= radiance_.size() - 1) i = radiance_.size() - 2;
+    // Signed conversion: double -> uint64 is a slow sequence on x86-64.
+    std::int64_t i = static_cast<std::int64_t>(position);
+    if (i >= last_interval_) i = last_interval_ - 1;
     const double t = position - static_cast<double>(i);
     // Cubic Hermite basis.
     const double t2 = t * t, t3 = t2 * t;
     const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-    return h00 * radiance_[i] + h10 * step_slope_[i] + h01 * radiance_[i + 1] + h11 * step_slope_[i + 1];
+    const double* l = radiance_.data() + i;
+    const double* d = step_slope_.data() + i;
+    return h00 * l[0] + h10 * d[0] + h01 * l[1] + h11 * d[1];
   }
   // dL/dT in W/(m^2 sr K) (derivative of the same interpolant). Same range rule.
   double radiance_derivative_w_m2_sr_k(double temperature_c) const;
@@ -64,6 +68,7 @@ class BandRadianceTable {
   BandRadianceTableConfig config_;
   double inverse_step_ = 0;
   double last_index_ = 0;
+  std::int64_t last_interval_ = 0;  // number of intervals
   double max_temperature_c_ = 0;
   std::vector<double> radiance_;    // L at node i
   std::vector<double> step_slope_;  // dL/dT at node i times the step (Hermite tangent)

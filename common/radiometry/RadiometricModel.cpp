@@ -9,15 +9,17 @@ namespace {
 
 double checked_gain(double gain) {
   if (!std::isfinite(gain) || gain <= 0.0) {
-    throw std::invalid_argument("RadiometricParameters.gain_k must be positive and finite (DN per W/(m^2 sr)), got " +
-                                std::to_string(gain));
+    throw std::invalid_argument(
+        "RadiometricParameters.gain_k must be positive and finite (DN per W/(m^2 sr)), got " +
+        std::to_string(gain));
   }
   return gain;
 }
 
 double checked_offset(double offset) {
   if (!std::isfinite(offset)) {
-    throw std::invalid_argument("RadiometricParameters.offset_b must be finite, got " + std::to_string(offset));
+    throw std::invalid_argument("RadiometricParameters.offset_b must be finite, got " +
+                                std::to_string(offset));
   }
   return offset;
 }
@@ -28,8 +30,9 @@ SpectralResponse band_of(const RadiometricParameters& p) {
                                 std::to_string(p.band_min_um));
   }
   if (!std::isfinite(p.band_max_um) || p.band_max_um <= p.band_min_um) {
-    throw std::invalid_argument("RadiometricParameters.band_max_um must be finite and above band_min_um, got " +
-                                std::to_string(p.band_max_um));
+    throw std::invalid_argument(
+        "RadiometricParameters.band_max_um must be finite and above band_min_um, got " +
+        std::to_string(p.band_max_um));
   }
   if (!std::isfinite(p.default_emissivity) || p.default_emissivity <= 0.0 || p.default_emissivity > 1.0) {
     throw std::invalid_argument("RadiometricParameters.default_emissivity must be in (0, 1], got " +
@@ -47,7 +50,8 @@ void check_emissivity(double emissivity, const char* where) {
 
 }  // namespace
 
-RadiometricModel::RadiometricModel(const RadiometricParameters& parameters, const BandRadianceTableConfig& table)
+RadiometricModel::RadiometricModel(const RadiometricParameters& parameters,
+                                   const BandRadianceTableConfig& table)
     : RadiometricModel(parameters.gain_k, parameters.offset_b, band_of(parameters), table) {}
 
 RadiometricModel::RadiometricModel(double gain, double offset, const SpectralResponse& response,
@@ -64,7 +68,9 @@ double RadiometricModel::dn_from_scene(double object_c, double emissivity, doubl
                           (1.0 - emissivity) * table_.radiance_w_m2_sr(reflected_c));
 }
 
-double RadiometricModel::temperature_from_dn(double dn) const { return object_temperature_from_dn(dn, 1.0, 0.0); }
+double RadiometricModel::temperature_from_dn(double dn) const {
+  return object_temperature_from_dn(dn, 1.0, 0.0);
+}
 
 double RadiometricModel::object_temperature_from_dn(double dn, double emissivity, double reflected_c) const {
   check_emissivity(emissivity, "RadiometricModel::object_temperature_from_dn");
@@ -73,8 +79,9 @@ double RadiometricModel::object_temperature_from_dn(double dn, double emissivity
   const double object = (observed - reflected) / emissivity;
   if (!(object >= table_.min_radiance_w_m2_sr() && object <= table_.max_radiance_w_m2_sr())) {
     throw std::out_of_range("RadiometricModel: DN " + std::to_string(dn) + " (emissivity " +
-                            std::to_string(emissivity) + ") gives an object radiance " + std::to_string(object) +
-                            " W/(m^2 sr) outside " + std::to_string(table_.min_temperature_c()) + " .. " +
+                            std::to_string(emissivity) + ") gives an object radiance " +
+                            std::to_string(object) + " W/(m^2 sr) outside " +
+                            std::to_string(table_.min_temperature_c()) + " .. " +
                             std::to_string(table_.max_temperature_c()) + " C");
   }
   return table_.temperature_c_from_radiance(object);

@@ -1,7 +1,7 @@
 #pragma once
-// DN <-> temperature of a radiometrically calibrated thermal camera (paper §3.2): DN = K * L(T) + B, with L the
-// band radiance over the camera's spectral response; and the emissivity / reflected-temperature correction
-// of a real (grey, opaque) surface: the camera sees
+// DN <-> temperature of a radiometrically calibrated thermal camera (paper §3.2): DN = K * L(T) + B, with L
+// the band radiance over the camera's spectral response; and the emissivity / reflected-temperature
+// correction of a real (grey, opaque) surface: the camera sees
 //   L_observed = eps * L(T_object) + (1 - eps) * L(T_reflected),
 // so T_object = L^-1((L_observed - (1 - eps) L(T_reflected)) / eps). Temperatures in degrees Celsius.
 // L comes from a BandRadianceTable (inverse accurate far below 1 mK).
@@ -16,7 +16,8 @@ class RadiometricModel {
   // The calibration's model: a rectangular band parameters.band_min_um .. band_max_um.
   // Throws std::invalid_argument naming the field when gain_k is not positive and finite, offset_b is not
   // finite, the band is invalid or default_emissivity is not in (0, 1].
-  explicit RadiometricModel(const RadiometricParameters& parameters, const BandRadianceTableConfig& table = {});
+  explicit RadiometricModel(const RadiometricParameters& parameters,
+                            const BandRadianceTableConfig& table = {});
   // Any response (e.g. a simulated camera's true one). Same checks on gain and offset.
   RadiometricModel(double gain_dn_per_w_m2_sr, double offset_dn, const SpectralResponse& response,
                    const BandRadianceTableConfig& table = {});

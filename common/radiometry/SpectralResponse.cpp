@@ -26,7 +26,8 @@ SpectralResponse SpectralResponse::tabulated(std::vector<double> wavelengths_um,
                                              std::vector<double> relative_response) {
   if (wavelengths_um.size() != relative_response.size()) {
     throw std::invalid_argument("SpectralResponse::tabulated: " + std::to_string(wavelengths_um.size()) +
-                                " wavelengths but " + std::to_string(relative_response.size()) + " responses");
+                                " wavelengths but " + std::to_string(relative_response.size()) +
+                                " responses");
   }
   if (wavelengths_um.size() < 2) {
     throw std::invalid_argument("SpectralResponse::tabulated: needs at least 2 knots, got " +
@@ -36,7 +37,8 @@ SpectralResponse SpectralResponse::tabulated(std::vector<double> wavelengths_um,
     const double w = wavelengths_um[i];
     if (!std::isfinite(w) || w <= 0.0 || (i > 0 && w <= wavelengths_um[i - 1])) {
       throw std::invalid_argument("SpectralResponse::tabulated: wavelength " + std::to_string(i) + " (" +
-                                  std::to_string(w) + " um) must be positive, finite and above the previous one");
+                                  std::to_string(w) +
+                                  " um) must be positive, finite and above the previous one");
     }
     if (!std::isfinite(relative_response[i]) || relative_response[i] < 0.0) {
       throw std::invalid_argument("SpectralResponse::tabulated: response " + std::to_string(i) + " (" +

@@ -13,7 +13,8 @@ class SpectralResponse {
   // Throws std::invalid_argument naming the knot when there are fewer than 2 knots, the sizes differ, the
   // wavelengths are not positive, finite and strictly increasing, a response is negative or not finite, or
   // every response is zero.
-  static SpectralResponse tabulated(std::vector<double> wavelengths_um, std::vector<double> relative_response);
+  static SpectralResponse tabulated(std::vector<double> wavelengths_um,
+                                    std::vector<double> relative_response);
 
   // R(lambda): linear between knots, zero outside [min_wavelength_um, max_wavelength_um].
   double response_at(double wavelength_um) const;

@@ -23,7 +23,9 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // corners (checked below).
 DistortionCoefficients lwir_distortion() { return {-0.30, 0.12, 1e-3, -5e-4, -0.02}; }
 
-CameraIntrinsics paper_camera() { return intrinsics_from_field_of_view(640, 512, 88.5, 73.2, lwir_distortion()); }
+CameraIntrinsics paper_camera() {
+  return intrinsics_from_field_of_view(640, 512, 88.5, 73.2, lwir_distortion());
+}
 
 cv::Mat camera_matrix(const CameraIntrinsics& in) {
   return (cv::Mat_<double>(3, 3) << in.fx_px, 0, in.cx_px, 0, in.fy_px, in.cy_px, 0, 0, 1);
@@ -61,8 +63,8 @@ TEST(PinholeCamera, ProjectMatchesOpenCvProjectPoints) {
     const auto ours = camera.project_unbounded({points[i].x, points[i].y, points[i].z});
     ASSERT_TRUE(ours.has_value()) << i;
     worst_px = std::max(worst_px, std::hypot(ours->x() - reference[i].x, ours->y() - reference[i].y));
-    const bool opencv_inside = reference[i].x >= -0.5 && reference[i].x < 639.5 && reference[i].y >= -0.5 &&
-                               reference[i].y < 511.5;
+    const bool opencv_inside =
+        reference[i].x >= -0.5 && reference[i].x < 639.5 && reference[i].y >= -0.5 && reference[i].y < 511.5;
     EXPECT_EQ(camera.project({points[i].x, points[i].y, points[i].z}).has_value(), opencv_inside) << i;
     inside += opencv_inside;
   }
@@ -83,7 +85,8 @@ TEST(PinholeCamera, UnprojectMatchesOpenCvUndistortPoints) {
     for (double cv_ : {-0.5, 511.49}) pixels.emplace_back(cu, cv_);
   }
   std::vector<cv::Point2d> reference;
-  cv::undistortPoints(pixels, reference, camera_matrix(in), distortion_vector(in), cv::noArray(), cv::noArray(),
+  cv::undistortPoints(pixels, reference, camera_matrix(in), distortion_vector(in), cv::noArray(),
+                      cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 2000, 1e-13));
   double worst_normalized = 0.0, worst_reprojection_px = 0.0;
   for (std::size_t i = 0; i < pixels.size(); ++i) {

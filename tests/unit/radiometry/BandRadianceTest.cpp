@@ -92,10 +92,10 @@ TEST(BandRadianceTable, ForwardSlopeAndInverseMatchTheQuadrature) {
     const double exact_slope = band_radiance_derivative_w_m2_sr_k(band, kelvin_from_celsius(t));
     EXPECT_NEAR(table.radiance_derivative_w_m2_sr_k(t), exact_slope, 1e-5 * exact_slope) << t;
     worst_inverse_k = std::max(worst_inverse_k, std::abs(table.temperature_c_from_radiance(exact) - t));
-    worst_round_trip_k =
-        std::max(worst_round_trip_k, std::abs(table.temperature_c_from_radiance(table.radiance_w_m2_sr(t)) - t));
+    worst_round_trip_k = std::max(worst_round_trip_k,
+                                  std::abs(table.temperature_c_from_radiance(table.radiance_w_m2_sr(t)) - t));
   }
-  EXPECT_LT(worst_inverse_k, 1e-6);     // the brief asks < 1 mK; the table is three decades better
+  EXPECT_LT(worst_inverse_k, 1e-6);  // the brief asks < 1 mK; the table is three decades better
   EXPECT_LT(worst_round_trip_k, 1e-9);
   // Nodes and range ends.
   EXPECT_NEAR(table.temperature_c_from_radiance(table.min_radiance_w_m2_sr()), -100.0, 1e-9);
@@ -123,8 +123,10 @@ TEST(BandRadianceTable, RejectsOutOfRangeAndBadConfig) {
   EXPECT_THROW(table.temperature_c_from_radiance(1e6), std::out_of_range);
   EXPECT_THROW(BandRadianceTable(SpectralResponse::rectangular(8, 14), {-300.0, 100.0, 0.25}),
                std::invalid_argument);
-  EXPECT_THROW(BandRadianceTable(SpectralResponse::rectangular(8, 14), {0.0, -1.0, 0.25}), std::invalid_argument);
-  EXPECT_THROW(BandRadianceTable(SpectralResponse::rectangular(8, 14), {0.0, 10.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(BandRadianceTable(SpectralResponse::rectangular(8, 14), {0.0, -1.0, 0.25}),
+               std::invalid_argument);
+  EXPECT_THROW(BandRadianceTable(SpectralResponse::rectangular(8, 14), {0.0, 10.0, 0.0}),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ TEST(Planck, DerivativeMatchesFiniteDifference) {
     for (double t : {230.0, 300.0, 420.0}) {
       const double h = 1e-3;
       const double numeric = (planck_spectral_radiance_w_m2_sr_um(lambda, t + h) -
-                              planck_spectral_radiance_w_m2_sr_um(lambda, t - h)) / (2 * h);
+                              planck_spectral_radiance_w_m2_sr_um(lambda, t - h)) /
+                             (2 * h);
       EXPECT_NEAR(planck_spectral_radiance_derivative_w_m2_sr_um_k(lambda, t), numeric, 1e-8 * numeric);
     }
   }
@@ -53,8 +54,8 @@ TEST(Planck, WideBandIntegralGivesStefanBoltzmann) {
   for (double t : {250.0, 300.0, 500.0}) {
     const double exitance = std::numbers::pi * band_radiance_w_m2_sr(wide, t);
     const double sigma_t4 = kStefanBoltzmann_W_m2_K4 * std::pow(t, 4);
-    EXPECT_NEAR(exitance / sigma_t4, 1.0, 1e-3) << t;   // the 0.1 % of the brief
-    EXPECT_NEAR(exitance / sigma_t4, 1.0, 2e-5) << t;   // what it actually reaches
+    EXPECT_NEAR(exitance / sigma_t4, 1.0, 1e-3) << t;  // the 0.1 % of the brief
+    EXPECT_NEAR(exitance / sigma_t4, 1.0, 2e-5) << t;  // what it actually reaches
   }
 }
 

@@ -54,7 +54,8 @@ TEST(RadiometricModel, DnIsMonotoneInTemperature) {
   }
   // The slope is the derivative of the forward model.
   for (double t : {-30.0, 25.0, 120.0}) {
-    const double numeric = (model.dn_from_temperature_c(t + 0.01) - model.dn_from_temperature_c(t - 0.01)) / 0.02;
+    const double numeric =
+        (model.dn_from_temperature_c(t + 0.01) - model.dn_from_temperature_c(t - 0.01)) / 0.02;
     EXPECT_NEAR(model.dn_per_kelvin(t), numeric, 1e-6 * numeric) << t;
   }
 }
