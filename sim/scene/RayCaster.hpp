@@ -10,8 +10,10 @@
 //   caster.intersect(origin, dirs, hits, 200.0f);            // one origin (a sensor), many rays
 //   for (const RayHit& h : hits) if (h.hit()) use(h.distance_m, h.surface_id, h.normal, h.point);
 //
-// Batches go to Embree as 16-ray packets (RayQueryMode::kPacket16, the fastest here on coherent sensor
-// rays; tests/bench/sim_raycast measures all three modes).
+// Batches go to Embree as 16-ray packets (RayQueryMode::kPacket16). tests/bench/sim_raycast, overpass scene,
+// one thread (CPU time): thermal 640x512 frame 59 M rays/s in packets, 57 M with rtcIntersect1M, 13 M with a
+// loop of rtcIntersect1; Avia LiDAR rays 47 M / 40 M / 15 M. Packing 4x4 pixel tiles instead of 16 x 1 row
+// strips gained nothing, so pass rays in any natural order.
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>

@@ -135,7 +135,7 @@ SurfaceSample TemperatureField::Snapshot::unshadowed(std::size_t surface_id, con
   }
   out.temperature_c = t;
   sun_term_c = 0.0f;
-  out.sun_fraction = 0.0;
+  out.sun_fraction = 0.0f;
   const float cos_incidence = n.dot(sun_dir_);
   if (irradiance_ > 0.0f && cos_incidence > 0.0f && cs.sun_response_c > 0.0f) {
     const float lit = shade_fraction(p);
@@ -153,7 +153,7 @@ SurfaceSample TemperatureField::Snapshot::sample(std::size_t surface_id, const E
     const Ray r{point_world + field_->config_.shadow_ray_offset_m * normal_world, sun_dir_};
     if (field_->caster_.occluded(r, std::numeric_limits<float>::infinity(), true)) {
       sun_term_c = 0.0f;
-      out.sun_fraction = 0.0;
+      out.sun_fraction = 0.0f;
     }
   }
   out.temperature_c += sun_term_c;
@@ -163,8 +163,8 @@ SurfaceSample TemperatureField::Snapshot::sample(std::size_t surface_id, const E
 SurfaceSample TemperatureField::Snapshot::sample(const RayHit& hit) const {
   if (!hit.hit()) {
     SurfaceSample sky;
-    sky.temperature_c = sky_c_;
-    sky.emissivity = 1.0;
+    sky.temperature_c = static_cast<float>(sky_c_);
+    sky.emissivity = 1.0f;
     return sky;
   }
   return sample(static_cast<std::size_t>(hit.surface_id), hit.point, hit.normal);
@@ -186,7 +186,7 @@ void TemperatureField::Snapshot::sample(std::span<const RayHit> hits, std::span<
       SurfaceSample& o = out[begin + k];
       if (!h.hit()) {
         o = SurfaceSample{};
-        o.temperature_c = sky_c_;
+        o.temperature_c = static_cast<float>(sky_c_);
         continue;
       }
       float sun_term_c = 0.0f;
@@ -206,7 +206,7 @@ void TemperatureField::Snapshot::sample(std::span<const RayHit> hits, std::span<
     for (std::size_t k = 0; k < pending; ++k) {
       SurfaceSample& o = out[index[k]];
       if (blocked[k])
-        o.sun_fraction = 0.0;
+        o.sun_fraction = 0.0f;
       else
         o.temperature_c += sun_c[k];
     }

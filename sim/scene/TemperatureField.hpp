@@ -32,15 +32,17 @@
 
 namespace thermolio::sim {
 
+// Floats: 24 bytes a sample, so a frame's worth streams through the cache (float resolution at 30 degC is
+// 2 uK, far under any camera's NETD).
 struct SurfaceSample {
-  double temperature_c = 0.0;  // true surface temperature
-  double emissivity = 1.0;     // 8-14 um
-  double reflectivity = 0.0;   // LiDAR diffuse reflectance 0..1
-  bool specular = false;       // glass / polished metal: mirror-like reflection
+  float temperature_c = 0.0f;  // true surface temperature
+  float emissivity = 1.0f;     // 8-14 um
+  float reflectivity = 0.0f;   // LiDAR diffuse reflectance 0..1
   // Direct sun reaching the point, 0 (shadow) .. 1, before the cos factor. Only evaluated where the sun could
   // heat the point (sun up, face turned to it, material with a sun response); 0 everywhere else.
-  double sun_fraction = 0.0;
+  float sun_fraction = 0.0f;
   std::int32_t surface_id = kNoSurface;
+  bool specular = false;  // glass / polished metal: mirror-like reflection
 };
 
 struct TemperatureFieldConfig {

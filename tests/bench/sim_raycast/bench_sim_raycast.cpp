@@ -8,6 +8,8 @@
 // The pose is a person on the road at y = -3 m, 8 m west of the deck, eye height 1.6 m, looking east and
 // 15 deg up at the deck's side face and underside (GEOMETRY.md's "good viewing").
 #include <Eigen/Geometry>
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -35,7 +37,14 @@ constexpr float kMaxRangeM = 200.0f;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Best of `runs` (the least disturbed run on a shared machine) and the median.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Rays per second of this thread's CPU time (what one core does when it is ours; the machine is shared, so
+// wall time mostly measures the neighbours): the best run and the median.
 struct Rate {
   double best = 0.0, median = 0.0;
 };
@@ -44,9 +53,9 @@ template <typename F>
 Rate measure(std::size_t rays, int runs, F&& f) {
   std::vector<double> rates;
   for (int i = 0; i < runs; ++i) {
-    const auto t0 = Clock::now();
+    const double t0 = thread_cpu_s();
     f();
-    rates.push_back(static_cast<double>(rays) / seconds_since(t0));
+    rates.push_back(static_cast<double>(rays) / (thread_cpu_s() - t0));
   }
   std::sort(rates.begin(), rates.end());
   return {rates.back(), rates[rates.size() / 2]};
@@ -121,7 +130,7 @@ int main(int argc, char** argv) {
     std::vector<RayHit> hits(std::max(cam.size(), lidar.size()));
     std::vector<SurfaceSample> samples(cam.size());
 
-    std::printf("scene %s: %zu surfaces, %zu triangles, loaded in %.1f ms; one thread, best (median) of %d\n\n",
+    std::printf("scene %s: %zu surfaces, %zu triangles, loaded in %.1f ms; one thread, rays per CPU second, best (median) of %d\n\n",
                 scene.name().c_str(), scene.surface_count(), scene.triangle_count(), 1e3 * load_s, runs);
     std::printf("%-52s %14s %14s %9s\n", "case", "rays/s best", "median", "hit %");
 
@@ -180,9 +189,26 @@ int main(int argc, char** argv) {
                   lit);
     }
 
+    // The same, rendered in chunks of 1024 rays: hits stay in L1 between casting and sampling.
+    Rate chunked;
+    {
+      constexpr std::size_t kChunk = 1024;
+      std::vector<RayHit> chunk_hits(kChunk);
+      chunked = measure(cam.size(), runs, [&] {
+        const TemperatureField::Snapshot now = field.at(hours[0]);
+        for (std::size_t begin = 0; begin < cam.size(); begin += kChunk) {
+          const std::size_t n = std::min(kChunk, cam.size() - begin);
+          std::span<RayHit> h(chunk_hits.data(), n);
+          caster.intersect(origin, std::span<const Eigen::Vector3f>(cam.data() + begin, n), h, kMaxRangeM);
+          now.sample(h, std::span<SurfaceSample>(samples.data() + begin, n));
+        }
+      });
+      std::printf("%-52s %14.0f %14.0f\n", "  same at 12.75 h in chunks of 1024 rays", chunked.best, chunked.median);
+    }
+
     // One core, real time: the fraction of each second spent on LiDAR rays plus thermal rays with temperatures
     // (the sunny case, the dearer one); headroom = 1 / that fraction.
-    const double sunny = with_temperature[0].median;
+    const double sunny = std::max(with_temperature[0].median, chunked.median);
     const double busy = kLidarRaysPerS / lidar_best.median + kThermalRaysPerS / sunny;
     std::printf("\nneeded: LiDAR %.0f rays/s (headroom %.1fx), thermal %.0f rays/s (headroom %.2fx with temperature at "
                 "12:45, %.2fx rays only)\n",

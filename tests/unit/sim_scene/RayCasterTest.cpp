@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "sim/scene/RayCaster.hpp"
@@ -197,6 +198,32 @@ TEST(RayCaster, OcclusionMatchesIntersection) {
   // Straight up from under the deck: blocked; from beside it: open sky.
   EXPECT_TRUE(caster.occluded(Ray{Eigen::Vector3f(0, 0, 1), Eigen::Vector3f::UnitZ()}));
   EXPECT_FALSE(caster.occluded(Ray{Eigen::Vector3f(20, 0, 1), Eigen::Vector3f::UnitZ()}));
+}
+
+TEST(RayCaster, ConcurrentQueriesGiveTheSingleThreadAnswers) {
+  const Scene scene = Scene::load(test::shipped_scene("overpass"));
+  const RayCaster caster(scene);
+  const std::vector<Ray> rays = random_rays(4000, 9);
+  std::vector<RayHit> reference(rays.size());
+  caster.intersect(rays, reference);
+  constexpr int kThreads = 4;
+  std::vector<std::vector<RayHit>> results(kThreads, std::vector<RayHit>(rays.size()));
+  std::vector<std::vector<std::uint8_t>> blocked(kThreads, std::vector<std::uint8_t>(rays.size()));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        caster.intersect(rays, results[static_cast<std::size_t>(t)]);
+        caster.occluded(rays, blocked[static_cast<std::size_t>(t)]);
+      }
+    });
+  for (std::thread& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t)
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      ASSERT_EQ(results[static_cast<std::size_t>(t)][i].surface_id, reference[i].surface_id);
+      ASSERT_EQ(results[static_cast<std::size_t>(t)][i].distance_m, reference[i].distance_m);
+      ASSERT_EQ(blocked[static_cast<std::size_t>(t)][i] != 0, reference[i].hit());
+    }
 }
 
 TEST(RayCaster, ClosestPointAgreesWithAHandProjection) {

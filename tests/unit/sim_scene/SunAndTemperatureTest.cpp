@@ -123,10 +123,10 @@ TEST(TemperatureField, PointUnderTheTableIsShadedAndInTheOpenSunlit) {
   const TemperatureField::Snapshot s = f.field.at(noon);
   const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
   const SurfaceSample under = s.sample(0, Eigen::Vector3f(0.1f, 0.2f, 0.0f), up);
-  EXPECT_EQ(under.sun_fraction, 0.0);
-  EXPECT_NEAR(under.temperature_c, 30.0, 1e-6);  // curve only
+  EXPECT_EQ(under.sun_fraction, 0.0f);
+  EXPECT_NEAR(under.temperature_c, 30.0, 1e-4);  // curve only
   const SurfaceSample open = s.sample(0, Eigen::Vector3f(8.0f, 8.0f, 0.0f), up);
-  EXPECT_EQ(open.sun_fraction, 1.0);
+  EXPECT_EQ(open.sun_fraction, 1.0f);
   const double cos_incidence = std::sin(s.sun().elevation_deg * kDeg);
   EXPECT_NEAR(open.temperature_c, 30.0 + 20.0 * s.sun().relative_irradiance * cos_incidence, 1e-4);
   // The table top itself is in the sun; the wall (facing -x = west) is not lit before noon ...
@@ -154,13 +154,13 @@ TEST(TemperatureField, BatchSamplingEqualsOneByOne) {
   int shaded = 0, lit = 0;
   for (std::size_t i = 0; i < hits.size(); ++i) {
     const SurfaceSample one = s.sample(hits[i]);
-    EXPECT_NEAR(batch[i].temperature_c, one.temperature_c, 1e-6) << i;
+    EXPECT_NEAR(batch[i].temperature_c, one.temperature_c, 1e-4) << i;
     EXPECT_EQ(batch[i].surface_id, one.surface_id);
-    if (hits[i].hit() && hits[i].surface_id == 0) (one.sun_fraction == 0.0 ? shaded : lit)++;
+    if (hits[i].hit() && hits[i].surface_id == 0) (one.sun_fraction == 0.0f ? shaded : lit)++;
   }
   EXPECT_GT(shaded, 10);  // the table's shadow is in view
   EXPECT_GT(lit, 10);
-  EXPECT_EQ(s.sample(RayHit{}).temperature_c, s.sky_temperature_c());
+  EXPECT_NEAR(s.sample(RayHit{}).temperature_c, s.sky_temperature_c(), 1e-4);
 }
 
 TEST(TemperatureField, DefectContrastAtTheCentreAndNoneBeyondTheEdge) {
@@ -169,22 +169,22 @@ TEST(TemperatureField, DefectContrastAtTheCentreAndNoneBeyondTheEdge) {
   const Eigen::Vector3f n(-1, 0, 0);
   const double base = s.material_temperature_c(1);
   auto t = [&](float y, float z) { return s.sample(2, Eigen::Vector3f(20.0f, y, z), n).temperature_c - base; };
-  EXPECT_NEAR(t(0.0f, 3.0f), -2.0, 1e-5);     // moisture centre
-  EXPECT_NEAR(t(0.39f, 3.0f), -2.0, 1e-5);    // inside the soft edge's start (0.5 - 0.1)
-  EXPECT_NEAR(t(0.5f, 3.0f), -1.0, 1e-5);     // half way through the edge
-  EXPECT_NEAR(t(0.0f, 3.61f), 0.0, 1e-6);     // beyond 0.5 + 0.1
+  EXPECT_NEAR(t(0.0f, 3.0f), -2.0, 1e-4);     // moisture centre
+  EXPECT_NEAR(t(0.39f, 3.0f), -2.0, 1e-4);    // inside the soft edge's start (0.5 - 0.1)
+  EXPECT_NEAR(t(0.5f, 3.0f), -1.0, 1e-4);     // half way through the edge
+  EXPECT_NEAR(t(0.0f, 3.61f), 0.0, 1e-4);     // beyond 0.5 + 0.1
   EXPECT_LT(t(0.45f, 3.0f), t(0.55f, 3.0f));  // falls off monotonically
   // Crack (1 cm half width, 1 cm soft edge): full on the line, nothing 2 cm off it, nothing past its end.
-  EXPECT_NEAR(t(-2.0f, 1.5f), -0.8, 1e-5);
-  EXPECT_NEAR(t(-2.0f + 0.004f, 1.5f), -0.8, 1e-5);
-  EXPECT_NEAR(t(-2.0f + 0.02f, 1.5f), 0.0, 1e-6);
-  EXPECT_NEAR(t(-2.0f, 2.02f), 0.0, 1e-6);
+  EXPECT_NEAR(t(-2.0f, 1.5f), -0.8, 1e-4);
+  EXPECT_NEAR(t(-2.0f + 0.004f, 1.5f), -0.8, 1e-4);
+  EXPECT_NEAR(t(-2.0f + 0.02f, 1.5f), 0.0, 1e-4);
+  EXPECT_NEAR(t(-2.0f, 2.02f), 0.0, 1e-4);
   // A defect tied to the other face (normal +x) does not show on this one.
-  EXPECT_NEAR(t(2.0f, 1.5f), 0.0, 1e-6);
+  EXPECT_NEAR(t(2.0f, 1.5f), 0.0, 1e-4);
   // (the back face is in the morning sun: compare with a point of that face away from the patch)
   EXPECT_NEAR(s.sample(2, Eigen::Vector3f(20.0f, 2.0f, 1.5f), -n).temperature_c -
                   s.sample(2, Eigen::Vector3f(20.0f, 2.0f, 2.5f), -n).temperature_c,
-              -1.0, 1e-5);
+              -1.0, 1e-4);
 }
 
 TEST(TemperatureField, DelaminationWarmAtNoonColdAtNightFadingInBetween) {
@@ -196,8 +196,8 @@ TEST(TemperatureField, DelaminationWarmAtNoonColdAtNightFadingInBetween) {
   };
   EXPECT_GT(contrast(12.75), 0.5);
   EXPECT_LT(contrast(22.17), -0.3);
-  EXPECT_NEAR(contrast(15.0), 1.5, 1e-5);  // at the curve's warmest point: the full delta_t_c
-  EXPECT_NEAR(contrast(5.0), -1.5, 1e-5);  // at its coldest: the full contrast, reversed
+  EXPECT_NEAR(contrast(15.0), 1.5, 1e-4);  // at the curve's warmest point: the full delta_t_c
+  EXPECT_NEAR(contrast(5.0), -1.5, 1e-4);  // at its coldest: the full contrast, reversed
   // The wall curve crosses its daily mean once in the morning and once in the evening: contrast ~0 there.
   const DiurnalCurve& curve = f.scene.description().materials[1].temperature_c;
   double crossing = 0.0;
@@ -245,8 +245,8 @@ TEST(TemperatureField, OverpassSouthHalfShadedInTheMorningNorthHalfSunlit) {
   // Underside at noon: in the deck's own shadow, so only the curve and the defects.
   const TemperatureField::Snapshot noon = field.at(12.75);
   const SurfaceSample under = noon.sample(deck, Eigen::Vector3f(0.0f, 12.0f, 5.0f), -Eigen::Vector3f::UnitZ());
-  EXPECT_EQ(under.sun_fraction, 0.0);
-  EXPECT_NEAR(under.temperature_c, noon.material_temperature_c(scene.surface(deck).material_index), 1e-5);
+  EXPECT_EQ(under.sun_fraction, 0.0f);
+  EXPECT_NEAR(under.temperature_c, noon.material_temperature_c(scene.surface(deck).material_index), 1e-4);
 }
 
 }  // namespace
