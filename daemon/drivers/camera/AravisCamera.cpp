@@ -157,12 +157,21 @@ std::vector<SensorLinkStatus> AravisCamera::status() const {
 
 void AravisCamera::set_state(thermolio_msg_SensorState state, std::string detail) {
   std::lock_guard lock(status_mutex_);
-  if (status_.state != state || status_.detail != detail) {
+  // A camera that keeps refusing the configuration is retried every reconnect_period_s: log its
+  // CONNECTING -> ERROR cycle once, not on every retry.
+  const bool retry_after_error = status_.state == thermolio_msg_SENSOR_ERROR && state == thermolio_msg_SENSOR_CONNECTING;
+  const bool same_error = state == thermolio_msg_SENSOR_ERROR && detail == last_error_detail_;
+  if ((status_.state != state || status_.detail != detail) && !retry_after_error && !same_error) {
     if (state == thermolio_msg_SENSOR_ERROR || state == thermolio_msg_SENSOR_LOST) {
       spdlog::warn("AravisCamera {}: {} ({})", config_.name, detail, status::to_string(state));
     } else {
       spdlog::info("AravisCamera {}: {} ({})", config_.name, detail, status::to_string(state));
     }
+  }
+  if (state == thermolio_msg_SENSOR_ERROR) {
+    last_error_detail_ = detail;
+  } else if (state != thermolio_msg_SENSOR_CONNECTING) {
+    last_error_detail_.clear();
   }
   status_.state = state;
   status_.detail = std::move(detail);

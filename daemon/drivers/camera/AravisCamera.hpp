@@ -61,6 +61,7 @@ class AravisCamera final : public SensorDriver {
 
   mutable std::mutex status_mutex_;
   SensorLinkStatus status_;
+  std::string last_error_detail_;  // logged once while the same refusal repeats (guarded by status_mutex_)
   bool was_streaming_ = false;  // a loss after this makes the next stream a reconnect (driver thread only)
 
   std::atomic<bool> stop_requested_{false};
