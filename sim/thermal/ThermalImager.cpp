@@ -80,12 +80,13 @@ ThermalImager::ThermalImager(const ThermalImagerConfig& config)
 }
 
 void ThermalImager::throw_bad_emissivity(std::size_t pixel, double emissivity) {
-  throw std::invalid_argument("ThermalImager: pixel " + std::to_string(pixel) +
-                              ": emissivity must be in (0, 1], got " + std::to_string(emissivity));
+  const std::string where = pixel == kNoPixel ? "scene sample" : "pixel " + std::to_string(pixel);
+  throw std::invalid_argument("ThermalImager: " + where + ": emissivity must be in (0, 1], got " +
+                              std::to_string(emissivity));
 }
 
 double ThermalImager::ideal_dn(const SceneSample& sample) const {
-  return truth_.dn_from_radiance(observed_radiance(sample, 0));
+  return truth_.dn_from_radiance(observed_radiance(sample, kNoPixel));
 }
 
 double ThermalImager::fixed_pattern_dn(std::size_t pixel, double time_s) const {

@@ -10,7 +10,8 @@
 // Ground truth for the calibration: gain K and offset B are stated with respect to true_response()
 // (MicrobolometerResponse: soft 7.7 / 13.6 um edges, cavity absorption, coating ripple). A calibration that
 // assumes a rectangular 8-14 um band fits its own K', B' against this camera and inherits a small model
-// error (tests/unit/sim_thermal states its size).
+// error: fitted over 30..50 C (the paper's set points, noise-free) it reads within 13 mK there, but
+// +0.27 K at 80 C and +1.04 K at -20 C (tests/unit/sim_thermal/TrueResponseTest prints the table).
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -83,6 +84,7 @@ class ThermalImager {
   std::vector<std::uint16_t> render(std::span<const SceneSample> scene, double time_s);
 
   // The noise-free, unrounded, unclamped DN of one pixel without FPN and drift: K * L_observed + B.
+  // Throws as render() does for a bad emissivity or temperature.
   double ideal_dn(const SceneSample& sample) const;
   // Standard deviation of the temporal noise, DN, for a pixel seeing this radiance.
   double noise_sigma_dn(double observed_radiance_w_m2_sr) const {
@@ -108,6 +110,8 @@ class ThermalImager {
     if (e == 1.0) return object;
     return e * object + (1.0 - e) * table.radiance_w_m2_sr(sample.reflected_temperature_c);
   }
+  // pixel kNoPixel: a single sample (ideal_dn), not part of a frame.
+  static constexpr std::size_t kNoPixel = static_cast<std::size_t>(-1);
   [[noreturn]] static void throw_bad_emissivity(std::size_t pixel, double emissivity);
 
   ThermalImagerConfig config_;

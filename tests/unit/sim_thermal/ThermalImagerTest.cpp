@@ -227,6 +227,8 @@ TEST(ThermalImager, RejectsBadConfigAndScenes) {
   } catch (const std::out_of_range& e) {
     EXPECT_NE(std::string(e.what()).find("pixel 37 (u 5, v 1)"), std::string::npos) << e.what();
   }
+  EXPECT_THROW(imager.ideal_dn({25.0, 1.5, 25.0}), std::invalid_argument);
+  EXPECT_THROW(imager.ideal_dn({-150.0, 1.0, 25.0}), std::out_of_range);
   scene[37] = {25.0, 0.5, NAN};
   EXPECT_THROW(imager.render(scene, 0.0), std::out_of_range);
 }
