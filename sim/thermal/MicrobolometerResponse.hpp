@@ -18,7 +18,8 @@
 //     Vieider, Jakobsen, "MEMS-based uncooled infrared bolometer arrays: a review", Proc. SPIE 6836, 2007):
 //     full absorption at 4 d = 10 um, falling to ~80 % at the band edges.
 // The product resembles the published 7.5-13.5 um responses of VOx camera cores (e.g. FLIR Tau 2 / Boson
-// datasheets "7.5 - 13.5 um"). Tabulated every 0.02 um from 6.5 to 15.5 um (beyond which it is < 0.2 %).
+// datasheets "7.5 - 13.5 um"). Tabulated every 0.05 um from 6.5 to 15.5 um (beyond which it is < 0.2 %);
+// the tabulated, linearly interpolated curve is the truth (it is within 0.2 % of the formula).
 #include "common/radiometry/SpectralResponse.hpp"
 
 namespace thermolio::sim {
@@ -33,7 +34,7 @@ struct MicrobolometerResponseConfig {
   double cavity_gap_um = 2.5;  // absorption peak at 4 * gap
   double table_min_um = 6.5;
   double table_max_um = 15.5;
-  double table_step_um = 0.02;
+  double table_step_um = 0.05;
 };
 
 // The curve above as a tabulated SpectralResponse. Throws std::invalid_argument naming the field when a
