@@ -83,7 +83,8 @@ void write_transform(std::ostringstream& out, const std::string& name, const Eig
 
 void write_true_clock(std::ostringstream& out, const std::optional<DeviceClockTruth>& c) {
   if (!c) return;
-  out << "  # Ground truth of the simulated device clock: device_s = offset_s + (1 + drift_ppm*1e-6) * true_s\n";
+  out << "  # Ground truth of the simulated device clock: device_s = offset_s + (1 + drift_ppm*1e-6) * "
+         "true_s\n";
   out << "  true_clock:\n";
   out << "    offset_s: " << format_double(c->offset_s) << "\n";
   out << "    drift_ppm: " << format_double(c->drift_ppm) << "\n";
@@ -105,8 +106,9 @@ void check_transform(const std::string& source, const std::string& key, const Ei
 
 void RigCalibration::validate(const std::string& source) const {
   if (version != kRigFormatVersion) {
-    invalid(source, "version", "unsupported version '" + version + "'; this build reads \"" +
-                                   std::string(kRigFormatVersion) + "\"");
+    invalid(
+        source, "version",
+        "unsupported version '" + version + "'; this build reads \"" + std::string(kRigFormatVersion) + "\"");
   }
   if (lidar.model.empty()) invalid(source, "lidar.model", "must not be empty");
   auto finite = [&](const std::string& key, double v) {
@@ -124,8 +126,10 @@ void RigCalibration::validate(const std::string& source) const {
   const camera::CameraIntrinsics& k = camera.intrinsics;
   if (k.width_px <= 0) invalid(source, "camera.intrinsics.width_px", "must be positive");
   if (k.height_px <= 0) invalid(source, "camera.intrinsics.height_px", "must be positive");
-  if (!(k.fx_px > 0) || !std::isfinite(k.fx_px)) invalid(source, "camera.intrinsics.fx_px", "focal length must be positive");
-  if (!(k.fy_px > 0) || !std::isfinite(k.fy_px)) invalid(source, "camera.intrinsics.fy_px", "focal length must be positive");
+  if (!(k.fx_px > 0) || !std::isfinite(k.fx_px))
+    invalid(source, "camera.intrinsics.fx_px", "focal length must be positive");
+  if (!(k.fy_px > 0) || !std::isfinite(k.fy_px))
+    invalid(source, "camera.intrinsics.fy_px", "focal length must be positive");
   finite("camera.intrinsics.cx_px", k.cx_px);
   finite("camera.intrinsics.cy_px", k.cy_px);
   finite("camera.intrinsics.k1", k.k1);
@@ -134,9 +138,11 @@ void RigCalibration::validate(const std::string& source) const {
   finite("camera.intrinsics.p2", k.p2);
   finite("camera.intrinsics.k3", k.k3);
   const radiometry::RadiometricParameters& r = camera.radiometry;
-  if (!(r.gain_k > 0) || !std::isfinite(r.gain_k)) invalid(source, "camera.radiometry.gain_k", "must be positive (DN per W/(m^2 sr))");
+  if (!(r.gain_k > 0) || !std::isfinite(r.gain_k))
+    invalid(source, "camera.radiometry.gain_k", "must be positive (DN per W/(m^2 sr))");
   finite("camera.radiometry.offset_b", r.offset_b);
-  if (!(r.band_min_um > 0) || !std::isfinite(r.band_min_um)) invalid(source, "camera.radiometry.band_min_um", "must be positive");
+  if (!(r.band_min_um > 0) || !std::isfinite(r.band_min_um))
+    invalid(source, "camera.radiometry.band_min_um", "must be positive");
   if (!(r.band_max_um > r.band_min_um) || !std::isfinite(r.band_max_um)) {
     invalid(source, "camera.radiometry.band_max_um", "must be finite and greater than band_min_um");
   }
@@ -218,7 +224,8 @@ std::string RigCalibration::to_yaml() const {
   std::ostringstream out;
   out << "# Thermo-LIO rig calibration (format: common/rig/README.md).\n"
          "# Frames: LiDAR and IMU x forward, y left, z up; camera optical z forward, x right, y down.\n"
-         "version: " << quote(version) << "\n\n";
+         "version: "
+      << quote(version) << "\n\n";
   out << "lidar:\n";
   out << "  model: " << quote(lidar.model) << "\n";
   out << "  # Added to every mapped LiDAR/IMU stamp by the time sync (the IMU runs on the LiDAR's clock).\n";
@@ -229,7 +236,8 @@ std::string RigCalibration::to_yaml() const {
   if (!camera.ip.empty()) out << "  ip: " << quote(camera.ip) << "\n";
   out << "  fixed_offset_s: " << format_double(camera.fixed_offset_s) << "\n";
   write_true_clock(out, camera.true_clock);
-  out << "  # Pinhole + OpenCV distortion (k1, k2, p1, p2, k3); pixel (0, 0) is the centre of the top-left pixel.\n";
+  out << "  # Pinhole + OpenCV distortion (k1, k2, p1, p2, k3); pixel (0, 0) is the centre of the top-left "
+         "pixel.\n";
   out << "  intrinsics:\n";
   out << "    width_px: " << k.width_px << "\n";
   out << "    height_px: " << k.height_px << "\n";
@@ -242,7 +250,8 @@ std::string RigCalibration::to_yaml() const {
   out << "    p1: " << format_double(k.p1) << "\n";
   out << "    p2: " << format_double(k.p2) << "\n";
   out << "    k3: " << format_double(k.k3) << "\n";
-  out << "  # DN = gain_k * L(T) + offset_b, L = blackbody band radiance in W/(m^2 sr) (paper section 3.2).\n";
+  out << "  # DN = gain_k * L(T) + offset_b, L = blackbody band radiance in W/(m^2 sr) (paper section "
+         "3.2).\n";
   out << "  radiometry:\n";
   out << "    gain_k: " << format_double(r.gain_k) << "\n";
   out << "    offset_b: " << format_double(r.offset_b) << "\n";
@@ -284,13 +293,14 @@ bool approx_equal(const RigCalibration& a, const RigCalibration& b, double tol) 
   const radiometry::RadiometricParameters& ra = a.camera.radiometry;
   const radiometry::RadiometricParameters& rb = b.camera.radiometry;
   return a.version == b.version && a.lidar.model == b.lidar.model &&
-         near(a.lidar.fixed_offset_s, b.lidar.fixed_offset_s) && clocks(a.lidar.true_clock, b.lidar.true_clock) &&
-         a.camera.serial == b.camera.serial && a.camera.ip == b.camera.ip &&
-         near(a.camera.fixed_offset_s, b.camera.fixed_offset_s) && clocks(a.camera.true_clock, b.camera.true_clock) &&
-         ka.width_px == kb.width_px && ka.height_px == kb.height_px && near(ka.fx_px, kb.fx_px) &&
-         near(ka.fy_px, kb.fy_px) && near(ka.cx_px, kb.cx_px) && near(ka.cy_px, kb.cy_px) && near(ka.k1, kb.k1) &&
-         near(ka.k2, kb.k2) && near(ka.p1, kb.p1) && near(ka.p2, kb.p2) && near(ka.k3, kb.k3) &&
-         near(ra.gain_k, rb.gain_k) && near(ra.offset_b, rb.offset_b) && near(ra.band_min_um, rb.band_min_um) &&
+         near(a.lidar.fixed_offset_s, b.lidar.fixed_offset_s) &&
+         clocks(a.lidar.true_clock, b.lidar.true_clock) && a.camera.serial == b.camera.serial &&
+         a.camera.ip == b.camera.ip && near(a.camera.fixed_offset_s, b.camera.fixed_offset_s) &&
+         clocks(a.camera.true_clock, b.camera.true_clock) && ka.width_px == kb.width_px &&
+         ka.height_px == kb.height_px && near(ka.fx_px, kb.fx_px) && near(ka.fy_px, kb.fy_px) &&
+         near(ka.cx_px, kb.cx_px) && near(ka.cy_px, kb.cy_px) && near(ka.k1, kb.k1) && near(ka.k2, kb.k2) &&
+         near(ka.p1, kb.p1) && near(ka.p2, kb.p2) && near(ka.k3, kb.k3) && near(ra.gain_k, rb.gain_k) &&
+         near(ra.offset_b, rb.offset_b) && near(ra.band_min_um, rb.band_min_um) &&
          near(ra.band_max_um, rb.band_max_um) && near(ra.default_emissivity, rb.default_emissivity) &&
          (a.T_cam_lidar.matrix() - b.T_cam_lidar.matrix()).cwiseAbs().maxCoeff() <= tol &&
          (a.T_imu_lidar.matrix() - b.T_imu_lidar.matrix()).cwiseAbs().maxCoeff() <= tol;

@@ -31,7 +31,9 @@ struct DeviceClockTruth {
   double offset_s = 0.0;
   double drift_ppm = 0.0;
   double device_time_s(double true_time_s) const { return offset_s + (1.0 + drift_ppm * 1e-6) * true_time_s; }
-  double true_time_s(double device_time_s) const { return (device_time_s - offset_s) / (1.0 + drift_ppm * 1e-6); }
+  double true_time_s(double device_time_s) const {
+    return (device_time_s - offset_s) / (1.0 + drift_ppm * 1e-6);
+  }
   bool operator==(const DeviceClockTruth&) const = default;
 };
 

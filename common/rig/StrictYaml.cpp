@@ -11,7 +11,8 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& source) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source, "", "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+    throw ConfigError(source, "",
+                      "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
 }
 
@@ -129,7 +130,8 @@ std::vector<double> StrictMap::numbers(const std::string& key, std::size_t count
   }
   if (n.size() == 0) fail(key, "expected a non-empty list of numbers");
   std::vector<double> out;
-  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(*this, key + "[" + std::to_string(i) + "]", n[i]));
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out.push_back(to_number(*this, key + "[" + std::to_string(i) + "]", n[i]));
   return out;
 }
 

@@ -16,8 +16,12 @@ struct Jet {
   static Jet constant(double value) { return {value, 0.0, 0.0, 0.0}; }
 };
 
-inline Jet operator+(const Jet& a, const Jet& b) { return {a.v + b.v, a.d1 + b.d1, a.d2 + b.d2, a.d3 + b.d3}; }
-inline Jet operator-(const Jet& a, const Jet& b) { return {a.v - b.v, a.d1 - b.d1, a.d2 - b.d2, a.d3 - b.d3}; }
+inline Jet operator+(const Jet& a, const Jet& b) {
+  return {a.v + b.v, a.d1 + b.d1, a.d2 + b.d2, a.d3 + b.d3};
+}
+inline Jet operator-(const Jet& a, const Jet& b) {
+  return {a.v - b.v, a.d1 - b.d1, a.d2 - b.d2, a.d3 - b.d3};
+}
 inline Jet operator-(const Jet& a) { return {-a.v, -a.d1, -a.d2, -a.d3}; }
 inline Jet operator*(double k, const Jet& a) { return {k * a.v, k * a.d1, k * a.d2, k * a.d3}; }
 inline Jet operator*(const Jet& a, const Jet& b) {

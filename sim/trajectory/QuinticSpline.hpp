@@ -17,8 +17,8 @@ struct SplineKnot {
 };
 
 struct SplineValue {
-  Jet jet;           // value and derivatives 1..3
-  double d4 = 0.0;   // fourth derivative (for a velocity jet: its third derivative)
+  Jet jet;          // value and derivatives 1..3
+  double d4 = 0.0;  // fourth derivative (for a velocity jet: its third derivative)
 };
 
 class QuinticSpline {

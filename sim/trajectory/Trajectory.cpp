@@ -44,7 +44,8 @@ Trajectory::Trajectory(const TrajectoryConfig& config) : config_(config) {
   const JitterConfig& j = config_.jitter;
   for (int axis = 0; axis < 6; ++axis) {
     const double rms = axis < 3 ? j.position_rms_m : j.attitude_rms_deg * kDeg;
-    jitter_[axis] = BandLimitedNoise({rms, j.min_frequency_hz, j.max_frequency_hz, j.components_per_axis}, engine);
+    jitter_[axis] =
+        BandLimitedNoise({rms, j.min_frequency_hz, j.max_frequency_hz, j.components_per_axis}, engine);
   }
   gait_phase_vertical_rad_ = 2.0 * std::numbers::pi * uniform01(engine);
   gait_phase_lateral_rad_ = 2.0 * std::numbers::pi * uniform01(engine);
@@ -56,13 +57,16 @@ Trajectory::Trajectory(const TrajectoryConfig& config) : config_(config) {
     // Bob A w^2 and sway A (w/2)^2, plus the fade's own derivatives (bounded here by the same again: the
     // fade changes over seconds, the gait within half a second).
     const double w = 2.0 * std::numbers::pi * config_.gait.step_frequency_hz;
-    accel += 2.0 * (config_.gait.vertical_amplitude_m * w * w + config_.gait.lateral_amplitude_m * w * w / 4.0);
+    accel +=
+        2.0 * (config_.gait.vertical_amplitude_m * w * w + config_.gait.lateral_amplitude_m * w * w / 4.0);
   }
   disturbance_accel_bound_m_s2_ = accel;
   plan();
 }
 
-Trajectory Trajectory::load_file(const std::string& path) { return Trajectory(TrajectoryConfig::load_file(path)); }
+Trajectory Trajectory::load_file(const std::string& path) {
+  return Trajectory(TrajectoryConfig::load_file(path));
+}
 
 std::string Trajectory::file_for_name(const std::string& name, const std::string& directory) {
   if (name.find('/') != std::string::npos || (name.size() > 5 && name.ends_with(".yaml"))) return name;
@@ -86,7 +90,8 @@ void Trajectory::plan() {
     if (knots[k + 1].departure) {
       durations.push_back(*knots[k + 1].waypoint->dwell_s);
     } else if (distance < 1e-6) {
-      throw ConfigError(config_.source, "waypoints[" + std::to_string(knots[k + 1].waypoint_index) + "].position",
+      throw ConfigError(config_.source,
+                        "waypoints[" + std::to_string(knots[k + 1].waypoint_index) + "].position",
                         "repeats the previous waypoint's position; use dwell_s to stay somewhere");
     } else {
       durations.push_back(distance / knots[k + 1].waypoint->speed_m_s.value_or(motion.speed_m_s));
@@ -96,9 +101,10 @@ void Trajectory::plan() {
   const double turn_limit = motion.max_turn_rate_deg_s * kDeg;
   const double turn_budget = 0.98 * turn_limit - jitter_turn_rate_bound_rad_s_;
   if (turn_budget < 0.3 * turn_limit) {
-    throw ConfigError(config_.source, "jitter.attitude_rms_deg",
-                      "the attitude jitter alone turns up to " + text_of(jitter_turn_rate_bound_rad_s_ / kDeg) +
-                          " deg/s, too much of motion.max_turn_rate_deg_s = " + text_of(motion.max_turn_rate_deg_s));
+    throw ConfigError(
+        config_.source, "jitter.attitude_rms_deg",
+        "the attitude jitter alone turns up to " + text_of(jitter_turn_rate_bound_rad_s_ / kDeg) +
+            " deg/s, too much of motion.max_turn_rate_deg_s = " + text_of(motion.max_turn_rate_deg_s));
   }
 
   bool within_limits = knots.size() == 1;
@@ -116,8 +122,8 @@ void Trajectory::plan() {
         accel = std::max(accel, std::sqrt(x.d2 * x.d2 + y.d2 * y.d2 + z.d2 * z.d2));
         turn = std::max(turn, std::hypot(yaw_.at(t).jet.d1, pitch_.at(t).jet.d1));
       }
-      const double factor = std::max({speed / motion.max_speed_m_s, std::sqrt(accel / motion.max_accel_m_s2),
-                                      turn / turn_budget});
+      const double factor = std::max(
+          {speed / motion.max_speed_m_s, std::sqrt(accel / motion.max_accel_m_s2), turn / turn_budget});
       if (factor > 1.0) {
         durations[piece] *= std::min(factor, 1.5) * 1.01;
         within_limits = false;
@@ -151,17 +157,32 @@ void Trajectory::build_splines(const std::vector<Knot>& knots, const std::vector
   knot_times_s_.assign(n, 0.0);
   for (std::size_t k = 0; k + 1 < n; ++k) knot_times_s_[k + 1] = knot_times_s_[k] + durations[k];
 
-  // Position: velocity at a moving knot from the two neighbouring chords (weighted so that the nearer
-  // knot counts more), acceleration from their difference; zero at stops.
-  std::vector<Eigen::Vector3d> chord(n > 1 ? n - 1 : 0);
-  for (std::size_t k = 0; k + 1 < n; ++k) chord[k] = (knots[k + 1].p - knots[k].p) / durations[k];
+  // Position, per axis: velocity at a moving knot = the chord over both neighbouring pieces (Catmull-Rom),
+  // limited as Fritsch-Carlson do (zero where the coordinate turns back, at most three times the smaller
+  // neighbouring slope) so the path does not overshoot a waypoint's height or side; acceleration = the change
+  // of the neighbouring knots' velocities over the same span (zero where the velocity was zeroed). Zero at
+  // stops.
   std::vector<Eigen::Vector3d> vel(n, Eigen::Vector3d::Zero()), acc(n, Eigen::Vector3d::Zero());
   for (std::size_t k = 1; k + 1 < n; ++k) {
     if (knots[k].stop) continue;
     const double h0 = durations[k - 1], h1 = durations[k];
-    vel[k] = (h1 * chord[k - 1] + h0 * chord[k]) / (h0 + h1);
-    acc[k] = 2.0 * (chord[k] - chord[k - 1]) / (h0 + h1);
+    for (int axis = 0; axis < 3; ++axis) {
+      const double s0 = (knots[k].p[axis] - knots[k - 1].p[axis]) / h0;
+      const double s1 = (knots[k + 1].p[axis] - knots[k].p[axis]) / h1;
+      if (s0 * s1 <= 0.0) continue;
+      const double v = (knots[k + 1].p[axis] - knots[k - 1].p[axis]) / (h0 + h1);
+      vel[k][axis] = std::copysign(std::min(std::abs(v), 3.0 * std::min(std::abs(s0), std::abs(s1))), v);
+    }
   }
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    if (knots[k].stop) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (vel[k][axis] == 0.0) continue;
+      acc[k][axis] = (vel[k + 1][axis] - vel[k - 1][axis]) / (durations[k - 1] + durations[k]);
+    }
+  }
+  std::vector<Eigen::Vector3d> chord(n > 1 ? n - 1 : 0);
+  for (std::size_t k = 0; k + 1 < n; ++k) chord[k] = (knots[k + 1].p - knots[k].p) / durations[k];
 
   // Heading at each knot.
   std::vector<double> yaw(n), pitch(n);
@@ -216,6 +237,9 @@ void Trajectory::build_splines(const std::vector<Knot>& knots, const std::vector
     if (k > 0) yaw[k] = yaw[k - 1] + wrap_pi(yaw[k] - yaw[k - 1]);
   }
 
+  // Angles: monotone tangents (Fritsch-Carlson: zero where the angle turns back, else the weighted
+  // harmonic mean of the neighbouring slopes) and zero second derivative at the knots, so the heading never
+  // swings past the headings it is given.
   auto angle_knots = [&](const std::vector<double>& angle) {
     std::vector<SplineKnot> out(n);
     for (std::size_t k = 0; k < n; ++k) {
@@ -224,14 +248,16 @@ void Trajectory::build_splines(const std::vector<Knot>& knots, const std::vector
       if (k == 0 || k + 1 == n) continue;  // at rest at both ends
       const double h0 = durations[k - 1], h1 = durations[k];
       const double s0 = (angle[k] - angle[k - 1]) / h0, s1 = (angle[k + 1] - angle[k]) / h1;
-      out[k].d1 = (h1 * s0 + h0 * s1) / (h0 + h1);
-      out[k].d2 = 2.0 * (s1 - s0) / (h0 + h1);
+      if (s0 * s1 <= 0.0) continue;
+      const double w0 = 2.0 * h1 + h0, w1 = h1 + 2.0 * h0;
+      out[k].d1 = (w0 + w1) / (w0 / s0 + w1 / s1);
     }
     return out;
   };
   auto axis_knots = [&](int axis) {
     std::vector<SplineKnot> out(n);
-    for (std::size_t k = 0; k < n; ++k) out[k] = {knot_times_s_[k], knots[k].p[axis], vel[k][axis], acc[k][axis]};
+    for (std::size_t k = 0; k < n; ++k)
+      out[k] = {knot_times_s_[k], knots[k].p[axis], vel[k][axis], acc[k][axis]};
     return out;
   };
   x_ = QuinticSpline(axis_knots(0));
@@ -284,7 +310,8 @@ Trajectory::Jets Trajectory::jets_at(double t_s) const {
 namespace {
 
 Eigen::Matrix3d rotation_zyx(double yaw, double pitch, double roll) {
-  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
@@ -318,7 +345,8 @@ TrajectorySample Trajectory::at(double t_s) const {
   out.angular_velocity_body_rad_s = Eigen::Vector3d(wx.v, wy.v, wz.v);
   out.angular_acceleration_body_rad_s2 = Eigen::Vector3d(wx.d1, wy.d1, wz.d1);
   const Eigen::Vector3d gravity_world(0.0, 0.0, -kStandardGravity_m_s2);
-  out.specific_force_body_m_s2 = out.T_world_body.linear().transpose() * (out.acceleration_world_m_s2 - gravity_world);
+  out.specific_force_body_m_s2 =
+      out.T_world_body.linear().transpose() * (out.acceleration_world_m_s2 - gravity_world);
   return out;
 }
 

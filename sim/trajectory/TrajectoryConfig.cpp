@@ -16,9 +16,12 @@ using rig::StrictMap;
 
 const char* to_string(TrajectoryKind kind) noexcept {
   switch (kind) {
-    case TrajectoryKind::kWalk: return "walk";
-    case TrajectoryKind::kHold: return "hold";
-    case TrajectoryKind::kDrone: return "drone";
+    case TrajectoryKind::kWalk:
+      return "walk";
+    case TrajectoryKind::kHold:
+      return "hold";
+    case TrajectoryKind::kDrone:
+      return "drone";
   }
   return "?";
 }
@@ -36,9 +39,11 @@ double parse_time_of_day_h(const std::string& text) {
     const std::string_view all(text);
     const std::size_t colon2 = text.find(':', colon + 1);
     double h = 0, m = 0, s = 0;
-    const bool ok = number(all.substr(0, colon), h) &&
-                    number(all.substr(colon + 1, colon2 == std::string::npos ? std::string::npos : colon2 - colon - 1), m) &&
-                    (colon2 == std::string::npos || number(all.substr(colon2 + 1), s));
+    const bool ok =
+        number(all.substr(0, colon), h) &&
+        number(all.substr(colon + 1, colon2 == std::string::npos ? std::string::npos : colon2 - colon - 1),
+               m) &&
+        (colon2 == std::string::npos || number(all.substr(colon2 + 1), s));
     if (!ok || h != std::floor(h) || m != std::floor(m) || m >= 60 || s < 0 || s >= 60) {
       throw std::invalid_argument("'" + text + "' is not HH:MM or HH:MM:SS");
     }
@@ -120,7 +125,8 @@ TrajectoryConfig TrajectoryConfig::from_yaml(const std::string& text, const std:
   }
   if (root.has("duration_s")) c.duration_s = in_range(root, "duration_s", 0, 0, 1e6, true);
   root.raw("duration_s");
-  if (kind == TrajectoryKind::kHold && !c.duration_s) root.fail("duration_s", "missing (required for kind hold)");
+  if (kind == TrajectoryKind::kHold && !c.duration_s)
+    root.fail("duration_s", "missing (required for kind hold)");
   if (root.has("seed")) {
     const int64_t seed = root.integer("seed");
     if (seed < 0) root.fail("seed", "must be >= 0");
@@ -135,7 +141,8 @@ TrajectoryConfig TrajectoryConfig::from_yaml(const std::string& text, const std:
   } else {
     root.fail("after_end", "'" + after + "' is not one of: hold, loop");
   }
-  if (kind == TrajectoryKind::kHold && c.after_end == AfterEnd::kLoop) root.fail("after_end", "a hold cannot loop");
+  if (kind == TrajectoryKind::kHold && c.after_end == AfterEnd::kLoop)
+    root.fail("after_end", "a hold cannot loop");
 
   root.raw("motion");
   if (root.has("motion")) {
@@ -159,7 +166,8 @@ TrajectoryConfig TrajectoryConfig::from_yaml(const std::string& text, const std:
     jc.min_frequency_hz = in_range(j, "min_frequency_hz", jc.min_frequency_hz, 0, 20, true);
     jc.max_frequency_hz = in_range(j, "max_frequency_hz", jc.max_frequency_hz, 0, 20, true);
     if (jc.max_frequency_hz < jc.min_frequency_hz) j.fail("max_frequency_hz", "must be >= min_frequency_hz");
-    jc.components_per_axis = static_cast<int>(in_range(j, "components_per_axis", jc.components_per_axis, 1, 32));
+    jc.components_per_axis =
+        static_cast<int>(in_range(j, "components_per_axis", jc.components_per_axis, 1, 32));
     if (j.has("components_per_axis")) j.integer("components_per_axis");  // must be an integer, not 2.5
   }
   root.raw("gait");
@@ -174,12 +182,14 @@ TrajectoryConfig TrajectoryConfig::from_yaml(const std::string& text, const std:
 
   const std::vector<StrictMap> points = root.map_list("waypoints");
   if (points.empty()) root.fail("waypoints", "needs at least one waypoint");
-  if (kind == TrajectoryKind::kHold && points.size() != 1) root.fail("waypoints", "a hold has exactly one waypoint");
-  if (kind != TrajectoryKind::kHold && points.size() < 2) root.fail("waypoints", "needs at least two waypoints");
+  if (kind == TrajectoryKind::kHold && points.size() != 1)
+    root.fail("waypoints", "a hold has exactly one waypoint");
+  if (kind != TrajectoryKind::kHold && points.size() < 2)
+    root.fail("waypoints", "needs at least two waypoints");
   for (const StrictMap& p : points) {
     Waypoint w;
-    const std::vector<double> pos = kind == TrajectoryKind::kWalk ? p.numbers_any_of("position", {2, 3})
-                                                                  : p.numbers("position", 3);
+    const std::vector<double> pos =
+        kind == TrajectoryKind::kWalk ? p.numbers_any_of("position", {2, 3}) : p.numbers("position", 3);
     w.position_m = vec3(pos, c.motion.height_m);
     if (w.position_m.z() < 0.0) p.fail("position", "below the ground (z < 0)");
     const bool has_target = p.has("look_at"), has_yaw = p.has("yaw_deg");

@@ -25,12 +25,13 @@ enum class AfterEnd {
 };
 
 struct Waypoint {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // world; walk: z = motion.height_m if given as [x, y]
+  Eigen::Vector3d position_m =
+      Eigen::Vector3d::Zero();  // world; walk: z = motion.height_m if given as [x, y]
   // Where the rig looks when it passes this waypoint (one of three; default kPath):
   enum class Look { kPath, kTarget, kAngles };
   Look look = Look::kPath;
   Eigen::Vector3d look_at_m = Eigen::Vector3d::Zero();  // kTarget: a world point
-  double yaw_deg = 0.0;                                  // kAngles: heading, 0 = +x, 90 = +y
+  double yaw_deg = 0.0;                                 // kAngles: heading, 0 = +x, 90 = +y
   // Pitch for kPath and kAngles; positive looks down (rotation about the body's y = left axis).
   std::optional<double> pitch_deg;
   // A stop: the rig comes to rest here and stays dwell_s seconds (0: stop and go on at once).

@@ -50,9 +50,9 @@ void TumWriter::write(int64_t stamp_ns, const Eigen::Isometry3d& T) {
   Eigen::Quaterniond q(T.linear());
   q.normalize();
   const Eigen::Vector3d t = T.translation();
-  out_ << format_tum_stamp(stamp_ns) << ' ' << shortest(t.x()) << ' ' << shortest(t.y()) << ' ' << shortest(t.z())
-       << ' ' << shortest(q.x()) << ' ' << shortest(q.y()) << ' ' << shortest(q.z()) << ' ' << shortest(q.w())
-       << '\n';
+  out_ << format_tum_stamp(stamp_ns) << ' ' << shortest(t.x()) << ' ' << shortest(t.y()) << ' '
+       << shortest(t.z()) << ' ' << shortest(q.x()) << ' ' << shortest(q.y()) << ' ' << shortest(q.z()) << ' '
+       << shortest(q.w()) << '\n';
   if (!out_) throw std::runtime_error(path_ + ": write error");
   ++lines_;
 }
@@ -83,14 +83,16 @@ std::vector<TumPose> read_tum_file(const std::string& path) {
     for (int i = 0; i < 8; ++i) {
       const std::string& f = fields[i];
       const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v[i]);
-      if (ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v[i])) fail("'" + f + "' is not a number");
+      if (ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v[i]))
+        fail("'" + f + "' is not a number");
     }
     TumPose pose;
     // The stamp exactly: integer seconds and up to nine decimals parsed as integers.
     const std::string& s = fields[0];
     const bool negative = s[0] == '-';
     const std::size_t dot = s.find('.');
-    const std::string whole = s.substr(negative ? 1 : 0, dot == std::string::npos ? std::string::npos : dot - (negative ? 1 : 0));
+    const std::string whole =
+        s.substr(negative ? 1 : 0, dot == std::string::npos ? std::string::npos : dot - (negative ? 1 : 0));
     std::string frac = dot == std::string::npos ? "" : s.substr(dot + 1);
     if (frac.size() > 9 || whole.find_first_not_of("0123456789") != std::string::npos ||
         frac.find_first_not_of("0123456789") != std::string::npos) {

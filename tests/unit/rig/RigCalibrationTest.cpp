@@ -1,14 +1,14 @@
-#include "common/rig/RigCalibration.hpp"
-
 #include <gtest/gtest.h>
-#include <opencv2/calib3d.hpp>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <opencv2/calib3d.hpp>
 #include <regex>
-#include <unistd.h>
+
+#include "common/rig/RigCalibration.hpp"
 
 namespace thermolio::rig {
 namespace {
@@ -16,7 +16,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("thermolio_rig_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("thermolio_rig_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
@@ -36,8 +37,8 @@ RigCalibration truth_rig() {
 
 // Replaces the first line matching `pattern` (a regex over one line) by `replacement`.
 std::string edit(std::string text, const std::string& pattern, const std::string& replacement) {
-  const std::string out = std::regex_replace(text, std::regex(pattern), replacement,
-                                             std::regex_constants::format_first_only);
+  const std::string out =
+      std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
   EXPECT_NE(out, text) << "pattern not found: " << pattern;
   return out;
 }
@@ -147,7 +148,8 @@ TEST(RigCalibration, ErrorsNameFileAndKey) {
   expect_error(edit(good, "    fx_px: .*", "    fx_px: 0.0"), "camera.intrinsics.fx_px", "positive");
   expect_error(edit(good, "    fy_px: .*", "    fy_px: -300"), "camera.intrinsics.fy_px", "positive");
   expect_error(edit(good, "    fx_px: .*", "    fx_px: abc"), "camera.intrinsics.fx_px", "number");
-  expect_error(edit(good, "    width_px: .*", "    width_px: 640.5"), "camera.intrinsics.width_px", "integer");
+  expect_error(edit(good, "    width_px: .*", "    width_px: 640.5"), "camera.intrinsics.width_px",
+               "integer");
   expect_error(edit(good, "    fx_px: .*", "    fx_px: [1, 2]"), "camera.intrinsics.fx_px", "number");
   expect_error(edit(good, "    rotation_xyzw: .*", "    rotation_xyzw: [0, 0, 0, 1.01]"),
                "extrinsics.T_cam_lidar.rotation_xyzw", "norm");
@@ -158,10 +160,12 @@ TEST(RigCalibration, ErrorsNameFileAndKey) {
   expect_error(edit(good, "  model: .*", "  model: \"avia\"\n  modle: mid70"), "lidar.modle", "unknown key");
   expect_error(edit(good, "version: .*", "version: \"2\""), "version", "unsupported");
   expect_error(edit(good, "    gain_k: .*", "    gain_k: 0"), "camera.radiometry.gain_k", "positive");
-  expect_error(edit(good, "    band_max_um: .*", "    band_max_um: 7"), "camera.radiometry.band_max_um", "greater");
+  expect_error(edit(good, "    band_max_um: .*", "    band_max_um: 7"), "camera.radiometry.band_max_um",
+               "greater");
   expect_error(edit(good, "    default_emissivity: .*", "    default_emissivity: 1.5"),
                "camera.radiometry.default_emissivity", "(0, 1]");
-  expect_error(edit(good, "    drift_ppm: .*", "    drift_ppm: \"fast\""), "lidar.true_clock.drift_ppm", "number");
+  expect_error(edit(good, "    drift_ppm: .*", "    drift_ppm: \"fast\""), "lidar.true_clock.drift_ppm",
+               "number");
   expect_error(edit(good, "\nlidar:", "\nextra: 1\nlidar:"), "extra", "unknown key");
   expect_error(edit(good, "  T_imu_lidar:", "  T_imu_lidar_typo:"), "extrinsics.T_imu_lidar", "missing");
   expect_error("version: [", "", "not valid YAML");

@@ -1,12 +1,13 @@
-#include "common/rig/StrictYaml.hpp"
-
 #include <gtest/gtest.h>
+
+#include "common/rig/StrictYaml.hpp"
 
 namespace thermolio::rig {
 namespace {
 
 TEST(StrictYaml, ReadsTypedValuesAndRejectsUnreadKeys) {
-  const StrictMap root(parse_yaml_text("a: 1.5\nb: [1, 2, 3]\nc: {d: hello}\ne: [{f: 1}, {f: 2}]\n", "t"), "t");
+  const StrictMap root(parse_yaml_text("a: 1.5\nb: [1, 2, 3]\nc: {d: hello}\ne: [{f: 1}, {f: 2}]\n", "t"),
+                       "t");
   EXPECT_DOUBLE_EQ(root.number("a"), 1.5);
   EXPECT_EQ(root.numbers("b", 3), (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(root.map("c").string("d"), "hello");
@@ -19,7 +20,8 @@ TEST(StrictYaml, ReadsTypedValuesAndRejectsUnreadKeys) {
 }
 
 TEST(StrictYaml, UnknownNestedKeyIsNamedWithItsPath) {
-  const StrictMap root(parse_yaml_text("c: {d: 1, x: 2}\ne: [{f: 1}, {f: 2, g: 3}]\n", "file.yaml"), "file.yaml");
+  const StrictMap root(parse_yaml_text("c: {d: 1, x: 2}\ne: [{f: 1}, {f: 2, g: 3}]\n", "file.yaml"),
+                       "file.yaml");
   root.map("c").number("d");
   for (const auto& m : root.map_list("e")) m.number("f");
   try {

@@ -4,4 +4,6 @@ thermolio_unit_test(test_sim_trajectory
   SOURCES
     QuinticSplineTest.cpp
     TrajectoryTest.cpp
+    ShippedTrajectoriesTest.cpp
+    GroundTruthTest.cpp
   LINK thermolio_sim_trajectory)

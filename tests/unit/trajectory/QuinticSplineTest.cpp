@@ -1,11 +1,10 @@
-#include "sim/trajectory/QuinticSpline.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "sim/trajectory/BandLimitedNoise.hpp"
 #include "sim/trajectory/Jet.hpp"
+#include "sim/trajectory/QuinticSpline.hpp"
 
 namespace thermolio::sim {
 namespace {

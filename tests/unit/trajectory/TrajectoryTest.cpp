@@ -1,10 +1,9 @@
-#include "sim/trajectory/Trajectory.hpp"
-
 #include <gtest/gtest.h>
 
 #include <numbers>
 
 #include "TrajectoryTestUtil.hpp"
+#include "sim/trajectory/Trajectory.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -13,7 +12,9 @@ using test::expect_consistent_derivatives;
 using test::extremes;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Trajectory from_yaml(const std::string& text) { return Trajectory(TrajectoryConfig::from_yaml(text, "test.yaml")); }
+Trajectory from_yaml(const std::string& text) {
+  return Trajectory(TrajectoryConfig::from_yaml(text, "test.yaml"));
+}
 
 const char* kWalk = R"(
 kind: walk
@@ -244,8 +245,10 @@ TEST(TrajectoryConfig, ErrorsNameTheKey) {
   expect_config_error("kind: run\nstart_time_of_day: 1\n" + two, "kind");
   expect_config_error("kind: walk\nstart_time_of_day: \"25:00\"\n" + two, "start_time_of_day");
   expect_config_error(head + "waypoints: [{position: [0, 0]}]\n", "waypoints");
-  expect_config_error(head + "waypoints: [{position: [0, 0]}, {position: [0, 0]}]\n", "waypoints[1].position");
-  expect_config_error(head + "waypoints: [{position: [0, 0, 1, 2]}, {position: [5, 0]}]\n", "waypoints[0].position");
+  expect_config_error(head + "waypoints: [{position: [0, 0]}, {position: [0, 0]}]\n",
+                      "waypoints[1].position");
+  expect_config_error(head + "waypoints: [{position: [0, 0, 1, 2]}, {position: [5, 0]}]\n",
+                      "waypoints[0].position");
   expect_config_error(head + "waypoints: [{position: [0, 0], look_at: [0.1, 0, 9]}, {position: [5, 0]}]\n",
                       "waypoints[0].look_at");
   expect_config_error(head + two + "jitter: {attitude_rms_deg: 2.5}\n", "jitter.attitude_rms_deg");
@@ -254,9 +257,10 @@ TEST(TrajectoryConfig, ErrorsNameTheKey) {
   expect_config_error("kind: hold\nstart_time_of_day: 1\nduration_s: 5\nwaypoints: [{position: [0, 0, 1]}]\n",
                       "waypoints[0].look_at");
   expect_config_error("kind: drone\nstart_time_of_day: 1\n" + two, "waypoints[0].position");
-  expect_config_error("kind: drone\nstart_time_of_day: 1\ngait: {}\nwaypoints: [{position: [0, 0, 5]}, "
-                      "{position: [5, 0, 5]}]\n",
-                      "gait");
+  expect_config_error(
+      "kind: drone\nstart_time_of_day: 1\ngait: {}\nwaypoints: [{position: [0, 0, 5]}, "
+      "{position: [5, 0, 5]}]\n",
+      "gait");
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ inline void expect_consistent_derivatives(const Trajectory& trajectory, double t
   const Eigen::Vector3d w_fd = delta.angle() * delta.axis() / (2 * h);
   EXPECT_LT((w_fd - s.angular_velocity_body_rad_s).norm(), 1e-6) << "angular velocity at t = " << t;
   const Eigen::Vector3d alpha_fd = (p.angular_velocity_body_rad_s - m.angular_velocity_body_rad_s) / (2 * h);
-  EXPECT_LT((alpha_fd - s.angular_acceleration_body_rad_s2).norm(), 2e-4) << "angular acceleration at t = " << t;
+  EXPECT_LT((alpha_fd - s.angular_acceleration_body_rad_s2).norm(), 2e-4)
+      << "angular acceleration at t = " << t;
   // The specific force an ideal IMU reads, from the finite-difference acceleration.
   const Eigen::Vector3d f_fd = s.T_world_body.linear().transpose() * (a_fd + Eigen::Vector3d(0, 0, kGravity));
   EXPECT_LT((f_fd - s.specific_force_body_m_s2).norm(), 2e-4) << "specific force at t = " << t;
