@@ -20,6 +20,11 @@
 //   // samples[i].temperature_c, .emissivity, .reflectivity; misses get the sky (now.sky_temperature_c())
 //
 //   auto truth = field.true_temperature(point_world, 22.17, 0.05f);  // ground truth at any world point
+//
+// A Snapshot points at its field (keep the field alive); it is immutable, so threads may share one.
+// Cost (bench_sim_raycast, overpass, one thread): a 640x512 frame of rays plus temperatures runs at 34 M
+// rays/s at 12:45 (shadow rays for the sunlit fifth of the pixels) and 41 M at night, against 59 M for the
+// rays alone - so shadows are not cached; ray_cast_shadows = false leaves only the shade regions.
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
@@ -113,6 +118,7 @@ class TemperatureField::Snapshot {
   // What a ray that hits nothing sees.
   double sky_temperature_c() const { return sky_c_; }
 
+  // Throws std::out_of_range for a surface id the scene does not have.
   SurfaceSample sample(std::size_t surface_id, const Eigen::Vector3f& point_world,
                        const Eigen::Vector3f& normal_world) const;
   // A miss gives surface_id kNoSurface, the sky temperature and emissivity 1.

@@ -70,8 +70,8 @@ defects:
   - {kind: moisture, surface: facade, centre_m: [12, 14.5, 3.6], radius_m: 0.5, edge_softness_m: 0.2, delta_t_c: -1.0, normal: [-1, 0, 0]}
   # Hollow (delaminated) render patch.
   - {kind: delamination, surface: facade, centre_m: [12, -15.0, 3.4], radius_m: 0.6, edge_softness_m: 0.2, delta_t_c: 1.0, normal: [-1, 0, 0]}
-  # A wet patch on the landing's front.
-  - {kind: moisture, surface: landing, centre_m: [10.5, -1.0, 0.3], radius_m: 0.3, delta_t_c: -1.0, normal: [-1, 0, 0]}
+  # A puddle drying on the landing in front of the door.
+  - {kind: moisture, surface: landing, centre_m: [11.2, -1.2, 0.6], radius_m: 0.3, delta_t_c: -1.0, normal: [0, 0, 1]}
 
 shade_regions:
   # Trees south of the square (not modelled) shade its south-west corner all afternoon.
