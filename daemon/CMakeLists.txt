@@ -1,4 +1,7 @@
 # thermolio-daemon: drivers, pipeline threads, publishers, commands, health.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/drivers/lidar/CMakeLists.txt)
+  add_subdirectory(drivers/lidar)
+endif()
 thermolio_library(thermolio_daemon_core
   SOURCES DaemonConfig.cpp Daemon.cpp
           health/ProcessStats.cpp health/HealthPublisher.cpp

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "daemon/drivers/camera/AravisCamera.hpp"
 #include "sim/gige/GigECameraServer.hpp"
@@ -119,19 +120,25 @@ TEST(GigELoopback, FramesArriveBitExactWithTheServersDeviceStamps) {
   EXPECT_GE(frames.front().device_stamp_ns, 1'000'000'000'000);
   EXPECT_LT(frames.front().device_stamp_ns, 1'000'000'000'000 + 60'000'000'000);
 
-  // Once ClockSync locked (20 frames), mapped stamps recover the true host time of the frame to within the
-  // loopback delay (measured ~1-2 ms; the bound allows a loaded machine).
-  double worst_error_s = 0;
-  size_t mapped = 0;
+  // Once ClockSync locked (20 frames), a mapped stamp lies between the frame's true host time and its
+  // receive time: the fit follows the lower envelope of (receive - device), so it is never later than a
+  // receive in its window, and the smallest delays are >= 0, so it is not earlier than the truth (1-2 ms
+  // of slack for fit and extrapolation). The delay includes the source's rendering: the fake camera stamps
+  // a frame before asking for its pixels and sends after; that is a constant latency ClockSync cannot see
+  // (fixed_offset_s), as a real camera's readout is.
+  std::vector<double> errors_s;
   for (const ThermalFrame& frame : frames) {
     if (!frame.host_stamp_mapped) continue;
-    ++mapped;
     const FrameRequest request = *sent.find(frame.frame_number);
-    worst_error_s = std::max(worst_error_s, std::abs(static_cast<double>(frame.host_stamp_ns - request.host_time_ns)) * 1e-9);
+    const int64_t error_ns = frame.host_stamp_ns - request.host_time_ns;
+    EXPECT_GE(error_ns, -2'000'000) << "block " << frame.frame_number;
+    EXPECT_LE(frame.host_stamp_ns, frame.host_receive_ns + 1'000'000) << "block " << frame.frame_number;
+    errors_s.push_back(static_cast<double>(error_ns) * 1e-9);
   }
-  EXPECT_GE(mapped, 5u);
-  EXPECT_LT(worst_error_s, 0.02);
-  std::printf("host-time mapping: %zu mapped frames, worst |mapped - true| = %.3f ms\n", mapped, worst_error_s * 1e3);
+  ASSERT_GE(errors_s.size(), 5u);
+  std::sort(errors_s.begin(), errors_s.end());
+  std::printf("host-time mapping: %zu mapped frames, mapped - true: median %.3f ms, max %.3f ms\n", errors_s.size(),
+              errors_s[errors_s.size() / 2] * 1e3, errors_s.back() * 1e3);
 
   const auto status = camera.status().front();
   EXPECT_EQ(status.dropped, 0u);

@@ -1,0 +1,11 @@
+# Livox SDK1 emulator <-> driver over real UDP on 127.0.0.1 (ephemeral ports only, so parallel ctest runs do
+# not collide): discovery, handshake, heartbeat timeout, recovery, byte-identical streams, every data type,
+# time mapping, hostile datagrams; plus the socket-free parts (packet maker, gap counter, configs).
+thermolio_unit_test(test_livox_link
+  SOURCES
+    DiscoveryTest.cpp
+    PacketMakerTest.cpp
+    StreamTest.cpp
+    TimeMappingTest.cpp
+    TimestampGapCounterTest.cpp
+  LINK thermolio_sim_livox thermolio_daemon_lidar)
