@@ -74,6 +74,9 @@ struct ShadeRegion {
   double from_h = 0.0;  // active for from_h <= t < to_h (wrapping past midnight when from_h > to_h)
   double to_h = 24.0;
   double sun_fraction = 0.0;  // fraction of the direct sun still arriving (0 full shade, 0.3 dappled)
+  // The shade sets in and lifts linearly over this long at both ends (a shadow edge sweeping across), so the
+  // temperature never jumps in time; 0: at once.
+  double fade_h = 0.0;
 };
 
 struct SceneDescription {

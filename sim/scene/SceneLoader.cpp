@@ -278,6 +278,7 @@ ShadeRegion parse_shade(Fields& f) {
     r.to_h = v[1];
   }
   r.sun_fraction = f.number("sun_fraction", 0.0, 0.0, 1.0);
+  r.fade_h = f.number("fade_h", 0.0, 0.0, 12.0);
   f.finish();
   return r;
 }

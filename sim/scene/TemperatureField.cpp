@@ -14,9 +14,15 @@ float smoothstep(float e0, float e1, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
-bool within_hours(double t, double from_h, double to_h) {
-  if (from_h <= to_h) return t >= from_h && t < to_h;
-  return t >= from_h || t < to_h;  // wraps past midnight
+// How strongly a shade region acts at time t (0 .. 1): 1 inside [from, to), ramping over fade_h at both
+// ends, wrapping past midnight when from > to.
+double shade_weight(double t, const ShadeRegion& r) {
+  auto wrap = [](double h) { return std::fmod(std::fmod(h, 24.0) + 24.0, 24.0); };
+  const double duration = (r.to_h - r.from_h >= 24.0) ? 24.0 : wrap(r.to_h - r.from_h);
+  const double since = wrap(t - r.from_h);
+  if (since >= duration) return 0.0;
+  if (r.fade_h <= 0.0 || duration >= 24.0) return 1.0;
+  return std::clamp(std::min(since, duration - since) / r.fade_h, 0.0, 1.0);
 }
 
 // Cosine of 60 deg: a defect with a normal applies to faces turned at most this far from it.
@@ -79,9 +85,12 @@ TemperatureField::Snapshot TemperatureField::at(double time_of_day_h) const {
     if (v < mean && down > 1e-9) f = (v - mean) / down;
     s.heat_flow_.push_back(static_cast<float>(std::clamp(f, -1.0, 1.0)));
   }
-  for (const ShadeRegion& r : d.shade_regions)
-    if (within_hours(s.time_of_day_h_, r.from_h, r.to_h))
-      s.shades_.push_back({r.min_m.cast<float>(), r.max_m.cast<float>(), static_cast<float>(r.sun_fraction)});
+  for (const ShadeRegion& r : d.shade_regions) {
+    const double w = shade_weight(s.time_of_day_h_, r);
+    if (w > 0.0)
+      s.shades_.push_back({r.min_m.cast<float>(), r.max_m.cast<float>(),
+                           static_cast<float>(1.0 - w * (1.0 - r.sun_fraction))});
+  }
   return s;
 }
 

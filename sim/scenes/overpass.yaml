@@ -170,4 +170,4 @@ defects:
 shade_regions:
   # Dappled shade of the tree row over the whole south half of the deck in the morning (the crowns above
   # shade parts of it by ray casting too).
-  - {name: tree_row_morning, min_m: [-1.6, -14.1, 4.9], max_m: [1.6, 0.0, 5.7], hours: [5, 12], sun_fraction: 0.25}
+  - {name: tree_row_morning, min_m: [-1.6, -14.1, 4.9], max_m: [1.6, 0.0, 5.7], hours: [5, 12.5], sun_fraction: 0.25, fade_h: 1.0}

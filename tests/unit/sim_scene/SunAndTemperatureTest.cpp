@@ -107,6 +107,7 @@ defects:
   - {kind: moisture, surface: wall, centre_m: [20, 2, 1.5], radius_m: 0.3, delta_t_c: -1.0, normal: [1, 0, 0]}
 shade_regions:
   - {name: awning, min_m: [-21, -1, 0], max_m: [-19, 1, 1], hours: [10, 14], sun_fraction: 0.25}
+  - {name: night_region, min_m: [30, 30, -1], max_m: [40, 40, 1], hours: [23, 1], fade_h: 0.5}
 )";
 
 struct Fixture {
@@ -138,6 +139,27 @@ TEST(TemperatureField, PointUnderTheTableIsShadedAndInTheOpenSunlit) {
   EXPECT_NEAR(f.field.at(15.0).sample(3, Eigen::Vector3f(-20.0f, 0.0f, 0.5f), up).sun_fraction, 1.0, 1e-9);
   // At night nothing is lit and nobody casts shadow rays.
   EXPECT_NEAR(f.field.at(22.17).sample(0, Eigen::Vector3f(8.0f, 8.0f, 0.0f), up).temperature_c, 30.0, 1e-9);
+}
+
+TEST(TemperatureField, ShadeRegionFadesInAndOut) {
+  // hours [11.5, 13.5], fade 0.5 h.
+  Fixture g(std::string(R"(
+materials:
+  ground: {emissivity: 0.95, reflectivity: 0.3, temperature_c: 30, sun_response_c: 20}
+surfaces:
+  - {name: ground, material: ground, shape: plane, size_m: [100, 100]}
+shade_regions:
+  - {name: cloud, min_m: [-1, -1, -1], max_m: [1, 1, 1], hours: [11.5, 13.5], sun_fraction: 0.2, fade_h: 0.5}
+)"));
+  auto fraction = [&](double h) {
+    return g.field.at(h).sample(0, Eigen::Vector3f(0, 0, 0), Eigen::Vector3f::UnitZ()).sun_fraction;
+  };
+  EXPECT_NEAR(fraction(11.4), 1.0, 1e-6);
+  EXPECT_NEAR(fraction(11.75), 0.6, 1e-5);  // half way in: 1 - 0.5 * (1 - 0.2)
+  EXPECT_NEAR(fraction(12.5), 0.2, 1e-6);
+  EXPECT_NEAR(fraction(13.25), 0.6, 1e-5);
+  EXPECT_NEAR(fraction(13.6), 1.0, 1e-6);
+  EXPECT_NEAR(fraction(12.0) , 0.2, 1e-6);
 }
 
 TEST(TemperatureField, BatchSamplingEqualsOneByOne) {
