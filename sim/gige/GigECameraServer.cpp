@@ -169,6 +169,7 @@ void validate(const GigECameraServerConfig& config) {
 struct GigECameraServer::Impl {
   FrameSource source;
   ArvGvFakeCamera* gv_camera = nullptr;  // owned; its thread calls fill()
+  ArvFakeCamera* camera = nullptr;       // gv_camera's register model
 
   mutable std::mutex clock_mutex;  // guards clock against device_clock() readers
   DeviceClock clock;               // written only while no camera thread runs
@@ -183,11 +184,20 @@ struct GigECameraServer::Impl {
   }
 
   // On Aravis's camera thread. The fake camera has set the buffer's size fields, frame id and timestamp
-  // (g_get_real_time) and checked that its data holds Width * Height * bpp / 8 bytes (it calls us only
+  // (g_get_real_time, right after waking for the frame) and checked that its data holds Width * Height * bpp / 8 bytes (it calls us only
   // then); it sends the buffer's data and timestamp after we return.
   void fill(ArvBuffer* buffer, ArvPixelFormat pixel_format) noexcept {
     if (frame_index == 0) pthread_setname_np(pthread_self(), "gige-sim-cam");  // for top -H and profiles
-    const int64_t host_ns = static_cast<int64_t>(arv_buffer_get_timestamp(buffer));
+    int64_t host_ns = static_cast<int64_t>(arv_buffer_get_timestamp(buffer));
+    // Free running, the fake camera wakes at multiples of the frame period on CLOCK_REALTIME: the frame's
+    // true time is that boundary (the wake-up latency is transport, not exposure), which a renderer can
+    // also predict ahead of time.
+    guint32 period_us = 0;
+    if (arv_fake_camera_is_in_free_running_mode(camera) &&
+        arv_fake_camera_read_register(camera, ARV_FAKE_CAMERA_REGISTER_ACQUISITION_FRAME_PERIOD_US, &period_us) &&
+        period_us > 0) {
+      host_ns -= host_ns % (static_cast<int64_t>(period_us) * 1000);
+    }
     const int64_t device_ns = clock.device_ns(host_ns);
     arv_buffer_set_timestamp(buffer, static_cast<guint64>(std::max<int64_t>(device_ns, 0)));
 
@@ -284,6 +294,7 @@ void GigECameraServer::start() {
                                  *pixel_format_value(config_.pixel_format));
   arv_fake_camera_write_register(camera, ARV_FAKE_CAMERA_REGISTER_ACQUISITION_FRAME_PERIOD_US,
                                  static_cast<guint32>(std::lround(1e6 / config_.frame_rate_hz)));
+  impl_->camera = camera;
   arv_fake_camera_set_fill_pattern(camera, &Impl::fill_trampoline, impl_.get());
   impl_->gv_camera = gv_camera;
   spdlog::info("GigECameraServer: camera '{}' ({} {}) on {}", config_.serial_number, config_.vendor_name,

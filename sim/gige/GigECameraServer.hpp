@@ -21,10 +21,14 @@
 //   - Block (frame) ids are 16 bit: they wrap from 65535 to 1 (0 is invalid in GigE Vision), and start at
 //     65401 after each server start (Aravis starts there to exercise wrap-around bugs early).
 //   - Device timestamps (GVSP leader, tick frequency 1 GHz so ticks are ns): Aravis stamps each frame with
-//     the host CLOCK_REALTIME (microsecond resolution) just before asking for its pixels; the server takes
-//     that instant as the frame's true (host) time and replaces the stamp with DeviceClock::device_ns() of
-//     it, which is what the leader then carries. So device_stamp_ns = device_clock.device_ns(host_time_ns)
-//     exactly, with host_time_ns the exposure instant in truth files.
+//     the host CLOCK_REALTIME (microsecond resolution) when it wakes for it, just before asking for its
+//     pixels. The server takes the frame period boundary that wake-up was for (the stamp rounded down to a
+//     multiple of AcquisitionFramePeriod, in free-running mode) as the frame's true host time, and replaces
+//     the stamp with DeviceClock::device_ns() of it, which is what the leader then carries. So
+//     host_time_ns is an exact multiple of the period (predictable: a renderer may work ahead) and
+//     device_stamp_ns = device_clock.device_ns(host_time_ns) exactly; host_time_ns is the exposure instant
+//     for truth files. The frame leaves after the source returns: wake-up latency plus render time is
+//     latency a ClockSync on the receiver sees as delay.
 // Only one GigE Vision device can listen on port 3956 of an interface: one server (or arv-fake-gv-camera)
 // per interface at a time.
 #include <cstdint>
@@ -63,7 +67,7 @@ void validate(const GigECameraServerConfig& config);
 struct FrameRequest {
   uint64_t frame_index = 0;     // 0, 1, 2, ... since start() (the simulator's counter; never wraps)
   uint64_t block_id = 0;        // the GigE Vision block id the frame goes out with (wraps, see above)
-  int64_t host_time_ns = 0;     // true instant of the frame on the host CLOCK_REALTIME
+  int64_t host_time_ns = 0;     // true instant of the frame on the host CLOCK_REALTIME (a period boundary)
   int64_t device_stamp_ns = 0;  // what the GVSP leader carries (DeviceClock of host_time_ns)
   uint32_t width_px = 0;
   uint32_t height_px = 0;

@@ -116,6 +116,8 @@ TEST(GigELoopback, FramesArriveBitExactWithTheServersDeviceStamps) {
     // Device stamps follow the configured clock: 1000 s at the server's start, +50 ppm.
     const FrameRequest request = *sent.find(frames[k].frame_number);
     EXPECT_EQ(frames[k].device_stamp_ns, clock.device_ns(request.host_time_ns));
+    // Frames are exposed on the 20 ms boundaries of the host's real-time clock.
+    EXPECT_EQ(request.host_time_ns % 20'000'000, 0) << request.host_time_ns;
   }
   EXPECT_GE(frames.front().device_stamp_ns, 1'000'000'000'000);
   EXPECT_LT(frames.front().device_stamp_ns, 1'000'000'000'000 + 60'000'000'000);

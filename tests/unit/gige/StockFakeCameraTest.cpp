@@ -90,11 +90,13 @@ TEST(StockFakeCamera, StreamsAtTheSetRateSizeAndFormat) {
       const uint64_t expected = frames[k - 1].frame_number == 0xFFFF ? 1 : frames[k - 1].frame_number + 1;
       EXPECT_EQ(frame.frame_number, expected);
     }
-    // The stock camera stamps a frame with the host's CLOCK_REALTIME (g_get_real_time, us) just before
-    // sending it, on this same host: its device clock is the host clock, the receive time a little later.
+    // The stock camera stamps a frame with the host's CLOCK_REALTIME (g_get_real_time, us) before drawing
+    // and sending it, on this same host: its device clock is the host clock, and the receive time is later
+    // by the drawing and sending (ms; over 100 ms seen on a loaded host, hence the loose bound, which
+    // still tells the host clock from any other).
     const int64_t receive_minus_device_ns = frame.host_receive_ns - frame.device_stamp_ns;
     EXPECT_GE(receive_minus_device_ns, 0);
-    EXPECT_LT(receive_minus_device_ns, 100'000'000);
+    EXPECT_LT(receive_minus_device_ns, 2'000'000'000);
     // Aravis's fake-camera Mono16 ramp at default gain and exposure (scale 1):
     // DN(x, y) = 256 * (x + y + frame id) mod 65535.
     size_t differing = 0;
