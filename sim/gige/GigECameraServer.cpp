@@ -129,6 +129,9 @@ void write_bootstrap_string(ArvFakeCamera* camera, guint32 address, const std::s
   arv_fake_camera_write_memory(camera, address, kBootstrapStringBytes, field);
 }
 
+// Distinct temporary XML files for servers started concurrently in one process (on different interfaces).
+std::atomic<uint64_t> xml_file_counter{0};
+
 int64_t realtime_now_ns() {
   timespec now{};
   clock_gettime(CLOCK_REALTIME, &now);
@@ -260,7 +263,8 @@ void GigECameraServer::start() {
   // and remove the file (Aravis has read it whole by then).
   const std::filesystem::path xml_path =
       std::filesystem::temp_directory_path() /
-      ("thermolio-gige-" + std::to_string(::getpid()) + "-" + config_.serial_number + ".xml");
+      ("thermolio-gige-" + std::to_string(::getpid()) + "-" + std::to_string(xml_file_counter.fetch_add(1)) + "-" +
+       config_.serial_number + ".xml");
   {
     std::ofstream xml_file(xml_path, std::ios::binary | std::ios::trunc);
     xml_file << genicam_xml_with_mono14(config_.serial_number);
