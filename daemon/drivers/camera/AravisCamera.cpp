@@ -141,6 +141,7 @@ AravisCamera::~AravisCamera() { stop(); }
 void AravisCamera::start() {
   if (thread_.joinable()) return;
   stop_requested_ = false;
+  was_streaming_ = false;  // a driver restart is not a reconnect
   set_state(thermolio_msg_SENSOR_SEARCHING, "searching for camera " + describe(config_.selector));
   thread_ = std::thread([this] { run(); });
 }
