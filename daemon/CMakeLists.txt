@@ -7,7 +7,9 @@ thermolio_library(thermolio_daemon_core
           health/ProcessStats.cpp health/HealthPublisher.cpp
           commands/CommandDispatcher.cpp commands/CommandServer.cpp
           system/Systemd.cpp
-  PUBLIC_LINK thermolio_common_dds thermolio_common_config thermolio_common_status thermolio_common_util
+          sensors/SensorHub.cpp sensors/RawPublisher.cpp sensors/DriverFactory.cpp
+          replay/ReplaySource.cpp
+  PUBLIC_LINK thermolio_common_dds thermolio_common_livox thermolio_common_mcap thermolio_common_config thermolio_common_status thermolio_common_util
               nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE_LINK PkgConfig::SYSTEMD)
 

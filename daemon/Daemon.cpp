@@ -13,6 +13,10 @@
 #include "common/util/Version.hpp"
 #include "daemon/commands/CommandServer.hpp"
 #include "daemon/health/HealthPublisher.hpp"
+#include "daemon/replay/ReplaySource.hpp"
+#include "daemon/sensors/DriverFactory.hpp"
+#include "daemon/sensors/RawPublisher.hpp"
+#include "daemon/sensors/SensorHub.hpp"
 #include "daemon/system/Systemd.hpp"
 
 namespace thermolio::daemon {
@@ -28,7 +32,11 @@ Daemon::Daemon(const DaemonConfig& config, std::string config_source)
   health_ = std::make_unique<HealthPublisher>(*participant_);
   register_commands();
   commands_ = std::make_unique<CommandServer>(*participant_, device_id_, dispatcher_);
-  if (config_.start_on_launch) state_ = State::Running;
+  build_sensors();
+  if (config_.start_on_launch) {
+    sensors_->start();
+    state_ = State::Running;
+  }
   spdlog::info("device '{}' in domain {} partition '{}', config {} ({}), version {}", device_id_,
                participant_->domain_id(), config_.site, config_source_, config_hash_.substr(0, 12), util::software_version());
 }
@@ -37,6 +45,13 @@ Daemon::~Daemon() {
   request_shutdown("destroyed");
   if (health_thread_.joinable()) health_thread_.join();
   if (command_thread_.joinable()) command_thread_.join();
+  if (sensors_) sensors_->stop();
+}
+
+void Daemon::build_sensors() {
+  if (config_.raw_publish) raw_ = std::make_unique<RawPublisher>(*participant_, device_id_);
+  sensors_ = std::make_unique<SensorHub>(raw_.get());
+  replay_ = add_sensor_drivers(config_, *sensors_);
 }
 
 int Daemon::run() {
@@ -54,6 +69,8 @@ int Daemon::run() {
   }
   command_thread_.join();
   health_thread_.join();
+  sensors_->stop();
+  if (raw_ && !raw_->drain(5.0)) spdlog::warn("raw topics: queued samples not all written at shutdown");
   // One last health sample says "stopping" so a viewer can tell a clean exit from a crash.
   try {
     health_->publish(snapshot());
@@ -88,14 +105,8 @@ status::HealthSnapshot Daemon::snapshot() {
     h.site = config_.site;
     h.config_hash = config_hash_;
     h.state = state_name();
-    const auto not_configured = [](const char* name, const std::string& key) {
-      status::SensorStatus s;
-      s.name = name;
-      s.detail = key + " is none";
-      return s;
-    };
-    h.sensors = {not_configured("lidar", "sensors.lidar.driver"), not_configured("imu", "sensors.lidar.driver"),
-                 not_configured("thermal", "sensors.camera.driver")};
+    h.sensors = sensors_->status();
+    if (raw_) h.queues = raw_->queue_health();
     h.disk_free_bytes = ProcessStats::disk_free_bytes(config_.output_directory);
   }
   h.stamp_ns = util::now_ns();
@@ -120,8 +131,13 @@ void Daemon::health_loop() {
         std::lock_guard lock(mutex_);
         cpu_percent_ = cpu;
       }
+      sensors_->update_rates(util::monotonic_ns());
       health_->publish(snapshot());
       if (watchdog) notify_watchdog();
+      if (replay_ && config_.replay_exit_when_done && replay_->finished() && (!raw_ || raw_->drain(10.0))) {
+        if (raw_) raw_->wait_for_acks(5.0);
+        request_shutdown("replay finished");
+      }
     } catch (const std::exception& e) {
       spdlog::error("health: {}", e.what());
     }
@@ -178,14 +194,19 @@ CommandResult Daemon::on_status(const CommandRequest&) {
 CommandResult Daemon::on_start(const CommandRequest&) {
   std::lock_guard lock(mutex_);
   if (state_ == State::Running) return CommandResult::success("already running");
+  try {
+    sensors_->start();
+  } catch (const std::exception& e) {
+    return CommandResult::failure(std::string("sensors did not start: ") + e.what());
+  }
   state_ = State::Running;
-  // No sensor driver is configured yet: running means the pipeline would accept data.
-  return CommandResult::success("running (no sensors configured)");
+  return CommandResult::success(replay_ ? "running (replay of " + config_.replay_file + ")" : "running");
 }
 
 CommandResult Daemon::on_stop(const CommandRequest&) {
   std::lock_guard lock(mutex_);
   if (state_ == State::Idle) return CommandResult::success("already idle");
+  sensors_->stop();
   state_ = State::Idle;
   return CommandResult::success("idle");
 }

@@ -19,6 +19,9 @@ namespace thermolio::daemon {
 
 class HealthPublisher;
 class CommandServer;
+class RawPublisher;
+class SensorHub;
+class ReplaySource;
 
 class Daemon {
  public:
@@ -37,6 +40,7 @@ class Daemon {
 
  private:
   void register_commands();
+  void build_sensors();
   void health_loop();
   void command_loop();
   status::HealthSnapshot snapshot();
@@ -64,6 +68,9 @@ class Daemon {
   std::unique_ptr<HealthPublisher> health_;
   CommandDispatcher dispatcher_;
   std::unique_ptr<CommandServer> commands_;
+  std::unique_ptr<RawPublisher> raw_;      // null unless raw.publish
+  std::unique_ptr<SensorHub> sensors_;     // destroyed (drivers stopped) before raw_
+  ReplaySource* replay_ = nullptr;         // owned by sensors_ when replaying
   ProcessStats process_stats_;  // health thread only
   double cpu_percent_ = 0;       // last measurement, guarded by mutex_
 

@@ -33,6 +33,14 @@ config::ConfigSchema DaemonConfig::schema() {
   s.add_string("sensors.camera.driver", &camera_driver, "Thermal camera driver (none until one is configured)",
                false, {"none"});
   s.add_bool("pipeline.start_on_launch", &start_on_launch, "Start acquisition at launch instead of on `start`");
+  s.add_bool("raw.publish", &raw_publish, "Publish the sensor streams on raw/lidar, raw/imu, raw/thermal (lossless)");
+  s.add_string("replay.file", &replay_file,
+               "MCAP recording with raw topics to use as the sensor source instead of the drivers (--replay)");
+  s.add_string_checked("replay.device_id", &replay_device_id, "Replay only this device's streams; empty: all",
+                       "empty or 1..64 of A-Z a-z 0-9 _ . -",
+                       [](const std::string& v) { return v.empty() || is_valid_device_id(v); });
+  s.add_double("replay.rate", &replay_rate, 0.0, 1000.0, "Replay speed: 1 = as recorded, 0 = as fast as possible");
+  s.add_bool("replay.exit_when_done", &replay_exit_when_done, "Shut down when the replay has been delivered");
   return s;
 }
 

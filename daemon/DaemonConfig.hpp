@@ -20,6 +20,11 @@ struct DaemonConfig {
   std::string lidar_driver = "none";
   std::string camera_driver = "none";
   bool start_on_launch = false;      // start acquisition right away instead of waiting for `start`
+  bool raw_publish = false;          // publish thermolio/raw/{lidar,imu,thermal}
+  std::string replay_file;           // non-empty: replay this recording instead of the live sensors
+  std::string replay_device_id;      // replay only this device's streams; empty: all
+  double replay_rate = 1.0;          // 1: recorded speed; 0: as fast as possible
+  bool replay_exit_when_done = false;  // shut down once the replay is delivered (batch reprocessing)
 
   // The schema binds the keys to the fields of *this: keep the config at a fixed address while it lives.
   config::ConfigSchema schema();

@@ -56,7 +56,9 @@ int main(int argc, char** argv) {
   thermolio::daemon::DaemonConfig config;
   std::string config_path;
   bool print_default = false, check_only = false;
-  std::optional<std::string> device_id, site, profile, log_level;
+  std::optional<std::string> device_id, site, profile, log_level, replay;
+  std::optional<double> replay_rate;
+  bool exit_when_done = false, raw = false, start = false;
   std::optional<int64_t> domain;
 
   CLI::App app{"thermolio-daemon: acquires the LiDAR, IMU and thermal camera, runs LiDAR-inertial odometry and "
@@ -74,6 +76,12 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "Override dds.domain_id");
   app.add_option("--dds-profile", profile, "Override dds.profile (a Cyclone DDS XML file)");
   app.add_option("--log-level", log_level, "Override log.level (trace, debug, info, warn, error)");
+  app.add_option("--replay", replay, "Use this MCAP recording's raw topics as the sensors (sets replay.file)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--replay-rate", replay_rate, "Override replay.rate (1 = as recorded, 0 = as fast as possible)");
+  app.add_flag("--exit-when-done", exit_when_done, "Set replay.exit_when_done: exit once the replay is delivered");
+  app.add_flag("--raw", raw, "Set raw.publish: publish the raw sensor topics");
+  app.add_flag("--start", start, "Set pipeline.start_on_launch: start acquisition at once");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -101,6 +109,11 @@ int main(int argc, char** argv) {
     if (domain) schema.set("dds.domain_id", std::to_string(*domain), true);
     if (profile) schema.set("dds.profile", *profile, true);
     if (log_level) schema.set("log.level", *log_level, true);
+    if (replay) schema.set("replay.file", *replay, true);
+    if (replay_rate) schema.set("replay.rate", std::to_string(*replay_rate), true);
+    if (exit_when_done) schema.set("replay.exit_when_done", "true", true);
+    if (raw) schema.set("raw.publish", "true", true);
+    if (start) schema.set("pipeline.start_on_launch", "true", true);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "thermolio-daemon: invalid configuration: %s\n", e.what());
     return kExitConfigError;

@@ -4,13 +4,8 @@
 
 #include "common/mcap/McapError.hpp"
 #include "common/util/Time.hpp"
-#include "idl/IdlText.hpp"
 
 namespace thermolio::record {
-namespace {
-mcap::ByteSpan as_bytes(std::string_view s) { return {reinterpret_cast<const std::byte*>(s.data()), s.size()}; }
-}  // namespace
-
 McapSink::McapSink(std::filesystem::path stem, mcap::WriterOptions options, SinkLimits limits)
     : stem_(std::move(stem)), options_(std::move(options)), limits_(limits) {
   open_next();
@@ -30,29 +25,9 @@ void McapSink::open_next() {
   writer_ = mcap::McapWriter();
   writer_.open(path, options_);
   files_.push_back(path);
-  schemas_.clear();
-  channels_.clear();
-  sequence_.clear();
+  channels_.reset();
   opened_ns_ = util::monotonic_ns();
   spdlog::info("recording to {}", path.string());
-}
-
-uint16_t McapSink::channel_for(const dds::TopicSpec& topic, const std::string& device_id) {
-  const auto key = std::make_pair(std::string(topic.name), device_id);
-  if (auto it = channels_.find(key); it != channels_.end()) return it->second;
-  const std::string type(topic.type_name);
-  auto schema = schemas_.find(type);
-  if (schema == schemas_.end()) {
-    // Foxglove and @mcap/core decode "cdr" messages with an "omgidl" schema: the IDL text plus the name
-    // of the type within it.
-    schema = schemas_.emplace(type, writer_.add_schema(type, "omgidl", as_bytes(idl::idl_text()))).first;
-  }
-  const uint16_t id = writer_.add_channel(schema->second, topic.name, "cdr",
-                                          {{"device_id", device_id},
-                                           {"dds_topic", std::string(topic.name)},
-                                           {"qos", dds::describe(topic.qos)}});
-  channels_.emplace(key, id);
-  return id;
 }
 
 void McapSink::write(const dds::TopicSpec& topic, const std::string& device_id, int64_t log_time_ns,
@@ -63,10 +38,7 @@ void McapSink::write(const dds::TopicSpec& topic, const std::string& device_id, 
   const bool time_reached =
       limits_.split_duration_ns > 0 && util::monotonic_ns() - opened_ns_ >= limits_.split_duration_ns;
   if (size_reached || time_reached) open_next();
-  const uint16_t channel = channel_for(topic, device_id);
-  writer_.write_message(channel, sequence_[channel]++, static_cast<uint64_t>(log_time_ns),
-                        static_cast<uint64_t>(std::max<int64_t>(publish_time_ns, 0)),
-                        {reinterpret_cast<const std::byte*>(cdr.data()), cdr.size()});
+  channels_.write(topic, device_id, log_time_ns, publish_time_ns, cdr);
   ++messages_;
 }
 

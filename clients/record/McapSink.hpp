@@ -10,6 +10,7 @@
 
 #include "common/dds/TopicCatalogue.hpp"
 #include "common/mcap/McapWriter.hpp"
+#include "common/recording/TopicChannels.hpp"
 
 namespace thermolio::record {
 
@@ -37,7 +38,6 @@ class McapSink {
 
  private:
   void open_next();
-  uint16_t channel_for(const dds::TopicSpec& topic, const std::string& device_id);
 
   std::filesystem::path stem_;
   mcap::WriterOptions options_;
@@ -45,9 +45,7 @@ class McapSink {
   mcap::McapWriter writer_;
   int part_ = 0;
   int64_t opened_ns_ = 0;
-  std::map<std::string, uint16_t> schemas_;                               // type name -> id
-  std::map<std::pair<std::string, std::string>, uint16_t> channels_;      // (topic, device) -> id
-  std::map<uint16_t, uint32_t> sequence_;
+  recording::TopicChannels channels_{writer_};
   std::vector<std::filesystem::path> files_;
   uint64_t messages_ = 0;
   uint64_t closed_bytes_ = 0;

@@ -27,3 +27,15 @@ sensors:
 pipeline:
   # Start acquisition at launch instead of on `start` [true or false]
   start_on_launch: false
+raw:
+  # Publish the sensor streams on raw/lidar, raw/imu, raw/thermal (lossless) [true or false]
+  publish: false
+replay:
+  # MCAP recording with raw topics to use as the sensor source instead of the drivers (--replay)
+  file: ""
+  # Replay only this device's streams; empty: all [empty or 1..64 of A-Z a-z 0-9 _ . -]
+  device_id: ""
+  # Replay speed: 1 = as recorded, 0 = as fast as possible [0.0 .. 1000.0]
+  rate: 1.0
+  # Shut down when the replay has been delivered [true or false]
+  exit_when_done: false

@@ -4,5 +4,6 @@ thermolio_unit_test(test_daemon
     CommandDispatcherTest.cpp
     ProcessStatsTest.cpp
     CommandServerTest.cpp
+    ReplaySourceTest.cpp
     ${THERMOLIO_SOURCE_DIR}/tests/unit/dds/LoopbackDomain.cpp
-  LINK thermolio_daemon_core GTest::gmock)
+  LINK thermolio_daemon_core thermolio_common_recording GTest::gmock)

@@ -36,7 +36,12 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
           {"log.level", q(c.log_level)},
           {"sensors.lidar.driver", q(c.lidar_driver)},
           {"sensors.camera.driver", q(c.camera_driver)},
-          {"pipeline.start_on_launch", c.start_on_launch ? "true" : "false"}};
+          {"pipeline.start_on_launch", c.start_on_launch ? "true" : "false"},
+          {"raw.publish", c.raw_publish ? "true" : "false"},
+          {"replay.file", q(c.replay_file)},
+          {"replay.device_id", q(c.replay_device_id)},
+          {"replay.rate", yaml_number(c.replay_rate)},
+          {"replay.exit_when_done", c.replay_exit_when_done ? "true" : "false"}};
 }
 
 void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
@@ -50,6 +55,11 @@ void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
   EXPECT_EQ(a.lidar_driver, b.lidar_driver);
   EXPECT_EQ(a.camera_driver, b.camera_driver);
   EXPECT_EQ(a.start_on_launch, b.start_on_launch);
+  EXPECT_EQ(a.raw_publish, b.raw_publish);
+  EXPECT_EQ(a.replay_file, b.replay_file);
+  EXPECT_EQ(a.replay_device_id, b.replay_device_id);
+  EXPECT_EQ(a.replay_rate, b.replay_rate);
+  EXPECT_EQ(a.replay_exit_when_done, b.replay_exit_when_done);
 }
 
 // Every field different from its default, and valid.
@@ -63,6 +73,11 @@ DaemonConfig non_default() {
   c.output_directory = "/var/lib/thermolio";
   c.log_level = "debug";
   c.start_on_launch = true;
+  c.raw_publish = true;
+  c.replay_file = "/data/inspection.mcap";
+  c.replay_device_id = "rig-7";
+  c.replay_rate = 0.5;
+  c.replay_exit_when_done = true;
   return c;  // the drivers allow only "none" so far
 }
 

@@ -1,0 +1,120 @@
+#include "daemon/sensors/RawPublisher.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+namespace thermolio::daemon {
+
+RawPublisher::RawPublisher(dds::Participant& participant, std::string device_id, const RawPublisherConfig& config)
+    : device_id_(std::move(device_id)),
+      lidar_writer_(participant),
+      imu_writer_(participant),
+      thermal_writer_(participant),
+      lidar_("raw/lidar", config.lidar_queue_packets),
+      imu_("raw/imu", config.imu_queue_samples),
+      thermal_("raw/thermal", config.thermal_queue_frames),
+      thread_([this] { run(); }) {}
+
+RawPublisher::~RawPublisher() {
+  stop_ = true;
+  wake();
+  thread_.join();
+}
+
+void RawPublisher::wake() {
+  {
+    std::lock_guard lock(wake_mutex_);
+    ++pending_wakes_;
+  }
+  wake_cv_.notify_one();
+}
+
+void RawPublisher::run() {
+  while (true) {
+    {
+      std::unique_lock lock(wake_mutex_);
+      wake_cv_.wait_for(lock, std::chrono::milliseconds(100), [&] { return stop_ || pending_wakes_ > 0; });
+      pending_wakes_ = 0;
+      busy_ = true;
+    }
+    // Round robin so a burst of packets cannot starve the frames, or the other way round.
+    bool any = true;
+    while (any) {
+      any = false;
+      try {
+        if (auto s = lidar_.try_pop()) { write(*s); any = true; }
+        if (auto s = imu_.try_pop()) { write(*s); any = true; }
+        if (auto s = thermal_.try_pop()) { write(*s); any = true; }
+      } catch (const std::exception& e) {
+        // A writer that timed out on a full history (a reliable reader that cannot keep up): the sample is
+        // lost for raw publishing only; it is counted, and the drivers never notice.
+        if (write_errors_++ == 0) spdlog::warn("raw topics: {} (further errors are only counted)", e.what());
+      }
+    }
+    busy_ = false;
+    if (stop_) return;
+  }
+}
+
+bool RawPublisher::drain(double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (lidar_.empty() && imu_.empty() && thermal_.empty() && !busy_) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+void RawPublisher::wait_for_acks(double timeout_s) {
+  try {
+    lidar_writer_.wait_for_acks(timeout_s);
+    imu_writer_.wait_for_acks(timeout_s);
+    thermal_writer_.wait_for_acks(timeout_s);
+  } catch (const std::exception& e) {
+    spdlog::warn("raw topics: not every reader acknowledged: {}", e.what());
+  }
+}
+
+std::vector<status::QueueStatus> RawPublisher::queue_health() const {
+  return {lidar_.health(), imu_.health(), thermal_.health()};
+}
+
+void RawPublisher::write(const RawLidarSample& s) {
+  thermolio_msg_RawLidarPacket m{};
+  m.device_id = dds::borrow(device_id_);
+  m.stamp_ns = s.stamp_ns;
+  m.device_stamp_ns = s.device_stamp_ns;
+  m.receive_ns = s.receive_ns;
+  m.sensor_model = dds::borrow(s.sensor_model);
+  m.packet = dds::borrow_sequence<dds_sequence_octet>(std::span(s.packet));
+  lidar_writer_.write(m, s.stamp_ns);
+}
+
+void RawPublisher::write(const RawImuSample& s) {
+  thermolio_msg_RawImu m{};
+  m.device_id = dds::borrow(device_id_);
+  m.stamp_ns = s.stamp_ns;
+  m.device_stamp_ns = s.device_stamp_ns;
+  m.receive_ns = s.receive_ns;
+  m.angular_velocity_rad_s = {s.sample.gyro_x_rad_s, s.sample.gyro_y_rad_s, s.sample.gyro_z_rad_s};
+  m.linear_acceleration_g = {s.sample.acc_x_g, s.sample.acc_y_g, s.sample.acc_z_g};
+  imu_writer_.write(m, s.stamp_ns);
+}
+
+void RawPublisher::write(const RawThermalSample& s) {
+  thermolio_msg_RawThermalFrame m{};
+  m.device_id = dds::borrow(device_id_);
+  m.stamp_ns = s.host_stamp_ns;
+  m.device_stamp_ns = s.device_stamp_ns;
+  m.receive_ns = s.host_receive_ns;
+  m.frame_number = s.frame_number;
+  m.width = s.width;
+  m.height = s.height;
+  m.pixel_format = dds::borrow(s.pixel_format);
+  m.pixels = dds::borrow_sequence<dds_sequence_uint16>(std::span(s.pixels));
+  thermal_writer_.write(m, s.host_stamp_ns);
+}
+
+}  // namespace thermolio::daemon

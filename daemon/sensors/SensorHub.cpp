@@ -1,0 +1,95 @@
+#include "daemon/sensors/SensorHub.hpp"
+
+#include "daemon/sensors/RawPublisher.hpp"
+#include "daemon/sensors/RawSamples.hpp"
+
+namespace thermolio::daemon {
+
+SensorHub::SensorHub(RawPublisher* raw) : raw_(raw) {}
+
+SensorHub::~SensorHub() { stop(); }
+
+drivers::LidarCallbacks SensorHub::lidar_callbacks() {
+  drivers::LidarCallbacks callbacks;
+  callbacks.on_points = [this](const drivers::LidarPacket& packet) {
+    ++lidar_packets_;
+    if (raw_) raw_->push(copy_of(packet));
+  };
+  callbacks.on_imu = [this](const drivers::ImuReading& reading) {
+    ++imu_samples_;
+    if (raw_) raw_->push(copy_of(reading));
+  };
+  return callbacks;
+}
+
+drivers::ThermalCallback SensorHub::thermal_callback() {
+  return [this](drivers::ThermalFrame&& frame) {
+    ++thermal_frames_;
+    if (raw_) raw_->push(std::move(frame));
+  };
+}
+
+void SensorHub::add(std::unique_ptr<drivers::SensorDriver> driver) {
+  std::lock_guard lock(mutex_);
+  drivers_.push_back(std::move(driver));
+}
+
+void SensorHub::add_not_configured(std::string name, std::string detail) {
+  status::SensorStatus s;
+  s.name = std::move(name);
+  s.detail = std::move(detail);
+  std::lock_guard lock(mutex_);
+  not_configured_.push_back(std::move(s));
+}
+
+void SensorHub::start() {
+  std::lock_guard lock(mutex_);
+  if (running_) return;
+  size_t started = 0;
+  try {
+    for (; started < drivers_.size(); ++started) drivers_[started]->start();
+  } catch (...) {
+    while (started > 0) drivers_[--started]->stop();
+    throw;
+  }
+  running_ = true;
+}
+
+void SensorHub::stop() {
+  std::lock_guard lock(mutex_);
+  if (!running_) return;
+  for (auto& d : drivers_) d->stop();
+  running_ = false;
+}
+
+void SensorHub::update_rates(int64_t now_mono_ns) {
+  std::lock_guard lock(mutex_);
+  for (const auto& d : drivers_) {
+    for (const auto& s : d->status()) {
+      RateWindow& w = rates_[s.name];
+      if (w.at_mono_ns > 0 && now_mono_ns > w.at_mono_ns && s.received >= w.received) {
+        w.rate_hz = double(s.received - w.received) * 1e9 / double(now_mono_ns - w.at_mono_ns);
+      } else {
+        w.rate_hz = 0;  // first window, or the driver restarted its counters
+      }
+      w.received = s.received;
+      w.at_mono_ns = now_mono_ns;
+    }
+  }
+}
+
+std::vector<status::SensorStatus> SensorHub::status() const {
+  std::lock_guard lock(mutex_);
+  std::vector<status::SensorStatus> out;
+  for (const auto& d : drivers_) {
+    for (auto s : d->status()) {
+      const auto it = rates_.find(s.name);
+      s.rate_hz = it == rates_.end() ? 0.0 : it->second.rate_hz;
+      out.push_back(std::move(s));
+    }
+  }
+  out.insert(out.end(), not_configured_.begin(), not_configured_.end());
+  return out;
+}
+
+}  // namespace thermolio::daemon
