@@ -1,4 +1,7 @@
 # thermolio-daemon: drivers, pipeline threads, publishers, commands, health.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/drivers/camera/CMakeLists.txt)
+  add_subdirectory(drivers/camera)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/drivers/lidar/CMakeLists.txt)
   add_subdirectory(drivers/lidar)
 endif()
