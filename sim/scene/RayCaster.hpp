@@ -11,9 +11,9 @@
 //   for (const RayHit& h : hits) if (h.hit()) use(h.distance_m, h.surface_id, h.normal, h.point);
 //
 // Batches go to Embree as 16-ray packets (RayQueryMode::kPacket16). tests/bench/sim_raycast, overpass scene,
-// one thread (CPU time): thermal 640x512 frame 59 M rays/s in packets, 57 M with rtcIntersect1M, 13 M with a
-// loop of rtcIntersect1; Avia LiDAR rays 47 M / 40 M / 15 M. Packing 4x4 pixel tiles instead of 16 x 1 row
-// strips gained nothing, so pass rays in any natural order.
+// one thread (CPU time): thermal 640x512 frame 57-61 M rays/s in packets, 56-57 M with rtcIntersect1M,
+// 12-13 M with a loop of rtcIntersect1; Avia LiDAR rays 47-51 M / 40-41 M / 15 M. 4x4 pixel tiles instead of
+// 16 x 1 row strips made no difference beyond the run-to-run noise (+-10 %), so pass rays in natural order.
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
