@@ -7,6 +7,10 @@ thermolio_library(thermolio_sim_trajectory
     BandLimitedNoise.cpp
     TrajectoryConfig.cpp
     Trajectory.cpp
+    PoseTable.cpp
     TumFile.cpp
     GroundTruthWriter.cpp
   PUBLIC_LINK thermolio_common_rig thermolio_sim_sensors Eigen3::Eigen)
+# The shipped trajectory files, for default_trajectory_directory() (overridable by THERMOLIO_TRAJECTORY_DIR).
+target_compile_definitions(thermolio_sim_trajectory
+  PRIVATE THERMOLIO_TRAJECTORY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../trajectories")

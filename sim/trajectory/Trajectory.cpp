@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <sstream>
 
@@ -14,7 +15,8 @@ using config::ConfigError;
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-// Planned-speed scale of the gait's fade: at 0.3 m/s the bob has half its full amplitude... of v^2 terms.
+// The gait fades in with the planned horizontal speed v as v^2 / (v^2 + c^2): half its amplitude at
+// v = c, 92 % at a walking 1 m/s, nothing at rest.
 constexpr double kGaitFadeSpeed_m_s = 0.3;
 // Samples per spline piece when checking the limits.
 constexpr int kLimitSamplesPerPiece = 64;
@@ -66,6 +68,25 @@ Trajectory::Trajectory(const TrajectoryConfig& config) : config_(config) {
 
 Trajectory Trajectory::load_file(const std::string& path) {
   return Trajectory(TrajectoryConfig::load_file(path));
+}
+
+std::string default_trajectory_directory() {
+  if (const char* env = std::getenv("THERMOLIO_TRAJECTORY_DIR"); env != nullptr && *env != '\0') return env;
+  return THERMOLIO_TRAJECTORY_SOURCE_DIR;
+}
+
+RigidPointMotion motion_of_point(const TrajectorySample& s, const Eigen::Vector3d& r_body_m) {
+  const Eigen::Matrix3d& R = s.T_world_body.linear();
+  const Eigen::Vector3d& w = s.angular_velocity_body_rad_s;
+  const Eigen::Vector3d& alpha = s.angular_acceleration_body_rad_s2;
+  RigidPointMotion m;
+  m.position_world_m = s.T_world_body * r_body_m;
+  m.velocity_world_m_s = s.velocity_world_m_s + R * w.cross(r_body_m);
+  m.acceleration_world_m_s2 =
+      s.acceleration_world_m_s2 + R * (alpha.cross(r_body_m) + w.cross(w.cross(r_body_m)));
+  m.specific_force_body_m_s2 =
+      R.transpose() * (m.acceleration_world_m_s2 - Eigen::Vector3d(0.0, 0.0, -kStandardGravity_m_s2));
+  return m;
 }
 
 std::string Trajectory::file_for_name(const std::string& name, const std::string& directory) {

@@ -18,6 +18,7 @@
 // derivatives of the pose, and the specific force is what an ideal IMU on the body would measure.
 #include <Eigen/Geometry>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sim/trajectory/BandLimitedNoise.hpp"
@@ -38,13 +39,29 @@ struct TrajectorySample {
   Eigen::Vector3d specific_force_body_m_s2 = Eigen::Vector3d::Zero();
 };
 
+// The motion of a point rigidly fixed to the body at r_body_m (body axes), e.g. a sensor mounted off the
+// IMU: its world position, velocity and acceleration, and the specific force an accelerometer there would
+// read in body axes (adds the centripetal and angular-acceleration terms to the body's).
+struct RigidPointMotion {
+  Eigen::Vector3d position_world_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_world_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration_world_m_s2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d specific_force_body_m_s2 = Eigen::Vector3d::Zero();
+};
+RigidPointMotion motion_of_point(const TrajectorySample& sample, const Eigen::Vector3d& r_body_m);
+
+// Where the shipped trajectory files are: $THERMOLIO_TRAJECTORY_DIR if set, else this source tree's
+// sim/trajectories.
+std::string default_trajectory_directory();
+
 class Trajectory {
  public:
   // Plans the motion. Throws config::ConfigError(config.source, key, why) when the waypoints cannot be
   // followed within the limits (e.g. jitter alone exceeds the turn-rate budget) or a loop does not close.
   explicit Trajectory(const TrajectoryConfig& config);
   static Trajectory load_file(const std::string& path);
-  // sim/trajectories/<name>.yaml under `directory` (default: the source tree's sim/trajectories).
+  // <directory>/<name>.yaml (e.g. directory = default_trajectory_directory()); a name holding '/' or ending
+  // in ".yaml" is returned as it is (a path).
   static std::string file_for_name(const std::string& name, const std::string& directory);
 
   // The state at time t_s (seconds since the start of the run; any finite value: before 0 the start pose,

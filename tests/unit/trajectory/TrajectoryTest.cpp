@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "TrajectoryTestUtil.hpp"
+#include "sim/trajectory/PoseTable.hpp"
 #include "sim/trajectory/Trajectory.hpp"
 
 namespace thermolio::sim {
@@ -261,6 +262,51 @@ TEST(TrajectoryConfig, ErrorsNameTheKey) {
       "kind: drone\nstart_time_of_day: 1\ngait: {}\nwaypoints: [{position: [0, 0, 5]}, "
       "{position: [5, 0, 5]}]\n",
       "gait");
+}
+
+}  // namespace
+}  // namespace thermolio::sim
+
+namespace thermolio::sim {
+namespace {
+
+TEST(Trajectory, MotionOfAnOffsetPointMatchesFiniteDifferences) {
+  const Trajectory walk = Trajectory::load_file(default_trajectory_directory() + "/walk.yaml");
+  // The LiDAR origin of the Avia in IMU (body) coordinates.
+  const Eigen::Vector3d r(0.04165, 0.02326, -0.0284);
+  const double h = 1e-5;
+  for (double t = 0.5; t < 40; t += 1.93) {
+    const RigidPointMotion m = motion_of_point(walk.at(t), r);
+    const RigidPointMotion p = motion_of_point(walk.at(t + h), r), n = motion_of_point(walk.at(t - h), r);
+    EXPECT_LT((m.position_world_m - walk.pose_at(t) * r).norm(), 1e-15);
+    EXPECT_LT(((p.position_world_m - n.position_world_m) / (2 * h) - m.velocity_world_m_s).norm(), 1e-6);
+    const Eigen::Vector3d a_fd = (p.velocity_world_m_s - n.velocity_world_m_s) / (2 * h);
+    EXPECT_LT((a_fd - m.acceleration_world_m_s2).norm(), 2e-4);
+    const Eigen::Vector3d f_fd =
+        walk.pose_at(t).linear().transpose() * (a_fd + Eigen::Vector3d(0, 0, test::kGravity));
+    EXPECT_LT((f_fd - m.specific_force_body_m_s2).norm(), 2e-4);
+  }
+  // At the body origin it is the body's own motion.
+  const TrajectorySample s = walk.at(3.3);
+  EXPECT_EQ(motion_of_point(s, Eigen::Vector3d::Zero()).specific_force_body_m_s2, s.specific_force_body_m_s2);
+}
+
+TEST(PoseTable, InterpolatesWithinMicrometres) {
+  const Trajectory walk = Trajectory::load_file(default_trajectory_directory() + "/walk.yaml");
+  const PoseTable table(walk, 0.0, 40.0, 1000.0);
+  double worst_m = 0, worst_rad = 0;
+  for (double t = 0.00037; t < 40; t += 0.0123) {
+    const Eigen::Isometry3d a = table.pose_at(t), b = walk.pose_at(t);
+    worst_m = std::max(worst_m, (a.translation() - b.translation()).norm());
+    worst_rad = std::max(worst_rad, Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
+  }
+  EXPECT_LT(worst_m, 2e-6);
+  EXPECT_LT(worst_rad, 1e-6);
+  EXPECT_GT(worst_m, 0.0);  // it does interpolate (not the exact pose)
+  EXPECT_TRUE(table.pose_at(-5).isApprox(walk.pose_at(0), 1e-12));
+  EXPECT_TRUE(table.pose_at(1e9).isApprox(walk.pose_at(40), 1e-12));
+  EXPECT_THROW(PoseTable(walk, 1, 1), std::invalid_argument);
+  EXPECT_THROW(PoseTable(walk, 0, 1, 0.5), std::invalid_argument);
 }
 
 }  // namespace
