@@ -104,8 +104,4 @@ class RayCaster {
   std::unique_ptr<Embree> embree_;
 };
 
-// Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection 5.1.5).
-Eigen::Vector3f closest_point_on_triangle(const Eigen::Vector3f& p, const Eigen::Vector3f& a,
-                                          const Eigen::Vector3f& b, const Eigen::Vector3f& c);
-
 }  // namespace thermolio::sim

@@ -17,7 +17,10 @@ namespace thermolio::sim {
 
 class Scene {
  public:
-  // Throws SceneError (file, key) for any problem with the file or its meshes.
+  // A defect's centre or end points must be this close to its surface's triangles.
+  static constexpr float kDefectSurfaceTolerance_m = 0.05f;
+
+  // Throws SceneError (file, key) for any problem with the file or its meshes, or a defect off its surface.
   static Scene load(const std::string& path);
   explicit Scene(SceneDescription description);
 
@@ -36,6 +39,8 @@ class Scene {
   Eigen::Vector3f bounds_max() const { return bounds_max_; }
 
  private:
+  void check_defects_on_surfaces() const;
+
   SceneDescription description_;
   std::vector<TriangleMesh> meshes_;
   Eigen::Vector3f bounds_min_, bounds_max_;

@@ -33,6 +33,12 @@ TriangleMesh make_plane(double size_x_m, double size_y_m);                      
 TriangleMesh make_cylinder(double radius_m, double height_m, int segments, bool caps);  // axis z
 TriangleMesh make_sphere(double radius_m, int segments);
 
+// Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection 5.1.5).
+Eigen::Vector3f closest_point_on_triangle(const Eigen::Vector3f& p, const Eigen::Vector3f& a,
+                                          const Eigen::Vector3f& b, const Eigen::Vector3f& c);
+// Distance from p to the nearest point of the mesh (brute force: for validation, not per ray).
+float distance_to_mesh(const TriangleMesh& mesh, const Eigen::Vector3f& p);
+
 // R = Rz(yaw) Ry(pitch) Rx(roll) from [roll, pitch, yaw] in degrees.
 Eigen::Matrix3d rotation_from_rpy_deg(const Eigen::Vector3d& rotation_deg);
 

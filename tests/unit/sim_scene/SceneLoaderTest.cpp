@@ -133,6 +133,22 @@ TEST(SceneLoader, BadFilesNameTheFileAndTheKey) {
   }
 }
 
+TEST(SceneLoader, DefectsOffTheirSurfaceAreRefused) {
+  const std::string path = write_file("off_surface.yaml", "name: o\n" + basic_materials() + good_surface() +
+                                                              "  - {name: far, material: stone, shape: box, size_m: [1, 1, 1], position_m: [5, 0, 0]}\n"
+                                                              "defects:\n"
+                                                              "  - {kind: moisture, surface: s, centre_m: [0, 0, 0.5], radius_m: 0.2, delta_t_c: -1}\n"
+                                                              "  - {kind: crack, surface: s, from_m: [0.5, 0, 0], to_m: [4.5, 0, 0], delta_t_c: -1}\n");
+  try {
+    (void)Scene::load(path);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    // The first defect is on the box's top face; the crack's far end is 4 m from it (it lies on the other box).
+    EXPECT_EQ(e.key(), "defects[1]") << e.what();
+    EXPECT_NE(std::string(e.what()).find("4.000 m from surface 's'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SceneLoader, MaterialValuesOutOfRangeAreRefused) {
   const std::string path = write_file("bad_material.yaml", R"(name: m
 materials:
