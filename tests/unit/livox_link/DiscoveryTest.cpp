@@ -195,6 +195,20 @@ TEST(LivoxLinkRecovery, EmulatorStoppedAndRestartedGivesLostThenStreamingWithThe
   EXPECT_EQ(link.emulator->counters().handshakes, 2u);  // once per emulator run
 }
 
+TEST(LivoxLinkRecovery, ConnectedButSilentDataIsStalledNotLost) {
+  // Two packets per second, heartbeats acked: gaps longer than the stall timeout, shorter than the link limit.
+  Link link(
+      DeviceType::kMid70, [](sim::LivoxEmulatorConfig& c) { c.shot_rate_hz = 192.0; },
+      [](drivers::LivoxDriverConfig& c) {
+        c.stall_timeout_s = 0.2;
+        c.reconnect_after_s = 3.0;
+      });
+  ASSERT_TRUE(wait_until([&] { return link.lidar_in(thermolio_msg_SENSOR_STREAMING); }, 5.0)) << link.lidar().detail;
+  EXPECT_TRUE(wait_until([&] { return link.lidar_in(thermolio_msg_SENSOR_STALLED); }, 1.5)) << link.lidar().detail;
+  EXPECT_TRUE(wait_until([&] { return link.lidar_in(thermolio_msg_SENSOR_STREAMING); }, 1.5)) << link.lidar().detail;
+  EXPECT_EQ(link.lidar().reconnects, 0u);
+}
+
 TEST(LivoxLinkRecovery, StopDisconnectsSoTheDeviceIsFreeAtOnce) {
   Link link(DeviceType::kMid70);
   ASSERT_TRUE(wait_until([&] { return link.lidar_in(thermolio_msg_SENSOR_STREAMING); }, 5.0));

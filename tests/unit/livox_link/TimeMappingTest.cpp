@@ -44,18 +44,19 @@ TEST(LivoxLinkTimeMapping, OffsetAndDriftAreRemovedWithinTheLoopbackBound) {
               errors_us.size(), errors_us.front(), median, errors_us.back(), sent.min_send_lateness_s * 1e6,
               sent.max_send_lateness_s * 1e6);
   EXPECT_LT(worst, kBoundUs);
-  // Delays are never negative, so a lower-envelope mapping never runs ahead of the truth (beyond the
-  // microsecond the nanosecond rounding and the fit's noise may take).
-  EXPECT_GT(errors_us.front(), -5.0);
+  // Delays are never negative, so a lower-envelope mapping runs ahead of the truth only by what the fitted
+  // drift makes of 2 s of data (a few us here; ~20 us under a thread sanitizer's slow sender).
+  EXPECT_GT(errors_us.front(), -50.0);
 
   // Without the mapping the receive time would be off by the send latency only, but the raw device stamp
   // is off by the whole 123.456 s offset plus power-on: the mapping did the work.
   const auto& last = received.back();
   EXPECT_GT(std::abs(static_cast<double>(last.host_ns - last.device_ns)), 1e9);
 
-  // The drift estimate, from ~2 s of data (80 us of accumulated drift against a few us of delay noise).
+  // The drift estimate, from ~2 s of data: 80 us of accumulated drift against the sender's jitter in its
+  // fastest packets (a few us; tens under sanitizers), so only roughly here; the 30 s window tightens it.
   // ClockSync reports host rate / device rate - 1: a device clock 40 ppm fast is -40 ppm.
-  EXPECT_NEAR(link.lidar().sync_drift_ppm, -40.0, 20.0);
+  EXPECT_NEAR(link.lidar().sync_drift_ppm, -40.0, 30.0);
   EXPECT_GE(link.lidar().sync_residual_s, 0.0);
 }
 
