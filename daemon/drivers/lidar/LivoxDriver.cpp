@@ -279,9 +279,10 @@ struct LivoxDriver::Impl {
     const livox::LidarStatus s = livox::decode_lidar_status(status_code);
     std::string text = describe_abnormal(s);
     bool fatal = is_fatal(s);
-    if (work_state && *work_state == 4) {
-      fatal = true;
-      text = std::string("work state error") + (text.empty() ? "" : "; " + text);
+    if (work_state && *work_state != 1) {
+      // Not "normal": say which (power-saving, standby, error); only error stops the device working.
+      fatal = fatal || *work_state == 4;
+      text = std::string("work state ") + work_state_name(*work_state) + (text.empty() ? "" : "; " + text);
     }
     std::lock_guard lock(mutex);
     abnormal = std::move(text);
