@@ -396,6 +396,9 @@ struct LivoxDriver::Impl {
     const bool is_imu = packet.imu.has_value();
     if (!is_imu && config.expected_data_type && packet.header.data_type != *config.expected_data_type) {
       count_malformed(imu_port);
+      set_reason("device sends data type " + std::to_string(packet.header.data_type) + " (" +
+                 std::string(livox::data_type_name(packet.header.data_type)) + "), the config expects " +
+                 std::to_string(*config.expected_data_type) + ": packets dropped");
       return;
     }
     try {

@@ -155,6 +155,8 @@ TEST(LivoxLinkStream, UnexpectedDataTypeIsCountedAsMalformed) {
       [](drivers::LivoxDriverConfig& c) { c.expected_data_type = 2; });
   ASSERT_TRUE(wait_until([&] { return link.lidar().malformed > 20; }, 5.0)) << link.lidar().detail;
   EXPECT_EQ(link.recorder.point_count(), 0u);
+  EXPECT_NE(link.lidar().detail.find("device sends data type 0 (cartesian), the config expects 2"), std::string::npos)
+      << link.lidar().detail;
 }
 
 // ---- hostile input ----
