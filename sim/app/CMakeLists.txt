@@ -1,0 +1,16 @@
+# thermolio-sim: scenes + sensor models + wire-protocol emulators = a simulated rig, live or into MCAP.
+thermolio_library(thermolio_sim_app
+  SOURCES
+    SimulatedWorld.cpp
+    SimOptions.cpp
+    LivoxSetup.cpp
+    SceneLidarSource.cpp
+    TrajectoryImuSource.cpp
+    ThermalRenderer.cpp
+    TruthFolder.cpp
+    RecordRun.cpp
+    LiveRun.cpp
+  PUBLIC_LINK thermolio_sim_scene thermolio_sim_thermal thermolio_sim_trajectory thermolio_sim_livox
+              thermolio_sim_gige thermolio_common_recording thermolio_common_rig thermolio_common_util
+              spdlog::spdlog yaml-cpp Threads::Threads)
+thermolio_program(thermolio-sim SOURCES main.cpp LINK thermolio_sim_app CLI11::CLI11)

@@ -1,0 +1,110 @@
+// thermolio-sim --live: the Livox SDK1 emulator and the GigE Vision camera on the wire, in real time.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "common/util/Time.hpp"
+#include "sim/app/LivoxSetup.hpp"
+#include "sim/app/SceneLidarSource.hpp"
+#include "sim/app/SimRuns.hpp"
+#include "sim/app/ThermalRenderer.hpp"
+#include "sim/app/TrajectoryImuSource.hpp"
+#include "sim/app/TruthFolder.hpp"
+#include "sim/gige/GigECameraServer.hpp"
+#include "sim/livox/LivoxEmulator.hpp"
+
+namespace thermolio::sim {
+
+ThermalImagerConfig imager_config(const SimOptions& o, const camera::CameraIntrinsics& intrinsics);
+
+int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
+  const SimulatedWorld world(o.world, simulated_rig(o));
+  const LivoxSetup livox = livox_setup(o);
+  SceneLidarSourceConfig lidar_config;
+  lidar_config.range_noise_m = o.lidar_range_noise_m;
+  lidar_config.seed = o.seed;
+  SceneLidarSource points(world, livox.pattern, lidar_config);
+  ImuNoiseModelConfig imu_noise;
+  imu_noise.seed = o.seed * 31 + 1;
+  TrajectoryImuSource imu(world, imu_noise);
+  ThermalRenderer thermal(world, imager_config(o, world.rig().camera.intrinsics));
+
+  // Power-on: the emulator's true time 0 is the run's t = 0; its realtime instant anchors the camera too.
+  LivoxEmulator emulator(livox.emulator, points, livox.model.has_imu ? &imu : nullptr);
+  const int64_t t0_ns = emulator.true_realtime_ns(std::llround(o.lidar_clock_offset_s * 1e9));
+
+  gige::GigECameraServerConfig camera;
+  camera.interface = o.interface;
+  camera.serial_number = o.camera_serial;
+  camera.pixel_format = o.thermal_pixel_format;
+  camera.frame_rate_hz = o.thermal_frame_rate_hz;
+  camera.width_px = uint32_t(thermal.width_px());
+  camera.height_px = uint32_t(thermal.height_px());
+  camera.device_clock = {o.camera_clock_offset_s, o.camera_clock_drift_ppm};
+  std::mutex render_mutex;
+  uint64_t frames_rendered = 0, frames_refused = 0;
+  gige::GigECameraServer server(camera, [&](const gige::FrameRequest& request) {
+    std::lock_guard lock(render_mutex);
+    if (request.width_px != uint32_t(thermal.width_px()) || request.height_px != uint32_t(thermal.height_px())) {
+      // A client changed the region: the simulated sensor has no other size. Send black, say so once.
+      if (frames_refused++ == 0) {
+        spdlog::warn("camera: client asked for {}x{}, the simulated sensor renders {}x{} only", request.width_px,
+                     request.height_px, thermal.width_px(), thermal.height_px());
+      }
+      std::fill(request.pixels.begin(), request.pixels.end(), uint16_t{0});
+      return;
+    }
+    thermal.render(double(request.host_time_ns - t0_ns) * 1e-9, request.pixels);
+    ++frames_rendered;
+  });
+
+  emulator.start();
+  server.start();
+  spdlog::info("live: {} {} broadcasting to {}:{} (commands on {}:{}), GigE camera {} on {} at {} Hz; scene {}, "
+               "trajectory {}", livox.model.name, o.broadcast_code, o.broadcast_address, o.broadcast_port,
+               o.interface, emulator.command_port(), o.camera_serial, o.interface, o.thermal_frame_rate_hz,
+               world.scene().name(), world.trajectory_path());
+
+  const auto started = std::chrono::steady_clock::now();
+  auto next_report = started + std::chrono::seconds(5);
+  while (!stop) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto now = std::chrono::steady_clock::now();
+    if (o.duration_s > 0 && now - started >= std::chrono::duration<double>(o.duration_s)) break;
+    if (now >= next_report) {
+      next_report += std::chrono::seconds(5);
+      const auto c = emulator.counters();
+      const auto host = emulator.connected_host();
+      std::lock_guard lock(render_mutex);
+      spdlog::info("live: t {:.0f} s, LiDAR host {}, {} point and {} IMU packets sent ({} late), camera {} frames",
+                   std::chrono::duration<double>(now - started).count(), host ? host->host_ip : "none",
+                   c.point_packets_sent, c.imu_packets_sent, c.packets_skipped_late, frames_rendered);
+    }
+  }
+  server.stop();
+  emulator.stop();
+  const double elapsed_s = double(util::now_ns() - t0_ns) * 1e-9;
+  if (!o.truth_directory.empty()) {
+    // The camera's clock started with its server, a little after power-on: state it on the run's time axis.
+    SimOptions truth_options = o;
+    const gige::DeviceClock clock = server.device_clock();
+    truth_options.camera_clock_offset_s =
+        double(clock.device_start_ns()) * 1e-9 -
+        double(clock.host_start_ns() - t0_ns) * 1e-9 * (1.0 + o.camera_clock_drift_ppm * 1e-6);
+    const SimulatedWorld truth_world(o.world, simulated_rig(truth_options));
+    TruthFolder truth(o.truth_directory, truth_world, truth_options, t0_ns);
+    for (int64_t k = 0; double(k) / 200.0 <= elapsed_s; ++k) {
+      const double t = double(k) / 200.0;
+      truth.add_pose(t0_ns + std::llround(t * 1e9), world.T_world_body(t));
+    }
+    truth.close();
+    spdlog::info("ground truth of the live run in {}", o.truth_directory);
+  }
+  return 0;
+}
+
+}  // namespace thermolio::sim

@@ -1,0 +1,20 @@
+#pragma once
+// The emulator and scan-pattern settings of a run's LiDAR model, shared by the live and the record mode so
+// that both produce the same packets.
+#include "sim/app/SimOptions.hpp"
+#include "sim/livox/LivoxDeviceModel.hpp"
+#include "sim/livox/LivoxEmulatorConfig.hpp"
+#include "sim/sensors/LivoxScanPattern.hpp"
+
+namespace thermolio::sim {
+
+struct LivoxSetup {
+  LivoxDeviceModel model;
+  LivoxEmulatorConfig emulator;
+  LivoxScanPatternConfig pattern;
+};
+
+// Throws std::invalid_argument naming --lidar for an unknown model.
+LivoxSetup livox_setup(const SimOptions& options);
+
+}  // namespace thermolio::sim

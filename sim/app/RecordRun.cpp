@@ -1,0 +1,155 @@
+// thermolio-sim --record: as fast as possible, every sensor's samples in time order into one MCAP file.
+#include <spdlog/spdlog.h>
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/livox/DataPacket.hpp"
+#include "common/mcap/McapWriter.hpp"
+#include "common/recording/TopicChannels.hpp"
+#include "sim/app/LivoxSetup.hpp"
+#include "sim/app/SceneLidarSource.hpp"
+#include "sim/app/SimRuns.hpp"
+#include "sim/app/ThermalRenderer.hpp"
+#include "sim/app/TrajectoryImuSource.hpp"
+#include "sim/app/TruthFolder.hpp"
+#include "sim/gige/DeviceClock.hpp"
+#include "sim/livox/LivoxPacketMaker.hpp"
+
+namespace thermolio::sim {
+namespace {
+
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
+
+int64_t ns_of(double s) { return std::llround(s * 1e9); }
+
+}  // namespace
+
+ThermalImagerConfig imager_config(const SimOptions& o, const camera::CameraIntrinsics& intrinsics) {
+  ThermalImagerConfig c;
+  c.width_px = intrinsics.width_px;
+  c.height_px = intrinsics.height_px;
+  c.netd_mk = o.thermal_netd_mk;
+  c.bits = o.thermal_pixel_format == "Mono14" ? 14 : 16;
+  c.fpn_sigma_dn = o.thermal_fpn_sigma_dn;
+  c.offset_drift_dn_per_min = o.thermal_offset_drift_dn_per_min;
+  c.seed = o.seed * 7919 + 3;
+  return c;
+}
+
+RecordReport record_run(const SimOptions& o) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_s();
+  const SimulatedWorld world(o.world, simulated_rig(o));
+  const LivoxSetup livox = livox_setup(o);
+  SceneLidarSourceConfig lidar_config;
+  lidar_config.range_noise_m = o.lidar_range_noise_m;
+  lidar_config.seed = o.seed;
+  SceneLidarSource points(world, livox.pattern, lidar_config);
+  ImuNoiseModelConfig imu_noise;
+  imu_noise.seed = o.seed * 31 + 1;
+  TrajectoryImuSource imu(world, imu_noise);
+  LivoxPacketMaker maker(livox.emulator, points, livox.model.has_imu ? &imu : nullptr);
+  ThermalRenderer thermal(world, imager_config(o, world.rig().camera.intrinsics));
+
+  const int64_t epoch_ns = record_epoch_ns(world);
+  const gige::DeviceClock camera_clock({o.camera_clock_offset_s, o.camera_clock_drift_ppm}, epoch_ns);
+  TruthFolder truth(o.truth_directory.empty() ? o.record_path + ".truth" : o.truth_directory, world, o, epoch_ns);
+
+  mcap::McapWriter writer;
+  mcap::WriterOptions writer_options;
+  writer_options.fsync_on_chunk_close = false;  // a file written in one go: synced once at close
+  writer_options.chunk_size_bytes = 4 << 20;
+  writer.open(o.record_path, writer_options);
+  recording::TopicChannels channels(writer);
+
+  const double duration_s = o.duration_s;
+  const double frame_period_s = 1.0 / o.thermal_frame_rate_hz;
+  const double point_interval_ns = 1e9 / maker.shot_rate_hz();
+  const std::string model(livox.model.name);
+  RecordReport report;
+  uint64_t packet = 0, imu_index = 0, frame = 0, pose = 0;
+  std::vector<uint16_t> pixels(std::size_t(thermal.width_px()) * thermal.height_px());
+  livox::DataPacket parsed;
+  double next_progress_s = 1.0;
+  while (true) {
+    // The next sample of each stream by its time; write the earliest.
+    const double t_lidar = maker.packet_first_shot_time_s(packet);
+    const double t_imu = livox.model.has_imu ? maker.imu_time_s(imu_index) : INFINITY;
+    const double t_frame = double(frame) * frame_period_s;
+    const double t_pose = double(pose) / 200.0;
+    const double t = std::min({t_lidar, t_imu, t_frame, t_pose});
+    if (t >= duration_s) break;
+    if (t == t_pose) {
+      truth.add_pose(epoch_ns + ns_of(t), world.T_world_body(t));
+      ++pose;
+    } else if (t == t_lidar) {
+      const livox::Bytes bytes = maker.point_packet(packet, 0);
+      thermolio_msg_RawLidarPacket m{};
+      m.device_id = dds::borrow(o.device_id);
+      m.stamp_ns = epoch_ns + ns_of(t);
+      m.device_stamp_ns = maker.device_time_ns(t);
+      m.receive_ns = epoch_ns + ns_of(maker.packet_ready_time_s(packet));
+      m.sensor_model = dds::borrow(model);
+      m.packet = dds::borrow_sequence<dds_sequence_octet>(
+          std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
+      channels.write(m, o.device_id, m.stamp_ns);
+      ++packet;
+    } else if (t == t_imu) {
+      const livox::Bytes bytes = maker.imu_packet(imu_index, 0);
+      livox::parse_data_packet(bytes, point_interval_ns, parsed);
+      const livox::ImuSample& s = *parsed.imu;
+      thermolio_msg_RawImu m{};
+      m.device_id = dds::borrow(o.device_id);
+      m.stamp_ns = epoch_ns + ns_of(t);
+      m.device_stamp_ns = parsed.timestamp_ns;
+      m.receive_ns = m.stamp_ns;
+      m.angular_velocity_rad_s = {s.gyro_x_rad_s, s.gyro_y_rad_s, s.gyro_z_rad_s};
+      m.linear_acceleration_g = {s.acc_x_g, s.acc_y_g, s.acc_z_g};
+      channels.write(m, o.device_id, m.stamp_ns);
+      ++imu_index;
+    } else {
+      thermal.render(t, pixels);
+      thermolio_msg_RawThermalFrame m{};
+      const std::string format = o.thermal_pixel_format;
+      m.device_id = dds::borrow(o.device_id);
+      m.stamp_ns = epoch_ns + ns_of(t);
+      m.device_stamp_ns = camera_clock.device_ns(m.stamp_ns);
+      m.receive_ns = m.stamp_ns;
+      m.frame_number = frame;
+      m.width = uint32_t(thermal.width_px());
+      m.height = uint32_t(thermal.height_px());
+      m.pixel_format = dds::borrow(format);
+      m.pixels = dds::borrow_sequence<dds_sequence_uint16>(std::span(pixels));
+      channels.write(m, o.device_id, m.stamp_ns);
+      ++frame;
+    }
+    if (t >= next_progress_s) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      spdlog::info("recorded {:.0f} of {:.0f} s ({:.1f}x real time): {} LiDAR packets, {} IMU, {} frames", t,
+                   duration_s, t / std::max(wall, 1e-9), packet, imu_index, frame);
+      next_progress_s += 5.0;
+    }
+  }
+  writer.close();
+  truth.close();
+  report.lidar_packets = packet;
+  report.imu_samples = imu_index;
+  report.thermal_frames = frame;
+  report.truth_poses = pose;
+  report.simulated_s = duration_s;
+  report.file_bytes = std::filesystem::file_size(o.record_path);
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  report.cpu_s = process_cpu_s() - cpu0;
+  return report;
+}
+
+}  // namespace thermolio::sim

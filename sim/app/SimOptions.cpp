@@ -1,0 +1,37 @@
+#include "sim/app/SimOptions.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "sim/thermal/PixelRays.hpp"
+#include "sim/thermal/ThermalImager.hpp"
+
+namespace thermolio::sim {
+
+rig::RigCalibration simulated_rig(const SimOptions& o) {
+  rig::RigCalibration rig = rig::default_rig();
+  rig.lidar.model = o.lidar_model;
+  rig.lidar.true_clock = rig::DeviceClockTruth{o.lidar_clock_offset_s, o.lidar_clock_drift_ppm};
+  rig.camera.intrinsics = simulated_thermal_camera_intrinsics();
+  const ThermalImagerConfig imager;
+  // K and B of the simulated camera are defined against its TRUE spectral response (see ThermalImager.hpp);
+  // the band here is the nominal 8-14 um a calibration would assume.
+  rig.camera.radiometry.gain_k = imager.gain_dn_per_w_m2_sr;
+  rig.camera.radiometry.offset_b = imager.offset_dn;
+  rig.camera.true_clock = rig::DeviceClockTruth{o.camera_clock_offset_s, o.camera_clock_drift_ppm};
+  rig.camera.serial = o.camera_serial;
+  rig.camera.ip = o.interface;
+  return rig;
+}
+
+std::int64_t record_epoch_ns(const SimulatedWorld& world) {
+  using namespace std::chrono;
+  const SiteLocation& site = world.scene().description().location;
+  const sys_days jan1 = year{site.year} / January / 1;
+  const auto day = jan1 + days{site.day_of_year - 1};
+  const double local_h = world.time_of_day_h(0.0);
+  const double utc_s = (local_h - site.utc_offset_h) * 3600.0;
+  return duration_cast<nanoseconds>(day.time_since_epoch()).count() + std::llround(utc_s * 1e9);
+}
+
+}  // namespace thermolio::sim

@@ -1,0 +1,52 @@
+#pragma once
+// What one thermolio-sim run does, from its command line (main.cpp documents each option).
+#include <cstdint>
+#include <string>
+
+#include "common/rig/RigCalibration.hpp"
+#include "sim/app/SimulatedWorld.hpp"
+
+namespace thermolio::sim {
+
+struct SimOptions {
+  SimulatedWorldConfig world;
+  double duration_s = 30.0;          // record: length of the recording; live: 0 = until interrupted
+  std::string record_path;           // as fast as possible into this MCAP file (FILE.truth/ beside it)
+  bool live = false;                 // serve the Livox emulator and the GigE camera on the wire
+  std::string truth_directory;       // empty: FILE.truth for --record, none for --live
+  std::string device_id = "sim-rig";  // device_id of the recorded samples
+  std::uint64_t seed = 1;
+
+  // LiDAR: model "avia" (240 000 pts/s + 200 Hz IMU), "mid70" (100 000 pts/s, no IMU) or "horizon".
+  std::string lidar_model = "avia";
+  int lidar_data_type = 2;           // Livox SDK1 point data type 0..5
+  double lidar_range_noise_m = 0.02;
+  double lidar_clock_offset_s = 1234.5;  // device clock at power-on (s since its own epoch)
+  double lidar_clock_drift_ppm = 30.0;
+  std::string broadcast_code = "3GGDJ7600100321";
+  // Camera.
+  double thermal_frame_rate_hz = 50.0;
+  std::string thermal_pixel_format = "Mono16";  // Mono16 or Mono14
+  double thermal_netd_mk = 35.0;
+  double thermal_fpn_sigma_dn = 0.0;
+  double thermal_offset_drift_dn_per_min = 0.0;
+  double camera_clock_offset_s = 321.0;
+  double camera_clock_drift_ppm = -20.0;
+  std::string camera_serial = "TLSIM0001";
+  // Live wire endpoints (loopback by default: lo carries no broadcasts, so the emulator sends its
+  // discovery broadcasts to this address).
+  std::string interface = "127.0.0.1";
+  std::string broadcast_address = "127.0.0.1";
+  std::uint16_t broadcast_port = 55000;
+  std::uint16_t command_port = 65000;
+};
+
+// The rig the simulator uses (ground truth): the paper's rig with the simulated lens and the imager's true
+// gain and offset, the chosen LiDAR model and the device clocks of `options`.
+rig::RigCalibration simulated_rig(const SimOptions& options);
+
+// UTC ns of a record run's t = 0: the scene's date at the start time of day in the scene's time zone, so a
+// recording's stamps say when (in the simulated world) it was taken and repeat exactly from run to run.
+std::int64_t record_epoch_ns(const SimulatedWorld& world);
+
+}  // namespace thermolio::sim

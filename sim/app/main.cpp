@@ -1,0 +1,187 @@
+// thermolio-sim: simulated scenes and sensors that speak the real wire protocols, with ground truth.
+#include <signal.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "common/rig/RigCalibration.hpp"
+#include "common/util/Logging.hpp"
+#include "common/util/Version.hpp"
+#include "sim/app/SimRuns.hpp"
+#include "sim/app/TruthFolder.hpp"
+
+namespace {
+
+constexpr int kExitUsage = 2;
+
+std::atomic<bool> g_stop{false};
+
+// Answers "stamp_ns x y z" lines (world metres) with the true surface temperature there and then.
+int truth_temperature(const std::string& truth_dir, double tolerance_m) {
+  using namespace thermolio;
+  const sim::TruthRun run = sim::read_truth_run(truth_dir);
+  sim::SimulatedWorldConfig wc{run.scene_path, run.trajectory_path, run.time_of_day_override_h};
+  const sim::SimulatedWorld world(wc, rig::RigCalibration::load_file(truth_dir + "/rig.yaml"));
+  std::string line;
+  std::printf("# stamp_ns x_m y_m z_m temperature_c surface distance_m\n");
+  while (std::getline(std::cin, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    long long stamp = 0;
+    float x = 0, y = 0, z = 0;
+    if (!(in >> stamp >> x >> y >> z)) {
+      std::fprintf(stderr, "thermolio-sim truth-temperature: bad line '%s' (want: stamp_ns x y z)\n", line.c_str());
+      return kExitUsage;
+    }
+    const double t_s = double(stamp - run.epoch_ns) * 1e-9;
+    const auto truth = world.field().true_temperature({x, y, z}, world.time_of_day_h(t_s), float(tolerance_m));
+    if (!truth) {
+      std::printf("%lld %g %g %g nan - -\n", stamp, x, y, z);
+    } else {
+      std::printf("%lld %g %g %g %.4f %s %.4f\n", stamp, x, y, z, truth->sample.temperature_c,
+                  world.scene().surface(std::size_t(truth->where.surface_id)).name.c_str(), truth->where.distance_m);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace thermolio;
+  sim::SimOptions o;
+  std::string log_level = "info";
+  std::string time_of_day;
+  CLI::App app{
+      "thermolio-sim: a simulated Thermo-LIO rig (Livox LiDAR + IMU, LWIR camera) moving through a scene.\n"
+      "  --record FILE.mcap  as fast as possible: raw/lidar, raw/imu, raw/thermal into FILE.mcap and the ground\n"
+      "                      truth (trajectory.tum, rig.yaml, run.yaml) into FILE.truth/\n"
+      "  --live              real time on the wire: a Livox SDK1 device over UDP and a GigE Vision camera\n"
+      "                      (Aravis) on --interface, for thermolio-daemon -c deploy/config/sim.yaml\n"
+      "Same options and seed: the same data, in both modes."};
+  app.set_version_flag("--version", std::string(util::software_version()));
+  app.add_option("--scene", o.world.scene, "Scene: overpass, hall, or a scene YAML file (sim/scenes/README.md)")
+      ->capture_default_str();
+  app.add_option("--trajectory", o.world.trajectory,
+                 "Trajectory: walk, hold, drone, hall-walk, or a YAML file (sim/trajectories/README.md)")
+      ->capture_default_str();
+  app.add_option("--duration", o.duration_s, "Seconds to simulate (--live: 0 = until interrupted)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 86400.0));
+  auto* record = app.add_option("--record", o.record_path, "Record as fast as possible into this MCAP file");
+  auto* live = app.add_flag("--live", o.live, "Serve the sensors on the wire in real time");
+  record->excludes(live);
+  app.add_option("--truth", o.truth_directory, "Ground-truth folder (default for --record: FILE.truth)");
+  app.add_option("--time-of-day", time_of_day, "Start at this local time (HH:MM) instead of the trajectory's");
+  app.add_option("--device-id", o.device_id, "device_id of recorded samples")->capture_default_str();
+  app.add_option("--seed", o.seed, "Seed of every noise source")->capture_default_str();
+  app.add_option("--lidar", o.lidar_model, "LiDAR model: avia, mid70, horizon")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"avia", "mid70", "horizon"}));
+  app.add_option("--lidar-data-type", o.lidar_data_type, "Livox point data type 0..5")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 5));
+  app.add_option("--lidar-range-noise-m", o.lidar_range_noise_m, "Range noise, 1 sigma")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--lidar-clock-offset-s", o.lidar_clock_offset_s, "LiDAR device clock at power-on")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--lidar-clock-drift-ppm", o.lidar_clock_drift_ppm, "LiDAR clock rate error")
+      ->capture_default_str()
+      ->check(CLI::Range(-500.0, 500.0));
+  app.add_option("--broadcast-code", o.broadcast_code, "Livox broadcast code (serial), at most 15 characters")
+      ->capture_default_str();
+  app.add_option("--thermal-rate-hz", o.thermal_frame_rate_hz, "Thermal frame rate (the paper: 50 Hz)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 200.0));
+  app.add_option("--thermal-format", o.thermal_pixel_format, "Mono16 or Mono14")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"Mono16", "Mono14"}));
+  app.add_option("--netd-mk", o.thermal_netd_mk, "Camera NETD in mK (0: no temporal noise)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--fpn-sigma-dn", o.thermal_fpn_sigma_dn, "Slow fixed-pattern noise, DN (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--offset-drift-dn-per-min", o.thermal_offset_drift_dn_per_min, "Camera offset drift")
+      ->capture_default_str();
+  app.add_option("--camera-clock-offset-s", o.camera_clock_offset_s, "Camera device clock at start")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--camera-clock-drift-ppm", o.camera_clock_drift_ppm, "Camera clock rate error")
+      ->capture_default_str()
+      ->check(CLI::Range(-500.0, 500.0));
+  app.add_option("--camera-serial", o.camera_serial, "GigE camera serial number")->capture_default_str();
+  app.add_option("--interface", o.interface, "Live: address (or interface name) to serve on")->capture_default_str();
+  app.add_option("--broadcast-address", o.broadcast_address,
+                 "Live: where Livox discovery broadcasts go (255.255.255.255 on a LAN; loopback has no broadcast)")
+      ->capture_default_str();
+  app.add_option("--broadcast-port", o.broadcast_port, "Live: Livox broadcast port")->capture_default_str();
+  app.add_option("--command-port", o.command_port, "Live: Livox command port")->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+  auto* truth = app.add_subcommand("truth-temperature",
+                                   "Read 'stamp_ns x y z' lines on stdin, print the true surface temperature "
+                                   "there at that time (from a run's truth folder)");
+  std::string truth_dir;
+  double tolerance_m = 0.05;
+  truth->add_option("--truth", truth_dir, "The run's FILE.truth folder")->required()->check(CLI::ExistingDirectory);
+  truth->add_option("--tolerance-m", tolerance_m, "Largest distance from a surface")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+    if (!time_of_day.empty()) o.world.time_of_day_override_h = sim::parse_time_of_day_h(time_of_day);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermolio-sim: --time-of-day: %s\n", e.what());
+    return kExitUsage;
+  }
+  try {
+    util::setup_logging("thermolio-sim", log_level);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermolio-sim: --log-level: %s\n", e.what());
+    return kExitUsage;
+  }
+  try {
+    if (*truth) return truth_temperature(truth_dir, tolerance_m);
+    if (o.record_path.empty() && !o.live) {
+      std::fprintf(stderr, "thermolio-sim: say --record FILE.mcap or --live (see --help)\n");
+      return kExitUsage;
+    }
+    if (!o.record_path.empty()) {
+      if (o.duration_s <= 0) {
+        std::fprintf(stderr, "thermolio-sim: --record needs --duration > 0\n");
+        return kExitUsage;
+      }
+      const sim::RecordReport r = sim::record_run(o);
+      spdlog::info("{}: {:.1f} s simulated in {:.1f} s ({:.1f}x real time, {:.1f} s CPU): {} LiDAR packets, {} IMU "
+                   "samples, {} thermal frames, {:.1f} MB; truth in {}",
+                   o.record_path, r.simulated_s, r.wall_s, r.simulated_s / std::max(r.wall_s, 1e-9), r.cpu_s,
+                   r.lidar_packets, r.imu_samples, r.thermal_frames, double(r.file_bytes) / 1e6,
+                   o.truth_directory.empty() ? o.record_path + ".truth" : o.truth_directory);
+      return 0;
+    }
+    // Live: SIGINT/SIGTERM end the run cleanly (the truth is written at the end).
+    sigset_t signals;
+    sigemptyset(&signals);
+    sigaddset(&signals, SIGINT);
+    sigaddset(&signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+    std::thread waiter([&] {
+      int sig = 0;
+      sigwait(&signals, &sig);
+      spdlog::info("signal {}: stopping", sig);
+      g_stop = true;
+    });
+    waiter.detach();
+    return sim::live_run(o, g_stop);
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return 1;
+  }
+}
