@@ -12,7 +12,8 @@ thermolio_library(thermolio_daemon_core
           system/Systemd.cpp
           sensors/SensorHub.cpp sensors/RawPublisher.cpp sensors/DriverFactory.cpp
           replay/ReplaySource.cpp
-  PUBLIC_LINK thermolio_common_dds thermolio_common_livox thermolio_common_mcap thermolio_common_config thermolio_common_status thermolio_common_util
+  PUBLIC_LINK thermolio_daemon_lidar thermolio_daemon_camera
+              thermolio_common_dds thermolio_common_livox thermolio_common_mcap thermolio_common_config thermolio_common_status thermolio_common_util
               nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE_LINK PkgConfig::SYSTEMD)
 

@@ -1,13 +1,77 @@
 #pragma once
 // Everything tunable in thermolio-daemon, with defaults. Loaded from --config YAML through the schema in
 // DaemonConfig.cpp; units are in the key names.
+//
+// The sensor drivers' settings are kept here as the schema's own types (integers, numbers, strings, lists),
+// with the drivers' defaults, and turned into the drivers' Config structs by livox_driver_config() and
+// aravis_camera_config(). Rules the per-key schema cannot express (list items, keys that depend on each
+// other) are checked by validate(), which the daemon runs after loading, like the schema's own checks.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/config/ConfigSchema.hpp"
 #include "common/dds/Participant.hpp"
+#include "common/timesync/ClockSyncConfig.hpp"
+#include "daemon/drivers/camera/AravisCameraConfig.hpp"
+#include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
 
 namespace thermolio::daemon {
+
+// The ClockSync tunables a user sets (see common/timesync/ClockSyncConfig.hpp); the rest keep their defaults.
+struct ClockSyncSettings {
+  double window_s = timesync::ClockSyncConfig{}.window_s;
+  int64_t min_samples = timesync::ClockSyncConfig{}.min_samples;
+  double outlier_delay_s = timesync::ClockSyncConfig{}.outlier_delay_s;
+  double max_drift_ppm = timesync::ClockSyncConfig{}.max_drift_ppm;
+  double fixed_offset_s = timesync::ClockSyncConfig{}.fixed_offset_s;
+
+  timesync::ClockSyncConfig clock_sync_config() const;
+};
+
+// sensors.lidar.*: the Livox SDK1 driver (daemon/drivers/lidar/LivoxDriverConfig.hpp).
+struct LidarSettings {
+  std::string driver = "none";  // "none" or "livox"
+  // Each broadcast code and each address is one selector; the first broadcasting device matching any is
+  // taken; both lists empty = the first device found.
+  std::vector<std::string> broadcast_codes;
+  std::vector<std::string> device_addresses;
+  std::string host_address = drivers::LivoxDriverConfig{}.host_address;
+  std::string listen_address = drivers::LivoxDriverConfig{}.listen_address;
+  int64_t broadcast_port = drivers::LivoxDriverConfig{}.broadcast_port;
+  int64_t data_port = drivers::LivoxDriverConfig{}.data_port;
+  int64_t cmd_port = drivers::LivoxDriverConfig{}.cmd_port;
+  int64_t imu_port = drivers::LivoxDriverConfig{}.imu_port;
+  int64_t device_command_port = drivers::LivoxDriverConfig{}.device_command_port;
+  double heartbeat_period_s = drivers::LivoxDriverConfig{}.heartbeat_period_s;
+  double ack_timeout_s = drivers::LivoxDriverConfig{}.ack_timeout_s;
+  int64_t command_retries = drivers::LivoxDriverConfig{}.command_retries;
+  double reconnect_after_s = drivers::LivoxDriverConfig{}.reconnect_after_s;
+  double stall_timeout_s = drivers::LivoxDriverConfig{}.stall_timeout_s;
+  int64_t expected_data_type = -1;  // -1: any of 0..5
+  bool imu_enabled = drivers::LivoxDriverConfig{}.enable_imu;
+  int64_t receive_buffer_bytes = drivers::LivoxDriverConfig{}.receive_buffer_bytes;
+  ClockSyncSettings clock_sync;
+};
+
+// sensors.camera.*: the GigE Vision camera through Aravis (daemon/drivers/camera/AravisCameraConfig.hpp).
+struct CameraSettings {
+  std::string driver = "none";  // "none" or "aravis"
+  std::string serial_number;
+  std::string ip_address;
+  std::string device_id;
+  std::string pixel_format = drivers::camera::AravisCameraConfig{}.pixel_format;
+  double frame_rate_hz = drivers::camera::AravisCameraConfig{}.frame_rate_hz;
+  int64_t width_px = drivers::camera::AravisCameraConfig{}.width_px;
+  int64_t height_px = drivers::camera::AravisCameraConfig{}.height_px;
+  int64_t buffer_count = drivers::camera::AravisCameraConfig{}.buffer_count;
+  int64_t packet_size_bytes = drivers::camera::AravisCameraConfig{}.packet_size_bytes;
+  int64_t packet_delay_ns = drivers::camera::AravisCameraConfig{}.packet_delay_ns;
+  double stall_timeout_s = drivers::camera::AravisCameraConfig{}.stall_timeout_s;
+  double lost_timeout_s = drivers::camera::AravisCameraConfig{}.lost_timeout_s;
+  double reconnect_period_s = drivers::camera::AravisCameraConfig{}.reconnect_period_s;
+  ClockSyncSettings clock_sync;
+};
 
 struct DaemonConfig {
   std::string device_id;             // empty: the host name
@@ -17,8 +81,8 @@ struct DaemonConfig {
   double health_period_s = 1.0;
   std::string output_directory = "out";
   std::string log_level = "info";
-  std::string lidar_driver = "none";
-  std::string camera_driver = "none";
+  LidarSettings lidar;
+  CameraSettings camera;
   bool start_on_launch = false;      // start acquisition right away instead of waiting for `start`
   bool raw_publish = false;          // publish thermolio/raw/{lidar,imu,thermal}
   std::string replay_file;           // non-empty: replay this recording instead of the live sensors
@@ -28,12 +92,24 @@ struct DaemonConfig {
 
   // The schema binds the keys to the fields of *this: keep the config at a fixed address while it lives.
   config::ConfigSchema schema();
+  // What the per-key schema cannot check: the items of the lists, and keys that depend on each other (a
+  // camera selector when the driver is aravis, width and height together, ...), then the drivers' own
+  // validation of the settings of the drivers in use. Throws config::ConfigError(source, key, why).
+  void validate(const std::string& source) const;
+
   dds::ParticipantConfig participant_config() const;
   // The effective device id (device_id, or the host name when empty).
   std::string resolved_device_id() const;
+  // The drivers' configurations (call validate() first: the conversions assume valid values).
+  drivers::LivoxDriverConfig livox_driver_config() const;
+  drivers::camera::AravisCameraConfig aravis_camera_config() const;
 };
 
 // A device id is what other programs type after --device: 1..64 of [A-Za-z0-9_.-].
 bool is_valid_device_id(const std::string& id);
+// Dotted-quad IPv4 text ("192.168.1.50"), as inet_pton accepts it.
+bool is_ipv4_address(const std::string& text);
+// A Livox broadcast code: the serial on the device's label, 1..15 of [A-Za-z0-9].
+bool is_livox_broadcast_code(const std::string& text);
 
 }  // namespace thermolio::daemon

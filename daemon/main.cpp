@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
     if (exit_when_done) schema.set("replay.exit_when_done", "true", true);
     if (raw) schema.set("raw.publish", "true", true);
     if (start) schema.set("pipeline.start_on_launch", "true", true);
+    config.validate(config_path.empty() ? "command line" : config_path);  // rules across keys, list items
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "thermolio-daemon: invalid configuration: %s\n", e.what());
     return kExitConfigError;

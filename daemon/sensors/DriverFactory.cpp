@@ -1,13 +1,17 @@
 #include "daemon/sensors/DriverFactory.hpp"
 
 #include <memory>
+#include <stdexcept>
 
+#include "daemon/drivers/camera/AravisCamera.hpp"
+#include "daemon/drivers/lidar/LivoxDriver.hpp"
 #include "daemon/replay/ReplaySource.hpp"
 #include "daemon/sensors/SensorHub.hpp"
 
 namespace thermolio::daemon {
 
 ReplaySource* add_sensor_drivers(const DaemonConfig& config, SensorHub& hub) {
+  config.validate("configuration");
   if (!config.replay_file.empty()) {
     ReplayConfig rc;
     rc.path = config.replay_file;
@@ -18,11 +22,28 @@ ReplaySource* add_sensor_drivers(const DaemonConfig& config, SensorHub& hub) {
     hub.add(std::move(replay));
     return raw;
   }
-  if (config.lidar_driver == "none") {
+
+  if (config.lidar.driver == "livox") {
+    try {
+      hub.add(std::make_unique<drivers::LivoxDriver>(config.livox_driver_config(), hub.lidar_callbacks()));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("sensors.lidar: the Livox driver refuses the configuration: ") + e.what());
+    }
+  } else {
     hub.add_not_configured("lidar", "sensors.lidar.driver is none");
     hub.add_not_configured("imu", "sensors.lidar.driver is none");
   }
-  if (config.camera_driver == "none") hub.add_not_configured("thermal", "sensors.camera.driver is none");
+
+  if (config.camera.driver == "aravis") {
+    try {
+      hub.add(std::make_unique<drivers::camera::AravisCamera>(config.aravis_camera_config(), hub.thermal_callback()));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("sensors.camera: the Aravis driver refuses the configuration: ") +
+                               e.what());
+    }
+  } else {
+    hub.add_not_configured("thermal", "sensors.camera.driver is none");
+  }
   return nullptr;
 }
 

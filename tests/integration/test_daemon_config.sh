@@ -15,6 +15,12 @@ cmp -s <("$D" --print-default-config) "$WORK/default.yaml" || fail "--print-defa
 expect_eq "$(diff "$THERMOLIO_SOURCE_DIR/deploy/config/daemon.yaml" "$WORK/default.yaml" | grep -c '^[<>] [^#]')" "0" \
   "deploy/config/daemon.yaml matches --print-default-config (run deploy/update-docs.sh)"
 
+# The shipped configurations are valid as they are.
+for shipped in daemon.yaml sim.yaml; do
+  run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/$shipped" --check-config
+  expect_eq "$rc" 0 "deploy/config/$shipped passes --check-config ($rc_OUT)"
+done
+
 check_invalid() {  # YAML, text the message must contain
   printf '%b' "$1" > "$WORK/bad.yaml"
   run_rc rc "$D" --config "$WORK/bad.yaml"
@@ -33,6 +39,11 @@ check_invalid 'device_id: "a/b"\n' "key 'device_id'"
 check_invalid 'health: 3\n' "key 'health': expected a mapping"
 check_invalid 'pipeline:\n  start_on_launch: yes-please\n' "not a boolean"
 check_invalid 'health: [\n' "not valid YAML at line"
+check_invalid 'sensors:\n  lidar:\n    broadcast_port: 70000\n' "key 'sensors.lidar.broadcast_port': value 70000 is out of range; allowed 0 .. 65535"
+check_invalid 'sensors:\n  camera:\n    pixel_format: RGB8\n' "key 'sensors.camera.pixel_format': value 'RGB8' is not allowed; one of: Mono16, Mono14"
+check_invalid 'sensors:\n  lidar:\n    host_address: 192.168.1\n' "key 'sensors.lidar.host_address'"
+check_invalid 'sensors:\n  lidar:\n    device_addresses: [10.0.0.300]\n' "key 'sensors.lidar.device_addresses': item '10.0.0.300'"
+check_invalid 'sensors:\n  camera:\n    driver: aravis\n' "key 'sensors.camera.serial_number': say which camera to open"
 check_invalid '- a\n- b\n' "the top level must be a mapping"
 
 run_rc rc "$D" --config "$WORK/missing.yaml"

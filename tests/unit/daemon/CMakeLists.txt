@@ -1,6 +1,7 @@
 thermolio_unit_test(test_daemon
   SOURCES
     DaemonConfigTest.cpp
+    DriverFactoryTest.cpp
     CommandDispatcherTest.cpp
     ProcessStatsTest.cpp
     CommandServerTest.cpp
