@@ -52,6 +52,7 @@ void Daemon::build_sensors() {
   if (config_.raw_publish) raw_ = std::make_unique<RawPublisher>(*participant_, device_id_);
   sensors_ = std::make_unique<SensorHub>(raw_.get());
   replay_ = add_sensor_drivers(config_, *sensors_);
+  if (replay_ && raw_) replay_->set_backpressure([raw = raw_.get()] { return raw->backlogged(); });
 }
 
 int Daemon::run() {

@@ -27,10 +27,14 @@ std::vector<uint8_t> encode_cdr(const void* sample, const dds_topic_descriptor_t
   dds_ostream_t os;
   dds_ostream_init(&os, 0, kXcdr1);
   dds_stream_write(&os, static_cast<const char*>(sample), descriptor.m_ops);
-  std::vector<uint8_t> out(kEncapsulationBytes + os.m_index);
+  // As Cyclone sends it: the body padded to a multiple of 4 bytes, and the padding length in the low two
+  // bits of the options (DDS-XTypes 1.3, 7.6.3.1.2), so the bytes equal a DataWriter's exactly.
+  const size_t padding = (4 - os.m_index % 4) % 4;
+  std::vector<uint8_t> out(kEncapsulationBytes + os.m_index + padding, 0);
   out[0] = 0x00;
   out[1] = host_is_little_endian() ? kCdrLittleEndian : kCdrBigEndian;
-  out[2] = out[3] = 0x00;  // options
+  out[2] = 0x00;
+  out[3] = static_cast<uint8_t>(padding);
   if (os.m_index) std::memcpy(out.data() + kEncapsulationBytes, os.m_buffer, os.m_index);
   dds_ostream_fini(&os);
   return out;
@@ -47,6 +51,9 @@ void decode_cdr(std::span<const uint8_t> cdr, void* sample, const dds_topic_desc
   }
   if (cdr.size() - kEncapsulationBytes > UINT32_MAX) fail("larger than 4 GiB");
   const bool data_little = cdr[1] == kCdrLittleEndian;
+  const size_t padding = cdr[3] & 0x3u;
+  if (padding > cdr.size() - kEncapsulationBytes) fail("padding longer than the body");
+  cdr = cdr.first(cdr.size() - padding);
   // normalize works in place (it byte-swaps), so on a copy; it checks every length against the buffer.
   std::vector<char> body(cdr.begin() + kEncapsulationBytes, cdr.end());
   const auto size = static_cast<uint32_t>(body.size());

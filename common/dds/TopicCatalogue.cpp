@@ -54,11 +54,11 @@ const std::array<TopicSpec, 12>& catalogue() {
       {TopicId::Anomaly, "anomaly", "thermolio/anomaly", "thermolio::msg::Anomaly", &thermolio_msg_Anomaly_desc,
        latched(), "thermal anomaly clusters: centroid, extent, delta T, kind, persistence", false},
       {TopicId::RawLidar, "raw/lidar", "thermolio/raw/lidar", "thermolio::msg::RawLidarPacket",
-       &thermolio_msg_RawLidarPacket_desc, reliable_stream(512), "Livox UDP data packets as received", true},
+       &thermolio_msg_RawLidarPacket_desc, reliable_stream(0), "Livox UDP data packets as received", true},
       {TopicId::RawImu, "raw/imu", "thermolio/raw/imu", "thermolio::msg::RawImu", &thermolio_msg_RawImu_desc,
-       reliable_stream(400), "IMU samples as received (gyro rad/s, acceleration in g)", true},
+       reliable_stream(0), "IMU samples as received (gyro rad/s, acceleration in g)", true},
       {TopicId::RawThermal, "raw/thermal", "thermolio/raw/thermal", "thermolio::msg::RawThermalFrame",
-       &thermolio_msg_RawThermalFrame_desc, reliable_stream(4), "thermal frames as received (16-bit DN)", true},
+       &thermolio_msg_RawThermalFrame_desc, reliable_stream(0), "thermal frames as received (16-bit DN)", true},
   }};
   return topics;
 }

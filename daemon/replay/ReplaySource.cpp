@@ -104,6 +104,7 @@ void ReplaySource::run() {
         std::this_thread::sleep_until(std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
       }
     }
+    while (!stop_ && backlogged_ && backlogged_()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     const std::span<const uint8_t> cdr(reinterpret_cast<const uint8_t*>(m->data.data()), m->data.size());
     const std::string what = config_.path.string() + " message " + std::to_string(index);
     try {

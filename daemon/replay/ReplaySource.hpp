@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -35,6 +36,10 @@ class ReplaySource final : public drivers::SensorDriver {
   void stop() override;
   std::vector<drivers::SensorLinkStatus> status() const override;
 
+  // Polled before each delivery; while it returns true the replay waits (a consumer that cannot keep up
+  // with an as-fast-as-possible replay slows it down instead of losing samples). Set before start().
+  void set_backpressure(std::function<bool()> backlogged) { backlogged_ = std::move(backlogged); }
+
   // True once every message was delivered (or the file ended early at a damaged record).
   bool finished() const { return finished_.load(); }
   // Waits until finished() or timeout; false on timeout.
@@ -51,6 +56,7 @@ class ReplaySource final : public drivers::SensorDriver {
   ReplayConfig config_;
   drivers::LidarCallbacks lidar_;
   drivers::ThermalCallback thermal_;
+  std::function<bool()> backlogged_;
   Stream lidar_stream_, imu_stream_, thermal_stream_;
   mutable std::mutex mutex_;
   std::string error_;  // why the file ended early

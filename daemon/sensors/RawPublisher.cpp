@@ -77,6 +77,13 @@ void RawPublisher::wait_for_acks(double timeout_s) {
   }
 }
 
+bool RawPublisher::backlogged() const {
+  for (const auto& q : queue_health()) {
+    if (q.depth * 2 > q.capacity) return true;
+  }
+  return false;
+}
+
 std::vector<status::QueueStatus> RawPublisher::queue_health() const {
   return {lidar_.health(), imu_.health(), thermal_.health()};
 }

@@ -39,6 +39,8 @@ class RawPublisher {
   void wait_for_acks(double timeout_s);
 
   std::vector<status::QueueStatus> queue_health() const;
+  // A queue is more than half full (a source that can wait, like a replay, should).
+  bool backlogged() const;
   uint64_t write_errors() const { return write_errors_.load(); }
 
  private:

@@ -55,6 +55,36 @@ TEST(Cdr, EncodedBytesEqualWhatAWriterSends) {
   EXPECT_EQ(encode_cdr(frame.msg), wire);
 }
 
+TEST(Cdr, OddSizedSamplesArePaddedAsCycloneDoes) {
+  // A Livox type-2 packet is 1362 bytes: the body is not a multiple of 4, so the wire form carries padding
+  // and says so in the encapsulation options.
+  Participant writer_side{ParticipantConfig{}};
+  Participant reader_side{ParticipantConfig{}};
+  SerializedReader reader(reader_side, topic_spec(TopicId::RawLidar));
+  Writer<thermolio_msg_RawLidarPacket> writer(writer_side);
+  ASSERT_TRUE(eventually([&] { return writer.matched_readers() == 1; }));
+  const std::string device = "rig-odd", model = "avia";
+  std::vector<uint8_t> packet(1362);
+  for (size_t i = 0; i < packet.size(); ++i) packet[i] = uint8_t(i * 7);
+  thermolio_msg_RawLidarPacket m{};
+  m.device_id = borrow(device);
+  m.stamp_ns = 42;
+  m.sensor_model = borrow(model);
+  m.packet = borrow_sequence<dds_sequence_octet>(std::span(packet));
+  writer.write(m);
+  std::vector<uint8_t> wire;
+  ASSERT_TRUE(eventually([&] {
+    reader.take([&](const SerializedSample& s) { wire.assign(s.cdr.begin(), s.cdr.end()); });
+    return !wire.empty();
+  }));
+  const auto ours = encode_cdr(m);
+  EXPECT_EQ(ours, wire);
+  EXPECT_EQ(ours.size() % 4, 0u);
+  auto back = decode_cdr<thermolio_msg_RawLidarPacket>(wire, "wire");
+  const auto bytes = elements(back->packet);
+  EXPECT_EQ(std::vector<uint8_t>(bytes.begin(), bytes.end()), packet);
+}
+
 TEST(Cdr, DecodeRoundTripsEveryField) {
   RawFrame frame;
   const auto cdr = encode_cdr(frame.msg);
