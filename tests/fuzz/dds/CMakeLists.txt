@@ -5,4 +5,4 @@
 
 thermolio_fuzz_instrumented_copy(thermolio_common_dds LINK thermolio_idl CycloneDDS::ddsc)
 thermolio_fuzz_target(fuzz_raw_samples SOURCES fuzz_raw_samples.cpp
-                      LINK thermolio_common_dds_fuzz thermolio_common_livox_fuzz)
+                      LINK thermolio_common_dds_fuzz thermolio_common_livox_fuzz thermolio_idl CycloneDDS::ddsc)
