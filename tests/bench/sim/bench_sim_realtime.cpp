@@ -1,0 +1,370 @@
+// bench_sim_realtime: can the simulator keep up with real time on ONE core? (issue 3: "on one core,
+// Avia-rate LiDAR plus the thermal stream in real time with >= 2x headroom".)
+//
+// On this one thread it computes, in time order, exactly what thermolio-sim computes per simulated second
+// (the same objects, set up as RecordRun.cpp / LiveRun.cpp set them up): every Livox point packet at the
+// model's shot rate (LivoxPacketMaker::point_packet from the SceneLidarSource, data type 2), every IMU
+// packet (200 Hz) and every thermal frame (ThermalRenderer::render, 640x512, at 50 Hz), for S simulated
+// seconds. It prints this thread's CPU time (CLOCK_THREAD_CPUTIME_ID) per simulated second for each stream
+// and in total, and headroom = simulated s / CPU s. The machine is shared, so wall time mostly measures the
+// neighbours: it is printed, but the headroom is from CPU time. Never fails on time.
+//
+// Not included (other benches measure them): the sendto() of the Livox datagrams (bench_livox_udp) and the
+// GVSP packetisation and sending of the frames (bench_gige), MCAP writing (bench_mcap).
+//
+// Then, on a separate pass over the first frames, the thermal frame's cost broken down with the public APIs
+// (a replica of ThermalRenderer::render, checked bit for bit against it): pixel rays to world, primary ray
+// cast, temperatures (with and without the sun-shadow rays), mirror rays and the SceneSample assembly, and
+// the imager (Planck look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's
+// fill (pose interpolation, ray cast, range noise) and the packing of the datagram.
+//
+//   build-*/bin/bench_sim_realtime [--seconds S] [--scene overpass|hall] [--trajectory walk|hold|drone|hall-walk]
+//                                  [--time-of-day HH:MM] [--thermal-rate-hz R] [--lidar avia|mid70|horizon]
+//                                  [--breakdown-frames N]
+#include <CLI/CLI.hpp>
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "common/camera/PinholeCamera.hpp"
+#include "sim/app/LivoxSetup.hpp"
+#include "sim/app/SceneLidarSource.hpp"
+#include "sim/app/SimOptions.hpp"
+#include "sim/app/SimulatedWorld.hpp"
+#include "sim/app/ThermalRenderer.hpp"
+#include "sim/app/TrajectoryImuSource.hpp"
+#include "sim/livox/LivoxPacketMaker.hpp"
+#include "sim/thermal/PixelRays.hpp"
+#include "sim/thermal/ThermalImager.hpp"
+#include "sim/trajectory/TrajectoryConfig.hpp"
+
+namespace thermolio::sim {
+// Defined in sim/app/RecordRun.cpp (no header; LiveRun.cpp declares it the same way): the imager settings
+// both simulator modes use, so the bench renders with exactly the simulator's camera.
+ThermalImagerConfig imager_config(const SimOptions& o, const camera::CameraIntrinsics& intrinsics);
+}  // namespace thermolio::sim
+
+namespace {
+
+using namespace thermolio;
+using namespace thermolio::sim;
+using Clock = std::chrono::steady_clock;
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double wall_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+// CPU and wall seconds spent on one stream, and how many items it made.
+struct Cost {
+  std::uint64_t count = 0;
+  double cpu_s = 0, wall_s = 0;
+};
+
+template <typename F>
+void timed(Cost& cost, F&& f) {
+  const double c0 = thread_cpu_s(), w0 = wall_s();
+  f();
+  cost.cpu_s += thread_cpu_s() - c0;
+  cost.wall_s += wall_s() - w0;
+  ++cost.count;
+}
+
+template <typename F>
+double cpu_of(F&& f) {
+  const double c0 = thread_cpu_s();
+  f();
+  return thread_cpu_s() - c0;
+}
+
+// CPU time of one reading of both clocks twice (what the loop pays per switch of stream), to say how much of
+// the figures is the harness's own clock reading.
+double timer_overhead_s() {
+  Cost c;
+  constexpr int kCalls = 20000;
+  const double t0 = thread_cpu_s();
+  for (int i = 0; i < kCalls; ++i) timed(c, [] {});
+  return (thread_cpu_s() - t0) / kCalls;
+}
+
+std::string hhmm(double h) {
+  const int minutes = static_cast<int>(std::lround(h * 60.0)) % (24 * 60);
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "%02d:%02d", minutes / 60, minutes % 60);
+  return buf;
+}
+
+void print_load(const char* when) {
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3) std::printf("load average %s: %.2f %.2f %.2f\n", when, load[0], load[1], load[2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  SimOptions o;
+  double seconds = 10.0;
+  std::string time_of_day;
+  int breakdown_frames = 25;
+  CLI::App app{"bench_sim_realtime: the simulator's LiDAR + IMU + thermal streams on one thread vs real time"};
+  app.add_option("--seconds", seconds, "Simulated seconds")->capture_default_str()->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--scene", o.world.scene, "overpass, hall, or a scene YAML file")->capture_default_str();
+  auto* trajectory = app.add_option("--trajectory", o.world.trajectory,
+                                    "walk, hold, drone, hall-walk or a YAML file (default: walk; hall-walk for "
+                                    "--scene hall)");
+  app.add_option("--time-of-day", time_of_day, "Start at this local time (HH:MM) instead of the trajectory's");
+  app.add_option("--thermal-rate-hz", o.thermal_frame_rate_hz, "Thermal frame rate")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 200.0));
+  app.add_option("--lidar", o.lidar_model, "LiDAR model")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"avia", "mid70", "horizon"}));
+  app.add_option("--breakdown-frames", breakdown_frames, "Frames of the thermal cost breakdown (0: skip)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (trajectory->count() == 0 && o.world.scene == "hall") o.world.trajectory = "hall-walk";
+    if (!time_of_day.empty()) o.world.time_of_day_override_h = parse_time_of_day_h(time_of_day);
+    o.lidar_data_type = 2;  // Cartesian, single return: what the daemon's config asks for
+
+    // --- Set-up, as RecordRun.cpp does it (not part of the per-second cost). ---
+    const double setup_cpu0 = thread_cpu_s();
+    const SimulatedWorld world(o.world, simulated_rig(o));
+    const LivoxSetup livox = livox_setup(o);
+    SceneLidarSourceConfig lidar_config;
+    lidar_config.range_noise_m = o.lidar_range_noise_m;
+    lidar_config.seed = o.seed;
+    SceneLidarSource points(world, livox.pattern, lidar_config);
+    ImuNoiseModelConfig imu_noise;
+    imu_noise.seed = o.seed * 31 + 1;
+    TrajectoryImuSource imu(world, imu_noise);
+    LivoxPacketMaker maker(livox.emulator, points, livox.model.has_imu ? &imu : nullptr);
+    const ThermalImagerConfig imager = imager_config(o, world.rig().camera.intrinsics);
+    ThermalRenderer thermal(world, imager);
+    const double setup_cpu_s = thread_cpu_s() - setup_cpu0;
+
+    std::printf("bench_sim_realtime: scene %s (%zu surfaces, %zu triangles), trajectory %s, %.1f simulated s from "
+                "%s to %s local time\n",
+                world.scene().name().c_str(), world.scene().surface_count(), world.scene().triangle_count(),
+                world.trajectory_path().c_str(), seconds, hhmm(world.time_of_day_h(0.0)).c_str(),
+                hhmm(world.time_of_day_h(seconds)).c_str());
+    std::printf("LiDAR %s: %.0f shots/s, %zu shots per data-type-2 packet, IMU %s; thermal %dx%d at %.1f Hz\n",
+                std::string(livox.model.name).c_str(), maker.shot_rate_hz(), maker.shots_per_packet(),
+                livox.model.has_imu ? "200 Hz" : "none", thermal.width_px(), thermal.height_px(),
+                o.thermal_frame_rate_hz);
+    std::printf("set-up (scene BVH, temperature field, trajectory, tables): %.2f CPU s, not counted below\n",
+                setup_cpu_s);
+    print_load("before");
+    const double overhead_s = timer_overhead_s();
+
+    // --- The simulated seconds, in time order as the record mode runs them. ---
+    const double frame_period_s = 1.0 / o.thermal_frame_rate_hz;
+    std::vector<std::uint16_t> pixels(std::size_t(thermal.width_px()) * thermal.height_px());
+    Cost lidar_cost, imu_cost, thermal_cost;
+    std::uint64_t packet = 0, imu_index = 0, frame = 0, bytes_made = 0, pixel_sum = 0;
+    const double run_cpu0 = thread_cpu_s(), run_wall0 = wall_s();
+    // The clocks are read when the stream changes, not around every item: CLOCK_THREAD_CPUTIME_ID is a system
+    // call (a few us here), which would be a tenth of a LiDAR packet's cost. Runs of LiDAR packets between
+    // two IMU packets are ~12 long.
+    Cost* running = nullptr;
+    double run_c0 = 0, run_w0 = 0;
+    const auto switch_to = [&](Cost* next) {
+      if (next == running) return;
+      const double c = thread_cpu_s(), w = wall_s();
+      if (running) {
+        running->cpu_s += c - run_c0;
+        running->wall_s += w - run_w0;
+      }
+      running = next;
+      run_c0 = c;
+      run_w0 = w;
+    };
+    while (true) {
+      const double t_lidar = maker.packet_first_shot_time_s(packet);
+      const double t_imu = livox.model.has_imu ? maker.imu_time_s(imu_index) : INFINITY;
+      const double t_frame = double(frame) * frame_period_s;
+      const double t = std::min({t_lidar, t_imu, t_frame});
+      if (t >= seconds) break;
+      if (t == t_lidar) {
+        switch_to(&lidar_cost);
+        bytes_made += maker.point_packet(packet, 0).size();
+        ++lidar_cost.count;
+        ++packet;
+      } else if (t == t_imu) {
+        switch_to(&imu_cost);
+        bytes_made += maker.imu_packet(imu_index, 0).size();
+        ++imu_cost.count;
+        ++imu_index;
+      } else {
+        switch_to(&thermal_cost);
+        thermal.render(t, pixels);
+        pixel_sum += pixels[pixels.size() / 2];
+        ++thermal_cost.count;
+        ++frame;
+      }
+    }
+    switch_to(nullptr);
+    const std::uint64_t switches = imu_cost.count * 2 + thermal_cost.count * 2;  // about: each interrupts a run
+    const double run_cpu_s = thread_cpu_s() - run_cpu0, run_wall_s = wall_s() - run_wall0;
+    print_load("after");
+
+    std::printf("\none thread, per simulated second (CPU = CLOCK_THREAD_CPUTIME_ID; wall is printed for reference "
+                "only: the machine is shared and loaded, so the headroom is from CPU time)\n");
+    std::printf("  %-34s %8s %14s %14s %16s %10s\n", "stream", "count", "CPU s / sim s", "wall s / sim s",
+                "CPU per item", "headroom");
+    const auto row = [&](const char* name, const Cost& c, const char* unit) {
+      const double per_item = c.count ? c.cpu_s / double(c.count) : 0.0;
+      const double scale = std::string(unit) == "us" ? 1e6 : 1e3;
+      char item[32];
+      std::snprintf(item, sizeof item, "%.1f %s", per_item * scale, unit);
+      std::printf("  %-34s %8llu %14.4f %14.4f %16s %9.1fx\n", name, static_cast<unsigned long long>(c.count),
+                  c.cpu_s / seconds, c.wall_s / seconds, item, c.cpu_s > 0 ? seconds / c.cpu_s : INFINITY);
+    };
+    row("LiDAR point packets (type 2)", lidar_cost, "us");
+    row("IMU packets", imu_cost, "us");
+    row("thermal frames (render)", thermal_cost, "ms");
+    const double total_cpu_s = lidar_cost.cpu_s + imu_cost.cpu_s + thermal_cost.cpu_s;
+    const double total_wall_s = lidar_cost.wall_s + imu_cost.wall_s + thermal_cost.wall_s;
+    std::printf("  %-34s %8llu %14.4f %14.4f %16s %9.2fx\n", "total", static_cast<unsigned long long>(packet + imu_index + frame),
+                total_cpu_s / seconds, total_wall_s / seconds, "", seconds / total_cpu_s);
+    std::printf("  whole loop incl. the harness: %.4f CPU s / sim s (%.4f wall); the clocks cost %.2f us a reading "
+                "pair, ~%.4f CPU s / sim s of the figures above\n",
+                run_cpu_s / seconds, run_wall_s / seconds, overhead_s * 1e6, overhead_s * double(switches) / seconds);
+    std::printf("\nHEADROOM (one core, CPU time): %.2fx real time -> %s the issue's target of >= 2x "
+                "(wall clock on this loaded machine: %.2fx)\n",
+                seconds / total_cpu_s, seconds / total_cpu_s >= 2.0 ? "meets" : "MISSES", seconds / total_wall_s);
+    std::printf("thermal frames per CPU second: %.1f (at %.0f Hz the camera alone uses %.0f %% of a core)\n",
+                double(frame) / thermal_cost.cpu_s, o.thermal_frame_rate_hz, 100.0 * thermal_cost.cpu_s / seconds);
+    std::printf("(checksums so nothing is optimised away: %llu bytes, %llu)\n",
+                static_cast<unsigned long long>(bytes_made), static_cast<unsigned long long>(pixel_sum));
+
+    // --- Where a thermal frame's time goes: a replica of ThermalRenderer::render from the public APIs. ---
+    if (breakdown_frames > 0) {
+      const int n = std::min<int>(breakdown_frames, std::max<int>(1, int(frame)));
+      ThermalRenderer reference(world, imager);
+      ThermalImager replica_imager(imager);
+      const PixelRays rays(camera::PinholeCamera(world.rig().camera.intrinsics));
+      const TemperatureFieldConfig no_shadow_config{false, TemperatureFieldConfig{}.shadow_ray_offset_m};
+      const TemperatureField no_shadows(world.scene(), world.caster(), no_shadow_config);
+      const std::size_t np = rays.rays().size();
+      std::vector<Eigen::Vector3f> dirs(np);
+      std::vector<RayHit> hits(np);
+      std::vector<SurfaceSample> samples(np), samples_no_shadow(np);
+      std::vector<SceneSample> scene(np);
+      std::vector<std::size_t> mirror_pixels;
+      std::vector<Ray> mirror_rays;
+      std::vector<RayHit> mirror_hits;
+      std::vector<SurfaceSample> mirror_samples;
+      std::vector<std::uint16_t> ref_pixels(np), rep_pixels(np);
+      double c_dirs = 0, c_cast = 0, c_temp = 0, c_temp_noshadow = 0, c_assemble = 0, c_imager = 0, c_ref = 0;
+      std::size_t hit_count = 0, lit_count = 0, mirror_count = 0;
+      bool identical = true;
+      const float max_distance_m = 1000.0f;  // ThermalRenderer's
+      for (int k = 0; k < n; ++k) {
+        const double t = double(k) * frame_period_s;
+        c_ref += cpu_of([&] { reference.render(t, ref_pixels); });
+        c_dirs += cpu_of([&] {
+          const Eigen::Isometry3d pose = world.T_world_cam(t);
+          const Eigen::Matrix3f R = pose.rotation().cast<float>();
+          for (std::size_t i = 0; i < np; ++i) dirs[i] = R * rays.rays()[i];
+        });
+        const Eigen::Vector3f origin = world.T_world_cam(t).translation().cast<float>();
+        c_cast += cpu_of([&] { world.caster().intersect(origin, dirs, hits, max_distance_m); });
+        const double tod = world.time_of_day_h(t);
+        TemperatureField::Snapshot now = world.field().at(tod);
+        c_temp += cpu_of([&] {
+          now = world.field().at(tod);
+          now.sample(hits, samples);
+        });
+        c_temp_noshadow += cpu_of([&] { no_shadows.at(tod).sample(hits, samples_no_shadow); });
+        c_assemble += cpu_of([&] {
+          const double sky_c = now.sky_temperature_c(), air_c = now.ambient_temperature_c();
+          mirror_pixels.clear();
+          mirror_rays.clear();
+          for (std::size_t i = 0; i < np; ++i) {
+            const SurfaceSample& s = samples[i];
+            if (!hits[i].hit()) {
+              scene[i] = SceneSample::sky(sky_c);
+              continue;
+            }
+            const Eigen::Vector3f& nrm = hits[i].normal;
+            scene[i] = {s.temperature_c, s.emissivity, nrm.z() > 0.5f ? sky_c : air_c};
+            if (s.specular && s.emissivity < 1.0f) {
+              const Eigen::Vector3f& d = dirs[i];
+              mirror_pixels.push_back(i);
+              mirror_rays.push_back({hits[i].point, (d - 2.0f * d.dot(nrm) * nrm).normalized()});
+            }
+          }
+          if (!mirror_rays.empty()) {
+            mirror_hits.resize(mirror_rays.size());
+            mirror_samples.resize(mirror_rays.size());
+            world.caster().intersect(mirror_rays, mirror_hits, max_distance_m);
+            now.sample(mirror_hits, mirror_samples);
+            for (std::size_t m = 0; m < mirror_pixels.size(); ++m) {
+              scene[mirror_pixels[m]].reflected_temperature_c =
+                  mirror_hits[m].hit() ? double(mirror_samples[m].temperature_c) : sky_c;
+            }
+          }
+        });
+        c_imager += cpu_of([&] { replica_imager.render(scene, t, rep_pixels); });
+        identical = identical && ref_pixels == rep_pixels;
+        for (std::size_t i = 0; i < np; ++i) {
+          hit_count += hits[i].hit();
+          lit_count += samples[i].sun_fraction > 0;
+        }
+        mirror_count += mirror_rays.size();
+      }
+      const double parts = c_dirs + c_cast + c_temp + c_assemble + c_imager;
+      const double to_ms = 1e3 / n;
+      std::printf("\nthermal frame breakdown, first %d frames (%s..%s local), CPU ms per frame; the replica's frames are "
+                  "%s ThermalRenderer's:\n",
+                  n, hhmm(world.time_of_day_h(0)).c_str(), hhmm(world.time_of_day_h((n - 1) * frame_period_s)).c_str(),
+                  identical ? "bit for bit identical to" : "NOT identical to (the breakdown is of different work than)");
+      const auto part = [&](const char* name, double c) {
+        std::printf("  %-58s %8.2f ms %6.1f %%\n", name, c * to_ms, 100.0 * c / parts);
+      };
+      part("pixel rays to world (pose, 327 680 rotations)", c_dirs);
+      part("primary ray cast (Embree, 16-ray packets)", c_cast);
+      part("temperatures: field snapshot + sample (incl. sun-shadow rays)", c_temp);
+      part("mirror rays + SceneSample assembly", c_assemble);
+      part("imager: Planck look-ups, noise, DN (ThermalImager::render)", c_imager);
+      std::printf("  %-58s %8.2f ms (ThermalRenderer::render on the same frames: %.2f ms)\n", "sum", parts * to_ms,
+                  c_ref * to_ms);
+      std::printf("  temperatures without the shadow rays would cost %.2f ms (shadow rays: %.2f ms); %.1f %% of pixels "
+                  "hit, %.1f %% sunlit, %.0f mirror rays per frame\n",
+                  c_temp_noshadow * to_ms, (c_temp - c_temp_noshadow) * to_ms,
+                  100.0 * double(hit_count) / double(np * n), 100.0 * double(lit_count) / double(np * n),
+                  double(mirror_count) / n);
+
+      // LiDAR: the source's fill (pose interpolation, ray cast, range noise) vs the whole packet.
+      SceneLidarSource fill_only(world, livox.pattern, lidar_config);
+      const std::uint64_t packets = std::min<std::uint64_t>(packet, std::uint64_t(std::llround(maker.shot_rate_hz() /
+                                                                                  double(maker.shots_per_packet()))));
+      std::vector<EmulatedReturn> returns(maker.shots_per_packet() * maker.returns_per_shot());
+      const double c_fill = cpu_of([&] {
+        for (std::uint64_t p = 0; p < packets; ++p)
+          fill_only.fill(p * maker.shots_per_packet(), maker.returns_per_shot(), returns);
+      });
+      const double per_packet_us = lidar_cost.count ? 1e6 * lidar_cost.cpu_s / double(lidar_cost.count) : 0.0;
+      std::printf("LiDAR packet: SceneLidarSource::fill %.1f us of the %.1f us a packet costs in the run above (the rest "
+                  "is packing and the packet maker)\n",
+                  packets ? 1e6 * c_fill / double(packets) : 0.0, per_packet_us);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_sim_realtime: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
