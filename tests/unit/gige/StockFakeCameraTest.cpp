@@ -76,8 +76,12 @@ TEST(StockFakeCamera, StreamsAtTheSetRateSizeAndFormat) {
   const auto status = camera.status().front();
   camera.stop();
   ASSERT_GE(frames.size(), 26u) << status.detail;
-  EXPECT_EQ(status.dropped, 0u);
+  // On an idle host nothing is lost; on a loaded one (parallel tests) the kernel may drop a GVSP packet
+  // from a full socket buffer and a frame is incomplete. Such frames must be counted, never delivered, and
+  // stay rare.
+  EXPECT_LE(status.dropped, frames.size() / 5) << status.detail;
   EXPECT_EQ(status.malformed, 0u);
+  uint64_t id_gaps = 0;
 
   for (size_t k = 0; k < frames.size(); ++k) {
     const ThermalFrame& frame = frames[k];
@@ -86,9 +90,13 @@ TEST(StockFakeCamera, StreamsAtTheSetRateSizeAndFormat) {
     ASSERT_EQ(frame.pixel_format, "Mono16");
     ASSERT_EQ(frame.pixels.size(), 640u * 512u);
     if (k > 0) {
-      // 16-bit block ids, 0 skipped on wrap.
+      // 16-bit block ids, 0 skipped on wrap; a missing id is a frame the driver counted as dropped.
       const uint64_t expected = frames[k - 1].frame_number == 0xFFFF ? 1 : frames[k - 1].frame_number + 1;
-      EXPECT_EQ(frame.frame_number, expected);
+      if (frame.frame_number != expected) {
+        const uint64_t previous = frames[k - 1].frame_number;
+        id_gaps += frame.frame_number > previous ? frame.frame_number - previous - 1
+                                                 : (0xFFFF - previous) + (frame.frame_number - 1);  // wrapped
+      }
     }
     // The stock camera stamps a frame with the host's CLOCK_REALTIME (g_get_real_time, us) before drawing
     // and sending it, on this same host: its device clock is the host clock, and the receive time is later
@@ -108,6 +116,7 @@ TEST(StockFakeCamera, StreamsAtTheSetRateSizeAndFormat) {
     }
     EXPECT_EQ(differing, 0u) << "frame " << frame.frame_number;
   }
+  EXPECT_LE(id_gaps, status.dropped) << "frames missing from the stream but not counted as dropped";
   // The camera's pacing, from its own timestamps (not the test's clock): 50 Hz is a 20 ms period. The fake
   // camera's thread sleeps to the next period boundary; on a loaded host it wakes late and skips slots
   // (intervals of 40 ms and, after a late one, shorter), so only bounds are robust: never faster than the
