@@ -23,7 +23,7 @@ build_packages=(
   clang lld libclang-rt-14-dev      # fuzzing (libFuzzer) and the sanitizer build
   cyclonedds-dev libdraco-dev libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   libzstd-dev liblz4-dev libsystemd-dev libssl-dev libeigen3-dev
-  libaravis-dev libembree-dev libassimp-dev libopencv-dev
+  libaravis-dev libusb-1.0-0-dev libembree-dev libassimp-dev libopencv-dev  # (libusb: aravis-0.8.pc names it)
   libgtest-dev libgmock-dev libbenchmark-dev
   python3                           # small helpers in the test scripts
 )

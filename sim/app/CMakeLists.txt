@@ -4,6 +4,7 @@ thermolio_library(thermolio_sim_app
     SimulatedWorld.cpp
     SimOptions.cpp
     LivoxSetup.cpp
+    SimulatedSensors.cpp
     SceneLidarSource.cpp
     TrajectoryImuSource.cpp
     ThermalRenderer.cpp

@@ -8,33 +8,22 @@
 #include <thread>
 
 #include "common/util/Time.hpp"
-#include "sim/app/LivoxSetup.hpp"
-#include "sim/app/SceneLidarSource.hpp"
 #include "sim/app/SimRuns.hpp"
-#include "sim/app/ThermalRenderer.hpp"
-#include "sim/app/TrajectoryImuSource.hpp"
+#include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/TruthFolder.hpp"
 #include "sim/gige/GigECameraServer.hpp"
 #include "sim/livox/LivoxEmulator.hpp"
 
 namespace thermolio::sim {
 
-ThermalImagerConfig imager_config(const SimOptions& o, const camera::CameraIntrinsics& intrinsics);
-
 int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   const SimulatedWorld world(o.world, simulated_rig(o));
-  const LivoxSetup livox = livox_setup(o);
-  SceneLidarSourceConfig lidar_config;
-  lidar_config.range_noise_m = o.lidar_range_noise_m;
-  lidar_config.seed = o.seed;
-  SceneLidarSource points(world, livox.pattern, lidar_config);
-  ImuNoiseModelConfig imu_noise;
-  imu_noise.seed = o.seed * 31 + 1;
-  TrajectoryImuSource imu(world, imu_noise);
-  ThermalRenderer thermal(world, imager_config(o, world.rig().camera.intrinsics));
+  SimulatedSensors sensors(world, o);
+  const LivoxSetup& livox = sensors.livox;
+  ThermalRenderer& thermal = sensors.thermal;
 
   // Power-on: the emulator's true time 0 is the run's t = 0; its realtime instant anchors the camera too.
-  LivoxEmulator emulator(livox.emulator, points, livox.model.has_imu ? &imu : nullptr);
+  LivoxEmulator emulator(livox.emulator, sensors.points, sensors.livox_imu());
   const int64_t t0_ns = emulator.true_realtime_ns(std::llround(o.lidar_clock_offset_s * 1e9));
 
   gige::GigECameraServerConfig camera;

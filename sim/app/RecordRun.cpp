@@ -11,11 +11,8 @@
 #include "common/livox/DataPacket.hpp"
 #include "common/mcap/McapWriter.hpp"
 #include "common/recording/TopicChannels.hpp"
-#include "sim/app/LivoxSetup.hpp"
-#include "sim/app/SceneLidarSource.hpp"
 #include "sim/app/SimRuns.hpp"
-#include "sim/app/ThermalRenderer.hpp"
-#include "sim/app/TrajectoryImuSource.hpp"
+#include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/TruthFolder.hpp"
 #include "sim/gige/DeviceClock.hpp"
 #include "sim/livox/LivoxPacketMaker.hpp"
@@ -33,32 +30,14 @@ int64_t ns_of(double s) { return std::llround(s * 1e9); }
 
 }  // namespace
 
-ThermalImagerConfig imager_config(const SimOptions& o, const camera::CameraIntrinsics& intrinsics) {
-  ThermalImagerConfig c;
-  c.width_px = intrinsics.width_px;
-  c.height_px = intrinsics.height_px;
-  c.netd_mk = o.thermal_netd_mk;
-  c.bits = o.thermal_pixel_format == "Mono14" ? 14 : 16;
-  c.fpn_sigma_dn = o.thermal_fpn_sigma_dn;
-  c.offset_drift_dn_per_min = o.thermal_offset_drift_dn_per_min;
-  c.seed = o.seed * 7919 + 3;
-  return c;
-}
-
 RecordReport record_run(const SimOptions& o) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_s();
   const SimulatedWorld world(o.world, simulated_rig(o));
-  const LivoxSetup livox = livox_setup(o);
-  SceneLidarSourceConfig lidar_config;
-  lidar_config.range_noise_m = o.lidar_range_noise_m;
-  lidar_config.seed = o.seed;
-  SceneLidarSource points(world, livox.pattern, lidar_config);
-  ImuNoiseModelConfig imu_noise;
-  imu_noise.seed = o.seed * 31 + 1;
-  TrajectoryImuSource imu(world, imu_noise);
-  LivoxPacketMaker maker(livox.emulator, points, livox.model.has_imu ? &imu : nullptr);
-  ThermalRenderer thermal(world, imager_config(o, world.rig().camera.intrinsics));
+  SimulatedSensors sensors(world, o);
+  const LivoxSetup& livox = sensors.livox;
+  LivoxPacketMaker maker(livox.emulator, sensors.points, sensors.livox_imu());
+  ThermalRenderer& thermal = sensors.thermal;
 
   const int64_t epoch_ns = record_epoch_ns(world);
   const gige::DeviceClock camera_clock({o.camera_clock_offset_s, o.camera_clock_drift_ppm}, epoch_ns);

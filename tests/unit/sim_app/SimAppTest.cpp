@@ -14,10 +14,10 @@
 #include "sim/app/LivoxSetup.hpp"
 #include "sim/app/SceneLidarSource.hpp"
 #include "sim/app/SimOptions.hpp"
+#include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/ThermalRenderer.hpp"
 
 namespace thermolio::sim {
-ThermalImagerConfig imager_config(const SimOptions& o, const camera::CameraIntrinsics& intrinsics);
 namespace {
 
 const std::string kDir = std::string(THERMOLIO_SOURCE_DIR) + "/tests/unit/sim_app/";

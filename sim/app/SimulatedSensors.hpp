@@ -1,0 +1,29 @@
+#pragma once
+// The simulated rig's three measuring sources, built the same way for the live run, the MCAP run and the
+// benchmark, so that one set of options and seed gives the same points, IMU samples and frames everywhere.
+// Not movable (the sources refer to the world and to each other): build it in place.
+#include "sim/app/LivoxSetup.hpp"
+#include "sim/app/SceneLidarSource.hpp"
+#include "sim/app/SimOptions.hpp"
+#include "sim/app/ThermalRenderer.hpp"
+#include "sim/app/TrajectoryImuSource.hpp"
+
+namespace thermolio::sim {
+
+// The imager of the options (NETD, bits, FPN, drift, seed) for the rig's camera size.
+ThermalImagerConfig imager_config(const SimOptions& options, const camera::CameraIntrinsics& intrinsics);
+
+struct SimulatedSensors {
+  SimulatedSensors(const SimulatedWorld& world, const SimOptions& options);
+  SimulatedSensors(const SimulatedSensors&) = delete;
+  SimulatedSensors& operator=(const SimulatedSensors&) = delete;
+
+  LivoxSetup livox;
+  SceneLidarSource points;
+  TrajectoryImuSource imu;
+  ThermalRenderer thermal;
+  // The IMU source the Livox device has (null for a Mid-70).
+  ImuSource* livox_imu() { return livox.model.has_imu ? &imu : nullptr; }
+};
+
+}  // namespace thermolio::sim
