@@ -9,4 +9,15 @@ foreach(script ${_itests})
   add_test(NAME integration.${name} COMMAND bash ${script})
   set_tests_properties(integration.${name} PROPERTIES LABELS integration TIMEOUT 240
     ENVIRONMENT "THERMOLIO_BIN=${THERMOLIO_RUNTIME_DIR};THERMOLIO_SOURCE_DIR=${THERMOLIO_SOURCE_DIR};THERMOLIO_BUILD_DIR=${CMAKE_BINARY_DIR}")
+  # A script that uses a fixed resource (e.g. GigE Vision's GVCP port 3956 on loopback) says so in a line
+  # `# resource-lock: NAME[,NAME...]`; ctest then never runs it beside another holder of that lock.
+  file(STRINGS ${script} _locks REGEX "^# resource-lock: ")
+  if(_locks)
+    list(GET _locks 0 _lock)
+    string(REGEX REPLACE "^# resource-lock: *" "" _lock "${_lock}")
+    string(REPLACE "," ";" _lock "${_lock}")
+    set_tests_properties(integration.${name} PROPERTIES RESOURCE_LOCK "${_lock}")
+  endif()
+  # Re-run cmake when a script's header changes (a new or dropped lock).
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${script})
 endforeach()
