@@ -5,6 +5,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/dds/Error.hpp"
+
 namespace thermolio::daemon {
 
 RawPublisher::RawPublisher(dds::Participant& participant, std::string device_id, const RawPublisherConfig& config)
@@ -15,6 +17,7 @@ RawPublisher::RawPublisher(dds::Participant& participant, std::string device_id,
       lidar_("raw/lidar", config.lidar_queue_packets),
       imu_("raw/imu", config.imu_queue_samples),
       thermal_("raw/thermal", config.thermal_queue_frames),
+      write_retry_limit_s_(config.write_retry_limit_s),
       thread_([this] { run(); }) {}
 
 RawPublisher::~RawPublisher() {
@@ -43,18 +46,35 @@ void RawPublisher::run() {
     bool any = true;
     while (any) {
       any = false;
-      try {
-        if (auto s = lidar_.try_pop()) { write(*s); any = true; }
-        if (auto s = imu_.try_pop()) { write(*s); any = true; }
-        if (auto s = thermal_.try_pop()) { write(*s); any = true; }
-      } catch (const std::exception& e) {
-        // A writer that timed out on a full history (a reliable reader that cannot keep up): the sample is
-        // lost for raw publishing only; it is counted, and the drivers never notice.
-        if (write_errors_++ == 0) spdlog::warn("raw topics: {} (further errors are only counted)", e.what());
-      }
+      if (auto s = lidar_.try_pop()) { write_lossless(*s); any = true; }
+      if (auto s = imu_.try_pop()) { write_lossless(*s); any = true; }
+      if (auto s = thermal_.try_pop()) { write_lossless(*s); any = true; }
     }
     busy_ = false;
     if (stop_) return;
+  }
+}
+
+template <class Sample>
+void RawPublisher::write_lossless(const Sample& s) {
+  // Keep-all reliable writers block (up to the QoS max_blocking_time) while a reader is behind, then time
+  // out: try again, so a slow reader slows this thread - and the drop-oldest queue in front of it absorbs
+  // the overload, counted in Health - instead of losing the sample here. Give up only on other errors, on
+  // shutdown, or after write_retry_limit_s.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(write_retry_limit_s_);
+  while (true) {
+    try {
+      write(s);
+      return;
+    } catch (const dds::DdsError& e) {
+      if (e.code() != DDS_RETCODE_TIMEOUT || stop_ || std::chrono::steady_clock::now() >= give_up) {
+        if (write_errors_++ == 0) spdlog::warn("raw topics: {} (sample lost; further errors are only counted)", e.what());
+        return;
+      }
+    } catch (const std::exception& e) {
+      if (write_errors_++ == 0) spdlog::warn("raw topics: {} (sample lost; further errors are only counted)", e.what());
+      return;
+    }
   }
 }
 

@@ -19,6 +19,8 @@ struct RawPublisherConfig {
   size_t lidar_queue_packets = 5000;
   size_t imu_queue_samples = 400;
   size_t thermal_queue_frames = 8;
+  // A sample a reader holds up is retried this long before it is counted as lost.
+  double write_retry_limit_s = 10.0;
 };
 
 class RawPublisher {
@@ -46,6 +48,8 @@ class RawPublisher {
  private:
   void wake();
   void run();
+  template <class Sample>
+  void write_lossless(const Sample& s);
   void write(const RawLidarSample& s);
   void write(const RawImuSample& s);
   void write(const RawThermalSample& s);
@@ -62,6 +66,7 @@ class RawPublisher {
   std::atomic<uint64_t> pending_wakes_{0};
   std::atomic<bool> busy_{false};
   std::atomic<uint64_t> write_errors_{0};
+  double write_retry_limit_s_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
