@@ -2,12 +2,12 @@
 // Avia-rate LiDAR plus the thermal stream in real time with >= 2x headroom".)
 //
 // On this one thread it computes, in time order, exactly what thermolio-sim computes per simulated second
-// (the same objects, set up as RecordRun.cpp / LiveRun.cpp set them up): every Livox point packet at the
-// model's shot rate (LivoxPacketMaker::point_packet from the SceneLidarSource, data type 2), every IMU
-// packet (200 Hz) and every thermal frame (ThermalRenderer::render, 640x512, at 50 Hz), for S simulated
-// seconds. It prints this thread's CPU time (CLOCK_THREAD_CPUTIME_ID) per simulated second for each stream
-// and in total, and headroom = simulated s / CPU s. The machine is shared, so wall time mostly measures the
-// neighbours: it is printed, but the headroom is from CPU time. Never fails on time.
+// (the same objects, built by SimulatedSensors as the live and the record runs build them): every Livox
+// point packet at the model's shot rate (LivoxPacketMaker::point_packet from the SceneLidarSource, data
+// type 2), every IMU packet (200 Hz) and every thermal frame (ThermalRenderer::render, 640x512, at 50 Hz),
+// for S simulated seconds. It prints this thread's CPU time (CLOCK_THREAD_CPUTIME_ID) per simulated second
+// for each stream and in total, and headroom = simulated s / CPU s. The machine is shared, so wall time
+// mostly measures the neighbours: it is printed, but the headroom is from CPU time. Never fails on time.
 //
 // Not included (other benches measure them): the sendto() of the Livox datagrams (bench_livox_udp) and the
 // GVSP packetisation and sending of the frames (bench_gige), MCAP writing (bench_mcap).
@@ -18,12 +18,13 @@
 // the imager (Planck look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's
 // fill (pose interpolation, ray cast, range noise) and the packing of the datagram.
 //
-//   build-*/bin/bench_sim_realtime [--seconds S] [--scene overpass|hall] [--trajectory walk|hold|drone|hall-walk]
+//   build-*/bin/bench_sim_realtime [--seconds S] [--scene overpass|hall] [--trajectory
+//   walk|hold|drone|hall-walk]
 //                                  [--time-of-day HH:MM] [--thermal-rate-hz R] [--lidar avia|mid70|horizon]
 //                                  [--breakdown-frames N]
-#include <CLI/CLI.hpp>
 #include <time.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,22 +35,14 @@
 #include <vector>
 
 #include "common/camera/PinholeCamera.hpp"
-#include "sim/app/LivoxSetup.hpp"
-#include "sim/app/SceneLidarSource.hpp"
 #include "sim/app/SimOptions.hpp"
+#include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/SimulatedWorld.hpp"
-#include "sim/app/ThermalRenderer.hpp"
-#include "sim/app/TrajectoryImuSource.hpp"
 #include "sim/livox/LivoxPacketMaker.hpp"
+#include "sim/thermal/FastGaussian.hpp"
 #include "sim/thermal/PixelRays.hpp"
 #include "sim/thermal/ThermalImager.hpp"
 #include "sim/trajectory/TrajectoryConfig.hpp"
-
-namespace thermolio::sim {
-// Defined in sim/app/RecordRun.cpp (no header; LiveRun.cpp declares it the same way): the imager settings
-// both simulator modes use, so the bench renders with exactly the simulator's camera.
-ThermalImagerConfig imager_config(const SimOptions& o, const camera::CameraIntrinsics& intrinsics);
-}  // namespace thermolio::sim
 
 namespace {
 
@@ -106,7 +99,8 @@ std::string hhmm(double h) {
 
 void print_load(const char* when) {
   double load[3] = {0, 0, 0};
-  if (getloadavg(load, 3) == 3) std::printf("load average %s: %.2f %.2f %.2f\n", when, load[0], load[1], load[2]);
+  if (getloadavg(load, 3) == 3)
+    std::printf("load average %s: %.2f %.2f %.2f\n", when, load[0], load[1], load[2]);
 }
 
 }  // namespace
@@ -116,13 +110,18 @@ int main(int argc, char** argv) {
   double seconds = 10.0;
   std::string time_of_day;
   int breakdown_frames = 25;
-  CLI::App app{"bench_sim_realtime: the simulator's LiDAR + IMU + thermal streams on one thread vs real time"};
-  app.add_option("--seconds", seconds, "Simulated seconds")->capture_default_str()->check(CLI::Range(0.1, 3600.0));
+  CLI::App app{
+      "bench_sim_realtime: the simulator's LiDAR + IMU + thermal streams on one thread vs real time"};
+  app.add_option("--seconds", seconds, "Simulated seconds")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--scene", o.world.scene, "overpass, hall, or a scene YAML file")->capture_default_str();
-  auto* trajectory = app.add_option("--trajectory", o.world.trajectory,
-                                    "walk, hold, drone, hall-walk or a YAML file (default: walk; hall-walk for "
-                                    "--scene hall)");
-  app.add_option("--time-of-day", time_of_day, "Start at this local time (HH:MM) instead of the trajectory's");
+  auto* trajectory =
+      app.add_option("--trajectory", o.world.trajectory,
+                     "walk, hold, drone, hall-walk or a YAML file (default: walk; hall-walk for "
+                     "--scene hall)");
+  app.add_option("--time-of-day", time_of_day,
+                 "Start at this local time (HH:MM) instead of the trajectory's");
   app.add_option("--thermal-rate-hz", o.thermal_frame_rate_hz, "Thermal frame rate")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 200.0));
@@ -142,28 +141,24 @@ int main(int argc, char** argv) {
     // --- Set-up, as RecordRun.cpp does it (not part of the per-second cost). ---
     const double setup_cpu0 = thread_cpu_s();
     const SimulatedWorld world(o.world, simulated_rig(o));
-    const LivoxSetup livox = livox_setup(o);
-    SceneLidarSourceConfig lidar_config;
-    lidar_config.range_noise_m = o.lidar_range_noise_m;
-    lidar_config.seed = o.seed;
-    SceneLidarSource points(world, livox.pattern, lidar_config);
-    ImuNoiseModelConfig imu_noise;
-    imu_noise.seed = o.seed * 31 + 1;
-    TrajectoryImuSource imu(world, imu_noise);
-    LivoxPacketMaker maker(livox.emulator, points, livox.model.has_imu ? &imu : nullptr);
+    SimulatedSensors sensors(world, o);  // what thermolio-sim --live and --record build
+    const LivoxSetup& livox = sensors.livox;
+    LivoxPacketMaker maker(livox.emulator, sensors.points, sensors.livox_imu());
+    ThermalRenderer& thermal = sensors.thermal;
     const ThermalImagerConfig imager = imager_config(o, world.rig().camera.intrinsics);
-    ThermalRenderer thermal(world, imager);
     const double setup_cpu_s = thread_cpu_s() - setup_cpu0;
 
-    std::printf("bench_sim_realtime: scene %s (%zu surfaces, %zu triangles), trajectory %s, %.1f simulated s from "
-                "%s to %s local time\n",
-                world.scene().name().c_str(), world.scene().surface_count(), world.scene().triangle_count(),
-                world.trajectory_path().c_str(), seconds, hhmm(world.time_of_day_h(0.0)).c_str(),
-                hhmm(world.time_of_day_h(seconds)).c_str());
-    std::printf("LiDAR %s: %.0f shots/s, %zu shots per data-type-2 packet, IMU %s; thermal %dx%d at %.1f Hz\n",
-                std::string(livox.model.name).c_str(), maker.shot_rate_hz(), maker.shots_per_packet(),
-                livox.model.has_imu ? "200 Hz" : "none", thermal.width_px(), thermal.height_px(),
-                o.thermal_frame_rate_hz);
+    std::printf(
+        "bench_sim_realtime: scene %s (%zu surfaces, %zu triangles), trajectory %s, %.1f simulated s from "
+        "%s to %s local time\n",
+        world.scene().name().c_str(), world.scene().surface_count(), world.scene().triangle_count(),
+        world.trajectory_path().c_str(), seconds, hhmm(world.time_of_day_h(0.0)).c_str(),
+        hhmm(world.time_of_day_h(seconds)).c_str());
+    std::printf(
+        "LiDAR %s: %.0f shots/s, %zu shots per data-type-2 packet, IMU %s; thermal %dx%d at %.1f Hz\n",
+        std::string(livox.model.name).c_str(), maker.shot_rate_hz(), maker.shots_per_packet(),
+        livox.model.has_imu ? "200 Hz" : "none", thermal.width_px(), thermal.height_px(),
+        o.thermal_frame_rate_hz);
     std::printf("set-up (scene BVH, temperature field, trajectory, tables): %.2f CPU s, not counted below\n",
                 setup_cpu_s);
     print_load("before");
@@ -216,12 +211,14 @@ int main(int argc, char** argv) {
       }
     }
     switch_to(nullptr);
-    const std::uint64_t switches = imu_cost.count * 2 + thermal_cost.count * 2;  // about: each interrupts a run
+    const std::uint64_t switches =
+        imu_cost.count * 2 + thermal_cost.count * 2;  // about: each interrupts a run
     const double run_cpu_s = thread_cpu_s() - run_cpu0, run_wall_s = wall_s() - run_wall0;
     print_load("after");
 
-    std::printf("\none thread, per simulated second (CPU = CLOCK_THREAD_CPUTIME_ID; wall is printed for reference "
-                "only: the machine is shared and loaded, so the headroom is from CPU time)\n");
+    std::printf(
+        "\none thread, per simulated second (CPU = CLOCK_THREAD_CPUTIME_ID; wall is printed for reference "
+        "only: the machine is shared and loaded, so the headroom is from CPU time)\n");
     std::printf("  %-34s %8s %14s %14s %16s %10s\n", "stream", "count", "CPU s / sim s", "wall s / sim s",
                 "CPU per item", "headroom");
     const auto row = [&](const char* name, const Cost& c, const char* unit) {
@@ -237,23 +234,28 @@ int main(int argc, char** argv) {
     row("thermal frames (render)", thermal_cost, "ms");
     const double total_cpu_s = lidar_cost.cpu_s + imu_cost.cpu_s + thermal_cost.cpu_s;
     const double total_wall_s = lidar_cost.wall_s + imu_cost.wall_s + thermal_cost.wall_s;
-    std::printf("  %-34s %8llu %14.4f %14.4f %16s %9.2fx\n", "total", static_cast<unsigned long long>(packet + imu_index + frame),
-                total_cpu_s / seconds, total_wall_s / seconds, "", seconds / total_cpu_s);
-    std::printf("  whole loop incl. the harness: %.4f CPU s / sim s (%.4f wall); the clocks cost %.2f us a reading "
-                "pair, ~%.4f CPU s / sim s of the figures above\n",
-                run_cpu_s / seconds, run_wall_s / seconds, overhead_s * 1e6, overhead_s * double(switches) / seconds);
-    std::printf("\nHEADROOM (one core, CPU time): %.2fx real time -> %s the issue's target of >= 2x "
-                "(wall clock on this loaded machine: %.2fx)\n",
-                seconds / total_cpu_s, seconds / total_cpu_s >= 2.0 ? "meets" : "MISSES", seconds / total_wall_s);
+    std::printf("  %-34s %8llu %14.4f %14.4f %16s %9.2fx\n", "total",
+                static_cast<unsigned long long>(packet + imu_index + frame), total_cpu_s / seconds,
+                total_wall_s / seconds, "", seconds / total_cpu_s);
+    std::printf(
+        "  whole loop incl. the harness: %.4f CPU s / sim s (%.4f wall); the clocks cost %.2f us a reading "
+        "pair, ~%.4f CPU s / sim s of the figures above\n",
+        run_cpu_s / seconds, run_wall_s / seconds, overhead_s * 1e6, overhead_s * double(switches) / seconds);
+    std::printf(
+        "\nHEADROOM (one core, CPU time): %.2fx real time -> %s the issue's target of >= 2x "
+        "(wall clock on this loaded machine: %.2fx)\n",
+        seconds / total_cpu_s, seconds / total_cpu_s >= 2.0 ? "meets" : "MISSES", seconds / total_wall_s);
     std::printf("thermal frames per CPU second: %.1f (at %.0f Hz the camera alone uses %.0f %% of a core)\n",
-                double(frame) / thermal_cost.cpu_s, o.thermal_frame_rate_hz, 100.0 * thermal_cost.cpu_s / seconds);
+                double(frame) / thermal_cost.cpu_s, o.thermal_frame_rate_hz,
+                100.0 * thermal_cost.cpu_s / seconds);
     std::printf("(checksums so nothing is optimised away: %llu bytes, %llu)\n",
                 static_cast<unsigned long long>(bytes_made), static_cast<unsigned long long>(pixel_sum));
 
     // --- Where a thermal frame's time goes: a replica of ThermalRenderer::render from the public APIs. ---
     if (breakdown_frames > 0) {
       const int n = std::min<int>(breakdown_frames, std::max<int>(1, int(frame)));
-      ThermalRenderer reference(world, imager);
+      SimulatedSensors fresh(world, o);  // a renderer at the start of its noise stream, a LiDAR source
+      ThermalRenderer& reference = fresh.thermal;
       ThermalImager replica_imager(imager);
       const PixelRays rays(camera::PinholeCamera(world.rig().camera.intrinsics));
       const TemperatureFieldConfig no_shadow_config{false, TemperatureFieldConfig{}.shadow_ray_offset_m};
@@ -270,7 +272,15 @@ int main(int argc, char** argv) {
       std::vector<std::uint16_t> ref_pixels(np), rep_pixels(np);
       double c_dirs = 0, c_cast = 0, c_temp = 0, c_temp_noshadow = 0, c_assemble = 0, c_imager = 0, c_ref = 0;
       std::size_t hit_count = 0, lit_count = 0, mirror_count = 0;
-      bool identical = true;
+      bool identical = true, tiled_identical = true;
+      const radiometry::BandRadianceTable& table = replica_imager.truth_model().table();
+      FastGaussian gauss(12345);
+      double c_lookups = 0, c_noise = 0, c_tiled = 0, sink = 0;
+      std::size_t second_lookups = 0, repeats = 0;
+      constexpr std::size_t kTile = 2048;
+      std::vector<Eigen::Vector3f> tile_dirs(kTile);
+      std::vector<RayHit> tile_hits(kTile);
+      std::vector<SurfaceSample> samples_tiled(np);
       const float max_distance_m = 1000.0f;  // ThermalRenderer's
       for (int k = 0; k < n; ++k) {
         const double t = double(k) * frame_period_s;
@@ -320,6 +330,53 @@ int main(int argc, char** argv) {
         });
         c_imager += cpu_of([&] { replica_imager.render(scene, t, rep_pixels); });
         identical = identical && ref_pixels == rep_pixels;
+
+        // The imager's parts, from its public pieces: the L(T) look-ups it makes (object, and reflected where
+        // eps < 1) and the noise draws with their sigma; and how often a pixel repeats the previous pixel's
+        // temperatures (sky, uniform surfaces), i.e. what a last-value memo of L(T) would save.
+        c_lookups += cpu_of([&] {
+          double sum = 0;
+          for (std::size_t i = 0; i < np; ++i) {
+            const SceneSample& sc = scene[i];
+            double l = table.radiance_w_m2_sr(sc.object_temperature_c);
+            if (sc.emissivity != 1.0)
+              l = sc.emissivity * l +
+                  (1.0 - sc.emissivity) * table.radiance_w_m2_sr(sc.reflected_temperature_c);
+            sum += l;
+          }
+          sink += sum;
+        });
+        c_noise += cpu_of([&] {
+          double sum = 0;
+          const double l = table.radiance_w_m2_sr(20.0);
+          for (std::size_t i = 0; i < np; ++i)
+            sum += replica_imager.noise_sigma_dn(l + 1e-9 * double(i)) * gauss.next();
+          sink += sum;
+        });
+        for (std::size_t i = 0; i < np; ++i) {
+          if (scene[i].emissivity != 1.0) ++second_lookups;
+          if (i > 0 && scene[i].object_temperature_c == scene[i - 1].object_temperature_c &&
+              scene[i].reflected_temperature_c == scene[i - 1].reflected_temperature_c &&
+              scene[i].emissivity == scene[i - 1].emissivity)
+            ++repeats;
+        }
+
+        // The geometry stages in tiles (rotate, cast, sample, all in cache), the same public calls as above.
+        c_tiled += cpu_of([&] {
+          const Eigen::Isometry3d pose = world.T_world_cam(t);
+          const Eigen::Matrix3f R = pose.rotation().cast<float>();
+          const TemperatureField::Snapshot tile_now = world.field().at(tod);
+          for (std::size_t begin = 0; begin < np; begin += kTile) {
+            const std::size_t m = std::min(kTile, np - begin);
+            for (std::size_t i = 0; i < m; ++i) tile_dirs[i] = R * rays.rays()[begin + i];
+            const std::span<RayHit> th(tile_hits.data(), m);
+            world.caster().intersect(origin, std::span<const Eigen::Vector3f>(tile_dirs.data(), m), th,
+                                     max_distance_m);
+            tile_now.sample(th, std::span<SurfaceSample>(samples_tiled.data() + begin, m));
+          }
+        });
+        for (std::size_t i = 0; i < np; ++i)
+          tiled_identical = tiled_identical && samples_tiled[i].temperature_c == samples[i].temperature_c;
         for (std::size_t i = 0; i < np; ++i) {
           hit_count += hits[i].hit();
           lit_count += samples[i].sun_fraction > 0;
@@ -328,10 +385,14 @@ int main(int argc, char** argv) {
       }
       const double parts = c_dirs + c_cast + c_temp + c_assemble + c_imager;
       const double to_ms = 1e3 / n;
-      std::printf("\nthermal frame breakdown, first %d frames (%s..%s local), CPU ms per frame; the replica's frames are "
-                  "%s ThermalRenderer's:\n",
-                  n, hhmm(world.time_of_day_h(0)).c_str(), hhmm(world.time_of_day_h((n - 1) * frame_period_s)).c_str(),
-                  identical ? "bit for bit identical to" : "NOT identical to (the breakdown is of different work than)");
+      std::printf(
+          "\nthermal frame breakdown, first %d frames (%s..%s local), CPU ms per frame; the replica's frames "
+          "are "
+          "%s ThermalRenderer's:\n",
+          n, hhmm(world.time_of_day_h(0)).c_str(),
+          hhmm(world.time_of_day_h((n - 1) * frame_period_s)).c_str(),
+          identical ? "bit for bit identical to"
+                    : "NOT identical to (the breakdown is of different work than)");
       const auto part = [&](const char* name, double c) {
         std::printf("  %-58s %8.2f ms %6.1f %%\n", name, c * to_ms, 100.0 * c / parts);
       };
@@ -340,27 +401,46 @@ int main(int argc, char** argv) {
       part("temperatures: field snapshot + sample (incl. sun-shadow rays)", c_temp);
       part("mirror rays + SceneSample assembly", c_assemble);
       part("imager: Planck look-ups, noise, DN (ThermalImager::render)", c_imager);
-      std::printf("  %-58s %8.2f ms (ThermalRenderer::render on the same frames: %.2f ms)\n", "sum", parts * to_ms,
-                  c_ref * to_ms);
-      std::printf("  temperatures without the shadow rays would cost %.2f ms (shadow rays: %.2f ms); %.1f %% of pixels "
-                  "hit, %.1f %% sunlit, %.0f mirror rays per frame\n",
-                  c_temp_noshadow * to_ms, (c_temp - c_temp_noshadow) * to_ms,
-                  100.0 * double(hit_count) / double(np * n), 100.0 * double(lit_count) / double(np * n),
-                  double(mirror_count) / n);
+      std::printf("  %-58s %8.2f ms (ThermalRenderer::render on the same frames: %.2f ms)\n", "sum",
+                  parts * to_ms, c_ref * to_ms);
+      std::printf(
+          "  temperatures without the shadow rays would cost %.2f ms (shadow rays: %.2f ms); %.1f %% of "
+          "pixels "
+          "hit, %.1f %% sunlit, %.0f mirror rays per frame\n",
+          c_temp_noshadow * to_ms, (c_temp - c_temp_noshadow) * to_ms,
+          100.0 * double(hit_count) / double(np * n), 100.0 * double(lit_count) / double(np * n),
+          double(mirror_count) / n);
+
+      std::printf(
+          "  imager parts: L(T) look-ups %.2f ms (%.1f %% of pixels need the second, reflected one), noise "
+          "sigma + "
+          "draw %.2f ms, the rest (DN, clamp, checks) ~%.2f ms; %.1f %% of pixels repeat the previous "
+          "pixel's "
+          "temperatures (a last-value memo of L(T) would skip their look-ups)\n",
+          c_lookups * to_ms, 100.0 * double(second_lookups) / double(np * n), c_noise * to_ms,
+          (c_imager - c_lookups - c_noise) * to_ms, 100.0 * double(repeats) / double(np * n));
+      std::printf(
+          "  geometry in tiles of %zu pixels (rotate + cast + temperatures, in cache): %.2f ms against %.2f "
+          "ms "
+          "for whole-frame passes (temperatures %s)%s\n",
+          kTile, c_tiled * to_ms, (c_dirs + c_cast + c_temp) * to_ms,
+          tiled_identical ? "identical" : "DIFFER", sink == 0.123 ? " " : "");
 
       // LiDAR: the source's fill (pose interpolation, ray cast, range noise) vs the whole packet.
-      SceneLidarSource fill_only(world, livox.pattern, lidar_config);
-      const std::uint64_t packets = std::min<std::uint64_t>(packet, std::uint64_t(std::llround(maker.shot_rate_hz() /
-                                                                                  double(maker.shots_per_packet()))));
+      SceneLidarSource& fill_only = fresh.points;
+      const std::uint64_t packets = std::min<std::uint64_t>(
+          packet, std::uint64_t(std::llround(maker.shot_rate_hz() / double(maker.shots_per_packet()))));
       std::vector<EmulatedReturn> returns(maker.shots_per_packet() * maker.returns_per_shot());
       const double c_fill = cpu_of([&] {
         for (std::uint64_t p = 0; p < packets; ++p)
           fill_only.fill(p * maker.shots_per_packet(), maker.returns_per_shot(), returns);
       });
       const double per_packet_us = lidar_cost.count ? 1e6 * lidar_cost.cpu_s / double(lidar_cost.count) : 0.0;
-      std::printf("LiDAR packet: SceneLidarSource::fill %.1f us of the %.1f us a packet costs in the run above (the rest "
-                  "is packing and the packet maker)\n",
-                  packets ? 1e6 * c_fill / double(packets) : 0.0, per_packet_us);
+      std::printf(
+          "LiDAR packet: SceneLidarSource::fill %.1f us of the %.1f us a packet costs in the run above (the "
+          "rest "
+          "is packing and the packet maker)\n",
+          packets ? 1e6 * c_fill / double(packets) : 0.0, per_packet_us);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sim_realtime: %s\n", e.what());
