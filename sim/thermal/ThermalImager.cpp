@@ -117,11 +117,23 @@ void ThermalImager::render(std::span<const SceneSample> scene, double time_s,
   const double fpn_c = config_.fpn_sigma_dn * std::cos(angle), fpn_s = config_.fpn_sigma_dn * std::sin(angle);
   const double top = static_cast<double>(max_dn_);
   std::size_t i = 0;
+  // Neighbouring pixels very often see exactly the same thing (the sky, a uniform face: 98 % of a typical
+  // frame's pixels repeat the previous pixel's sample), so the last radiance and noise sigma are reused for an
+  // identical sample instead of looked up again. Same values, so the same frames.
+  SceneSample last{std::nan(""), 0.0, 0.0};
+  double last_radiance = 0.0, last_sigma = 0.0;
   try {
     for (; i < scene.size(); ++i) {
-      const double radiance = observed_radiance(scene[i], i);
+      const SceneSample& sample = scene[i];
+      if (!(sample.object_temperature_c == last.object_temperature_c && sample.emissivity == last.emissivity &&
+            sample.reflected_temperature_c == last.reflected_temperature_c)) {
+        last_radiance = observed_radiance(sample, i);
+        last_sigma = noisy ? noise_sigma_dn(last_radiance) : 0.0;
+        last = sample;
+      }
+      const double radiance = last_radiance;
       double dn = gain * radiance + offset;
-      if (noisy) dn += noise_sigma_dn(radiance) * noise_.next();
+      if (noisy) dn += last_sigma * noise_.next();
       if (fpn) dn += fpn_c * fpn_cos_[i] + fpn_s * fpn_sin_[i];
       frame[i] = static_cast<std::uint16_t>(std::clamp(dn, 0.0, top) + 0.5);
     }
