@@ -282,8 +282,15 @@ int main(int argc, char** argv) {
       std::vector<RayHit> tile_hits(kTile);
       std::vector<SurfaceSample> samples_tiled(np);
       const float max_distance_m = 1000.0f;  // ThermalRenderer's
-      for (int k = 0; k < n; ++k) {
-        const double t = double(k) * frame_period_s;
+      // Frame -1 is a warm-up (first touch of every buffer, page faults): frame 0 rendered once more by both
+      // renderer and replica (so their noise streams stay in step), then the sums start from zero.
+      for (int k = -1; k < n; ++k) {
+        if (k == 0) {
+          c_dirs = c_cast = c_temp = c_temp_noshadow = c_assemble = c_imager = c_ref = 0;
+          c_lookups = c_noise = c_tiled = 0;
+          hit_count = lit_count = mirror_count = second_lookups = repeats = 0;
+        }
+        const double t = double(std::max(k, 0)) * frame_period_s;
         c_ref += cpu_of([&] { reference.render(t, ref_pixels); });
         c_dirs += cpu_of([&] {
           const Eigen::Isometry3d pose = world.T_world_cam(t);
@@ -333,7 +340,7 @@ int main(int argc, char** argv) {
 
         // The imager's parts, from its public pieces: the L(T) look-ups it makes (object, and reflected where
         // eps < 1) and the noise draws with their sigma; and how often a pixel repeats the previous pixel's
-        // temperatures (sky, uniform surfaces), i.e. what a last-value memo of L(T) would save.
+        // temperatures (sky, uniform surfaces), i.e. what the imager's last-value reuse skips.
         c_lookups += cpu_of([&] {
           double sum = 0;
           for (std::size_t i = 0; i < np; ++i) {
@@ -412,13 +419,12 @@ int main(int argc, char** argv) {
           double(mirror_count) / n);
 
       std::printf(
-          "  imager parts: L(T) look-ups %.2f ms (%.1f %% of pixels need the second, reflected one), noise "
-          "sigma + "
-          "draw %.2f ms, the rest (DN, clamp, checks) ~%.2f ms; %.1f %% of pixels repeat the previous "
-          "pixel's "
-          "temperatures (a last-value memo of L(T) would skip their look-ups)\n",
+          "  imager's parts, measured outside it: L(T) for every pixel without reuse %.2f ms (%.1f %% of\n"
+          "  pixels need the second, reflected one), noise sigma + draw %.2f ms; %.1f %% of pixels repeat "
+          "the\n"
+          "  previous pixel's sample (what ThermalImager's last-value reuse of L(T) and sigma skips)\n",
           c_lookups * to_ms, 100.0 * double(second_lookups) / double(np * n), c_noise * to_ms,
-          (c_imager - c_lookups - c_noise) * to_ms, 100.0 * double(repeats) / double(np * n));
+          100.0 * double(repeats) / double(np * n));
       std::printf(
           "  geometry in tiles of %zu pixels (rotate + cast + temperatures, in cache): %.2f ms against %.2f "
           "ms "
