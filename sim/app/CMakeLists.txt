@@ -11,6 +11,7 @@ thermolio_library(thermolio_sim_app
     TruthFolder.cpp
     RecordRun.cpp
     LiveRun.cpp
+    AheadRenderer.cpp
   PUBLIC_LINK thermolio_sim_scene thermolio_sim_thermal thermolio_sim_trajectory thermolio_sim_livox
               thermolio_sim_gige thermolio_common_recording thermolio_common_rig thermolio_common_util
               spdlog::spdlog yaml-cpp Threads::Threads)

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "common/util/Time.hpp"
+#include "sim/app/AheadRenderer.hpp"
 #include "sim/app/SimRuns.hpp"
 #include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/TruthFolder.hpp"
@@ -36,6 +37,11 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   camera.device_clock = {o.camera_clock_offset_s, o.camera_clock_drift_ppm};
   std::mutex render_mutex;
   uint64_t frames_rendered = 0, frames_refused = 0;
+  AheadRenderer ahead(std::size_t(thermal.width_px()) * std::size_t(thermal.height_px()),
+                      [&](int64_t host_time_ns, std::span<uint16_t> pixels) {
+                        thermal.render(double(host_time_ns - t0_ns) * 1e-9, pixels);
+                      });
+  const auto default_period_ns = std::llround(1e9 / o.thermal_frame_rate_hz);
   gige::GigECameraServer server(camera, [&](const gige::FrameRequest& request) {
     std::lock_guard lock(render_mutex);
     if (request.width_px != uint32_t(thermal.width_px()) || request.height_px != uint32_t(thermal.height_px())) {
@@ -47,7 +53,7 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
       std::fill(request.pixels.begin(), request.pixels.end(), uint16_t{0});
       return;
     }
-    thermal.render(double(request.host_time_ns - t0_ns) * 1e-9, request.pixels);
+    ahead.frame(request.host_time_ns, default_period_ns, request.pixels);
     ++frames_rendered;
   });
 
@@ -69,9 +75,11 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
       const auto c = emulator.counters();
       const auto host = emulator.connected_host();
       std::lock_guard lock(render_mutex);
-      spdlog::info("live: t {:.0f} s, LiDAR host {}, {} point and {} IMU packets sent ({} late), camera {} frames",
+      spdlog::info("live: t {:.0f} s, LiDAR host {}, {} point and {} IMU packets sent ({} late), camera {} frames "
+                   "({} rendered ahead, {} while the camera waited)",
                    std::chrono::duration<double>(now - started).count(), host ? host->host_ip : "none",
-                   c.point_packets_sent, c.imu_packets_sent, c.packets_skipped_late, frames_rendered);
+                   c.point_packets_sent, c.imu_packets_sent, c.packets_skipped_late, frames_rendered,
+                   ahead.predicted(), ahead.on_demand());
     }
   }
   server.stop();

@@ -98,19 +98,39 @@ done
 log "time mapping vs the simulator's truth: each mapped stamp vs the true host time of its device stamp"
 # true host time = the run's epoch + the true time of the device stamp through the true device clock
 # (DeviceClockTruth::true_time_s). LiDAR packets (stamp of the first shot) and IMU samples: within 2 ms
-# median, 20 ms at the 99th percentile. Thermal frames: the camera's clock sync pairs device stamps with
-# receive times, which come a render and a 650 kB transfer later, so a bias of about a frame period is
-# expected (a rig's camera.fixed_offset_s corrects it); here it only has to be right to within a few frames.
+# median, 20 ms at the 99th percentile. Thermal frames: the simulator renders each frame a period ahead, so
+# a frame leaves right after its instant and the receive times that the camera's clock sync pairs with the
+# device stamps trail them by the 650 kB transfer only (medians of 2-5 ms seen); a frame the simulator had
+# to render on demand (it woke late under load) comes a render later: 20 ms median, 100 ms at the 99th.
 python3 - "$WORK" > "$WORK/mapping.txt" <<'PY' || { cat "$WORK/mapping.txt"; fail "time mapping"; }
-import json, sys, yaml
+import json, sys
 work = sys.argv[1]
+def mini_yaml(path):
+    # The nested "key: value" maps of run.yaml and rig.yaml (no PyYAML needed on the test machine).
+    root, stack = {}, [(-1, None)]
+    stack[0] = (-1, root)
+    for line in open(path):
+        text = line.split(" #")[0].rstrip()
+        if not text.strip() or text.lstrip().startswith("#"):
+            continue
+        indent = len(text) - len(text.lstrip())
+        key, _, value = text.strip().partition(":")
+        while stack[-1][0] >= indent:
+            stack.pop()
+        value = value.strip()
+        if value == "":
+            stack[-1][1][key] = {}
+            stack.append((indent, stack[-1][1][key]))
+        else:
+            stack[-1][1][key] = value.strip('"')
+    return root
 def truth(folder, sensor):
-    run = yaml.safe_load(open(f"{work}/{folder}/run.yaml"))
-    clock = yaml.safe_load(open(f"{work}/{folder}/rig.yaml"))[sensor]["true_clock"]
+    run = mini_yaml(f"{work}/{folder}/run.yaml")
+    clock = mini_yaml(f"{work}/{folder}/rig.yaml")[sensor]["true_clock"]
     return int(run["epoch_ns"]), float(clock["offset_s"]), float(clock["drift_ppm"])
 ok = True
 for topic, sensor, median_ms, p99_ms, at_least in (("lidar", "lidar", 2, 20, 2000), ("imu", "lidar", 2, 20, 150),
-                                                   ("thermal", "camera", 60, 100, 10)):
+                                                   ("thermal", "camera", 20, 100, 10)):
     rows = [[int(x) for x in json.loads(l)] for l in open(f"{work}/{topic}.jsonl")]
     runs = [truth("truth1", sensor), truth("truth2", sensor)]
     assert runs[0][0] < runs[1][0], "run 2 powered on after run 1"

@@ -49,8 +49,8 @@ assert all(abs(math.sqrt(sum(float(x) ** 2 for x in r[4:])) - 1) < 1e-9 for r in
 d = math.dist([float(x) for x in rows[0][1:4]], [float(x) for x in rows[-1][1:4]])
 assert 0.2 < d < 3.0, f"moved {d} m"
 PY
-epoch=$(python3 -c "import yaml,sys; print(yaml.safe_load(open(sys.argv[1]))['epoch_ns'])" "$truth/run.yaml" 2>/dev/null ||
-        awk '/^epoch_ns:/{print $2}' "$truth/run.yaml")
+epoch=$(awk '/^epoch_ns:/{print $2}' "$truth/run.yaml")
+[[ "$epoch" =~ ^[0-9]+$ ]] || fail "run.yaml has no epoch_ns"
 # The deck's underside at noon-ish, and a point in the open air (no surface within 5 cm).
 answer="$(printf '%s 0 3 5.0\n%s 0 3 3.0\n' "$epoch" "$epoch" | "$BIN/thermolio-sim" truth-temperature --truth "$truth")"
 row=$(echo "$answer" | grep -v '^#' | head -1)

@@ -117,6 +117,9 @@ struct AravisCamera::Session {
     if (camera != nullptr && control_lost_handler != 0) {
       g_signal_handler_disconnect(arv_camera_get_device(camera), control_lost_handler);
     }
+    // A camera that sent nothing for a while (switched off, cable pulled, not yet declared lost) would only
+    // make AcquisitionStop time out after seconds of GVCP retries, holding up the daemon's shutdown.
+    if (SteadyClock::now() - last_buffer > std::chrono::milliseconds(500)) device_responsive = false;
     if (acquiring && device_responsive) {
       GError* error = nullptr;
       arv_camera_stop_acquisition(camera, &error);

@@ -522,6 +522,7 @@ struct LivoxDriver::Impl {
     } else {
       i.state = device_fatal ? thermolio_msg_SENSOR_ERROR : state_of(shared_last_imu_ns);
       i.detail = l.detail;
+      i.reconnects = l.reconnects;  // one link: the IMU comes back with it
     }
     return {l, i};
   }
