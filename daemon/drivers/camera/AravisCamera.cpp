@@ -99,6 +99,11 @@ struct AravisCamera::Session {
   std::atomic<bool> control_lost{false};
   bool acquiring = false;
   bool device_responsive = true;  // false once lost: don't wait on GVCP timeouts to stop acquisition
+  // Closing a camera object makes Aravis release control over GVCP, retrying for seconds when the camera
+  // has gone silent. On the way out (driver stop, daemon shutdown) such a camera is left unreleased: the
+  // GigE Vision heartbeat timeout frees it on the device side, and the small object is not worth holding
+  // up a shutdown for. While the driver runs it is closed properly (reconnects need that).
+  bool abandon_if_silent = false;
 
   std::string description;  // "Vendor-Model-Serial at 1.2.3.4"
   timesync::ClockSync sync;
@@ -124,6 +129,12 @@ struct AravisCamera::Session {
       GError* error = nullptr;
       arv_camera_stop_acquisition(camera, &error);
       if (error != nullptr) spdlog::warn("AravisCamera: stopping acquisition of {}: {}", description, take_message(error));
+    }
+    // Both closings write GVCP registers (the stream's channel, then control), each retried for seconds
+    // against a silent camera.
+    if (camera != nullptr && abandon_if_silent && !device_responsive) {
+      spdlog::info("AravisCamera: {} is silent; leaving it without closing its stream and control", description);
+      return;
     }
     // The stream's thread is joined here, then the device leaves control (one GVCP write).
     if (stream != nullptr) g_object_unref(stream);
@@ -208,6 +219,7 @@ void AravisCamera::run() {
       set_state(thermolio_msg_SENSOR_LOST,
                 "lost " + session->description + ": " + reason + "; searching again");
     }
+    session->abandon_if_silent = stop_requested_;
     session.reset();  // closes the camera (may wait on GVCP timeouts when the camera is gone)
   }
   std::lock_guard lock(status_mutex_);
