@@ -100,8 +100,10 @@ log "time mapping vs the simulator's truth: each mapped stamp vs the true host t
 # (DeviceClockTruth::true_time_s). LiDAR packets (stamp of the first shot) and IMU samples: within 2 ms
 # median, 20 ms at the 99th percentile. Thermal frames: the simulator renders each frame a period ahead, so
 # a frame leaves right after its instant and the receive times that the camera's clock sync pairs with the
-# device stamps trail them by the 650 kB transfer only (medians of 2-5 ms seen); a frame the simulator had
-# to render on demand (it woke late under load) comes a render later: 20 ms median, 100 ms at the 99th.
+# device stamps trail them by the 650 kB transfer only (medians of 1-5 ms seen on a quiet machine). Under
+# load (ctest -j2 beside other tests) the camera wakes late, frames are rendered on demand and leave a
+# render later (medians of 13-22 ms, tails past 100 ms seen): 60 ms median and 250 ms at the 99th
+# percentile still tell a right mapping from an offset or drift error, which would be off by seconds.
 python3 - "$WORK" > "$WORK/mapping.txt" <<'PY' || { cat "$WORK/mapping.txt"; fail "time mapping"; }
 import json, sys
 work = sys.argv[1]
@@ -130,7 +132,7 @@ def truth(folder, sensor):
     return int(run["epoch_ns"]), float(clock["offset_s"]), float(clock["drift_ppm"])
 ok = True
 for topic, sensor, median_ms, p99_ms, at_least in (("lidar", "lidar", 2, 20, 2000), ("imu", "lidar", 2, 20, 150),
-                                                   ("thermal", "camera", 20, 100, 10)):
+                                                   ("thermal", "camera", 60, 250, 10)):
     rows = [[int(x) for x in json.loads(l)] for l in open(f"{work}/{topic}.jsonl")]
     runs = [truth("truth1", sensor), truth("truth2", sensor)]
     assert runs[0][0] < runs[1][0], "run 2 powered on after run 1"
