@@ -54,6 +54,9 @@ void decode_cdr(std::span<const uint8_t> cdr, void* sample, const dds_topic_desc
   const size_t padding = cdr[3] & 0x3u;
   if (padding > cdr.size() - kEncapsulationBytes) fail("padding longer than the body");
   cdr = cdr.first(cdr.size() - padding);
+  // Every Thermo-LIO type starts with a string; an empty body cannot be one (and Cyclone's normalize takes
+  // no null buffer).
+  if (cdr.size() == kEncapsulationBytes) fail("empty body");
   // normalize works in place (it byte-swaps), so on a copy; it checks every length against the buffer.
   std::vector<char> body(cdr.begin() + kEncapsulationBytes, cdr.end());
   const auto size = static_cast<uint32_t>(body.size());
