@@ -418,6 +418,15 @@ void AravisCamera::handle_buffer(Session& session, void* opaque_buffer) {
     }
   };
   if (buffer_status != ARV_BUFFER_STATUS_SUCCESS) {
+    if (block_id == 0) {
+      // Block id 0 is invalid in GigE Vision: no frame was assembled into this buffer. Aravis 0.8 hands such
+      // buffers out at stream start under load (status CLEARED or MISSING_PACKETS, seen on loopback) while
+      // its own statistics report no failure. Not a camera frame, so not a dropped one: a frame really lost
+      // shows as a gap in the ids of the next buffers.
+      spdlog::debug("AravisCamera {}: buffer without a frame (status {}) ignored", config_.name,
+                    static_cast<int>(buffer_status));
+      return;
+    }
     count(missing + 1, 0, "incomplete buffer, status " + std::to_string(static_cast<int>(buffer_status)));
     return;
   }
