@@ -16,6 +16,7 @@ runtime_packages=(
   libyaml-cpp0.7 libspdlog1.10 libzstd1 liblz4-1 libsystemd0 libssl3
   libaravis-0.8-0 aravis-tools      # GigE Vision camera driver (and the stock arv-fake-gv-camera-0.8)
   libembree3-3 libassimp5           # simulator: ray casting, OBJ/PLY meshes
+  libpcl-common1.13 libpcl-filters1.13 libpcl-kdtree1.13 libpcl-search1.13  # PCL (point-cloud algorithms)
 )
 # What building and testing needs in addition.
 build_packages=(
@@ -24,6 +25,7 @@ build_packages=(
   cyclonedds-dev libdraco-dev libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   libzstd-dev liblz4-dev libsystemd-dev libssl-dev libeigen3-dev
   libaravis-dev libusb-1.0-0-dev libembree-dev libassimp-dev libopencv-dev  # (libusb: aravis-0.8.pc names it)
+  libpcl-dev                        # PCL; its headers stay in .cpp files (compile time)
   libgtest-dev libgmock-dev libbenchmark-dev
   python3                           # small helpers in the test scripts
 )
