@@ -1,0 +1,42 @@
+#pragma once
+// The plain data the LIO stages pass between them: IMU samples in SI units, LiDAR points with their host
+// time, and scans (a fixed period of points). Stamps are int64 ns on the host clock (UTC), exactly the
+// stamp_ns of the raw topics.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/livox/DataPacket.hpp"
+
+namespace thermolio::lio {
+
+// One IMU measurement in the IMU (body) frame, SI units.
+struct ImuSample {
+  int64_t stamp_ns = 0;
+  Eigen::Vector3d gyro_rad_s{0, 0, 0};
+  Eigen::Vector3d acc_m_s2{0, 0, 0};
+};
+
+// The standard gravity that defines the unit 'g' (CGPM 1901), which Livox uses for its accelerometer.
+inline constexpr double kStandardGravityMS2 = 9.80665;
+
+// Livox sends acceleration in g: acc_m_s2 = acc_g * g_m_s2 (default: the unit 'g' itself, not local gravity;
+// the estimator estimates the local gravity vector).
+ImuSample imu_from_livox(int64_t stamp_ns, const livox::ImuSample& s, double g_m_s2 = kStandardGravityMS2);
+
+// One LiDAR return in the LiDAR frame.
+struct LidarPoint {
+  Eigen::Vector3f position_m{0, 0, 0};
+  float intensity = 0;  // Livox reflectivity 0..255
+  int64_t stamp_ns = 0;  // host time of the shot
+};
+
+// The points of one scan period [start_ns, end_ns), sorted by stamp_ns (ties keep arrival order).
+struct Scan {
+  int64_t start_ns = 0;
+  int64_t end_ns = 0;
+  std::vector<LidarPoint> points;
+};
+
+}  // namespace thermolio::lio

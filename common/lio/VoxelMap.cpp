@@ -1,0 +1,297 @@
+#include "common/lio/VoxelMap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace thermolio::lio {
+namespace {
+
+// Voxel coordinates are kept well inside int32 so that neighbour offsets (+-1) never overflow; points
+// beyond (|p| > 2^30 voxels: 500 000 km at 0.5 m) are not mapped.
+constexpr float kMaxVoxelCoordinate = 1073741824.0f;  // 2^30
+
+std::vector<std::array<int32_t, 3>> neighbour_offsets(int neighbourhood) {
+  // Own voxel first, then faces, edges, corners: a query that stops early (a full top-k of close points)
+  // would have looked at the most likely cells; ordering does not change the result.
+  std::vector<std::array<int32_t, 3>> faces, edges, corners;
+  for (int32_t dx = -1; dx <= 1; ++dx)
+    for (int32_t dy = -1; dy <= 1; ++dy)
+      for (int32_t dz = -1; dz <= 1; ++dz) {
+        const int nonzero = (dx != 0) + (dy != 0) + (dz != 0);
+        if (nonzero == 1) faces.push_back({dx, dy, dz});
+        if (nonzero == 2) edges.push_back({dx, dy, dz});
+        if (nonzero == 3) corners.push_back({dx, dy, dz});
+      }
+  std::vector<std::array<int32_t, 3>> out{{0, 0, 0}};
+  if (neighbourhood >= 7) out.insert(out.end(), faces.begin(), faces.end());
+  if (neighbourhood >= 19) out.insert(out.end(), edges.begin(), edges.end());
+  if (neighbourhood >= 27) out.insert(out.end(), corners.begin(), corners.end());
+  return out;
+}
+
+[[noreturn]] void refuse(const std::string& where, const char* key, double value, const char* rule) {
+  std::ostringstream s;
+  s << where << "." << key << " = " << value << ": " << rule;
+  throw std::invalid_argument(s.str());
+}
+
+bool finite(const Eigen::Vector3f& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
+
+}  // namespace
+
+void VoxelMapConfig::validate(const std::string& where) const {
+  if (!(voxel_size_m >= 0.01 && voxel_size_m <= 100))
+    refuse(where, "voxel_size_m", voxel_size_m, "must be in [0.01, 100] m");
+  if (max_points_per_voxel < 1 || max_points_per_voxel > 10000)
+    refuse(where, "max_points_per_voxel", max_points_per_voxel, "must be in [1, 10000]");
+  if (!(min_point_spacing_m >= 0 && min_point_spacing_m <= voxel_size_m))
+    refuse(where, "min_point_spacing_m", min_point_spacing_m, "must be in [0, voxel_size_m]");
+  if (!(window_radius_m > voxel_size_m && std::isfinite(window_radius_m)))
+    refuse(where, "window_radius_m", window_radius_m, "must be finite and larger than voxel_size_m");
+  if (search_neighbourhood != 1 && search_neighbourhood != 7 && search_neighbourhood != 19 &&
+      search_neighbourhood != 27)
+    refuse(where, "search_neighbourhood", search_neighbourhood, "must be 1, 7, 19 or 27");
+  if (!(recentre_min_travel_m >= 0 && recentre_min_travel_m < window_radius_m))
+    refuse(where, "recentre_min_travel_m", recentre_min_travel_m, "must be in [0, window_radius_m)");
+}
+
+VoxelMap::VoxelMap(VoxelMapConfig config) : config_(config) {
+  config_.validate("VoxelMapConfig");
+  inv_voxel_size_ = static_cast<float>(1.0 / config_.voxel_size_m);
+  min_spacing_sq_ = static_cast<float>(config_.min_point_spacing_m * config_.min_point_spacing_m);
+  capacity_ = static_cast<std::size_t>(config_.max_points_per_voxel);
+  offsets_ = neighbour_offsets(config_.search_neighbourhood);
+  clear();
+}
+
+void VoxelMap::clear() {
+  table_.assign(1024, Entry{});
+  table_.shrink_to_fit();
+  table_mask_ = table_.size() - 1;
+  table_shift_ = 64 - 10;
+  voxels_.clear();
+  voxels_.shrink_to_fit();
+  points_.clear();
+  points_.shrink_to_fit();
+  free_slots_.clear();
+  free_slots_.shrink_to_fit();
+  point_count_ = 0;
+  voxel_count_ = 0;
+  has_centre_ = false;
+}
+
+std::size_t VoxelMap::memory_bytes() const {
+  return table_.capacity() * sizeof(Entry) + voxels_.capacity() * sizeof(Voxel) +
+         points_.capacity() * sizeof(Eigen::Vector3f) + free_slots_.capacity() * sizeof(uint32_t);
+}
+
+std::array<int32_t, 3> VoxelMap::voxel_of(const Eigen::Vector3f& p) const {
+  return {static_cast<int32_t>(std::floor(p.x() * inv_voxel_size_)),
+          static_cast<int32_t>(std::floor(p.y() * inv_voxel_size_)),
+          static_cast<int32_t>(std::floor(p.z() * inv_voxel_size_))};
+}
+
+Eigen::Vector3d VoxelMap::voxel_centre(const std::array<int32_t, 3>& key) const {
+  const double size = config_.voxel_size_m;
+  return {(key[0] + 0.5) * size, (key[1] + 0.5) * size, (key[2] + 0.5) * size};
+}
+
+uint64_t VoxelMap::hash(int32_t x, int32_t y, int32_t z) {
+  // The classic spatial hash primes (Teschner et al. 2003), then a Fibonacci multiply so that the table
+  // index (the top bits) depends on every input bit.
+  const uint64_t h = (static_cast<uint64_t>(static_cast<uint32_t>(x)) * 73856093ULL) ^
+                     (static_cast<uint64_t>(static_cast<uint32_t>(y)) * 19349669ULL) ^
+                     (static_cast<uint64_t>(static_cast<uint32_t>(z)) * 83492791ULL);
+  return h * 0x9E3779B97F4A7C15ULL;
+}
+
+uint32_t VoxelMap::find_slot(int32_t x, int32_t y, int32_t z) const {
+  uint64_t i = hash(x, y, z) >> table_shift_;
+  while (true) {
+    const Entry& e = table_[i];
+    if (e.slot == kEmpty) return kEmpty;
+    if (e.x == x && e.y == y && e.z == z) return e.slot;
+    i = (i + 1) & table_mask_;
+  }
+}
+
+void VoxelMap::grow_table() {
+  std::vector<Entry> old;
+  old.swap(table_);
+  table_.assign(old.size() * 2, Entry{});
+  table_mask_ = table_.size() - 1;
+  table_shift_ -= 1;
+  for (const Entry& e : old) {
+    if (e.slot == kEmpty) continue;
+    uint64_t i = hash(e.x, e.y, e.z) >> table_shift_;
+    while (table_[i].slot != kEmpty) i = (i + 1) & table_mask_;
+    table_[i] = e;
+  }
+}
+
+uint32_t VoxelMap::find_or_add_slot(int32_t x, int32_t y, int32_t z) {
+  if ((voxel_count_ + 1) * 2 > table_.size()) grow_table();
+  uint64_t i = hash(x, y, z) >> table_shift_;
+  while (true) {
+    Entry& e = table_[i];
+    if (e.slot == kEmpty) break;
+    if (e.x == x && e.y == y && e.z == z) return e.slot;
+    i = (i + 1) & table_mask_;
+  }
+  uint32_t slot;
+  if (!free_slots_.empty()) {
+    slot = free_slots_.back();
+    free_slots_.pop_back();
+  } else {
+    slot = static_cast<uint32_t>(voxels_.size());
+    voxels_.emplace_back();
+    points_.resize(voxels_.size() * capacity_);
+  }
+  voxels_[slot] = Voxel{x, y, z, 0, true};
+  table_[i] = Entry{x, y, z, slot};
+  ++voxel_count_;
+  return slot;
+}
+
+void VoxelMap::erase_entry(std::size_t index) {
+  // Backward-shift deletion: keeps every remaining key reachable from its home without tombstones, so
+  // lookups never slow down after many recentres.
+  std::size_t hole = index;
+  table_[hole].slot = kEmpty;
+  std::size_t j = hole;
+  while (true) {
+    j = (j + 1) & table_mask_;
+    const Entry e = table_[j];
+    if (e.slot == kEmpty) return;
+    const std::size_t home = hash(e.x, e.y, e.z) >> table_shift_;
+    // e stays if its home lies cyclically in (hole, j]; otherwise it moves into the hole.
+    if (((j - home) & table_mask_) < ((j - hole) & table_mask_)) continue;
+    table_[hole] = e;
+    table_[j].slot = kEmpty;
+    hole = j;
+  }
+}
+
+void VoxelMap::drop_voxel(uint32_t slot) {
+  Voxel& v = voxels_[slot];
+  uint64_t i = hash(v.x, v.y, v.z) >> table_shift_;
+  while (!(table_[i].slot == slot)) i = (i + 1) & table_mask_;
+  erase_entry(i);
+  point_count_ -= v.count;
+  --voxel_count_;
+  v.alive = false;
+  v.count = 0;
+  free_slots_.push_back(slot);
+}
+
+void VoxelMap::insert(std::span<const Eigen::Vector3f> world_points) {
+  const double window_sq = config_.window_radius_m * config_.window_radius_m;
+  for (const Eigen::Vector3f& p : world_points) {
+    if (!finite(p)) continue;
+    const Eigen::Vector3f s = p * inv_voxel_size_;
+    if (std::abs(s.x()) >= kMaxVoxelCoordinate || std::abs(s.y()) >= kMaxVoxelCoordinate ||
+        std::abs(s.z()) >= kMaxVoxelCoordinate)
+      continue;
+    const auto key = voxel_of(p);
+    // The window test is on the voxel's centre, as in recentre(), so a point is never added only to be
+    // dropped by the next sweep.
+    if (has_centre_ && (voxel_centre(key) - centre_m_).squaredNorm() > window_sq) continue;
+    const uint32_t slot = find_or_add_slot(key[0], key[1], key[2]);
+    Voxel& v = voxels_[slot];
+    if (v.count >= capacity_) continue;
+    Eigen::Vector3f* first = points_.data() + static_cast<std::size_t>(slot) * capacity_;
+    bool too_close = false;
+    for (uint32_t n = 0; n < v.count; ++n) {
+      if ((first[n] - p).squaredNorm() < min_spacing_sq_) {
+        too_close = true;
+        break;
+      }
+    }
+    if (too_close) continue;
+    first[v.count++] = p;
+    ++point_count_;
+  }
+}
+
+template <typename Emit>
+std::size_t VoxelMap::search(const Eigen::Vector3f& q, std::size_t k, float max_distance_m, Emit emit) const {
+  if (k > kMaxNeighbours) {
+    std::ostringstream s;
+    s << "VoxelMap::nearest: k = " << k << " exceeds the largest supported " << kMaxNeighbours;
+    throw std::invalid_argument(s.str());
+  }
+  if (k == 0 || !finite(q) || !(max_distance_m >= 0)) return 0;
+  const Eigen::Vector3f s = q * inv_voxel_size_;
+  if (std::abs(s.x()) >= kMaxVoxelCoordinate || std::abs(s.y()) >= kMaxVoxelCoordinate ||
+      std::abs(s.z()) >= kMaxVoxelCoordinate)
+    return 0;
+  const auto key = voxel_of(q);
+  const float max_sq = max_distance_m * max_distance_m;
+
+  // The current best k, sorted by distance: an insertion sort into a fixed array (k is small).
+  std::array<float, kMaxNeighbours> best_d;
+  std::array<const Eigen::Vector3f*, kMaxNeighbours> best_p;
+  std::size_t found = 0;
+  float bound = max_sq;  // a candidate must be <= bound; once full, the k-th distance
+  for (const auto& o : offsets_) {
+    const uint32_t slot = find_slot(key[0] + o[0], key[1] + o[1], key[2] + o[2]);
+    if (slot == kEmpty) continue;
+    const Eigen::Vector3f* first = points_.data() + static_cast<std::size_t>(slot) * capacity_;
+    const uint32_t count = voxels_[slot].count;
+    for (uint32_t n = 0; n < count; ++n) {
+      const float d = (first[n] - q).squaredNorm();
+      if (d > bound) continue;
+      if (found == k && d >= best_d[k - 1]) continue;
+      std::size_t pos = found < k ? found++ : k - 1;
+      while (pos > 0 && best_d[pos - 1] > d) {
+        best_d[pos] = best_d[pos - 1];
+        best_p[pos] = best_p[pos - 1];
+        --pos;
+      }
+      best_d[pos] = d;
+      best_p[pos] = &first[n];
+      if (found == k) bound = best_d[k - 1];
+    }
+  }
+  for (std::size_t i = 0; i < found; ++i) emit(*best_p[i], best_d[i]);
+  return found;
+}
+
+std::size_t VoxelMap::nearest(const Eigen::Vector3f& q, std::size_t k, float max_distance_m,
+                              std::vector<Eigen::Vector3f>& out) const {
+  out.clear();
+  return search(q, k, max_distance_m, [&](const Eigen::Vector3f& p, float) { out.push_back(p); });
+}
+
+std::size_t VoxelMap::nearest(const Eigen::Vector3f& q, std::size_t k, float max_distance_m,
+                              std::vector<Eigen::Vector3f>& out, std::vector<float>& distance_sq_m2) const {
+  out.clear();
+  distance_sq_m2.clear();
+  return search(q, k, max_distance_m, [&](const Eigen::Vector3f& p, float d) {
+    out.push_back(p);
+    distance_sq_m2.push_back(d);
+  });
+}
+
+void VoxelMap::recentre(const Eigen::Vector3d& rig_position_m) {
+  if (!rig_position_m.allFinite()) {
+    std::ostringstream s;
+    s << "VoxelMap::recentre: rig position (" << rig_position_m.transpose() << ") is not finite";
+    throw std::invalid_argument(s.str());
+  }
+  centre_m_ = rig_position_m;
+  const bool first = !has_centre_;
+  has_centre_ = true;
+  if (!first && (rig_position_m - last_sweep_m_).norm() < config_.recentre_min_travel_m) return;
+  last_sweep_m_ = rig_position_m;
+  const double window_sq = config_.window_radius_m * config_.window_radius_m;
+  for (uint32_t slot = 0; slot < voxels_.size(); ++slot) {
+    const Voxel& v = voxels_[slot];
+    if (!v.alive) continue;
+    if ((voxel_centre({v.x, v.y, v.z}) - rig_position_m).squaredNorm() > window_sq) drop_voxel(slot);
+  }
+}
+
+}  // namespace thermolio::lio

@@ -1,0 +1,118 @@
+#pragma once
+// iVox-like incremental voxel hash map in the world frame (the model is Faster-LIO's iVox, Bai et al. 2022):
+// points are binned into cubic voxels found through a hash of the integer voxel coordinates; each voxel
+// holds a small bounded list of points. A k-nearest query looks only at the query's voxel and its 6 face
+// (7), 18 face+edge (19) or 26 (27) neighbours, so it costs O(neighbourhood × points per voxel) whatever
+// the map size. Unlike a k-d tree nothing is ever rebuilt.
+//
+// Memory is bounded twice: a voxel takes at most max_points_per_voxel points, no two closer than
+// min_point_spacing_m, and recentre() drops the voxels whose centre is farther than window_radius_m from the
+// rig, so on an hour-long run the map holds only the neighbourhood of the rig.
+//
+// Layout (why it is fast): an open-addressing table (linear probing, 16-byte entries, load <= 1/2) maps a
+// voxel's coordinates to a slot; slot s owns points [s * max_points_per_voxel, (s + 1) * max...) of one flat
+// array, so a query touches 7 table entries and 7 short contiguous point runs and allocates nothing.
+// nearest() is const and keeps no scratch state: any number of threads may query concurrently (but not
+// while another inserts or recentres).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace thermolio::lio {
+
+struct VoxelMapConfig {
+  double voxel_size_m = 0.5;          // hash cell size (Faster-LIO's default resolution)
+  int max_points_per_voxel = 20;      // bounded density: a full voxel takes no more points
+  double min_point_spacing_m = 0.1;   // a new point closer than this to one in its voxel is not added
+  double window_radius_m = 100;       // voxels farther than this from the rig are dropped on recentre()
+  int search_neighbourhood = 7;       // 1 (own voxel), 7 (faces) or 19/27 cells searched by nearest()
+  // recentre() sweeps the map (O(voxels)) only once the rig has moved this far since the last sweep, so
+  // the window edge is at most this much late; 0 sweeps on every call.
+  double recentre_min_travel_m = 1.0;
+
+  // Throws std::invalid_argument naming `where`.<key> and its value.
+  void validate(const std::string& where) const;
+};
+
+class VoxelMap {
+ public:
+  static constexpr std::size_t kMaxNeighbours = 64;  // largest k nearest() accepts
+
+  // Throws std::invalid_argument for a config validate() refuses.
+  explicit VoxelMap(VoxelMapConfig config);
+
+  // Adds the points (world frame) subject to the density bound and spacing; once recentre() has been called,
+  // points outside the window are not added either. Non-finite points are ignored.
+  void insert(std::span<const Eigen::Vector3f> world_points);
+
+  // Up to k nearest map points to q within max_distance_m (among the searched neighbourhood), nearest
+  // first; out is overwritten (its capacity reused); returns how many. Throws std::invalid_argument for
+  // k > kMaxNeighbours. A non-finite q finds nothing.
+  std::size_t nearest(const Eigen::Vector3f& q, std::size_t k, float max_distance_m,
+                      std::vector<Eigen::Vector3f>& out) const;
+  // The same, also giving the squared distances (same order) for callers that weight by them.
+  std::size_t nearest(const Eigen::Vector3f& q, std::size_t k, float max_distance_m,
+                      std::vector<Eigen::Vector3f>& out, std::vector<float>& distance_sq_m2) const;
+
+  // Sets the window centre and drops voxels outside it (see recentre_min_travel_m).
+  void recentre(const Eigen::Vector3d& rig_position_m);
+
+  std::size_t point_count() const { return point_count_; }
+  std::size_t voxel_count() const { return voxel_count_; }
+  // Bytes held by the table and the point storage (for memory reports).
+  std::size_t memory_bytes() const;
+  void clear();
+
+  const VoxelMapConfig& config() const { return config_; }
+  // The integer coordinates of the voxel holding p: floor(p / voxel_size_m).
+  std::array<int32_t, 3> voxel_of(const Eigen::Vector3f& p) const;
+
+ private:
+  struct Entry {  // one hash table slot
+    int32_t x = 0, y = 0, z = 0;
+    uint32_t slot = kEmpty;
+  };
+  struct Voxel {  // per-slot bookkeeping
+    int32_t x = 0, y = 0, z = 0;
+    uint32_t count = 0;
+    bool alive = false;
+  };
+  static constexpr uint32_t kEmpty = 0xFFFFFFFFu;
+
+  Eigen::Vector3d voxel_centre(const std::array<int32_t, 3>& key) const;
+  static uint64_t hash(int32_t x, int32_t y, int32_t z);
+  uint32_t find_slot(int32_t x, int32_t y, int32_t z) const;  // kEmpty if absent
+  uint32_t find_or_add_slot(int32_t x, int32_t y, int32_t z);
+  void erase_entry(std::size_t table_index);
+  void grow_table();
+  void drop_voxel(uint32_t slot);
+
+  template <typename Emit>
+  std::size_t search(const Eigen::Vector3f& q, std::size_t k, float max_distance_m, Emit emit) const;
+
+  VoxelMapConfig config_;
+  float inv_voxel_size_;
+  float min_spacing_sq_;
+  std::size_t capacity_;  // points per voxel
+  std::vector<std::array<int32_t, 3>> offsets_;
+
+  std::vector<Entry> table_;  // size a power of two
+  uint64_t table_mask_ = 0;
+  int table_shift_ = 64;
+  std::vector<Voxel> voxels_;              // by slot
+  std::vector<Eigen::Vector3f> points_;    // slot s: [s * capacity_, s * capacity_ + voxels_[s].count)
+  std::vector<uint32_t> free_slots_;
+
+  std::size_t point_count_ = 0;
+  std::size_t voxel_count_ = 0;
+  bool has_centre_ = false;
+  Eigen::Vector3d centre_m_{0, 0, 0};
+  Eigen::Vector3d last_sweep_m_{0, 0, 0};
+};
+
+}  // namespace thermolio::lio
