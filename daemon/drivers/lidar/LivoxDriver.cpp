@@ -14,6 +14,8 @@
 #include <mutex>
 #include <thread>
 
+#include <spdlog/spdlog.h>
+
 #include "common/livox/Commands.hpp"
 #include "common/timesync/ClockSync.hpp"
 #include "daemon/drivers/lidar/LivoxModel.hpp"
@@ -119,6 +121,7 @@ struct LivoxDriver::Impl {
   std::int64_t shared_last_point_ns = 0, shared_last_imu_ns = 0, shared_running_since_ns = 0;
   std::optional<LivoxDeviceIdentity> identity;
   LivoxDriverPorts ports;
+  std::string socket_error;  // why the sockets could not be bound (retried), empty once bound
 
   // ---------------------------------------------------------------------------------------------------
   void set_reason(std::string text) {
@@ -454,6 +457,48 @@ struct LivoxDriver::Impl {
     }
   }
 
+  // Binds the four sockets; on failure closes them all and keeps the reason for status().
+  static constexpr double kBindRetryS = 2.0;
+  bool open_sockets() {
+    try {
+      broadcast_socket = UdpSocket(config.listen_address, config.broadcast_port);
+      cmd_socket = UdpSocket(config.host_address, config.cmd_port);
+      data_socket = UdpSocket(config.host_address, config.data_port, config.receive_buffer_bytes);
+      imu_socket = UdpSocket(config.host_address, config.imu_port);
+    } catch (const std::exception& e) {
+      broadcast_socket = UdpSocket();
+      cmd_socket = UdpSocket();
+      data_socket = UdpSocket();
+      imu_socket = UdpSocket();
+      std::string why = e.what();
+      if (why.find("ssign") != std::string::npos) {  // EADDRNOTAVAIL: "Cannot assign requested address"
+        why += " (is " + config.host_address + " / " + config.listen_address +
+               " an address of this machine? set sensors.lidar.host_address / listen_address)";
+      }
+      std::lock_guard lock(mutex);
+      socket_error = std::move(why);
+      return false;
+    }
+    std::lock_guard lock(mutex);
+    socket_error.clear();
+    ports = {broadcast_socket.port(), data_socket.port(), cmd_socket.port(), imu_socket.port()};
+    return true;
+  }
+  std::string bind_error() const {
+    std::lock_guard lock(mutex);
+    return socket_error;
+  }
+
+  void run() {
+    while (!stop_requested && broadcast_socket.fd() < 0) {
+      for (int i = 0; i < static_cast<int>(kBindRetryS * 10) && !stop_requested; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+      if (!stop_requested && open_sockets()) spdlog::info("LivoxDriver: sockets bound on {}", config.host_address);
+    }
+    if (!stop_requested) loop();
+  }
+
   void loop() {
     std::array<pollfd, 4> fds{{{broadcast_socket.fd(), POLLIN, 0},
                                {cmd_socket.fd(), POLLIN, 0},
@@ -510,6 +555,7 @@ struct LivoxDriver::Impl {
     };
     l.state = device_fatal ? thermolio_msg_SENSOR_ERROR : state_of(shared_last_point_ns);
     l.detail = reason + (abnormal.empty() ? "" : "; device reports: " + abnormal);
+
     if (!config.enable_imu) {
       i.state = thermolio_msg_SENSOR_NOT_CONFIGURED;
       i.detail = "IMU disabled in the config (enable_imu: false)";
@@ -524,6 +570,14 @@ struct LivoxDriver::Impl {
       i.detail = l.detail;
       i.reconnects = l.reconnects;  // one link: the IMU comes back with it
     }
+    if (running && !socket_error.empty()) {
+      l.state = thermolio_msg_SENSOR_ERROR;
+      l.detail = socket_error + "; retrying";
+      if (config.enable_imu) {
+        i.state = l.state;
+        i.detail = l.detail;
+      }
+    }
     return {l, i};
   }
 };
@@ -536,20 +590,19 @@ LivoxDriver::~LivoxDriver() { stop(); }
 void LivoxDriver::start() {
   Impl& d = *impl_;
   if (d.thread.joinable()) return;
-  const LivoxDriverConfig& c = d.config;
-  d.broadcast_socket = UdpSocket(c.listen_address, c.broadcast_port);
-  d.cmd_socket = UdpSocket(c.host_address, c.cmd_port);
-  d.data_socket = UdpSocket(c.host_address, c.data_port, c.receive_buffer_bytes);
-  d.imu_socket = UdpSocket(c.host_address, c.imu_port);
   {
     std::lock_guard lock(d.mutex);
-    d.ports = {d.broadcast_socket.port(), d.data_socket.port(), d.cmd_socket.port(), d.imu_socket.port()};
     d.running = true;
-    d.imu_wanted = c.enable_imu;
+    d.imu_wanted = d.config.enable_imu;
   }
   d.stop_requested = false;
   d.phase = Phase::kSearching;
-  d.thread = std::thread([&d] { d.loop(); });
+  if (!d.open_sockets()) {
+    // Not fatal: on a rig the daemon may start before the LiDAR's interface has its address (boot, cable
+    // plugged in later). The lidar reports ERROR with the reason and the thread keeps trying.
+    spdlog::warn("LivoxDriver: {}; retrying every {:.0f} s", d.bind_error(), Impl::kBindRetryS);
+  }
+  d.thread = std::thread([&d] { d.run(); });
 }
 
 void LivoxDriver::stop() {

@@ -62,12 +62,14 @@ class LivoxDriver : public SensorDriver {
   LivoxDriver(const LivoxDriver&) = delete;
   LivoxDriver& operator=(const LivoxDriver&) = delete;
 
-  // Binds the sockets and starts the receive thread. Throws std::system_error if a port cannot be bound.
+  // Binds the sockets and starts the receive thread. A socket that cannot be bound (the host address not
+  // on this machine yet, a port taken) does not throw: "lidar" (and "imu") report ERROR with the reason
+  // and the thread retries every 2 s, so a daemon started before its network interface recovers alone.
   void start() override;
   void stop() override;
   std::vector<SensorLinkStatus> status() const override;
 
-  LivoxDriverPorts ports() const;  // the bound ports (ephemeral ones resolved) after start()
+  LivoxDriverPorts ports() const;  // the bound ports (ephemeral ones resolved) once bound, else zeros
   std::optional<LivoxDeviceIdentity> device() const;
   // CPU time of the receive thread since start(), for the benchmark.
   double receive_thread_cpu_s() const;

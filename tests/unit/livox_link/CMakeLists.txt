@@ -3,6 +3,7 @@
 # time mapping, hostile datagrams; plus the socket-free parts (packet maker, gap counter, configs).
 thermolio_unit_test(test_livox_link
   SOURCES
+    BindRetryTest.cpp
     DiscoveryTest.cpp
     PacketMakerTest.cpp
     StreamTest.cpp
