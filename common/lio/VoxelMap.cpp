@@ -44,8 +44,9 @@ bool finite(const Eigen::Vector3f& p) { return std::isfinite(p.x()) && std::isfi
 void VoxelMapConfig::validate(const std::string& where) const {
   if (!(voxel_size_m >= 0.01 && voxel_size_m <= 100))
     refuse(where, "voxel_size_m", voxel_size_m, "must be in [0.01, 100] m");
-  if (max_points_per_voxel < 1 || max_points_per_voxel > 10000)
-    refuse(where, "max_points_per_voxel", max_points_per_voxel, "must be in [1, 10000]");
+  // Each voxel reserves room for the bound (12 B a point), so the bound is also the memory per voxel.
+  if (max_points_per_voxel < 1 || max_points_per_voxel > 256)
+    refuse(where, "max_points_per_voxel", max_points_per_voxel, "must be in [1, 256]");
   if (!(min_point_spacing_m >= 0 && min_point_spacing_m <= voxel_size_m))
     refuse(where, "min_point_spacing_m", min_point_spacing_m, "must be in [0, voxel_size_m]");
   if (!(window_radius_m > voxel_size_m && std::isfinite(window_radius_m)))
@@ -85,6 +86,15 @@ void VoxelMap::clear() {
 std::size_t VoxelMap::memory_bytes() const {
   return table_.capacity() * sizeof(Entry) + voxels_.capacity() * sizeof(Voxel) +
          points_.capacity() * sizeof(Eigen::Vector3f) + free_slots_.capacity() * sizeof(uint32_t);
+}
+
+void VoxelMap::copy_points(std::vector<Eigen::Vector3f>& out) const {
+  out.clear();
+  out.reserve(point_count_);
+  for (uint32_t slot = 0; slot < voxels_.size(); ++slot) {
+    const Eigen::Vector3f* first = points_.data() + static_cast<std::size_t>(slot) * capacity_;
+    out.insert(out.end(), first, first + voxels_[slot].count);
+  }
 }
 
 std::array<int32_t, 3> VoxelMap::voxel_of(const Eigen::Vector3f& p) const {

@@ -27,7 +27,8 @@ namespace thermolio::lio {
 
 struct VoxelMapConfig {
   double voxel_size_m = 0.5;          // hash cell size (Faster-LIO's default resolution)
-  int max_points_per_voxel = 20;      // bounded density: a full voxel takes no more points
+  int max_points_per_voxel = 20;      // bounded density: a full voxel takes no more points (1..256; every
+                                      // voxel reserves this many, 12 B each)
   double min_point_spacing_m = 0.1;   // a new point closer than this to one in its voxel is not added
   double window_radius_m = 100;       // voxels farther than this from the rig are dropped on recentre()
   int search_neighbourhood = 7;       // 1 (own voxel), 7 (faces) or 19/27 cells searched by nearest()
@@ -64,6 +65,8 @@ class VoxelMap {
 
   std::size_t point_count() const { return point_count_; }
   std::size_t voxel_count() const { return voxel_count_; }
+  // Every map point (in no particular order), for tests, diagnostics and saving the map; overwrites out.
+  void copy_points(std::vector<Eigen::Vector3f>& out) const;
   // Bytes held by the table and the point storage (for memory reports).
   std::size_t memory_bytes() const;
   void clear();
