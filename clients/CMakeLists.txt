@@ -1,5 +1,5 @@
 # One folder per client program: thermolio-<verb>.
-foreach(client record ctl)
+foreach(client record ctl analyze)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${client}/CMakeLists.txt)
     add_subdirectory(${client})
   endif()

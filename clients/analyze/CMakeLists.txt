@@ -1,0 +1,28 @@
+# thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
+# file (TrajCommand: `traj`). The maths live in trajectory/ (pure computation, no I/O but file reading),
+# the plot beside them in its own target so only it pulls OpenCV.
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+thermolio_library(thermolio_analyze_trajectory
+  SOURCES
+    trajectory/TumTrajectory.cpp
+    trajectory/Association.cpp
+    trajectory/Alignment.cpp
+    trajectory/ErrorStatistics.cpp
+    trajectory/AbsoluteError.cpp
+    trajectory/RelativeError.cpp
+    trajectory/EndDrift.cpp
+    trajectory/Evaluation.cpp
+    trajectory/EvaluationReport.cpp
+  PUBLIC_LINK Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+thermolio_library(thermolio_analyze_plot
+  SOURCES trajectory/TrajectoryPlot.cpp
+  PUBLIC_LINK thermolio_analyze_trajectory
+  PRIVATE_LINK opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(thermolio_analyze_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+thermolio_program(thermolio-analyze
+  SOURCES main.cpp TrajCommand.cpp
+  LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_common_util CLI11::CLI11)

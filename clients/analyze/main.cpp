@@ -1,0 +1,33 @@
+// thermolio-analyze: offline evaluation of recordings and trajectories. One subcommand per file; main()
+// only parses and dispatches.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "clients/analyze/TrajCommand.hpp"
+#include "common/util/Version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace thermolio::analyze;
+  CLI::App app{"thermolio-analyze: evaluate what the rig and the simulator produced.\n"
+               "Exit codes: 0 ok, 1 an output could not be written, 2 bad usage or input (missing file, "
+               "malformed line, no overlap)."};
+  app.set_version_flag("--version", std::string(thermolio::util::software_version()));
+  app.require_subcommand(1);
+  const std::vector<Subcommand> commands{add_traj_command(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    for (const Subcommand& c : commands) {
+      if (c.app->parsed()) return c.run();
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermolio-analyze: %s\n", e.what());
+    return kExitOutputError;
+  }
+  return kExitBadInput;
+}
