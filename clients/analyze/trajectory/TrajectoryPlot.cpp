@@ -157,11 +157,20 @@ void draw_track(cv::Mat& img, const Axes& a, const std::vector<cv::Point2d>& met
       cv::line(view, px[i - 1] - offset, px[i] - offset, (*per_point)[i], thickness, cv::LINE_AA, 4);
     }
   }
-  if (px.empty()) return;
-  // Start: a ring; end: a filled square.
-  const cv::Point start = px.front() - offset, end = px.back() - offset;
-  cv::circle(view, start, 7 * 16, colour, 2, cv::LINE_AA, 4);
-  cv::rectangle(view, cv::Rect(end.x / 16 - 5, end.y / 16 - 5, 10, 10), colour, cv::FILLED);
+}
+
+// Start: a ring; end: a square (filled for the estimate, an outline around it for the truth).
+void draw_ends(cv::Mat& img, const Axes& a, const std::vector<cv::Point2d>& metres, cv::Scalar colour,
+               int radius_px, bool filled) {
+  if (metres.empty()) return;
+  cv::Mat view = img(a.area);
+  const cv::Point2d start = a.to_px(metres.front()), end = a.to_px(metres.back());
+  const cv::Point origin(a.area.x, a.area.y);
+  cv::circle(view, cv::Point(int(std::lround(start.x)), int(std::lround(start.y))) - origin, radius_px, colour, 2,
+             cv::LINE_AA);
+  const cv::Point e = cv::Point(int(std::lround(end.x)), int(std::lround(end.y))) - origin;
+  cv::rectangle(view, cv::Rect(e.x - radius_px, e.y - radius_px, 2 * radius_px, 2 * radius_px), colour,
+                filled ? cv::FILLED : 2);
 }
 
 void draw_scale_bar(cv::Mat& img, const Axes& a, double font) {
@@ -201,14 +210,19 @@ void write_trajectory_plot(const std::string& path, const TrajectoryEvaluation& 
     est_side.emplace_back(along[i], e.z());
   }
 
-  // Title band and legend.
-  const int title_h = static_cast<int>(70 * s);
+  // Title band: headline figures, the long RPE and the alignment, the legend.
+  const int title_h = static_cast<int>(100 * s);
   char title[512];
   const RelativeError* rpe_long = ev.rpe.empty() ? nullptr : &ev.rpe.back();
   std::snprintf(title, sizeof(title), "%s%sATE RMSE %.2f cm | end drift %.3f %% | path %.1f m, %.1f s, %zu poses",
                 config.label.c_str(), config.label.empty() ? "" : " - ", 100 * ev.ate.position_m.rmse,
                 ev.end_drift.drift_pct, ev.path_length_m, ev.duration_s, poses.size());
-  put_text(img, title, {int(20 * s), int(32 * s)}, title_font, kText, std::max(1, int(std::lround(2 * s))));
+  const int title_thickness = std::max(1, int(std::lround(2 * s)));
+  double fitted_title_font = title_font;   // a long label shrinks the title rather than leave the image
+  while (fitted_title_font > 0.3 && text_size(title, fitted_title_font, title_thickness).width > W - int(40 * s)) {
+    fitted_title_font *= 0.95;
+  }
+  put_text(img, title, {int(20 * s), int(32 * s)}, fitted_title_font, kText, title_thickness);
   if (rpe_long != nullptr && rpe_long->segments > 0) {
     char sub[256];
     std::snprintf(sub, sizeof(sub), "RPE %g m: %.3f %%, %.4f deg/m (%zu segments) | aligned by %s",
@@ -216,33 +230,37 @@ void write_trajectory_plot(const std::string& path, const TrajectoryEvaluation& 
                   rpe_long->segments, to_string(ev.ate.alignment.method));
     put_text(img, sub, {int(20 * s), int(58 * s)}, font);
   }
-  const int legend_x = W - int(470 * s);
-  const auto legend_row = [&](int row, cv::Scalar colour, const std::string& text) {
-    const int y = int((24 + 24 * row) * s);
-    cv::line(img, {legend_x, y}, {legend_x + int(40 * s), y}, colour, 3, cv::LINE_AA);
-    put_text(img, text, {legend_x + int(50 * s), y + int(6 * s)}, font);
+  // Legend: one row under the title, clear of the data.
+  const int legend_y = int(88 * s);
+  int legend_x = int(20 * s);
+  const auto legend_item = [&](cv::Scalar colour, const std::string& text) {
+    cv::line(img, {legend_x, legend_y}, {legend_x + int(40 * s), legend_y}, colour, 3, cv::LINE_AA);
+    put_text(img, text, {legend_x + int(50 * s), legend_y + int(6 * s)}, font);
+    legend_x += int(50 * s) + text_size(text, font).width + int(40 * s);
   };
-  legend_row(0, bgr(kTruthColourBgr), "truth (simulator)");
+  legend_item(bgr(kTruthColourBgr), "truth (simulator)");
   std::vector<cv::Scalar> colours;
   if (config.colour_by_error) {
     colours = error_colours(ev.ate.position_error_m, ev.ate.position_m.max);
     // A colour bar instead of one swatch.
-    const int y = int(48 * s), bar_w = int(40 * s);
+    const int bar_w = int(80 * s);
     std::vector<double> ramp(static_cast<std::size_t>(bar_w));
     for (int i = 0; i < bar_w; ++i) ramp[static_cast<std::size_t>(i)] = i;
     const std::vector<cv::Scalar> bar = error_colours(ramp, bar_w - 1);
     for (int i = 0; i < bar_w; ++i) {
-      cv::line(img, {legend_x + i, y - 4}, {legend_x + i, y + 4}, bar[static_cast<std::size_t>(i)], 1);
+      cv::line(img, {legend_x + i, legend_y - 5}, {legend_x + i, legend_y + 5}, bar[static_cast<std::size_t>(i)], 1);
     }
     char text[128];
-    std::snprintf(text, sizeof(text), "estimate, aligned: error 0 .. %.2f cm", 100 * ev.ate.position_m.max);
-    put_text(img, text, {legend_x + int(50 * s), y + int(6 * s)}, font);
+    std::snprintf(text, sizeof(text), "estimate, SE(3)-aligned, by ATE error 0 .. %.2f cm", 100 * ev.ate.position_m.max);
+    put_text(img, text, {legend_x + bar_w + int(10 * s), legend_y + int(6 * s)}, font);
+    legend_x += bar_w + int(10 * s) + text_size(text, font).width + int(40 * s);
   } else {
-    legend_row(1, bgr(kEstimateColourBgr), "estimate, SE(3)-aligned");
+    legend_item(bgr(kEstimateColourBgr), "estimate, SE(3)-aligned");
   }
+  put_text(img, "o start   [] end", {legend_x, legend_y + int(6 * s)}, font);
 
   // Panels: top view left (equal axes), side view right.
-  const int margin_l = int(80 * s), margin_b = int(70 * s), margin_t = int(40 * s), gap = int(60 * s);
+  const int margin_l = int(80 * s), margin_b = int(70 * s), margin_t = int(36 * s), gap = int(60 * s);
   const int panel_top = title_h + margin_t, panel_h = H - panel_top - margin_b;
   const int top_w = int((W - 2 * margin_l - gap) * 0.58), side_w = W - 2 * margin_l - gap - top_w - int(20 * s);
   const cv::Rect top_area(margin_l, panel_top, top_w, panel_h);
@@ -254,6 +272,8 @@ void write_trajectory_plot(const std::string& path, const TrajectoryEvaluation& 
   draw_track(img, top, truth_top, bgr(kTruthColourBgr), std::max(3, int(std::lround(3 * s))), nullptr);
   draw_track(img, top, est_top, bgr(kEstimateColourBgr), std::max(2, int(std::lround(2 * s))),
              config.colour_by_error ? &colours : nullptr);
+  draw_ends(img, top, truth_top, bgr(kTruthColourBgr), int(9 * s) + 2, false);
+  draw_ends(img, top, est_top, bgr(kEstimateColourBgr), int(5 * s) + 1, true);
   draw_scale_bar(img, top, font);
 
   // Heights rarely span much; at least 1 m shown so noise does not look like a mountain.
@@ -263,6 +283,8 @@ void write_trajectory_plot(const std::string& path, const TrajectoryEvaluation& 
   draw_track(img, side, truth_side, bgr(kTruthColourBgr), std::max(3, int(std::lround(3 * s))), nullptr);
   draw_track(img, side, est_side, bgr(kEstimateColourBgr), std::max(2, int(std::lround(2 * s))),
              config.colour_by_error ? &colours : nullptr);
+  draw_ends(img, side, truth_side, bgr(kTruthColourBgr), int(9 * s) + 2, false);
+  draw_ends(img, side, est_side, bgr(kEstimateColourBgr), int(5 * s) + 1, true);
 
   bool written = false;
   try {
