@@ -41,7 +41,10 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
                       [&](int64_t host_time_ns, std::span<uint16_t> pixels) {
                         thermal.render(double(host_time_ns - t0_ns) * 1e-9, pixels);
                       });
-  const auto default_period_ns = std::llround(1e9 / o.thermal_frame_rate_hz);
+  // Frame rate 0: no camera on the wire at all.
+  const bool with_camera = o.thermal_frame_rate_hz > 0;
+  const auto default_period_ns = with_camera ? std::llround(1e9 / o.thermal_frame_rate_hz) : 0;
+  if (!with_camera) camera.frame_rate_hz = 1.0;  // never served; keeps the config valid
   gige::GigECameraServer server(camera, [&](const gige::FrameRequest& request) {
     std::lock_guard lock(render_mutex);
     if (request.width_px != uint32_t(thermal.width_px()) || request.height_px != uint32_t(thermal.height_px())) {
@@ -58,10 +61,13 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   });
 
   emulator.start();
-  server.start();
-  spdlog::info("live: {} {} broadcasting to {}:{} (commands on {}:{}), GigE camera {} on {} at {} Hz; scene {}, "
+  if (with_camera) server.start();
+  spdlog::info("live: {} {} broadcasting to {}:{} (commands on {}:{}), IMU {}, packet loss {}, {}; scene {}, "
                "trajectory {}", livox.model.name, o.broadcast_code, o.broadcast_address, o.broadcast_port,
-               o.interface, emulator.command_port(), o.camera_serial, o.interface, o.thermal_frame_rate_hz,
+               o.interface, emulator.command_port(), to_string(livox.imu), o.lidar_packet_loss,
+               with_camera ? fmt::format("GigE camera {} on {} at {} Hz", o.camera_serial, o.interface,
+                                         o.thermal_frame_rate_hz)
+                           : std::string("no camera"),
                world.scene().name(), world.trajectory_path());
 
   const auto started = std::chrono::steady_clock::now();
@@ -75,21 +81,22 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
       const auto c = emulator.counters();
       const auto host = emulator.connected_host();
       std::lock_guard lock(render_mutex);
-      spdlog::info("live: t {:.0f} s, LiDAR host {}, {} point and {} IMU packets sent ({} late), camera {} frames "
-                   "({} rendered ahead, {} while the camera waited)",
+      spdlog::info("live: t {:.0f} s, LiDAR host {}, {} point and {} IMU packets sent ({} late, {} lost on "
+                   "purpose), camera {} frames ({} rendered ahead, {} while the camera waited)",
                    std::chrono::duration<double>(now - started).count(), host ? host->host_ip : "none",
-                   c.point_packets_sent, c.imu_packets_sent, c.packets_skipped_late, frames_rendered,
+                   c.point_packets_sent, c.imu_packets_sent, c.packets_skipped_late, c.packets_lost_simulated,
+                   frames_rendered,
                    ahead.predicted(), ahead.on_demand());
     }
   }
-  server.stop();
+  if (with_camera) server.stop();
   emulator.stop();
   const double elapsed_s = double(util::now_ns() - t0_ns) * 1e-9;
   if (!o.truth_directory.empty()) {
     // The camera's clock started with its server, a little after power-on: state it on the run's time axis.
     SimOptions truth_options = o;
     const gige::DeviceClock clock = server.device_clock();
-    truth_options.camera_clock_offset_s =
+    if (with_camera) truth_options.camera_clock_offset_s =
         double(clock.device_start_ns()) * 1e-9 -
         double(clock.host_start_ns() - t0_ns) * 1e-9 * (1.0 + o.camera_clock_drift_ppm * 1e-6);
     const SimulatedWorld truth_world(o.world, simulated_rig(truth_options));

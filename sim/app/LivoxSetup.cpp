@@ -1,6 +1,7 @@
 #include "sim/app/LivoxSetup.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace thermolio::sim {
 
@@ -26,7 +27,13 @@ LivoxSetup livox_setup(const SimOptions& o) {
   s.emulator.data_type = static_cast<std::uint8_t>(o.lidar_data_type);
   s.emulator.clock_offset_s = o.lidar_clock_offset_s;
   s.emulator.clock_drift_ppm = o.lidar_clock_drift_ppm;
+  if (!(o.lidar_packet_loss >= 0.0 && o.lidar_packet_loss <= 1.0)) {
+    throw std::invalid_argument("--lidar-packet-loss " + std::to_string(o.lidar_packet_loss) + ": must be in 0 .. 1");
+  }
+  s.emulator.packet_loss_fraction = o.lidar_packet_loss;
+  s.emulator.packet_loss_seed = o.seed * 104729 + 7;  // its own stream, from --seed
   validate(s.emulator);
+  s.imu = resolve_imu_mode(o, s.model.has_imu);
   // The Horizon's real pattern is a different flower again; the Avia's extent and rate stand in for it.
   s.pattern = type == livox::DeviceType::kMid70 ? LivoxScanPatternConfig{} : avia_scan_pattern_config();
   s.pattern.point_rate_hz = s.model.shot_rate_hz;

@@ -10,11 +10,13 @@ namespace thermolio::sim {
 
 struct LivoxSetup {
   LivoxDeviceModel model;
+  ImuMode imu = ImuMode::kBuiltin;  // resolved from --imu
   LivoxEmulatorConfig emulator;
   LivoxScanPatternConfig pattern;
 };
 
-// Throws std::invalid_argument naming --lidar for an unknown model.
+// Throws std::invalid_argument naming --lidar for an unknown model, --imu or --lidar-packet-loss for values
+// that do not fit it.
 LivoxSetup livox_setup(const SimOptions& options);
 
 }  // namespace thermolio::sim

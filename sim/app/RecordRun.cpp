@@ -16,6 +16,7 @@
 #include "sim/app/TruthFolder.hpp"
 #include "sim/gige/DeviceClock.hpp"
 #include "sim/livox/LivoxPacketMaker.hpp"
+#include "sim/livox/PacketLoss.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -51,25 +52,35 @@ RecordReport record_run(const SimOptions& o) {
   recording::TopicChannels channels(writer);
 
   const double duration_s = o.duration_s;
-  const double frame_period_s = 1.0 / o.thermal_frame_rate_hz;
+  // Frame rate 0: no camera.
+  const bool camera = o.thermal_frame_rate_hz > 0;
+  const double frame_period_s = camera ? 1.0 / o.thermal_frame_rate_hz : 0.0;
+  ImuSource* external_imu = sensors.external_imu();
+  const double external_imu_rate_hz = sensors.imu.noise().config().sample_rate_hz;
+  const PacketLoss loss(o.lidar_packet_loss, livox.emulator.packet_loss_seed);
   const double point_interval_ns = 1e9 / maker.shot_rate_hz();
   const std::string model(livox.model.name);
   RecordReport report;
-  uint64_t packet = 0, imu_index = 0, frame = 0, pose = 0;
-  std::vector<uint16_t> pixels(std::size_t(thermal.width_px()) * thermal.height_px());
+  uint64_t packet = 0, imu_index = 0, frame = 0, pose = 0, lost = 0;
+  std::vector<uint16_t> pixels(camera ? std::size_t(thermal.width_px()) * thermal.height_px() : 0);
   livox::DataPacket parsed;
   double next_progress_s = 1.0;
   while (true) {
     // The next sample of each stream by its time; write the earliest.
     const double t_lidar = maker.packet_first_shot_time_s(packet);
-    const double t_imu = livox.model.has_imu ? maker.imu_time_s(imu_index) : INFINITY;
-    const double t_frame = double(frame) * frame_period_s;
+    const double t_imu = maker.has_imu_source() ? maker.imu_time_s(imu_index)
+                         : external_imu      ? double(imu_index) / external_imu_rate_hz
+                                             : INFINITY;
+    const double t_frame = camera ? double(frame) * frame_period_s : INFINITY;
     const double t_pose = double(pose) / 200.0;
     const double t = std::min({t_lidar, t_imu, t_frame, t_pose});
     if (t >= duration_s) break;
     if (t == t_pose) {
       truth.add_pose(epoch_ns + ns_of(t), world.T_world_body(t));
       ++pose;
+    } else if (t == t_lidar && loss.lost(packet)) {
+      ++lost;  // never reaches the host: not made, not recorded
+      ++packet;
     } else if (t == t_lidar) {
       const livox::Bytes bytes = maker.point_packet(packet, 0);
       thermolio_msg_RawLidarPacket m{};
@@ -82,6 +93,18 @@ RecordReport record_run(const SimOptions& o) {
           std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
       channels.write(m, o.device_id, m.stamp_ns);
       ++packet;
+    } else if (t == t_imu && external_imu) {
+      // A separate IMU (e.g. beside a Mid-70), read and stamped by the host: no device clock of its own.
+      const livox::ImuSample s = external_imu->sample(t);
+      thermolio_msg_RawImu m{};
+      m.device_id = dds::borrow(o.device_id);
+      m.stamp_ns = epoch_ns + ns_of(t);
+      m.device_stamp_ns = m.stamp_ns;
+      m.receive_ns = m.stamp_ns;
+      m.angular_velocity_rad_s = {s.gyro_x_rad_s, s.gyro_y_rad_s, s.gyro_z_rad_s};
+      m.linear_acceleration_g = {s.acc_x_g, s.acc_y_g, s.acc_z_g};
+      channels.write(m, o.device_id, m.stamp_ns);
+      ++imu_index;
     } else if (t == t_imu) {
       const livox::Bytes bytes = maker.imu_packet(imu_index, 0);
       livox::parse_data_packet(bytes, point_interval_ns, parsed);
@@ -113,14 +136,15 @@ RecordReport record_run(const SimOptions& o) {
     }
     if (t >= next_progress_s) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      spdlog::info("recorded {:.0f} of {:.0f} s ({:.1f}x real time): {} LiDAR packets, {} IMU, {} frames", t,
-                   duration_s, t / std::max(wall, 1e-9), packet, imu_index, frame);
+      spdlog::info("recorded {:.0f} of {:.0f} s ({:.1f}x real time): {} LiDAR packets ({} lost), {} IMU, {} frames",
+                   t, duration_s, t / std::max(wall, 1e-9), packet - lost, lost, imu_index, frame);
       next_progress_s += 5.0;
     }
   }
   writer.close();
   truth.close();
-  report.lidar_packets = packet;
+  report.lidar_packets = packet - lost;
+  report.lidar_packets_lost = lost;
   report.imu_samples = imu_index;
   report.thermal_frames = frame;
   report.truth_poses = pose;

@@ -2,11 +2,44 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/thermal/PixelRays.hpp"
 #include "sim/thermal/ThermalImager.hpp"
 
 namespace thermolio::sim {
+
+const char* to_string(ImuMode mode) noexcept {
+  switch (mode) {
+    case ImuMode::kBuiltin:
+      return "builtin";
+    case ImuMode::kExternal:
+      return "external";
+    case ImuMode::kNone:
+      return "none";
+  }
+  return "?";
+}
+
+ImuMode resolve_imu_mode(const SimOptions& o, bool model_has_imu) {
+  if (o.imu == "auto") {
+    if (model_has_imu) return ImuMode::kBuiltin;
+    return o.live ? ImuMode::kNone : ImuMode::kExternal;
+  }
+  if (o.imu == "builtin") {
+    if (!model_has_imu) throw std::invalid_argument("--imu builtin: the " + o.lidar_model + " has no built-in IMU");
+    return ImuMode::kBuiltin;
+  }
+  if (o.imu == "external") {
+    if (o.live) {
+      throw std::invalid_argument(
+          "--imu external: record mode only (live, the daemon reads IMU samples from the Livox device only)");
+    }
+    return ImuMode::kExternal;
+  }
+  if (o.imu == "none") return ImuMode::kNone;
+  throw std::invalid_argument("--imu " + o.imu + ": not one of auto, builtin, external, none");
+}
 
 rig::RigCalibration simulated_rig(const SimOptions& o) {
   rig::RigCalibration rig = rig::default_rig();

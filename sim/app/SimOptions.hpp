@@ -24,7 +24,13 @@ struct SimOptions {
   double lidar_clock_offset_s = 1234.5;  // device clock at power-on (s since its own epoch)
   double lidar_clock_drift_ppm = 30.0;
   std::string broadcast_code = "3GGDJ7600100321";
-  // Camera.
+  // Fraction of LiDAR point packets lost on the way to the host (0 .. 1; which ones follows from the seed).
+  double lidar_packet_loss = 0.0;
+  // IMU: "auto" (the LiDAR's built-in IMU if the model has one, else an external IMU; live: none), "builtin",
+  // "external" (a separate IMU at the body origin, where rig.yaml's T_imu_lidar puts it, on raw/imu at
+  // 200 Hz; record only) or "none".
+  std::string imu = "auto";
+  // Camera. Frame rate 0: no camera at all (no raw/thermal; LIO-only runs).
   double thermal_frame_rate_hz = 50.0;
   std::string thermal_pixel_format = "Mono16";  // Mono16 or Mono14
   double thermal_netd_mk = 35.0;
@@ -40,6 +46,17 @@ struct SimOptions {
   std::uint16_t broadcast_port = 55000;
   std::uint16_t command_port = 65000;
 };
+
+enum class ImuMode {
+  kBuiltin,   // the Livox device's own IMU: Livox IMU packets (live) / raw/imu from them (record)
+  kExternal,  // a separate IMU of the same noise model, sampled at the body origin, straight to raw/imu
+  kNone,
+};
+const char* to_string(ImuMode mode) noexcept;
+// The IMU of a run from --imu, the model and the mode (live or record). Throws std::invalid_argument naming
+// --imu for builtin on a model without one, or external on a live run (the daemon has no wire protocol for
+// a separate IMU).
+ImuMode resolve_imu_mode(const SimOptions& options, bool model_has_imu);
 
 // The rig the simulator uses (ground truth): the paper's rig with the simulated lens and the imager's true
 // gain and offset, the chosen LiDAR model and the device clocks of `options`.

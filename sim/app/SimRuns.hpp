@@ -13,7 +13,8 @@
 namespace thermolio::sim {
 
 struct RecordReport {
-  std::uint64_t lidar_packets = 0;
+  std::uint64_t lidar_packets = 0;       // recorded
+  std::uint64_t lidar_packets_lost = 0;  // --lidar-packet-loss: made-up losses, not recorded
   std::uint64_t imu_samples = 0;
   std::uint64_t thermal_frames = 0;
   std::uint64_t truth_poses = 0;

@@ -22,8 +22,10 @@ struct SimulatedSensors {
   SceneLidarSource points;
   TrajectoryImuSource imu;
   ThermalRenderer thermal;
-  // The IMU source the Livox device has (null for a Mid-70).
-  ImuSource* livox_imu() { return livox.model.has_imu ? &imu : nullptr; }
+  // The IMU source the Livox device sends (null for a Mid-70, or unless --imu is builtin).
+  ImuSource* livox_imu() { return livox.imu == ImuMode::kBuiltin ? &imu : nullptr; }
+  // The external IMU's source (--imu external), sampled at the body origin; null otherwise.
+  ImuSource* external_imu() { return livox.imu == ImuMode::kExternal ? &imu : nullptr; }
 };
 
 }  // namespace thermolio::sim

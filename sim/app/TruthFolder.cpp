@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/app/LivoxSetup.hpp"
+
 namespace thermolio::sim {
 namespace {
 
@@ -38,6 +40,8 @@ TruthFolder::TruthFolder(const std::string& directory, const SimulatedWorld& wor
   y << YAML::Key << "lidar_model" << YAML::Value << o.lidar_model;
   y << YAML::Key << "lidar_data_type" << YAML::Value << o.lidar_data_type;
   y << YAML::Key << "lidar_range_noise_m" << YAML::Value << o.lidar_range_noise_m;
+  y << YAML::Key << "lidar_packet_loss" << YAML::Value << o.lidar_packet_loss;
+  y << YAML::Key << "imu" << YAML::Value << to_string(livox_setup(o).imu);
   y << YAML::Key << "thermal_frame_rate_hz" << YAML::Value << o.thermal_frame_rate_hz;
   y << YAML::Key << "thermal_pixel_format" << YAML::Value << o.thermal_pixel_format;
   y << YAML::Key << "thermal_netd_mk" << YAML::Value << o.thermal_netd_mk;

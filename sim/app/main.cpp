@@ -97,9 +97,29 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(-500.0, 500.0));
   app.add_option("--broadcast-code", o.broadcast_code, "Livox broadcast code (serial), at most 15 characters")
       ->capture_default_str();
-  app.add_option("--thermal-rate-hz", o.thermal_frame_rate_hz, "Thermal frame rate (the paper: 50 Hz)")
+  app.add_option("--lidar-packet-loss", o.lidar_packet_loss,
+                 "Fraction of LiDAR point packets lost on the way to the host (which ones follows from --seed)")
       ->capture_default_str()
-      ->check(CLI::Range(0.1, 200.0));
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--imu", o.imu,
+                 "IMU: auto (the LiDAR's built-in one, else --record: external; --live: none), builtin, external "
+                 "(a separate 200 Hz IMU at the body origin, rig.yaml's T_imu_lidar from the LiDAR; --record "
+                 "only), none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "builtin", "external", "none"}));
+  app.add_option("--thermal-rate-hz", o.thermal_frame_rate_hz,
+                 "Thermal frame rate (the paper: 50 Hz); 0: no camera (no raw/thermal, no GigE camera live)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            double hz = -1;
+            try {
+              hz = std::stod(v);
+            } catch (const std::exception&) {
+            }
+            return hz == 0.0 || (hz >= 0.1 && hz <= 200.0) ? std::string() : "0 (no camera) or 0.1 .. 200";
+          },
+          "0 or 0.1..200"));
   app.add_option("--thermal-format", o.thermal_pixel_format, "Mono16 or Mono14")
       ->capture_default_str()
       ->check(CLI::IsMember({"Mono16", "Mono14"}));
@@ -149,6 +169,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (*truth) return truth_temperature(truth_dir, tolerance_m);
+    if (o.live && o.imu == "external") {
+      std::fprintf(stderr, "thermolio-sim: --imu external is for --record only (live, the daemon reads the IMU "
+                           "from the Livox device)\n");
+      return kExitUsage;
+    }
     if (o.record_path.empty() && !o.live) {
       std::fprintf(stderr, "thermolio-sim: say --record FILE.mcap or --live (see --help)\n");
       return kExitUsage;
@@ -159,10 +184,10 @@ int main(int argc, char** argv) {
         return kExitUsage;
       }
       const sim::RecordReport r = sim::record_run(o);
-      spdlog::info("{}: {:.1f} s simulated in {:.1f} s ({:.1f}x real time, {:.1f} s CPU): {} LiDAR packets, {} IMU "
-                   "samples, {} thermal frames, {:.1f} MB; truth in {}",
+      spdlog::info("{}: {:.1f} s simulated in {:.1f} s ({:.1f}x real time, {:.1f} s CPU): {} LiDAR packets ({} lost), "
+                   "{} IMU samples, {} thermal frames, {:.1f} MB; truth in {}",
                    o.record_path, r.simulated_s, r.wall_s, r.simulated_s / std::max(r.wall_s, 1e-9), r.cpu_s,
-                   r.lidar_packets, r.imu_samples, r.thermal_frames, double(r.file_bytes) / 1e6,
+                   r.lidar_packets, r.lidar_packets_lost, r.imu_samples, r.thermal_frames, double(r.file_bytes) / 1e6,
                    o.truth_directory.empty() ? o.record_path + ".truth" : o.truth_directory);
       return 0;
     }

@@ -8,5 +8,6 @@ thermolio_library(thermolio_sim_livox
     LivoxEmulator.cpp
     LivoxEmulatorConfig.cpp
     LivoxPacketMaker.cpp
+    PacketLoss.cpp
     UdpEndpoint.cpp
   PUBLIC_LINK thermolio_common_livox thermolio_sim_sensors Threads::Threads)

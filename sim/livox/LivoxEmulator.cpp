@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "common/livox/Commands.hpp"
+#include "sim/livox/PacketLoss.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -288,6 +289,7 @@ void LivoxEmulator::send_loop() {
     next_imu = next_imu_index_;
   }
   const bool imu_source = maker_.has_imu_source() && model_has_imu_;
+  const PacketLoss loss(config_.packet_loss_fraction, config_.packet_loss_seed);
   while (!stop_requested_) {
     const double t = now_true_s();
     bool sampling, imu_push;
@@ -301,7 +303,7 @@ void LivoxEmulator::send_loop() {
       data_to = host_data_address_;
       imu_to = host_imu_address_;
     }
-    std::uint64_t sent_points = 0, sent_imu = 0, failures = 0, skipped = 0;
+    std::uint64_t sent_points = 0, sent_imu = 0, failures = 0, skipped = 0, lost = 0;
     double min_lateness_s = 1e9, max_lateness_s = -1e9;
     std::vector<livox::Bytes> recorded_points, recorded_imu;
     // IMU ticks run from power-on whether or not anybody listens (see EmulatedSources.hpp).
@@ -339,6 +341,11 @@ void LivoxEmulator::send_loop() {
         }
         const double ready_s = maker_.packet_ready_time_s(prepared.front().first);
         if (ready_s > t) break;
+        if (loss.lost(prepared.front().first)) {
+          ++lost;
+          prepared.pop_front();
+          continue;
+        }
         const bool sent = data_socket_.send_to(data_to, prepared.front().second);
         const double lateness_s = now_true_s() - ready_s;
         min_lateness_s = std::min(min_lateness_s, lateness_s);
@@ -363,6 +370,7 @@ void LivoxEmulator::send_loop() {
     {
       std::lock_guard lock(mutex_);
       counters_.point_packets_sent += sent_points;
+      counters_.packets_lost_simulated += lost;
       counters_.imu_packets_sent += sent_imu;
       counters_.send_failures += failures;
       counters_.packets_skipped_late += skipped;

@@ -54,6 +54,7 @@ struct LivoxEmulatorCounters {
   std::uint64_t imu_packets_sent = 0;
   std::uint64_t send_failures = 0;        // datagrams the kernel refused
   std::uint64_t packets_skipped_late = 0; // point packets skipped because the sender fell behind
+  std::uint64_t packets_lost_simulated = 0;  // point packets not sent: packet_loss_fraction
   std::uint64_t commands_received = 0;
   std::uint64_t commands_ignored = 0;     // from a host that is not connected
   std::uint64_t malformed_commands = 0;

@@ -42,6 +42,9 @@ void validate(const LivoxEmulatorConfig& c) {
   if (!std::isfinite(c.clock_drift_ppm) || std::abs(c.clock_drift_ppm) > 1e4) {
     refuse("clock_drift_ppm", std::to_string(c.clock_drift_ppm), "must be within +-10000 ppm");
   }
+  if (!std::isfinite(c.packet_loss_fraction) || c.packet_loss_fraction < 0.0 || c.packet_loss_fraction > 1.0) {
+    refuse("packet_loss_fraction", std::to_string(c.packet_loss_fraction), "must be in [0, 1]");
+  }
   if (c.packets_per_wake < 1 || c.packets_per_wake > 1000) {
     refuse("packets_per_wake", std::to_string(c.packets_per_wake), "must be in [1, 1000]");
   }

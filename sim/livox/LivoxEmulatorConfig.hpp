@@ -58,6 +58,11 @@ struct LivoxEmulatorConfig {
   // so timestamps stay honest; skipped packets are counted (a receiver sees them as lost).
   double max_send_lag_s = 0.5;
 
+  // Simulated link loss: this fraction of point packets is not sent (which ones: PacketLoss with
+  // packet_loss_seed, the same packets as a recording with the same seed loses); counted, not an error.
+  double packet_loss_fraction = 0.0;
+  std::uint64_t packet_loss_seed = 0;
+
   // Test mode: keep a copy of every datagram sent (points and IMU) for comparison with what arrived.
   bool record_sent = false;
 };

@@ -27,6 +27,11 @@ materials:
     reflectivity: 0.35
     temperature_c: [[5.5, 26.8], [9, 28.0], [15, 32.5], [19, 32.0], [23, 29.3]]
     sun_response_c: 16
+  painted_steel:           # lamp posts
+    emissivity: 0.90
+    reflectivity: 0.40
+    temperature_c: [[5.5, 25.5], [14.5, 34.0], [22, 28.0]]
+    sun_response_c: 12
   paving:                  # granite / ceramic tiles
     emissivity: 0.92
     reflectivity: 0.30
@@ -56,6 +61,16 @@ surfaces:
     position_m: [11.25, 5.5917, 0.2003]
     rotation_deg: [-4.764, 0, 0]
   - {name: canopy, material: concrete, shape: box, size_m: [1.2, 3.0, 0.15], position_m: [11.4, 0, 3.3]}
+  # The hall's two wings come forward from both ends of the facade (a U round the forecourt): x 5 .. 12.4,
+  # |y| 18 .. 26. Their inner faces (y = +-18) and the porch columns are what fix a LiDAR along the facade.
+  - {name: wing_north, material: brick, shape: box, size_m: [7.4, 8, 9], position_m: [8.7, 22, 4.5]}
+  - {name: wing_south, material: brick, shape: box, size_m: [7.4, 8, 9], position_m: [8.7, -22, 4.5]}
+  # Porch columns on the landing under the canopy's ends.
+  - {name: porch_columns, material: concrete, shape: box, size_m: [0.3, 0.3, 2.625], position_m: [11.0, -1.3, 1.9125], repeat: {count: 2, step_m: [0, 2.6, 0]}}
+  # Street lamps along the forecourt's edge (x = 9.5) and planters between them.
+  - {name: lamp_posts_south, material: painted_steel, shape: cylinder, radius_m: 0.08, height_m: 4.5, segments: 12, position_m: [9.5, -13, 2.25], repeat: {count: 2, step_m: [0, 6.5, 0]}}
+  - {name: lamp_posts_north, material: painted_steel, shape: cylinder, radius_m: 0.08, height_m: 4.5, segments: 12, position_m: [9.5, 6.5, 2.25], repeat: {count: 2, step_m: [0, 6.5, 0]}}
+  - {name: planters, material: concrete, shape: box, size_m: [1.0, 1.6, 0.7], position_m: [9.0, -9.75, 0.35], repeat: {count: 2, step_m: [0, 19.5, 0]}}
 
 defects:
   # Cracks from window corners and near the door (facade face x = 12, normal -x).

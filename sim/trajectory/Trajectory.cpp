@@ -21,6 +21,8 @@ constexpr double kGaitFadeSpeed_m_s = 0.3;
 // Samples per spline piece when checking the limits.
 constexpr int kLimitSamplesPerPiece = 64;
 constexpr int kMaxPlanningIterations = 400;
+// After the start hold the jitter grows from start_hold_jitter_scale to full over this long.
+constexpr double kJitterRampS = 1.0;
 
 double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
@@ -156,7 +158,8 @@ void Trajectory::plan() {
     throw ConfigError(config_.source, "waypoints",
                       "no timing found that keeps the motion limits (speed, acceleration, turn rate)");
   }
-  path_end_s_ = knot_times_s_.back();
+  plan_end_s_ = knot_times_s_.back();
+  path_end_s_ = config_.start_hold_s + plan_end_s_;
   duration_s_ = std::max(path_end_s_, config_.duration_s.value_or(0.0));
 
   if (config_.after_end == AfterEnd::kLoop) {
@@ -171,6 +174,7 @@ void Trajectory::plan() {
     }
     loop_yaw_advance_rad_ = y1.value - y0.value;
   }
+  for (double& k : knot_times_s_) k += config_.start_hold_s;
 }
 
 void Trajectory::build_splines(const std::vector<Knot>& knots, const std::vector<double>& durations) {
@@ -288,20 +292,42 @@ void Trajectory::build_splines(const std::vector<Knot>& knots, const std::vector
   pitch_ = QuinticSpline(angle_knots(pitch));
 }
 
+Jet Trajectory::jitter_scale_at(double t_s) const {
+  const double hold = config_.start_hold_s, s0 = config_.start_hold_jitter_scale;
+  if (hold <= 0.0 || t_s >= hold + kJitterRampS) return Jet::constant(1.0);
+  if (t_s <= hold) return Jet::constant(s0);
+  // Smootherstep S(u) = 10u^3 - 15u^4 + 6u^5: S' and S'' vanish at both ends.
+  const double u = (t_s - hold) / kJitterRampS, r = 1.0 / kJitterRampS, k = 1.0 - s0;
+  const double S = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+  const double S1 = 30.0 * u * u * (1.0 - u) * (1.0 - u);
+  const double S2 = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u);
+  const double S3 = 60.0 * (1.0 - 6.0 * u + 6.0 * u * u);
+  return {s0 + k * S, k * S1 * r, k * S2 * r * r, k * S3 * r * r * r};
+}
+
 Trajectory::Jets Trajectory::jets_at(double t_s) const {
-  double tau = std::max(t_s, 0.0);
+  const bool holding = t_s < config_.start_hold_s || t_s < 0.0;
+  double tau = std::max(t_s - config_.start_hold_s, 0.0);
   double yaw_offset = 0.0;
-  if (tau > path_end_s_) {
-    if (config_.after_end == AfterEnd::kLoop && path_end_s_ > 0) {
-      const double laps = std::floor(tau / path_end_s_);
-      tau -= laps * path_end_s_;
+  if (tau > plan_end_s_) {
+    if (config_.after_end == AfterEnd::kLoop && plan_end_s_ > 0) {
+      const double laps = std::floor(tau / plan_end_s_);
+      tau -= laps * plan_end_s_;
       yaw_offset = laps * loop_yaw_advance_rad_;
     } else {
-      tau = path_end_s_;
+      tau = plan_end_s_;
     }
   }
-  const SplineValue X = x_.at(tau), Y = y_.at(tau), Z = z_.at(tau);
-  Jets j{X.jet, Y.jet, Z.jet, Jet{}, pitch_.at(tau).jet, yaw_.at(tau).jet};
+  SplineValue X = x_.at(tau), Y = y_.at(tau), Z = z_.at(tau);
+  Jet pitch = pitch_.at(tau).jet, yaw = yaw_.at(tau).jet;
+  if (holding) {
+    // At rest before the path starts: the start pose with every derivative zero (the spline's own jerk at
+    // its first knot is not zero).
+    for (SplineValue* v : {&X, &Y, &Z}) *v = SplineValue{Jet::constant(v->jet.v), 0.0};
+    pitch = Jet::constant(pitch.v);
+    yaw = Jet::constant(yaw.v);
+  }
+  Jets j{X.jet, Y.jet, Z.jet, Jet{}, pitch, yaw};
   j.yaw.v += yaw_offset;
 
   if (config_.kind == TrajectoryKind::kWalk) {
@@ -319,12 +345,15 @@ Trajectory::Jets Trajectory::jets_at(double t_s) const {
     j.x = j.x - sway * sin(j.yaw);
     j.y = j.y + sway * cos(j.yaw);
   }
-  j.x = j.x + jitter_[0].at(t_s);
-  j.y = j.y + jitter_[1].at(t_s);
-  j.z = j.z + jitter_[2].at(t_s);
-  j.roll = j.roll + jitter_[3].at(t_s);
-  j.pitch = j.pitch + jitter_[4].at(t_s);
-  j.yaw = j.yaw + jitter_[5].at(t_s);
+  const Jet scale = jitter_scale_at(t_s);
+  const bool full = scale.v == 1.0 && scale.d1 == 0.0;
+  const auto jitter = [&](int axis) { return full ? jitter_[axis].at(t_s) : scale * jitter_[axis].at(t_s); };
+  j.x = j.x + jitter(0);
+  j.y = j.y + jitter(1);
+  j.z = j.z + jitter(2);
+  j.roll = j.roll + jitter(3);
+  j.pitch = j.pitch + jitter(4);
+  j.yaw = j.yaw + jitter(5);
   return j;
 }
 

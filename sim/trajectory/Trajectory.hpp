@@ -12,7 +12,11 @@
 //                  limits of MotionConfig (the turn-rate budget already leaves room for the jitter).
 //   gait (walk)    vertical bob at the step frequency and lateral sway at half of it, faded in and out
 //                  with the planned horizontal speed v as v^2 / (v^2 + (0.3 m/s)^2).
-//   jitter         BandLimitedNoise on x, y, z, roll, pitch, yaw (seeded; goes on past the end).
+//   jitter         BandLimitedNoise on x, y, z, roll, pitch, yaw (seeded; goes on past the end), scaled by
+//                  start_hold_jitter_scale during the start hold and ramped to full over the first second
+//                  of motion (a C2 smootherstep, so the derivatives stay exact).
+//   start hold     the splines' time axis starts at start_hold_s; before it the planned pose is the first
+//                  waypoint's, with zero derivatives.
 //   attitude       R_world_body = Rz(yaw) Ry(pitch) Rx(roll); positive pitch looks down.
 // Every derivative is exact (Jet arithmetic), so velocity, acceleration and angular velocity are the time
 // derivatives of the pose, and the specific force is what an ideal IMU on the body would measure.
@@ -70,7 +74,8 @@ class Trajectory {
   // The pose alone (the same as at(t_s).T_world_body, somewhat cheaper).
   Eigen::Isometry3d pose_at(double t_s) const;
 
-  // End of the planned motion (the last knot), and the nominal length: max(path, duration_s of the file).
+  // End of the planned motion (the last knot, start_hold_s included), and the nominal length: max(path,
+  // duration_s of the file).
   double path_duration_s() const { return path_end_s_; }
   double duration_s() const { return duration_s_; }
   double start_time_of_day_h() const { return config_.start_time_of_day_h; }
@@ -78,7 +83,8 @@ class Trajectory {
   double time_of_day_h(double t_s) const;
   const TrajectoryConfig& config() const { return config_; }
 
-  // Knot times of the planned path (arrival and departure at each waypoint), for tests and plots.
+  // Knot times of the planned path (arrival and departure at each waypoint; the first is start_hold_s), for
+  // tests and plots.
   const std::vector<double>& knot_times_s() const { return knot_times_s_; }
   // Upper bound of the jitter's contribution to |angular velocity| (rad/s) and to |acceleration| (m/s^2);
   // the gait's acceleration bound is added to the latter for walk.
@@ -93,6 +99,7 @@ class Trajectory {
   void plan();
   void build_splines(const std::vector<Knot>& knots, const std::vector<double>& durations);
   Jets jets_at(double t_s) const;
+  Jet jitter_scale_at(double t_s) const;
 
   TrajectoryConfig config_;
   QuinticSpline x_, y_, z_, yaw_, pitch_;
@@ -100,7 +107,8 @@ class Trajectory {
   double gait_phase_vertical_rad_ = 0.0;
   double gait_phase_lateral_rad_ = 0.0;
   std::vector<double> knot_times_s_;
-  double path_end_s_ = 0.0;
+  double path_end_s_ = 0.0;  // start_hold_s + plan_end_s_
+  double plan_end_s_ = 0.0;  // last knot of the splines (their time axis starts when the hold ends)
   double duration_s_ = 0.0;
   double loop_yaw_advance_rad_ = 0.0;
   double jitter_turn_rate_bound_rad_s_ = 0.0;

@@ -143,6 +143,17 @@ TrajectoryConfig TrajectoryConfig::from_yaml(const std::string& text, const std:
   }
   if (kind == TrajectoryKind::kHold && c.after_end == AfterEnd::kLoop)
     root.fail("after_end", "a hold cannot loop");
+  root.raw("start_hold_s");
+  root.raw("start_hold_jitter_scale");
+  if (kind == TrajectoryKind::kHold) {
+    if (root.has("start_hold_s")) root.fail("start_hold_s", "not used by a hold (it is still throughout)");
+    if (root.has("start_hold_jitter_scale")) root.fail("start_hold_jitter_scale", "not used by a hold");
+  } else {
+    c.start_hold_s = in_range(root, "start_hold_s", 0.0, 0, 600);
+    c.start_hold_jitter_scale = in_range(root, "start_hold_jitter_scale", 0.0, 0, 1);
+    if (root.has("start_hold_jitter_scale") && c.start_hold_s == 0.0)
+      root.fail("start_hold_jitter_scale", "needs start_hold_s > 0");
+  }
 
   root.raw("motion");
   if (root.has("motion")) {

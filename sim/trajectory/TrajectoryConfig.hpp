@@ -89,6 +89,12 @@ struct TrajectoryConfig {
   std::optional<double> duration_s;
   std::uint64_t seed = 1;
   AfterEnd after_end = AfterEnd::kHold;
+  // Walk and drone: the rig rests at its first waypoint for this long before the path starts (an IMU-based
+  // initialisation wants 1-2 s of near-stillness). The whole path, gait and loop included, is delayed by it.
+  double start_hold_s = 0.0;
+  // The jitter during that rest, as a fraction of the jitter (0: perfectly still, as set down on a support;
+  // ~0.1-0.3: a person holding the rig still). It ramps smoothly to 1 over the first second of motion.
+  double start_hold_jitter_scale = 0.0;
   MotionConfig motion;
   JitterConfig jitter;
   GaitConfig gait;

@@ -1,2 +1,6 @@
 # The simulator program's sensors (LiDAR returns, range noise, thermal frames) against independent geometry.
 thermolio_unit_test(test_sim_app SOURCES SimAppTest.cpp LINK thermolio_sim_app)
+# The benchmark options: packet loss, external IMU, no camera, static start, against what the recording holds.
+thermolio_unit_test(test_sim_record_options SOURCES SimRecordOptionsTest.cpp LINK thermolio_sim_app)
+# The LIO benchmark trajectories keep returns and well-conditioned structure in the LiDAR's view.
+thermolio_unit_test(test_sim_benchmark_views SOURCES BenchmarkViewsTest.cpp LINK thermolio_sim_app)

@@ -5,5 +5,6 @@ thermolio_unit_test(test_sim_trajectory
     QuinticSplineTest.cpp
     TrajectoryTest.cpp
     ShippedTrajectoriesTest.cpp
+    StartHoldTest.cpp
     GroundTruthTest.cpp
   LINK thermolio_sim_trajectory)

@@ -154,6 +154,99 @@ TEST(ShippedTrajectories, HallWalk) {
   expect_consistent(walk);
 }
 
+// The LIO benchmark sequences (tests/bench/lio): a 2 s still start, about 2 minutes, limits of a walk.
+void expect_still_start(const Trajectory& t) {
+  EXPECT_DOUBLE_EQ(t.config().start_hold_s, 2.0);
+  const auto e = extremes(t, 0, 2.0, 0.005);
+  // Held still with a little tremor (a tenth of the walk's jitter): < 2 mm, < 2 deg/s, < 0.3 m/s^2.
+  EXPECT_LT((e.max_position - e.min_position).maxCoeff(), 0.002);
+  EXPECT_LT(e.turn_rate_deg_s, 2.0);
+  EXPECT_LT(e.accel_m_s2, 0.3);
+  EXPECT_GT(t.at(4.0).velocity_world_m_s.norm(), 0.1);  // and then it goes
+}
+
+void expect_walk_limits(const Trajectory& t) {
+  const auto e = extremes(t, 0, t.duration_s());
+  EXPECT_LT(e.speed_m_s, 1.6);
+  EXPECT_LE(e.turn_rate_deg_s, 60.0);
+  EXPECT_LT(e.accel_m_s2, 3.5);
+  EXPECT_GT(e.min_position.z(), 1.5);
+  EXPECT_LT(e.max_position.z(), 1.7);
+}
+
+// Overpass solids the walker must keep clear of: piers, tree trunks (x = +-3.8, y = -8.5), stairs.
+const Box kTrunkEast{{3.6, -8.7, 0}, {4.0, -8.3, 5}};
+const Box kTrunkWest{{-4.0, -8.7, 0}, {-3.6, -8.3, 5}};
+const Box kStairNorth{{-1.5, 13.0, 0}, {1.5, 23, 5.6}};
+const Box kStairSouth{{-1.5, -23, 0}, {1.5, -13.0, 5.6}};
+
+TEST(ShippedTrajectories, OverpassLoop) {
+  const Trajectory loop = Trajectory::load_file(shipped("overpass-loop"));
+  EXPECT_EQ(loop.config().scene, "overpass");
+  EXPECT_EQ(loop.config().after_end, AfterEnd::kLoop);
+  EXPECT_GT(loop.path_duration_s(), 110.0);
+  EXPECT_LT(loop.path_duration_s(), 130.0);
+  expect_still_start(loop);
+  expect_walk_limits(loop);
+  const auto e = extremes(loop, 0, loop.duration_s());
+  EXPECT_LT(e.min_position.x(), -8.5);
+  EXPECT_GT(e.max_position.x(), 8.5);
+  EXPECT_LT(e.min_position.y(), -11.5);
+  EXPECT_GT(e.max_position.y(), 11.5);
+  expect_outside(loop, {kPierSouth, kPierNorth, kTrunkEast, kTrunkWest}, 1.0);
+  expect_outside(loop, {kStairNorth, kStairSouth}, 0.5);  // under the deck just before the stairs start
+  // Looking at the deck or a pier nearly all the time (the optical axis alone; the 70 deg field of view
+  // sees more).
+  EXPECT_GT(fraction_looking_at(loop, 0, loop.duration_s(), {kDeck, kPierSouth, kPierNorth}), 0.75);
+  // A loop: the second lap is the first again.
+  EXPECT_LT((loop.pose_at(5.0).translation() - loop.pose_at(5.0 + loop.path_duration_s() - 2.0).translation())
+                .norm(),
+            0.05);
+  expect_consistent(loop);
+}
+
+TEST(ShippedTrajectories, HallLoop) {
+  const Trajectory loop = Trajectory::load_file(shipped("hall-loop"));
+  EXPECT_EQ(loop.config().scene, "hall");
+  EXPECT_GT(loop.path_duration_s(), 110.0);
+  EXPECT_LT(loop.path_duration_s(), 130.0);
+  expect_still_start(loop);
+  expect_walk_limits(loop);
+  const auto e = extremes(loop, 0, loop.duration_s());
+  // On the paving in front of the facade, >= 4 m from it, clear of the wings (|y| >= 18 for x >= 5).
+  EXPECT_GT(e.min_position.x(), 1.5);
+  EXPECT_LT(e.max_position.x(), 7.5);
+  EXPECT_GT(e.min_position.y(), -12.5);
+  EXPECT_LT(e.max_position.y(), 12.5);
+  // Always facing the facade or a wing's inner face.
+  const Box wing_north{{5, 18, 0}, {12.4, 26, 9}}, wing_south{{5, -26, 0}, {12.4, -18, 9}};
+  EXPECT_DOUBLE_EQ(fraction_looking_at(loop, 0, loop.duration_s(), {kFacade, wing_north, wing_south}), 1.0);
+  expect_consistent(loop);
+}
+
+TEST(ShippedTrajectories, FastTurns) {
+  const Trajectory turns = Trajectory::load_file(shipped("fast-turns"));
+  EXPECT_EQ(turns.config().scene, "overpass");
+  EXPECT_GE(turns.duration_s(), 120.0);
+  expect_still_start(turns);
+  expect_walk_limits(turns);
+  // Fast: over 50 deg/s in many swings, slow walking.
+  int fast_swings = 0;
+  bool in_fast = false;
+  for (double s = 2; s < turns.duration_s(); s += 0.01) {
+    const bool fast = turns.at(s).angular_velocity_body_rad_s.norm() * 180 / M_PI > 50.0;
+    fast_swings += fast && !in_fast;
+    in_fast = fast;
+  }
+  EXPECT_GT(fast_swings, 20);
+  EXPECT_LT(extremes(turns, 0, turns.duration_s()).speed_m_s, 0.8);
+  expect_outside(turns, {kPierSouth, kPierNorth, kTrunkEast, kTrunkWest}, 1.0);
+  // The optical axis alone: swinging down it meets the road; the field of view (+-35 deg) keeps the deck or
+  // a pier in it (test_sim_benchmark_views counts the returns).
+  EXPECT_GT(fraction_looking_at(turns, 0, turns.duration_s(), {kDeck, kPierSouth, kPierNorth}), 0.3);
+  expect_consistent(turns);
+}
+
 TEST(ShippedTrajectories, NamesMapToFiles) {
   EXPECT_EQ(Trajectory::file_for_name("walk", "/x"), "/x/walk.yaml");
   EXPECT_EQ(Trajectory::file_for_name("my/own.yaml", "/x"), "my/own.yaml");
