@@ -103,15 +103,15 @@ Subcommand add_traj_command(CLI::App& parent) {
   app->add_option("--json", o->json_path, "Write the figures as JSON (keys: ate_rmse_m, rpe_1m_trans_pct, ...)");
   app->add_option("--max-time-gap-s", o->evaluation.association.max_time_gap_s,
                   "Skip estimates whose bracketing truth samples are farther apart")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::Range(1e-6, 3600.0))->capture_default_str();
   app->add_option("--rpe-lengths-m", o->evaluation.rpe_segment_lengths_m, "RPE segment lengths (true path)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::Range(0.01, 1e6))->capture_default_str();
   app->add_option("--drift-window-s", o->evaluation.end_drift.alignment_window_s,
                   "End drift: align on the poses of the first seconds ...")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   app->add_option("--drift-min-poses", o->evaluation.end_drift.alignment_min_poses,
                   "... or on at least this many first poses")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::Range(1, 1000000))->capture_default_str();
   app->add_option("-n,--name", o->name, "Label of the run in the table, JSON and plot (default: estimate's name)");
   app->callback([truth, truth_dir] {
     if (truth->count() == 0 && truth_dir->count() == 0) {

@@ -44,11 +44,16 @@ struct Range {
   double span() const { return hi - lo; }
 };
 
-Range range_of(const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b, bool x) {
-  Range r{x ? a.front().x : a.front().y, x ? a.front().x : a.front().y};
-  for (const auto* v : {&a, &b}) {
-    for (const auto& p : *v) r.include(x ? p.x : p.y);
-  }
+// The extent shown on one axis: truth and estimate, except that an estimate that runs away (a diverged
+// run) is cut at the truth's extent widened by twice its span (at least 10 m) on each side, so the truth
+// stays readable; the figures in the title say how far off it is.
+Range range_of(const std::vector<cv::Point2d>& truth, const std::vector<cv::Point2d>& estimate, bool x) {
+  const auto coordinate = [x](const cv::Point2d& p) { return x ? p.x : p.y; };
+  Range t{coordinate(truth.front()), coordinate(truth.front())};
+  for (const auto& p : truth) t.include(coordinate(p));
+  const double reach = std::max(2.0 * t.span(), 10.0);
+  Range r = t;
+  for (const auto& p : estimate) r.include(std::clamp(coordinate(p), t.lo - reach, t.hi + reach));
   return r;
 }
 
@@ -120,9 +125,12 @@ std::vector<cv::Point> to_pixels(const Axes& a, const std::vector<cv::Point2d>& 
   std::vector<cv::Point> px;
   px.reserve(metres.size());
   // Sub-pixel precision (4 fractional bits) keeps dense tracks smooth.
+  // Clamped far outside the image (OpenCV clips the lines) so a runaway estimate cannot overflow int.
+  constexpr double kLimitPx = 1e6;
   for (const auto& m : metres) {
     const cv::Point2d p = a.to_px(m);
-    px.emplace_back(static_cast<int>(std::lround(p.x * 16)), static_cast<int>(std::lround(p.y * 16)));
+    px.emplace_back(static_cast<int>(std::lround(std::clamp(p.x, -kLimitPx, kLimitPx) * 16)),
+                    static_cast<int>(std::lround(std::clamp(p.y, -kLimitPx, kLimitPx) * 16)));
   }
   return px;
 }
@@ -164,7 +172,11 @@ void draw_ends(cv::Mat& img, const Axes& a, const std::vector<cv::Point2d>& metr
                int radius_px, bool filled) {
   if (metres.empty()) return;
   cv::Mat view = img(a.area);
-  const cv::Point2d start = a.to_px(metres.front()), end = a.to_px(metres.back());
+  constexpr double kLimitPx = 1e6;
+  const auto clamp_px = [&](cv::Point2d p) {
+    return cv::Point2d(std::clamp(p.x, -kLimitPx, kLimitPx), std::clamp(p.y, -kLimitPx, kLimitPx));
+  };
+  const cv::Point2d start = clamp_px(a.to_px(metres.front())), end = clamp_px(a.to_px(metres.back()));
   const cv::Point origin(a.area.x, a.area.y);
   cv::circle(view, cv::Point(int(std::lround(start.x)), int(std::lround(start.y))) - origin, radius_px, colour, 2,
              cv::LINE_AA);

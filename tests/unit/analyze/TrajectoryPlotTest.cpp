@@ -29,10 +29,10 @@ class TrajectoryPlotTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   // Pixels within a few levels of `bgr` in every channel (anti-aliased edges are blends).
-  static int count_colour(const cv::Mat& img, const std::array<uint8_t, 3>& bgr) {
+  static int count_colour(const cv::Mat& img, const std::array<uint8_t, 3>& bgr, int x_end = -1) {
     int n = 0;
     for (int y = 0; y < img.rows; ++y) {
-      for (int x = 0; x < img.cols; ++x) {
+      for (int x = 0; x < (x_end < 0 ? img.cols : x_end); ++x) {
         const auto c = img.at<cv::Vec3b>(y, x);
         if (std::abs(c[0] - bgr[0]) <= 6 && std::abs(c[1] - bgr[1]) <= 6 && std::abs(c[2] - bgr[2]) <= 6) ++n;
       }
@@ -73,6 +73,20 @@ TEST_F(TrajectoryPlotTest, ColouredByErrorReplacesTheEstimateColour) {
   EXPECT_GT(count_colour(by_error, kTruthColourBgr), 2400);
   // The turbo map passes near the estimate's red, so "far fewer", not none.
   EXPECT_LT(count_colour(by_error, kEstimateColourBgr), count_colour(plain, kEstimateColourBgr) / 4);
+}
+
+TEST_F(TrajectoryPlotTest, ARunawayEstimateLeavesTheTruthReadable) {
+  // A diverged run: the second half of the estimate 10^7 m away. The truth must still be drawn as a track.
+  const Trajectory truth = test::sample(test::lissajous, kEpochNs, 5'000'000, 60'000'000'000);
+  Trajectory estimate = test::sample(test::lissajous, kEpochNs, 100'000'000, 60'000'000'000);
+  for (std::size_t i = estimate.size() / 2; i < estimate.size(); ++i) estimate[i].position_m.x() += 1e7;
+  const TrajectoryEvaluation ev = evaluate_trajectory(estimate, truth, EvaluationConfig{}, "est", "truth");
+  const std::string path = (dir_ / "runaway.png").string();
+  write_trajectory_plot(path, ev, TrajectoryPlotConfig{});
+  const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  // In the top view (the left half; the side view's along-track axis is the truth's own).
+  EXPECT_GT(count_colour(img, kTruthColourBgr, img.cols / 2), 1600);
 }
 
 TEST_F(TrajectoryPlotTest, BadSizeAndUnwritablePathAreErrorsNamingThePath) {
