@@ -13,9 +13,18 @@ constexpr float kMaxVoxelCoordinate = 1073741824.0f;  // 2^30: keeps floor() ins
 
 struct Cell {
   int32_t x = 0, y = 0, z = 0;
-  uint32_t index = kNone;   // chosen input point
+  uint32_t generation = 0;  // the call that wrote it; any other generation reads as empty
+  uint32_t index = 0;       // chosen input point
   float distance_sq = 0;    // its squared distance to the cell centre, in leaf units
-  static constexpr uint32_t kNone = 0xFFFFFFFFu;
+};
+
+// Scratch reused across calls of a thread: no allocation and no clearing per scan (the generation tag
+// empties the table in O(1)).
+struct Scratch {
+  std::vector<Cell> table;
+  uint32_t generation = 0;
+  std::vector<uint32_t> chosen;
+  std::vector<uint8_t> keep;
 };
 
 uint64_t cell_hash(int32_t x, int32_t y, int32_t z) {
@@ -39,15 +48,21 @@ void voxel_downsample(const std::vector<LidarPoint>& in, float leaf_m, std::vect
     out = in;
     return;
   }
-  // A private open-addressing table sized for the scan (load <= 1/2), reused across calls of this thread.
-  thread_local std::vector<Cell> table;
-  thread_local std::vector<uint32_t> chosen;
+  thread_local Scratch scratch;
   std::size_t size = 1024;
   while (size < 2 * in.size()) size *= 2;
-  table.assign(size, Cell{});
+  if (scratch.table.size() < size || ++scratch.generation == 0) {
+    scratch.table.assign(std::max(size, scratch.table.size()), Cell{});
+    scratch.generation = 1;
+  }
+  size = scratch.table.size();
+  Cell* table = scratch.table.data();
+  const uint32_t generation = scratch.generation;
   const uint64_t mask = size - 1;
   int shift = 64;
   for (std::size_t s = size; s > 1; s >>= 1) --shift;
+  std::vector<uint32_t>& chosen = scratch.chosen;  // table index of each voxel, in order of creation
+  chosen.clear();
 
   const float inv_leaf = 1.0f / leaf_m;
   for (std::size_t i = 0; i < in.size(); ++i) {
@@ -61,8 +76,9 @@ void voxel_downsample(const std::vector<LidarPoint>& in, float leaf_m, std::vect
     uint64_t h = cell_hash(x, y, z) >> shift;
     while (true) {
       Cell& c = table[h];
-      if (c.index == Cell::kNone) {
-        c = Cell{x, y, z, static_cast<uint32_t>(i), d};
+      if (c.generation != generation) {
+        c = Cell{x, y, z, generation, static_cast<uint32_t>(i), d};
+        chosen.push_back(static_cast<uint32_t>(h));
         break;
       }
       if (c.x == x && c.y == y && c.z == z) {
@@ -75,12 +91,13 @@ void voxel_downsample(const std::vector<LidarPoint>& in, float leaf_m, std::vect
       h = (h + 1) & mask;
     }
   }
-  chosen.clear();
-  for (const Cell& c : table)
-    if (c.index != Cell::kNone) chosen.push_back(c.index);
-  std::sort(chosen.begin(), chosen.end());  // back to input (time) order
+  // Back to input (time) order without a sort: mark the chosen points, then walk the input.
+  std::vector<uint8_t>& keep = scratch.keep;
+  keep.assign(in.size(), 0);
+  for (uint32_t c : chosen) keep[table[c].index] = 1;
   out.reserve(chosen.size());
-  for (uint32_t i : chosen) out.push_back(in[i]);
+  for (std::size_t i = 0; i < in.size(); ++i)
+    if (keep[i]) out.push_back(in[i]);
 }
 
 }  // namespace thermolio::lio

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -63,6 +64,7 @@ VoxelMap::VoxelMap(VoxelMapConfig config) : config_(config) {
   inv_voxel_size_ = static_cast<float>(1.0 / config_.voxel_size_m);
   min_spacing_sq_ = static_cast<float>(config_.min_point_spacing_m * config_.min_point_spacing_m);
   capacity_ = static_cast<std::size_t>(config_.max_points_per_voxel);
+  block_floats_ = (1 + 3 * capacity_ + 3) / 4 * 4;
   offsets_ = neighbour_offsets(config_.search_neighbourhood);
   clear();
 }
@@ -74,8 +76,8 @@ void VoxelMap::clear() {
   table_shift_ = 64 - 10;
   voxels_.clear();
   voxels_.shrink_to_fit();
-  points_.clear();
-  points_.shrink_to_fit();
+  blocks_.clear();
+  blocks_.shrink_to_fit();
   free_slots_.clear();
   free_slots_.shrink_to_fit();
   point_count_ = 0;
@@ -85,15 +87,17 @@ void VoxelMap::clear() {
 
 std::size_t VoxelMap::memory_bytes() const {
   return table_.capacity() * sizeof(Entry) + voxels_.capacity() * sizeof(Voxel) +
-         points_.capacity() * sizeof(Eigen::Vector3f) + free_slots_.capacity() * sizeof(uint32_t);
+         blocks_.capacity() * sizeof(float) + free_slots_.capacity() * sizeof(uint32_t);
 }
 
 void VoxelMap::copy_points(std::vector<Eigen::Vector3f>& out) const {
   out.clear();
   out.reserve(point_count_);
   for (uint32_t slot = 0; slot < voxels_.size(); ++slot) {
-    const Eigen::Vector3f* first = points_.data() + static_cast<std::size_t>(slot) * capacity_;
-    out.insert(out.end(), first, first + voxels_[slot].count);
+    if (!voxels_[slot].alive) continue;
+    const float* b = block(slot);
+    const uint32_t count = block_count(b);
+    for (uint32_t n = 0; n < count; ++n) out.emplace_back(b[1 + 3 * n], b[2 + 3 * n], b[3 + 3 * n]);
   }
 }
 
@@ -108,7 +112,15 @@ Eigen::Vector3d VoxelMap::voxel_centre(const std::array<int32_t, 3>& key) const 
   return {(key[0] + 0.5) * size, (key[1] + 0.5) * size, (key[2] + 0.5) * size};
 }
 
-uint64_t VoxelMap::hash(int32_t x, int32_t y, int32_t z) {
+inline uint32_t VoxelMap::block_count(const float* b) {
+  uint32_t count;
+  std::memcpy(&count, b, sizeof count);
+  return count;
+}
+
+inline void VoxelMap::set_block_count(float* b, uint32_t count) { std::memcpy(b, &count, sizeof count); }
+
+inline uint64_t VoxelMap::hash(int32_t x, int32_t y, int32_t z) {
   // The classic spatial hash primes (Teschner et al. 2003), then a Fibonacci multiply so that the table
   // index (the top bits) depends on every input bit.
   const uint64_t h = (static_cast<uint64_t>(static_cast<uint32_t>(x)) * 73856093ULL) ^
@@ -118,7 +130,10 @@ uint64_t VoxelMap::hash(int32_t x, int32_t y, int32_t z) {
 }
 
 uint32_t VoxelMap::find_slot(int32_t x, int32_t y, int32_t z) const {
-  uint64_t i = hash(x, y, z) >> table_shift_;
+  return probe(hash(x, y, z) >> table_shift_, x, y, z);
+}
+
+inline uint32_t VoxelMap::probe(uint64_t i, int32_t x, int32_t y, int32_t z) const {
   while (true) {
     const Entry& e = table_[i];
     if (e.slot == kEmpty) return kEmpty;
@@ -157,9 +172,10 @@ uint32_t VoxelMap::find_or_add_slot(int32_t x, int32_t y, int32_t z) {
   } else {
     slot = static_cast<uint32_t>(voxels_.size());
     voxels_.emplace_back();
-    points_.resize(voxels_.size() * capacity_);
+    blocks_.resize(voxels_.size() * block_floats_);
   }
-  voxels_[slot] = Voxel{x, y, z, 0, true};
+  voxels_[slot] = Voxel{x, y, z, true};
+  set_block_count(block(slot), 0);
   table_[i] = Entry{x, y, z, slot};
   ++voxel_count_;
   return slot;
@@ -189,10 +205,10 @@ void VoxelMap::drop_voxel(uint32_t slot) {
   uint64_t i = hash(v.x, v.y, v.z) >> table_shift_;
   while (!(table_[i].slot == slot)) i = (i + 1) & table_mask_;
   erase_entry(i);
-  point_count_ -= v.count;
+  point_count_ -= block_count(block(slot));
+  set_block_count(block(slot), 0);
   --voxel_count_;
   v.alive = false;
-  v.count = 0;
   free_slots_.push_back(slot);
 }
 
@@ -209,18 +225,22 @@ void VoxelMap::insert(std::span<const Eigen::Vector3f> world_points) {
     // dropped by the next sweep.
     if (has_centre_ && (voxel_centre(key) - centre_m_).squaredNorm() > window_sq) continue;
     const uint32_t slot = find_or_add_slot(key[0], key[1], key[2]);
-    Voxel& v = voxels_[slot];
-    if (v.count >= capacity_) continue;
-    Eigen::Vector3f* first = points_.data() + static_cast<std::size_t>(slot) * capacity_;
+    float* b = block(slot);
+    const uint32_t count = block_count(b);
+    if (count >= capacity_) continue;
     bool too_close = false;
-    for (uint32_t n = 0; n < v.count; ++n) {
-      if ((first[n] - p).squaredNorm() < min_spacing_sq_) {
+    for (uint32_t n = 0; n < count; ++n) {
+      const float dx = b[1 + 3 * n] - p.x(), dy = b[2 + 3 * n] - p.y(), dz = b[3 + 3 * n] - p.z();
+      if (dx * dx + dy * dy + dz * dz < min_spacing_sq_) {
         too_close = true;
         break;
       }
     }
     if (too_close) continue;
-    first[v.count++] = p;
+    b[1 + 3 * count] = p.x();
+    b[2 + 3 * count] = p.y();
+    b[3 + 3 * count] = p.z();
+    set_block_count(b, count + 1);
     ++point_count_;
   }
 }
@@ -240,20 +260,40 @@ std::size_t VoxelMap::search(const Eigen::Vector3f& q, std::size_t k, float max_
   const auto key = voxel_of(q);
   const float max_sq = max_distance_m * max_distance_m;
 
+  // Resolve every cell first and prefetch its block: the blocks' cache misses then overlap.
+  // Table entries first (27 independent loads), then the blocks.
+  std::array<uint64_t, 27> home;
+  for (std::size_t c = 0; c < offsets_.size(); ++c) {
+    const auto& o = offsets_[c];
+    home[c] = hash(key[0] + o[0], key[1] + o[1], key[2] + o[2]) >> table_shift_;
+    __builtin_prefetch(&table_[home[c]]);
+  }
+  std::array<const float*, 27> cells;
+  std::size_t cell_count = 0;
+  for (std::size_t c = 0; c < offsets_.size(); ++c) {
+    const auto& o = offsets_[c];
+    const uint32_t slot = probe(home[c], key[0] + o[0], key[1] + o[1], key[2] + o[2]);
+    if (slot == kEmpty) continue;
+    const float* b = block(slot);
+    __builtin_prefetch(b);
+    __builtin_prefetch(b + 16);
+    cells[cell_count++] = b;
+  }
+
   // The current best k, sorted by distance: an insertion sort into a fixed array (k is small).
   std::array<float, kMaxNeighbours> best_d;
-  std::array<const Eigen::Vector3f*, kMaxNeighbours> best_p;
+  std::array<const float*, kMaxNeighbours> best_p;
   std::size_t found = 0;
   float bound = max_sq;  // a candidate must be <= bound; once full, the k-th distance
-  for (const auto& o : offsets_) {
-    const uint32_t slot = find_slot(key[0] + o[0], key[1] + o[1], key[2] + o[2]);
-    if (slot == kEmpty) continue;
-    const Eigen::Vector3f* first = points_.data() + static_cast<std::size_t>(slot) * capacity_;
-    const uint32_t count = voxels_[slot].count;
+  const float qx = q.x(), qy = q.y(), qz = q.z();
+  for (std::size_t c = 0; c < cell_count; ++c) {
+    const float* b = cells[c];
+    const uint32_t count = block_count(b);
     for (uint32_t n = 0; n < count; ++n) {
-      const float d = (first[n] - q).squaredNorm();
-      if (d > bound) continue;
-      if (found == k && d >= best_d[k - 1]) continue;
+      const float* p = b + 1 + 3 * n;
+      const float dx = p[0] - qx, dy = p[1] - qy, dz = p[2] - qz;
+      const float d = dx * dx + dy * dy + dz * dz;
+      if (d > bound || (found == k && d >= best_d[k - 1])) continue;
       std::size_t pos = found < k ? found++ : k - 1;
       while (pos > 0 && best_d[pos - 1] > d) {
         best_d[pos] = best_d[pos - 1];
@@ -261,11 +301,11 @@ std::size_t VoxelMap::search(const Eigen::Vector3f& q, std::size_t k, float max_
         --pos;
       }
       best_d[pos] = d;
-      best_p[pos] = &first[n];
+      best_p[pos] = p;
       if (found == k) bound = best_d[k - 1];
     }
   }
-  for (std::size_t i = 0; i < found; ++i) emit(*best_p[i], best_d[i]);
+  for (std::size_t i = 0; i < found; ++i) emit(Eigen::Vector3f(best_p[i][0], best_p[i][1], best_p[i][2]), best_d[i]);
   return found;
 }
 

@@ -10,8 +10,10 @@
 // rig, so on an hour-long run the map holds only the neighbourhood of the rig.
 //
 // Layout (why it is fast): an open-addressing table (linear probing, 16-byte entries, load <= 1/2) maps a
-// voxel's coordinates to a slot; slot s owns points [s * max_points_per_voxel, (s + 1) * max...) of one flat
-// array, so a query touches 7 table entries and 7 short contiguous point runs and allocates nothing.
+// voxel's coordinates to a slot; slot s owns one fixed block of a flat float array holding its point count
+// and then up to max_points_per_voxel points, so the count arrives in the same cache line as the first
+// point. A query first resolves all its cells and prefetches their blocks, so the (cache-missing) memory
+// reads of the 7..27 cells overlap instead of following one another; it allocates nothing.
 // nearest() is const and keeps no scratch state: any number of threads may query concurrently (but not
 // while another inserts or recentres).
 #include <array>
@@ -80,9 +82,8 @@ class VoxelMap {
     int32_t x = 0, y = 0, z = 0;
     uint32_t slot = kEmpty;
   };
-  struct Voxel {  // per-slot bookkeeping
+  struct Voxel {  // per-slot bookkeeping for recentre()
     int32_t x = 0, y = 0, z = 0;
-    uint32_t count = 0;
     bool alive = false;
   };
   static constexpr uint32_t kEmpty = 0xFFFFFFFFu;
@@ -90,10 +91,18 @@ class VoxelMap {
   Eigen::Vector3d voxel_centre(const std::array<int32_t, 3>& key) const;
   static uint64_t hash(int32_t x, int32_t y, int32_t z);
   uint32_t find_slot(int32_t x, int32_t y, int32_t z) const;  // kEmpty if absent
+  uint32_t probe(uint64_t home, int32_t x, int32_t y, int32_t z) const;  // find_slot from the home index
   uint32_t find_or_add_slot(int32_t x, int32_t y, int32_t z);
   void erase_entry(std::size_t table_index);
   void grow_table();
   void drop_voxel(uint32_t slot);
+  // Block of slot s: [count (uint32 bits), x0, y0, z0, x1, ...].
+  float* block(uint32_t slot) { return blocks_.data() + static_cast<std::size_t>(slot) * block_floats_; }
+  const float* block(uint32_t slot) const {
+    return blocks_.data() + static_cast<std::size_t>(slot) * block_floats_;
+  }
+  static uint32_t block_count(const float* b);
+  static void set_block_count(float* b, uint32_t count);
 
   template <typename Emit>
   std::size_t search(const Eigen::Vector3f& q, std::size_t k, float max_distance_m, Emit emit) const;
@@ -101,14 +110,15 @@ class VoxelMap {
   VoxelMapConfig config_;
   float inv_voxel_size_;
   float min_spacing_sq_;
-  std::size_t capacity_;  // points per voxel
+  std::size_t capacity_;      // points per voxel
+  std::size_t block_floats_;  // 1 + 3 * capacity_, rounded up to 16 bytes
   std::vector<std::array<int32_t, 3>> offsets_;
 
   std::vector<Entry> table_;  // size a power of two
   uint64_t table_mask_ = 0;
   int table_shift_ = 64;
-  std::vector<Voxel> voxels_;              // by slot
-  std::vector<Eigen::Vector3f> points_;    // slot s: [s * capacity_, s * capacity_ + voxels_[s].count)
+  std::vector<Voxel> voxels_;   // by slot
+  std::vector<float> blocks_;   // by slot, block_floats_ each
   std::vector<uint32_t> free_slots_;
 
   std::size_t point_count_ = 0;

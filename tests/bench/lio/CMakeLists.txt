@@ -1,0 +1,17 @@
+# LIO benchmarks (issue 4). Print figures only; one target per block.
+
+# bench_voxel_map: the map side on one core — VoxelMap insert rate, k=5 query time at 100 k / 1 M points,
+# plane fits, and downsampling of a 24 k-point scan (against PCL's VoxelGrid when PCL is installed).
+#   build/bin/bench_voxel_map [repetitions]
+if(TARGET thermolio_common_lio)
+  add_executable(bench_voxel_map bench_voxel_map.cpp)
+  target_link_libraries(bench_voxel_map PRIVATE thermolio_common_lio)
+  thermolio_target_defaults(bench_voxel_map)
+  find_package(PCL 1.10 QUIET COMPONENTS common filters)
+  if(PCL_FOUND)
+    target_sources(bench_voxel_map PRIVATE PclVoxelGrid.cpp)
+    target_compile_definitions(bench_voxel_map PRIVATE THERMOLIO_BENCH_HAVE_PCL)
+    target_include_directories(bench_voxel_map SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+    target_link_libraries(bench_voxel_map PRIVATE ${PCL_LIBRARIES})
+  endif()
+endif()
