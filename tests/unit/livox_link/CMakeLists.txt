@@ -10,3 +10,5 @@ thermolio_unit_test(test_livox_link
     TimeMappingTest.cpp
     TimestampGapCounterTest.cpp
   LINK thermolio_sim_livox thermolio_daemon_lidar)
+# The emulator's simulated packet loss (thermolio-sim --live --lidar-packet-loss) seen by the real driver.
+thermolio_unit_test(test_livox_link_loss SOURCES PacketLossTest.cpp LINK thermolio_sim_livox thermolio_daemon_lidar)
