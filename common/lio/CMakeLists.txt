@@ -4,9 +4,20 @@
 find_package(Eigen3 REQUIRED)
 thermolio_library(thermolio_common_lio
   SOURCES
+    Deskew.cpp
     Downsample.cpp
+    Estimator.cpp
+    ImuBuffer.cpp
+    ImuIntegration.cpp
+    ImuPropagation.cpp
+    ImuWindow.cpp
+    IteratedUpdate.cpp
+    LioConfig.cpp
+    LioState.cpp
     LioTypes.cpp
     PlaneFit.cpp
     ScanAssembler.cpp
+    StaticInitialiser.cpp
+    StationaryDetector.cpp
     VoxelMap.cpp
   PUBLIC_LINK thermolio_common_livox Eigen3::Eigen spdlog::spdlog)
