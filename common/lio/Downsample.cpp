@@ -6,6 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
+// Why not pcl::VoxelGrid (the brief asks for PCL where it fits): measured by tests/bench/lio/bench_voxel_map
+// on this host (one core, CPU time, a 24 000-point Avia-like scan): this hash 0.46 ms at leaf 0.5 m and
+// 0.64 ms at 0.2 m, PCL's VoxelGrid with the copies in and out 0.71 / 1.08 ms. PCL is not too slow for the
+// 10 ms budget, but it returns voxel centroids, which have no stamp: deskewing needs each point's own time,
+// so a real point per voxel is what the LIO needs, and PCL has no filter that keeps one at that speed
+// (UniformSampling keeps the nearest-to-centre point through a std::map: slower still). So: our own.
 namespace thermolio::lio {
 namespace {
 

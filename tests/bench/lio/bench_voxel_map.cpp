@@ -178,10 +178,39 @@ void bench_plane_fit(int repetitions) {
               100.0 * valid / sets.size());
 }
 
+// An Avia-like scan from inside the Scene's street grid: rays from 1.5 m above the ground, uniform over a
+// 70 x 77 deg field of view around +x, to the first surface (ground, or an 8 m wall every 10 m), 2 cm noise
+// along the ray. Its density falls with range squared, as a real scan's does.
+std::vector<LidarPoint> lidar_like_scan(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> az(-0.61f, 0.61f), el(-0.67f, 0.67f);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  const Eigen::Vector3f origin(0.3f, 0.2f, 1.5f);
+  auto wall_hit = [](float o, float d, float oz, float dz, float& t) {  // walls at 5 + 10 k
+    if (std::abs(d) < 1e-6f) return false;
+    for (int k = -10; k <= 10; ++k) {
+      const float tk = (5.0f + 10.0f * k - o) / d;
+      if (tk <= 0 || tk > 100) continue;
+      const float z = oz + tk * dz;
+      if (z >= 0 && z <= 8 && (tk < t)) t = tk;
+    }
+    return true;
+  };
+  std::vector<LidarPoint> scan;
+  while (scan.size() < n) {
+    const float a = az(rng), e = el(rng);
+    const Eigen::Vector3f d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    float t = d.z() < 0 ? -origin.z() / d.z() : 1e9f;
+    wall_hit(origin.x(), d.x(), origin.z(), d.z(), t);
+    wall_hit(origin.y(), d.y(), origin.z(), d.z(), t);
+    if (t > 100) continue;  // sky
+    scan.push_back(LidarPoint{origin + (t + noise(rng)) * d, 10.0f, int64_t(4167 * scan.size())});
+  }
+  return scan;
+}
+
 void bench_downsample(int repetitions) {
-  Scene scene(30, 4);
-  std::vector<LidarPoint> scan(24000);
-  for (std::size_t i = 0; i < scan.size(); ++i) scan[i] = LidarPoint{scene.point(), 10.0f, int64_t(4167 * i)};
+  const std::vector<LidarPoint> scan = lidar_like_scan(24000, 4);
   for (float leaf : {0.2f, 0.5f}) {
     std::vector<LidarPoint> out;
     std::vector<double> t;
