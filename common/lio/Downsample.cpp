@@ -6,12 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
-// Why not pcl::VoxelGrid (the brief asks for PCL where it fits): measured by tests/bench/lio/bench_voxel_map
-// on this host (one core, CPU time, a 24 000-point Avia-like scan): this hash 0.46 ms at leaf 0.5 m and
-// 0.64 ms at 0.2 m, PCL's VoxelGrid with the copies in and out 0.71 / 1.08 ms. PCL is not too slow for the
-// 10 ms budget, but it returns voxel centroids, which have no stamp: deskewing needs each point's own time,
-// so a real point per voxel is what the LIO needs, and PCL has no filter that keeps one at that speed
-// (UniformSampling keeps the nearest-to-centre point through a std::map: slower still). So: our own.
+// Why not PCL (the brief asks for PCL where it fits): measured by tests/bench/lio/bench_voxel_map on this
+// (shared, loaded) host, one core, CPU time, a 24 000-point Avia-like scan, PCL with the copies in and out:
+//   leaf 0.5 m: this hash 0.29-0.46 ms, pcl::VoxelGrid 0.50-0.71 ms, pcl::UniformSampling 1.17 ms
+//   leaf 0.2 m: this hash 0.33-0.64 ms, pcl::VoxelGrid 0.81-1.08 ms, pcl::UniformSampling 1.57 ms
+// PCL fits the 10 ms budget, but VoxelGrid returns centroids, which have no stamp, and deskewing needs each
+// point's own time; UniformSampling keeps a real point (the nearest the centre, as here) but returns no index
+// to find its stamp by, and is 3-4x slower. So a real point per voxel from our own hash.
 namespace thermolio::lio {
 namespace {
 

@@ -226,6 +226,9 @@ void bench_downsample(int repetitions) {
     const double pcl_ms = bench::pcl_voxel_grid_ms(scan, leaf, repetitions, pcl_points);
     std::printf("pcl::VoxelGrid   24 000 points, leaf %.1f m: %.3f ms -> %zu points (centroids, conversions included)\n",
                 leaf, pcl_ms, pcl_points);
+    const double uniform_ms = bench::pcl_uniform_sampling_ms(scan, leaf, repetitions, pcl_points);
+    std::printf("pcl::UniformSampling 24 000 points, leaf %.1f m: %.3f ms -> %zu points (conversions included)\n",
+                leaf, uniform_ms, pcl_points);
 #endif
   }
 }
