@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace thermolio::analyze {
 
@@ -16,6 +17,14 @@ Eigen::Isometry3d interpolate_pose(const StampedPose& a, const StampedPose& b, i
 }
 
 Association associate(const Trajectory& estimate, const Trajectory& truth, const AssociationConfig& config) {
+  const auto increasing = [](const Trajectory& t) {
+    return std::adjacent_find(t.begin(), t.end(), [](const StampedPose& a, const StampedPose& b) {
+             return b.stamp_ns <= a.stamp_ns;
+           }) == t.end();
+  };
+  if (!increasing(estimate) || !increasing(truth)) {
+    throw std::invalid_argument("associate: the stamps of the estimate and the truth must increase");
+  }
   Association out;
   out.poses.reserve(estimate.size());
   const int64_t max_gap_ns = static_cast<int64_t>(std::llround(config.max_time_gap_s * 1e9));

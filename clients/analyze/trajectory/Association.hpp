@@ -32,7 +32,8 @@ struct Association {
 // The pose between `a` and `b` (a.stamp_ns <= stamp_ns <= b.stamp_ns, a before b) at stamp_ns.
 Eigen::Isometry3d interpolate_pose(const StampedPose& a, const StampedPose& b, int64_t stamp_ns);
 
-// Both trajectories must have increasing stamps (read_tum_trajectory guarantees it).
+// Both trajectories must have increasing stamps (read_tum_trajectory guarantees it); throws
+// std::invalid_argument otherwise.
 Association associate(const Trajectory& estimate, const Trajectory& truth, const AssociationConfig& config);
 
 }  // namespace thermolio::analyze

@@ -99,5 +99,12 @@ TEST(Association, OutsideTheTruthAndAcrossGapsIsSkippedAndCounted) {
   EXPECT_EQ(wide.poses.size(), 7u);
 }
 
+TEST(Association, RefusesStampsThatDoNotIncrease) {
+  const Trajectory truth = truth_200hz(1'000'000'000);
+  Trajectory backwards{constant_rate(kEpochNs + 20'000'000), constant_rate(kEpochNs + 10'000'000)};
+  EXPECT_THROW(associate(backwards, truth, AssociationConfig{}), std::invalid_argument);
+  EXPECT_THROW(associate(truth, backwards, AssociationConfig{}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace thermolio::analyze
