@@ -18,8 +18,8 @@ motion:
   max_accel_m_s2: 1.0
   max_turn_rate_deg_s: 60
   height_m: 1.6
-jitter:
-  position_rms_m: 0.003
+jitter:                    # a steadier hand than walk.yaml's 0.5 deg: the 60 deg/s bound includes the jitter,
+  position_rms_m: 0.003    # so less of it leaves the swings themselves up to ~56 deg/s
   attitude_rms_deg: 0.1
 waypoints:
   - {position: [-7, -3], yaw_deg: 0, pitch_deg: -15}    # the deck's west side face ahead, still for 2 s
