@@ -212,8 +212,9 @@ ScanResult Estimator::process_scan(const Scan& scan) {
   if (diverged.empty()) {
     const Eigen::Matrix3f R_wl = (x_.R * x_.R_il).cast<float>();
     const Eigen::Vector3f t_wl = (x_.R * x_.t_il + x_.p).cast<float>();
-    world_.resize(downsampled_xyz_.size());
-    for (std::size_t i = 0; i < downsampled_xyz_.size(); ++i) world_[i] = R_wl * downsampled_xyz_[i] + t_wl;
+    voxel_downsample(deskewed_points_, float(config_.map_insert_leaf_m), map_points_);
+    world_.resize(map_points_.size());
+    for (std::size_t i = 0; i < map_points_.size(); ++i) world_[i] = R_wl * map_points_[i].position_m + t_wl;
     map_.insert(world_);
     map_.recentre(x_.p);
     map_empty_ = map_.point_count() == 0;

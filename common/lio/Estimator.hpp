@@ -97,6 +97,7 @@ class Estimator {
   std::vector<LidarPoint> deskewed_points_;
   std::vector<LidarPoint> downsampled_;
   std::vector<Eigen::Vector3f> downsampled_xyz_;
+  std::vector<LidarPoint> map_points_;
   std::vector<Eigen::Vector3f> world_;
 };
 

@@ -4,7 +4,7 @@ namespace thermolio::lio {
 
 NavState propagate_state(const NavState& x, const ImuInput& u, double dt_s) {
   const Eigen::Vector3d w = u.gyro_rad_s - x.bg;
-  const Eigen::Vector3d a_world = x.R * (u.acc_m_s2 - x.ba) + x.g;
+  const Eigen::Vector3d a_world = x.R * (so3_exp(0.5 * dt_s * w) * (u.acc_m_s2 - x.ba)) + x.g;
   NavState y = x;
   y.R = x.R * so3_exp(w * dt_s);
   y.p = x.p + x.v * dt_s + 0.5 * a_world * dt_s * dt_s;
@@ -19,22 +19,29 @@ void propagation_jacobians(const NavState& x, const ImuInput& u, double dt_s, Er
   const Eigen::Vector3d a = u.acc_m_s2 - x.ba;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d Jr = so3_right_jacobian(w * dt_s);
-  const Eigen::Matrix3d dv_dtheta = -x.R * hat(a);  // d(R Exp(dtheta) a)/d dtheta
+  const Eigen::Matrix3d M = so3_exp(0.5 * dt_s * w);  // the step's mid-point attitude, relative to R
+  const Eigen::Matrix3d RM = x.R * M;
+  const Eigen::Matrix3d dv_dtheta = -x.R * hat(M * a);  // d(R Exp(dtheta) M a)/d dtheta
+  const Eigen::Matrix3d dv_dbg = RM * hat(a) * so3_right_jacobian(0.5 * dt_s * w) * (0.5 * dt_s);
   const double half_dt2 = 0.5 * dt_s * dt_s;
   F_x.setIdentity();
   F_x.block<3, 3>(kRot, kRot) = so3_exp(-w * dt_s);
   F_x.block<3, 3>(kRot, kBg) = -Jr * dt_s;
   F_x.block<3, 3>(kPos, kRot) = dv_dtheta * half_dt2;
   F_x.block<3, 3>(kPos, kVel) = I * dt_s;
-  F_x.block<3, 3>(kPos, kBa) = -x.R * half_dt2;
+  F_x.block<3, 3>(kPos, kBg) = dv_dbg * half_dt2;
+  F_x.block<3, 3>(kPos, kBa) = -RM * half_dt2;
   F_x.block<3, 3>(kPos, kGrav) = I * half_dt2;
   F_x.block<3, 3>(kVel, kRot) = dv_dtheta * dt_s;
-  F_x.block<3, 3>(kVel, kBa) = -x.R * dt_s;
+  F_x.block<3, 3>(kVel, kBg) = dv_dbg * dt_s;
+  F_x.block<3, 3>(kVel, kBa) = -RM * dt_s;
   F_x.block<3, 3>(kVel, kGrav) = I * dt_s;
   F_w.setZero();
   F_w.block<3, 3>(kRot, 0) = -Jr * dt_s;
-  F_w.block<3, 3>(kPos, 3) = -x.R * half_dt2;
-  F_w.block<3, 3>(kVel, 3) = -x.R * dt_s;
+  F_w.block<3, 3>(kPos, 0) = dv_dbg * half_dt2;
+  F_w.block<3, 3>(kVel, 0) = dv_dbg * dt_s;
+  F_w.block<3, 3>(kPos, 3) = -RM * half_dt2;
+  F_w.block<3, 3>(kVel, 3) = -RM * dt_s;
   F_w.block<3, 3>(kBg, 6) = I;
   F_w.block<3, 3>(kBa, 9) = I;
 }

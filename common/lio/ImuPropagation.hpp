@@ -3,12 +3,16 @@
 // One step of dt with the measured rate w_m and specific force a_m (biases not removed), held constant over
 // the step:
 //   w = w_m - b_g,  a = a_m - b_a
-//   R' = R Exp(w dt),  v' = v + (R a + g) dt,  p' = p + v dt + 1/2 (R a + g) dt^2,  biases, g, extrinsic held
-// and the error state (right perturbation, NavState.hpp) moves as d' = F_x d + F_w w with the noise
+//   R' = R Exp(w dt),  a_w = R M a + g with M = Exp(w dt / 2),  v' = v + a_w dt,  p' = p + v dt + a_w dt^2 / 2
+// (biases, g, extrinsic held). The specific force is rotated with the step's mid-point attitude R M, not R:
+// with R alone (FAST-LIO's choice) a body turning at w sees a false acceleration |w| dt |g| / 2 (0.025 m/s^2
+// at 60 deg/s and 200 Hz), which integrates into metres of drift where the LiDAR constrains little.
+// The error state (right perturbation, NavState.hpp) moves as d' = F_x d + F_w w with the noise
 // w = [n_g, n_a, n_bg, n_ba]:
 //   dtheta' = Exp(-w dt) dtheta - Jr(w dt) dt (db_g + n_g)
-//   dv'     = dv + dt (-R [a]x dtheta - R db_a + dg - R n_a)
-//   dp'     = dp + dt dv + dt^2/2 (-R [a]x dtheta - R db_a + dg - R n_a)
+//   dv'     = dv + dt (-R [M a]x dtheta + D (db_g + n_g) - R M db_a + dg - R M n_a),
+//             D = R M [a]x Jr(w dt / 2) dt / 2
+//   dp'     = dp + dt dv + dt^2/2 (the same bracket)
 //   db_g'   = db_g + n_bg,  db_a' = db_a + n_ba
 // The white noises of one step have covariance density^2 / dt (a per-sample measurement noise), the bias
 // walks density^2 * dt (Kalibr's IMU noise model, as the simulator's ImuNoiseModel draws them).

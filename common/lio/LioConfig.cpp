@@ -36,6 +36,7 @@ void LioConfig::validate(const std::string& where) const {
   map.validate(where + ".map");
   const Checker c{where};
   c.non_negative("downsample_leaf_m", downsample_leaf_m);
+  c.non_negative("map_insert_leaf_m", map_insert_leaf_m);
   c.range("min_points_per_scan", min_points_per_scan, 3, 1e6);
   c.positive("gyro_noise_density_rad_s_sqrt_hz", gyro_noise_density_rad_s_sqrt_hz);
   c.positive("acc_noise_density_m_s2_sqrt_hz", acc_noise_density_m_s2_sqrt_hz);

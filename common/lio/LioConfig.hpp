@@ -17,6 +17,10 @@ struct LioConfig {
   // ---- scan preprocessing
   double downsample_leaf_m = 0.5;      // voxel filter of the scan before the update (FAST-LIO's 0.5 m)
   int min_points_per_scan = 50;        // fewer downsampled points: the scan is not used for an update
+  // The map takes the scan through a finer filter than the update (0: every point): local planes then come
+  // from points a few cm apart instead of a leaf apart, which matters on small structure (window reveals,
+  // steps) and for the first scan, which alone makes the map. The map's own density bound still applies.
+  double map_insert_leaf_m = 0.2;
 
   // ---- IMU model (continuous densities; the BMI088's datasheet values times ~5 for unmodelled effects:
   // vibration, the constant-input step, scale errors). Gyro 0.014 deg/s/sqrt(Hz), acc 175 ug/sqrt(Hz) typ.

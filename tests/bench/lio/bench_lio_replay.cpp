@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
   config.estimate_extrinsic = extrinsic;
   const std::map<std::string, double*> keys = {
       {"downsample_leaf_m", &config.downsample_leaf_m},
+      {"map_insert_leaf_m", &config.map_insert_leaf_m},
       {"gyro_noise_density_rad_s_sqrt_hz", &config.gyro_noise_density_rad_s_sqrt_hz},
       {"acc_noise_density_m_s2_sqrt_hz", &config.acc_noise_density_m_s2_sqrt_hz},
       {"gyro_bias_walk_rad_s2_sqrt_hz", &config.gyro_bias_walk_rad_s2_sqrt_hz},
