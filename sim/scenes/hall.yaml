@@ -61,6 +61,22 @@ surfaces:
     position_m: [11.25, 5.5917, 0.2003]
     rotation_deg: [-4.764, 0, 0]
   - {name: canopy, material: concrete, shape: box, size_m: [1.2, 3.0, 0.15], position_m: [11.4, 0, 3.3]}
+  # Brick jambs either side of every window and of the door, 12 cm proud of the facade: the window
+  # surrounds give the flat facade edges that fix a LiDAR along it (y).
+  - {name: jambs_g_south_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -17.55, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_g_south_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -15.45, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_g_north_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 3.45, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_g_north_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 5.55, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_south_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -17.55, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_south_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -15.45, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_north_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 3.45, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_north_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 5.55, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_middle_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -1.05, 5]}
+  - {name: jambs_1_middle_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 1.05, 5]}
+  - {name: jambs_2_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.4], position_m: [11.94, -17.55, 8], repeat: {count: 9, step_m: [0, 4.125, 0]}}
+  - {name: jambs_2_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.4], position_m: [11.94, -15.45, 8], repeat: {count: 9, step_m: [0, 4.125, 0]}}
+  - {name: jambs_door_left, material: brick, shape: box, size_m: [0.12, 0.1, 2.4], position_m: [11.94, -1.05, 1.8]}
+  - {name: jambs_door_right, material: brick, shape: box, size_m: [0.12, 0.1, 2.4], position_m: [11.94, 1.05, 1.8]}
   # The hall's two wings come forward from both ends of the facade (a U round the forecourt): x 5 .. 12.4,
   # |y| 18 .. 26. Their inner faces (y = +-18) and the porch columns are what fix a LiDAR along the facade.
   - {name: wing_north, material: brick, shape: box, size_m: [7.4, 8, 9], position_m: [8.7, 22, 4.5]}
