@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "common/lio/PlaneFit.hpp"
@@ -79,6 +80,45 @@ TEST(PlaneFit, RefusesDegenerateSets) {
   const std::vector<Eigen::Vector3f> triangle{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   EXPECT_TRUE(fit_plane(triangle, 1e-4f).has_value());
   EXPECT_FALSE(fit_plane(triangle, NAN).has_value());
+}
+
+
+TEST(PlaneFit, NormalIsTheLeastVarianceDirectionOfEigensIterativeSolver) {
+  // Independent truth: Eigen's iterative (QR) eigen solver on the same covariance, for patches from flat to
+  // nearly isotropic (normal spread sigma up to a third of the patch size), 3 to 20 points.
+  std::mt19937 rng(21);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  int compared = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Vector3d normal = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    const Eigen::Vector3d centre = Eigen::Vector3d(g(rng), g(rng), g(rng)) * 30.0;
+    const double sigma = std::pow(10.0, -4 + 3.5 * u(rng));  // 0.1 mm .. 0.3 m
+    const int n = 3 + trial % 18;
+    const auto pts = patch(normal, centre, 0.5, sigma, n, 1000 + trial);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : pts) mean += p.cast<double>();
+    mean /= n;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& p : pts) cov += (p.cast<double>() - mean) * (p.cast<double>() - mean).transpose();
+    cov /= n;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    const Eigen::Vector3d l = eig.eigenvalues();
+    const auto plane = fit_plane(pts, 10.0f);  // no distance refusal: only degeneracy
+    if (l(1) < 1e-4 * l(2)) {
+      EXPECT_FALSE(plane.has_value()) << trial;
+      continue;
+    }
+    if (l(1) < 1.02e-4 * l(2)) continue;  // at the degeneracy threshold either answer is right
+    ASSERT_TRUE(plane.has_value()) << trial;
+    // The normal is defined when the smallest eigenvalue is separated from the next.
+    if (l(0) > 0.5 * l(1)) continue;
+    const double cos_angle = std::abs(plane->normal.cast<double>().dot(eig.eigenvectors().col(0)));
+    EXPECT_GT(cos_angle, 1 - 1e-5) << trial << " eigenvalues " << l.transpose();
+    EXPECT_NEAR(plane->signed_distance(mean.cast<float>()), 0.0f, 1e-3f) << trial;
+    ++compared;
+  }
+  EXPECT_GT(compared, 1500);
 }
 
 }  // namespace
