@@ -107,6 +107,44 @@ TEST(ScanAssembler, SimulatorStreamCutsScansOnPeriodBoundariesWithEveryPointOnce
   EXPECT_GT(checked, 100u);
 }
 
+TEST(ScanAssembler, Mid70StreamWithLostPacketsKeepsEveryPointThatArrived) {
+  // A Mid-70 (a shot every 10 us, its own rosette) losing every 20th packet (5 %): each point of
+  // the packets that did arrive is in exactly one scan, at its own time.
+  sim::SphereSource source(sim::LivoxScanPatternConfig{});
+  sim::LivoxEmulatorConfig c;
+  c.device_type = livox::DeviceType::kMid70;
+  c.clock_offset_s = 3.3;
+  sim::LivoxPacketMaker maker(c, source, nullptr);
+  const std::uint64_t per_packet = maker.shots_per_packet();  // 96 for the extended cartesian type
+  ScanAssembler assembler(ScanAssemblerConfig{});
+  std::vector<Scan> scans;
+  std::uint64_t hits = 0;
+  for (std::uint64_t n = 0; n < 3125; ++n) {  // 3 s
+    if (n % 20 == 7) continue;
+    const livox::DataPacket p =
+        livox::parse_data_packet(maker.point_packet(n, 0), livox::kMid70PointIntervalNs);
+    for (std::uint64_t k = n * per_packet; k < (n + 1) * per_packet; ++k) hits += source.truth(k, 0).hit ? 1 : 0;
+    assembler.add_packet(kHostOffsetNs + p.timestamp_ns, p, scans);
+  }
+  while (auto s = assembler.flush()) scans.push_back(std::move(*s));
+  std::set<int64_t> stamps;
+  for (const Scan& scan : scans)
+    for (const LidarPoint& p : scan.points) {
+      ASSERT_GE(p.stamp_ns, scan.start_ns);
+      ASSERT_LT(p.stamp_ns, scan.end_ns);
+      ASSERT_TRUE(stamps.insert(p.stamp_ns).second);
+      // Lands on a shot of a packet that was sent.
+      const double t_s = maker.true_time_s(p.stamp_ns - kHostOffsetNs);
+      const auto k = static_cast<std::uint64_t>(std::llround(t_s * maker.shot_rate_hz()));
+      ASSERT_NEAR(maker.shot_time_s(k), t_s, 2e-9);
+      ASSERT_NE((k / per_packet) % 20, 7u);
+    }
+  EXPECT_EQ(stamps.size(), hits);
+  EXPECT_EQ(assembler.stats().dropped_late + assembler.stats().dropped_range, 0u);
+  EXPECT_GE(scans.size(), 30u);
+  EXPECT_LE(scans.size(), 31u);
+}
+
 TEST(ScanAssembler, ScansAreHandedOutOnceThePacketAfterTheirEndArrives) {
   SimStream stream(2, 0.0);  // device clock from 0: packet 250 starts exactly at 100 ms
   ScanAssembler assembler(ScanAssemblerConfig{});
