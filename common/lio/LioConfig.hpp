@@ -41,7 +41,10 @@ struct LioConfig {
   double init_velocity_sigma_m_s = 0.05;
   double init_gyro_bias_sigma_rad_s = 0.01;
   double init_acc_bias_sigma_m_s2 = 0.05;
-  double init_gravity_sigma_m_s2 = 0.01;
+  // Loose on purpose: a hand-held "static" start is rarely static (a walk that starts at once, a wobble), so
+  // the initial gravity direction can be off by a degree or two; the filter re-tilts gravity (world roll and
+  // pitch) from the LiDAR instead of explaining the tilt with a wrong accelerometer bias.
+  double init_gravity_sigma_m_s2 = 0.2;
 
   // ---- LiDAR-IMU extrinsic online (off: T_imu_lidar is taken as exact)
   bool estimate_extrinsic = false;

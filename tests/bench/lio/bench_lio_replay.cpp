@@ -92,7 +92,7 @@ double point_interval_ns(std::string_view model) {
 int main(int argc, char** argv) {
   CLI::App app("LIO estimator replay benchmark");
   std::string path, truth_dir, rig_path, out_path, model, errors_path;
-  double leaf_m = -1;
+  double leaf_m = -1, imu_offset_ms = 0;
   int iterations = 0;
   bool extrinsic = false, quiet = false;
   app.add_option("file", path, "MCAP recording with raw/lidar and raw/imu")->required();
@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
   app.add_option("--model", model, "LioConfig defaults: avia, mid70 (default: the recording's sensor_model)");
   app.add_option("--leaf", leaf_m, "downsample_leaf_m override");
   app.add_option("--iterations", iterations, "max_iterations override");
+  app.add_option("--imu-offset-ms", imu_offset_ms, "added to every IMU stamp (timing sensitivity)");
   app.add_flag("--extrinsic", extrinsic, "estimate the extrinsic online");
   app.add_flag("--quiet", quiet, "no per-second progress lines");
   app.add_option("--errors", errors_path, "per-pose errors after alignment: t, position error m, rotation error deg, err xyz");
@@ -171,10 +172,12 @@ int main(int argc, char** argv) {
       r.intensity.shrink_to_fit();
       r.point_time_s.clear();
       r.point_time_s.shrink_to_fit();
-      if (!quiet && (results.size() % 50 == 0 || r.state.status != lio::LioStatus::Tracking)) {
-        std::printf("scan %4zu  %-12s it %d  res %5d/%5d  %.2f ms  eig %.4f  %s\n", results.size(),
-                    lio::to_string(r.state.status), r.iterations, r.residuals, r.downsampled_points,
-                    r.processing_ms, r.normalised_min_eigenvalue, r.state.detail.c_str());
+      if (!quiet && (results.size() % 50 == 0 || r.state.status != lio::LioStatus::Tracking || getenv("LIO_ALL"))) {
+        std::printf("scan %4zu  %-12s it %d  res %5d/%5d  %.2f ms  eig %.4f  bg %+.4f %+.4f %+.4f  ba %+.3f %+.3f %+.3f  %s\n",
+                    results.size(), lio::to_string(r.state.status), r.iterations, r.residuals, r.downsampled_points,
+                    r.processing_ms, r.normalised_min_eigenvalue, r.state.gyro_bias_rad_s.x(), r.state.gyro_bias_rad_s.y(),
+                    r.state.gyro_bias_rad_s.z(), r.state.acc_bias_m_s2.x(), r.state.acc_bias_m_s2.y(),
+                    r.state.acc_bias_m_s2.z(), r.state.detail.c_str());
       }
       results.push_back(std::move(r));
     }
@@ -190,7 +193,7 @@ int main(int argc, char** argv) {
       const livox::ImuSample raw{float(s->angular_velocity_rad_s.x), float(s->angular_velocity_rad_s.y),
                                  float(s->angular_velocity_rad_s.z), float(s->linear_acceleration_g.x),
                                  float(s->linear_acceleration_g.y), float(s->linear_acceleration_g.z)};
-      estimator.add_imu(lio::imu_from_livox(s->stamp_ns, raw));
+      estimator.add_imu(lio::imu_from_livox(s->stamp_ns + int64_t(imu_offset_ms * 1e6), raw));
       ++imu_count;
       continue;
     }
