@@ -47,7 +47,6 @@ UpdateReport IteratedUpdate::update(NavState& x, ErrorCovariance& P, std::span<c
   UpdateReport report;
   const bool ext = config_.estimate_extrinsic;
   const int dim = ext ? kErrorDim : kFilterDimNoExtrinsic;
-  const int hdim = ext ? 12 : 6;  // columns of H: pose (+ extrinsic)
   const NavState prior = x;
   const Eigen::MatrixXd P_prior = P.topLeftCorner(dim, dim);
   const Eigen::MatrixXd P_inv = P_prior.ldlt().solve(Eigen::MatrixXd::Identity(dim, dim));
@@ -114,11 +113,18 @@ UpdateReport IteratedUpdate::update(NavState& x, ErrorCovariance& P, std::span<c
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(pose_info, Eigen::EigenvaluesOnly)
             .eigenvalues()(0) * info_per_residual;
 
+    // H's columns are the pose (error-state 0..5) and, with the extrinsic, its 6 (error-state 18..23).
     A = P_inv;
-    A.topLeftCorner(hdim, hdim) += HtH.topLeftCorner(hdim, hdim) * info_per_residual;
+    A.topLeftCorner<6, 6>() += HtH.topLeftCorner<6, 6>() * info_per_residual;
     const ErrorVector from_prior = x.boxminus(prior);
     b = -P_inv * from_prior.head(dim);
-    b.head(hdim) -= Htr.head(hdim) * info_per_residual;
+    b.head<6>() -= Htr.head<6>() * info_per_residual;
+    if (ext) {
+      A.block<6, 6>(0, err::kExtRot) += HtH.block<6, 6>(0, 6) * info_per_residual;
+      A.block<6, 6>(err::kExtRot, 0) += HtH.block<6, 6>(6, 0) * info_per_residual;
+      A.block<6, 6>(err::kExtRot, err::kExtRot) += HtH.block<6, 6>(6, 6) * info_per_residual;
+      b.segment<6>(err::kExtRot) -= Htr.segment<6>(6) * info_per_residual;
+    }
     const Eigen::VectorXd d = A.ldlt().solve(b);
     have_A = true;
     ErrorVector step = ErrorVector::Zero();

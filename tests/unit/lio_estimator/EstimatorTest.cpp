@@ -225,3 +225,32 @@ TEST(LioConfig, DefaultsValidateAndBadValuesAreNamed) {
 
 }  // namespace
 }  // namespace thermolio::lio
+
+namespace thermolio::lio {
+namespace {
+
+TEST(Estimator, OnlineExtrinsicMovesTowardsTheTrueOne) {
+  // Started from an extrinsic 3.6 cm and 1 deg off: the rotation converges (the room's planes see it at every
+  // range); the translation needs more rotational excitation than 8 s of this wander give, so it is only
+  // required not to run away; the trajectory stays within 5 cm.
+  const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
+  LioConfig c = test_config();
+  c.estimate_extrinsic = true;
+  Eigen::Isometry3d wrong = extrinsic();
+  wrong.translation() += Eigen::Vector3d(0.03, -0.02, 0.0);
+  wrong.linear() = Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Estimator est(c, wrong);
+  const RunOutput r = run(est, wander, planes, 9.0);
+  const LioState last = r.results.back().state;
+  ASSERT_EQ(last.status, LioStatus::Tracking) << last.detail;
+  const double t_before = (wrong.translation() - extrinsic().translation()).norm();
+  const double t_after = (last.T_imu_lidar.translation() - extrinsic().translation()).norm();
+  const double r_after = Eigen::AngleAxisd(last.T_imu_lidar.linear() * extrinsic().linear().transpose()).angle();
+  EXPECT_LT(t_after, 1.5 * t_before) << last.T_imu_lidar.translation().transpose();
+  EXPECT_LT(r_after, 0.3 * M_PI / 180);
+  const Eigen::Isometry3d truth = truth_in_estimator_world(wander, double(last.stamp_ns) * 1e-9);
+  EXPECT_LT((last.p_world_body_m - truth.translation()).norm(), 0.05);
+}
+
+}  // namespace
+}  // namespace thermolio::lio
