@@ -11,6 +11,8 @@
 namespace thermolio::lio {
 namespace {
 
+constexpr int64_t kCoastAfterNs = 2'000'000'000;
+
 StaticInitialiserConfig initialiser_config(const LioConfig& c) {
   return {c.init_duration_s, c.init_max_gyro_std_rad_s, c.init_max_acc_std_m_s2, c.init_gravity_min_m_s2,
           c.init_gravity_max_m_s2};
@@ -59,6 +61,13 @@ void Estimator::add_imu(const ImuSample& sample) {
     feed_initialiser(sample);
     // Only the static window is needed before tracking starts.
     imu_.discard_before(sample.stamp_ns - int64_t(2e9 * config_.init_duration_s));
+  } else if (scans_.empty() && sample.stamp_ns - state_ns_ > kCoastAfterNs) {
+    // No LiDAR for a while: the state coasts on the IMU so that the buffer stays bounded (a LiDAR outage
+    // of any length costs no memory); the divergence checks judge the result once scans return.
+    const int64_t to = sample.stamp_ns - kCoastAfterNs / 2;
+    propagate_through(x_, P_, state_ns_, to, imu_, noise_, nullptr);
+    state_ns_ = to;
+    imu_.discard_before(state_ns_);
   }
 }
 
@@ -298,6 +307,7 @@ void Estimator::reset(const std::string& why) {
 
 EstimatorStats Estimator::stats() const {
   EstimatorStats s = stats_;
+  s.imu_buffered = imu_.size();
   s.map_points = map_.point_count();
   s.map_voxels = map_.voxel_count();
   return s;

@@ -35,6 +35,7 @@ struct EstimatorStats {
   uint64_t scans_skipped = 0;      // before initialisation ended
   uint64_t scans_dropped = 0;      // waited too long for IMU (max_queued_scans)
   uint64_t resets = 0;             // re-initialisations (divergence or reset())
+  std::size_t imu_buffered = 0;    // samples held (bounded: the state coasts on the IMU without LiDAR)
   std::size_t map_points = 0;
   std::size_t map_voxels = 0;
 };

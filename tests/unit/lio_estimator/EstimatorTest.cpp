@@ -254,3 +254,27 @@ TEST(Estimator, OnlineExtrinsicMovesTowardsTheTrueOne) {
 
 }  // namespace
 }  // namespace thermolio::lio
+
+namespace thermolio::lio {
+namespace {
+
+TEST(Estimator, ImuWithoutLidarKeepsTheBufferBounded) {
+  // Initialised and tracking, then the LiDAR stops for 30 s while the IMU goes on: the state coasts on the
+  // IMU (the rig is still, so it stays put) and the buffer holds a few seconds, not 30.
+  const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
+  Estimator est(test_config(), extrinsic());
+  const test::PoseFunction still = [](double) { return wander(0); };
+  const RunOutput r = run(est, still, planes, 3.0);
+  ASSERT_EQ(r.results.back().state.status, LioStatus::Tracking);
+  for (int64_t t = 3'100'000'000; t <= 33'000'000'000; t += kImuPeriodNs) est.add_imu(test::exact_imu(still, double(t) * 1e-9, t));
+  EXPECT_LT(est.stats().imu_buffered, 200u * 4);
+  const LioState now = est.latest();
+  EXPECT_EQ(now.stamp_ns, 33'000'000'000);
+  // 30 s on the IMU alone with the biases 3 s of tracking estimated: an accelerometer bias error e drifts
+  // e t^2 / 2 (0.02 m/s^2: 9 m); a gravity or sign error would be kilometres.
+  EXPECT_TRUE(now.p_world_body_m.allFinite());
+  EXPECT_LT(now.p_world_body_m.norm(), 20.0);
+}
+
+}  // namespace
+}  // namespace thermolio::lio
