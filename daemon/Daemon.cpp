@@ -13,6 +13,9 @@
 #include "common/util/Version.hpp"
 #include "daemon/commands/CommandServer.hpp"
 #include "daemon/health/HealthPublisher.hpp"
+#include "daemon/lio/LioMessages.hpp"
+#include "daemon/lio/LioPublisher.hpp"
+#include "daemon/lio/LioStage.hpp"
 #include "daemon/replay/ReplaySource.hpp"
 #include "daemon/sensors/DriverFactory.hpp"
 #include "daemon/sensors/RawPublisher.hpp"
@@ -32,6 +35,7 @@ Daemon::Daemon(const DaemonConfig& config, std::string config_source)
   health_ = std::make_unique<HealthPublisher>(*participant_);
   register_commands();
   commands_ = std::make_unique<CommandServer>(*participant_, device_id_, dispatcher_);
+  build_lio();
   build_sensors();
   if (config_.start_on_launch) {
     sensors_->start();
@@ -46,13 +50,63 @@ Daemon::~Daemon() {
   if (health_thread_.joinable()) health_thread_.join();
   if (command_thread_.joinable()) command_thread_.join();
   if (sensors_) sensors_->stop();
+  // The stage's thread hands scans to the publisher: it stops first.
+  if (lio_) lio_->stop();
+  if (lio_publisher_) lio_publisher_->stop();
+}
+
+void Daemon::build_lio() {
+  if (!config_.lio.enabled) return;
+  const rig::RigCalibration rig = config_.load_rig();
+  LioStageConfig sc = config_.lio_stage_config(rig);
+  spdlog::info("lio: {} defaults (lio.preset {}), rig {}, T_imu_lidar translation [{:.3f} {:.3f} {:.3f}] m",
+               config_.lio.defaults_model, config_.lio.preset, config_.rig_file.empty() ? "built-in" : config_.rig_file,
+               sc.T_imu_lidar.translation().x(), sc.T_imu_lidar.translation().y(), sc.T_imu_lidar.translation().z());
+  lio_ = std::make_unique<LioStage>(std::move(sc), [this](lio::ScanResult&& r) {
+    if (lio_publisher_) lio_publisher_->push_scan(std::move(r));
+  });
+  lio_publisher_ = std::make_unique<LioPublisher>(*participant_, device_id_, *lio_, config_.lio_publisher_config());
 }
 
 void Daemon::build_sensors() {
   if (config_.raw_publish) raw_ = std::make_unique<RawPublisher>(*participant_, device_id_);
-  sensors_ = std::make_unique<SensorHub>(raw_.get());
+  sensors_ = std::make_unique<SensorHub>(raw_.get(), lio_.get());
   replay_ = add_sensor_drivers(config_, *sensors_);
-  if (replay_ && raw_) replay_->set_backpressure([raw = raw_.get()] { return raw->backlogged(); });
+  if (replay_ && (raw_ || lio_)) {
+    // The replay waits for every consumer that must not lose samples.
+    replay_->set_backpressure([raw = raw_.get(), lio = lio_.get(), pub = lio_publisher_.get()] {
+      return (raw && raw->backlogged()) || (lio && lio->backlogged()) || (pub && pub->backlogged());
+    });
+  }
+}
+
+void Daemon::stop_lio() {
+  if (!lio_) return;
+  // At the end of a replay the last partial scan is processed too; on a signal only what was queued.
+  const bool end_of_stream = replay_ && replay_->finished();
+  if (!lio_->drain(end_of_stream ? 60.0 : 5.0, end_of_stream)) spdlog::warn("lio: queued samples not all processed at shutdown");
+  lio_->stop();
+  if (lio_publisher_ && !lio_publisher_->drain(10.0)) spdlog::warn("lio: queued clouds not all written at shutdown");
+  if (lio_publisher_) lio_publisher_->stop();
+  const LioStageCounters c = lio_->counters();
+  spdlog::info("lio: {} scans processed, {} re-initialisations, {} trajectory poses; queue dropped {}", c.scans_processed,
+               c.resets, lio_->trajectory().size(), lio_->queue_health().dropped);
+}
+
+bool Daemon::write_trajectory_file() {
+  if (config_.lio.trajectory_file.empty()) return true;
+  if (!lio_) {
+    spdlog::error("lio.trajectory_file {}: not written, lio.enabled is false", config_.lio.trajectory_file);
+    return false;
+  }
+  try {
+    const std::size_t n = lio_->trajectory().write_tum(config_.lio.trajectory_file);
+    spdlog::info("trajectory: {} poses written to {}", n, config_.lio.trajectory_file);
+    return true;
+  } catch (const std::exception& e) {
+    spdlog::error("trajectory: {}", e.what());
+    return false;
+  }
 }
 
 int Daemon::run() {
@@ -71,6 +125,8 @@ int Daemon::run() {
   command_thread_.join();
   health_thread_.join();
   sensors_->stop();
+  stop_lio();
+  const bool trajectory_ok = write_trajectory_file();
   if (raw_ && !raw_->drain(5.0)) spdlog::warn("raw topics: queued samples not all written at shutdown");
   // One last health sample says "stopping" so a viewer can tell a clean exit from a crash.
   try {
@@ -79,7 +135,7 @@ int Daemon::run() {
     spdlog::warn("final health sample not published: {}", e.what());
   }
   spdlog::info("stopped");
-  return 0;
+  return trajectory_ok ? 0 : 1;
 }
 
 void Daemon::request_shutdown(const std::string& reason) {
@@ -108,6 +164,8 @@ status::HealthSnapshot Daemon::snapshot() {
     h.state = state_name();
     h.sensors = sensors_->status();
     if (raw_) h.queues = raw_->queue_health();
+    if (lio_) h.queues.push_back(lio_->queue_health());
+    if (lio_publisher_ && config_.lio.publish_cloud) h.queues.push_back(lio_publisher_->queue_health());
     h.disk_free_bytes = ProcessStats::disk_free_bytes(config_.output_directory);
   }
   h.stamp_ns = util::now_ns();
@@ -118,7 +176,7 @@ status::HealthSnapshot Daemon::snapshot() {
     h.cpu_percent = cpu_percent_;
   }
   h.rss_bytes = ProcessStats::rss_bytes();
-  h.lio_status = thermolio_msg_LIO_NOT_STARTED;
+  h.lio_status = lio_ ? to_message(lio_->status()) : thermolio_msg_LIO_NOT_STARTED;
   return h;
 }
 
@@ -135,7 +193,10 @@ void Daemon::health_loop() {
       sensors_->update_rates(util::monotonic_ns());
       health_->publish(snapshot());
       if (watchdog) notify_watchdog();
-      if (replay_ && config_.replay_exit_when_done && replay_->finished() && (!raw_ || raw_->drain(10.0))) {
+      // Done when the replay was delivered and every consumer took all of it: the LIO stage processed its
+      // last scan (end of stream), the clouds and the raw samples were written.
+      if (replay_ && config_.replay_exit_when_done && replay_->finished() && (!lio_ || lio_->drain(10.0, true)) &&
+          (!lio_publisher_ || lio_publisher_->drain(10.0)) && (!raw_ || raw_->drain(10.0))) {
         if (raw_) raw_->wait_for_acks(5.0);
         request_shutdown("replay finished");
       }
@@ -179,7 +240,9 @@ void Daemon::register_commands() {
   dispatcher_.add("stop", {}, "stop", [this](const CommandRequest& r) { return on_stop(r); });
   dispatcher_.add("set-param", {"*"}, "set-param KEY=VALUE [KEY=VALUE ...]",
                   [this](const CommandRequest& r) { return on_set_param(r); });
-  dispatcher_.add("save", {"name"}, "save [name=FOLDER_NAME]", [this](const CommandRequest& r) { return on_save(r); });
+  dispatcher_.add("save", {"name", "trajectory"}, "save [name=FOLDER_NAME] [trajectory=PATH.tum]",
+                  [this](const CommandRequest& r) { return on_save(r); });
+  dispatcher_.add("lio-reset", {"why"}, "lio-reset [why=TEXT]", [this](const CommandRequest& r) { return on_lio_reset(r); });
   dispatcher_.add("shutdown", {}, "shutdown", [this](const CommandRequest& r) { return on_shutdown(r); });
 }
 
@@ -230,8 +293,10 @@ CommandResult Daemon::on_set_param(const CommandRequest& request) {
 
 CommandResult Daemon::on_save(const CommandRequest& request) {
   std::string name = "save-" + util::format_utc_compact(util::now_ns());
+  std::string trajectory_path;
   for (const auto& [key, value] : request.arguments) {
     if (key == "name") name = value;
+    if (key == "trajectory") trajectory_path = value;
   }
   // The name becomes one folder under output.directory: no separators, no "..", nothing hidden.
   if (!is_valid_device_id(name) || name.front() == '.') {
@@ -255,11 +320,34 @@ CommandResult Daemon::on_save(const CommandRequest& request) {
     out.flush();
     if (!out) return CommandResult::failure("save: cannot write " + (folder / file).string());
   }
-  // Later stages add the trajectory (TUM) and the thermal map here.
-  return CommandResult::success("saved to " + folder.string(),
-                                nlohmann::json{{"folder", std::filesystem::absolute(folder).string()},
-                                               {"files", {"config.yaml", "status.json"}}}
-                                    .dump());
+  nlohmann::json files = {"config.yaml", "status.json"};
+  nlohmann::json payload{{"folder", std::filesystem::absolute(folder).string()}};
+  if (lio_) {
+    // The trajectory so far (TUM, body frame, raw-topic stamps) into the folder, or where `trajectory=` says.
+    const std::filesystem::path tum = trajectory_path.empty() ? folder / "trajectory.tum" : std::filesystem::path(trajectory_path);
+    try {
+      payload["trajectory_poses"] = lio_->trajectory().write_tum(tum);
+    } catch (const std::exception& e) {
+      return CommandResult::failure(std::string("save: ") + e.what());
+    }
+    payload["trajectory"] = std::filesystem::absolute(tum).string();
+    if (trajectory_path.empty()) files.push_back("trajectory.tum");
+  } else if (!trajectory_path.empty()) {
+    return CommandResult::failure("save: no trajectory to write, lio.enabled is false");
+  }
+  // Later stages add the thermal map here.
+  payload["files"] = files;
+  return CommandResult::success("saved to " + folder.string(), payload.dump());
+}
+
+CommandResult Daemon::on_lio_reset(const CommandRequest& request) {
+  if (!lio_) return CommandResult::failure("lio-reset: lio.enabled is false");
+  std::string why = "lio-reset command";
+  for (const auto& [key, value] : request.arguments) {
+    if (key == "why") why += ": " + value;
+  }
+  lio_->request_reset(why);
+  return CommandResult::success("LIO re-initialising");
 }
 
 CommandResult Daemon::on_shutdown(const CommandRequest&) {

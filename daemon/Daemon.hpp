@@ -22,6 +22,8 @@ class CommandServer;
 class RawPublisher;
 class SensorHub;
 class ReplaySource;
+class LioStage;
+class LioPublisher;
 
 class Daemon {
  public:
@@ -40,7 +42,11 @@ class Daemon {
 
  private:
   void register_commands();
+  void build_lio();
   void build_sensors();
+  void stop_lio();
+  // Writes lio.trajectory_file when set; false when it could not be written (logged).
+  bool write_trajectory_file();
   void health_loop();
   void command_loop();
   status::HealthSnapshot snapshot();
@@ -51,6 +57,7 @@ class Daemon {
   CommandResult on_stop(const CommandRequest&);
   CommandResult on_set_param(const CommandRequest&);
   CommandResult on_save(const CommandRequest&);
+  CommandResult on_lio_reset(const CommandRequest&);
   CommandResult on_shutdown(const CommandRequest&);
 
   enum class State { Idle, Running, Stopping };
@@ -69,7 +76,9 @@ class Daemon {
   CommandDispatcher dispatcher_;
   std::unique_ptr<CommandServer> commands_;
   std::unique_ptr<RawPublisher> raw_;      // null unless raw.publish
-  std::unique_ptr<SensorHub> sensors_;     // destroyed (drivers stopped) before raw_
+  std::unique_ptr<LioStage> lio_;          // null unless lio.enabled
+  std::unique_ptr<LioPublisher> lio_publisher_;  // with lio_; stopped before it (it reads the stage)
+  std::unique_ptr<SensorHub> sensors_;     // destroyed (drivers stopped) before lio_ and raw_
   ReplaySource* replay_ = nullptr;         // owned by sensors_ when replaying
   ProcessStats process_stats_;  // health thread only
   double cpu_percent_ = 0;       // last measurement, guarded by mutex_

@@ -8,6 +8,9 @@
 #include <stdexcept>
 
 #include "common/util/Logging.hpp"
+#include "daemon/lio/LioPublisher.hpp"
+#include "daemon/lio/LioStage.hpp"
+#include "daemon/lio/RecordedLidarModel.hpp"
 
 namespace thermolio::daemon {
 
@@ -180,6 +183,34 @@ config::ConfigSchema DaemonConfig::schema() {
                        [](const std::string& v) { return v.empty() || is_valid_device_id(v); });
   s.add_double("replay.rate", &replay_rate, 0.0, 1000.0, "Replay speed: 1 = as recorded, 0 = as fast as possible");
   s.add_bool("replay.exit_when_done", &replay_exit_when_done, "Shut down when the replay has been delivered");
+
+  s.add_string("rig.file", &rig_file,
+               "Rig calibration file (common/rig/README.md: extrinsics T_imu_lidar, camera, clock offsets); empty: "
+               "the built-in default rig, the one thermolio-sim simulates");
+
+  s.add_bool("lio.enabled", &lio.enabled,
+             "Run the LiDAR-inertial odometry: publish pose and cloud, keep the trajectory");
+  s.add_string("lio.preset", &lio.preset,
+               "LiDAR whose estimator defaults the lio.* estimator keys start from (keys set in the file win); auto: "
+               "the model of the replayed recording, else the rig file's lidar.model",
+               false, {"auto", "mid70", "avia", "horizon"});
+  s.add_double("lio.pose_rate_hz", &lio.pose_rate_hz, 1.0, 1000.0,
+               "Rate of thermolio/pose (wall clock), from the IMU-propagated latest state; a pose is sent only when "
+               "newer than the last");
+  s.add_bool("lio.publish_cloud", &lio.publish_cloud,
+             "Publish every processed scan on thermolio/cloud: deskewed world-frame points, Draco-encoded");
+  s.add_int("lio.queue_capacity", &lio.queue_capacity, 16, 10'000'000,
+            "Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest is "
+            "dropped (counted in Health as queue 'lio'); a replay waits once it is half full");
+  s.add_double("lio.reset_after_gap_s", &lio.reset_after_gap_s, 0.0, 3600.0,
+               "An IMU gap (or a host clock step back) longer than this, seconds, re-initialises the LIO; 0: never");
+  s.add_string("lio.trajectory_file", &lio.trajectory_file,
+               "Write the trajectory (TUM: t x y z qx qy qz qw, body = IMU frame, raw-topic stamps) here at exit; "
+               "empty: only on `save` (--trajectory-out)");
+  s.add_string("lio.stats_file", &lio.stats_file,
+               "Write one CSV line per scan here (stamp_ns, processing_ms, iterations, residuals, status, stationary, "
+               "map_points, rss_bytes); empty: none (--lio-stats-out)");
+  add_lio_estimator_keys(s, lio.estimator, lio.estimator_ints);
   return s;
 }
 
@@ -253,6 +284,16 @@ void DaemonConfig::validate(const std::string& source) const {
                                                 fmt(camera.stall_timeout_s) + ")");
   }
 
+  // The estimator's own rules (ranges across keys); it names the key.
+  try {
+    lio.estimator_config().validate("lio");
+  } catch (const std::invalid_argument& e) {
+    // LioConfig names the key first ("lio.map.voxel_size_m = ..."): report it as the key.
+    const std::string what = e.what();
+    const std::size_t end = what.find_first_of(" :=");
+    refuse(what.rfind("lio.", 0) == 0 && end != std::string::npos ? what.substr(0, end) : "lio", what);
+  }
+
   // The drivers' own rules, for the drivers in use: whatever the checks above missed is still named.
   try {
     if (lidar.driver == "livox") drivers::validate(livox_driver_config());
@@ -323,6 +364,63 @@ drivers::camera::AravisCameraConfig DaemonConfig::aravis_camera_config() const {
   c.lost_timeout_s = camera.lost_timeout_s;
   c.reconnect_period_s = camera.reconnect_period_s;
   c.clock_sync = camera.clock_sync.clock_sync_config();
+  return c;
+}
+
+rig::RigCalibration DaemonConfig::load_rig() const {
+  if (rig_file.empty()) return rig::default_rig();
+  try {
+    return rig::RigCalibration::load_file(rig_file);
+  } catch (const config::ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw config::ConfigError(rig_file, "rig.file", e.what());
+  }
+}
+
+std::string DaemonConfig::lio_preset_model() const {
+  if (lio.preset != "auto") return lio.preset;
+  if (!replay_file.empty()) {
+    if (auto model = recorded_lidar_model(replay_file, replay_device_id)) return *model;
+  }
+  return load_rig().lidar.model;
+}
+
+void DaemonConfig::apply_lio_preset(const std::string& model) {
+  lio.estimator = lio::lio_defaults_for(model);
+  lio.estimator_ints = LioIntegerKeys::of(lio.estimator);
+  lio.defaults_model = model;
+}
+
+void load_with_lio_preset(DaemonConfig& config, const std::function<void()>& load, const std::string& source) {
+  load();
+  const std::string model = config.lio_preset_model();
+  if (model == config.lio.defaults_model) return;
+  try {
+    config.apply_lio_preset(model);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(source, "lio.preset",
+                              "no LIO defaults for LiDAR model '" + model + "' (" + e.what() +
+                                  "); set lio.preset to mid70, avia or horizon");
+  }
+  load();
+}
+
+LioStageConfig DaemonConfig::lio_stage_config(const rig::RigCalibration& rig) const {
+  LioStageConfig c;
+  c.lio = lio.estimator_config();
+  c.lidar_model = lio.defaults_model;
+  c.T_imu_lidar = rig.T_imu_lidar;
+  c.queue_capacity = static_cast<std::size_t>(lio.queue_capacity);
+  c.reset_after_gap_s = lio.reset_after_gap_s;
+  c.stats_file = lio.stats_file;
+  return c;
+}
+
+LioPublisherConfig DaemonConfig::lio_publisher_config() const {
+  LioPublisherConfig c;
+  c.pose_rate_hz = lio.pose_rate_hz;
+  c.publish_cloud = lio.publish_cloud;
   return c;
 }
 

@@ -7,12 +7,16 @@
 // aravis_camera_config(). Rules the per-key schema cannot express (list items, keys that depend on each
 // other) are checked by validate(), which the daemon runs after loading, like the schema's own checks.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "common/config/ConfigSchema.hpp"
 #include "common/dds/Participant.hpp"
+#include "common/lio/LioConfig.hpp"
+#include "common/rig/RigCalibration.hpp"
 #include "common/timesync/ClockSyncConfig.hpp"
+#include "daemon/lio/LioConfigKeys.hpp"
 #include "daemon/drivers/camera/AravisCameraConfig.hpp"
 #include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
 
@@ -73,6 +77,35 @@ struct CameraSettings {
   ClockSyncSettings clock_sync;
 };
 
+struct LioStageConfig;      // daemon/lio/LioStage.hpp
+struct LioPublisherConfig;  // daemon/lio/LioPublisher.hpp
+
+// lio.*: the LIO stage (daemon/lio/) and the estimator's LioConfig (common/lio/LioConfig.hpp).
+struct LioSettings {
+  bool enabled = true;
+  // Which LiDAR's estimator defaults the lio.* estimator keys start from: mid70, avia, horizon, or auto
+  // (the model a replayed recording was made with, else the rig file's lidar.model). Keys the file sets
+  // override the preset's values.
+  std::string preset = "auto";
+  double pose_rate_hz = 50.0;
+  bool publish_cloud = true;
+  int64_t queue_capacity = 20000;
+  double reset_after_gap_s = 0.5;
+  std::string trajectory_file;  // write the trajectory (TUM) here at exit; --trajectory-out
+  std::string stats_file;       // one CSV line per scan; --lio-stats-out
+  std::string defaults_model = "avia";  // not a key: the model whose defaults `estimator` started from
+  // The estimator's keys: doubles and booleans in `estimator`, integers in `estimator_ints` (the schema binds
+  // int64); estimator_config() is the two together.
+  lio::LioConfig estimator = lio::lio_defaults_for("avia");
+  LioIntegerKeys estimator_ints = LioIntegerKeys::of(estimator);
+
+  lio::LioConfig estimator_config() const {
+    lio::LioConfig c = estimator;
+    estimator_ints.write(c);
+    return c;
+  }
+};
+
 struct DaemonConfig {
   std::string device_id;             // empty: the host name
   std::string site = "default";      // DDS partition this rig publishes in
@@ -89,6 +122,8 @@ struct DaemonConfig {
   std::string replay_device_id;      // replay only this device's streams; empty: all
   double replay_rate = 1.0;          // 1: recorded speed; 0: as fast as possible
   bool replay_exit_when_done = false;  // shut down once the replay is delivered (batch reprocessing)
+  std::string rig_file;              // rig calibration (common/rig); empty: the built-in default rig
+  LioSettings lio;
 
   // The schema binds the keys to the fields of *this: keep the config at a fixed address while it lives.
   config::ConfigSchema schema();
@@ -103,7 +138,26 @@ struct DaemonConfig {
   // The drivers' configurations (call validate() first: the conversions assume valid values).
   drivers::LivoxDriverConfig livox_driver_config() const;
   drivers::camera::AravisCameraConfig aravis_camera_config() const;
+
+  // The rig file (rig.file), or the built-in default rig (the paper's, which the simulator uses) when empty.
+  // Throws config::ConfigError naming the file and the key.
+  rig::RigCalibration load_rig() const;
+  // The LiDAR model lio.preset stands for: the preset itself, or for auto the model of the replayed
+  // recording's raw/lidar samples, else the rig's lidar.model.
+  std::string lio_preset_model() const;
+  // Resets the estimator keys to lio_defaults_for(model) (the caller loads the file again on top, so that the
+  // keys it sets win). The fields keep their addresses: a schema bound to *this stays valid.
+  void apply_lio_preset(const std::string& model);
+  // The LIO stage's and publisher's settings (after validate()).
+  LioStageConfig lio_stage_config(const rig::RigCalibration& rig) const;
+  LioPublisherConfig lio_publisher_config() const;
 };
+
+// Loads a configuration with lio.preset honoured: `load` (the file, then the command line, into a schema bound
+// to `config`) runs once; when the preset stands for another LiDAR than the estimator keys' defaults, they are
+// reset to that LiDAR's (apply_lio_preset) and `load` runs again, so whatever the file and command line set
+// still wins. Throws config::ConfigError (source, "lio.preset") for a model without LIO defaults.
+void load_with_lio_preset(DaemonConfig& config, const std::function<void()>& load, const std::string& source);
 
 // A device id is what other programs type after --device: 1..64 of [A-Za-z0-9_.-].
 bool is_valid_device_id(const std::string& id);

@@ -3,9 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <csignal>
 #include <cstdio>
 #include <ctime>
+#include <functional>
 #include <iostream>
 #include <thread>
 
@@ -18,6 +21,25 @@
 namespace {
 
 constexpr int kExitConfigError = 2;
+
+// Whether the YAML file sets the dotted key (e.g. "replay.rate"), whatever its value.
+bool file_sets_key(const std::string& path, const std::string& dotted) {
+  if (path.empty()) return false;
+  try {
+    YAML::Node node = YAML::LoadFile(path);
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t dot = dotted.find('.', start);
+      const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (!node.IsMap() || !node[part]) return false;
+      node = node[part];
+      if (dot == std::string::npos) return true;
+      start = dot + 1;
+    }
+  } catch (const std::exception&) {
+    return false;  // the schema's own load reports a bad file
+  }
+}
 
 // SIGINT/SIGTERM are blocked in every thread and taken synchronously here, so shutdown runs as ordinary
 // code rather than inside a signal handler.
@@ -82,6 +104,13 @@ int main(int argc, char** argv) {
   app.add_flag("--exit-when-done", exit_when_done, "Set replay.exit_when_done: exit once the replay is delivered");
   app.add_flag("--raw", raw, "Set raw.publish: publish the raw sensor topics");
   app.add_flag("--start", start, "Set pipeline.start_on_launch: start acquisition at once");
+  std::optional<std::string> rig_file, trajectory_out, lio_stats_out;
+  app.add_option("--rig", rig_file, "Override rig.file (the rig calibration: extrinsics, camera, clock offsets)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--trajectory-out", trajectory_out,
+                 "Set lio.trajectory_file: write the LIO trajectory (TUM, body frame) there at exit. With --replay it "
+                 "also implies replay.rate 0 and replay.exit_when_done unless those are set");
+  app.add_option("--lio-stats-out", lio_stats_out, "Set lio.stats_file: one CSV line of LIO statistics per scan");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -102,7 +131,9 @@ int main(int argc, char** argv) {
               << schema.to_yaml();
     return 0;
   }
-  try {
+  // The file, then the command line on top. Run twice when lio.preset selects other estimator defaults: the
+  // second pass starts from the preset's values, so what the file and the command line set still wins.
+  const auto load = [&] {
     if (!config_path.empty()) schema.load_file(config_path);
     if (device_id) schema.set("device_id", *device_id, true);
     if (site) schema.set("site", *site, true);
@@ -114,6 +145,17 @@ int main(int argc, char** argv) {
     if (exit_when_done) schema.set("replay.exit_when_done", "true", true);
     if (raw) schema.set("raw.publish", "true", true);
     if (start) schema.set("pipeline.start_on_launch", "true", true);
+    if (rig_file) schema.set("rig.file", *rig_file, true);
+    if (trajectory_out) schema.set("lio.trajectory_file", *trajectory_out, true);
+    if (lio_stats_out) schema.set("lio.stats_file", *lio_stats_out, true);
+    if (trajectory_out && replay) {
+      // Batch reprocessing: as fast as possible, and exit once the trajectory is complete.
+      if (!replay_rate && !file_sets_key(config_path, "replay.rate")) schema.set("replay.rate", "0", true);
+      if (!file_sets_key(config_path, "replay.exit_when_done")) schema.set("replay.exit_when_done", "true", true);
+    }
+  };
+  try {
+    thermolio::daemon::load_with_lio_preset(config, load, config_path.empty() ? "command line" : config_path);
     config.validate(config_path.empty() ? "command line" : config_path);  // rules across keys, list items
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "thermolio-daemon: invalid configuration: %s\n", e.what());

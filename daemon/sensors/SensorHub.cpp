@@ -1,11 +1,12 @@
 #include "daemon/sensors/SensorHub.hpp"
 
+#include "daemon/lio/LioStage.hpp"
 #include "daemon/sensors/RawPublisher.hpp"
 #include "daemon/sensors/RawSamples.hpp"
 
 namespace thermolio::daemon {
 
-SensorHub::SensorHub(RawPublisher* raw) : raw_(raw) {}
+SensorHub::SensorHub(RawPublisher* raw, LioStage* lio) : raw_(raw), lio_(lio) {}
 
 SensorHub::~SensorHub() { stop(); }
 
@@ -14,10 +15,24 @@ drivers::LidarCallbacks SensorHub::lidar_callbacks() {
   callbacks.on_points = [this](const drivers::LidarPacket& packet) {
     ++lidar_packets_;
     if (raw_) raw_->push(copy_of(packet));
+    if (lio_ && packet.parsed) {
+      if (packet.host_stamp_mapped) {
+        lio_->push_lidar(packet.host_stamp_ns, *packet.parsed);
+      } else {
+        ++lio_unmapped_;
+      }
+    }
   };
   callbacks.on_imu = [this](const drivers::ImuReading& reading) {
     ++imu_samples_;
     if (raw_) raw_->push(copy_of(reading));
+    if (lio_) {
+      if (reading.host_stamp_mapped) {
+        lio_->push_imu(reading.host_stamp_ns, reading.sample);
+      } else {
+        ++lio_unmapped_;
+      }
+    }
   };
   return callbacks;
 }

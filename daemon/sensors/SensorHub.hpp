@@ -1,7 +1,7 @@
 #pragma once
 // Where the sensor drivers meet the rest of the daemon: owns the drivers (or the replay source), hands them
-// the callbacks that copy their samples into the raw-topic publisher (and, in later stages, the LIO and
-// fusion queues), starts and stops them with the daemon's `start` / `stop`, and turns their link states and
+// the callbacks that copy their samples into the raw-topic publisher and the LIO stage's queue (and, in
+// later stages, the fusion's), starts and stops them with the daemon's `start` / `stop`, and turns their link states and
 // counters into the per-sensor part of Health, with rates measured over the health period.
 #include <atomic>
 #include <map>
@@ -16,11 +16,12 @@
 namespace thermolio::daemon {
 
 class RawPublisher;
+class LioStage;
 
 class SensorHub {
  public:
-  // `raw` may be null: raw topics off.
-  explicit SensorHub(RawPublisher* raw);
+  // `raw` may be null: raw topics off; `lio` may be null: LIO off. Both must outlive the hub's drivers.
+  explicit SensorHub(RawPublisher* raw, LioStage* lio = nullptr);
   ~SensorHub();
   SensorHub(const SensorHub&) = delete;
   SensorHub& operator=(const SensorHub&) = delete;
@@ -46,13 +47,17 @@ class SensorHub {
   uint64_t lidar_packets() const { return lidar_packets_.load(); }
   uint64_t imu_samples() const { return imu_samples_.load(); }
   uint64_t thermal_frames() const { return thermal_frames_.load(); }
+  // LiDAR packets and IMU readings kept from the LIO stage because their stamps were not yet mapped onto the
+  // host clock (the clock sync locks within a second or two of connecting; receive times would jump then).
+  uint64_t lio_unmapped() const { return lio_unmapped_.load(); }
 
  private:
   RawPublisher* raw_;
+  LioStage* lio_;
   std::vector<std::unique_ptr<drivers::SensorDriver>> drivers_;
   std::vector<status::SensorStatus> not_configured_;
   std::atomic<bool> running_{false};
-  std::atomic<uint64_t> lidar_packets_{0}, imu_samples_{0}, thermal_frames_{0};
+  std::atomic<uint64_t> lidar_packets_{0}, imu_samples_{0}, thermal_frames_{0}, lio_unmapped_{0};
 
   struct RateWindow {
     uint64_t received = 0;

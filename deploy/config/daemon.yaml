@@ -121,3 +121,133 @@ replay:
   rate: 1.0
   # Shut down when the replay has been delivered [true or false]
   exit_when_done: false
+rig:
+  # Rig calibration file (common/rig/README.md: extrinsics T_imu_lidar, camera, clock offsets); empty: the built-in default rig, the one thermolio-sim simulates
+  file: ""
+lio:
+  # Run the LiDAR-inertial odometry: publish pose and cloud, keep the trajectory [true or false]
+  enabled: true
+  # LiDAR whose estimator defaults the lio.* estimator keys start from (keys set in the file win); auto: the model of the replayed recording, else the rig file's lidar.model [one of: auto, mid70, avia, horizon]
+  preset: "auto"
+  # Rate of thermolio/pose (wall clock), from the IMU-propagated latest state; a pose is sent only when newer than the last [1.0 .. 1000.0]
+  pose_rate_hz: 50.0
+  # Publish every processed scan on thermolio/cloud: deskewed world-frame points, Draco-encoded [true or false]
+  publish_cloud: true
+  # Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest is dropped (counted in Health as queue 'lio'); a replay waits once it is half full [16 .. 10000000]
+  queue_capacity: 20000
+  # An IMU gap (or a host clock step back) longer than this, seconds, re-initialises the LIO; 0: never [0.0 .. 3600.0]
+  reset_after_gap_s: 0.5
+  # Write the trajectory (TUM: t x y z qx qy qz qw, body = IMU frame, raw-topic stamps) here at exit; empty: only on `save` (--trajectory-out)
+  trajectory_file: ""
+  # Write one CSV line per scan here (stamp_ns, processing_ms, iterations, residuals, status, stationary, map_points, rss_bytes); empty: none (--lio-stats-out)
+  stats_file: ""
+  scan:
+    # LiDAR scan period, seconds: packets are cut into scans at multiples of it on the host clock (0.1: 10 Hz scans) [0.001 .. 10.0]
+    scan_period_s: 0.1
+    # Returns closer than this, metres, are dropped (the rig itself, the operator) [0.0 .. 1000.0]
+    min_range_m: 0.5
+    # Returns farther than this, metres, are dropped; above lio.scan.min_range_m [1e-12 .. 10000.0]
+    max_range_m: 200.0
+    # Dual-return data types: keep only the first (strongest) return [true or false]
+    first_return_only: false
+    # A packet this much (s) before the last scan handed out is a host clock step back: the assembler starts over; at least lio.scan.scan_period_s [0.001 .. 3600.0]
+    backward_jump_reset_s: 1.0
+  map:
+    # Cell size of the voxel-hash map, metres [0.01 .. 100.0]
+    voxel_size_m: 0.5
+    # Map points a voxel holds at most (bounded density; each voxel reserves 12 B per point) [1 .. 256]
+    max_points_per_voxel: 20
+    # A new point closer than this (m) to one already in its voxel is not added; at most voxel_size_m [0.0 .. 100.0]
+    min_point_spacing_m: 0.1
+    # Voxels farther than this (m) from the rig are dropped: the local map follows the rig (memory bound) [1e-12 .. 1e+06]
+    window_radius_m: 100.0
+    # Voxels searched for nearest neighbours: 1 (own), 7 (faces), 19 (edges) or 27 (all) [1 .. 27]
+    search_neighbourhood: 7
+    # The map window is swept once the rig moved this far (m) since the last sweep; 0: every scan [0.0 .. 1e+06]
+    recentre_min_travel_m: 1.0
+  # Voxel-grid leaf (m) the scan is downsampled with before the update; 0: no downsampling [0.0 .. 100.0]
+  downsample_leaf_m: 0.5
+  # A scan with fewer downsampled points is not used for an update [3 .. 1000000]
+  min_points_per_scan: 50
+  # Gyroscope white noise density, rad/s/sqrt(Hz) [1e-12 .. 1e+09]
+  gyro_noise_density_rad_s_sqrt_hz: 0.0012
+  # Accelerometer white noise density, m/s^2/sqrt(Hz) [1e-12 .. 1e+09]
+  acc_noise_density_m_s2_sqrt_hz: 0.01
+  # Gyroscope bias random walk, rad/s^2/sqrt(Hz) [1e-12 .. 1e+09]
+  gyro_bias_walk_rad_s2_sqrt_hz: 1e-04
+  # Accelerometer bias random walk, m/s^3/sqrt(Hz) [1e-12 .. 1e+09]
+  acc_bias_walk_m_s3_sqrt_hz: 0.001
+  # A longer gap between IMU samples (s) is counted and reported; propagation bridges it [1e-12 .. 3600.0]
+  imu_max_gap_s: 0.1
+  # Static IMU time (s) needed to initialise gravity and gyro bias before tracking starts [0.05 .. 60.0]
+  init_duration_s: 1.0
+  # Initialisation waits while the per-axis std of the angular rate (rad/s) is above this (moving) [1e-12 .. 1e+09]
+  init_max_gyro_std_rad_s: 0.05
+  # Initialisation waits while the per-axis std of the specific force (m/s^2) is above this (moving) [1e-12 .. 1e+09]
+  init_max_acc_std_m_s2: 0.3
+  # A mean specific force below this (m/s^2) during initialisation: not at rest or a bad IMU [1.0 .. 20.0]
+  init_gravity_min_m_s2: 9.0
+  # A mean specific force above this (m/s^2) during initialisation: not at rest or a bad IMU [1.0 .. 20.0]
+  init_gravity_max_m_s2: 10.6
+  # Initial 1-sigma of the rotation error after initialisation, rad [1e-12 .. 1e+09]
+  init_rotation_sigma_rad: 0.01
+  # Initial 1-sigma of the velocity error, m/s [1e-12 .. 1e+09]
+  init_velocity_sigma_m_s: 0.05
+  # Initial 1-sigma of the gyroscope bias, rad/s [1e-12 .. 1e+09]
+  init_gyro_bias_sigma_rad_s: 0.01
+  # Initial 1-sigma of the accelerometer bias, m/s^2 [1e-12 .. 1e+09]
+  init_acc_bias_sigma_m_s2: 0.05
+  # Initial 1-sigma of the gravity vector, m/s^2 [1e-12 .. 1e+09]
+  init_gravity_sigma_m_s2: 0.2
+  # Estimate the LiDAR-IMU extrinsic online (false: the rig file's T_imu_lidar is taken as exact) [true or false]
+  estimate_extrinsic: false
+  # Prior 1-sigma of the extrinsic rotation when estimated, rad [1e-12 .. 1e+09]
+  extrinsic_rotation_sigma_rad: 0.02
+  # Prior 1-sigma of the extrinsic translation when estimated, m [1e-12 .. 1e+09]
+  extrinsic_translation_sigma_m: 0.02
+  # Nearest map points a plane is fitted to, per scan point [3 .. 64]
+  plane_neighbours: 5
+  # The farthest of those neighbours beyond this (m): no plane for that point [1e-12 .. 1e+09]
+  plane_max_neighbour_distance_m: 1.5
+  # A neighbour farther than this (m) from the fitted plane: the patch is not planar, no residual [1e-12 .. 1e+09]
+  plane_fit_max_distance_m: 0.1
+  # Outlier rejection: FAST-LIO's score 1 - 0.9 |r| / sqrt(|p|) must exceed this (0 .. 1) [0.0 .. 1.0]
+  plane_min_score: 0.9
+  # Measurement noise of one point-to-plane residual, m (range noise + plane fit) [1e-12 .. 1e+09]
+  point_to_plane_sigma_m: 0.03
+  # Iterated EKF iterations per scan at most [1 .. 50]
+  max_iterations: 4
+  # Converged when the rotation increment (rad) is below this (and the translation's below its own) [1e-12 .. 1e+09]
+  convergence_rotation_rad: 1e-04
+  # Converged when the translation increment (m) is below this (and the rotation's below its own) [1e-12 .. 1e+09]
+  convergence_translation_m: 0.001
+  # Nearest neighbours are searched again once an iterate rotated this far (rad) since the last search [1e-12 .. 1e+09]
+  reassociate_rotation_rad: 0.005
+  # Nearest neighbours are searched again once an iterate moved this far (m) since the last search [1e-12 .. 1e+09]
+  reassociate_translation_m: 0.05
+  # Smallest normalised eigenvalue (0 .. 1) of the pose information below which a direction is not updated and the status is DEGENERATE (a wall-only view, a long corridor) [0.0 .. 1.0]
+  degenerate_min_eigenvalue: 0.001
+  # An estimated speed above this (m/s) is divergence: DIVERGED, then re-initialisation [1e-12 .. 1e+09]
+  diverge_max_speed_m_s: 10.0
+  # A gyroscope bias estimate above this (rad/s) is divergence [1e-12 .. 1e+09]
+  diverge_max_gyro_bias_rad_s: 0.2
+  # An accelerometer bias estimate above this (m/s^2) is divergence [1e-12 .. 1e+09]
+  diverge_max_acc_bias_m_s2: 2.0
+  # A scan with fewer valid residuals is a poor scan (see lio.diverge_max_poor_scans) [0 .. 1000000]
+  diverge_min_residuals: 30
+  # This many poor scans in a row is divergence [1 .. 1000000]
+  diverge_max_poor_scans: 20
+  # IMU window (s) of the zero-velocity (stationary) test [0.05 .. 10.0]
+  stationary_window_s: 0.5
+  # Stationary only while the per-axis std of the angular rate (rad/s) is below this [1e-12 .. 1e+09]
+  stationary_max_gyro_std_rad_s: 0.01
+  # Stationary only while the per-axis std of the specific force (m/s^2) is below this [1e-12 .. 1e+09]
+  stationary_max_acc_std_m_s2: 0.05
+  # Stationary only while the estimated speed (m/s) is below this [1e-12 .. 1e+09]
+  stationary_max_speed_m_s: 0.05
+  # Stationary only while the bias-corrected mean angular rate (rad/s) is below this (a turn on the spot is motion) [1e-12 .. 1e+09]
+  stationary_max_rate_rad_s: 0.02
+  # Hysteresis: the flag clears only once a measure exceeds its threshold times this [1.0 .. 100.0]
+  stationary_exit_factor: 2.0
+  # Scans waiting for IMU coverage beyond this are dropped, oldest first (counted) [1 .. 10000]
+  max_queued_scans: 20

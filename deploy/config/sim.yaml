@@ -35,3 +35,10 @@ sensors:
     stall_timeout_s: 0.5            # no frame for 0.5 s (25 frame periods): reported stalled
     lost_timeout_s: 3.0             # no frame for 3 s: the camera is closed and searched for again
     reconnect_period_s: 1.0         # search again once a second while the simulator is away
+rig:
+  file: ""                          # the built-in default rig: the one thermolio-sim simulates (T_imu_lidar)
+lio:
+  enabled: true                     # LiDAR-inertial odometry: thermolio/pose, thermolio/cloud, the trajectory
+  preset: "auto"                    # estimator defaults of the recording's / rig's LiDAR (avia, mid70, horizon)
+  pose_rate_hz: 50.0                # thermolio/pose rate, IMU-propagated between scans
+  publish_cloud: true               # every deskewed scan in the world frame on thermolio/cloud (Draco)

@@ -91,7 +91,16 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
           {"replay.file", q(c.replay_file)},
           {"replay.device_id", q(c.replay_device_id)},
           {"replay.rate", yaml_number(c.replay_rate)},
-          {"replay.exit_when_done", bool_text(c.replay_exit_when_done)}};
+          {"replay.exit_when_done", bool_text(c.replay_exit_when_done)},
+          {"rig.file", q(c.rig_file)},
+          {"lio.enabled", bool_text(c.lio.enabled)},
+          {"lio.preset", q(c.lio.preset)},
+          {"lio.pose_rate_hz", yaml_number(c.lio.pose_rate_hz)},
+          {"lio.publish_cloud", bool_text(c.lio.publish_cloud)},
+          {"lio.queue_capacity", std::to_string(c.lio.queue_capacity)},
+          {"lio.reset_after_gap_s", yaml_number(c.lio.reset_after_gap_s)},
+          {"lio.trajectory_file", q(c.lio.trajectory_file)},
+          {"lio.stats_file", q(c.lio.stats_file)}};
   add_clock_sync_fields(m, "sensors.lidar", c.lidar.clock_sync);
   add_clock_sync_fields(m, "sensors.camera", c.camera.clock_sync);
   return m;
@@ -153,6 +162,20 @@ void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
   EXPECT_EQ(a.replay_device_id, b.replay_device_id);
   EXPECT_EQ(a.replay_rate, b.replay_rate);
   EXPECT_EQ(a.replay_exit_when_done, b.replay_exit_when_done);
+  EXPECT_EQ(a.rig_file, b.rig_file);
+  EXPECT_EQ(a.lio.enabled, b.lio.enabled);
+  EXPECT_EQ(a.lio.preset, b.lio.preset);
+  EXPECT_EQ(a.lio.pose_rate_hz, b.lio.pose_rate_hz);
+  EXPECT_EQ(a.lio.publish_cloud, b.lio.publish_cloud);
+  EXPECT_EQ(a.lio.queue_capacity, b.lio.queue_capacity);
+  EXPECT_EQ(a.lio.reset_after_gap_s, b.lio.reset_after_gap_s);
+  EXPECT_EQ(a.lio.trajectory_file, b.lio.trajectory_file);
+  EXPECT_EQ(a.lio.stats_file, b.lio.stats_file);
+}
+
+// The estimator's own keys (every LioConfig field, tests/unit/lio_stage/LioConfigKeysTest.cpp covers them).
+bool is_estimator_key(const std::string& key) {
+  return key.rfind("lio.", 0) == 0 && fields_as_text(DaemonConfig{}).count(key) == 0;
 }
 
 ClockSyncSettings non_default_clock_sync(double scale) {
@@ -215,6 +238,15 @@ DaemonConfig non_default() {
   c.replay_device_id = "rig-7";
   c.replay_rate = 0.5;
   c.replay_exit_when_done = true;
+  c.rig_file = "/etc/thermolio/rig.yaml";
+  c.lio.enabled = false;
+  c.lio.preset = "mid70";
+  c.lio.pose_rate_hz = 100.0;
+  c.lio.publish_cloud = false;
+  c.lio.queue_capacity = 5000;
+  c.lio.reset_after_gap_s = 2.0;
+  c.lio.trajectory_file = "/tmp/est.tum";
+  c.lio.stats_file = "/tmp/stats.csv";
   return c;
 }
 
@@ -229,7 +261,10 @@ TEST(DaemonConfig, NonDefaultDiffersInEveryKeyAndIsValid) {
 
 TEST(DaemonConfig, SchemaCoversEveryFieldAndShowsTheStructDefaults) {
   DaemonConfig c;
-  const auto keys = c.schema().keys();
+  std::vector<config::ConfigSchema::KeyInfo> keys;
+  for (const auto& k : c.schema().keys()) {
+    if (!is_estimator_key(k.key)) keys.push_back(k);
+  }
   const auto expected = fields_as_text(DaemonConfig{});
   ASSERT_EQ(keys.size(), expected.size());
   for (const auto& k : keys) {
@@ -473,8 +508,8 @@ TEST(DaemonConfig, EveryValueInItsRangeGivesDriverConfigsTheDriversAccept) {
       if (k.key.find("_port") != std::string::npos || k.key.find("timeout") != std::string::npos ||
           k.key.find("reconnect") != std::string::npos || k.key.find("heartbeat") != std::string::npos ||
           k.key.find("_px") != std::string::npos || k.key.find("frame_rate") != std::string::npos ||
-          k.key.find("packet_size") != std::string::npos) {
-        continue;
+          k.key.find("packet_size") != std::string::npos || k.key.rfind("lio.", 0) == 0) {
+        continue;  // (the estimator's rules across keys: tests/unit/lio_stage/LioConfigKeysTest.cpp)
       }
       schema.set(k.key, low ? k.allowed.substr(0, dots) : k.allowed.substr(dots + 4), true);
     }

@@ -1,0 +1,124 @@
+#include "daemon/lio/LioPublisher.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "common/codec/ThermalCloudCodec.hpp"
+#include "common/dds/Message.hpp"
+#include "daemon/lio/LioMessages.hpp"
+
+namespace thermolio::daemon {
+
+LioPublisher::LioPublisher(dds::Participant& participant, std::string device_id, const LioStage& stage,
+                           LioPublisherConfig config)
+    : device_id_(std::move(device_id)),
+      stage_(stage),
+      config_(std::move(config)),
+      pose_writer_(participant),
+      cloud_writer_(participant),
+      clouds_("lio/cloud", config_.cloud_queue_scans) {
+  if (!(config_.pose_rate_hz > 0)) throw std::invalid_argument("lio.pose_rate_hz must be > 0");
+  pose_thread_ = std::thread([this] { pose_loop(); });
+  if (config_.publish_cloud) cloud_thread_ = std::thread([this] { cloud_loop(); });
+}
+
+LioPublisher::~LioPublisher() { stop(); }
+
+void LioPublisher::stop() {
+  {
+    std::lock_guard lock(stop_mutex_);
+    stop_ = true;
+  }
+  stop_cv_.notify_all();
+  clouds_.close();
+  if (pose_thread_.joinable()) pose_thread_.join();
+  if (cloud_thread_.joinable()) cloud_thread_.join();
+}
+
+void LioPublisher::push_scan(lio::ScanResult&& result) {
+  if (!config_.publish_cloud || stop_) return;
+  ++clouds_pending_;
+  if (!clouds_.push(std::move(result))) --clouds_pending_;
+}
+
+bool LioPublisher::drain(double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (clouds_pending_ > 0) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+bool LioPublisher::backlogged() const {
+  const status::QueueStatus h = clouds_.health();
+  return std::size_t(h.depth) * 2 > h.capacity;
+}
+
+void LioPublisher::count_error(const char* what, const std::exception& e) {
+  if (write_errors_++ == 0) spdlog::warn("lio: {}: {} (further errors are only counted)", what, e.what());
+}
+
+void LioPublisher::pose_loop() {
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(1.0 / config_.pose_rate_hz));
+  auto next = std::chrono::steady_clock::now();
+  int64_t last_stamp_ns = 0;
+  uint64_t sequence = 0;
+  while (true) {
+    {
+      std::unique_lock lock(stop_mutex_);
+      if (stop_cv_.wait_until(lock, next, [this] { return stop_.load(); })) return;
+    }
+    // Fixed-rate ticks; after a stall (a suspended process) start again from now rather than catch up.
+    next += period;
+    const auto now = std::chrono::steady_clock::now();
+    if (next < now) next = now + period;
+    const LioSnapshot snap = stage_.latest();
+    if (!snap.valid || snap.state.stamp_ns <= last_stamp_ns) continue;
+    last_stamp_ns = snap.state.stamp_ns;
+    try {
+      pose_writer_.write(pose_message(snap.state, device_id_, config_.frame_id, sequence++), snap.state.stamp_ns);
+      ++poses_written_;
+    } catch (const std::exception& e) {
+      count_error("pose", e);
+    }
+  }
+}
+
+void LioPublisher::cloud_loop() {
+  while (true) {
+    std::optional<lio::ScanResult> r = clouds_.pop(std::chrono::milliseconds(100));
+    if (!r) {
+      if (stop_) return;
+      continue;
+    }
+    write_cloud(*r);
+    --clouds_pending_;
+  }
+}
+
+void LioPublisher::write_cloud(const lio::ScanResult& result) {
+  try {
+    const codec::ThermalCloud cloud = cloud_of(result);
+    if (cloud.empty()) return;  // nothing to show (a scan whose points were all refused)
+    const codec::EncodedCloud encoded = codec::encode(cloud, config_.cloud_encoding);
+    thermolio_msg_Cloud m{};
+    m.device_id = dds::borrow(device_id_);
+    m.stamp_ns = result.state.stamp_ns;
+    m.sequence_number = cloud_sequence_++;
+    m.frame_id = dds::borrow(config_.frame_id);
+    m.body_to_world = transform_of(result.state);
+    m.point_count = static_cast<uint32_t>(cloud.size());
+    m.has_temperature = false;
+    m.has_point_time = cloud.has_time();
+    m.draco = dds::borrow_sequence<dds_sequence_octet>(std::span(encoded.bytes));
+    cloud_writer_.write(m, result.state.stamp_ns);
+    ++clouds_written_;
+  } catch (const std::exception& e) {
+    count_error("cloud", e);
+  }
+}
+
+}  // namespace thermolio::daemon

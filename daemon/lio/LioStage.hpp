@@ -1,0 +1,162 @@
+#pragma once
+// The daemon's LIO stage: between the sensor drivers and the publishers. The drivers' callbacks copy each
+// LiDAR packet and IMU reading into one bounded queue (arrival order kept; never blocks a driver; on
+// overload the oldest item is dropped and counted in Health), and the stage's own thread assembles scans
+// (lio::ScanAssembler), feeds the estimator (lio::Estimator) and hands every processed scan to the
+// publishers, the trajectory and the statistics file.
+//
+// A replay must not lose data: it polls backlogged() and waits (daemon/replay/ReplaySource.hpp), and at the
+// end drain(end_of_stream = true) hands the assembler's last partial scan to the estimator and waits until
+// everything queued was processed.
+//
+// Re-initialisation without restarting the daemon: request_reset() (the `lio-reset` command, a restart of
+// acquisition), a gap in the IMU stream longer than reset_after_gap_s or a step back of the host clock
+// (sensors restarted, clock stepped), and a Diverged estimator all reset the estimator to Initialising and
+// start a new world frame (a new trajectory segment).
+#include <Eigen/Geometry>
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+
+#include "common/lio/Estimator.hpp"
+#include "common/lio/LioConfig.hpp"
+#include "common/livox/DataPacket.hpp"
+#include "common/status/HealthSnapshot.hpp"
+#include "daemon/lio/LioStatsFile.hpp"
+#include "daemon/lio/Trajectory.hpp"
+#include "daemon/pipeline/BoundedQueue.hpp"
+
+namespace thermolio::daemon {
+
+struct LioStageConfig {
+  lio::LioConfig lio;                                         // estimator and scan assembly
+  std::string lidar_model = "avia";                           // the model lio's defaults are for (log only)
+  Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();  // from the rig file
+  // Items (LiDAR packets + IMU samples) the queue holds: 20 000 = ~7 s of an Avia (2500 packets/s) and
+  // its 200 Hz IMU, so a scan that takes 10x its budget once loses nothing.
+  std::size_t queue_capacity = 20000;
+  // Livox sends acceleration in g; this is the unit 'g', not the local gravity (the estimator estimates that).
+  double imu_g_m_s2 = lio::kStandardGravityMS2;
+  // A gap in the IMU longer than this (sensors stopped and started, a lost link) re-initialises: the
+  // propagation across it would be meaningless. <= 0: never.
+  double reset_after_gap_s = 0.5;
+  // The shared latest state (what the pose publisher reads) is refreshed at most this often, wall time.
+  double snapshot_period_s = 0.005;
+  std::filesystem::path stats_file;  // non-empty: one CSV line per scan (LioStatsFile.hpp)
+
+  // Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+// What the publishers and Health read, refreshed by the LIO thread.
+struct LioSnapshot {
+  lio::LioState state;          // Estimator::latest(): the last update propagated to the newest IMU sample
+  bool valid = false;           // false until the estimator produced a state
+  uint64_t scans_processed = 0;
+  uint64_t resets = 0;
+};
+
+struct LioStageCounters {
+  uint64_t lidar_packets = 0;   // taken from the queue
+  uint64_t imu_samples = 0;
+  uint64_t scans_assembled = 0;
+  uint64_t scans_processed = 0;
+  uint64_t resets = 0;
+  uint64_t callback_errors = 0;  // exceptions from the scan callback (logged once)
+};
+
+class LioStage {
+ public:
+  // Called on the LIO thread for every processed scan, after the trajectory and the statistics took what
+  // they need; must return quickly (copy or move into a queue).
+  using ScanCallback = std::function<void(lio::ScanResult&&)>;
+
+  // Validates the config (std::invalid_argument), opens the statistics file (std::runtime_error), starts the
+  // thread.
+  LioStage(LioStageConfig config, ScanCallback on_scan = {});
+  ~LioStage();
+  LioStage(const LioStage&) = delete;
+  LioStage& operator=(const LioStage&) = delete;
+
+  // Driver threads: copy and queue, never block beyond the queue's lock.
+  void push_lidar(int64_t packet_stamp_ns, const livox::DataPacket& packet);
+  void push_imu(int64_t stamp_ns, const livox::ImuSample& sample);
+
+  // Any thread: the LIO thread resets the estimator before the next item.
+  void request_reset(std::string why);
+
+  // Waits until every item queued so far was processed (and, with end_of_stream, the assembler's partial
+  // scan too). False on timeout.
+  bool drain(double timeout_s, bool end_of_stream = false);
+  // More than half the queue is waiting: a source that can wait (a replay) should.
+  bool backlogged() const;
+  status::QueueStatus queue_health() const { return queue_.health(); }
+
+  LioSnapshot latest() const;
+  lio::LioStatus status() const;
+  LioStageCounters counters() const;
+  const Trajectory& trajectory() const { return trajectory_; }
+  Trajectory& trajectory() { return trajectory_; }
+
+  // Stops the thread (idempotent); whatever is still queued is left unprocessed.
+  void stop();
+
+ private:
+  // One queued input: a LiDAR packet (points non-empty or not) or an IMU reading (is_imu).
+  struct Item {
+    bool is_imu = false;
+    int64_t stamp_ns = 0;
+    livox::ImuSample imu;
+    livox::DataPacket packet;
+  };
+
+  void run();
+  void handle_lidar(const Item& item);
+  void handle_imu(const Item& item);
+  void process_ready();
+  void end_of_stream();
+  void reset(const std::string& why);
+  void take(lio::ScanResult&& result);
+  void refresh_snapshot(bool force);
+  void note_status(const lio::LioState& state);
+
+  LioStageConfig config_;
+  ScanCallback on_scan_;
+  BoundedQueue<Item> queue_;
+  Trajectory trajectory_;
+
+  // LIO thread only.
+  std::unique_ptr<lio::Estimator> estimator_;
+  std::unique_ptr<lio::ScanAssembler> assembler_;
+  std::unique_ptr<LioStatsFile> stats_;
+  std::vector<lio::Scan> done_scans_;
+  std::optional<int64_t> last_imu_ns_;
+  int64_t last_snapshot_mono_ns_ = 0;
+  uint64_t scans_pending_ = 0;  // added to the estimator, not yet returned
+  int diverged_scans_ = 0;      // consecutive results with status Diverged
+  std::optional<lio::LioStatus> logged_status_;
+  std::string logged_detail_;
+
+  mutable std::mutex mutex_;  // guards snapshot_, counters_, reset_why_, flags below
+  LioSnapshot snapshot_;
+  LioStageCounters counters_;
+  std::optional<std::string> reset_why_;
+  bool flush_requested_ = false;
+  uint64_t flush_generation_ = 0;  // incremented when a requested end-of-stream flush was done
+  std::condition_variable idle_cv_;
+  // Items pushed and not yet handled (a dropped item counts as handled): 0 = the thread is idle.
+  std::atomic<uint64_t> pending_{0};
+
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace thermolio::daemon

@@ -1,0 +1,108 @@
+#include "daemon/lio/Trajectory.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace thermolio::daemon {
+namespace {
+
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string format_tum_stamp(int64_t stamp_ns) {
+  // Integer arithmetic: a double holds ~16 digits, a stamp in seconds with nanoseconds needs 19.
+  const bool negative = stamp_ns < 0;
+  const uint64_t magnitude = negative ? 0 - static_cast<uint64_t>(stamp_ns) : static_cast<uint64_t>(stamp_ns);
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%s%llu.%09llu", negative ? "-" : "",
+                static_cast<unsigned long long>(magnitude / 1000000000ULL),
+                static_cast<unsigned long long>(magnitude % 1000000000ULL));
+  return buf;
+}
+
+std::string format_tum_line(const TrajectoryPose& pose) {
+  const Eigen::Quaterniond q = pose.R_world_body.normalized();
+  const Eigen::Vector3d& p = pose.p_world_body_m;
+  return format_tum_stamp(pose.stamp_ns) + ' ' + shortest(p.x()) + ' ' + shortest(p.y()) + ' ' + shortest(p.z()) +
+         ' ' + shortest(q.x()) + ' ' + shortest(q.y()) + ' ' + shortest(q.z()) + ' ' + shortest(q.w());
+}
+
+bool Trajectory::add(const TrajectoryPose& pose) {
+  const bool finite = pose.p_world_body_m.allFinite() && pose.R_world_body.coeffs().allFinite() &&
+                      pose.R_world_body.norm() > 0.5;
+  std::lock_guard lock(mutex_);
+  if (!finite || (!poses_.empty() && pose.stamp_ns <= poses_.back().stamp_ns)) {
+    ++refused_;
+    return false;
+  }
+  TrajectoryPose p = pose;
+  p.segment = segment_;
+  poses_.push_back(p);
+  return true;
+}
+
+void Trajectory::start_segment() {
+  std::lock_guard lock(mutex_);
+  if (!poses_.empty() && poses_.back().segment == segment_) ++segment_;
+}
+
+void Trajectory::clear() {
+  std::lock_guard lock(mutex_);
+  poses_.clear();
+  segment_ = 0;
+  refused_ = 0;
+}
+
+std::size_t Trajectory::size() const {
+  std::lock_guard lock(mutex_);
+  return poses_.size();
+}
+
+uint64_t Trajectory::refused() const {
+  std::lock_guard lock(mutex_);
+  return refused_;
+}
+
+std::vector<TrajectoryPose> Trajectory::poses() const {
+  std::lock_guard lock(mutex_);
+  return poses_;
+}
+
+std::size_t Trajectory::write_tum(const std::filesystem::path& path) const {
+  const std::vector<TrajectoryPose> copy = poses();
+  std::error_code ec;
+  if (path.has_parent_path()) {
+    std::filesystem::create_directories(path.parent_path(), ec);
+    if (ec) throw std::runtime_error(path.string() + ": cannot create the folder: " + ec.message());
+  }
+  const std::filesystem::path tmp = path.string() + ".part";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
+    out << "# thermolio-daemon LIO trajectory: t[s] x y z qx qy qz qw, body (IMU) frame in the LIO world frame\n";
+    uint32_t segment = copy.empty() ? 0 : copy.front().segment;
+    for (const auto& p : copy) {
+      if (p.segment != segment) {
+        out << "# re-initialised: a new world frame from here\n";
+        segment = p.segment;
+      }
+      out << format_tum_line(p) << '\n';
+    }
+    out.flush();
+    if (!out) throw std::runtime_error(tmp.string() + ": write error");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot rename " + tmp.string() + " onto it: " + ec.message());
+  return copy.size();
+}
+
+}  // namespace thermolio::daemon

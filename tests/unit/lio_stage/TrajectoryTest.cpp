@@ -1,0 +1,136 @@
+// The trajectory kept by the LIO stage and its TUM file: stamps exact to the nanosecond (integer
+// arithmetic, checked against hand-written text), poses read back equal, time order enforced, segments
+// marked, the statistics CSV with the columns the benchmark scripts read.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "daemon/lio/LioStatsFile.hpp"
+#include "daemon/lio/Trajectory.hpp"
+
+namespace thermolio::daemon {
+namespace {
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("lio_stage_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+std::vector<std::string> lines_of(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(TumStamp, NineDecimalsExactForAnyStamp) {
+  EXPECT_EQ(format_tum_stamp(0), "0.000000000");
+  EXPECT_EQ(format_tum_stamp(1), "0.000000001");
+  EXPECT_EQ(format_tum_stamp(-1), "-0.000000001");
+  EXPECT_EQ(format_tum_stamp(-1'500'000'000), "-1.500000000");
+  // A 2026 stamp: 19 digits, more than a double holds; every nanosecond must survive.
+  EXPECT_EQ(format_tum_stamp(1'796'000'123'000'000'345), "1796000123.000000345");
+  EXPECT_EQ(format_tum_stamp(INT64_MAX), "9223372036.854775807");
+  EXPECT_EQ(format_tum_stamp(INT64_MIN), "-9223372036.854775808");
+}
+
+TEST(TumLine, EightFieldsReadingBackTheSameDoubles) {
+  TrajectoryPose p;
+  p.stamp_ns = 1'796'000'123'100'000'000;
+  p.p_world_body_m = {1.25, -0.1, 3e-7};
+  p.R_world_body = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, -0.5, 1).normalized()));
+  std::istringstream in(format_tum_line(p));
+  std::string t;
+  double v[7];
+  in >> t;
+  for (double& x : v) in >> x;
+  ASSERT_FALSE(in.fail());
+  EXPECT_EQ(t, "1796000123.100000000");
+  EXPECT_EQ(v[0], 1.25);
+  EXPECT_EQ(v[1], -0.1);
+  EXPECT_EQ(v[2], 3e-7);
+  // TUM order: qx qy qz qw (of the normalised quaternion).
+  const Eigen::Quaterniond q = p.R_world_body.normalized();
+  EXPECT_EQ(v[3], q.x());
+  EXPECT_EQ(v[4], q.y());
+  EXPECT_EQ(v[5], q.z());
+  EXPECT_EQ(v[6], q.w());
+}
+
+TEST(Trajectory, KeepsTimeOrderAndRefusesWhatBreaksIt) {
+  Trajectory t;
+  EXPECT_TRUE(t.add({100, {1, 0, 0, 0}, {0, 0, 0}, 0}));
+  EXPECT_TRUE(t.add({200, {1, 0, 0, 0}, {1, 0, 0}, 0}));
+  EXPECT_FALSE(t.add({200, {1, 0, 0, 0}, {2, 0, 0}, 0}));  // same stamp
+  EXPECT_FALSE(t.add({150, {1, 0, 0, 0}, {2, 0, 0}, 0}));  // back in time
+  EXPECT_FALSE(t.add({300, {1, 0, 0, 0}, {std::nan(""), 0, 0}, 0}));
+  EXPECT_FALSE(t.add({300, {0, 0, 0, 0}, {0, 0, 0}, 0}));  // no rotation
+  EXPECT_EQ(t.size(), 2u);
+  EXPECT_EQ(t.refused(), 4u);
+}
+
+TEST(Trajectory, WritesTumThatReadsBackAndMarksReinitialisations) {
+  const auto dir = temp_dir("tum");
+  Trajectory t;
+  for (int i = 0; i < 5; ++i) {
+    Eigen::Quaterniond q(Eigen::AngleAxisd(0.1 * i, Eigen::Vector3d::UnitZ()));
+    t.add({1'796'000'000'000'000'000 + i * 100'000'000LL, q, {0.5 * i, 0, 1.6}, 0});
+    if (i == 2) t.start_segment();
+  }
+  const auto path = dir / "sub" / "est.tum";  // the folder is created
+  EXPECT_EQ(t.write_tum(path), 5u);
+  EXPECT_FALSE(std::filesystem::exists(path.string() + ".part"));
+  const auto lines = lines_of(path);
+  ASSERT_EQ(lines.size(), 7u);  // header, 3 poses, the re-initialisation comment, 2 poses
+  EXPECT_EQ(lines[0][0], '#');
+  EXPECT_EQ(lines[1].substr(0, 21), "1796000000.000000000 ");
+  EXPECT_EQ(lines[4], "# re-initialised: a new world frame from here");
+  EXPECT_EQ(lines[6].substr(0, 21), "1796000000.400000000 ");
+  std::istringstream last(lines[6]);
+  std::string stamp;
+  double x, y, z, qx, qy, qz, qw;
+  last >> stamp >> x >> y >> z >> qx >> qy >> qz >> qw;
+  EXPECT_EQ(x, 2.0);
+  EXPECT_EQ(z, 1.6);
+  EXPECT_NEAR(qz, std::sin(0.2), 1e-15);
+  EXPECT_NEAR(qw, std::cos(0.2), 1e-15);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trajectory, UnwritablePathIsNamed) {
+  Trajectory t;
+  t.add({1, {1, 0, 0, 0}, {0, 0, 0}, 0});
+  try {
+    t.write_tum("/proc/no/such/dir/est.tum");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/proc/no/such/dir"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LioStatsFile, HeaderAndRowsAsTheBenchmarkScriptsReadThem) {
+  const auto dir = temp_dir("stats");
+  {
+    LioStatsFile f(dir / "stats.csv");
+    f.write({1'796'000'000'100'000'000, 4.25, 3, 1834, "tracking", true, 120345, 52'000'000});
+    f.write({1'796'000'000'200'000'000, 0.0004, 0, 0, "initialising", false, 0, 1});
+    f.flush();
+    EXPECT_EQ(f.rows(), 2u);
+  }
+  const auto lines = lines_of(dir / "stats.csv");
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes");
+  EXPECT_EQ(lines[1], "1796000000100000000,4.250,3,1834,tracking,1,120345,52000000");
+  EXPECT_EQ(lines[2], "1796000000200000000,0.000,0,0,initialising,0,0,1");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace thermolio::daemon
