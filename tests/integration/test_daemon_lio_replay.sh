@@ -1,0 +1,144 @@
+#!/usr/bin/env bash
+# The issue's command-line contract for the LIO (issue 4, section 4), on a short simulator recording:
+#   thermolio-daemon --config deploy/config/sim.yaml --replay FILE.mcap --trajectory-out EST.tum
+# replays as fast as possible, exits 0 by itself, and writes a TUM trajectory in the truth's time base that
+# covers the recording; --lio-stats-out gives one CSV line per scan. A recorder (a separate process on the
+# isolated DDS domain) receives thermolio/pose at about lio.pose_rate_hz and thermolio/cloud per scan, and
+# the last pose lies near the truth (a loose bound; the ATE regression is tests/integration/test_lio_*.sh).
+source "$(dirname "$0")/lib.sh"
+READER="$THERMOLIO_SOURCE_DIR/tests/mcap-reader"
+[[ -d "$READER/node_modules" ]] || fail "tests/mcap-reader/node_modules missing: run deploy/install-deps.sh"
+
+log "record 10 s of the hall walk"
+"$BIN/thermolio-sim" --scene hall --trajectory hall-walk --duration 10 --thermal-rate-hz 1 --seed 3 \
+  --record "$WORK/hall.mcap" > "$WORK/sim.log" 2>&1 || fail "thermolio-sim --record: $(tail -5 "$WORK/sim.log")"
+truth="$WORK/hall.mcap.truth/trajectory.tum"
+[[ -s "$truth" ]] || fail "no $truth"
+
+log "a recorder for pose and cloud, then the daemon replays with --trajectory-out"
+start rec "$BIN/thermolio-record" --output "$WORK/rec" --topics pose,cloud --status-interval-s 0
+sleep 1  # the recorder is up before the daemon publishes (pose and cloud are volatile)
+t0=$(date +%s%N)
+start daemon "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" \
+  --replay "$WORK/hall.mcap" --trajectory-out "$WORK/est.tum" --lio-stats-out "$WORK/stats.csv"
+wait_exit daemon 200
+wall_s=$(python3 -c "print(($(date +%s%N) - $t0) / 1e9)")
+expect_eq "$STOP_RC" 0 "daemon exit code after the replay"
+log "daemon took $wall_s s"
+grep -q "trajectory: .* poses written to $WORK/est.tum" "$WORK/daemon.log" || fail "no 'trajectory ... written' in the log"
+sleep 1
+stop_and_wait rec INT 10; expect_eq "$STOP_RC" 0 "recorder"
+recorded=("$WORK"/rec/*.mcap)
+[[ -s "${recorded[0]}" ]] || fail "the recorder wrote no file"
+
+log "pose and cloud as received"
+node "$READER/fields-mcap.mjs" "${recorded[0]}" --topic thermolio/pose \
+  --fields stamp_ns,position_m.x,position_m.y,position_m.z,orientation.w,orientation.x,orientation.y,orientation.z,status,covariance \
+  --out "$WORK/pose.jsonl" > "$WORK/pose-count.txt" || fail "pose messages do not decode"
+node "$READER/fields-mcap.mjs" "${recorded[0]}" --topic thermolio/cloud --fields stamp_ns,point_count,has_temperature,has_point_time,draco \
+  --out "$WORK/cloud.jsonl" > "$WORK/cloud-count.txt" || fail "cloud messages do not decode"
+# The receive times (MCAP log times) of the poses: their rate is the wall-clock publication rate.
+(cd "$READER" && node --input-type=module -e '
+import { open } from "node:fs/promises";
+import { McapIndexedReader } from "@mcap/core";
+import { loadDecompressHandlers } from "@mcap/support";
+const h = await open(process.argv[1], "r");
+const readable = { size: async () => BigInt((await h.stat()).size),
+  read: async (o, n) => { const b = new Uint8Array(Number(n)); await h.read(b, 0, Number(n), Number(o)); return b; } };
+const r = await McapIndexedReader.Initialize({ readable, decompressHandlers: await loadDecompressHandlers() });
+const t = [];
+for await (const m of r.readMessages({ topics: ["thermolio/pose"] })) t.push(m.logTime.toString());
+console.log(t.join("\n"));
+await h.close();' "${recorded[0]}") > "$WORK/pose-logtime.txt" || fail "reading the pose log times"
+
+python3 - "$truth" "$WORK/est.tum" "$WORK/stats.csv" "$WORK/pose.jsonl" "$WORK/cloud.jsonl" "$WORK/pose-logtime.txt" <<'PY' || fail "LIO output checks (above)"
+import bisect, csv, json, math, sys
+truth_path, est_path, stats_path, pose_path, cloud_path, logtime_path = sys.argv[1:]
+
+def tum(path):
+    rows = []
+    for line in open(path):
+        if line.startswith('#') or not line.strip():
+            continue
+        f = line.split()
+        assert len(f) == 8, f"{path}: a line without 8 fields: {line!r}"
+        sec, _, frac = f[0].partition('.')
+        assert len(frac) == 9, f"{path}: stamp {f[0]} has not 9 decimals"
+        rows.append((int(sec) * 10**9 + int(frac), [float(x) for x in f[1:4]], [float(x) for x in f[4:8]]))
+    return rows
+
+truth, est = tum(truth_path), tum(est_path)
+assert len(est) > 50, f"only {len(est)} estimated poses for 10 s of 10 Hz scans"
+assert all(b[0] > a[0] for a, b in zip(est, est[1:])), "estimated stamps not increasing"
+assert all(abs(math.sqrt(sum(x * x for x in q)) - 1) < 1e-6 for _, _, q in est), "non-unit quaternions"
+t_first, t_last = truth[0][0], truth[-1][0]
+print(f"truth {t_first}..{t_last}, estimate {est[0][0]}..{est[-1][0]}, {len(est)} poses")
+# Same time base: the estimate lies inside the truth's span, starts within the initialisation and ends at the
+# last scan (10 Hz: within 0.2 s of the end).
+assert t_first - 10**6 <= est[0][0] <= t_first + 2 * 10**9, "the estimate does not start at the recording's start"
+assert t_last - 2 * 10**8 <= est[-1][0] <= t_last + 10**8, "the estimate does not reach the recording's end"
+
+tt = [r[0] for r in truth]
+def truth_at(t):
+    i = min(max(bisect.bisect_left(tt, t), 1), len(tt) - 1)
+    (ta, pa, qa), (tb, pb, qb) = truth[i - 1], truth[i]
+    w = (t - ta) / (tb - ta)
+    return [a + w * (b - a) for a, b in zip(pa, pb)], (qa if w < 0.5 else qb)
+
+def rot(q):  # x y z w -> 3x3
+    x, y, z, w = q
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+def mul(A, v): return [sum(A[i][k] * v[k] for k in range(3)) for i in range(3)]
+def mulT(A, v): return [sum(A[k][i] * v[k] for k in range(3)) for i in range(3)]
+
+# The LIO world frame is the body at initialisation: align it on the first estimated pose,
+# T_align = T_truth(t0) * T_est(t0)^-1, and compare where the rig ends up.
+t0, pe0, qe0 = est[0]
+pt0, qt0 = truth_at(t0)
+Rt0, Re0 = rot(qt0), rot(qe0)
+def aligned(p):  # est world -> truth world
+    return [a + b for a, b in zip(mul(Rt0, mulT(Re0, [x - y for x, y in zip(p, pe0)])), pt0)]
+tn, pen, _ = est[-1]
+ptn, _ = truth_at(tn)
+err = math.dist(aligned(pen), ptn)
+path = sum(math.dist(truth_at(a[0])[0], truth_at(b[0])[0]) for a, b in zip(est, est[1:]))
+print(f"final position error {err:.3f} m after {path:.1f} m of path")
+assert path > 3, f"the truth moved only {path:.1f} m: not a useful test"
+assert err < 0.5, f"final position {err:.3f} m from the truth (loose bound 0.5 m)"
+
+rows = list(csv.DictReader(open(stats_path)))
+assert list(rows[0].keys()) == "stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes".split(','), rows[0].keys()
+assert abs(len(rows) - len(est)) <= 20, f"{len(rows)} stats lines vs {len(est)} poses"
+tracking = sum(r['status'] == 'tracking' for r in rows)
+assert tracking > len(rows) // 2, f"only {tracking} of {len(rows)} scans tracking"
+assert all(int(r['rss_bytes']) > 0 and float(r['processing_ms']) >= 0 for r in rows)
+assert int(rows[-1]['map_points']) > 1000, "no map"
+assert not any(r['status'] == 'diverged' for r in rows), "diverged"
+
+poses = [json.loads(l) for l in open(pose_path)]
+assert len(poses) > 5, f"only {len(poses)} poses received"
+stamps = [int(p[0]) for p in poses]
+assert all(b > a for a, b in zip(stamps, stamps[1:])), "pose stamps not increasing"
+assert all(p[9] == 36 for p in poses), "covariance is not 6x6"
+log_t = [int(x) for x in open(logtime_path).read().split()]
+span_s = (log_t[-1] - log_t[0]) / 1e9
+rate = (len(log_t) - 1) / span_s if span_s > 0 else 0
+print(f"{len(poses)} poses received over {span_s:.2f} s: {rate:.1f} Hz")
+# 50 Hz (lio.pose_rate_hz); at most the configured rate, and not far below it on a loaded machine.
+assert 15 < rate < 55, f"pose rate {rate:.1f} Hz, configured 50"
+# The last pose published is near the end of the trajectory, and TRACKING (enum value 2).
+last = poses[-1]
+assert last[8] in ("LIO_TRACKING", 2), f"last pose status {last[8]}"
+pl = [last[1], last[2], last[3]]
+pt, _ = truth_at(int(last[0]))
+err_pose = math.dist(aligned(pl), pt)
+print(f"last pose at {int(last[0])}: {err_pose:.3f} m from the truth")
+assert err_pose < 0.6, f"last pose {err_pose:.3f} m from the truth"
+
+clouds = [json.loads(l) for l in open(cloud_path)]
+assert len(clouds) > 0.8 * len(est), f"{len(clouds)} clouds for {len(est)} scans"
+assert all(c[1] > 100 and c[2] is False and c[3] is True and c[4] > 0 for c in clouds), clouds[:3]
+PY
+log "ok"
