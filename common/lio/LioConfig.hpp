@@ -64,7 +64,10 @@ struct LioConfig {
   double reassociate_translation_m = 0.05;  //   search again (else planes are kept, residuals recomputed)
 
   // ---- degeneracy: eigenvalues of the pose information (rotation scaled by the mean range, per residual)
-  double degenerate_min_eigenvalue = 0.001;  // below: that direction is not updated, status Degenerate
+  // Below: that direction is not updated, status Degenerate. A single plane gives ~1e-5 (noise only); a view
+  // of a deck underside with a pier edge ~5e-4 and that pier still fixes the yaw: remapping it away costs
+  // accuracy (fast-turns drift 0.22 -> 0.35 % at 1e-3), hence this low value.
+  double degenerate_min_eigenvalue = 0.0003;
 
   // ---- divergence -> Diverged and re-initialisation
   double diverge_max_speed_m_s = 10;       // a handheld rig does not move faster
