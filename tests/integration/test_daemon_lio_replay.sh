@@ -141,4 +141,22 @@ clouds = [json.loads(l) for l in open(cloud_path)]
 assert len(clouds) > 0.8 * len(est), f"{len(clouds)} clouds for {len(est)} scans"
 assert all(c[1] > 100 and c[2] is False and c[3] is True and c[4] > 0 for c in clouds), clouds[:3]
 PY
+log "save: the trajectory so far into the saved folder, the same poses as the batch run (deterministic)"
+{ cat "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml"; printf 'output:\n  directory: "%s"\n' "$WORK/out"; } > "$WORK/save.yaml"
+start daemon2 "$BIN/thermolio-daemon" --config "$WORK/save.yaml" --replay "$WORK/hall.mcap" --replay-rate 0
+wait_until 20 "daemon answers" "$BIN/thermolio-ctl" status --device sim-rig --timeout 2
+want=$(( $(grep -vc '^#' "$WORK/est.tum") - 1 ))  # all but (perhaps) the partial scan flushed at the end
+saved_enough() {
+  "$BIN/thermolio-ctl" save --device sim-rig --name s1 --timeout 5 > "$WORK/save.txt" 2>&1 || return 1
+  [[ -f "$WORK/out/s1/trajectory.tum" ]] && (( $(grep -vc '^#' "$WORK/out/s1/trajectory.tum") >= want ))
+}
+wait_until 60 "a saved trajectory with $want poses" saved_enough
+for f in config.yaml status.json trajectory.tum; do [[ -s "$WORK/out/s1/$f" ]] || fail "save did not write $f"; done
+python3 - "$WORK/est.tum" "$WORK/out/s1/trajectory.tum" <<'PY' || fail "saved trajectory differs from the batch run's"
+import sys
+a = [l for l in open(sys.argv[1]) if not l.startswith('#')]
+b = [l for l in open(sys.argv[2]) if not l.startswith('#')]
+assert len(b) >= len(a) - 1 and b == a[:len(b)], f"{len(b)} saved lines are not a prefix of the {len(a)} batch lines"
+PY
+stop_and_wait daemon2 INT 20; expect_eq "$STOP_RC" 0 "daemon exit code on SIGINT"
 log "ok"
