@@ -226,7 +226,7 @@ lio:
   # Nearest neighbours are searched again once an iterate moved this far (m) since the last search [1e-12 .. 1e+09]
   reassociate_translation_m: 0.05
   # Smallest normalised eigenvalue (0 .. 1) of the pose information below which a direction is not updated and the status is DEGENERATE (a wall-only view, a long corridor) [0.0 .. 1.0]
-  degenerate_min_eigenvalue: 0.001
+  degenerate_min_eigenvalue: 3e-04
   # An estimated speed above this (m/s) is divergence: DIVERGED, then re-initialisation [1e-12 .. 1e+09]
   diverge_max_speed_m_s: 10.0
   # A gyroscope bias estimate above this (rad/s) is divergence [1e-12 .. 1e+09]
