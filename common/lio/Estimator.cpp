@@ -14,8 +14,9 @@ namespace {
 constexpr int64_t kCoastAfterNs = 2'000'000'000;
 
 StaticInitialiserConfig initialiser_config(const LioConfig& c) {
-  return {c.init_duration_s, c.init_max_gyro_std_rad_s, c.init_max_acc_std_m_s2, c.init_gravity_min_m_s2,
-          c.init_gravity_max_m_s2};
+  return {c.init_duration_s,        c.init_max_gyro_std_rad_s,    c.init_max_acc_std_m_s2,
+          c.init_gravity_min_m_s2,  c.init_gravity_max_m_s2,      c.init_max_gyro_change_rad_s,
+          c.init_max_acc_change_m_s2};
 }
 
 StationaryDetectorConfig stationary_config(const LioConfig& c) {

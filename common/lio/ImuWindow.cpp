@@ -30,6 +30,19 @@ ImuWindowStats ImuWindow::stats() const {
   }
   st.gyro_std_rad_s = std::sqrt(var_g.maxCoeff());
   st.acc_std_m_s2 = std::sqrt(var_a.maxCoeff());
+  if (samples_.size() >= 4) {
+    const std::size_t half = samples_.size() / 2;
+    Eigen::Vector3d g_old = Eigen::Vector3d::Zero(), g_new = Eigen::Vector3d::Zero();
+    Eigen::Vector3d a_old = Eigen::Vector3d::Zero(), a_new = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const bool older = i < half;
+      (older ? g_old : g_new) += samples_[i].gyro_rad_s;
+      (older ? a_old : a_new) += samples_[i].acc_m_s2;
+    }
+    const double n_old = double(half), n_new = double(samples_.size() - half);
+    st.gyro_half_change_rad_s = (g_new / n_new - g_old / n_old).cwiseAbs().maxCoeff();
+    st.acc_half_change_m_s2 = (a_new / n_new - a_old / n_old).cwiseAbs().maxCoeff();
+  }
   return st;
 }
 

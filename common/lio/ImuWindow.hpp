@@ -13,6 +13,8 @@ struct ImuWindowStats {
   Eigen::Vector3d mean_acc_m_s2 = Eigen::Vector3d::Zero();
   double gyro_std_rad_s = 0;  // largest per-axis standard deviation
   double acc_std_m_s2 = 0;
+  double gyro_half_change_rad_s = 0;  // largest per-axis |mean of the newer half - mean of the older half|
+  double acc_half_change_m_s2 = 0;
   std::size_t samples = 0;
   double span_s = 0;          // newest minus oldest stamp
 };

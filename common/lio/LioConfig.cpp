@@ -46,6 +46,8 @@ void LioConfig::validate(const std::string& where) const {
   c.range("init_duration_s", init_duration_s, 0.05, 60);
   c.positive("init_max_gyro_std_rad_s", init_max_gyro_std_rad_s);
   c.positive("init_max_acc_std_m_s2", init_max_acc_std_m_s2);
+  c.positive("init_max_gyro_change_rad_s", init_max_gyro_change_rad_s);
+  c.positive("init_max_acc_change_m_s2", init_max_acc_change_m_s2);
   c.range("init_gravity_min_m_s2", init_gravity_min_m_s2, 1, 20);
   c.range("init_gravity_max_m_s2", init_gravity_max_m_s2, init_gravity_min_m_s2, 20);
   c.positive("init_rotation_sigma_rad", init_rotation_sigma_rad);

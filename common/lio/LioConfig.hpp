@@ -34,6 +34,11 @@ struct LioConfig {
   double init_duration_s = 1.0;        // static IMU needed before tracking starts
   double init_max_gyro_std_rad_s = 0.05;  // per-axis std of the rate above this: moving, keep waiting
   double init_max_acc_std_m_s2 = 0.3;     // per-axis std of the specific force above this: moving
+  // A rig that starts moving smoothly (a walk accelerating from rest) stays under the std limits; the change
+  // of the mean between the window's two halves shows it. At the defaults' IMU noise a half-window mean
+  // has a std of ~0.0012 rad/s and ~0.01 m/s^2, so these are > 10 sigma of noise and below a walk's start.
+  double init_max_gyro_change_rad_s = 0.02;  // per-axis |mean(second half) - mean(first half)| of the rate
+  double init_max_acc_change_m_s2 = 0.1;     // the same for the specific force
   double init_gravity_min_m_s2 = 9.0;     // a mean specific force outside this range: not at rest / bad IMU
   double init_gravity_max_m_s2 = 10.6;
   // Initial 1-sigma of the error state after initialisation.

@@ -43,6 +43,16 @@ std::optional<StaticInitialisation> StaticInitialiser::add(const ImuSample& s) {
     detail_ = text;
     return std::nullopt;
   }
+  if (st.gyro_half_change_rad_s > config_.max_gyro_change_rad_s ||
+      st.acc_half_change_m_s2 > config_.max_acc_change_m_s2) {
+    std::snprintf(text, sizeof text,
+                  "initialising: rig starting to move (mean rate changed %.3f rad/s, limit %.3f; mean specific "
+                  "force changed %.3f m/s^2, limit %.3f, within %.1f s); hold it still",
+                  st.gyro_half_change_rad_s, config_.max_gyro_change_rad_s, st.acc_half_change_m_s2,
+                  config_.max_acc_change_m_s2, config_.duration_s);
+    detail_ = text;
+    return std::nullopt;
+  }
   if (g < config_.gravity_min_m_s2 || g > config_.gravity_max_m_s2) {
     std::snprintf(text, sizeof text,
                   "initialising: mean specific force %.2f m/s^2 is not gravity (allowed %.1f .. %.1f); "

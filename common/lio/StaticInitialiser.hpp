@@ -1,6 +1,7 @@
 #pragma once
 // Initialisation from a short static period (FAST-LIO's IMU_init, with a motion test it lacks): once the IMU
-// window spans init_duration_s with the rate and specific force steady (per-axis std under thresholds),
+// window spans init_duration_s with the rate and specific force steady (per-axis std under thresholds, and
+// the means of the window's two halves within a change limit, which catches a smooth start of motion),
 //   gravity magnitude = |mean specific force|, gyro bias = mean rate,
 //   R_world_body = Ry(pitch) Rx(roll) from the specific force's direction (yaw 0: the world's x is the body's
 //   heading at init), gravity_world = (0, 0, -magnitude), origin at the body.
@@ -22,6 +23,8 @@ struct StaticInitialiserConfig {
   double max_acc_std_m_s2 = 0.3;
   double gravity_min_m_s2 = 9.0;
   double gravity_max_m_s2 = 10.6;
+  double max_gyro_change_rad_s = 0.02;  // between the means of the window's two halves
+  double max_acc_change_m_s2 = 0.1;
 };
 
 struct StaticInitialisation {

@@ -85,6 +85,12 @@ void add_lio_estimator_keys(config::ConfigSchema& s, lio::LioConfig& c, LioInteg
                "Initialisation waits while the per-axis std of the angular rate (rad/s) is above this (moving)");
   s.add_double("lio.init_max_acc_std_m_s2", &c.init_max_acc_std_m_s2, kTiny, kBig,
                "Initialisation waits while the per-axis std of the specific force (m/s^2) is above this (moving)");
+  s.add_double("lio.init_max_gyro_change_rad_s", &c.init_max_gyro_change_rad_s, kTiny, kBig,
+               "Initialisation waits while the mean angular rate (rad/s) of the window's newer half differs from "
+               "the older half's by more than this on an axis (a smooth start of motion)");
+  s.add_double("lio.init_max_acc_change_m_s2", &c.init_max_acc_change_m_s2, kTiny, kBig,
+               "Initialisation waits while the mean specific force (m/s^2) of the window's newer half differs "
+               "from the older half's by more than this on an axis");
   s.add_double("lio.init_gravity_min_m_s2", &c.init_gravity_min_m_s2, 1.0, 20.0,
                "A mean specific force below this (m/s^2) during initialisation: not at rest or a bad IMU");
   s.add_double("lio.init_gravity_max_m_s2", &c.init_gravity_max_m_s2, 1.0, 20.0,

@@ -56,6 +56,38 @@ TEST(StaticInitialiser, MotionDuringTheWindowKeepsItWaiting) {
   EXPECT_NE(init.detail().find("moving"), std::string::npos) << init.detail();
 }
 
+TEST(StaticInitialiser, ASmoothStartOfMotionUnderTheStdLimitsIsCaughtByTheChangeOfTheMean) {
+  // A walk setting off from rest: forward acceleration ramping up at 0.3 m/s^3 and a slow turn starting,
+  // for 1.5 s. Its per-axis std stays under the std limits (0.3 m/s^2, 0.05 rad/s), so only the change of
+  // the mean between the window's halves (0.15 m/s^2 over a 1 s window) tells it from rest. (A constant
+  // acceleration held for seconds could not be told from a tilt by any IMU test; walks do not do that.)
+  StaticInitialiserConfig config;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0, 1);
+  StaticInitialiser init(config);
+  for (int i = 0; i < 300; ++i) {
+    const double t = i * 0.005;
+    ImuSample s;
+    s.stamp_ns = int64_t(i) * 5'000'000;
+    s.gyro_rad_s = Eigen::Vector3d(0, 0, 0.02 * t) + 1.2e-2 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    s.acc_m_s2 = Eigen::Vector3d(0.3 * t, 0, 9.81) + 0.1 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    ASSERT_FALSE(init.add(s).has_value()) << "sample " << i << ": " << init.detail();
+  }
+  EXPECT_NE(init.detail().find("starting to move"), std::string::npos) << init.detail();
+
+  // The same noise at rest initialises: the change test does not fire on noise.
+  StaticInitialiser rest(config);
+  std::optional<StaticInitialisation> done;
+  for (int i = 0; i < 400 && !done; ++i) {
+    ImuSample s;
+    s.stamp_ns = int64_t(i) * 5'000'000;
+    s.gyro_rad_s = 1.2e-2 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    s.acc_m_s2 = Eigen::Vector3d(0, 0, 9.81) + 0.1 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    done = rest.add(s);
+  }
+  EXPECT_TRUE(done.has_value()) << rest.detail();
+}
+
 TEST(StaticInitialiser, ASpecificForceThatIsNotGravityIsRefused) {
   StaticInitialiser init({});
   for (int i = 0; i < 400; ++i) {

@@ -37,6 +37,8 @@ const std::map<std::string, Field>& fields() {
       {"lio.init_duration_s", [](const lio::LioConfig& c) { return double(c.init_duration_s); }},
       {"lio.init_max_gyro_std_rad_s", [](const lio::LioConfig& c) { return double(c.init_max_gyro_std_rad_s); }},
       {"lio.init_max_acc_std_m_s2", [](const lio::LioConfig& c) { return double(c.init_max_acc_std_m_s2); }},
+      {"lio.init_max_gyro_change_rad_s", [](const lio::LioConfig& c) { return double(c.init_max_gyro_change_rad_s); }},
+      {"lio.init_max_acc_change_m_s2", [](const lio::LioConfig& c) { return double(c.init_max_acc_change_m_s2); }},
       {"lio.init_gravity_min_m_s2", [](const lio::LioConfig& c) { return double(c.init_gravity_min_m_s2); }},
       {"lio.init_gravity_max_m_s2", [](const lio::LioConfig& c) { return double(c.init_gravity_max_m_s2); }},
       {"lio.init_rotation_sigma_rad", [](const lio::LioConfig& c) { return double(c.init_rotation_sigma_rad); }},
