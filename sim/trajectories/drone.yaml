@@ -8,6 +8,8 @@ scene: overpass
 description: "Drone along the deck's west side face and back, 6-8 m altitude"
 start_time_of_day: "09:00"
 seed: 23
+start_hold_s: 2.0             # static start: the LIO initialises from a still IMU
+start_hold_jitter_scale: 0.1
 after_end: hold
 motion:
   speed_m_s: 2.0

@@ -8,6 +8,8 @@ scene: hall
 description: "Walk along the hall facade at x = 3, facing it"
 start_time_of_day: "22:10"
 seed: 31
+start_hold_s: 2.0             # static start: the LIO initialises from a still IMU
+start_hold_jitter_scale: 0.1
 after_end: hold
 motion:
   speed_m_s: 1.0

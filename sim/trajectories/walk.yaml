@@ -9,6 +9,8 @@ scene: overpass
 description: "Walk along the road under the overpass and back, looking at the deck sides and underside"
 start_time_of_day: "12:45"
 seed: 11
+start_hold_s: 2.0             # static start: the LIO initialises from a still IMU
+start_hold_jitter_scale: 0.1
 after_end: hold
 motion:
   speed_m_s: 1.0
