@@ -94,12 +94,17 @@ int main(int argc, char** argv) {
   auto* save = app.add_subcommand("save", "Save the trajectory, map and configuration on the rig");
   std::string save_name;
   save->add_option("--name", save_name, "Folder name under the rig's output.directory");
+  std::string save_trajectory;
+  save->add_option("--trajectory", save_trajectory, "Also write the LIO trajectory (TUM) to this path on the rig");
+  auto* lio_reset = app.add_subcommand("lio-reset", "Re-initialise the rig's LiDAR-inertial odometry (hold it still)");
+  std::string reset_why;
+  lio_reset->add_option("--why", reset_why, "Reason, for the rig's log");
   auto* set = app.add_subcommand("set", "Change run-time parameters: set KEY=VALUE [KEY=VALUE ...]");
   std::vector<std::string> assignments;
   set->add_option("assignments", assignments, "KEY=VALUE pairs (keys as in the daemon's config)")->required();
   auto* shutdown = app.add_subcommand("shutdown", "Shut the daemon down cleanly");
   auto* topics = app.add_subcommand("topics", "Print the topic catalogue (names, types, QoS) as a Markdown table");
-  for (auto* sub : {list, status, start, stop, save, set, shutdown, topics}) sub->fallthrough();
+  for (auto* sub : {list, status, start, stop, save, lio_reset, set, shutdown, topics}) sub->fallthrough();
 
   try {
     app.parse(argc, argv);
@@ -125,6 +130,11 @@ int main(int argc, char** argv) {
   if (*save) {
     verb = "save";
     if (!save_name.empty()) arguments.emplace_back("name", save_name);
+    if (!save_trajectory.empty()) arguments.emplace_back("trajectory", save_trajectory);
+  }
+  if (*lio_reset) {
+    verb = "lio-reset";
+    if (!reset_why.empty()) arguments.emplace_back("why", reset_why);
   }
   if (*shutdown) verb = "shutdown";
   if (*set) {

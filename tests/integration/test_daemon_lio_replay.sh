@@ -158,5 +158,12 @@ a = [l for l in open(sys.argv[1]) if not l.startswith('#')]
 b = [l for l in open(sys.argv[2]) if not l.startswith('#')]
 assert len(b) >= len(a) - 1 and b == a[:len(b)], f"{len(b)} saved lines are not a prefix of the {len(a)} batch lines"
 PY
+log "ctl: save --trajectory writes the TUM where asked; lio-reset re-initialises the estimator"
+"$BIN/thermolio-ctl" save --device sim-rig --name s2 --trajectory "$WORK/asked.tum" --timeout 5 > "$WORK/save2.txt" 2>&1 \
+  || fail "ctl save --trajectory: $(cat "$WORK/save2.txt")"
+[[ -s "$WORK/asked.tum" ]] || fail "save --trajectory did not write $WORK/asked.tum"
+"$BIN/thermolio-ctl" lio-reset --device sim-rig --why "integration test" --timeout 5 > "$WORK/reset.txt" 2>&1 \
+  || fail "ctl lio-reset: $(cat "$WORK/reset.txt")"
+wait_until 10 "the reset in the daemon's log" grep -q "integration test" "$WORK/daemon2.log"
 stop_and_wait daemon2 INT 20; expect_eq "$STOP_RC" 0 "daemon exit code on SIGINT"
 log "ok"
