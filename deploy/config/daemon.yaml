@@ -185,6 +185,10 @@ lio:
   init_max_gyro_std_rad_s: 0.05
   # Initialisation waits while the per-axis std of the specific force (m/s^2) is above this (moving) [1e-12 .. 1e+09]
   init_max_acc_std_m_s2: 0.3
+  # Initialisation waits while the mean angular rate (rad/s) of the window's newer half differs from the older half's by more than this on an axis (a smooth start of motion) [1e-12 .. 1e+09]
+  init_max_gyro_change_rad_s: 0.02
+  # Initialisation waits while the mean specific force (m/s^2) of the window's newer half differs from the older half's by more than this on an axis [1e-12 .. 1e+09]
+  init_max_acc_change_m_s2: 0.1
   # A mean specific force below this (m/s^2) during initialisation: not at rest or a bad IMU [1.0 .. 20.0]
   init_gravity_min_m_s2: 9.0
   # A mean specific force above this (m/s^2) during initialisation: not at rest or a bad IMU [1.0 .. 20.0]
