@@ -45,9 +45,10 @@ assert all(len(r) == 8 for r in rows), "8 fields"
 t = [float(r[0]) for r in rows]
 assert all(b > a for a, b in zip(t, t[1:])), "increasing stamps"
 assert all(abs(math.sqrt(sum(float(x) ** 2 for x in r[4:])) - 1) < 1e-9 for r in rows), "unit quaternions"
-# Setting off from rest towards about 1 m/s: well under 3 m, but moving.
+# walk.yaml starts with a 2 s still hold (start_hold_s) for the LIO's initialisation: hand tremor only,
+# millimetres, yet not frozen.
 d = math.dist([float(x) for x in rows[0][1:4]], [float(x) for x in rows[-1][1:4]])
-assert 0.2 < d < 3.0, f"moved {d} m"
+assert 1e-5 < d < 0.01, f"moved {d} m during the hold"
 PY
 epoch=$(awk '/^epoch_ns:/{print $2}' "$truth/run.yaml")
 [[ "$epoch" =~ ^[0-9]+$ ]] || fail "run.yaml has no epoch_ns"
