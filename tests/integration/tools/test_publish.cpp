@@ -8,6 +8,7 @@
 #include <fstream>
 #include <thread>
 
+#include "common/dds/Error.hpp"
 #include "common/dds/Participant.hpp"
 #include "common/dds/Writer.hpp"
 #include "common/util/Time.hpp"
@@ -26,6 +27,25 @@ void wait_for_readers(const W& writer, uint32_t readers, double timeout_s) {
       std::exit(3);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+// A reliable keep-all write blocks up to the QoS max_blocking_time while a reader is behind (a loaded CI
+// machine), then times out: a publisher of reliable data tries again rather than lose the sample, as the
+// daemon's RawPublisher does. Gives up (exit 4) after 60 s.
+template <class W, class S>
+void write_reliably(W& writer, const S& sample, int64_t stamp) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (true) {
+    try {
+      writer.write(sample, stamp);
+      return;
+    } catch (const dds::DdsError& e) {
+      if (e.code() != DDS_RETCODE_TIMEOUT || std::chrono::steady_clock::now() >= give_up) {
+        std::fprintf(stderr, "thermolio-test-publish: %s\n", e.what());
+        std::exit(4);
+      }
+    }
   }
 }
 
@@ -81,7 +101,7 @@ int main(int argc, char** argv) {
         c.client_id = dds::borrow(verb);
         c.verb = dds::borrow(verb);
         c.stamp_ns = stamp;
-        command->write(c, stamp);
+        write_reliably(*command, c, stamp);
         if (log) log << "command " << device << " " << i << " " << stamp << "\n";
       }
       if (imu) {
@@ -91,7 +111,7 @@ int main(int argc, char** argv) {
         m.device_stamp_ns = i;
         m.angular_velocity_rad_s = {0.01 * i, 0, 0};
         m.linear_acceleration_g = {0, 0, 1};
-        imu->write(m, stamp);
+        write_reliably(*imu, m, stamp);
         if (log) log << "raw/imu " << device << " " << i << " " << stamp << "\n";
       }
       if (pose) {
@@ -101,7 +121,7 @@ int main(int argc, char** argv) {
         p.sequence_number = uint64_t(i);
         p.frame_id = dds::borrow(frame);
         p.orientation.w = 1;
-        pose->write(p, stamp);
+        write_reliably(*pose, p, stamp);
         if (log) log << "pose " << device << " " << i << " " << stamp << "\n";
       }
       if (lidar) {
@@ -110,7 +130,7 @@ int main(int argc, char** argv) {
         l.stamp_ns = stamp;
         l.sensor_model = dds::borrow(model);
         l.packet = dds::borrow_sequence<dds_sequence_octet>(std::span(payload));
-        lidar->write(l, stamp);
+        write_reliably(*lidar, l, stamp);
         if (log) log << "raw/lidar " << device << " " << i << " " << stamp << "\n";
       }
     }
