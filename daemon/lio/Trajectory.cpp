@@ -1,6 +1,5 @@
 #include "daemon/lio/Trajectory.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -8,32 +7,11 @@
 #include <system_error>
 
 namespace thermolio::daemon {
-namespace {
-
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
-
-std::string format_tum_stamp(int64_t stamp_ns) {
-  // Integer arithmetic: a double holds ~16 digits, a stamp in seconds with nanoseconds needs 19.
-  const bool negative = stamp_ns < 0;
-  const uint64_t magnitude = negative ? 0 - static_cast<uint64_t>(stamp_ns) : static_cast<uint64_t>(stamp_ns);
-  char buf[40];
-  std::snprintf(buf, sizeof(buf), "%s%llu.%09llu", negative ? "-" : "",
-                static_cast<unsigned long long>(magnitude / 1000000000ULL),
-                static_cast<unsigned long long>(magnitude % 1000000000ULL));
-  return buf;
-}
 
 std::string format_tum_line(const TrajectoryPose& pose) {
   const Eigen::Quaterniond q = pose.R_world_body.normalized();
   const Eigen::Vector3d& p = pose.p_world_body_m;
-  return format_tum_stamp(pose.stamp_ns) + ' ' + shortest(p.x()) + ' ' + shortest(p.y()) + ' ' + shortest(p.z()) +
-         ' ' + shortest(q.x()) + ' ' + shortest(q.y()) + ' ' + shortest(q.z()) + ' ' + shortest(q.w());
+  return util::format_tum_line(pose.stamp_ns, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
 }
 
 bool Trajectory::add(const TrajectoryPose& pose) {

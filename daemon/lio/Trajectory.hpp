@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "common/util/TumFormat.hpp"
+
 namespace thermolio::daemon {
 
 struct TrajectoryPose {
@@ -24,7 +26,7 @@ struct TrajectoryPose {
 };
 
 // "1765000000.000000345": seconds with exactly nine decimals, for any int64 (negative too).
-std::string format_tum_stamp(int64_t stamp_ns);
+using util::format_tum_stamp;
 // One TUM line without the newline; the shortest text that reads back as the same doubles.
 std::string format_tum_line(const TrajectoryPose& pose);
 

@@ -10,7 +10,7 @@ thermolio_library(thermolio_sim_trajectory
     PoseTable.cpp
     TumFile.cpp
     GroundTruthWriter.cpp
-  PUBLIC_LINK thermolio_common_rig thermolio_sim_sensors Eigen3::Eigen)
+  PUBLIC_LINK thermolio_common_rig thermolio_common_util thermolio_sim_sensors Eigen3::Eigen)
 # The shipped trajectory files, for default_trajectory_directory() (overridable by THERMOLIO_TRAJECTORY_DIR).
 target_compile_definitions(thermolio_sim_trajectory
   PRIVATE THERMOLIO_TRAJECTORY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../trajectories")

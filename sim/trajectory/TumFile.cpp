@@ -5,28 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/util/TumFormat.hpp"
+
 namespace thermolio::sim {
-
-namespace {
-
-std::string shortest(double v) {
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, ec == std::errc() ? end : buf);
-}
-
-}  // namespace
-
-std::string format_tum_stamp(int64_t stamp_ns) {
-  // Integer arithmetic: a double would lose nanoseconds beyond ~104 days of stamps.
-  const bool negative = stamp_ns < 0;
-  const uint64_t magnitude = negative ? 0 - static_cast<uint64_t>(stamp_ns) : static_cast<uint64_t>(stamp_ns);
-  char buf[40];
-  std::snprintf(buf, sizeof(buf), "%s%llu.%09llu", negative ? "-" : "",
-                static_cast<unsigned long long>(magnitude / 1000000000ULL),
-                static_cast<unsigned long long>(magnitude % 1000000000ULL));
-  return buf;
-}
 
 TumWriter::TumWriter(const std::string& path, const std::string& header_comment) : path_(path) {
   out_.open(path, std::ios::binary | std::ios::trunc);
@@ -50,9 +31,7 @@ void TumWriter::write(int64_t stamp_ns, const Eigen::Isometry3d& T) {
   Eigen::Quaterniond q(T.linear());
   q.normalize();
   const Eigen::Vector3d t = T.translation();
-  out_ << format_tum_stamp(stamp_ns) << ' ' << shortest(t.x()) << ' ' << shortest(t.y()) << ' '
-       << shortest(t.z()) << ' ' << shortest(q.x()) << ' ' << shortest(q.y()) << ' ' << shortest(q.z()) << ' '
-       << shortest(q.w()) << '\n';
+  out_ << util::format_tum_line(stamp_ns, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()) << '\n';
   if (!out_) throw std::runtime_error(path_ + ": write error");
   ++lines_;
 }

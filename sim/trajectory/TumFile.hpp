@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/util/TumFormat.hpp"
+
 namespace thermolio::sim {
 
 struct TumPose {
@@ -43,7 +45,7 @@ class TumWriter {
 };
 
 // "12.000000345" etc.: seconds with exactly nine decimals, for any int64 (negative too).
-std::string format_tum_stamp(int64_t stamp_ns);
+using util::format_tum_stamp;
 
 // Reads a TUM file. Throws std::runtime_error naming the file and line when a line does not have eight
 // numbers or the quaternion is not of unit norm (within 1e-6).
