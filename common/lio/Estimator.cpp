@@ -198,6 +198,8 @@ ScanResult Estimator::process_scan(const Scan& scan) {
   for (std::size_t i = 0; i < downsampled_.size(); ++i) downsampled_xyz_[i] = downsampled_[i].position_m;
   result.downsampled_points = int(downsampled_.size());
 
+  const Eigen::Matrix3d R_prior = x_.R;
+  const Eigen::Vector3d p_prior = x_.p;
   UpdateReport report;
   std::string diverged;
   if (map_empty_) {
@@ -235,6 +237,18 @@ ScanResult Estimator::process_scan(const Scan& scan) {
       result.world_points_m[i] = R_wl * deskewed_[i] + t_wl;
       result.intensity[i] = scan.points[i].intensity;
       result.point_time_s[i] = float(double(scan.points[i].stamp_ns - scan.end_ns) * 1e-9);
+    }
+    // The update moved the end pose; the propagated track moves with it rigidly (T_post T_prior^-1 T_i).
+    const Eigen::Matrix3d dR = x_.R * R_prior.transpose();
+    const Eigen::Vector3d dp = x_.p - dR * p_prior;
+    result.body_track.reserve(track_.size());
+    for (const ImuPose& pose : track_) {
+      lio::TimedBodyPose b;
+      b.stamp_ns = pose.stamp_ns;
+      b.q_world_body = Eigen::Quaterniond(dR * pose.R).normalized();
+      b.p_world_body_m = dR * pose.p + dp;
+      b.omega_body_rad_s = pose.omega_body_rad_s;
+      result.body_track.push_back(b);
     }
   }
   stationary_.update(x_.v.norm(), x_.bg);

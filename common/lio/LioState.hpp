@@ -28,6 +28,15 @@ struct LioState {
   Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();
 };
 
+// One IMU-rate pose of the body over a scan, for consumers that need the pose at another instant than the
+// scan end (the fusion interpolates the camera pose at each thermal frame's exposure).
+struct TimedBodyPose {
+  int64_t stamp_ns = 0;
+  Eigen::Quaterniond q_world_body = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d p_world_body_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d omega_body_rad_s = Eigen::Vector3d::Zero();  // bias-corrected gyro
+};
+
 struct ScanResult {
   LioState state;                               // at scan.end_ns, after the update
   std::vector<Eigen::Vector3f> world_points_m;  // every (not downsampled) point deskewed to scan end, world
@@ -42,6 +51,10 @@ struct ScanResult {
   // range: dimensionless, 0 .. 1) that the degeneracy test compares with degenerate_min_eigenvalue.
   double normalised_min_eigenvalue = 0;
   bool map_seeded = false;                      // this scan started the map (first scan after init)
+  // The IMU-propagated poses across the scan (previous scan end .. this scan end, IMU rate), moved rigidly so
+  // that the last one is the updated state: the trajectory the deskew used, consistent with the update.
+  // Empty when the scan was not tracked.
+  std::vector<TimedBodyPose> body_track;
 };
 
 }  // namespace thermolio::lio

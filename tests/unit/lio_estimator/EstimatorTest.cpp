@@ -78,7 +78,7 @@ TEST(Estimator, TracksAKnownTrajectoryInABoxRoom) {
   const RunOutput r = run(est, wander, planes, 9.0);
   ASSERT_GT(r.results.size(), 80u);
   int tracked = 0;
-  double worst_p = 0, worst_r = 0;
+  double worst_p = 0, worst_r = 0, worst_track_p = 0;
   bool seeded = false, saw_initialising = false;
   for (const ScanResult& res : r.results) {
     if (res.state.status == LioStatus::Initialising) {
@@ -98,7 +98,22 @@ TEST(Estimator, TracksAKnownTrajectoryInABoxRoom) {
       EXPECT_LE(res.point_time_s.back(), 0.0f);
       EXPECT_GE(res.point_time_s.front(), -0.1f);
     }
+    // The pose track ends on the updated state and follows the truth inside the scan too.
+    if (!res.map_seeded) {
+      ASSERT_GE(res.body_track.size(), 10u);  // 200 Hz IMU over a 0.1 s scan
+      const lio::TimedBodyPose& end = res.body_track.back();
+      EXPECT_EQ(end.stamp_ns, res.state.stamp_ns);
+      EXPECT_LT((end.p_world_body_m - res.state.p_world_body_m).norm(), 1e-9);
+      EXPECT_LT(end.q_world_body.angularDistance(res.state.R_world_body), 1e-9);
+      for (std::size_t k = 0; k + 1 < res.body_track.size(); ++k) {
+        EXPECT_LT(res.body_track[k].stamp_ns, res.body_track[k + 1].stamp_ns);
+      }
+      const lio::TimedBodyPose& mid = res.body_track[res.body_track.size() / 2];
+      const Eigen::Isometry3d truth_mid = truth_in_estimator_world(wander, double(mid.stamp_ns) * 1e-9);
+      worst_track_p = std::max(worst_track_p, (mid.p_world_body_m - truth_mid.translation()).norm());
+    }
   }
+  EXPECT_LT(worst_track_p, 0.02) << "pose track inside the scans";
   EXPECT_TRUE(saw_initialising);
   EXPECT_TRUE(seeded);
   EXPECT_GT(tracked, 70);
