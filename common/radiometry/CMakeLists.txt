@@ -6,4 +6,5 @@ thermolio_library(thermolio_common_radiometry
     SpectralResponse.cpp
     BandRadiance.cpp
     BandRadianceTable.cpp
-    RadiometricModel.cpp)
+    RadiometricModel.cpp
+    GainOffsetFit.cpp)

@@ -38,7 +38,14 @@ SpectralResponse band_of(const RadiometricParameters& p) {
     throw std::invalid_argument("RadiometricParameters.default_emissivity must be in (0, 1], got " +
                                 std::to_string(p.default_emissivity));
   }
-  return SpectralResponse::rectangular(p.band_min_um, p.band_max_um);
+  if (p.response_wavelengths_um.empty() && p.response_relative.empty()) {
+    return SpectralResponse::rectangular(p.band_min_um, p.band_max_um);
+  }
+  try {
+    return SpectralResponse::tabulated(p.response_wavelengths_um, p.response_relative);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("RadiometricParameters.response_*: ") + e.what());
+  }
 }
 
 void check_emissivity(double emissivity, const char* where) {

@@ -13,7 +13,8 @@ namespace thermolio::radiometry {
 
 class RadiometricModel {
  public:
-  // The calibration's model: a rectangular band parameters.band_min_um .. band_max_um.
+  // The calibration's model: a rectangular band parameters.band_min_um .. band_max_um, or the measured
+  // response when the parameters carry one.
   // Throws std::invalid_argument naming the field when gain_k is not positive and finite, offset_b is not
   // finite, the band is invalid or default_emissivity is not in (0, 1].
   explicit RadiometricModel(const RadiometricParameters& parameters,

@@ -5,4 +5,4 @@ thermolio_library(thermolio_common_rig
   SOURCES
     StrictYaml.cpp
     RigCalibration.cpp
-  PUBLIC_LINK thermolio_common_config yaml-cpp Eigen3::Eigen)
+  PUBLIC_LINK thermolio_common_config thermolio_common_radiometry yaml-cpp Eigen3::Eigen)

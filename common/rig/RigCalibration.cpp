@@ -1,5 +1,6 @@
 #include "common/rig/RigCalibration.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "common/radiometry/SpectralResponse.hpp"
 #include "common/rig/StrictYaml.hpp"
 
 namespace thermolio::rig {
@@ -149,6 +151,13 @@ void RigCalibration::validate(const std::string& source) const {
   if (!(r.default_emissivity > 0 && r.default_emissivity <= 1)) {
     invalid(source, "camera.radiometry.default_emissivity", "must be in (0, 1]");
   }
+  if (!r.response_wavelengths_um.empty() || !r.response_relative.empty()) {
+    try {
+      (void)radiometry::SpectralResponse::tabulated(r.response_wavelengths_um, r.response_relative);
+    } catch (const std::invalid_argument& e) {
+      invalid(source, "camera.radiometry.spectral_response", e.what());
+    }
+  }
   check_transform(source, "extrinsics.T_cam_lidar", T_cam_lidar);
   check_transform(source, "extrinsics.T_imu_lidar", T_imu_lidar);
 }
@@ -200,6 +209,11 @@ RigCalibration RigCalibration::from_yaml(const std::string& text, const std::str
   r.band_min_um = rad.number_or("band_min_um", r.band_min_um);
   r.band_max_um = rad.number_or("band_max_um", r.band_max_um);
   r.default_emissivity = rad.number_or("default_emissivity", r.default_emissivity);
+  if (rad.has("spectral_response")) {
+    const StrictMap response = rad.map("spectral_response");
+    r.response_wavelengths_um = response.numbers("wavelength_um");
+    r.response_relative = response.numbers("relative", r.response_wavelengths_um.size());
+  }
 
   const StrictMap ext = root.map("extrinsics");
   rig.T_cam_lidar = read_transform(ext, "T_cam_lidar");
@@ -258,6 +272,16 @@ std::string RigCalibration::to_yaml() const {
   out << "    band_min_um: " << format_double(r.band_min_um) << "\n";
   out << "    band_max_um: " << format_double(r.band_max_um) << "\n";
   out << "    default_emissivity: " << format_double(r.default_emissivity) << "\n";
+  if (!r.response_wavelengths_um.empty()) {
+    out << "    # Measured relative spectral response (linear between knots); the band above documents it.\n";
+    out << "    spectral_response:\n";
+    for (const auto& [key, values] : {std::pair{"wavelength_um", &r.response_wavelengths_um},
+                                      std::pair{"relative", &r.response_relative}}) {
+      out << "      " << key << ": [";
+      for (std::size_t i = 0; i < values->size(); ++i) out << (i ? ", " : "") << format_double((*values)[i]);
+      out << "]\n";
+    }
+  }
   out << "\nextrinsics:\n";
   write_transform(out, "T_cam_lidar", T_cam_lidar, "p_cam = T_cam_lidar * p_lidar");
   write_transform(out, "T_imu_lidar", T_imu_lidar, "p_imu = T_imu_lidar * p_lidar (FAST-LIO extrinsic_T/R)");
@@ -302,6 +326,11 @@ bool approx_equal(const RigCalibration& a, const RigCalibration& b, double tol) 
          near(ka.p1, kb.p1) && near(ka.p2, kb.p2) && near(ka.k3, kb.k3) && near(ra.gain_k, rb.gain_k) &&
          near(ra.offset_b, rb.offset_b) && near(ra.band_min_um, rb.band_min_um) &&
          near(ra.band_max_um, rb.band_max_um) && near(ra.default_emissivity, rb.default_emissivity) &&
+         ra.response_wavelengths_um.size() == rb.response_wavelengths_um.size() &&
+         ra.response_relative.size() == rb.response_relative.size() &&
+         std::equal(ra.response_wavelengths_um.begin(), ra.response_wavelengths_um.end(),
+                    rb.response_wavelengths_um.begin(), near) &&
+         std::equal(ra.response_relative.begin(), ra.response_relative.end(), rb.response_relative.begin(), near) &&
          (a.T_cam_lidar.matrix() - b.T_cam_lidar.matrix()).cwiseAbs().maxCoeff() <= tol &&
          (a.T_imu_lidar.matrix() - b.T_imu_lidar.matrix()).cwiseAbs().maxCoeff() <= tol;
 }

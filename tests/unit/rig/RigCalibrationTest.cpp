@@ -197,3 +197,38 @@ TEST(RigCalibration, MakeTransformIsFixedAxisRollPitchYaw) {
 
 }  // namespace
 }  // namespace thermolio::rig
+
+namespace thermolio::rig {
+namespace {
+
+TEST(RigCalibration, MeasuredSpectralResponseRoundTripsAndIsValidated) {
+  RigCalibration rig = default_rig();
+  rig.camera.radiometry.response_wavelengths_um = {7.4, 8.1, 9.0, 12.7, 13.9, 14.6};
+  rig.camera.radiometry.response_relative = {0.0, 0.62, 0.95, 1.0, 0.55, 0.0};
+  const std::string text = rig.to_yaml();
+  const RigCalibration back = RigCalibration::from_yaml(text, "x");
+  EXPECT_EQ(back.camera.radiometry, rig.camera.radiometry);
+  EXPECT_TRUE(approx_equal(back, rig, 1e-12));
+  RigCalibration other = back;
+  other.camera.radiometry.response_relative[2] = 0.9;
+  EXPECT_FALSE(approx_equal(back, other, 1e-12));
+  // A decreasing wavelength or a count mismatch is named.
+  auto error_of = [](const std::string& yaml) {
+    try {
+      (void)RigCalibration::from_yaml(yaml, "bad.yaml");
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string bad = text;
+  bad.replace(bad.find("7.4"), 3, "9.5");
+  EXPECT_NE(error_of(bad).find("camera.radiometry.spectral_response"), std::string::npos) << error_of(bad);
+  bad = text;
+  bad.replace(bad.find("0.62, "), 6, "");
+  EXPECT_NE(error_of(bad).find("camera.radiometry.spectral_response.relative"), std::string::npos)
+      << error_of(bad);
+}
+
+}  // namespace
+}  // namespace thermolio::rig
