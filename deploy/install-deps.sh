@@ -17,6 +17,8 @@ runtime_packages=(
   libaravis-0.8-0 aravis-tools      # GigE Vision camera driver (and the stock arv-fake-gv-camera-0.8)
   libembree3-3 libassimp5           # simulator: ray casting, OBJ/PLY meshes
   libpcl-common1.13 libpcl-filters1.13 libpcl-kdtree1.13 libpcl-search1.13  # PCL (point-cloud algorithms)
+  libpcl-io1.13                     # PCL: PCD export
+  libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406  # OpenCV: PNG views of the model, plots
 )
 # What building and testing needs in addition.
 build_packages=(
