@@ -5,4 +5,8 @@ find_package(Eigen3 REQUIRED)
 thermolio_library(thermolio_common_fusion
   SOURCES
     FusionConfig.cpp
+    PoseTrack.cpp
+    SurfaceNormals.cpp
+    ObservationWeight.cpp
+    FrameFusion.cpp
   PUBLIC_LINK thermolio_common_lio thermolio_common_camera thermolio_common_radiometry thermolio_common_codec Eigen3::Eigen)
