@@ -3,6 +3,7 @@ find_package(ZLIB REQUIRED)
 thermolio_library(thermolio_common_codec
   SOURCES
     CodecError.cpp
+    Crc32.cpp
     CloudContainer.cpp
     DracoStreamCheck.cpp
     Quantisation.cpp

@@ -7,6 +7,9 @@
 //    0  char[4]  magic "TLCD" (Thermo-Lio Cloud, Draco)
 //    4  u16      format version, kContainerFormatVersion
 //    6  u16      flags: bit 0 temperature_c, bit 1 intensity, bit 2 time_s present (CloudAttributes.hpp);
+//                voxel statistics: bit 3 temperature_std_c, 4 temperature_min_c, 5 temperature_max_c,
+//                6 observations, 7 first_time_s, 9 last_time_s, 10 voxel_size_m (added with issue 5;
+//                a version-1 reader from before refuses them as unknown bits, so the version stays 1);
 //                bit 8 kd-tree method (clear: sequential); every other bit zero
 //    8  u32      point count
 //   12  u32      payload length

@@ -14,6 +14,17 @@ struct EncodeOptions {
   double intensity_precision = 1.0;
   // Points of a Mid-70 are 10 us apart; 1 us keeps their order and deskewing exact enough.
   double time_precision_s = 1e-6;
+  // Voxel statistics (map tiles). Standard deviation, minimum and maximum: as the temperature.
+  double temperature_statistics_precision_c = 0.02;
+  // Below 0.5 the decoded count rounds back to the exact integer.
+  double observations_precision = 0.49;
+  // First/last observation of a voxel relative to its tile's stamp: a map spans minutes to hours, and 10 ms
+  // says when a surface was seen better than anyone needs. float32 itself limits it: Draco's float
+  // arithmetic costs ~5e-7 of the extent, so 10 ms holds for tiles whose times span up to ~5 hours.
+  double voxel_time_precision_s = 0.01;
+  // A tile holds at most two voxel sizes (coarse and stationary-fine): one size costs no bits at all
+  // (zero extent), two need a few; 10 um tells 2 cm from 5 mm with room to spare.
+  double voxel_size_precision_m = 1e-5;
   // false: Draco's kd-tree method, which reorders the points and codes all attributes as one k-d tree; best
   // for clouds without a useful order (a 500 k map tile: 2.1 B/point against 5.5 sequential). true: the
   // sequential method, which keeps the input order exactly and delta-codes along it; for a scan still in

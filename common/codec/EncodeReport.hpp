@@ -26,6 +26,13 @@ struct EncodeReport {
   AttributeReport temperature_c;
   AttributeReport intensity;
   AttributeReport time_s;
+  AttributeReport temperature_std_c;
+  AttributeReport temperature_min_c;
+  AttributeReport temperature_max_c;
+  AttributeReport observations;
+  AttributeReport first_time_s;
+  AttributeReport last_time_s;
+  AttributeReport voxel_size_m;
   std::size_t raw_float32_bytes = 0;  // the same columns as float32: 12 B/point + 4 per optional attribute
   std::size_t encoded_bytes = 0;      // container header + Draco stream
 
@@ -38,7 +45,9 @@ struct EncodeReport {
   }
   bool all_precisions_met() const {
     return position_m.precision_met && temperature_c.precision_met && intensity.precision_met &&
-           time_s.precision_met;
+           time_s.precision_met && temperature_std_c.precision_met && temperature_min_c.precision_met &&
+           temperature_max_c.precision_met && observations.precision_met && first_time_s.precision_met &&
+           last_time_s.precision_met && voxel_size_m.precision_met;
   }
 };
 

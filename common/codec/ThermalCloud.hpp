@@ -22,11 +22,25 @@ struct ThermalCloud {
   // seconds. Empty: not recorded.
   std::vector<float> time_s;
 
+  // Statistics of a thermal voxel (a map tile's points are voxels: fusion/TileCodec.hpp). Each is optional
+  // like the columns above.
+  std::vector<float> temperature_std_c;  // weighted standard deviation of the voxel's observations, degC
+  std::vector<float> temperature_min_c;  // coldest and warmest observation, degC
+  std::vector<float> temperature_max_c;
+  std::vector<float> observations;       // observation count, a whole number (exact in float32 to 2^24)
+  std::vector<float> first_time_s;       // first and last observation relative to the cloud's stamp, s
+  std::vector<float> last_time_s;
+  std::vector<float> voxel_size_m;       // the voxel's edge, m
+
   std::size_t size() const noexcept { return position_m.size(); }
   bool empty() const noexcept { return position_m.empty(); }
   bool has_temperature() const noexcept { return !temperature_c.empty(); }
   bool has_intensity() const noexcept { return !intensity.empty(); }
   bool has_time() const noexcept { return !time_s.empty(); }
+  bool has_voxel_statistics() const noexcept {
+    return !temperature_std_c.empty() || !temperature_min_c.empty() || !temperature_max_c.empty() ||
+           !observations.empty() || !first_time_s.empty() || !last_time_s.empty() || !voxel_size_m.empty();
+  }
 };
 
 }  // namespace thermolio::codec

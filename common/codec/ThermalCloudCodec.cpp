@@ -27,79 +27,22 @@ static_assert(sizeof(std::array<float, 3>) == 3 * sizeof(float),
 constexpr int kMinDracoSpeed = 0;
 constexpr int kMaxDracoSpeed = 10;
 
-std::span<const float> column_of(const ThermalCloud& cloud, CloudAttribute attribute) {
-  switch (attribute) {
-    case CloudAttribute::kPosition:
-      return {reinterpret_cast<const float*>(cloud.position_m.data()), cloud.position_m.size() * 3};
-    case CloudAttribute::kTemperature:
-      return cloud.temperature_c;
-    case CloudAttribute::kIntensity:
-      return cloud.intensity;
-    case CloudAttribute::kTime:
-      return cloud.time_s;
+std::span<const float> column_of(const ThermalCloud& cloud, const CloudAttributeSpec& spec) {
+  if (spec.is_position) {
+    return {reinterpret_cast<const float*>(cloud.position_m.data()), cloud.position_m.size() * 3};
   }
-  return {};
+  return cloud.*spec.column;
 }
 
 // Sizes `cloud`'s column to n points and returns it as floats to fill.
-std::span<float> resize_column(ThermalCloud& cloud, CloudAttribute attribute, std::size_t n) {
-  switch (attribute) {
-    case CloudAttribute::kPosition:
-      cloud.position_m.resize(n);
-      return {reinterpret_cast<float*>(cloud.position_m.data()), n * 3};
-    case CloudAttribute::kTemperature:
-      cloud.temperature_c.resize(n);
-      return cloud.temperature_c;
-    case CloudAttribute::kIntensity:
-      cloud.intensity.resize(n);
-      return cloud.intensity;
-    case CloudAttribute::kTime:
-      cloud.time_s.resize(n);
-      return cloud.time_s;
+std::span<float> resize_column(ThermalCloud& cloud, const CloudAttributeSpec& spec, std::size_t n) {
+  if (spec.is_position) {
+    cloud.position_m.resize(n);
+    return {reinterpret_cast<float*>(cloud.position_m.data()), n * 3};
   }
-  return {};
-}
-
-double precision_of(const EncodeOptions& options, CloudAttribute attribute) {
-  switch (attribute) {
-    case CloudAttribute::kPosition:
-      return options.position_precision_m;
-    case CloudAttribute::kTemperature:
-      return options.temperature_precision_c;
-    case CloudAttribute::kIntensity:
-      return options.intensity_precision;
-    case CloudAttribute::kTime:
-      return options.time_precision_s;
-  }
-  return 0.0;
-}
-
-const char* precision_option_name(CloudAttribute attribute) {
-  switch (attribute) {
-    case CloudAttribute::kPosition:
-      return "position_precision_m";
-    case CloudAttribute::kTemperature:
-      return "temperature_precision_c";
-    case CloudAttribute::kIntensity:
-      return "intensity_precision";
-    case CloudAttribute::kTime:
-      return "time_precision_s";
-  }
-  return "?";
-}
-
-AttributeReport& report_of(EncodeReport& report, CloudAttribute attribute) {
-  switch (attribute) {
-    case CloudAttribute::kPosition:
-      return report.position_m;
-    case CloudAttribute::kTemperature:
-      return report.temperature_c;
-    case CloudAttribute::kIntensity:
-      return report.intensity;
-    case CloudAttribute::kTime:
-      return report.time_s;
-  }
-  return report.position_m;
+  std::vector<float>& column = cloud.*spec.column;
+  column.resize(n);
+  return column;
 }
 
 draco::GeometryAttribute::Type draco_type_of(const CloudAttributeSpec& spec) {
@@ -108,10 +51,10 @@ draco::GeometryAttribute::Type draco_type_of(const CloudAttributeSpec& spec) {
 
 void check_options(const EncodeOptions& options) {
   for (const CloudAttributeSpec& spec : kCloudAttributes) {
-    const double precision = precision_of(options, spec.attribute);
+    const double precision = options.*spec.precision;
     if (!(std::isfinite(precision) && precision > 0.0)) {
       throw CodecError(CodecErrorKind::kInvalidOptions,
-                       std::string("EncodeOptions::") + precision_option_name(spec.attribute) + " = " +
+                       "EncodeOptions::" + std::string(spec.precision_option) + " = " +
                            std::to_string(precision) + " must be a positive finite number");
     }
   }
@@ -129,7 +72,7 @@ void check_cloud(const ThermalCloud& cloud) {
                                                         "; split it into tiles");
   }
   for (const CloudAttributeSpec& spec : kCloudAttributes) {
-    const std::span<const float> values = column_of(cloud, spec.attribute);
+    const std::span<const float> values = column_of(cloud, spec);
     const std::size_t points = values.size() / static_cast<std::size_t>(spec.components);
     if (!spec.is_position && points != 0 && points != n) {
       throw CodecError(CodecErrorKind::kInvalidCloud,
@@ -213,10 +156,10 @@ EncodedCloud encode(const ThermalCloud& cloud, const EncodeOptions& options) {
   std::vector<Planned> planned;
   for (const CloudAttributeSpec& spec : kCloudAttributes) {
     if (!is_present(spec, header.attribute_flags)) continue;
-    const std::span<const float> values = column_of(cloud, spec.attribute);
-    AttributeReport& attribute_report = report_of(report, spec.attribute);
+    const std::span<const float> values = column_of(cloud, spec);
+    AttributeReport& attribute_report = report.*spec.report;
     attribute_report.present = true;
-    attribute_report.requested_precision = precision_of(options, spec.attribute);
+    attribute_report.requested_precision = options.*spec.precision;
     report.raw_float32_bytes += values.size_bytes();
     if (n == 0) continue;
 
@@ -300,7 +243,7 @@ ThermalCloud decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
     ++expected_attributes;
     const draco::PointAttribute* att = pc->GetAttributeByUniqueId(spec.draco_unique_id);
     if (att == nullptr) fail_payload("Draco stream has no " + std::string(spec.name) + " attribute");
-    const std::span<float> column = resize_column(cloud, spec.attribute, n);
+    const std::span<float> column = resize_column(cloud, spec, n);
     copy_attribute(*att, spec, n, column);
     // A stream we wrote cannot hold these (our encoder refuses them), but a crafted quantisation range can.
     for (std::size_t i = 0; i < column.size(); ++i) {
