@@ -5,6 +5,9 @@ find_package(Eigen3 REQUIRED)
 thermolio_library(thermolio_common_fusion
   SOURCES
     FusionConfig.cpp
+    ThermalVoxelMap.cpp
+    ThermalMapFile.cpp
+    TileCodec.cpp
     PoseTrack.cpp
     SurfaceNormals.cpp
     ObservationWeight.cpp
