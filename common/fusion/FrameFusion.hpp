@@ -8,7 +8,7 @@
 //
 // Frames: T_world_cam = T_world_body * T_cam_body^-1. The caller computes T_cam_body from the rig file:
 // T_cam_body = T_cam_lidar * T_imu_lidar^-1 (body = IMU; p_cam = T_cam_lidar p_lidar, p_imu = T_imu_lidar
-// p_lidar).
+// p_lidar), see camera_from_body() below.
 //
 // Occlusion: the projected points are sparse (~1 per 14 pixels per Avia scan), so depth (camera z) is kept
 // per cell of zbuffer_cell_px, the nearest per cell, then the minimum over (2n+1)^2 cells
@@ -56,6 +56,12 @@ struct FrameFusionStats {
   std::size_t observed = 0;             // appended to the output
   std::size_t zbuffer_points = 0;       // points (painted or not) that entered the z-buffer
 };
+
+// The camera's pose in the body (IMU) frame from the rig file's extrinsics: p_cam = T_cam_lidar p_lidar and
+// p_imu = T_imu_lidar p_lidar give p_cam = T_cam_lidar T_imu_lidar^-1 p_imu.
+inline Eigen::Isometry3d camera_from_body(const Eigen::Isometry3d& T_cam_lidar, const Eigen::Isometry3d& T_imu_lidar) {
+  return T_cam_lidar * T_imu_lidar.inverse();
+}
 
 class FrameFusion {
  public:

@@ -340,6 +340,64 @@ TEST(FrameFusion, NoLeakBehindAPillarWithNormals) { pillar_occlusion(false, true
 TEST(FrameFusion, NoLeakBehindAPillarPaintingHalfThePoints) { pillar_occlusion(false, false, true); }
 TEST(FrameFusion, NoLeakBehindAPillarWithDistortion) { pillar_occlusion(true, true, false); }
 
+// A wall seen obliquely (incidence 50..80 deg) recedes by more than the fixed tolerance across the z-buffer
+// window: with its normals the slope term keeps it from hiding itself; without them part of it would be
+// lost.
+TEST(FrameFusion, ObliqueWallDoesNotOccludeItselfWithNormals) {
+  ViewRig s(false, 66.0, 0.0);
+  Scene scene;
+  s.render(scene);
+  const Cloud cloud = cast_points(s, scene, s.T_world_cam.translation(), 30000, 8);
+  std::vector<Eigen::Vector3f> normals;
+  estimate_normals(cloud.points, 0.25, s.T_world_cam.translation().cast<float>(), normals);
+  const FrameFusion fusion(s.camera, s.model, s.T_cam_body, s.config());
+  const std::vector<uint8_t> paint(cloud.points.size(), 1);
+  std::vector<Observation> with, without;
+  const auto stats_with = fusion.fuse(s.view(), s.T_world_body, 0.0, cloud.points, normals, paint, with);
+  const auto stats_without = fusion.fuse(s.view(), s.T_world_body, 0.0, cloud.points, {}, paint, without);
+  expect_counts_add_up(stats_with);
+  expect_counts_add_up(stats_without);
+  // Points the camera sees at < 72 deg, well inside the image, with a normal.
+  const Eigen::Vector3d c = s.T_world_cam.translation();
+  std::vector<uint8_t> observed(cloud.points.size(), 0), observed_without(cloud.points.size(), 0);
+  for (const auto& o : with) observed[o.point_index] = 1;
+  for (const auto& o : without) observed_without[o.point_index] = 1;
+  std::size_t eligible = 0, painted = 0, painted_without = 0;
+  double worst = 0;
+  for (const auto& o : with) worst = std::max(worst, std::abs(o.temperature_c - cloud.truth_c[o.point_index]));
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    const Eigen::Vector3d q = cloud.points[i].cast<double>();
+    const auto border = s.border_px(q);
+    if (!border || *border < 25.0 || normals[i].isZero()) continue;
+    if (std::abs((c - q).x()) / (c - q).norm() < std::cos(72.0 * kDeg)) continue;
+    ++eligible;
+    painted += observed[i];
+    painted_without += observed_without[i];
+  }
+  ASSERT_GT(eligible, 5000u);
+  EXPECT_GE(static_cast<double>(painted), 0.995 * static_cast<double>(eligible));
+  EXPECT_LT(static_cast<double>(painted_without), 0.95 * static_cast<double>(eligible));
+  EXPECT_LT(stats_with.occluded, stats_without.occluded);
+  // 16-22 m away at 66 deg a pixel spans ~4 cm of a 4 degC/m field: the bilinear sample is still exact
+  // to ~10 mK.
+  EXPECT_LT(worst, 0.02);
+}
+
+TEST(FrameFusion, CameraFromBodyMapsImuPointsLikeTheLidarPath) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> x(-1.0, 1.0);
+  for (int k = 0; k < 20; ++k) {
+    Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity(), T_imu_lidar = Eigen::Isometry3d::Identity();
+    T_cam_lidar.linear() = Eigen::Quaterniond(x(rng), x(rng), x(rng), x(rng)).normalized().toRotationMatrix();
+    T_cam_lidar.translation() = Eigen::Vector3d(x(rng), x(rng), x(rng)) * 0.2;
+    T_imu_lidar.linear() = Eigen::Quaterniond(x(rng), x(rng), x(rng), x(rng)).normalized().toRotationMatrix();
+    T_imu_lidar.translation() = Eigen::Vector3d(x(rng), x(rng), x(rng)) * 0.1;
+    const Eigen::Vector3d p_lidar(x(rng) * 10, x(rng) * 10, x(rng) * 10);
+    const Eigen::Vector3d p_cam = T_cam_lidar * p_lidar, p_imu = T_imu_lidar * p_lidar;
+    EXPECT_LT((camera_from_body(T_cam_lidar, T_imu_lidar) * p_imu - p_cam).norm(), 1e-12);
+  }
+}
+
 TEST(FrameFusion, OutOfRangeDnIsRejectedAndCounted) {
   ViewRig s(false, 0.0, 0.0);
   s.dn.assign(640 * 512, 0);  // DN 0: below the radiance of -100 degC with this offset
