@@ -28,6 +28,7 @@ build_packages=(
   libzstd-dev liblz4-dev libsystemd-dev libssl-dev libeigen3-dev
   libaravis-dev libusb-1.0-0-dev libembree-dev libassimp-dev libopencv-dev  # (libusb: aravis-0.8.pc names it)
   libpcl-dev                        # PCL; its headers stay in .cpp files (compile time)
+  pcl-tools                         # pcl_ply2pcd etc.: independent readers of our PLY/PCD exports in the tests
   libgtest-dev libgmock-dev libbenchmark-dev
   python3                           # small helpers in the test scripts
 )
@@ -63,5 +64,18 @@ if (( ! runtime_only )); then
     cp "$reader/package-lock.json" "$stamp"
   else
     echo "install-deps: npm packages of tests/mcap-reader present"
+  fi
+fi
+
+# The tests read every LAS export with an independent LAS parser (the copc package), pinned by the lockfile.
+if (( ! runtime_only )); then
+  reader="$top/tests/las-reader"
+  stamp="$reader/node_modules/.thermolio-lock"
+  if [[ ! -f "$stamp" ]] || ! cmp -s "$reader/package-lock.json" "$stamp"; then
+    echo "install-deps: npm ci in tests/las-reader"
+    npm ci --prefix "$reader" --no-audit --no-fund --loglevel=error
+    cp "$reader/package-lock.json" "$stamp"
+  else
+    echo "install-deps: npm packages of tests/las-reader present"
   fi
 fi
