@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "common/mapio/PcdWriter.hpp"
+#include "common/mapio/PlyReader.hpp"
 #include "tests/unit/mapio/TestVoxels.hpp"
 
 namespace thermolio::mapio {
@@ -88,6 +89,35 @@ TEST(Pcd, StockToolConvertsToAscii) {
     EXPECT_NEAR(std::stod(pcd.rows[i][t]), voxels[i].temperature_c, 1e-5) << i;
     EXPECT_NEAR(std::stod(pcd.rows[i][z]), voxels[i].position_m.z(), 1e-5) << i;
     EXPECT_EQ(std::stoull(pcd.rows[i][obs]), voxels[i].observations) << i;
+  }
+}
+
+// PCL's pcl_pcd2ply turns our PCD into a PLY of its own making (its header order, a "camera" element,
+// red/green/blue from the packed rgb): our PLY reader must take it, and every value must survive both steps.
+TEST(Pcd, PclWrittenPlyOfOurPcdReadsBackExactly) {
+  TempDir dir;
+  const auto voxels = make_voxels(20);
+  const std::string pcd = dir.file("map.pcd");
+  const std::string ply = dir.file("pcl.ply");
+  write_pcd(pcd, voxels, {.colormap = Colormap::kRainbow});
+  std::string log;
+  ASSERT_EQ(test::run("pcl_pcd2ply -format 1 '" + pcd + "' '" + ply + "'", log, dir.file("log")), 0) << log;
+  EXPECT_NE(test::read_text(ply).find("element camera"), std::string::npos);
+  const PlyCloud cloud = read_ply_cloud(ply);
+  ASSERT_EQ(cloud.voxels.size(), voxels.size());
+  ASSERT_EQ(cloud.rgb.size(), voxels.size());
+  const auto range = robust_range(voxels);
+  for (std::size_t i = 0; i < voxels.size(); ++i) {
+    const auto& a = cloud.voxels[i];
+    const auto& v = voxels[i];
+    EXPECT_EQ(a.position_m, v.position_m) << i;
+    EXPECT_EQ(a.temperature_c, v.temperature_c) << i;
+    EXPECT_EQ(a.temperature_max_c, v.temperature_max_c) << i;
+    EXPECT_EQ(a.observations, v.observations) << i;
+    EXPECT_NEAR(static_cast<double>(a.last_ns), static_cast<double>(v.last_ns), 1000) << i;
+    EXPECT_EQ(a.session_index, v.session_index) << i;
+    EXPECT_EQ(a.voxel_size_m, v.voxel_size_m) << i;
+    EXPECT_EQ(cloud.rgb[i], colour(Colormap::kRainbow, range_fraction(range, v.temperature_c))) << i;
   }
 }
 
