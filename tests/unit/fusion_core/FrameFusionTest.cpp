@@ -330,6 +330,10 @@ void pillar_occlusion(bool distorted, bool with_normals, bool paint_half) {
     if (cloud.on_pillar[o.point_index]) pillar_c.push_back(o.temperature_c);
   }
   ASSERT_GT(pillar_c.size(), 500u);
+  // The pillar's own silhouette is not guarded (it is the nearest surface): only its points within a pixel
+  // of the edge mix in wall pixels.
+  const auto mixed = std::count_if(pillar_c.begin(), pillar_c.end(), [](double t) { return std::abs(t - 40.0) > 0.05; });
+  EXPECT_LT(static_cast<double>(mixed), 0.01 * static_cast<double>(pillar_c.size()));
   std::nth_element(pillar_c.begin(), pillar_c.begin() + pillar_c.size() / 2, pillar_c.end());
   EXPECT_NEAR(pillar_c[pillar_c.size() / 2], 40.0, 0.01);
   EXPECT_GT(stats.occluded, hidden);  // hidden ones plus the conservative silhouette band
