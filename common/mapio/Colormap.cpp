@@ -36,12 +36,17 @@ std::array<uint8_t, 3> interpolate(std::span<const Anchor> anchors, double t) {
   return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b)};
 }
 
-// numpy.percentile's "linear" method on a sorted sample.
-double percentile_sorted(const std::vector<double>& sorted, double pct) {
-  const double rank = pct / 100.0 * static_cast<double>(sorted.size() - 1);
+// numpy.percentile's "linear" method, by selection (O(n)) rather than a full sort: maps have tens of
+// millions of voxels. Reorders `values`.
+double percentile(std::vector<double>& values, double pct) {
+  const double rank = pct / 100.0 * static_cast<double>(values.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (rank - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lo), values.end());
+  const double at_lo = values[lo];
+  if (lo + 1 >= values.size()) return at_lo;
+  // After nth_element everything beyond lo is >= values[lo]: the next order statistic is their minimum.
+  const double at_hi = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1, values.end());
+  return at_lo + (rank - static_cast<double>(lo)) * (at_hi - at_lo);
 }
 
 }  // namespace
@@ -89,8 +94,9 @@ TemperatureRange robust_range(std::span<const fusion::VoxelRecord> voxels, doubl
     if (std::isfinite(v.temperature_c)) temperatures.push_back(v.temperature_c);
   }
   if (temperatures.empty()) return {};
-  std::sort(temperatures.begin(), temperatures.end());
-  return {percentile_sorted(temperatures, low_pct), percentile_sorted(temperatures, high_pct)};
+  const double low = percentile(temperatures, low_pct);
+  const double high = percentile(temperatures, high_pct);
+  return {low, high};
 }
 
 }  // namespace thermolio::mapio
