@@ -72,6 +72,10 @@ struct EvaluateOptions {
   double contact_margin_m = 0.05;        // voxels this close to an occluder's bounding box are not tested
   double view_rate_hz = 50.0;            // camera poses tested in a voxel's observation interval
   std::size_t view_sample = 20000;       // voxels (besides every flagged one) given the geometric test
+  std::string dump_dir;                  // defect voxels as text, for a look
+  double edge_probe_m = 0.02;            // truth probed this far along the surface ...
+  double edge_step_c = 0.5;              // ... a voxel where it changes more is at a sharp edge
+  double defect_cell_m = 0.04;           // equal-area cells for the defect centroid
   double snapshot_bucket_s = 0.25;       // truth temperatures change < 1e-3 degC in this long
 };
 
@@ -150,6 +154,7 @@ struct VoxelTruth {
   float truth_c = 0;
   double error_c = 0;
   bool low_emissivity = false;
+  bool sharp = false;             // the truth changes by > edge_step_c within edge_probe_m
 };
 
 int evaluate(const EvaluateOptions& o) {
@@ -211,14 +216,28 @@ int evaluate(const EvaluateOptions& o) {
     vt.where = *c;
     vt.truth_c = snapshot(run_time_s(v.last_ns)).sample(std::size_t(c->surface_id), c->point, c->normal).temperature_c;
     vt.error_c = double(v.temperature_c) - double(vt.truth_c);
+    {
+      // A step in the true field within a voxel's reach (a hard sun-shadow edge, a crack, a thin rail's lit
+      // side): there the error says how sharp the map is, not how true its radiometry is.
+      const auto& snap = snapshot(run_time_s(v.last_ns));
+      const Eigen::Vector3f a = c->normal.unitOrthogonal(), b = c->normal.cross(a);
+      for (const Eigen::Vector3f& dir : {a, Eigen::Vector3f(-a), b, Eigen::Vector3f(-b)}) {
+        // The probe goes to whatever surface is nearest there: material boundaries and corners count too.
+        const auto q = caster.closest_point(c->point + float(o.edge_probe_m) * dir, float(o.tolerance_m));
+        if (!q) continue;
+        const float probe = snap.sample(std::size_t(q->surface_id), q->point, q->normal).temperature_c;
+        if (std::abs(probe - vt.truth_c) > o.edge_step_c) vt.sharp = true;
+      }
+    }
     vt.low_emissivity = is_low_emissivity(std::size_t(c->surface_id));
     matched.push_back(vt);
   }
-  std::vector<double> ordinary, low_e;
+  std::vector<double> ordinary, low_e, smooth;
   std::map<std::size_t, std::vector<double>> per_surface;
   std::map<std::string, std::vector<double>> per_observations;
   for (const VoxelTruth& m : matched) {
     (m.low_emissivity ? low_e : ordinary).push_back(m.error_c);
+    if (!m.low_emissivity && !m.sharp) smooth.push_back(m.error_c);
     per_surface[std::size_t(m.where.surface_id)].push_back(m.error_c);
     if (m.low_emissivity) continue;
     const uint32_t n = voxels[m.index].observations;
@@ -242,6 +261,8 @@ int evaluate(const EvaluateOptions& o) {
                       {"no_surface_within_tolerance", no_surface},
                       {"tolerance_m", o.tolerance_m}};
   report["temperature_error"] = to_json(headline);
+  report["temperature_error_away_from_sharp_edges"] = to_json(summarize(smooth));
+  report["sharp_edge"] = {{"probe_m", o.edge_probe_m}, {"step_c", o.edge_step_c}};
   report["temperature_error_low_emissivity_specular"] = to_json(low_e_summary);
   Json surfaces = Json::array();
   for (const auto& [id, errors] : per_surface) {
@@ -264,6 +285,7 @@ int evaluate(const EvaluateOptions& o) {
               matched.size(), no_surface, voxels.empty() ? 0.0 : 100.0 * double(no_surface) / double(voxels.size()));
   std::printf("  %-34s %9s %8s %9s %8s %9s\n", "temperature error (degC)", "voxels", "RMSE", "mean", "p95|e|", "<=0.5");
   print_row("ordinary surfaces (headline)", headline);
+  print_row("  ordinary, away from sharp edges", summarize(smooth));
   print_row("low-emissivity / specular", low_e_summary);
   for (const auto& [id, errors] : per_surface)
     print_row("  " + scene.surface(id).name + " (" + scene.material_of(id).name + ")", summarize(errors));
@@ -424,9 +446,6 @@ int evaluate(const EvaluateOptions& o) {
     j["inner_voxels"] = inner.size();
     j["ring_voxels"] = ring.size();
     const double disc_area = M_PI * outer * outer;
-    double inner_area = 0;
-    for (const VoxelTruth* m : inner) inner_area += double(voxels[m->index].voxel_size_m) * voxels[m->index].voxel_size_m;
-    j["coverage"] = std::min(1.0, inner_area / disc_area);
     std::printf("  defect %s on %s at (%.2f, %.2f, %.2f) r %.2f m: ", j["kind"].get<std::string>().c_str(),
                 j["surface"].get<std::string>().c_str(), centre.x(), centre.y(), centre.z(), outer);
     if (inner.size() < 10 || ring.size() < 20) {
@@ -451,15 +470,49 @@ int evaluate(const EvaluateOptions& o) {
       continue;
     }
     const double sign = expected > 0 ? 1.0 : -1.0;
+    if (!o.dump_dir.empty()) {
+      std::ofstream dump(o.dump_dir + "/defect" + std::to_string(d) + ".txt");
+      dump << "# x y z temperature_c truth_c (scene frame; background " << bg_est << ", true " << bg_true << ")\n";
+      for (const VoxelTruth* m : inner)
+        dump << m->p_scene.x() << " " << m->p_scene.y() << " " << m->p_scene.z() << " "
+             << voxels[m->index].temperature_c << " " << m->truth_c << "\n";
+    }
+    // Voxels are denser where the rig saw more (and stack up with position noise), so the centroid is
+    // taken over equal-area cells of the face plane: each cell's mean contrast at its mean position.
+    Eigen::Vector3d n = face_normal.cast<double>();
+    if (def.normal.norm() == 0) {
+      n = Eigen::Vector3d::Zero();
+      for (const VoxelTruth* m : inner) n += m->where.normal.cast<double>();
+      n.normalize();
+    }
+    const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+    struct Cell {
+      Eigen::Vector3d sum_p = Eigen::Vector3d::Zero();
+      double sum_est = 0, sum_true = 0;
+      int count = 0;
+    };
+    std::map<std::pair<int, int>, Cell> cells;
+    for (const VoxelTruth* m : inner) {
+      const Eigen::Vector3d q = (m->p_scene - centre).cast<double>();
+      Cell& cell = cells[{int(std::floor(q.dot(u) / o.defect_cell_m)), int(std::floor(q.dot(w) / o.defect_cell_m))}];
+      cell.sum_p += m->p_scene.cast<double>();
+      cell.sum_est += voxels[m->index].temperature_c - bg_est;
+      cell.sum_true += m->truth_c - bg_true;
+      ++cell.count;
+    }
+    std::size_t disc_cells = 0;
+    for (const auto& [key, cell] : cells)
+      if (((cell.sum_p / cell.count).cast<float>() - centre).norm() <= outer) ++disc_cells;
+    j["coverage"] = std::min(1.0, double(disc_cells) * o.defect_cell_m * o.defect_cell_m / disc_area);
     auto centroid = [&](bool use_truth, std::size_t& count, double& peak) -> std::optional<Eigen::Vector3d> {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       double wsum = 0;
       count = 0;
       peak = 0;
-      for (const VoxelTruth* m : inner) {
-        const double dt = (use_truth ? m->truth_c - bg_true : voxels[m->index].temperature_c - bg_est) * sign;
+      for (const auto& [key, cell] : cells) {
+        const double dt = (use_truth ? cell.sum_true : cell.sum_est) / cell.count * sign;
         if (dt < 0.3 * std::abs(expected)) continue;
-        sum += dt * m->p_scene.cast<double>();
+        sum += dt * cell.sum_p / cell.count;
         wsum += dt;
         ++count;
         peak = std::max(peak, dt);
@@ -471,7 +524,8 @@ int evaluate(const EvaluateOptions& o) {
     double peak_est = 0, peak_true = 0;
     const auto est = centroid(false, n_est, peak_est);
     const auto tru = centroid(true, n_true, peak_true);
-    j["anomalous_voxels"] = n_est;
+    j["anomalous_cells"] = n_est;
+    j["cell_m"] = o.defect_cell_m;
     j["peak_contrast_c"] = sign * peak_est;
     if (est) {
       const Eigen::Vector3d e = *est;
@@ -480,9 +534,9 @@ int evaluate(const EvaluateOptions& o) {
     }
     if (tru) j["truth_sampled_centroid_error_m"] = (*tru - centre.cast<double>()).norm();
     j["status"] = est ? "located" : "not found";
-    std::printf("true dT %+.2f, measured peak %+.2f degC, %zu anomalous voxels, coverage %.0f %%; centroid error %s"
+    std::printf("true dT %+.2f, measured peak %+.2f degC, %zu anomalous %.0f mm cells, coverage %.0f %%; centroid error %s"
                 " (truth at the same voxels: %s)\n",
-                expected, sign * peak_est, n_est, 100.0 * j["coverage"].get<double>(),
+                expected, sign * peak_est, n_est, o.defect_cell_m * 1e3, 100.0 * j["coverage"].get<double>(),
                 est ? (std::to_string(int(std::lround(j["centroid_error_m"].get<double>() * 1000))) + " mm").c_str() : "-",
                 tru ? (std::to_string(int(std::lround(j["truth_sampled_centroid_error_m"].get<double>() * 1000))) + " mm").c_str()
                     : "-");
@@ -583,6 +637,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   ev->add_option("--contact-margin-m", o.contact_margin_m, "Skip voxels this close to an occluder's box")
       ->capture_default_str();
+  ev->add_option("--dump-dir", o.dump_dir, "Write each defect's voxels (scene frame) here")->check(CLI::ExistingDirectory);
   ev->add_option("--view-sample", o.view_sample, "Voxels sampled for the exposure figure")->capture_default_str();
   std::string rig_in, rig_out;
   double rotation_deg = 1.0, translation_m = 0.02;
