@@ -1,0 +1,3 @@
+add_executable(bench_thermal_map bench_thermal_map.cpp)
+target_link_libraries(bench_thermal_map PRIVATE thermolio_common_fusion thermolio_common_codec)
+thermolio_target_defaults(bench_thermal_map)
