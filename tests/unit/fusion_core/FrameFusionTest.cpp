@@ -261,7 +261,7 @@ TEST(FrameFusion, WeightsAreTheAnalyticFactors) {
   EXPECT_LT(worst, 1e-3);
 }
 
-void pillar_occlusion(bool distorted, bool with_normals, bool paint_half) {
+void pillar_occlusion(bool distorted, bool with_normals, bool paint_half, int points = 30000) {
   ViewRig s(distorted, 8.0, 0.0);
   Scene scene;
   scene.wall_x_m = 8.0;
@@ -273,7 +273,7 @@ void pillar_occlusion(bool distorted, bool with_normals, bool paint_half) {
   // The LiDAR sits 15 cm to the camera's right: it sees wall behind the pillar's left edge that the camera
   // cannot.
   const Eigen::Vector3d lidar = c + s.T_world_cam.linear() * Eigen::Vector3d(0.15, 0.05, -0.03);
-  const Cloud cloud = cast_points(s, scene, lidar, 30000, 7);
+  const Cloud cloud = cast_points(s, scene, lidar, points, 7);
   std::vector<Eigen::Vector3f> normals;
   if (with_normals) estimate_normals(cloud.points, 0.25, lidar.cast<float>(), normals);
   const FrameFusion fusion(s.camera, s.model, s.T_cam_body, s.config());
@@ -317,9 +317,9 @@ void pillar_occlusion(bool distorted, bool with_normals, bool paint_half) {
   }
   SCOPED_TRACE(testing::Message() << "distorted " << distorted << " normals " << with_normals << " half "
                                   << paint_half);
-  EXPECT_GT(hidden, 200u);  // the parallax exists in this scene
+  EXPECT_GT(hidden, static_cast<std::size_t>(points) / 150);  // the parallax exists in this scene
   EXPECT_EQ(leaks, 0u);
-  EXPECT_GT(clear, paint_half ? 2000u : 4000u);
+  EXPECT_GT(clear, static_cast<std::size_t>(points) / (paint_half ? 15 : 7.5));
   EXPECT_GE(static_cast<double>(clear_observed), 0.99 * static_cast<double>(clear));
   // No painted wall point took pillar pixels (the silhouette is left unpainted rather than mixed).
   EXPECT_LT(worst_wall, 0.02);
@@ -329,7 +329,7 @@ void pillar_occlusion(bool distorted, bool with_normals, bool paint_half) {
   for (const auto& o : out) {
     if (cloud.on_pillar[o.point_index]) pillar_c.push_back(o.temperature_c);
   }
-  ASSERT_GT(pillar_c.size(), 500u);
+  ASSERT_GT(pillar_c.size(), static_cast<std::size_t>(points) / 60);
   // The pillar's own silhouette is not guarded (it is the nearest surface): only its points within a pixel
   // of the edge mix in wall pixels.
   const auto mixed = std::count_if(pillar_c.begin(), pillar_c.end(), [](double t) { return std::abs(t - 40.0) > 0.05; });
@@ -343,6 +343,8 @@ TEST(FrameFusion, NoLeakBehindAPillar) { pillar_occlusion(false, false, false); 
 TEST(FrameFusion, NoLeakBehindAPillarWithNormals) { pillar_occlusion(false, true, false); }
 TEST(FrameFusion, NoLeakBehindAPillarPaintingHalfThePoints) { pillar_occlusion(false, false, true); }
 TEST(FrameFusion, NoLeakBehindAPillarWithDistortion) { pillar_occlusion(true, true, false); }
+// 1 point per ~60 pixels (a quarter of an Avia scan's density): the dilation still closes the holes.
+TEST(FrameFusion, NoLeakBehindAPillarSparsePoints) { pillar_occlusion(false, false, false, 7000); }
 
 // A wall seen obliquely (incidence 50..80 deg) recedes by more than the fixed tolerance across the z-buffer
 // window: with its normals the slope term keeps it from hiding itself; without them part of it would be
