@@ -175,7 +175,7 @@ FrameFusionStats FrameFusion::fuse(const ThermalImageView& frame, const Eigen::I
   const bool have_normals = !normals.empty();
   const uint16_t* const dn = frame.dn;
   const double max_u = width - 0.5, max_v = height - 0.5;
-  out.reserve(out.size() + s.candidates.size());
+  // No out.reserve(): callers that append frame after frame keep push_back's geometric growth.
   for (const Candidate& c : s.candidates) {
     const double depth = c.depth_m;
     double incidence_cos = 1.0;

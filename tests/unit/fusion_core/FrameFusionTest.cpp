@@ -418,6 +418,37 @@ TEST(FrameFusion, OutOfRangeDnIsRejectedAndCounted) {
   EXPECT_TRUE(out.empty());
 }
 
+// At the edge of the radiometric model's range the fusion takes exactly the DN the model accepts.
+TEST(FrameFusion, RadiometricRangeEdgeFollowsTheModel) {
+  ViewRig s(false, 0.0, 0.0);
+  const auto accepts = [&](int dn) {
+    try {
+      s.model.object_temperature_from_dn(dn, kEmissivity, kReflectedC);
+      return true;
+    } catch (const std::out_of_range&) {
+      return false;
+    }
+  };
+  int lo = 0, hi = 20000;  // accepts(hi), not accepts(lo)
+  ASSERT_TRUE(accepts(hi) && !accepts(lo));
+  while (hi - lo > 1) (accepts((lo + hi) / 2) ? hi : lo) = (lo + hi) / 2;
+  const Eigen::Vector3d c = s.T_world_cam.translation();
+  const std::vector<Eigen::Vector3f> points{(c + Eigen::Vector3d(5, 0, 0)).cast<float>()};
+  const std::vector<uint8_t> paint{1};
+  const FrameFusion fusion(s.camera, s.model, s.T_cam_body, s.config());
+  for (int dn = lo - 2; dn <= hi + 2; ++dn) {
+    s.dn.assign(640 * 512, static_cast<uint16_t>(dn));
+    std::vector<Observation> out;
+    const auto stats = fusion.fuse(s.view(), s.T_world_body, 0.0, points, {}, paint, out);
+    expect_counts_add_up(stats);
+    EXPECT_EQ(stats.observed, accepts(dn) ? 1u : 0u) << dn;
+    EXPECT_EQ(stats.rejected_radiometry, accepts(dn) ? 0u : 1u) << dn;
+    if (!out.empty()) {
+      EXPECT_NEAR(out[0].temperature_c, s.model.object_temperature_from_dn(dn, kEmissivity, kReflectedC), 1e-4);
+    }
+  }
+}
+
 TEST(FrameFusion, BehindNonFiniteAndOutsideAreCounted) {
   ViewRig s(false, 0.0, 0.0);
   s.dn.assign(640 * 512, 12000);
