@@ -40,23 +40,34 @@ std::vector<uint8_t> encode_tile(std::span<const VoxelRecord> voxels, int64_t ti
   codec::ThermalCloud c;
   const std::size_t n = voxels.size();
   c.position_m.resize(n);
-  for (std::vector<float>* column :
-       {&c.temperature_c, &c.temperature_std_c, &c.temperature_min_c, &c.temperature_max_c, &c.observations,
-        &c.first_time_s, &c.last_time_s, &c.voxel_size_m}) {
-    column->resize(n);
+  c.temperature_c.resize(n);
+  c.voxel_size_m.resize(n);
+  if (config.include_statistics) {
+    for (std::vector<float>* column :
+         {&c.temperature_std_c, &c.temperature_min_c, &c.temperature_max_c, &c.observations}) {
+      column->resize(n);
+    }
+  }
+  if (config.include_times) {
+    c.first_time_s.resize(n);
+    c.last_time_s.resize(n);
   }
   bool fine = false;
   for (std::size_t i = 0; i < n; ++i) {
     const VoxelRecord& v = voxels[i];
     c.position_m[i] = {v.position_m.x(), v.position_m.y(), v.position_m.z()};
     c.temperature_c[i] = v.temperature_c;
-    c.temperature_std_c[i] = v.temperature_std_c;
-    c.temperature_min_c[i] = v.temperature_min_c;
-    c.temperature_max_c[i] = v.temperature_max_c;
-    c.observations[i] = std::min(static_cast<float>(v.observations), kMaxExactCount);
-    // Differences first in int64 (exact), then to seconds.
-    c.first_time_s[i] = static_cast<float>(static_cast<double>(v.first_ns - tile_stamp_ns) * 1e-9);
-    c.last_time_s[i] = static_cast<float>(static_cast<double>(v.last_ns - tile_stamp_ns) * 1e-9);
+    if (config.include_statistics) {
+      c.temperature_std_c[i] = v.temperature_std_c;
+      c.temperature_min_c[i] = v.temperature_min_c;
+      c.temperature_max_c[i] = v.temperature_max_c;
+      c.observations[i] = std::min(static_cast<float>(v.observations), kMaxExactCount);
+    }
+    if (config.include_times) {
+      // Differences first in int64 (exact), then to seconds.
+      c.first_time_s[i] = static_cast<float>(static_cast<double>(v.first_ns - tile_stamp_ns) * 1e-9);
+      c.last_time_s[i] = static_cast<float>(static_cast<double>(v.last_ns - tile_stamp_ns) * 1e-9);
+    }
     c.voxel_size_m[i] = v.voxel_size_m;
     fine = fine || v.voxel_size_m < kFineVoxelBelowM;
   }

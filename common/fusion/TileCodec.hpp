@@ -21,6 +21,11 @@ struct TileCodecConfig {
   double temperature_precision_c = 0.01;      // mean, std, min, max
   double time_precision_s = 0.01;             // first/last relative to the tile stamp
   int draco_speed = 5;
+  // Lighter tiles for a thin link: without std/min/max/observations, and without first/last time (each
+  // decodes with the defaults below). A 2 cm wall measured by bench_thermal_map: all 9.6 B/voxel, without
+  // times ~6.2, without both 2.8 (position + temperature + voxel size).
+  bool include_statistics = true;
+  bool include_times = true;
 };
 
 // Throws codec::CodecError when a voxel holds a non-finite value (the codec refuses it). `report`, when

@@ -6,6 +6,7 @@
 // Prints: add() rate (observations/s) for updates of existing voxels and for new voxels, memory per voxel,
 // map_tile bytes per voxel (Draco) and encode/decode ms per tile, file bytes per voxel and save/load time.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/codec/ThermalCloudCodec.hpp"
 #include "common/fusion/ThermalMapFile.hpp"
 #include "common/fusion/ThermalVoxelMap.hpp"
 #include "common/fusion/TileCodec.hpp"
@@ -55,7 +57,7 @@ struct TileFigures {
   double encode_s = 0, decode_s = 0, max_position_error_m = 0;
 };
 
-TileFigures encode_all_tiles(ThermalVoxelMap& map, bool only_fine) {
+TileFigures encode_all_tiles(ThermalVoxelMap& map, bool only_fine, const TileCodecConfig& codec = {}) {
   TileFigures f;
   for (const TileKey& k : map.take_changed_tiles()) {
     std::vector<VoxelRecord> v = map.tile_voxels(k);
@@ -63,7 +65,7 @@ TileFigures encode_all_tiles(ThermalVoxelMap& map, bool only_fine) {
     if (v.empty()) continue;
     const int64_t stamp = map.tile_stamp_ns(k);
     auto t0 = Clock::now();
-    const std::vector<uint8_t> bytes = encode_tile(v, stamp);
+    const std::vector<uint8_t> bytes = encode_tile(v, stamp, codec);
     f.encode_s += seconds_since(t0);
     t0 = Clock::now();
     const std::vector<VoxelRecord> d = decode_tile(bytes, stamp);
@@ -137,6 +139,55 @@ int main(int argc, char** argv) {
                 fresh.voxel_count());
   }
 
+  // What each group of attributes costs on the wire (same tiles, the codec directly, same precisions).
+  {
+    std::size_t voxels = 0;
+    std::array<std::size_t, 5> bytes{};
+    for (const TileKey& k : map.tiles()) {
+      const std::vector<VoxelRecord> v = map.tile_voxels(k);
+      const int64_t stamp = map.tile_stamp_ns(k);
+      thermolio::codec::ThermalCloud c;
+      for (const VoxelRecord& r : v) {
+        c.position_m.push_back({r.position_m.x(), r.position_m.y(), r.position_m.z()});
+        c.temperature_c.push_back(r.temperature_c);
+      }
+      thermolio::codec::EncodeOptions o;
+      o.position_precision_m = 0.001;
+      o.temperature_precision_c = o.temperature_statistics_precision_c = 0.01;
+      bytes[0] += thermolio::codec::encode(c, o).bytes.size();
+      for (const VoxelRecord& r : v) {
+        c.temperature_std_c.push_back(r.temperature_std_c);
+        c.temperature_min_c.push_back(r.temperature_min_c);
+        c.temperature_max_c.push_back(r.temperature_max_c);
+      }
+      bytes[1] += thermolio::codec::encode(c, o).bytes.size();
+      for (const VoxelRecord& r : v) c.observations.push_back(static_cast<float>(r.observations));
+      bytes[2] += thermolio::codec::encode(c, o).bytes.size();
+      for (const VoxelRecord& r : v) {
+        c.first_time_s.push_back(static_cast<float>((r.first_ns - stamp) * 1e-9));
+        c.last_time_s.push_back(static_cast<float>((r.last_ns - stamp) * 1e-9));
+      }
+      bytes[3] += thermolio::codec::encode(c, o).bytes.size();
+      for (const VoxelRecord& r : v) c.voxel_size_m.push_back(r.voxel_size_m);
+      bytes[4] += thermolio::codec::encode(c, o).bytes.size();
+      voxels += v.size();
+    }
+    std::printf(
+        "map_tile B/voxel by attributes: position+temperature %.2f, +std/min/max %.2f, +observations %.2f, "
+        "+first/last time %.2f, +voxel size %.2f\n",
+        double(bytes[0]) / voxels, double(bytes[1]) / voxels, double(bytes[2]) / voxels,
+        double(bytes[3]) / voxels, double(bytes[4]) / voxels);
+  }
+  {
+    TileCodecConfig light;
+    light.include_statistics = light.include_times = false;
+    print_tiles("map_tile light (no statistics, no times), 2 cm wall", encode_all_tiles(map, false, light));
+    // encode_all_tiles took the changed tiles; touch every tile again for the full encoding below.
+    for (const TileKey& k : map.tiles()) {
+      const VoxelRecord r = map.tile_voxels(k).front();
+      map.add(r.position_m, r.temperature_c, 1e-6f, r.last_ns, false);
+    }
+  }
   print_tiles("map_tile, 2 cm wall", encode_all_tiles(map, false));
 
   // Stationary-fine patch: 1 x 1 m at 5 mm, ~10 observations per voxel.

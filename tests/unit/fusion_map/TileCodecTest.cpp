@@ -96,6 +96,29 @@ TEST(TileCodec, CoarseOnlyTileUsesMillimetrePrecision) {
   }
 }
 
+TEST(TileCodec, LightTilesDecodeWithDefaults) {
+  const ThermalVoxelMap map = wall_map();
+  const TileKey key = map.tiles().front();
+  const std::vector<VoxelRecord> in = map.tile_voxels(key);
+  const int64_t stamp = map.tile_stamp_ns(key);
+  TileCodecConfig light;
+  light.include_statistics = false;
+  light.include_times = false;
+  const std::vector<uint8_t> small = encode_tile(in, stamp, light);
+  EXPECT_LT(small.size(), encode_tile(in, stamp).size() / 2);
+  const std::vector<VoxelRecord> out = decode_tile(small, stamp);
+  ASSERT_EQ(out.size(), in.size());
+  for (const VoxelRecord& d : out) {
+    EXPECT_EQ(d.temperature_std_c, 0.0f);
+    EXPECT_EQ(d.temperature_min_c, d.temperature_c);
+    EXPECT_EQ(d.temperature_max_c, d.temperature_c);
+    EXPECT_EQ(d.observations, 0u);
+    EXPECT_EQ(d.first_ns, stamp);
+    EXPECT_EQ(d.last_ns, stamp);
+    EXPECT_TRUE(d.voxel_size_m == 0.02f || std::fabs(d.voxel_size_m - 0.005f) < 1e-5f);
+  }
+}
+
 TEST(TileCodec, EmptyTileRoundTrips) { EXPECT_TRUE(decode_tile(encode_tile({}, 5), 5).empty()); }
 
 TEST(TileCodec, HostileBytesThrowCodecError) {
