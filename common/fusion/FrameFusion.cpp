@@ -39,7 +39,8 @@ FrameFusion::FrameFusion(const camera::PinholeCamera& camera, const radiometry::
       projector_(camera_),
       weights_(config_) {
   if (!is_rigid(T_cam_body_)) {
-    throw std::invalid_argument("FrameFusion: T_cam_body must be finite with a rotation (orthonormal, det +1)");
+    throw std::invalid_argument(
+        "FrameFusion: T_cam_body must be finite with a rotation (orthonormal, det +1)");
   }
   const int cell = config_.zbuffer_cell_px;
   pad_cells_ = config_.zbuffer_dilate_cells;
@@ -60,16 +61,17 @@ FrameFusion::FrameFusion(const camera::PinholeCamera& camera, const radiometry::
     try {
       reflected_radiance = table.radiance_w_m2_sr(config_.reflected_temperature_c);
     } catch (const std::out_of_range&) {
-      throw std::invalid_argument("FusionConfig.reflected_temperature_c " +
-                                  std::to_string(config_.reflected_temperature_c) +
-                                  " degC is outside the radiometric model's table " +
-                                  std::to_string(table.min_temperature_c()) + " .. " +
-                                  std::to_string(table.max_temperature_c()) + " degC");
+      throw std::invalid_argument(
+          "FusionConfig.reflected_temperature_c " + std::to_string(config_.reflected_temperature_c) +
+          " degC is outside the radiometric model's table " + std::to_string(table.min_temperature_c()) +
+          " .. " + std::to_string(table.max_temperature_c()) + " degC");
     }
   }
   const double eps = config_.emissivity;
-  dn_lowest_ = radiometry_.dn_from_radiance(eps * table.min_radiance_w_m2_sr() + (1.0 - eps) * reflected_radiance);
-  dn_highest_ = radiometry_.dn_from_radiance(eps * table.max_radiance_w_m2_sr() + (1.0 - eps) * reflected_radiance);
+  dn_lowest_ =
+      radiometry_.dn_from_radiance(eps * table.min_radiance_w_m2_sr() + (1.0 - eps) * reflected_radiance);
+  dn_highest_ =
+      radiometry_.dn_from_radiance(eps * table.max_radiance_w_m2_sr() + (1.0 - eps) * reflected_radiance);
 
   const std::size_t cells = static_cast<std::size_t>(grid_width_) * static_cast<std::size_t>(grid_height_);
   scratch_.cell_min_m.assign(cells, kNoDepth);
@@ -141,7 +143,8 @@ FrameFusionStats FrameFusion::fuse(const ThermalImageView& frame, const Eigen::I
       stats.behind_or_outside += painted;
       continue;
     }
-    const uint32_t cell = static_cast<uint32_t>(gy) * static_cast<uint32_t>(grid_width_) + static_cast<uint32_t>(gx);
+    const uint32_t cell =
+        static_cast<uint32_t>(gy) * static_cast<uint32_t>(grid_width_) + static_cast<uint32_t>(gx);
     const float depth = static_cast<float>(z);
     ++stats.zbuffer_points;
     if (depth < cell_min[cell]) cell_min[cell] = depth;
@@ -159,7 +162,8 @@ FrameFusionStats FrameFusion::fuse(const ThermalImageView& frame, const Eigen::I
   const float* window_min = cell_min;
   if (dilate > 0 && !s.candidates.empty()) {
     for (int gy = 0; gy < grid_height_; ++gy) {
-      min_filter_line(cell_min + gy * grid_width_, s.row_min_m.data() + gy * grid_width_, grid_width_, 1, dilate);
+      min_filter_line(cell_min + gy * grid_width_, s.row_min_m.data() + gy * grid_width_, grid_width_, 1,
+                      dilate);
     }
     for (int gx = 0; gx < grid_width_; ++gx) {
       min_filter_line(s.row_min_m.data() + gx, s.window_min_m.data() + gx, grid_height_, grid_width_, dilate);

@@ -23,13 +23,12 @@
 // Speed: one pass over all points (transform, projection, z-buffer), a min filter over a few thousand
 // cells, one pass over the painted in-image points. Scratch buffers live in the instance, so fuse() does
 // not allocate after the first frames but is NOT thread-safe per instance: use one FrameFusion per thread.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "common/camera/PinholeCamera.hpp"
 #include "common/fusion/FastProjector.hpp"
@@ -48,10 +47,10 @@ struct Observation {
 
 // candidates = behind_or_outside + occluded + rejected_weight + rejected_radiometry + observed.
 struct FrameFusionStats {
-  std::size_t candidates = 0;           // points with paint != 0
-  std::size_t behind_or_outside = 0;    // of those: not finite, behind the camera, beyond the fold, off image
-  std::size_t occluded = 0;             // behind a nearer surface of the z-buffer
-  std::size_t rejected_weight = 0;      // weight 0 (incidence, range, border, blur) or no 4-pixel neighbourhood
+  std::size_t candidates = 0;         // points with paint != 0
+  std::size_t behind_or_outside = 0;  // of those: not finite, behind the camera, beyond the fold, off image
+  std::size_t occluded = 0;           // behind a nearer surface of the z-buffer
+  std::size_t rejected_weight = 0;    // weight 0 (incidence, range, border, blur) or no 4-pixel neighbourhood
   std::size_t rejected_radiometry = 0;  // DN gives an object temperature outside the radiometric table
   std::size_t observed = 0;             // appended to the output
   std::size_t zbuffer_points = 0;       // points (painted or not) that entered the z-buffer
@@ -59,7 +58,8 @@ struct FrameFusionStats {
 
 // The camera's pose in the body (IMU) frame from the rig file's extrinsics: p_cam = T_cam_lidar p_lidar and
 // p_imu = T_imu_lidar p_lidar give p_cam = T_cam_lidar T_imu_lidar^-1 p_imu.
-inline Eigen::Isometry3d camera_from_body(const Eigen::Isometry3d& T_cam_lidar, const Eigen::Isometry3d& T_imu_lidar) {
+inline Eigen::Isometry3d camera_from_body(const Eigen::Isometry3d& T_cam_lidar,
+                                          const Eigen::Isometry3d& T_imu_lidar) {
   return T_cam_lidar * T_imu_lidar.inverse();
 }
 

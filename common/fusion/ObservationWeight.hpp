@@ -5,12 +5,13 @@
 //    Emissivity of building materials falls off at grazing angles and a pixel's footprint stretches by
 //    1/cos(theta) (it averages more surface).
 //  - range: 0 outside [min_range_m, max_range_m], else 1 / (1 + (r / kRangeWeightScaleM)^2): the footprint
-//    grows with r (1.1 mm/px per metre at 640 px over 32 deg), so at 10 m a reading averages 4x the area of
+//    grows with r (0.9 mm/px per metre at 640 px over 32 deg), so at 10 m a reading averages 4x the area of
 //    one at 5 m; a near view of the same surface is the better one. 10 m halves the weight.
 //  - image border: 0 within border_margin_px of the border (vignetting, strongest distortion, the bilinear
 //    sample's neighbours), then a linear ramp to 1 over the next 4 x border_margin_px.
 //  - motion blur: 1 / (1 + (|omega| / blur_rate_scale_rad_s)^2). A microbolometer integrates over its
-//    thermal time constant (~8-10 ms), so at 1 rad/s the image smears ~10 mrad = ~6 px: half weight.
+//    thermal time constant (~8-10 ms), so at 1 rad/s the image smears ~10 mrad = ~11 px (640 px over
+//    32 deg): half weight.
 // The product is a relative quality for the weighted mean of the voxel map, not a variance.
 #include <algorithm>
 #include <cmath>
@@ -23,10 +24,10 @@ namespace thermolio::fusion {
 inline constexpr double kRangeWeightScaleM = 10.0;
 
 struct ObservationGeometry {
-  double incidence_cos = 1.0;        // |cos| of the angle between the surface normal and the view ray; 1 if unknown
-  double range_m = 0.0;              // camera to point
-  double border_distance_px = 0.0;   // pixel to the nearest image edge (edge = -0.5 / size - 0.5)
-  double angular_rate_rad_s = 0.0;   // |omega| of the camera at the exposure
+  double incidence_cos = 1.0;  // |cos| of the angle between the surface normal and the view ray; 1 if unknown
+  double range_m = 0.0;        // camera to point
+  double border_distance_px = 0.0;  // pixel to the nearest image edge (edge = -0.5 / size - 0.5)
+  double angular_rate_rad_s = 0.0;  // |omega| of the camera at the exposure
 };
 
 // The factors with the constants of one FusionConfig precomputed (the fusion calls them per point).

@@ -9,7 +9,8 @@ namespace thermolio::fusion {
 
 PoseTrack::PoseTrack(double max_age_s) : max_age_s_(max_age_s) {
   if (!std::isfinite(max_age_s) || max_age_s <= 0.0 || max_age_s > 1e6) {
-    throw std::invalid_argument("PoseTrack: max_age_s must be in (0, 1e6] s, got " + std::to_string(max_age_s));
+    throw std::invalid_argument("PoseTrack: max_age_s must be in (0, 1e6] s, got " +
+                                std::to_string(max_age_s));
   }
   max_age_ns_ = static_cast<int64_t>(std::llround(max_age_s * 1e9));
 }

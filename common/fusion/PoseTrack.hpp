@@ -4,14 +4,13 @@
 // linearly between the two neighbouring samples. At IMU rate (200 Hz, 5 ms apart) the interpolation error
 // of a constant-rate motion is zero for the rotation and second order for the position (a ~1 mm chord error
 // at 3 m/s^2).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <optional>
 #include <span>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "common/lio/LioState.hpp"
 

@@ -1,18 +1,18 @@
 #include "common/fusion/SurfaceNormals.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-
 namespace thermolio::fusion {
 namespace {
 
 struct Accumulator {
-  Eigen::Vector3d reference = Eigen::Vector3d::Zero();  // first point: sums relative to it stay well conditioned
+  Eigen::Vector3d reference =
+      Eigen::Vector3d::Zero();  // first point: sums relative to it stay well conditioned
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   std::size_t count = 0;
@@ -29,13 +29,14 @@ uint64_t hash_key(int64_t x, int64_t y, int64_t z) {
 
 }  // namespace
 
-void estimate_normals(std::span<const Eigen::Vector3f> points, double voxel_m, const Eigen::Vector3f& viewpoint,
-                      std::vector<Eigen::Vector3f>& normals_out) {
+void estimate_normals(std::span<const Eigen::Vector3f> points, double voxel_m,
+                      const Eigen::Vector3f& viewpoint, std::vector<Eigen::Vector3f>& normals_out) {
   estimate_normals(points, voxel_m, viewpoint, normals_out, SurfaceNormalParameters{});
 }
 
-void estimate_normals(std::span<const Eigen::Vector3f> points, double voxel_m, const Eigen::Vector3f& viewpoint,
-                      std::vector<Eigen::Vector3f>& normals_out, const SurfaceNormalParameters& parameters) {
+void estimate_normals(std::span<const Eigen::Vector3f> points, double voxel_m,
+                      const Eigen::Vector3f& viewpoint, std::vector<Eigen::Vector3f>& normals_out,
+                      const SurfaceNormalParameters& parameters) {
   if (!std::isfinite(voxel_m) || voxel_m <= 0.0) {
     throw std::invalid_argument("estimate_normals: voxel_m must be positive and finite, got " +
                                 std::to_string(voxel_m));
@@ -57,7 +58,8 @@ void estimate_normals(std::span<const Eigen::Vector3f> points, double voxel_m, c
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite()) continue;
-    const double fx = std::floor(p.x() * inverse), fy = std::floor(p.y() * inverse), fz = std::floor(p.z() * inverse);
+    const double fx = std::floor(p.x() * inverse), fy = std::floor(p.y() * inverse),
+                 fz = std::floor(p.z() * inverse);
     if (std::abs(fx) > kMaxIndex || std::abs(fy) > kMaxIndex || std::abs(fz) > kMaxIndex) continue;
     const Eigen::Matrix<int64_t, 3, 1> key(static_cast<int64_t>(fx), static_cast<int64_t>(fy),
                                            static_cast<int64_t>(fz));

@@ -43,7 +43,8 @@ TEST(FastProjector, EqualsPinholeCameraWithoutDistortion) {
 }
 
 TEST(FastProjector, EqualsPinholeCameraWithDistortion) {
-  auto in = camera::intrinsics_from_field_of_view(640, 512, 50.0, 40.0, {-0.25, 0.08, 0.0012, -0.0009, -0.01});
+  auto in =
+      camera::intrinsics_from_field_of_view(640, 512, 50.0, 40.0, {-0.25, 0.08, 0.0012, -0.0009, -0.01});
   in.cx_px += 3.7;
   in.cy_px -= 2.2;
   check(camera::PinholeCamera(in));

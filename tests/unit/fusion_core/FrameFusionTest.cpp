@@ -34,7 +34,8 @@ radiometry::RadiometricModel radiometric_model() {
 
 camera::CameraIntrinsics intrinsics(bool distorted) {
   if (!distorted) return camera::intrinsics_from_field_of_view(640, 512, 32.0, 26.0);
-  auto in = camera::intrinsics_from_field_of_view(640, 512, 45.0, 37.0, {-0.22, 0.06, 0.0015, -0.001, -0.008});
+  auto in =
+      camera::intrinsics_from_field_of_view(640, 512, 45.0, 37.0, {-0.22, 0.06, 0.0015, -0.001, -0.008});
   in.cx_px += 4.3;
   in.cy_px -= 3.1;
   return in;
@@ -43,7 +44,8 @@ camera::CameraIntrinsics intrinsics(bool distorted) {
 // Optical frame (z forward, x right, y down) looking along yaw/pitch in a z-up world.
 Eigen::Matrix3d look_rotation(double yaw_deg, double pitch_deg) {
   const Eigen::Vector3d forward(std::cos(pitch_deg * kDeg) * std::cos(yaw_deg * kDeg),
-                                std::cos(pitch_deg * kDeg) * std::sin(yaw_deg * kDeg), std::sin(pitch_deg * kDeg));
+                                std::cos(pitch_deg * kDeg) * std::sin(yaw_deg * kDeg),
+                                std::sin(pitch_deg * kDeg));
   const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d down = forward.cross(right);
   Eigen::Matrix3d R;
@@ -110,15 +112,14 @@ struct ViewRig {
   Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
   std::vector<uint16_t> dn;
 
-  ViewRig(bool distorted, double yaw_deg, double pitch_deg)
-      : camera(intrinsics(distorted)) {
+  ViewRig(bool distorted, double yaw_deg, double pitch_deg) : camera(intrinsics(distorted)) {
     T_world_cam.linear() = look_rotation(yaw_deg, pitch_deg);
     T_world_cam.translation() = Eigen::Vector3d(0.3, -0.2, 1.6);
     // Body (IMU): x forward, y left, z up, the camera 8 cm above and a little off, slightly rotated.
     Eigen::Matrix3d R_cam_body;
     R_cam_body << 0, -1, 0, 0, 0, -1, 1, 0, 0;
-    T_cam_body.linear() = Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix() *
-                          R_cam_body;
+    T_cam_body.linear() =
+        Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix() * R_cam_body;
     T_cam_body.translation() = Eigen::Vector3d(0.04, -0.08, 0.05);
     T_world_body = T_world_cam * T_cam_body;
   }
@@ -133,9 +134,11 @@ struct ViewRig {
         Eigen::Vector3d hit;
         double temperature = 0;
         bool on_pillar = false;
-        ASSERT_TRUE(scene.cast(T_world_cam.translation(), T_world_cam.linear() * *ray, hit, temperature, on_pillar));
+        ASSERT_TRUE(
+            scene.cast(T_world_cam.translation(), T_world_cam.linear() * *ray, hit, temperature, on_pillar));
         const double value = model.dn_from_scene(temperature, kEmissivity, kReflectedC);
-        dn[static_cast<std::size_t>(v) * w + u] = static_cast<uint16_t>(std::clamp(std::round(value), 0.0, 65535.0));
+        dn[static_cast<std::size_t>(v) * w + u] =
+            static_cast<uint16_t>(std::clamp(std::round(value), 0.0, 65535.0));
       }
     }
   }
@@ -169,9 +172,11 @@ struct Cloud {
 };
 
 // LiDAR-like points: rays through random pixels (60 px beyond the border too) from `origin`, first hits.
-Cloud cast_points(const ViewRig& s, const Scene& scene, const Eigen::Vector3d& origin, int count, uint64_t seed) {
+Cloud cast_points(const ViewRig& s, const Scene& scene, const Eigen::Vector3d& origin, int count,
+                  uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-60.0, s.camera.width_px() + 60.0), v(-60.0, s.camera.height_px() + 60.0);
+  std::uniform_real_distribution<double> u(-60.0, s.camera.width_px() + 60.0),
+      v(-60.0, s.camera.height_px() + 60.0);
   Cloud c;
   while (static_cast<int>(c.points.size()) < count) {
     const auto ray = s.camera.unproject(Eigen::Vector2d(u(rng), v(rng)));
@@ -252,9 +257,10 @@ TEST(FrameFusion, WeightsAreTheAnalyticFactors) {
     const double incidence_cos = std::abs((c - q).x()) / range;  // wall normal is +-x
     const double border = *s.border_px(q);
     const double x = range / 10.0, b = rate / config.blur_rate_scale_rad_s;
-    const double expected = incidence_cos * (1.0 / (1.0 + x * x)) *
-                            std::min(1.0, (border - config.border_margin_px) / (4.0 * config.border_margin_px)) *
-                            (1.0 / (1.0 + b * b));
+    const double expected =
+        incidence_cos * (1.0 / (1.0 + x * x)) *
+        std::min(1.0, (border - config.border_margin_px) / (4.0 * config.border_margin_px)) *
+        (1.0 / (1.0 + b * b));
     EXPECT_LE(range, 9.5 + 1e-4);
     worst = std::max(worst, std::abs(o.weight - expected) / expected);
   }
@@ -307,8 +313,8 @@ void pillar_occlusion(bool distorted, bool with_normals, bool paint_half, int po
     }
     if (observed[i] >= 0) {
       ++wall_observed;
-      worst_wall = std::max(worst_wall, std::abs(out[static_cast<std::size_t>(observed[i])].temperature_c -
-                                                 cloud.truth_c[i]));
+      worst_wall = std::max(
+          worst_wall, std::abs(out[static_cast<std::size_t>(observed[i])].temperature_c - cloud.truth_c[i]));
     }
     if (*border > 25.0 && !ray_box(q, c - q, grown, 1e-9, 1.0)) {
       ++clear;
@@ -332,7 +338,8 @@ void pillar_occlusion(bool distorted, bool with_normals, bool paint_half, int po
   ASSERT_GT(pillar_c.size(), static_cast<std::size_t>(points) / 60);
   // The pillar's own silhouette is not guarded (it is the nearest surface): only its points within a pixel
   // of the edge mix in wall pixels.
-  const auto mixed = std::count_if(pillar_c.begin(), pillar_c.end(), [](double t) { return std::abs(t - 40.0) > 0.05; });
+  const auto mixed =
+      std::count_if(pillar_c.begin(), pillar_c.end(), [](double t) { return std::abs(t - 40.0) > 0.05; });
   EXPECT_LT(static_cast<double>(mixed), 0.01 * static_cast<double>(pillar_c.size()));
   std::nth_element(pillar_c.begin(), pillar_c.begin() + pillar_c.size() / 2, pillar_c.end());
   EXPECT_NEAR(pillar_c[pillar_c.size() / 2], 40.0, 0.01);
@@ -370,7 +377,8 @@ TEST(FrameFusion, ObliqueWallDoesNotOccludeItselfWithNormals) {
   for (const auto& o : without) observed_without[o.point_index] = 1;
   std::size_t eligible = 0, painted = 0, painted_without = 0;
   double worst = 0;
-  for (const auto& o : with) worst = std::max(worst, std::abs(o.temperature_c - cloud.truth_c[o.point_index]));
+  for (const auto& o : with)
+    worst = std::max(worst, std::abs(o.temperature_c - cloud.truth_c[o.point_index]));
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const Eigen::Vector3d q = cloud.points[i].cast<double>();
     const auto border = s.border_px(q);
@@ -393,7 +401,8 @@ TEST(FrameFusion, CameraFromBodyMapsImuPointsLikeTheLidarPath) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> x(-1.0, 1.0);
   for (int k = 0; k < 20; ++k) {
-    Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity(), T_imu_lidar = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity(),
+                      T_imu_lidar = Eigen::Isometry3d::Identity();
     T_cam_lidar.linear() = Eigen::Quaterniond(x(rng), x(rng), x(rng), x(rng)).normalized().toRotationMatrix();
     T_cam_lidar.translation() = Eigen::Vector3d(x(rng), x(rng), x(rng)) * 0.2;
     T_imu_lidar.linear() = Eigen::Quaterniond(x(rng), x(rng), x(rng), x(rng)).normalized().toRotationMatrix();
@@ -444,7 +453,8 @@ TEST(FrameFusion, RadiometricRangeEdgeFollowsTheModel) {
     EXPECT_EQ(stats.observed, accepts(dn) ? 1u : 0u) << dn;
     EXPECT_EQ(stats.rejected_radiometry, accepts(dn) ? 0u : 1u) << dn;
     if (!out.empty()) {
-      EXPECT_NEAR(out[0].temperature_c, s.model.object_temperature_from_dn(dn, kEmissivity, kReflectedC), 1e-4);
+      EXPECT_NEAR(out[0].temperature_c, s.model.object_temperature_from_dn(dn, kEmissivity, kReflectedC),
+                  1e-4);
     }
   }
 }
@@ -454,11 +464,11 @@ TEST(FrameFusion, BehindNonFiniteAndOutsideAreCounted) {
   s.dn.assign(640 * 512, 12000);
   const Eigen::Vector3d c = s.T_world_cam.translation();
   std::vector<Eigen::Vector3f> points{
-      (c + Eigen::Vector3d(5, 0, 0)).cast<float>(),      // ahead: observed
-      (c + Eigen::Vector3d(-5, 0, 0)).cast<float>(),     // behind
-      (c + Eigen::Vector3d(5, 20, 0)).cast<float>(),     // far off the image
-      Eigen::Vector3f(std::nanf(""), 0, 0),             // not finite
-      (c + Eigen::Vector3d(5, 0.1, 0)).cast<float>(),    // not painted
+      (c + Eigen::Vector3d(5, 0, 0)).cast<float>(),    // ahead: observed
+      (c + Eigen::Vector3d(-5, 0, 0)).cast<float>(),   // behind
+      (c + Eigen::Vector3d(5, 20, 0)).cast<float>(),   // far off the image
+      Eigen::Vector3f(std::nanf(""), 0, 0),            // not finite
+      (c + Eigen::Vector3d(5, 0.1, 0)).cast<float>(),  // not painted
   };
   const std::vector<uint8_t> paint{1, 1, 1, 1, 0};
   const FrameFusion fusion(s.camera, s.model, s.T_cam_body, s.config());
@@ -472,7 +482,8 @@ TEST(FrameFusion, BehindNonFiniteAndOutsideAreCounted) {
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[0].point_index, 99u);
   EXPECT_EQ(out[1].point_index, 0u);
-  EXPECT_NEAR(out[1].temperature_c, s.model.object_temperature_from_dn(12000, kEmissivity, kReflectedC), 1e-4);
+  EXPECT_NEAR(out[1].temperature_c, s.model.object_temperature_from_dn(12000, kEmissivity, kReflectedC),
+              1e-4);
 }
 
 TEST(FrameFusion, RejectsBadInput) {

@@ -103,8 +103,9 @@ TEST(PoseTrack, IgnoresOlderOrEqualStampsAndAgesOut) {
   auto wrong = truth(kT0 + 300'000'000);
   wrong.p_world_body_m += Eigen::Vector3d(5, 5, 5);
   pt.add(wrong);
-  EXPECT_LT((pt.T_world_body(kT0 + 300'000'000)->translation() - truth(kT0 + 300'000'000).p_world_body_m).norm(),
-            1e-12);
+  EXPECT_LT(
+      (pt.T_world_body(kT0 + 300'000'000)->translation() - truth(kT0 + 300'000'000).p_world_body_m).norm(),
+      1e-12);
   // Ageing: after 3 s of poses only the last 1 s remains.
   pt.add(track(kT0 + 605'000'000, kT0 + 3'000'000'000, 5'000'000));
   EXPECT_EQ(pt.last_ns(), kT0 + 3'000'000'000);
@@ -136,8 +137,8 @@ TEST(PoseTrack, RejectsBadInput) {
   auto scaled = truth(kT0);
   scaled.q_world_body.coeffs() *= 3.0;
   pt.add(scaled);
-  EXPECT_NEAR(Eigen::Quaterniond(pt.T_world_body(kT0)->linear()).angularDistance(truth(kT0).q_world_body), 0.0,
-              1e-12);
+  EXPECT_NEAR(Eigen::Quaterniond(pt.T_world_body(kT0)->linear()).angularDistance(truth(kT0).q_world_body),
+              0.0, 1e-12);
 }
 
 }  // namespace

@@ -2,13 +2,12 @@
 // towards the viewpoint), and no normal where there is no plane (a corner, a line, too few points, NaN).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "common/fusion/SurfaceNormals.hpp"
 
@@ -23,19 +22,21 @@ void add_plane(std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& orig
   std::uniform_real_distribution<double> s(0.0, extent);
   std::normal_distribution<double> e(0.0, noise_m);
   const Eigen::Vector3d n = a.cross(b).normalized();
-  for (int i = 0; i < count; ++i) points.push_back((origin + s(rng) * a + s(rng) * b + e(rng) * n).cast<float>());
+  for (int i = 0; i < count; ++i)
+    points.push_back((origin + s(rng) * a + s(rng) * b + e(rng) * n).cast<float>());
 }
 
 TEST(SurfaceNormals, NoisyPlanesGiveTheirNormalTowardsTheViewpoint) {
   std::mt19937_64 rng(11);
-  for (const Eigen::Vector3d& axis : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0),
-                                     Eigen::Vector3d(0.3, -0.5, 0.8).normalized()}) {
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0.3, -0.5, 0.8).normalized()}) {
     const Eigen::Vector3d a = axis.unitOrthogonal(), b = axis.cross(a);
     std::vector<Eigen::Vector3f> points;
     // 4 m x 4 m far from the origin (float coordinates ~1 km: the accumulators must stay well conditioned).
     const Eigen::Vector3d origin(1000.3, -700.1, 40.2);
     add_plane(points, origin, a, b, 4.0, 20000, 0.01, rng);
-    const Eigen::Vector3f viewpoint = (origin + 2.0 * a + 2.0 * b - 5.0 * a.cross(b).normalized()).cast<float>();
+    const Eigen::Vector3f viewpoint =
+        (origin + 2.0 * a + 2.0 * b - 5.0 * a.cross(b).normalized()).cast<float>();
     std::vector<Eigen::Vector3f> normals;
     estimate_normals(points, 0.25, viewpoint, normals);
     ASSERT_EQ(normals.size(), points.size());
@@ -64,7 +65,7 @@ TEST(SurfaceNormals, NoPlaneNoNormal) {
   std::vector<Eigen::Vector3f> corner;
   add_plane(corner, {0.0, 0.0, 0.0}, {1, 0, 0}, {0, 0, 1}, 0.24, 200, 0.0, rng);  // y = 0
   add_plane(corner, {0.0, 0.0, 0.0}, {0, 1, 0}, {0, 0, 1}, 0.24, 200, 0.0, rng);  // x = 0
-  for (auto& p : corner) p += Eigen::Vector3f(0.005f, 0.005f, 0.005f);          // inside voxel (0, 0, 0)
+  for (auto& p : corner) p += Eigen::Vector3f(0.005f, 0.005f, 0.005f);            // inside voxel (0, 0, 0)
   std::vector<Eigen::Vector3f> normals;
   estimate_normals(corner, 0.25, Eigen::Vector3f(2, 2, 2), normals);
   for (const auto& n : normals) EXPECT_TRUE(n.isZero());
@@ -74,7 +75,8 @@ TEST(SurfaceNormals, NoPlaneNoNormal) {
   estimate_normals(line, 0.25, Eigen::Vector3f(2, 2, 2), normals);
   for (const auto& n : normals) EXPECT_TRUE(n.isZero());
   // Too few points (4 < min_points 5) on a perfect plane.
-  std::vector<Eigen::Vector3f> few{{0.01f, 0.01f, 0.1f}, {0.2f, 0.01f, 0.1f}, {0.01f, 0.2f, 0.1f}, {0.2f, 0.2f, 0.1f}};
+  std::vector<Eigen::Vector3f> few{
+      {0.01f, 0.01f, 0.1f}, {0.2f, 0.01f, 0.1f}, {0.01f, 0.2f, 0.1f}, {0.2f, 0.2f, 0.1f}};
   estimate_normals(few, 0.25, Eigen::Vector3f(0, 0, 5), normals);
   for (const auto& n : normals) EXPECT_TRUE(n.isZero());
   few.emplace_back(0.1f, 0.1f, 0.1f);
