@@ -28,7 +28,8 @@ bool is_cloud_extension_supported(const std::string& path) {
   return ext == ".ply" || ext == ".pcd" || ext == ".las" || ext == ".csv";
 }
 
-void write_cloud(const std::string& path, std::span<const fusion::VoxelRecord> voxels, const ExportOptions& options) {
+void write_cloud(const std::string& path, std::span<const fusion::VoxelRecord> voxels,
+                 const ExportOptions& options) {
   const std::string ext = lower_extension(path);
   if (ext == ".ply") return write_ply(path, voxels, options);
   if (ext == ".pcd") return write_pcd(path, voxels, options);

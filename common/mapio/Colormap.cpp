@@ -16,8 +16,8 @@ struct Anchor {
 // Ironbow anchors. Rec. 709 luma (0.2126 R + 0.7152 G + 0.0722 B) of consecutive anchors rises
 // (0, 12.9, 36.3, 70.5, 109, 153, 207, 255); linear interpolation keeps it monotonic in between.
 constexpr Anchor kIronAnchors[] = {
-    {0.00, 0, 0, 0},       {0.10, 30, 0, 90},     {0.25, 120, 0, 150},   {0.40, 190, 30, 120},
-    {0.55, 230, 80, 40},   {0.70, 250, 140, 0},   {0.85, 255, 210, 40},  {1.00, 255, 255, 255},
+    {0.00, 0, 0, 0},     {0.10, 30, 0, 90},   {0.25, 120, 0, 150},  {0.40, 190, 30, 120},
+    {0.55, 230, 80, 40}, {0.70, 250, 140, 0}, {0.85, 255, 210, 40}, {1.00, 255, 255, 255},
 };
 constexpr Anchor kRainbowAnchors[] = {
     {0.00, 0, 0, 255}, {0.25, 0, 255, 255}, {0.50, 0, 255, 0}, {0.75, 255, 255, 0}, {1.00, 255, 0, 0},
@@ -60,9 +60,12 @@ Colormap parse_colormap(const std::string& name) {
 
 std::string_view colormap_name(Colormap colormap) {
   switch (colormap) {
-    case Colormap::kIron: return "iron";
-    case Colormap::kRainbow: return "rainbow";
-    case Colormap::kGrey: return "grey";
+    case Colormap::kIron:
+      return "iron";
+    case Colormap::kRainbow:
+      return "rainbow";
+    case Colormap::kGrey:
+      return "grey";
   }
   return "iron";
 }
@@ -70,9 +73,12 @@ std::string_view colormap_name(Colormap colormap) {
 std::array<uint8_t, 3> colour(Colormap colormap, double t01) {
   const double t = std::isnan(t01) ? 0.0 : std::clamp(t01, 0.0, 1.0);
   switch (colormap) {
-    case Colormap::kIron: return interpolate(kIronAnchors, t);
-    case Colormap::kRainbow: return interpolate(kRainbowAnchors, t);
-    case Colormap::kGrey: return interpolate(kGreyAnchors, t);
+    case Colormap::kIron:
+      return interpolate(kIronAnchors, t);
+    case Colormap::kRainbow:
+      return interpolate(kRainbowAnchors, t);
+    case Colormap::kGrey:
+      return interpolate(kGreyAnchors, t);
   }
   return interpolate(kGreyAnchors, t);
 }

@@ -35,6 +35,7 @@ double range_fraction(const TemperatureRange& range, double temperature_c);
 // The low_pct and high_pct percentiles of the finite voxel temperatures (linear interpolation between order
 // statistics, as numpy.percentile's default), so a few hot or cold outliers do not wash out the colours.
 // No finite temperature: {0, 0}. Throws std::invalid_argument unless 0 <= low_pct <= high_pct <= 100.
-TemperatureRange robust_range(std::span<const fusion::VoxelRecord> voxels, double low_pct = 1, double high_pct = 99);
+TemperatureRange robust_range(std::span<const fusion::VoxelRecord> voxels, double low_pct = 1,
+                              double high_pct = 99);
 
 }  // namespace thermolio::mapio

@@ -21,7 +21,8 @@ void append(std::string& line, uint32_t value) {
 
 }  // namespace
 
-void write_csv(const std::string& path, std::span<const fusion::VoxelRecord> voxels, const ExportOptions& options) {
+void write_csv(const std::string& path, std::span<const fusion::VoxelRecord> voxels,
+               const ExportOptions& options) {
   const ResolvedColours colours = resolve_colours(voxels, options, path);
   const bool with_rgb = !colours.rgb.empty();
   write_file_atomically(path, [&](std::ostream& out) {
@@ -32,8 +33,8 @@ void write_csv(const std::string& path, std::span<const fusion::VoxelRecord> vox
     for (std::size_t i = 0; i < voxels.size(); ++i) {
       const auto& v = voxels[i];
       line.clear();
-      for (float f : {v.position_m.x(), v.position_m.y(), v.position_m.z(), v.temperature_c, v.temperature_std_c,
-                      v.temperature_min_c, v.temperature_max_c}) {
+      for (float f : {v.position_m.x(), v.position_m.y(), v.position_m.z(), v.temperature_c,
+                      v.temperature_std_c, v.temperature_min_c, v.temperature_max_c}) {
         append(line, f);
         line += ',';
       }

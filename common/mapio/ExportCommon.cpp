@@ -24,7 +24,8 @@ ResolvedColours resolve_colours(std::span<const fusion::VoxelRecord> voxels, con
   }
   if (!options.colormap) return out;
   out.rgb.reserve(voxels.size());
-  for (const auto& v : voxels) out.rgb.push_back(colour(*options.colormap, range_fraction(out.range, v.temperature_c)));
+  for (const auto& v : voxels)
+    out.rgb.push_back(colour(*options.colormap, range_fraction(out.range, v.temperature_c)));
   return out;
 }
 

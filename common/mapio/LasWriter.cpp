@@ -17,7 +17,8 @@
 namespace thermolio::mapio {
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "the LAS writer copies little-endian values as they are");
+static_assert(std::endian::native == std::endian::little,
+              "the LAS writer copies little-endian values as they are");
 
 constexpr std::size_t kHeaderBytes = 375;
 constexpr std::size_t kVlrHeaderBytes = 54;
@@ -26,8 +27,8 @@ constexpr int64_t kGpsEpochUnixS = 315964800;  // 1980-01-06 00:00:00 UTC
 
 // UTC instants (Unix s) from which GPS - UTC grew by one second (IERS Bulletin C; none announced after 2017).
 constexpr int64_t kLeapSecondStartsUnixS[] = {
-    362793600,  394329600,  425865600,  489024000,  567993600,  631152000,  662688000,  709948800,  741484800,
-    773020800,  820454400,  867715200,  915148800,  1136073600, 1230768000, 1341100800, 1435708800, 1483228800,
+    362793600, 394329600, 425865600, 489024000, 567993600,  631152000,  662688000,  709948800,  741484800,
+    773020800, 820454400, 867715200, 915148800, 1136073600, 1230768000, 1341100800, 1435708800, 1483228800,
 };
 
 constexpr const char* kWkt =
@@ -78,7 +79,8 @@ void write_bytes(std::ostream& out, const std::vector<uint8_t>& bytes) {
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
-Bytes vlr_header(const std::string& user_id, uint16_t record_id, std::size_t length, const std::string& description) {
+Bytes vlr_header(const std::string& user_id, uint16_t record_id, std::size_t length,
+                 const std::string& description) {
   Bytes h(kVlrHeaderBytes);
   h.put_text(2, 16, user_id);
   h.put<uint16_t>(18, record_id);
@@ -112,7 +114,8 @@ double las_scale_m(double half_extent_m) {
   return 0;
 }
 
-void write_las(const std::string& path, std::span<const fusion::VoxelRecord> voxels, const ExportOptions& options) {
+void write_las(const std::string& path, std::span<const fusion::VoxelRecord> voxels,
+               const ExportOptions& options) {
   const ResolvedColours colours = resolve_colours(voxels, options, path);
   const bool with_rgb = !colours.rgb.empty();
 
@@ -126,8 +129,10 @@ void write_las(const std::string& path, std::span<const fusion::VoxelRecord> vox
     lo = i == 0 ? p : lo.cwiseMin(p);
     hi = i == 0 ? p : hi.cwiseMax(p);
   }
-  const Eigen::Vector3d offset = voxels.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(((lo + hi) / 2).array().round());
-  const double half_extent = std::max((hi - offset).cwiseAbs().maxCoeff(), (lo - offset).cwiseAbs().maxCoeff());
+  const Eigen::Vector3d offset =
+      voxels.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(((lo + hi) / 2).array().round());
+  const double half_extent =
+      std::max((hi - offset).cwiseAbs().maxCoeff(), (lo - offset).cwiseAbs().maxCoeff());
   const double scale = las_scale_m(half_extent);
   if (scale == 0) {
     throw std::invalid_argument(path + ": the points span " + std::to_string(2 * half_extent) +
@@ -158,7 +163,7 @@ void write_las(const std::string& path, std::span<const fusion::VoxelRecord> vox
 
   Bytes header(kHeaderBytes);
   header.put_text(0, 4, "LASF");
-  header.put<uint16_t>(4, 0);                   // file source id: an aggregate of sources
+  header.put<uint16_t>(4, 0);                      // file source id: an aggregate of sources
   header.put<uint16_t>(6, (1u << 0) | (1u << 4));  // adjusted standard GPS time; CRS as WKT
   header.put<uint8_t>(24, 1);
   header.put<uint8_t>(25, 4);
@@ -220,12 +225,12 @@ void write_las(const std::string& path, std::span<const fusion::VoxelRecord> vox
         put(records[i][0]);
         put(records[i][1]);
         put(records[i][2]);
-        put(uint16_t{0});                   // intensity
-        put(uint8_t{0x11});                 // return number 1, number of returns 1
-        put(uint8_t{0});                    // classification flags, scanner channel, scan direction, edge
-        put(uint8_t{0});                    // classification: created, never classified
-        put(uint8_t{0});                    // user data
-        put(int16_t{0});                    // scan angle
+        put(uint16_t{0});    // intensity
+        put(uint8_t{0x11});  // return number 1, number of returns 1
+        put(uint8_t{0});     // classification flags, scanner channel, scan direction, edge
+        put(uint8_t{0});     // classification: created, never classified
+        put(uint8_t{0});     // user data
+        put(int16_t{0});     // scan angle
         put(static_cast<uint16_t>(v.session_index <= 65535 ? v.session_index : 0));  // point source id
         put(adjusted_standard_gps_time_s(v.last_ns));
         if (with_rgb) {

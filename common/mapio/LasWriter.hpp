@@ -11,9 +11,9 @@
 // time (global encoding bit 0 set: GPS seconds since 1980-01-06 minus 1e9, leap seconds applied from the UTC
 // host clock), RGB (format 7) = 8-bit colour x 257 (full 16-bit scale).
 // Extra bytes, in order (name: type, unit):
-//   temperature_c float °C, temperature_std_c float °C, temperature_min_c float °C, temperature_max_c float °C,
-//   observations uint32, first_gps_time double (first observation, same time base as GPS time),
-//   session uint32, voxel_size_m float m.
+//   temperature_c float °C, temperature_std_c float °C, temperature_min_c float °C, temperature_max_c float
+//   °C, observations uint32, first_gps_time double (first observation, same time base as GPS time), session
+//   uint32, voxel_size_m float m.
 // Written atomically; a non-finite position or one too far to encode throws std::invalid_argument naming
 // the path, an I/O failure std::runtime_error.
 #include <cstdint>

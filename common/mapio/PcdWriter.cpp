@@ -22,17 +22,25 @@ struct FieldSpec {
 
 }  // namespace
 
-void write_pcd(const std::string& path, std::span<const fusion::VoxelRecord> voxels, const ExportOptions& options) {
+void write_pcd(const std::string& path, std::span<const fusion::VoxelRecord> voxels,
+               const ExportOptions& options) {
   const ResolvedColours colours = resolve_colours(voxels, options, path);
   const bool with_rgb = !colours.rgb.empty();
 
   using F = pcl::PCLPointField;
   std::vector<FieldSpec> specs = {
-      {"x", F::FLOAT32, 4}, {"y", F::FLOAT32, 4}, {"z", F::FLOAT32, 4},
-      {"temperature", F::FLOAT32, 4}, {"temperature_std", F::FLOAT32, 4},
-      {"temperature_min", F::FLOAT32, 4}, {"temperature_max", F::FLOAT32, 4},
-      {"observations", F::UINT32, 4}, {"first_time", F::FLOAT64, 8}, {"last_time", F::FLOAT64, 8},
-      {"session", F::UINT32, 4}, {"voxel_size", F::FLOAT32, 4},
+      {"x", F::FLOAT32, 4},
+      {"y", F::FLOAT32, 4},
+      {"z", F::FLOAT32, 4},
+      {"temperature", F::FLOAT32, 4},
+      {"temperature_std", F::FLOAT32, 4},
+      {"temperature_min", F::FLOAT32, 4},
+      {"temperature_max", F::FLOAT32, 4},
+      {"observations", F::UINT32, 4},
+      {"first_time", F::FLOAT64, 8},
+      {"last_time", F::FLOAT64, 8},
+      {"session", F::UINT32, 4},
+      {"voxel_size", F::FLOAT32, 4},
   };
   if (with_rgb) specs.push_back({"rgb", F::FLOAT32, 4});
 
@@ -100,7 +108,8 @@ void write_pcd(const std::string& path, std::span<const fusion::VoxelRecord> vox
     }
     if (status != 0) {
       std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": PCL could not write the PCD file (status " + std::to_string(status) + ")");
+      throw std::runtime_error(path + ": PCL could not write the PCD file (status " + std::to_string(status) +
+                               ")");
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {

@@ -1,8 +1,8 @@
 #include "common/mapio/PlyReader.hpp"
 
 #include <bit>
-#include <cerrno>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -20,8 +20,23 @@ enum class ScalarType { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat3
 
 // Which VoxelRecord field a vertex property fills.
 enum class Field {
-  kIgnore, kX, kY, kZ, kTemperature, kTemperatureStd, kTemperatureMin, kTemperatureMax, kWeightSum,
-  kObservations, kFirstTime, kLastTime, kSession, kVoxelSize, kRed, kGreen, kBlue
+  kIgnore,
+  kX,
+  kY,
+  kZ,
+  kTemperature,
+  kTemperatureStd,
+  kTemperatureMin,
+  kTemperatureMax,
+  kWeightSum,
+  kObservations,
+  kFirstTime,
+  kLastTime,
+  kSession,
+  kVoxelSize,
+  kRed,
+  kGreen,
+  kBlue
 };
 
 struct Property {
@@ -40,10 +55,18 @@ struct Element {
 
 std::size_t type_size(ScalarType t) {
   switch (t) {
-    case ScalarType::kInt8: case ScalarType::kUint8: return 1;
-    case ScalarType::kInt16: case ScalarType::kUint16: return 2;
-    case ScalarType::kInt32: case ScalarType::kUint32: case ScalarType::kFloat32: return 4;
-    case ScalarType::kFloat64: return 8;
+    case ScalarType::kInt8:
+    case ScalarType::kUint8:
+      return 1;
+    case ScalarType::kInt16:
+    case ScalarType::kUint16:
+      return 2;
+    case ScalarType::kInt32:
+    case ScalarType::kUint32:
+    case ScalarType::kFloat32:
+      return 4;
+    case ScalarType::kFloat64:
+      return 8;
   }
   return 1;
 }
@@ -146,10 +169,14 @@ class Parser {
       }
       if (words[0] == "format") {
         if (words.size() != 3) fail("bad format line '" + std::string(line) + "'");
-        if (words[1] == "ascii") format_ = Format::kAscii;
-        else if (words[1] == "binary_little_endian") format_ = Format::kBinaryLittle;
-        else if (words[1] == "binary_big_endian") format_ = Format::kBinaryBig;
-        else fail("unknown PLY format '" + std::string(words[1]) + "'");
+        if (words[1] == "ascii")
+          format_ = Format::kAscii;
+        else if (words[1] == "binary_little_endian")
+          format_ = Format::kBinaryLittle;
+        else if (words[1] == "binary_big_endian")
+          format_ = Format::kBinaryBig;
+        else
+          fail("unknown PLY format '" + std::string(words[1]) + "'");
         have_format = true;
         continue;
       }
@@ -227,14 +254,43 @@ class Parser {
       for (std::size_t i = 0; i < size / 2; ++i) std::swap(raw[i], raw[size - 1 - i]);
     }
     switch (type) {
-      case ScalarType::kInt8: { int8_t v; std::memcpy(&v, raw, 1); return v; }
-      case ScalarType::kUint8: return raw[0];
-      case ScalarType::kInt16: { int16_t v; std::memcpy(&v, raw, 2); return v; }
-      case ScalarType::kUint16: { uint16_t v; std::memcpy(&v, raw, 2); return v; }
-      case ScalarType::kInt32: { int32_t v; std::memcpy(&v, raw, 4); return v; }
-      case ScalarType::kUint32: { uint32_t v; std::memcpy(&v, raw, 4); return v; }
-      case ScalarType::kFloat32: { float v; std::memcpy(&v, raw, 4); return v; }
-      case ScalarType::kFloat64: { double v; std::memcpy(&v, raw, 8); return v; }
+      case ScalarType::kInt8: {
+        int8_t v;
+        std::memcpy(&v, raw, 1);
+        return v;
+      }
+      case ScalarType::kUint8:
+        return raw[0];
+      case ScalarType::kInt16: {
+        int16_t v;
+        std::memcpy(&v, raw, 2);
+        return v;
+      }
+      case ScalarType::kUint16: {
+        uint16_t v;
+        std::memcpy(&v, raw, 2);
+        return v;
+      }
+      case ScalarType::kInt32: {
+        int32_t v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case ScalarType::kUint32: {
+        uint32_t v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case ScalarType::kFloat32: {
+        float v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case ScalarType::kFloat64: {
+        double v;
+        std::memcpy(&v, raw, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -275,7 +331,8 @@ class Parser {
     const std::size_t remaining = bytes_.size() - pos_;
     if (min_bytes > 0 && e.count > remaining / min_bytes + (format_ == Format::kAscii ? 1 : 0)) {
       throw std::runtime_error(name_ + ": element '" + e.name + "' declares " + std::to_string(e.count) +
-                               " records but only " + std::to_string(remaining) + " bytes follow (truncated file)");
+                               " records but only " + std::to_string(remaining) +
+                               " bytes follow (truncated file)");
     }
   }
 
@@ -308,12 +365,14 @@ class Parser {
   }
   int64_t to_ns(double seconds, const Property& p) const {
     if (!(std::fabs(seconds) < 9.2e9)) {
-      fail("property '" + p.name + "' value " + std::to_string(seconds) + " s is not a time within ±292 years of 1970");
+      fail("property '" + p.name + "' value " + std::to_string(seconds) +
+           " s is not a time within ±292 years of 1970");
     }
     return std::llround(seconds * 1e9);
   }
   uint8_t to_uint8(double v, const Property& p) const {
-    if (!(v >= 0 && v <= 255)) fail("property '" + p.name + "' value " + std::to_string(v) + " is not a colour 0..255");
+    if (!(v >= 0 && v <= 255))
+      fail("property '" + p.name + "' value " + std::to_string(v) + " is not a colour 0..255");
     return static_cast<uint8_t>(std::lround(v));
   }
 
@@ -332,23 +391,56 @@ class Parser {
         }
         const double value = read_scalar(p.type);
         switch (p.field) {
-          case Field::kIgnore: break;
-          case Field::kX: v.position_m.x() = to_float(value, p); break;
-          case Field::kY: v.position_m.y() = to_float(value, p); break;
-          case Field::kZ: v.position_m.z() = to_float(value, p); break;
-          case Field::kTemperature: v.temperature_c = to_float(value, p); break;
-          case Field::kTemperatureStd: v.temperature_std_c = to_float(value, p); break;
-          case Field::kTemperatureMin: v.temperature_min_c = to_float(value, p); break;
-          case Field::kTemperatureMax: v.temperature_max_c = to_float(value, p); break;
-          case Field::kWeightSum: v.weight_sum = to_float(value, p); break;
-          case Field::kObservations: v.observations = to_uint32(value, p); break;
-          case Field::kFirstTime: v.first_ns = to_ns(value, p); break;
-          case Field::kLastTime: v.last_ns = to_ns(value, p); break;
-          case Field::kSession: v.session_index = to_uint32(value, p); break;
-          case Field::kVoxelSize: v.voxel_size_m = to_float(value, p); break;
-          case Field::kRed: rgb[0] = to_uint8(value, p); break;
-          case Field::kGreen: rgb[1] = to_uint8(value, p); break;
-          case Field::kBlue: rgb[2] = to_uint8(value, p); break;
+          case Field::kIgnore:
+            break;
+          case Field::kX:
+            v.position_m.x() = to_float(value, p);
+            break;
+          case Field::kY:
+            v.position_m.y() = to_float(value, p);
+            break;
+          case Field::kZ:
+            v.position_m.z() = to_float(value, p);
+            break;
+          case Field::kTemperature:
+            v.temperature_c = to_float(value, p);
+            break;
+          case Field::kTemperatureStd:
+            v.temperature_std_c = to_float(value, p);
+            break;
+          case Field::kTemperatureMin:
+            v.temperature_min_c = to_float(value, p);
+            break;
+          case Field::kTemperatureMax:
+            v.temperature_max_c = to_float(value, p);
+            break;
+          case Field::kWeightSum:
+            v.weight_sum = to_float(value, p);
+            break;
+          case Field::kObservations:
+            v.observations = to_uint32(value, p);
+            break;
+          case Field::kFirstTime:
+            v.first_ns = to_ns(value, p);
+            break;
+          case Field::kLastTime:
+            v.last_ns = to_ns(value, p);
+            break;
+          case Field::kSession:
+            v.session_index = to_uint32(value, p);
+            break;
+          case Field::kVoxelSize:
+            v.voxel_size_m = to_float(value, p);
+            break;
+          case Field::kRed:
+            rgb[0] = to_uint8(value, p);
+            break;
+          case Field::kGreen:
+            rgb[1] = to_uint8(value, p);
+            break;
+          case Field::kBlue:
+            rgb[2] = to_uint8(value, p);
+            break;
         }
       }
       cloud_.voxels.push_back(v);
@@ -368,7 +460,9 @@ class Parser {
 
 }  // namespace
 
-PlyCloud parse_ply(std::span<const uint8_t> bytes, const std::string& name) { return Parser(bytes, name).parse(); }
+PlyCloud parse_ply(std::span<const uint8_t> bytes, const std::string& name) {
+  return Parser(bytes, name).parse();
+}
 
 PlyCloud read_ply_cloud(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

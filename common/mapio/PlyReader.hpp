@@ -14,9 +14,9 @@
 namespace thermolio::mapio {
 
 struct PlyCloud {
-  std::vector<fusion::VoxelRecord> voxels;       // fields the file lacks stay at their defaults (0)
-  std::vector<std::array<uint8_t, 3>> rgb;       // per voxel when the file has red, green and blue; else empty
-  std::vector<std::string> comments;             // header comment lines, without "comment "
+  std::vector<fusion::VoxelRecord> voxels;  // fields the file lacks stay at their defaults (0)
+  std::vector<std::array<uint8_t, 3>> rgb;  // per voxel when the file has red, green and blue; else empty
+  std::vector<std::string> comments;        // header comment lines, without "comment "
 };
 
 // Parses PLY bytes; `name` (the file name) starts every error message. Throws std::runtime_error on a bad

@@ -12,7 +12,8 @@
 namespace thermolio::mapio {
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "the PLY writer copies little-endian values as they are");
+static_assert(std::endian::native == std::endian::little,
+              "the PLY writer copies little-endian values as they are");
 
 template <typename T>
 char* put(char* out, T value) {
@@ -30,7 +31,8 @@ std::string shortest(T value) {
 
 }  // namespace
 
-void write_ply(const std::string& path, std::span<const fusion::VoxelRecord> voxels, const ExportOptions& options) {
+void write_ply(const std::string& path, std::span<const fusion::VoxelRecord> voxels,
+               const ExportOptions& options) {
   const ResolvedColours colours = resolve_colours(voxels, options, path);
   const bool with_rgb = !colours.rgb.empty();
 

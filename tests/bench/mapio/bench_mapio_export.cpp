@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
     v.voxel_size_m = 0.02f;
   }
   const mapio::ExportOptions options{.colormap = mapio::Colormap::kIron};
-  std::printf("%zu voxels, iron colormap\n%-6s %10s %14s %12s\n", n, "format", "seconds", "voxels/s", "bytes/voxel");
+  std::printf("%zu voxels, iron colormap\n%-6s %10s %14s %12s\n", n, "format", "seconds", "voxels/s",
+              "bytes/voxel");
   for (const char* ext : {"ply", "pcd", "las", "csv"}) {
     const std::string path = dir + "/bench_mapio_export." + ext;
     const auto t0 = std::chrono::steady_clock::now();
@@ -43,7 +44,8 @@ int main(int argc, char** argv) {
       const auto r0 = std::chrono::steady_clock::now();
       const auto back = mapio::read_ply(path);
       const double rs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-      std::printf("%-6s %10.3f %14.0f %12s  (read_ply, %zu voxels)\n", "ply-rd", rs, back.size() / rs, "", back.size());
+      std::printf("%-6s %10.3f %14.0f %12s  (read_ply, %zu voxels)\n", "ply-rd", rs, back.size() / rs, "",
+                  back.size());
     }
     std::filesystem::remove(path);
   }

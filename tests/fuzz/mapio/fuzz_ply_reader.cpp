@@ -11,8 +11,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const auto cloud = thermolio::mapio::parse_ply(std::span(data, size), "fuzz.ply");
     double sum = 0;
-    for (const auto& v : cloud.voxels) sum += v.temperature_c + v.position_m.x() + static_cast<double>(v.first_ns);
-    if (sum == 1.2345e300 && cloud.rgb.size() == 7) __builtin_trap();  // keeps the work from being optimised away
+    for (const auto& v : cloud.voxels)
+      sum += v.temperature_c + v.position_m.x() + static_cast<double>(v.first_ns);
+    if (sum == 1.2345e300 && cloud.rgb.size() == 7)
+      __builtin_trap();  // keeps the work from being optimised away
   } catch (const std::runtime_error&) {
   }
   return 0;

@@ -1,7 +1,6 @@
-#include "common/mapio/CloudWriter.hpp"
-
 #include <gtest/gtest.h>
 
+#include "common/mapio/CloudWriter.hpp"
 #include "common/mapio/PlyReader.hpp"
 #include "tests/unit/mapio/TestVoxels.hpp"
 

@@ -1,11 +1,11 @@
-#include "common/mapio/Colormap.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
+
+#include "common/mapio/Colormap.hpp"
 
 namespace thermolio::mapio {
 namespace {
@@ -85,7 +85,8 @@ TEST(Colormap, RangeFraction) {
 
 std::vector<fusion::VoxelRecord> with_temperatures(const std::vector<double>& temperatures) {
   std::vector<fusion::VoxelRecord> voxels(temperatures.size());
-  for (std::size_t i = 0; i < temperatures.size(); ++i) voxels[i].temperature_c = static_cast<float>(temperatures[i]);
+  for (std::size_t i = 0; i < temperatures.size(); ++i)
+    voxels[i].temperature_c = static_cast<float>(temperatures[i]);
   return voxels;
 }
 

@@ -42,8 +42,8 @@ TEST(Csv, HeaderWithUnitsAndOneVoxelPerLineExactly) {
   ASSERT_EQ(rows.size(), voxels.size() + 1);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"x_m", "y_m", "z_m", "temperature_c", "temperature_std_c",
                                                "temperature_min_c", "temperature_max_c", "observations",
-                                               "first_time_s", "last_time_s", "session", "voxel_size_m", "red",
-                                               "green", "blue"}));
+                                               "first_time_s", "last_time_s", "session", "voxel_size_m",
+                                               "red", "green", "blue"}));
   for (std::size_t i = 0; i < voxels.size(); ++i) {
     const auto& r = rows[i + 1];
     const auto& v = voxels[i];

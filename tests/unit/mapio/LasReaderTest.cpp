@@ -17,11 +17,13 @@ const std::string kReaderDir = std::string(THERMOLIO_SOURCE_DIR) + "/tests/las-r
 
 nlohmann::json read_with_copc(const TempDir& dir, const std::string& las) {
   if (!std::filesystem::exists(kReaderDir + "/node_modules/copc")) {
-    ADD_FAILURE() << "copc is not installed: run `npm ci --prefix tests/las-reader` (deploy/install-deps.sh does)";
+    ADD_FAILURE()
+        << "copc is not installed: run `npm ci --prefix tests/las-reader` (deploy/install-deps.sh does)";
     return {};
   }
   std::string out;
-  const int status = test::run("node '" + kReaderDir + "/read-las.mjs' '" + las + "'", out, dir.file("copc.json"));
+  const int status =
+      test::run("node '" + kReaderDir + "/read-las.mjs' '" + las + "'", out, dir.file("copc.json"));
   if (status != 0) {
     ADD_FAILURE() << "read-las.mjs failed (" << status << "): " << out;
     return {};
@@ -51,7 +53,8 @@ void check_file(bool rgb) {
   EXPECT_EQ(h["pointCountByReturn"][0], voxels.size());
   EXPECT_EQ(h["vlrCount"], 2);
   EXPECT_EQ(h["evlrCount"], 0);
-  EXPECT_EQ(j["fileBytes"], h["pointDataOffset"].get<std::size_t>() + voxels.size() * h["pointDataRecordLength"].get<std::size_t>());
+  EXPECT_EQ(j["fileBytes"], h["pointDataOffset"].get<std::size_t>() +
+                                voxels.size() * h["pointDataRecordLength"].get<std::size_t>());
   const double scale = h["scale"][0];
   EXPECT_EQ(scale, 0.0001);
 
@@ -63,9 +66,9 @@ void check_file(bool rgb) {
   EXPECT_NE(j["wkt"].get<std::string>().find("LOCAL_CS["), std::string::npos);
 
   const std::vector<std::tuple<std::string, std::string, int>> expected_extra = {
-      {"temperature_c", "float", 4},      {"temperature_std_c", "float", 4}, {"temperature_min_c", "float", 4},
-      {"temperature_max_c", "float", 4},  {"observations", "unsigned", 4},   {"first_gps_time", "float", 8},
-      {"session", "unsigned", 4},         {"voxel_size_m", "float", 4}};
+      {"temperature_c", "float", 4},     {"temperature_std_c", "float", 4}, {"temperature_min_c", "float", 4},
+      {"temperature_max_c", "float", 4}, {"observations", "unsigned", 4},   {"first_gps_time", "float", 8},
+      {"session", "unsigned", 4},        {"voxel_size_m", "float", 4}};
   ASSERT_EQ(j["extraBytes"].size(), expected_extra.size());
   for (std::size_t k = 0; k < expected_extra.size(); ++k) {
     EXPECT_EQ(j["extraBytes"][k]["name"], std::get<0>(expected_extra[k]));
@@ -81,7 +84,8 @@ void check_file(bool rgb) {
     const auto& p = points[i];
     const auto& v = voxels[i];
     const Eigen::Vector3d xyz(p["X"].get<double>(), p["Y"].get<double>(), p["Z"].get<double>());
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR(xyz[a], v.position_m[a], scale / 2 + 1e-6) << "point " << i << " axis " << a;
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(xyz[a], v.position_m[a], scale / 2 + 1e-6) << "point " << i << " axis " << a;
     lo = lo.cwiseMin(xyz);
     hi = hi.cwiseMax(xyz);
     EXPECT_EQ(p["temperature_c"].get<float>(), v.temperature_c) << i;
@@ -94,7 +98,8 @@ void check_file(bool rgb) {
     // GPS time: the last observation; the extra field: the first. Adjusted standard GPS time computed here
     // from the published offset (GPS = UTC + 18 s since 2017; the GPS epoch is Unix 315964800).
     auto expected_gps = [](int64_t ns) {
-      if (ns < 1'483'228'800LL * 1'000'000'000) return adjusted_standard_gps_time_s(ns);  // checked in LasTest
+      if (ns < 1'483'228'800LL * 1'000'000'000)
+        return adjusted_standard_gps_time_s(ns);  // checked in LasTest
       return ns * 1e-9 - 315'964'800 + 18 - 1e9;
     };
     EXPECT_NEAR(p["GpsTime"].get<double>(), expected_gps(v.last_ns), 1e-6) << i;

@@ -29,8 +29,8 @@ TEST(LasGpsTime, AdjustedStandardGpsTimeAtKnownInstants) {
   // 2000-01-01T00:00:00Z = GPS 630720013 (13 leap seconds).
   EXPECT_EQ(adjusted_standard_gps_time_s(946'684'800LL * 1'000'000'000), 630'720'013.0 - 1e9);
   // Fractions survive; before 1970 the floor division is right.
-  EXPECT_NEAR(adjusted_standard_gps_time_s(1'765'683'163'123'456'789LL), 1'765'683'163.123456789 - 315'964'800 + 18 - 1e9,
-              1e-6);
+  EXPECT_NEAR(adjusted_standard_gps_time_s(1'765'683'163'123'456'789LL),
+              1'765'683'163.123456789 - 315'964'800 + 18 - 1e9, 1e-6);
   EXPECT_NEAR(adjusted_standard_gps_time_s(-1), -315'964'800.000000001 - 1e9, 1e-6);
   EXPECT_TRUE(std::isfinite(adjusted_standard_gps_time_s(std::numeric_limits<int64_t>::min())));
 }

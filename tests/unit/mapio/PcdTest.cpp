@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 
@@ -42,13 +41,16 @@ TEST(Pcd, PclLoadsEveryFieldExactly) {
   ASSERT_EQ(cloud.width * cloud.height, voxels.size());
   std::vector<std::string> names;
   for (const auto& f : cloud.fields) names.push_back(f.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "z", "temperature", "temperature_std", "temperature_min",
-                                             "temperature_max", "observations", "first_time", "last_time",
-                                             "session", "voxel_size", "rgb"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "z", "temperature", "temperature_std",
+                                             "temperature_min", "temperature_max", "observations",
+                                             "first_time", "last_time", "session", "voxel_size", "rgb"}));
   for (const auto& f : cloud.fields) {
-    if (f.name == "observations" || f.name == "session") EXPECT_EQ(f.datatype, pcl::PCLPointField::UINT32);
-    else if (f.name == "first_time" || f.name == "last_time") EXPECT_EQ(f.datatype, pcl::PCLPointField::FLOAT64);
-    else EXPECT_EQ(f.datatype, pcl::PCLPointField::FLOAT32) << f.name;
+    if (f.name == "observations" || f.name == "session")
+      EXPECT_EQ(f.datatype, pcl::PCLPointField::UINT32);
+    else if (f.name == "first_time" || f.name == "last_time")
+      EXPECT_EQ(f.datatype, pcl::PCLPointField::FLOAT64);
+    else
+      EXPECT_EQ(f.datatype, pcl::PCLPointField::FLOAT32) << f.name;
   }
   for (std::size_t i = 0; i < voxels.size(); ++i) {
     const auto& v = voxels[i];
@@ -78,7 +80,8 @@ TEST(Pcd, StockToolConvertsToAscii) {
   const std::string ascii = dir.file("ascii.pcd");
   write_pcd(path, voxels);
   std::string log;
-  ASSERT_EQ(test::run("pcl_convert_pcd_ascii_binary '" + path + "' '" + ascii + "' 0 12", log, dir.file("log")), 0)
+  ASSERT_EQ(
+      test::run("pcl_convert_pcd_ascii_binary '" + path + "' '" + ascii + "' 0 12", log, dir.file("log")), 0)
       << log << "\n(pcl_convert_pcd_ascii_binary is in the Debian package pcl-tools)";
   const auto pcd = test::parse_ascii_pcd(test::read_text(ascii));
   ASSERT_EQ(pcd.points, voxels.size());

@@ -41,8 +41,10 @@ TEST(Ply, HeaderIsBinaryLittleEndianWithTheContractProperties) {
   const std::string properties =
       "element vertex 10\nproperty float x\nproperty float y\nproperty float z\nproperty float temperature\n"
       "property float temperature_std\nproperty float temperature_min\nproperty float temperature_max\n"
-      "property uint observations\nproperty double first_time\nproperty double last_time\nproperty uint session\n"
-      "property float voxel_size\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+      "property uint observations\nproperty double first_time\nproperty double last_time\nproperty uint "
+      "session\n"
+      "property float voxel_size\nproperty uchar red\nproperty uchar green\nproperty uchar "
+      "blue\nend_header\n";
   EXPECT_NE(header.find(properties), std::string::npos) << header;
   EXPECT_NE(header.find("comment colormap iron range_c 0 10\n"), std::string::npos) << header;
   EXPECT_NE(header.find("comment temperature_range_c -5 10.381\n"), std::string::npos) << header;
@@ -72,7 +74,8 @@ TEST(Ply, RoundTripsThroughOurReader) {
       const auto range = robust_range(voxels);
       ASSERT_EQ(cloud.rgb.size(), voxels.size());
       for (std::size_t i = 0; i < voxels.size(); ++i) {
-        EXPECT_EQ(cloud.rgb[i], colour(Colormap::kRainbow, range_fraction(range, voxels[i].temperature_c))) << i;
+        EXPECT_EQ(cloud.rgb[i], colour(Colormap::kRainbow, range_fraction(range, voxels[i].temperature_c)))
+            << i;
       }
     } else {
       EXPECT_TRUE(cloud.rgb.empty());
@@ -113,8 +116,9 @@ TEST(Ply, ReadsAsciiWithOtherPropertyOrderTypesAndElements) {
 }
 
 TEST(Ply, ReadsBinaryBigEndian) {
-  std::string text = "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                     "property float z\nproperty int16 temperature\nend_header\n";
+  std::string text =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nproperty int16 temperature\nend_header\n";
   auto put_be = [&text](const void* p, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) text += static_cast<const char*>(p)[n - 1 - i];
   };
@@ -122,7 +126,8 @@ TEST(Ply, ReadsBinaryBigEndian) {
   for (float f : xyz) put_be(&f, 4);
   const int16_t t = -40;
   put_be(&t, 2);
-  const PlyCloud cloud = parse_ply(std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()), "be.ply");
+  const PlyCloud cloud =
+      parse_ply(std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()), "be.ply");
   ASSERT_EQ(cloud.voxels.size(), 1u);
   EXPECT_EQ(cloud.voxels[0].position_m, Eigen::Vector3f(1.25f, -2.5f, 3.0f));
   EXPECT_EQ(cloud.voxels[0].temperature_c, -40.0f);
@@ -140,7 +145,8 @@ void expect_error(const std::string& text, const std::string& fragment) {
 }
 
 TEST(Ply, BadInputThrowsNamingTheFile) {
-  const std::string head = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n";
   expect_error("", "header ends without end_header");
   expect_error("PLY\nformat ascii 1.0\nend_header\n", "not a PLY file");
   expect_error("ply\nformat ascii 1.0\nend_header\n", "no vertex element");
@@ -154,9 +160,10 @@ TEST(Ply, BadInputThrowsNamingTheFile) {
   expect_error(head + "property float temperature\nproperty double first_time\nend_header\n1 2 3 4 1e300\n",
                "not a time");
   expect_error(head + "property double temperature\nend_header\n1 2 3 1e300\n", "out of range of a float");
-  expect_error("ply\nformat binary_little_endian 1.0\nelement vertex 99999999999\nproperty float x\n"
-               "property float y\nproperty float z\nproperty float temperature\nend_header\n0000",
-               "truncated");
+  expect_error(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 99999999999\nproperty float x\n"
+      "property float y\nproperty float z\nproperty float temperature\nend_header\n0000",
+      "truncated");
   try {
     read_ply("/nonexistent/dir/map.ply");
     ADD_FAILURE() << "no exception";

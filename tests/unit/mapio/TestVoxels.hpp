@@ -2,11 +2,11 @@
 // Voxels with distinct, awkward values in every field (negative coordinates, stamps of today, a stamp
 // before 1970, sessions, both voxel sizes), shared by the mapio tests; and small process/file helpers.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -104,11 +104,16 @@ inline AsciiPcd parse_ascii_pcd(const std::string& text) {
       continue;
     }
     const std::vector<std::string> rest(w.begin() + 1, w.end());
-    if (w[0] == "FIELDS") pcd.fields = rest;
-    else if (w[0] == "SIZE") pcd.sizes = rest;
-    else if (w[0] == "TYPE") pcd.types = rest;
-    else if (w[0] == "COUNT") pcd.counts = rest;
-    else if (w[0] == "POINTS") pcd.points = std::stoul(w[1]);
+    if (w[0] == "FIELDS")
+      pcd.fields = rest;
+    else if (w[0] == "SIZE")
+      pcd.sizes = rest;
+    else if (w[0] == "TYPE")
+      pcd.types = rest;
+    else if (w[0] == "COUNT")
+      pcd.counts = rest;
+    else if (w[0] == "POINTS")
+      pcd.points = std::stoul(w[1]);
     else if (w[0] == "DATA") {
       EXPECT_EQ(w[1], "ascii");
       data = true;
