@@ -145,7 +145,13 @@ bool ThermalVoxelMap::add(const Eigen::Vector3f& position_m, float temperature_c
   }
   uint32_t index = kEmptySlot;
   std::size_t slot = 0;
-  if (tile != nullptr && !tile->table.empty()) std::tie(index, slot) = find_slot(*tile, key);
+  // Neighbouring points of a scan line often share a voxel: the previous hit is checked first.
+  if (tile != nullptr && last_voxel_ != kEmptySlot && last_voxel_tile_ == last_tile_ &&
+      voxel(last_voxel_).key == key) {
+    index = last_voxel_;
+  } else if (tile != nullptr && !tile->table.empty()) {
+    std::tie(index, slot) = find_slot(*tile, key);
+  }
   if (index == kEmptySlot) {
     if (voxel_count_ >= max_voxels_) {
       ++refused_;
@@ -193,6 +199,8 @@ bool ThermalVoxelMap::add(const Eigen::Vector3f& position_m, float temperature_c
     v.first_ns = std::min(v.first_ns, stamp_ns);
     v.last_ns = std::max(v.last_ns, stamp_ns);
   }
+  last_voxel_ = index;
+  last_voxel_tile_ = last_tile_;
   tile->stamp_ns = std::max(tile->stamp_ns, stamp_ns);
   mark_changed(*tile);
   return true;
@@ -298,6 +306,7 @@ std::vector<VoxelRecord> ThermalVoxelMap::all_voxels() const {
 }
 
 void ThermalVoxelMap::clear() {
+  last_voxel_ = kEmptySlot;
   blocks_.clear();
   blocks_.shrink_to_fit();
   voxel_count_ = 0;

@@ -151,6 +151,9 @@ class ThermalVoxelMap {
   std::unordered_map<TileKey, uint32_t, TileKeyHash> tile_index_;
   std::vector<uint32_t> changed_;    // tiles_ indices with changed == true
   uint32_t last_tile_ = kEmptySlot;  // most observations land in the tile of the previous one
+  uint32_t last_voxel_ =
+      kEmptySlot;  // and many in its voxel (pool index, valid while last_tile_ is its tile)
+  uint32_t last_voxel_tile_ = kEmptySlot;
   uint64_t refused_ = 0, invalid_ = 0;
 };
 

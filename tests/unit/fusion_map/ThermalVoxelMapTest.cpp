@@ -142,6 +142,19 @@ TEST(ThermalVoxelMap, VoxelGridMatchesAnIndependentFloor) {
   EXPECT_EQ(observations, 20000u);
 }
 
+TEST(ThermalVoxelMap, SameCellInAnotherTileIsAnotherVoxel) {
+  // The same cell of two tiles 4 m apart, alternating: the previous-voxel shortcut must not merge them.
+  ThermalVoxelMap map(FusionConfig{});
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_TRUE(map.add({1.005f + 4.0f * (i % 2), 1.005f, 1.005f}, 20.0f + 10.0f * (i % 2), 1, i, false));
+  }
+  ASSERT_EQ(map.voxel_count(), 2u);
+  for (const VoxelRecord& r : map.all_voxels()) {
+    EXPECT_EQ(r.observations, 5u);
+    EXPECT_EQ(r.temperature_c, r.position_m.x() > 4.0f ? 30.0f : 20.0f);
+  }
+}
+
 TEST(ThermalVoxelMap, FineVoxelsAreSeparateEntries) {
   ThermalVoxelMap map(FusionConfig{});
   const Eigen::Vector3f p(1.001f, 1.001f, 1.001f);
