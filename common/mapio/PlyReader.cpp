@@ -84,6 +84,8 @@ std::optional<ScalarType> parse_type(std::string_view s) {
 }
 
 Field field_of(std::string_view name) {
+  // CloudCompare saves scalar fields as "scalar_<name>": a map edited there reads back the same.
+  if (name.starts_with("scalar_") && name != "scalar_") name.remove_prefix(7);
   if (name == "x") return Field::kX;
   if (name == "y") return Field::kY;
   if (name == "z") return Field::kZ;

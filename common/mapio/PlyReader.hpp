@@ -1,7 +1,8 @@
 #pragma once
 // Reads PLY point clouds into voxel records: the files write_ply makes, and other PLY files whose vertex
 // element has x, y, z and temperature (ascii, binary_little_endian or binary_big_endian; properties in any
-// order and of any PLY scalar type; unknown properties, list properties and other elements are skipped).
+// order and of any PLY scalar type, CloudCompare's "scalar_" prefix accepted; unknown properties, list
+// properties and other elements are skipped).
 // Self-contained (no PCL), so the fuzz target builds it alone.
 #include <array>
 #include <cstdint>

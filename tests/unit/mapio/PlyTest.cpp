@@ -115,6 +115,17 @@ TEST(Ply, ReadsAsciiWithOtherPropertyOrderTypesAndElements) {
   EXPECT_EQ(cloud.comments[0], "hand-made");
 }
 
+TEST(Ply, AcceptsCloudCompareScalarPrefix) {
+  const std::string text =
+      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+      "property float scalar_temperature\nproperty float scalar_observations\nend_header\n1 2 3 36.6 9\n";
+  const PlyCloud cloud =
+      parse_ply(std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()), "cc.ply");
+  ASSERT_EQ(cloud.voxels.size(), 1u);
+  EXPECT_EQ(cloud.voxels[0].temperature_c, 36.6f);
+  EXPECT_EQ(cloud.voxels[0].observations, 9u);
+}
+
 TEST(Ply, ReadsBinaryBigEndian) {
   std::string text =
       "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
