@@ -1,0 +1,3 @@
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE thermolio_common_render)
+thermolio_target_defaults(bench_render)
