@@ -7,11 +7,17 @@
 #include <nlohmann/json.hpp>
 
 #include "common/dds/WaitSet.hpp"
+#include "common/fusion/ThermalMapFile.hpp"
+#include "common/fusion/ThermalVoxelMap.hpp"
+#include "common/mapio/CloudWriter.hpp"
 #include "common/util/Logging.hpp"
 #include "common/util/Sha256.hpp"
 #include "common/util/Time.hpp"
 #include "common/util/Version.hpp"
 #include "daemon/commands/CommandServer.hpp"
+#include "daemon/fusion/FusedCloudPublisher.hpp"
+#include "daemon/fusion/FusionStage.hpp"
+#include "daemon/fusion/MapTilePublisher.hpp"
 #include "daemon/health/HealthPublisher.hpp"
 #include "daemon/lio/LioMessages.hpp"
 #include "daemon/lio/LioPublisher.hpp"
@@ -30,6 +36,7 @@ Daemon::Daemon(const DaemonConfig& config, std::string config_source)
       config_source_(std::move(config_source)),
       config_hash_(util::sha256_hex(schema_.canonical())),
       device_id_(config_.resolved_device_id()),
+      session_id_(util::format_utc_compact(util::now_ns()) + "-" + device_id_),
       started_mono_ns_(util::monotonic_ns()) {
   participant_ = std::make_unique<dds::Participant>(config_.participant_config());
   health_ = std::make_unique<HealthPublisher>(*participant_);
@@ -50,9 +57,12 @@ Daemon::~Daemon() {
   if (health_thread_.joinable()) health_thread_.join();
   if (command_thread_.joinable()) command_thread_.join();
   if (sensors_) sensors_->stop();
-  // The stage's thread hands scans to the publisher: it stops first.
+  // Each stage's thread hands its results to the next: upstream stops first.
   if (lio_) lio_->stop();
   if (lio_publisher_) lio_publisher_->stop();
+  if (fusion_) fusion_->stop();
+  if (fused_cloud_) fused_cloud_->stop();
+  if (map_tiles_) map_tiles_->stop();
 }
 
 void Daemon::build_lio() {
@@ -62,20 +72,98 @@ void Daemon::build_lio() {
   spdlog::info("lio: {} defaults (lio.preset {}), rig {}, T_imu_lidar translation [{:.3f} {:.3f} {:.3f}] m",
                config_.lio.defaults_model, config_.lio.preset, config_.rig_file.empty() ? "built-in" : config_.rig_file,
                sc.T_imu_lidar.translation().x(), sc.T_imu_lidar.translation().y(), sc.T_imu_lidar.translation().z());
+  if (config_.fusion_active()) build_fusion(rig);
   lio_ = std::make_unique<LioStage>(std::move(sc), [this](lio::ScanResult&& r) {
-    if (lio_publisher_) lio_publisher_->push_scan(std::move(r));
+    // With the fusion on, it publishes the cloud (with temperatures); the LIO publisher keeps the pose.
+    if (fusion_) {
+      fusion_->push_scan(std::move(r));
+    } else if (lio_publisher_) {
+      lio_publisher_->push_scan(std::move(r));
+    }
   });
   lio_publisher_ = std::make_unique<LioPublisher>(*participant_, device_id_, *lio_, config_.lio_publisher_config());
 }
 
+void Daemon::build_fusion(const rig::RigCalibration& rig) {
+  FusionStageConfig fc = config_.fusion_stage_config(rig, session_id_);
+  // A replay's output depends on the data only, not on how fast this machine processes it.
+  fc.wall_clock_timeouts = config_.replay_file.empty();
+  const Eigen::Vector3d t = fc.T_cam_body.translation();
+  spdlog::info("fusion: camera {} x {} px, T_cam_body translation [{:.3f} {:.3f} {:.3f}] m, window {} s, voxel {} m "
+               "({} m stationary), session {}",
+               fc.intrinsics.width_px, fc.intrinsics.height_px, t.x(), t.y(), t.z(), fc.fusion.window_s,
+               fc.fusion.voxel_size_m, fc.fusion.stationary_voxel_size_m, session_id_);
+  if (config_.lio.publish_cloud) fused_cloud_ = std::make_unique<FusedCloudPublisher>(*participant_, device_id_);
+  fusion_ = std::make_unique<FusionStage>(std::move(fc), [this](FusedScan&& s) {
+    if (fused_cloud_) fused_cloud_->push(std::move(s));
+  });
+  MapTilePublisherConfig mc;
+  mc.tile_rate_hz = config_.fusion.tile_rate_hz;
+  mc.session_id = session_id_;
+  mc.tile_size_m = config_.fusion.fusion_config().tile_size_m;
+  map_tiles_ = std::make_unique<MapTilePublisher>(*participant_, device_id_, *fusion_, mc);
+}
+
+void Daemon::stop_fusion() {
+  if (!fusion_) return;
+  // Whatever was queued is fused, and the scans still waiting for frames go out as they are.
+  if (!fusion_->drain(replay_ && replay_->finished() ? 60.0 : 5.0, true)) {
+    spdlog::warn("fusion: queued frames and scans not all processed at shutdown");
+  }
+  fusion_->stop();
+  if (fused_cloud_ && !fused_cloud_->drain(10.0)) spdlog::warn("fusion: queued clouds not all written at shutdown");
+  if (fused_cloud_) fused_cloud_->stop();
+  map_tiles_->finish(5.0);
+  const FusionStageCounters c = fusion_->counters();
+  std::size_t voxels = 0, tiles = 0, bytes = 0;
+  uint64_t refused = 0;
+  fusion_->read_map([&](const fusion::ThermalVoxelMap& m) {
+    voxels = m.voxel_count();
+    tiles = m.tile_count();
+    bytes = m.memory_bytes();
+    refused = m.refused();
+  });
+  spdlog::info("fusion: {} frames fused of {} ({} unmatched, {} of a wrong size, {} dropped), {} scans ({} painted, "
+               "{} points), {} observations; map {} voxels in {} tiles ({:.1f} MB), {} refused (fusion.max_voxels), "
+               "{} sessions; {} map tiles published",
+               c.frames_fused, c.frames_received, c.frames_unmatched, c.frames_bad_size, c.frames_dropped,
+               c.scans_completed, c.scans_painted, c.points_painted, c.observations, voxels, tiles,
+               double(bytes) / 1e6, refused, c.sessions, map_tiles_->tiles_written());
+}
+
+bool Daemon::write_map_file() {
+  const std::string& path = config_.fusion.map_file;
+  if (path.empty()) return true;
+  if (!fusion_) {
+    spdlog::error("fusion.map_file {}: not written, the fusion is off (fusion.enabled and lio.enabled)", path);
+    return false;
+  }
+  try {
+    const std::filesystem::path tlmap = std::filesystem::path(path).replace_extension(".tlmap");
+    std::vector<fusion::VoxelRecord> voxels;
+    fusion_->read_map([&](const fusion::ThermalVoxelMap& m) {
+      fusion::save_map(m, tlmap.string());
+      voxels = m.all_voxels();
+    });
+    mapio::write_cloud(path, voxels);
+    spdlog::info("map: {} voxels written to {} and {}", voxels.size(), path, tlmap.string());
+    return true;
+  } catch (const std::exception& e) {
+    spdlog::error("map: {}", e.what());
+    return false;
+  }
+}
+
 void Daemon::build_sensors() {
   if (config_.raw_publish) raw_ = std::make_unique<RawPublisher>(*participant_, device_id_);
-  sensors_ = std::make_unique<SensorHub>(raw_.get(), lio_.get());
+  sensors_ = std::make_unique<SensorHub>(raw_.get(), lio_.get(), fusion_.get());
   replay_ = add_sensor_drivers(config_, *sensors_);
   if (replay_ && (raw_ || lio_)) {
     // The replay waits for every consumer that must not lose samples.
-    replay_->set_backpressure([raw = raw_.get(), lio = lio_.get(), pub = lio_publisher_.get()] {
-      return (raw && raw->backlogged()) || (lio && lio->backlogged()) || (pub && pub->backlogged());
+    replay_->set_backpressure([raw = raw_.get(), lio = lio_.get(), pub = lio_publisher_.get(), fusion = fusion_.get(),
+                               cloud = fused_cloud_.get()] {
+      return (raw && raw->backlogged()) || (lio && lio->backlogged()) || (pub && pub->backlogged()) ||
+             (fusion && fusion->backlogged()) || (cloud && cloud->backlogged());
     });
   }
 }
@@ -126,7 +214,9 @@ int Daemon::run() {
   health_thread_.join();
   sensors_->stop();
   stop_lio();
+  stop_fusion();
   const bool trajectory_ok = write_trajectory_file();
+  const bool map_ok = write_map_file();
   if (raw_ && !raw_->drain(5.0)) spdlog::warn("raw topics: queued samples not all written at shutdown");
   // One last health sample says "stopping" so a viewer can tell a clean exit from a crash.
   try {
@@ -135,7 +225,7 @@ int Daemon::run() {
     spdlog::warn("final health sample not published: {}", e.what());
   }
   spdlog::info("stopped");
-  return trajectory_ok ? 0 : 1;
+  return trajectory_ok && map_ok ? 0 : 1;
 }
 
 void Daemon::request_shutdown(const std::string& reason) {
@@ -165,7 +255,11 @@ status::HealthSnapshot Daemon::snapshot() {
     h.sensors = sensors_->status();
     if (raw_) h.queues = raw_->queue_health();
     if (lio_) h.queues.push_back(lio_->queue_health());
-    if (lio_publisher_ && config_.lio.publish_cloud) h.queues.push_back(lio_publisher_->queue_health());
+    if (lio_publisher_ && config_.lio_publisher_config().publish_cloud) h.queues.push_back(lio_publisher_->queue_health());
+    if (fusion_) {
+      for (const auto& q : fusion_->queue_health()) h.queues.push_back(q);
+    }
+    if (fused_cloud_) h.queues.push_back(fused_cloud_->queue_health());
     h.disk_free_bytes = ProcessStats::disk_free_bytes(config_.output_directory);
   }
   h.stamp_ns = util::now_ns();
@@ -196,7 +290,8 @@ void Daemon::health_loop() {
       // Done when the replay was delivered and every consumer took all of it: the LIO stage processed its
       // last scan (end of stream), the clouds and the raw samples were written.
       if (replay_ && config_.replay_exit_when_done && replay_->finished() && (!lio_ || lio_->drain(10.0, true)) &&
-          (!lio_publisher_ || lio_publisher_->drain(10.0)) && (!raw_ || raw_->drain(10.0))) {
+          (!lio_publisher_ || lio_publisher_->drain(10.0)) && (!fusion_ || fusion_->drain(10.0, true)) &&
+          (!fused_cloud_ || fused_cloud_->drain(10.0)) && (!raw_ || raw_->drain(10.0))) {
         if (raw_) raw_->wait_for_acks(5.0);
         request_shutdown("replay finished");
       }
@@ -335,7 +430,22 @@ CommandResult Daemon::on_save(const CommandRequest& request) {
   } else if (!trajectory_path.empty()) {
     return CommandResult::failure("save: no trajectory to write, lio.enabled is false");
   }
-  // Later stages add the thermal map here.
+  if (fusion_) {
+    // The thermal map so far: the map itself (fusion::save_map, reloadable) and a PLY of its voxels.
+    try {
+      std::vector<fusion::VoxelRecord> voxels;
+      fusion_->read_map([&](const fusion::ThermalVoxelMap& m) {
+        fusion::save_map(m, (folder / "map.tlmap").string());
+        voxels = m.all_voxels();
+      });
+      mapio::write_cloud((folder / "map.ply").string(), voxels);
+      payload["map_voxels"] = voxels.size();
+    } catch (const std::exception& e) {
+      return CommandResult::failure(std::string("save: map: ") + e.what());
+    }
+    files.push_back("map.tlmap");
+    files.push_back("map.ply");
+  }
   payload["files"] = files;
   return CommandResult::success("saved to " + folder.string(), payload.dump());
 }

@@ -24,6 +24,9 @@ class SensorHub;
 class ReplaySource;
 class LioStage;
 class LioPublisher;
+class FusionStage;
+class FusedCloudPublisher;
+class MapTilePublisher;
 
 class Daemon {
  public:
@@ -39,12 +42,18 @@ class Daemon {
   void request_shutdown(const std::string& reason);
 
   const std::string& device_id() const noexcept { return device_id_; }
+  // The session of this run (UTC start time + device id): the map's first session and MapTile.session_id.
+  const std::string& session_id() const noexcept { return session_id_; }
 
  private:
   void register_commands();
   void build_lio();
   void build_sensors();
   void stop_lio();
+  void build_fusion(const rig::RigCalibration& rig);
+  void stop_fusion();
+  // Writes fusion.map_file (by extension) and MAP.tlmap beside it when set; false when not written (logged).
+  bool write_map_file();
   // Writes lio.trajectory_file when set; false when it could not be written (logged).
   bool write_trajectory_file();
   void health_loop();
@@ -68,6 +77,7 @@ class Daemon {
   std::string config_source_;
   std::string config_hash_;
   std::string device_id_;
+  std::string session_id_;
   State state_ = State::Idle;
   int64_t started_mono_ns_;
 
@@ -78,6 +88,9 @@ class Daemon {
   std::unique_ptr<RawPublisher> raw_;      // null unless raw.publish
   std::unique_ptr<LioStage> lio_;          // null unless lio.enabled
   std::unique_ptr<LioPublisher> lio_publisher_;  // with lio_; stopped before it (it reads the stage)
+  std::unique_ptr<FusionStage> fusion_;          // null unless fusion.enabled and lio.enabled
+  std::unique_ptr<FusedCloudPublisher> fused_cloud_;  // with fusion_: thermolio/cloud
+  std::unique_ptr<MapTilePublisher> map_tiles_;  // with fusion_: thermolio/map_tile (reads the stage's map)
   std::unique_ptr<SensorHub> sensors_;     // destroyed (drivers stopped) before lio_ and raw_
   ReplaySource* replay_ = nullptr;         // owned by sensors_ when replaying
   ProcessStats process_stats_;  // health thread only

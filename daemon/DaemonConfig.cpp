@@ -7,7 +7,9 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "common/mapio/CloudWriter.hpp"
 #include "common/util/Logging.hpp"
+#include "daemon/fusion/FusionStage.hpp"
 #include "daemon/lio/LioPublisher.hpp"
 #include "daemon/lio/LioStage.hpp"
 #include "daemon/lio/RecordedLidarModel.hpp"
@@ -198,7 +200,8 @@ config::ConfigSchema DaemonConfig::schema() {
                "Rate of thermolio/pose (wall clock), from the IMU-propagated latest state; a pose is sent only when "
                "newer than the last");
   s.add_bool("lio.publish_cloud", &lio.publish_cloud,
-             "Publish every processed scan on thermolio/cloud: deskewed world-frame points, Draco-encoded");
+             "Publish every processed scan on thermolio/cloud: deskewed world-frame points, Draco-encoded (with "
+             "temperatures, by the fusion stage, when fusion.enabled)");
   s.add_int("lio.queue_capacity", &lio.queue_capacity, 16, 10'000'000,
             "Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest is "
             "dropped (counted in Health as queue 'lio'); a replay waits once it is half full");
@@ -211,6 +214,24 @@ config::ConfigSchema DaemonConfig::schema() {
                "Write one CSV line per scan here (stamp_ns, processing_ms, iterations, residuals, status, stationary, "
                "map_points, rss_bytes); empty: none (--lio-stats-out)");
   add_lio_estimator_keys(s, lio.estimator, lio.estimator_ints);
+
+  s.add_bool("fusion.enabled", &fusion.enabled,
+             "Run the thermal fusion (needs lio.enabled): temperatures on thermolio/cloud, the thermal voxel map, "
+             "thermolio/map_tile; without a camera the scans pass through unpainted");
+  s.add_int("fusion.frame_queue_capacity", &fusion.frame_queue_capacity, 4, 100000,
+            "Thermal frames queued in front of the fusion (and held waiting for their scans); when full the oldest "
+            "is dropped (counted in Health as queue 'fusion/frames'); a replay waits once it is half full");
+  s.add_int("fusion.scan_queue_capacity", &fusion.scan_queue_capacity, 2, 100000,
+            "Scans queued between the LIO and the fusion; when full the oldest is dropped (queue 'fusion/scans')");
+  s.add_double("fusion.camera_timeout_s", &fusion.camera_timeout_s, 0.01, 60.0,
+               "A scan waits at most this long (s, wall time) for the thermal frames around it; with no frame for "
+               "this long the camera counts as absent and scans go out unpainted at once");
+  s.add_string("fusion.map_file", &fusion.map_file,
+               "Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map itself as "
+               "MAP.tlmap beside it; empty: only on `save` (--map-out)");
+  s.add_double("map.tile_rate_hz", &fusion.tile_rate_hz, 0.01, 100.0,
+               "Changed map tiles are republished on thermolio/map_tile at most this often, Hz");
+  add_fusion_config_keys(s, fusion.config, fusion.ints);
   return s;
 }
 
@@ -292,6 +313,21 @@ void DaemonConfig::validate(const std::string& source) const {
     const std::string what = e.what();
     const std::size_t end = what.find_first_of(" :=");
     refuse(what.rfind("lio.", 0) == 0 && end != std::string::npos ? what.substr(0, end) : "lio", what);
+  }
+
+  if (!fusion.map_file.empty() && !mapio::is_cloud_extension_supported(fusion.map_file)) {
+    refuse("fusion.map_file", "'" + fusion.map_file + "' must end in .ply, .pcd, .las or .csv");
+  }
+  // The fusion's rules across fields; FusionConfig names the field ("FusionConfig.max_range_m must be ...").
+  try {
+    fusion.fusion_config().validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string prefix = "FusionConfig.";
+    const std::size_t end = what.find(' ');
+    refuse(what.rfind(prefix, 0) == 0 && end != std::string::npos ? "fusion." + what.substr(prefix.size(), end - prefix.size())
+                                                                 : "fusion",
+           what);
   }
 
   // The drivers' own rules, for the drivers in use: whatever the checks above missed is still named.
@@ -420,7 +456,21 @@ LioStageConfig DaemonConfig::lio_stage_config(const rig::RigCalibration& rig) co
 LioPublisherConfig DaemonConfig::lio_publisher_config() const {
   LioPublisherConfig c;
   c.pose_rate_hz = lio.pose_rate_hz;
-  c.publish_cloud = lio.publish_cloud;
+  c.publish_cloud = lio.publish_cloud && !fusion_active();
+  return c;
+}
+
+FusionStageConfig DaemonConfig::fusion_stage_config(const rig::RigCalibration& rig, const std::string& session_id) const {
+  FusionStageConfig c;
+  c.fusion = fusion.fusion_config();
+  c.intrinsics = rig.camera.intrinsics;
+  c.radiometry = rig.camera.radiometry;
+  // Body = IMU: p_cam = T_cam_lidar * p_lidar = T_cam_lidar * T_imu_lidar^-1 * p_body.
+  c.T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
+  c.frame_queue_capacity = static_cast<std::size_t>(fusion.frame_queue_capacity);
+  c.scan_queue_capacity = static_cast<std::size_t>(fusion.scan_queue_capacity);
+  c.camera_timeout_s = fusion.camera_timeout_s;
+  c.session_id = session_id;
   return c;
 }
 

@@ -16,6 +16,8 @@
 #include "common/lio/LioConfig.hpp"
 #include "common/rig/RigCalibration.hpp"
 #include "common/timesync/ClockSyncConfig.hpp"
+#include "common/fusion/FusionConfig.hpp"
+#include "daemon/fusion/FusionConfigKeys.hpp"
 #include "daemon/lio/LioConfigKeys.hpp"
 #include "daemon/drivers/camera/AravisCameraConfig.hpp"
 #include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
@@ -106,6 +108,32 @@ struct LioSettings {
   }
 };
 
+struct FusionStageConfig;       // daemon/fusion/FusionStage.hpp
+
+// fusion.*, map.*: the thermal fusion stage (daemon/fusion/) and common/fusion's FusionConfig.
+struct FusionSettings {
+  // On by default: it runs whenever lio.enabled (it needs the poses). Without a camera (none configured, none
+  // in the recording, or one that stopped) the scans pass through unpainted, as the LIO publisher would send
+  // them, so turning it off is only needed to save the CPU.
+  bool enabled = true;
+  int64_t frame_queue_capacity = 100;  // thermal frames (2 s at 50 Hz) between the camera and the fusion
+  int64_t scan_queue_capacity = 20;    // scans (2 s at 10 Hz) between the LIO and the fusion
+  // A scan waits at most this long (wall time) for the frames around it; and when no frame arrived for this
+  // long the camera counts as absent and scans are not held back at all.
+  double camera_timeout_s = 0.5;
+  std::string map_file;       // write the map here at exit (by extension) and MAP.tlmap beside it; --map-out
+  double tile_rate_hz = 1.0;  // map.tile_rate_hz: changed tiles are republished at most this often
+  // Every FusionConfig field as a key: doubles in `config`, integers in `ints`; fusion_config() joins them.
+  fusion::FusionConfig config;
+  FusionIntegerKeys ints = FusionIntegerKeys::of(config);
+
+  fusion::FusionConfig fusion_config() const {
+    fusion::FusionConfig c = config;
+    ints.write(c);
+    return c;
+  }
+};
+
 struct DaemonConfig {
   std::string device_id;             // empty: the host name
   std::string site = "default";      // DDS partition this rig publishes in
@@ -124,6 +152,7 @@ struct DaemonConfig {
   bool replay_exit_when_done = false;  // shut down once the replay is delivered (batch reprocessing)
   std::string rig_file;              // rig calibration (common/rig); empty: the built-in default rig
   LioSettings lio;
+  FusionSettings fusion;
 
   // The schema binds the keys to the fields of *this: keep the config at a fixed address while it lives.
   config::ConfigSchema schema();
@@ -150,7 +179,13 @@ struct DaemonConfig {
   void apply_lio_preset(const std::string& model);
   // The LIO stage's and publisher's settings (after validate()).
   LioStageConfig lio_stage_config(const rig::RigCalibration& rig) const;
+  // The LIO publisher's cloud is off when the fusion stage publishes thermolio/cloud instead.
   LioPublisherConfig lio_publisher_config() const;
+  // Whether the fusion stage runs: fusion.enabled and lio.enabled.
+  bool fusion_active() const { return fusion.enabled && lio.enabled; }
+  // The fusion stage's settings from the keys and the rig (camera, radiometry, T_cam_body =
+  // T_cam_lidar * T_imu_lidar^-1), after validate().
+  FusionStageConfig fusion_stage_config(const rig::RigCalibration& rig, const std::string& session_id) const;
 };
 
 // Loads a configuration with lio.preset honoured: `load` (the file, then the command line, into a schema bound

@@ -111,6 +111,10 @@ int main(int argc, char** argv) {
                  "Set lio.trajectory_file: write the LIO trajectory (TUM, body frame) there at exit. With --replay it "
                  "also implies replay.rate 0 and replay.exit_when_done unless those are set");
   app.add_option("--lio-stats-out", lio_stats_out, "Set lio.stats_file: one CSV line of LIO statistics per scan");
+  std::optional<std::string> map_out;
+  app.add_option("--map-out", map_out,
+                 "Set fusion.map_file: write the thermal map there at exit (.ply, .pcd, .las or .csv) and MAP.tlmap "
+                 "beside it. With --replay it also implies replay.rate 0 and replay.exit_when_done unless those are set");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -148,8 +152,9 @@ int main(int argc, char** argv) {
     if (rig_file) schema.set("rig.file", *rig_file, true);
     if (trajectory_out) schema.set("lio.trajectory_file", *trajectory_out, true);
     if (lio_stats_out) schema.set("lio.stats_file", *lio_stats_out, true);
-    if (trajectory_out && replay) {
-      // Batch reprocessing: as fast as possible, and exit once the trajectory is complete.
+    if (map_out) schema.set("fusion.map_file", *map_out, true);
+    if ((trajectory_out || map_out) && replay) {
+      // Batch reprocessing: as fast as possible, and exit once the trajectory (and the map) is complete.
       if (!replay_rate && !file_sets_key(config_path, "replay.rate")) schema.set("replay.rate", "0", true);
       if (!file_sets_key(config_path, "replay.exit_when_done")) schema.set("replay.exit_when_done", "true", true);
     }

@@ -1,12 +1,13 @@
 #include "daemon/sensors/SensorHub.hpp"
 
+#include "daemon/fusion/FusionStage.hpp"
 #include "daemon/lio/LioStage.hpp"
 #include "daemon/sensors/RawPublisher.hpp"
 #include "daemon/sensors/RawSamples.hpp"
 
 namespace thermolio::daemon {
 
-SensorHub::SensorHub(RawPublisher* raw, LioStage* lio) : raw_(raw), lio_(lio) {}
+SensorHub::SensorHub(RawPublisher* raw, LioStage* lio, FusionStage* fusion) : raw_(raw), lio_(lio), fusion_(fusion) {}
 
 SensorHub::~SensorHub() { stop(); }
 
@@ -40,6 +41,8 @@ drivers::LidarCallbacks SensorHub::lidar_callbacks() {
 drivers::ThermalCallback SensorHub::thermal_callback() {
   return [this](drivers::ThermalFrame&& frame) {
     ++thermal_frames_;
+    // Both take the frame: the fusion gets a copy when the raw topic needs it too.
+    if (fusion_) fusion_->push_frame(raw_ ? drivers::ThermalFrame(frame) : std::move(frame));
     if (raw_) raw_->push(std::move(frame));
   };
 }

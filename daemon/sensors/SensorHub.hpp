@@ -1,7 +1,7 @@
 #pragma once
 // Where the sensor drivers meet the rest of the daemon: owns the drivers (or the replay source), hands them
-// the callbacks that copy their samples into the raw-topic publisher and the LIO stage's queue (and, in
-// later stages, the fusion's), starts and stops them with the daemon's `start` / `stop`, and turns their link states and
+// the callbacks that copy their samples into the raw-topic publisher, the LIO stage's queue and the fusion
+// stage's (thermal frames), starts and stops them with the daemon's `start` / `stop`, and turns their link states and
 // counters into the per-sensor part of Health, with rates measured over the health period.
 #include <atomic>
 #include <map>
@@ -17,11 +17,13 @@ namespace thermolio::daemon {
 
 class RawPublisher;
 class LioStage;
+class FusionStage;
 
 class SensorHub {
  public:
-  // `raw` may be null: raw topics off; `lio` may be null: LIO off. Both must outlive the hub's drivers.
-  explicit SensorHub(RawPublisher* raw, LioStage* lio = nullptr);
+  // `raw` may be null: raw topics off; `lio` may be null: LIO off; `fusion` may be null: fusion off. All
+  // must outlive the hub's drivers.
+  explicit SensorHub(RawPublisher* raw, LioStage* lio = nullptr, FusionStage* fusion = nullptr);
   ~SensorHub();
   SensorHub(const SensorHub&) = delete;
   SensorHub& operator=(const SensorHub&) = delete;
@@ -54,6 +56,7 @@ class SensorHub {
  private:
   RawPublisher* raw_;
   LioStage* lio_;
+  FusionStage* fusion_;
   std::vector<std::unique_ptr<drivers::SensorDriver>> drivers_;
   std::vector<status::SensorStatus> not_configured_;
   std::atomic<bool> running_{false};

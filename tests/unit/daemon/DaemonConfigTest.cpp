@@ -100,7 +100,13 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
           {"lio.queue_capacity", std::to_string(c.lio.queue_capacity)},
           {"lio.reset_after_gap_s", yaml_number(c.lio.reset_after_gap_s)},
           {"lio.trajectory_file", q(c.lio.trajectory_file)},
-          {"lio.stats_file", q(c.lio.stats_file)}};
+          {"lio.stats_file", q(c.lio.stats_file)},
+          {"fusion.enabled", bool_text(c.fusion.enabled)},
+          {"fusion.frame_queue_capacity", std::to_string(c.fusion.frame_queue_capacity)},
+          {"fusion.scan_queue_capacity", std::to_string(c.fusion.scan_queue_capacity)},
+          {"fusion.camera_timeout_s", yaml_number(c.fusion.camera_timeout_s)},
+          {"fusion.map_file", q(c.fusion.map_file)},
+          {"map.tile_rate_hz", yaml_number(c.fusion.tile_rate_hz)}};
   add_clock_sync_fields(m, "sensors.lidar", c.lidar.clock_sync);
   add_clock_sync_fields(m, "sensors.camera", c.camera.clock_sync);
   return m;
@@ -174,8 +180,10 @@ void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
 }
 
 // The estimator's own keys (every LioConfig field, tests/unit/lio_stage/LioConfigKeysTest.cpp covers them).
+// The estimator's lio.* keys and the FusionConfig fusion.* keys: tests/unit/lio_stage/LioConfigKeysTest.cpp and
+// tests/unit/daemon_fusion/FusionConfigKeysTest.cpp check them field by field.
 bool is_estimator_key(const std::string& key) {
-  return key.rfind("lio.", 0) == 0 && fields_as_text(DaemonConfig{}).count(key) == 0;
+  return (key.rfind("lio.", 0) == 0 || key.rfind("fusion.", 0) == 0) && fields_as_text(DaemonConfig{}).count(key) == 0;
 }
 
 ClockSyncSettings non_default_clock_sync(double scale) {
@@ -247,6 +255,12 @@ DaemonConfig non_default() {
   c.lio.reset_after_gap_s = 2.0;
   c.lio.trajectory_file = "/tmp/est.tum";
   c.lio.stats_file = "/tmp/stats.csv";
+  c.fusion.enabled = false;
+  c.fusion.frame_queue_capacity = 60;
+  c.fusion.scan_queue_capacity = 12;
+  c.fusion.camera_timeout_s = 1.5;
+  c.fusion.map_file = "/tmp/map.las";
+  c.fusion.tile_rate_hz = 0.5;
   return c;
 }
 

@@ -1,0 +1,153 @@
+#!/usr/bin/env bash
+# The issue's command-line contract for the fusion (issue 5, section 6), on a short simulator recording of
+# the overpass walk (2 s still start, then walking along the west side face; Avia with its IMU, the LWIR
+# camera at 10 Hz to keep the file small):
+#   thermolio-daemon --config deploy/config/sim.yaml --replay FILE.mcap --trajectory-out EST.tum --map-out MAP.ply
+# exits 0 by itself and writes MAP.ply (binary PLY with a temperature property) and MAP.tlmap beside it. The
+# map's temperatures are compared with the simulator's truth (`thermolio-sim truth-temperature`) at a sample
+# of voxels, after mapping the LIO world onto the scene with the truth pose at the first estimated pose: a
+# loose bound (the accuracy figures are the benchmark's). A recorder (a separate process) receives
+# thermolio/map_tile and thermolio/cloud, the clouds with temperatures (counted with `thermolio-record info`).
+source "$(dirname "$0")/lib.sh"
+SECONDS_SIM=8
+
+log "record $SECONDS_SIM s of the overpass walk (thermal 10 Hz)"
+"$BIN/thermolio-sim" --scene overpass --trajectory walk --duration "$SECONDS_SIM" --thermal-rate-hz 10 --seed 5 \
+  --record "$WORK/op.mcap" > "$WORK/sim.log" 2>&1 || fail "thermolio-sim --record: $(tail -3 "$WORK/sim.log")"
+TRUTH="$WORK/op.mcap.truth"
+[[ -s "$TRUTH/trajectory.tum" ]] || fail "no ground truth in $TRUTH"
+
+log "a recorder for map_tile and cloud, then the daemon replays with --map-out"
+start rec "$BIN/thermolio-record" --output "$WORK/rec" --topics map_tile,cloud --status-interval-s 0
+sleep 1  # the recorder is up before the daemon publishes (cloud is volatile)
+# The simulator's camera (intrinsics, radiometry) is the truth rig's, not the built-in default rig's.
+start daemon "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --rig "$TRUTH/rig.yaml" \
+  --replay "$WORK/op.mcap" --trajectory-out "$WORK/est.tum" --map-out "$WORK/map.ply"
+wait_exit daemon 200
+expect_eq "$STOP_RC" 0 "daemon exit code after the replay"
+grep -q "map: .* voxels written to $WORK/map.ply and $WORK/map.tlmap" "$WORK/daemon.log" || fail "no 'map ... written' in the log"
+grep -q "fusion: .* frames fused" "$WORK/daemon.log" || fail "no fusion summary in the log"
+[[ -s "$WORK/map.tlmap" ]] || fail "no $WORK/map.tlmap beside the PLY"
+sleep 1
+stop_and_wait rec INT 10; expect_eq "$STOP_RC" 0 "recorder"
+recorded=("$WORK"/rec/*.mcap)
+[[ -s "${recorded[0]}" ]] || fail "the recorder wrote no file"
+"$BIN/thermolio-record" info --json "${recorded[0]}" > "$WORK/info.json" || fail "thermolio-record info"
+
+log "the map against the simulator's truth"
+python3 - "$WORK/map.ply" "$WORK/est.tum" "$TRUTH/trajectory.tum" "$WORK/sample.txt" <<'PY' || fail "map checks (above)"
+import bisect, math, random, struct, sys
+ply_path, est_path, truth_path, sample_path = sys.argv[1:]
+data = open(ply_path, 'rb').read()
+end = data.index(b'end_header\n') + len(b'end_header\n')
+header = data[:end].decode().splitlines()
+assert header[0] == 'ply' and header[1] == 'format binary_little_endian 1.0', header[:2]
+count = next(int(l.split()[2]) for l in header if l.startswith('element vertex'))
+types = {'float': 'f', 'double': 'd', 'uint': 'I', 'uchar': 'B', 'int': 'i', 'ushort': 'H'}
+props = [(l.split()[2], types[l.split()[1]]) for l in header if l.startswith('property')]
+names = [n for n, _ in props]
+assert 'temperature' in names, f"no temperature property: {names}"
+fmt = '<' + ''.join(t for _, t in props)
+size = struct.calcsize(fmt)
+assert len(data) - end == count * size, f"{count} vertices of {size} B do not fill the body ({len(data) - end} B)"
+rows = [dict(zip(names, struct.unpack_from(fmt, data, end + i * size))) for i in range(count)]
+print(f"{count} voxels, properties {' '.join(names)}")
+assert count > 5000, f"only {count} voxels after {6} s of walking past the overpass"
+temps = sorted(r['temperature'] for r in rows)
+median = temps[len(temps) // 2]
+print(f"temperature median {median:.2f} degC, 1 % {temps[len(temps) // 100]:.2f}, 99 % {temps[len(temps) * 99 // 100]:.2f}")
+assert all(math.isfinite(t) and -40 < t < 150 for t in temps), "temperatures outside the camera's range"
+assert all(r['observations'] >= 1 for r in rows)
+
+def tum(path):
+    out = []
+    for line in open(path):
+        if line.startswith('#') or not line.strip():
+            continue
+        f = line.split()
+        sec, _, frac = f[0].partition('.')
+        out.append((int(sec) * 10**9 + int(frac.ljust(9, '0')), [float(x) for x in f[1:4]], [float(x) for x in f[4:8]]))
+    return out
+def rot(q):  # x y z w -> 3x3
+    x, y, z, w = q
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+def mul(A, v): return [sum(A[i][k] * v[k] for k in range(3)) for i in range(3)]
+def mulT(A, v): return [sum(A[k][i] * v[k] for k in range(3)) for i in range(3)]
+est, truth = tum(est_path), tum(truth_path)
+tt = [r[0] for r in truth]
+t0, pe0, qe0 = est[0]
+i = min(max(bisect.bisect_left(tt, t0), 0), len(tt) - 1)
+_, pt0, qt0 = truth[i]
+Rt0, Re0 = rot(qt0), rot(qe0)
+def to_scene(p):  # LIO world -> scene: T_truth(t0) * T_est(t0)^-1
+    return [a + b for a, b in zip(mul(Rt0, mulT(Re0, [x - y for x, y in zip(p, pe0)])), pt0)]
+random.seed(1)
+sample = random.sample(rows, min(400, len(rows)))
+with open(sample_path, 'w') as out:
+    for r in sample:
+        x, y, z = to_scene([r['x'], r['y'], r['z']])
+        out.write(f"{int(r['last_time'] * 1e9)} {x:.4f} {y:.4f} {z:.4f} {r['temperature']:.3f}\n")
+PY
+cut -d' ' -f1-4 "$WORK/sample.txt" | "$BIN/thermolio-sim" truth-temperature --truth "$TRUTH" --tolerance-m 0.15 \
+  > "$WORK/truth.txt" 2> "$WORK/truth.log" || fail "thermolio-sim truth-temperature: $(tail -3 "$WORK/truth.log")"
+python3 - "$WORK/sample.txt" "$WORK/truth.txt" <<'PY' || fail "map temperatures against the truth (above)"
+import math, sys
+est = [float(l.split()[4]) for l in open(sys.argv[1])]
+# "stamp_ns x_m y_m z_m temperature_c surface distance_m" per input line, after a '#' header.
+truth = [l.split() for l in open(sys.argv[2]) if not l.startswith('#')]
+assert len(truth) == len(est), f"{len(truth)} truth lines for {len(est)} samples"
+def value(f):
+    try:
+        v = float(f[4])
+        return v if math.isfinite(v) else None
+    except (ValueError, IndexError):
+        return None
+pairs = [(e, value(t)) for e, t in zip(est, truth) if value(t) is not None]
+print(f"{len(pairs)} of {len(est)} sampled voxels lie on a scene surface")
+assert len(pairs) > 0.7 * len(est), "most voxels are not on a surface of the scene: the map is misplaced"
+errors = sorted(abs(e - t) for e, t in pairs)
+median = errors[len(errors) // 2]
+print(f"|error| median {median:.3f} degC, 90 % {errors[len(errors) * 9 // 10]:.3f} degC")
+# The absolute error is the radiometric calibration's: the simulated camera has its own (true) spectral
+# response, not the rig file's 8-14 um rectangle that its K and B assume (sim/thermal/MicrobolometerResponse.hpp),
+# so this DN -> degC is off by a few kelvin until thermolio-calib fits K and B (the benchmark's business): ~6 K
+# here, nearly the same at every temperature of this scene. What the fusion decides is which surface each
+# voxel shows: then truth - estimate is that same offset everywhere. Painting the wrong surface (a bad pose, a
+# wrong extrinsic, a leak through an occluder, a frame matched to the wrong time) scatters it.
+offsets = sorted(t - e for e, t in pairs)
+offset = offsets[len(offsets) // 2]
+dev = sorted(abs(t - e - offset) for e, t in pairs)
+n = len(dev)
+print(f"truth - estimate: median {offset:.3f} degC; deviation from it median {dev[n // 2]:.3f}, 90 % {dev[n * 9 // 10]:.3f} degC")
+assert abs(offset) < 10.0, f"median offset {offset:.3f} degC"
+assert dev[n // 2] < 0.3, f"median deviation {dev[n // 2]:.3f} degC: voxels painted from other surfaces"
+assert dev[n * 9 // 10] < 1.5, f"90th percentile deviation {dev[n * 9 // 10]:.3f} degC"
+PY
+
+log "map tiles and painted clouds were published"
+python3 - "$WORK/info.json" <<'PY' || fail "recorded topics (above)"
+import json, sys
+info = json.load(open(sys.argv[1]))
+def count(topic):
+    return sum(f.get('topics', {}).get(topic, 0) for f in info)
+tiles, clouds = count('thermolio/map_tile'), count('thermolio/cloud')
+print(f"recorded {tiles} map tiles, {clouds} clouds")
+assert tiles >= 1, f"no thermolio/map_tile recorded: {json.dumps(info)[:400]}"
+assert clouds >= 30, f"only {clouds} clouds for {8} s of 10 Hz scans"
+PY
+READER="$THERMOLIO_SOURCE_DIR/tests/mcap-reader"
+if [[ -d "$READER/node_modules" ]]; then
+  node "$READER/fields-mcap.mjs" "${recorded[0]}" --topic thermolio/cloud --fields stamp_ns,point_count,has_temperature \
+    --out "$WORK/cloud.jsonl" > /dev/null || fail "cloud messages do not decode"
+  python3 - "$WORK/cloud.jsonl" <<'PY' || fail "clouds (above)"
+import json, sys
+clouds = [json.loads(l) for l in open(sys.argv[1])]
+painted = sum(c[2] is True for c in clouds)
+print(f"{painted} of {len(clouds)} clouds carry temperatures")
+# The first ~2 s the LIO initialises (no pose, nothing painted); afterwards the camera sees what the LiDAR sees.
+assert painted > 0.4 * len(clouds), f"only {painted} of {len(clouds)} clouds painted"
+PY
+fi
+log "ok"

@@ -1,0 +1,5 @@
+thermolio_unit_test(test_daemon_fusion
+  SOURCES
+    FusionConfigKeysTest.cpp
+    FusionStageTest.cpp
+  LINK thermolio_daemon_core)
