@@ -131,7 +131,7 @@ lio:
   preset: "auto"
   # Rate of thermolio/pose (wall clock), from the IMU-propagated latest state; a pose is sent only when newer than the last [1.0 .. 1000.0]
   pose_rate_hz: 50.0
-  # Publish every processed scan on thermolio/cloud: deskewed world-frame points, Draco-encoded [true or false]
+  # Publish every processed scan on thermolio/cloud: deskewed world-frame points, Draco-encoded (with temperatures, by the fusion stage, when fusion.enabled) [true or false]
   publish_cloud: true
   # Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest is dropped (counted in Health as queue 'lio'); a replay waits once it is half full [16 .. 10000000]
   queue_capacity: 20000
@@ -255,3 +255,51 @@ lio:
   stationary_exit_factor: 2.0
   # Scans waiting for IMU coverage beyond this are dropped, oldest first (counted) [1 .. 10000]
   max_queued_scans: 20
+fusion:
+  # Run the thermal fusion (needs lio.enabled): temperatures on thermolio/cloud, the thermal voxel map, thermolio/map_tile; without a camera the scans pass through unpainted [true or false]
+  enabled: true
+  # Thermal frames queued in front of the fusion (and held waiting for their scans); when full the oldest is dropped (counted in Health as queue 'fusion/frames'); a replay waits once it is half full [4 .. 100000]
+  frame_queue_capacity: 100
+  # Scans queued between the LIO and the fusion; when full the oldest is dropped (queue 'fusion/scans') [2 .. 100000]
+  scan_queue_capacity: 20
+  # A scan waits at most this long (s, wall time) for the thermal frames around it; with no frame for this long the camera counts as absent and scans go out unpainted at once [0.01 .. 60.0]
+  camera_timeout_s: 0.5
+  # Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map itself as MAP.tlmap beside it; empty: only on `save` (--map-out)
+  map_file: ""
+  # A thermal frame paints the LiDAR points measured within +-window_s/2 of its exposure, seconds (0.1 at 50 Hz: ~5 observations per point) [0.001 .. 1.0]
+  window_s: 0.1
+  # Occlusion z-buffer cell, pixels: the projected points are sparse, so the nearest depth is kept per cell [1 .. 64]
+  zbuffer_cell_px: 8
+  # The nearest depth over (2n+1)^2 cells decides visibility: conservative at silhouettes (0: own cell only) [0 .. 8]
+  zbuffer_dilate_cells: 1
+  # A point is visible when its depth <= the nearest depth + this (m) + occlusion_tolerance_relative x depth [0.0 .. 5.0]
+  occlusion_tolerance_m: 0.1
+  # Depth-proportional part of the occlusion tolerance (0 .. 1): surfaces seen at an angle within a cell [0.0 .. 1.0]
+  occlusion_tolerance_relative: 0.02
+  # Emissivity of surfaces whose material is unknown, (0, 1] (concrete 0.94, brick 0.93) [0.001 .. 1.0]
+  emissivity: 0.95
+  # Apparent temperature of the surroundings the surfaces reflect, degC [-99.0 .. 299.0]
+  reflected_temperature_c: 20.0
+  # Points closer to the camera than this (m) receive no temperature (the rig, the operator) [0.0 .. 10000.0]
+  min_range_m: 0.5
+  # Points farther from the camera than this (m) receive no temperature; above fusion.min_range_m [0.001 .. 1e+05]
+  max_range_m: 60.0
+  # Views at more than this angle from the surface normal are rejected, degrees [0.001 .. 90.0]
+  max_incidence_deg: 75.0
+  # Pixels this close to the image border are rejected; the weight ramps up over the next 4x this, pixels [0.0 .. 99.0]
+  border_margin_px: 4.0
+  # Motion blur weight 1 / (1 + (|omega| / this)^2): the angular rate (rad/s) that halves an observation's weight [1e-06 .. 1000.0]
+  blur_rate_scale_rad_s: 1.0
+  # Support of the per-point surface normal (a plane fit per voxel of this size, m) for the incidence angle [0.02 .. 5.0]
+  normal_voxel_m: 0.25
+  # Voxel edge of the thermal map, metres [0.001 .. 1.0]
+  voxel_size_m: 0.02
+  # Finer voxel edge (m) while the LIO reports the rig stationary (fixed-view dense mode); at most fusion.voxel_size_m [0.001 .. 1.0]
+  stationary_voxel_size_m: 0.005
+  # Edge of the cubic tiles the map is cut into for thermolio/map_tile, metres [0.5 .. 100.0]
+  tile_size_m: 4.0
+  # Bounded memory: beyond this many voxels new voxels are refused (counted, logged); existing ones keep being updated (30 M is ~2 GB) [1000 .. 2000000000]
+  max_voxels: 30000000
+map:
+  # Changed map tiles are republished on thermolio/map_tile at most this often, Hz [0.01 .. 100.0]
+  tile_rate_hz: 1.0
