@@ -1,6 +1,7 @@
 // bench_fusion_accuracy: how true the thermal map is (issue 5, section 5), against the simulator's truth.
 //
 //   bench_fusion_accuracy evaluate --map MAP.ply --trajectory EST.tum --truth FILE.truth [--json OUT.json]
+//   bench_fusion_accuracy true-rig --truth FILE.truth --out rig-true.yaml
 //   bench_fusion_accuracy perturb-rig --in rig.yaml --out rig-perturbed.yaml [--rotation-deg 1] [--translation-m 0.02]
 //   bench_fusion_accuracy synthetic --truth FILE.truth --map MAP.ply --trajectory EST.tum [--leak-occluded]
 //   bench_fusion_accuracy topic-rate REC.mcap... [--topics thermolio/cloud thermolio/map_tile] [--json OUT]
@@ -55,6 +56,7 @@
 #include "common/camera/PinholeCamera.hpp"
 #include "common/mcap/McapReader.hpp"
 #include "common/rig/RigCalibration.hpp"
+#include "sim/thermal/MicrobolometerResponse.hpp"
 #include "tests/bench/fusion_accuracy/SyntheticMap.hpp"
 #include "tests/bench/fusion_accuracy/TruthWorld.hpp"
 #include "tests/bench/fusion_accuracy/VoxelPly.hpp"
@@ -553,6 +555,21 @@ int evaluate(const EvaluateOptions& o) {
   return 0;
 }
 
+// The truth folder's rig.yaml states K and B against the simulated camera's TRUE spectral response but
+// does not carry that response, so a daemon given it as is assumes the rectangular 8-14 um band and reads
+// every surface several degC cold (about -6 degC at 30 degC). The true calibration is that rig plus the
+// response (tabulated, as the simulator's imager uses it).
+int true_rig(const std::string& truth_dir, const std::string& out) {
+  rig::RigCalibration r = rig::RigCalibration::load_file(truth_dir + "/rig.yaml");
+  const radiometry::SpectralResponse response = sim::microbolometer_response();
+  r.camera.radiometry.response_wavelengths_um = response.wavelengths_um();
+  r.camera.radiometry.response_relative = response.relative_response();
+  r.save_file(out);
+  std::printf("%s: %s/rig.yaml with the simulated camera's true spectral response (%zu knots)\n", out.c_str(),
+              truth_dir.c_str(), response.wavelengths_um().size());
+  return 0;
+}
+
 // A copy of a rig with T_cam_lidar moved by a known error: rotation_deg about a fixed oblique axis (camera
 // x and y: tilt and pan at once) and translation_m along a fixed oblique direction.
 int perturb_rig(const std::string& in, const std::string& out, double rotation_deg, double translation_m) {
@@ -570,7 +587,7 @@ int perturb_rig(const std::string& in, const std::string& out, double rotation_d
 }
 
 int topic_rate(const std::vector<std::string>& files, const std::vector<std::string>& topics,
-               const std::string& json_path) {
+               const std::string& json_path, double data_span_s) {
   struct Count {
     std::size_t messages = 0;
     std::uint64_t bytes = 0;
@@ -593,8 +610,12 @@ int topic_rate(const std::vector<std::string>& files, const std::vector<std::str
     }
     if (!cursor.error().empty()) std::fprintf(stderr, "%s: %s (counted up to there)\n", file.c_str(), cursor.error().c_str());
   }
-  const double span_s = last > first ? double(last - first) * 1e-9 : 0.0;
+  // Over the receive-time span, or over the replayed data's length when given (a replay that fell behind
+  // real time spreads the same bytes over a longer receive span).
+  const double receive_span_s = last > first ? double(last - first) * 1e-9 : 0.0;
+  const double span_s = data_span_s > 0 ? data_span_s : receive_span_s;
   Json j;
+  j["receive_span_s"] = receive_span_s;
   j["span_s"] = span_s;
   std::uint64_t total = 0;
   std::printf("  %-24s %9s %12s %12s %9s\n", "topic", "messages", "bytes", "bytes/s", "Mbit/s");
@@ -608,8 +629,9 @@ int topic_rate(const std::vector<std::string>& files, const std::vector<std::str
   const double total_rate = span_s > 0 ? double(total) / span_s : 0.0;
   j["total_bytes_per_s"] = total_rate;
   j["total_mbit_s"] = total_rate * 8e-6;
-  std::printf("  %-24s %9s %12llu %12.0f %9.3f   over %.1f s of receive time\n", "total", "",
-              (unsigned long long)total, total_rate, total_rate * 8e-6, span_s);
+  std::printf("  %-24s %9s %12llu %12.0f %9.3f   over %.1f s (%s; receive span %.1f s)\n", "total", "",
+              (unsigned long long)total, total_rate, total_rate * 8e-6, span_s,
+              data_span_s > 0 ? "the data's length" : "receive time", receive_span_s);
   if (!json_path.empty()) {
     std::ofstream out(json_path);
     if (!out) throw std::runtime_error(json_path + ": cannot write");
@@ -648,10 +670,12 @@ int main(int argc, char** argv) {
   pr->add_option("--translation-m", translation_m)->capture_default_str();
   std::vector<std::string> rate_files, rate_topics{"thermolio/cloud", "thermolio/map_tile"};
   std::string rate_json;
+  double rate_span_s = 0;
   auto* tr = app.add_subcommand("topic-rate", "Bytes/s of topics in recordings (what a subscriber received)");
   tr->add_option("files", rate_files, "MCAP files")->required()->check(CLI::ExistingFile);
   tr->add_option("--topics", rate_topics, "Full topic names")->capture_default_str();
   tr->add_option("--json", rate_json, "Also write the figures here");
+  tr->add_option("--span-s", rate_span_s, "Divide by this many seconds (the replayed data's length) instead of the receive span");
   bench::SyntheticMapConfig sc;
   std::string syn_truth, syn_map, syn_est;
   auto* sy = app.add_subcommand("synthetic", "A map straight from the truth (checks this tool; see SyntheticMap.hpp)");
@@ -663,14 +687,28 @@ int main(int argc, char** argv) {
   sy->add_option("--frame-step-s", sc.frame_step_s)->capture_default_str();
   sy->add_option("--pixel-step-px", sc.pixel_step_px)->capture_default_str()->check(CLI::Range(1, 64));
   sy->add_flag("--leak-occluded", sc.leak_occluded, "Paint what occluders hide with their temperature");
+  std::string tr_truth, tr_out;
+  auto* trg = app.add_subcommand("true-rig", "The truth's rig.yaml plus the true spectral response (the true calibration)");
+  trg->add_option("--truth", tr_truth, "FILE.truth")->required()->check(CLI::ExistingDirectory);
+  trg->add_option("--out", tr_out, "rig file to write")->required();
+  std::string air_truth;
+  auto* air = app.add_subcommand("air-temperature", "The scene's air temperature at the run's start (degC): what diffuse "
+                                 "walls reflect in the simulator, the reflected temperature an inspector would set");
+  air->add_option("--truth", air_truth, "FILE.truth")->required()->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
   try {
+    if (air->parsed()) {
+      const bench::TruthWorld tw = bench::load_truth_world(air_truth);
+      std::printf("%.2f\n", tw.world->field().at(tw.world->time_of_day_h(0.0)).ambient_temperature_c());
+      return 0;
+    }
+    if (trg->parsed()) return true_rig(tr_truth, tr_out);
     if (sy->parsed()) {
       bench::write_synthetic_map(syn_truth, syn_map, syn_est, sc);
       return 0;
     }
     if (ev->parsed()) return evaluate(o);
-    if (tr->parsed()) return topic_rate(rate_files, rate_topics, rate_json);
+    if (tr->parsed()) return topic_rate(rate_files, rate_topics, rate_json, rate_span_s);
     return perturb_rig(rig_in, rig_out, rotation_deg, translation_m);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_fusion_accuracy: %s\n", e.what());

@@ -5,8 +5,10 @@
 # 1. Records (thermolio-sim --record): the overpass walk (30 s, Avia, 50 Hz camera) and the pillar pass
 #    (sim/scenes/pillar.yaml + sim/trajectories/pillar-pass.yaml, 36 s).
 # 2. Replays each through the daemon (deploy/config/sim.yaml, as fast as possible) with --trajectory-out and
-#    --map-out, once with the true rig (FILE.truth/rig.yaml) and once with a copy whose T_cam_lidar is off
-#    by 1 deg and 2 cm (bench_fusion_accuracy perturb-rig), and evaluates every map
+#    --map-out, once with the true rig (FILE.truth/rig.yaml + the camera's true spectral response:
+#    bench_fusion_accuracy true-rig) and once with a copy whose T_cam_lidar is off by 1 deg and 2 cm
+#    (perturb-rig), fusion.reflected_temperature_c set to the scene's air temperature; the overpass also
+#    with the shipped config as it is (reflected 20 degC); and evaluates every map
 #    (bench_fusion_accuracy evaluate: RMSE, occlusion leaks, defect centroids; JSON beside the maps).
 # 3. Bandwidth: a Mid-70 overpass walk replayed at real time (--replay-rate 1) while thermolio-record
 #    records thermolio/cloud and thermolio/map_tile; bytes/s and Mbit/s per topic from that recording.
@@ -23,7 +25,7 @@ while [[ $# -gt 0 ]]; do
     --bin) BIN="$(cd "$2" && pwd)"; shift 2 ;;
     --out) OUT="$2"; shift 2 ;;
     --quick) DURATION_OVERPASS=12; DURATION_PILLAR=12; DURATION_BANDWIDTH=12; shift ;;
-    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -53,7 +55,7 @@ replay_and_evaluate() {  # name label rig_file
   local name=$1 label=$2 rig=$3
   log "$label: daemon replay (rig $(basename "$rig"))"
   local t0=$(date +%s%N)
-  "$BIN/thermolio-daemon" --config deploy/config/sim.yaml --replay "$OUT/$name.mcap" --rig "$rig" \
+  "$BIN/thermolio-daemon" --config "${CONFIG:-deploy/config/sim.yaml}" --replay "$OUT/$name.mcap" --rig "$rig" \
     --trajectory-out "$OUT/$label.tum" --map-out "$OUT/$label.ply" > "$OUT/$label.daemon.log" 2>&1 \
     || { log "$label: daemon failed: $(tail -3 "$OUT/$label.daemon.log")"; return 0; }
   local wall=$(( ($(date +%s%N) - t0) / 1000000 ))
@@ -66,12 +68,42 @@ replay_and_evaluate() {  # name label rig_file
 
 record overpass overpass walk "$DURATION_OVERPASS"
 record pillar sim/scenes/pillar.yaml sim/trajectories/pillar-pass.yaml "$DURATION_PILLAR"
+# The true calibration: the truth's rig.yaml states K and B against the camera's true spectral response
+# without carrying it (bench_fusion_accuracy true-rig adds it; without it every surface reads ~6 degC cold).
+# The reflected temperature an inspector sets on site: the air temperature, what the simulator's diffuse
+# walls reflect (upward faces reflect the sky instead; no single value fits both).
+config_with_reflected() {  # name -> $OUT/$name.sim.yaml
+  local name=$1 air
+  air=$("$BIN/bench_fusion_accuracy" air-temperature --truth "$OUT/$name.mcap.truth")
+  python3 - "$SRC/deploy/config/sim.yaml" "$OUT/$name.sim.yaml" "$air" <<'PY2'
+import re, sys
+src, dst, air = sys.argv[1:]
+lines = open(src).read().splitlines()
+key = f"  reflected_temperature_c: {air}"
+if any(l.startswith("fusion:") for l in lines):
+    i = next(i for i, l in enumerate(lines) if l.startswith("fusion:"))
+    j = i + 1
+    while j < len(lines) and (lines[j].startswith(" ") or not lines[j].strip()):
+        if re.match(r"\s+reflected_temperature_c:", lines[j]): lines[j] = key; break
+        j += 1
+    else:
+        lines.insert(i + 1, key)
+else:
+    lines += ["fusion:", key]
+open(dst, "w").write("\n".join(lines) + "\n")
+PY2
+  log "$name: fusion.reflected_temperature_c $air (the scene's air temperature)"
+}
 for name in overpass pillar; do
-  "$BIN/bench_fusion_accuracy" perturb-rig --in "$OUT/$name.mcap.truth/rig.yaml" \
+  "$BIN/bench_fusion_accuracy" true-rig --truth "$OUT/$name.mcap.truth" --out "$OUT/$name.rig-true.yaml" >&2
+  "$BIN/bench_fusion_accuracy" perturb-rig --in "$OUT/$name.rig-true.yaml" \
     --out "$OUT/$name.rig-perturbed.yaml" --rotation-deg 1 --translation-m 0.02 >&2
-  replay_and_evaluate "$name" "$name-true-rig" "$OUT/$name.mcap.truth/rig.yaml"
-  replay_and_evaluate "$name" "$name-perturbed-rig" "$OUT/$name.rig-perturbed.yaml"
+  config_with_reflected "$name"
+  CONFIG="$OUT/$name.sim.yaml" replay_and_evaluate "$name" "$name-true-rig" "$OUT/$name.rig-true.yaml"
+  CONFIG="$OUT/$name.sim.yaml" replay_and_evaluate "$name" "$name-perturbed-rig" "$OUT/$name.rig-perturbed.yaml"
 done
+# The shipped configuration as it is (reflected temperature 20 degC) on the overpass.
+CONFIG="$SRC/deploy/config/sim.yaml" replay_and_evaluate overpass overpass-true-rig-default-config "$OUT/overpass.rig-true.yaml"
 
 # Bandwidth at the Mid-70 rate, real time.
 record overpass-mid70 overpass walk "$DURATION_BANDWIDTH" --lidar mid70
@@ -88,7 +120,7 @@ kill -INT "$rec_pid"; wait "$rec_pid" || true
 files=("$OUT"/bandwidth/*.mcap)
 if [[ -s "${files[0]}" ]]; then
   "$BIN/bench_fusion_accuracy" topic-rate "${files[@]}" --topics thermolio/cloud thermolio/map_tile \
-    --json "$OUT/bandwidth.json" | grep -v '^JSON ' | tee "$OUT/bandwidth.txt"
+    --span-s "$DURATION_BANDWIDTH" --json "$OUT/bandwidth.json" | grep -v '^JSON ' | tee "$OUT/bandwidth.txt"
 else
   log "bandwidth: the recorder wrote nothing"
 fi
@@ -97,16 +129,17 @@ log "summary (JSON in $OUT)"
 python3 - "$OUT" <<'PY'
 import json, os, sys
 out = sys.argv[1]
-print(f"{'run':28} {'voxels':>9} {'RMSE':>7} {'mean':>7} {'p95':>7} {'<=0.5':>7} {'low-e RMSE':>10} {'leaks':>6} {'ATE m':>7}")
-for label in ["overpass-true-rig", "overpass-perturbed-rig", "pillar-true-rig", "pillar-perturbed-rig"]:
+print(f"{'run':34} {'voxels':>9} {'RMSE':>7} {'mean':>7} {'p95':>7} {'<=0.5':>7} {'smooth':>7} {'low-e RMSE':>10} {'leaks':>6} {'ATE m':>7}")
+for label in ["overpass-true-rig", "overpass-perturbed-rig", "overpass-true-rig-default-config", "pillar-true-rig", "pillar-perturbed-rig"]:
     p = os.path.join(out, label + ".json")
     if not os.path.exists(p):
-        print(f"{label:28} (not run)"); continue
+        print(f"{label:34} (not run)"); continue
     j = json.load(open(p))
     e, l = j["temperature_error"], j["temperature_error_low_emissivity_specular"]
     leaks = j.get("occlusion", {}).get("leaks_signature_and_occluded_view", "-")
-    print(f"{label:28} {e['count']:>9} {e['rmse_c']:>7.3f} {e['mean_error_c']:>+7.3f} {e['p95_abs_error_c']:>7.3f} "
-          f"{100*e['within_0_5_c']:>6.1f}% {l['rmse_c'] if l['count'] else float('nan'):>10.3f} {leaks:>6} {j['alignment']['ate_rmse_m']:>7.3f}")
+    sm = j["temperature_error_away_from_sharp_edges"]
+    print(f"{label:34} {e['count']:>9} {e['rmse_c']:>7.3f} {e['mean_error_c']:>+7.3f} {e['p95_abs_error_c']:>7.3f} "
+          f"{100*e['within_0_5_c']:>6.1f}% {sm['rmse_c']:>7.3f} {l['rmse_c'] if l['count'] else float('nan'):>10.3f} {leaks:>6} {j['alignment']['ate_rmse_m']:>7.3f}")
     for d in j["defects"]:
         if "centroid_error_m" in d:
             print(f"    defect {d['kind']:12} on {d['surface']:10} centroid error {1000*d['centroid_error_m']:6.1f} mm "
