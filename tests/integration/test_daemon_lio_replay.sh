@@ -139,7 +139,8 @@ assert err_pose < 0.6, f"last pose {err_pose:.3f} m from the truth"
 
 clouds = [json.loads(l) for l in open(cloud_path)]
 assert len(clouds) > 0.8 * len(est), f"{len(clouds)} clouds for {len(est)} scans"
-assert all(c[1] > 100 and c[2] is False and c[3] is True and c[4] > 0 for c in clouds), clouds[:3]
+# With the fusion on (the default), a scan a thermal frame covered carries its painted points with temperatures.
+assert all(c[1] > 100 and c[2] in (True, False) and c[3] is True and c[4] > 0 for c in clouds), clouds[:3]
 PY
 log "save: the trajectory so far into the saved folder, the same poses as the batch run (deterministic)"
 { cat "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml"; printf 'output:\n  directory: "%s"\n' "$WORK/out"; } > "$WORK/save.yaml"
