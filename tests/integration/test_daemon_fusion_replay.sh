@@ -150,4 +150,17 @@ print(f"{painted} of {len(clouds)} clouds carry temperatures")
 assert painted > 0.4 * len(clouds), f"only {painted} of {len(clouds)} clouds painted"
 PY
 fi
+log "save: map.tlmap and map.ply of the map so far into the saved folder"
+{ cat "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml"; printf 'output:\n  directory: "%s"\n' "$WORK/out"; } > "$WORK/save.yaml"
+start daemon2 "$BIN/thermolio-daemon" --config "$WORK/save.yaml" --rig "$TRUTH/rig.yaml" --replay "$WORK/op.mcap" --replay-rate 0
+wait_until 20 "daemon answers" "$BIN/thermolio-ctl" status --device sim-rig --timeout 2
+want=$(python3 -c "import sys; d = open(sys.argv[1], 'rb').read(4096).decode('latin-1'); print(int(d.split('element vertex ')[1].split()[0]) * 9 // 10)" "$WORK/map.ply")
+saved_enough() {
+  "$BIN/thermolio-ctl" save --device sim-rig --name s1 --timeout 10 > "$WORK/save.txt" 2>&1 || return 1
+  [[ -s "$WORK/out/s1/map.ply" && -s "$WORK/out/s1/map.tlmap" ]] || return 1
+  python3 -c "import sys; d = open(sys.argv[1], 'rb').read(4096).decode('latin-1'); sys.exit(0 if int(d.split('element vertex ')[1].split()[0]) >= int(sys.argv[2]) else 1)" \
+    "$WORK/out/s1/map.ply" "$want"
+}
+wait_until 60 "a saved map with at least $want voxels" saved_enough
+stop_and_wait daemon2 INT 20; expect_eq "$STOP_RC" 0 "daemon exit code on SIGINT"
 log "ok"
