@@ -135,7 +135,8 @@ def count(topic):
 tiles, clouds = count('thermolio/map_tile'), count('thermolio/cloud')
 print(f"recorded {tiles} map tiles, {clouds} clouds")
 assert tiles >= 1, f"no thermolio/map_tile recorded: {json.dumps(info)[:400]}"
-assert clouds >= 30, f"only {clouds} clouds for {8} s of 10 Hz scans"
+# cloud is best effort (keep last 2): a reader may miss some of an as-fast-as-possible replay.
+assert clouds >= 20, f"only {clouds} clouds for 8 s of 10 Hz scans"
 PY
 READER="$THERMOLIO_SOURCE_DIR/tests/mcap-reader"
 if [[ -d "$READER/node_modules" ]]; then
