@@ -1,5 +1,5 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
-# file (TrajCommand: `traj`). The maths live in trajectory/ (pure computation, no I/O but file reading),
+# file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`). The maths live in trajectory/ (pure computation, no I/O but file reading),
 # the plot beside them in its own target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -23,6 +23,13 @@ thermolio_library(thermolio_analyze_plot
   PRIVATE_LINK opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(thermolio_analyze_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
+# Where export and render read the map from (saved map, PLY, a recording's map tiles).
+thermolio_library(thermolio_analyze_map
+  SOURCES map/MapInput.cpp
+  PUBLIC_LINK thermolio_common_fusion
+  PRIVATE_LINK thermolio_common_mapio thermolio_common_mcap thermolio_common_dds)
+
 thermolio_program(thermolio-analyze
-  SOURCES main.cpp TrajCommand.cpp
-  LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_common_util CLI11::CLI11)
+  SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp
+  LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_analyze_map thermolio_common_mapio
+       thermolio_common_render thermolio_common_util CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -5,17 +5,22 @@
 #include <exception>
 #include <vector>
 
+#include "clients/analyze/ExportCommand.hpp"
+#include "clients/analyze/RenderCommand.hpp"
 #include "clients/analyze/TrajCommand.hpp"
 #include "common/util/Version.hpp"
 
 int main(int argc, char** argv) {
   using namespace thermolio::analyze;
-  CLI::App app{"thermolio-analyze: evaluate what the rig and the simulator produced.\n"
-               "Exit codes: 0 ok, 1 an output could not be written, 2 bad usage or input (missing file, "
-               "malformed line, no overlap)."};
+  CLI::App app{
+      "thermolio-analyze: evaluate what the rig and the simulator produced; export and render the\n"
+      "thermal map.\n"
+      "Exit codes: 0 ok, 1 an output could not be written, 2 bad usage or input (missing file, "
+      "malformed line, no overlap)."};
   app.set_version_flag("--version", std::string(thermolio::util::software_version()));
   app.require_subcommand(1);
-  const std::vector<Subcommand> commands{add_traj_command(app)};
+  const std::vector<Subcommand> commands{add_traj_command(app), add_export_command(app),
+                                         add_render_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

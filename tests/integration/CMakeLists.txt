@@ -2,6 +2,10 @@
 add_executable(thermolio-test-publish tools/test_publish.cpp)
 target_link_libraries(thermolio-test-publish PRIVATE thermolio_common_dds thermolio_common_util CLI11::CLI11)
 thermolio_target_defaults(thermolio-test-publish)
+add_executable(thermolio-test-make-map tools/make_test_map.cpp)
+target_link_libraries(thermolio-test-make-map PRIVATE thermolio_common_fusion thermolio_common_mcap thermolio_common_dds
+                      CLI11::CLI11)
+thermolio_target_defaults(thermolio-test-make-map)
 
 file(GLOB _itests ${CMAKE_CURRENT_SOURCE_DIR}/test_*.sh)
 foreach(script ${_itests})
