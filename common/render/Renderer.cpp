@@ -112,7 +112,9 @@ Rendered render_mat(std::span<const fusion::VoxelRecord> voxels, const RenderCon
   }
   sum.target_distance_m = camera.target_distance_m();
   sum.range_robust = !config.range.has_value();
+  const auto t_range = Clock::now();
   mapio::TemperatureRange range = config.range ? *config.range : mapio::robust_range(voxels);
+  sum.range_ms = ms_since(t_range);
   if (!(range.max_c - range.min_c >= kMinRangeSpanC * 1e-3)) {
     const double mid = std::isfinite(range.min_c) ? 0.5 * (range.min_c + range.max_c) : 0.0;
     range = {mid - 0.5 * kMinRangeSpanC, mid + 0.5 * kMinRangeSpanC};

@@ -26,8 +26,9 @@ struct RenderSummary {
   // the camera is fitted to (its centre is the principal point, its height spans the vertical field of
   // view); the colour bar's gradient (max at the top); the scale bar.
   std::array<int, 4> view_rect{}, fit_rect{}, colour_bar_rect{}, scale_bar_rect{};
-  // Milliseconds per stage (fit, splat, shade+colour, annotate, encode): for benchmarks.
-  double fit_ms = 0, splat_ms = 0, shade_ms = 0, annotate_ms = 0, encode_ms = 0;
+  // Milliseconds per stage (fit: camera and colour range, of which range_ms the robust range; splat incl.
+  // hole filling; shade + colour; annotate; encode): for benchmarks.
+  double fit_ms = 0, range_ms = 0, splat_ms = 0, shade_ms = 0, annotate_ms = 0, encode_ms = 0;
 };
 
 struct RenderedImage {

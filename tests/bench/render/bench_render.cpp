@@ -102,11 +102,11 @@ int main(int argc, char** argv) {
     v.config.title = "Close-up of the facade (large splats)";
     views.push_back(v);
   }
-  std::printf("%-12s %9s %9s %9s %9s %9s %9s %9s %10s\n", "view", "total_ms", "fit_ms", "splat_ms",
-              "shade_ms", "annot_ms", "png_ms", "in_view", "covered_%");
+  std::printf("%-12s %9s %9s %9s %9s %9s %9s %9s %9s %10s\n", "view", "total_ms", "fit_ms", "range_ms",
+              "splat_ms", "shade_ms", "annot_ms", "png_ms", "in_view", "covered_%");
   for (const View& v : views) {
     const std::string path = out_dir + "/" + v.name + ".png";
-    std::vector<double> total, fit, splat, shade, annot, png;
+    std::vector<double> total, fit, range, splat, shade, annot, png;
     render::RenderSummary s;
     for (int r = 0; r < repeat; ++r) {
       const auto a = std::chrono::steady_clock::now();
@@ -114,15 +114,16 @@ int main(int argc, char** argv) {
       total.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
       fit.push_back(s.fit_ms);
+      range.push_back(s.range_ms);
       splat.push_back(s.splat_ms);
       shade.push_back(s.shade_ms);
       annot.push_back(s.annotate_ms);
       png.push_back(s.encode_ms);
     }
     const double view_px = static_cast<double>(s.view_rect[2]) * s.view_rect[3];
-    std::printf("%-12s %9.0f %9.0f %9.0f %9.0f %9.0f %9.0f %9zu %10.1f\n", v.name, median(total), median(fit),
-                median(splat), median(shade), median(annot), median(png), s.voxels_in_view,
-                100.0 * static_cast<double>(s.pixels_covered) / view_px);
+    std::printf("%-12s %9.0f %9.0f %9.0f %9.0f %9.0f %9.0f %9.0f %9zu %10.1f\n", v.name, median(total),
+                median(fit), median(range), median(splat), median(shade), median(annot), median(png),
+                s.voxels_in_view, 100.0 * static_cast<double>(s.pixels_covered) / view_px);
   }
   std::printf("PNGs in %s/\n", out_dir.c_str());
   return 0;
