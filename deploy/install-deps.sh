@@ -19,6 +19,7 @@ runtime_packages=(
   libpcl-common1.13 libpcl-filters1.13 libpcl-kdtree1.13 libpcl-search1.13  # PCL (point-cloud algorithms)
   libpcl-io1.13                     # PCL: PCD export
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406  # OpenCV: PNG views of the model, plots
+  libopencv-contrib406 fonts-dejavu-core  # OpenCV's FreeType text (DejaVu Sans) in the model's PNG views
 )
 # What building and testing needs in addition.
 build_packages=(
