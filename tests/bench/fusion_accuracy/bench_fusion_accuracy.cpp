@@ -27,8 +27,9 @@
 //        colder) is closer to the occluder's true temperature than to the voxel's own;
 //    (b) geometry: during the voxel's observation interval [first, last] (true camera poses at 50 Hz,
 //        true rig) there were views in which the point was in the image but behind an occluder.
-//    A leak is (a) with (b): an observation that could only have come through the occluder. (a) without (b)
-//    is a mixed pixel at a silhouette (bilinear sampling across the edge) or a misregistration.
+//    A leak is (a) with (b), where no pixel within 2 px of the point saw the sky in any of those views: the
+//    sky (colder than anything at night) mixes into silhouettes against it (the wall's top edge) and gives
+//    the same signature. (a) without (b) is mixing at an occluder's silhouette or a misregistration.
 //    Per-observation data is not in the map, so (b) says a leak was possible, (a) that one happened.
 // 4. Defects: for every round patch in the scene (moisture, delamination), the voxels on its face within
 //    its outer radius + 0.15 m whose temperature differs from the median of a background ring (outer radius
@@ -74,7 +75,8 @@ struct EvaluateOptions {
   double contact_margin_m = 0.05;        // voxels this close to an occluder's bounding box are not tested
   double view_rate_hz = 50.0;            // camera poses tested in a voxel's observation interval
   std::size_t view_sample = 20000;       // voxels (besides every flagged one) given the geometric test
-  std::string dump_dir;                  // defect voxels as text, for a look
+  std::string dump_dir;
+  std::string errors_path;               // every matched voxel's error as text                  // defect voxels as text, for a look
   double edge_probe_m = 0.02;            // truth probed this far along the surface ...
   double edge_step_c = 0.5;              // ... a voxel where it changes more is at a sharp edge
   double defect_cell_m = 0.04;           // equal-area cells for the defect centroid
@@ -245,6 +247,15 @@ int evaluate(const EvaluateOptions& o) {
     const uint32_t n = voxels[m.index].observations;
     per_observations[n <= 1 ? "1 observation" : n <= 4 ? "2-4 observations" : ">= 5 observations"].push_back(m.error_c);
   }
+  if (!o.errors_path.empty()) {
+    std::ofstream out(o.errors_path);
+    if (!out) throw std::runtime_error(o.errors_path + ": cannot write");
+    out << "# x y z (scene frame) temperature_c truth_c error_c observations surface sharp\n";
+    for (const VoxelTruth& m : matched)
+      out << m.p_scene.x() << " " << m.p_scene.y() << " " << m.p_scene.z() << " " << voxels[m.index].temperature_c
+          << " " << m.truth_c << " " << m.error_c << " " << voxels[m.index].observations << " "
+          << scene.surface(std::size_t(m.where.surface_id)).name << " " << int(m.sharp) << "\n";
+  }
   const ErrorSummary headline = summarize(ordinary);
   const ErrorSummary low_e_summary = summarize(low_e);
 
@@ -306,21 +317,37 @@ int evaluate(const EvaluateOptions& o) {
     const Eigen::Isometry3d T_body_cam = rig.T_imu_lidar * rig.T_cam_lidar.inverse();
     const TruthPoses truth_poses(truth);
     // In-image views of p in [first, last] and how many of them an occluder hid.
-    auto views = [&](const Eigen::Vector3f& p, int64_t first_ns, int64_t last_ns) {
-      std::pair<int, int> in_view_occluded{0, 0};
+    // Also: views in which a pixel within 2 px of p's projection saw the sky (a silhouette against the
+    // sky: bilinear mixing there pulls towards the sky, which a min/max signature cannot tell apart).
+    struct Views {
+      int in_view = 0, occluded = 0, sky_adjacent = 0;
+    };
+    auto views = [&](const Eigen::Vector3f& p, int64_t first_ns, int64_t last_ns, bool check_sky) {
+      Views r;
       const int64_t step_ns = int64_t(1e9 / o.view_rate_hz);
       for (int64_t s = first_ns; s <= last_ns + step_ns / 2; s += step_ns) {
         const auto T_world_body = truth_poses.at(std::min(s, last_ns));
         if (!T_world_body) continue;
         const Eigen::Isometry3d T_world_cam = *T_world_body * T_body_cam;
-        if (!camera.project(T_world_cam.inverse() * p.cast<double>())) continue;
-        ++in_view_occluded.first;
+        const auto pixel = camera.project(T_world_cam.inverse() * p.cast<double>());
+        if (!pixel) continue;
+        ++r.in_view;
         const Eigen::Vector3f origin = T_world_cam.translation().cast<float>();
         const float distance = (p - origin).norm();
         const sim::RayHit hit = caster.intersect(sim::Ray{origin, (p - origin) / distance}, distance - 0.05f);
-        if (hit.hit() && occluders.count(hit.surface_id)) ++in_view_occluded.second;
+        if (hit.hit() && occluders.count(hit.surface_id)) ++r.occluded;
+        if (!check_sky) continue;
+        for (const Eigen::Vector2d& d : {Eigen::Vector2d(2, 0), Eigen::Vector2d(-2, 0), Eigen::Vector2d(0, 2), Eigen::Vector2d(0, -2)}) {
+          const auto ray = camera.unproject(*pixel + d);
+          if (!ray) continue;
+          const Eigen::Vector3f dir = (T_world_cam.rotation() * *ray).cast<float>().normalized();
+          if (!caster.intersect(sim::Ray{origin, dir}, 1000.0f).hit()) {
+            ++r.sky_adjacent;
+            break;
+          }
+        }
       }
-      return in_view_occluded;
+      return r;
     };
     // Voxels touching an occluder (the ground at a column's foot) hold points of both surfaces: not leaks.
     std::vector<Eigen::AlignedBox3f> contact;
@@ -332,7 +359,8 @@ int evaluate(const EvaluateOptions& o) {
       contact.push_back(box);
     }
     std::size_t contact_zone = 0;
-    std::size_t eligible = 0, signature = 0, mean_closer = 0, leaks = 0, silhouette = 0;
+    std::size_t eligible = 0, signature = 0, mean_closer = 0, leaks = 0, silhouette = 0, sky_silhouette = 0,
+                leaks_or_sky = 0;
     std::size_t sampled = 0, sampled_exposed = 0;
     Json examples = Json::array();
     const std::size_t background_total = std::count_if(matched.begin(), matched.end(), [&](const VoxelTruth& m) {
@@ -362,15 +390,18 @@ int evaluate(const EvaluateOptions& o) {
       ++eligible;
       if (has_mean) ++mean_closer;
       if (!has_signature && !in_sample) continue;
-      const auto [in_view, occluded] = views(m.p_scene, v.first_ns, v.last_ns);
+      const Views seen = views(m.p_scene, v.first_ns, v.last_ns, has_signature);
+      const int in_view = seen.in_view, occluded = seen.occluded;
       if (in_sample) {
         ++sampled;
         if (occluded > 0) ++sampled_exposed;
       }
       if (!has_signature) continue;
       ++signature;
-      if (occluded > 0) ++leaks;
-      else ++silhouette;
+      if (seen.sky_adjacent > 0) ++sky_silhouette;
+      if (occluded > 0 && seen.sky_adjacent == 0) ++leaks;
+      else if (occluded > 0) ++leaks_or_sky;
+      else if (seen.sky_adjacent == 0) ++silhouette;
       if (examples.size() < 20)
         examples.push_back({{"position_m", {m.p_scene.x(), m.p_scene.y(), m.p_scene.z()}},
                             {"surface", scene.surface(std::size_t(m.where.surface_id)).name},
@@ -380,7 +411,8 @@ int evaluate(const EvaluateOptions& o) {
                             {"truth_c", m.truth_c},
                             {"observations", v.observations},
                             {"in_view", in_view},
-                            {"occluded_views", occluded}});
+                            {"occluded_views", occluded},
+                            {"sky_adjacent_views", seen.sky_adjacent}});
     }
     std::vector<std::string> names;
     for (int32_t occ : occluders) names.push_back(scene.surface(std::size_t(occ)).name);
@@ -391,6 +423,8 @@ int evaluate(const EvaluateOptions& o) {
                            {"leak_signature_voxels", signature},
                            {"leaks_signature_and_occluded_view", leaks},
                            {"signature_without_occluded_view", silhouette},
+                           {"signature_at_sky_silhouette", sky_silhouette},
+                           {"occluded_and_sky_adjacent", leaks_or_sky},
                            {"mean_closer_to_occluder", mean_closer},
                            {"sampled_for_exposure", sampled},
                            {"sampled_with_occluded_views", sampled_exposed},
@@ -402,8 +436,10 @@ int evaluate(const EvaluateOptions& o) {
     std::printf("    exposed (had views hidden by an occluder in their observation interval): %zu of %zu sampled (%.1f %%)\n",
                 sampled_exposed, sampled, sampled ? 100.0 * double(sampled_exposed) / double(sampled) : 0.0);
     std::printf("    leak signature (extreme observation nearer the occluder): %zu\n", signature);
-    std::printf("      LEAKS (signature and an occluded view): %zu\n", leaks);
-    std::printf("      signature, never occluded (silhouette mixing / misregistration): %zu\n", silhouette);
+    std::printf("      LEAKS (signature, an occluded view, never next to the sky): %zu\n", leaks);
+    std::printf("      signature next to the sky in some view (sky silhouette mixing): %zu (%zu of them also occluded)\n",
+                sky_silhouette, leaks_or_sky);
+    std::printf("      signature, never occluded nor next to the sky (occluder silhouette / misregistration): %zu\n", silhouette);
     std::printf("    voxel mean nearer the occluder than its own truth: %zu\n", mean_closer);
   }
 
@@ -659,6 +695,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   ev->add_option("--contact-margin-m", o.contact_margin_m, "Skip voxels this close to an occluder's box")
       ->capture_default_str();
+  ev->add_option("--errors-out", o.errors_path, "Write every matched voxel's error (scene frame) here");
   ev->add_option("--dump-dir", o.dump_dir, "Write each defect's voxels (scene frame) here")->check(CLI::ExistingDirectory);
   ev->add_option("--view-sample", o.view_sample, "Voxels sampled for the exposure figure")->capture_default_str();
   std::string rig_in, rig_out;
