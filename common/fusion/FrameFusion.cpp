@@ -56,22 +56,31 @@ FrameFusion::FrameFusion(const camera::PinholeCamera& camera, const radiometry::
   // DN range inside which the radiometric model can give an object temperature (the inverse of its check):
   // DN outside are rejected without calling it (no exception per saturated pixel).
   const auto& table = radiometry_.table();
-  double reflected_radiance = 0.0;
-  if (config_.emissivity < 1.0) {
+  const auto radiance_of = [&](double temperature_c, const char* field) {
     try {
-      reflected_radiance = table.radiance_w_m2_sr(config_.reflected_temperature_c);
+      return table.radiance_w_m2_sr(temperature_c);
     } catch (const std::out_of_range&) {
-      throw std::invalid_argument(
-          "FusionConfig.reflected_temperature_c " + std::to_string(config_.reflected_temperature_c) +
-          " degC is outside the radiometric model's table " + std::to_string(table.min_temperature_c()) +
-          " .. " + std::to_string(table.max_temperature_c()) + " degC");
+      throw std::invalid_argument(std::string("FusionConfig.") + field + " " + std::to_string(temperature_c) +
+                                  " degC is outside the radiometric model's table " +
+                                  std::to_string(table.min_temperature_c()) + " .. " +
+                                  std::to_string(table.max_temperature_c()) + " degC");
+    }
+  };
+  const double eps = config_.emissivity;
+  double lowest_reflected = 0.0, highest_reflected = 0.0;
+  if (eps < 1.0) {
+    lowest_reflected = highest_reflected = radiance_of(config_.reflected_temperature_c, "reflected_temperature_c");
+    if (config_.reflect_sky_on_upward_surfaces) {
+      const double sky = radiance_of(config_.sky_temperature_c, "sky_temperature_c");
+      lowest_reflected = std::min(lowest_reflected, sky);
+      highest_reflected = std::max(highest_reflected, sky);
     }
   }
-  const double eps = config_.emissivity;
   dn_lowest_ =
-      radiometry_.dn_from_radiance(eps * table.min_radiance_w_m2_sr() + (1.0 - eps) * reflected_radiance);
+      radiometry_.dn_from_radiance(eps * table.min_radiance_w_m2_sr() + (1.0 - eps) * highest_reflected);
   dn_highest_ =
-      radiometry_.dn_from_radiance(eps * table.max_radiance_w_m2_sr() + (1.0 - eps) * reflected_radiance);
+      radiometry_.dn_from_radiance(eps * table.max_radiance_w_m2_sr() + (1.0 - eps) * lowest_reflected);
+  edge_step_dn_ = config_.edge_guard_step_k * eps * radiometry_.dn_per_kelvin(config_.reflected_temperature_c);
 
   const std::size_t cells = static_cast<std::size_t>(grid_width_) * static_cast<std::size_t>(grid_height_);
   scratch_.cell_min_m.assign(cells, kNoDepth);
@@ -175,7 +184,11 @@ FrameFusionStats FrameFusion::fuse(const ThermalImageView& frame, const Eigen::I
   const double tolerance_m = config_.occlusion_tolerance_m;
   const double tolerance_relative = config_.occlusion_tolerance_relative;
   const double blur = weights_.blur(angular_rate_rad_s);
-  const double emissivity = config_.emissivity, reflected_c = config_.reflected_temperature_c;
+  const double emissivity = config_.emissivity, surroundings_c = config_.reflected_temperature_c;
+  const bool sky_on_upward = config_.reflect_sky_on_upward_surfaces;
+  const double sky_c = config_.sky_temperature_c;
+  const int guard = config_.edge_guard_px;
+  const int guard_step_dn = static_cast<int>(std::lround(edge_step_dn_));
   const bool have_normals = !normals.empty();
   const uint16_t* const dn = frame.dn;
   const double max_u = width - 0.5, max_v = height - 0.5;
@@ -183,6 +196,7 @@ FrameFusionStats FrameFusion::fuse(const ThermalImageView& frame, const Eigen::I
   for (const Candidate& c : s.candidates) {
     const double depth = c.depth_m;
     double incidence_cos = 1.0;
+    double reflected_c = surroundings_c;
     double tolerance = tolerance_m + tolerance_relative * depth;
     if (have_normals) {
       const Eigen::Vector3f& normal = normals[c.index];
@@ -197,6 +211,8 @@ FrameFusionStats FrameFusion::fuse(const ThermalImageView& frame, const Eigen::I
         const double tan_incidence =
             incidence_cos > 0.0 ? std::min(max_tan_incidence_, sine / incidence_cos) : max_tan_incidence_;
         tolerance += slope_px_per_depth_ * depth * tan_incidence;
+        // Facing up (normals are oriented towards the rig, so an underside faces down): mirrors the sky.
+        if (sky_on_upward && normal.z() > 0.5f * normal.norm()) reflected_c = sky_c;
       }
     }
     if (depth > window_min[c.cell] + tolerance) {
@@ -211,6 +227,23 @@ FrameFusionStats FrameFusion::fuse(const ThermalImageView& frame, const Eigen::I
     if (!(weight > 0.0) || x0 < 0 || y0 < 0 || x0 + 1 >= width || y0 + 1 >= height) {
       ++stats.rejected_weight;
       continue;
+    }
+    if (guard > 0) {
+      // The neighbourhood, clipped to the image: its DN span against the step limit.
+      const int gx0 = std::max(0, x0 - guard + 1), gx1 = std::min(width - 1, x0 + guard);
+      const int gy0 = std::max(0, y0 - guard + 1), gy1 = std::min(height - 1, y0 + guard);
+      int lo = 65535, hi = 0;
+      for (int gy = gy0; gy <= gy1; ++gy) {
+        const uint16_t* row = dn + static_cast<std::size_t>(gy) * static_cast<std::size_t>(width);
+        for (int gx = gx0; gx <= gx1; ++gx) {
+          lo = std::min(lo, int(row[gx]));
+          hi = std::max(hi, int(row[gx]));
+        }
+      }
+      if (hi - lo > guard_step_dn) {
+        ++stats.beside_edge;
+        continue;
+      }
     }
     const double fx = u - x0, fy = v - y0;
     const uint16_t* row0 = dn + static_cast<std::size_t>(y0) * static_cast<std::size_t>(width) + x0;

@@ -20,6 +20,11 @@
 // seen at 60 deg at 10 m rises ~0.25 m over 16 px; without this it would hide itself). Without a normal
 // the slope term is 0.
 //
+// Mixed pixels: a painted point whose (2 edge_guard_px + 1)^2 pixel neighbourhood spans more than
+// edge_guard_step_k (converted to DN with the model's slope at the reflected temperature: within ~30 % over
+// -20 .. 60 degC) is not painted from this frame (beside_edge). Upward-facing surfaces can be corrected with
+// the sky's temperature instead of the surroundings' (FusionConfig::reflect_sky_on_upward_surfaces).
+//
 // Speed: one pass over all points (transform, projection, z-buffer), a min filter over a few thousand
 // cells, one pass over the painted in-image points. Scratch buffers live in the instance, so fuse() does
 // not allocate after the first frames but is NOT thread-safe per instance: use one FrameFusion per thread.
@@ -45,11 +50,12 @@ struct Observation {
   float weight = 0;          // (0, 1], see ObservationWeight
 };
 
-// candidates = behind_or_outside + occluded + rejected_weight + rejected_radiometry + observed.
+// candidates = behind_or_outside + occluded + beside_edge + rejected_weight + rejected_radiometry + observed.
 struct FrameFusionStats {
   std::size_t candidates = 0;         // points with paint != 0
   std::size_t behind_or_outside = 0;  // of those: not finite, behind the camera, beyond the fold, off image
   std::size_t occluded = 0;           // behind a nearer surface of the z-buffer
+  std::size_t beside_edge = 0;        // a step of more than edge_guard_step_k within edge_guard_px (mixed)
   std::size_t rejected_weight = 0;    // weight 0 (incidence, range, border, blur) or no 4-pixel neighbourhood
   std::size_t rejected_radiometry = 0;  // DN gives an object temperature outside the radiometric table
   std::size_t observed = 0;             // appended to the output
@@ -111,6 +117,7 @@ class FrameFusion {
   float inverse_cell_px_ = 0;
   double slope_px_per_depth_ = 0;  // (n + 1) * cell_px / f: the slope tolerance per metre of depth per tan
   double max_tan_incidence_ = 0;
+  double edge_step_dn_ = 0;  // edge_guard_step_k in DN
   double dn_lowest_ = 0, dn_highest_ = 0;  // DN outside these give no object temperature (precheck)
   mutable Scratch scratch_;
 };

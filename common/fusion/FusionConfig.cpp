@@ -29,6 +29,10 @@ void FusionConfig::validate() const {
   require(finite(occlusion_tolerance_relative) && occlusion_tolerance_relative >= 0 &&
               occlusion_tolerance_relative <= 1,
           "occlusion_tolerance_relative", "in [0, 1]", occlusion_tolerance_relative);
+  require(edge_guard_px >= 0 && edge_guard_px <= 8, "edge_guard_px", "in 0 .. 8 px", edge_guard_px);
+  require(finite(edge_guard_step_k) && edge_guard_step_k > 0, "edge_guard_step_k", "> 0 K", edge_guard_step_k);
+  require(finite(sky_temperature_c) && sky_temperature_c > -100 && sky_temperature_c < 300, "sky_temperature_c",
+          "in (-100, 300) degC", sky_temperature_c);
   require(finite(emissivity) && emissivity > 0 && emissivity <= 1, "emissivity", "in (0, 1]", emissivity);
   require(finite(reflected_temperature_c) && reflected_temperature_c > -100 && reflected_temperature_c < 300,
           "reflected_temperature_c", "in (-100, 300) degC", reflected_temperature_c);

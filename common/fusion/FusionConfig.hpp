@@ -20,10 +20,23 @@ struct FusionConfig {
   // noise of 2 cm and the slope of a surface seen at an angle inside one cell).
   double occlusion_tolerance_m = 0.10;
   double occlusion_tolerance_relative = 0.02;
+  // Mixed pixels: where the image steps by more than edge_guard_step_k within edge_guard_px of the point
+  // (a silhouette against the sky, which gives no LiDAR points for the z-buffer, or against a far
+  // background), the point may sample the other side through a small misregistration or the bilinear
+  // footprint: it is not painted from this frame. Defects and cracks step by a few kelvin at most and pass;
+  // the sky behind an edge is 10-20 K colder. 0 px: off.
+  int edge_guard_px = 2;
+  double edge_guard_step_k = 5.0;
   // Surfaces whose material is not known: a typical building material (concrete 0.94, brick 0.93).
   double emissivity = 0.95;
   // Apparent temperature of what the surfaces reflect (the surroundings).
   double reflected_temperature_c = 20.0;
+  // Upward-facing surfaces (normal within 60 deg of vertical: roads, decks, roofs) mirror the sky, which is
+  // far colder than the surroundings on a clear day (10-20 K); with this on they are corrected with
+  // sky_temperature_c instead (a sky-pointed reading or a sky model). Points without a normal keep
+  // reflected_temperature_c.
+  bool reflect_sky_on_upward_surfaces = false;
+  double sky_temperature_c = 0.0;
   double min_range_m = 0.5;
   double max_range_m = 60.0;
   // Views at more than this from the surface normal are rejected (emissivity falls off, footprint smears).

@@ -6,6 +6,7 @@ FusionIntegerKeys FusionIntegerKeys::of(const fusion::FusionConfig& c) {
   FusionIntegerKeys n;
   n.zbuffer_cell_px = c.zbuffer_cell_px;
   n.zbuffer_dilate_cells = c.zbuffer_dilate_cells;
+  n.edge_guard_px = c.edge_guard_px;
   n.max_voxels = static_cast<int64_t>(c.max_voxels);
   return n;
 }
@@ -14,6 +15,7 @@ void FusionIntegerKeys::write(fusion::FusionConfig& c) const {
   // The schema's ranges keep every value inside the field's type.
   c.zbuffer_cell_px = static_cast<int>(zbuffer_cell_px);
   c.zbuffer_dilate_cells = static_cast<int>(zbuffer_dilate_cells);
+  c.edge_guard_px = static_cast<int>(edge_guard_px);
   c.max_voxels = static_cast<std::size_t>(max_voxels);
 }
 
@@ -37,10 +39,22 @@ void add_fusion_config_keys(config::ConfigSchema& s, fusion::FusionConfig& c, Fu
   s.add_double(
       "fusion.occlusion_tolerance_relative", &c.occlusion_tolerance_relative, 0.0, 1.0,
       "Depth-proportional part of the occlusion tolerance (0 .. 1): surfaces seen at an angle within a cell");
+  s.add_int("fusion.edge_guard_px", &n.edge_guard_px, 0, 8,
+            "Mixed pixels: a point whose image neighbourhood of this radius (px) steps by more than "
+            "edge_guard_step_k is not painted from that frame (sky behind an edge); 0: off");
+  s.add_double("fusion.edge_guard_step_k", &c.edge_guard_step_k, 1e-3, 1e3,
+               "Largest step of the image within edge_guard_px of a painted point, kelvin (defects and cracks "
+               "step by a few K, the sky behind an edge by 10-20 K)");
   s.add_double("fusion.emissivity", &c.emissivity, 1e-3, 1.0,
                "Emissivity of surfaces whose material is unknown, (0, 1] (concrete 0.94, brick 0.93)");
   s.add_double("fusion.reflected_temperature_c", &c.reflected_temperature_c, -99.0, 299.0,
                "Apparent temperature of the surroundings the surfaces reflect, degC");
+  s.add_bool("fusion.reflect_sky_on_upward_surfaces", &c.reflect_sky_on_upward_surfaces,
+             "Surfaces facing up (normal within 60 deg of vertical: roads, decks) reflect the sky: corrected "
+             "with sky_temperature_c instead of reflected_temperature_c");
+  s.add_double("fusion.sky_temperature_c", &c.sky_temperature_c, -99.0, 299.0,
+               "Apparent temperature of the sky (a clear sky is 10-20 K below the air), degC; used with "
+               "reflect_sky_on_upward_surfaces");
   s.add_double("fusion.min_range_m", &c.min_range_m, 0.0, 1e4,
                "Points closer to the camera than this (m) receive no temperature (the rig, the operator)");
   s.add_double(

@@ -16,6 +16,7 @@ namespace thermolio::daemon {
 struct FusionIntegerKeys {
   int64_t zbuffer_cell_px = 0;
   int64_t zbuffer_dilate_cells = 0;
+  int64_t edge_guard_px = 0;
   int64_t max_voxels = 0;
 
   static FusionIntegerKeys of(const fusion::FusionConfig& c);

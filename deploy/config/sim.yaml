@@ -42,3 +42,9 @@ lio:
   preset: "auto"                    # estimator defaults of the recording's / rig's LiDAR (avia, mid70, horizon)
   pose_rate_hz: 50.0                # thermolio/pose rate, IMU-propagated between scans
   publish_cloud: true               # every deskewed scan in the world frame on thermolio/cloud (Draco)
+fusion:
+  # The simulated overpass at 12:45 (thermolio-sim's default scene and walk): what its surfaces reflect.
+  # On a real site: the reflector method for the surroundings, a sky-pointed reading for the sky.
+  reflected_temperature_c: 32.0     # the air under the deck (scene ambient at 12:45)
+  reflect_sky_on_upward_surfaces: true  # roads and the deck's top mirror the clear sky
+  sky_temperature_c: 18.5           # the scene's sky at 12:45

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -19,6 +20,12 @@ namespace thermolio::sim {
 
 int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   const SimulatedWorld world(o.world, simulated_rig(o));
+  if (!o.truth_directory.empty()) {
+    // The rig is stated at once (the daemon of a demo takes it as its calibration: `--rig DIR/rig.yaml`);
+    // the end of the run writes it again with the camera clock as it was measured.
+    std::filesystem::create_directories(o.truth_directory);
+    world.rig().save_file(o.truth_directory + "/rig.yaml");
+  }
   SimulatedSensors sensors(world, o);
   const LivoxSetup& livox = sensors.livox;
   ThermalRenderer& thermal = sensors.thermal;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/thermal/MicrobolometerResponse.hpp"
 #include "sim/thermal/PixelRays.hpp"
 #include "sim/thermal/ThermalImager.hpp"
 
@@ -47,10 +48,14 @@ rig::RigCalibration simulated_rig(const SimOptions& o) {
   rig.lidar.true_clock = rig::DeviceClockTruth{o.lidar_clock_offset_s, o.lidar_clock_drift_ppm};
   rig.camera.intrinsics = simulated_thermal_camera_intrinsics();
   const ThermalImagerConfig imager;
-  // K and B of the simulated camera are defined against its TRUE spectral response (see ThermalImager.hpp);
-  // the band here is the nominal 8-14 um a calibration would assume.
+  // K and B of the simulated camera are defined against its TRUE spectral response (see ThermalImager.hpp),
+  // which the rig states too: this rig is the camera's true calibration. The band is the nominal 8-14 um a
+  // calibration would assume; a calibration procedure must not read the response from here.
   rig.camera.radiometry.gain_k = imager.gain_dn_per_w_m2_sr;
   rig.camera.radiometry.offset_b = imager.offset_dn;
+  const radiometry::SpectralResponse response = microbolometer_response(imager.response);
+  rig.camera.radiometry.response_wavelengths_um = response.wavelengths_um();
+  rig.camera.radiometry.response_relative = response.relative_response();
   rig.camera.true_clock = rig::DeviceClockTruth{o.camera_clock_offset_s, o.camera_clock_drift_ppm};
   rig.camera.serial = o.camera_serial;
   rig.camera.ip = o.interface;

@@ -27,6 +27,10 @@ const std::map<std::string, Field>& fields() {
       {"fusion.occlusion_tolerance_relative", [](const C& c) { return c.occlusion_tolerance_relative; }},
       {"fusion.emissivity", [](const C& c) { return c.emissivity; }},
       {"fusion.reflected_temperature_c", [](const C& c) { return c.reflected_temperature_c; }},
+      {"fusion.edge_guard_px", [](const C& c) { return double(c.edge_guard_px); }},
+      {"fusion.edge_guard_step_k", [](const C& c) { return c.edge_guard_step_k; }},
+      {"fusion.reflect_sky_on_upward_surfaces", [](const C& c) { return double(c.reflect_sky_on_upward_surfaces); }},
+      {"fusion.sky_temperature_c", [](const C& c) { return c.sky_temperature_c; }},
       {"fusion.min_range_m", [](const C& c) { return c.min_range_m; }},
       {"fusion.max_range_m", [](const C& c) { return c.max_range_m; }},
       {"fusion.max_incidence_deg", [](const C& c) { return c.max_incidence_deg; }},
@@ -71,9 +75,10 @@ TEST(FusionConfigKeys, EachKeySetsItsFieldAndNoOther) {
                                                                         : before + 1;
     std::string text = std::to_string(v);
     if (key == "fusion.zbuffer_cell_px" || key == "fusion.zbuffer_dilate_cells" ||
-        key == "fusion.max_voxels") {
+        key == "fusion.edge_guard_px" || key == "fusion.max_voxels") {
       text = std::to_string(static_cast<long long>(before) + 1);
     }
+    if (key == "fusion.reflect_sky_on_upward_surfaces") text = "true";
     ASSERT_NO_THROW(schema.set(key, text, true)) << key << " = " << text;
     const fusion::FusionConfig after = c.fusion.fusion_config();
     for (const auto& [other, f] : fields()) {

@@ -162,7 +162,8 @@ struct ViewRig {
 
 void expect_counts_add_up(const FrameFusionStats& s) {
   EXPECT_EQ(s.candidates,
-            s.behind_or_outside + s.occluded + s.rejected_weight + s.rejected_radiometry + s.observed);
+            s.behind_or_outside + s.occluded + s.beside_edge + s.rejected_weight + s.rejected_radiometry +
+                s.observed);
 }
 
 struct Cloud {

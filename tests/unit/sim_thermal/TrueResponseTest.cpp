@@ -41,7 +41,7 @@ TEST(TrueResponse, RectangularCalibrationHasASmallNonZeroTemperatureError) {
   config.netd_mk = 0.0;
   const ThermalImager imager(config);
   // The paper's calibration: blackbody set points 30..50 C, noise-free DN, least squares on L_rect(T).
-  const radiometry::RadiometricModel unit_rect(radiometry::RadiometricParameters{1.0, 0.0, 8.0, 14.0, 0.95});
+  const radiometry::RadiometricModel unit_rect(radiometry::RadiometricParameters{1.0, 0.0, 8.0, 14.0, 0.95, {}, {}});
   std::vector<double> l, dn;
   for (double t = 30.0; t <= 50.0; t += 2.0) {
     l.push_back(unit_rect.table().radiance_w_m2_sr(t));
@@ -52,7 +52,7 @@ TEST(TrueResponse, RectangularCalibrationHasASmallNonZeroTemperatureError) {
   for (std::size_t i = 0; i < l.size(); ++i) sl += l[i], sd += dn[i], sll += l[i] * l[i], sld += l[i] * dn[i];
   const double k = (n * sld - sl * sd) / (n * sll - sl * sl);
   const double b = (sd - k * sl) / n;
-  const radiometry::RadiometricModel fitted(radiometry::RadiometricParameters{k, b, 8.0, 14.0, 0.95});
+  const radiometry::RadiometricModel fitted(radiometry::RadiometricParameters{k, b, 8.0, 14.0, 0.95, {}, {}});
   std::printf("  rectangular fit: K' %.3f (truth 150 against the true response), B' %.2f (truth -150)\n", k,
               b);
 
