@@ -1,25 +1,34 @@
 #!/usr/bin/env bash
-# The main job on this machine, end to end: installs what is needed, builds, then runs the simulated rig
-# live on loopback (thermolio-sim --live: a Livox Avia emulator and a GigE Vision thermal camera), the
-# daemon with its real drivers on it (deploy/config/sim.yaml), and a recorder of everything it publishes,
-# raw sensor topics included, on a private loopback DDS domain. Shows the sensors' health as it streams,
-# stops everything cleanly and describes what was recorded. Leaves its files in out/demo/.
+# The main job on this machine, end to end: installs what is needed, builds, then runs a simulated thermal
+# inspection of the overpass live on loopback — thermolio-sim --live (a Livox Avia emulator and a GigE Vision
+# thermal camera), the daemon with its real drivers on it (LIO + thermal fusion), a recorder of everything
+# the daemon publishes — for about a minute of walking under the deck, then asks the rig to save its model and
+# turns it into the files an engineer takes away. Leaves in out/:
+#   overpass-thermal.ply   the 3D temperature model (binary PLY, per-voxel temperature and statistics)
+#   overpass-thermal.las   the same model as LAS 1.4 (temperature in an extra-bytes field, iron colours)
+#   overpass-thermal.png   a rendered view of the model with a temperature colour bar and a scale bar
+#   trajectory.tum         the rig's trajectory (TUM: stamp x y z qx qy qz qw)
+#   thermolio-*.mcap       the recording of the rig's topics (pose, thermal clouds, map tiles, health)
+#   logs/                  what each program said, the daemon's save folder, the simulator's ground truth
 #   THERMOLIO_DEMO_BUILD_DIR  build folder (default: build/)
-#   THERMOLIO_DEMO_SECONDS    how long to stream (default: 20)
+#   THERMOLIO_DEMO_SECONDS    how long to walk (default: 60)
 # The simulator uses fixed ports on 127.0.0.1 (GigE Vision 3956, Livox 55000/65000): one demo at a time.
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+started=$SECONDS
 "$top/deploy/install-deps.sh" >/dev/null
 echo "== building (first build takes a few minutes; later ones are incremental)"
-out="$top/out/demo"
+out="$top/out"
+logs="$out/logs"
 build="${THERMOLIO_DEMO_BUILD_DIR:-$top/build}"
-seconds="${THERMOLIO_DEMO_SECONDS:-20}"
-rm -rf "$out" && mkdir -p "$out"
-if ! THERMOLIO_TARGETS="thermolio-sim thermolio-daemon thermolio-record thermolio-ctl" "$top/deploy/build.sh" "$build" \
-     >"$out/build.log" 2>&1; then
-  tail -n 40 "$out/build.log"; echo "demo: the build failed (log: $out/build.log)"; exit 1
+seconds="${THERMOLIO_DEMO_SECONDS:-60}"
+rm -rf "$out" && mkdir -p "$logs"
+if ! THERMOLIO_TARGETS="thermolio-sim thermolio-daemon thermolio-record thermolio-ctl thermolio-analyze" \
+     "$top/deploy/build.sh" "$build" >"$logs/build.log" 2>&1; then
+  tail -n 40 "$logs/build.log"; echo "demo: the build failed (log: $logs/build.log)"; exit 1
 fi
 bin="$build/bin"
+built=$SECONDS
 
 domain=$(( 150 + RANDOM % 50 ))
 export CYCLONEDDS_URI="file://$top/deploy/cyclonedds/loopback.xml,<Domain Id=\"$domain\"/>"
@@ -36,49 +45,76 @@ stop() {
 }
 cleanup() { for name in rec daemon sim; do stop "$name"; done; }
 trap cleanup EXIT
-alive() { kill -0 "${pids[$1]}" 2>/dev/null || { echo "demo: $1 exited early; its log:"; tail -n 20 "$out/$1.log"; exit 1; }; }
+alive() { kill -0 "${pids[$1]}" 2>/dev/null || { echo "demo: $1 exited early; its log:"; tail -n 20 "$logs/$1.log"; exit 1; }; }
 
 echo "== DDS domain $domain on loopback (deploy/cyclonedds/loopback.xml)"
-# deploy/config/sim.yaml as it is, with the daemon's own output folder inside out/demo.
-{ cat "$top/deploy/config/sim.yaml"; printf 'output:\n  directory: "%s"\n' "$out/rig"; } > "$out/daemon.yaml"
+# deploy/config/sim.yaml with the raw sensor topics off (the recording keeps what the rig computed, not
+# 33 MB/s of raw frames) and the daemon's output folder inside out/logs.
+sed 's/^  publish: true .*$/  publish: false/' "$top/deploy/config/sim.yaml" > "$logs/daemon.yaml"
+printf 'output:\n  directory: "%s"\n' "$logs/rig" >> "$logs/daemon.yaml"
 
-echo "== thermolio-sim --scene overpass --live   (Livox Avia emulator + GigE Vision camera TLSIM0001 on 127.0.0.1)"
-"$bin/thermolio-sim" --scene overpass --live --duration 0 --truth "$out/truth" >"$out/sim.log" 2>&1 & pids[sim]=$!
-echo "== thermolio-daemon -c deploy/config/sim.yaml   (real Livox and Aravis drivers, raw topics published)"
-"$bin/thermolio-daemon" --config "$out/daemon.yaml" >"$out/daemon.log" 2>&1 & pids[daemon]=$!
-echo "== thermolio-record --raw   (every topic, raw sensor streams included)"
-"$bin/thermolio-record" --output "$out/recordings" --raw --status-interval-s 0 >"$out/rec.log" 2>&1 & pids[rec]=$!
+echo "== thermolio-sim --scene overpass --trajectory walk --live   (Livox Avia emulator + GigE Vision camera on 127.0.0.1)"
+"$bin/thermolio-sim" --scene overpass --trajectory walk --live --duration 0 --truth "$logs/truth" \
+  >"$logs/sim.log" 2>&1 & pids[sim]=$!
+# The simulator states the rig it simulates at once: the daemon takes it as the rig's calibration (a real rig
+# has its calibrated rig file; thermolio-calib makes one).
+for _ in $(seq 100); do [[ -s "$logs/truth/rig.yaml" ]] && break; sleep 0.1; done
+alive sim
+echo "== thermolio-daemon -c deploy/config/sim.yaml --rig truth/rig.yaml   (real Livox and Aravis drivers, LIO, thermal fusion)"
+"$bin/thermolio-daemon" --config "$logs/daemon.yaml" --rig "$logs/truth/rig.yaml" >"$logs/daemon.log" 2>&1 & pids[daemon]=$!
+echo "== thermolio-record   (pose, thermal clouds, map tiles, health)"
+"$bin/thermolio-record" --output "$logs/recording" --status-interval-s 0 >"$logs/rec.log" 2>&1 & pids[rec]=$!
 
 ctl() { "$bin/thermolio-ctl" "$@"; }
 for _ in $(seq 100); do ctl status --device sim-rig --timeout 1 >/dev/null 2>&1 && break; sleep 0.2; done
 for name in sim daemon rec; do alive "$name"; done
-echo; echo "\$ thermolio-ctl list"; ctl list
 
-# Health as it goes: the drivers find the simulated sensors within a few seconds, then stream.
-shows=5
+# Progress as it goes: the sensors' health, the LIO state and the size of the model.
+shows=4
 for i in $(seq "$shows"); do
   sleep "$(( seconds / shows ))"
   for name in sim daemon rec; do alive "$name"; done
-  echo; echo "\$ thermolio-ctl status --device sim-rig      # after $(( i * seconds / shows )) s"
+  echo; echo "\$ thermolio-ctl status --device sim-rig      # after $(( i * seconds / shows )) s of walking"
   ctl status --device sim-rig || true
 done
 
+echo; echo "\$ thermolio-ctl save --device sim-rig --name overpass      # the rig writes its model and trajectory"
+ctl save --device sim-rig --name overpass
+saved="$logs/rig/overpass"
+
 echo; echo "== stopping: recorder, daemon, simulator (SIGINT: files closed, ground truth written)"
 stop rec
-echo "\$ thermolio-ctl shutdown --device sim-rig"; ctl shutdown --device sim-rig || true
+ctl shutdown --device sim-rig >/dev/null || true
 for _ in $(seq 100); do kill -0 "${pids[daemon]}" 2>/dev/null || break; sleep 0.1; done
 stop daemon
 stop sim
 
+echo; echo "== the model: exports and a rendered view (thermolio-analyze)"
+analyze() { echo "\$ thermolio-analyze $*"; "$bin/thermolio-analyze" "$@"; }
+cp "$saved/map.ply" "$out/overpass-thermal.ply"
+cp "$saved/trajectory.tum" "$out/trajectory.tum"
+analyze export --map "$saved/map.tlmap" --out "$out/overpass-thermal.las" --colormap iron
+analyze render --map "$saved/map.tlmap" --out "$out/overpass-thermal.png" --title "Overpass, simulated walk ($seconds s)"
+mv "$logs"/recording/*.mcap "$out/"
+summary="$("$bin/thermolio-analyze" export --map "$saved/map.tlmap" --out "$logs/model.csv" --json)"
+
 echo; echo "== the recording (thermolio-record info)"
-"$bin/thermolio-record" info "$out"/recordings/*.mcap
-echo; echo "== files in $out"
-(cd "$out" && find . -type f | sort | sed 's/^/  /')
+"$bin/thermolio-record" info "$out"/*.mcap
+
+poses=$(grep -vc '^#' "$out/trajectory.tum" || true)
 cat <<EOF
 
+== summary
+  model:       $(python3 -c 'import json,sys; d=json.load(sys.stdin); print("%d voxels, %.1f .. %.1f °C (1st .. 99th percentile)" % (d["voxels"], d["range_min_c"], d["range_max_c"]))' <<<"$summary")
+  trajectory:  $poses poses
+  time:        $(( SECONDS - started )) s in all ($(( built - started )) s install + build check, ${seconds} s walking)
+  files in $out:
+$(cd "$out" && find . -maxdepth 1 -type f -printf '%f\n' | sort | while read -r f; do printf '    %-28s %s\n' "$f" "$(du -h "$f" | cut -f1)"; done)
+
 == where to look next
-  $out/recordings/   the MCAP recording: open it in Foxglove Studio, or replay it through the daemon:
-                     thermolio-daemon --config /dev/null --device-id sim-rig --replay FILE --raw --start
-  $out/truth/        the simulator's ground truth (true trajectory in TUM format, rig, true clocks)
-  $out/*.log         what each program said (sim.log, daemon.log, rec.log, build.log)
+  overpass-thermal.png   open it: the model from above the road, iron colours, °C colour bar, scale bar
+  overpass-thermal.ply   CloudCompare: File > Open, keep 'temperature' as a scalar field
+  overpass-thermal.las   any LAS 1.4 reader; temperature is the extra-bytes field 'temperature_c'
+  thermolio-*.mcap       Foxglove Studio, or: thermolio-analyze export --recording FILE --out model.ply
+  logs/truth/            the simulator's ground truth (true trajectory, rig, clocks)
 EOF
