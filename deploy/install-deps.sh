@@ -55,28 +55,18 @@ else
   echo "install-deps: all ${#packages[@]} Debian packages present"
 fi
 
-# The tests read every recording with the reference MCAP reader (@mcap/core), pinned by the lockfile.
+# Independent readers the tests check our files with, each pinned by its lockfile: the reference MCAP reader
+# (@mcap/core) for every recording, a LAS parser (the copc package) for every LAS export.
 if (( ! runtime_only )); then
-  reader="$top/tests/mcap-reader"
-  stamp="$reader/node_modules/.thermolio-lock"
-  if [[ ! -f "$stamp" ]] || ! cmp -s "$reader/package-lock.json" "$stamp"; then
-    echo "install-deps: npm ci in tests/mcap-reader"
-    npm ci --prefix "$reader" --no-audit --no-fund --loglevel=error
-    cp "$reader/package-lock.json" "$stamp"
-  else
-    echo "install-deps: npm packages of tests/mcap-reader present"
-  fi
-fi
-
-# The tests read every LAS export with an independent LAS parser (the copc package), pinned by the lockfile.
-if (( ! runtime_only )); then
-  reader="$top/tests/las-reader"
-  stamp="$reader/node_modules/.thermolio-lock"
-  if [[ ! -f "$stamp" ]] || ! cmp -s "$reader/package-lock.json" "$stamp"; then
-    echo "install-deps: npm ci in tests/las-reader"
-    npm ci --prefix "$reader" --no-audit --no-fund --loglevel=error
-    cp "$reader/package-lock.json" "$stamp"
-  else
-    echo "install-deps: npm packages of tests/las-reader present"
-  fi
+  for name in mcap-reader las-reader; do
+    reader="$top/tests/$name"
+    stamp="$reader/node_modules/.thermolio-lock"
+    if [[ ! -f "$stamp" ]] || ! cmp -s "$reader/package-lock.json" "$stamp"; then
+      echo "install-deps: npm ci in tests/$name"
+      npm ci --prefix "$reader" --no-audit --no-fund --loglevel=error
+      cp "$reader/package-lock.json" "$stamp"
+    else
+      echo "install-deps: npm packages of tests/$name present"
+    fi
+  done
 fi

@@ -1,7 +1,6 @@
 // bench_fusion_accuracy: how true the thermal map is (issue 5, section 5), against the simulator's truth.
 //
 //   bench_fusion_accuracy evaluate --map MAP.ply --trajectory EST.tum --truth FILE.truth [--json OUT.json]
-//   bench_fusion_accuracy true-rig --truth FILE.truth --out rig-true.yaml
 //   bench_fusion_accuracy perturb-rig --in rig.yaml --out rig-perturbed.yaml [--rotation-deg 1] [--translation-m 0.02]
 //   bench_fusion_accuracy synthetic --truth FILE.truth --map MAP.ply --trajectory EST.tum [--leak-occluded]
 //   bench_fusion_accuracy topic-rate REC.mcap... [--topics thermolio/cloud thermolio/map_tile] [--json OUT]
@@ -57,7 +56,6 @@
 #include "common/camera/PinholeCamera.hpp"
 #include "common/mcap/McapReader.hpp"
 #include "common/rig/RigCalibration.hpp"
-#include "sim/thermal/MicrobolometerResponse.hpp"
 #include "tests/bench/fusion_accuracy/SyntheticMap.hpp"
 #include "tests/bench/fusion_accuracy/TruthWorld.hpp"
 #include "tests/bench/fusion_accuracy/VoxelPly.hpp"
@@ -595,17 +593,6 @@ int evaluate(const EvaluateOptions& o) {
 // does not carry that response, so a daemon given it as is assumes the rectangular 8-14 um band and reads
 // every surface several degC cold (about -6 degC at 30 degC). The true calibration is that rig plus the
 // response (tabulated, as the simulator's imager uses it).
-int true_rig(const std::string& truth_dir, const std::string& out) {
-  rig::RigCalibration r = rig::RigCalibration::load_file(truth_dir + "/rig.yaml");
-  const radiometry::SpectralResponse response = sim::microbolometer_response();
-  r.camera.radiometry.response_wavelengths_um = response.wavelengths_um();
-  r.camera.radiometry.response_relative = response.relative_response();
-  r.save_file(out);
-  std::printf("%s: %s/rig.yaml with the simulated camera's true spectral response (%zu knots)\n", out.c_str(),
-              truth_dir.c_str(), response.wavelengths_um().size());
-  return 0;
-}
-
 // A copy of a rig with T_cam_lidar moved by a known error: rotation_deg about a fixed oblique axis (camera
 // x and y: tilt and pan at once) and translation_m along a fixed oblique direction.
 int perturb_rig(const std::string& in, const std::string& out, double rotation_deg, double translation_m) {
@@ -724,22 +711,20 @@ int main(int argc, char** argv) {
   sy->add_option("--frame-step-s", sc.frame_step_s)->capture_default_str();
   sy->add_option("--pixel-step-px", sc.pixel_step_px)->capture_default_str()->check(CLI::Range(1, 64));
   sy->add_flag("--leak-occluded", sc.leak_occluded, "Paint what occluders hide with their temperature");
-  std::string tr_truth, tr_out;
-  auto* trg = app.add_subcommand("true-rig", "The truth's rig.yaml plus the true spectral response (the true calibration)");
-  trg->add_option("--truth", tr_truth, "FILE.truth")->required()->check(CLI::ExistingDirectory);
-  trg->add_option("--out", tr_out, "rig file to write")->required();
   std::string air_truth;
   auto* air = app.add_subcommand("air-temperature", "The scene's air temperature at the run's start (degC): what diffuse "
                                  "walls reflect in the simulator, the reflected temperature an inspector would set");
   air->add_option("--truth", air_truth, "FILE.truth")->required()->check(CLI::ExistingDirectory);
+  bool air_sky = false;
+  air->add_flag("--sky", air_sky, "The sky's temperature instead (what upward faces reflect)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (air->parsed()) {
       const bench::TruthWorld tw = bench::load_truth_world(air_truth);
-      std::printf("%.2f\n", tw.world->field().at(tw.world->time_of_day_h(0.0)).ambient_temperature_c());
+      const auto now = tw.world->field().at(tw.world->time_of_day_h(0.0));
+      std::printf("%.2f\n", air_sky ? now.sky_temperature_c() : now.ambient_temperature_c());
       return 0;
     }
-    if (trg->parsed()) return true_rig(tr_truth, tr_out);
     if (sy->parsed()) {
       bench::write_synthetic_map(syn_truth, syn_map, syn_est, sc);
       return 0;

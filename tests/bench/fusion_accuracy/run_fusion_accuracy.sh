@@ -5,10 +5,10 @@
 # 1. Records (thermolio-sim --record): the overpass walk (30 s, Avia, 50 Hz camera) and the pillar pass
 #    (sim/scenes/pillar.yaml + sim/trajectories/pillar-pass.yaml, 36 s).
 # 2. Replays each through the daemon (deploy/config/sim.yaml, as fast as possible) with --trajectory-out and
-#    --map-out, once with the true rig (FILE.truth/rig.yaml + the camera's true spectral response:
-#    bench_fusion_accuracy true-rig) and once with a copy whose T_cam_lidar is off by 1 deg and 2 cm
-#    (perturb-rig), fusion.reflected_temperature_c set to the scene's air temperature; the overpass also
-#    with the shipped config as it is (reflected 20 degC); and evaluates every map
+#    --map-out, once with the true rig (FILE.truth/rig.yaml: K, B and the camera's true spectral response)
+#    and once with a copy whose T_cam_lidar is off by 1 deg and 2 cm (perturb-rig), the reflected and sky
+#    temperatures set to the scene's air and sky; the overpass also with the shipped config as it is; and
+#    evaluates every map
 #    (bench_fusion_accuracy evaluate: RMSE, occlusion leaks, defect centroids; JSON beside the maps).
 # 3. Bandwidth: a Mid-70 overpass walk replayed at real time (--replay-rate 1) while thermolio-record
 #    records thermolio/cloud and thermolio/map_tile; bytes/s and Mbit/s per topic from that recording.
@@ -68,41 +68,33 @@ replay_and_evaluate() {  # name label rig_file
 
 record overpass overpass walk "$DURATION_OVERPASS"
 record pillar sim/scenes/pillar.yaml sim/trajectories/pillar-pass.yaml "$DURATION_PILLAR"
-# The true calibration: the truth's rig.yaml states K and B against the camera's true spectral response
-# without carrying it (bench_fusion_accuracy true-rig adds it; without it every surface reads ~6 degC cold).
-# The reflected temperature an inspector sets on site: the air temperature, what the simulator's diffuse
-# walls reflect (upward faces reflect the sky instead; no single value fits both).
+# The true calibration: the truth's rig.yaml (K, B and the camera's true spectral response).
+# The reflected temperatures an inspector sets on site: the air temperature for what walls reflect, the sky's
+# for upward faces (fusion.reflect_sky_on_upward_surfaces, on in deploy/config/sim.yaml).
 config_with_reflected() {  # name -> $OUT/$name.sim.yaml
-  local name=$1 air
+  local name=$1 air sky
   air=$("$BIN/bench_fusion_accuracy" air-temperature --truth "$OUT/$name.mcap.truth")
-  python3 - "$SRC/deploy/config/sim.yaml" "$OUT/$name.sim.yaml" "$air" <<'PY2'
+  sky=$("$BIN/bench_fusion_accuracy" air-temperature --sky --truth "$OUT/$name.mcap.truth")
+  python3 - "$SRC/deploy/config/sim.yaml" "$OUT/$name.sim.yaml" "$air" "$sky" <<'PY2'
 import re, sys
-src, dst, air = sys.argv[1:]
-lines = open(src).read().splitlines()
-key = f"  reflected_temperature_c: {air}"
-if any(l.startswith("fusion:") for l in lines):
-    i = next(i for i, l in enumerate(lines) if l.startswith("fusion:"))
-    j = i + 1
-    while j < len(lines) and (lines[j].startswith(" ") or not lines[j].strip()):
-        if re.match(r"\s+reflected_temperature_c:", lines[j]): lines[j] = key; break
-        j += 1
-    else:
-        lines.insert(i + 1, key)
-else:
-    lines += ["fusion:", key]
-open(dst, "w").write("\n".join(lines) + "\n")
+src, dst, air, sky = sys.argv[1:]
+text = open(src).read()
+for key, value in (("reflected_temperature_c", air), ("sky_temperature_c", sky)):
+    text, n = re.subn(r"^(  %s:) *[-0-9.]+" % key, r"\g<1> " + value, text, flags=re.M)
+    if n != 1: sys.exit(f"{src}: fusion.{key} not found once")
+open(dst, "w").write(text)
 PY2
-  log "$name: fusion.reflected_temperature_c $air (the scene's air temperature)"
+  log "$name: fusion.reflected_temperature_c $air (the scene's air), fusion.sky_temperature_c $sky"
 }
 for name in overpass pillar; do
-  "$BIN/bench_fusion_accuracy" true-rig --truth "$OUT/$name.mcap.truth" --out "$OUT/$name.rig-true.yaml" >&2
+  cp "$OUT/$name.mcap.truth/rig.yaml" "$OUT/$name.rig-true.yaml"
   "$BIN/bench_fusion_accuracy" perturb-rig --in "$OUT/$name.rig-true.yaml" \
     --out "$OUT/$name.rig-perturbed.yaml" --rotation-deg 1 --translation-m 0.02 >&2
   config_with_reflected "$name"
   CONFIG="$OUT/$name.sim.yaml" replay_and_evaluate "$name" "$name-true-rig" "$OUT/$name.rig-true.yaml"
   CONFIG="$OUT/$name.sim.yaml" replay_and_evaluate "$name" "$name-perturbed-rig" "$OUT/$name.rig-perturbed.yaml"
 done
-# The shipped configuration as it is (reflected temperature 20 degC) on the overpass.
+# The shipped configuration as it is (the overpass's reflected and sky temperatures at 12:45) on the overpass.
 CONFIG="$SRC/deploy/config/sim.yaml" replay_and_evaluate overpass overpass-true-rig-default-config "$OUT/overpass.rig-true.yaml"
 
 # Bandwidth at the Mid-70 rate, real time.
