@@ -230,7 +230,15 @@ config::ConfigSchema DaemonConfig::schema() {
                "Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map itself as "
                "MAP.tlmap beside it; empty: only on `save` (--map-out)");
   s.add_double("map.tile_rate_hz", &fusion.tile_rate_hz, 0.01, 100.0,
-               "Changed map tiles are republished on thermolio/map_tile at most this often, Hz");
+               "Rounds per second on thermolio/map_tile: each sends the changed map tiles, longest-waiting first, "
+               "within map.tile_budget_kbit_s, Hz");
+  s.add_double("map.tile_budget_kbit_s", &fusion.tile_budget_kbit_s, 10.0, 1e6,
+               "Bandwidth of thermolio/map_tile, kbit/s of encoded tiles: changed tiles beyond it wait for the next "
+               "rounds (unused budget carries over one round; a tile larger than a round still goes, paid from the "
+               "next); at exit every pending tile is sent");
+  s.add_bool("map.tile_statistics", &fusion.tile_statistics,
+             "Live map tiles carry every voxel statistic (std, min, max, observations, first/last time: ~9.6 B per "
+             "voxel); false: position and temperature only (~2.8 B). The saved map keeps them all");
   add_fusion_config_keys(s, fusion.config, fusion.ints);
   return s;
 }

@@ -123,6 +123,10 @@ struct FusionSettings {
   double camera_timeout_s = 0.5;
   std::string map_file;       // write the map here at exit (by extension) and MAP.tlmap beside it; --map-out
   double tile_rate_hz = 1.0;  // map.tile_rate_hz: changed tiles are republished at most this often
+  // map.tile_budget_kbit_s: encoded map tiles per second on thermolio/map_tile (with the cloud's ~1.2 Mbit/s,
+  // under the 4 Mbit/s a tablet on Wi-Fi keeps up with); tiles over it wait, longest-waiting first.
+  double tile_budget_kbit_s = 2500.0;
+  bool tile_statistics = false;  // map.tile_statistics: live tiles with every statistic (false: position + temperature)
   // Every FusionConfig field as a key: doubles in `config`, integers in `ints`; fusion_config() joins them.
   fusion::FusionConfig config;
   FusionIntegerKeys ints = FusionIntegerKeys::of(config);

@@ -276,10 +276,18 @@ fusion:
   occlusion_tolerance_m: 0.1
   # Depth-proportional part of the occlusion tolerance (0 .. 1): surfaces seen at an angle within a cell [0.0 .. 1.0]
   occlusion_tolerance_relative: 0.02
+  # Mixed pixels: a point whose image neighbourhood of this radius (px) steps by more than edge_guard_step_k is not painted from that frame (sky behind an edge); 0: off [0 .. 8]
+  edge_guard_px: 2
+  # Largest step of the image within edge_guard_px of a painted point, kelvin (defects and cracks step by a few K, the sky behind an edge by 10-20 K) [0.001 .. 1000.0]
+  edge_guard_step_k: 5.0
   # Emissivity of surfaces whose material is unknown, (0, 1] (concrete 0.94, brick 0.93) [0.001 .. 1.0]
   emissivity: 0.95
   # Apparent temperature of the surroundings the surfaces reflect, degC [-99.0 .. 299.0]
   reflected_temperature_c: 20.0
+  # Surfaces facing up (normal within 60 deg of vertical: roads, decks) reflect the sky: corrected with sky_temperature_c instead of reflected_temperature_c [true or false]
+  reflect_sky_on_upward_surfaces: false
+  # Apparent temperature of the sky (a clear sky is 10-20 K below the air), degC; used with reflect_sky_on_upward_surfaces [-99.0 .. 299.0]
+  sky_temperature_c: 0.0
   # Points closer to the camera than this (m) receive no temperature (the rig, the operator) [0.0 .. 10000.0]
   min_range_m: 0.5
   # Points farther from the camera than this (m) receive no temperature; above fusion.min_range_m [0.001 .. 1e+05]
@@ -301,5 +309,9 @@ fusion:
   # Bounded memory: beyond this many voxels new voxels are refused (counted, logged); existing ones keep being updated (30 M is ~2 GB) [1000 .. 2000000000]
   max_voxels: 30000000
 map:
-  # Changed map tiles are republished on thermolio/map_tile at most this often, Hz [0.01 .. 100.0]
+  # Rounds per second on thermolio/map_tile: each sends the changed map tiles, longest-waiting first, within map.tile_budget_kbit_s, Hz [0.01 .. 100.0]
   tile_rate_hz: 1.0
+  # Bandwidth of thermolio/map_tile, kbit/s of encoded tiles: changed tiles beyond it wait for the next rounds (unused budget carries over one round; a tile larger than a round still goes, paid from the next); at exit every pending tile is sent [10.0 .. 1e+06]
+  tile_budget_kbit_s: 2500.0
+  # Live map tiles carry every voxel statistic (std, min, max, observations, first/last time: ~9.6 B per voxel); false: position and temperature only (~2.8 B). The saved map keeps them all [true or false]
+  tile_statistics: false
