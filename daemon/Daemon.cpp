@@ -99,6 +99,8 @@ void Daemon::build_fusion(const rig::RigCalibration& rig) {
   });
   MapTilePublisherConfig mc;
   mc.tile_rate_hz = config_.fusion.tile_rate_hz;
+  mc.tile_budget_kbit_s = config_.fusion.tile_budget_kbit_s;
+  mc.tile_statistics = config_.fusion.tile_statistics;
   mc.session_id = session_id_;
   mc.tile_size_m = config_.fusion.fusion_config().tile_size_m;
   map_tiles_ = std::make_unique<MapTilePublisher>(*participant_, device_id_, *fusion_, mc);

@@ -106,7 +106,9 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
           {"fusion.scan_queue_capacity", std::to_string(c.fusion.scan_queue_capacity)},
           {"fusion.camera_timeout_s", yaml_number(c.fusion.camera_timeout_s)},
           {"fusion.map_file", q(c.fusion.map_file)},
-          {"map.tile_rate_hz", yaml_number(c.fusion.tile_rate_hz)}};
+          {"map.tile_rate_hz", yaml_number(c.fusion.tile_rate_hz)},
+          {"map.tile_budget_kbit_s", yaml_number(c.fusion.tile_budget_kbit_s)},
+          {"map.tile_statistics", bool_text(c.fusion.tile_statistics)}};
   add_clock_sync_fields(m, "sensors.lidar", c.lidar.clock_sync);
   add_clock_sync_fields(m, "sensors.camera", c.camera.clock_sync);
   return m;
@@ -261,6 +263,8 @@ DaemonConfig non_default() {
   c.fusion.camera_timeout_s = 1.5;
   c.fusion.map_file = "/tmp/map.las";
   c.fusion.tile_rate_hz = 0.5;
+  c.fusion.tile_budget_kbit_s = 800.0;
+  c.fusion.tile_statistics = true;
   return c;
 }
 
