@@ -13,8 +13,15 @@ namespace thermolio::test {
 namespace {
 
 // Loopback bound: the lower envelope follows the fastest packets, whose delay (emulator wake-up and
-// sendto to kernel receive stamp) is tens of microseconds; 200 us leaves room for a loaded machine.
+// sendto to kernel receive stamp) is tens of microseconds; 200 us leaves room for a loaded machine. Under
+// AddressSanitizer every thread of the emulator and the driver runs several times slower and the wake-up
+// jitter of two parallel tests reaches the envelope (measured 290 us in CI): 1 ms there, still three orders
+// below the offset (1234 s) and the drift (30 ppm) that the mapping removes.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kBoundUs = 1000.0;
+#else
 constexpr double kBoundUs = 200.0;
+#endif
 
 TEST(LivoxLinkTimeMapping, OffsetAndDriftAreRemovedWithinTheLoopbackBound) {
   Link link(livox::DeviceType::kAvia, [](sim::LivoxEmulatorConfig& c) {
