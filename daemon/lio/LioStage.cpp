@@ -262,21 +262,22 @@ void LioStage::reset(const std::string& why) {
   diverged_scans_ = 0;
   last_imu_ns_.reset();
   trajectory_.start_segment();
-  {
-    std::lock_guard lock(mutex_);
-    ++counters_.resets;
-    ++snapshot_.resets;
-  }
-  refresh_snapshot(true);
+  // The count and the Initialising state are published together: a reader that sees the new reset count
+  // never sees the old state.
+  refresh_snapshot(true, true);
 }
 
-void LioStage::refresh_snapshot(bool force) {
+void LioStage::refresh_snapshot(bool force, bool count_reset) {
   const int64_t now = util::monotonic_ns();
   if (!force && double(now - last_snapshot_mono_ns_) * 1e-9 < config_.snapshot_period_s) return;
   last_snapshot_mono_ns_ = now;
   lio::LioState state = estimator_->latest();
   note_status(state);
   std::lock_guard lock(mutex_);
+  if (count_reset) {
+    ++counters_.resets;
+    ++snapshot_.resets;
+  }
   snapshot_.state = std::move(state);
   snapshot_.valid = true;
 }

@@ -125,7 +125,8 @@ class LioStage {
   void end_of_stream();
   void reset(const std::string& why);
   void take(lio::ScanResult&& result);
-  void refresh_snapshot(bool force);
+  // count_reset: also count a reset, under the same lock as the state it produced.
+  void refresh_snapshot(bool force, bool count_reset = false);
   void note_status(const lio::LioState& state);
 
   LioStageConfig config_;
