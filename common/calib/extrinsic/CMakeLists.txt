@@ -1,0 +1,20 @@
+# thermolio_common_calib_extrinsic: the targetless LiDAR-thermal extrinsic calibration of paper §3.3 —
+# thermal edges (modified Canny), the k-d tree of edge pixels, edge matching (Eq. 5), the LiDAR point noise
+# (Eq. 6-9), the point-to-line residual (Eq. 10-12), the optional coarse rotation search, the MLE solve on
+# SE(3) (Eq. 13) and the Fig. 4 figures. OpenCV is public (cv::Mat in ThermalEdges.hpp).
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs flann)
+thermolio_library(thermolio_common_calib_extrinsic
+  SOURCES
+    ThermalEdges.cpp
+    ThermalEdgeIndex.cpp
+    LidarPointNoise.cpp
+    EdgeMatching.cpp
+    PointToLineResidual.cpp
+    CoarseSearch.cpp
+    ExtrinsicSolver.cpp
+    ExtrinsicFigures.cpp
+  PUBLIC_LINK thermolio_common_camera Eigen3::Eigen opencv_core
+  PRIVATE_LINK thermolio_common_render thermolio_common_mapio thermolio_common_fusion opencv_imgproc
+               opencv_imgcodecs opencv_flann)
+target_include_directories(thermolio_common_calib_extrinsic SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

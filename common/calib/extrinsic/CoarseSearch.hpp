@@ -1,0 +1,36 @@
+#pragma once
+// The optional coarse search before the fine solve (paper §3.3: the CAD initial guess can be a few degrees
+// off, which at the thermal camera's focal length moves edges by tens of pixels). Rotation dominates that
+// misalignment, so the search is a grid over small rotations about the initial guess (left perturbation,
+// camera frame), each scored by the mean distance of the projected LiDAR edge points to the nearest thermal
+// edge pixel, truncated at a radius (a distance transform of the edge mask, computed once).
+#include <Eigen/Geometry>
+
+#include "common/calib/extrinsic/ThermalEdges.hpp"
+#include "common/calib/lidar_edges/LidarEdge.hpp"
+#include "common/camera/PinholeCamera.hpp"
+
+namespace thermolio::calib {
+
+struct CoarseSearchConfig {
+  double rotation_range_deg = 3.0;   // grid spans +-range per axis
+  double rotation_step_deg = 1.0;
+  double truncation_px = 30.0;       // distance beyond which a point scores as this
+  // Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+struct CoarseSearchResult {
+  Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity();  // best grid pose
+  double initial_score_px = 0;  // mean truncated distance at the initial guess
+  double best_score_px = 0;
+  std::size_t evaluated = 0;    // grid poses
+};
+
+// Requires at least one edge point and one edge pixel (throws std::invalid_argument otherwise).
+CoarseSearchResult coarse_rotation_search(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,
+                                          const camera::PinholeCamera& camera,
+                                          const Eigen::Isometry3d& initial_T_cam_lidar,
+                                          const CoarseSearchConfig& config);
+
+}  // namespace thermolio::calib

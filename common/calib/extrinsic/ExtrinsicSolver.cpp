@@ -1,0 +1,332 @@
+#include "common/calib/extrinsic/ExtrinsicSolver.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/calib/extrinsic/CoarseSearch.hpp"
+#include "common/calib/extrinsic/LidarPointNoise.hpp"
+#include "common/calib/extrinsic/PointToLineResidual.hpp"
+#include "common/calib/extrinsic/ThermalEdgeIndex.hpp"
+#include "common/camera/PinholeCamera.hpp"
+
+namespace thermolio::calib {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+void require(bool ok, const char* field, const std::string& what, double value) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("ExtrinsicSolverConfig.") + field + " " + what + ", got " +
+                                std::to_string(value));
+  }
+}
+
+bool positive_finite(double value) { return std::isfinite(value) && value > 0; }
+
+std::string format(double value, int precision = 3) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(precision);
+  out << value;
+  return out.str();
+}
+
+// The linear system of one iteration over a fixed set of matches (Eq. 13 with Huber weights).
+struct NormalEquations {
+  Matrix6 information = Matrix6::Zero();  // J^T W J
+  Vector6 gradient = Vector6::Zero();     // J^T W r
+  double cost = 0;                        // sum of the Huber losses of r / sigma
+  std::size_t used = 0;
+};
+
+class ResidualModel {
+ public:
+  ResidualModel(const LidarEdges& edges, const camera::PinholeCamera& camera, const ExtrinsicSolverConfig& config)
+      : edges_(edges), camera_(camera), config_(config) {
+    if (config.use_noise_model) {
+      const LidarNoiseConfig noise{config.bearing_sigma_rad, config.range_sigma_m};
+      covariances_.reserve(edges.points.size());
+      for (const auto& point : edges.points) covariances_.push_back(lidar_point_covariance(point.point_m, noise));
+    }
+  }
+
+  // sigma_r^2 of Eq. 13 for one match: the LiDAR point noise along the line normal plus the pixel noise;
+  // the baseline gives every residual the pixel variance alone.
+  double variance(const PointToLineTerm& term, std::size_t point) const {
+    const double pixel_var = config_.pixel_sigma_px * config_.pixel_sigma_px;
+    if (!config_.use_noise_model) return pixel_var;
+    return (term.jacobian_point * covariances_[point] * term.jacobian_point.transpose())(0, 0) + pixel_var;
+  }
+
+  NormalEquations build(const std::vector<EdgeMatch>& matches, const Eigen::Isometry3d& T, bool robust,
+                        std::vector<double>* residuals = nullptr, std::vector<double>* normalised = nullptr) const {
+    NormalEquations eq;
+    const double h = config_.huber_threshold_sigma;
+    for (const auto& match : matches) {
+      const auto term = point_to_line_term(camera_, T, edges_.points[match.point].point_m, match.line_point_px,
+                                           match.line_normal);
+      if (!term) continue;
+      const double var = variance(*term, match.point);
+      const double e = std::abs(term->residual_px) / std::sqrt(var);
+      double weight = 1.0 / var;
+      if (robust && h > 0 && e > h) {
+        weight *= h / e;
+        eq.cost += h * (2.0 * e - h);
+      } else {
+        eq.cost += e * e;
+      }
+      eq.information += weight * term->jacobian_pose.transpose() * term->jacobian_pose;
+      eq.gradient += weight * term->jacobian_pose.transpose() * term->residual_px;
+      ++eq.used;
+      if (residuals) residuals->push_back(term->residual_px);
+      if (normalised) normalised->push_back(e);
+    }
+    return eq;
+  }
+
+ private:
+  const LidarEdges& edges_;
+  const camera::PinholeCamera& camera_;
+  const ExtrinsicSolverConfig& config_;
+  std::vector<Eigen::Matrix3d> covariances_;
+};
+
+double median_abs(std::vector<double> values) {
+  if (values.empty()) return 0;
+  for (double& v : values) v = std::abs(v);
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+// Smaller over larger eigenvalue of the mean n n^T of the matched line normals.
+double direction_spread(const std::vector<EdgeMatch>& matches) {
+  if (matches.empty()) return 0;
+  Eigen::Matrix2d moment = Eigen::Matrix2d::Zero();
+  for (const auto& m : matches) moment += m.line_normal * m.line_normal.transpose();
+  const Eigen::Vector2d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(moment).eigenvalues();
+  return eigenvalues(1) > 0 ? std::max(0.0, eigenvalues(0)) / eigenvalues(1) : 0;
+}
+
+EdgeMatchingConfig matching_config(const ExtrinsicSolverConfig& config, double radius_px) {
+  EdgeMatchingConfig m;
+  m.k_neighbours = config.k_neighbours;
+  m.match_radius_px = radius_px;
+  m.max_direction_angle_deg = config.max_direction_angle_deg;
+  m.max_line_thickness_px = config.max_line_thickness_px;
+  return m;
+}
+
+}  // namespace
+
+void ExtrinsicSolverConfig::validate() const {
+  require(positive_finite(pixel_sigma_px), "pixel_sigma_px", "must be positive", pixel_sigma_px);
+  require(std::isfinite(bearing_sigma_rad) && bearing_sigma_rad >= 0, "bearing_sigma_rad", "must be >= 0",
+          bearing_sigma_rad);
+  require(std::isfinite(range_sigma_m) && range_sigma_m >= 0, "range_sigma_m", "must be >= 0", range_sigma_m);
+  require(k_neighbours >= 2 && k_neighbours <= 100, "k_neighbours", "must be in 2 .. 100", k_neighbours);
+  require(!match_radius_px.empty(), "match_radius_px", "must list at least one radius", 0);
+  for (std::size_t i = 0; i < match_radius_px.size(); ++i) {
+    require(positive_finite(match_radius_px[i]), "match_radius_px", "entries must be positive", match_radius_px[i]);
+    if (i > 0) {
+      require(match_radius_px[i] <= match_radius_px[i - 1], "match_radius_px", "must not grow from stage to stage",
+              match_radius_px[i]);
+    }
+  }
+  require(std::isfinite(max_direction_angle_deg) && max_direction_angle_deg > 0 && max_direction_angle_deg <= 90,
+          "max_direction_angle_deg", "must be in (0, 90]", max_direction_angle_deg);
+  require(positive_finite(max_line_thickness_px), "max_line_thickness_px", "must be positive",
+          max_line_thickness_px);
+  require(max_iterations >= 1 && max_iterations <= 1000, "max_iterations", "must be in 1 .. 1000", max_iterations);
+  require(positive_finite(step_tolerance_rad), "step_tolerance_rad", "must be positive", step_tolerance_rad);
+  require(positive_finite(step_tolerance_m), "step_tolerance_m", "must be positive", step_tolerance_m);
+  require(std::isfinite(huber_threshold_sigma) && huber_threshold_sigma >= 0, "huber_threshold_sigma",
+          "must be >= 0", huber_threshold_sigma);
+  require(std::isfinite(coarse_rotation_range_deg) && coarse_rotation_range_deg >= 0, "coarse_rotation_range_deg",
+          "must be >= 0", coarse_rotation_range_deg);
+  require(positive_finite(coarse_rotation_step_deg), "coarse_rotation_step_deg", "must be positive",
+          coarse_rotation_step_deg);
+  require(min_matches >= 6, "min_matches", "must be >= 6 (six unknowns)", static_cast<double>(min_matches));
+  require(std::isfinite(min_direction_spread) && min_direction_spread >= 0 && min_direction_spread <= 1,
+          "min_direction_spread", "must be in [0, 1]", min_direction_spread);
+  require(positive_finite(max_rotation_sigma_deg), "max_rotation_sigma_deg", "must be positive",
+          max_rotation_sigma_deg);
+  require(positive_finite(max_translation_sigma_m), "max_translation_sigma_m", "must be positive",
+          max_translation_sigma_m);
+  require(positive_finite(max_correction_deg), "max_correction_deg", "must be positive", max_correction_deg);
+  require(positive_finite(max_correction_m), "max_correction_m", "must be positive", max_correction_m);
+}
+
+PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
+  PoseError error;
+  const Eigen::AngleAxisd delta(estimate.linear() * truth.linear().transpose());
+  error.rotation_axis_deg = delta.axis() * delta.angle() * kDegPerRad;
+  error.rotation_deg = std::abs(delta.angle()) * kDegPerRad;
+  error.translation_axis_m = estimate.translation() - truth.translation();
+  error.translation_m = error.translation_axis_m.norm();
+  return error;
+}
+
+ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,
+                                  const camera::CameraIntrinsics& intrinsics,
+                                  const Eigen::Isometry3d& initial_T_cam_lidar, const ExtrinsicSolverConfig& config) {
+  config.validate();
+  const camera::PinholeCamera camera(intrinsics);
+  ExtrinsicSolution solution;
+  solution.initial_T_cam_lidar = initial_T_cam_lidar;
+  solution.T_cam_lidar = initial_T_cam_lidar;
+  if (!initial_T_cam_lidar.matrix().allFinite()) {
+    throw std::invalid_argument("solve_extrinsic: initial_T_cam_lidar is not finite");
+  }
+  if (thermal_edges.pixels.empty()) {
+    solution.verdict = "no thermal edges: the thermal image shows no edge above the contrast threshold";
+    return solution;
+  }
+  if (lidar_edges.points.empty()) {
+    solution.verdict = "no LiDAR edge points: no depth-continuous edge was extracted from the scan";
+    return solution;
+  }
+
+  Eigen::Isometry3d T = initial_T_cam_lidar;
+  if (config.coarse_search && config.coarse_rotation_range_deg > 0) {
+    CoarseSearchConfig coarse;
+    coarse.rotation_range_deg = config.coarse_rotation_range_deg;
+    coarse.rotation_step_deg = config.coarse_rotation_step_deg;
+    coarse.truncation_px = config.match_radius_px.front();
+    const auto result = coarse_rotation_search(lidar_edges, thermal_edges, camera, T, coarse);
+    T = result.T_cam_lidar;
+    solution.coarse_initial_score_px = result.initial_score_px;
+    solution.coarse_best_score_px = result.best_score_px;
+  }
+
+  const ThermalEdgeIndex index(thermal_edges);
+  const ResidualModel model(lidar_edges, camera, config);
+  std::vector<EdgeMatch> matches;
+
+  for (const double radius : config.match_radius_px) {
+    ExtrinsicStage stage;
+    stage.match_radius_px = radius;
+    const EdgeMatchingConfig matching = matching_config(config, radius);
+    double lambda = 1e-4;
+    for (int iteration = 0; iteration < config.max_iterations; ++iteration) {
+      // Data association with the current estimate (the matches follow the estimate).
+      matches = match_edges(lidar_edges, index, camera, T, matching, &stage.match_stats);
+      ++stage.iterations;
+      ++solution.iterations;
+      if (matches.size() < config.min_matches) break;
+      const NormalEquations eq = model.build(matches, T, true);
+      // Levenberg-Marquardt around the MLE step of Eq. 13.
+      bool accepted = false;
+      Vector6 delta = Vector6::Zero();
+      for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
+        Matrix6 damped = eq.information;
+        damped.diagonal() += lambda * eq.information.diagonal().cwiseMax(1e-9);
+        delta = damped.ldlt().solve(-eq.gradient);
+        if (!delta.allFinite()) break;
+        const Eigen::Isometry3d candidate = apply_left_perturbation(delta, T);
+        const NormalEquations trial = model.build(matches, candidate, true);
+        if (trial.used == eq.used && trial.cost <= eq.cost) {
+          T = candidate;
+          accepted = true;
+          lambda = std::max(lambda / 3.0, 1e-9);
+        } else {
+          lambda = std::min(lambda * 4.0, 1e6);
+        }
+      }
+      if (!accepted ||
+          (delta.head<3>().norm() < config.step_tolerance_rad && delta.tail<3>().norm() < config.step_tolerance_m)) {
+        break;
+      }
+    }
+    // The stage's statistics at its final estimate.
+    matches = match_edges(lidar_edges, index, camera, T, matching, &stage.match_stats);
+    stage.matches = matches.size();
+    std::vector<double> residuals;
+    model.build(matches, T, false, &residuals);
+    double sum2 = 0;
+    for (double r : residuals) sum2 += r * r;
+    stage.rms_residual_px = residuals.empty() ? 0 : std::sqrt(sum2 / static_cast<double>(residuals.size()));
+    solution.stages.push_back(stage);
+    if (matches.size() < config.min_matches) {
+      const auto& s = stage.match_stats;
+      solution.T_cam_lidar = T;
+      solution.verdict = "no matches: only " + std::to_string(matches.size()) + " of " +
+                         std::to_string(s.edge_points) + " LiDAR edge points (" + std::to_string(s.projected) +
+                         " inside the image) lie within " + format(radius, 1) +
+                         " px of a parallel thermal edge (need " + std::to_string(config.min_matches) + "; " +
+                         std::to_string(s.too_few_neighbours) + " without " + std::to_string(config.k_neighbours) +
+                         " edge pixels near, " + std::to_string(s.not_collinear) + " not collinear, " +
+                         std::to_string(s.not_parallel) + " not parallel)";
+      return solution;
+    }
+  }
+
+  solution.T_cam_lidar = T;
+  solution.final_matches = matches;
+  solution.matches = matches.size();
+  std::vector<double> residuals, normalised;
+  const NormalEquations eq = model.build(matches, T, false, &residuals, &normalised);
+  double sum2 = 0, sum_e2 = 0;
+  for (double r : residuals) sum2 += r * r;
+  for (double e : normalised) sum_e2 += e * e;
+  const auto n = static_cast<double>(residuals.size());
+  solution.rms_residual_px = std::sqrt(sum2 / n);
+  solution.median_residual_px = median_abs(residuals);
+  solution.normalised_rms = std::sqrt(sum_e2 / n);
+  solution.direction_spread = direction_spread(matches);
+
+  // Covariance: the inverse information of the MLE (Eq. 13); for the baseline, whose weights are not
+  // variances, scaled by the sample variance of the residuals.
+  const Eigen::SelfAdjointEigenSolver<Matrix6> info(eq.information);
+  const bool invertible = info.eigenvalues()(0) > 1e-12 * std::max(1.0, info.eigenvalues()(5));
+  if (invertible) {
+    solution.covariance = eq.information.inverse();
+    if (!config.use_noise_model) {
+      const double dof = std::max(1.0, n - 6.0);
+      solution.covariance *= (sum2 / dof) / (config.pixel_sigma_px * config.pixel_sigma_px);
+    }
+  }
+
+  const PoseError moved = pose_error(T, initial_T_cam_lidar);
+  if (!T.matrix().allFinite() || moved.rotation_deg > config.max_correction_deg ||
+      moved.translation_m > config.max_correction_m) {
+    solution.verdict = "diverged: the solve moved " + format(moved.rotation_deg, 2) + " deg and " +
+                       format(moved.translation_m, 3) + " m from the initial guess (limits " +
+                       format(config.max_correction_deg, 1) + " deg, " + format(config.max_correction_m, 2) + " m)";
+    return solution;
+  }
+  if (solution.direction_spread < config.min_direction_spread) {
+    solution.verdict = "degenerate geometry: the matched edges run in one direction (direction spread " +
+                       format(solution.direction_spread, 4) + " < " + format(config.min_direction_spread, 4) +
+                       "); a rotation and a translation are unobservable: use a scene with edges in several "
+                       "directions across the view";
+    return solution;
+  }
+  if (!invertible) {
+    solution.verdict = "degenerate geometry: the information matrix is singular";
+    return solution;
+  }
+  const Eigen::Vector3d rotation_sigma_deg = solution.covariance.diagonal().head<3>().cwiseSqrt() * kDegPerRad;
+  const Eigen::Vector3d translation_sigma_m = solution.covariance.diagonal().tail<3>().cwiseSqrt();
+  if (rotation_sigma_deg.maxCoeff() > config.max_rotation_sigma_deg ||
+      translation_sigma_m.maxCoeff() > config.max_translation_sigma_m) {
+    solution.verdict = "degenerate geometry: the result is poorly constrained (sigma rotation " +
+                       format(rotation_sigma_deg.maxCoeff(), 3) + " deg, translation " +
+                       format(translation_sigma_m.maxCoeff(), 3) + " m; limits " +
+                       format(config.max_rotation_sigma_deg, 3) + " deg, " +
+                       format(config.max_translation_sigma_m, 3) + " m)";
+    return solution;
+  }
+  solution.converged = true;
+  solution.verdict = "ok";
+  return solution;
+}
+
+}  // namespace thermolio::calib

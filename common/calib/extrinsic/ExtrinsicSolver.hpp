@@ -1,0 +1,106 @@
+#pragma once
+// Targetless LiDAR-thermal extrinsic calibration (paper §3.3): the maximum-likelihood solve of T_cam_lidar
+// from LiDAR edge points and thermal edges.
+//   - data association: EdgeMatching (Eq. 5, parallel-direction check), re-done every iteration, with a
+//     match radius that shrinks stage by stage (match_radius_px: coarse radii pull a poor initial guess
+//     in, fine ones keep only close, correct matches);
+//   - noise model: LidarPointNoise (Eq. 6-9) through the projection onto the line normal plus the pixel
+//     noise sigma_I (PointToLineResidual), so each residual gets its own variance;
+//   - optimisation: Levenberg-Marquardt on the left perturbation of SE(3) (Eq. 11-12); the step is the MLE
+//     step of Eq. 13, with a Huber weight against the wrong matches a coarse radius lets in;
+//   - result: T_cam_lidar, its covariance (the inverse information matrix of the last stage), residual
+//     statistics and a verdict.
+// use_noise_model = false is the unweighted point-to-line baseline: every residual weighs the same (the
+// same pipeline otherwise), and the covariance is scaled by the residuals' sample variance.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "common/calib/extrinsic/EdgeMatching.hpp"
+#include "common/calib/extrinsic/ThermalEdges.hpp"
+#include "common/calib/lidar_edges/LidarEdge.hpp"
+#include "common/camera/CameraIntrinsics.hpp"
+
+namespace thermolio::calib {
+
+struct ExtrinsicSolverConfig {
+  bool use_noise_model = true;
+  double pixel_sigma_px = 1.5;        // sigma_I of Eq. 10
+  double bearing_sigma_rad = 0.0017;  // LiDAR bearing noise on S^2 (Eq. 6)
+  double range_sigma_m = 0.02;        // LiDAR range noise (Eq. 7)
+  int k_neighbours = 5;               // kappa of Eq. 5
+  std::vector<double> match_radius_px = {30, 20, 10, 5};  // one stage per radius, must shrink
+  double max_direction_angle_deg = 15;
+  double max_line_thickness_px = 1.0;
+  int max_iterations = 30;            // per stage
+  // A stage ends when the step is below both (rotation rad, translation m).
+  double step_tolerance_rad = 1e-7;
+  double step_tolerance_m = 1e-6;
+  // Huber threshold in sigmas of each residual (0: plain least squares).
+  double huber_threshold_sigma = 2.0;
+  bool coarse_search = false;
+  double coarse_rotation_range_deg = 3.0;
+  double coarse_rotation_step_deg = 1.0;
+
+  // Verdicts.
+  std::size_t min_matches = 30;  // in every stage
+  // Image-line normals must span two directions: the smaller eigenvalue of their 2x2 second moment over
+  // the larger at least this (edges in one direction leave a rotation and a translation unobservable).
+  double min_direction_spread = 0.05;
+  // Standard deviations of the result (from its covariance) above these: degenerate geometry.
+  double max_rotation_sigma_deg = 0.5;
+  double max_translation_sigma_m = 0.05;
+  // A result further than this from the initial guess: diverged.
+  double max_correction_deg = 15;
+  double max_correction_m = 0.5;
+
+  // Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+struct ExtrinsicStage {
+  double match_radius_px = 0;
+  int iterations = 0;
+  std::size_t matches = 0;
+  double rms_residual_px = 0;
+  EdgeMatchStats match_stats;
+};
+
+struct ExtrinsicSolution {
+  bool converged = false;
+  std::string verdict;  // "ok" or why the result is refused
+  Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity();
+  // Of the left perturbation (Eq. 11) of the result: [rotation rad (camera frame), translation m].
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  std::size_t matches = 0;  // in the last stage
+  double rms_residual_px = 0;
+  double median_residual_px = 0;  // of |r|
+  double normalised_rms = 0;      // sqrt(mean(r^2 / sigma_r^2)); ~1 when the noise model fits
+  int iterations = 0;             // over all stages
+  std::vector<ExtrinsicStage> stages;
+  std::vector<EdgeMatch> final_matches;
+  double direction_spread = 0;           // see ExtrinsicSolverConfig::min_direction_spread
+  double coarse_initial_score_px = 0;    // coarse search, when run
+  double coarse_best_score_px = 0;
+  Eigen::Isometry3d initial_T_cam_lidar = Eigen::Isometry3d::Identity();
+};
+
+// Refusals come back as converged = false with a verdict ("no thermal edges", "no LiDAR edge points",
+// "no matches: ...", "degenerate geometry: ...", "diverged: ..."); an invalid config or intrinsics throws
+// std::invalid_argument naming the field.
+ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,
+                                  const camera::CameraIntrinsics& intrinsics,
+                                  const Eigen::Isometry3d& initial_T_cam_lidar,
+                                  const ExtrinsicSolverConfig& config = {});
+
+// Rotation angle (deg) and translation (m) between an estimate and the truth; per axis in the camera frame.
+struct PoseError {
+  double rotation_deg = 0;
+  double translation_m = 0;
+  Eigen::Vector3d rotation_axis_deg = Eigen::Vector3d::Zero();  // rotation vector of est * truth^-1
+  Eigen::Vector3d translation_axis_m = Eigen::Vector3d::Zero(); // est.t - truth.t
+};
+PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth);
+
+}  // namespace thermolio::calib

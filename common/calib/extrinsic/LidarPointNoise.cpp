@@ -1,0 +1,54 @@
+#include "common/calib/extrinsic/LidarPointNoise.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace thermolio::calib {
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+}  // namespace
+
+void LidarNoiseConfig::validate() const {
+  if (!std::isfinite(bearing_sigma_rad) || bearing_sigma_rad < 0) {
+    throw std::invalid_argument("LidarNoiseConfig.bearing_sigma_rad must be finite and >= 0, got " +
+                                std::to_string(bearing_sigma_rad));
+  }
+  if (!std::isfinite(range_sigma_m) || range_sigma_m < 0) {
+    throw std::invalid_argument("LidarNoiseConfig.range_sigma_m must be finite and >= 0, got " +
+                                std::to_string(range_sigma_m));
+  }
+}
+
+Eigen::Matrix<double, 3, 2> tangent_basis(const Eigen::Vector3d& w) {
+  // Cross with the coordinate axis least aligned with w: never near-parallel, so N1 is well defined.
+  Eigen::Index axis = 0;
+  w.cwiseAbs().minCoeff(&axis);
+  const Eigen::Vector3d n1 = w.cross(Eigen::Vector3d::Unit(axis)).normalized();
+  const Eigen::Vector3d n2 = w.cross(n1);
+  Eigen::Matrix<double, 3, 2> basis;
+  basis << n1, n2;
+  return basis;
+}
+
+Eigen::Matrix3d lidar_point_covariance(const Eigen::Vector3d& point, const LidarNoiseConfig& config) {
+  const double d = point.norm();
+  const double var_d = config.range_sigma_m * config.range_sigma_m;
+  if (!(d > 0)) return var_d * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d w = point / d;
+  // Eq. 9: A = [w, -d [w]x N(w)], Sigma = A diag(var_d, var_w, var_w) A^T.
+  Eigen::Matrix3d a;
+  a.col(0) = w;
+  a.rightCols<2>() = -d * skew(w) * tangent_basis(w);
+  const double var_w = config.bearing_sigma_rad * config.bearing_sigma_rad;
+  const Eigen::Vector3d diag(var_d, var_w, var_w);
+  return a * diag.asDiagonal() * a.transpose();
+}
+
+}  // namespace thermolio::calib
