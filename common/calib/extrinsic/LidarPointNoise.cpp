@@ -1,5 +1,6 @@
 #include "common/calib/extrinsic/LidarPointNoise.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 #include <string>
