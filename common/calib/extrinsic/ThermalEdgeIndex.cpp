@@ -1,25 +1,25 @@
 #include "common/calib/extrinsic/ThermalEdgeIndex.hpp"
 
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_types.h>
+
 #include <algorithm>
-#include <opencv2/flann.hpp>
 
 namespace thermolio::calib {
 
+// PCL's FLANN k-d tree (a single exact tree); the pixels are points on the z = 0 plane.
 struct ThermalEdgeIndex::Impl {
-  cv::Mat1f points;  // N x 2, must outlive the index
-  cv::flann::Index index;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
 };
 
 ThermalEdgeIndex::ThermalEdgeIndex(const ThermalEdges& edges) : pixels_(edges.pixels) {
   if (pixels_.empty()) return;
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->reserve(pixels_.size());
+  for (const auto& p : pixels_) cloud->emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0F);
   impl_ = std::make_unique<Impl>();
-  impl_->points.create(static_cast<int>(pixels_.size()), 2);
-  for (std::size_t i = 0; i < pixels_.size(); ++i) {
-    impl_->points(static_cast<int>(i), 0) = static_cast<float>(pixels_[i].x());
-    impl_->points(static_cast<int>(i), 1) = static_cast<float>(pixels_[i].y());
-  }
-  // One randomised k-d tree searched without a check limit is an exact k-d tree search.
-  impl_->index.build(impl_->points, cv::flann::KDTreeIndexParams(1), cvflann::FLANN_DIST_L2);
+  impl_->tree.setSortedResults(true);
+  impl_->tree.setInputCloud(cloud);
 }
 
 ThermalEdgeIndex::~ThermalEdgeIndex() = default;
@@ -28,16 +28,14 @@ std::vector<EdgeNeighbour> ThermalEdgeIndex::nearest(const Eigen::Vector2d& quer
                                                      double radius_px) const {
   std::vector<EdgeNeighbour> out;
   if (!impl_ || k <= 0 || !query.allFinite()) return out;
-  const int knn = std::min<int>(k, static_cast<int>(pixels_.size()));
-  const cv::Mat1f q = (cv::Mat1f(1, 2) << static_cast<float>(query.x()), static_cast<float>(query.y()));
-  cv::Mat1i indices(1, knn);
-  cv::Mat1f squared(1, knn);
-  impl_->index.knnSearch(q, indices, squared, knn, cv::flann::SearchParams(cvflann::FLANN_CHECKS_UNLIMITED));
-  out.reserve(static_cast<std::size_t>(knn));
-  for (int j = 0; j < knn; ++j) {
-    const int i = indices(0, j);
+  const pcl::PointXYZ q(static_cast<float>(query.x()), static_cast<float>(query.y()), 0.0F);
+  std::vector<int> indices;
+  std::vector<float> squared;
+  impl_->tree.nearestKSearch(q, k, indices, squared);
+  out.reserve(indices.size());
+  for (const int i : indices) {
     if (i < 0) continue;
-    // Distances again in double from the stored pixels (FLANN works in float).
+    // Distances again in double from the stored pixels (the tree works in float).
     const double distance = (pixels_[static_cast<std::size_t>(i)] - query).norm();
     if (distance <= radius_px) out.push_back({static_cast<std::size_t>(i), distance});
   }

@@ -1,5 +1,5 @@
 #pragma once
-// A k-d tree over the thermal edge pixels (OpenCV FLANN, exact single-tree search), for the k nearest
+// A k-d tree over the thermal edge pixels (PCL KdTreeFLANN: exact single-tree search; PCL stays in the .cpp), for the k nearest
 // edge pixels of a projected LiDAR edge point (paper §3.3, before Eq. 5).
 #include <Eigen/Core>
 #include <memory>
