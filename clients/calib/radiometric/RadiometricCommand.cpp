@@ -1,8 +1,456 @@
-// PLACEHOLDER until its owner replaces it: registers nothing.
+// thermolio-calib radiometric: the radiometric calibration of paper §3.2a end to end - blackbody set points
+// (simulated, or a folder of 16-bit frames with their reference temperatures) -> settled mean DN per set
+// point -> DN = K L(T) + B over the nominal band, validated on left-out set points -> optionally an
+// effective-band model over the whole working range -> JSON, PNG plots and the rig file.
 #include "clients/calib/radiometric/RadiometricCommand.hpp"
 
-namespace thermolio::calib_cli {
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
-std::vector<Subcommand> add_radiometric_commands(CLI::App&) { return {}; }
+#include "clients/calib/radiometric/ImageFolderInput.hpp"
+#include "clients/calib/radiometric/RadiometricReport.hpp"
+#include "clients/calib/radiometric/SetPointList.hpp"
+#include "common/calib/radiometric/BlackbodyMeasurement.hpp"
+#include "common/calib/radiometric/CalibrationPlot.hpp"
+#include "common/calib/radiometric/EffectiveBandFit.hpp"
+#include "common/calib/radiometric/LinearBandFit.hpp"
+#include "common/calib/radiometric/TruthComparison.hpp"
+#include "common/radiometry/RadiometricModel.hpp"
+#include "common/rig/RigCalibration.hpp"
+#include "sim/app/SimOptions.hpp"
+#include "sim/calib/blackbody/BlackbodyRig.hpp"
+
+namespace thermolio::calib_cli {
+namespace {
+
+struct RadiometricOptions {
+  bool sim = false;
+  std::uint64_t seed = 1;
+  std::string set_points = "30:2:50";
+  std::string validate = "32,38,48";
+  bool wide_range = false;
+  std::string wide_set_points = "-10:5:70";
+  std::string wide_validate = "-5,25,55";
+  std::string images_dir, references_csv;
+  double frame_interval_s = 5.0;
+  double dwell_s = 600.0;
+  double time_constant_s = 60.0;
+  double netd_mk = 35.0;
+  double fpn_sigma_dn = 0.0;
+  double offset_drift_dn_per_min = 0.0;
+  std::string roi;
+  double roi_fraction = 0.85;
+  double source_emissivity = 0.98;
+  double ambient_c = 22.0;
+  std::vector<double> band_um{8.0, 14.0};
+  double settle_window_s = 60.0;
+  double max_drift_mk_per_s = 0.5;
+  std::size_t min_settled_frames = 5;
+  double max_error_c = 0.2;
+  double wide_max_error_c = 0.15;
+  bool json = false;
+  std::string out_dir = "calib-out";
+  std::string rig_path, write_rig_path, truth_path;
+};
+
+// Input errors (exit 2) apart from a refused result (exit 3).
+struct Refused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void progress(const char* format, auto... args) {
+  std::fprintf(stderr, format, args...);
+  std::fflush(stderr);
+}
+
+cv::Rect parse_roi(const std::string& text) {
+  int x, y, w, h;
+  char c1, c2, c3;
+  std::istringstream in(text);
+  if (!(in >> x >> c1 >> y >> c2 >> w >> c3 >> h) || c1 != ',' || c2 != ',' || c3 != ',' || !in.eof())
+    throw std::invalid_argument("--roi '" + text + "': expected x,y,w,h in pixels");
+  return {x, y, w, h};
+}
+
+calib::BlackbodyMeasurementConfig measurement_config(const RadiometricOptions& o) {
+  calib::BlackbodyMeasurementConfig c;
+  c.roi.roi_fraction_of_source = o.roi_fraction;
+  if (!o.roi.empty()) c.given_roi_px = parse_roi(o.roi);
+  c.settle.window_s = o.settle_window_s;
+  c.settle.max_drift_mk_per_s = o.max_drift_mk_per_s;
+  c.settle.min_settled_frames = o.min_settled_frames;
+  c.nominal_band_min_um = o.band_um[0];
+  c.nominal_band_max_um = o.band_um[1];
+  c.validate();
+  return c;
+}
+
+void report_set_point(const calib::SetPointMeasurement& m) {
+  if (m.settled) {
+    progress("  %7.2f C%s: %zu frames, settled %.0f s after the first (%zu kept), mean %.2f DN +- %.3f, noise %.1f mK\n",
+             m.reference_temperature_c, m.validation ? " (validation)" : "", m.frames, m.settled_after_s,
+             m.settled_frames, m.mean_dn, m.standard_error_dn, 1e3 * m.spatial_std_dn / m.dn_per_kelvin);
+  } else {
+    progress("  %7.2f C: %s\n", m.reference_temperature_c, m.verdict.c_str());
+  }
+}
+
+// Simulated set points on the bench `bench` (it keeps its source temperature and clock between series).
+calib::BlackbodyMeasurementResult measure_sim(sim::BlackbodyRig& bench, const std::vector<double>& set_points,
+                                              const std::vector<double>& validation, const RadiometricOptions& o,
+                                              const calib::BlackbodySource& source) {
+  calib::BlackbodyMeasurement measurement(measurement_config(o));
+  for (double t : set_points) {
+    sim::BlackbodyDwell d = bench.dwell(t);
+    calib::SetPointCapture capture;
+    capture.reference_temperature_c = t;
+    capture.validation = contains_temperature(validation, t);
+    for (const auto& f : d.truth) capture.times_s.push_back(f.time_s);
+    capture.frames = std::move(d.frames);
+    progress("thermolio-calib radiometric: set point %.2f C: %zu frames captured\n", t, capture.frames.size());
+    measurement.add(std::move(capture));
+  }
+  return measurement.finish(source);
+}
+
+calib::BlackbodyMeasurementResult measure_images(const RadiometricOptions& o, const std::vector<double>& validation,
+                                                 const calib::BlackbodySource& source) {
+  const auto set_points = read_references(o.references_csv, o.frame_interval_s);
+  calib::BlackbodyMeasurement measurement(measurement_config(o));
+  for (const ImageSetPoint& s : set_points) {
+    progress("thermolio-calib radiometric: set point %.2f C: reading %zu frames\n", s.reference_temperature_c,
+             s.entries.size());
+    measurement.add(load_set_point(o.images_dir, s, contains_temperature(validation, s.reference_temperature_c)));
+  }
+  return measurement.finish(source);
+}
+
+void require_settled(const calib::BlackbodyMeasurementResult& r) {
+  for (const auto& m : r.set_points) report_set_point(m);
+  progress("  ROI: %d px = %.1f %% of the %d px source (%s)\n", r.roi.roi_pixels, 100.0 * r.roi.roi_fraction_of_source,
+           r.roi.source_pixels, r.roi.located ? "located" : "given");
+  if (!r.all_settled) throw Refused(r.verdict);
+}
+
+std::pair<double, double> range_of(const std::vector<calib::CalibrationSample>& samples) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& s : samples) lo = std::min(lo, s.temperature_c), hi = std::max(hi, s.temperature_c);
+  return {lo, hi};
+}
+
+std::pair<double, double> fitted_range(const std::vector<calib::CalibrationSample>& samples) {
+  std::vector<calib::CalibrationSample> fit;
+  for (const auto& s : samples)
+    if (!s.validation) fit.push_back(s);
+  return range_of(fit);
+}
+
+int run_radiometric(const RadiometricOptions& o) {
+  nlohmann::json report{{"procedure", "radiometric"}};
+  std::optional<rig::RigCalibration> rig;
+  std::function<double(double)> truth_dn;
+  std::unique_ptr<sim::BlackbodyRig> bench;
+  calib::BlackbodySource source{o.source_emissivity, o.ambient_c};
+  std::vector<double> validation;
+  // Input: everything that can be wrong with the command line or the files.
+  try {
+    if (o.sim == !o.images_dir.empty())
+      throw std::invalid_argument("give either --sim or --images DIR (with --references CSV)");
+    if (!o.images_dir.empty() && o.references_csv.empty())
+      throw std::invalid_argument("--images needs --references CSV (file,temperature_c[,time_s])");
+    if (o.band_um.size() != 2 || !(o.band_um[0] > 0.0 && o.band_um[1] > o.band_um[0]))
+      throw std::invalid_argument("--band MIN,MAX: needs 0 < MIN < MAX in um");
+    source.validate();
+    validation = parse_set_points(o.validate, "--validate");
+    if (!o.rig_path.empty()) {
+      rig = rig::RigCalibration::load_file(o.rig_path);
+    } else if (o.sim) {
+      rig = sim::simulated_rig(sim::SimOptions{});
+    } else {
+      throw std::invalid_argument("--rig RIG.yaml is required with --images (the rig the result is written into)");
+    }
+    if (!o.truth_path.empty()) {
+      const auto truth = std::make_shared<radiometry::RadiometricModel>(
+          rig::RigCalibration::load_file(o.truth_path).camera.radiometry);
+      truth_dn = [truth](double t) { return truth->dn_from_temperature_c(t); };
+    }
+    if (o.sim) {
+      sim::BlackbodyRigConfig c;
+      c.imager.width_px = rig->camera.intrinsics.width_px;
+      c.imager.height_px = rig->camera.intrinsics.height_px;
+      c.imager.netd_mk = o.netd_mk;
+      c.imager.fpn_sigma_dn = o.fpn_sigma_dn;
+      c.imager.offset_drift_dn_per_min = o.offset_drift_dn_per_min;
+      c.imager.seed = o.seed * 7919 + 3;
+      c.source_emissivity = o.source_emissivity;
+      c.ambient_temperature_c = o.ambient_c;
+      c.time_constant_s = o.time_constant_s;
+      c.dwell_s = o.dwell_s;
+      c.frame_interval_s = o.frame_interval_s;
+      bench = std::make_unique<sim::BlackbodyRig>(c);
+      // The simulated camera's truth, unless a truth rig was given: what the scoring compares against.
+      if (!truth_dn) {
+        const sim::ThermalImager* imager = &bench->imager();
+        truth_dn = [imager](double t) { return imager->truth_model().dn_from_temperature_c(t); };
+      }
+    }
+    measurement_config(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "thermolio-calib radiometric: --out %s: %s\n", o.out_dir.c_str(), ec.message().c_str());
+    return kExitOutputError;
+  }
+  report["input"] = o.sim ? "sim" : "images";
+  report["source"] = {{"emissivity", source.emissivity}, {"ambient_temperature_c", source.ambient_temperature_c}};
+  radiometry::RadiometricParameters template_parameters = rig->camera.radiometry;
+  template_parameters.band_min_um = o.band_um[0];
+  template_parameters.band_max_um = o.band_um[1];
+  std::optional<radiometry::RadiometricParameters> chosen;
+  std::string verdict = "ok";
+  int code = kExitOk;
+  try {
+    // 1. The set points of the nominal fit (the paper's 30..50 C).
+    calib::BlackbodyMeasurementResult measured;
+    try {
+      if (o.sim) {
+        const auto set_points = parse_set_points(o.set_points, "--set-points");
+        for (double v : validation)
+          if (!contains_temperature(set_points, v))
+            throw std::invalid_argument("--validate " + std::to_string(v) + " is not one of --set-points");
+        progress("thermolio-calib radiometric: simulated blackbody, %zu set points, %.0f s dwell, tau %.0f s\n",
+                 set_points.size(), o.dwell_s, o.time_constant_s);
+        measured = measure_sim(*bench, set_points, validation, o, source);
+      } else {
+        measured = measure_images(o, validation, source);
+      }
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+      return kExitBadInput;
+    }
+    report["measurement"] = to_json(measured);
+    require_settled(measured);
+    const auto samples = measured.samples();
+    calib::LinearBandFit linear;
+    try {
+      linear = calib::fit_linear_band(samples, source, template_parameters);
+    } catch (const std::invalid_argument& e) {
+      throw Refused(std::string("the K/B fit failed: ") + e.what());
+    }
+    if (linear.evaluation.validation_count == 0)
+      progress("%s", "thermolio-calib radiometric: warning: no validation set point (none of --validate was measured)\n");
+    const auto [fit_lo, fit_hi] = fitted_range(samples);
+    report.update(parameters_json(linear.parameters));
+    report.update(to_json(linear.evaluation));
+    progress("thermolio-calib radiometric: band %.2f-%.2f um: K %.4f, B %.2f; max |dT| %.4f C validation, %.4f C fit\n",
+             linear.parameters.band_min_um, linear.parameters.band_max_um, linear.parameters.gain_k,
+             linear.parameters.offset_b, linear.evaluation.max_abs_error_validation_c, linear.evaluation.max_abs_error_fit_c);
+    calib::CalibrationPlotInput band_plot{"Radiometric calibration over " + std::to_string(static_cast<int>(fit_lo)) +
+                                              ".." + std::to_string(static_cast<int>(fit_hi)) + " C (nominal band)",
+                                          linear.parameters, linear.evaluation, {}, "set points outside the fitted range", {}};
+    if (truth_dn) {
+      const auto c = calib::compare_with_truth(linear.parameters, truth_dn, fit_lo, fit_hi, 0.5, "model vs truth");
+      report["truth"] = to_json(c);
+      band_plot.curves.push_back(c.curve);
+      progress("  against the truth over %.0f..%.0f C: max |dT| %.4f C at %.1f C\n", fit_lo, fit_hi, c.max_abs_error_c,
+               c.temperature_of_max_c);
+    }
+    chosen = linear.parameters;
+    if (linear.evaluation.max_abs_error_validation_c > o.max_error_c) {
+      verdict = "validation max |dT| " + std::to_string(linear.evaluation.max_abs_error_validation_c) +
+                " C exceeds --max-error-c " + std::to_string(o.max_error_c);
+      code = kExitRefused;
+    }
+
+    // 2. The model over the working range.
+    if (o.wide_range) {
+      calib::BlackbodyMeasurementResult wide_measured;
+      std::vector<calib::CalibrationSample> wide_samples;
+      if (o.sim) {
+        std::vector<double> wide_points, wide_validation;
+        try {
+          wide_points = parse_set_points(o.wide_set_points, "--wide-set-points");
+          wide_validation = parse_set_points(o.wide_validate, "--wide-validate");
+        } catch (const std::invalid_argument& e) {
+          std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+          return kExitBadInput;
+        }
+        progress("thermolio-calib radiometric: wide range, %zu set points %.1f..%.1f C\n", wide_points.size(),
+                 wide_points.front(), wide_points.back());
+        wide_measured = measure_sim(*bench, wide_points, wide_validation, o, source);
+        report["wide_range_measurement"] = to_json(wide_measured);
+        require_settled(wide_measured);
+        wide_samples = wide_measured.samples();
+      } else {
+        wide_samples = samples;  // the folder's set points are the working range
+      }
+      calib::EffectiveBandFit wide;
+      try {
+        wide = calib::fit_effective_band(wide_samples, source, template_parameters);
+      } catch (const std::invalid_argument& e) {
+        throw Refused(std::string("the effective-band fit failed: ") + e.what());
+      }
+      const auto [lo, hi] = range_of(wide_samples);
+      nlohmann::json w = parameters_json(wide.parameters);
+      w.update(to_json(wide.evaluation));
+      w["max_abs_error_c"] = wide.evaluation.max_abs_error_c;  // over every set point of the range
+      w["max_abs_error_validation_c"] = wide.evaluation.max_abs_error_validation_c;
+      w["range_c"] = {lo, hi};
+      w["iterations"] = wide.iterations;
+      w["converged"] = wide.converged;
+      w["rms_error_fit_k"] = wide.rms_error_fit_k;
+      progress("thermolio-calib radiometric: effective band %.4f-%.4f um: K %.4f, B %.2f; max |dT| %.4f C over %.0f..%.0f C "
+               "(validation %.4f C), %d iterations\n",
+               wide.parameters.band_min_um, wide.parameters.band_max_um, wide.parameters.gain_k, wide.parameters.offset_b,
+               wide.evaluation.max_abs_error_c, lo, hi, wide.evaluation.max_abs_error_validation_c, wide.iterations);
+      calib::CalibrationPlotInput wide_plot{"Effective-band model over " + std::to_string(static_cast<int>(lo)) + ".." +
+                                                std::to_string(static_cast<int>(hi)) + " C",
+                                            wide.parameters, wide.evaluation, {}, "", {}};
+      // The nominal fit read outside its range: the problem the wide model solves.
+      const calib::CalibrationEvaluation outside = calib::evaluate_calibration(linear.parameters, wide_samples, source);
+      nlohmann::json band_outside{{"fitted_range_c", {fit_lo, fit_hi}}, {"range_c", {lo, hi}}};
+      double worst_outside = 0;
+      nlohmann::json points = nlohmann::json::array();
+      for (const auto& s : outside.samples) {
+        points.push_back({{"temperature_c", s.temperature_c}, {"error_c", s.error_c}});
+        if (s.temperature_c < fit_lo - 1e-9 || s.temperature_c > fit_hi + 1e-9) {
+          worst_outside = std::max(worst_outside, std::abs(s.error_c));
+          band_plot.other_samples.push_back(s);
+        }
+      }
+      band_outside["max_abs_error_outside_c"] = worst_outside;
+      band_outside["points"] = points;
+      progress("  the nominal fit outside %.0f..%.0f C: max |dT| %.4f C over the wide set points\n", fit_lo, fit_hi,
+               worst_outside);
+      if (truth_dn) {
+        const auto wc = calib::compare_with_truth(wide.parameters, truth_dn, lo, hi, 0.5, "model vs truth");
+        w["truth"] = to_json(wc, 4);
+        wide_plot.curves.push_back(wc.curve);
+        const auto bc = calib::compare_with_truth(linear.parameters, truth_dn, lo, hi, 0.5, "nominal-band fit vs truth");
+        band_outside["truth"] = to_json(bc, 4);
+        wide_plot.curves.push_back(bc.curve);
+        band_plot.curves.push_back(bc.curve);
+        progress("  against the truth over %.0f..%.0f C: effective band max |dT| %.4f C at %.1f C; nominal fit %.4f C at "
+                 "%.1f C\n",
+                 lo, hi, wc.max_abs_error_c, wc.temperature_of_max_c, bc.max_abs_error_c, bc.temperature_of_max_c);
+      }
+      report["wide_range"] = w;
+      report["band_fit_outside_range"] = band_outside;
+      const std::string wide_png = (std::filesystem::path(o.out_dir) / "radiometric-wide.png").string();
+      calib::write_calibration_plot(wide_png, wide_plot);
+      report["wide_range"]["plot_png"] = wide_png;
+      chosen = wide.parameters;
+      if (!wide.converged || wide.evaluation.max_abs_error_c > o.wide_max_error_c) {
+        const std::string why = !wide.converged ? wide.verdict
+                                                : "wide-range max |dT| " + std::to_string(wide.evaluation.max_abs_error_c) +
+                                                      " C exceeds --wide-max-error-c " + std::to_string(o.wide_max_error_c);
+        verdict = code == kExitOk ? why : verdict + "; " + why;
+        code = kExitRefused;
+      }
+    }
+    const std::string band_png = (std::filesystem::path(o.out_dir) / "radiometric-band.png").string();
+    calib::write_calibration_plot(band_png, band_plot);
+    report["plot_png"] = band_png;
+  } catch (const Refused& e) {
+    verdict = e.what();
+    code = kExitRefused;
+  } catch (const std::out_of_range& e) {
+    verdict = std::string("a reading fell outside the model's range: ") + e.what();
+    code = kExitRefused;
+  } catch (const std::runtime_error& e) {
+    // BlackbodyMeasurement::finish: no source visible / too few set points; a plot that cannot be written.
+    std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+    return std::string(e.what()).find(".png") != std::string::npos ? kExitOutputError : kExitBadInput;
+  }
+  report["verdict"] = verdict;
+  report["refused"] = code == kExitRefused;
+  if (code == kExitOk && chosen) {
+    report["rig_radiometry"] = parameters_json(*chosen);
+    if (!o.write_rig_path.empty()) {
+      rig::RigCalibration out = *rig;
+      const double emissivity = out.camera.radiometry.default_emissivity;
+      out.camera.radiometry = *chosen;
+      out.camera.radiometry.default_emissivity = emissivity;
+      try {
+        out.save_file(o.write_rig_path);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+        return kExitOutputError;
+      }
+      report["rig_written"] = o.write_rig_path;
+      progress("thermolio-calib radiometric: wrote %s\n", o.write_rig_path.c_str());
+    }
+  } else if (code == kExitRefused) {
+    progress("thermolio-calib radiometric: REFUSED: %s (the rig is not written)\n", verdict.c_str());
+  }
+  if (o.json) std::cout << report.dump(2) << std::endl;
+  return code;
+}
+
+}  // namespace
+
+std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
+  auto options = std::make_shared<RadiometricOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "radiometric",
+      "Radiometric calibration (paper §3.2a): blackbody frames at set temperatures -> DN = K L(T) + B over the\n"
+      "nominal band, validated on left-out set points; --wide-range adds an effective-band model that holds over\n"
+      "the working range. Input: --sim (a simulated extended blackbody) or --images DIR --references CSV.\n"
+      "Writes PNG plots into --out; --json prints the result; --write-rig the rig with the new radiometry.");
+  auto& o = *options;
+  app->add_flag("--sim", o.sim, "simulate the blackbody bench (the camera's true response, NETD, settling transient)");
+  app->add_option("--seed", o.seed, "seed of the simulated frames")->capture_default_str();
+  app->add_option("--set-points", o.set_points, "--sim: set temperatures, from:step:to and/or a,b,c (C)")->capture_default_str();
+  app->add_option("--validate", o.validate, "set points left out of the fit and used to validate it (C)")->capture_default_str();
+  app->add_flag("--wide-range", o.wide_range,
+                "also fit the effective-band model over the working range (--sim: a second series, --wide-set-points)");
+  app->add_option("--wide-set-points", o.wide_set_points, "--sim --wide-range: set temperatures of the wide series (C)")
+      ->capture_default_str();
+  app->add_option("--wide-validate", o.wide_validate, "--sim --wide-range: its left-out set points (C)")->capture_default_str();
+  app->add_option("--images", o.images_dir, "folder of 16-bit PNG/TIFF blackbody frames");
+  app->add_option("--references", o.references_csv, "CSV file,temperature_c[,time_s] naming each frame's reference");
+  app->add_option("--frame-interval-s", o.frame_interval_s,
+                  "--sim: capture interval; --images without time_s: the frames' spacing")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app->add_option("--dwell-s", o.dwell_s, "--sim: time at each set point")->capture_default_str()->check(CLI::PositiveNumber);
+  app->add_option("--time-constant-s", o.time_constant_s, "--sim: the source's first-order settling time constant")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app->add_option("--netd-mk", o.netd_mk, "--sim: the camera's NETD")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app->add_option("--fpn-sigma-dn", o.fpn_sigma_dn, "--sim: fixed-pattern noise")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app->add_option("--offset-drift-dn-per-min", o.offset_drift_dn_per_min, "--sim: offset drift of the camera")->capture_default_str();
+  app->add_option("--roi", o.roi, "x,y,w,h: use this ROI instead of locating the source");
+  app->add_option("--roi-fraction", o.roi_fraction, "fraction of the located source the ROI covers (>= 0.8)")
+      ->capture_default_str()->check(CLI::Range(0.8, 1.0));
+  app->add_option("--source-emissivity", o.source_emissivity, "the blackbody's emissivity")->capture_default_str();
+  app->add_option("--ambient-c", o.ambient_c, "the room temperature the source reflects")->capture_default_str();
+  app->add_option("--band", o.band_um, "MIN,MAX: the nominal band of the K/B fit, um")->delimiter(',')->expected(2)->capture_default_str();
+  app->add_option("--settle-window-s", o.settle_window_s, "window of the DN drift test")->capture_default_str()->check(CLI::PositiveNumber);
+  app->add_option("--max-drift-mk-s", o.max_drift_mk_per_s, "drift below which a frame counts as settled, mK/s")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app->add_option("--min-settled-frames", o.min_settled_frames, "fewer settled frames refuse the set point")->capture_default_str();
+  app->add_option("--max-error-c", o.max_error_c, "refuse when a validation point reads off by more (paper: 0.2)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app->add_option("--wide-max-error-c", o.wide_max_error_c, "refuse when the wide model is off by more at a set point")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app->add_flag("--json", o.json, "print the result as one JSON object on stdout");
+  app->add_option("--out", o.out_dir, "folder of the PNG plots")->capture_default_str();
+  app->add_option("--rig", o.rig_path, "rig to start from (default with --sim: the simulator's rig)");
+  app->add_option("--write-rig", o.write_rig_path, "write the rig with the estimated radiometry (not on a refusal)");
+  app->add_option("--truth", o.truth_path, "score against this truth rig's radiometry (--sim: the simulated camera)");
+  return {{app, [options] { return run_radiometric(*options); }}};
+}
 
 }  // namespace thermolio::calib_cli

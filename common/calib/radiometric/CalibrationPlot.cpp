@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <vector>
 
 namespace thermolio::calib {
 namespace {
@@ -53,7 +54,8 @@ struct Panel {
     return {area.x + static_cast<int>(std::lround(fx * area.width)),
             area.y + area.height - static_cast<int>(std::lround(fy * area.height))};
   }
-  void draw_axes(cv::Mat3b& img, const std::string& xlabel, const std::string& ylabel, const std::string& title) const {
+  void draw_axes(cv::Mat3b& img, const std::string& xlabel, const std::string& ylabel,
+                 const std::vector<std::string>& title) const {
     const double sx = nice_step(x.hi - x.lo), sy = nice_step(y.hi - y.lo);
     for (double v = std::ceil(x.lo / sx) * sx; v <= x.hi; v += sx) {
       const cv::Point p = at(v, y.lo);
@@ -68,7 +70,10 @@ struct Panel {
     cv::rectangle(img, area, kInk, 1);
     cv::putText(img, xlabel, {area.x + area.width / 2 - 90, area.y + area.height + 42}, kFont, 0.5, kInk, 1, cv::LINE_AA);
     cv::putText(img, ylabel, {area.x - 62, area.y - 10}, kFont, 0.5, kInk, 1, cv::LINE_AA);
-    cv::putText(img, title, {area.x, area.y - 30}, kFont, 0.55, kInk, 1, cv::LINE_AA);
+    for (std::size_t i = 0; i < title.size(); ++i) {
+      const int y_px = area.y - 34 - 22 * static_cast<int>(title.size() - 1 - i);
+      cv::putText(img, title[i], {area.x, y_px}, kFont, 0.52, kInk, 1, cv::LINE_AA);
+    }
   }
 };
 
@@ -89,7 +94,7 @@ void write_calibration_plot(const std::string& png_path, const CalibrationPlotIn
   config.validate();
   if (input.evaluation.samples.empty()) throw std::invalid_argument("write_calibration_plot: no samples to plot");
   cv::Mat3b img(config.height_px, config.width_px, cv::Vec3b(255, 255, 255));
-  const int top = 70, bottom = 60, left = 80, gap = 110;
+  const int top = 130, bottom = 60, left = 80, gap = 110;
   const int panel_w = (config.width_px - 2 * left - gap + 40) / 2, panel_h = config.height_px - top - bottom - 20;
 
   // Left: DN against radiance with the line.
@@ -98,11 +103,12 @@ void write_calibration_plot(const std::string& png_path, const CalibrationPlotIn
   for (const SampleResult& s : input.other_samples) dn.x.add(s.radiance_w_m2_sr), dn.y.add(s.dn);
   dn.x.pad(0.05, 1e-3);
   dn.y.pad(0.05, 1.0);
-  char title[256];
-  std::snprintf(title, sizeof title, "DN = K L + B:  K %.3f DN/(W m-2 sr-1), B %.1f DN, band %.3f-%.3f um",
-                input.parameters.gain_k, input.parameters.offset_b, input.parameters.band_min_um,
+  char line1[160], line2[160];
+  std::snprintf(line1, sizeof line1, "DN = K L + B: K %.3f DN/(W m-2 sr-1), B %.1f DN", input.parameters.gain_k,
+                input.parameters.offset_b);
+  std::snprintf(line2, sizeof line2, "L over the band %.3f - %.3f um", input.parameters.band_min_um,
                 input.parameters.band_max_um);
-  dn.draw_axes(img, "radiance L [W m-2 sr-1]", "DN", title);
+  dn.draw_axes(img, "radiance L [W m-2 sr-1]", "DN", {line1, line2});
   const auto line_at = [&](double l) { return input.parameters.gain_k * l + input.parameters.offset_b; };
   cv::line(img, dn.at(dn.x.lo, line_at(dn.x.lo)), dn.at(dn.x.hi, line_at(dn.x.hi)), kFit, 1, cv::LINE_AA);
   for (const SampleResult& s : input.other_samples) marker(img, dn.at(s.radiance_w_m2_sr, s.dn), kOther, true);
@@ -119,13 +125,14 @@ void write_calibration_plot(const std::string& png_path, const CalibrationPlotIn
   err.y.add(0.0);
   err.x.pad(0.03, 1.0);
   err.y.pad(0.08, 0.02);
-  std::snprintf(title, sizeof title, "error: max |dT| fit %.3f C, validation %.3f C", input.evaluation.max_abs_error_fit_c,
+  std::snprintf(line1, sizeof line1, "error dT = T_measured - T_reference");
+  std::snprintf(line2, sizeof line2, "max |dT|: fit %.4f C, validation %.4f C", input.evaluation.max_abs_error_fit_c,
                 input.evaluation.max_abs_error_validation_c);
-  err.draw_axes(img, "reference temperature [C]", "dT [C]", title);
+  err.draw_axes(img, "reference temperature [C]", "dT [C]", {line1, line2});
   cv::line(img, err.at(err.x.lo, 0.0), err.at(err.x.hi, 0.0), kInk, 1);
   int legend_y = top + 18;
   const auto legend = [&](const std::string& text, const cv::Scalar& colour, bool filled, bool is_line) {
-    const cv::Point p(err.area.x + 12, legend_y);
+    const cv::Point p(err.area.x + err.area.width / 3, legend_y);
     if (is_line) {
       cv::line(img, {p.x - 6, p.y}, {p.x + 6, p.y}, colour, 2, cv::LINE_AA);
     } else {
@@ -148,7 +155,7 @@ void write_calibration_plot(const std::string& png_path, const CalibrationPlotIn
   legend("fitted set points", kFit, true, false);
   legend("validation set points (not fitted)", kValidation, false, false);
   if (!input.other_samples.empty()) legend(input.other_label, kOther, true, false);
-  cv::putText(img, input.title, {left, 28}, kFont, 0.7, kInk, 2, cv::LINE_AA);
+  cv::putText(img, input.title, {left, 34}, kFont, 0.75, kInk, 2, cv::LINE_AA);
 
   bool ok = false;
   try {

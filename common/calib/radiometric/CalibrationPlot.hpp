@@ -20,7 +20,7 @@ struct ErrorCurve {
 
 struct CalibrationPlotConfig {
   int width_px = 1400;
-  int height_px = 560;
+  int height_px = 620;
   // Throws std::invalid_argument naming the field.
   void validate() const;
 };

@@ -91,6 +91,7 @@ SetPointMeasurement analyse_set_point(double reference_temperature_c, std::span<
   }
   m.settled = true;
   m.first_settled_time_s = frames[first].time_s;
+  m.settled_after_s = frames[first].time_s - frames.front().time_s;
   double sum = 0, sum_std = 0;
   for (std::size_t j = first; j < frames.size(); ++j) {
     sum += frames[j].mean_dn;

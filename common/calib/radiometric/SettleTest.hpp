@@ -47,6 +47,7 @@ struct SetPointMeasurement {
   std::size_t settled_frames = 0;
   std::size_t first_settled_frame = 0;
   double first_settled_time_s = 0;
+  double settled_after_s = 0;  // first_settled_time_s - the set point's first frame time
   double max_settled_drift_mk_per_s = 0;  // largest |drift| among the settled frames' windows
   std::vector<double> drift_mk_per_s;     // per frame (NaN where the window holds fewer than 3 frames)
 };
