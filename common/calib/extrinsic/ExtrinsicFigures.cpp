@@ -49,6 +49,17 @@ cv::Point scaled_point(const Eigen::Vector2d& pixel, int factor) {
           static_cast<int>(std::lround((pixel.y() + 0.5) * factor - 0.5))};
 }
 
+// Paints the (upscaled) pixel an edge pixel falls in, so one-pixel edges stay visible in the enlarged figure.
+void paint_pixel(cv::Mat3b& image, const Eigen::Vector2d& pixel, int factor, const cv::Vec3b& colour) {
+  const int u = static_cast<int>(std::lround(pixel.x())), v = static_cast<int>(std::lround(pixel.y()));
+  for (int dv = 0; dv < factor; ++dv) {
+    for (int du = 0; du < factor; ++du) {
+      const int x = u * factor + du, y = v * factor + dv;
+      if (x >= 0 && y >= 0 && x < image.cols && y < image.rows) image(y, x) = colour;
+    }
+  }
+}
+
 void label(cv::Mat3b& image, const std::string& text) {
   cv::putText(image, text, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
   cv::putText(image, text, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
@@ -124,9 +135,9 @@ cv::Mat3b render_thermal_edges(const cv::Mat1f& temperature_c, const ThermalEdge
   }
   cv::Mat3b out = upscaled(image, config.upscale);
   if (edges) {
-    for (const auto& p : edges->pixels) cv::circle(out, scaled_point(p, config.upscale), 0, cv::Scalar(255, 255, 0), -1);
+    for (const auto& p : edges->pixels) paint_pixel(out, p, config.upscale, cv::Vec3b(255, 255, 0));
   }
-  label(out, "thermal edges (" + std::to_string(edges ? edges->pixels.size() : 0) + " px), iron " +
+  label(out, "thermal edges (cyan, " + std::to_string(edges ? edges->pixels.size() : 0) + " px), iron " +
                  std::to_string(static_cast<int>(std::lround(range.min_c))) + ".." +
                  std::to_string(static_cast<int>(std::lround(range.max_c))) + " C");
   return out;
@@ -182,12 +193,12 @@ cv::Mat3b render_depth_overlay(const ExtrinsicFigureInput& input, const Extrinsi
     }
   }
   if (input.thermal_edges) {
-    for (const auto& p : input.thermal_edges->pixels) cv::circle(out, scaled_point(p, s), 0, cv::Scalar(255, 255, 255), -1);
+    for (const auto& p : input.thermal_edges->pixels) paint_pixel(out, p, s, cv::Vec3b(255, 255, 255));
   }
   if (input.lidar_edges) {
     for (const auto& point : input.lidar_edges->points) {
       const auto pixel = camera.project(input.T_cam_lidar * point.point_m);
-      if (pixel) cv::circle(out, scaled_point(*pixel, s), 2, cv::Scalar(255, 0, 255), -1);
+      if (pixel) cv::circle(out, scaled_point(*pixel, s), s, cv::Scalar(255, 0, 255), -1);
     }
   }
   label(out, "LiDAR depth " + std::to_string(static_cast<int>(std::lround(min_depth))) + ".." +
