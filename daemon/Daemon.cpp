@@ -14,6 +14,7 @@
 #include "common/util/Sha256.hpp"
 #include "common/util/Time.hpp"
 #include "common/util/Version.hpp"
+#include "daemon/calib/CalibrationService.hpp"
 #include "daemon/commands/CommandServer.hpp"
 #include "daemon/fusion/FusedCloudPublisher.hpp"
 #include "daemon/fusion/FusionStage.hpp"
@@ -40,10 +41,12 @@ Daemon::Daemon(const DaemonConfig& config, std::string config_source)
       started_mono_ns_(util::monotonic_ns()) {
   participant_ = std::make_unique<dds::Participant>(config_.participant_config());
   health_ = std::make_unique<HealthPublisher>(*participant_);
+  build_calibration();
   register_commands();
   commands_ = std::make_unique<CommandServer>(*participant_, device_id_, dispatcher_);
   build_lio();
   build_sensors();
+  wire_calibration();
   if (config_.start_on_launch) {
     sensors_->start();
     state_ = State::Running;
@@ -65,9 +68,50 @@ Daemon::~Daemon() {
   if (map_tiles_) map_tiles_->stop();
 }
 
+void Daemon::build_calibration() {
+  CalibrationServiceConfig cc;
+  cc.rig_file_configured = !config_.rig_file.empty();
+  // Without rig.file the daemon starts from the built-in rig; a change still needs a file to be written to.
+  cc.store.rig_path = cc.rig_file_configured ? std::filesystem::path(config_.rig_file)
+                                             : std::filesystem::path(config_.output_directory) / "calibration" / "rig.yaml";
+  cc.running.image_width_px = config_.camera.width_px;
+  cc.running.image_height_px = config_.camera.height_px;
+  cc.capture_directory = std::filesystem::path(config_.output_directory) / "calibration-captures";
+  cc.raw_published = config_.raw_publish;
+  std::optional<rig::RigCalibration> previous;
+  if (cc.rig_file_configured) {
+    std::string problem;
+    previous = CalibrationStore::load_previous(cc.store, &problem);
+    if (!problem.empty()) spdlog::warn("calibration: the kept previous rig is ignored: {}", problem);
+  }
+  calibration_ = std::make_unique<CalibrationService>(*participant_, device_id_, std::move(cc), config_.load_rig(),
+                                                      std::move(previous), capture_solvers());
+}
+
+void Daemon::wire_calibration() {
+  CalibrationHooks hooks;
+  // The LIO keeps the T_imu_lidar it started with, so its body frame stays that one: the fusion pairs every new
+  // T_cam_lidar with it (T_cam_body = T_cam_lidar * T_imu_lidar^-1, as DaemonConfig::fusion_stage_config).
+  const rig::RigCalibration started = calibration_->in_force();
+  const Eigen::Isometry3d lio_T_lidar_imu = started.T_imu_lidar.inverse();
+  hooks.on_change = [this, lio_T_lidar_imu](const rig::RigCalibration& rig) {
+    if (!fusion_) return;
+    fusion_->set_calibration(
+        {rig.camera.intrinsics, rig.camera.radiometry, rig.T_cam_lidar * lio_T_lidar_imu, rig.calibration.revision});
+  };
+  hooks.consumers = [this, started_revision = started.calibration.revision] {
+    nlohmann::json j;
+    j["fusion_revision"] = fusion_ ? nlohmann::json(fusion_->calibration_revision()) : nlohmann::json(nullptr);
+    j["lio_T_imu_lidar_revision"] = lio_ ? nlohmann::json(started_revision) : nlohmann::json(nullptr);
+    return j;
+  };
+  hooks.sensors_running = [this] { return sensors_->running(); };
+  calibration_->set_hooks(std::move(hooks));
+}
+
 void Daemon::build_lio() {
   if (!config_.lio.enabled) return;
-  const rig::RigCalibration rig = config_.load_rig();
+  const rig::RigCalibration rig = calibration_->in_force();
   LioStageConfig sc = config_.lio_stage_config(rig);
   spdlog::info("lio: {} defaults (lio.preset {}), rig {}, T_imu_lidar translation [{:.3f} {:.3f} {:.3f}] m",
                config_.lio.defaults_model, config_.lio.preset, config_.rig_file.empty() ? "built-in" : config_.rig_file,
@@ -341,6 +385,7 @@ void Daemon::register_commands() {
                   [this](const CommandRequest& r) { return on_save(r); });
   dispatcher_.add("lio-reset", {"why"}, "lio-reset [why=TEXT]", [this](const CommandRequest& r) { return on_lio_reset(r); });
   dispatcher_.add("shutdown", {}, "shutdown", [this](const CommandRequest& r) { return on_shutdown(r); });
+  calibration_->register_commands(dispatcher_);
 }
 
 CommandResult Daemon::on_status(const CommandRequest&) {

@@ -27,6 +27,7 @@ class LioPublisher;
 class FusionStage;
 class FusedCloudPublisher;
 class MapTilePublisher;
+class CalibrationService;
 
 class Daemon {
  public:
@@ -47,6 +48,11 @@ class Daemon {
 
  private:
   void register_commands();
+  // The calibration store, thermolio/calibration and the calib-* verbs (daemon/calib/), before the stages:
+  // they start from the rig in force.
+  void build_calibration();
+  // What a calibration change does to the running stages (the fusion takes it at once).
+  void wire_calibration();
   void build_lio();
   void build_sensors();
   void stop_lio();
@@ -85,6 +91,7 @@ class Daemon {
   std::unique_ptr<HealthPublisher> health_;
   CommandDispatcher dispatcher_;
   std::unique_ptr<CommandServer> commands_;
+  std::unique_ptr<CalibrationService> calibration_;  // the rig in force; its verbs run on the command thread
   std::unique_ptr<RawPublisher> raw_;      // null unless raw.publish
   std::unique_ptr<LioStage> lio_;          // null unless lio.enabled
   std::unique_ptr<LioPublisher> lio_publisher_;  // with lio_; stopped before it (it reads the stage)

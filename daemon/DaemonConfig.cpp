@@ -479,6 +479,7 @@ FusionStageConfig DaemonConfig::fusion_stage_config(const rig::RigCalibration& r
   c.scan_queue_capacity = static_cast<std::size_t>(fusion.scan_queue_capacity);
   c.camera_timeout_s = fusion.camera_timeout_s;
   c.session_id = session_id;
+  c.calibration_revision = rig.calibration.revision;
   return c;
 }
 

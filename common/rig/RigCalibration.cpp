@@ -113,6 +113,17 @@ void RigCalibration::validate(const std::string& source) const {
         "unsupported version '" + version + "'; this build reads \"" + std::string(kRigFormatVersion) + "\"");
   }
   if (lidar.model.empty()) invalid(source, "lidar.model", "must not be empty");
+  if (calibration.revision < 0 || calibration.revision > kMaxCalibrationRevision) {
+    invalid(source, "calibration.revision",
+            "must be in 0 .. " + std::to_string(kMaxCalibrationRevision) + ", got " +
+                std::to_string(calibration.revision));
+  }
+  if (calibration.replaces_revision != -1 &&
+      (calibration.replaces_revision < 0 || calibration.replaces_revision >= calibration.revision)) {
+    invalid(source, "calibration.replaces_revision",
+            "must be -1 (none) or a revision below calibration.revision (" + std::to_string(calibration.revision) +
+                "), got " + std::to_string(calibration.replaces_revision));
+  }
   auto finite = [&](const std::string& key, double v) {
     if (!std::isfinite(v)) invalid(source, key, "must be finite");
   };
@@ -169,6 +180,20 @@ RigCalibration RigCalibration::from_yaml(const std::string& text, const std::str
   if (rig.version != kRigFormatVersion) {
     root.fail("version", "unsupported version '" + rig.version + "'; this build reads \"" +
                              std::string(kRigFormatVersion) + "\"");
+  }
+
+  if (root.has("calibration")) {
+    const StrictMap cal = root.map("calibration");
+    CalibrationProvenance& p = rig.calibration;
+    p.revision = cal.integer("revision");
+    if (p.revision < 0 || p.revision > kMaxCalibrationRevision) {
+      cal.fail("revision", "must be in 0 .. " + std::to_string(kMaxCalibrationRevision) + ", got " +
+                               std::to_string(p.revision));
+    }
+    p.source = cal.string_or("source", "");
+    p.applied_by = cal.string_or("applied_by", "");
+    p.applied_utc = cal.string_or("applied_utc", "");
+    if (cal.has("replaces_revision")) p.replaces_revision = cal.integer("replaces_revision");
   }
 
   const StrictMap lidar = root.map("lidar");
@@ -240,6 +265,17 @@ std::string RigCalibration::to_yaml() const {
          "# Frames: LiDAR and IMU x forward, y left, z up; camera optical z forward, x right, y down.\n"
          "version: "
       << quote(version) << "\n\n";
+  if (calibration.is_set()) {
+    const CalibrationProvenance& p = calibration;
+    out << "# Which calibration this is: a daemon bumps the revision on every calib-apply / calib-rollback.\n";
+    out << "calibration:\n";
+    out << "  revision: " << p.revision << "\n";
+    if (!p.source.empty()) out << "  source: " << quote(p.source) << "\n";
+    if (!p.applied_by.empty()) out << "  applied_by: " << quote(p.applied_by) << "\n";
+    if (!p.applied_utc.empty()) out << "  applied_utc: " << quote(p.applied_utc) << "\n";
+    if (p.replaces_revision >= 0) out << "  replaces_revision: " << p.replaces_revision << "\n";
+    out << "\n";
+  }
   out << "lidar:\n";
   out << "  model: " << quote(lidar.model) << "\n";
   out << "  # Added to every mapped LiDAR/IMU stamp by the time sync (the IMU runs on the LiDAR's clock).\n";
@@ -316,7 +352,7 @@ bool approx_equal(const RigCalibration& a, const RigCalibration& b, double tol) 
   const camera::CameraIntrinsics& kb = b.camera.intrinsics;
   const radiometry::RadiometricParameters& ra = a.camera.radiometry;
   const radiometry::RadiometricParameters& rb = b.camera.radiometry;
-  return a.version == b.version && a.lidar.model == b.lidar.model &&
+  return a.version == b.version && a.calibration == b.calibration && a.lidar.model == b.lidar.model &&
          near(a.lidar.fixed_offset_s, b.lidar.fixed_offset_s) &&
          clocks(a.lidar.true_clock, b.lidar.true_clock) && a.camera.serial == b.camera.serial &&
          a.camera.ip == b.camera.ip && near(a.camera.fixed_offset_s, b.camera.fixed_offset_s) &&

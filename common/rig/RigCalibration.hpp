@@ -11,6 +11,7 @@
 // (Eigen's / ROS's component order, unit norm within 1e-6, stored normalised). The format is in
 // common/rig/README.md.
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -58,8 +59,27 @@ struct CameraCalibration {
   bool operator==(const CameraCalibration&) const = default;
 };
 
+// Which calibration this is and where it came from (the file's optional `calibration:` section). A daemon
+// bumps the revision on every calib-apply / calib-rollback, so every rig file it wrote, every
+// thermolio/calibration sample and every log line can say which calibration was in force. A file without the
+// section is revision 0 (never applied through a daemon).
+struct CalibrationProvenance {
+  int64_t revision = 0;         // 0 .. 1e12
+  std::string source;           // what produced the parameters ("thermolio-calib extrinsic --recording X")
+  std::string applied_by;       // who applied it (the command's client), empty when never applied
+  std::string applied_utc;      // ISO 8601 UTC, e.g. "2026-12-19T05:01:02Z"; empty when never applied
+  int64_t replaces_revision = -1;  // the revision it replaced in force; -1: none
+  bool operator==(const CalibrationProvenance&) const = default;
+  // Whether the file needs the section at all (something differs from the defaults).
+  bool is_set() const { return *this != CalibrationProvenance{}; }
+};
+
+// The largest revision accepted: far beyond any real use, small enough for every JSON reader's doubles.
+inline constexpr int64_t kMaxCalibrationRevision = 1'000'000'000'000;
+
 struct RigCalibration {
   std::string version = kRigFormatVersion;
+  CalibrationProvenance calibration;
   LidarCalibration lidar;
   CameraCalibration camera;
   Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity();

@@ -46,6 +46,14 @@ struct FusionStage::ScanEntry {
   std::vector<float> weighted_sum, weight;  // per point; freed once published
 };
 
+// A calibration built on the caller's thread, taken by the fusion thread before its next frame.
+struct FusionStage::PendingCalibration {
+  std::unique_ptr<camera::PinholeCamera> camera;
+  std::unique_ptr<radiometry::RadiometricModel> radiometry;
+  std::unique_ptr<fusion::FrameFusion> frame_fusion;
+  int64_t revision = 0;
+};
+
 void FusionStageConfig::validate() const {
   fusion.validate();
   camera::validate(intrinsics);
@@ -70,6 +78,7 @@ FusionStage::FusionStage(FusionStageConfig config, CloudCallback on_cloud)
       std::make_unique<fusion::FrameFusion>(*camera_, *radiometry_, config_.T_cam_body, config_.fusion);
   track_ = std::make_unique<fusion::PoseTrack>();
   map_ = std::make_unique<fusion::ThermalVoxelMap>(config_.fusion, config_.session_id);
+  calibration_revision_ = config_.calibration_revision;
   thread_ = std::thread([this] { run(); });
 }
 
@@ -140,8 +149,50 @@ void FusionStage::read_map(const std::function<void(const fusion::ThermalVoxelMa
   fn(*map_);
 }
 
+void FusionStage::set_calibration(const FusionCalibration& c) {
+  const camera::CameraIntrinsics& now = config_.intrinsics;  // never changes after construction
+  if (c.intrinsics.width_px != now.width_px || c.intrinsics.height_px != now.height_px) {
+    throw std::invalid_argument("fusion: calibration for " + std::to_string(c.intrinsics.width_px) + " x " +
+                                std::to_string(c.intrinsics.height_px) + " px, the running camera is " +
+                                std::to_string(now.width_px) + " x " + std::to_string(now.height_px) + " px");
+  }
+  if (!c.T_cam_body.matrix().allFinite()) throw std::invalid_argument("fusion: T_cam_body is not finite");
+  camera::validate(c.intrinsics);
+  auto next = std::make_unique<PendingCalibration>();
+  next->camera = std::make_unique<camera::PinholeCamera>(c.intrinsics);
+  next->radiometry = std::make_unique<radiometry::RadiometricModel>(c.radiometry);
+  next->frame_fusion = std::make_unique<fusion::FrameFusion>(*next->camera, *next->radiometry, c.T_cam_body,
+                                                             config_.fusion);
+  next->revision = c.revision;
+  std::lock_guard lock(mutex_);
+  pending_calibration_ = std::move(next);
+}
+
+int64_t FusionStage::calibration_revision() const {
+  std::lock_guard lock(mutex_);
+  return calibration_revision_;
+}
+
+void FusionStage::take_new_calibration() {
+  std::unique_ptr<PendingCalibration> next;
+  {
+    std::lock_guard lock(mutex_);
+    next = std::move(pending_calibration_);
+  }
+  if (!next) return;
+  frame_fusion_ = std::move(next->frame_fusion);
+  camera_ = std::move(next->camera);
+  radiometry_ = std::move(next->radiometry);
+  {
+    std::lock_guard lock(mutex_);
+    calibration_revision_ = next->revision;
+  }
+  spdlog::info("fusion: fusing with calibration revision {} from now on", next->revision);
+}
+
 void FusionStage::run() {
   while (!stop_) {
+    take_new_calibration();
     bool flush = false;
     {
       std::lock_guard lock(mutex_);

@@ -81,9 +81,18 @@ struct FusionStageConfig {
   bool wall_clock_timeouts = true;
   // Scans whose points a frame may still need are retained up to this many (memory bound).
   std::size_t max_retained_scans = 4;
+  int64_t calibration_revision = 0;  // the rig's calibration.revision the camera part above comes from
 
   // Throws std::invalid_argument naming the field.
   void validate() const;
+};
+
+// The rig's camera part the stage fuses with, replaced while it runs (calib-apply, calib-rollback).
+struct FusionCalibration {
+  camera::CameraIntrinsics intrinsics;  // the image size must stay the running one
+  radiometry::RadiometricParameters radiometry;
+  Eigen::Isometry3d T_cam_body = Eigen::Isometry3d::Identity();
+  int64_t revision = 0;
 };
 
 // One completed scan for thermolio/cloud.
@@ -142,8 +151,16 @@ class FusionStage {
   // Stops the thread (idempotent); whatever is still queued is left unprocessed.
   void stop();
 
+  // Any thread: every frame fused from now on (those already held included) uses `calibration`. The models
+  // are built here, so a bad calibration throws std::invalid_argument (naming what is wrong: another image
+  // size, an invalid camera or radiometry) and the one in use stays.
+  void set_calibration(const FusionCalibration& calibration);
+  // The revision of the calibration the fusion thread fuses with (it takes a new one before its next frame).
+  int64_t calibration_revision() const;
+
  private:
   struct ScanEntry;
+  struct PendingCalibration;
   struct Frame {
     int64_t stamp_ns = 0;
     int width_px = 0, height_px = 0;
@@ -151,6 +168,7 @@ class FusionStage {
   };
 
   void run();
+  void take_new_calibration();
   void handle_frame(drivers::ThermalFrame&& frame, int64_t now_mono_ns);
   void handle_scan(lio::ScanResult&& scan, int64_t now_mono_ns);
   void new_world_frame(const std::string& why);
@@ -199,6 +217,8 @@ class FusionStage {
   uint64_t flush_generation_ = 0;
   std::condition_variable idle_cv_;
   std::atomic<uint64_t> pending_{0};  // items pushed and not yet handled
+  std::unique_ptr<PendingCalibration> pending_calibration_;  // guarded by mutex_
+  int64_t calibration_revision_ = 0;                           // guarded by mutex_
 
   std::atomic<bool> stop_{false};
   std::thread thread_;

@@ -230,5 +230,39 @@ TEST(RigCalibration, MeasuredSpectralResponseRoundTripsAndIsValidated) {
       << error_of(bad);
 }
 
+TEST(RigCalibration, CalibrationRevisionRoundTripsAndIsOptional) {
+  RigCalibration rig = default_rig();
+  // Without provenance the file has no calibration section and reads back as revision 0.
+  EXPECT_EQ(rig.to_yaml().find("calibration:"), std::string::npos);
+  EXPECT_EQ(RigCalibration::from_yaml(rig.to_yaml(), "x").calibration, CalibrationProvenance{});
+  rig.calibration.revision = 7;
+  rig.calibration.source = "thermolio-calib extrinsic \"quoted\"\n--recording a.mcap";
+  rig.calibration.applied_by = "calib-host-42";
+  rig.calibration.applied_utc = "2026-12-19T05:01:02Z";
+  rig.calibration.replaces_revision = 6;
+  const RigCalibration back = RigCalibration::from_yaml(rig.to_yaml(), "x");
+  EXPECT_EQ(back.calibration, rig.calibration);
+  EXPECT_TRUE(approx_equal(back, rig, 1e-12));
+  RigCalibration other = back;
+  other.calibration.revision = 8;
+  EXPECT_FALSE(approx_equal(back, other, 1.0)) << "the revision is compared exactly";
+}
+
+TEST(RigCalibration, CalibrationRevisionErrorsNameTheKey) {
+  RigCalibration rig = default_rig();
+  rig.calibration.revision = 3;
+  rig.calibration.replaces_revision = 2;
+  const std::string text = rig.to_yaml();
+  expect_error(edit(text, "  revision: 3", "  revision: -1"), "calibration.revision", "must be in 0 ..");
+  expect_error(edit(text, "  revision: 3", "  revision: 10000000000000"), "calibration.revision", "must be in 0 ..");
+  expect_error(edit(text, "  revision: 3", "  revision: 2.5"), "calibration.revision", "");
+  expect_error(edit(text, "  replaces_revision: 2", "  replaces_revision: 3"), "calibration.replaces_revision",
+               "below calibration.revision");
+  expect_error(edit(text, "  replaces_revision: 2", "  replaced: 2"), "calibration.replaced", "");
+  // Built in code, the same checks apply.
+  rig.calibration.replaces_revision = 5;
+  EXPECT_THROW(rig.to_yaml(), config::ConfigError);
+}
+
 }  // namespace
 }  // namespace thermolio::rig
