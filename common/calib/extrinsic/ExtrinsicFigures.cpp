@@ -69,6 +69,14 @@ void require_image(const cv::Mat1f* image) {
   if (!image || image->empty()) throw std::invalid_argument("extrinsic figures: temperature_c image is missing or empty");
 }
 
+void require_camera_size(const cv::Mat1f& image, const camera::CameraIntrinsics& intrinsics) {
+  if (image.cols != intrinsics.width_px || image.rows != intrinsics.height_px) {
+    throw std::invalid_argument("extrinsic figures: temperature_c is " + std::to_string(image.cols) + "x" +
+                                std::to_string(image.rows) + ", the camera " + std::to_string(intrinsics.width_px) +
+                                "x" + std::to_string(intrinsics.height_px));
+  }
+}
+
 void write_png(const std::string& path, const cv::Mat& image) {
   bool ok = false;
   try {
@@ -103,6 +111,7 @@ std::vector<float> sample_point_temperatures(std::span<const Eigen::Vector3f> cl
                                              const camera::CameraIntrinsics& intrinsics,
                                              const Eigen::Isometry3d& T_cam_lidar) {
   require_image(&temperature_c);
+  require_camera_size(temperature_c, intrinsics);
   const camera::PinholeCamera camera(intrinsics);
   std::vector<float> out(cloud_lidar_m.size(), kNaN);
   const int w = temperature_c.cols, h = temperature_c.rows;
@@ -146,6 +155,7 @@ cv::Mat3b render_thermal_edges(const cv::Mat1f& temperature_c, const ThermalEdge
 cv::Mat3b render_depth_overlay(const ExtrinsicFigureInput& input, const ExtrinsicFigureConfig& config) {
   config.validate();
   require_image(input.temperature_c);
+  require_camera_size(*input.temperature_c, input.intrinsics);
   const cv::Mat1f& temperature = *input.temperature_c;
   const camera::PinholeCamera camera(input.intrinsics);
   const int s = config.upscale;

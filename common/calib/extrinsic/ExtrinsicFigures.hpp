@@ -61,8 +61,8 @@ struct ExtrinsicFigurePaths {
 
 // Writes <out_dir>/<prefix>_thermal_edges.png, <prefix>_lidar_depth.png and <prefix>_colourised_cloud.png
 // (the directory is created). The colourised cloud is skipped (empty path) when no point is seen. Throws
-// std::invalid_argument naming the input when temperature_c is missing or empty, std::runtime_error naming
-// the path when a file cannot be written.
+// std::invalid_argument naming the input when temperature_c is missing, empty or not the camera's size,
+// std::runtime_error naming the path when a file cannot be written.
 ExtrinsicFigurePaths write_extrinsic_figures(const ExtrinsicFigureInput& input, const std::string& out_dir,
                                              const std::string& prefix = "extrinsic",
                                              const ExtrinsicFigureConfig& config = {});

@@ -185,6 +185,12 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
   if (!initial_T_cam_lidar.matrix().allFinite()) {
     throw std::invalid_argument("solve_extrinsic: initial_T_cam_lidar is not finite");
   }
+  if (!thermal_edges.mask.empty() &&
+      (thermal_edges.mask.cols != intrinsics.width_px || thermal_edges.mask.rows != intrinsics.height_px)) {
+    throw std::invalid_argument("solve_extrinsic: thermal_edges come from a " + std::to_string(thermal_edges.mask.cols) +
+                                "x" + std::to_string(thermal_edges.mask.rows) + " image, the camera is " +
+                                std::to_string(intrinsics.width_px) + "x" + std::to_string(intrinsics.height_px));
+  }
   if (thermal_edges.pixels.empty()) {
     solution.verdict = "no thermal edges: the thermal image shows no edge above the contrast threshold";
     return solution;

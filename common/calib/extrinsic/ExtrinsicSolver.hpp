@@ -87,8 +87,9 @@ struct ExtrinsicSolution {
 };
 
 // Refusals come back as converged = false with a verdict ("no thermal edges", "no LiDAR edge points",
-// "no matches: ...", "degenerate geometry: ...", "diverged: ..."); an invalid config or intrinsics throws
-// std::invalid_argument naming the field.
+// "no matches: ...", "degenerate geometry: ...", "diverged: ..."); an invalid config or intrinsics, a
+// non-finite initial guess, or thermal edges of an image of another size than the camera's throw
+// std::invalid_argument naming the field or input.
 ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,
                                   const camera::CameraIntrinsics& intrinsics,
                                   const Eigen::Isometry3d& initial_T_cam_lidar,

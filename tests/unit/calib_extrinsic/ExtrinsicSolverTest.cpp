@@ -193,6 +193,14 @@ TEST(ExtrinsicSolverRefusals, InvalidConfigNamesTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("ExtrinsicSolverConfig.match_radius_px"), std::string::npos) << e.what();
   }
+  ThermalEdges small = default_thermal_edges();
+  small.mask = cv::Mat1b(100, 100, uint8_t{0});
+  try {
+    solve_extrinsic(view.lidar_edges, small, view.intrinsics, view.T_cam_lidar);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("thermal_edges come from a 100x100 image"), std::string::npos) << e.what();
+  }
   camera::CameraIntrinsics bad = view.intrinsics;
   bad.fx_px = -1;
   EXPECT_THROW(solve_extrinsic(view.lidar_edges, default_thermal_edges(), bad, view.T_cam_lidar), std::invalid_argument);
