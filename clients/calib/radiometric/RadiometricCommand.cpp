@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -59,12 +61,25 @@ struct RadiometricOptions {
   bool json = false;
   std::string out_dir = "calib-out";
   std::string rig_path, write_rig_path, truth_path;
+  std::string save_frames_dir;
 };
 
 // Input errors (exit 2) apart from a refused result (exit 3).
 struct Refused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// An output (plot, saved frames) that could not be written (exit 1).
+struct OutputFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void write_plot(const std::string& path, const calib::CalibrationPlotInput& input) {
+  try {
+    calib::write_calibration_plot(path, input);
+  } catch (const std::runtime_error& e) {
+    throw OutputFailure(e.what());
+  }
+}
 
 void progress(const char* format, auto... args) {
   std::fprintf(stderr, format, args...);
@@ -104,10 +119,23 @@ void report_set_point(const calib::SetPointMeasurement& m) {
 }
 
 // Simulated set points on the bench `bench` (it keeps its source temperature and clock between series).
+// save_dir non-empty: the frames also go there as 16-bit PNGs with a references.csv (the --images input).
 calib::BlackbodyMeasurementResult measure_sim(sim::BlackbodyRig& bench, const std::vector<double>& set_points,
                                               const std::vector<double>& validation, const RadiometricOptions& o,
-                                              const calib::BlackbodySource& source) {
+                                              const calib::BlackbodySource& source, const std::string& save_dir = {}) {
   calib::BlackbodyMeasurement measurement(measurement_config(o));
+  std::ofstream references;
+  if (!save_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(save_dir, ec);
+    if (ec) throw OutputFailure("--save-frames " + save_dir + ": " + ec.message());
+    const std::string csv = (std::filesystem::path(save_dir) / "references.csv").string();
+    references.open(csv, std::ios::trunc);
+    if (!references) throw OutputFailure(csv + ": cannot write the references");
+    references << "file,temperature_c,time_s\n";
+    references.precision(17);
+  }
+  int index = 0;
   for (double t : set_points) {
     sim::BlackbodyDwell d = bench.dwell(t);
     calib::SetPointCapture capture;
@@ -115,6 +143,17 @@ calib::BlackbodyMeasurementResult measure_sim(sim::BlackbodyRig& bench, const st
     capture.validation = contains_temperature(validation, t);
     for (const auto& f : d.truth) capture.times_s.push_back(f.time_s);
     capture.frames = std::move(d.frames);
+    if (references.is_open()) {
+      for (std::size_t i = 0; i < capture.frames.size(); ++i) {
+        char name[64];
+        std::snprintf(name, sizeof name, "setpoint%02d_frame%04zu.png", index, i);
+        if (!cv::imwrite((std::filesystem::path(save_dir) / name).string(), capture.frames[i]))
+          throw OutputFailure(save_dir + "/" + name + ": cannot write the frame");
+        references << name << ',' << t << ',' << capture.times_s[i] << '\n';
+      }
+      if (!references.flush()) throw OutputFailure(save_dir + "/references.csv: write error");
+    }
+    ++index;
     progress("thermolio-calib radiometric: set point %.2f C: %zu frames captured\n", t, capture.frames.size());
     measurement.add(std::move(capture));
   }
@@ -233,7 +272,7 @@ int run_radiometric(const RadiometricOptions& o) {
             throw std::invalid_argument("--validate " + std::to_string(v) + " is not one of --set-points");
         progress("thermolio-calib radiometric: simulated blackbody, %zu set points, %.0f s dwell, tau %.0f s\n",
                  set_points.size(), o.dwell_s, o.time_constant_s);
-        measured = measure_sim(*bench, set_points, validation, o, source);
+        measured = measure_sim(*bench, set_points, validation, o, source, o.save_frames_dir);
       } else {
         measured = measure_images(o, validation, source);
       }
@@ -350,7 +389,7 @@ int run_radiometric(const RadiometricOptions& o) {
       report["wide_range"] = w;
       report["band_fit_outside_range"] = band_outside;
       const std::string wide_png = (std::filesystem::path(o.out_dir) / "radiometric-wide.png").string();
-      calib::write_calibration_plot(wide_png, wide_plot);
+      write_plot(wide_png, wide_plot);
       report["wide_range"]["plot_png"] = wide_png;
       chosen = wide.parameters;
       if (!wide.converged || wide.evaluation.max_abs_error_c > o.wide_max_error_c) {
@@ -362,7 +401,7 @@ int run_radiometric(const RadiometricOptions& o) {
       }
     }
     const std::string band_png = (std::filesystem::path(o.out_dir) / "radiometric-band.png").string();
-    calib::write_calibration_plot(band_png, band_plot);
+    write_plot(band_png, band_plot);
     report["plot_png"] = band_png;
   } catch (const Refused& e) {
     verdict = e.what();
@@ -370,10 +409,13 @@ int run_radiometric(const RadiometricOptions& o) {
   } catch (const std::out_of_range& e) {
     verdict = std::string("a reading fell outside the model's range: ") + e.what();
     code = kExitRefused;
-  } catch (const std::runtime_error& e) {
-    // BlackbodyMeasurement::finish: no source visible / too few set points; a plot that cannot be written.
+  } catch (const OutputFailure& e) {
     std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
-    return std::string(e.what()).find(".png") != std::string::npos ? kExitOutputError : kExitBadInput;
+    return kExitOutputError;
+  } catch (const std::runtime_error& e) {
+    // BlackbodyMeasurement::finish: no set point shows the source, or too few set points.
+    std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+    return kExitBadInput;
   }
   report["verdict"] = verdict;
   report["refused"] = code == kExitRefused;
@@ -449,6 +491,8 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
   app->add_option("--out", o.out_dir, "folder of the PNG plots")->capture_default_str();
   app->add_option("--rig", o.rig_path, "rig to start from (default with --sim: the simulator's rig)");
   app->add_option("--write-rig", o.write_rig_path, "write the rig with the estimated radiometry (not on a refusal)");
+  app->add_option("--save-frames", o.save_frames_dir,
+                  "--sim: also write the nominal series' frames as 16-bit PNGs and DIR/references.csv (--images input)");
   app->add_option("--truth", o.truth_path, "score against this truth rig's radiometry (--sim: the simulated camera)");
   return {{app, [options] { return run_radiometric(*options); }}};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -11,7 +12,11 @@
 namespace thermolio::calib {
 namespace {
 
-std::string name_of(double reference_c) { return "set point " + std::to_string(reference_c) + " C"; }
+std::string name_of(double reference_c) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "set point %.2f C", reference_c);
+  return buf;
+}
 
 }  // namespace
 

@@ -1,11 +1,22 @@
 #include "common/calib/radiometric/SettleTest.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace thermolio::calib {
+namespace {
+
+// "set point 30.00 C"
+std::string set_point_name(double temperature_c) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "set point %.2f C", temperature_c);
+  return buf;
+}
+
+}  // namespace
 
 FrameStatistics roi_statistics(const cv::Mat1w& frame, const cv::Mat1b& roi_mask, double time_s) {
   if (frame.size() != roi_mask.size()) {
@@ -32,16 +43,16 @@ SetPointMeasurement analyse_set_point(double reference_temperature_c, std::span<
                                       double dn_per_kelvin, const SettleTestConfig& config) {
   config.validate();
   if (frames.empty()) {
-    throw std::invalid_argument("set point " + std::to_string(reference_temperature_c) + " C: no frames");
+    throw std::invalid_argument(set_point_name(reference_temperature_c) + ": no frames");
   }
   if (!(dn_per_kelvin > 0.0) || !std::isfinite(dn_per_kelvin)) {
-    throw std::invalid_argument("set point " + std::to_string(reference_temperature_c) +
-                                " C: dDN/dT must be positive, got " + std::to_string(dn_per_kelvin));
+    throw std::invalid_argument(set_point_name(reference_temperature_c) +
+                                ": dDN/dT must be positive, got " + std::to_string(dn_per_kelvin));
   }
   for (std::size_t i = 0; i < frames.size(); ++i) {
     if (!std::isfinite(frames[i].time_s) || !std::isfinite(frames[i].mean_dn) ||
         (i > 0 && !(frames[i].time_s > frames[i - 1].time_s))) {
-      throw std::invalid_argument("set point " + std::to_string(reference_temperature_c) + " C: frame " +
+      throw std::invalid_argument(set_point_name(reference_temperature_c) + ": frame " +
                                   std::to_string(i) + " has a time or mean that is not finite and increasing");
     }
   }
@@ -83,10 +94,12 @@ SetPointMeasurement analyse_set_point(double reference_temperature_c, std::span<
   if (m.settled_frames < config.min_settled_frames) {
     m.settled = false;
     const double last = m.drift_mk_per_s.back();
-    m.verdict = "set point " + std::to_string(reference_temperature_c) + " C did not settle: " +
-                std::to_string(m.settled_frames) + " frames with |drift| < " +
-                std::to_string(config.max_drift_mk_per_s) + " mK/s (needs " +
-                std::to_string(config.min_settled_frames) + "), last drift " + std::to_string(last) + " mK/s";
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s did not settle: %zu frames with |drift| < %.3g mK/s (needs %zu), drift at the last frame %.3g mK/s",
+                  set_point_name(reference_temperature_c).c_str(), m.settled_frames, config.max_drift_mk_per_s,
+                  config.min_settled_frames, last);
+    m.verdict = buf;
     return m;
   }
   m.settled = true;

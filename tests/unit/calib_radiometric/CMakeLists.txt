@@ -1,7 +1,8 @@
 # The radiometric calibration (paper §3.2a) against independent truth: the located source against the
 # rectangle drawn, the settle test against the first-order closed form, the K/B fit against a camera with a
 # known band, the effective band against a known band, the simulated camera's true response and FLIR's
-# Planck-constant curve, and the whole procedure on the simulated blackbody bench against the imager's truth.
+# Planck-constant curve, the whole procedure on the simulated blackbody bench against the imager's truth,
+# and the command's inputs (set-point lists, the --images references CSV).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 thermolio_unit_test(test_calib_radiometric
   SOURCES
@@ -11,4 +12,5 @@ thermolio_unit_test(test_calib_radiometric
     EffectiveBandFitTest.cpp
     BlackbodyBenchTest.cpp
     CalibrationPlotTest.cpp
-  LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody opencv_imgcodecs)
+    CommandInputTest.cpp
+  LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody thermolio_calib_cli_radiometric opencv_imgcodecs)
