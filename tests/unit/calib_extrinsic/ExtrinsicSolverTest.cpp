@@ -65,6 +65,42 @@ TEST(ExtrinsicSolver, ConvergesFromPerturbedStarts) {
   }
 }
 
+// The target on the synthetic scene: 20 random initial errors of 3 deg and 10 cm, LiDAR points with
+// the Livox noise (0.1 deg bearing, 2 cm range): >= 95 % within 0.1 deg and 1 cm per axis, for the noise
+// model and for the baseline; prints the per-axis RMS and maximum errors (camera frame) like Fig. 5.
+TEST(ExtrinsicSolver, TwentyNoisyStartsMeetTheTarget) {
+  const auto& view = test::default_view();
+  for (const bool noise_model : {true, false}) {
+    ExtrinsicSolverConfig config;
+    config.use_noise_model = noise_model;
+    const int trials = 20;
+    int within = 0;
+    Eigen::Vector3d rotation_max = Eigen::Vector3d::Zero(), translation_max = Eigen::Vector3d::Zero();
+    Eigen::Vector3d rotation_sq = Eigen::Vector3d::Zero(), translation_sq = Eigen::Vector3d::Zero();
+    for (int trial = 1; trial <= trials; ++trial) {
+      LidarEdges noisy = view.lidar_edges;
+      test::add_lidar_noise(noisy, 0.0017, 0.02, 1000 + trial);
+      const Eigen::Isometry3d start = test::perturbed(view.T_cam_lidar, 3.0, 0.10, trial);
+      const auto solution = solve_extrinsic(noisy, default_thermal_edges(), view.intrinsics, start, config);
+      const PoseError e = pose_error(solution.T_cam_lidar, view.T_cam_lidar);
+      within += solution.converged && e.rotation_deg <= 0.1 && e.translation_axis_m.cwiseAbs().maxCoeff() <= 0.01;
+      rotation_max = rotation_max.cwiseMax(e.rotation_axis_deg.cwiseAbs());
+      translation_max = translation_max.cwiseMax(e.translation_axis_m.cwiseAbs());
+      rotation_sq += e.rotation_axis_deg.cwiseAbs2();
+      translation_sq += e.translation_axis_m.cwiseAbs2();
+    }
+    const Eigen::Vector3d rotation_rms = (rotation_sq / trials).cwiseSqrt();
+    const Eigen::Vector3d translation_rms = (translation_sq / trials).cwiseSqrt();
+    std::printf("%-11s %d/%d within 0.1 deg, 1 cm; rotation RMS %.3f %.3f %.3f max %.3f %.3f %.3f deg; "
+                "translation RMS %.1f %.1f %.1f max %.1f %.1f %.1f mm\n",
+                noise_model ? "noise model" : "baseline", within, trials, rotation_rms.x(), rotation_rms.y(),
+                rotation_rms.z(), rotation_max.x(), rotation_max.y(), rotation_max.z(), 1e3 * translation_rms.x(),
+                1e3 * translation_rms.y(), 1e3 * translation_rms.z(), 1e3 * translation_max.x(),
+                1e3 * translation_max.y(), 1e3 * translation_max.z());
+    EXPECT_GE(within, 19) << (noise_model ? "noise model" : "baseline");
+  }
+}
+
 TEST(ExtrinsicSolver, CoarseSearchBringsAPoorStartIn) {
   const auto& view = test::default_view();
   ExtrinsicSolverConfig config;
