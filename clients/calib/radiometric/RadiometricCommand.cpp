@@ -62,6 +62,7 @@ struct RadiometricOptions {
   std::string out_dir = "calib-out";
   std::string rig_path, write_rig_path, truth_path;
   std::string save_frames_dir;
+  bool repeat_first = false;
 };
 
 // Input errors (exit 2) apart from a refused result (exit 3).
@@ -136,11 +137,17 @@ calib::BlackbodyMeasurementResult measure_sim(sim::BlackbodyRig& bench, const st
     references.precision(17);
   }
   int index = 0;
-  for (double t : set_points) {
+  // --repeat-first: the first set point once more at the end, as a validation point: a camera whose offset
+  // drifted during the series reads it off by the drift, which the interleaved validation points cannot show
+  // (a slow monotonic drift looks like a slightly different K).
+  std::vector<double> sequence = set_points;
+  if (o.repeat_first) sequence.push_back(set_points.front());
+  for (std::size_t n = 0; n < sequence.size(); ++n) {
+    const double t = sequence[n];
     sim::BlackbodyDwell d = bench.dwell(t);
     calib::SetPointCapture capture;
     capture.reference_temperature_c = t;
-    capture.validation = contains_temperature(validation, t);
+    capture.validation = contains_temperature(validation, t) || n == set_points.size();
     for (const auto& f : d.truth) capture.times_s.push_back(f.time_s);
     capture.frames = std::move(d.frames);
     if (references.is_open()) {
@@ -164,10 +171,15 @@ calib::BlackbodyMeasurementResult measure_images(const RadiometricOptions& o, co
                                                  const calib::BlackbodySource& source) {
   const auto set_points = read_references(o.references_csv, o.frame_interval_s);
   calib::BlackbodyMeasurement measurement(measurement_config(o));
+  std::vector<double> seen;
   for (const ImageSetPoint& s : set_points) {
+    // A temperature listed again later (a repeat of an earlier set point) validates rather than fits.
+    const bool repeat = contains_temperature(seen, s.reference_temperature_c);
+    seen.push_back(s.reference_temperature_c);
     progress("thermolio-calib radiometric: set point %.2f C: reading %zu frames\n", s.reference_temperature_c,
              s.entries.size());
-    measurement.add(load_set_point(o.images_dir, s, contains_temperature(validation, s.reference_temperature_c)));
+    measurement.add(
+        load_set_point(o.images_dir, s, repeat || contains_temperature(validation, s.reference_temperature_c)));
   }
   return measurement.finish(source);
 }
@@ -491,6 +503,9 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
   app->add_option("--out", o.out_dir, "folder of the PNG plots")->capture_default_str();
   app->add_option("--rig", o.rig_path, "rig to start from (default with --sim: the simulator's rig)");
   app->add_option("--write-rig", o.write_rig_path, "write the rig with the estimated radiometry (not on a refusal)");
+  app->add_flag("--repeat-first", o.repeat_first,
+                "--sim: measure the first set point again at the end of the series, as a validation point (shows an "
+                "offset drift over the series; with --images a temperature listed again later is such a repeat)");
   app->add_option("--save-frames", o.save_frames_dir,
                   "--sim: also write the nominal series' frames as 16-bit PNGs and DIR/references.csv (--images input)");
   app->add_option("--truth", o.truth_path, "score against this truth rig's radiometry (--sim: the simulated camera)");
