@@ -1,11 +1,17 @@
 # thermolio-calib radiometric: blackbody frames (simulated or a folder) -> the radiometric calibration.
+# The command's inputs (set-point lists, the --images folder) are a library of their own so the unit tests
+# link them without the simulator's app.
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+thermolio_library(thermolio_calib_cli_radiometric_inputs
+  SOURCES
+    SetPointList.cpp
+    ImageFolderInput.cpp
+  PUBLIC_LINK thermolio_common_calib_radiometric
+  PRIVATE_LINK opencv_imgcodecs)
 thermolio_library(thermolio_calib_cli_radiometric
   SOURCES
     RadiometricCommand.cpp
-    SetPointList.cpp
-    ImageFolderInput.cpp
     RadiometricReport.cpp
   PUBLIC_LINK CLI11::CLI11
-  PRIVATE_LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody thermolio_sim_app thermolio_common_rig
-               nlohmann_json::nlohmann_json opencv_imgcodecs)
+  PRIVATE_LINK thermolio_calib_cli_radiometric_inputs thermolio_common_calib_radiometric thermolio_sim_calib_blackbody
+               thermolio_sim_app thermolio_common_rig nlohmann_json::nlohmann_json opencv_imgcodecs)

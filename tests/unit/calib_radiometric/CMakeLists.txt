@@ -13,4 +13,4 @@ thermolio_unit_test(test_calib_radiometric
     BlackbodyBenchTest.cpp
     CalibrationPlotTest.cpp
     CommandInputTest.cpp
-  LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody thermolio_calib_cli_radiometric opencv_imgcodecs)
+  LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody thermolio_calib_cli_radiometric_inputs opencv_imgcodecs)
