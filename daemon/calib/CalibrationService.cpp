@@ -261,7 +261,9 @@ CommandResult CalibrationService::capture(const CommandRequest& r) {
   run->duration_s = *duration;
   run->started_ns = util::now_ns();
   run->revision = store_.revision();
-  run->file = config_.capture_directory /
+  std::error_code ec;
+  const std::filesystem::path folder = std::filesystem::absolute(config_.capture_directory, ec);
+  run->file = (ec ? config_.capture_directory : folder) /
               ("capture-" + std::to_string(run->id) + "-" + procedure + "-" + util::format_utc_compact(run->started_ns) +
                ".mcap");
   RawCaptureConfig rc;
