@@ -4,5 +4,6 @@ thermolio_unit_test(test_daemon_calib
     CalibrationStoreTest.cpp
     CalibrationServiceTest.cpp
     RawCaptureTest.cpp
+    FusionCalibrationTest.cpp
     ${THERMOLIO_SOURCE_DIR}/tests/unit/dds/LoopbackDomain.cpp
   LINK thermolio_daemon_core thermolio_common_recording)
