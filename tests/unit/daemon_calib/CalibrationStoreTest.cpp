@@ -144,6 +144,16 @@ TEST_F(CalibrationStoreTest, RefusalsNameTheProblemAndKeepTheRigInForce) {
   EXPECT_NE(refusal(store, "").find("empty"), std::string::npos);
   EXPECT_NE(refusal(store, good + std::string(300 * 1024, '#')).find("at most"), std::string::npos);
   EXPECT_THROW(store.apply(good, std::string(1000, 'x'), {}, kNow), CalibrationRefused);
+  // Hostile YAML: nesting deep enough to exhaust a recursive parser's stack, and an alias bomb.
+  EXPECT_FALSE(refusal(store, "version: " + std::string(100000, '[')).empty());
+  EXPECT_FALSE(refusal(store, "version: " + std::string(100000, '{')).empty());
+  std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b'; c <= 'k'; ++c) {
+    bomb += std::string(1, c) + ": &" + c + " [*" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" +
+            char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) +
+            "]\n";
+  }
+  EXPECT_FALSE(refusal(store, bomb + good).empty());
 
   EXPECT_EQ(store.revision(), 1);
   EXPECT_DOUBLE_EQ(store.in_force().camera.radiometry.gain_k, 260);
