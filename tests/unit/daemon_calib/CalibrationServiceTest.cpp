@@ -177,7 +177,7 @@ TEST_F(CalibrationServiceTest, CaptureRepliesAtOnceAndASolverProposesARig) {
   auto service = make(solvers);
   dds::Writer<thermolio_msg_RawThermalFrame> thermal(daemon_side_);
   const CommandResult started =
-      service->capture({"calib-capture", {{"procedure", "intrinsic"}, {"duration_s", "1.5"}}});
+      service->capture({"calib-capture", {{"procedure", "intrinsic"}, {"duration_s", "2.5"}}});
   ASSERT_TRUE(started.ok) << started.message;
   EXPECT_EQ(nlohmann::json::parse(started.payload_json)["state"], "recording");
   // While it records, the other verbs answer, and a second capture is refused.

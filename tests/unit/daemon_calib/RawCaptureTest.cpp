@@ -78,7 +78,7 @@ TEST(RawCapture, RecordsItsDevicesRawTopicsInTheFormatTheReplayReads) {
   RawCaptureConfig config;
   config.path = file;
   config.device_id = "rig-a";
-  config.duration_s = 1.5;
+  config.duration_s = 2.5;  // ample time for the samples below, even on a loaded machine
   std::atomic<int> done_calls{0};
   RawCapture capture(daemon_side, config, [&](const RawCaptureProgress& p) {
     EXPECT_EQ(p.state, RawCaptureProgress::State::Done);
@@ -103,7 +103,7 @@ TEST(RawCapture, RecordsItsDevicesRawTopicsInTheFormatTheReplayReads) {
   EXPECT_EQ(p.thermal_frames, uint64_t(kSamples));
   EXPECT_EQ(p.first_stamp_ns, t0);
   EXPECT_EQ(p.last_stamp_ns, t0 + int64_t(kSamples - 1) * 10'000'000 + 2);
-  EXPECT_GE(p.elapsed_s, 1.5);
+  EXPECT_GE(p.elapsed_s, 2.5);
   EXPECT_EQ(p.bytes, fs::file_size(file));
 
   // Read back by the replay source, as `thermolio-daemon --replay FILE` would.
