@@ -22,7 +22,7 @@
 namespace thermolio::calib {
 namespace {
 
-constexpr int kViews = 27;  // three rounds of the nine image anchors
+constexpr int kViews = 36;  // four rounds of the nine image anchors
 
 struct SimulatedSet {
   camera::CameraIntrinsics truth;
