@@ -1,7 +1,7 @@
 # Targetless LiDAR-thermal extrinsic calibration scene (paper §3.3, issue 6): a yard in front of a wall in
 # the late-morning sun, full of flat faces that meet at edges in many image directions - a pilaster, a
-# window with a protruding frame, steps against the wall, a crate and a cabinet turned to the view, a
-# tilted concrete block, a board leaning on the wall. Faces differ in temperature (materials, and the sun
+# window with a protruding frame, steps against the wall, a crate, a cabinet and a column turned to the
+# view, a tilted concrete block, a board leaning on the wall. Faces differ in temperature (materials, and the sun
 # heating each face by its orientation: tops and south/east faces warm, west faces shaded), so the
 # thermal edges coincide with the geometric ones.
 # Viewed by sim/trajectories/calib-tripod.yaml from (0, 0, 1.5) looking north (+x); everything the edges
@@ -75,9 +75,12 @@ surfaces:
   - {name: step_1, material: concrete, shape: box, size_m: [1.2, 1.6, 0.3], position_m: [6.4, -3.4, 0.15], casts_shadow: false}
   - {name: step_2, material: concrete, shape: box, size_m: [0.8, 1.6, 0.3], position_m: [6.6, -3.4, 0.45], casts_shadow: false}
   - {name: step_3, material: concrete, shape: box, size_m: [0.4, 1.6, 0.3], position_m: [6.8, -3.4, 0.75], casts_shadow: false}
-  # A wooden crate turned 30 deg and a steel cabinet turned -25 deg: vertical corners, oblique top edges.
-  - {name: crate, material: wood, shape: box, size_m: [1.0, 1.0, 1.0], position_m: [4.2, 1.6, 0.5], rotation_deg: [0, 0, 30], casts_shadow: false}
-  - {name: cabinet, material: painted_steel, shape: box, size_m: [0.8, 1.0, 1.4], position_m: [5.0, -0.6, 0.7], rotation_deg: [0, 0, -25], casts_shadow: false}
+  # A wooden crate and a steel cabinet turned so that two faces of each are seen at about 45 deg: vertical
+  # corners, and oblique top and foot edges.
+  - {name: crate, material: wood, shape: box, size_m: [1.0, 1.0, 1.0], position_m: [4.0, 1.3, 0.5], rotation_deg: [0, 0, -27], casts_shadow: false}
+  - {name: cabinet, material: painted_steel, shape: box, size_m: [0.8, 1.0, 1.4], position_m: [5.0, -0.6, 0.7], rotation_deg: [0, 0, 38], casts_shadow: false}
+  # A free-standing brick column turned likewise (a tall vertical corner).
+  - {name: column, material: brick, shape: box, size_m: [0.5, 0.5, 2.4], position_m: [5.2, 2.6, 1.2], rotation_deg: [0, 0, -18], casts_shadow: false}
   # A concrete block tilted on all three axes (partly sunk into the ground): edges in oblique directions.
   - {name: tilted_block, material: concrete, shape: box, size_m: [0.6, 1.0, 0.5], position_m: [3.2, -0.8, 0.3], rotation_deg: [10, 15, 20], casts_shadow: false}
   # A board leaning on the wall at 20 deg: its foot meets the ground in a concave edge.

@@ -1,8 +1,398 @@
-// PLACEHOLDER until its owner replaces it: registers nothing.
+// thermolio-calib extrinsic: targetless LiDAR-thermal extrinsic calibration (paper §3.3) on a recording of
+// a static scene, or on one the simulator makes (--sim). Capture (common/calib/capture) -> LiDAR edges
+// (common/calib/lidar_edges) + thermal edges and the MLE solve (common/calib/extrinsic) -> T_cam_lidar,
+// scored against a truth rig, optionally over many random initial errors (--trials).
 #include "clients/calib/extrinsic/ExtrinsicCommand.hpp"
 
-namespace thermolio::calib_cli {
+#include <spdlog/spdlog.h>
 
-std::vector<Subcommand> add_extrinsic_commands(CLI::App&) { return {}; }
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+
+#include "clients/calib/extrinsic/InitialGuess.hpp"
+#include "clients/calib/extrinsic/PoseScore.hpp"
+#include "clients/calib/extrinsic/SimInput.hpp"
+#include "clients/calib/extrinsic/TrialStatistics.hpp"
+#include "common/calib/capture/CaptureFromRecording.hpp"
+#include "common/calib/extrinsic/ExtrinsicFigures.hpp"
+#include "common/calib/extrinsic/ExtrinsicSolver.hpp"
+#include "common/calib/extrinsic/ThermalEdges.hpp"
+#include "common/calib/lidar_edges/LidarEdgeExtractor.hpp"
+#include "common/util/Logging.hpp"
+
+namespace thermolio::calib_cli {
+namespace {
+
+using nlohmann::json;
+
+struct ExtrinsicOptions {
+  bool sim = false;
+  std::string recording;
+  std::string rig_path;
+  std::string truth_path;
+  std::string write_rig;
+  std::string out_dir = "calib-out";
+  std::string work_dir = "calib-work";
+  bool json_output = false;
+  bool no_figures = false;
+  double init_error_deg = 3.0;
+  double init_error_m = 0.10;
+  bool init_error_given = false;
+  std::uint64_t seed = 1;
+  int trials = 0;
+  bool unweighted = false;
+  bool coarse_search = true;
+  double start_s = 0.0;
+  double duration_s = 15.0;
+  double sim_frame_rate_hz = 50.0;
+  ConvergenceTolerance tolerance;
+  std::string device_id;
+};
+
+json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json transform_json(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return {{"translation_m", vec(T.translation())}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
+json score_json(const PoseScore& s) {
+  return {{"rotation_error_deg", s.rotation_deg},
+          {"translation_error_m", s.translation_m},
+          {"rotation_error_axis_deg", vec(s.rotation_axis_deg)},
+          {"translation_error_axis_m", vec(s.translation_axis_m)}};
+}
+
+json solution_json(const calib::ExtrinsicSolution& s) {
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  const Eigen::Matrix<double, 6, 1> sigma = s.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  return {{"converged", s.converged},
+          {"verdict", s.verdict},
+          {"T_cam_lidar", transform_json(s.T_cam_lidar)},
+          {"sigma_rotation_deg", vec(sigma.head<3>() * kDeg)},
+          {"sigma_translation_m", vec(sigma.tail<3>())},
+          {"matches", s.matches},
+          {"rms_residual_px", s.rms_residual_px},
+          {"median_residual_px", s.median_residual_px},
+          {"normalised_rms", s.normalised_rms},
+          {"iterations", s.iterations},
+          {"direction_spread", s.direction_spread}};
+}
+
+calib::ExtrinsicSolverConfig solver_config(const ExtrinsicOptions& o, bool noise_model) {
+  calib::ExtrinsicSolverConfig c;
+  c.use_noise_model = noise_model;
+  c.coarse_search = o.coarse_search;
+  return c;
+}
+
+// Prints the one JSON object (--json) or a readable summary, and writes it to <out>/extrinsic_report.json.
+void emit(const ExtrinsicOptions& o, const json& report, const std::string& summary) {
+  if (o.json_output) {
+    std::printf("%s\n", report.dump(2).c_str());
+  } else {
+    std::printf("%s", summary.c_str());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  std::ofstream file(std::filesystem::path(o.out_dir) / "extrinsic_report.json");
+  if (file) file << report.dump(2) << "\n";
+  if (!file) spdlog::warn("could not write {}/extrinsic_report.json", o.out_dir);
+}
+
+std::string format_score(const char* label, const PoseScore& s) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s rotation %.4f deg (axes %+.4f %+.4f %+.4f), translation %.4f m (axes %+.4f %+.4f %+.4f)\n", label,
+                s.rotation_deg, s.rotation_axis_deg.x(), s.rotation_axis_deg.y(), s.rotation_axis_deg.z(),
+                s.translation_m, s.translation_axis_m.x(), s.translation_axis_m.y(), s.translation_axis_m.z());
+  return line;
+}
+
+std::string format_statistics(const TrialStatistics& t) {
+  const AxisStatistics r = t.rotation_deg(), x = t.translation_m();
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "%-10s converged %zu/%zu (%.0f %%)\n"
+                "           rotation deg   mean %+.4f %+.4f %+.4f  std %.4f %.4f %.4f  max|.| %.4f %.4f %.4f\n"
+                "           translation m  mean %+.4f %+.4f %+.4f  std %.4f %.4f %.4f  max|.| %.4f %.4f %.4f\n",
+                t.to_json()["solver"].get<std::string>().c_str(), t.converged(), t.trials(),
+                100.0 * t.convergence_rate(), r.mean.x(), r.mean.y(), r.mean.z(), r.std_dev.x(), r.std_dev.y(),
+                r.std_dev.z(), r.max_abs.x(), r.max_abs.y(), r.max_abs.z(), x.mean.x(), x.mean.y(), x.mean.z(),
+                x.std_dev.x(), x.std_dev.y(), x.std_dev.z(), x.max_abs.x(), x.max_abs.y(), x.max_abs.z());
+  return buf;
+}
+
+void write_figures(const ExtrinsicOptions& o, const calib::StaticCapture& capture, const calib::ThermalEdges& thermal,
+                   const calib::LidarEdges& lidar, const camera::CameraIntrinsics& intrinsics,
+                   const Eigen::Isometry3d& T, const std::string& prefix, json& report) {
+  if (o.no_figures) return;
+  calib::ExtrinsicFigureInput in;
+  in.temperature_c = &capture.temperature_c;
+  in.thermal_edges = &thermal;
+  in.cloud_lidar_m = capture.points_lidar_m;
+  in.lidar_edges = &lidar;
+  in.intrinsics = intrinsics;
+  in.T_cam_lidar = T;
+  try {
+    const calib::ExtrinsicFigurePaths paths = calib::write_extrinsic_figures(in, o.out_dir, prefix);
+    report["figures"][prefix] = {{"thermal_edges", paths.thermal_edges_png},
+                                 {"lidar_depth", paths.depth_overlay_png},
+                                 {"colourised_cloud", paths.colourised_cloud_png}};
+    spdlog::info("figures: {}, {}, {}", paths.thermal_edges_png, paths.depth_overlay_png, paths.colourised_cloud_png);
+  } catch (const std::exception& e) {
+    spdlog::warn("figures not written: {}", e.what());
+  }
+}
+
+int run_extrinsic(ExtrinsicOptions o) {
+  util::setup_logging("thermolio-calib", "info");
+  if (o.sim == !o.recording.empty()) {
+    std::fprintf(stderr, "thermolio-calib extrinsic: give exactly one of --sim and --recording\n");
+    return kExitBadInput;
+  }
+  if (!o.sim && o.rig_path.empty()) {
+    std::fprintf(stderr, "thermolio-calib extrinsic: --recording needs --rig RIG.yaml (the initial guess and camera)\n");
+    return kExitBadInput;
+  }
+  if (o.trials < 0 || !(o.init_error_deg >= 0) || !(o.init_error_m >= 0)) {
+    std::fprintf(stderr, "thermolio-calib extrinsic: --trials, --init-error-deg and --init-error-m must be >= 0\n");
+    return kExitBadInput;
+  }
+
+  // Inputs: the recording, the rig to start from, the truth to score against.
+  std::optional<rig::RigCalibration> truth;
+  rig::RigCalibration rig;
+  std::string recording = o.recording;
+  try {
+    if (o.sim) {
+      SimInputConfig sc;
+      sc.work_dir = o.work_dir;
+      sc.duration_s = std::max(o.duration_s + o.start_s, 1.0);
+      sc.thermal_frame_rate_hz = o.sim_frame_rate_hz;
+      sc.seed = o.seed;
+      const SimInput input = record_sim_input(sc);
+      recording = input.recording;
+      truth = input.truth;
+      rig = input.truth;
+    }
+    if (!o.rig_path.empty()) rig = rig::RigCalibration::load_file(o.rig_path);
+    if (!o.truth_path.empty()) truth = rig::RigCalibration::load_file(o.truth_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermolio-calib extrinsic: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  json report = {{"procedure", "extrinsic"}, {"source", o.sim ? "sim" : recording}, {"recording", recording}};
+  calib::StaticCapture capture;
+  try {
+    calib::CaptureConfig cc;
+    cc.start_s = o.start_s;
+    cc.duration_s = o.duration_s;
+    cc.device_id = o.device_id;
+    spdlog::info("capture: {} from {:.1f} s for {:.1f} s", recording, o.start_s, o.duration_s);
+    capture = calib::capture_from_recording(recording, rig.camera.radiometry, cc);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermolio-calib extrinsic: %s\n", e.what());
+    return kExitBadInput;
+  }
+  if (capture.mean_dn.cols != rig.camera.intrinsics.width_px || capture.mean_dn.rows != rig.camera.intrinsics.height_px) {
+    std::fprintf(stderr, "thermolio-calib extrinsic: %s: %dx%d thermal frames but the rig's camera is %dx%d\n",
+                 recording.c_str(), capture.mean_dn.cols, capture.mean_dn.rows, rig.camera.intrinsics.width_px,
+                 rig.camera.intrinsics.height_px);
+    return kExitBadInput;
+  }
+  report["capture"] = {{"points", capture.points_lidar_m.size()},
+                       {"thermal_frames", capture.frames},
+                       {"lidar_duration_s", capture.lidar_duration_s}};
+  spdlog::info("capture: {} LiDAR points over {:.1f} s, {} thermal frames averaged", capture.points_lidar_m.size(),
+               capture.lidar_duration_s, capture.frames);
+
+  const auto refuse = [&](const std::string& verdict) {
+    report["converged"] = false;
+    report["verdict"] = verdict;
+    emit(o, report, "refused: " + verdict + "\n");
+    spdlog::error("refused: {}", verdict);
+    return kExitRefused;
+  };
+
+  spdlog::info("LiDAR edges: voxels, planes, intersections ...");
+  const calib::LidarEdges lidar = calib::extract_lidar_edges(capture.points_lidar_m);
+  report["lidar_edges"] = {{"planes", lidar.plane_count}, {"lines", lidar.lines.size()}, {"points", lidar.points.size()}};
+  spdlog::info("LiDAR edges: {} planes, {} depth-continuous lines, {} edge points", lidar.plane_count,
+               lidar.lines.size(), lidar.points.size());
+  if (const std::string verdict = calib::lidar_edges_verdict(lidar); !verdict.empty()) return refuse(verdict);
+
+  const calib::ThermalEdges thermal = calib::detect_thermal_edges(capture.temperature_c);
+  report["thermal_edges"] = {{"pixels", thermal.pixels.size()},
+                             {"high_threshold_k_per_px", thermal.high_threshold_k_per_px}};
+  spdlog::info("thermal edges: {} pixels", thermal.pixels.size());
+  if (thermal.pixels.empty()) return refuse("no thermal edges in the mean thermal image (no temperature contrast)");
+
+  const camera::CameraIntrinsics& intrinsics = rig.camera.intrinsics;
+  std::mt19937_64 rng(o.seed);
+
+  if (o.trials == 0) {
+    // --sim without --rig starts from the truth rig: its T_cam_lidar is what is being estimated, so the
+    // initial guess is always perturbed there (the CAD pose of a real rig is never exact either).
+    Eigen::Isometry3d initial = rig.T_cam_lidar;
+    if (o.init_error_given || (o.sim && o.rig_path.empty())) {
+      initial = perturb_pose(rig.T_cam_lidar, o.init_error_deg, o.init_error_m, rng);
+    }
+    const calib::ExtrinsicSolution s =
+        calib::solve_extrinsic(lidar, thermal, intrinsics, initial, solver_config(o, !o.unweighted));
+    report["solver"] = o.unweighted ? "unweighted" : "noise_model";
+    report["converged"] = s.converged;
+    report["verdict"] = s.verdict;
+    report["solution"] = solution_json(s);
+    report["initial_T_cam_lidar"] = transform_json(initial);
+    std::string summary = std::string(s.converged ? "converged" : "refused") + ": " + s.verdict + "\n";
+    if (truth) {
+      const PoseScore initial_score = score_pose(initial, truth->T_cam_lidar);
+      const PoseScore score = score_pose(s.T_cam_lidar, truth->T_cam_lidar);
+      report["initial_error"] = score_json(initial_score);
+      report.update(score_json(score));
+      report["within_tolerance"] = within_tolerance(score, o.tolerance);
+      summary += format_score("initial ", initial_score) + format_score("estimate", score);
+    }
+    write_figures(o, capture, thermal, lidar, intrinsics, s.converged ? s.T_cam_lidar : initial, "extrinsic", report);
+    if (!s.converged) return refuse(s.verdict);
+    if (!o.write_rig.empty()) {
+      rig::RigCalibration out = rig;
+      out.T_cam_lidar = s.T_cam_lidar;
+      try {
+        out.save_file(o.write_rig);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "thermolio-calib extrinsic: %s\n", e.what());
+        return kExitOutputError;
+      }
+      report["rig_written"] = o.write_rig;
+    }
+    emit(o, report, summary);
+    return kExitOk;
+  }
+
+  // Trials: the same capture from random initial errors, both solvers from the same guesses.
+  if (!truth) {
+    std::fprintf(stderr, "thermolio-calib extrinsic: --trials needs a truth (--truth rig.yaml, or --sim)\n");
+    return kExitBadInput;
+  }
+  TrialStatistics noise_model("noise_model", o.tolerance), baseline("unweighted", o.tolerance);
+  json rows = json::array();
+  for (int i = 0; i < o.trials; ++i) {
+    const Eigen::Isometry3d initial = random_initial_guess(rig.T_cam_lidar, o.init_error_deg, o.init_error_m, rng);
+    const PoseScore initial_score = score_pose(initial, truth->T_cam_lidar);
+    json row = {{"trial", i}, {"initial_error", score_json(initial_score)}};
+    for (const bool weighted : {true, false}) {
+      const calib::ExtrinsicSolution s =
+          calib::solve_extrinsic(lidar, thermal, intrinsics, initial, solver_config(o, weighted));
+      const PoseScore score = score_pose(s.T_cam_lidar, truth->T_cam_lidar);
+      (weighted ? noise_model : baseline).add(s.converged, score);
+      json r = score_json(score);
+      r["solver_converged"] = s.converged;
+      r["verdict"] = s.verdict;
+      r["within_tolerance"] = s.converged && within_tolerance(score, o.tolerance);
+      r["matches"] = s.matches;
+      r["rms_residual_px"] = s.rms_residual_px;
+      row[weighted ? "noise_model" : "unweighted"] = r;
+      if (weighted && i == 0) write_figures(o, capture, thermal, lidar, intrinsics, s.T_cam_lidar, "extrinsic", report);
+    }
+    spdlog::info("trial {}/{}: initial {:.2f} deg {:.3f} m -> noise model {:.4f} deg {:.4f} m{}, unweighted {:.4f} deg "
+                 "{:.4f} m{}",
+                 i + 1, o.trials, initial_score.rotation_deg, initial_score.translation_m,
+                 row["noise_model"]["rotation_error_deg"].get<double>(),
+                 row["noise_model"]["translation_error_m"].get<double>(),
+                 row["noise_model"]["within_tolerance"].get<bool>() ? "" : " (miss)",
+                 row["unweighted"]["rotation_error_deg"].get<double>(),
+                 row["unweighted"]["translation_error_m"].get<double>(),
+                 row["unweighted"]["within_tolerance"].get<bool>() ? "" : " (miss)");
+    rows.push_back(row);
+  }
+  report["trials"] = {{"count", o.trials},
+                      {"max_initial_rotation_deg", o.init_error_deg},
+                      {"max_initial_translation_m", o.init_error_m},
+                      {"tolerance", {{"max_rotation_deg", o.tolerance.max_rotation_deg},
+                                     {"max_translation_axis_m", o.tolerance.max_translation_axis_m}}},
+                      {"noise_model", noise_model.to_json()},
+                      {"unweighted", baseline.to_json()},
+                      {"rows", rows}};
+  report["convergence_rate"] = noise_model.convergence_rate();
+  report["target_met"] = noise_model.convergence_rate() >= 0.95;
+  // The headline figures of a trial set: the worst accepted noise-model trial.
+  const AxisStatistics r = noise_model.rotation_deg(), t = noise_model.translation_m();
+  report["rotation_error_deg"] = noise_model.to_json()["max_rotation_error_deg"];
+  report["translation_error_m"] = noise_model.to_json()["max_translation_axis_error_m"];
+  report["rotation_error_axis_deg"] = vec(r.max_abs);
+  report["translation_error_axis_m"] = vec(t.max_abs);
+  char head[256];
+  std::snprintf(head, sizeof head, "%d trials, initial errors up to %.2f deg and %.3f m; tolerance %.2f deg, %.3f m per axis\n",
+                o.trials, o.init_error_deg, o.init_error_m, o.tolerance.max_rotation_deg,
+                o.tolerance.max_translation_axis_m);
+  emit(o, report, head + format_statistics(noise_model) + format_statistics(baseline));
+  return kExitOk;
+}
+
+}  // namespace
+
+std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
+  auto options = std::make_shared<ExtrinsicOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "extrinsic",
+      "Targetless LiDAR-thermal extrinsic calibration (paper §3.3) from a static scene: LiDAR edges from\n"
+      "intersections of fitted planes matched to thermal edges, MLE solve of T_cam_lidar with the LiDAR/pixel\n"
+      "noise model. Input: a recording of the rig standing still (raw/lidar + raw/thermal) or --sim.");
+  auto* sim = app->add_flag("--sim", options->sim,
+                            "Record the simulator's calibration scene from a static tripod (in-process, into --work-dir)");
+  auto* rec = app->add_option("--recording", options->recording, "MCAP recording with raw/lidar and raw/thermal")
+                  ->check(CLI::ExistingFile);
+  sim->excludes(rec);
+  app->add_option("--rig", options->rig_path,
+                  "Rig to start from (initial T_cam_lidar, camera model, radiometry); default for --sim: the truth rig")
+      ->check(CLI::ExistingFile);
+  app->add_option("--truth", options->truth_path, "Truth rig to score against (default for --sim: the simulator's)")
+      ->check(CLI::ExistingFile);
+  app->add_option("--write-rig", options->write_rig, "Write the rig with the estimated T_cam_lidar here (single run)");
+  app->add_option("--out", options->out_dir, "Folder for the figures and extrinsic_report.json")->capture_default_str();
+  app->add_option("--work-dir", options->work_dir, "--sim: folder for the recording and its truth")->capture_default_str();
+  app->add_flag("--json", options->json_output, "Print one JSON object on stdout");
+  app->add_flag("--no-figures", options->no_figures, "Do not write the PNG figures");
+  auto* ideg = app->add_option("--init-error-deg", options->init_error_deg,
+                               "Rotation error of the initial guess: single run exactly this about a random axis (applied when "
+                               "given, and always for --sim without --rig), --trials up to this")
+                   ->capture_default_str();
+  auto* im = app->add_option("--init-error-m", options->init_error_m,
+                             "Translation error of the initial guess (as --init-error-deg)")
+                 ->capture_default_str();
+  app->add_option("--seed", options->seed, "Seed of the simulation and of the random initial errors")->capture_default_str();
+  app->add_option("--trials", options->trials,
+                  "Solve this many times from random initial errors (noise model and unweighted baseline) and report "
+                  "the convergence rate and per-axis errors (needs a truth)")
+      ->capture_default_str();
+  app->add_flag("--unweighted", options->unweighted, "Single run: the unweighted point-to-line baseline solver");
+  app->add_flag("!--no-coarse-search", options->coarse_search,
+                "Skip the coarse rotation search before the solve (it widens the basin to a few degrees)");
+  app->add_option("--start-s", options->start_s, "Capture window start after the recording's first message")
+      ->capture_default_str();
+  app->add_option("--duration-s", options->duration_s, "Capture window length (and --sim recording length)")
+      ->capture_default_str();
+  app->add_option("--sim-frame-rate-hz", options->sim_frame_rate_hz, "--sim: thermal frame rate")->capture_default_str();
+  app->add_option("--device-id", options->device_id, "Only this device's channels of the recording");
+  app->add_option("--tolerance-deg", options->tolerance.max_rotation_deg, "Convergence: rotation error at most")
+      ->capture_default_str();
+  app->add_option("--tolerance-m", options->tolerance.max_translation_axis_m,
+                  "Convergence: translation error per axis at most")
+      ->capture_default_str();
+  return {{app, [options, ideg, im] {
+             ExtrinsicOptions o = *options;
+             o.init_error_given = ideg->count() > 0 || im->count() > 0;
+             if (o.init_error_given && ideg->count() == 0) o.init_error_deg = 0;
+             if (o.init_error_given && im->count() == 0) o.init_error_m = 0;
+             return run_extrinsic(o);
+           }}};
+}
 
 }  // namespace thermolio::calib_cli

@@ -5,6 +5,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common octree kdtree search features s
 thermolio_library(thermolio_common_calib_lidar_edges
   SOURCES
     LidarEdgeConfig.cpp
+    BeamCells.cpp
     PlaneFit.cpp
     PlaneIntersection.cpp
     LidarEdgeExtractor.cpp

@@ -13,13 +13,17 @@ void LidarEdgeConfig::validate() const {
                                   std::to_string(value));
     }
   };
+  beam_cells.validate();
   positive("voxel_size_m", voxel_size_m);
   positive("normal_radius_m", normal_radius_m);
   positive("smoothness_threshold_deg", smoothness_threshold_deg);
   positive("curvature_threshold", curvature_threshold);
   positive("plane_inlier_distance_m", plane_inlier_distance_m);
   positive("max_plane_rms_m", max_plane_rms_m);
-  positive("edge_support_distance_m", edge_support_distance_m);
+  positive("support_inlier_distance_m", support_inlier_distance_m);
+  positive("support_band_start_m", support_band_start_m);
+  positive("support_band_m", support_band_m);
+  positive("pair_search_distance_m", pair_search_distance_m);
   positive("support_bin_m", support_bin_m);
   positive("min_edge_length_m", min_edge_length_m);
   positive("sample_spacing_m", sample_spacing_m);

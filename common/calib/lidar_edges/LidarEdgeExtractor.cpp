@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/calib/lidar_edges/BeamCells.hpp"
 #include "common/calib/lidar_edges/PlaneFit.hpp"
 #include "common/calib/lidar_edges/PlaneIntersection.hpp"
 
@@ -11,9 +12,17 @@ LidarEdges extract_lidar_edges(const std::vector<Eigen::Vector3f>& points_lidar_
   config.validate();
   LidarEdges edges;
   edges.input_points = points_lidar_m.size();
-  const std::vector<FittedPlane> planes = fit_planes(voxel_centroids(points_lidar_m, config.voxel_size_m), config);
+  // Beam-cell means (range noise averaged along the beams), voxelised to an even density, then planes.
+  const std::vector<Eigen::Vector3d> means = beam_cell_means(points_lidar_m, config.beam_cells);
+  const std::vector<Eigen::Vector3f> means_f = [&] {
+    std::vector<Eigen::Vector3f> out;
+    out.reserve(means.size());
+    for (const Eigen::Vector3d& m : means) out.push_back(m.cast<float>());
+    return out;
+  }();
+  const std::vector<FittedPlane> planes = fit_planes(voxel_centroids(means_f, config.voxel_size_m), config);
   edges.plane_count = planes.size();
-  edges.lines = intersect_planes(planes, config);
+  edges.lines = intersect_planes(planes, means, config);
   for (std::size_t l = 0; l < edges.lines.size(); ++l) {
     const LidarEdgeLine& line = edges.lines[l];
     const Eigen::Vector3d along = line.end_m - line.start_m;

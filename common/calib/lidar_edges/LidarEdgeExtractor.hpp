@@ -1,6 +1,6 @@
 #pragma once
 // The LiDAR side of the targetless extrinsic calibration (paper §3.3 a) end to end: a static scan (LiDAR
-// frame) -> voxel centroids -> planes -> depth-continuous intersection lines -> points every
+// frame) -> means along the beams -> voxel centroids -> planes -> depth-continuous intersection lines -> points every
 // sample_spacing_m along them, for the matcher (common/calib/extrinsic).
 #include <Eigen/Core>
 #include <string>

@@ -25,20 +25,6 @@ Line intersection_line(const FittedPlane& a, const FittedPlane& b) {
   return line;
 }
 
-// Bins along the line (parameter t = (p - point) . direction) where the plane has inliers within the
-// support distance of the line.
-void mark_support(const FittedPlane& plane, const Line& line, const LidarEdgeConfig& config, double t0,
-                  std::vector<bool>& bins) {
-  const double max_d2 = config.edge_support_distance_m * config.edge_support_distance_m;
-  for (const Eigen::Vector3d& p : plane.inliers_m) {
-    const Eigen::Vector3d r = p - line.point;
-    const double t = r.dot(line.direction);
-    if ((r - t * line.direction).squaredNorm() > max_d2) continue;
-    const auto bin = std::int64_t(std::floor((t - t0) / config.support_bin_m));
-    if (bin >= 0 && bin < std::int64_t(bins.size())) bins[std::size_t(bin)] = true;
-  }
-}
-
 // Range of t over the plane's inliers near the line; false when none is near.
 bool support_range(const FittedPlane& plane, const Line& line, double max_d, double& lo, double& hi) {
   const double max_d2 = max_d * max_d;
@@ -56,7 +42,8 @@ bool support_range(const FittedPlane& plane, const Line& line, double max_d, dou
 
 }  // namespace
 
-std::vector<LidarEdgeLine> intersect_planes(const std::vector<FittedPlane>& planes, const LidarEdgeConfig& config) {
+std::vector<LidarEdgeLine> intersect_planes(const std::vector<FittedPlane>& planes,
+                                            const std::vector<Eigen::Vector3d>& scan_m, const LidarEdgeConfig& config) {
   config.validate();
   const double max_cos = std::cos(config.min_plane_angle_deg * std::numbers::pi / 180.0);
   const auto max_gap_bins = std::size_t(std::floor(config.max_gap_m / config.support_bin_m + 1e-9));
@@ -66,16 +53,32 @@ std::vector<LidarEdgeLine> intersect_planes(const std::vector<FittedPlane>& plan
       const double c = planes[a].normal.dot(planes[b].normal);
       if (std::abs(c) >= max_cos) continue;  // (nearly) parallel: no well-defined line
       const Line line = intersection_line(planes[a], planes[b]);
-      // Both planes must reach the line somewhere, over an overlapping range.
+      // Both planes' inliers must come near the line over an overlapping range (a cheap first cut).
       double lo_a = 0, hi_a = 0, lo_b = 0, hi_b = 0;
-      if (!support_range(planes[a], line, config.edge_support_distance_m, lo_a, hi_a)) continue;
-      if (!support_range(planes[b], line, config.edge_support_distance_m, lo_b, hi_b)) continue;
-      const double lo = std::max(lo_a, lo_b), hi = std::min(hi_a, hi_b);
+      if (!support_range(planes[a], line, config.pair_search_distance_m, lo_a, hi_a)) continue;
+      if (!support_range(planes[b], line, config.pair_search_distance_m, lo_b, hi_b)) continue;
+      const double lo = std::max(lo_a, lo_b) - config.pair_search_distance_m;
+      const double hi = std::min(hi_a, hi_b) + config.pair_search_distance_m;
       if (hi - lo < config.min_edge_length_m) continue;
+      // The band beside the line where each plane's own points are looked for: far enough out that the
+      // other plane's points (which are within d sin(angle) of this plane at distance d) never count.
+      const double sin_angle = std::sqrt(std::max(0.0, 1.0 - c * c));
+      const double band_start =
+          std::max(config.support_band_start_m, 1.5 * config.support_inlier_distance_m / sin_angle);
+      const double band_end = band_start + config.support_band_m;
       const auto n_bins = std::size_t(std::ceil((hi - lo) / config.support_bin_m)) + 1;
       std::vector<bool> on_a(n_bins, false), on_b(n_bins, false);
-      mark_support(planes[a], line, config, lo, on_a);
-      mark_support(planes[b], line, config, lo, on_b);
+      for (const Eigen::Vector3d& p : scan_m) {
+        const Eigen::Vector3d r = p - line.point;
+        const double t = r.dot(line.direction);
+        if (t < lo || t > hi) continue;
+        const double d = (r - t * line.direction).norm();
+        if (d < band_start || d > band_end) continue;
+        const auto bin = std::size_t((t - lo) / config.support_bin_m);
+        if (bin >= n_bins) continue;
+        if (std::abs(planes[a].signed_distance_m(p)) <= config.support_inlier_distance_m) on_a[bin] = true;
+        if (std::abs(planes[b].signed_distance_m(p)) <= config.support_inlier_distance_m) on_b[bin] = true;
+      }
       // Runs of bins where both planes reach the line, gaps up to max_gap_bins bridged.
       std::size_t i = 0;
       while (i < n_bins) {

@@ -11,8 +11,10 @@
 
 namespace thermolio::calib {
 
-// The depth-continuous stretches of every pair's intersection line, longest first within a pair; plane
-// indices refer to `planes`. Throws std::invalid_argument for an invalid config.
-std::vector<LidarEdgeLine> intersect_planes(const std::vector<FittedPlane>& planes, const LidarEdgeConfig& config);
+// The depth-continuous stretches of every pair's intersection line; plane indices refer to `planes`.
+// scan_m: the (denoised) scan the support is looked for in, LiDAR frame. Throws std::invalid_argument for
+// an invalid config.
+std::vector<LidarEdgeLine> intersect_planes(const std::vector<FittedPlane>& planes,
+                                            const std::vector<Eigen::Vector3d>& scan_m, const LidarEdgeConfig& config);
 
 }  // namespace thermolio::calib

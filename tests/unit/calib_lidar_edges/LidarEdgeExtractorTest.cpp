@@ -11,6 +11,7 @@
 #include <numbers>
 #include <random>
 
+#include "common/calib/lidar_edges/BeamCells.hpp"
 #include "common/calib/lidar_edges/LidarEdgeExtractor.hpp"
 #include "common/calib/lidar_edges/PlaneFit.hpp"
 #include "sim/scene/RayCaster.hpp"
@@ -119,6 +120,20 @@ class LidarEdgeExtractorTest : public ::testing::Test {
     for (const Segment& s : *truth_) best = std::min(best, distance_to_segment(p, s));
     return best;
   }
+  // Distance across the nearest true edge: the smallest distance to a segment's line over the segments
+  // whose extent (plus `overshoot_m` at both ends) the point projects into.
+  static double lateral_distance_to_truth(const Eigen::Vector3d& p, double overshoot_m = 0.06) {
+    double best = 1e9;
+    for (const Segment& s : *truth_) {
+      const Eigen::Vector3d d = s.b - s.a;
+      const double length = d.norm();
+      const Eigen::Vector3d u = d / length;
+      const double t = (p - s.a).dot(u);
+      if (t < -overshoot_m || t > length + overshoot_m) continue;
+      best = std::min(best, (p - s.a - t * u).norm());
+    }
+    return best;
+  }
   // Length of the extracted edge points within tolerance of segment s.
   static double found_length(const LidarEdges& edges, const Segment& s, double tolerance_m, double spacing_m) {
     std::size_t n = 0;
@@ -137,10 +152,15 @@ TEST_F(LidarEdgeExtractorTest, EveryEdgeLiesOnABoxEdge) {
   EXPECT_GE(edges.plane_count, 6u);  // ground, wall, 2 crate faces + top, hanging box faces
   ASSERT_GE(edges.lines.size(), 5u);
   EXPECT_EQ(lidar_edges_verdict(edges), "");
-  double worst = 0;
-  for (const LidarEdgePoint& p : edges.points) worst = std::max(worst, distance_to_truth(p.point_m));
-  // Planes from 3 cm voxel centroids with 1 cm range noise: the lines sit within a few millimetres.
-  EXPECT_LT(worst, 0.02) << "an edge point off every true edge: a false edge";
+  double worst = 0, worst_lateral = 0;
+  for (const LidarEdgePoint& p : edges.points) {
+    worst = std::max(worst, distance_to_truth(p.point_m));
+    worst_lateral = std::max(worst_lateral, lateral_distance_to_truth(p.point_m));
+  }
+  // Planes fitted to thousands of denoised points: the lines sit within millimetres of the true edges
+  // across them; along them a stretch may run a support bin (4 cm) past a corner.
+  EXPECT_LT(worst_lateral, 0.015) << "an edge point off every true edge line: a false edge";
+  EXPECT_LT(worst, 0.06) << "an edge point beyond the end of every true edge";
   for (const LidarEdgeLine& l : edges.lines) {
     EXPECT_GT(l.angle_between_planes_deg, 30.0);
     EXPECT_LT(l.angle_between_planes_deg, 150.0);
@@ -178,10 +198,11 @@ TEST_F(LidarEdgeExtractorTest, NoEdgeWhereTheHangingBoxStandsInFrontOfTheWall) {
     const Eigen::Vector3d w = p.point_m + kSensor;
     EXPECT_FALSE(std::abs(w.x() - 8.0) < 0.05 && w.z() > 0.1) << "edge point at " << w.transpose();
   }
-  // The same scan without the depth-continuity test (support within 10 m): the silhouettes come back, so
-  // the check above can fail.
+  // The same scan without the depth-continuity test (support looked for up to 10 m from the line): the
+  // silhouettes come back, so the check above can fail.
   LidarEdgeConfig no_continuity;
-  no_continuity.edge_support_distance_m = 10.0;
+  no_continuity.support_band_m = 10.0;
+  no_continuity.pair_search_distance_m = 10.0;
   const LidarEdges loose = extract_lidar_edges(*points_, no_continuity);
   double worst = 0;
   for (const LidarEdgePoint& p : loose.points) worst = std::max(worst, distance_to_truth(p.point_m));
@@ -206,6 +227,25 @@ TEST(LidarEdgeExtractor, CurvedOrScatteredScansHaveNoPlanes) {
     EXPECT_NE(lidar_edges_verdict(edges).find("no planes"), std::string::npos) << lidar_edges_verdict(edges);
   }
   EXPECT_EQ(lidar_edges_verdict(extract_lidar_edges({})), "no LiDAR points");
+}
+
+TEST(LidarEdgeExtractor, BeamCellsAverageAlongTheBeamAndKeepSurfacesApart) {
+  // 200 returns along one beam direction from a wall at 5 m with 2 cm range noise, and 50 from a pole at
+  // 2 m crossing the same cell: two means, each on its surface, the wall's within 3 sigma / sqrt(200).
+  std::mt19937_64 rng(9);
+  std::normal_distribution<float> noise(0.0f, 0.02f);
+  const Eigen::Vector3f beam = Eigen::Vector3f(1.0f, 0.001f, 0.001f).normalized();
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < 200; ++i) points.push_back(beam * (5.0f + noise(rng)));
+  for (int i = 0; i < 50; ++i) points.push_back(beam * (2.0f + noise(rng)));
+  std::vector<Eigen::Vector3d> means = beam_cell_means(points, {});
+  ASSERT_EQ(means.size(), 2u);
+  std::sort(means.begin(), means.end(), [](const auto& a, const auto& b) { return a.norm() < b.norm(); });
+  EXPECT_NEAR(means[0].norm(), 2.0, 3 * 0.02 / std::sqrt(50.0));
+  EXPECT_NEAR(means[1].norm(), 5.0, 3 * 0.02 / std::sqrt(200.0));
+  BeamCellConfig bad;
+  bad.cell_size_deg = 0;
+  EXPECT_THROW(beam_cell_means(points, bad), std::invalid_argument);
 }
 
 TEST(LidarEdgeExtractor, VoxelCentroidsAverageEachVoxel) {

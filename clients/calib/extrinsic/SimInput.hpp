@@ -1,0 +1,31 @@
+#pragma once
+// --sim: a calibration capture made in-process the way `thermolio-sim --record` makes one (sim/app
+// record_run): the calibration scene seen from the static tripod for duration_s, raw/lidar, raw/imu and
+// raw/thermal into <work_dir>/calib-extrinsic.mcap and the ground truth (rig.yaml) beside it. The
+// procedure then reads the recording like any other.
+#include <cstdint>
+#include <string>
+
+#include "common/rig/RigCalibration.hpp"
+
+namespace thermolio::calib_cli {
+
+struct SimInputConfig {
+  std::string work_dir = "calib-work";
+  std::string scene = "calibration";
+  std::string trajectory = "calib-tripod";
+  double duration_s = 15.0;
+  double thermal_frame_rate_hz = 50.0;
+  std::uint64_t seed = 1;
+};
+
+struct SimInput {
+  std::string recording;  // the MCAP file
+  std::string truth_rig;  // its FILE.truth/rig.yaml
+  rig::RigCalibration truth;
+};
+
+// Throws (naming the file or option) when the scene, the trajectory or the work dir is unusable.
+SimInput record_sim_input(const SimInputConfig& config);
+
+}  // namespace thermolio::calib_cli
