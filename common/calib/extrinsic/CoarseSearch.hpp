@@ -1,9 +1,11 @@
 #pragma once
 // The optional coarse search before the fine solve (paper §3.3: the CAD initial guess can be a few degrees
-// off, which at the thermal camera's focal length moves edges by tens of pixels). Rotation dominates that
-// misalignment, so the search is a grid over small rotations about the initial guess (left perturbation,
-// camera frame), each scored by the mean distance of the projected LiDAR edge points to the nearest thermal
-// edge pixel, truncated at a radius (a distance transform of the edge mask, computed once).
+// off, which at the thermal camera's focal length moves edges by tens of pixels, and a scene with many
+// parallel edges, like window frames and steps, then offers the fine solve a wrong neighbour to converge
+// to). Rotation dominates that misalignment, so the search is a grid over small rotations about the
+// initial guess (left perturbation, camera frame), refined by a finer grid around its best pose, each pose
+// scored by the mean distance of the projected LiDAR edge points to the nearest thermal edge pixel,
+// truncated at a radius (a distance transform of the edge mask, computed once).
 #include <Eigen/Geometry>
 
 #include "common/calib/extrinsic/ThermalEdges.hpp"
@@ -13,9 +15,13 @@
 namespace thermolio::calib {
 
 struct CoarseSearchConfig {
-  double rotation_range_deg = 3.0;   // grid spans +-range per axis
+  double rotation_range_deg = 4.0;   // grid spans +-range per axis
   double rotation_step_deg = 1.0;
+  // A second grid of this step over +-rotation_step_deg around the best pose of the first (0: none).
+  double refine_step_deg = 0.25;
   double truncation_px = 30.0;       // distance beyond which a point scores as this
+  // At most this many edge points (evenly spread over the list) are scored per pose.
+  std::size_t max_points = 400;
   // Throws std::invalid_argument naming the field.
   void validate() const;
 };

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -91,6 +92,30 @@ class ResidualModel {
     return eq;
   }
 
+  // Matches whose normalised residual |r| / sigma_r exceeds gate x 1.4826 x median (a robust 3-sigma rule
+  // on the current residual spread) and the floor: a wrong association a wide match radius let in pulls
+  // even with a Huber weight, and at a shrinking radius it is often the only thing left that does.
+  std::vector<EdgeMatch> inliers(const std::vector<EdgeMatch>& matches, const Eigen::Isometry3d& T) const {
+    if (config_.outlier_gate_mad <= 0 || matches.empty()) return matches;
+    std::vector<double> normalised(matches.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < matches.size(); ++i) {
+      const auto& match = matches[i];
+      const auto term = point_to_line_term(camera_, T, edges_.points[match.point].point_m, match.line_point_px,
+                                           match.line_normal);
+      if (term) normalised[i] = std::abs(term->residual_px) / std::sqrt(variance(*term, match.point));
+    }
+    std::vector<double> sorted = normalised;
+    const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+    std::nth_element(sorted.begin(), mid, sorted.end());
+    const double gate = std::max(config_.outlier_gate_mad * 1.4826 * *mid, config_.outlier_floor_sigma);
+    std::vector<EdgeMatch> kept;
+    kept.reserve(matches.size());
+    for (std::size_t i = 0; i < matches.size(); ++i) {
+      if (normalised[i] <= gate) kept.push_back(matches[i]);
+    }
+    return kept;
+  }
+
  private:
   const LidarEdges& edges_;
   const camera::PinholeCamera& camera_;
@@ -113,6 +138,35 @@ double direction_spread(const std::vector<EdgeMatch>& matches) {
   for (const auto& m : matches) moment += m.line_normal * m.line_normal.transpose();
   const Eigen::Vector2d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(moment).eigenvalues();
   return eigenvalues(1) > 0 ? std::max(0.0, eigenvalues(0)) / eigenvalues(1) : 0;
+}
+
+// The CAD initial guess as a weak Gaussian prior on the pose: e = [rotation vector of R R0^T; t - R R0^T t0]
+// (T T0^-1 in the parametrisation of Eq. 12), with the Jacobian of e(Exp(delta) T) at delta = 0 to first
+// order. It keeps directions the edges leave unobserved where the rig's drawing put them instead of letting
+// them run off, and is negligible against a few hundred matches in the observed ones.
+void add_prior(NormalEquations& eq, const Eigen::Isometry3d& T, const Eigen::Isometry3d& T0,
+               const ExtrinsicSolverConfig& config) {
+  if (config.prior_rotation_sigma_deg <= 0 && config.prior_translation_sigma_m <= 0) return;
+  const Eigen::Matrix3d dR = T.linear() * T0.linear().transpose();
+  const Eigen::AngleAxisd angle_axis(dR);
+  Vector6 e;
+  e.head<3>() = angle_axis.axis() * angle_axis.angle();
+  e.tail<3>() = T.translation() - dR * T0.translation();
+  Matrix6 jacobian = Matrix6::Identity();
+  const Eigen::Vector3d et = e.tail<3>();
+  Eigen::Matrix3d skew_et;
+  skew_et << 0, -et.z(), et.y(), et.z(), 0, -et.x(), -et.y(), et.x(), 0;
+  jacobian.block<3, 3>(3, 0) = -skew_et;
+  Vector6 weight = Vector6::Zero();
+  if (config.prior_rotation_sigma_deg > 0) {
+    weight.head<3>().setConstant(1.0 / std::pow(config.prior_rotation_sigma_deg / kDegPerRad, 2));
+  }
+  if (config.prior_translation_sigma_m > 0) {
+    weight.tail<3>().setConstant(1.0 / std::pow(config.prior_translation_sigma_m, 2));
+  }
+  eq.information += jacobian.transpose() * weight.asDiagonal() * jacobian;
+  eq.gradient += jacobian.transpose() * weight.asDiagonal() * e;
+  eq.cost += e.dot(weight.asDiagonal() * e);
 }
 
 EdgeMatchingConfig matching_config(const ExtrinsicSolverConfig& config, double radius_px) {
@@ -149,11 +203,21 @@ void ExtrinsicSolverConfig::validate() const {
   require(positive_finite(step_tolerance_m), "step_tolerance_m", "must be positive", step_tolerance_m);
   require(std::isfinite(huber_threshold_sigma) && huber_threshold_sigma >= 0, "huber_threshold_sigma",
           "must be >= 0", huber_threshold_sigma);
+  require(std::isfinite(outlier_gate_mad) && outlier_gate_mad >= 0, "outlier_gate_mad", "must be >= 0",
+          outlier_gate_mad);
+  require(std::isfinite(outlier_floor_sigma) && outlier_floor_sigma > 0, "outlier_floor_sigma", "must be positive",
+          outlier_floor_sigma);
+  require(std::isfinite(prior_rotation_sigma_deg) && prior_rotation_sigma_deg >= 0, "prior_rotation_sigma_deg",
+          "must be >= 0", prior_rotation_sigma_deg);
+  require(std::isfinite(prior_translation_sigma_m) && prior_translation_sigma_m >= 0, "prior_translation_sigma_m",
+          "must be >= 0", prior_translation_sigma_m);
   require(std::isfinite(coarse_rotation_range_deg) && coarse_rotation_range_deg >= 0, "coarse_rotation_range_deg",
           "must be >= 0", coarse_rotation_range_deg);
   require(positive_finite(coarse_rotation_step_deg), "coarse_rotation_step_deg", "must be positive",
           coarse_rotation_step_deg);
   require(min_matches >= 6, "min_matches", "must be >= 6 (six unknowns)", static_cast<double>(min_matches));
+  require(std::isfinite(min_match_fraction) && min_match_fraction >= 0 && min_match_fraction <= 1,
+          "min_match_fraction", "must be in [0, 1]", min_match_fraction);
   require(std::isfinite(min_direction_spread) && min_direction_spread >= 0 && min_direction_spread <= 1,
           "min_direction_spread", "must be in [0, 1]", min_direction_spread);
   require(positive_finite(max_rotation_sigma_deg), "max_rotation_sigma_deg", "must be positive",
@@ -205,6 +269,7 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
     CoarseSearchConfig coarse;
     coarse.rotation_range_deg = config.coarse_rotation_range_deg;
     coarse.rotation_step_deg = config.coarse_rotation_step_deg;
+    coarse.refine_step_deg = config.coarse_rotation_step_deg / 4;
     coarse.truncation_px = config.match_radius_px.front();
     const auto result = coarse_rotation_search(lidar_edges, thermal_edges, camera, T, coarse);
     T = result.T_cam_lidar;
@@ -227,7 +292,10 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
       ++stage.iterations;
       ++solution.iterations;
       if (matches.size() < config.min_matches) break;
-      const NormalEquations eq = model.build(matches, T, true);
+      matches = model.inliers(matches, T);
+      if (matches.size() < config.min_matches) break;
+      NormalEquations eq = model.build(matches, T, true);
+      add_prior(eq, T, initial_T_cam_lidar, config);
       // Levenberg-Marquardt around the MLE step of Eq. 13.
       bool accepted = false;
       Vector6 delta = Vector6::Zero();
@@ -237,7 +305,8 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
         delta = damped.ldlt().solve(-eq.gradient);
         if (!delta.allFinite()) break;
         const Eigen::Isometry3d candidate = apply_left_perturbation(delta, T);
-        const NormalEquations trial = model.build(matches, candidate, true);
+        NormalEquations trial = model.build(matches, candidate, true);
+        add_prior(trial, candidate, initial_T_cam_lidar, config);
         if (trial.used == eq.used && trial.cost <= eq.cost) {
           T = candidate;
           accepted = true;
@@ -253,6 +322,9 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
     }
     // The stage's statistics at its final estimate.
     matches = match_edges(lidar_edges, index, camera, T, matching, &stage.match_stats);
+    const std::size_t associated = matches.size();
+    matches = model.inliers(matches, T);
+    stage.outliers = associated - matches.size();
     stage.matches = matches.size();
     std::vector<double> residuals;
     model.build(matches, T, false, &residuals);
@@ -278,7 +350,10 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
   solution.final_matches = matches;
   solution.matches = matches.size();
   std::vector<double> residuals, normalised;
-  const NormalEquations eq = model.build(matches, T, false, &residuals, &normalised);
+  NormalEquations eq = model.build(matches, T, false, &residuals, &normalised);
+  solution.outliers = solution.stages.back().outliers;
+  const Matrix6 data_information = eq.information;
+  add_prior(eq, T, initial_T_cam_lidar, config);
   double sum2 = 0, sum_e2 = 0;
   for (double r : residuals) sum2 += r * r;
   for (double e : normalised) sum_e2 += e * e;
@@ -288,9 +363,10 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
   solution.normalised_rms = std::sqrt(sum_e2 / n);
   solution.direction_spread = direction_spread(matches);
 
-  // Covariance: the inverse information of the MLE (Eq. 13); for the baseline, whose weights are not
-  // variances, scaled by the sample variance of the residuals.
-  const Eigen::SelfAdjointEigenSolver<Matrix6> info(eq.information);
+  // Covariance: the inverse information of the MLE (Eq. 13, with the prior); for the baseline, whose
+  // weights are not variances, scaled by the sample variance of the residuals. Singularity is judged on the
+  // edges' information alone (the prior always makes the sum invertible).
+  const Eigen::SelfAdjointEigenSolver<Matrix6> info(data_information);
   const bool invertible = info.eigenvalues()(0) > 1e-12 * std::max(1.0, info.eigenvalues()(5));
   if (invertible) {
     solution.covariance = eq.information.inverse();
@@ -306,6 +382,17 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
     solution.verdict = "diverged: the solve moved " + format(moved.rotation_deg, 2) + " deg and " +
                        format(moved.translation_m, 3) + " m from the initial guess (limits " +
                        format(config.max_correction_deg, 1) + " deg, " + format(config.max_correction_m, 2) + " m)";
+    return solution;
+  }
+  const std::size_t in_view = solution.stages.back().match_stats.projected;
+  const double fraction = in_view > 0 ? static_cast<double>(solution.matches) / static_cast<double>(in_view) : 0.0;
+  if (fraction < config.min_match_fraction) {
+    solution.verdict = "poor fit: only " + std::to_string(solution.matches) + " of the " + std::to_string(in_view) +
+                       " LiDAR edge points in view (" + format(100 * fraction, 0) + " %) match a thermal edge within " +
+                       format(config.match_radius_px.back(), 1) + " px (need " +
+                       format(100 * config.min_match_fraction, 0) +
+                       " %): the solve likely settled on wrong neighbouring edges; start closer or widen the "
+                       "coarse search";
     return solution;
   }
   if (solution.direction_spread < config.min_direction_spread) {

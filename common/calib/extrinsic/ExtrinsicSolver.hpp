@@ -7,7 +7,8 @@
 //   - noise model: LidarPointNoise (Eq. 6-9) through the projection onto the line normal plus the pixel
 //     noise sigma_I (PointToLineResidual), so each residual gets its own variance;
 //   - optimisation: Levenberg-Marquardt on the left perturbation of SE(3) (Eq. 11-12); the step is the MLE
-//     step of Eq. 13, with a Huber weight against the wrong matches a coarse radius lets in;
+//     step of Eq. 13, with a robust gate and a Huber weight against the wrong matches a coarse radius lets
+//     in, and the initial guess as a weak prior (directions the edges do not observe stay put);
 //   - result: T_cam_lidar, its covariance (the inverse information matrix of the last stage), residual
 //     statistics and a verdict.
 // use_noise_model = false is the unweighted point-to-line baseline: every residual weighs the same (the
@@ -39,12 +40,27 @@ struct ExtrinsicSolverConfig {
   double step_tolerance_m = 1e-6;
   // Huber threshold in sigmas of each residual (0: plain least squares).
   double huber_threshold_sigma = 2.0;
-  bool coarse_search = false;
-  double coarse_rotation_range_deg = 3.0;
-  double coarse_rotation_step_deg = 1.0;
+  // Outlier gate: matches with |r| / sigma_r above outlier_gate_mad x 1.4826 x the median of |r| / sigma_r
+  // (and above outlier_floor_sigma) are dropped each iteration (0: keep all).
+  double outlier_gate_mad = 3.0;
+  double outlier_floor_sigma = 1.0;
+  // The initial guess (the rig's CAD) as a weak prior on the pose, per axis (0: none). It only matters in
+  // directions the edges barely observe; the verdict still refuses a result those leave poorly constrained.
+  double prior_rotation_sigma_deg = 5.0;
+  double prior_translation_sigma_m = 0.2;
+  // Coarse rotation search around the initial guess before the fine solve (CoarseSearch.hpp): on by
+  // default, a CAD guess a few degrees off in a scene of parallel edges converges to a wrong neighbour
+  // without it (simulated calibration scene, 3 deg / 10 cm starts: 5 of 20 right without, 18 of 20 with a
+  // 1 deg grid, 20 of 20 with 0.5 deg). The grid is refined at a quarter of the step.
+  bool coarse_search = true;
+  double coarse_rotation_range_deg = 4.0;
+  double coarse_rotation_step_deg = 0.5;
 
   // Verdicts.
   std::size_t min_matches = 30;  // in every stage
+  // Of the edge points inside the image, at least this fraction must match at the last radius: a solve
+  // that settled on wrong neighbouring edges leaves many points without a parallel edge nearby.
+  double min_match_fraction = 0.6;
   // Image-line normals must span two directions: the smaller eigenvalue of their 2x2 second moment over
   // the larger at least this (edges in one direction leave a rotation and a translation unobservable).
   double min_direction_spread = 0.05;
@@ -62,7 +78,8 @@ struct ExtrinsicSolverConfig {
 struct ExtrinsicStage {
   double match_radius_px = 0;
   int iterations = 0;
-  std::size_t matches = 0;
+  std::size_t matches = 0;   // inliers at the stage's final estimate
+  std::size_t outliers = 0;  // associated but gated out
   double rms_residual_px = 0;
   EdgeMatchStats match_stats;
 };
@@ -73,7 +90,8 @@ struct ExtrinsicSolution {
   Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity();
   // Of the left perturbation (Eq. 11) of the result: [rotation rad (camera frame), translation m].
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
-  std::size_t matches = 0;  // in the last stage
+  std::size_t matches = 0;   // inliers in the last stage
+  std::size_t outliers = 0;  // gated out in the last stage
   double rms_residual_px = 0;
   double median_residual_px = 0;  // of |r|
   double normalised_rms = 0;      // sqrt(mean(r^2 / sigma_r^2)); ~1 when the noise model fits
@@ -87,7 +105,7 @@ struct ExtrinsicSolution {
 };
 
 // Refusals come back as converged = false with a verdict ("no thermal edges", "no LiDAR edge points",
-// "no matches: ...", "degenerate geometry: ...", "diverged: ..."); an invalid config or intrinsics, a
+// "no matches: ...", "poor fit: ...", "degenerate geometry: ...", "diverged: ..."); an invalid config or intrinsics, a
 // non-finite initial guess, or thermal edges of an image of another size than the camera's throw
 // std::invalid_argument naming the field or input.
 ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,

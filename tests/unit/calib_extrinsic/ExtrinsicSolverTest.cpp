@@ -207,6 +207,20 @@ TEST(ExtrinsicSolverRefusals, DegenerateWhenAllEdgesRunOneWay) {
   EXPECT_FALSE(solution.converged);
   EXPECT_EQ(solution.verdict.rfind("degenerate geometry", 0), 0u) << solution.verdict;
   std::printf("verdict: %s\n", solution.verdict.c_str());
+  // The prior on the initial guess holds the unobserved directions: the estimate does not run off.
+  const PoseError moved = pose_error(solution.T_cam_lidar, truth);
+  EXPECT_LT(moved.rotation_deg, 0.5);
+  EXPECT_LT(moved.translation_m, 0.05);
+}
+
+TEST(ExtrinsicSolverRefusals, PoorFitWhenTooFewPointsInViewMatch) {
+  const auto& view = test::default_view();
+  ExtrinsicSolverConfig config;
+  config.coarse_search = false;
+  config.min_match_fraction = 0.99;  // some edge points always lack a parallel thermal edge (corners)
+  const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, view.T_cam_lidar, config);
+  EXPECT_FALSE(solution.converged);
+  EXPECT_EQ(solution.verdict.rfind("poor fit", 0), 0u) << solution.verdict;
 }
 
 TEST(ExtrinsicSolverRefusals, DivergedWhenTheCorrectionExceedsTheLimit) {
