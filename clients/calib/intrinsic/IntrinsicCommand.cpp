@@ -43,8 +43,15 @@ struct IntrinsicOptions {
   std::string write_rig_path;
   calib::IntrinsicCalibrationConfig calibration;
   bool no_clahe = false;
+  bool save_frames = false;
   double target_focal_percent = 0.5;
   double target_model_difference_px = 0.3;
+};
+
+// An output (a saved frame) could not be written: exit code 1.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct DetectedFrame {
@@ -126,9 +133,22 @@ int run_intrinsic(const IntrinsicOptions& o) {
     return kExitOutputError;
   }
 
+  const std::filesystem::path frames_dir = out_dir / "frames";
+  if (o.save_frames) {
+    std::filesystem::create_directories(frames_dir, ec);
+    if (ec) {
+      std::fprintf(stderr, "thermolio-calib intrinsic: %s: %s\n", frames_dir.c_str(), ec.message().c_str());
+      return kExitOutputError;
+    }
+  }
   const FrameSink sink = [&](InputFrame&& frame) {
     ++frames;
     if (!image_size) image_size = frame.image.size();
+    if (o.save_frames) {
+      // As a camera would store them (16-bit PNG of the DN): the input of a later --images run.
+      const std::string path = (frames_dir / (frame.name + ".png")).string();
+      if (!cv::imwrite(path, frame.image)) throw OutputError(path + ": cannot be written");
+    }
     const calib::ChessboardDetection d = calib::detect_chessboard(frame.image, geometry, detector);
     if (!d.found) {
       std::fprintf(stderr, "intrinsic: %s: no %s board\n", frame.name.c_str(), geometry.pattern_text().c_str());
@@ -166,6 +186,9 @@ int run_intrinsic(const IntrinsicOptions& o) {
     } else {
       recording_frames(o.recording_path, o.every_s, sink);
     }
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "thermolio-calib intrinsic: %s\n", e.what());
+    return kExitOutputError;
   } catch (const std::exception& e) {
     return fail_input(e.what());
   }
@@ -343,6 +366,7 @@ std::vector<Subcommand> add_intrinsic_commands(CLI::App& parent) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   app->add_flag("--fix-k3", options->calibration.fix_k3, "keep k3 = 0 (narrow lenses)");
   app->add_flag("--no-clahe", options->no_clahe, "no adaptive histogram equalisation before detection");
+  app->add_flag("--save-frames", options->save_frames, "write every input frame to OUT/frames/NAME.png (16-bit for thermal)");
   app->add_option("--target-focal-percent", options->target_focal_percent,
                   "with a truth rig: refuse when fx or fy is further off than this")
       ->capture_default_str()->check(CLI::PositiveNumber);
