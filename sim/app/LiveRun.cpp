@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -33,6 +34,24 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   // Power-on: the emulator's true time 0 is the run's t = 0; its realtime instant anchors the camera too.
   LivoxEmulator emulator(livox.emulator, sensors.points, sensors.livox_imu());
   const int64_t t0_ns = emulator.true_realtime_ns(std::llround(o.lidar_clock_offset_s * 1e9));
+  if (sensors.blackbody) {
+    // The controller's schedule, at once: an operator (or a test) needs it while the run goes on.
+    const std::string csv = blackbody_schedule_csv(o.blackbody, t0_ns);
+    if (!o.truth_directory.empty()) {
+      const std::string path = o.truth_directory + "/blackbody-schedule.csv";
+      const std::string partial = path + ".partial";
+      {
+        std::ofstream out(partial, std::ios::trunc);
+        out << csv;
+        if (!out.flush()) throw std::runtime_error(partial + ": cannot write the blackbody schedule");
+      }
+      std::filesystem::rename(partial, path);
+      spdlog::info("live: blackbody mode, {} set points of {:.0f} s, schedule in {}", o.blackbody.set_points_c.size(),
+                   o.blackbody.dwell_s, path);
+    } else {
+      spdlog::warn("live: blackbody mode without --truth: the schedule is only in this log:\n{}", csv);
+    }
+  }
 
   gige::GigECameraServerConfig camera;
   camera.interface = o.interface;
@@ -46,7 +65,7 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   uint64_t frames_rendered = 0, frames_refused = 0;
   AheadRenderer ahead(std::size_t(thermal.width_px()) * std::size_t(thermal.height_px()),
                       [&](int64_t host_time_ns, std::span<uint16_t> pixels) {
-                        thermal.render(double(host_time_ns - t0_ns) * 1e-9, pixels);
+                        sensors.render_thermal(std::max(0.0, double(host_time_ns - t0_ns) * 1e-9), pixels);
                       });
   // Frame rate 0: no camera on the wire at all.
   const bool with_camera = o.thermal_frame_rate_hz > 0;
@@ -72,8 +91,8 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   spdlog::info("live: {} {} broadcasting to {}:{} (commands on {}:{}), IMU {}, packet loss {}, {}; scene {}, "
                "trajectory {}", livox.model.name, o.broadcast_code, o.broadcast_address, o.broadcast_port,
                o.interface, emulator.command_port(), to_string(livox.imu), o.lidar_packet_loss,
-               with_camera ? fmt::format("GigE camera {} on {} at {} Hz", o.camera_serial, o.interface,
-                                         o.thermal_frame_rate_hz)
+               with_camera ? fmt::format("GigE camera {} on {} at {} Hz{}", o.camera_serial, o.interface,
+                                         o.thermal_frame_rate_hz, sensors.blackbody ? " looking at the blackbody" : "")
                            : std::string("no camera"),
                world.scene().name(), world.trajectory_path());
 
@@ -94,6 +113,11 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
                    c.point_packets_sent, c.imu_packets_sent, c.packets_skipped_late, c.packets_lost_simulated,
                    frames_rendered,
                    ahead.predicted(), ahead.on_demand());
+      if (sensors.blackbody) {
+        const double t = double(util::now_ns() - t0_ns) * 1e-9;
+        spdlog::info("live: blackbody set point {:.2f} C (t {:.1f} s of the schedule's {:.1f} s)",
+                     blackbody_set_point_at(o.blackbody, t), t, blackbody_schedule_end_s(o.blackbody));
+      }
     }
   }
   if (with_camera) server.stop();

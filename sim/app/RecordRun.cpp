@@ -119,7 +119,7 @@ RecordReport record_run(const SimOptions& o) {
       channels.write(m, o.device_id, m.stamp_ns);
       ++imu_index;
     } else {
-      thermal.render(t, pixels);
+      sensors.render_thermal(t, pixels);
       thermolio_msg_RawThermalFrame m{};
       const std::string format = o.thermal_pixel_format;
       m.device_id = dds::borrow(o.device_id);

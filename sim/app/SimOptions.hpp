@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/rig/RigCalibration.hpp"
+#include "sim/app/BlackbodySchedule.hpp"
 #include "sim/app/SimulatedWorld.hpp"
 
 namespace thermolio::sim {
@@ -39,6 +40,9 @@ struct SimOptions {
   double camera_clock_offset_s = 321.0;
   double camera_clock_drift_ppm = -20.0;
   std::string camera_serial = "TLSIM0001";
+  // Blackbody mode (--blackbody-set-points): the camera sees a simulated blackbody stepping through set points
+  // instead of the scene (BlackbodySchedule.hpp); the LiDAR and IMU go on in the scene.
+  BlackbodyOptions blackbody;
   // Live wire endpoints (loopback by default: lo carries no broadcasts, so the emulator sends its
   // discovery broadcasts to this address).
   std::string interface = "127.0.0.1";

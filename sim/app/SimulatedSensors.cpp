@@ -34,6 +34,12 @@ SimulatedSensors::SimulatedSensors(const SimulatedWorld& world, const SimOptions
     : livox(livox_setup(o)),
       points(world, livox.pattern, lidar_config(o)),
       imu(world, imu_config(o)),
-      thermal(world, imager_config(o, world.rig().camera.intrinsics)) {}
+      thermal(world, imager_config(o, world.rig().camera.intrinsics)) {
+  if (o.blackbody.enabled() && o.thermal_frame_rate_hz > 0) {
+    // The same imager as the scene's camera (size, NETD, FPN, drift, seed): only what it looks at differs.
+    blackbody = std::make_unique<BlackbodyCamera>(o.blackbody, imager_config(o, world.rig().camera.intrinsics),
+                                                  1.0 / o.thermal_frame_rate_hz);
+  }
+}
 
 }  // namespace thermolio::sim

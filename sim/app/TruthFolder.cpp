@@ -45,8 +45,19 @@ TruthFolder::TruthFolder(const std::string& directory, const SimulatedWorld& wor
   y << YAML::Key << "thermal_frame_rate_hz" << YAML::Value << o.thermal_frame_rate_hz;
   y << YAML::Key << "thermal_pixel_format" << YAML::Value << o.thermal_pixel_format;
   y << YAML::Key << "thermal_netd_mk" << YAML::Value << o.thermal_netd_mk;
+  if (o.blackbody.enabled()) {
+    y << YAML::Key << "blackbody" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "set_points_c" << YAML::Value << YAML::Flow << o.blackbody.set_points_c;
+    y << YAML::Key << "dwell_s" << YAML::Value << o.blackbody.dwell_s;
+    y << YAML::Key << "time_constant_s" << YAML::Value << o.blackbody.time_constant_s;
+    y << YAML::Key << "source_emissivity" << YAML::Value << o.blackbody.source_emissivity;
+    y << YAML::Key << "ambient_temperature_c" << YAML::Value << o.blackbody.ambient_temperature_c;
+    y << YAML::Key << "schedule" << YAML::Value << "blackbody-schedule.csv";
+    y << YAML::EndMap;
+  }
   y << YAML::EndMap;
   writer_.write_text("run.yaml", std::string(y.c_str()) + "\n");
+  if (o.blackbody.enabled()) writer_.write_text("blackbody-schedule.csv", blackbody_schedule_csv(o.blackbody, epoch_ns));
 }
 
 TruthRun read_truth_run(const std::string& dir) {

@@ -4,6 +4,7 @@
 //   rig.yaml         the rig the simulator used: intrinsics, K and B, T_cam_lidar, T_imu_lidar, true clocks
 //   run.yaml         how to reproduce and query the run: scene and trajectory files, epoch, seed, options
 //   scene.yaml, trajectory.yaml   verbatim copies of the inputs
+//   blackbody-schedule.csv        blackbody mode only: the set points' windows (BlackbodySchedule.hpp)
 // `thermolio-sim truth-temperature --truth FILE.truth` answers the true temperature of any world point at
 // any stamp from it (TruthQuery).
 #include <cstdint>

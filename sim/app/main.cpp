@@ -138,6 +138,27 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(-500.0, 500.0));
   app.add_option("--camera-serial", o.camera_serial, "GigE camera serial number")->capture_default_str();
+  std::string blackbody_set_points;
+  app.add_option("--blackbody-set-points", blackbody_set_points,
+                 "Blackbody mode: the camera sees a simulated extended blackbody (emissivity --blackbody-emissivity, "
+                 "80 % of the view, in a room at --blackbody-ambient-c) stepping through these set temperatures, "
+                 "from:step:to and/or a,b,c in C, each held --blackbody-dwell-s, instead of the scene (LiDAR and IMU "
+                 "go on in the scene). The schedule goes into the truth folder as blackbody-schedule.csv "
+                 "(thermolio-calib radiometric --references). --record without --duration: the schedule's length");
+  app.add_option("--blackbody-dwell-s", o.blackbody.dwell_s, "Blackbody mode: seconds at each set point")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 86400.0));
+  app.add_option("--blackbody-time-constant-s", o.blackbody.time_constant_s,
+                 "Blackbody mode: the source's first-order settling time constant")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 86400.0));
+  app.add_option("--blackbody-emissivity", o.blackbody.source_emissivity, "Blackbody mode: the source's emissivity")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1.0));
+  app.add_option("--blackbody-ambient-c", o.blackbody.ambient_temperature_c,
+                 "Blackbody mode: the room's temperature (the background, and what the source reflects)")
+      ->capture_default_str()
+      ->check(CLI::Range(-50.0, 100.0));
   app.add_option("--interface", o.interface, "Live: address (or interface name) to serve on")->capture_default_str();
   app.add_option("--broadcast-address", o.broadcast_address,
                  "Live: where Livox discovery broadcasts go (255.255.255.255 on a LAN; loopback has no broadcast)")
@@ -159,6 +180,20 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "thermolio-sim: --time-of-day: %s\n", e.what());
+    return kExitUsage;
+  }
+  try {
+    if (!blackbody_set_points.empty()) {
+      o.blackbody.set_points_c = sim::parse_blackbody_set_points(blackbody_set_points);
+      o.blackbody.validate();
+      if (o.thermal_frame_rate_hz <= 0) throw std::invalid_argument("--blackbody-set-points needs a camera (--thermal-rate-hz > 0)");
+      if (app.count("--duration") == 0 && !o.record_path.empty()) o.duration_s = sim::blackbody_schedule_end_s(o.blackbody);
+    } else if (app.count("--blackbody-dwell-s") + app.count("--blackbody-time-constant-s") +
+                   app.count("--blackbody-emissivity") + app.count("--blackbody-ambient-c") > 0) {
+      throw std::invalid_argument("the --blackbody-* options need --blackbody-set-points");
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermolio-sim: %s\n", e.what());
     return kExitUsage;
   }
   try {

@@ -6,12 +6,14 @@ thermolio_library(thermolio_calib_cli_radiometric_inputs
   SOURCES
     SetPointList.cpp
     ImageFolderInput.cpp
+    RecordingInput.cpp
   PUBLIC_LINK thermolio_common_calib_radiometric
-  PRIVATE_LINK opencv_imgcodecs)
+  PRIVATE_LINK thermolio_common_mcap thermolio_common_dds opencv_imgcodecs)
 thermolio_library(thermolio_calib_cli_radiometric
   SOURCES
     RadiometricCommand.cpp
     RadiometricReport.cpp
-  PUBLIC_LINK CLI11::CLI11
+    LiveCapture.cpp
+  PUBLIC_LINK CLI11::CLI11 thermolio_calib_cli_rig
   PRIVATE_LINK thermolio_calib_cli_radiometric_inputs thermolio_common_calib_radiometric thermolio_sim_calib_blackbody
                thermolio_sim_app thermolio_common_rig nlohmann_json::nlohmann_json opencv_imgcodecs)

@@ -1,6 +1,7 @@
 // thermolio-calib radiometric: the radiometric calibration of paper §3.2a end to end - blackbody set points
-// (simulated, or a folder of 16-bit frames with their reference temperatures) -> settled mean DN per set
-// point -> DN = K L(T) + B over the nominal band, validated on left-out set points -> optionally an
+// (simulated, a folder of 16-bit frames with their reference temperatures, a recording's raw/thermal frames cut
+// by the blackbody controller's schedule, or a live rig recording them through the daemon's calib-capture)
+// -> settled mean DN per set point -> DN = K L(T) + B over the nominal band, validated on left-out set points -> optionally an
 // effective-band model over the whole working range -> JSON, PNG plots and the rig file.
 #include "clients/calib/radiometric/RadiometricCommand.hpp"
 
@@ -17,7 +18,11 @@
 #include <stdexcept>
 #include <string>
 
+#include <chrono>
+
 #include "clients/calib/radiometric/ImageFolderInput.hpp"
+#include "clients/calib/radiometric/LiveCapture.hpp"
+#include "clients/calib/radiometric/RecordingInput.hpp"
 #include "clients/calib/radiometric/RadiometricReport.hpp"
 #include "clients/calib/radiometric/SetPointList.hpp"
 #include "common/calib/radiometric/BlackbodyMeasurement.hpp"
@@ -42,6 +47,12 @@ struct RadiometricOptions {
   std::string wide_set_points = "-10:5:70";
   std::string wide_validate = "-5,25,55";
   std::string images_dir, references_csv;
+  std::string recording_path;       // --recording F.mcap
+  bool live = false;                // --live: calib-capture on the rig, then as --recording
+  std::string recording_device;     // only this device's raw/thermal
+  bool references_relative = false; // schedule windows from the recording's start even with UTC columns
+  double capture_duration_s = 0;    // --live: 0 = until the schedule's last window ends
+  RigConnectionOptions rig_connection;
   double frame_interval_s = 5.0;
   double dwell_s = 600.0;
   double time_constant_s = 60.0;
@@ -184,6 +195,73 @@ calib::BlackbodyMeasurementResult measure_images(const RadiometricOptions& o, co
   return measurement.finish(source);
 }
 
+// --recording / --live: the recording's raw/thermal frames cut into set points by the schedule.
+calib::BlackbodyMeasurementResult measure_recording(const RadiometricOptions& o, const std::string& path,
+                                                    const std::vector<ScheduleWindow>& schedule,
+                                                    const std::vector<double>& validation,
+                                                    const calib::BlackbodySource& source, nlohmann::json& input) {
+  calib::BlackbodyMeasurement measurement(measurement_config(o));
+  RecordingInputConfig config;
+  config.device_id = o.recording_device;
+  config.bin_s = o.frame_interval_s;
+  config.relative = o.references_relative;
+  std::vector<double> seen;
+  progress("thermolio-calib radiometric: reading %s (%zu set points in the schedule, frames averaged over %.2f s)\n",
+           path.c_str(), schedule.size(), o.frame_interval_s);
+  const RecordingInputSummary summary =
+      read_recording_set_points(path, schedule, config, [&](calib::SetPointCapture c, const ScheduleWindow& w) {
+        // A temperature listed again later (a repeat of an earlier set point) validates rather than fits.
+        const bool repeat = contains_temperature(seen, w.temperature_c);
+        seen.push_back(w.temperature_c);
+        c.validation = repeat || contains_temperature(validation, w.temperature_c);
+        progress("thermolio-calib radiometric: set point %.2f C (%.1f .. %.1f s): %zu mean frames\n", w.temperature_c,
+                 w.start_s, w.end_s, c.frames.size());
+        measurement.add(std::move(c));
+      });
+  nlohmann::json windows = nlohmann::json::array();
+  for (std::size_t k = 0; k < summary.windows.size(); ++k) {
+    const auto& w = summary.windows[k];
+    windows.push_back({{"temperature_c", w.temperature_c}, {"start_s", schedule[k].start_s},
+                       {"end_s", schedule[k].end_s}, {"frames", w.frames}, {"mean_frames", w.bins}});
+    if (w.frames == 0)
+      progress("thermolio-calib radiometric: set point %.2f C (%.1f .. %.1f s): no frame in the recording, skipped\n",
+               w.temperature_c, schedule[k].start_s, schedule[k].end_s);
+  }
+  if (!summary.truncated.empty())
+    progress("thermolio-calib radiometric: warning: %s ends early: %s\n", path.c_str(), summary.truncated.c_str());
+  if (summary.malformed > 0)
+    progress("thermolio-calib radiometric: warning: %zu malformed raw/thermal messages skipped\n", summary.malformed);
+  input = {{"file", path},
+           {"thermal_messages", summary.thermal_messages},
+           {"frames_used", summary.frames_used},
+           {"malformed", summary.malformed},
+           {"first_stamp_ns", summary.first_stamp_ns},
+           {"last_stamp_ns", summary.last_stamp_ns},
+           {"schedule_origin_ns", summary.origin_ns},
+           {"schedule_clock", summary.absolute ? "utc" : "relative"},
+           {"bin_s", o.frame_interval_s},
+           {"windows", windows}};
+  if (!summary.truncated.empty()) input["truncated"] = summary.truncated;
+  return measurement.finish(source);
+}
+
+// --live without --duration-s: from now until the schedule's last window ends (the daemon takes at most 600 s).
+double live_capture_duration_s(const RadiometricOptions& o, const std::vector<ScheduleWindow>& schedule) {
+  if (o.capture_duration_s > 0) return o.capture_duration_s;
+  if (!schedule.back().end_utc_ns || o.references_relative)
+    throw std::invalid_argument("--live: the schedule has no UTC columns: say how long to capture (--duration-s)");
+  const auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                          std::chrono::system_clock::now().time_since_epoch()).count();
+  const double left_s = double(*schedule.back().end_utc_ns - now_ns) * 1e-9;
+  if (left_s <= 1.0) throw std::invalid_argument("--live: the schedule's last set point has ended already");
+  if (left_s > 600.0) {
+    progress("thermolio-calib radiometric: warning: the schedule runs %.0f s more; the daemon captures at most 600 s\n",
+             left_s);
+    return 600.0;
+  }
+  return left_s + 0.5;
+}
+
 void require_settled(const calib::BlackbodyMeasurementResult& r) {
   for (const auto& m : r.set_points) report_set_point(m);
   progress("  ROI: %d px = %.1f %% of the %d px source (%s)\n", r.roi.roi_pixels, 100.0 * r.roi.roi_fraction_of_source,
@@ -211,12 +289,18 @@ int run_radiometric(const RadiometricOptions& o) {
   std::unique_ptr<sim::BlackbodyRig> bench;
   calib::BlackbodySource source{o.source_emissivity, o.ambient_c};
   std::vector<double> validation;
+  std::vector<ScheduleWindow> schedule;
+  std::string recording_path = o.recording_path;
   // Input: everything that can be wrong with the command line or the files.
   try {
-    if (o.sim == !o.images_dir.empty())
-      throw std::invalid_argument("give either --sim or --images DIR (with --references CSV)");
+    if (int(o.sim) + int(!o.images_dir.empty()) + int(!o.recording_path.empty()) + int(o.live) != 1)
+      throw std::invalid_argument("give one of --sim, --images DIR, --recording F.mcap or --live (with --references CSV)");
     if (!o.images_dir.empty() && o.references_csv.empty())
       throw std::invalid_argument("--images needs --references CSV (file,temperature_c[,time_s])");
+    if ((!o.recording_path.empty() || o.live) && o.references_csv.empty())
+      throw std::invalid_argument(std::string(o.live ? "--live" : "--recording") +
+                                  " needs --references SCHEDULE.csv (start_s,end_s,temperature_c[,start_utc_ns,end_utc_ns])");
+    if (!o.recording_path.empty() || o.live) schedule = read_schedule(o.references_csv);
     if (o.band_um.size() != 2 || !(o.band_um[0] > 0.0 && o.band_um[1] > o.band_um[0]))
       throw std::invalid_argument("--band MIN,MAX: needs 0 < MIN < MAX in um");
     source.validate();
@@ -225,8 +309,9 @@ int run_radiometric(const RadiometricOptions& o) {
       rig = rig::RigCalibration::load_file(o.rig_path);
     } else if (o.sim) {
       rig = sim::simulated_rig(sim::SimOptions{});
-    } else {
-      throw std::invalid_argument("--rig RIG.yaml is required with --images (the rig the result is written into)");
+    } else if (!o.live) {
+      throw std::invalid_argument("--rig RIG.yaml is required with --images and --recording (the rig the result is "
+                                  "written into)");
     }
     if (!o.truth_path.empty()) {
       const auto truth = std::make_shared<radiometry::RadiometricModel>(
@@ -258,6 +343,32 @@ int run_radiometric(const RadiometricOptions& o) {
     std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
     return kExitBadInput;
   }
+  if (o.live) {
+    // The rig records the series (calib-capture); without --rig the rig in force there is the one to start from.
+    try {
+      const double duration_s = live_capture_duration_s(o, schedule);
+      progress("thermolio-calib radiometric: asking the rig to record %.1f s of the blackbody series\n", duration_s);
+      const LiveCaptureResult captured = capture_on_rig(o.rig_connection, duration_s);
+      if (!rig) rig = rig::RigCalibration::from_yaml(captured.rig_yaml, captured.device_id + " calib-show");
+      recording_path = captured.file;
+      report["capture"] = captured.status;
+      report["device_id"] = captured.device_id;
+      if (!std::filesystem::exists(recording_path))
+        throw std::invalid_argument("the rig recorded " + recording_path +
+                                    ", which is not readable here (--live needs the daemon's output folder on this "
+                                    "machine)");
+    } catch (const RigUnreachable& e) {
+      std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+      return kExitBadInput;
+    } catch (const LiveCaptureFailed& e) {
+      std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+      if (o.json) std::cout << nlohmann::json{{"procedure", "radiometric"}, {"refused", true}, {"verdict", e.what()}}.dump(2) << std::endl;
+      return kExitRefused;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
+      return kExitBadInput;
+    }
+  }
 
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
@@ -265,7 +376,7 @@ int run_radiometric(const RadiometricOptions& o) {
     std::fprintf(stderr, "thermolio-calib radiometric: --out %s: %s\n", o.out_dir.c_str(), ec.message().c_str());
     return kExitOutputError;
   }
-  report["input"] = o.sim ? "sim" : "images";
+  report["input"] = o.sim ? "sim" : o.live ? "live" : !o.recording_path.empty() ? "recording" : "images";
   report["source"] = {{"emissivity", source.emissivity}, {"ambient_temperature_c", source.ambient_temperature_c}};
   radiometry::RadiometricParameters template_parameters = rig->camera.radiometry;
   template_parameters.band_min_um = o.band_um[0];
@@ -285,6 +396,10 @@ int run_radiometric(const RadiometricOptions& o) {
         progress("thermolio-calib radiometric: simulated blackbody, %zu set points, %.0f s dwell, tau %.0f s\n",
                  set_points.size(), o.dwell_s, o.time_constant_s);
         measured = measure_sim(*bench, set_points, validation, o, source, o.save_frames_dir);
+      } else if (!recording_path.empty()) {
+        nlohmann::json input;
+        measured = measure_recording(o, recording_path, schedule, validation, source, input);
+        report["recording"] = input;
       } else {
         measured = measure_images(o, validation, source);
       }
@@ -462,7 +577,11 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
       "radiometric",
       "Radiometric calibration (paper §3.2a): blackbody frames at set temperatures -> DN = K L(T) + B over the\n"
       "nominal band, validated on left-out set points; --wide-range adds an effective-band model that holds over\n"
-      "the working range. Input: --sim (a simulated extended blackbody) or --images DIR --references CSV.\n"
+      "the working range. Input: --sim (a simulated extended blackbody), --images DIR --references CSV, --recording\n"
+      "F.mcap --references SCHEDULE.csv (raw/thermal frames cut into set points by the blackbody controller's schedule:\n"
+      "start_s,end_s,temperature_c[,start_utc_ns,end_utc_ns], as thermolio-sim --blackbody-set-points writes into its\n"
+      "truth folder), or --live --references SCHEDULE.csv: the rig's daemon records the series (calib-capture) and the\n"
+      "MCAP it names is analysed HERE, so --live runs where the daemon's output folder is readable (its machine).\n"
       "Writes PNG plots into --out; --json prints the result; --write-rig the rig with the new radiometry.");
   auto& o = *options;
   app->add_flag("--sim", o.sim, "simulate the blackbody bench (the camera's true response, NETD, settling transient)");
@@ -475,9 +594,26 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
       ->capture_default_str();
   app->add_option("--wide-validate", o.wide_validate, "--sim --wide-range: its left-out set points (C)")->capture_default_str();
   app->add_option("--images", o.images_dir, "folder of 16-bit PNG/TIFF blackbody frames");
-  app->add_option("--references", o.references_csv, "CSV file,temperature_c[,time_s] naming each frame's reference");
+  app->add_option("--references", o.references_csv,
+                  "--images: CSV file,temperature_c[,time_s] naming each frame's reference; --recording/--live: the "
+                  "schedule CSV start_s,end_s,temperature_c[,start_utc_ns,end_utc_ns] (UTC columns: windows on the "
+                  "frames' stamps; else seconds from the recording's first message)");
+  app->add_option("--recording", o.recording_path, "MCAP recording with raw/thermal frames of the blackbody series")
+      ->check(CLI::ExistingFile);
+  app->add_option("--recording-device", o.recording_device, "--recording: only this device_id's raw/thermal frames");
+  app->add_flag("--references-relative", o.references_relative,
+                "--recording: place the schedule's windows by start_s/end_s from the recording's start, not by its UTC "
+                "columns");
+  app->add_flag("--live", o.live,
+                "record the series on a live rig (the daemon's calib-capture, raw topics on) and analyse the MCAP it "
+                "writes; the file is read from this machine's file system, so run it beside the daemon");
+  app->add_option("--duration-s", o.capture_duration_s,
+                  "--live: seconds to capture (default: until the schedule's last window ends; the daemon takes <= 600)")
+      ->check(CLI::Range(0.1, 600.0));
+  o.rig_connection.add_to(*app);
   app->add_option("--frame-interval-s", o.frame_interval_s,
-                  "--sim: capture interval; --images without time_s: the frames' spacing")
+                  "--sim: capture interval; --images without time_s: the frames' spacing; --recording/--live: frames are "
+                  "averaged over bins this long")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app->add_option("--dwell-s", o.dwell_s, "--sim: time at each set point")->capture_default_str()->check(CLI::PositiveNumber);
   app->add_option("--time-constant-s", o.time_constant_s, "--sim: the source's first-order settling time constant")
@@ -501,7 +637,8 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   app->add_flag("--json", o.json, "print the result as one JSON object on stdout");
   app->add_option("--out", o.out_dir, "folder of the PNG plots")->capture_default_str();
-  app->add_option("--rig", o.rig_path, "rig to start from (default with --sim: the simulator's rig)");
+  app->add_option("--rig", o.rig_path,
+                  "rig to start from (default with --sim: the simulator's rig; with --live: the rig in force on the daemon)");
   app->add_option("--write-rig", o.write_rig_path, "write the rig with the estimated radiometry (not on a refusal)");
   app->add_flag("--repeat-first", o.repeat_first,
                 "--sim: measure the first set point again at the end of the series, as a validation point (shows an "
