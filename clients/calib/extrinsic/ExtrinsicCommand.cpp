@@ -322,10 +322,12 @@ int run_extrinsic(ExtrinsicOptions o) {
                       {"rows", rows}};
   report["convergence_rate"] = noise_model.convergence_rate();
   report["target_met"] = noise_model.convergence_rate() >= 0.95;
-  // The headline figures of a trial set: the worst accepted noise-model trial.
+  // The headline figures of a trial set: the worst accepted noise-model trial (angle, translation norm,
+  // and per axis the largest |error| over the trials).
   const AxisStatistics r = noise_model.rotation_deg(), t = noise_model.translation_m();
-  report["rotation_error_deg"] = noise_model.to_json()["max_rotation_error_deg"];
-  report["translation_error_m"] = noise_model.to_json()["max_translation_axis_error_m"];
+  const json summary = noise_model.to_json();
+  report["rotation_error_deg"] = summary["max_rotation_error_deg"];
+  report["translation_error_m"] = summary["max_translation_error_m"];
   report["rotation_error_axis_deg"] = vec(r.max_abs);
   report["translation_error_axis_m"] = vec(t.max_abs);
   char head[256];

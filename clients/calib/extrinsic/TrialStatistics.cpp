@@ -49,11 +49,12 @@ AxisStatistics TrialStatistics::translation_m() const { return statistics(false)
 
 nlohmann::json TrialStatistics::to_json() const {
   std::size_t accepted = 0;
-  double max_rot = 0, max_trans_axis = 0;
+  double max_rot = 0, max_trans = 0, max_trans_axis = 0;
   for (std::size_t i = 0; i < scores_.size(); ++i) {
     if (!accepted_[i]) continue;
     ++accepted;
     max_rot = std::max(max_rot, scores_[i].rotation_deg);
+    max_trans = std::max(max_trans, scores_[i].translation_m);
     max_trans_axis = std::max(max_trans_axis, scores_[i].translation_axis_m.cwiseAbs().maxCoeff());
   }
   return {{"solver", solver_},
@@ -62,6 +63,7 @@ nlohmann::json TrialStatistics::to_json() const {
           {"converged", converged()},
           {"convergence_rate", convergence_rate()},
           {"max_rotation_error_deg", max_rot},
+          {"max_translation_error_m", max_trans},
           {"max_translation_axis_error_m", max_trans_axis},
           {"rotation_error_deg", axis_json(rotation_deg())},
           {"translation_error_m", axis_json(translation_m())}};
