@@ -1,6 +1,7 @@
 #pragma once
 // Targetless LiDAR-thermal extrinsic calibration (paper §3.3): the maximum-likelihood solve of T_cam_lidar
 // from LiDAR edge points and thermal edges.
+//   - start: the initial guess (the rig's CAD), improved by a coarse rotation search (CoarseSearch);
 //   - data association: EdgeMatching (Eq. 5, parallel-direction check), re-done every iteration, with a
 //     match radius that shrinks stage by stage (match_radius_px: coarse radii pull a poor initial guess
 //     in, fine ones keep only close, correct matches);

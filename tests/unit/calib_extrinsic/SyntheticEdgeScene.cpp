@@ -106,16 +106,22 @@ SyntheticScene vertical_edges_scene() {
 std::optional<RayHit> cast_ray(const SyntheticScene& scene, const Eigen::Vector3d& origin,
                                const Eigen::Vector3d& d) {
   std::optional<RayHit> best;
-  auto consider = [&](double t, double temperature) {
-    if (t > 1e-9 && (!best || t < best->range_m)) best = RayHit{t, temperature};
+  auto consider = [&](double t, double temperature, int surface) {
+    if (t > 1e-9 && (!best || t < best->range_m)) best = RayHit{t, temperature, surface};
   };
-  for (const auto& box : scene.boxes) {
+  for (std::size_t b = 0; b < scene.boxes.size(); ++b) {
+    const SceneBox& box = scene.boxes[b];
+    // Bounding-sphere test first (cheap in unoptimised sanitizer builds).
+    const Eigen::Vector3d to_centre = box.pose.translation() - origin;
+    const double along = to_centre.dot(d);
+    if ((to_centre - along * d).squaredNorm() > box.half_m.squaredNorm()) continue;
     if (const auto hit = intersect_box(box, origin, d)) {
-      consider(hit->first, box.face_temperature_c[static_cast<std::size_t>(hit->second)]);
+      consider(hit->first, box.face_temperature_c[static_cast<std::size_t>(hit->second)],
+               static_cast<int>(6 * b) + hit->second);
     }
   }
-  if (d.x() > 1e-12) consider((scene.wall_x_m - origin.x()) / d.x(), scene.wall_temperature_c);
-  if (d.z() < -1e-12) consider((scene.ground_z_m - origin.z()) / d.z(), scene.ground_temperature_c);
+  if (d.x() > 1e-12) consider((scene.wall_x_m - origin.x()) / d.x(), scene.wall_temperature_c, kWall);
+  if (d.z() < -1e-12) consider((scene.ground_z_m - origin.z()) / d.z(), scene.ground_temperature_c, kGround);
   return best;
 }
 
@@ -151,15 +157,33 @@ cv::Mat1f render_thermal(const SyntheticScene& scene, const camera::CameraIntrin
   }
   const Eigen::Isometry3d T_lidar_cam = T_cam_lidar.inverse();
   const Eigen::Vector3d origin = T_lidar_cam.translation();
+  // What the corner rays see: a pixel whose four corners see the same plane shows only that plane (the
+  // scene has no detail smaller than a pixel), so only the others need the sub-pixel rays.
+  constexpr int kSky = -3;
+  std::vector<int> corner_surface(corners.size());
+  std::vector<double> corner_temperature(corners.size());
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const auto hit = cast_ray(scene, origin, T_lidar_cam.linear() * corners[i].normalized());
+    corner_surface[i] = hit ? hit->surface : kSky;
+    corner_temperature[i] = hit ? hit->temperature_c : scene.sky_temperature_c;
+  }
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   cv::Mat1f image(h, w);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3d& c00 = corners[static_cast<std::size_t>(v * (w + 1) + u)];
-      const Eigen::Vector3d& c10 = corners[static_cast<std::size_t>(v * (w + 1) + u + 1)];
-      const Eigen::Vector3d& c01 = corners[static_cast<std::size_t>((v + 1) * (w + 1) + u)];
-      const Eigen::Vector3d& c11 = corners[static_cast<std::size_t>((v + 1) * (w + 1) + u + 1)];
+      const auto i00 = static_cast<std::size_t>(v * (w + 1) + u), i10 = i00 + 1;
+      const auto i01 = static_cast<std::size_t>((v + 1) * (w + 1) + u), i11 = i01 + 1;
+      const Eigen::Vector3d& c00 = corners[i00];
+      const Eigen::Vector3d& c10 = corners[i10];
+      const Eigen::Vector3d& c01 = corners[i01];
+      const Eigen::Vector3d& c11 = corners[i11];
+      const double pixel_noise = netd_k > 0 ? netd_k * noise(rng) : 0;
+      const int s0 = corner_surface[i00];
+      if (s0 == corner_surface[i10] && s0 == corner_surface[i01] && s0 == corner_surface[i11]) {
+        image(v, u) = static_cast<float>(corner_temperature[i00] + pixel_noise);
+        continue;
+      }
       double sum = 0;
       for (int j = 0; j < supersample; ++j) {
         for (int i = 0; i < supersample; ++i) {
@@ -170,7 +194,7 @@ cv::Mat1f render_thermal(const SyntheticScene& scene, const camera::CameraIntrin
           sum += hit ? hit->temperature_c : scene.sky_temperature_c;
         }
       }
-      image(v, u) = static_cast<float>(sum / (supersample * supersample) + (netd_k > 0 ? netd_k * noise(rng) : 0));
+      image(v, u) = static_cast<float>(sum / (supersample * supersample) + pixel_noise);
     }
   }
   return image;

@@ -39,7 +39,9 @@ SyntheticScene vertical_edges_scene();
 struct RayHit {
   double range_m = 0;
   double temperature_c = 0;
+  int surface = 0;  // 6 * box + face, or kWall / kGround
 };
+constexpr int kWall = -1, kGround = -2;
 std::optional<RayHit> cast_ray(const SyntheticScene& scene, const Eigen::Vector3d& origin,
                                const Eigen::Vector3d& unit_direction);
 
@@ -47,7 +49,9 @@ std::optional<RayHit> cast_ray(const SyntheticScene& scene, const Eigen::Vector3
 camera::CameraIntrinsics test_camera();
 Eigen::Isometry3d test_T_cam_lidar(const Eigen::Vector3d& camera_in_lidar_m = Eigen::Vector3d(-0.02, -0.10, -0.03));
 
-// Mean over supersample x supersample rays per pixel, plus Gaussian noise of netd_k (0: none).
+// Mean over supersample x supersample rays per pixel where the rays through the pixel's corners do not all
+// see the same surface (elsewhere the pixel shows one plane at one temperature), plus Gaussian noise of
+// netd_k (0: none).
 cv::Mat1f render_thermal(const SyntheticScene& scene, const camera::CameraIntrinsics& intrinsics,
                          const Eigen::Isometry3d& T_cam_lidar, int supersample, double netd_k, std::uint32_t seed);
 
