@@ -73,7 +73,6 @@ TEST(ExtrinsicSolver, TwentyNoisyStartsMeetTheTarget) {
   for (const bool noise_model : {true, false}) {
     ExtrinsicSolverConfig config;
     config.use_noise_model = noise_model;
-    config.coarse_search = false;  // this scene does not need it (CoarseSearchBringsAPoorStartIn covers it)
     const int trials = 20;
     int within = 0;
     Eigen::Vector3d rotation_max = Eigen::Vector3d::Zero(), translation_max = Eigen::Vector3d::Zero();
