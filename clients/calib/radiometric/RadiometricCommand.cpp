@@ -51,6 +51,7 @@ struct RadiometricOptions {
   bool live = false;                // --live: calib-capture on the rig, then as --recording
   std::string recording_device;     // only this device's raw/thermal
   bool references_relative = false; // schedule windows from the recording's start even with UTC columns
+  bool keep_partial_windows = false;
   double capture_duration_s = 0;    // --live: 0 = until the schedule's last window ends
   RigConnectionOptions rig_connection;
   double frame_interval_s = 5.0;
@@ -205,6 +206,7 @@ calib::BlackbodyMeasurementResult measure_recording(const RadiometricOptions& o,
   config.device_id = o.recording_device;
   config.bin_s = o.frame_interval_s;
   config.relative = o.references_relative;
+  config.keep_partial_windows = o.keep_partial_windows;
   std::vector<double> seen;
   progress("thermolio-calib radiometric: reading %s (%zu set points in the schedule, frames averaged over %.2f s)\n",
            path.c_str(), schedule.size(), o.frame_interval_s);
@@ -223,9 +225,15 @@ calib::BlackbodyMeasurementResult measure_recording(const RadiometricOptions& o,
     const auto& w = summary.windows[k];
     windows.push_back({{"temperature_c", w.temperature_c}, {"start_s", schedule[k].start_s},
                        {"end_s", schedule[k].end_s}, {"frames", w.frames}, {"mean_frames", w.bins}});
-    if (w.frames == 0)
+    windows.back()["partial"] = w.partial;
+    if (w.frames == 0) {
       progress("thermolio-calib radiometric: set point %.2f C (%.1f .. %.1f s): no frame in the recording, skipped\n",
                w.temperature_c, schedule[k].start_s, schedule[k].end_s);
+    } else if (w.partial && !o.keep_partial_windows) {
+      progress("thermolio-calib radiometric: set point %.2f C (%.1f .. %.1f s): the recording covers it only in part "
+               "(%zu frames), skipped (--keep-partial-windows to use it)\n",
+               w.temperature_c, schedule[k].start_s, schedule[k].end_s, w.frames);
+    }
   }
   if (!summary.truncated.empty())
     progress("thermolio-calib radiometric: warning: %s ends early: %s\n", path.c_str(), summary.truncated.c_str());
@@ -604,6 +612,9 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
   app->add_flag("--references-relative", o.references_relative,
                 "--recording: place the schedule's windows by start_s/end_s from the recording's start, not by its UTC "
                 "columns");
+  app->add_flag("--keep-partial-windows", o.keep_partial_windows,
+                "--recording/--live: also analyse set points the recording covers only in part (skipped by default: a "
+                "capture started into a running series cuts its first set point)");
   app->add_flag("--live", o.live,
                 "record the series on a live rig (the daemon's calib-capture, raw topics on) and analyse the MCAP it "
                 "writes; the file is read from this machine's file system, so run it beside the daemon");

@@ -192,7 +192,15 @@ RecordingInputSummary read_recording_set_points(
   const auto end_ns = [&](const ScheduleWindow& w) {
     return summary.absolute ? *w.end_utc_ns : summary.origin_ns + std::llround(w.end_s * 1e9);
   };
-  for (const auto& w : schedule) summary.windows.push_back({w.temperature_c, 0, 0});
+  // What the recording covers (every topic: a capture's first message is its start).
+  const auto covered_from_ns = std::int64_t(reader->statistics().message_start_time_ns);
+  const auto covered_to_ns = std::int64_t(reader->statistics().message_end_time_ns);
+  const auto bin_ns = std::llround(config.bin_s * 1e9);
+  for (const auto& w : schedule) {
+    RecordingWindowSummary ws{w.temperature_c, 0, 0, false};
+    ws.partial = covered_from_ns > start_ns(w) + bin_ns || covered_to_ns < end_ns(w) - bin_ns;
+    summary.windows.push_back(ws);
+  }
 
   std::size_t window = 0, index = 0;
   std::optional<Binner> binner;
@@ -228,6 +236,10 @@ RecordingInputSummary read_recording_set_points(
       }
       if (window >= schedule.size()) continue;
       if (stamp < start_ns(schedule[window])) continue;
+      if (summary.windows[window].partial && !config.keep_partial_windows) {
+        ++summary.windows[window].frames;
+        continue;
+      }
       const cv::Size this_size(int(s->width), int(s->height));
       if (size.empty()) size = this_size;
       if (this_size != size) {
@@ -247,6 +259,12 @@ RecordingInputSummary read_recording_set_points(
   }
   close_window();
   summary.truncated = cursor.error();
+  const bool any_partial = std::any_of(summary.windows.begin(), summary.windows.end(),
+                                      [](const RecordingWindowSummary& w) { return w.partial && w.frames > 0; });
+  if (summary.frames_used == 0 && any_partial && !config.keep_partial_windows) {
+    throw std::invalid_argument(path + ": it covers the schedule's set points only in part (its first and last "
+                                       "messages cut every window that holds frames)");
+  }
   if (summary.frames_used == 0) {
     throw std::invalid_argument(path + ": none of its " + std::to_string(summary.thermal_messages) + " " + thermal_topic +
                                 " frames" + of_device + " falls inside a window of the schedule (" +

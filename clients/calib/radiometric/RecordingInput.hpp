@@ -8,7 +8,10 @@
 // one row per set point, windows in time order and not overlapping. With the UTC columns the windows are
 // absolute (the frames' host stamps, as a recording made later from a running rig needs: a capture starts
 // some time into the schedule); without them, or with `relative`, start_s/end_s count from the recording's
-// first message. Frames outside every window are not used; a window with no frame is reported and skipped.
+// first message. Frames outside every window are not used; a window with no frame is reported and skipped, and
+// so is a window the recording covers only in part (it starts more than one bin after the window's start or
+// ends more than one bin before its end: a capture started into a running series cuts its first set point,
+// whose step the settle test cannot see), unless keep_partial_windows.
 //
 // Frames are averaged over bins of bin_s as they are read (a 50 Hz camera gives 250 frames in 5 s; the settle
 // test needs the trend, not every frame), so a set point holds dwell / bin_s mean frames in memory; each
@@ -37,6 +40,7 @@ struct RecordingInputConfig {
   std::string device_id;  // only raw/thermal channels of this device (empty: any)
   double bin_s = 5.0;     // frames averaged over bins this long
   bool relative = false;  // use start_s/end_s from the recording's start even when the UTC columns are there
+  bool keep_partial_windows = false;  // analyse windows the recording covers only in part
   // Throws std::invalid_argument naming the field.
   void validate() const;
 };
@@ -45,6 +49,7 @@ struct RecordingWindowSummary {
   double temperature_c = 0;
   std::size_t frames = 0;  // raw frames inside the window
   std::size_t bins = 0;    // mean frames handed on
+  bool partial = false;    // the recording covers it only in part (skipped unless keep_partial_windows)
 };
 
 struct RecordingInputSummary {

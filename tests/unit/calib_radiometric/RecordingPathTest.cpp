@@ -184,6 +184,20 @@ TEST(RecordingPath, BlackbodyRecordingCalibratesAgainstTheImagersTruth) {
   EXPECT_EQ(rs.origin_ns, summary.origin_ns);
   EXPECT_EQ(relative_frames, 120u);
 
+  // The schedule 5 s later: its last window runs past the recording's end and is skipped as partial.
+  std::vector<ScheduleWindow> shifted = schedule;
+  for (auto& w : shifted) *w.start_utc_ns += 5'000'000'000, *w.end_utc_ns += 5'000'000'000;
+  std::vector<double> delivered;
+  const auto ss = read_recording_set_points(o.record_path, shifted, input, [&](calib::SetPointCapture c, const ScheduleWindow& w) {
+    EXPECT_EQ(c.frames.size(), 20u) << w.temperature_c;
+    delivered.push_back(w.temperature_c);
+  });
+  EXPECT_EQ(delivered, (std::vector<double>{30, 34, 38, 42, 46}));
+  ASSERT_EQ(ss.windows.size(), 6u);
+  EXPECT_TRUE(ss.windows[5].partial);
+  EXPECT_EQ(ss.windows[5].frames, 10u);  // 55 .. 60 s recorded
+  EXPECT_FALSE(ss.windows[0].partial);
+
   // A schedule that does not meet the recording: refused with both time spans.
   std::vector<ScheduleWindow> later = schedule;
   for (auto& w : later) *w.start_utc_ns += 3'600'000'000'000, *w.end_utc_ns += 3'600'000'000'000;
