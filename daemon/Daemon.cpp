@@ -72,8 +72,12 @@ void Daemon::build_calibration() {
   CalibrationServiceConfig cc;
   cc.rig_file_configured = !config_.rig_file.empty();
   // Without rig.file the daemon starts from the built-in rig; a change still needs a file to be written to.
-  cc.store.rig_path = cc.rig_file_configured ? std::filesystem::path(config_.rig_file)
+  const std::filesystem::path rig_path = cc.rig_file_configured
+                                             ? std::filesystem::path(config_.rig_file)
                                              : std::filesystem::path(config_.output_directory) / "calibration" / "rig.yaml";
+  std::error_code ec;
+  cc.store.rig_path = std::filesystem::absolute(rig_path, ec);  // replies and logs name it wherever read
+  if (ec) cc.store.rig_path = rig_path;
   cc.running.image_width_px = config_.camera.width_px;
   cc.running.image_height_px = config_.camera.height_px;
   cc.capture_directory = std::filesystem::path(config_.output_directory) / "calibration-captures";

@@ -120,10 +120,14 @@ Subcommand add_show(CLI::App& parent) {
                 const nlohmann::json& p = r.payload;
                 const nlohmann::json prov = p.value("provenance", nlohmann::json::object());
                 std::printf("%s: %s\n", rig.device_id().c_str(), r.message.c_str());
-                std::printf("  rig file %s, applied %s by %s, replaces revision %s\n",
-                            p.value("rig_file", "?").c_str(), prov.value("applied_utc", "-").c_str(),
-                            prov.value("applied_by", "-").c_str(),
-                            revision_text(prov.value("replaces_revision", nlohmann::json())).c_str());
+                const std::string applied = prov.value("applied_utc", "");
+                if (applied.empty()) {
+                  std::printf("  rig file %s, never changed through a daemon\n", p.value("rig_file", "?").c_str());
+                } else {
+                  std::printf("  rig file %s, applied %s by %s, replaces revision %s\n",
+                              p.value("rig_file", "?").c_str(), applied.c_str(), prov.value("applied_by", "-").c_str(),
+                              revision_text(prov.value("replaces_revision", nlohmann::json())).c_str());
+                }
                 std::printf("  previous revision kept: %s; fusion fuses with revision %s\n",
                             revision_text(p.value("previous_revision", nlohmann::json())).c_str(),
                             revision_text(p.value("fusion_revision", nlohmann::json())).c_str());

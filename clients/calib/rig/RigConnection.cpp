@@ -2,12 +2,19 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <random>
 
 namespace thermolio::calib_cli {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f s", s);
+  return buf;
+}
 
 Clock::time_point after(double seconds) {
   return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
@@ -43,7 +50,7 @@ RigConnection::RigConnection(const RigConnectionOptions& options) : options_(opt
       std::string seen;
       for (const auto* e : fleet_->alive()) seen += (seen.empty() ? "" : ", ") + e->health.device_id;
       throw RigUnreachable("no daemon with device id '" + options_.device + "' answered within " +
-                           std::to_string(options_.timeout_s) + " s in domain " +
+                           seconds_text(options_.timeout_s) + " in domain " +
                            std::to_string(participant_->domain_id()) + " (" +
                            (seen.empty() ? "no rigs seen" : "rigs seen: " + seen) + ")");
     }
@@ -52,7 +59,7 @@ RigConnection::RigConnection(const RigConnectionOptions& options) : options_(opt
     fleet_->wait_for_any(deadline, std::chrono::milliseconds(500));
     const auto alive = fleet_->alive();
     if (alive.empty()) {
-      throw RigUnreachable("no daemon answered within " + std::to_string(options_.timeout_s) + " s in domain " +
+      throw RigUnreachable("no daemon answered within " + seconds_text(options_.timeout_s) + " in domain " +
                            std::to_string(participant_->domain_id()));
     }
     if (alive.size() > 1) {
