@@ -49,6 +49,8 @@ struct ExtrinsicOptions {
   double start_s = 0.0;
   double duration_s = 15.0;
   double sim_frame_rate_hz = 50.0;
+  std::string sim_scene = "calibration";
+  std::string sim_trajectory = "calib-tripod";
   ConvergenceTolerance tolerance;
   std::string device_id;
 };
@@ -88,6 +90,26 @@ calib::ExtrinsicSolverConfig solver_config(const ExtrinsicOptions& o, bool noise
   c.use_noise_model = noise_model;
   c.coarse_search = o.coarse_search;
   return c;
+}
+
+// The coarse rotation search widens the basin to a few degrees, but on a scene with repeated structure it
+// can also pick a neighbouring minimum from a start that was already inside the right basin. So with the
+// coarse search on, the solve runs from the start both with and without it and keeps the result that
+// explains more of the edges: the accepted one, then more matched edge points (2 % make a difference),
+// then the lower RMS residual. Only the fit decides; no truth is involved.
+calib::ExtrinsicSolution solve_best(const calib::LidarEdges& lidar, const calib::ThermalEdges& thermal,
+                                    const camera::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& initial,
+                                    const calib::ExtrinsicSolverConfig& config) {
+  calib::ExtrinsicSolution coarse = calib::solve_extrinsic(lidar, thermal, intrinsics, initial, config);
+  if (!config.coarse_search) return coarse;
+  calib::ExtrinsicSolverConfig direct_config = config;
+  direct_config.coarse_search = false;
+  calib::ExtrinsicSolution direct = calib::solve_extrinsic(lidar, thermal, intrinsics, initial, direct_config);
+  if (coarse.converged != direct.converged) return coarse.converged ? coarse : direct;
+  const double more = 1.02;
+  if (double(direct.matches) > more * double(coarse.matches)) return direct;
+  if (double(coarse.matches) > more * double(direct.matches)) return coarse;
+  return direct.rms_residual_px < coarse.rms_residual_px ? direct : coarse;
 }
 
 // Prints the one JSON object (--json) or a readable summary, and writes it to <out>/extrinsic_report.json.
@@ -175,6 +197,8 @@ int run_extrinsic(ExtrinsicOptions o) {
       sc.duration_s = std::max(o.duration_s + o.start_s, 1.0);
       sc.thermal_frame_rate_hz = o.sim_frame_rate_hz;
       sc.seed = o.seed;
+      sc.scene = o.sim_scene;
+      sc.trajectory = o.sim_trajectory;
       const SimInput input = record_sim_input(sc);
       recording = input.recording;
       truth = input.truth;
@@ -243,8 +267,7 @@ int run_extrinsic(ExtrinsicOptions o) {
     if (o.init_error_given || (o.sim && o.rig_path.empty())) {
       initial = perturb_pose(rig.T_cam_lidar, o.init_error_deg, o.init_error_m, rng);
     }
-    const calib::ExtrinsicSolution s =
-        calib::solve_extrinsic(lidar, thermal, intrinsics, initial, solver_config(o, !o.unweighted));
+    const calib::ExtrinsicSolution s = solve_best(lidar, thermal, intrinsics, initial, solver_config(o, !o.unweighted));
     report["solver"] = o.unweighted ? "unweighted" : "noise_model";
     report["converged"] = s.converged;
     report["verdict"] = s.verdict;
@@ -288,8 +311,7 @@ int run_extrinsic(ExtrinsicOptions o) {
     const PoseScore initial_score = score_pose(initial, truth->T_cam_lidar);
     json row = {{"trial", i}, {"initial_error", score_json(initial_score)}};
     for (const bool weighted : {true, false}) {
-      const calib::ExtrinsicSolution s =
-          calib::solve_extrinsic(lidar, thermal, intrinsics, initial, solver_config(o, weighted));
+      const calib::ExtrinsicSolution s = solve_best(lidar, thermal, intrinsics, initial, solver_config(o, weighted));
       const PoseScore score = score_pose(s.T_cam_lidar, truth->T_cam_lidar);
       (weighted ? noise_model : baseline).add(s.converged, score);
       json r = score_json(score);
@@ -376,12 +398,18 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
       ->capture_default_str();
   app->add_flag("--unweighted", options->unweighted, "Single run: the unweighted point-to-line baseline solver");
   app->add_flag("!--no-coarse-search", options->coarse_search,
-                "Skip the coarse rotation search before the solve (it widens the basin to a few degrees)");
+                "Skip the coarse rotation search (by default the solve runs with and without it and keeps the result "
+                "matching more edges)");
   app->add_option("--start-s", options->start_s, "Capture window start after the recording's first message")
       ->capture_default_str();
   app->add_option("--duration-s", options->duration_s, "Capture window length (and --sim recording length)")
       ->capture_default_str();
   app->add_option("--sim-frame-rate-hz", options->sim_frame_rate_hz, "--sim: thermal frame rate")->capture_default_str();
+  app->add_option("--sim-scene", options->sim_scene, "--sim: a shipped scene's name or a scene file")
+      ->capture_default_str();
+  app->add_option("--sim-trajectory", options->sim_trajectory,
+                  "--sim: a shipped trajectory's name or a trajectory file (the rig must stand still)")
+      ->capture_default_str();
   app->add_option("--device-id", options->device_id, "Only this device's channels of the recording");
   app->add_option("--tolerance-deg", options->tolerance.max_rotation_deg, "Convergence: rotation error at most")
       ->capture_default_str();

@@ -6,7 +6,7 @@
 # per-trial table and the per-axis statistics (the paper's Fig. 5). Prints figures; never fails on them
 # (only on a tool that does not run).
 #   tests/bench/calib_extrinsic/run_calib_extrinsic.sh [--bin build/bin] [--out DIR] [--trials N] [--seed S]
-#       [--init-error-deg A] [--init-error-m D] [--duration-s T]
+#       [--init-error-deg A] [--init-error-m D] [--duration-s T] [--trajectory calib-tripod|calib-tripod-wind|FILE]
 set -euo pipefail
 SRC="$(cd "$(dirname "$0")/../../.." && pwd)"
 BIN="$SRC/build/bin"
@@ -16,6 +16,7 @@ SEED=1
 DEG=3
 M=0.10
 DURATION=15
+TRAJECTORY=calib-tripod
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --bin) BIN="$(cd "$2" && pwd)"; shift 2 ;;
@@ -25,7 +26,8 @@ while [[ $# -gt 0 ]]; do
     --init-error-deg) DEG="$2"; shift 2 ;;
     --init-error-m) M="$2"; shift 2 ;;
     --duration-s) DURATION="$2"; shift 2 ;;
-    -h|--help) sed -n 2,9p "$0"; exit 0 ;;
+    --trajectory) TRAJECTORY="$2"; shift 2 ;;
+    -h|--help) sed -n 2,10p "$0"; exit 0 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -37,7 +39,7 @@ command -v jq >/dev/null || { echo "needs jq" >&2; exit 2; }
 
 start=$(date +%s)
 set +e
-"$BIN/thermolio-calib" extrinsic --sim --seed "$SEED" --duration-s "$DURATION" --trials "$TRIALS" \
+"$BIN/thermolio-calib" extrinsic --sim --sim-trajectory "$TRAJECTORY" --seed "$SEED" --duration-s "$DURATION" --trials "$TRIALS" \
   --init-error-deg "$DEG" --init-error-m "$M" --work-dir "$OUT/work" --out "$OUT/figures" --json \
   >"$OUT/report.json" 2>"$OUT/log.txt"
 rc=$?

@@ -2,6 +2,7 @@
 // sim::record_run (calibration scene, static tripod), so where every LiDAR point and pixel must land and
 // what temperature each pixel must read follow from the scene, the trajectory and the truth rig.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>

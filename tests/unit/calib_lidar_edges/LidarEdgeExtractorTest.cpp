@@ -4,6 +4,7 @@
 // vertical corner and the wall's foot must be found; the hanging box's silhouettes against the wall and
 // the ground (depth discontinuities) must not.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <filesystem>
