@@ -7,7 +7,7 @@
 // one square (or all on the wall) takes that material's radiance; a pixel an edge crosses is integrated
 // over edge_supersampling^2 points, mapped onto the board bilinearly between its corners' board
 // coordinates (the mapping is smooth on the scale of a pixel: the error of that interpolation is far below
-// 1e-3 px). A finite number of samples leaves a staircase on a slanted edge; with 16 x 16 samples it moves a
+// 1e-3 px; the corner rays themselves are exact on every second corner and interpolated in between). A finite number of samples leaves a staircase on a slanted edge; with 16 x 16 samples it moves a
 // corner by less than 0.01 px (with 3 x 3 it was ~0.07 px, differently for each corner, which is what limits
 // the calibration's extrapolation into the image corners).
 // The radiance image is then blurred by the lens's point-spread function (a Gaussian; an F/1 LWIR lens's
@@ -89,9 +89,12 @@ class HeatedCheckerboardRenderer {
   HeatedCheckerboardConfig board_;
   camera::PinholeCamera camera_;
   ThermalImager imager_;
-  std::vector<Eigen::Vector3d> corner_rays_;  // (width + 1) x (height + 1) rays through the pixel corners
+  // (width + 1) x (height + 1) pixel corners, row-major: the normalised coordinates (x/z, y/z) of their rays.
+  std::vector<double> corner_xy_;
   double background_radiance_ = 0;
   double cold_radiance_ = 0;
+  double warm_radiance_ = 0;         // observed radiance of a warm square at x = 0
+  double warm_radiance_per_m_ = 0;   // its change along x (the heater's gradient)
 };
 
 }  // namespace thermolio::sim

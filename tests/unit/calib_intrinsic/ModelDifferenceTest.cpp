@@ -50,7 +50,7 @@ TEST(ModelDifference, FocalScaleGrowsWithDistanceFromTheCentre) {
   estimate.fx_px *= 1.005;  // the 0.5 % target
   // project_true(unproject_est(u)) - u = (u - cx) (fx_true / fx_est - 1): largest at u = 0 (320 px away).
   const double expected = 320.0 * (1.0 - 1.0 / 1.005);
-  const ModelDifference d = model_difference(truth, estimate, 1.0);
+  const ModelDifference d = model_difference(truth, estimate, 2.0);  // the grid includes u = 0
   EXPECT_NEAR(d.max_px, expected, 1e-6);
   EXPECT_NEAR(d.worst_pixel.x(), 0.0, 1e-9);
 }
