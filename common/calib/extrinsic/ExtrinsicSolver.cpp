@@ -93,7 +93,7 @@ class ResidualModel {
   }
 
   // Matches whose normalised residual |r| / sigma_r exceeds gate x 1.4826 x median (a robust 3-sigma rule
-  // on the current residual spread) and the floor: a wrong association a wide match radius let in pulls
+  // on the current residual spread, at the default gate of 5 a wide one) and the floor: a wrong association a wide match radius let in pulls
   // even with a Huber weight, and at a shrinking radius it is often the only thing left that does.
   std::vector<EdgeMatch> inliers(const std::vector<EdgeMatch>& matches, const Eigen::Isometry3d& T) const {
     if (config_.outlier_gate_mad <= 0 || matches.empty()) return matches;

@@ -42,8 +42,9 @@ struct ExtrinsicSolverConfig {
   // Huber threshold in sigmas of each residual (0: plain least squares).
   double huber_threshold_sigma = 2.0;
   // Outlier gate: matches with |r| / sigma_r above outlier_gate_mad x 1.4826 x the median of |r| / sigma_r
-  // (and above outlier_floor_sigma) are dropped each iteration (0: keep all).
-  double outlier_gate_mad = 3.0;
+  // (and above outlier_floor_sigma) are dropped each iteration (0: keep all). A gate of 3 also dropped
+  // right matches while the first, wide stage was still far off (2 of 20 synthetic starts lost).
+  double outlier_gate_mad = 5.0;
   double outlier_floor_sigma = 1.0;
   // The initial guess (the rig's CAD) as a weak prior on the pose, per axis (0: none). It only matters in
   // directions the edges barely observe; the verdict still refuses a result those leave poorly constrained.
