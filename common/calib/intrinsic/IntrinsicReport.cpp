@@ -5,9 +5,13 @@ namespace thermolio::calib {
 nlohmann::json intrinsic_result_json(const IntrinsicCalibrationResult& r) {
   const camera::CameraIntrinsics& c = r.intrinsics;
   nlohmann::json views = nlohmann::json::array();
+  nlohmann::json rejected = nlohmann::json::array();
   for (const ViewResult& v : r.views) {
     nlohmann::json view{{"name", v.name}, {"rms_px", v.rms_px}, {"rejected", v.rejected}};
-    if (v.rejected) view["reason"] = v.rejection_reason;
+    if (v.rejected) {
+      view["reason"] = v.rejection_reason;
+      rejected.push_back(v.name);
+    }
     views.push_back(std::move(view));
   }
   const auto& s = r.standard_deviations;
@@ -25,6 +29,7 @@ nlohmann::json intrinsic_result_json(const IntrinsicCalibrationResult& r) {
       {"rms_px", r.rms_px},
       {"used_views", r.used_views},
       {"rejected_views", r.rejected_views},
+      {"rejected_view_names", rejected},
       {"views", views},
       {"standard_deviations",
        {{"fx_px", s[0]}, {"fy_px", s[1]}, {"cx_px", s[2]}, {"cy_px", s[3]}, {"k1", s[4]}, {"k2", s[5]},

@@ -9,7 +9,8 @@
 namespace thermolio::calib {
 
 // {accepted, verdict, fx_px, fy_px, cx_px, cy_px, distortion: [k1 k2 p1 p2 k3], width_px, height_px, rms_px,
-//  used_views, rejected_views, views: [{name, rms_px, rejected, reason?}], standard_deviations: {...}}
+//  used_views, rejected_views, rejected_view_names, views: [{name, rms_px, rejected, reason?}],
+//  standard_deviations: {...}}
 nlohmann::json intrinsic_result_json(const IntrinsicCalibrationResult& result);
 
 // Against a truth model: {fx_error_percent, fy_error_percent, cx_error_px, cy_error_px,
