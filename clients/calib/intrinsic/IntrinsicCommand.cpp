@@ -129,7 +129,8 @@ int run_intrinsic(const IntrinsicOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) {
-    std::fprintf(stderr, "thermolio-calib intrinsic: --out %s: %s\n", o.out_dir.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "thermolio-calib intrinsic: --out %s: %s\n", o.out_dir.c_str(),
+                 ec.message().c_str());
     return kExitOutputError;
   }
 
@@ -151,7 +152,8 @@ int run_intrinsic(const IntrinsicOptions& o) {
     }
     const calib::ChessboardDetection d = calib::detect_chessboard(frame.image, geometry, detector);
     if (!d.found) {
-      std::fprintf(stderr, "intrinsic: %s: no %s board\n", frame.name.c_str(), geometry.pattern_text().c_str());
+      std::fprintf(stderr, "intrinsic: %s: no %s board\n", frame.name.c_str(),
+                   geometry.pattern_text().c_str());
       not_detected.push_back(frame.name);
       return;
     }
@@ -247,8 +249,10 @@ int run_intrinsic(const IntrinsicOptions& o) {
 
   if (truth && result.used_views > 0) {
     try {
-      const calib::ModelDifference difference = calib::model_difference(truth->camera.intrinsics, result.intrinsics);
-      nlohmann::json scored = calib::truth_comparison_json(truth->camera.intrinsics, result.intrinsics, difference);
+      const calib::ModelDifference difference =
+          calib::model_difference(truth->camera.intrinsics, result.intrinsics);
+      nlohmann::json scored =
+          calib::truth_comparison_json(truth->camera.intrinsics, result.intrinsics, difference);
       const bool focal_ok = std::abs(scored["fx_error_percent"].get<double>()) <= o.target_focal_percent &&
                             std::abs(scored["fy_error_percent"].get<double>()) <= o.target_focal_percent;
       const bool model_ok = difference.failed == 0 && difference.max_px <= o.target_model_difference_px;
@@ -258,7 +262,8 @@ int run_intrinsic(const IntrinsicOptions& o) {
                            {"model_difference_ok", model_ok},
                            {"met", focal_ok && model_ok}};
       report["truth_comparison"] = scored;
-      for (const char* key : {"fx_error_percent", "fy_error_percent", "model_difference_max_px"}) report[key] = scored[key];
+      for (const char* key : {"fx_error_percent", "fy_error_percent", "model_difference_max_px"})
+        report[key] = scored[key];
       if (result.accepted && !(focal_ok && model_ok)) {
         rc = kExitRefused;
         verdict = "refused: against the truth rig the targets are missed (focal lengths within " +
@@ -329,50 +334,66 @@ std::vector<Subcommand> add_intrinsic_commands(CLI::App& parent) {
   auto options = std::make_shared<IntrinsicOptions>();
   CLI::App* app = parent.add_subcommand(
       "intrinsic",
-      "Lens calibration of the thermal camera (paper 3.2b): heated-checkerboard views -> pinhole + distortion\n"
+      "Lens calibration of the thermal camera (paper 3.2b): heated-checkerboard views -> pinhole + "
+      "distortion\n"
       "(k1 k2 p1 p2 k3) by Zhang's method and nonlinear refinement (OpenCV), bad views rejected. Writes\n"
-      "OUT/intrinsic.json, OUT/intrinsic-coverage.png (where the boards fell) and OUT/intrinsic-detection.png.\n"
+      "OUT/intrinsic.json, OUT/intrinsic-coverage.png (where the boards fell) and "
+      "OUT/intrinsic-detection.png.\n"
       "Exit 3 when refused (too few views, RMS too high, or the targets missed against --truth).");
-  auto* sim_flag = app->add_flag("--sim", options->sim,
-                            "simulate the input: a heated board at random poses through the simulator's true camera");
+  auto* sim_flag =
+      app->add_flag("--sim", options->sim,
+                    "simulate the input: a heated board at random poses through the simulator's true camera");
   app->add_option("--views", options->simulated.views, "--sim: number of views")
-      ->capture_default_str()->check(CLI::Range(1, 500));
-  app->add_option("--seed", options->simulated.seed, "--sim: random seed (poses and noise)")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 500));
+  app->add_option("--seed", options->simulated.seed, "--sim: random seed (poses and noise)")
+      ->capture_default_str();
   app->add_option("--netd-mk", options->simulated.netd_mk, "--sim: the camera's NETD, mK")
-      ->capture_default_str()->check(CLI::Range(0.0, 1000.0));
-  auto* images = app->add_option("--images", options->images_dir,
-                                 "a folder of board images (16-bit thermal PNG/TIFF or ordinary photographs)");
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  auto* images =
+      app->add_option("--images", options->images_dir,
+                      "a folder of board images (16-bit thermal PNG/TIFF or ordinary photographs)");
   auto* recording =
       app->add_option("--recording", options->recording_path, "an MCAP recording with raw/thermal frames");
-  app->add_option("--every-s", options->every_s, "--recording: use one frame every this many seconds (0: all)")
-      ->capture_default_str()->check(CLI::Range(0.0, 3600.0));
+  app->add_option("--every-s", options->every_s,
+                  "--recording: use one frame every this many seconds (0: all)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
   sim_flag->excludes(images)->excludes(recording);
   images->excludes(recording);
   app->add_option("--board", options->board, "inner corners COLSxROWS (a 9 x 7-square board is 8x6)")
       ->capture_default_str();
-  app->add_option("--square-m", options->square_m, "square size, metres")->capture_default_str()->check(
-      CLI::PositiveNumber);
+  app->add_option("--square-m", options->square_m, "square size, metres")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app->add_flag("--json", options->json, "print the result as one JSON object on stdout");
   app->add_option("--truth", options->truth_path,
                   "score against this rig's intrinsics (fx/fy error %, model difference); default for --sim: "
                   "the simulator's truth");
   app->add_option("--out", options->out_dir, "folder for the report and pictures")->capture_default_str();
-  app->add_option("--rig", options->rig_path,
-                  "the rig to start from (its image size is checked; default for --sim: the simulator's rig)");
+  app->add_option(
+      "--rig", options->rig_path,
+      "the rig to start from (its image size is checked; default for --sim: the simulator's rig)");
   app->add_option("--write-rig", options->write_rig_path, "write the rig with the estimated intrinsics here");
   app->add_option("--min-views", options->calibration.min_views, "refuse with fewer usable views")
-      ->capture_default_str()->check(CLI::Range(3, 10000));
+      ->capture_default_str()
+      ->check(CLI::Range(3, 10000));
   app->add_option("--max-rms-px", options->calibration.max_rms_px, "refuse above this reprojection RMS")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app->add_flag("--fix-k3", options->calibration.fix_k3, "keep k3 = 0 (narrow lenses)");
   app->add_flag("--no-clahe", options->no_clahe, "no adaptive histogram equalisation before detection");
-  app->add_flag("--save-frames", options->save_frames, "write every input frame to OUT/frames/NAME.png (16-bit for thermal)");
+  app->add_flag("--save-frames", options->save_frames,
+                "write every input frame to OUT/frames/NAME.png (16-bit for thermal)");
   app->add_option("--target-focal-percent", options->target_focal_percent,
                   "with a truth rig: refuse when fx or fy is further off than this")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app->add_option("--target-model-difference-px", options->target_model_difference_px,
                   "with a truth rig: refuse when the model difference exceeds this anywhere in the image")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   return {Subcommand{app, [options] { return run_intrinsic(*options); }}};
 }
 

@@ -14,11 +14,13 @@ void simulated_frames(const SimulatedCheckerboardInput& input, const camera::Cam
   sim::ThermalImagerConfig imager;
   imager.netd_mk = input.netd_mk;
   imager.seed = input.seed;
-  std::fprintf(stderr, "intrinsic: simulating a %dx%d-square heated board (%.0f mm squares), %d views, seed %llu\n",
+  std::fprintf(stderr,
+               "intrinsic: simulating a %dx%d-square heated board (%.0f mm squares), %d views, seed %llu\n",
                input.board.squares_cols, input.board.squares_rows, input.board.square_m * 1e3, input.views,
                static_cast<unsigned long long>(input.seed));
   sim::HeatedCheckerboardRenderer renderer(input.board, true_camera, imager);
-  const std::vector<Eigen::Isometry3d> poses = sim::random_checkerboard_poses(renderer, input.views, input.seed, input.poses);
+  const std::vector<Eigen::Isometry3d> poses =
+      sim::random_checkerboard_poses(renderer, input.views, input.seed, input.poses);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     sim::CheckerboardFrame frame = renderer.render(poses[k], 1.0 + 2.0 * static_cast<double>(k));
     InputFrame out;
@@ -42,14 +44,16 @@ void folder_frames(const std::string& folder, const FrameSink& sink) {
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
     if (!entry.is_regular_file()) continue;
     std::string ext = entry.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" || ext == ".bmp" ||
-        ext == ".pgm") {
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" ||
+        ext == ".bmp" || ext == ".pgm") {
       files.push_back(entry.path());
     }
   }
   if (ec) throw IntrinsicInputError("--images " + folder + ": " + ec.message());
-  if (files.empty()) throw IntrinsicInputError("--images " + folder + ": no image (png, jpg, tif, bmp, pgm) in it");
+  if (files.empty())
+    throw IntrinsicInputError("--images " + folder + ": no image (png, jpg, tif, bmp, pgm) in it");
   std::sort(files.begin(), files.end());
   std::fprintf(stderr, "intrinsic: %zu images in %s\n", files.size(), folder.c_str());
   cv::Size size;

@@ -2,8 +2,8 @@
 // `calib-capture` wrote, decoded from CDR as the replay does.
 #include <algorithm>
 #include <cstdio>
-#include <optional>
 #include <filesystem>
+#include <optional>
 
 #include "clients/calib/intrinsic/IntrinsicInputs.hpp"
 #include "common/dds/Cdr.hpp"
@@ -15,7 +15,8 @@ namespace thermolio::calib_cli {
 void recording_frames(const std::string& path, double every_s, const FrameSink& sink) {
   if (!(every_s >= 0.0)) throw IntrinsicInputError("--every-s must be >= 0");
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw IntrinsicInputError("--recording " + path + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw IntrinsicInputError("--recording " + path + ": no such file");
   std::size_t frames = 0, used = 0;
   try {
     const mcap::McapReader reader(path);
@@ -25,14 +26,17 @@ void recording_frames(const std::string& path, double every_s, const FrameSink& 
       if (channel.topic == topic) thermal_channels.push_back(id);
     }
     if (thermal_channels.empty()) {
-      throw IntrinsicInputError("--recording " + path + ": no " + topic +
-                                " topic (record with thermolio-sim --record or calib capture --procedure intrinsic)");
+      throw IntrinsicInputError(
+          "--recording " + path + ": no " + topic +
+          " topic (record with thermolio-sim --record or calib capture --procedure intrinsic)");
     }
     std::optional<std::int64_t> next_ns;
     auto cursor = reader.messages();
     cv::Size size;
     while (const mcap::MessageView* m = cursor.next()) {
-      if (std::find(thermal_channels.begin(), thermal_channels.end(), m->channel_id) == thermal_channels.end()) continue;
+      if (std::find(thermal_channels.begin(), thermal_channels.end(), m->channel_id) ==
+          thermal_channels.end())
+        continue;
       ++frames;
       const std::span<const uint8_t> cdr(reinterpret_cast<const uint8_t*>(m->data.data()), m->data.size());
       const std::string what = path + " frame " + std::to_string(frames);
@@ -49,7 +53,8 @@ void recording_frames(const std::string& path, double every_s, const FrameSink& 
       frame.image = cv::Mat(static_cast<int>(s->height), static_cast<int>(s->width), CV_16UC1);
       std::copy(px.begin(), px.end(), frame.image.ptr<std::uint16_t>());
       if (size.area() == 0) size = frame.image.size();
-      if (frame.image.size() != size) throw IntrinsicInputError(what + ": the frame size changed within the recording");
+      if (frame.image.size() != size)
+        throw IntrinsicInputError(what + ": the frame size changed within the recording");
       ++used;
       sink(std::move(frame));
     }

@@ -41,9 +41,11 @@ double min_corner_spacing_px(const std::vector<cv::Point2f>& corners, const Ches
     for (int c = 0; c < g.inner_corners_cols; ++c) {
       const cv::Point2f& p = corners[static_cast<std::size_t>(r * g.inner_corners_cols + c)];
       if (c + 1 < g.inner_corners_cols)
-        spacing = std::min(spacing, cv::norm(p - corners[static_cast<std::size_t>(r * g.inner_corners_cols + c + 1)]));
+        spacing = std::min(spacing,
+                           cv::norm(p - corners[static_cast<std::size_t>(r * g.inner_corners_cols + c + 1)]));
       if (r + 1 < g.inner_corners_rows)
-        spacing = std::min(spacing, cv::norm(p - corners[static_cast<std::size_t>((r + 1) * g.inner_corners_cols + c)]));
+        spacing = std::min(
+            spacing, cv::norm(p - corners[static_cast<std::size_t>((r + 1) * g.inner_corners_cols + c)]));
     }
   }
   return spacing;
@@ -76,9 +78,9 @@ ChessboardDetection detect_chessboard(const cv::Mat& image, const ChessboardGeom
               // No CALIB_CB_ACCURACY either: cornerSubPix below refines as well at a quarter of the time.
               ? cv::findChessboardCornersSB(input, pattern, corners, 0)
               // FAST_CHECK: a frame without a board is refused in milliseconds instead of seconds.
-              : cv::findChessboardCorners(input, pattern, corners,
-                                          cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE |
-                                              cv::CALIB_CB_FAST_CHECK);
+              : cv::findChessboardCorners(
+                    input, pattern, corners,
+                    cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK);
       if (found && corners.size() == static_cast<std::size_t>(geometry.corner_count())) {
         detection.found = true;
         detection.corners = std::move(corners);
@@ -93,7 +95,8 @@ ChessboardDetection detect_chessboard(const cv::Mat& image, const ChessboardGeom
   if (config.refine_subpixel) {
     // The window must not reach the next corner: half the smallest corner spacing, less a pixel of guard.
     const double spacing = min_corner_spacing_px(detection.corners, geometry);
-    const int half = std::clamp(static_cast<int>(std::floor(spacing / 2.0)) - 1, 1, config.subpixel_half_window_px);
+    const int half =
+        std::clamp(static_cast<int>(std::floor(spacing / 2.0)) - 1, 1, config.subpixel_half_window_px);
     cv::cornerSubPix(normalised, detection.corners, cv::Size(half, half), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
                                       config.subpixel_max_iterations, config.subpixel_epsilon_px));

@@ -36,7 +36,8 @@ void validate(const ChessboardGeometry& g) {
   }
 }
 
-ChessboardGeometry parse_chessboard_pattern(const std::string& text, double square_m, const std::string& what) {
+ChessboardGeometry parse_chessboard_pattern(const std::string& text, double square_m,
+                                            const std::string& what) {
   const auto x = text.find_first_of("xX");
   auto bad = [&]() {
     return std::invalid_argument(what + " '" + text + "': expected COLSxROWS of inner corners, e.g. 8x6");

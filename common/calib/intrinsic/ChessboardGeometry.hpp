@@ -28,6 +28,7 @@ void validate(const ChessboardGeometry& geometry);
 
 // Parses "COLSxROWS" (inner corners, e.g. "9x6"); throws std::invalid_argument naming `what` (the option
 // the text came from) when it is malformed.
-ChessboardGeometry parse_chessboard_pattern(const std::string& text, double square_m, const std::string& what);
+ChessboardGeometry parse_chessboard_pattern(const std::string& text, double square_m,
+                                            const std::string& what);
 
 }  // namespace thermolio::calib

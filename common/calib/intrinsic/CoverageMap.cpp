@@ -9,13 +9,16 @@
 namespace thermolio::calib {
 
 void validate(const CoverageMapConfig& c) {
-  if (c.cells_x < 1) throw std::invalid_argument("CoverageMapConfig.cells_x must be >= 1, got " + std::to_string(c.cells_x));
-  if (c.cells_y < 1) throw std::invalid_argument("CoverageMapConfig.cells_y must be >= 1, got " + std::to_string(c.cells_y));
+  if (c.cells_x < 1)
+    throw std::invalid_argument("CoverageMapConfig.cells_x must be >= 1, got " + std::to_string(c.cells_x));
+  if (c.cells_y < 1)
+    throw std::invalid_argument("CoverageMapConfig.cells_y must be >= 1, got " + std::to_string(c.cells_y));
 }
 
 namespace {
 
-// The outline through the outer ring of inner corners: first row, last column, last row back, first column up.
+// The outline through the outer ring of inner corners: first row, last column, last row back, first column
+// up.
 std::vector<cv::Point> outline(const std::vector<cv::Point2f>& corners, const ChessboardGeometry& g) {
   const int cols = g.inner_corners_cols, rows = g.inner_corners_rows;
   auto at = [&](int r, int c) { return corners[static_cast<std::size_t>(r * cols + c)]; };
@@ -53,8 +56,10 @@ Coverage image_coverage(const std::vector<CoverageView>& views, const Chessboard
     cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{outline(view.corners, geometry)}, cv::Scalar(1));
     cv::add(overlap, mask, overlap, cv::noArray(), CV_16U);
     for (const cv::Point2f& p : view.corners) {
-      const int cx = std::clamp(static_cast<int>(p.x / image_size.width * config.cells_x), 0, config.cells_x - 1);
-      const int cy = std::clamp(static_cast<int>(p.y / image_size.height * config.cells_y), 0, config.cells_y - 1);
+      const int cx =
+          std::clamp(static_cast<int>(p.x / image_size.width * config.cells_x), 0, config.cells_x - 1);
+      const int cy =
+          std::clamp(static_cast<int>(p.y / image_size.height * config.cells_y), 0, config.cells_y - 1);
       ++cells[static_cast<std::size_t>(cy * config.cells_x + cx)];
     }
   }
@@ -63,7 +68,8 @@ Coverage image_coverage(const std::vector<CoverageView>& views, const Chessboard
   coverage.max_overlap = static_cast<int>(max_overlap);
   coverage.area_fraction = static_cast<double>(cv::countNonZero(overlap)) / image_size.area();
   coverage.cell_fraction =
-      static_cast<double>(std::count_if(cells.begin(), cells.end(), [](int n) { return n > 0; })) / cells.size();
+      static_cast<double>(std::count_if(cells.begin(), cells.end(), [](int n) { return n > 0; })) /
+      cells.size();
 
   // Shading: dark where no board was, brighter with more overlapping boards (a perceptual colour map).
   cv::Mat1b level;
@@ -81,19 +87,20 @@ Coverage image_coverage(const std::vector<CoverageView>& views, const Chessboard
   }
   for (const CoverageView& view : views) {
     const cv::Scalar colour = view.rejected ? cv::Scalar(40, 40, 230) : cv::Scalar(60, 220, 60);
-    cv::polylines(shaded, std::vector<std::vector<cv::Point>>{outline(view.corners, geometry)}, true, colour, 1,
-                  cv::LINE_AA);
+    cv::polylines(shaded, std::vector<std::vector<cv::Point>>{outline(view.corners, geometry)}, true, colour,
+                  1, cv::LINE_AA);
     for (const cv::Point2f& p : view.corners) cv::circle(shaded, p, 1, colour, cv::FILLED, cv::LINE_AA);
   }
   int used = 0;
   for (const CoverageView& view : views) used += view.rejected ? 0 : 1;
   char caption[160];
-  std::snprintf(caption, sizeof caption, "%d boards used, %d rejected | area %.0f%% | cells %.0f%% | max overlap %d",
-                used, static_cast<int>(views.size()) - used, 100.0 * coverage.area_fraction,
+  std::snprintf(caption, sizeof caption,
+                "%d boards used, %d rejected | area %.0f%% | cells %.0f%% | max overlap %d", used,
+                static_cast<int>(views.size()) - used, 100.0 * coverage.area_fraction,
                 100.0 * coverage.cell_fraction, coverage.max_overlap);
   const double scale = std::max(0.35, image_size.width / 1400.0);
-  cv::putText(shaded, caption, {6, image_size.height - 8}, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 3,
-              cv::LINE_AA);
+  cv::putText(shaded, caption, {6, image_size.height - 8}, cv::FONT_HERSHEY_SIMPLEX, scale,
+              cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
   cv::putText(shaded, caption, {6, image_size.height - 8}, cv::FONT_HERSHEY_SIMPLEX, scale,
               cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   coverage.image = shaded;

@@ -14,18 +14,20 @@ namespace thermolio::calib {
 void validate(const IntrinsicCalibrationConfig& c) {
   auto positive = [](double value, const char* field) {
     if (!std::isfinite(value) || value <= 0.0) {
-      throw std::invalid_argument(std::string("IntrinsicCalibrationConfig.") + field + " must be positive, got " +
-                                  std::to_string(value));
+      throw std::invalid_argument(std::string("IntrinsicCalibrationConfig.") + field +
+                                  " must be positive, got " + std::to_string(value));
     }
   };
   // Zhang's closed form needs 3 views for 5 unknowns of K (2 constraints per view); 3 is the floor.
   if (c.min_views < 3) {
-    throw std::invalid_argument("IntrinsicCalibrationConfig.min_views must be >= 3, got " + std::to_string(c.min_views));
+    throw std::invalid_argument("IntrinsicCalibrationConfig.min_views must be >= 3, got " +
+                                std::to_string(c.min_views));
   }
   positive(c.max_rms_px, "max_rms_px");
   positive(c.outlier_factor, "outlier_factor");
   positive(c.outlier_floor_px, "outlier_floor_px");
-  if (!std::isfinite(c.max_rejected_fraction) || c.max_rejected_fraction < 0.0 || c.max_rejected_fraction >= 1.0) {
+  if (!std::isfinite(c.max_rejected_fraction) || c.max_rejected_fraction < 0.0 ||
+      c.max_rejected_fraction >= 1.0) {
     throw std::invalid_argument("IntrinsicCalibrationConfig.max_rejected_fraction must be in [0, 1), got " +
                                 std::to_string(c.max_rejected_fraction));
   }
@@ -57,10 +59,10 @@ Round calibrate_once(const std::vector<const CalibrationView*>& active, const Ch
   cv::Mat std_extrinsics, per_view;
   int flags = 0;
   if (config.fix_k3) flags |= cv::CALIB_FIX_K3;
-  fit.rms_px = cv::calibrateCamera(
-      object_points, image_points, image_size, fit.K, fit.D, fit.rvecs, fit.tvecs, fit.std_intrinsics,
-      std_extrinsics, per_view, flags,
-      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, config.max_iterations, config.epsilon));
+  fit.rms_px = cv::calibrateCamera(object_points, image_points, image_size, fit.K, fit.D, fit.rvecs,
+                                   fit.tvecs, fit.std_intrinsics, std_extrinsics, per_view, flags,
+                                   cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+                                                    config.max_iterations, config.epsilon));
   fit.view_rms_px.assign(per_view.begin<double>(), per_view.end<double>());
   return fit;
 }
@@ -92,14 +94,15 @@ IntrinsicCalibrationResult calibrate_intrinsics(const std::vector<CalibrationVie
   validate(config);
   validate(geometry);
   if (image_size.width <= 0 || image_size.height <= 0) {
-    throw std::invalid_argument("calibrate_intrinsics: image size " + std::to_string(image_size.width) + " x " +
-                                std::to_string(image_size.height) + " is not positive");
+    throw std::invalid_argument("calibrate_intrinsics: image size " + std::to_string(image_size.width) +
+                                " x " + std::to_string(image_size.height) + " is not positive");
   }
   for (const CalibrationView& view : views) {
     if (view.corners.size() != static_cast<std::size_t>(geometry.corner_count())) {
       throw std::invalid_argument("calibrate_intrinsics: view '" + view.name + "' has " +
-                                  std::to_string(view.corners.size()) + " corners, the " + geometry.pattern_text() +
-                                  " board has " + std::to_string(geometry.corner_count()));
+                                  std::to_string(view.corners.size()) + " corners, the " +
+                                  geometry.pattern_text() + " board has " +
+                                  std::to_string(geometry.corner_count()));
     }
     for (const cv::Point2f& p : view.corners) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
@@ -125,15 +128,19 @@ IntrinsicCalibrationResult calibrate_intrinsics(const std::vector<CalibrationVie
     std::vector<const CalibrationView*> input;
     for (std::size_t i : active) input.push_back(&views[i]);
     fit = calibrate_once(input, geometry, image_size, config);
-    const double threshold = std::max(config.outlier_factor * median(fit.view_rms_px), config.outlier_floor_px);
+    const double threshold =
+        std::max(config.outlier_factor * median(fit.view_rms_px), config.outlier_floor_px);
     const auto worst = std::max_element(fit.view_rms_px.begin(), fit.view_rms_px.end());
     const std::size_t rejected = views.size() - active.size();
-    if (*worst <= threshold || rejected >= max_rejected || static_cast<int>(active.size()) <= config.min_views) break;
+    if (*worst <= threshold || rejected >= max_rejected ||
+        static_cast<int>(active.size()) <= config.min_views)
+      break;
     const std::size_t k = static_cast<std::size_t>(worst - fit.view_rms_px.begin());
     ViewResult& view = result.views[active[k]];
     view.rejected = true;
     view.rms_px = *worst;
-    view.rejection_reason = "view RMS " + format_px(*worst) + " above the outlier threshold " + format_px(threshold);
+    view.rejection_reason =
+        "view RMS " + format_px(*worst) + " above the outlier threshold " + format_px(threshold);
     active.erase(active.begin() + static_cast<std::ptrdiff_t>(k));
   }
 
@@ -154,7 +161,8 @@ IntrinsicCalibrationResult calibrate_intrinsics(const std::vector<CalibrationVie
 
   if (!std::isfinite(fit.rms_px) || fit.rms_px > config.max_rms_px) {
     result.verdict = "refused: reprojection RMS " + format_px(fit.rms_px) + " above the limit " +
-                     format_px(config.max_rms_px) + " (wrong board size, bad detections or a lens model mismatch)";
+                     format_px(config.max_rms_px) +
+                     " (wrong board size, bad detections or a lens model mismatch)";
     return result;
   }
   try {

@@ -16,8 +16,8 @@
 namespace thermolio::calib {
 
 struct IntrinsicCalibrationConfig {
-  int min_views = 6;              // fewer (after rejection): refused
-  double max_rms_px = 1.0;        // overall reprojection RMS above this: refused
+  int min_views = 6;        // fewer (after rejection): refused
+  double max_rms_px = 1.0;  // overall reprojection RMS above this: refused
   // A view is an outlier when its RMS exceeds max(outlier_factor * median view RMS, outlier_floor_px); the
   // floor keeps a set of excellent views (0.05 px) from losing members over differences of 0.1 px.
   double outlier_factor = 3.0;
@@ -32,7 +32,7 @@ struct IntrinsicCalibrationConfig {
 void validate(const IntrinsicCalibrationConfig& config);
 
 struct CalibrationView {
-  std::string name;  // file name, frame stamp, "sim-07": what the report calls it
+  std::string name;                  // file name, frame stamp, "sim-07": what the report calls it
   std::vector<cv::Point2f> corners;  // geometry.corner_count(), row by row
 };
 
@@ -48,7 +48,7 @@ struct IntrinsicCalibrationResult {
   bool accepted = false;
   std::string verdict;  // why it was refused, or a one-line summary
   camera::CameraIntrinsics intrinsics;
-  double rms_px = 0;  // over the corners of the used views
+  double rms_px = 0;              // over the corners of the used views
   std::vector<ViewResult> views;  // in input order
   int used_views = 0;
   int rejected_views = 0;

@@ -32,20 +32,31 @@ nlohmann::json intrinsic_result_json(const IntrinsicCalibrationResult& r) {
       {"rejected_view_names", rejected},
       {"views", views},
       {"standard_deviations",
-       {{"fx_px", s[0]}, {"fy_px", s[1]}, {"cx_px", s[2]}, {"cy_px", s[3]}, {"k1", s[4]}, {"k2", s[5]},
-        {"p1", s[6]}, {"p2", s[7]}, {"k3", s[8]}}},
+       {{"fx_px", s[0]},
+        {"fy_px", s[1]},
+        {"cx_px", s[2]},
+        {"cy_px", s[3]},
+        {"k1", s[4]},
+        {"k2", s[5]},
+        {"p1", s[6]},
+        {"p2", s[7]},
+        {"k3", s[8]}}},
   };
 }
 
-nlohmann::json truth_comparison_json(const camera::CameraIntrinsics& truth, const camera::CameraIntrinsics& estimate,
-                                     const ModelDifference& d) {
+nlohmann::json truth_comparison_json(const camera::CameraIntrinsics& truth,
+                                     const camera::CameraIntrinsics& estimate, const ModelDifference& d) {
   return {
       {"fx_error_percent", 100.0 * (estimate.fx_px - truth.fx_px) / truth.fx_px},
       {"fy_error_percent", 100.0 * (estimate.fy_px - truth.fy_px) / truth.fy_px},
       {"cx_error_px", estimate.cx_px - truth.cx_px},
       {"cy_error_px", estimate.cy_px - truth.cy_px},
-      {"truth", {{"fx_px", truth.fx_px}, {"fy_px", truth.fy_px}, {"cx_px", truth.cx_px}, {"cy_px", truth.cy_px},
-                 {"distortion", {truth.k1, truth.k2, truth.p1, truth.p2, truth.k3}}}},
+      {"truth",
+       {{"fx_px", truth.fx_px},
+        {"fy_px", truth.fy_px},
+        {"cx_px", truth.cx_px},
+        {"cy_px", truth.cy_px},
+        {"distortion", {truth.k1, truth.k2, truth.p1, truth.p2, truth.k3}}}},
       {"model_difference_max_px", d.max_px},
       {"model_difference_rms_px", d.rms_px},
       {"model_difference_mean_px", d.mean_px},

@@ -15,7 +15,8 @@ nlohmann::json intrinsic_result_json(const IntrinsicCalibrationResult& result);
 
 // Against a truth model: {fx_error_percent, fy_error_percent, cx_error_px, cy_error_px,
 //  model_difference_max_px, model_difference_rms_px, model_difference_worst_pixel, ...}
-nlohmann::json truth_comparison_json(const camera::CameraIntrinsics& truth, const camera::CameraIntrinsics& estimate,
+nlohmann::json truth_comparison_json(const camera::CameraIntrinsics& truth,
+                                     const camera::CameraIntrinsics& estimate,
                                      const ModelDifference& difference);
 
 }  // namespace thermolio::calib

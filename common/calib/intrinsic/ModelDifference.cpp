@@ -15,7 +15,8 @@ camera::PinholeCamera checked_camera(const camera::CameraIntrinsics& intrinsics,
   try {
     return camera::PinholeCamera(intrinsics);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("model_difference: the ") + which + " model is invalid: " + e.what());
+    throw std::invalid_argument(std::string("model_difference: the ") + which +
+                                " model is invalid: " + e.what());
   }
 }
 
@@ -29,15 +30,17 @@ std::vector<double> grid(int size_px, double step_px) {
 
 }  // namespace
 
-ModelDifference model_difference(const camera::CameraIntrinsics& reference, const camera::CameraIntrinsics& estimate,
-                                 double grid_step_px) {
+ModelDifference model_difference(const camera::CameraIntrinsics& reference,
+                                 const camera::CameraIntrinsics& estimate, double grid_step_px) {
   if (!std::isfinite(grid_step_px) || grid_step_px <= 0.0) {
-    throw std::invalid_argument("model_difference: grid_step_px must be positive, got " + std::to_string(grid_step_px));
+    throw std::invalid_argument("model_difference: grid_step_px must be positive, got " +
+                                std::to_string(grid_step_px));
   }
   if (reference.width_px != estimate.width_px || reference.height_px != estimate.height_px) {
-    throw std::invalid_argument("model_difference: image sizes differ (reference " + std::to_string(reference.width_px) +
-                                " x " + std::to_string(reference.height_px) + ", estimate " +
-                                std::to_string(estimate.width_px) + " x " + std::to_string(estimate.height_px) + ")");
+    throw std::invalid_argument(
+        "model_difference: image sizes differ (reference " + std::to_string(reference.width_px) + " x " +
+        std::to_string(reference.height_px) + ", estimate " + std::to_string(estimate.width_px) + " x " +
+        std::to_string(estimate.height_px) + ")");
   }
   const camera::PinholeCamera truth = checked_camera(reference, "reference");
   const camera::PinholeCamera model = checked_camera(estimate, "estimate");

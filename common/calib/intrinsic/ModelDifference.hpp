@@ -25,7 +25,7 @@ struct ModelDifference {
 // Over pixel centres every grid_step_px from (0, 0) to (width - 1, height - 1), the last row and column
 // included. Throws std::invalid_argument when the image sizes differ, grid_step_px is not positive, or either
 // model is invalid (camera::validate, naming which).
-ModelDifference model_difference(const camera::CameraIntrinsics& reference, const camera::CameraIntrinsics& estimate,
-                                 double grid_step_px = 4.0);
+ModelDifference model_difference(const camera::CameraIntrinsics& reference,
+                                 const camera::CameraIntrinsics& estimate, double grid_step_px = 4.0);
 
 }  // namespace thermolio::calib

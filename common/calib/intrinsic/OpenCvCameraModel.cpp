@@ -16,8 +16,9 @@ cv::Mat distortion_vector(const camera::CameraIntrinsics& c) {
 camera::CameraIntrinsics intrinsics_from_opencv(const cv::Mat& camera_matrix, const cv::Mat& distortion,
                                                 cv::Size image_size) {
   if (camera_matrix.rows != 3 || camera_matrix.cols != 3) {
-    throw std::invalid_argument("intrinsics_from_opencv: the camera matrix is " + std::to_string(camera_matrix.rows) +
-                                " x " + std::to_string(camera_matrix.cols) + ", expected 3 x 3");
+    throw std::invalid_argument("intrinsics_from_opencv: the camera matrix is " +
+                                std::to_string(camera_matrix.rows) + " x " +
+                                std::to_string(camera_matrix.cols) + ", expected 3 x 3");
   }
   cv::Mat k, d;
   camera_matrix.convertTo(k, CV_64F);

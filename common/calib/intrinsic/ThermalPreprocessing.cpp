@@ -16,8 +16,9 @@ void validate(const ThermalPreprocessConfig& c) {
                                 std::to_string(c.low_percentile));
   }
   if (!percentile_ok(c.high_percentile) || c.high_percentile <= c.low_percentile) {
-    throw std::invalid_argument("ThermalPreprocessConfig.high_percentile must be in (low_percentile, 100], got " +
-                                std::to_string(c.high_percentile));
+    throw std::invalid_argument(
+        "ThermalPreprocessConfig.high_percentile must be in (low_percentile, 100], got " +
+        std::to_string(c.high_percentile));
   }
   if (!std::isfinite(c.clahe_clip_limit) || c.clahe_clip_limit < 0.0) {
     throw std::invalid_argument("ThermalPreprocessConfig.clahe_clip_limit must be >= 0 and finite, got " +
@@ -66,7 +67,8 @@ Stretch percentile_stretch(const cv::Mat& image, const ThermalPreprocessConfig& 
   }
   cv::Mat values;
   grey.convertTo(values, CV_64F);
-  if (!cv::checkRange(values)) throw std::invalid_argument("thermal preprocessing: the image holds NaN or infinity");
+  if (!cv::checkRange(values))
+    throw std::invalid_argument("thermal preprocessing: the image holds NaN or infinity");
   // Percentiles from every 4th pixel in both directions: 1/16 of a 640 x 512 frame is 20 000 samples, enough
   // for 0.5 % tails, at a sixteenth of the sort.
   std::vector<double> samples;

@@ -1,7 +1,8 @@
 #pragma once
 // Thermal preprocessing before chessboard detection (paper §3.2b): a heated board spans a few kelvin, i.e. a
 // few hundred of 65536 DN, so OpenCV's detectors (8-bit, tuned for printed boards) need it stretched.
-//   1. robust normalisation: the low/high percentiles of the frame map to 0/255 (clipped beyond), so a few hot
+//   1. robust normalisation: the low/high percentiles of the frame map to 0/255 (clipped beyond), so a few
+//   hot
 //      or dead pixels cannot squash the board's contrast;
 //   2. optional inversion: OpenCV expects dark squares framed by a light margin; whether the warm squares or
 //      the margin read bright depends on the board and its surroundings, so the detector tries both;
@@ -13,7 +14,7 @@
 namespace thermolio::calib {
 
 struct ThermalPreprocessConfig {
-  double low_percentile = 0.5;   // maps to 0
+  double low_percentile = 0.5;    // maps to 0
   double high_percentile = 99.5;  // maps to 255
   // CLAHE clip limit (OpenCV's meaning: a multiple of the mean histogram bin); 0 turns CLAHE off.
   double clahe_clip_limit = 2.0;
@@ -33,7 +34,8 @@ cv::Mat normalize_to_8bit(const cv::Mat& image, const ThermalPreprocessConfig& c
 // sub-pixel corner refinement reads, so 8-bit quantisation does not move corners.
 cv::Mat normalize_to_float(const cv::Mat& image, const ThermalPreprocessConfig& config);
 
-// normalize_to_8bit, then inversion when `invert`, then CLAHE: the image the chessboard detector sees (CV_8UC1).
+// normalize_to_8bit, then inversion when `invert`, then CLAHE: the image the chessboard detector sees
+// (CV_8UC1).
 cv::Mat preprocess_for_detection(const cv::Mat& image, bool invert, const ThermalPreprocessConfig& config);
 
 }  // namespace thermolio::calib

@@ -29,7 +29,8 @@ void validate(const CheckerboardPoseConfig& c) {
     fail("min_corner_spacing_px", "must be >= 0");
   }
   if (c.candidates_per_view < 1) fail("candidates_per_view", "must be >= 1");
-  if (c.max_draws_per_view < c.candidates_per_view) fail("max_draws_per_view", "must be >= candidates_per_view");
+  if (c.max_draws_per_view < c.candidates_per_view)
+    fail("max_draws_per_view", "must be >= candidates_per_view");
 }
 
 namespace {
@@ -49,7 +50,8 @@ class Uniform {
 double min_spacing_px(const std::vector<Eigen::Vector2d>& pixels, int cols) {
   double spacing = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < pixels.size(); ++i) {
-    if ((i + 1) % static_cast<std::size_t>(cols) != 0) spacing = std::min(spacing, (pixels[i + 1] - pixels[i]).norm());
+    if ((i + 1) % static_cast<std::size_t>(cols) != 0)
+      spacing = std::min(spacing, (pixels[i + 1] - pixels[i]).norm());
     if (i + cols < pixels.size()) spacing = std::min(spacing, (pixels[i + cols] - pixels[i]).norm());
   }
   return spacing;
@@ -70,8 +72,9 @@ constexpr std::array<std::array<double, 2>, 9> kAnchors{{{0.5, 0.5},
 
 }  // namespace
 
-std::vector<Eigen::Isometry3d> random_checkerboard_poses(const HeatedCheckerboardRenderer& renderer, int views,
-                                                         std::uint64_t seed, const CheckerboardPoseConfig& config) {
+std::vector<Eigen::Isometry3d> random_checkerboard_poses(const HeatedCheckerboardRenderer& renderer,
+                                                         int views, std::uint64_t seed,
+                                                         const CheckerboardPoseConfig& config) {
   validate(config);
   if (views < 0) throw std::invalid_argument("random_checkerboard_poses: views must be >= 0");
   const camera::PinholeCamera& camera = renderer.camera();
@@ -105,7 +108,8 @@ std::vector<Eigen::Isometry3d> random_checkerboard_poses(const HeatedCheckerboar
       facing.col(2) = d;
       // Tilt about a random axis perpendicular to the line of sight, then roll about the board's normal.
       const double axis_angle = uniform(0.0, 2.0 * std::numbers::pi);
-      const Eigen::Vector3d tilt_axis = std::cos(axis_angle) * facing.col(0) + std::sin(axis_angle) * facing.col(1);
+      const Eigen::Vector3d tilt_axis =
+          std::cos(axis_angle) * facing.col(0) + std::sin(axis_angle) * facing.col(1);
       const double tilt = uniform(config.min_tilt_deg, config.max_tilt_deg) * kDegToRad;
       const double roll = uniform(-config.max_roll_deg, config.max_roll_deg) * kDegToRad;
       const Eigen::Matrix3d R = Eigen::AngleAxisd(tilt, tilt_axis).toRotationMatrix() * facing *
@@ -131,7 +135,8 @@ std::vector<Eigen::Isometry3d> random_checkerboard_poses(const HeatedCheckerboar
         if (!pixel) break;
         pixels.push_back(*pixel);
       }
-      if (pixels.size() != corners.size() || min_spacing_px(pixels, cols) < config.min_corner_spacing_px) continue;
+      if (pixels.size() != corners.size() || min_spacing_px(pixels, cols) < config.min_corner_spacing_px)
+        continue;
       ++valid;
       double score = 0.0;
       if (centre_anchor) {
@@ -146,8 +151,9 @@ std::vector<Eigen::Isometry3d> random_checkerboard_poses(const HeatedCheckerboar
       }
     }
     if (valid == 0) {
-      throw std::runtime_error("random_checkerboard_poses: no pose of the board fits inside the image for view " +
-                               std::to_string(k) + " (board too large for the distance range?)");
+      throw std::runtime_error(
+          "random_checkerboard_poses: no pose of the board fits inside the image for view " +
+          std::to_string(k) + " (board too large for the distance range?)");
     }
     poses.push_back(best);
   }

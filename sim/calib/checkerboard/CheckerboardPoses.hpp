@@ -26,7 +26,7 @@ struct CheckerboardPoseConfig {
   // Neighbouring inner corners at least this far apart in the image: a board seen so far or so obliquely
   // that its squares shrink below this is what an operator would not record (detectors lose it).
   double min_corner_spacing_px = 9.0;  // the board's outline stays this far inside the image
-  int candidates_per_view = 300;  // valid candidates drawn per view (the best one is kept)
+  int candidates_per_view = 300;       // valid candidates drawn per view (the best one is kept)
   int max_draws_per_view = 20000;
 };
 
@@ -35,7 +35,8 @@ void validate(const CheckerboardPoseConfig& config);
 
 // T_cam_board of `views` poses. Throws std::runtime_error when no valid pose is found for a view within
 // max_draws_per_view draws (board too large for the image at these distances).
-std::vector<Eigen::Isometry3d> random_checkerboard_poses(const HeatedCheckerboardRenderer& renderer, int views,
-                                                         std::uint64_t seed, const CheckerboardPoseConfig& config = {});
+std::vector<Eigen::Isometry3d> random_checkerboard_poses(const HeatedCheckerboardRenderer& renderer,
+                                                         int views, std::uint64_t seed,
+                                                         const CheckerboardPoseConfig& config = {});
 
 }  // namespace thermolio::sim

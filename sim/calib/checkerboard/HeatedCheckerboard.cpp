@@ -24,7 +24,8 @@ void validate(const HeatedCheckerboardConfig& c) {
   if (c.edge_supersampling < 1 || c.edge_supersampling > 64) {
     fail("edge_supersampling", "must be in [1, 64], got " + std::to_string(c.edge_supersampling));
   }
-  if (!std::isfinite(c.optics_blur_sigma_px) || c.optics_blur_sigma_px < 0.0 || c.optics_blur_sigma_px > 5.0) {
+  if (!std::isfinite(c.optics_blur_sigma_px) || c.optics_blur_sigma_px < 0.0 ||
+      c.optics_blur_sigma_px > 5.0) {
     fail("optics_blur_sigma_px", "must be in [0, 5], got " + std::to_string(c.optics_blur_sigma_px));
   }
 }
@@ -55,16 +56,21 @@ void gaussian_blur(std::vector<double>& image, int width, int height, double sig
     line.assign(row, row + width);
     for (int u = 0; u < width; ++u) {
       double acc = 0.0;
-      for (int i = -radius; i <= radius; ++i) acc += kernel[static_cast<std::size_t>(i + radius)] * line[static_cast<std::size_t>(at(u + i, width))];
+      for (int i = -radius; i <= radius; ++i)
+        acc +=
+            kernel[static_cast<std::size_t>(i + radius)] * line[static_cast<std::size_t>(at(u + i, width))];
       row[u] = acc;
     }
   }
   line.resize(static_cast<std::size_t>(height));
   for (int u = 0; u < width; ++u) {  // columns
-    for (int v = 0; v < height; ++v) line[static_cast<std::size_t>(v)] = image[static_cast<std::size_t>(v) * width + u];
+    for (int v = 0; v < height; ++v)
+      line[static_cast<std::size_t>(v)] = image[static_cast<std::size_t>(v) * width + u];
     for (int v = 0; v < height; ++v) {
       double acc = 0.0;
-      for (int i = -radius; i <= radius; ++i) acc += kernel[static_cast<std::size_t>(i + radius)] * line[static_cast<std::size_t>(at(v + i, height))];
+      for (int i = -radius; i <= radius; ++i)
+        acc +=
+            kernel[static_cast<std::size_t>(i + radius)] * line[static_cast<std::size_t>(at(v + i, height))];
       image[static_cast<std::size_t>(v) * width + u] = acc;
     }
   }
@@ -91,8 +97,9 @@ HeatedCheckerboardRenderer::HeatedCheckerboardRenderer(const HeatedCheckerboardC
     const Eigen::Vector2d corner(u - 0.5, v - 0.5);
     const auto ray = camera_.unproject(corner);
     if (!ray || !(ray->z() > 0.0)) {
-      throw std::invalid_argument("HeatedCheckerboardRenderer: the camera model has no ray through the pixel corner (" +
-                                  std::to_string(corner.x()) + ", " + std::to_string(corner.y()) + ")");
+      throw std::invalid_argument(
+          "HeatedCheckerboardRenderer: the camera model has no ray through the pixel corner (" +
+          std::to_string(corner.x()) + ", " + std::to_string(corner.y()) + ")");
     }
     double* xy = corner_xy_.data() + 2 * (static_cast<std::size_t>(v) * cw + u);
     xy[0] = ray->x() / ray->z();
@@ -109,7 +116,8 @@ HeatedCheckerboardRenderer::HeatedCheckerboardRenderer(const HeatedCheckerboardC
     for (int u : us) exact(u, v);
   }
   auto lerp = [&](std::size_t a, std::size_t b, std::size_t out, double t) {
-    for (int c = 0; c < 2; ++c) corner_xy_[2 * out + c] = (1.0 - t) * corner_xy_[2 * a + c] + t * corner_xy_[2 * b + c];
+    for (int c = 0; c < 2; ++c)
+      corner_xy_[2 * out + c] = (1.0 - t) * corner_xy_[2 * a + c] + t * corner_xy_[2 * b + c];
   };
   for (int v : vs) {  // along the exact rows
     for (std::size_t k = 0; k + 1 < us.size(); ++k) {
@@ -130,17 +138,20 @@ HeatedCheckerboardRenderer::HeatedCheckerboardRenderer(const HeatedCheckerboardC
   }
   const auto& table = imager_.truth_model().table();
   background_radiance_ = table.radiance_w_m2_sr(board_.background_temperature_c);
-  const double reflected = (1.0 - board_.board_emissivity) * table.radiance_w_m2_sr(board_.reflected_temperature_c);
+  const double reflected =
+      (1.0 - board_.board_emissivity) * table.radiance_w_m2_sr(board_.reflected_temperature_c);
   cold_radiance_ = board_.board_emissivity * table.radiance_w_m2_sr(board_.cold_temperature_c) + reflected;
   warm_radiance_ = board_.board_emissivity * table.radiance_w_m2_sr(board_.warm_temperature_c) + reflected;
-  warm_radiance_per_m_ = board_.board_emissivity * table.radiance_derivative_w_m2_sr_k(board_.warm_temperature_c) *
+  warm_radiance_per_m_ = board_.board_emissivity *
+                         table.radiance_derivative_w_m2_sr_k(board_.warm_temperature_c) *
                          board_.warm_gradient_k_per_m;
 }
 
 std::vector<Eigen::Vector3d> HeatedCheckerboardRenderer::inner_corners_board() const {
   std::vector<Eigen::Vector3d> corners;
   for (int r = 0; r < inner_corners_rows(); ++r) {
-    for (int c = 0; c < inner_corners_cols(); ++c) corners.emplace_back(c * board_.square_m, r * board_.square_m, 0.0);
+    for (int c = 0; c < inner_corners_cols(); ++c)
+      corners.emplace_back(c * board_.square_m, r * board_.square_m, 0.0);
   }
   return corners;
 }
@@ -152,18 +163,21 @@ std::vector<Eigen::Vector3d> HeatedCheckerboardRenderer::outline_board(int per_s
   const Eigen::Vector3d a(x0, y0, 0), b(x1, y0, 0), c(x1, y1, 0), d(x0, y1, 0);
   std::vector<Eigen::Vector3d> points;
   for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, d}, std::pair{d, a}}) {
-    for (int k = 0; k < per_side; ++k) points.push_back(from + (to - from) * (static_cast<double>(k) / per_side));
+    for (int k = 0; k < per_side; ++k)
+      points.push_back(from + (to - from) * (static_cast<double>(k) / per_side));
   }
   return points;
 }
 
 Eigen::Vector3d HeatedCheckerboardRenderer::centre_board() const {
-  return {0.5 * (board_.squares_cols - 2) * board_.square_m, 0.5 * (board_.squares_rows - 2) * board_.square_m, 0.0};
+  return {0.5 * (board_.squares_cols - 2) * board_.square_m,
+          0.5 * (board_.squares_rows - 2) * board_.square_m, 0.0};
 }
 
 int HeatedCheckerboardRenderer::material_code(double x, double y) const {
   const double s = board_.square_m, m = board_.margin_m;
-  if (x < -s - m || y < -s - m || x > (board_.squares_cols - 1) * s + m || y > (board_.squares_rows - 1) * s + m) {
+  if (x < -s - m || y < -s - m || x > (board_.squares_cols - 1) * s + m ||
+      y > (board_.squares_rows - 1) * s + m) {
     return -1;
   }
   const int i = static_cast<int>(std::floor(x / s)) + 1;
@@ -229,7 +243,8 @@ CheckerboardFrame HeatedCheckerboardRenderer::render(const Eigen::Isometry3d& T_
       if (code == material_code(c10[0], c10[1]) && code == material_code(c01[0], c01[1]) &&
           code == material_code(c11[0], c11[1])) {
         // One material over the whole footprint: its value at the centre (the warm gradient is linear).
-        out = observed_radiance(0.25 * (c00[0] + c10[0] + c01[0] + c11[0]), 0.25 * (c00[1] + c10[1] + c01[1] + c11[1]));
+        out = observed_radiance(0.25 * (c00[0] + c10[0] + c01[0] + c11[0]),
+                                0.25 * (c00[1] + c10[1] + c01[1] + c11[1]));
         continue;
       }
       double sum = 0.0;

@@ -7,13 +7,14 @@
 // one square (or all on the wall) takes that material's radiance; a pixel an edge crosses is integrated
 // over edge_supersampling^2 points, mapped onto the board bilinearly between its corners' board
 // coordinates (the mapping is smooth on the scale of a pixel: the error of that interpolation is far below
-// 1e-3 px; the corner rays themselves are exact on every second corner and interpolated in between). A finite number of samples leaves a staircase on a slanted edge; with 16 x 16 samples it moves a
-// corner by less than 0.01 px (with 3 x 3 it was ~0.07 px, differently for each corner, which is what limits
-// the calibration's extrapolation into the image corners).
-// The radiance image is then blurred by the lens's point-spread function (a Gaussian; an F/1 LWIR lens's
-// diffraction spot is about a pixel), and each pixel handed to sim::ThermalImager as the blackbody
-// temperature of its radiance, which adds the detector's noise (NETD) and quantisation. A symmetric blur does
-// not move a corner, so the truth is exact: the inner corners' pixels come from the same camera model.
+// 1e-3 px; the corner rays themselves are exact on every second corner and interpolated in between). A finite
+// number of samples leaves a staircase on a slanted edge; with 16 x 16 samples it moves a corner by less than
+// 0.01 px (with 3 x 3 it was ~0.07 px, differently for each corner, which is what limits the calibration's
+// extrapolation into the image corners). The radiance image is then blurred by the lens's point-spread
+// function (a Gaussian; an F/1 LWIR lens's diffraction spot is about a pixel), and each pixel handed to
+// sim::ThermalImager as the blackbody temperature of its radiance, which adds the detector's noise (NETD) and
+// quantisation. A symmetric blur does not move a corner, so the truth is exact: the inner corners' pixels
+// come from the same camera model.
 //
 // Board frame (as calib::ChessboardGeometry): origin at the first inner corner, x along a row, y along a
 // column, z = 0 on the board's face, +z into the board (away from a camera that sees its face).
@@ -42,10 +43,10 @@ struct HeatedCheckerboardConfig {
   // (about 0.5 K over a 0.54 m board), so the detector cannot rely on a perfectly uniform board.
   double warm_gradient_k_per_m = 1.0;
   double board_emissivity = 0.95;
-  double reflected_temperature_c = 21.0;  // what the board mirrors (the room)
+  double reflected_temperature_c = 21.0;   // what the board mirrors (the room)
   double background_temperature_c = 21.0;  // the wall behind (blackbody)
-  int edge_supersampling = 16;  // samples per pixel side where an edge crosses the pixel
-  double optics_blur_sigma_px = 0.6;  // the lens's point-spread function (0: none)
+  int edge_supersampling = 16;             // samples per pixel side where an edge crosses the pixel
+  double optics_blur_sigma_px = 0.6;       // the lens's point-spread function (0: none)
 };
 
 // Throws std::invalid_argument naming the field.
@@ -63,8 +64,8 @@ class HeatedCheckerboardRenderer {
  public:
   // `imager`'s size is replaced by the camera's. Throws std::invalid_argument for an invalid board, camera
   // or imager configuration.
-  HeatedCheckerboardRenderer(const HeatedCheckerboardConfig& board, const camera::CameraIntrinsics& true_camera,
-                             ThermalImagerConfig imager);
+  HeatedCheckerboardRenderer(const HeatedCheckerboardConfig& board,
+                             const camera::CameraIntrinsics& true_camera, ThermalImagerConfig imager);
 
   const HeatedCheckerboardConfig& board() const { return board_; }
   const camera::PinholeCamera& camera() const { return camera_; }
@@ -93,8 +94,8 @@ class HeatedCheckerboardRenderer {
   std::vector<double> corner_xy_;
   double background_radiance_ = 0;
   double cold_radiance_ = 0;
-  double warm_radiance_ = 0;         // observed radiance of a warm square at x = 0
-  double warm_radiance_per_m_ = 0;   // its change along x (the heater's gradient)
+  double warm_radiance_ = 0;        // observed radiance of a warm square at x = 0
+  double warm_radiance_per_m_ = 0;  // its change along x (the heater's gradient)
 };
 
 }  // namespace thermolio::sim

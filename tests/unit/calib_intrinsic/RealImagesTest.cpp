@@ -1,7 +1,7 @@
 // Ordinary photographs: OpenCV's own calibration sample (tests/data/checkerboard, 13 views of a 9 x 6-corner
-// board, 25 mm squares, 640 x 480). Our pipeline against (a) OpenCV's documented pipeline run here on the same
-// images (findChessboardCorners, cornerSubPix 11 x 11, calibrateCamera) and (b) OpenCV's published result
-// (left_intrinsics.yml, fx = fy = 535.9 px with the aspect ratio fixed).
+// board, 25 mm squares, 640 x 480). Our pipeline against (a) OpenCV's documented pipeline run here on the
+// same images (findChessboardCorners, cornerSubPix 11 x 11, calibrateCamera) and (b) OpenCV's published
+// result (left_intrinsics.yml, fx = fy = 535.9 px with the aspect ratio fixed).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,7 +24,8 @@ const std::filesystem::path kData = std::filesystem::path(THERMOLIO_SOURCE_DIR) 
 
 std::vector<std::filesystem::path> sample_images() {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(kData / "opencv-left")) files.push_back(entry.path());
+  for (const auto& entry : std::filesystem::directory_iterator(kData / "opencv-left"))
+    files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -89,8 +90,8 @@ TEST(RealImages, MatchesOpenCvOnItsSamplePhotographs) {
     }
   }
   const double ours_on_reference_rms = std::sqrt(sum / static_cast<double>(count));
-  std::printf("ours: %d views, RMS %.4f px, fx %.2f fy %.2f cx %.2f cy %.2f k1 %.4f k2 %.4f k3 %.4f\n", r.used_views,
-              r.rms_px, e.fx_px, e.fy_px, e.cx_px, e.cy_px, e.k1, e.k2, e.k3);
+  std::printf("ours: %d views, RMS %.4f px, fx %.2f fy %.2f cx %.2f cy %.2f k1 %.4f k2 %.4f k3 %.4f\n",
+              r.used_views, r.rms_px, e.fx_px, e.fy_px, e.cx_px, e.cy_px, e.k1, e.k2, e.k3);
   std::printf("OpenCV here: %zu views, RMS %.4f px, fx %.2f fy %.2f cx %.2f cy %.2f; published f %.2f\n",
               reference_corners.size(), reference_rms, reference.fx_px, reference.fy_px, reference.cx_px,
               reference.cy_px, published_f);

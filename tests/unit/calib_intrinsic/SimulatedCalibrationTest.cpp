@@ -48,7 +48,8 @@ const SimulatedSet& simulated_set() {
     const auto poses = sim::random_checkerboard_poses(renderer, kViews, 7);
     for (std::size_t k = 0; k < poses.size(); ++k) {
       const sim::CheckerboardFrame frame = renderer.render(poses[k], 1.0 + static_cast<double>(k));
-      const cv::Mat image(frame.height_px, frame.width_px, CV_16UC1, const_cast<std::uint16_t*>(frame.dn.data()));
+      const cv::Mat image(frame.height_px, frame.width_px, CV_16UC1,
+                          const_cast<std::uint16_t*>(frame.dn.data()));
       ++s.frames;
       const ChessboardDetection d = detect_chessboard(image, s.geometry);
       if (!d.found) continue;
@@ -58,7 +59,8 @@ const SimulatedSet& simulated_set() {
         double sum = 0;
         for (std::size_t i = 0; i < d.corners.size(); ++i) {
           const auto& t = frame.true_corners_px[reversed ? d.corners.size() - 1 - i : i];
-          if (!t) return s;  // a true corner outside the image: the pose generator is broken; tests fail below
+          if (!t)
+            return s;  // a true corner outside the image: the pose generator is broken; tests fail below
           sum += std::pow(d.corners[i].x - t->x(), 2) + std::pow(d.corners[i].y - t->y(), 2);
         }
         best = std::min(best, std::sqrt(sum / static_cast<double>(d.corners.size())));
@@ -82,8 +84,8 @@ TEST(SimulatedIntrinsics, FullSetMeetsTheTargetsAndMatchesOpenCv) {
     ASSERT_GE(s.views.size(), static_cast<std::size_t>(kViews * 9 / 10));
     std::vector<double> sorted = s.corner_error_rms_px;
     std::sort(sorted.begin(), sorted.end());
-    std::printf("corner detection error vs truth: median view RMS %.4f px, worst %.4f px\n", sorted[sorted.size() / 2],
-                sorted.back());
+    std::printf("corner detection error vs truth: median view RMS %.4f px, worst %.4f px\n",
+                sorted[sorted.size() / 2], sorted.back());
     EXPECT_LT(sorted[sorted.size() / 2], 0.06);
   }
   {
@@ -91,8 +93,8 @@ TEST(SimulatedIntrinsics, FullSetMeetsTheTargetsAndMatchesOpenCv) {
     std::vector<CoverageView> views;
     for (const CalibrationView& v : s.views) views.push_back({v.corners, false});
     const Coverage coverage = image_coverage(views, s.geometry, s.size);
-    std::printf("coverage: area %.3f, cells %.3f, max overlap %d\n", coverage.area_fraction, coverage.cell_fraction,
-                coverage.max_overlap);
+    std::printf("coverage: area %.3f, cells %.3f, max overlap %d\n", coverage.area_fraction,
+                coverage.cell_fraction, coverage.max_overlap);
     // The outlines of the inner corners cannot reach the image border (a square and the frame lie outside
     // them), so the area stays well below 1; nearly every cell of the 10 x 8 grid holds corners.
     EXPECT_GT(coverage.area_fraction, 0.5);
@@ -107,10 +109,11 @@ TEST(SimulatedIntrinsics, FullSetMeetsTheTargetsAndMatchesOpenCv) {
     const double fx_error = 100.0 * (e.fx_px - s.truth.fx_px) / s.truth.fx_px;
     const double fy_error = 100.0 * (e.fy_px - s.truth.fy_px) / s.truth.fy_px;
     const ModelDifference d = model_difference(s.truth, e, 2.0);
-    std::printf("sim %d views (%d rejected): RMS %.4f px, fx %+.4f %%, fy %+.4f %%, cx %+.3f px, cy %+.3f px, "
-                "model difference max %.4f px (at %.0f, %.0f), RMS %.4f px\n",
-                r.used_views, r.rejected_views, r.rms_px, fx_error, fy_error, e.cx_px - s.truth.cx_px,
-                e.cy_px - s.truth.cy_px, d.max_px, d.worst_pixel.x(), d.worst_pixel.y(), d.rms_px);
+    std::printf(
+        "sim %d views (%d rejected): RMS %.4f px, fx %+.4f %%, fy %+.4f %%, cx %+.3f px, cy %+.3f px, "
+        "model difference max %.4f px (at %.0f, %.0f), RMS %.4f px\n",
+        r.used_views, r.rejected_views, r.rms_px, fx_error, fy_error, e.cx_px - s.truth.cx_px,
+        e.cy_px - s.truth.cy_px, d.max_px, d.worst_pixel.x(), d.worst_pixel.y(), d.rms_px);
     EXPECT_LT(std::abs(fx_error), 0.5);
     EXPECT_LT(std::abs(fy_error), 0.5);
     EXPECT_EQ(d.failed, 0u);
@@ -188,7 +191,8 @@ SingleFrame single_frame() {
   sim::HeatedCheckerboardRenderer renderer(board, truth, {});
   const auto poses = sim::random_checkerboard_poses(renderer, 1, 11);
   const sim::CheckerboardFrame frame = renderer.render(poses[0], 1.0);
-  f.frame = cv::Mat(frame.height_px, frame.width_px, CV_16UC1, const_cast<std::uint16_t*>(frame.dn.data())).clone();
+  f.frame =
+      cv::Mat(frame.height_px, frame.width_px, CV_16UC1, const_cast<std::uint16_t*>(frame.dn.data())).clone();
   return f;
 }
 
@@ -205,7 +209,8 @@ TEST(SimulatedIntrinsics, FindsTheBoardInEitherPolarity) {
   const std::size_t n = plain.corners.size();
   for (std::size_t i = 0; i < n; ++i) {
     forward = std::max(forward, static_cast<double>(cv::norm(plain.corners[i] - flipped.corners[i])));
-    backward = std::max(backward, static_cast<double>(cv::norm(plain.corners[i] - flipped.corners[n - 1 - i])));
+    backward =
+        std::max(backward, static_cast<double>(cv::norm(plain.corners[i] - flipped.corners[n - 1 - i])));
   }
   EXPECT_LT(std::min(forward, backward), 0.05);
 }
