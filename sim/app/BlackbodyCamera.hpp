@@ -6,8 +6,10 @@
 // The rig is stepped one frame period at a time (its dwell = one frame interval): the first-order approach
 // is memoryless, so stepping from wherever the source is towards the set point commanded at the start of
 // the step gives exactly the continuous transient, sampled at the frames. A new set point therefore acts
-// from the first frame at or after its start_s (up to one period late, as a controller polled per frame).
-// The rig's clock runs one period ahead of the run's (its first frame comes one interval after power-up).
+// from the first frame instant at or after its start_s (exactly at start_s when that is on the frame grid,
+// as with whole-second dwells; otherwise up to one period late, as a controller polled per frame). The
+// rig's clock runs one period ahead of the run's (power-up one period before t = 0: its first frame comes
+// one interval after it), so the source starts from the ambient at t = -period.
 //
 // Live runs ask for frames at the instants the camera wakes for: a later instant is reached by stepping
 // (every period in between is rendered: a camera nobody streams from catches up on the next request), an

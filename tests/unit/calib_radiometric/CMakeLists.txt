@@ -16,7 +16,8 @@ thermolio_unit_test(test_calib_radiometric
   LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody thermolio_calib_cli_radiometric_inputs opencv_imgcodecs)
 
 # The recording path (thermolio-calib radiometric --recording): thermolio-sim's blackbody mode recorded
-# in-process (sim/app record_run), cut by its schedule, analysed and scored against the imager's truth.
+# in-process (sim/app record_run), cut by its schedule, analysed and scored against the imager's truth; the
+# blackbody camera's frame-by-frame stepping against the first-order transient in closed form.
 thermolio_unit_test(test_calib_radiometric_recording
-  SOURCES RecordingPathTest.cpp
+  SOURCES RecordingPathTest.cpp BlackbodyCameraTest.cpp
   LINK thermolio_calib_cli_radiometric_inputs thermolio_common_calib_radiometric thermolio_sim_app opencv_core)
