@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "clients/calib/radiometric/RecordingInput.hpp"
 #include "common/calib/radiometric/BlackbodyMeasurement.hpp"
