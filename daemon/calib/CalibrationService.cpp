@@ -15,8 +15,11 @@ namespace {
 
 nlohmann::json provenance_json(const rig::RigCalibration& rig) {
   const rig::CalibrationProvenance& p = rig.calibration;
-  nlohmann::json j{{"revision", p.revision},     {"source", p.source}, {"applied_by", p.applied_by},
-                   {"applied_utc", p.applied_utc}, {"replaces_revision", nullptr}};
+  nlohmann::json j{{"revision", p.revision},
+                   {"source", p.source},
+                   {"applied_by", p.applied_by},
+                   {"applied_utc", p.applied_utc},
+                   {"replaces_revision", nullptr}};
   if (p.replaces_revision >= 0) j["replaces_revision"] = p.replaces_revision;
   return j;
 }
@@ -49,7 +52,7 @@ struct CalibrationService::CaptureRun {
   std::filesystem::path file;
   double duration_s = 0;
   int64_t started_ns = 0;
-  int64_t revision = 0;  // in force when it started
+  int64_t revision = 0;             // in force when it started
   std::string state = "recording";  // recording, solving, done, failed
   std::string error;
   std::optional<RawCaptureProgress> final;
@@ -59,7 +62,8 @@ struct CalibrationService::CaptureRun {
 
 void CalibrationServiceConfig::validate() const {
   store.validate();
-  if (capture_directory.empty()) throw std::invalid_argument("calibration: capture_directory must not be empty");
+  if (capture_directory.empty())
+    throw std::invalid_argument("calibration: capture_directory must not be empty");
   if (!(max_capture_duration_s > 0) || !std::isfinite(max_capture_duration_s)) {
     throw std::invalid_argument("calibration: max_capture_duration_s must be positive");
   }
@@ -68,7 +72,8 @@ void CalibrationServiceConfig::validate() const {
 
 CalibrationService::CalibrationService(dds::Participant& participant, std::string device_id,
                                        CalibrationServiceConfig config, rig::RigCalibration in_force,
-                                       std::optional<rig::RigCalibration> previous, const CaptureSolvers& solvers)
+                                       std::optional<rig::RigCalibration> previous,
+                                       const CaptureSolvers& solvers)
     : participant_(participant),
       device_id_(std::move(device_id)),
       config_(std::move(config)),
@@ -78,12 +83,13 @@ CalibrationService::CalibrationService(dds::Participant& participant, std::strin
   config_.validate();
   std::lock_guard lock(mutex_);
   publish_locked();
-  spdlog::info("calibration: revision {} in force ({}), changes written to {}{}", store_.revision(),
-               store_.in_force().calibration.source.empty() ? "no provenance" : store_.in_force().calibration.source,
-               config_.store.rig_path.string(),
-               store_.previous() ? ", previous revision " + std::to_string(store_.previous()->calibration.revision) +
-                                       " kept"
-                                 : "");
+  spdlog::info(
+      "calibration: revision {} in force ({}), changes written to {}{}", store_.revision(),
+      store_.in_force().calibration.source.empty() ? "no provenance" : store_.in_force().calibration.source,
+      config_.store.rig_path.string(),
+      store_.previous()
+          ? ", previous revision " + std::to_string(store_.previous()->calibration.revision) + " kept"
+          : "");
 }
 
 CalibrationService::~CalibrationService() {
@@ -105,11 +111,13 @@ void CalibrationService::register_commands(CommandDispatcher& d) {
   d.add("calib-show", {}, "calib-show", [this](const CommandRequest& r) { return show(r); });
   d.add("calib-apply", {"rig_yaml", "by"}, "calib-apply rig_yaml=YAML [rig_yaml=MORE ...] [by=CLIENT]",
         [this](const CommandRequest& r) { return apply(r); });
-  d.add("calib-rollback", {"by"}, "calib-rollback [by=CLIENT]", [this](const CommandRequest& r) { return rollback(r); });
+  d.add("calib-rollback", {"by"}, "calib-rollback [by=CLIENT]",
+        [this](const CommandRequest& r) { return rollback(r); });
   d.add("calib-capture", {"procedure", "duration_s", "by"},
         "calib-capture procedure=extrinsic|intrinsic|radiometric duration_s=SECONDS",
         [this](const CommandRequest& r) { return capture(r); });
-  d.add("calib-capture-status", {}, "calib-capture-status", [this](const CommandRequest& r) { return capture_status(r); });
+  d.add("calib-capture-status", {}, "calib-capture-status",
+        [this](const CommandRequest& r) { return capture_status(r); });
 }
 
 rig::RigCalibration CalibrationService::in_force() const {
@@ -143,9 +151,10 @@ CommandResult CalibrationService::show(const CommandRequest&) {
     const nlohmann::json consumers = hooks_.consumers();
     for (const auto& [key, value] : consumers.items()) j[key] = value;
   }
-  return CommandResult::success("calibration revision " + std::to_string(rig.calibration.revision) + " in force" +
-                                    (rig.calibration.source.empty() ? "" : " (" + rig.calibration.source + ")"),
-                                j.dump());
+  return CommandResult::success(
+      "calibration revision " + std::to_string(rig.calibration.revision) + " in force" +
+          (rig.calibration.source.empty() ? "" : " (" + rig.calibration.source + ")"),
+      j.dump());
 }
 
 CommandResult CalibrationService::put_in_force(const std::function<const rig::RigCalibration&()>& change,
@@ -156,15 +165,16 @@ CommandResult CalibrationService::put_in_force(const std::function<const rig::Ri
   try {
     after = &change();
   } catch (const CalibrationRefused& e) {
-    spdlog::warn("calibration: {} refused, revision {} stays in force: {}", what, store_.revision(), e.what());
+    spdlog::warn("calibration: {} refused, revision {} stays in force: {}", what, store_.revision(),
+                 e.what());
     return CommandResult::failure(what + " refused, revision " + std::to_string(store_.revision()) +
                                   " stays in force: " + e.what());
   }
   nlohmann::json notes = nlohmann::json::array();
   bool ok = true;
-  std::string message = "calibration revision " + std::to_string(after->calibration.revision) + " in force (replaces " +
-                        std::to_string(before.calibration.revision) + "), written to " +
-                        config_.store.rig_path.string();
+  std::string message = "calibration revision " + std::to_string(after->calibration.revision) +
+                        " in force (replaces " + std::to_string(before.calibration.revision) +
+                        "), written to " + config_.store.rig_path.string();
   if (hooks_.on_change) {
     try {
       hooks_.on_change(*after);
@@ -174,8 +184,9 @@ CommandResult CalibrationService::put_in_force(const std::function<const rig::Ri
     }
   }
   if (!same_transform(before.T_imu_lidar, after->T_imu_lidar)) {
-    notes.push_back("T_imu_lidar changed: the LIO keeps the extrinsic it started with until the daemon restarts "
-                    "(the fusion pairs the new T_cam_lidar with it)");
+    notes.push_back(
+        "T_imu_lidar changed: the LIO keeps the extrinsic it started with until the daemon restarts "
+        "(the fusion pairs the new T_cam_lidar with it)");
   }
   if (before.lidar.fixed_offset_s != after->lidar.fixed_offset_s ||
       before.camera.fixed_offset_s != after->camera.fixed_offset_s) {
@@ -208,11 +219,12 @@ CommandResult CalibrationService::apply(const CommandRequest& r) {
         for (const auto& [key, value] : r.arguments) {
           if (key != "rig_yaml") continue;
           if (++parts > config_.max_rig_yaml_parts) {
-            throw CalibrationRefused("rig_yaml in more than " + std::to_string(config_.max_rig_yaml_parts) + " parts");
+            throw CalibrationRefused("rig_yaml in more than " + std::to_string(config_.max_rig_yaml_parts) +
+                                     " parts");
           }
           if (yaml.size() + value.size() > config_.store.max_rig_yaml_bytes) {
-            throw CalibrationRefused("rig_yaml is larger than " + std::to_string(config_.store.max_rig_yaml_bytes) +
-                                     " bytes");
+            throw CalibrationRefused("rig_yaml is larger than " +
+                                     std::to_string(config_.store.max_rig_yaml_bytes) + " bytes");
           }
           yaml += value;
         }
@@ -231,8 +243,9 @@ CommandResult CalibrationService::rollback(const CommandRequest& r) {
 CommandResult CalibrationService::capture(const CommandRequest& r) {
   const std::string procedure = argument(r, "procedure");
   if (!CaptureSolvers::is_procedure(procedure)) {
-    return CommandResult::failure("calib-capture: procedure must be extrinsic, intrinsic or radiometric, got '" +
-                                  procedure.substr(0, 64) + "'");
+    return CommandResult::failure(
+        "calib-capture: procedure must be extrinsic, intrinsic or radiometric, got '" +
+        procedure.substr(0, 64) + "'");
   }
   const std::string duration_text = argument(r, "duration_s");
   const std::optional<double> duration = parse_number(duration_text);
@@ -263,9 +276,9 @@ CommandResult CalibrationService::capture(const CommandRequest& r) {
   run->revision = store_.revision();
   std::error_code ec;
   const std::filesystem::path folder = std::filesystem::absolute(config_.capture_directory, ec);
-  run->file = (ec ? config_.capture_directory : folder) /
-              ("capture-" + std::to_string(run->id) + "-" + procedure + "-" + util::format_utc_compact(run->started_ns) +
-               ".mcap");
+  run->file =
+      (ec ? config_.capture_directory : folder) / ("capture-" + std::to_string(run->id) + "-" + procedure +
+                                                   "-" + util::format_utc_compact(run->started_ns) + ".mcap");
   RawCaptureConfig rc;
   rc.path = run->file;
   rc.device_id = device_id_;
@@ -276,17 +289,16 @@ CommandResult CalibrationService::capture(const CommandRequest& r) {
   // The previous capture (finished) goes; its thread has ended, so this does not wait.
   capture_.reset();
   try {
-    run->capture = std::make_unique<RawCapture>(participant_, rc, [this, raw_run](const RawCaptureProgress& p) {
-      capture_finished(*raw_run, p);
-    });
+    run->capture = std::make_unique<RawCapture>(
+        participant_, rc, [this, raw_run](const RawCaptureProgress& p) { capture_finished(*raw_run, p); });
   } catch (const std::exception& e) {
     return CommandResult::failure(std::string("calib-capture: ") + e.what());
   }
   capture_ = std::move(run);
   spdlog::info("calibration: capture {} ({}) for {} s into {}", capture_->id, procedure, *duration,
                capture_->file.string());
-  return CommandResult::success("capture " + std::to_string(capture_->id) + " (" + procedure + ") recording for " +
-                                    duration_text + " s into " + capture_->file.string(),
+  return CommandResult::success("capture " + std::to_string(capture_->id) + " (" + procedure +
+                                    ") recording for " + duration_text + " s into " + capture_->file.string(),
                                 capture_json_locked().dump());
 }
 
@@ -325,7 +337,8 @@ void CalibrationService::capture_finished(CaptureRun& run, const RawCaptureProgr
     solution.verdict = std::string("the solver failed: ") + e.what();
   }
   std::lock_guard lock(mutex_);
-  spdlog::info("calibration: capture {} solved ({}): {}", run.id, solution.ok ? "ok" : "refused", solution.verdict);
+  spdlog::info("calibration: capture {} solved ({}): {}", run.id, solution.ok ? "ok" : "refused",
+               solution.verdict);
   run.solution = std::move(solution);
   run.state = "done";
 }
@@ -334,21 +347,23 @@ nlohmann::json CalibrationService::capture_json_locked() const {
   if (!capture_) return nullptr;
   const CaptureRun& run = *capture_;
   const RawCaptureProgress p = run.final ? *run.final : run.capture->progress();
-  nlohmann::json j{{"id", run.id},
-                   {"procedure", run.procedure},
-                   {"file", std::filesystem::absolute(run.file).string()},
-                   {"state", run.state},
-                   {"error", run.error},
-                   {"duration_s", run.duration_s},
-                   {"elapsed_s", p.elapsed_s},
-                   {"revision", run.revision},
-                   {"started_utc", util::format_utc(run.started_ns)},
-                   {"counts", {{"raw/lidar", p.lidar_packets}, {"raw/imu", p.imu_samples}, {"raw/thermal", p.thermal_frames}}},
-                   {"first_stamp_ns", p.first_stamp_ns},
-                   {"last_stamp_ns", p.last_stamp_ns},
-                   {"bytes", p.bytes},
-                   {"solver", solvers_.find(run.procedure) != nullptr},
-                   {"solution", nullptr}};
+  nlohmann::json j{
+      {"id", run.id},
+      {"procedure", run.procedure},
+      {"file", std::filesystem::absolute(run.file).string()},
+      {"state", run.state},
+      {"error", run.error},
+      {"duration_s", run.duration_s},
+      {"elapsed_s", p.elapsed_s},
+      {"revision", run.revision},
+      {"started_utc", util::format_utc(run.started_ns)},
+      {"counts",
+       {{"raw/lidar", p.lidar_packets}, {"raw/imu", p.imu_samples}, {"raw/thermal", p.thermal_frames}}},
+      {"first_stamp_ns", p.first_stamp_ns},
+      {"last_stamp_ns", p.last_stamp_ns},
+      {"bytes", p.bytes},
+      {"solver", solvers_.find(run.procedure) != nullptr},
+      {"solution", nullptr}};
   if (run.solution) {
     const CaptureSolution& s = *run.solution;
     nlohmann::json result = nlohmann::json::parse(s.result_json, nullptr, false);
@@ -360,7 +375,8 @@ nlohmann::json CalibrationService::capture_json_locked() const {
       try {
         j["solution"]["proposed_rig_yaml"] = s.proposed_rig->to_yaml();
       } catch (const std::exception& e) {
-        j["solution"]["verdict"] = s.verdict + " (the proposed rig is invalid: " + std::string(e.what()) + ")";
+        j["solution"]["verdict"] =
+            s.verdict + " (the proposed rig is invalid: " + std::string(e.what()) + ")";
       }
     }
   }

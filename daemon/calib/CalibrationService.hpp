@@ -4,12 +4,13 @@
 //   calib-show                               the rig in force (revision, provenance, rig_yaml), the previous
 //                                            revision, what the fusion fuses with, the last capture
 //   calib-apply rig_yaml=... [by=CLIENT]     validate, check against the running sensors, bump the revision,
-//                                            keep the previous file, write atomically, publish, fusion at once.
-//                                            rig_yaml may come in several arguments of that name (each at most
-//                                            the command server's 4096 characters), joined in order
+//                                            keep the previous file, write atomically, publish, fusion at
+//                                            once. rig_yaml may come in several arguments of that name (each
+//                                            at most the command server's 4096 characters), joined in order
 //   calib-rollback [by=CLIENT]               the previous rig back in force, as a new revision
 //   calib-capture procedure=P duration_s=S   record the raw streams for S s into an MCAP (replies at once)
-//   calib-capture-status                     the capture's progress, then its counts, stamps, file and, with a
+//   calib-capture-status                     the capture's progress, then its counts, stamps, file and, with
+//   a
 //                                            registered solver (CaptureSolvers.hpp), the solution
 // Whatever is refused (malformed YAML, unknown keys, another image size, a huge or hostile argument, a
 // capture while one runs) is an error reply naming what was wrong; the calibration in force stays.
@@ -38,10 +39,10 @@ class CalibrationPublisher;
 
 struct CalibrationServiceConfig {
   CalibrationStoreConfig store;
-  bool rig_file_configured = false;     // rig.file was set (else the store's file is not read at the next start)
+  bool rig_file_configured = false;  // rig.file was set (else the store's file is not read at the next start)
   RunningSensors running;
   std::filesystem::path capture_directory;  // captures go here (output.directory/calibration-captures)
-  bool raw_published = false;           // raw.publish: what a capture records
+  bool raw_published = false;               // raw.publish: what a capture records
   double max_capture_duration_s = 600.0;
   uint64_t max_capture_bytes = 8ull << 30;
   std::size_t max_rig_yaml_parts = 64;  // the command server's argument count bound
@@ -63,7 +64,8 @@ struct CalibrationHooks {
 
 class CalibrationService {
  public:
-  // Publishes `in_force` on thermolio/calibration right away. `previous`: the rig kept from an earlier change.
+  // Publishes `in_force` on thermolio/calibration right away. `previous`: the rig kept from an earlier
+  // change.
   CalibrationService(dds::Participant& participant, std::string device_id, CalibrationServiceConfig config,
                      rig::RigCalibration in_force, std::optional<rig::RigCalibration> previous,
                      const CaptureSolvers& solvers);
@@ -84,7 +86,8 @@ class CalibrationService {
 
  private:
   struct CaptureRun;
-  CommandResult put_in_force(const std::function<const rig::RigCalibration&()>& change, const std::string& what);
+  CommandResult put_in_force(const std::function<const rig::RigCalibration&()>& change,
+                             const std::string& what);
   void publish_locked();
   void capture_finished(CaptureRun& run, const RawCaptureProgress& progress);
   nlohmann::json capture_json_locked() const;

@@ -22,11 +22,15 @@ void CalibrationStoreConfig::validate() const {
   if (rig_path.filename().empty()) {
     throw std::invalid_argument("calibration store: rig_path '" + rig_path.string() + "' names no file");
   }
-  if (max_rig_yaml_bytes < 1024) throw std::invalid_argument("calibration store: max_rig_yaml_bytes below 1024");
-  if (max_applied_by_chars == 0) throw std::invalid_argument("calibration store: max_applied_by_chars must be > 0");
+  if (max_rig_yaml_bytes < 1024)
+    throw std::invalid_argument("calibration store: max_rig_yaml_bytes below 1024");
+  if (max_applied_by_chars == 0)
+    throw std::invalid_argument("calibration store: max_applied_by_chars must be > 0");
 }
 
-std::filesystem::path CalibrationStoreConfig::previous_path() const { return rig_path.string() + ".previous"; }
+std::filesystem::path CalibrationStoreConfig::previous_path() const {
+  return rig_path.string() + ".previous";
+}
 
 CalibrationStore::CalibrationStore(CalibrationStoreConfig config, rig::RigCalibration in_force,
                                    std::optional<rig::RigCalibration> previous)
@@ -90,8 +94,9 @@ const rig::RigCalibration& CalibrationStore::rollback(const std::string& applied
                              std::to_string(in_force_.calibration.revision) + " is the only one kept)");
   }
   rig::RigCalibration next = *previous_;
-  const std::string source = "rollback to revision " + std::to_string(previous_->calibration.revision) +
-                             (previous_->calibration.source.empty() ? "" : " (" + previous_->calibration.source + ")");
+  const std::string source =
+      "rollback to revision " + std::to_string(previous_->calibration.revision) +
+      (previous_->calibration.source.empty() ? "" : " (" + previous_->calibration.source + ")");
   next.calibration = rig::CalibrationProvenance{};
   next.calibration.revision = in_force_.calibration.revision + 1;
   next.calibration.source = source;
@@ -115,7 +120,8 @@ const rig::RigCalibration& CalibrationStore::put_in_force(rig::RigCalibration ne
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);
   if (ec) throw CalibrationRefused("cannot create " + dir.string() + ": " + ec.message());
   // The rig in force goes to RIG.previous first, then the new one replaces RIG; both renames are atomic, so a
-  // crash leaves either the old pair or old-as-previous with the old or the new rig in force, never half a file.
+  // crash leaves either the old pair or old-as-previous with the old or the new rig in force, never half a
+  // file.
   try {
     in_force_.save_file(config_.previous_path().string());
   } catch (const std::exception& e) {
@@ -132,7 +138,8 @@ const rig::RigCalibration& CalibrationStore::put_in_force(rig::RigCalibration ne
         std::filesystem::remove(config_.previous_path());
       }
     } catch (const std::exception& restore) {
-      spdlog::warn("calibration: {} could not be restored: {}", config_.previous_path().string(), restore.what());
+      spdlog::warn("calibration: {} could not be restored: {}", config_.previous_path().string(),
+                   restore.what());
     }
     throw CalibrationRefused(std::string("the new rig could not be written: ") + e.what());
   }

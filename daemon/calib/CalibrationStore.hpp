@@ -44,7 +44,8 @@ class CalibrationStore {
 
   // The previous rig kept beside `config.rig_path`, if there is a valid one; a damaged one is reported in
   // `problem` and ignored.
-  static std::optional<rig::RigCalibration> load_previous(const CalibrationStoreConfig& config, std::string* problem);
+  static std::optional<rig::RigCalibration> load_previous(const CalibrationStoreConfig& config,
+                                                          std::string* problem);
 
   const rig::RigCalibration& in_force() const noexcept { return in_force_; }
   const std::optional<rig::RigCalibration>& previous() const noexcept { return previous_; }

@@ -24,9 +24,9 @@
 namespace thermolio::daemon {
 
 struct CaptureSolution {
-  bool ok = false;           // false: the procedure refused its result (the calibration in force stays)
-  std::string verdict;       // one line for a person: "converged: 412 matches, 0.8 px RMS" / why refused
-  std::string result_json = "{}";  // the procedure's --json object
+  bool ok = false;      // false: the procedure refused its result (the calibration in force stays)
+  std::string verdict;  // one line for a person: "converged: 412 matches, 0.8 px RMS" / why refused
+  std::string result_json = "{}";                   // the procedure's --json object
   std::optional<rig::RigCalibration> proposed_rig;  // the rig with the estimated part replaced (when ok)
 };
 

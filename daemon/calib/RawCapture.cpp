@@ -18,7 +18,8 @@
 namespace thermolio::daemon {
 
 namespace {
-constexpr dds::TopicId kRawTopics[] = {dds::TopicId::RawLidar, dds::TopicId::RawImu, dds::TopicId::RawThermal};
+constexpr dds::TopicId kRawTopics[] = {dds::TopicId::RawLidar, dds::TopicId::RawImu,
+                                       dds::TopicId::RawThermal};
 }  // namespace
 
 struct RawCapture::Impl {
@@ -31,9 +32,12 @@ struct RawCapture::Impl {
 
 const char* to_string(RawCaptureProgress::State state) {
   switch (state) {
-    case RawCaptureProgress::State::Recording: return "recording";
-    case RawCaptureProgress::State::Done: return "done";
-    case RawCaptureProgress::State::Failed: return "failed";
+    case RawCaptureProgress::State::Recording:
+      return "recording";
+    case RawCaptureProgress::State::Done:
+      return "done";
+    case RawCaptureProgress::State::Failed:
+      return "failed";
   }
   return "invalid";
 }
@@ -49,7 +53,8 @@ void RawCaptureConfig::validate() const {
   }
   if (max_bytes < (1u << 20)) throw std::invalid_argument("capture: max_bytes below 1 MiB");
   if (!(flush_period_s > 0) || flush_period_s > 1.0) {
-    throw std::invalid_argument("capture: flush_period_s must be in (0, 1] s (the MCAP writer's crash contract)");
+    throw std::invalid_argument(
+        "capture: flush_period_s must be in (0, 1] s (the MCAP writer's crash contract)");
   }
 }
 
@@ -58,7 +63,8 @@ RawCapture::RawCapture(dds::Participant& participant, RawCaptureConfig config, D
   config_.validate();
   std::error_code ec;
   if (config_.path.has_parent_path()) std::filesystem::create_directories(config_.path.parent_path(), ec);
-  if (ec) throw std::runtime_error("cannot create " + config_.path.parent_path().string() + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create " + config_.path.parent_path().string() + ": " + ec.message());
   for (const dds::TopicId id : kRawTopics) {
     // Keep every sample until this thread takes it: the raw topics are lossless streams.
     impl_->readers.push_back(std::make_unique<dds::SerializedReader>(participant, dds::topic_spec(id), 0));
@@ -82,7 +88,8 @@ RawCaptureProgress RawCapture::progress() const {
 void RawCapture::run() {
   std::optional<dds::WaitSet> waitset;
   waitset.emplace(impl_->participant);
-  for (size_t i = 0; i < impl_->readers.size(); ++i) waitset->attach(impl_->readers[i]->read_condition(), dds_attach_t(i));
+  for (size_t i = 0; i < impl_->readers.size(); ++i)
+    waitset->attach(impl_->readers[i]->read_condition(), dds_attach_t(i));
   const int64_t start_ns = util::monotonic_ns();
   const int64_t end_ns = start_ns + static_cast<int64_t>(config_.duration_s * 1e9);
   const int64_t flush_ns = static_cast<int64_t>(config_.flush_period_s * 1e9);
@@ -92,7 +99,8 @@ void RawCapture::run() {
     while (!cancel_) {
       const int64_t now = util::monotonic_ns();
       if (now >= end_ns) break;
-      waitset->wait(std::chrono::nanoseconds(std::clamp<int64_t>(std::min(next_flush, end_ns) - now, 0, 100'000'000)));
+      waitset->wait(
+          std::chrono::nanoseconds(std::clamp<int64_t>(std::min(next_flush, end_ns) - now, 0, 100'000'000)));
       uint64_t counts[3] = {0, 0, 0};
       int64_t first = 0, last = 0;
       for (size_t i = 0; i < impl_->readers.size(); ++i) {
@@ -106,7 +114,8 @@ void RawCapture::run() {
                 return;  // not a sample of ours; the recorder counts these, a capture only keeps its own
               }
               if (device != config_.device_id) return;
-              impl_->channels.write(reader.spec(), config_.device_id, util::now_ns(), s.meta.source_time_ns, s.cdr);
+              impl_->channels.write(reader.spec(), config_.device_id, util::now_ns(), s.meta.source_time_ns,
+                                    s.cdr);
               ++counts[i];
               if (first == 0 || s.meta.source_time_ns < first) first = s.meta.source_time_ns;
               last = std::max(last, s.meta.source_time_ns);
@@ -158,9 +167,10 @@ void RawCapture::run() {
   // The readers keep every sample: gone with the capture, so nothing piles up while the status is kept.
   waitset.reset();
   impl_->readers.clear();
-  spdlog::info("calibration capture {}: {} lidar packets, {} IMU samples, {} thermal frames in {:.1f} s, {} bytes{}",
-               config_.path.string(), done.lidar_packets, done.imu_samples, done.thermal_frames, done.elapsed_s,
-               done.bytes, error.empty() ? "" : " (" + error + ")");
+  spdlog::info(
+      "calibration capture {}: {} lidar packets, {} IMU samples, {} thermal frames in {:.1f} s, {} bytes{}",
+      config_.path.string(), done.lidar_packets, done.imu_samples, done.thermal_frames, done.elapsed_s,
+      done.bytes, error.empty() ? "" : " (" + error + ")");
   if (on_done_) {
     try {
       on_done_(done);

@@ -2,7 +2,8 @@
 
 namespace thermolio::daemon {
 
-std::optional<std::string> incompatibility(const rig::RigCalibration& in_force, const rig::RigCalibration& candidate,
+std::optional<std::string> incompatibility(const rig::RigCalibration& in_force,
+                                           const rig::RigCalibration& candidate,
                                            const RunningSensors& running) {
   const camera::CameraIntrinsics& now = in_force.camera.intrinsics;
   const camera::CameraIntrinsics& next = candidate.camera.intrinsics;
@@ -10,8 +11,8 @@ std::optional<std::string> incompatibility(const rig::RigCalibration& in_force, 
   const int64_t height = running.image_height_px > 0 ? running.image_height_px : now.height_px;
   if (next.width_px != width || next.height_px != height) {
     return "camera.intrinsics.width_px/height_px: " + std::to_string(next.width_px) + " x " +
-           std::to_string(next.height_px) + " px, the running camera delivers " + std::to_string(width) + " x " +
-           std::to_string(height) + " px";
+           std::to_string(next.height_px) + " px, the running camera delivers " + std::to_string(width) +
+           " x " + std::to_string(height) + " px";
   }
   if (candidate.lidar.model != in_force.lidar.model) {
     return "lidar.model: '" + candidate.lidar.model + "', the running LiDAR is '" + in_force.lidar.model +

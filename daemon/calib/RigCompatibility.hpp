@@ -11,15 +11,16 @@
 namespace thermolio::daemon {
 
 struct RunningSensors {
-  // The camera's image size as configured (sensors.camera.width_px / height_px); 0: the camera's own, i.e. the
-  // one of the rig in force.
+  // The camera's image size as configured (sensors.camera.width_px / height_px); 0: the camera's own, i.e.
+  // the one of the rig in force.
   int64_t image_width_px = 0;
   int64_t image_height_px = 0;
 };
 
 // Empty when `candidate` may replace `in_force`; else why not, naming the rig file key
 // ("camera.intrinsics.width_px: 320 x 256 px, the running camera delivers 640 x 512 px").
-std::optional<std::string> incompatibility(const rig::RigCalibration& in_force, const rig::RigCalibration& candidate,
+std::optional<std::string> incompatibility(const rig::RigCalibration& in_force,
+                                           const rig::RigCalibration& candidate,
                                            const RunningSensors& running);
 
 }  // namespace thermolio::daemon

@@ -52,7 +52,9 @@ int guarded(const std::function<int()>& body) {
   }
 }
 
-std::string revision_text(const nlohmann::json& v) { return v.is_number() ? std::to_string(v.get<int64_t>()) : "none"; }
+std::string revision_text(const nlohmann::json& v) {
+  return v.is_number() ? std::to_string(v.get<int64_t>()) : "none";
+}
 
 int show_from_topic(const Common& c, RigConnection& rig) {
   dds::Reader<thermolio_msg_Calibration> reader(rig.participant());
@@ -75,7 +77,8 @@ int show_from_topic(const Common& c, RigConnection& rig) {
                          s.sample->lidar_to_camera.translation_m.z}},
                        {"rig_yaml", yaml}};
       try {
-        j["revision"] = rig::RigCalibration::from_yaml(yaml, "thermolio/calibration rig_yaml").calibration.revision;
+        j["revision"] =
+            rig::RigCalibration::from_yaml(yaml, "thermolio/calibration rig_yaml").calibration.revision;
       } catch (const std::exception& e) {
         j["revision"] = nullptr;
         j["error"] = e.what();
@@ -85,8 +88,8 @@ int show_from_topic(const Common& c, RigConnection& rig) {
       } else {
         std::printf("%s: thermolio/calibration %s (revision %s), %u x %u px, fx %.3f fy %.3f px\n",
                     rig.device_id().c_str(), j["version"].get<std::string>().c_str(),
-                    revision_text(j["revision"]).c_str(), s.sample->camera.width_px, s.sample->camera.height_px,
-                    s.sample->camera.fx_px, s.sample->camera.fy_px);
+                    revision_text(j["revision"]).c_str(), s.sample->camera.width_px,
+                    s.sample->camera.height_px, s.sample->camera.fx_px, s.sample->camera.fy_px);
       }
       return j.contains("error") ? kExitBadInput : kExitOk;
     }
@@ -103,7 +106,8 @@ Subcommand add_show(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "show", "The rig calibration a live daemon has in force: revision, provenance, rig file (calib-show)");
   add_common(*app, *c);
-  app->add_flag("--topic", *topic, "Read it from thermolio/calibration (what subscribers see) instead of asking");
+  app->add_flag("--topic", *topic,
+                "Read it from thermolio/calibration (what subscribers see) instead of asking");
   app->add_flag("--yaml", *yaml, "Print only the rig file in force on stdout");
   return {app, [c, topic, yaml] {
             return guarded([&] {
@@ -122,10 +126,12 @@ Subcommand add_show(CLI::App& parent) {
                 std::printf("%s: %s\n", rig.device_id().c_str(), r.message.c_str());
                 const std::string applied = prov.value("applied_utc", "");
                 if (applied.empty()) {
-                  std::printf("  rig file %s, never changed through a daemon\n", p.value("rig_file", "?").c_str());
+                  std::printf("  rig file %s, never changed through a daemon\n",
+                              p.value("rig_file", "?").c_str());
                 } else {
                   std::printf("  rig file %s, applied %s by %s, replaces revision %s\n",
-                              p.value("rig_file", "?").c_str(), applied.c_str(), prov.value("applied_by", "-").c_str(),
+                              p.value("rig_file", "?").c_str(), applied.c_str(),
+                              prov.value("applied_by", "-").c_str(),
                               revision_text(prov.value("replaces_revision", nlohmann::json())).c_str());
                 }
                 std::printf("  previous revision kept: %s; fusion fuses with revision %s\n",
@@ -143,8 +149,8 @@ std::string read_rig_file(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (text.str().size() > kMaxRigFileBytes) {
-    throw std::invalid_argument(path + ": " + std::to_string(text.str().size()) + " bytes, a rig file is at most " +
-                                std::to_string(kMaxRigFileBytes));
+    throw std::invalid_argument(path + ": " + std::to_string(text.str().size()) +
+                                " bytes, a rig file is at most " + std::to_string(kMaxRigFileBytes));
   }
   return text.str();
 }
@@ -178,7 +184,8 @@ Subcommand add_apply(CLI::App& parent) {
   auto c = std::make_shared<Common>();
   auto file = std::make_shared<std::string>();
   CLI::App* app = parent.add_subcommand(
-      "apply", "Put a rig file in force on a live daemon (calib-apply): validated, revision + 1, previous kept");
+      "apply",
+      "Put a rig file in force on a live daemon (calib-apply): validated, revision + 1, previous kept");
   add_common(*app, *c);
   app->add_option("rig", *file, "The rig file (common/rig/README.md)")->required();
   return {app, [c, file] {
@@ -219,10 +226,10 @@ struct CaptureOptions {
 Subcommand add_capture(CLI::App& parent) {
   auto c = std::make_shared<Common>();
   auto o = std::make_shared<CaptureOptions>();
-  CLI::App* app = parent.add_subcommand(
-      "capture",
-      "Record a live rig's raw LiDAR/IMU/thermal streams into an MCAP on the rig (calib-capture) for an offline "
-      "procedure, or solved on the rig where a solver is registered");
+  CLI::App* app = parent.add_subcommand("capture",
+                                        "Record a live rig's raw LiDAR/IMU/thermal streams into an MCAP on "
+                                        "the rig (calib-capture) for an offline "
+                                        "procedure, or solved on the rig where a solver is registered");
   add_common(*app, *c);
   app->add_option("--procedure", o->procedure, "What the capture is for")
       ->required()
@@ -230,7 +237,8 @@ Subcommand add_capture(CLI::App& parent) {
   app->add_option("--duration-s", o->duration_s, "Seconds to record (the paper's static scan: 15)")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
-  app->add_option("--solve-timeout-s", o->solve_timeout_s, "Seconds to wait for the rig's solver after the capture")
+  app->add_option("--solve-timeout-s", o->solve_timeout_s,
+                  "Seconds to wait for the rig's solver after the capture")
       ->check(CLI::Range(1.0, 7200.0))
       ->capture_default_str();
   app->add_flag("--apply", o->apply, "Apply the rig the solver proposes when it succeeded (calib-apply)");
@@ -239,13 +247,15 @@ Subcommand add_capture(CLI::App& parent) {
               RigConnection rig(c->rig);
               char duration[32];
               std::snprintf(duration, sizeof(duration), "%g", o->duration_s);
-              const RigReply started = rig.call(
-                  "calib-capture", {{"procedure", o->procedure}, {"duration_s", duration}, {"by", rig.client_id()}});
+              const RigReply started =
+                  rig.call("calib-capture",
+                           {{"procedure", o->procedure}, {"duration_s", duration}, {"by", rig.client_id()}});
               if (!started.ok) return print_change(*c, rig, started);
               std::fprintf(stderr, "%s: %s\n", rig.device_id().c_str(), started.message.c_str());
               const uint64_t id = started.payload.value("id", uint64_t{0});
-              const auto deadline = std::chrono::steady_clock::now() +
-                                    std::chrono::duration<double>(o->duration_s + o->solve_timeout_s + c->rig.timeout_s);
+              const auto deadline =
+                  std::chrono::steady_clock::now() +
+                  std::chrono::duration<double>(o->duration_s + o->solve_timeout_s + c->rig.timeout_s);
               RigReply status;
               while (true) {
                 std::this_thread::sleep_for(std::chrono::duration<double>(kCapturePollPeriodS));
@@ -298,16 +308,18 @@ Subcommand add_capture(CLI::App& parent) {
               if (c->json) {
                 std::cout << out.dump(2) << "\n";
               } else if (captured) {
-                std::printf("%s: capture %llu done: %s, %llu lidar packets, %llu IMU samples, %llu thermal frames, "
-                            "stamps %lld .. %lld ns\n",
-                            rig.device_id().c_str(), static_cast<unsigned long long>(id),
-                            p.value("file", "?").c_str(),
-                            static_cast<unsigned long long>(p["counts"].value("raw/lidar", uint64_t{0})),
-                            static_cast<unsigned long long>(p["counts"].value("raw/imu", uint64_t{0})),
-                            static_cast<unsigned long long>(p["counts"].value("raw/thermal", uint64_t{0})),
-                            static_cast<long long>(p.value("first_stamp_ns", int64_t{0})),
-                            static_cast<long long>(p.value("last_stamp_ns", int64_t{0})));
-                if (solution.is_object()) std::printf("  solved on the rig: %s\n", solution.value("verdict", "").c_str());
+                std::printf(
+                    "%s: capture %llu done: %s, %llu lidar packets, %llu IMU samples, %llu thermal frames, "
+                    "stamps %lld .. %lld ns\n",
+                    rig.device_id().c_str(), static_cast<unsigned long long>(id),
+                    p.value("file", "?").c_str(),
+                    static_cast<unsigned long long>(p["counts"].value("raw/lidar", uint64_t{0})),
+                    static_cast<unsigned long long>(p["counts"].value("raw/imu", uint64_t{0})),
+                    static_cast<unsigned long long>(p["counts"].value("raw/thermal", uint64_t{0})),
+                    static_cast<long long>(p.value("first_stamp_ns", int64_t{0})),
+                    static_cast<long long>(p.value("last_stamp_ns", int64_t{0})));
+                if (solution.is_object())
+                  std::printf("  solved on the rig: %s\n", solution.value("verdict", "").c_str());
                 if (out.contains("applied") && out["applied"].is_object()) {
                   std::printf("  %s\n", out["applied"].value("message", "").c_str());
                 }

@@ -36,7 +36,8 @@ RigConnection::RigConnection(const RigConnectionOptions& options) : options_(opt
   char host[128] = {};
   gethostname(host, sizeof(host) - 1);
   std::random_device rd;
-  client_id_ = "calib-" + std::string(host) + "-" + std::to_string(getpid()) + "-" + std::to_string(rd() % 100000);
+  client_id_ =
+      "calib-" + std::string(host) + "-" + std::to_string(getpid()) + "-" + std::to_string(rd() % 100000);
   dds::ParticipantConfig pc;
   pc.domain_id = options_.domain;
   pc.profile_path = options_.profile;
@@ -76,11 +77,12 @@ RigConnection::RigConnection(const RigConnectionOptions& options) : options_(opt
 
 RigConnection::~RigConnection() = default;
 
-RigReply RigConnection::call(const std::string& verb, const std::vector<std::pair<std::string, std::string>>& arguments,
+RigReply RigConnection::call(const std::string& verb,
+                             const std::vector<std::pair<std::string, std::string>>& arguments,
                              std::optional<double> timeout_s) {
   try {
-    const ctl::Reply r =
-        client_->call(device_id_, device_participant_, verb, arguments, after(timeout_s.value_or(options_.timeout_s)));
+    const ctl::Reply r = client_->call(device_id_, device_participant_, verb, arguments,
+                                       after(timeout_s.value_or(options_.timeout_s)));
     RigReply out;
     out.ok = r.ok;
     out.message = r.message;

@@ -2,8 +2,6 @@
 // force from the start and after every change (a late subscriber gets the latest), a rig file in several
 // rig_yaml parts is joined, refusals keep the revision and publish nothing new, and a capture replies at once
 // while other verbs keep being answered, then reports its counts and a registered solver's proposal.
-#include "daemon/calib/CalibrationService.hpp"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +9,7 @@
 
 #include "common/dds/Reader.hpp"
 #include "common/dds/Writer.hpp"
+#include "daemon/calib/CalibrationService.hpp"
 #include "tests/unit/dds/LoopbackDomain.hpp"
 
 namespace thermolio::daemon {
@@ -23,9 +22,8 @@ using dds::testing::take_valid;
 class CalibrationServiceTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("thermolio-calib-service-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("thermolio-calib-service-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     config_.store.rig_path = dir_ / "rig.yaml";
     config_.rig_file_configured = true;
@@ -33,10 +31,12 @@ class CalibrationServiceTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::unique_ptr<CalibrationService> make(const CaptureSolvers& solvers) {
-    auto s = std::make_unique<CalibrationService>(daemon_side_, "rig-a", config_, rig::default_rig(), std::nullopt,
-                                                  solvers);
+    auto s = std::make_unique<CalibrationService>(daemon_side_, "rig-a", config_, rig::default_rig(),
+                                                  std::nullopt, solvers);
     CalibrationHooks hooks;
-    hooks.on_change = [this](const rig::RigCalibration& r) { fused_revisions_.push_back(r.calibration.revision); };
+    hooks.on_change = [this](const rig::RigCalibration& r) {
+      fused_revisions_.push_back(r.calibration.revision);
+    };
     hooks.consumers = [] { return nlohmann::json{{"fusion_revision", 42}}; };
     hooks.sensors_running = [] { return true; };
     s->set_hooks(hooks);
@@ -54,7 +54,8 @@ class CalibrationServiceTest : public ::testing::Test {
   }
   static CommandRequest apply_request(const std::string& yaml, std::size_t part_chars = 4000) {
     CommandRequest r{"calib-apply", {}};
-    for (std::size_t at = 0; at < yaml.size(); at += part_chars) r.arguments.emplace_back("rig_yaml", yaml.substr(at, part_chars));
+    for (std::size_t at = 0; at < yaml.size(); at += part_chars)
+      r.arguments.emplace_back("rig_yaml", yaml.substr(at, part_chars));
     r.arguments.emplace_back("by", "test-client");
     return r;
   }
@@ -104,7 +105,8 @@ TEST_F(CalibrationServiceTest, PublishesAtStartAndAfterEveryChange) {
   EXPECT_EQ(show["revision"], 1);
   EXPECT_EQ(show["previous_revision"], 0);
   EXPECT_EQ(show["fusion_revision"], 42);
-  EXPECT_EQ(rig::RigCalibration::from_yaml(show["rig_yaml"].get<std::string>(), "show").calibration.revision, 1);
+  EXPECT_EQ(rig::RigCalibration::from_yaml(show["rig_yaml"].get<std::string>(), "show").calibration.revision,
+            1);
 
   const CommandResult back = service->rollback({"calib-rollback", {{"by", "test-client"}}});
   ASSERT_TRUE(back.ok) << back.message;
@@ -172,8 +174,9 @@ TEST_F(CalibrationServiceTest, CaptureRepliesAtOnceAndASolverProposesARig) {
     ++solved;
     return s;
   });
-  EXPECT_THROW(solvers.add("lens", [](const fs::path&, const rig::RigCalibration&) { return CaptureSolution{}; }),
-               std::invalid_argument);
+  EXPECT_THROW(
+      solvers.add("lens", [](const fs::path&, const rig::RigCalibration&) { return CaptureSolution{}; }),
+      std::invalid_argument);
   auto service = make(solvers);
   dds::Writer<thermolio_msg_RawThermalFrame> thermal(daemon_side_);
   const CommandResult started =
@@ -182,7 +185,8 @@ TEST_F(CalibrationServiceTest, CaptureRepliesAtOnceAndASolverProposesARig) {
   EXPECT_EQ(nlohmann::json::parse(started.payload_json)["state"], "recording");
   // While it records, the other verbs answer, and a second capture is refused.
   EXPECT_TRUE(service->show({"calib-show", {}}).ok);
-  const CommandResult second = service->capture({"calib-capture", {{"procedure", "intrinsic"}, {"duration_s", "1"}}});
+  const CommandResult second =
+      service->capture({"calib-capture", {{"procedure", "intrinsic"}, {"duration_s", "1"}}});
   EXPECT_FALSE(second.ok);
   EXPECT_NE(second.message.find("still recording"), std::string::npos) << second.message;
   ASSERT_TRUE(eventually([&] { return thermal.matched_readers() >= 1; }));

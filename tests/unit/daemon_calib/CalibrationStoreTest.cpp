@@ -2,14 +2,14 @@
 // the rig it replaced beside the file and writes atomically; rollback restores the previous parameters as a
 // new revision; anything refused (malformed YAML, unknown key, another image size or LiDAR, too large, an
 // file that cannot be written) leaves the rig in force unchanged in memory and on disk.
-#include "daemon/calib/CalibrationStore.hpp"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "daemon/calib/CalibrationStore.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -20,9 +20,8 @@ constexpr int64_t kNow = 1'766'120'462'000'000'000;  // 2025-12-19T05:01:02Z
 class CalibrationStoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("thermolio-calib-store-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("thermolio-calib-store-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     config_.rig_path = dir_ / "rig.yaml";
@@ -82,7 +81,8 @@ TEST_F(CalibrationStoreTest, ApplyBumpsTheRevisionKeepsThePreviousAndWritesTheFi
   EXPECT_EQ(store.revision(), 2);
   ASSERT_TRUE(store.previous());
   EXPECT_EQ(store.previous()->calibration.revision, 1);
-  EXPECT_DOUBLE_EQ(rig::RigCalibration::load_file(config_.previous_path().string()).camera.radiometry.gain_k, 260);
+  EXPECT_DOUBLE_EQ(rig::RigCalibration::load_file(config_.previous_path().string()).camera.radiometry.gain_k,
+                   260);
   // A store made again from the files (a restart) finds the kept one.
   std::string problem;
   const auto previous = CalibrationStore::load_previous(config_, &problem);
@@ -107,7 +107,8 @@ TEST_F(CalibrationStoreTest, RollbackRestoresThePreviousParametersAsANewRevision
   EXPECT_EQ(back.calibration.revision, 3);
   EXPECT_EQ(back.calibration.replaces_revision, 2);
   EXPECT_EQ(back.calibration.applied_by, "b");
-  EXPECT_NE(back.calibration.source.find("rollback to revision 1"), std::string::npos) << back.calibration.source;
+  EXPECT_NE(back.calibration.source.find("rollback to revision 1"), std::string::npos)
+      << back.calibration.source;
   EXPECT_DOUBLE_EQ(back.camera.radiometry.gain_k, 260);
   EXPECT_DOUBLE_EQ(rig::RigCalibration::load_file(config_.rig_path.string()).camera.radiometry.gain_k, 260);
   // The rig rolled back from is now the previous one: a second rollback undoes the first.
@@ -149,9 +150,9 @@ TEST_F(CalibrationStoreTest, RefusalsNameTheProblemAndKeepTheRigInForce) {
   EXPECT_FALSE(refusal(store, "version: " + std::string(100000, '{')).empty());
   std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
   for (char c = 'b'; c <= 'k'; ++c) {
-    bomb += std::string(1, c) + ": &" + c + " [*" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" +
-            char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) +
-            "]\n";
+    bomb += std::string(1, c) + ": &" + c + " [*" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) +
+            ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" +
+            char(c - 1) + "]\n";
   }
   EXPECT_FALSE(refusal(store, bomb + good).empty());
 

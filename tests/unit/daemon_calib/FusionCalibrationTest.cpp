@@ -29,7 +29,18 @@ double truth_c(const Eigen::Vector3d& p) { return 25.0 + 1.5 * p.y() + 0.8 * p.z
 struct Wall {
   rig::RigCalibration rig = rig::default_rig();
   Eigen::Isometry3d T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
+  radiometry::RadiometricModel radiometry{rig.camera.radiometry};  // the camera's true radiometry
   fusion::FusionConfig fusion;
+  std::vector<Eigen::Vector3d> rays;  // per pixel, camera frame (the true camera model)
+
+  Wall() {
+    const camera::PinholeCamera camera(rig.camera.intrinsics);
+    const auto& k = rig.camera.intrinsics;
+    rays.resize(std::size_t(k.width_px) * k.height_px);
+    for (int v = 0; v < k.height_px; ++v) {
+      for (int u = 0; u < k.width_px; ++u) rays[std::size_t(v) * k.width_px + u] = *camera.unproject({u, v});
+    }
+  }
 
   FusionStageConfig config(double gain_factor) const {
     FusionStageConfig c;
@@ -45,8 +56,6 @@ struct Wall {
 
   // The frame through the rig's true camera and radiometry.
   drivers::ThermalFrame render(int64_t t_ns, uint64_t number) const {
-    const camera::PinholeCamera camera(rig.camera.intrinsics);
-    const radiometry::RadiometricModel radiometry(rig.camera.radiometry);
     const auto& k = rig.camera.intrinsics;
     drivers::ThermalFrame f;
     f.host_stamp_ns = f.host_receive_ns = t_ns;
@@ -57,15 +66,14 @@ struct Wall {
     f.pixel_format = "Mono16";
     f.pixels.resize(std::size_t(k.width_px) * k.height_px);
     const Eigen::Isometry3d T_world_cam = T_cam_body.inverse();
-    for (int v = 0; v < k.height_px; ++v) {
-      for (int u = 0; u < k.width_px; ++u) {
-        const Eigen::Vector3d d = T_world_cam.linear() * *camera.unproject({u, v});
-        const Eigen::Vector3d o = T_world_cam.translation();
-        double temperature = fusion.reflected_temperature_c;
-        if (d.x() > 1e-6) temperature = truth_c(o + d * ((kWallX - o.x()) / d.x()));
-        const double dn = radiometry.dn_from_scene(temperature, fusion.emissivity, fusion.reflected_temperature_c);
-        f.pixels[std::size_t(v) * k.width_px + u] = uint16_t(std::clamp(std::lround(dn), 0L, 65535L));
-      }
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Eigen::Vector3d d = T_world_cam.linear() * rays[i];
+      const Eigen::Vector3d o = T_world_cam.translation();
+      double temperature = fusion.reflected_temperature_c;
+      if (d.x() > 1e-6) temperature = truth_c(o + d * ((kWallX - o.x()) / d.x()));
+      const double dn =
+          radiometry.dn_from_scene(temperature, fusion.emissivity, fusion.reflected_temperature_c);
+      f.pixels[i] = uint16_t(std::clamp(std::lround(dn), 0L, 65535L));
     }
     return f;
   }
@@ -80,7 +88,8 @@ struct Wall {
     r.map_seeded = k == 0;
     const int ny = 21, nz = 15, n = ny * nz;
     for (int i = 0; i < n; ++i) {
-      r.world_points_m.emplace_back(float(kWallX), float(-2.0 + 0.2 * (i % ny)), float(-1.4 + 0.2 * (i / ny)));
+      r.world_points_m.emplace_back(float(kWallX), float(-2.0 + 0.2 * (i % ny)),
+                                    float(-1.4 + 0.2 * (i / ny)));
       r.intensity.push_back(1.0f);
       const int64_t t = start + int64_t((i + 0.5) / n * 100 * kMs);
       r.point_time_s.push_back(float(double(t - end) * 1e-9));
@@ -116,7 +125,8 @@ double largest_error_c(FusionStage& stage, const Wall& wall, std::vector<FusedSc
     if (!f.cloud.has_temperature()) continue;
     for (std::size_t i = 0; i < f.cloud.size(); ++i) {
       const auto& p = f.cloud.position_m[i];
-      worst = std::max(worst, std::abs(f.cloud.temperature_c[i] - truth_c(Eigen::Vector3d(p[0], p[1], p[2]))));
+      worst =
+          std::max(worst, std::abs(f.cloud.temperature_c[i] - truth_c(Eigen::Vector3d(p[0], p[1], p[2]))));
       ++painted;
     }
   }

@@ -1,8 +1,6 @@
 // RawCapture over real DDS on a private loopback domain: what a rig publishes on the raw topics while the
 // capture runs is in the file, only for its own device, and reads back through the daemon's own replay
 // source (what `thermolio-daemon --replay` and the offline procedures use) with the published stamps.
-#include "daemon/calib/RawCapture.hpp"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,6 +10,7 @@
 
 #include "common/dds/Writer.hpp"
 #include "common/livox/DataPacket.hpp"
+#include "daemon/calib/RawCapture.hpp"
 #include "daemon/replay/ReplaySource.hpp"
 #include "tests/unit/dds/LoopbackDomain.hpp"
 
@@ -28,7 +27,8 @@ std::vector<uint8_t> livox_packet(int64_t device_ns) {
   std::vector<livox::CartesianSample> samples(96);
   for (int i = 0; i < 96; ++i) samples[size_t(i)] = {1000 + i, -2000, 300, uint8_t(i), 0};
   const auto bytes = livox::encode_data_packet(h, samples);
-  return {reinterpret_cast<const uint8_t*>(bytes.data()), reinterpret_cast<const uint8_t*>(bytes.data()) + bytes.size()};
+  return {reinterpret_cast<const uint8_t*>(bytes.data()),
+          reinterpret_cast<const uint8_t*>(bytes.data()) + bytes.size()};
 }
 
 // Publishes like the daemon's RawPublisher: stamp_ns as the source time.
