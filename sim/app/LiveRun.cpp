@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "common/util/Time.hpp"
 #include "sim/app/AheadRenderer.hpp"
@@ -63,8 +64,14 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   camera.device_clock = {o.camera_clock_offset_s, o.camera_clock_drift_ppm};
   std::mutex render_mutex;
   uint64_t frames_rendered = 0, frames_refused = 0;
+  // Blackbody mode: the source's transient is stepped frame by frame (BlackbodyCamera), so while nobody streams
+  // the main loop below keeps it up with the clock once a second; otherwise the first request after a long idle
+  // time would render every frame period since (minutes of frames while the client waits).
+  std::mutex blackbody_mutex;
+  std::vector<uint16_t> blackbody_scratch(sensors.blackbody ? std::size_t(thermal.width_px()) * thermal.height_px() : 0);
   AheadRenderer ahead(std::size_t(thermal.width_px()) * std::size_t(thermal.height_px()),
                       [&](int64_t host_time_ns, std::span<uint16_t> pixels) {
+                        std::lock_guard lock(blackbody_mutex);
                         sensors.render_thermal(std::max(0.0, double(host_time_ns - t0_ns) * 1e-9), pixels);
                       });
   // Frame rate 0: no camera on the wire at all.
@@ -98,10 +105,16 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
 
   const auto started = std::chrono::steady_clock::now();
   auto next_report = started + std::chrono::seconds(5);
+  auto next_blackbody_step = started + std::chrono::seconds(1);
   while (!stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     const auto now = std::chrono::steady_clock::now();
     if (o.duration_s > 0 && now - started >= std::chrono::duration<double>(o.duration_s)) break;
+    if (sensors.blackbody && now >= next_blackbody_step) {
+      next_blackbody_step += std::chrono::seconds(1);
+      std::lock_guard lock(blackbody_mutex);
+      sensors.render_thermal(std::max(0.0, double(util::now_ns() - t0_ns) * 1e-9), blackbody_scratch);
+    }
     if (now >= next_report) {
       next_report += std::chrono::seconds(5);
       const auto c = emulator.counters();
