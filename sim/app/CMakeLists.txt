@@ -7,6 +7,8 @@ thermolio_library(thermolio_sim_app
     SimulatedSensors.cpp
     SceneLidarSource.cpp
     TrajectoryImuSource.cpp
+    SceneSampleAssembly.cpp
+    EdgeSupersampler.cpp
     ThermalRenderer.cpp
     TruthFolder.cpp
     RecordRun.cpp

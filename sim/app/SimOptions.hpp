@@ -37,6 +37,11 @@ struct SimOptions {
   double thermal_netd_mk = 35.0;
   double thermal_fpn_sigma_dn = 0.0;
   double thermal_offset_drift_dn_per_min = 0.0;
+  // Pixels on an edge between surfaces integrate their area (EdgeSupersampler: 4 sub-pixel rays each), so
+  // edges land where the lens puts them to 1/8 px instead of to the pixel that holds the centre ray. What a
+  // calibration or any sub-pixel edge measurement needs; it costs ~40-70 % more CPU per frame on edge-rich
+  // views, so it is off unless asked for (tests/bench/README.md, bench_sim_realtime).
+  bool thermal_edge_integration = false;
   double camera_clock_offset_s = 321.0;
   double camera_clock_drift_ppm = -20.0;
   std::string camera_serial = "TLSIM0001";

@@ -30,11 +30,17 @@ ThermalImagerConfig imager_config(const SimOptions& o, const camera::CameraIntri
   return c;
 }
 
+EdgeSupersamplerConfig edge_config(const SimOptions& o) {
+  EdgeSupersamplerConfig c;
+  c.enabled = o.thermal_edge_integration;
+  return c;
+}
+
 SimulatedSensors::SimulatedSensors(const SimulatedWorld& world, const SimOptions& o)
     : livox(livox_setup(o)),
       points(world, livox.pattern, lidar_config(o)),
       imu(world, imu_config(o)),
-      thermal(world, imager_config(o, world.rig().camera.intrinsics)) {
+      thermal(world, imager_config(o, world.rig().camera.intrinsics), edge_config(o)) {
   if (o.blackbody.enabled() && o.thermal_frame_rate_hz > 0) {
     // The same imager as the scene's camera (size, NETD, FPN, drift, seed): only what it looks at differs.
     blackbody = std::make_unique<BlackbodyCamera>(o.blackbody, imager_config(o, world.rig().camera.intrinsics),

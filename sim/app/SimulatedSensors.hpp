@@ -15,6 +15,8 @@ namespace thermolio::sim {
 
 // The imager of the options (NETD, bits, FPN, drift, seed) for the rig's camera size.
 ThermalImagerConfig imager_config(const SimOptions& options, const camera::CameraIntrinsics& intrinsics);
+// The camera's edge integration of a run (SimOptions::thermal_edge_integration).
+EdgeSupersamplerConfig edge_config(const SimOptions& options);
 
 struct SimulatedSensors {
   SimulatedSensors(const SimulatedWorld& world, const SimOptions& options);

@@ -5,8 +5,12 @@
 
 namespace thermolio::sim {
 
-ThermalRenderer::ThermalRenderer(const SimulatedWorld& world, const ThermalImagerConfig& imager)
-    : world_(world), rays_(camera::PinholeCamera(world.rig().camera.intrinsics)), imager_(imager) {
+ThermalRenderer::ThermalRenderer(const SimulatedWorld& world, const ThermalImagerConfig& imager,
+                                 const EdgeSupersamplerConfig& edges)
+    : world_(world),
+      rays_(camera::PinholeCamera(world.rig().camera.intrinsics)),
+      imager_(imager),
+      edges_(rays_, imager_.truth_model().table(), edges) {
   if (imager.width_px != rays_.width_px() || imager.height_px != rays_.height_px()) {
     throw std::invalid_argument("thermal imager is " + std::to_string(imager.width_px) + "x" +
                                 std::to_string(imager.height_px) + " but the rig's camera is " +
@@ -28,35 +32,9 @@ void ThermalRenderer::render(double t_s, std::span<std::uint16_t> pixels) {
   world_.caster().intersect(origin, directions_world_, hits_, max_distance_m_);
   const TemperatureField::Snapshot now = world_.field().at(world_.time_of_day_h(t_s));
   now.sample(hits_, samples_);
-  const double sky_c = now.sky_temperature_c();
-  const double air_c = now.ambient_temperature_c();
-
-  mirror_pixels_.clear();
-  mirror_rays_.clear();
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    const SurfaceSample& s = samples_[i];
-    if (!hits_[i].hit()) {
-      scene_[i] = SceneSample::sky(sky_c);
-      continue;
-    }
-    const Eigen::Vector3f& n = hits_[i].normal;
-    scene_[i] = {s.temperature_c, s.emissivity, n.z() > 0.5f ? sky_c : air_c};
-    if (s.specular && s.emissivity < 1.0f) {
-      const Eigen::Vector3f& d = directions_world_[i];
-      mirror_pixels_.push_back(i);
-      mirror_rays_.push_back({hits_[i].point, (d - 2.0f * d.dot(n) * n).normalized()});
-    }
-  }
-  if (!mirror_rays_.empty()) {
-    mirror_hits_.resize(mirror_rays_.size());
-    mirror_samples_.resize(mirror_rays_.size());
-    world_.caster().intersect(mirror_rays_, mirror_hits_, max_distance_m_);
-    now.sample(mirror_hits_, mirror_samples_);
-    for (std::size_t k = 0; k < mirror_pixels_.size(); ++k) {
-      scene_[mirror_pixels_[k]].reflected_temperature_c =
-          mirror_hits_[k].hit() ? double(mirror_samples_[k].temperature_c) : sky_c;
-    }
-  }
+  assemble_scene_samples(world_.caster(), now, directions_world_, hits_, samples_, max_distance_m_, scene_,
+                         mirrors_);
+  last_edge_pixels_ = edges_.apply(world_.caster(), now, R, origin, hits_, max_distance_m_, scene_);
   imager_.render(scene_, t_s, pixels);
 }
 

@@ -131,6 +131,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--offset-drift-dn-per-min", o.thermal_offset_drift_dn_per_min, "Camera offset drift")
       ->capture_default_str();
+  app.add_flag("--thermal-edge-integration", o.thermal_edge_integration,
+               "Pixels on edges between surfaces integrate their area (4 sub-pixel rays), as a detector does: "
+               "edges to 1/8 px instead of to the pixel; for calibration scenes (costs CPU)");
   app.add_option("--camera-clock-offset-s", o.camera_clock_offset_s, "Camera device clock at start")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e6));

@@ -14,7 +14,8 @@
 //
 // Then, on a separate pass over the first frames, the thermal frame's cost broken down with the public APIs
 // (a replica of ThermalRenderer::render, checked bit for bit against it): pixel rays to world, primary ray
-// cast, temperatures (with and without the sun-shadow rays), mirror rays and the SceneSample assembly, and
+// cast, temperatures (with and without the sun-shadow rays), mirror rays and the SceneSample assembly, the
+// edge pixels integrated over their area (EdgeSupersampler), and
 // the imager (Planck look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's
 // fill (pose interpolation, ray cast, range noise) and the packing of the datagram.
 //
@@ -128,6 +129,8 @@ int main(int argc, char** argv) {
   app.add_option("--lidar", o.lidar_model, "LiDAR model")
       ->capture_default_str()
       ->check(CLI::IsMember({"avia", "mid70", "horizon"}));
+  app.add_flag("--thermal-edge-integration", o.thermal_edge_integration,
+               "Edge pixels integrate their area (thermolio-sim's option of the same name)");
   app.add_option("--breakdown-frames", breakdown_frames, "Frames of the thermal cost breakdown (0: skip)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
@@ -265,13 +268,14 @@ int main(int argc, char** argv) {
       std::vector<RayHit> hits(np);
       std::vector<SurfaceSample> samples(np), samples_no_shadow(np);
       std::vector<SceneSample> scene(np);
-      std::vector<std::size_t> mirror_pixels;
-      std::vector<Ray> mirror_rays;
-      std::vector<RayHit> mirror_hits;
-      std::vector<SurfaceSample> mirror_samples;
+      MirrorScratch mirror_scratch;
+      EdgeSupersamplerConfig edge_config;
+      edge_config.enabled = o.thermal_edge_integration;
+      EdgeSupersampler edges(rays, replica_imager.truth_model().table(), edge_config);
       std::vector<std::uint16_t> ref_pixels(np), rep_pixels(np);
-      double c_dirs = 0, c_cast = 0, c_temp = 0, c_temp_noshadow = 0, c_assemble = 0, c_imager = 0, c_ref = 0;
-      std::size_t hit_count = 0, lit_count = 0, mirror_count = 0;
+      double c_dirs = 0, c_cast = 0, c_temp = 0, c_temp_noshadow = 0, c_assemble = 0, c_edges = 0, c_imager = 0,
+             c_ref = 0;
+      std::size_t hit_count = 0, lit_count = 0, mirror_count = 0, edge_count = 0;
       bool identical = true, tiled_identical = true;
       const radiometry::BandRadianceTable& table = replica_imager.truth_model().table();
       FastGaussian gauss(12345);
@@ -286,9 +290,9 @@ int main(int argc, char** argv) {
       // renderer and replica (so their noise streams stay in step), then the sums start from zero.
       for (int k = -1; k < n; ++k) {
         if (k == 0) {
-          c_dirs = c_cast = c_temp = c_temp_noshadow = c_assemble = c_imager = c_ref = 0;
+          c_dirs = c_cast = c_temp = c_temp_noshadow = c_assemble = c_edges = c_imager = c_ref = 0;
           c_lookups = c_noise = c_tiled = 0;
-          hit_count = lit_count = mirror_count = second_lookups = repeats = 0;
+          hit_count = lit_count = mirror_count = edge_count = second_lookups = repeats = 0;
         }
         const double t = double(std::max(k, 0)) * frame_period_s;
         c_ref += cpu_of([&] { reference.render(t, ref_pixels); });
@@ -306,34 +310,14 @@ int main(int argc, char** argv) {
           now.sample(hits, samples);
         });
         c_temp_noshadow += cpu_of([&] { no_shadows.at(tod).sample(hits, samples_no_shadow); });
+        std::size_t mirrors_now = 0;
         c_assemble += cpu_of([&] {
-          const double sky_c = now.sky_temperature_c(), air_c = now.ambient_temperature_c();
-          mirror_pixels.clear();
-          mirror_rays.clear();
-          for (std::size_t i = 0; i < np; ++i) {
-            const SurfaceSample& s = samples[i];
-            if (!hits[i].hit()) {
-              scene[i] = SceneSample::sky(sky_c);
-              continue;
-            }
-            const Eigen::Vector3f& nrm = hits[i].normal;
-            scene[i] = {s.temperature_c, s.emissivity, nrm.z() > 0.5f ? sky_c : air_c};
-            if (s.specular && s.emissivity < 1.0f) {
-              const Eigen::Vector3f& d = dirs[i];
-              mirror_pixels.push_back(i);
-              mirror_rays.push_back({hits[i].point, (d - 2.0f * d.dot(nrm) * nrm).normalized()});
-            }
-          }
-          if (!mirror_rays.empty()) {
-            mirror_hits.resize(mirror_rays.size());
-            mirror_samples.resize(mirror_rays.size());
-            world.caster().intersect(mirror_rays, mirror_hits, max_distance_m);
-            now.sample(mirror_hits, mirror_samples);
-            for (std::size_t m = 0; m < mirror_pixels.size(); ++m) {
-              scene[mirror_pixels[m]].reflected_temperature_c =
-                  mirror_hits[m].hit() ? double(mirror_samples[m].temperature_c) : sky_c;
-            }
-          }
+          mirrors_now = assemble_scene_samples(world.caster(), now, dirs, hits, samples, max_distance_m, scene,
+                                               mirror_scratch);
+        });
+        c_edges += cpu_of([&] {
+          const Eigen::Matrix3f R = world.T_world_cam(t).rotation().cast<float>();
+          edge_count += edges.apply(world.caster(), now, R, origin, hits, max_distance_m, scene);
         });
         c_imager += cpu_of([&] { replica_imager.render(scene, t, rep_pixels); });
         identical = identical && ref_pixels == rep_pixels;
@@ -388,9 +372,9 @@ int main(int argc, char** argv) {
           hit_count += hits[i].hit();
           lit_count += samples[i].sun_fraction > 0;
         }
-        mirror_count += mirror_rays.size();
+        mirror_count += mirrors_now;
       }
-      const double parts = c_dirs + c_cast + c_temp + c_assemble + c_imager;
+      const double parts = c_dirs + c_cast + c_temp + c_assemble + c_edges + c_imager;
       const double to_ms = 1e3 / n;
       std::printf(
           "\nthermal frame breakdown, first %d frames (%s..%s local), CPU ms per frame; the replica's frames "
@@ -407,6 +391,7 @@ int main(int argc, char** argv) {
       part("primary ray cast (Embree, 16-ray packets)", c_cast);
       part("temperatures: field snapshot + sample (incl. sun-shadow rays)", c_temp);
       part("mirror rays + SceneSample assembly", c_assemble);
+      part("edge pixels: 4 sub-pixel rays each (EdgeSupersampler)", c_edges);
       part("imager: Planck look-ups, noise, DN (ThermalImager::render)", c_imager);
       std::printf("  %-58s %8.2f ms (ThermalRenderer::render on the same frames: %.2f ms)\n", "sum",
                   parts * to_ms, c_ref * to_ms);
@@ -417,6 +402,8 @@ int main(int argc, char** argv) {
           c_temp_noshadow * to_ms, (c_temp - c_temp_noshadow) * to_ms,
           100.0 * double(hit_count) / double(np * n), 100.0 * double(lit_count) / double(np * n),
           double(mirror_count) / n);
+      std::printf("  %.0f edge pixels per frame integrated over their area (%.2f %% of the image)\n",
+                  double(edge_count) / n, 100.0 * double(edge_count) / double(np * n));
 
       std::printf(
           "  imager's parts, measured outside it: L(T) for every pixel without reuse %.2f ms (%.1f %% of\n"
