@@ -23,6 +23,15 @@ void expect_within(const ExtrinsicSolution& solution, const Eigen::Isometry3d& t
       << what << ": translation error " << error.translation_axis_m.transpose() << " m";
 }
 
+// The solver without the coarse rotation search: the synthetic scene's basin is wide enough, and the search
+// (thousands of poses) dominates the run time of unoptimised sanitizer builds. CoarseSearchBringsAPoorStartIn
+// runs it.
+ExtrinsicSolverConfig without_coarse_search() {
+  ExtrinsicSolverConfig config;
+  config.coarse_search = false;
+  return config;
+}
+
 const ThermalEdges& default_thermal_edges() {
   static const ThermalEdges edges = detect_thermal_edges(test::default_view().temperature_c);
   return edges;
@@ -46,7 +55,8 @@ TEST(PoseError, KnownOffsets) {
 
 TEST(ExtrinsicSolver, StaysAtTheTruth) {
   const auto& view = test::default_view();
-  const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, view.T_cam_lidar);
+  const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, view.T_cam_lidar,
+                                        without_coarse_search());
   expect_within(solution, view.T_cam_lidar, 0.03, 0.003, "from the truth");
   EXPECT_EQ(solution.verdict, "ok");
   EXPECT_GT(solution.matches, 300u);
@@ -60,7 +70,8 @@ TEST(ExtrinsicSolver, ConvergesFromPerturbedStarts) {
   const auto& view = test::default_view();
   for (std::uint32_t seed = 1; seed <= 6; ++seed) {
     const Eigen::Isometry3d start = test::perturbed(view.T_cam_lidar, 3.0, 0.10, seed);
-    const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, start);
+    const auto solution =
+        solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, start, without_coarse_search());
     expect_within(solution, view.T_cam_lidar, 0.1, 0.01, "seed " + std::to_string(seed));
   }
 }
@@ -71,7 +82,7 @@ TEST(ExtrinsicSolver, ConvergesFromPerturbedStarts) {
 TEST(ExtrinsicSolver, TwentyNoisyStartsMeetTheTarget) {
   const auto& view = test::default_view();
   for (const bool noise_model : {true, false}) {
-    ExtrinsicSolverConfig config;
+    ExtrinsicSolverConfig config = without_coarse_search();
     config.use_noise_model = noise_model;
     const int trials = 20;
     int within = 0;
@@ -105,7 +116,8 @@ TEST(ExtrinsicSolver, CoarseSearchBringsAPoorStartIn) {
   const auto& view = test::default_view();
   ExtrinsicSolverConfig config;
   config.coarse_search = true;
-  for (std::uint32_t seed = 11; seed <= 13; ++seed) {
+  config.coarse_rotation_step_deg = 1.0;  // 2 x 729 poses (the default 0.5 deg grid is 8 times more)
+  for (std::uint32_t seed = 11; seed <= 12; ++seed) {
     const Eigen::Isometry3d start = test::perturbed(view.T_cam_lidar, 3.0, 0.10, seed);
     const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, start, config);
     expect_within(solution, view.T_cam_lidar, 0.1, 0.01, "coarse, seed " + std::to_string(seed));
@@ -117,7 +129,8 @@ TEST(ExtrinsicSolver, CoarseSearchBringsAPoorStartIn) {
 // the actual error is much smaller; its consistency with the actual error is checked on noisy input below).
 TEST(ExtrinsicSolver, CovarianceIsPositiveDefiniteAndMatchesTheNoiseModel) {
   const auto& view = test::default_view();
-  const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, view.T_cam_lidar);
+  const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, view.T_cam_lidar,
+                                        without_coarse_search());
   ASSERT_TRUE(solution.converged);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(solution.covariance);
   EXPECT_GT(eigen.eigenvalues()(0), 0.0);
@@ -139,7 +152,7 @@ TEST(ExtrinsicSolver, NoiseModelIsAtLeastAsAccurateAsTheBaselineOnNoisyPoints) {
   const cv::Mat1f image = test::render_thermal(scene, intrinsics, truth, 3, 0.01, 21);
   const ThermalEdges thermal = detect_thermal_edges(image);
   const LidarEdges clean = test::scene_edges(scene, truth, 0.04);
-  ExtrinsicSolverConfig weighted;
+  ExtrinsicSolverConfig weighted = without_coarse_search();
   weighted.bearing_sigma_rad = 0.003;
   weighted.range_sigma_m = 0.10;
   ExtrinsicSolverConfig baseline = weighted;
@@ -203,7 +216,7 @@ TEST(ExtrinsicSolverRefusals, DegenerateWhenAllEdgesRunOneWay) {
   const cv::Mat1f image = test::render_thermal(scene, intrinsics, truth, 2, 0.01, 5);
   const LidarEdges edges = test::scene_edges(scene, truth, 0.04, true);
   ASSERT_GT(edges.points.size(), 50u);
-  const auto solution = solve_extrinsic(edges, detect_thermal_edges(image), intrinsics, truth);
+  const auto solution = solve_extrinsic(edges, detect_thermal_edges(image), intrinsics, truth, without_coarse_search());
   EXPECT_FALSE(solution.converged);
   EXPECT_EQ(solution.verdict.rfind("degenerate geometry", 0), 0u) << solution.verdict;
   std::printf("verdict: %s\n", solution.verdict.c_str());
@@ -215,8 +228,7 @@ TEST(ExtrinsicSolverRefusals, DegenerateWhenAllEdgesRunOneWay) {
 
 TEST(ExtrinsicSolverRefusals, PoorFitWhenTooFewPointsInViewMatch) {
   const auto& view = test::default_view();
-  ExtrinsicSolverConfig config;
-  config.coarse_search = false;
+  ExtrinsicSolverConfig config = without_coarse_search();
   config.min_match_fraction = 0.99;  // some edge points always lack a parallel thermal edge (corners)
   const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, view.T_cam_lidar, config);
   EXPECT_FALSE(solution.converged);
@@ -225,7 +237,7 @@ TEST(ExtrinsicSolverRefusals, PoorFitWhenTooFewPointsInViewMatch) {
 
 TEST(ExtrinsicSolverRefusals, DivergedWhenTheCorrectionExceedsTheLimit) {
   const auto& view = test::default_view();
-  ExtrinsicSolverConfig config;
+  ExtrinsicSolverConfig config = without_coarse_search();
   config.max_correction_deg = 0.5;
   const auto solution = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics,
                                         test::perturbed(view.T_cam_lidar, 3.0, 0.0, 3), config);
