@@ -23,4 +23,11 @@ thermolio_library(thermolio_daemon_core
               nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE_LINK PkgConfig::SYSTEMD)
 
-thermolio_program(thermolio-daemon SOURCES main.cpp LINK thermolio_daemon_core CLI11::CLI11 yaml-cpp)
+# The procedures solved on the rig after a calib-capture (PCL, OpenCV): only the program links them, so the
+# daemon's unit tests stay light.
+thermolio_library(thermolio_daemon_calib_solvers
+  SOURCES calib/ProcedureSolvers.cpp
+  PUBLIC_LINK thermolio_daemon_core
+  PRIVATE_LINK thermolio_common_calib_procedures thermolio_common_calib_capture)
+
+thermolio_program(thermolio-daemon SOURCES main.cpp LINK thermolio_daemon_core thermolio_daemon_calib_solvers CLI11::CLI11 yaml-cpp)

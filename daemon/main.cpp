@@ -17,6 +17,7 @@
 #include "common/util/Version.hpp"
 #include "daemon/Daemon.hpp"
 #include "daemon/DaemonConfig.hpp"
+#include "daemon/calib/ProcedureSolvers.hpp"
 
 namespace {
 
@@ -174,6 +175,7 @@ int main(int argc, char** argv) {
   thermolio::util::setup_logging("thermolio-daemon", config.log_level);
   SignalWatcher signals;  // before any thread exists, so every thread inherits the blocked mask
   try {
+    thermolio::daemon::register_procedure_solvers(thermolio::daemon::capture_solvers());
     thermolio::daemon::Daemon daemon(config, config_path.empty() ? "defaults" : config_path);
     signals.watch(daemon);
     return daemon.run();

@@ -5,7 +5,8 @@
 #   capture      a static scene (accumulated LiDAR points + mean thermal image) from a recording
 #   lidar_edges  depth-continuous edges from intersections of fitted planes (PCL)
 #   extrinsic    thermal edges, matching, the noise model and the SE(3) solve of T_cam_lidar
-foreach(stage radiometric intrinsic capture lidar_edges extrinsic)
+#   procedures   whole procedures over those stages, shared by thermolio-calib and the daemon's on-rig solve
+foreach(stage radiometric intrinsic capture lidar_edges extrinsic procedures)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -22,6 +22,7 @@
 #include "common/calib/extrinsic/ExtrinsicSolver.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdgeExtractor.hpp"
+#include "common/calib/procedures/ExtrinsicProcedure.hpp"
 #include "common/util/Logging.hpp"
 
 namespace thermolio::calib_cli {
@@ -57,11 +58,6 @@ struct ExtrinsicOptions {
 
 json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-json transform_json(const Eigen::Isometry3d& T) {
-  const Eigen::Quaterniond q(T.linear());
-  return {{"translation_m", vec(T.translation())}, {"rotation_xyzw", {q.x(), q.y(), q.z(), q.w()}}};
-}
-
 json score_json(const PoseScore& s) {
   return {{"rotation_error_deg", s.rotation_deg},
           {"translation_error_m", s.translation_m},
@@ -69,47 +65,11 @@ json score_json(const PoseScore& s) {
           {"translation_error_axis_m", vec(s.translation_axis_m)}};
 }
 
-json solution_json(const calib::ExtrinsicSolution& s) {
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
-  const Eigen::Matrix<double, 6, 1> sigma = s.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-  return {{"converged", s.converged},
-          {"verdict", s.verdict},
-          {"T_cam_lidar", transform_json(s.T_cam_lidar)},
-          {"sigma_rotation_deg", vec(sigma.head<3>() * kDeg)},
-          {"sigma_translation_m", vec(sigma.tail<3>())},
-          {"matches", s.matches},
-          {"rms_residual_px", s.rms_residual_px},
-          {"median_residual_px", s.median_residual_px},
-          {"normalised_rms", s.normalised_rms},
-          {"iterations", s.iterations},
-          {"direction_spread", s.direction_spread}};
-}
-
 calib::ExtrinsicSolverConfig solver_config(const ExtrinsicOptions& o, bool noise_model) {
   calib::ExtrinsicSolverConfig c;
   c.use_noise_model = noise_model;
   c.coarse_search = o.coarse_search;
   return c;
-}
-
-// The coarse rotation search widens the basin to a few degrees, but on a scene with repeated structure it
-// can also pick a neighbouring minimum from a start that was already inside the right basin. So with the
-// coarse search on, the solve runs from the start both with and without it and keeps the result that
-// explains more of the edges: the accepted one, then more matched edge points (2 % make a difference),
-// then the lower RMS residual. Only the fit decides; no truth is involved.
-calib::ExtrinsicSolution solve_best(const calib::LidarEdges& lidar, const calib::ThermalEdges& thermal,
-                                    const camera::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& initial,
-                                    const calib::ExtrinsicSolverConfig& config) {
-  calib::ExtrinsicSolution coarse = calib::solve_extrinsic(lidar, thermal, intrinsics, initial, config);
-  if (!config.coarse_search) return coarse;
-  calib::ExtrinsicSolverConfig direct_config = config;
-  direct_config.coarse_search = false;
-  calib::ExtrinsicSolution direct = calib::solve_extrinsic(lidar, thermal, intrinsics, initial, direct_config);
-  if (coarse.converged != direct.converged) return coarse.converged ? coarse : direct;
-  const double more = 1.02;
-  if (double(direct.matches) > more * double(coarse.matches)) return direct;
-  if (double(coarse.matches) > more * double(direct.matches)) return coarse;
-  return direct.rms_residual_px < coarse.rms_residual_px ? direct : coarse;
 }
 
 // Prints the one JSON object (--json) or a readable summary, and writes it to <out>/extrinsic_report.json.
@@ -267,12 +227,12 @@ int run_extrinsic(ExtrinsicOptions o) {
     if (o.init_error_given || (o.sim && o.rig_path.empty())) {
       initial = perturb_pose(rig.T_cam_lidar, o.init_error_deg, o.init_error_m, rng);
     }
-    const calib::ExtrinsicSolution s = solve_best(lidar, thermal, intrinsics, initial, solver_config(o, !o.unweighted));
+    const calib::ExtrinsicSolution s = calib::solve_extrinsic_best(lidar, thermal, intrinsics, initial, solver_config(o, !o.unweighted));
     report["solver"] = o.unweighted ? "unweighted" : "noise_model";
     report["converged"] = s.converged;
     report["verdict"] = s.verdict;
-    report["solution"] = solution_json(s);
-    report["initial_T_cam_lidar"] = transform_json(initial);
+    report["solution"] = calib::extrinsic_solution_json(s);
+    report["initial_T_cam_lidar"] = calib::transform_json(initial);
     std::string summary = std::string(s.converged ? "converged" : "refused") + ": " + s.verdict + "\n";
     if (truth) {
       const PoseScore initial_score = score_pose(initial, truth->T_cam_lidar);
@@ -311,7 +271,7 @@ int run_extrinsic(ExtrinsicOptions o) {
     const PoseScore initial_score = score_pose(initial, truth->T_cam_lidar);
     json row = {{"trial", i}, {"initial_error", score_json(initial_score)}};
     for (const bool weighted : {true, false}) {
-      const calib::ExtrinsicSolution s = solve_best(lidar, thermal, intrinsics, initial, solver_config(o, weighted));
+      const calib::ExtrinsicSolution s = calib::solve_extrinsic_best(lidar, thermal, intrinsics, initial, solver_config(o, weighted));
       const PoseScore score = score_pose(s.T_cam_lidar, truth->T_cam_lidar);
       (weighted ? noise_model : baseline).add(s.converged, score);
       json r = score_json(score);
