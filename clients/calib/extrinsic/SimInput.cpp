@@ -16,6 +16,9 @@ SimInput record_sim_input(const SimInputConfig& config) {
   o.duration_s = config.duration_s;
   o.thermal_frame_rate_hz = config.thermal_frame_rate_hz;
   o.seed = config.seed;
+  // The camera integrates its edge pixels (sim/app/EdgeSupersampler): the calibration locates edges to a
+  // fraction of a pixel, which one ray per pixel centre cannot give (a ~0.5 px bias along row-parallel edges).
+  o.thermal_edge_integration = true;
   SimInput input;
   input.recording = (std::filesystem::path(config.work_dir) / "calib-extrinsic.mcap").string();
   o.record_path = input.recording;
