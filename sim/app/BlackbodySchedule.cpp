@@ -1,5 +1,7 @@
 #include "sim/app/BlackbodySchedule.hpp"
 
+#include "common/util/TextCells.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -9,19 +11,6 @@ namespace thermolio::sim {
 namespace {
 
 constexpr std::size_t kMaxSetPoints = 1000;
-
-double number(const std::string& text, const std::string& whole) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(v))
-    throw std::invalid_argument("--blackbody-set-points '" + whole + "': '" + text + "' is not a number");
-  return v;
-}
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
@@ -43,30 +32,7 @@ void BlackbodyOptions::validate() const {
 }
 
 std::vector<double> parse_blackbody_set_points(const std::string& text) {
-  std::vector<double> out;
-  std::stringstream list(text);
-  std::string item;
-  while (std::getline(list, item, ',')) {
-    const auto first = item.find(':');
-    if (first == std::string::npos) {
-      out.push_back(number(item, text));
-    } else {
-      const auto second = item.find(':', first + 1);
-      require(second != std::string::npos && item.find(':', second + 1) == std::string::npos,
-              "--blackbody-set-points '" + text + "': '" + item + "' is not from:step:to");
-      const double from = number(item.substr(0, first), text);
-      const double step = number(item.substr(first + 1, second - first - 1), text);
-      const double to = number(item.substr(second + 1), text);
-      require(step > 0.0 && to >= from, "--blackbody-set-points '" + text + "': '" + item +
-                                            "' needs a positive step and to >= from");
-      require((to - from) / step < double(kMaxSetPoints), "--blackbody-set-points: at most 1000 set points");
-      // By index, not by accumulating the step: 30:0.1:31 ends exactly at 31.
-      for (std::size_t k = 0; from + double(k) * step <= to + 1e-9 * step; ++k) out.push_back(from + double(k) * step);
-    }
-    require(out.size() <= kMaxSetPoints, "--blackbody-set-points: at most 1000 set points");
-  }
-  require(!out.empty(), "--blackbody-set-points '" + text + "': no set point");
-  return out;
+  return util::parse_number_list(text, "--blackbody-set-points", kMaxSetPoints);
 }
 
 std::vector<BlackbodySetPoint> blackbody_schedule(const BlackbodyOptions& o) {

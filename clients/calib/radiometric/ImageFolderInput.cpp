@@ -1,7 +1,6 @@
 #include "clients/calib/radiometric/ImageFolderInput.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,45 +8,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/util/TextCells.hpp"
+
 namespace thermolio::calib_cli {
-namespace {
-
-std::string trim(std::string s) {
-  const auto not_space = [](unsigned char c) { return !std::isspace(c); };
-  s.erase(s.begin(), std::find_if(s.begin(), s.end(), not_space));
-  s.erase(std::find_if(s.rbegin(), s.rend(), not_space).base(), s.end());
-  return s;
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
-  return out;
-}
-
-double parse_number(const std::string& text, const std::string& where) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(v))
-    throw std::invalid_argument(where + ": '" + text + "' is not a number");
-  return v;
-}
-
-}  // namespace
 
 std::vector<ImageSetPoint> read_references(const std::string& csv_path, double frame_interval_s) {
   std::ifstream in(csv_path);
   if (!in) throw std::invalid_argument(csv_path + ": cannot open the references CSV");
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(csv_path + ": empty (expected a header file,temperature_c)");
-  const auto header = split(line);
+  const auto header = util::split_csv_line(line);
   if (header.size() < 2 || header[0] != "file" || header[1] != "temperature_c" ||
       (header.size() == 3 && header[2] != "time_s") || header.size() > 3) {
     throw std::invalid_argument(csv_path + ": line 1: the header must be file,temperature_c[,time_s], got '" + line + "'");
@@ -59,16 +29,16 @@ std::vector<ImageSetPoint> read_references(const std::string& csv_path, double f
   std::size_t rows = 0;
   while (std::getline(in, line)) {
     ++number;
-    if (trim(line).empty()) continue;
+    if (util::trim(line).empty()) continue;
     const std::string where = csv_path + ": line " + std::to_string(number);
-    const auto cells = split(line);
+    const auto cells = util::split_csv_line(line);
     if (cells.size() != header.size()) throw std::invalid_argument(where + ": expected " + std::to_string(header.size()) + " columns");
     if (cells[0].empty()) throw std::invalid_argument(where + ": empty file name");
     ImageFolderEntry e;
     e.file = cells[0];
-    e.temperature_c = parse_number(cells[1], where);
+    e.temperature_c = util::parse_finite_double(cells[1], where);
     if (e.temperature_c <= -273.15) throw std::invalid_argument(where + ": temperature below absolute zero");
-    e.time_s = timed ? parse_number(cells[2], where) : static_cast<double>(rows) * frame_interval_s;
+    e.time_s = timed ? util::parse_finite_double(cells[2], where) : static_cast<double>(rows) * frame_interval_s;
     if (!(e.time_s > last_time)) throw std::invalid_argument(where + ": time_s does not increase");
     last_time = e.time_s;
     if (out.empty() || std::abs(out.back().reference_temperature_c - e.temperature_c) > 1e-9)

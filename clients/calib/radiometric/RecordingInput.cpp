@@ -11,37 +11,10 @@
 #include "common/dds/Cdr.hpp"
 #include "common/dds/TopicCatalogue.hpp"
 #include "common/mcap/McapReader.hpp"
+#include "common/util/TextCells.hpp"
 
 namespace thermolio::calib_cli {
 namespace {
-
-std::string trim(std::string s) {
-  const auto not_space = [](unsigned char c) { return !std::isspace(c); };
-  s.erase(s.begin(), std::find_if(s.begin(), s.end(), not_space));
-  s.erase(std::find_if(s.rbegin(), s.rend(), not_space).base(), s.end());
-  return s;
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
-  return out;
-}
-
-double parse_double(const std::string& text, const std::string& where) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(v))
-    throw std::invalid_argument(where + ": '" + text + "' is not a number");
-  return v;
-}
 
 std::int64_t parse_ns(const std::string& text, const std::string& where) {
   std::size_t used = 0;
@@ -111,7 +84,7 @@ std::vector<ScheduleWindow> read_schedule(const std::string& csv_path) {
   std::string line;
   if (!std::getline(in, line))
     throw std::invalid_argument(csv_path + ": empty (expected a header start_s,end_s,temperature_c[,start_utc_ns,end_utc_ns])");
-  const auto header = split(line);
+  const auto header = util::split_csv_line(line);
   const bool short_form = header == std::vector<std::string>{"start_s", "end_s", "temperature_c"};
   const bool long_form =
       header == std::vector<std::string>{"start_s", "end_s", "temperature_c", "start_utc_ns", "end_utc_ns"};
@@ -123,15 +96,15 @@ std::vector<ScheduleWindow> read_schedule(const std::string& csv_path) {
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
-    if (trim(line).empty()) continue;
+    if (util::trim(line).empty()) continue;
     const std::string where = csv_path + ": line " + std::to_string(number);
-    const auto cells = split(line);
+    const auto cells = util::split_csv_line(line);
     if (cells.size() != header.size())
       throw std::invalid_argument(where + ": expected " + std::to_string(header.size()) + " columns");
     ScheduleWindow w;
-    w.start_s = parse_double(cells[0], where);
-    w.end_s = parse_double(cells[1], where);
-    w.temperature_c = parse_double(cells[2], where);
+    w.start_s = util::parse_finite_double(cells[0], where);
+    w.end_s = util::parse_finite_double(cells[1], where);
+    w.temperature_c = util::parse_finite_double(cells[2], where);
     if (w.temperature_c <= -273.15) throw std::invalid_argument(where + ": temperature below absolute zero");
     if (!(w.end_s > w.start_s)) throw std::invalid_argument(where + ": end_s must be after start_s");
     if (long_form) {

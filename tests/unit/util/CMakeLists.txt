@@ -1,0 +1,2 @@
+# common/util pieces that have no other owner's tests.
+thermolio_unit_test(test_common_util SOURCES TextCellsTest.cpp LINK thermolio_common_util)
