@@ -78,12 +78,7 @@ const rig::RigCalibration& CalibrationStore::apply(const std::string& rig_yaml, 
   }
   // What the file says produced it is kept; the rest of the provenance is the daemon's to state.
   const std::string source = next.calibration.source.empty() ? "calib-apply" : next.calibration.source;
-  next.calibration = rig::CalibrationProvenance{};
-  next.calibration.revision = in_force_.calibration.revision + 1;
-  next.calibration.source = source;
-  next.calibration.applied_by = applied_by;
-  next.calibration.applied_utc = utc_seconds(now_ns);
-  next.calibration.replaces_revision = in_force_.calibration.revision;
+  next.calibration = next_provenance(source, applied_by, now_ns);
   return put_in_force(std::move(next));
 }
 
@@ -97,13 +92,19 @@ const rig::RigCalibration& CalibrationStore::rollback(const std::string& applied
   const std::string source =
       "rollback to revision " + std::to_string(previous_->calibration.revision) +
       (previous_->calibration.source.empty() ? "" : " (" + previous_->calibration.source + ")");
-  next.calibration = rig::CalibrationProvenance{};
-  next.calibration.revision = in_force_.calibration.revision + 1;
-  next.calibration.source = source;
-  next.calibration.applied_by = applied_by;
-  next.calibration.applied_utc = utc_seconds(now_ns);
-  next.calibration.replaces_revision = in_force_.calibration.revision;
+  next.calibration = next_provenance(source, applied_by, now_ns);
   return put_in_force(std::move(next));
+}
+
+rig::CalibrationProvenance CalibrationStore::next_provenance(const std::string& source, const std::string& applied_by,
+                                                             int64_t now_ns) const {
+  rig::CalibrationProvenance p;
+  p.revision = in_force_.calibration.revision + 1;
+  p.source = source;
+  p.applied_by = applied_by;
+  p.applied_utc = utc_seconds(now_ns);
+  p.replaces_revision = in_force_.calibration.revision;
+  return p;
 }
 
 const rig::RigCalibration& CalibrationStore::put_in_force(rig::RigCalibration next) {

@@ -63,6 +63,9 @@ class CalibrationStore {
   const rig::RigCalibration& rollback(const std::string& applied_by, int64_t now_ns);
 
  private:
+  // The provenance of the next revision: the daemon states who applied it, when, and what it replaces.
+  rig::CalibrationProvenance next_provenance(const std::string& source, const std::string& applied_by,
+                                             int64_t now_ns) const;
   const rig::RigCalibration& put_in_force(rig::RigCalibration next);
   void check_applied_by(const std::string& applied_by) const;
 

@@ -5,16 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/lio/So3.hpp"
+
 namespace thermolio::calib {
-namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-}  // namespace
 
 void LidarNoiseConfig::validate() const {
   if (!std::isfinite(bearing_sigma_rad) || bearing_sigma_rad < 0) {
@@ -46,7 +39,7 @@ Eigen::Matrix3d lidar_point_covariance(const Eigen::Vector3d& point, const Lidar
   // Eq. 9: A = [w, -d [w]x N(w)], Sigma = A diag(var_d, var_w, var_w) A^T.
   Eigen::Matrix3d a;
   a.col(0) = w;
-  a.rightCols<2>() = -d * skew(w) * tangent_basis(w);
+  a.rightCols<2>() = -d * lio::hat(w) * tangent_basis(w);
   const double var_w = config.bearing_sigma_rad * config.bearing_sigma_rad;
   const Eigen::Vector3d diag(var_d, var_w, var_w);
   return a * diag.asDiagonal() * a.transpose();

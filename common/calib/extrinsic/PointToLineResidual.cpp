@@ -2,16 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include "common/lio/So3.hpp"
+
 namespace thermolio::calib {
-namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-}  // namespace
 
 std::optional<Eigen::Matrix<double, 2, 3>> projection_jacobian(const camera::CameraIntrinsics& in,
                                                                const Eigen::Vector3d& p) {
@@ -49,7 +42,7 @@ std::optional<PointToLineTerm> point_to_line_term(const camera::PinholeCamera& c
   term.residual_px = line_normal.dot(*pixel - line_point_px);  // Eq. 10 without the noise terms
   const Eigen::Matrix<double, 1, 3> n_j = line_normal.transpose() * *jp;
   // d(Exp(dT) P_c) / d dT at 0 = [-[P_c]x, I] (Eq. 11-12).
-  term.jacobian_pose.leftCols<3>() = -n_j * skew(pc);
+  term.jacobian_pose.leftCols<3>() = -n_j * lio::hat(pc);
   term.jacobian_pose.rightCols<3>() = n_j;
   term.jacobian_point = n_j * T_cam_lidar.linear();
   return term;
