@@ -7,7 +7,8 @@
 #   bad rigs        malformed YAML, an unknown key, another image size, more parts than the daemon takes:
 #                   refused with the reason, revision 1 stays (command, topic, file), the daemon alive
 #   rollback        revision 2 with the truth's parameters back
-#   capture         3 s of raw streams into an MCAP while other commands are answered; the file reads back
+#   capture         3 s of raw streams into an MCAP while other commands are answered (procedure intrinsic: no
+#                   solver on the rig, the file is what comes back); the file reads back
 #                   with @mcap/core (counts and stamps as the daemon replied) and through
 #                   `thermolio-daemon --replay` (every sample delivered)
 # resource-lock: gige_loopback
@@ -101,7 +102,9 @@ python3 -c "import json; d=json.load(open('$WORK/topic.json')); assert abs(d['fx
 wait_until 5 "the fusion fuses with revision 2" fusion_at 2
 
 log "capture: 3 s of raw streams while other commands are answered"
-"${CALIB[@]}" capture --procedure extrinsic --duration-s 3 "${DEV[@]}" --json > "$WORK/capture.json" 2> "$WORK/capture.log" &
+# procedure intrinsic: the daemon only records it (no solver on the rig; an extrinsic capture of this walk
+# through the overpass would be solved and refused - test_calib_extrinsic_live.sh covers that path).
+"${CALIB[@]}" capture --procedure intrinsic --duration-s 3 "${DEV[@]}" --json > "$WORK/capture.json" 2> "$WORK/capture.log" &
 capture_pid=$!
 capturing() { show_json && [[ "$(field "(d['capture'] or {}).get('state')" show.json)" == recording ]]; }
 wait_until 10 "calib-show answering while the capture records" capturing
