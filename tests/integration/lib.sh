@@ -6,8 +6,18 @@ set -euo pipefail
 
 TEST_NAME="$(basename "$0" .sh)"
 WORK="$(mktemp -d "/tmp/thermolio-$TEST_NAME.XXXXXX")"
-# A private DDS domain per run, so parallel tests (and other users) never see each other.
-DOMAIN=$(( 1 + ($$ + RANDOM) % 200 ))
+# A private DDS domain per run, so parallel tests (and other users) never see each other. A random pick
+# alone collided now and then (two tests in one domain answered each other's commands), so the domain is
+# claimed with a lock held on fd 9 for the life of this script (and of the processes it starts, which
+# inherit the descriptor).
+DOMAIN=""
+for _try in $(seq 0 199); do
+  _candidate=$(( 1 + ($$ + RANDOM + _try) % 200 ))
+  exec 9> "/tmp/thermolio-dds-domain-$_candidate.lock"
+  if flock -n 9; then DOMAIN=$_candidate; break; fi
+  exec 9>&-
+done
+[[ -n "$DOMAIN" ]] || { echo "FAIL [$TEST_NAME]: no free DDS domain (all 200 locks under /tmp held)" >&2; exit 1; }
 export CYCLONEDDS_URI="file://$THERMOLIO_SOURCE_DIR/deploy/cyclonedds/loopback.xml,<Domain Id=\"$DOMAIN\"/>"
 BIN="$THERMOLIO_BIN"
 declare -A BG_PIDS=()
