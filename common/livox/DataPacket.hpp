@@ -26,6 +26,12 @@ inline constexpr std::uint8_t kDataPacketVersion = 5;  // the version SDK1 devic
 inline constexpr double kMid70PointIntervalNs = 10'000.0;        // 100 000 pts/s
 inline constexpr double kAviaPointIntervalNs = 1e9 / 240'000.0;  // 4166.67 ns, Avia and Horizon
 
+// The point interval of a model named as a recording's raw/lidar samples name it (sensor_model): "mid70" and
+// "mid40" the Mid-70's, anything else ("avia", "horizon") the Avia's.
+constexpr double point_interval_ns_of_model(std::string_view sensor_model) {
+  return sensor_model == "mid70" || sensor_model == "mid40" ? kMid70PointIntervalNs : kAviaPointIntervalNs;
+}
+
 enum class DataType : std::uint8_t {
   kCartesian = 0,              // i32 x,y,z mm + u8 reflectivity
   kSpherical = 1,              // u32 depth mm, u16 zenith, u16 azimuth (0.01°) + u8 reflectivity

@@ -10,6 +10,7 @@
 #include "common/dds/TopicCatalogue.hpp"
 #include "common/livox/DataPacket.hpp"
 #include "common/mcap/McapReader.hpp"
+#include "common/recording/RawTopics.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -23,17 +24,6 @@ std::optional<Kind> kind_of(const std::string& topic) {
   return std::nullopt;
 }
 
-bool device_matches(const mcap::Channel& channel, const std::string& device_id) {
-  if (device_id.empty()) return true;
-  const auto it = channel.metadata.find("device_id");
-  return it != channel.metadata.end() && it->second == device_id;
-}
-
-// The point interval is not in a Livox packet; it is the model's (DataPacket.hpp).
-double point_interval_ns(std::string_view model) {
-  return model == "mid70" || model == "mid40" ? livox::kMid70PointIntervalNs : livox::kAviaPointIntervalNs;
-}
-
 }  // namespace
 
 ReplaySource::ReplaySource(ReplayConfig config, drivers::LidarCallbacks lidar, drivers::ThermalCallback thermal)
@@ -42,7 +32,7 @@ ReplaySource::ReplaySource(ReplayConfig config, drivers::LidarCallbacks lidar, d
   const mcap::McapReader reader(config_.path);  // throws McapError naming the file
   for (const auto& [id, channel] : reader.channels()) {
     const auto kind = kind_of(channel.topic);
-    if (!kind || !device_matches(channel, config_.device_id)) continue;
+    if (!kind || !recording::device_matches(channel, config_.device_id)) continue;
     (*kind == Kind::kLidar ? lidar_stream_ : *kind == Kind::kImu ? imu_stream_ : thermal_stream_).present = true;
   }
   if (!lidar_stream_.present && !imu_stream_.present && !thermal_stream_.present) {
@@ -80,7 +70,7 @@ void ReplaySource::run() {
   const mcap::McapReader reader(config_.path);
   std::map<uint16_t, Kind> kinds;
   for (const auto& [id, channel] : reader.channels()) {
-    if (const auto kind = kind_of(channel.topic); kind && device_matches(channel, config_.device_id)) {
+    if (const auto kind = kind_of(channel.topic); kind && recording::device_matches(channel, config_.device_id)) {
       kinds.emplace(id, *kind);
     }
   }
@@ -105,7 +95,7 @@ void ReplaySource::run() {
       }
     }
     while (!stop_ && backlogged_ && backlogged_()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    const std::span<const uint8_t> cdr(reinterpret_cast<const uint8_t*>(m->data.data()), m->data.size());
+    const std::span<const uint8_t> cdr = recording::message_bytes(*m);
     const std::string what = config_.path.string() + " message " + std::to_string(index);
     try {
       switch (it->second) {
@@ -115,7 +105,7 @@ void ReplaySource::run() {
           const std::string_view model = dds::view(s->sensor_model);
           try {
             livox::parse_data_packet({reinterpret_cast<const std::byte*>(bytes.data()), bytes.size()},
-                                     point_interval_ns(model), parsed);
+                                     livox::point_interval_ns_of_model(model), parsed);
           } catch (const livox::ProtocolError& e) {
             throw std::invalid_argument(what + ": " + e.what());
           }
@@ -154,12 +144,8 @@ void ReplaySource::run() {
           break;
         }
         case Kind::kThermal: {
-          const auto s = dds::decode_cdr<thermolio_msg_RawThermalFrame>(cdr, what);
-          const auto px = dds::elements(s->pixels);
-          if (uint64_t(s->width) * s->height != px.size()) {
-            throw std::invalid_argument(what + ": " + std::to_string(s->width) + "x" + std::to_string(s->height) +
-                                        " frame with " + std::to_string(px.size()) + " pixels");
-          }
+          const recording::RawThermalView v = recording::decode_raw_thermal(cdr, what);
+          const auto& s = v.sample;
           drivers::ThermalFrame f;
           f.host_receive_ns = s->receive_ns;
           f.host_stamp_ns = s->stamp_ns;
@@ -169,7 +155,7 @@ void ReplaySource::run() {
           f.width = s->width;
           f.height = s->height;
           f.pixel_format = dds::view(s->pixel_format);
-          f.pixels.assign(px.begin(), px.end());
+          f.pixels.assign(v.pixels.begin(), v.pixels.end());
           ++thermal_stream_.received;
           if (thermal_) thermal_(std::move(f));
           break;

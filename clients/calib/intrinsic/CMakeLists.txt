@@ -8,6 +8,6 @@ thermolio_library(thermolio_calib_cli_intrinsic
     RecordingFrames.cpp
   PUBLIC_LINK CLI11::CLI11
   PRIVATE_LINK thermolio_common_calib_intrinsic thermolio_sim_calib_checkerboard thermolio_sim_app
-               thermolio_common_rig thermolio_common_mcap thermolio_common_dds nlohmann_json::nlohmann_json
+               thermolio_common_rig thermolio_common_mcap thermolio_common_recording nlohmann_json::nlohmann_json
                opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
 target_include_directories(thermolio_calib_cli_intrinsic SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

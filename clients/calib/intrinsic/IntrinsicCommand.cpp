@@ -33,6 +33,7 @@ struct IntrinsicOptions {
   std::string images_dir;
   std::string recording_path;
   double every_s = 0.5;
+  std::string recording_device;  // --recording-device: only this device_id's frames
   SimulatedCheckerboardInput simulated;
   std::string board = "8x6";
   double square_m = 0.06;
@@ -186,7 +187,7 @@ int run_intrinsic(const IntrinsicOptions& o) {
     } else if (!o.images_dir.empty()) {
       folder_frames(o.images_dir, sink);
     } else {
-      recording_frames(o.recording_path, o.every_s, sink);
+      recording_frames(o.recording_path, o.every_s, o.recording_device, sink);
     }
   } catch (const OutputError& e) {
     std::fprintf(stderr, "thermolio-calib intrinsic: %s\n", e.what());
@@ -360,6 +361,8 @@ std::vector<Subcommand> add_intrinsic_commands(CLI::App& parent) {
                   "--recording: use one frame every this many seconds (0: all)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 3600.0));
+  app->add_option("--recording-device", options->recording_device,
+                  "--recording: only this device_id's raw/thermal frames (needed when several rigs are recorded)");
   sim_flag->excludes(images)->excludes(recording);
   images->excludes(recording);
   app->add_option("--board", options->board, "inner corners COLSxROWS (a 9 x 7-square board is 8x6)")

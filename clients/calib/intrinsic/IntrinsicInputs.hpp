@@ -47,8 +47,10 @@ void simulated_frames(const SimulatedCheckerboardInput& input, const camera::Cam
 // cannot be read or differs in size from the first.
 void folder_frames(const std::string& folder, const FrameSink& sink);
 
-// raw/thermal frames of `path`, one every `every_s` seconds of the recording (0: all). Throws
-// IntrinsicInputError naming the file when it cannot be read or has no raw/thermal frame.
-void recording_frames(const std::string& path, double every_s, const FrameSink& sink);
+// raw/thermal frames of `path` for `device_id` (empty: the recording's only camera), one every `every_s`
+// seconds of the recording (0: all). Throws IntrinsicInputError naming the file when it cannot be read, has
+// no raw/thermal frame of the device, or holds several cameras and none was chosen.
+void recording_frames(const std::string& path, double every_s, const std::string& device_id,
+                      const FrameSink& sink);
 
 }  // namespace thermolio::calib_cli

@@ -8,7 +8,7 @@ thermolio_library(thermolio_calib_cli_radiometric_inputs
     ImageFolderInput.cpp
     RecordingInput.cpp
   PUBLIC_LINK thermolio_common_calib_radiometric
-  PRIVATE_LINK thermolio_common_mcap thermolio_common_dds thermolio_common_util opencv_imgcodecs)
+  PRIVATE_LINK thermolio_common_mcap thermolio_common_dds thermolio_common_recording thermolio_common_util opencv_imgcodecs)
 thermolio_library(thermolio_calib_cli_radiometric
   SOURCES
     RadiometricCommand.cpp

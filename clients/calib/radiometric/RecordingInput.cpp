@@ -11,6 +11,7 @@
 #include "common/dds/Cdr.hpp"
 #include "common/dds/TopicCatalogue.hpp"
 #include "common/mcap/McapReader.hpp"
+#include "common/recording/RawTopics.hpp"
 #include "common/util/TextCells.hpp"
 
 namespace thermolio::calib_cli {
@@ -141,18 +142,13 @@ RecordingInputSummary read_recording_set_points(
     throw std::invalid_argument(std::string(e.what()));
   }
   const std::string thermal_topic(dds::topic_spec(dds::TopicId::RawThermal).name);
-  std::map<std::uint16_t, bool> thermal_channels;
-  for (const auto& [id, channel] : reader->channels()) {
-    if (channel.topic != thermal_topic) continue;
-    if (!config.device_id.empty()) {
-      const auto it = channel.metadata.find("device_id");
-      if (it == channel.metadata.end() || it->second != config.device_id) continue;
-    }
-    thermal_channels[id] = true;
-  }
+  const std::set<std::uint16_t> thermal_channels =
+      recording::topic_channels(*reader, dds::TopicId::RawThermal, config.device_id);
   const std::string of_device = config.device_id.empty() ? "" : " of device '" + config.device_id + "'";
   if (thermal_channels.empty())
     throw std::invalid_argument(path + ": no " + thermal_topic + " channel" + of_device + " (record the raw topics)");
+  if (const auto devices = recording::several_devices(*reader, thermal_channels, config.device_id))
+    throw std::invalid_argument(path + ": " + thermal_topic + " of " + *devices + " (choose one with --recording-device)");
 
   RecordingInputSummary summary;
   summary.absolute = schedule.front().start_utc_ns.has_value() && !config.relative;
@@ -190,16 +186,10 @@ RecordingInputSummary read_recording_set_points(
     ++index;
     if (!thermal_channels.count(m->channel_id)) continue;
     ++summary.thermal_messages;
-    const std::span<const uint8_t> cdr(reinterpret_cast<const uint8_t*>(m->data.data()), m->data.size());
     const std::string what = path + " message " + std::to_string(index);
     try {
-      const auto s = dds::decode_cdr<thermolio_msg_RawThermalFrame>(cdr, what);
-      const auto px = dds::elements(s->pixels);
-      if (std::uint64_t(s->width) * s->height != px.size() || s->width == 0 || s->width > 16384 || s->height > 16384) {
-        throw std::invalid_argument(what + ": " + std::to_string(s->width) + "x" + std::to_string(s->height) +
-                                    " frame with " + std::to_string(px.size()) + " pixels");
-      }
-      const std::int64_t stamp = s->stamp_ns;
+      const recording::RawThermalView v = recording::decode_raw_thermal(recording::message_bytes(*m), what);
+      const std::int64_t stamp = v.sample->stamp_ns;
       if (summary.thermal_messages == 1 || stamp < summary.first_stamp_ns) summary.first_stamp_ns = stamp;
       summary.last_stamp_ns = std::max(summary.last_stamp_ns, stamp);
       // The window this frame falls in (windows and frames both in time order).
@@ -213,16 +203,16 @@ RecordingInputSummary read_recording_set_points(
         ++summary.windows[window].frames;
         continue;
       }
-      const cv::Size this_size(int(s->width), int(s->height));
+      const cv::Size this_size(int(v.width), int(v.height));
       if (size.empty()) size = this_size;
       if (this_size != size) {
-        throw std::invalid_argument(what + ": a " + std::to_string(s->width) + "x" + std::to_string(s->height) +
+        throw std::invalid_argument(what + ": a " + std::to_string(v.width) + "x" + std::to_string(v.height) +
                                     " frame among " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                                     " frames (one camera per calibration: choose it with --recording-device)");
       }
       if (!binner) binner.emplace(schedule[window], summary.origin_ns, start_ns(schedule[window]), config.bin_s);
       // The decoded buffer viewed as an image (no copy): the binner accumulates it at once.
-      const cv::Mat1w frame(size.height, size.width, const_cast<std::uint16_t*>(px.data()));
+      const cv::Mat1w frame(size.height, size.width, const_cast<std::uint16_t*>(v.pixels.data()));
       binner->add(stamp, frame);
       ++summary.frames_used;
     } catch (const std::invalid_argument& e) {

@@ -7,5 +7,5 @@ thermolio_library(thermolio_common_calib_capture
     CaptureConfig.cpp
     CaptureFromRecording.cpp
   PUBLIC_LINK thermolio_common_radiometry Eigen3::Eigen opencv_core
-  PRIVATE_LINK thermolio_common_mcap thermolio_common_dds thermolio_common_livox spdlog::spdlog)
+  PRIVATE_LINK thermolio_common_mcap thermolio_common_dds thermolio_common_recording thermolio_common_livox spdlog::spdlog)
 target_include_directories(thermolio_common_calib_capture SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

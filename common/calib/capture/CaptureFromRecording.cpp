@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <opencv2/core.hpp>
 #include <optional>
 
@@ -11,28 +12,13 @@
 #include "common/dds/TopicCatalogue.hpp"
 #include "common/livox/DataPacket.hpp"
 #include "common/mcap/McapReader.hpp"
+#include "common/recording/RawTopics.hpp"
 #include "common/radiometry/RadiometricModel.hpp"
 
 namespace thermolio::calib {
 namespace {
 
 enum class Kind { kLidar, kThermal };
-
-std::optional<Kind> kind_of(const mcap::Channel& channel, const std::string& device_id) {
-  if (!device_id.empty()) {
-    const auto it = channel.metadata.find("device_id");
-    if (it == channel.metadata.end() || it->second != device_id) return std::nullopt;
-  }
-  if (channel.topic == dds::topic_spec(dds::TopicId::RawLidar).name) return Kind::kLidar;
-  if (channel.topic == dds::topic_spec(dds::TopicId::RawThermal).name) return Kind::kThermal;
-  return std::nullopt;
-}
-
-// The point interval is not in a Livox packet; it is the model's (DataPacket.hpp). Only the per-point
-// stamps depend on it, and a static capture does not use them beyond the span.
-double point_interval_ns(std::string_view model) {
-  return model == "mid70" || model == "mid40" ? livox::kMid70PointIntervalNs : livox::kAviaPointIntervalNs;
-}
 
 }  // namespace
 
@@ -41,17 +27,20 @@ StaticCapture capture_from_recording(const std::string& path, const radiometry::
   config.validate();
   const radiometry::RadiometricModel model(radiometry);
   const mcap::McapReader reader(path);  // throws McapError naming the file
-  std::map<std::uint16_t, Kind> kinds;
-  bool any_lidar = false, any_thermal = false;
-  for (const auto& [id, channel] : reader.channels()) {
-    if (const auto kind = kind_of(channel, config.device_id)) {
-      kinds.emplace(id, *kind);
-      (*kind == Kind::kLidar ? any_lidar : any_thermal) = true;
-    }
-  }
+  const auto lidar_channels = recording::topic_channels(reader, dds::TopicId::RawLidar, config.device_id);
+  const auto thermal_channels = recording::topic_channels(reader, dds::TopicId::RawThermal, config.device_id);
   const std::string of_device = config.device_id.empty() ? "" : " of device '" + config.device_id + "'";
-  if (!any_lidar) throw CaptureError(path + ": no raw/lidar channel" + of_device + " (record with --raw)");
-  if (!any_thermal) throw CaptureError(path + ": no raw/thermal channel" + of_device + " (record with --raw)");
+  if (lidar_channels.empty()) throw CaptureError(path + ": no raw/lidar channel" + of_device + " (record with --raw)");
+  if (thermal_channels.empty()) throw CaptureError(path + ": no raw/thermal channel" + of_device + " (record with --raw)");
+  const auto refuse_several = [&](const std::set<std::uint16_t>& channels, const char* topic) {
+    if (const auto devices = recording::several_devices(reader, channels, config.device_id))
+      throw CaptureError(path + ": " + topic + " of " + *devices + " (choose one with the device id)");
+  };
+  refuse_several(lidar_channels, "raw/lidar");
+  refuse_several(thermal_channels, "raw/thermal");
+  std::map<std::uint16_t, Kind> kinds;
+  for (const std::uint16_t id : lidar_channels) kinds.emplace(id, Kind::kLidar);
+  for (const std::uint16_t id : thermal_channels) kinds.emplace(id, Kind::kThermal);
 
   const std::uint64_t first_ns = reader.statistics().message_start_time_ns;
   const auto window_begin = std::int64_t(first_ns) + std::llround(config.start_s * 1e9);
@@ -75,14 +64,14 @@ StaticCapture capture_from_recording(const std::string& path, const radiometry::
     const auto log_ns = std::int64_t(m->log_time_ns);
     if (log_ns < window_begin) continue;
     if (log_ns >= window_end) break;  // file order is log-time order
-    const std::span<const uint8_t> cdr(reinterpret_cast<const uint8_t*>(m->data.data()), m->data.size());
+    const std::span<const uint8_t> cdr = recording::message_bytes(*m);
     const std::string what = path + " message " + std::to_string(index);
     try {
       if (it->second == Kind::kLidar) {
         const auto s = dds::decode_cdr<thermolio_msg_RawLidarPacket>(cdr, what);
         const auto bytes = dds::elements(s->packet);
         livox::parse_data_packet({reinterpret_cast<const std::byte*>(bytes.data()), bytes.size()},
-                                 point_interval_ns(dds::view(s->sensor_model)), parsed);
+                                 livox::point_interval_ns_of_model(dds::view(s->sensor_model)), parsed);
         if (parsed.header.data_type == static_cast<uint8_t>(livox::DataType::kImu)) continue;
         lidar_first_ns = std::min(lidar_first_ns, log_ns);
         lidar_last_ns = std::max(lidar_last_ns, log_ns);
@@ -94,15 +83,11 @@ StaticCapture capture_from_recording(const std::string& path, const radiometry::
           capture.reflectivity.push_back(float(p.reflectivity));
         }
       } else {
-        const auto s = dds::decode_cdr<thermolio_msg_RawThermalFrame>(cdr, what);
-        const auto px = dds::elements(s->pixels);
-        if (std::uint64_t(s->width) * s->height != px.size() || s->width == 0) {
-          throw std::invalid_argument(what + ": " + std::to_string(s->width) + "x" + std::to_string(s->height) +
-                                      " frame with " + std::to_string(px.size()) + " pixels");
-        }
-        if (dn_sum.empty()) dn_sum = cv::Mat1d::zeros(int(s->height), int(s->width));
-        if (dn_sum.cols != int(s->width) || dn_sum.rows != int(s->height)) {
-          throw CaptureError(what + ": a " + std::to_string(s->width) + "x" + std::to_string(s->height) +
+        const recording::RawThermalView frame = recording::decode_raw_thermal(cdr, what);
+        const auto& px = frame.pixels;
+        if (dn_sum.empty()) dn_sum = cv::Mat1d::zeros(int(frame.height), int(frame.width));
+        if (dn_sum.cols != int(frame.width) || dn_sum.rows != int(frame.height)) {
+          throw CaptureError(what + ": a " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                              " frame among " + std::to_string(dn_sum.cols) + "x" + std::to_string(dn_sum.rows) +
                              " frames (one camera per capture: select it with the device id)");
         }

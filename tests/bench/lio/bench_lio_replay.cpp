@@ -83,10 +83,6 @@ double percentile(std::vector<double> v, double q) {
   return v[i];
 }
 
-double point_interval_ns(std::string_view model) {
-  return model == "mid70" || model == "mid40" ? livox::kMid70PointIntervalNs : livox::kAviaPointIntervalNs;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -200,7 +196,7 @@ int main(int argc, char** argv) {
     const auto s = dds::decode_cdr<thermolio_msg_RawLidarPacket>(cdr, path);
     const auto bytes = dds::elements(s->packet);
     livox::parse_data_packet({reinterpret_cast<const std::byte*>(bytes.data()), bytes.size()},
-                             point_interval_ns(dds::view(s->sensor_model)), parsed);
+                             livox::point_interval_ns_of_model(dds::view(s->sensor_model)), parsed);
     if (parsed.imu) {
       estimator.add_imu(lio::imu_from_livox(s->stamp_ns, *parsed.imu));
       ++imu_count;

@@ -8,6 +8,7 @@ thermolio_unit_test(test_calib_intrinsic
     ModelDifferenceTest.cpp
     SimulatedCalibrationTest.cpp
     RealImagesTest.cpp
-  LINK thermolio_common_calib_intrinsic thermolio_sim_calib_checkerboard opencv_core opencv_imgproc
-       opencv_imgcodecs opencv_calib3d)
+    RecordingFramesTest.cpp
+  LINK thermolio_common_calib_intrinsic thermolio_sim_calib_checkerboard thermolio_calib_cli_intrinsic
+       thermolio_common_recording opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d GTest::gmock)
 target_include_directories(test_calib_intrinsic SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
