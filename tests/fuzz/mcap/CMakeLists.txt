@@ -2,7 +2,8 @@
 #   ninja -C build-fuzz fuzz_mcap_reader
 #   build-fuzz/bin/fuzz_mcap_reader -max_total_time=120 -dict=tests/fuzz/mcap/mcap.dict \
 #       /tmp/mcap-corpus tests/fuzz/mcap/corpus
-# corpus/ holds the committed seeds; fuzz_mcap_make_seeds OUT_DIR regenerates them.
+# corpus/ holds the committed seeds; fuzz_mcap_make_seeds OUT_DIR regenerates them. nested-chunk-crash.mcap
+# is a finding kept as a regression seed (a Chunk record inside a chunk threw out of the reader).
 
 thermolio_fuzz_instrumented_copy(thermolio_common_mcap LINK PkgConfig::ZSTD PkgConfig::LZ4)
 thermolio_fuzz_target(fuzz_mcap_reader SOURCES fuzz_mcap_reader.cpp LINK thermolio_common_mcap_fuzz)

@@ -44,6 +44,29 @@ TEST(Corruption, LinearScanStopsAtTheDamagedChunk) {
   EXPECT_EQ(reader.status().valid_data_bytes, McapReader(path).chunk_indexes()[5].chunk_start_offset);
 }
 
+// A chunk holds Schema, Channel and Message records. A Chunk record inside one (found by the fuzzer: the
+// scan parsed it as a chunk of the file and threw out of the reader) is malformed data like any other.
+TEST(Corruption, AChunkInsideAChunkStopsTheScanThere) {
+  test::ScratchDir dir;
+  const auto path = dir / "run.mcap";
+  test::write_recording(path, Compression::None, 100, 10);
+  ByteVector bytes = test::read_file(path);
+  const ChunkIndex c = McapReader(path).chunk_indexes().at(5);
+  // Uncompressed: the records field is the end of the record; its first record's opcode becomes Chunk.
+  bytes.at(c.chunk_start_offset + c.chunk_length - c.compressed_size) = std::byte{0x06};
+  bytes.resize(bytes.size() - 20);  // no footer: the reader scans the data section
+  ReaderOptions options;
+  options.verify_crcs = false;  // the chunk's CRC would stop it first
+  const McapReader reader(std::make_shared<MemoryByteSource>(bytes, path), options);
+  EXPECT_TRUE(reader.status().linear_scan);
+  EXPECT_EQ(reader.statistics().message_count, 50u);
+  EXPECT_NE(reader.status().data_error.find("chunks do not nest"), std::string::npos) << reader.status().data_error;
+  EXPECT_NE(reader.status().data_error.find("offset " + std::to_string(c.chunk_start_offset)), std::string::npos)
+      << reader.status().data_error;
+  EXPECT_EQ(reader.status().valid_data_bytes, c.chunk_start_offset);
+  EXPECT_EQ(test::read_all(reader).size(), 50u);
+}
+
 TEST(Corruption, DamagedCompressedChunkIsReportedNotThrown) {
   for (Compression c : {Compression::Zstd, Compression::Lz4}) {
     test::ScratchDir dir;
