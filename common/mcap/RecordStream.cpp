@@ -151,7 +151,8 @@ bool RecordStream::load_chunk(std::uint64_t record_offset, ByteSpan body) {
     if (op == static_cast<std::uint8_t>(Opcode::Chunk)) {
       // A chunk holds Schema, Channel and Message records (MCAP spec); consumers that see a Chunk parse it
       // as a chunk of the file, so a nested one is refused here like any other malformed record.
-      throw FormatError("Chunk records: a Chunk record at byte " + std::to_string(at) + " (chunks do not nest)");
+      throw FormatError("Chunk records: a Chunk record at byte " + std::to_string(at) +
+                        " (chunks do not nest)");
     }
     const ByteSpan inner = records.subspan(at + kRecordPrefixBytes, static_cast<std::size_t>(length));
     try {

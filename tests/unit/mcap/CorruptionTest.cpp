@@ -60,8 +60,10 @@ TEST(Corruption, AChunkInsideAChunkStopsTheScanThere) {
   const McapReader reader(std::make_shared<MemoryByteSource>(bytes, path), options);
   EXPECT_TRUE(reader.status().linear_scan);
   EXPECT_EQ(reader.statistics().message_count, 50u);
-  EXPECT_NE(reader.status().data_error.find("chunks do not nest"), std::string::npos) << reader.status().data_error;
-  EXPECT_NE(reader.status().data_error.find("offset " + std::to_string(c.chunk_start_offset)), std::string::npos)
+  EXPECT_NE(reader.status().data_error.find("chunks do not nest"), std::string::npos)
+      << reader.status().data_error;
+  EXPECT_NE(reader.status().data_error.find("offset " + std::to_string(c.chunk_start_offset)),
+            std::string::npos)
       << reader.status().data_error;
   EXPECT_EQ(reader.status().valid_data_bytes, c.chunk_start_offset);
   EXPECT_EQ(test::read_all(reader).size(), 50u);
