@@ -11,7 +11,7 @@ thermolio_library(thermolio_daemon_core
           commands/CommandDispatcher.cpp commands/CommandServer.cpp
           system/Systemd.cpp
           sensors/SensorHub.cpp sensors/RawPublisher.cpp sensors/DriverFactory.cpp
-          replay/ReplaySource.cpp
+          replay/ReplaySource.cpp pipeline/StageWorker.cpp
           lio/Trajectory.cpp lio/LioStatsFile.cpp lio/LioMessages.cpp lio/LioStage.cpp lio/LioPublisher.cpp
           lio/LioConfigKeys.cpp lio/RecordedLidarModel.cpp
           fusion/FusionConfigKeys.cpp fusion/FusionStage.cpp fusion/FusedCloudPublisher.cpp fusion/MapTilePublisher.cpp
