@@ -12,27 +12,45 @@ namespace thermolio::daemon {
 
 void LioStageConfig::validate() const {
   lio.validate("lio");
-  if (queue_capacity < 16) throw std::invalid_argument("lio.queue_capacity: " + std::to_string(queue_capacity) + " is below 16");
+  if (queue_capacity < 16)
+    throw std::invalid_argument("lio.queue_capacity: " + std::to_string(queue_capacity) + " is below 16");
   if (!(imu_g_m_s2 > 0)) throw std::invalid_argument("lio stage: imu_g_m_s2 must be > 0");
   if (!(snapshot_period_s >= 0)) throw std::invalid_argument("lio stage: snapshot_period_s must be >= 0");
   if (!T_imu_lidar.matrix().allFinite()) throw std::invalid_argument("rig: T_imu_lidar is not finite");
 }
 
 LioStage::LioStage(LioStageConfig config, ScanCallback on_scan)
-    : config_(std::move(config)), on_scan_(std::move(on_scan)), queue_("lio", config_.queue_capacity) {
+    : config_(std::move(config)),
+      on_scan_(std::move(on_scan)),
+      queue_("lio", config_.queue_capacity),
+      worker_("lio", std::chrono::milliseconds(20)) {
   config_.validate();
   estimator_ = std::make_unique<lio::Estimator>(config_.lio, config_.T_imu_lidar);
   assembler_ = std::make_unique<lio::ScanAssembler>(config_.lio.scan);
   if (!config_.stats_file.empty()) stats_ = std::make_unique<LioStatsFile>(config_.stats_file);
-  thread_ = std::thread([this] { run(); });
+  StageWorker::Hooks hooks;
+  hooks.take_requests = [this] { take_reset_request(); };
+  hooks.pass = [this](std::chrono::milliseconds wait, uint64_t& handled) { pass(wait, handled); };
+  hooks.queues_empty = [this] { return queue_.empty(); };
+  hooks.end_of_stream = [this] { end_of_stream(); };
+  hooks.on_error = [this](const std::exception& e) {
+    // The estimator refused something it should have handled (a bug or a pathological input): start over
+    // rather than stop tracking for good.
+    spdlog::error("lio: {}; re-initialising", e.what());
+    try {
+      reset(std::string("error: ") + e.what());
+    } catch (const std::exception& e2) {
+      spdlog::error("lio: reset failed: {}", e2.what());
+    }
+  };
+  hooks.close_queues = [this] { queue_.close(); };
+  worker_.start(std::move(hooks));
 }
 
 LioStage::~LioStage() { stop(); }
 
 void LioStage::stop() {
-  stop_ = true;
-  queue_.close();
-  if (thread_.joinable()) thread_.join();
+  worker_.stop();
   if (stats_) {
     try {
       stats_->flush();
@@ -46,8 +64,7 @@ void LioStage::push_lidar(int64_t packet_stamp_ns, const livox::DataPacket& pack
   Item item;
   item.stamp_ns = packet_stamp_ns;
   item.packet = packet;
-  ++pending_;
-  if (!queue_.push(std::move(item))) --pending_;  // the oldest item was dropped
+  worker_.push(queue_, std::move(item));
 }
 
 void LioStage::push_imu(int64_t stamp_ns, const livox::ImuSample& sample) {
@@ -55,8 +72,7 @@ void LioStage::push_imu(int64_t stamp_ns, const livox::ImuSample& sample) {
   item.is_imu = true;
   item.stamp_ns = stamp_ns;
   item.imu = sample;
-  ++pending_;
-  if (!queue_.push(std::move(item))) --pending_;
+  worker_.push(queue_, std::move(item));
 }
 
 void LioStage::request_reset(std::string why) {
@@ -64,23 +80,9 @@ void LioStage::request_reset(std::string why) {
   reset_why_ = std::move(why);
 }
 
-bool LioStage::backlogged() const {
-  const status::QueueStatus h = queue_.health();
-  return std::size_t(h.depth) * 2 > h.capacity;
-}
+bool LioStage::backlogged() const { return StageWorker::more_than_half_full(queue_.health()); }
 
-bool LioStage::drain(double timeout_s, bool end_of_stream) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  std::unique_lock lock(mutex_);
-  const uint64_t generation = flush_generation_;
-  if (end_of_stream) flush_requested_ = true;
-  while (true) {
-    const bool idle = pending_ == 0 && (!end_of_stream || flush_generation_ != generation);
-    if (idle) return true;
-    if (stop_ || std::chrono::steady_clock::now() >= deadline) return false;
-    idle_cv_.wait_for(lock, std::chrono::milliseconds(5));
-  }
-}
+bool LioStage::drain(double timeout_s, bool end_of_stream) { return worker_.drain(timeout_s, end_of_stream); }
 
 LioSnapshot LioStage::latest() const {
   std::lock_guard lock(mutex_);
@@ -97,56 +99,31 @@ LioStageCounters LioStage::counters() const {
   return counters_;
 }
 
-void LioStage::run() {
-  while (!stop_) {
-    std::optional<std::string> reset_why;
-    bool flush = false;
-    {
-      std::lock_guard lock(mutex_);
-      reset_why.swap(reset_why_);
-      flush = flush_requested_;
-    }
-    uint64_t handled = 0;
-    try {
-      if (reset_why) reset(*reset_why);
-      // A batch: the first item waited for, then whatever is already there (bounded, so a reset request or
-      // a stop is seen soon).
-      const auto visit = [this](const Item& i) { i.is_imu ? handle_imu(i) : handle_lidar(i); };
-      if (std::optional<Item> first = queue_.pop(std::chrono::milliseconds(flush ? 1 : 20))) {
-        ++handled;
-        visit(*first);
-        while (handled < 512) {
-          std::optional<Item> next = queue_.try_pop();
-          if (!next) break;
-          ++handled;
-          visit(*next);
-        }
-      }
-      process_ready();
-      refresh_snapshot(false);
-      if (flush && queue_.empty()) {
-        end_of_stream();
-        std::lock_guard lock(mutex_);
-        flush_requested_ = false;
-        ++flush_generation_;
-      }
-    } catch (const std::exception& e) {
-      // The estimator refused something it should have handled (a bug or a pathological input): start over
-      // rather than stop tracking for good.
-      spdlog::error("lio: {}; re-initialising", e.what());
-      try {
-        reset(std::string("error: ") + e.what());
-      } catch (const std::exception& e2) {
-        spdlog::error("lio: reset failed: {}", e2.what());
-      }
-    }
-    {
-      // Every handled item was counted when pushed, and a drop only ever uncounts another (older) item.
-      std::lock_guard lock(mutex_);
-      pending_ -= handled;
-    }
-    idle_cv_.notify_all();
+void LioStage::take_reset_request() {
+  std::optional<std::string> why;
+  {
+    std::lock_guard lock(mutex_);
+    why.swap(reset_why_);
   }
+  if (why) reset(*why);
+}
+
+void LioStage::pass(std::chrono::milliseconds wait, uint64_t& handled) {
+  // A batch: the first item waited for, then whatever is already there (bounded, so a reset request or a
+  // stop is seen soon).
+  const auto visit = [this](const Item& i) { i.is_imu ? handle_imu(i) : handle_lidar(i); };
+  if (std::optional<Item> first = queue_.pop(wait)) {
+    ++handled;
+    visit(*first);
+    while (handled < 512) {
+      std::optional<Item> next = queue_.try_pop();
+      if (!next) break;
+      ++handled;
+      visit(*next);
+    }
+  }
+  process_ready();
+  refresh_snapshot(false);
 }
 
 void LioStage::handle_lidar(const Item& item) {
@@ -289,8 +266,8 @@ void LioStage::note_status(const lio::LioState& state) {
   const auto level = state.status == lio::LioStatus::Diverged || state.status == lio::LioStatus::Degenerate
                          ? spdlog::level::warn
                          : spdlog::level::info;
-  spdlog::log(level, "lio: {} -> {}{}{}", from, lio::to_string(state.status), state.detail.empty() ? "" : ": ",
-              state.detail);
+  spdlog::log(level, "lio: {} -> {}{}{}", from, lio::to_string(state.status),
+              state.detail.empty() ? "" : ": ", state.detail);
 }
 
 }  // namespace thermolio::daemon

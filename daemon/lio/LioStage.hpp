@@ -3,7 +3,7 @@
 // LiDAR packet and IMU reading into one bounded queue (arrival order kept; never blocks a driver; on
 // overload the oldest item is dropped and counted in Health), and the stage's own thread assembles scans
 // (lio::ScanAssembler), feeds the estimator (lio::Estimator) and hands every processed scan to the
-// publishers, the trajectory and the statistics file.
+// publishers, the trajectory and the statistics file. The thread is a daemon/pipeline/StageWorker.
 //
 // A replay must not lose data: it polls backlogged() and waits (daemon/replay/ReplaySource.hpp), and at the
 // end drain(end_of_stream = true) hands the assembler's last partial scan to the estimator and waits until
@@ -14,8 +14,7 @@
 // (sensors restarted, clock stepped), and a Diverged estimator all reset the estimator to Initialising and
 // start a new world frame (a new trajectory segment).
 #include <Eigen/Geometry>
-#include <atomic>
-#include <condition_variable>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -24,7 +23,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <thread>
 
 #include "common/lio/Estimator.hpp"
 #include "common/lio/LioConfig.hpp"
@@ -33,17 +31,19 @@
 #include "daemon/lio/LioStatsFile.hpp"
 #include "daemon/lio/Trajectory.hpp"
 #include "daemon/pipeline/BoundedQueue.hpp"
+#include "daemon/pipeline/StageWorker.hpp"
 
 namespace thermolio::daemon {
 
 struct LioStageConfig {
-  lio::LioConfig lio;                                         // estimator and scan assembly
-  std::string lidar_model = "avia";                           // the model lio's defaults are for (log only)
+  lio::LioConfig lio;                // estimator and scan assembly
+  std::string lidar_model = "avia";  // the model lio's defaults are for (log only)
   Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();  // from the rig file
   // Items (LiDAR packets + IMU samples) the queue holds: 20 000 = ~7 s of an Avia (2500 packets/s) and
   // its 200 Hz IMU, so a scan that takes 10x its budget once loses nothing.
   std::size_t queue_capacity = 20000;
-  // Livox sends acceleration in g; this is the unit 'g', not the local gravity (the estimator estimates that).
+  // Livox sends acceleration in g; this is the unit 'g', not the local gravity (the estimator estimates
+  // that).
   double imu_g_m_s2 = lio::kStandardGravityMS2;
   // A gap in the IMU longer than this (sensors stopped and started, a lost link) re-initialises: the
   // propagation across it would be meaningless. <= 0: never.
@@ -58,14 +58,14 @@ struct LioStageConfig {
 
 // What the publishers and Health read, refreshed by the LIO thread.
 struct LioSnapshot {
-  lio::LioState state;          // Estimator::latest(): the last update propagated to the newest IMU sample
-  bool valid = false;           // false until the estimator produced a state
+  lio::LioState state;  // Estimator::latest(): the last update propagated to the newest IMU sample
+  bool valid = false;   // false until the estimator produced a state
   uint64_t scans_processed = 0;
   uint64_t resets = 0;
 };
 
 struct LioStageCounters {
-  uint64_t lidar_packets = 0;   // taken from the queue
+  uint64_t lidar_packets = 0;  // taken from the queue
   uint64_t imu_samples = 0;
   uint64_t scans_assembled = 0;
   uint64_t scans_processed = 0;
@@ -118,7 +118,8 @@ class LioStage {
     livox::DataPacket packet;
   };
 
-  void run();
+  void pass(std::chrono::milliseconds wait, uint64_t& handled);
+  void take_reset_request();
   void handle_lidar(const Item& item);
   void handle_imu(const Item& item);
   void process_ready();
@@ -146,18 +147,12 @@ class LioStage {
   std::optional<lio::LioStatus> logged_status_;
   std::string logged_detail_;
 
-  mutable std::mutex mutex_;  // guards snapshot_, counters_, reset_why_, flags below
+  mutable std::mutex mutex_;  // guards snapshot_, counters_, reset_why_
   LioSnapshot snapshot_;
   LioStageCounters counters_;
   std::optional<std::string> reset_why_;
-  bool flush_requested_ = false;
-  uint64_t flush_generation_ = 0;  // incremented when a requested end-of-stream flush was done
-  std::condition_variable idle_cv_;
-  // Items pushed and not yet handled (a dropped item counts as handled): 0 = the thread is idle.
-  std::atomic<uint64_t> pending_{0};
 
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
+  StageWorker worker_;
 };
 
 }  // namespace thermolio::daemon

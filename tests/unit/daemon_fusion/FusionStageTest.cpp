@@ -8,8 +8,10 @@
 // camera sends frames, and a LIO re-initialisation starts a new map session.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include "common/camera/PinholeCamera.hpp"
@@ -230,6 +232,34 @@ TEST(FusionStage, AScanWaitsForTheFramesAroundItsEnd) {
   ASSERT_TRUE(stage.drain(10.0));
   std::lock_guard lock(out.mutex);
   ASSERT_EQ(out.scans.size(), 1u);
+  EXPECT_TRUE(out.scans[0].cloud.has_temperature());
+}
+
+TEST(FusionStage, LiveAScanStopsWaitingAfterCameraTimeoutOfWallTime) {
+  // The stage reads the monotonic clock for the pipeline: live, a scan whose later frames never come goes out
+  // camera_timeout_s after the last frame, with what it has, though no data arrives any more.
+  const Scene& s = scene();
+  Collector out;
+  FusionStageConfig config = s.config();
+  config.wall_clock_timeouts = true;
+  config.camera_timeout_s = 0.2;
+  FusionStage stage(config, out.callback());
+  const auto start = std::chrono::steady_clock::now();
+  stage.push_frame(s.render(kEpochNs + 50 * kMs, 0));
+  stage.push_scan(Scene::scan(0));
+  ASSERT_TRUE(stage.drain(10.0));
+  const auto deadline = start + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < deadline) {
+    {
+      std::lock_guard lock(out.mutex);
+      if (!out.scans.empty()) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::lock_guard lock(out.mutex);
+  ASSERT_EQ(out.scans.size(), 1u) << "still waiting after " << waited_s << " s";
+  EXPECT_GE(waited_s, 0.2) << "it went out before camera_timeout_s";
   EXPECT_TRUE(out.scans[0].cloud.has_temperature());
 }
 
