@@ -95,8 +95,9 @@ class FusionStage {
   std::vector<status::QueueStatus> queue_health() const;
   FusionStageCounters counters() const;
 
-  // The thermal map under the stage's lock (the fusion thread adds to it; the tile publisher and `save`
-  // read it). `fn` must be quick or copy what it needs.
+  // The thermal map under the stage's lock (the fusion thread holds it while the pipeline may add to it: each
+  // add_scan, poll and finish call; the tile publisher and `save` read it). `fn` must be quick or copy what
+  // it needs.
   void with_map(const std::function<void(fusion::ThermalVoxelMap&)>& fn);
   void read_map(const std::function<void(const fusion::ThermalVoxelMap&)>& fn) const;
 
