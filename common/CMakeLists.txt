@@ -1,6 +1,9 @@
 # common/: the library every program links. Pure computation and file formats; no threads of its own.
 # One static library per area, named thermolio_common_<area>.
-foreach(area util config dds status codec mcap recording livox timesync camera radiometry rig lio fusion mapio render calib)
+# livox/scan (Livox packets -> LIO scans) is apart from livox (the wire protocol): the simulator links only the
+# latter.
+foreach(area util config dds status codec mcap recording livox timesync camera radiometry rig geometry lio livox/scan
+        fusion mapio render calib)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

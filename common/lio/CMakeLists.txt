@@ -1,5 +1,6 @@
-# thermolio_common_lio: our LiDAR-inertial odometry (issue 4). Map side: scan assembly from Livox packets,
-# downsampling, plane fit and the incremental voxel map; estimator side: the iterated Kalman filter.
+# thermolio_common_lio: our LiDAR-inertial odometry (issue 4). It takes points with times (scans) and IMU samples
+# in SI units; the Livox side (scan assembly from packets) is common/livox/scan. Map side: downsampling, plane
+# fit and the incremental voxel map (on common/geometry); estimator side: the iterated Kalman filter.
 # One source per line; each helper adds and removes only its own files.
 find_package(Eigen3 REQUIRED)
 thermolio_library(thermolio_common_lio
@@ -14,10 +15,9 @@ thermolio_library(thermolio_common_lio
     IteratedUpdate.cpp
     LioConfig.cpp
     LioState.cpp
-    LioTypes.cpp
     PlaneFit.cpp
-    ScanAssembler.cpp
+    ScanAssemblerConfig.cpp
     StaticInitialiser.cpp
     StationaryDetector.cpp
     VoxelMap.cpp
-  PUBLIC_LINK thermolio_common_livox Eigen3::Eigen spdlog::spdlog)
+  PUBLIC_LINK thermolio_common_geometry Eigen3::Eigen spdlog::spdlog)

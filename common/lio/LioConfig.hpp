@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "common/lio/ScanAssembler.hpp"
+#include "common/lio/ScanAssemblerConfig.hpp"
 #include "common/lio/VoxelMap.hpp"
 
 namespace thermolio::lio {

@@ -1,13 +1,10 @@
 #pragma once
 // The plain data the LIO stages pass between them: IMU samples in SI units, LiDAR points with their host
 // time, and scans (a fixed period of points). Stamps are int64 ns on the host clock (UTC), exactly the
-// stamp_ns of the raw topics.
+// stamp_ns of the raw topics. No sensor's wire types here: the driver side converts (common/livox/scan).
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
-
-#include "common/livox/DataPacket.hpp"
 
 namespace thermolio::lio {
 
@@ -18,17 +15,14 @@ struct ImuSample {
   Eigen::Vector3d acc_m_s2{0, 0, 0};
 };
 
-// The standard gravity that defines the unit 'g' (CGPM 1901), which Livox uses for its accelerometer.
+// The standard gravity that defines the unit 'g' (CGPM 1901), in which IMUs such as Livox's report
+// acceleration.
 inline constexpr double kStandardGravityMS2 = 9.80665;
-
-// Livox sends acceleration in g: acc_m_s2 = acc_g * g_m_s2 (default: the unit 'g' itself, not local gravity;
-// the estimator estimates the local gravity vector).
-ImuSample imu_from_livox(int64_t stamp_ns, const livox::ImuSample& s, double g_m_s2 = kStandardGravityMS2);
 
 // One LiDAR return in the LiDAR frame.
 struct LidarPoint {
   Eigen::Vector3f position_m{0, 0, 0};
-  float intensity = 0;  // Livox reflectivity 0..255
+  float intensity = 0;   // reflectivity 0..255 (Livox)
   int64_t stamp_ns = 0;  // host time of the shot
 };
 

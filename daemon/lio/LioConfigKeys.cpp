@@ -33,7 +33,7 @@ void add_lio_estimator_keys(config::ConfigSchema& s, lio::LioConfig& c, LioInteg
   constexpr double kTiny = 1e-12;  // "positive" for the schema; LioConfig::validate has the finer rules
   constexpr double kBig = 1e9;
 
-  // ---- scan assembly (common/lio/ScanAssembler.hpp)
+  // ---- scan assembly (common/lio/ScanAssemblerConfig.hpp)
   s.add_double("lio.scan.scan_period_s", &c.scan.scan_period_s, 0.001, 10.0,
                "LiDAR scan period, seconds: packets are cut into scans at multiples of it on the host clock (0.1: "
                "10 Hz scans)");

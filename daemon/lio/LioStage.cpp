@@ -5,6 +5,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "common/livox/scan/ImuConversion.hpp"
 #include "common/util/Time.hpp"
 #include "daemon/health/ProcessStats.hpp"
 

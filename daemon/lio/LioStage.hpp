@@ -29,6 +29,7 @@
 #include "common/lio/Estimator.hpp"
 #include "common/lio/LioConfig.hpp"
 #include "common/livox/DataPacket.hpp"
+#include "common/livox/scan/ScanAssembler.hpp"
 #include "common/status/HealthSnapshot.hpp"
 #include "daemon/lio/LioStatsFile.hpp"
 #include "daemon/lio/Trajectory.hpp"

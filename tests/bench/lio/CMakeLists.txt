@@ -22,7 +22,7 @@ endif()
 #   build/bin/bench_lio_replay FILE.mcap [--out EST.tum] [--truth DIR] [--model avia|mid70]
 if(TARGET thermolio_common_lio)
   add_executable(bench_lio_replay bench_lio_replay.cpp)
-  target_link_libraries(bench_lio_replay PRIVATE thermolio_common_lio thermolio_common_mcap thermolio_common_dds
+  target_link_libraries(bench_lio_replay PRIVATE thermolio_common_lio thermolio_common_livox_scan thermolio_common_mcap thermolio_common_dds
                         thermolio_common_rig CLI11::CLI11)
   thermolio_target_defaults(bench_lio_replay)
 endif()

@@ -23,7 +23,8 @@
 #include "common/dds/TopicCatalogue.hpp"
 #include "common/lio/Estimator.hpp"
 #include "common/lio/LioConfig.hpp"
-#include "common/lio/ScanAssembler.hpp"
+#include "common/livox/scan/ImuConversion.hpp"
+#include "common/livox/scan/ScanAssembler.hpp"
 #include "common/livox/DataPacket.hpp"
 #include "common/mcap/McapReader.hpp"
 #include "common/rig/RigCalibration.hpp"
@@ -156,7 +157,7 @@ int main(int argc, char** argv) {
     if (channel.topic == dds::topic_spec(dds::TopicId::RawImu).name) kinds[id] = 1;
   }
   lio::Estimator estimator(config, T_imu_lidar);
-  lio::ScanAssembler assembler(config.scan);
+  livox::ScanAssembler assembler(config.scan);
   livox::DataPacket parsed;
   std::vector<lio::Scan> done;
   std::vector<lio::ScanResult> results;
@@ -189,7 +190,7 @@ int main(int argc, char** argv) {
       const livox::ImuSample raw{float(s->angular_velocity_rad_s.x), float(s->angular_velocity_rad_s.y),
                                  float(s->angular_velocity_rad_s.z), float(s->linear_acceleration_g.x),
                                  float(s->linear_acceleration_g.y), float(s->linear_acceleration_g.z)};
-      estimator.add_imu(lio::imu_from_livox(s->stamp_ns + int64_t(imu_offset_ms * 1e6), raw));
+      estimator.add_imu(livox::imu_from_livox(s->stamp_ns + int64_t(imu_offset_ms * 1e6), raw));
       ++imu_count;
       continue;
     }
@@ -198,7 +199,7 @@ int main(int argc, char** argv) {
     livox::parse_data_packet({reinterpret_cast<const std::byte*>(bytes.data()), bytes.size()},
                              livox::point_interval_ns_of_model(dds::view(s->sensor_model)), parsed);
     if (parsed.imu) {
-      estimator.add_imu(lio::imu_from_livox(s->stamp_ns, *parsed.imu));
+      estimator.add_imu(livox::imu_from_livox(s->stamp_ns, *parsed.imu));
       ++imu_count;
       continue;
     }

@@ -1,18 +1,12 @@
-#include "common/lio/ScanAssembler.hpp"
+#include "common/livox/scan/ScanAssembler.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-namespace thermolio::lio {
+namespace thermolio::livox {
 namespace {
-
-[[noreturn]] void refuse(const std::string& where, const char* key, double value, const char* rule) {
-  std::ostringstream s;
-  s << where << "." << key << " = " << value << ": " << rule;
-  throw std::invalid_argument(s.str());
-}
 
 // floor(a / b) for b > 0, also for negative a (integer division truncates towards zero).
 int64_t floor_div(int64_t a, int64_t b) {
@@ -21,17 +15,6 @@ int64_t floor_div(int64_t a, int64_t b) {
 }
 
 }  // namespace
-
-void ScanAssemblerConfig::validate(const std::string& where) const {
-  if (!(scan_period_s >= 0.001 && scan_period_s <= 10))
-    refuse(where, "scan_period_s", scan_period_s, "must be in [0.001, 10] s");
-  if (!(min_range_m >= 0 && std::isfinite(min_range_m)))
-    refuse(where, "min_range_m", min_range_m, "must be finite and >= 0");
-  if (!(max_range_m > min_range_m && std::isfinite(max_range_m)))
-    refuse(where, "max_range_m", max_range_m, "must be finite and > min_range_m");
-  if (!(backward_jump_reset_s >= scan_period_s && std::isfinite(backward_jump_reset_s)))
-    refuse(where, "backward_jump_reset_s", backward_jump_reset_s, "must be finite and >= scan_period_s");
-}
 
 ScanAssembler::ScanAssembler(ScanAssemblerConfig config) : config_(config) {
   config_.validate("ScanAssemblerConfig");
@@ -53,17 +36,19 @@ ScanAssembler::OpenScan& ScanAssembler::open_scan(int64_t index) {
   return *open_.insert(it, std::move(fresh));
 }
 
-void ScanAssembler::hand_out(OpenScan& open, std::vector<Scan>& done) {
+void ScanAssembler::hand_out(OpenScan& open, std::vector<lio::Scan>& done) {
   if (!open.sorted) {
-    std::stable_sort(open.scan.points.begin(), open.scan.points.end(),
-                     [](const LidarPoint& a, const LidarPoint& b) { return a.stamp_ns < b.stamp_ns; });
+    std::stable_sort(
+        open.scan.points.begin(), open.scan.points.end(),
+        [](const lio::LidarPoint& a, const lio::LidarPoint& b) { return a.stamp_ns < b.stamp_ns; });
   }
   handed_out_end_ns_ = std::max(handed_out_end_ns_.value_or(open.scan.end_ns), open.scan.end_ns);
   ++stats_.scans;
   done.push_back(std::move(open.scan));
 }
 
-void ScanAssembler::add_packet(int64_t packet_stamp_ns, const livox::DataPacket& packet, std::vector<Scan>& done) {
+void ScanAssembler::add_packet(int64_t packet_stamp_ns, const DataPacket& packet,
+                               std::vector<lio::Scan>& done) {
   if (packet.imu.has_value()) return;
   ++stats_.packets;
 
@@ -80,15 +65,17 @@ void ScanAssembler::add_packet(int64_t packet_stamp_ns, const livox::DataPacket&
   // Every period that ended at or before this packet's first point is complete.
   std::size_t complete = 0;
   while (complete < open_.size() && open_[complete].scan.end_ns <= packet_stamp_ns) {
-    if (!open_[complete].scan.points.empty()) hand_out(open_[complete], done);
-    else handed_out_end_ns_ = std::max(handed_out_end_ns_.value_or(open_[complete].scan.end_ns),
-                                       open_[complete].scan.end_ns);
+    if (!open_[complete].scan.points.empty())
+      hand_out(open_[complete], done);
+    else
+      handed_out_end_ns_ =
+          std::max(handed_out_end_ns_.value_or(open_[complete].scan.end_ns), open_[complete].scan.end_ns);
     ++complete;
   }
   open_.erase(open_.begin(), open_.begin() + static_cast<std::ptrdiff_t>(complete));
 
   OpenScan* current = nullptr;  // the scan the last point went to (points of a packet are in time order)
-  for (const livox::LidarPoint& p : packet.points) {
+  for (const LidarPoint& p : packet.points) {
     ++stats_.points_in;
     if (p.x_m == 0 && p.y_m == 0 && p.z_m == 0) {
       ++stats_.dropped_zero;
@@ -110,23 +97,23 @@ void ScanAssembler::add_packet(int64_t packet_stamp_ns, const livox::DataPacket&
     }
     if (current == nullptr || stamp < current->scan.start_ns || stamp >= current->scan.end_ns)
       current = &open_scan(floor_div(stamp, period_ns_));
-    std::vector<LidarPoint>& points = current->scan.points;
+    std::vector<lio::LidarPoint>& points = current->scan.points;
     if (!points.empty() && stamp < points.back().stamp_ns) current->sorted = false;
-    points.push_back(LidarPoint{Eigen::Vector3f(p.x_m, p.y_m, p.z_m), float(p.reflectivity), stamp});
+    points.push_back(lio::LidarPoint{Eigen::Vector3f(p.x_m, p.y_m, p.z_m), float(p.reflectivity), stamp});
     ++stats_.points_kept;
   }
 }
 
-std::optional<Scan> ScanAssembler::flush() {
+std::optional<lio::Scan> ScanAssembler::flush() {
   while (!open_.empty()) {
     OpenScan open = std::move(open_.front());
     open_.erase(open_.begin());
     if (open.scan.points.empty()) continue;
-    std::vector<Scan> one;
+    std::vector<lio::Scan> one;
     hand_out(open, one);
     return std::move(one.front());
   }
   return std::nullopt;
 }
 
-}  // namespace thermolio::lio
+}  // namespace thermolio::livox

@@ -1,19 +1,19 @@
 #include <gtest/gtest.h>
 
-#include "common/lio/LioTypes.hpp"
+#include "common/livox/scan/ImuConversion.hpp"
 
-namespace thermolio::lio {
+namespace thermolio::livox {
 namespace {
 
-TEST(LioTypes, ImuFromLivoxConvertsGToMetresPerSecondSquared) {
-  livox::ImuSample s;
+TEST(ImuConversion, ImuFromLivoxConvertsGToMetresPerSecondSquared) {
+  ImuSample s;
   s.gyro_x_rad_s = 0.1f;
   s.gyro_y_rad_s = -0.2f;
   s.gyro_z_rad_s = 3.0f;
   s.acc_x_g = 0.0f;
   s.acc_y_g = -0.5f;
   s.acc_z_g = 1.0f;
-  const ImuSample a = imu_from_livox(123, s);
+  const lio::ImuSample a = imu_from_livox(123, s);
   EXPECT_EQ(a.stamp_ns, 123);
   EXPECT_DOUBLE_EQ(a.gyro_rad_s.x(), double(0.1f));
   EXPECT_DOUBLE_EQ(a.gyro_rad_s.y(), double(-0.2f));
@@ -25,4 +25,4 @@ TEST(LioTypes, ImuFromLivoxConvertsGToMetresPerSecondSquared) {
 }
 
 }  // namespace
-}  // namespace thermolio::lio
+}  // namespace thermolio::livox

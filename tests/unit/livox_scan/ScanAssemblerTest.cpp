@@ -5,12 +5,15 @@
 
 #include <set>
 
-#include "common/lio/ScanAssembler.hpp"
+#include "common/livox/scan/ScanAssembler.hpp"
 #include "sim/livox/AnalyticSources.hpp"
 #include "sim/livox/LivoxPacketMaker.hpp"
 
-namespace thermolio::lio {
+namespace thermolio::livox {
 namespace {
+
+using lio::LidarPoint;
+using lio::Scan;
 
 constexpr int64_t kHostOffsetNs = 1'765'000'000'123'456'789;  // host clock = device clock + this (UTC-ish)
 
@@ -18,9 +21,9 @@ struct SimStream {
   sim::SphereSource source;
   sim::LivoxPacketMaker maker;
   explicit SimStream(std::uint8_t data_type, double clock_offset_s = 7.25)
-      : source(sim::avia_scan_pattern_config(), sim::SphereSourceConfig{.radius_m = 10.0,
-                                                                        .second_return_extra_m = 2.5,
-                                                                        .no_return_every_n_shots = 50}),
+      : source(sim::avia_scan_pattern_config(),
+               sim::SphereSourceConfig{
+                   .radius_m = 10.0, .second_return_extra_m = 2.5, .no_return_every_n_shots = 50}),
         maker(config(data_type, clock_offset_s), source, nullptr) {}
   static sim::LivoxEmulatorConfig config(std::uint8_t data_type, double clock_offset_s) {
     sim::LivoxEmulatorConfig c;
@@ -123,7 +126,8 @@ TEST(ScanAssembler, Mid70StreamWithLostPacketsKeepsEveryPointThatArrived) {
     if (n % 20 == 7) continue;
     const livox::DataPacket p =
         livox::parse_data_packet(maker.point_packet(n, 0), livox::kMid70PointIntervalNs);
-    for (std::uint64_t k = n * per_packet; k < (n + 1) * per_packet; ++k) hits += source.truth(k, 0).hit ? 1 : 0;
+    for (std::uint64_t k = n * per_packet; k < (n + 1) * per_packet; ++k)
+      hits += source.truth(k, 0).hit ? 1 : 0;
     assembler.add_packet(kHostOffsetNs + p.timestamp_ns, p, scans);
   }
   while (auto s = assembler.flush()) scans.push_back(std::move(*s));
@@ -192,7 +196,8 @@ TEST(ScanAssembler, RangeLimitsAndFirstReturnOnly) {
     ASSERT_FALSE(scans.empty());
     for (const Scan& s : scans)
       for (const LidarPoint& p : s.points) ASSERT_NEAR(p.position_m.norm(), 10.0f, 0.01f);
-    // No-return shots send two zero points (counted as zero); of the rest, every second point is a second return.
+    // No-return shots send two zero points (counted as zero); of the rest, every second point is a second
+    // return.
     EXPECT_EQ(assembler.stats().dropped_second_return,
               (assembler.stats().points_in - assembler.stats().dropped_zero) / 2);
   }
@@ -251,7 +256,8 @@ TEST(ScanAssembler, LateOutOfOrderAndClockStepPackets) {
   std::vector<Scan> scans;
   const int64_t t0 = 10'000'000'000;
   assembler.add_packet(t0 + 20'000'000, hand_packet(0), scans);
-  assembler.add_packet(t0 + 10'000'000, hand_packet(0), scans);  // out of order, same scan: sorted on hand-out
+  assembler.add_packet(t0 + 10'000'000, hand_packet(0),
+                       scans);  // out of order, same scan: sorted on hand-out
   assembler.add_packet(t0 + 100'000'000, hand_packet(0), scans);
   ASSERT_EQ(scans.size(), 1u);
   ASSERT_EQ(scans[0].points.size(), 200u);
@@ -308,4 +314,4 @@ TEST(ScanAssemblerConfig, RefusesOutOfRangeValuesByName) {
 }
 
 }  // namespace
-}  // namespace thermolio::lio
+}  // namespace thermolio::livox
