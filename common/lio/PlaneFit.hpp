@@ -1,9 +1,9 @@
 #pragma once
-// Least-squares plane through a few map points, for the point-to-plane residual of the LIO update.
+// Least-squares plane through a few map points, for the point-to-plane residual of the LIO update: the
+// LIO's options of common/geometry's plane fit, in the float form the update uses.
+#include <Eigen/Core>
 #include <optional>
 #include <span>
-
-#include <Eigen/Core>
 
 namespace thermolio::lio {
 

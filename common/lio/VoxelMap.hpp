@@ -9,13 +9,14 @@
 // min_point_spacing_m, and recentre() drops the voxels whose centre is farther than window_radius_m from the
 // rig, so on an hour-long run the map holds only the neighbourhood of the rig.
 //
-// Layout (why it is fast): an open-addressing table (linear probing, 16-byte entries, load <= 1/2) maps a
-// voxel's coordinates to a slot; slot s owns one fixed block of a flat float array holding its point count
-// and then up to max_points_per_voxel points, so the count arrives in the same cache line as the first
+// Layout (why it is fast): common/geometry's VoxelGrid (open addressing, 16-byte entries, load <= 1/2) maps a
+// voxel's coordinates to a stable index; index s owns one fixed block of a flat float array holding its point
+// count and then up to max_points_per_voxel points, so the count arrives in the same cache line as the first
 // point. A query first resolves all its cells and prefetches their blocks, so the (cache-missing) memory
 // reads of the 7..27 cells overlap instead of following one another; it allocates nothing.
 // nearest() is const and keeps no scratch state: any number of threads may query concurrently (but not
 // while another inserts or recentres).
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -23,17 +24,18 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
+#include "common/geometry/VoxelGrid.hpp"
+#include "common/geometry/VoxelKey.hpp"
 
 namespace thermolio::lio {
 
 struct VoxelMapConfig {
-  double voxel_size_m = 0.5;          // hash cell size (Faster-LIO's default resolution)
-  int max_points_per_voxel = 20;      // bounded density: a full voxel takes no more points (1..256; every
-                                      // voxel reserves this many, 12 B each)
-  double min_point_spacing_m = 0.1;   // a new point closer than this to one in its voxel is not added
-  double window_radius_m = 100;       // voxels farther than this from the rig are dropped on recentre()
-  int search_neighbourhood = 7;       // 1 (own voxel), 7 (faces) or 19/27 cells searched by nearest()
+  double voxel_size_m = 0.5;         // hash cell size (Faster-LIO's default resolution)
+  int max_points_per_voxel = 20;     // bounded density: a full voxel takes no more points (1..256; every
+                                     // voxel reserves this many, 12 B each)
+  double min_point_spacing_m = 0.1;  // a new point closer than this to one in its voxel is not added
+  double window_radius_m = 100;      // voxels farther than this from the rig are dropped on recentre()
+  int search_neighbourhood = 7;      // 1 (own voxel), 7 (faces) or 19/27 cells searched by nearest()
   // recentre() sweeps the map (O(voxels)) only once the rig has moved this far since the last sweep, so
   // the window edge is at most this much late; 0 sweeps on every call.
   double recentre_min_travel_m = 1.0;
@@ -66,7 +68,7 @@ class VoxelMap {
   void recentre(const Eigen::Vector3d& rig_position_m);
 
   std::size_t point_count() const { return point_count_; }
-  std::size_t voxel_count() const { return voxel_count_; }
+  std::size_t voxel_count() const { return grid_.size(); }
   // Every map point (in no particular order), for tests, diagnostics and saving the map; overwrites out.
   void copy_points(std::vector<Eigen::Vector3f>& out) const;
   // Bytes held by the table and the point storage (for memory reports).
@@ -78,28 +80,13 @@ class VoxelMap {
   std::array<int32_t, 3> voxel_of(const Eigen::Vector3f& p) const;
 
  private:
-  struct Entry {  // one hash table slot
-    int32_t x = 0, y = 0, z = 0;
-    uint32_t slot = kEmpty;
-  };
-  struct Voxel {  // per-slot bookkeeping for recentre()
-    int32_t x = 0, y = 0, z = 0;
-    bool alive = false;
-  };
-  static constexpr uint32_t kEmpty = 0xFFFFFFFFu;
+  using Grid = geometry::VoxelGrid<geometry::NoContents>;  // a voxel's points live in blocks_ by its index
 
-  Eigen::Vector3d voxel_centre(const std::array<int32_t, 3>& key) const;
-  static uint64_t hash(int32_t x, int32_t y, int32_t z);
-  uint32_t find_slot(int32_t x, int32_t y, int32_t z) const;  // kEmpty if absent
-  uint32_t probe(uint64_t home, int32_t x, int32_t y, int32_t z) const;  // find_slot from the home index
-  uint32_t find_or_add_slot(int32_t x, int32_t y, int32_t z);
-  void erase_entry(std::size_t table_index);
-  void grow_table();
-  void drop_voxel(uint32_t slot);
-  // Block of slot s: [count (uint32 bits), x0, y0, z0, x1, ...].
-  float* block(uint32_t slot) { return blocks_.data() + static_cast<std::size_t>(slot) * block_floats_; }
-  const float* block(uint32_t slot) const {
-    return blocks_.data() + static_cast<std::size_t>(slot) * block_floats_;
+  void drop_voxel(uint32_t index);
+  // Block of voxel index s: [count (uint32 bits), x0, y0, z0, x1, ...].
+  float* block(uint32_t index) { return blocks_.data() + static_cast<std::size_t>(index) * block_floats_; }
+  const float* block(uint32_t index) const {
+    return blocks_.data() + static_cast<std::size_t>(index) * block_floats_;
   }
   static uint32_t block_count(const float* b);
   static void set_block_count(float* b, uint32_t count);
@@ -112,17 +99,12 @@ class VoxelMap {
   float min_spacing_sq_;
   std::size_t capacity_;      // points per voxel
   std::size_t block_floats_;  // 1 + 3 * capacity_, rounded up to 16 bytes
-  std::vector<std::array<int32_t, 3>> offsets_;
+  std::vector<geometry::VoxelKey> offsets_;
 
-  std::vector<Entry> table_;  // size a power of two
-  uint64_t table_mask_ = 0;
-  int table_shift_ = 64;
-  std::vector<Voxel> voxels_;   // by slot
-  std::vector<float> blocks_;   // by slot, block_floats_ each
-  std::vector<uint32_t> free_slots_;
+  Grid grid_;
+  std::vector<float> blocks_;  // by voxel index, block_floats_ each
 
   std::size_t point_count_ = 0;
-  std::size_t voxel_count_ = 0;
   bool has_centre_ = false;
   Eigen::Vector3d centre_m_{0, 0, 0};
   Eigen::Vector3d last_sweep_m_{0, 0, 0};
