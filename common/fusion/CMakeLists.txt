@@ -12,4 +12,4 @@ thermolio_library(thermolio_common_fusion
     SurfaceNormals.cpp
     ObservationWeight.cpp
     FrameFusion.cpp
-  PUBLIC_LINK thermolio_common_lio thermolio_common_camera thermolio_common_radiometry thermolio_common_codec Eigen3::Eigen)
+  PUBLIC_LINK thermolio_common_geometry thermolio_common_lio thermolio_common_camera thermolio_common_radiometry thermolio_common_codec Eigen3::Eigen)

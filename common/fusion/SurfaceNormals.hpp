@@ -1,10 +1,10 @@
 #pragma once
 // Per-point surface normals for the incidence weight of the fusion (ObservationWeight): one plane per coarse
 // voxel (FusionConfig::normal_voxel_m, 0.25 m), fitted to the voxel's points by their covariance, the
-// normal being the eigenvector of the smallest eigenvalue. O(N): one pass into an open-addressing hash of
-// voxel accumulators, one eigen-solve per voxel, one pass out. A voxel yields no normal (zero vector for all
-// its points) when it holds too few points or is not planar (see SurfaceNormalParameters): edges, corners,
-// vegetation; the fusion then uses incidence weight 1.
+// normal being the eigenvector of the smallest eigenvalue (common/geometry's plane fit). O(N): one pass into
+// a voxel grid of point moments, one eigen-solve per voxel, one pass out. A voxel yields no normal (zero
+// vector for all its points) when it holds too few points or is not planar (see SurfaceNormalParameters):
+// edges, corners, vegetation; the fusion then uses incidence weight 1.
 #include <Eigen/Core>
 #include <cstddef>
 #include <span>

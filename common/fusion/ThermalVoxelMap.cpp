@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "common/geometry/VoxelHash.hpp"
+
 namespace thermolio::fusion {
 namespace {
 
@@ -30,18 +32,12 @@ uint64_t cell_index(double offset_m, double voxel_m, uint64_t cells) {
 
 std::size_t slot_of(uint64_t key, std::size_t table_size) {
   // Fibonacci hashing: consecutive cell keys (neighbouring voxels) spread over the table.
-  const uint64_t h = key * 0x9E3779B97F4A7C15ull;
-  return static_cast<std::size_t>(h >> (64 - std::countr_zero(table_size)));
+  return static_cast<std::size_t>(geometry::fibonacci_mix(key) >> (64 - std::countr_zero(table_size)));
 }
+
+geometry::VoxelKey voxel_key(const TileKey& k) { return {k.ix, k.iy, k.iz}; }
 
 }  // namespace
-
-std::size_t ThermalVoxelMap::TileKeyHash::operator()(const TileKey& k) const noexcept {
-  uint64_t h = static_cast<uint32_t>(k.ix);
-  h = h * 0x9E3779B97F4A7C15ull + static_cast<uint32_t>(k.iy);
-  h = h * 0x9E3779B97F4A7C15ull + static_cast<uint32_t>(k.iz);
-  return static_cast<std::size_t>(h ^ (h >> 29));
-}
 
 ThermalVoxelMap::ThermalVoxelMap(const FusionConfig& config, std::string session_id) : config_(config) {
   config_.validate();
@@ -73,20 +69,16 @@ Eigen::Vector3d ThermalVoxelMap::tile_origin(const TileKey& key) const {
 }
 
 const ThermalVoxelMap::Tile* ThermalVoxelMap::find_tile(const TileKey& key) const {
-  const auto it = tile_index_.find(key);
-  return it == tile_index_.end() ? nullptr : &tiles_[it->second];
+  const uint32_t index = tiles_.find(voxel_key(key));
+  return index == geometry::VoxelGrid<Tile>::kNone ? nullptr : &tiles_[index];
 }
 
-ThermalVoxelMap::Tile& ThermalVoxelMap::tile_for(const TileKey& key) {
-  if (last_tile_ != kEmptySlot && tiles_[last_tile_].key == key) return tiles_[last_tile_];
-  const auto [it, inserted] = tile_index_.try_emplace(key, static_cast<uint32_t>(tiles_.size()));
-  if (inserted) {
-    Tile t;
-    t.key = key;
-    tiles_.push_back(std::move(t));
-  }
-  last_tile_ = it->second;
-  return tiles_[it->second];
+uint32_t ThermalVoxelMap::tile_for(const TileKey& key) {
+  if (last_tile_ != kEmptySlot && tiles_[last_tile_].key == key) return last_tile_;
+  const auto [index, inserted] = tiles_.insert(voxel_key(key));
+  if (inserted) tiles_[index].key = key;
+  last_tile_ = index;
+  return index;
 }
 
 std::pair<uint32_t, std::size_t> ThermalVoxelMap::find_slot(const Tile& tile, uint64_t key) const {
@@ -114,10 +106,11 @@ uint32_t ThermalVoxelMap::allocate_voxel() {
   return static_cast<uint32_t>(voxel_count_++);
 }
 
-void ThermalVoxelMap::mark_changed(Tile& tile) {
+void ThermalVoxelMap::mark_changed(uint32_t tile_index) {
+  Tile& tile = tiles_[tile_index];
   if (tile.changed) return;
   tile.changed = true;
-  changed_.push_back(static_cast<uint32_t>(&tile - tiles_.data()));
+  changed_.push_back(tile_index);
 }
 
 bool ThermalVoxelMap::add(const Eigen::Vector3f& position_m, float temperature_c, float weight,
@@ -139,9 +132,9 @@ bool ThermalVoxelMap::add(const Eigen::Vector3f& position_m, float temperature_c
   Tile* tile = nullptr;
   if (last_tile_ != kEmptySlot && tiles_[last_tile_].key == tk) {
     tile = &tiles_[last_tile_];
-  } else if (const auto it = tile_index_.find(tk); it != tile_index_.end()) {
-    last_tile_ = it->second;
-    tile = &tiles_[it->second];
+  } else if (const uint32_t found = tiles_.find(voxel_key(tk)); found != geometry::VoxelGrid<Tile>::kNone) {
+    last_tile_ = found;
+    tile = &tiles_[found];
   }
   uint32_t index = kEmptySlot;
   std::size_t slot = 0;
@@ -157,7 +150,7 @@ bool ThermalVoxelMap::add(const Eigen::Vector3f& position_m, float temperature_c
       ++refused_;
       return false;
     }
-    if (tile == nullptr) tile = &tile_for(tk);
+    if (tile == nullptr) tile = &tiles_[tile_for(tk)];
     if ((tile->count + 1) * kMaxLoadDenominator > tile->table.size() * kMaxLoadNumerator) {
       grow_table(*tile);
       slot = find_slot(*tile, key).second;
@@ -202,23 +195,23 @@ bool ThermalVoxelMap::add(const Eigen::Vector3f& position_m, float temperature_c
   last_voxel_ = index;
   last_voxel_tile_ = last_tile_;
   tile->stamp_ns = std::max(tile->stamp_ns, stamp_ns);
-  mark_changed(*tile);
+  mark_changed(last_tile_);
   return true;
 }
 
 std::size_t ThermalVoxelMap::tile_count() const {
-  return static_cast<std::size_t>(
-      std::count_if(tiles_.begin(), tiles_.end(), [](const Tile& t) { return t.count > 0; }));
+  std::size_t count = 0;
+  tiles_.for_each([&](uint32_t, const geometry::VoxelKey&, const Tile& t) { count += t.count > 0 ? 1 : 0; });
+  return count;
 }
 
 std::size_t ThermalVoxelMap::memory_bytes() const {
   std::size_t bytes = sizeof(*this) + blocks_.capacity() * sizeof(blocks_[0]) +
-                      blocks_.size() * kBlockVoxels * sizeof(StoredVoxel) + tiles_.capacity() * sizeof(Tile) +
+                      blocks_.size() * kBlockVoxels * sizeof(StoredVoxel) + tiles_.memory_bytes() +
                       changed_.capacity() * sizeof(uint32_t);
-  for (const Tile& t : tiles_) bytes += t.table.capacity() * sizeof(uint32_t);
-  // unordered_map: one node (key, value, next pointer, cached hash) per tile, one pointer per bucket.
-  bytes += tile_index_.size() * (sizeof(TileKey) + sizeof(uint32_t) + 2 * sizeof(void*)) +
-           tile_index_.bucket_count() * sizeof(void*);
+  tiles_.for_each([&](uint32_t, const geometry::VoxelKey&, const Tile& t) {
+    bytes += t.table.capacity() * sizeof(uint32_t);
+  });
   for (const std::string& s : sessions_) bytes += sizeof(std::string) + s.capacity();
   return bytes;
 }
@@ -240,7 +233,7 @@ std::vector<TileKey> ThermalVoxelMap::take_changed_tiles() {
 std::vector<TileKey> ThermalVoxelMap::tiles() const {
   std::vector<TileKey> out;
   out.reserve(tiles_.size());
-  for (const Tile& t : tiles_) out.push_back(t.key);
+  tiles_.for_each([&](uint32_t, const geometry::VoxelKey&, const Tile& t) { out.push_back(t.key); });
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -310,12 +303,12 @@ void ThermalVoxelMap::clear() {
   blocks_.clear();
   blocks_.shrink_to_fit();
   voxel_count_ = 0;
-  for (Tile& t : tiles_) {
-    if (t.count == 0) continue;
+  tiles_.for_each([&](uint32_t index, const geometry::VoxelKey&, Tile& t) {
+    if (t.count == 0) return;
     t.table = {};
     t.count = 0;
-    mark_changed(t);
-  }
+    mark_changed(index);
+  });
 }
 
 void ThermalVoxelMap::visit_stored(
@@ -386,7 +379,8 @@ void ThermalVoxelMap::restore_tile(const StoredTile& stored, std::span<const Sto
   if (std::adjacent_find(keys.begin(), keys.end()) != keys.end()) {
     throw std::invalid_argument("two voxels of the tile have the same key");
   }
-  Tile& tile = tile_for(stored.key);
+  const uint32_t tile_index = tile_for(stored.key);
+  Tile& tile = tiles_[tile_index];
   tile.revision = stored.revision;
   tile.stamp_ns = stored.stamp_ns;
   std::size_t size = kInitialTableSize;
@@ -399,7 +393,7 @@ void ThermalVoxelMap::restore_tile(const StoredTile& stored, std::span<const Sto
     tile.table[slot] = index;
     ++tile.count;
   }
-  mark_changed(tile);
+  mark_changed(tile_index);
 }
 
 }  // namespace thermolio::fusion

@@ -9,11 +9,12 @@
 //
 // Layout. Space is cut into tiles (tile_size_m cubes, TileKey = floor(p / tile_size_m)); a voxel belongs to
 // one tile and is keyed there by its cell and level (coarse voxel_size_m, or fine stationary_voxel_size_m:
-// a fine voxel is its own entry, coarse and fine voxels of one place coexist). Voxels live in a pool of
-// fixed blocks (no reallocation, no growth slack beyond one block) and each tile has an open-addressing
-// table of 32-bit pool indices, so a voxel costs its 64 bytes plus ~7-13 bytes of table
-// (bench_thermal_map measures it). Positions are kept relative to the tile origin, so float32 resolves
-// them to < 1 um anywhere in the world.
+// a fine voxel is its own entry, coarse and fine voxels of one place coexist). The tiles are the cells of a
+// common/geometry VoxelGrid (tiles are voxels of tile_size_m). Voxels live in a pool of fixed blocks (no
+// reallocation, no growth slack beyond one block) and each tile has an open-addressing table of 32-bit pool
+// indices (the key is in the pool voxel: 4 bytes a slot where the generic grid's entry, key inline, takes
+// 16), so a voxel costs its 64 bytes plus ~7-13 bytes of table (bench_thermal_map measures it). Positions are
+// kept relative to the tile origin, so float32 resolves them to < 1 um anywhere in the world.
 //
 // Bounded memory: at most max_voxels voxels; an observation that would create one more is refused (add()
 // returns false, refused() counts it); observations of existing voxels are always accepted. Observations
@@ -28,11 +29,11 @@
 #include <memory>
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "common/fusion/FusionConfig.hpp"
 #include "common/fusion/VoxelRecord.hpp"
+#include "common/geometry/VoxelGrid.hpp"
 
 namespace thermolio::fusion {
 
@@ -121,21 +122,18 @@ class ThermalVoxelMap {
     int64_t stamp_ns = std::numeric_limits<int64_t>::min();  // until the first observation
     bool changed = false;
   };
-  struct TileKeyHash {
-    std::size_t operator()(const TileKey& k) const noexcept;
-  };
 
   StoredVoxel& voxel(uint32_t index) { return blocks_[index / kBlockVoxels][index % kBlockVoxels]; }
   const StoredVoxel& voxel(uint32_t index) const {
     return blocks_[index / kBlockVoxels][index % kBlockVoxels];
   }
-  Tile& tile_for(const TileKey& key);
+  uint32_t tile_for(const TileKey& key);  // index in tiles_, created when absent
   const Tile* find_tile(const TileKey& key) const;
   // Index of the voxel with `key` in `tile`, or kEmptySlot, plus the slot where it is or would go.
   std::pair<uint32_t, std::size_t> find_slot(const Tile& tile, uint64_t key) const;
   void grow_table(Tile& tile);
   uint32_t allocate_voxel();
-  void mark_changed(Tile& tile);
+  void mark_changed(uint32_t tile_index);
   VoxelRecord record_of(const Tile& tile, const StoredVoxel& v) const;
   Eigen::Vector3d tile_origin(const TileKey& key) const;
 
@@ -147,8 +145,7 @@ class ThermalVoxelMap {
 
   std::vector<std::unique_ptr<StoredVoxel[]>> blocks_;
   std::size_t voxel_count_ = 0;
-  std::vector<Tile> tiles_;
-  std::unordered_map<TileKey, uint32_t, TileKeyHash> tile_index_;
+  geometry::VoxelGrid<Tile> tiles_;  // never erased from: indices are stable and in creation order
   std::vector<uint32_t> changed_;    // tiles_ indices with changed == true
   uint32_t last_tile_ = kEmptySlot;  // most observations land in the tile of the previous one
   uint32_t last_voxel_ =

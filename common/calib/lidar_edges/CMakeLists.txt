@@ -10,7 +10,7 @@ thermolio_library(thermolio_common_calib_lidar_edges
     PlaneIntersection.cpp
     LidarEdgeExtractor.cpp
   PUBLIC_LINK Eigen3::Eigen
-  PRIVATE_LINK ${PCL_LIBRARIES})
+  PRIVATE_LINK thermolio_common_geometry ${PCL_LIBRARIES})
 # PCL's headers only reach the .cpp files; SYSTEM keeps their warnings out of -Werror.
 target_include_directories(thermolio_common_calib_lidar_edges SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(thermolio_common_calib_lidar_edges PRIVATE ${PCL_DEFINITIONS})

@@ -6,40 +6,42 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/region_growing.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <span>
+
+#include "common/geometry/PlaneFit.hpp"
 
 namespace thermolio::calib {
 namespace {
 
-// Least-squares plane (PCA) of the points with the given mask; false when fewer than 3.
-bool least_squares_plane(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& use, FittedPlane& out) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
+// Least-squares plane (PCA, common/geometry) of the points with the given mask, facing the sensor at the
+// origin; false when fewer than 3 (or all coincident).
+bool least_squares_plane(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& use,
+                         FittedPlane& out) {
+  std::vector<Eigen::Vector3d> used;
+  used.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (use[i]) {
-      mean += points[i];
-      ++n;
-    }
+    if (use[i]) used.push_back(points[i]);
   }
-  if (n < 3) return false;
-  mean /= double(n);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (use[i]) cov += (points[i] - mean) * (points[i] - mean).transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  Eigen::Vector3d normal = eig.eigenvectors().col(0);  // smallest eigenvalue first
-  if (normal.dot(mean) > 0) normal = -normal;          // face the sensor at the origin
+  geometry::PlaneFitOptions options;
+  options.min_spread_ratio = 0;  // region growing already gave a smooth surface; the inlier passes judge it
+  options.solver = geometry::PlaneEigenSolver::kIterative;
+  const std::optional<geometry::Plane> plane =
+      geometry::fit_plane(std::span<const Eigen::Vector3d>(used), options);
+  if (!plane) return false;
+  Eigen::Vector3d normal = plane->normal;
+  if (normal.dot(plane->centroid_m) > 0) normal = -normal;  // face the sensor at the origin
   out.normal = normal;
-  out.offset_m = -normal.dot(mean);
+  out.offset_m = -normal.dot(plane->centroid_m);
   return true;
 }
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> voxel_centroids(const std::vector<Eigen::Vector3f>& points_m, double voxel_size_m) {
+std::vector<Eigen::Vector3d> voxel_centroids(const std::vector<Eigen::Vector3f>& points_m,
+                                             double voxel_size_m) {
   if (!(voxel_size_m > 0)) throw std::invalid_argument("voxel_centroids: voxel_size_m must be > 0");
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   cloud->reserve(points_m.size());
@@ -60,14 +62,16 @@ std::vector<Eigen::Vector3d> voxel_centroids(const std::vector<Eigen::Vector3f>&
   return out;
 }
 
-std::vector<FittedPlane> fit_planes(const std::vector<Eigen::Vector3d>& voxels_m, const LidarEdgeConfig& config) {
+std::vector<FittedPlane> fit_planes(const std::vector<Eigen::Vector3d>& voxels_m,
+                                    const LidarEdgeConfig& config) {
   config.validate();
   std::vector<FittedPlane> planes;
   if (voxels_m.size() < std::size_t(config.min_plane_points)) return planes;
 
   auto all = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   all->reserve(voxels_m.size());
-  for (const Eigen::Vector3d& p : voxels_m) all->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+  for (const Eigen::Vector3d& p : voxels_m)
+    all->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
   auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
   auto normals = pcl::make_shared<pcl::PointCloud<pcl::Normal>>();
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
