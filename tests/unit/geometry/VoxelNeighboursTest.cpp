@@ -23,7 +23,9 @@ TEST(VoxelNeighbours, OwnVoxelThenFacesEdgesCornersEachOnce) {
       const VoxelKey& o = offsets[i];
       EXPECT_LE(std::abs(o.x) + std::abs(o.y) + std::abs(o.z), 3);
       EXPECT_TRUE(seen.insert({o.x, o.y, o.z}).second) << "offset twice";
-      if (i > 0) EXPECT_GE(nonzero(o), nonzero(offsets[i - 1])) << "faces, then edges, then corners";
+      if (i > 0) {
+        EXPECT_GE(nonzero(o), nonzero(offsets[i - 1])) << "faces, then edges, then corners";
+      }
     }
     const int max_nonzero = cells == 1 ? 0 : cells == 7 ? 1 : cells == 19 ? 2 : 3;
     EXPECT_EQ(nonzero(offsets.back()), max_nonzero);
