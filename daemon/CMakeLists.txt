@@ -28,6 +28,6 @@ thermolio_library(thermolio_daemon_core
 thermolio_library(thermolio_daemon_calib_solvers
   SOURCES calib/ProcedureSolvers.cpp
   PUBLIC_LINK thermolio_daemon_core
-  PRIVATE_LINK thermolio_common_calib_procedures thermolio_common_calib_capture)
+  PRIVATE_LINK thermolio_common_calib_procedures thermolio_common_calib_recording_io)
 
 thermolio_program(thermolio-daemon SOURCES main.cpp LINK thermolio_daemon_core thermolio_daemon_calib_solvers CLI11::CLI11 yaml-cpp)

@@ -1,7 +1,7 @@
 #include "daemon/calib/ProcedureSolvers.hpp"
 
-#include "common/calib/capture/CaptureFromRecording.hpp"
 #include "common/calib/procedures/ExtrinsicProcedure.hpp"
+#include "common/calib/recording_io/CaptureFromRecording.hpp"
 
 namespace thermolio::daemon {
 namespace {

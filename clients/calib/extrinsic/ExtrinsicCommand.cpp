@@ -17,7 +17,7 @@
 #include "clients/calib/extrinsic/PoseScore.hpp"
 #include "clients/calib/extrinsic/SimInput.hpp"
 #include "clients/calib/extrinsic/TrialStatistics.hpp"
-#include "common/calib/capture/CaptureFromRecording.hpp"
+#include "common/calib/recording_io/CaptureFromRecording.hpp"
 #include "common/calib/extrinsic/ExtrinsicFigures.hpp"
 #include "common/calib/extrinsic/ExtrinsicSolver.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"

@@ -4,5 +4,5 @@
 find_package(OpenCV REQUIRED COMPONENTS core)
 thermolio_unit_test(test_calib_capture
   SOURCES CaptureFromRecordingTest.cpp
-  LINK thermolio_common_calib_capture thermolio_sim_app thermolio_common_camera thermolio_common_mcap opencv_core)
+  LINK thermolio_common_calib_recording_io thermolio_sim_app thermolio_common_camera thermolio_common_mcap opencv_core)
 target_include_directories(test_calib_capture SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 
-#include "common/calib/capture/CaptureFromRecording.hpp"
+#include "common/calib/recording_io/CaptureFromRecording.hpp"
 #include "common/camera/PinholeCamera.hpp"
 #include "common/mcap/McapError.hpp"
 #include "common/radiometry/RadiometricModel.hpp"

@@ -1,4 +1,4 @@
-#include "common/calib/capture/CaptureFromRecording.hpp"
+#include "common/calib/recording_io/CaptureFromRecording.hpp"
 
 #include <spdlog/spdlog.h>
 
