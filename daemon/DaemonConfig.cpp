@@ -9,6 +9,7 @@
 
 #include "common/mapio/CloudWriter.hpp"
 #include "common/util/Logging.hpp"
+#include "daemon/calib/RecordedCamera.hpp"
 #include "daemon/fusion/FusionStage.hpp"
 #include "daemon/lio/LioPublisher.hpp"
 #include "daemon/lio/LioStage.hpp"
@@ -412,7 +413,24 @@ drivers::camera::AravisCameraConfig DaemonConfig::aravis_camera_config() const {
 }
 
 rig::RigCalibration DaemonConfig::load_rig() const {
-  if (rig_file.empty()) return rig::default_rig();
+  if (rig_file.empty()) {
+    // No built-in rig: a camera's intrinsics, radiometry and T_cam_lidar are the rig's own, from its file. A
+    // LiDAR alone runs on the Avia's factory IMU offset (rig::lidar_only_rig).
+    const bool replaying = !replay_file.empty();
+    const bool camera_in_use =
+        replaying ? recording_has_thermal(replay_file, replay_device_id) : camera.driver != "none";
+    if (camera_in_use) {
+      throw config::ConfigError(
+          "daemon config", "rig.file",
+          std::string(replaying ? "the replayed recording " + replay_file + " has thermal frames"
+                                : "the camera is on (sensors.camera.driver " + camera.driver + ")") +
+              " but no rig file is set: the camera's intrinsics, radiometry and T_cam_lidar come from it. "
+              "Set rig.file "
+              "or give --rig RIG.yaml: the rig's calibration (thermolio-calib writes one), for the simulator "
+              "deploy/config/sim-rig.yaml or the rig.yaml of its truth folder");
+    }
+    return rig::lidar_only_rig();
+  }
   try {
     return rig::RigCalibration::load_file(rig_file);
   } catch (const config::ConfigError&) {

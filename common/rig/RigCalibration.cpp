@@ -60,16 +60,6 @@ Eigen::Isometry3d read_transform(const StrictMap& parent, const std::string& key
   return T;
 }
 
-std::optional<DeviceClockTruth> read_true_clock(const StrictMap& parent) {
-  parent.raw("true_clock");
-  if (!parent.has("true_clock")) return std::nullopt;
-  const StrictMap m = parent.map("true_clock");
-  DeviceClockTruth c;
-  c.offset_s = m.number("offset_s");
-  c.drift_ppm = m.number("drift_ppm");
-  return c;
-}
-
 void write_transform(std::ostringstream& out, const std::string& name, const Eigen::Isometry3d& T,
                      const std::string& comment) {
   Eigen::Quaterniond q(T.linear());
@@ -81,15 +71,6 @@ void write_transform(std::ostringstream& out, const std::string& name, const Eig
       << format_double(t.z()) << "]\n";
   out << "    rotation_xyzw: [" << format_double(q.x()) << ", " << format_double(q.y()) << ", "
       << format_double(q.z()) << ", " << format_double(q.w()) << "]\n";
-}
-
-void write_true_clock(std::ostringstream& out, const std::optional<DeviceClockTruth>& c) {
-  if (!c) return;
-  out << "  # Ground truth of the simulated device clock: device_s = offset_s + (1 + drift_ppm*1e-6) * "
-         "true_s\n";
-  out << "  true_clock:\n";
-  out << "    offset_s: " << format_double(c->offset_s) << "\n";
-  out << "    drift_ppm: " << format_double(c->drift_ppm) << "\n";
 }
 
 [[noreturn]] void invalid(const std::string& source, const std::string& key, const std::string& why) {
@@ -129,13 +110,6 @@ void RigCalibration::validate(const std::string& source) const {
   };
   finite("lidar.fixed_offset_s", lidar.fixed_offset_s);
   finite("camera.fixed_offset_s", camera.fixed_offset_s);
-  for (const auto& [key, clock] : {std::pair{std::string("lidar.true_clock"), lidar.true_clock},
-                                   std::pair{std::string("camera.true_clock"), camera.true_clock}}) {
-    if (!clock) continue;
-    finite(key + ".offset_s", clock->offset_s);
-    finite(key + ".drift_ppm", clock->drift_ppm);
-    if (std::abs(clock->drift_ppm) >= 1e5) invalid(source, key + ".drift_ppm", "must be within +-1e5 ppm");
-  }
   const camera::CameraIntrinsics& k = camera.intrinsics;
   if (k.width_px <= 0) invalid(source, "camera.intrinsics.width_px", "must be positive");
   if (k.height_px <= 0) invalid(source, "camera.intrinsics.height_px", "must be positive");
@@ -199,13 +173,11 @@ RigCalibration RigCalibration::from_yaml(const std::string& text, const std::str
   const StrictMap lidar = root.map("lidar");
   rig.lidar.model = lidar.string("model");
   rig.lidar.fixed_offset_s = lidar.number_or("fixed_offset_s", 0.0);
-  rig.lidar.true_clock = read_true_clock(lidar);
 
   const StrictMap cam = root.map("camera");
   rig.camera.serial = cam.string_or("serial", "");
   rig.camera.ip = cam.string_or("ip", "");
   rig.camera.fixed_offset_s = cam.number_or("fixed_offset_s", 0.0);
-  rig.camera.true_clock = read_true_clock(cam);
   const StrictMap in = cam.map("intrinsics");
   camera::CameraIntrinsics& k = rig.camera.intrinsics;
   auto int_in_range = [&](const char* key) {
@@ -280,12 +252,10 @@ std::string RigCalibration::to_yaml() const {
   out << "  model: " << quote(lidar.model) << "\n";
   out << "  # Added to every mapped LiDAR/IMU stamp by the time sync (the IMU runs on the LiDAR's clock).\n";
   out << "  fixed_offset_s: " << format_double(lidar.fixed_offset_s) << "\n";
-  write_true_clock(out, lidar.true_clock);
   out << "\ncamera:\n";
   if (!camera.serial.empty()) out << "  serial: " << quote(camera.serial) << "\n";
   if (!camera.ip.empty()) out << "  ip: " << quote(camera.ip) << "\n";
   out << "  fixed_offset_s: " << format_double(camera.fixed_offset_s) << "\n";
-  write_true_clock(out, camera.true_clock);
   out << "  # Pinhole + OpenCV distortion (k1, k2, p1, p2, k3); pixel (0, 0) is the centre of the top-left "
          "pixel.\n";
   out << "  intrinsics:\n";
@@ -344,29 +314,25 @@ void RigCalibration::save_file(const std::string& path) const {
 
 bool approx_equal(const RigCalibration& a, const RigCalibration& b, double tol) {
   auto near = [tol](double x, double y) { return std::abs(x - y) <= tol; };
-  auto clocks = [&](const std::optional<DeviceClockTruth>& x, const std::optional<DeviceClockTruth>& y) {
-    if (x.has_value() != y.has_value()) return false;
-    return !x || (near(x->offset_s, y->offset_s) && near(x->drift_ppm, y->drift_ppm));
-  };
   const camera::CameraIntrinsics& ka = a.camera.intrinsics;
   const camera::CameraIntrinsics& kb = b.camera.intrinsics;
   const radiometry::RadiometricParameters& ra = a.camera.radiometry;
   const radiometry::RadiometricParameters& rb = b.camera.radiometry;
   return a.version == b.version && a.calibration == b.calibration && a.lidar.model == b.lidar.model &&
-         near(a.lidar.fixed_offset_s, b.lidar.fixed_offset_s) &&
-         clocks(a.lidar.true_clock, b.lidar.true_clock) && a.camera.serial == b.camera.serial &&
+         near(a.lidar.fixed_offset_s, b.lidar.fixed_offset_s) && a.camera.serial == b.camera.serial &&
          a.camera.ip == b.camera.ip && near(a.camera.fixed_offset_s, b.camera.fixed_offset_s) &&
-         clocks(a.camera.true_clock, b.camera.true_clock) && ka.width_px == kb.width_px &&
-         ka.height_px == kb.height_px && near(ka.fx_px, kb.fx_px) && near(ka.fy_px, kb.fy_px) &&
-         near(ka.cx_px, kb.cx_px) && near(ka.cy_px, kb.cy_px) && near(ka.k1, kb.k1) && near(ka.k2, kb.k2) &&
-         near(ka.p1, kb.p1) && near(ka.p2, kb.p2) && near(ka.k3, kb.k3) && near(ra.gain_k, rb.gain_k) &&
-         near(ra.offset_b, rb.offset_b) && near(ra.band_min_um, rb.band_min_um) &&
-         near(ra.band_max_um, rb.band_max_um) && near(ra.default_emissivity, rb.default_emissivity) &&
+         ka.width_px == kb.width_px && ka.height_px == kb.height_px && near(ka.fx_px, kb.fx_px) &&
+         near(ka.fy_px, kb.fy_px) && near(ka.cx_px, kb.cx_px) && near(ka.cy_px, kb.cy_px) &&
+         near(ka.k1, kb.k1) && near(ka.k2, kb.k2) && near(ka.p1, kb.p1) && near(ka.p2, kb.p2) &&
+         near(ka.k3, kb.k3) && near(ra.gain_k, rb.gain_k) && near(ra.offset_b, rb.offset_b) &&
+         near(ra.band_min_um, rb.band_min_um) && near(ra.band_max_um, rb.band_max_um) &&
+         near(ra.default_emissivity, rb.default_emissivity) &&
          ra.response_wavelengths_um.size() == rb.response_wavelengths_um.size() &&
          ra.response_relative.size() == rb.response_relative.size() &&
          std::equal(ra.response_wavelengths_um.begin(), ra.response_wavelengths_um.end(),
                     rb.response_wavelengths_um.begin(), near) &&
-         std::equal(ra.response_relative.begin(), ra.response_relative.end(), rb.response_relative.begin(), near) &&
+         std::equal(ra.response_relative.begin(), ra.response_relative.end(), rb.response_relative.begin(),
+                    near) &&
          (a.T_cam_lidar.matrix() - b.T_cam_lidar.matrix()).cwiseAbs().maxCoeff() <= tol &&
          (a.T_imu_lidar.matrix() - b.T_imu_lidar.matrix()).cwiseAbs().maxCoeff() <= tol;
 }
@@ -393,52 +359,22 @@ Eigen::Matrix3d optical_from_lidar_rotation() {
   return R;
 }
 
-RigCalibration default_rig() {
-  constexpr double kDeg = std::numbers::pi / 180.0;
+RigCalibration lidar_only_rig() {
   RigCalibration rig;
   rig.lidar.model = "avia";
-
-  camera::CameraIntrinsics& k = rig.camera.intrinsics;
-  k.width_px = 640;
-  k.height_px = 512;
-  // Paper Table 1: FoV 88.5 x 73.2 deg over 640 x 512 px: half width over tan(half FoV).
-  k.fx_px = 320.0 / std::tan(44.25 * kDeg);  // 328.3 px
-  k.fy_px = 256.0 / std::tan(36.6 * kDeg);   // 344.6 px
-  // Image centre in OpenCV's pixel convention (centre of pixel (0, 0) at 0, 0).
-  k.cx_px = 319.5;
-  k.cy_px = 255.5;
-  // Mild barrel distortion typical of a wide-angle LWIR lens: -8.6 % radial at the image corners (normalised
-  // radius 1.22, about 35 px), tangential terms from a slightly tilted sensor.
-  k.k1 = -0.08;
-  k.k2 = 0.015;
-  k.p1 = 0.0004;
-  k.p2 = -0.0003;
-  k.k3 = 0.0;
-
-  // DN = K L(T) + B over 8-14 um: L is 15.2 W/(m^2 sr) at -40 C, 49.4 at 20 C, 215.7 at 150 C, so -40..150 C
-  // spans DN 5800..55900 of 16 bits, and NETD 35 mK (dL/dT = 0.79 at 20 C) is about 7 DN.
-  rig.camera.radiometry.gain_k = 250.0;
-  rig.camera.radiometry.offset_b = 2000.0;
-  rig.camera.radiometry.band_min_um = 8.0;
-  rig.camera.radiometry.band_max_um = 14.0;
-  rig.camera.radiometry.default_emissivity = 0.95;
-
-  // Camera 10 cm to the right of the LiDAR (y = -0.10), 2 cm behind and 3 cm lower, looking the same way,
-  // with the small mounting misalignment a printed bracket has (0.4, -0.6, 0.8 deg roll/pitch/yaw) so that
-  // calibration tools never see the exactly axis-aligned case.
-  const Eigen::Vector3d camera_in_lidar_m(-0.02, -0.10, -0.03);
-  const Eigen::Isometry3d mount = make_transform(Eigen::Vector3d::Zero(), 0.4, -0.6, 0.8);
-  // Camera orientation in LiDAR coordinates: R_lidar_cam = R_mount * R_optical^T.
-  Eigen::Isometry3d T_lidar_cam = Eigen::Isometry3d::Identity();
-  T_lidar_cam.linear() = mount.linear() * optical_from_lidar_rotation().transpose();
-  T_lidar_cam.translation() = camera_in_lidar_m;
-  rig.T_cam_lidar = T_lidar_cam.inverse();
-
   // Livox Avia: the built-in IMU's axes are parallel to the LiDAR's, and the LiDAR origin lies at
   // (0.04165, 0.02326, -0.0284) m in the IMU frame — FAST-LIO's config/avia.yaml extrinsic_T with identity
   // extrinsic_R, i.e. the IMU sits at (-0.04165, -0.02326, 0.0284) m in LiDAR coordinates.
   rig.T_imu_lidar = Eigen::Isometry3d::Identity();
   rig.T_imu_lidar.translation() = Eigen::Vector3d(0.04165, 0.02326, -0.0284);
+  // The placeholder camera: valid, so the rig can be shown and replaced (calib-apply), and never used.
+  camera::CameraIntrinsics& k = rig.camera.intrinsics;
+  k.width_px = 1;
+  k.height_px = 1;
+  k.fx_px = 1.0;
+  k.fy_px = 1.0;
+  rig.camera.radiometry.gain_k = 1.0;
+  rig.camera.radiometry.offset_b = 0.0;
   return rig;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The rig file: everything that ties the sensors of one rig together — camera intrinsics and radiometry,
-// the LiDAR -> camera and LiDAR -> IMU extrinsics, the LiDAR model, the clock offsets the time sync applies
-// and, in a simulator's ground-truth rig, the true device clocks. The calibration tools write it, the daemon
-// and the simulator read it, and the simulator writes the one it used beside each run.
+// the LiDAR -> camera and LiDAR -> IMU extrinsics, the LiDAR model and the clock offsets the time sync
+// applies. The calibration tools write it, the daemon and the simulator read it, and the simulator writes the
+// one it used beside each run (its true device clocks go beside it, sim/rig/DeviceClockTruth.hpp).
 //
 // Frames (DESIGN.md): LiDAR and IMU x forward, y left, z up; camera optical z forward, x right, y down.
 // T_cam_lidar maps a point from LiDAR into camera coordinates (p_cam = T_cam_lidar * p_lidar); T_imu_lidar
@@ -24,27 +24,12 @@ namespace thermolio::rig {
 // The only rig format version this code reads and writes.
 inline constexpr const char* kRigFormatVersion = "1";
 
-// A device clock as the simulator runs it (ground truth only):
-//   device_time_s = offset_s + (1 + drift_ppm * 1e-6) * true_time_s
-// where true_time_s is the simulation's time since the start of the run (the time axis of trajectory.tum
-// minus its first stamp's epoch, see the simulator's docs). Positive drift: the device clock runs fast.
-struct DeviceClockTruth {
-  double offset_s = 0.0;
-  double drift_ppm = 0.0;
-  double device_time_s(double true_time_s) const { return offset_s + (1.0 + drift_ppm * 1e-6) * true_time_s; }
-  double true_time_s(double device_time_s) const {
-    return (device_time_s - offset_s) / (1.0 + drift_ppm * 1e-6);
-  }
-  bool operator==(const DeviceClockTruth&) const = default;
-};
-
 struct LidarCalibration {
   // Livox model: "mid70", "avia", "horizon" (others accepted: the file records what the rig carries).
   std::string model = "avia";
   // Added by the time sync to the mapped host time of every LiDAR and IMU stamp (ClockSyncConfig's
   // fixed_offset_s): a measured constant latency. The Avia's IMU runs on the LiDAR's clock.
   double fixed_offset_s = 0.0;
-  std::optional<DeviceClockTruth> true_clock;  // simulator ground truth only
   bool operator==(const LidarCalibration&) const = default;
 };
 
@@ -52,7 +37,6 @@ struct CameraCalibration {
   camera::CameraIntrinsics intrinsics;
   radiometry::RadiometricParameters radiometry;
   double fixed_offset_s = 0.0;  // as LidarCalibration::fixed_offset_s, for frame stamps
-  std::optional<DeviceClockTruth> true_clock;
   // Optional hints for finding the camera (empty: not given); the daemon config may override them.
   std::string serial;
   std::string ip;
@@ -106,12 +90,14 @@ struct RigCalibration {
 // the presence of optional parts exactly.
 bool approx_equal(const RigCalibration& a, const RigCalibration& b, double tolerance);
 
-// The paper's rig (Table 1): a 640x512 LWIR camera with a 88.5 x 73.2 deg FoV beside a Livox Avia, see the
-// definition for the numbers and where they come from.
-RigCalibration default_rig();
+// The rig of a LiDAR without a camera, for a daemon that has no rig file and runs no camera (no camera
+// driver, no thermal frames replayed): a Livox Avia whose built-in IMU sits at its factory offset (FAST-LIO's
+// config/avia.yaml extrinsic_T, identity extrinsic_R). Its camera part is a placeholder nothing reads
+// (1 x 1 px, unit focal length, K = 1, B = 0, identity T_cam_lidar); a camera needs a rig file.
+RigCalibration lidar_only_rig();
 
 // A transform from translation and rotation given as roll/pitch/yaw in degrees about the fixed x, y, z
-// axes (R = Rz(yaw) Ry(pitch) Rx(roll)): how the default rig and tests write transforms readably.
+// axes (R = Rz(yaw) Ry(pitch) Rx(roll)): how rigs and tests write transforms readably.
 Eigen::Isometry3d make_transform(const Eigen::Vector3d& translation_m, double roll_deg, double pitch_deg,
                                  double yaw_deg);
 

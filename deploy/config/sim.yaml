@@ -1,6 +1,6 @@
 # thermolio-daemon configuration for a live simulator on this machine (loopback only):
 #   thermolio-sim --scene overpass --live          # Livox Avia emulator + GigE Vision camera on 127.0.0.1
-#   thermolio-daemon -c deploy/config/sim.yaml     # connects to both and streams
+#   thermolio-daemon -c deploy/config/sim.yaml --rig deploy/config/sim-rig.yaml   # connects to both and streams
 # Every key not set here keeps its default (thermolio-daemon --print-default-config lists them all).
 device_id: "sim-rig"                # the rig name other programs use with --device
 pipeline:
@@ -36,7 +36,7 @@ sensors:
     lost_timeout_s: 3.0             # no frame for 3 s: the camera is closed and searched for again
     reconnect_period_s: 1.0         # search again once a second while the simulator is away
 rig:
-  file: ""                          # the built-in default rig: the one thermolio-sim simulates (T_imu_lidar)
+  file: ""                          # none built in: the camera needs --rig (deploy/config/sim-rig.yaml, or a run's truth/rig.yaml)
 lio:
   enabled: true                     # LiDAR-inertial odometry: thermolio/pose, thermolio/cloud, the trajectory
   preset: "auto"                    # estimator defaults of the recording's / rig's LiDAR (avia, mid70, horizon)

@@ -18,5 +18,5 @@ thermolio_library(thermolio_sim_app
     BlackbodyCamera.cpp
   PUBLIC_LINK thermolio_sim_scene thermolio_sim_thermal thermolio_sim_trajectory thermolio_sim_livox
               thermolio_sim_gige thermolio_sim_calib_blackbody thermolio_common_recording thermolio_common_rig thermolio_common_util
-              spdlog::spdlog yaml-cpp Threads::Threads)
+              thermolio_sim_rig spdlog::spdlog yaml-cpp Threads::Threads)
 thermolio_program(thermolio-sim SOURCES main.cpp LINK thermolio_sim_app CLI11::CLI11)

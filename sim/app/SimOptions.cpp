@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/rig/DefaultRig.hpp"
 #include "sim/thermal/MicrobolometerResponse.hpp"
 #include "sim/thermal/PixelRays.hpp"
 #include "sim/thermal/ThermalImager.hpp"
@@ -43,9 +44,8 @@ ImuMode resolve_imu_mode(const SimOptions& o, bool model_has_imu) {
 }
 
 rig::RigCalibration simulated_rig(const SimOptions& o) {
-  rig::RigCalibration rig = rig::default_rig();
+  rig::RigCalibration rig = default_rig();
   rig.lidar.model = o.lidar_model;
-  rig.lidar.true_clock = rig::DeviceClockTruth{o.lidar_clock_offset_s, o.lidar_clock_drift_ppm};
   rig.camera.intrinsics = simulated_thermal_camera_intrinsics();
   const ThermalImagerConfig imager;
   // K and B of the simulated camera are defined against its TRUE spectral response (see ThermalImager.hpp),
@@ -56,10 +56,14 @@ rig::RigCalibration simulated_rig(const SimOptions& o) {
   const radiometry::SpectralResponse response = microbolometer_response(imager.response);
   rig.camera.radiometry.response_wavelengths_um = response.wavelengths_um();
   rig.camera.radiometry.response_relative = response.relative_response();
-  rig.camera.true_clock = rig::DeviceClockTruth{o.camera_clock_offset_s, o.camera_clock_drift_ppm};
   rig.camera.serial = o.camera_serial;
   rig.camera.ip = o.interface;
   return rig;
+}
+
+TruthClocks simulated_clocks(const SimOptions& o) {
+  return {{o.lidar_clock_offset_s, o.lidar_clock_drift_ppm},
+          {o.camera_clock_offset_s, o.camera_clock_drift_ppm}};
 }
 
 std::int64_t record_epoch_ns(const SimulatedWorld& world) {

@@ -6,6 +6,7 @@
 #include "common/rig/RigCalibration.hpp"
 #include "sim/app/BlackbodySchedule.hpp"
 #include "sim/app/SimulatedWorld.hpp"
+#include "sim/rig/DeviceClockTruth.hpp"
 
 namespace thermolio::sim {
 
@@ -67,9 +68,11 @@ const char* to_string(ImuMode mode) noexcept;
 // a separate IMU).
 ImuMode resolve_imu_mode(const SimOptions& options, bool model_has_imu);
 
-// The rig the simulator uses (ground truth): the paper's rig with the simulated lens and the imager's true
-// gain and offset, the chosen LiDAR model and the device clocks of `options`.
+// The rig the simulator uses (ground truth): the paper's rig (sim/rig default_rig) with the simulated lens
+// and the imager's true gain and offset and the chosen LiDAR model.
 rig::RigCalibration simulated_rig(const SimOptions& options);
+// The device clocks of `options` (ground truth, the truth folder's clocks.yaml).
+TruthClocks simulated_clocks(const SimOptions& options);
 
 // UTC ns of a record run's t = 0: the scene's date at the start time of day in the scene's time zone, so a
 // recording's stamps say when (in the simulated world) it was taken and repeat exactly from run to run.

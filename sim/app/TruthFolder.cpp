@@ -57,6 +57,7 @@ TruthFolder::TruthFolder(const std::string& directory, const SimulatedWorld& wor
   }
   y << YAML::EndMap;
   writer_.write_text("run.yaml", std::string(y.c_str()) + "\n");
+  writer_.write_text("clocks.yaml", truth_clocks_yaml(simulated_clocks(o)));
   if (o.blackbody.enabled()) writer_.write_text("blackbody-schedule.csv", blackbody_schedule_csv(o.blackbody, epoch_ns));
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The ground truth beside a simulated run (FILE.truth/):
 //   trajectory.tum   the body (IMU) frame in the world at 200 Hz, stamped on the run's host clock
-//   rig.yaml         the rig the simulator used: intrinsics, K and B, T_cam_lidar, T_imu_lidar, true clocks
+//   rig.yaml         the rig the simulator used: intrinsics, K and B, T_cam_lidar, T_imu_lidar (a rig file)
+//   clocks.yaml      the true device clocks (sim/rig/DeviceClockTruth.hpp)
 //   run.yaml         how to reproduce and query the run: scene and trajectory files, epoch, seed, options
 //   scene.yaml, trajectory.yaml   verbatim copies of the inputs
 //   blackbody-schedule.csv        blackbody mode only: the set points' windows (BlackbodySchedule.hpp)

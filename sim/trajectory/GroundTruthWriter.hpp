@@ -1,7 +1,7 @@
 #pragma once
 // The ground truth written beside a simulated run (issue 3): a folder, e.g. FILE.truth/, holding
 //   trajectory.tum    the IMU/body frame in the world frame (TUM format), one line per add_pose()
-//   rig.yaml          the rig the simulator used (RigCalibration::save_file, with the true device clocks)
+//   rig.yaml          the rig the simulator used (RigCalibration::save_file)
 //   trajectory.yaml   the trajectory file the run followed, verbatim (if given)
 //   scene.yaml        the scene file, verbatim (if given)
 #include <Eigen/Geometry>

@@ -136,7 +136,7 @@ device_id: "capture-replay"
 pipeline: {start_on_launch: true}
 lio: {enabled: false}
 YAML
-start replay "$BIN/thermolio-daemon" -c "$WORK/replay.yaml" --replay "$CAP" --replay-rate 0
+start replay "$BIN/thermolio-daemon" -c "$WORK/replay.yaml" --rig "$RIG" --replay "$CAP" --replay-rate 0
 replayed() {
   "$BIN/thermolio-ctl" status --device capture-replay --json --timeout 3 > "$WORK/replay-status.json" || return 1
   python3 - "$WORK/replay-status.json" "$n_lidar" "$n_imu" "$n_thermal" <<'PY'

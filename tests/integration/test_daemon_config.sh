@@ -15,11 +15,16 @@ cmp -s <("$D" --print-default-config) "$WORK/default.yaml" || fail "--print-defa
 expect_eq "$(diff "$THERMOLIO_SOURCE_DIR/deploy/config/daemon.yaml" "$WORK/default.yaml" | grep -c '^[<>] [^#]')" "0" \
   "deploy/config/daemon.yaml matches --print-default-config (run deploy/update-docs.sh)"
 
-# The shipped configurations are valid as they are.
-for shipped in daemon.yaml sim.yaml; do
-  run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/$shipped" --check-config
-  expect_eq "$rc" 0 "deploy/config/$shipped passes --check-config ($rc_OUT)"
-done
+# The shipped configurations are valid as they are; sim.yaml's camera needs a rig file (no rig is built in):
+# the simulator's, deploy/config/sim-rig.yaml.
+run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/daemon.yaml" --check-config
+expect_eq "$rc" 0 "deploy/config/daemon.yaml passes --check-config ($rc_OUT)"
+run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --rig "$THERMOLIO_SOURCE_DIR/deploy/config/sim-rig.yaml" --check-config
+expect_eq "$rc" 0 "deploy/config/sim.yaml --rig deploy/config/sim-rig.yaml passes --check-config ($rc_OUT)"
+run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --check-config
+[[ "$rc" != 0 ]] || fail "a camera without a rig file passed --check-config"
+expect_contains "$rc_OUT" "rig.file" "the refusal names rig.file"
+expect_contains "$rc_OUT" "--rig" "the refusal says what to do"
 
 check_invalid() {  # YAML, text the message must contain
   printf '%b' "$1" > "$WORK/bad.yaml"

@@ -20,7 +20,7 @@ start rec "$BIN/thermolio-record" --output "$WORK/rec" --topics pose,cloud --sta
 sleep 1  # the recorder is up before the daemon publishes (pose and cloud are volatile)
 t0=$(date +%s%N)
 start daemon "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" \
-  --replay "$WORK/hall.mcap" --trajectory-out "$WORK/est.tum" --lio-stats-out "$WORK/stats.csv"
+  --rig "$WORK/hall.mcap.truth/rig.yaml" --replay "$WORK/hall.mcap" --trajectory-out "$WORK/est.tum" --lio-stats-out "$WORK/stats.csv"
 wait_exit daemon 200
 wall_s=$(python3 -c "print(($(date +%s%N) - $t0) / 1e9)")
 expect_eq "$STOP_RC" 0 "daemon exit code after the replay"
@@ -144,7 +144,7 @@ assert all(c[1] > 100 and c[2] in (True, False) and c[3] is True and c[4] > 0 fo
 PY
 log "save: the trajectory so far into the saved folder, the same poses as the batch run (deterministic)"
 { cat "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml"; printf 'output:\n  directory: "%s"\n' "$WORK/out"; } > "$WORK/save.yaml"
-start daemon2 "$BIN/thermolio-daemon" --config "$WORK/save.yaml" --replay "$WORK/hall.mcap" --replay-rate 0
+start daemon2 "$BIN/thermolio-daemon" --config "$WORK/save.yaml" --rig "$WORK/hall.mcap.truth/rig.yaml" --replay "$WORK/hall.mcap" --replay-rate 0
 wait_until 20 "daemon answers" "$BIN/thermolio-ctl" status --device sim-rig --timeout 2
 want=$(( $(grep -vc '^#' "$WORK/est.tum") - 1 ))  # all but (perhaps) the partial scan flushed at the end
 saved_enough() {

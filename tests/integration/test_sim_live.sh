@@ -38,7 +38,8 @@ RATES="s['lidar']['rate_hz'] > 1500 and s['imu']['rate_hz'] > 100 and s['thermal
 
 log "simulator (run 1), daemon, recorder"
 start sim1 "${SIM[@]}" --truth "$WORK/truth1"
-start daemon "$BIN/thermolio-daemon" -c "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml"
+start daemon "$BIN/thermolio-daemon" -c "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" \
+  --rig "$THERMOLIO_SOURCE_DIR/deploy/config/sim-rig.yaml"
 start rec "$BIN/thermolio-record" --output "$WORK/rec" --topics raw/lidar,raw/imu,raw/thermal --status-interval-s 0
 t0=$(now_s)
 wait_until 25 "lidar, imu and thermal streaming" sensors "$STREAMING"
@@ -97,7 +98,7 @@ done
 
 log "time mapping vs the simulator's truth: each mapped stamp vs the true host time of its device stamp"
 # true host time = the run's epoch + the true time of the device stamp through the true device clock
-# (DeviceClockTruth::true_time_s). LiDAR packets (stamp of the first shot) and IMU samples: within 2 ms
+# (sim/rig DeviceClockTruth::true_time_s, the truth folder's clocks.yaml). LiDAR packets (stamp of the first shot) and IMU samples: within 2 ms
 # median, 20 ms at the 99th percentile. Thermal frames: the simulator renders each frame a period ahead, so
 # a frame leaves right after its instant and the receive times that the camera's clock sync pairs with the
 # device stamps trail them by the 650 kB transfer only (medians of 1-5 ms seen on a quiet machine). Under
@@ -108,7 +109,7 @@ python3 - "$WORK" > "$WORK/mapping.txt" <<'PY' || { cat "$WORK/mapping.txt"; fai
 import json, sys
 work = sys.argv[1]
 def mini_yaml(path):
-    # The nested "key: value" maps of run.yaml and rig.yaml (no PyYAML needed on the test machine).
+    # The nested "key: value" maps of run.yaml and clocks.yaml (no PyYAML needed on the test machine).
     root, stack = {}, [(-1, None)]
     stack[0] = (-1, root)
     for line in open(path):
@@ -128,7 +129,7 @@ def mini_yaml(path):
     return root
 def truth(folder, sensor):
     run = mini_yaml(f"{work}/{folder}/run.yaml")
-    clock = mini_yaml(f"{work}/{folder}/rig.yaml")[sensor]["true_clock"]
+    clock = mini_yaml(f"{work}/{folder}/clocks.yaml")[sensor]
     return int(run["epoch_ns"]), float(clock["offset_s"]), float(clock["drift_ppm"])
 ok = True
 for topic, sensor, median_ms, p99_ms, at_least in (("lidar", "lidar", 2, 20, 2000), ("imu", "lidar", 2, 20, 150),

@@ -106,6 +106,7 @@ log "bandwidth: recorder on thermolio/cloud + thermolio/map_tile, daemon replays
 rec_pid=$!
 sleep 1
 "$BIN/thermolio-daemon" --config deploy/config/sim.yaml --replay "$OUT/overpass-mid70.mcap" --replay-rate 1 \
+  --rig "$OUT/overpass-mid70.mcap.truth/rig.yaml" \
   --exit-when-done > "$OUT/bandwidth.daemon.log" 2>&1 || log "bandwidth: daemon exit $?"
 sleep 2   # map tiles are sent at <= 1 Hz: the last ones arrive after the replay
 kill -INT "$rec_pid"; wait "$rec_pid" || true

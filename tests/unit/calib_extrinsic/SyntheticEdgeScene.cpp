@@ -130,7 +130,7 @@ camera::CameraIntrinsics test_camera() {
 }
 
 Eigen::Isometry3d test_T_cam_lidar(const Eigen::Vector3d& camera_in_lidar_m) {
-  // As rig::default_rig(): optical axes (z forward, x right, y down) with a 0.4 / -0.6 / 0.8 deg mount error.
+  // As sim::default_rig(): optical axes (z forward, x right, y down) with a 0.4 / -0.6 / 0.8 deg mount error.
   Eigen::Matrix3d optical_from_lidar;
   optical_from_lidar << 0, -1, 0, 0, 0, -1, 1, 0, 0;
   const Eigen::Matrix3d mount = (Eigen::AngleAxisd(0.8 * kDeg, Eigen::Vector3d::UnitZ()) *

@@ -5,5 +5,6 @@ thermolio_unit_test(test_daemon_calib
     CalibrationServiceTest.cpp
     RawCaptureTest.cpp
     FusionCalibrationTest.cpp
+    RigRequirementTest.cpp
     ${THERMOLIO_SOURCE_DIR}/tests/unit/dds/LoopbackDomain.cpp
-  LINK thermolio_daemon_core thermolio_common_recording)
+  LINK thermolio_daemon_core thermolio_common_recording thermolio_sim_rig)

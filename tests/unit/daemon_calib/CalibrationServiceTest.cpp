@@ -10,6 +10,7 @@
 #include "common/dds/Reader.hpp"
 #include "common/dds/Writer.hpp"
 #include "daemon/calib/CalibrationService.hpp"
+#include "sim/rig/DefaultRig.hpp"
 #include "tests/unit/dds/LoopbackDomain.hpp"
 
 namespace thermolio::daemon {
@@ -31,7 +32,7 @@ class CalibrationServiceTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::unique_ptr<CalibrationService> make(const CaptureSolvers& solvers) {
-    auto s = std::make_unique<CalibrationService>(daemon_side_, "rig-a", config_, rig::default_rig(),
+    auto s = std::make_unique<CalibrationService>(daemon_side_, "rig-a", config_, sim::default_rig(),
                                                   std::nullopt, solvers);
     CalibrationHooks hooks;
     hooks.on_change = [this](const rig::RigCalibration& r) {
@@ -75,7 +76,7 @@ TEST_F(CalibrationServiceTest, PublishesAtStartAndAfterEveryChange) {
     EXPECT_EQ(version, "r0");
     EXPECT_EQ(rig.calibration.revision, 0);
   }
-  rig::RigCalibration next = rig::default_rig();
+  rig::RigCalibration next = sim::default_rig();
   next.camera.intrinsics.fx_px = 331.25;
   next.T_cam_lidar.translation().y() -= 0.02;
   // A tabulated response makes the file longer than one command argument: it goes in parts.
@@ -112,19 +113,19 @@ TEST_F(CalibrationServiceTest, PublishesAtStartAndAfterEveryChange) {
   ASSERT_TRUE(back.ok) << back.message;
   const auto [version, rig] = latest_published();
   EXPECT_EQ(version, "r2");
-  EXPECT_DOUBLE_EQ(rig.camera.intrinsics.fx_px, rig::default_rig().camera.intrinsics.fx_px);
+  EXPECT_DOUBLE_EQ(rig.camera.intrinsics.fx_px, sim::default_rig().camera.intrinsics.fx_px);
   EXPECT_EQ(fused_revisions_, (std::vector<int64_t>{1, 2}));
 }
 
 TEST_F(CalibrationServiceTest, RefusedRigsKeepTheRevisionAndPublishNothing) {
   CaptureSolvers none;
   auto service = make(none);
-  ASSERT_TRUE(service->apply(apply_request(rig::default_rig().to_yaml())).ok);
-  rig::RigCalibration other_size = rig::default_rig();
+  ASSERT_TRUE(service->apply(apply_request(sim::default_rig().to_yaml())).ok);
+  rig::RigCalibration other_size = sim::default_rig();
   other_size.camera.intrinsics.width_px = 320;
   for (const auto& [request, expected] : std::vector<std::pair<CommandRequest, std::string>>{
            {apply_request("version: \"1\"\nlidar: {model: [avia"), "rig_yaml"},
-           {apply_request(rig::default_rig().to_yaml() + "extra_key: 1\n"), "extra_key"},
+           {apply_request(sim::default_rig().to_yaml() + "extra_key: 1\n"), "extra_key"},
            {apply_request(other_size.to_yaml()), "320 x 512"},
            {CommandRequest{"calib-apply", {{"by", "x"}}}, "needs rig_yaml"},
            {apply_request(std::string(64 * 4000 + 10, '#')), "parts"},

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "daemon/calib/CalibrationStore.hpp"
+#include "sim/rig/DefaultRig.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -25,7 +26,7 @@ class CalibrationStoreTest : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     config_.rig_path = dir_ / "rig.yaml";
-    start_ = rig::default_rig();
+    start_ = sim::default_rig();
     start_.save_file(config_.rig_path.string());
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -37,7 +38,7 @@ class CalibrationStoreTest : public ::testing::Test {
   }
   // A rig that differs from the default in its extrinsics and gain: what a calibration changes.
   static rig::RigCalibration recalibrated(double gain_k) {
-    rig::RigCalibration r = rig::default_rig();
+    rig::RigCalibration r = sim::default_rig();
     r.camera.radiometry.gain_k = gain_k;
     r.T_cam_lidar.translation().x() += 0.01;
     r.calibration.source = "thermolio-calib extrinsic --sim";
@@ -187,7 +188,7 @@ TEST_F(CalibrationStoreTest, ADamagedPreviousFileIsReportedAndIgnored) {
 }
 
 TEST(RigCompatibility, SameSensorsAreCompatible) {
-  const rig::RigCalibration a = rig::default_rig();
+  const rig::RigCalibration a = sim::default_rig();
   rig::RigCalibration b = a;
   b.camera.intrinsics.fx_px *= 1.01;
   EXPECT_FALSE(incompatibility(a, b, {}));

@@ -14,6 +14,7 @@
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/fusion/FusionStage.hpp"
+#include "sim/rig/DefaultRig.hpp"
 #include "tests/unit/dds/LoopbackDomain.hpp"
 
 namespace thermolio::daemon {
@@ -27,7 +28,7 @@ constexpr double kWallX = 5.0;
 double truth_c(const Eigen::Vector3d& p) { return 25.0 + 1.5 * p.y() + 0.8 * p.z(); }
 
 struct Wall {
-  rig::RigCalibration rig = rig::default_rig();
+  rig::RigCalibration rig = sim::default_rig();
   Eigen::Isometry3d T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
   radiometry::RadiometricModel radiometry{rig.camera.radiometry};  // the camera's true radiometry
   fusion::FusionConfig fusion;

@@ -3,4 +3,4 @@ thermolio_unit_test(test_daemon_fusion
     FusionConfigKeysTest.cpp
     FusionStageTest.cpp
     TileScheduleTest.cpp
-  LINK thermolio_daemon_core)
+  LINK thermolio_daemon_core thermolio_sim_rig)

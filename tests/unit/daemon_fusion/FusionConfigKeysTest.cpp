@@ -11,6 +11,7 @@
 #include "daemon/DaemonConfig.hpp"
 #include "daemon/fusion/FusionStage.hpp"
 #include "daemon/lio/LioPublisher.hpp"
+#include "sim/rig/DefaultRig.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -124,7 +125,7 @@ TEST(FusionConfigKeys, DaemonKeysReachTheStageAndThePublishers) {
   EXPECT_EQ(c.fusion.map_file, "out/m.ply");
   // The fusion publishes the cloud; the LIO publisher keeps the pose only.
   EXPECT_FALSE(c.lio_publisher_config().publish_cloud);
-  const rig::RigCalibration rig = rig::default_rig();
+  const rig::RigCalibration rig = sim::default_rig();
   const FusionStageConfig sc = c.fusion_stage_config(rig, "s1");
   EXPECT_EQ(sc.fusion.window_s, 0.08);
   EXPECT_EQ(sc.session_id, "s1");

@@ -17,6 +17,7 @@
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/fusion/FusionStage.hpp"
+#include "sim/rig/DefaultRig.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -29,7 +30,7 @@ constexpr double kSpeedMS = 0.5;
 double truth_c(const Eigen::Vector3d& p) { return 25.0 + 1.5 * p.y() + 0.8 * p.z(); }
 
 struct Scene {
-  rig::RigCalibration rig = rig::default_rig();
+  rig::RigCalibration rig = sim::default_rig();
   Eigen::Isometry3d T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
   camera::PinholeCamera camera{rig.camera.intrinsics};
   radiometry::RadiometricModel radiometry{rig.camera.radiometry};

@@ -139,11 +139,11 @@ TEST(LioConfigKeys, PresetStartsFromTheModelsDefaultsAndTheFileWins) {
   config::ConfigSchema ds = d.schema();
   load_with_lio_preset(d, [&] { ds.load_yaml("lio:\n  preset: mid70\n  downsample_leaf_m: 0.25\n", "t"); }, "t");
   EXPECT_EQ(d.lio.estimator_config().downsample_leaf_m, 0.25);
-  // auto without a replay: the rig's model (the built-in rig carries an Avia).
+  // auto without a replay or a rig file: the LiDAR-only rig's model (an Avia).
   DaemonConfig e;
   config::ConfigSchema es = e.schema();
   load_with_lio_preset(e, [&] { es.load_yaml("", "t"); }, "t");
-  EXPECT_EQ(e.lio.defaults_model, rig::default_rig().lidar.model);
+  EXPECT_EQ(e.lio.defaults_model, rig::lidar_only_rig().lidar.model);
 }
 
 TEST(LioConfigKeys, RulesAcrossKeysAreRefusedByName) {

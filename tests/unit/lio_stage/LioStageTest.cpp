@@ -83,7 +83,7 @@ double cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
 
 struct Feed {
   Motion motion;
-  Eigen::Isometry3d T_imu_lidar = rig::default_rig().T_imu_lidar;
+  Eigen::Isometry3d T_imu_lidar = rig::lidar_only_rig().T_imu_lidar;
   double duration_s = 5.0;
   double packet_period_s = 0.001;  // 100 points a packet at 10 us: a Mid-70's 100 000 points/s
   int points_per_packet = 100;

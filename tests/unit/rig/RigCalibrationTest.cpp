@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <opencv2/calib3d.hpp>
 #include <regex>
 
 #include "common/rig/RigCalibration.hpp"
@@ -22,10 +21,34 @@ std::string temp_path(const std::string& name) {
   return (dir / name).string();
 }
 
+// A valid rig with distortion and no short decimals (the paper's numbers are sim/rig's default_rig, tested in
+// tests/unit/sim_rig).
+RigCalibration example_rig() {
+  RigCalibration rig;
+  camera::CameraIntrinsics& k = rig.camera.intrinsics;
+  k.width_px = 640;
+  k.height_px = 512;
+  k.fx_px = 320.0 / std::tan(44.25 * kDeg);
+  k.fy_px = 256.0 / std::tan(36.6 * kDeg);
+  k.cx_px = 319.5;
+  k.cy_px = 255.5;
+  k.k1 = -0.08;
+  k.k2 = 0.015;
+  k.p1 = 0.0004;
+  k.p2 = -0.0003;
+  rig.camera.radiometry.gain_k = 250.0;
+  rig.camera.radiometry.offset_b = 2000.0;
+  Eigen::Isometry3d T_lidar_cam = Eigen::Isometry3d::Identity();
+  T_lidar_cam.linear() = make_transform(Eigen::Vector3d::Zero(), 0.4, -0.6, 0.8).linear() *
+                         optical_from_lidar_rotation().transpose();
+  T_lidar_cam.translation() = Eigen::Vector3d(-0.02, -0.10, -0.03);
+  rig.T_cam_lidar = T_lidar_cam.inverse();
+  rig.T_imu_lidar.translation() = Eigen::Vector3d(0.04165, 0.02326, -0.0284);
+  return rig;
+}
+
 RigCalibration truth_rig() {
-  RigCalibration rig = default_rig();
-  rig.lidar.true_clock = DeviceClockTruth{12.345678901234567, 37.5};
-  rig.camera.true_clock = DeviceClockTruth{-0.1234567, -12.25};
+  RigCalibration rig = example_rig();
   rig.lidar.fixed_offset_s = 1e-4;
   rig.camera.fixed_offset_s = -2.5e-3;
   rig.camera.serial = "MV-CI003 \"sim\"";
@@ -63,7 +86,7 @@ TEST(RigCalibration, SaveLoadRoundTripIsExactWithinTolerance) {
   // Everything but the rotations (which pass through a quaternion) is bit-exact.
   EXPECT_EQ(back.camera.intrinsics, rig.camera.intrinsics);
   EXPECT_EQ(back.camera.radiometry, rig.camera.radiometry);
-  EXPECT_EQ(back.lidar.true_clock, rig.lidar.true_clock);
+  EXPECT_EQ(back.lidar.fixed_offset_s, rig.lidar.fixed_offset_s);
   EXPECT_EQ(back.camera.serial, rig.camera.serial);
   EXPECT_EQ(back.T_imu_lidar.translation(), rig.T_imu_lidar.translation());
   // Saving the loaded rig again changes nothing beyond the last bit of a quaternion component.
@@ -73,73 +96,36 @@ TEST(RigCalibration, SaveLoadRoundTripIsExactWithinTolerance) {
   other.T_cam_lidar.translation().x() += 1e-9;
   EXPECT_FALSE(approx_equal(rig, other, 1e-12));
   other = back;
-  other.camera.true_clock.reset();
+  other.camera.serial.clear();
   EXPECT_FALSE(approx_equal(rig, other, 1e-12));
 }
 
 TEST(RigCalibration, OptionalPartsMayBeOmitted) {
-  const RigCalibration rig = default_rig();
+  const RigCalibration rig = example_rig();
   const std::string text = rig.to_yaml();
-  EXPECT_EQ(text.find("true_clock"), std::string::npos);
   EXPECT_EQ(text.find("serial"), std::string::npos);
+  EXPECT_EQ(text.find("calibration:"), std::string::npos);
   const RigCalibration back = RigCalibration::from_yaml(text, "default");
-  EXPECT_FALSE(back.lidar.true_clock.has_value());
   EXPECT_TRUE(approx_equal(rig, back, 1e-12));
 }
 
-TEST(RigCalibration, DefaultRigMatchesPaperTable1) {
-  const RigCalibration rig = default_rig();
-  const auto& k = rig.camera.intrinsics;
-  EXPECT_EQ(k.width_px, 640);
-  EXPECT_EQ(k.height_px, 512);
-  // The undistorted FoV from the focal lengths, recomputed independently.
-  EXPECT_NEAR(2 * std::atan(320.0 / k.fx_px) / kDeg, 88.5, 1e-9);
-  EXPECT_NEAR(2 * std::atan(256.0 / k.fy_px) / kDeg, 73.2, 1e-9);
-  EXPECT_DOUBLE_EQ(k.cx_px, 319.5);
-  EXPECT_DOUBLE_EQ(k.cy_px, 255.5);
-
-  // Camera looks where the LiDAR looks: LiDAR +x maps to optical +z (within the 1 deg misalignment),
-  // LiDAR +y (left) to optical -x, LiDAR +z (up) to optical -y.
-  const Eigen::Matrix3d R = rig.T_cam_lidar.linear();
-  EXPECT_GT((R * Eigen::Vector3d::UnitX()).dot(Eigen::Vector3d::UnitZ()), std::cos(1.5 * kDeg));
-  EXPECT_GT((R * Eigen::Vector3d::UnitY()).dot(-Eigen::Vector3d::UnitX()), std::cos(1.5 * kDeg));
-  EXPECT_GT((R * Eigen::Vector3d::UnitZ()).dot(-Eigen::Vector3d::UnitY()), std::cos(1.5 * kDeg));
-  // ...but not exactly (a calibration must find the misalignment).
-  EXPECT_GT((R - optical_from_lidar_rotation()).cwiseAbs().maxCoeff(), 1e-3);
-  // Camera centre in LiDAR coordinates: about 10 cm to the right.
-  const Eigen::Vector3d c = rig.T_cam_lidar.inverse().translation();
-  EXPECT_NEAR(c.y(), -0.10, 1e-12);
-  EXPECT_LT(c.norm(), 0.15);
-
-  // A point 10 m ahead of the LiDAR projects near the image centre (through OpenCV, with its distortion):
-  // off by the camera's 10 cm offset and < 1 deg misalignment only.
-  const Eigen::Vector3d p_cam = rig.T_cam_lidar * Eigen::Vector3d(10, 0, 0);
-  std::vector<cv::Point3d> object{{p_cam.x(), p_cam.y(), p_cam.z()}};
-  std::vector<cv::Point2d> image;
-  const cv::Matx33d K(k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1);
-  const std::vector<double> dist{k.k1, k.k2, k.p1, k.p2, k.k3};
-  cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, dist, image);
-  EXPECT_NEAR(image[0].x, k.cx_px, 8.0);
-  EXPECT_NEAR(image[0].y, k.cy_px, 8.0);
-  // Mild distortion: the corner moves by less than 10 % of its radius.
-  std::vector<cv::Point3d> corner{{320.0 / k.fx_px, 256.0 / k.fy_px, 1.0}};
-  cv::projectPoints(corner, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, dist, image);
-  const double moved = std::hypot(image[0].x - (k.cx_px + 320), image[0].y - (k.cy_px + 256));
-  EXPECT_GT(moved, 5.0);
-  EXPECT_LT(moved, 0.1 * std::hypot(320, 256));
-
+TEST(RigCalibration, LidarOnlyRigIsTheAviaWithAPlaceholderCamera) {
+  const RigCalibration rig = lidar_only_rig();
+  EXPECT_EQ(rig.lidar.model, "avia");
   // Avia IMU: axes parallel, LiDAR origin at FAST-LIO's extrinsic_T in IMU coordinates.
   EXPECT_TRUE(rig.T_imu_lidar.linear().isIdentity(0));
-  EXPECT_TRUE(rig.T_imu_lidar.translation().isApprox(Eigen::Vector3d(0.04165, 0.02326, -0.0284)));
   EXPECT_TRUE(rig.T_imu_lidar.inverse().translation().isApprox(Eigen::Vector3d(-0.04165, -0.02326, 0.0284)));
+  EXPECT_EQ(rig.camera.intrinsics.width_px, 1);
+  EXPECT_EQ(rig.camera.intrinsics.height_px, 1);
   EXPECT_NO_THROW(rig.validate());
+  EXPECT_TRUE(approx_equal(RigCalibration::from_yaml(rig.to_yaml(), "lidar-only"), rig, 1e-15));
 }
 
-TEST(RigCalibration, DeviceClockTruthInverts) {
-  const DeviceClockTruth c{3.5, 40.0};
-  EXPECT_DOUBLE_EQ(c.device_time_s(0.0), 3.5);
-  EXPECT_NEAR(c.device_time_s(1000.0), 3.5 + 1000.04, 1e-9);
-  EXPECT_NEAR(c.true_time_s(c.device_time_s(123.456)), 123.456, 1e-12);
+TEST(RigCalibration, TrueClocksAreNoPartOfARigFile) {
+  // The simulator's device clocks are its truth (sim/rig/DeviceClockTruth.hpp), written beside the rig.
+  const std::string good = truth_rig().to_yaml();
+  expect_error(edit(good, "  model: .*", "  model: \"avia\"\n  true_clock: {offset_s: 1.0, drift_ppm: 2.0}"),
+               "lidar.true_clock", "unknown key");
 }
 
 TEST(RigCalibration, ErrorsNameFileAndKey) {
@@ -164,8 +150,6 @@ TEST(RigCalibration, ErrorsNameFileAndKey) {
                "greater");
   expect_error(edit(good, "    default_emissivity: .*", "    default_emissivity: 1.5"),
                "camera.radiometry.default_emissivity", "(0, 1]");
-  expect_error(edit(good, "    drift_ppm: .*", "    drift_ppm: \"fast\""), "lidar.true_clock.drift_ppm",
-               "number");
   expect_error(edit(good, "\nlidar:", "\nextra: 1\nlidar:"), "extra", "unknown key");
   expect_error(edit(good, "  T_imu_lidar:", "  T_imu_lidar_typo:"), "extrinsics.T_imu_lidar", "missing");
   expect_error("version: [", "", "not valid YAML");
@@ -180,11 +164,11 @@ TEST(RigCalibration, LoadFileErrorsNameThePath) {
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(e.source(), missing);
   }
-  RigCalibration bad = default_rig();
+  RigCalibration bad = example_rig();
   bad.camera.intrinsics.fx_px = -1;
   EXPECT_THROW(bad.save_file(temp_path("bad.yaml")), config::ConfigError);
   EXPECT_FALSE(std::filesystem::exists(temp_path("bad.yaml")));
-  EXPECT_THROW(default_rig().save_file(temp_path("no/such/dir/rig.yaml")), config::ConfigError);
+  EXPECT_THROW(example_rig().save_file(temp_path("no/such/dir/rig.yaml")), config::ConfigError);
 }
 
 TEST(RigCalibration, MakeTransformIsFixedAxisRollPitchYaw) {
@@ -202,7 +186,7 @@ namespace thermolio::rig {
 namespace {
 
 TEST(RigCalibration, MeasuredSpectralResponseRoundTripsAndIsValidated) {
-  RigCalibration rig = default_rig();
+  RigCalibration rig = example_rig();
   rig.camera.radiometry.response_wavelengths_um = {7.4, 8.1, 9.0, 12.7, 13.9, 14.6};
   rig.camera.radiometry.response_relative = {0.0, 0.62, 0.95, 1.0, 0.55, 0.0};
   const std::string text = rig.to_yaml();
@@ -231,7 +215,7 @@ TEST(RigCalibration, MeasuredSpectralResponseRoundTripsAndIsValidated) {
 }
 
 TEST(RigCalibration, CalibrationRevisionRoundTripsAndIsOptional) {
-  RigCalibration rig = default_rig();
+  RigCalibration rig = example_rig();
   // Without provenance the file has no calibration section and reads back as revision 0.
   EXPECT_EQ(rig.to_yaml().find("calibration:"), std::string::npos);
   EXPECT_EQ(RigCalibration::from_yaml(rig.to_yaml(), "x").calibration, CalibrationProvenance{});
@@ -249,7 +233,7 @@ TEST(RigCalibration, CalibrationRevisionRoundTripsAndIsOptional) {
 }
 
 TEST(RigCalibration, CalibrationRevisionErrorsNameTheKey) {
-  RigCalibration rig = default_rig();
+  RigCalibration rig = example_rig();
   rig.calibration.revision = 3;
   rig.calibration.replaces_revision = 2;
   const std::string text = rig.to_yaml();

@@ -7,4 +7,4 @@ thermolio_unit_test(test_sim_trajectory
     ShippedTrajectoriesTest.cpp
     StartHoldTest.cpp
     GroundTruthTest.cpp
-  LINK thermolio_sim_trajectory)
+  LINK thermolio_sim_trajectory thermolio_sim_rig)

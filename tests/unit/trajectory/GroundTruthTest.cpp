@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/rig/RigCalibration.hpp"
+#include "sim/rig/DefaultRig.hpp"
 #include "sim/trajectory/GroundTruthWriter.hpp"
 #include "sim/trajectory/Trajectory.hpp"
 #include "sim/trajectory/TumFile.hpp"
@@ -114,9 +115,9 @@ TEST(Tum, ReaderRejectsMalformedLines) {
 
 TEST(GroundTruthWriter, WritesRigAndTrajectoryIntoTheTruthFolder) {
   const std::string dir = temp_dir("run.truth");
-  rig::RigCalibration rig = rig::default_rig();
-  rig.lidar.true_clock = rig::DeviceClockTruth{3.25, 30.0};
-  rig.camera.true_clock = rig::DeviceClockTruth{-1.5, -20.0};
+  rig::RigCalibration rig = default_rig();
+  rig.lidar.fixed_offset_s = 3.25e-3;
+  rig.camera.serial = "TLSIM0001";
   const Trajectory t = walk();
   {
     GroundTruthWriter truth(dir, rig);

@@ -6,19 +6,11 @@ lidar:
   model: "avia"
   # Added to every mapped LiDAR/IMU stamp by the time sync (the IMU runs on the LiDAR's clock).
   fixed_offset_s: 0.0
-  # Ground truth of the simulated device clock: device_s = offset_s + (1 + drift_ppm*1e-6) * true_s
-  true_clock:
-    offset_s: 1234.5
-    drift_ppm: 30.0
 
 camera:
   serial: "TLSIM0001"
   ip: "127.0.0.1"
   fixed_offset_s: 0.0
-  # Ground truth of the simulated device clock: device_s = offset_s + (1 + drift_ppm*1e-6) * true_s
-  true_clock:
-    offset_s: 321.0
-    drift_ppm: -20.0
   # Pinhole + OpenCV distortion (k1, k2, p1, p2, k3); pixel (0, 0) is the centre of the top-left pixel.
   intrinsics:
     width_px: 640
