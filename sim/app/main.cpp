@@ -11,7 +11,10 @@
 
 #include "common/rig/RigCalibration.hpp"
 #include "common/util/Logging.hpp"
+#include "common/util/TextCells.hpp"
 #include "common/util/Version.hpp"
+#include "sim/app/BlackbodyBenchRun.hpp"
+#include "sim/app/CheckerboardViewsRun.hpp"
 #include "sim/app/SimRuns.hpp"
 #include "sim/app/TruthFolder.hpp"
 
@@ -176,6 +179,67 @@ int main(int argc, char** argv) {
   double tolerance_m = 0.05;
   truth->add_option("--truth", truth_dir, "The run's FILE.truth folder")->required()->check(CLI::ExistingDirectory);
   truth->add_option("--tolerance-m", tolerance_m, "Largest distance from a surface")->capture_default_str();
+  auto* bench = app.add_subcommand("blackbody-bench",
+                                   "The radiometric calibration bench (an extended blackbody stepping "
+                                   "through set points, sim/calib/blackbody) "
+                                   "into folders of 16-bit PNG frames with references.csv (the input of "
+                                   "thermolio-calib radiometric --images), "
+                                   "the camera's truth in OUT/truth/rig.yaml");
+  sim::BlackbodyBenchOptions bb;
+  std::vector<std::string> bench_series;
+  bench->add_option("--out", bb.out_dir, "Folder for the series and the truth")->required();
+  bench
+      ->add_option(
+          "--series", bench_series,
+          "NAME=LIST: a series into OUT/NAME, LIST the set points in order (from:step:to and/or a,b,c in "
+          "C; repeats allowed); several --series run one after the other on the same bench")
+      ->required();
+  bench->add_option("--seed", bb.seed, "Seed of the camera's noise")->capture_default_str();
+  bench->add_option("--netd-mk", bb.netd_mk, "Camera NETD")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  bench->add_option("--fpn-sigma-dn", bb.fpn_sigma_dn, "Fixed-pattern noise")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  bench->add_option("--offset-drift-dn-per-min", bb.offset_drift_dn_per_min, "Camera offset drift")
+      ->capture_default_str();
+  bench->add_option("--source-emissivity", bb.source_emissivity, "The blackbody's emissivity")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1.0));
+  bench->add_option("--ambient-c", bb.ambient_temperature_c, "The room's temperature")
+      ->capture_default_str()
+      ->check(CLI::Range(-50.0, 100.0));
+  bench
+      ->add_option("--time-constant-s", bb.time_constant_s, "The source's first-order settling time constant")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench->add_option("--dwell-s", bb.dwell_s, "Time at each set point")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench->add_option("--frame-interval-s", bb.frame_interval_s, "One frame every this long during a dwell")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  auto* views = app.add_subcommand(
+      "checkerboard-views",
+      "A heated checkerboard at random poses through the simulator's true camera (sim/calib/checkerboard) "
+      "into "
+      "OUT/frames/*.png (the input of thermolio-calib intrinsic --images), the truth (rig, true corners) in "
+      "OUT/truth/");
+  sim::CheckerboardViewsOptions cv_options;
+  std::string board_squares = "9x7";
+  views->add_option("--out", cv_options.out_dir, "Folder for the frames and the truth")->required();
+  views->add_option("--views", cv_options.views, "Number of views")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 500));
+  views->add_option("--seed", cv_options.seed, "Seed of the poses and the noise")->capture_default_str();
+  views->add_option("--netd-mk", cv_options.netd_mk, "Camera NETD")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
+  views->add_option("--board-squares", board_squares, "Squares COLSxROWS (8x6 inner corners: 9x7)")
+      ->capture_default_str();
+  views->add_option("--square-m", cv_options.board.square_m, "Square size")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
     if (!time_of_day.empty()) o.world.time_of_day_override_h = sim::parse_time_of_day_h(time_of_day);
@@ -207,6 +271,36 @@ int main(int argc, char** argv) {
   }
   try {
     if (*truth) return truth_temperature(truth_dir, tolerance_m);
+    if (*bench) {
+      for (const std::string& text : bench_series) {
+        const std::size_t eq = text.find('=');
+        if (eq == std::string::npos || eq == 0) {
+          std::fprintf(stderr, "thermolio-sim blackbody-bench: --series '%s': want NAME=LIST\n",
+                       text.c_str());
+          return kExitUsage;
+        }
+        bb.series.push_back({text.substr(0, eq),
+                             util::parse_number_list(text.substr(eq + 1), "--series " + text.substr(0, eq))});
+      }
+      const sim::BlackbodyBenchReport r = sim::run_blackbody_bench(bb);
+      spdlog::info("blackbody bench: {} frames in {}, truth {}", r.frames, bb.out_dir, r.truth_rig);
+      return 0;
+    }
+    if (*views) {
+      int cols = 0, rows = 0;
+      char x = 0;
+      std::istringstream in(board_squares);
+      if (!(in >> cols >> x >> rows) || x != 'x' || !in.eof() || cols < 3 || rows < 3) {
+        std::fprintf(stderr,
+                     "thermolio-sim checkerboard-views: --board-squares '%s': want COLSxROWS, each >= 3\n",
+                     board_squares.c_str());
+        return kExitUsage;
+      }
+      cv_options.board.squares_cols = cols;
+      cv_options.board.squares_rows = rows;
+      sim::run_checkerboard_views(cv_options);
+      return 0;
+    }
     if (o.live && o.imu == "external") {
       std::fprintf(stderr, "thermolio-sim: --imu external is for --record only (live, the daemon reads the IMU "
                            "from the Livox device)\n");

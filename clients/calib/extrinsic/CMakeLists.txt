@@ -1,5 +1,5 @@
 # thermolio-calib extrinsic: targetless LiDAR-thermal extrinsic calibration (paper §3.3) on a recording or
-# the simulator's calibration scene.
+# one the simulator's program records of its calibration scene (--sim).
 find_package(Eigen3 REQUIRED)
 thermolio_library(thermolio_calib_cli_extrinsic
   SOURCES
@@ -9,6 +9,6 @@ thermolio_library(thermolio_calib_cli_extrinsic
     SimInput.cpp
     ExtrinsicCommand.cpp
   PUBLIC_LINK CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE_LINK thermolio_common_calib_procedures thermolio_common_calib_recording_io thermolio_common_calib_capture thermolio_common_calib_lidar_edges
-               thermolio_common_calib_extrinsic
-               thermolio_sim_app thermolio_common_rig thermolio_common_util spdlog::spdlog)
+  PRIVATE_LINK thermolio_common_calib_procedures thermolio_common_calib_recording_io thermolio_common_calib_capture
+               thermolio_common_calib_lidar_edges thermolio_common_calib_extrinsic thermolio_calib_cli_sim_input
+               thermolio_common_rig thermolio_common_util spdlog::spdlog)

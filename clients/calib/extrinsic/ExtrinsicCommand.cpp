@@ -17,12 +17,13 @@
 #include "clients/calib/extrinsic/PoseScore.hpp"
 #include "clients/calib/extrinsic/SimInput.hpp"
 #include "clients/calib/extrinsic/TrialStatistics.hpp"
-#include "common/calib/recording_io/CaptureFromRecording.hpp"
+#include "clients/calib/sim_input/SimProgram.hpp"
 #include "common/calib/extrinsic/ExtrinsicFigures.hpp"
 #include "common/calib/extrinsic/ExtrinsicSolver.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdgeExtractor.hpp"
 #include "common/calib/procedures/ExtrinsicProcedure.hpp"
+#include "common/calib/recording_io/CaptureFromRecording.hpp"
 #include "common/util/Logging.hpp"
 
 namespace thermolio::calib_cli {
@@ -52,6 +53,7 @@ struct ExtrinsicOptions {
   double sim_frame_rate_hz = 50.0;
   std::string sim_scene = "calibration";
   std::string sim_trajectory = "calib-tripod";
+  std::string sim_program;
   ConvergenceTolerance tolerance;
   std::string device_id;
 };
@@ -159,6 +161,7 @@ int run_extrinsic(ExtrinsicOptions o) {
       sc.seed = o.seed;
       sc.scene = o.sim_scene;
       sc.trajectory = o.sim_trajectory;
+      sc.sim_program = o.sim_program;
       const SimInput input = record_sim_input(sc);
       recording = input.recording;
       truth = input.truth;
@@ -330,7 +333,8 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
       "intersections of fitted planes matched to thermal edges, MLE solve of T_cam_lidar with the LiDAR/pixel\n"
       "noise model. Input: a recording of the rig standing still (raw/lidar + raw/thermal) or --sim.");
   auto* sim = app->add_flag("--sim", options->sim,
-                            "Record the simulator's calibration scene from a static tripod (in-process, into --work-dir)");
+                            "Record the simulator's calibration scene from a static tripod (thermolio-sim "
+                            "--record, into --work-dir)");
   auto* rec = app->add_option("--recording", options->recording, "MCAP recording with raw/lidar and raw/thermal")
                   ->check(CLI::ExistingFile);
   sim->excludes(rec);
@@ -370,6 +374,7 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
   app->add_option("--sim-trajectory", options->sim_trajectory,
                   "--sim: a shipped trajectory's name or a trajectory file (the rig must stand still)")
       ->capture_default_str();
+  add_sim_program_option(*app, options->sim_program);
   app->add_option("--device-id", options->device_id, "Only this device's channels of the recording");
   app->add_option("--tolerance-deg", options->tolerance.max_rotation_deg, "Convergence: rotation error at most")
       ->capture_default_str();

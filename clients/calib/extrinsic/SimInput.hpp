@@ -1,8 +1,8 @@
 #pragma once
-// --sim: a calibration capture made in-process the way `thermolio-sim --record` makes one (sim/app
-// record_run): the calibration scene seen from the static tripod for duration_s, raw/lidar, raw/imu and
-// raw/thermal into <work_dir>/calib-extrinsic.mcap and the ground truth (rig.yaml) beside it. The
-// procedure then reads the recording like any other.
+// --sim: a calibration capture recorded by the simulator's program (`thermolio-sim --record`, run as a
+// separate process, see clients/calib/sim_input): the calibration scene seen from the static tripod for
+// duration_s, raw/lidar, raw/imu and raw/thermal into <work_dir>/calib-extrinsic.mcap and the ground truth
+// (rig.yaml) beside it. The procedure then reads the recording like any other.
 #include <cstdint>
 #include <string>
 
@@ -17,6 +17,7 @@ struct SimInputConfig {
   double duration_s = 15.0;
   double thermal_frame_rate_hz = 50.0;
   std::uint64_t seed = 1;
+  std::string sim_program;  // empty: find_sim_program's default
 };
 
 struct SimInput {
@@ -25,7 +26,8 @@ struct SimInput {
   rig::RigCalibration truth;
 };
 
-// Throws (naming the file or option) when the scene, the trajectory or the work dir is unusable.
+// Throws (naming the file, option or the simulator's command) when the scene, the trajectory or the work dir
+// is unusable or the simulator fails.
 SimInput record_sim_input(const SimInputConfig& config);
 
 }  // namespace thermolio::calib_cli

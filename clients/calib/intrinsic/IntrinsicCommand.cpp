@@ -17,13 +17,13 @@
 #include <optional>
 
 #include "clients/calib/intrinsic/IntrinsicInputs.hpp"
+#include "clients/calib/sim_input/SimProgram.hpp"
 #include "common/calib/intrinsic/ChessboardDetector.hpp"
 #include "common/calib/intrinsic/CoverageMap.hpp"
 #include "common/calib/intrinsic/IntrinsicCalibrator.hpp"
 #include "common/calib/intrinsic/IntrinsicReport.hpp"
 #include "common/calib/intrinsic/ModelDifference.hpp"
 #include "common/rig/RigCalibration.hpp"
-#include "sim/app/SimOptions.hpp"
 
 namespace thermolio::calib_cli {
 namespace {
@@ -107,12 +107,8 @@ int run_intrinsic(const IntrinsicOptions& o) {
     geometry = calib::parse_chessboard_pattern(o.board, o.square_m, "--board");
     if (!o.rig_path.empty()) rig = rig::RigCalibration::load_file(o.rig_path);
     if (!o.truth_path.empty()) truth = rig::RigCalibration::load_file(o.truth_path);
-    if (o.sim) {
-      const rig::RigCalibration simulated = sim::simulated_rig(sim::SimOptions{});
-      if (!rig) rig = simulated;
-      if (!truth) truth = simulated;
-    }
-    if (!o.write_rig_path.empty() && !rig) {
+    // --sim: the simulator's truth rig (read once it has run) is the default of both.
+    if (!o.write_rig_path.empty() && !rig && !o.sim) {
       return fail_input("--write-rig needs --rig RIG.yaml (the rig whose intrinsics it replaces)");
     }
   } catch (const std::exception& e) {
@@ -180,10 +176,12 @@ int run_intrinsic(const IntrinsicOptions& o) {
   try {
     if (o.sim) {
       SimulatedCheckerboardInput input = o.simulated;
-      input.board.squares_cols = geometry.inner_corners_cols + 1;
-      input.board.squares_rows = geometry.inner_corners_rows + 1;
-      input.board.square_m = geometry.square_m;
-      simulated_frames(input, truth->camera.intrinsics, sink);
+      input.squares_cols = geometry.inner_corners_cols + 1;
+      input.squares_rows = geometry.inner_corners_rows + 1;
+      input.square_m = geometry.square_m;
+      const std::string truth_rig = simulated_frames(input, sink);
+      if (!rig) rig = rig::RigCalibration::load_file(truth_rig);
+      if (!truth) truth = rig::RigCalibration::load_file(truth_rig);
     } else if (!o.images_dir.empty()) {
       folder_frames(o.images_dir, sink);
     } else {
@@ -343,7 +341,8 @@ std::vector<Subcommand> add_intrinsic_commands(CLI::App& parent) {
       "Exit 3 when refused (too few views, RMS too high, or the targets missed against --truth).");
   auto* sim_flag =
       app->add_flag("--sim", options->sim,
-                    "simulate the input: a heated board at random poses through the simulator's true camera");
+                    "simulate the input: a heated board at random poses through the simulator's true camera "
+                    "(thermolio-sim checkerboard-views)");
   app->add_option("--views", options->simulated.views, "--sim: number of views")
       ->capture_default_str()
       ->check(CLI::Range(1, 500));
@@ -352,6 +351,10 @@ std::vector<Subcommand> add_intrinsic_commands(CLI::App& parent) {
   app->add_option("--netd-mk", options->simulated.netd_mk, "--sim: the camera's NETD, mK")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));
+  app->add_option("--work-dir", options->simulated.work_dir,
+                  "--sim: folder for the simulator's frames and truth (WORK/intrinsic-sim)")
+      ->capture_default_str();
+  add_sim_program_option(*app, options->simulated.sim_program);
   auto* images =
       app->add_option("--images", options->images_dir,
                       "a folder of board images (16-bit thermal PNG/TIFF or ordinary photographs)");

@@ -4,36 +4,78 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
+
+#include "clients/calib/sim_input/SimProgram.hpp"
+#include "common/util/TextCells.hpp"
 
 namespace thermolio::calib_cli {
 
-void simulated_frames(const SimulatedCheckerboardInput& input, const camera::CameraIntrinsics& true_camera,
-                      const FrameSink& sink) {
+namespace {
+
+// truth/true-corners.csv of `thermolio-sim checkerboard-views`: frame,corner,x_px,y_px (empty x, y: not in
+// the image), corners of a frame in order.
+std::map<std::string, std::vector<std::optional<cv::Point2d>>> read_true_corners(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IntrinsicInputError(path + ": cannot be read");
+  std::map<std::string, std::vector<std::optional<cv::Point2d>>> corners;
+  std::string line;
+  std::getline(in, line);
+  if (line != "frame,corner,x_px,y_px")
+    throw IntrinsicInputError(path + ": header is not frame,corner,x_px,y_px");
+  for (int row = 2; std::getline(in, line); ++row) {
+    const std::vector<std::string> cells = util::split_csv_line(line);
+    const std::string where = path + " line " + std::to_string(row);
+    if (cells.size() != 4) throw IntrinsicInputError(where + ": want 4 cells");
+    auto& list = corners[cells[0]];
+    try {
+      if (util::parse_finite_double(cells[1], where + " corner") != double(list.size()))
+        throw IntrinsicInputError(where + ": corners out of order");
+      if (cells[2].empty() && cells[3].empty()) {
+        list.emplace_back(std::nullopt);
+      } else {
+        list.emplace_back(cv::Point2d(util::parse_finite_double(cells[2], where + " x_px"),
+                                      util::parse_finite_double(cells[3], where + " y_px")));
+      }
+    } catch (const std::invalid_argument& e) {
+      throw IntrinsicInputError(e.what());
+    }
+  }
+  return corners;
+}
+
+}  // namespace
+
+std::string simulated_frames(const SimulatedCheckerboardInput& input, const FrameSink& sink) {
   if (input.views < 1) throw IntrinsicInputError("--views must be >= 1, got " + std::to_string(input.views));
-  sim::ThermalImagerConfig imager;
-  imager.netd_mk = input.netd_mk;
-  imager.seed = input.seed;
+  const std::filesystem::path dir = std::filesystem::path(input.work_dir) / "intrinsic-sim";
   std::fprintf(stderr,
                "intrinsic: simulating a %dx%d-square heated board (%.0f mm squares), %d views, seed %llu\n",
-               input.board.squares_cols, input.board.squares_rows, input.board.square_m * 1e3, input.views,
+               input.squares_cols, input.squares_rows, input.square_m * 1e3, input.views,
                static_cast<unsigned long long>(input.seed));
-  sim::HeatedCheckerboardRenderer renderer(input.board, true_camera, imager);
-  const std::vector<Eigen::Isometry3d> poses =
-      sim::random_checkerboard_poses(renderer, input.views, input.seed, input.poses);
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    sim::CheckerboardFrame frame = renderer.render(poses[k], 1.0 + 2.0 * static_cast<double>(k));
-    InputFrame out;
-    char name[32];
-    std::snprintf(name, sizeof name, "sim-%03zu", k);
-    out.name = name;
-    out.image = cv::Mat(frame.height_px, frame.width_px, CV_16UC1, frame.dn.data()).clone();
-    for (const auto& corner : frame.true_corners_px) {
-      out.true_corners_px.push_back(corner ? std::optional<cv::Point2d>(cv::Point2d(corner->x(), corner->y()))
-                                           : std::nullopt);
-    }
-    sink(std::move(out));
+  try {
+    run_sim_program(
+        find_sim_program(input.sim_program),
+        {"checkerboard-views", "--out", dir.string(), "--views", std::to_string(input.views), "--seed",
+         std::to_string(input.seed), "--netd-mk", exact_number(input.netd_mk), "--board-squares",
+         std::to_string(input.squares_cols) + "x" + std::to_string(input.squares_rows), "--square-m",
+         exact_number(input.square_m)});
+  } catch (const SimProgramError& e) {
+    throw IntrinsicInputError(e.what());
   }
+  const auto corners = read_true_corners((dir / "truth" / "true-corners.csv").string());
+  folder_frames((dir / "frames").string(), [&](InputFrame&& frame) {
+    frame.name = std::filesystem::path(frame.name).stem().string();
+    const auto it = corners.find(frame.name);
+    if (it == corners.end())
+      throw IntrinsicInputError((dir / "truth" / "true-corners.csv").string() + ": no corners of " +
+                                frame.name);
+    frame.true_corners_px = it->second;
+    sink(std::move(frame));
+  });
+  return (dir / "truth" / "rig.yaml").string();
 }
 
 void folder_frames(const std::string& folder, const FrameSink& sink) {

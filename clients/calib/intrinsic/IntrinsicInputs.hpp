@@ -1,17 +1,14 @@
 #pragma once
-// Where `thermolio-calib intrinsic` gets its frames: the simulator's heated checkerboard (--sim), a folder of
-// images (--images: thermal 16-bit PNG/TIFF or ordinary photographs), or the raw/thermal frames of an MCAP
-// recording (--recording). Each source yields named frames of one image size.
+// Where `thermolio-calib intrinsic` gets its frames: the simulator's heated checkerboard (--sim: views that
+// `thermolio-sim checkerboard-views` renders into a folder, with their true corners), a folder of images
+// (--images: thermal 16-bit PNG/TIFF or ordinary photographs), or the raw/thermal frames of an MCAP recording
+// (--recording). Each source yields named frames of one image size.
 #include <cstdint>
 #include <functional>
 #include <opencv2/core/mat.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "common/camera/CameraIntrinsics.hpp"
-#include "sim/calib/checkerboard/CheckerboardPoses.hpp"
-#include "sim/calib/checkerboard/HeatedCheckerboard.hpp"
 
 namespace thermolio::calib_cli {
 
@@ -34,13 +31,17 @@ struct SimulatedCheckerboardInput {
   int views = 45;  // five rounds of the nine anchors: the model difference stays below 0.3 px over seeds
   std::uint64_t seed = 1;
   double netd_mk = 35.0;
-  sim::HeatedCheckerboardConfig board;
-  sim::CheckerboardPoseConfig poses;
+  int squares_cols = 9;  // the board: 8 x 6 inner corners
+  int squares_rows = 7;
+  double square_m = 0.06;
+  std::string work_dir = "calib-work";  // the simulator writes WORK/intrinsic-sim/{frames,truth}
+  std::string sim_program;              // empty: find_sim_program's default
 };
 
-// Renders `input.views` frames through the true camera; frames go to `sink` one by one (progress on stderr).
-void simulated_frames(const SimulatedCheckerboardInput& input, const camera::CameraIntrinsics& true_camera,
-                      const FrameSink& sink);
+// Runs `thermolio-sim checkerboard-views` for `input` and returns the truth rig's path; then its frames go to
+// `sink` one by one, named sim-NNN and carrying their true corners (truth/true-corners.csv). Throws
+// IntrinsicInputError naming the file or the simulator's command.
+std::string simulated_frames(const SimulatedCheckerboardInput& input, const FrameSink& sink);
 
 // Every *.png, *.jpg, *.jpeg, *.tif, *.tiff, *.bmp, *.pgm in `folder` in name order. Throws
 // IntrinsicInputError naming the folder when it is not one or holds no image, or naming the file when one

@@ -1,6 +1,6 @@
-# thermolio-calib radiometric: blackbody frames (simulated or a folder) -> the radiometric calibration.
-# The command's inputs (set-point lists, the --images folder) are a library of their own so the unit tests
-# link them without the simulator's app.
+# thermolio-calib radiometric: blackbody frames (a folder, a recording, a live rig, or --sim: a folder the
+# simulator's program writes) -> the radiometric calibration. The command's inputs (set-point lists, the
+# --images folder, a recording) are a library of their own so the unit tests link them alone.
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 thermolio_library(thermolio_calib_cli_radiometric_inputs
   SOURCES
@@ -15,5 +15,5 @@ thermolio_library(thermolio_calib_cli_radiometric
     RadiometricReport.cpp
     LiveCapture.cpp
   PUBLIC_LINK CLI11::CLI11 thermolio_calib_cli_rig
-  PRIVATE_LINK thermolio_calib_cli_radiometric_inputs thermolio_common_calib_radiometric thermolio_sim_calib_blackbody
-               thermolio_sim_app thermolio_common_rig nlohmann_json::nlohmann_json opencv_imgcodecs)
+  PRIVATE_LINK thermolio_calib_cli_radiometric_inputs thermolio_common_calib_radiometric thermolio_calib_cli_sim_input
+               thermolio_common_rig nlohmann_json::nlohmann_json opencv_imgcodecs)

@@ -1,30 +1,31 @@
 // thermolio-calib radiometric: the radiometric calibration of paper §3.2a end to end - blackbody set points
-// (simulated, a folder of 16-bit frames with their reference temperatures, a recording's raw/thermal frames cut
-// by the blackbody controller's schedule, or a live rig recording them through the daemon's calib-capture)
-// -> settled mean DN per set point -> DN = K L(T) + B over the nominal band, validated on left-out set points -> optionally an
-// effective-band model over the whole working range -> JSON, PNG plots and the rig file.
+// (simulated by thermolio-sim blackbody-bench into a folder, a folder of 16-bit frames with their reference
+// temperatures, a recording's raw/thermal frames cut by the blackbody controller's schedule, or a live rig
+// recording them through the daemon's calib-capture)
+// -> settled mean DN per set point -> DN = K L(T) + B over the nominal band, validated on left-out set points
+// -> optionally an effective-band model over the whole working range -> JSON, PNG plots and the rig file.
 #include "clients/calib/radiometric/RadiometricCommand.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
-#include <chrono>
-
 #include "clients/calib/radiometric/ImageFolderInput.hpp"
 #include "clients/calib/radiometric/LiveCapture.hpp"
-#include "clients/calib/radiometric/RecordingInput.hpp"
 #include "clients/calib/radiometric/RadiometricReport.hpp"
+#include "clients/calib/radiometric/RecordingInput.hpp"
 #include "clients/calib/radiometric/SetPointList.hpp"
+#include "clients/calib/sim_input/SimProgram.hpp"
 #include "common/calib/radiometric/BlackbodyMeasurement.hpp"
 #include "common/calib/radiometric/CalibrationPlot.hpp"
 #include "common/calib/radiometric/EffectiveBandFit.hpp"
@@ -32,8 +33,6 @@
 #include "common/calib/radiometric/TruthComparison.hpp"
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/rig/RigCalibration.hpp"
-#include "sim/app/SimOptions.hpp"
-#include "sim/calib/blackbody/BlackbodyRig.hpp"
 
 namespace thermolio::calib_cli {
 namespace {
@@ -75,6 +74,8 @@ struct RadiometricOptions {
   std::string rig_path, write_rig_path, truth_path;
   std::string save_frames_dir;
   bool repeat_first = false;
+  std::string work_dir = "calib-work";  // --sim: the simulator's series and truth in WORK/radiometric-sim
+  std::string sim_program;
 };
 
 // Input errors (exit 2) apart from a refused result (exit 3).
@@ -131,57 +132,73 @@ void report_set_point(const calib::SetPointMeasurement& m) {
   }
 }
 
-// Simulated set points on the bench `bench` (it keeps its source temperature and clock between series).
-// save_dir non-empty: the frames also go there as 16-bit PNGs with a references.csv (the --images input).
-calib::BlackbodyMeasurementResult measure_sim(sim::BlackbodyRig& bench, const std::vector<double>& set_points,
-                                              const std::vector<double>& validation, const RadiometricOptions& o,
-                                              const calib::BlackbodySource& source, const std::string& save_dir = {}) {
-  calib::BlackbodyMeasurement measurement(measurement_config(o));
-  std::ofstream references;
-  if (!save_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(save_dir, ec);
-    if (ec) throw OutputFailure("--save-frames " + save_dir + ": " + ec.message());
-    const std::string csv = (std::filesystem::path(save_dir) / "references.csv").string();
-    references.open(csv, std::ios::trunc);
-    if (!references) throw OutputFailure(csv + ": cannot write the references");
-    references << "file,temperature_c,time_s\n";
-    references.precision(17);
-  }
-  int index = 0;
-  // --repeat-first: the first set point once more at the end, as a validation point: a camera whose offset
-  // drifted during the series reads it off by the drift, which the interleaved validation points cannot show
-  // (a slow monotonic drift looks like a slightly different K).
+// --sim: the set points in the order the bench steps through them. --repeat-first: the first set point once
+// more at the end, as a validation point: a camera whose offset drifted during the series reads it off by the
+// drift, which the interleaved validation points cannot show (a slow monotonic drift looks like a slightly
+// different K).
+std::vector<double> bench_sequence(const std::vector<double>& set_points, const RadiometricOptions& o) {
   std::vector<double> sequence = set_points;
   if (o.repeat_first) sequence.push_back(set_points.front());
-  for (std::size_t n = 0; n < sequence.size(); ++n) {
-    const double t = sequence[n];
-    sim::BlackbodyDwell d = bench.dwell(t);
-    calib::SetPointCapture capture;
-    capture.reference_temperature_c = t;
-    capture.validation = contains_temperature(validation, t) || n == set_points.size();
-    for (const auto& f : d.truth) capture.times_s.push_back(f.time_s);
-    capture.frames = std::move(d.frames);
-    if (references.is_open()) {
-      for (std::size_t i = 0; i < capture.frames.size(); ++i) {
-        char name[64];
-        std::snprintf(name, sizeof name, "setpoint%02d_frame%04zu.png", index, i);
-        if (!cv::imwrite((std::filesystem::path(save_dir) / name).string(), capture.frames[i]))
-          throw OutputFailure(save_dir + "/" + name + ": cannot write the frame");
-        references << name << ',' << t << ',' << capture.times_s[i] << '\n';
-      }
-      if (!references.flush()) throw OutputFailure(save_dir + "/references.csv: write error");
-    }
-    ++index;
-    progress("thermolio-calib radiometric: set point %.2f C: %zu frames captured\n", t, capture.frames.size());
-    measurement.add(std::move(capture));
-  }
-  return measurement.finish(source);
+  return sequence;
 }
 
-calib::BlackbodyMeasurementResult measure_images(const RadiometricOptions& o, const std::vector<double>& validation,
+std::string series_argument(const std::string& name, const std::vector<double>& sequence) {
+  std::string text = name + "=";
+  for (std::size_t i = 0; i < sequence.size(); ++i) text += (i ? "," : "") + exact_number(sequence[i]);
+  return text;
+}
+
+// Runs `thermolio-sim blackbody-bench` into `dir`: the nominal series (and the wide one when given) one after
+// the other on the same bench, as frames + references.csv per series and the camera's truth in
+// truth/rig.yaml.
+void run_bench(const RadiometricOptions& o, const std::string& dir, const std::vector<double>& nominal,
+               const std::vector<double>& wide) {
+  std::vector<std::string> args{"blackbody-bench",
+                                "--out",
+                                dir,
+                                "--seed",
+                                std::to_string(o.seed),
+                                "--netd-mk",
+                                exact_number(o.netd_mk),
+                                "--fpn-sigma-dn",
+                                exact_number(o.fpn_sigma_dn),
+                                "--offset-drift-dn-per-min",
+                                exact_number(o.offset_drift_dn_per_min),
+                                "--source-emissivity",
+                                exact_number(o.source_emissivity),
+                                "--ambient-c",
+                                exact_number(o.ambient_c),
+                                "--time-constant-s",
+                                exact_number(o.time_constant_s),
+                                "--dwell-s",
+                                exact_number(o.dwell_s),
+                                "--frame-interval-s",
+                                exact_number(o.frame_interval_s),
+                                "--series",
+                                series_argument("nominal", bench_sequence(nominal, o))};
+  if (!wide.empty()) {
+    args.push_back("--series");
+    args.push_back(series_argument("wide", bench_sequence(wide, o)));
+  }
+  run_sim_program(find_sim_program(o.sim_program), args);
+}
+
+// --save-frames DIR: the nominal series' frames and references.csv (the --images input) copied there.
+void save_frames(const std::string& series_dir, const std::string& save_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(save_dir, ec);
+  if (ec) throw OutputFailure("--save-frames " + save_dir + ": " + ec.message());
+  std::filesystem::copy(
+      series_dir, save_dir,
+      std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing, ec);
+  if (ec) throw OutputFailure("--save-frames " + save_dir + ": " + ec.message());
+}
+
+calib::BlackbodyMeasurementResult measure_images(const RadiometricOptions& o, const std::string& images_dir,
+                                                 const std::string& references_csv,
+                                                 const std::vector<double>& validation,
                                                  const calib::BlackbodySource& source) {
-  const auto set_points = read_references(o.references_csv, o.frame_interval_s);
+  const auto set_points = read_references(references_csv, o.frame_interval_s);
   calib::BlackbodyMeasurement measurement(measurement_config(o));
   std::vector<double> seen;
   for (const ImageSetPoint& s : set_points) {
@@ -191,7 +208,7 @@ calib::BlackbodyMeasurementResult measure_images(const RadiometricOptions& o, co
     progress("thermolio-calib radiometric: set point %.2f C: reading %zu frames\n", s.reference_temperature_c,
              s.entries.size());
     measurement.add(
-        load_set_point(o.images_dir, s, repeat || contains_temperature(validation, s.reference_temperature_c)));
+        load_set_point(images_dir, s, repeat || contains_temperature(validation, s.reference_temperature_c)));
   }
   return measurement.finish(source);
 }
@@ -294,7 +311,8 @@ int run_radiometric(const RadiometricOptions& o) {
   nlohmann::json report{{"procedure", "radiometric"}};
   std::optional<rig::RigCalibration> rig;
   std::function<double(double)> truth_dn;
-  std::unique_ptr<sim::BlackbodyRig> bench;
+  const std::string bench_dir = (std::filesystem::path(o.work_dir) / "radiometric-sim").string();
+  std::vector<double> sim_set_points, wide_points, wide_validation;
   calib::BlackbodySource source{o.source_emissivity, o.ambient_c};
   std::vector<double> validation;
   std::vector<ScheduleWindow> schedule;
@@ -313,40 +331,38 @@ int run_radiometric(const RadiometricOptions& o) {
       throw std::invalid_argument("--band MIN,MAX: needs 0 < MIN < MAX in um");
     source.validate();
     validation = parse_set_points(o.validate, "--validate");
+    measurement_config(o);
+    if (o.sim) {
+      sim_set_points = parse_set_points(o.set_points, "--set-points");
+      for (double v : validation)
+        if (!contains_temperature(sim_set_points, v))
+          throw std::invalid_argument("--validate " + std::to_string(v) + " is not one of --set-points");
+      if (o.wide_range) {
+        wide_points = parse_set_points(o.wide_set_points, "--wide-set-points");
+        wide_validation = parse_set_points(o.wide_validate, "--wide-validate");
+      }
+      progress("thermolio-calib radiometric: simulated blackbody, %zu set points, %.0f s dwell, tau %.0f s\n",
+               sim_set_points.size(), o.dwell_s, o.time_constant_s);
+      run_bench(o, bench_dir, sim_set_points, wide_points);
+    }
+    // --sim: the simulator's rig, its camera's truth, unless a rig or a truth rig was given.
+    const std::string sim_truth_rig = (std::filesystem::path(bench_dir) / "truth" / "rig.yaml").string();
     if (!o.rig_path.empty()) {
       rig = rig::RigCalibration::load_file(o.rig_path);
     } else if (o.sim) {
-      rig = sim::simulated_rig(sim::SimOptions{});
+      rig = rig::RigCalibration::load_file(sim_truth_rig);
     } else if (!o.live) {
       throw std::invalid_argument("--rig RIG.yaml is required with --images and --recording (the rig the result is "
                                   "written into)");
     }
-    if (!o.truth_path.empty()) {
+    const std::string truth_path = !o.truth_path.empty() ? o.truth_path
+                                   : o.sim               ? sim_truth_rig
+                                                         : std::string();
+    if (!truth_path.empty()) {
       const auto truth = std::make_shared<radiometry::RadiometricModel>(
-          rig::RigCalibration::load_file(o.truth_path).camera.radiometry);
+          rig::RigCalibration::load_file(truth_path).camera.radiometry);
       truth_dn = [truth](double t) { return truth->dn_from_temperature_c(t); };
     }
-    if (o.sim) {
-      sim::BlackbodyRigConfig c;
-      c.imager.width_px = rig->camera.intrinsics.width_px;
-      c.imager.height_px = rig->camera.intrinsics.height_px;
-      c.imager.netd_mk = o.netd_mk;
-      c.imager.fpn_sigma_dn = o.fpn_sigma_dn;
-      c.imager.offset_drift_dn_per_min = o.offset_drift_dn_per_min;
-      c.imager.seed = o.seed * 7919 + 3;
-      c.source_emissivity = o.source_emissivity;
-      c.ambient_temperature_c = o.ambient_c;
-      c.time_constant_s = o.time_constant_s;
-      c.dwell_s = o.dwell_s;
-      c.frame_interval_s = o.frame_interval_s;
-      bench = std::make_unique<sim::BlackbodyRig>(c);
-      // The simulated camera's truth, unless a truth rig was given: what the scoring compares against.
-      if (!truth_dn) {
-        const sim::ThermalImager* imager = &bench->imager();
-        truth_dn = [imager](double t) { return imager->truth_model().dn_from_temperature_c(t); };
-      }
-    }
-    measurement_config(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
     return kExitBadInput;
@@ -397,19 +413,16 @@ int run_radiometric(const RadiometricOptions& o) {
     calib::BlackbodyMeasurementResult measured;
     try {
       if (o.sim) {
-        const auto set_points = parse_set_points(o.set_points, "--set-points");
-        for (double v : validation)
-          if (!contains_temperature(set_points, v))
-            throw std::invalid_argument("--validate " + std::to_string(v) + " is not one of --set-points");
-        progress("thermolio-calib radiometric: simulated blackbody, %zu set points, %.0f s dwell, tau %.0f s\n",
-                 set_points.size(), o.dwell_s, o.time_constant_s);
-        measured = measure_sim(*bench, set_points, validation, o, source, o.save_frames_dir);
+        const std::filesystem::path nominal = std::filesystem::path(bench_dir) / "nominal";
+        measured =
+            measure_images(o, nominal.string(), (nominal / "references.csv").string(), validation, source);
+        if (!o.save_frames_dir.empty()) save_frames(nominal.string(), o.save_frames_dir);
       } else if (!recording_path.empty()) {
         nlohmann::json input;
         measured = measure_recording(o, recording_path, schedule, validation, source, input);
         report["recording"] = input;
       } else {
-        measured = measure_images(o, validation, source);
+        measured = measure_images(o, o.images_dir, o.references_csv, validation, source);
       }
     } catch (const std::invalid_argument& e) {
       std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
@@ -454,17 +467,11 @@ int run_radiometric(const RadiometricOptions& o) {
       calib::BlackbodyMeasurementResult wide_measured;
       std::vector<calib::CalibrationSample> wide_samples;
       if (o.sim) {
-        std::vector<double> wide_points, wide_validation;
-        try {
-          wide_points = parse_set_points(o.wide_set_points, "--wide-set-points");
-          wide_validation = parse_set_points(o.wide_validate, "--wide-validate");
-        } catch (const std::invalid_argument& e) {
-          std::fprintf(stderr, "thermolio-calib radiometric: %s\n", e.what());
-          return kExitBadInput;
-        }
         progress("thermolio-calib radiometric: wide range, %zu set points %.1f..%.1f C\n", wide_points.size(),
                  wide_points.front(), wide_points.back());
-        wide_measured = measure_sim(*bench, wide_points, wide_validation, o, source);
+        const std::filesystem::path wide = std::filesystem::path(bench_dir) / "wide";
+        wide_measured =
+            measure_images(o, wide.string(), (wide / "references.csv").string(), wide_validation, source);
         report["wide_range_measurement"] = to_json(wide_measured);
         require_settled(wide_measured);
         wide_samples = wide_measured.samples();
@@ -592,7 +599,14 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
       "MCAP it names is analysed HERE, so --live runs where the daemon's output folder is readable (its machine).\n"
       "Writes PNG plots into --out; --json prints the result; --write-rig the rig with the new radiometry.");
   auto& o = *options;
-  app->add_flag("--sim", o.sim, "simulate the blackbody bench (the camera's true response, NETD, settling transient)");
+  app->add_flag(
+      "--sim", o.sim,
+      "simulate the blackbody bench (the camera's true response, NETD, settling transient): thermolio-sim "
+      "blackbody-bench writes the series into --work-dir, then they are read as --images");
+  app->add_option("--work-dir", o.work_dir,
+                  "--sim: folder for the simulated series and truth (WORK/radiometric-sim)")
+      ->capture_default_str();
+  add_sim_program_option(*app, o.sim_program);
   app->add_option("--seed", o.seed, "seed of the simulated frames")->capture_default_str();
   app->add_option("--set-points", o.set_points, "--sim: set temperatures, from:step:to and/or a,b,c (C)")->capture_default_str();
   app->add_option("--validate", o.validate, "set points left out of the fit and used to validate it (C)")->capture_default_str();

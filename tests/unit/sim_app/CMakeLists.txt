@@ -4,3 +4,9 @@ thermolio_unit_test(test_sim_app SOURCES SimAppTest.cpp LINK thermolio_sim_app)
 thermolio_unit_test(test_sim_record_options SOURCES SimRecordOptionsTest.cpp LINK thermolio_sim_app)
 # The LIO benchmark trajectories keep returns and well-conditioned structure in the LiDAR's view.
 thermolio_unit_test(test_sim_benchmark_views SOURCES BenchmarkViewsTest.cpp LINK thermolio_sim_app)
+# The calibration benches (blackbody-bench, checkerboard-views) against the models they run; the shipped
+# simulator rig file.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+thermolio_unit_test(test_sim_calibration_benches SOURCES CalibrationBenchesTest.cpp
+  LINK thermolio_sim_app opencv_core opencv_imgcodecs)
+target_include_directories(test_sim_calibration_benches SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
