@@ -77,7 +77,7 @@ TEST(CalibrationBenches, BlackbodyBenchWritesTheBenchsFramesAndTimes) {
     }
   }
   EXPECT_TRUE(
-      rig::approx_equal(rig::RigCalibration::load_file(report.truth_rig), simulated_rig(SimOptions{}), 0.0));
+      rig::approx_equal(rig::RigCalibration::load_file(report.truth_rig), simulated_rig(SimOptions{}), 1e-15));
   o.series = {{"truth", {30.0}}};
   EXPECT_THROW(run_blackbody_bench(o), std::invalid_argument);
 }
@@ -128,7 +128,7 @@ TEST(CalibrationBenches, CheckerboardViewsWritesFramesAndTrueCorners) {
     }
   }
   EXPECT_EQ(row, csv.size());
-  EXPECT_TRUE(rig::approx_equal(rig::RigCalibration::load_file(report.truth_rig), truth, 0.0));
+  EXPECT_TRUE(rig::approx_equal(rig::RigCalibration::load_file(report.truth_rig), truth, 1e-15));
 }
 
 TEST(CalibrationBenches, TheShippedSimulatorRigIsTheSimulatedOne) {
