@@ -48,7 +48,9 @@ check_invalid 'sensors:\n  lidar:\n    broadcast_port: 70000\n' "key 'sensors.li
 check_invalid 'sensors:\n  camera:\n    pixel_format: RGB8\n' "key 'sensors.camera.pixel_format': value 'RGB8' is not allowed; one of: Mono16, Mono14"
 check_invalid 'sensors:\n  lidar:\n    host_address: 192.168.1\n' "key 'sensors.lidar.host_address'"
 check_invalid 'sensors:\n  lidar:\n    device_addresses: [10.0.0.300]\n' "key 'sensors.lidar.device_addresses': item '10.0.0.300'"
-check_invalid 'sensors:\n  camera:\n    driver: aravis\n' "key 'sensors.camera.serial_number': say which camera to open"
+# (A camera needs a rig file before anything else is looked at: the LIO preset reads the rig's LiDAR model.)
+check_invalid "sensors:\n  camera:\n    driver: aravis\nrig:\n  file: \"$THERMOLIO_SOURCE_DIR/deploy/config/sim-rig.yaml\"\n" \
+  "key 'sensors.camera.serial_number': say which camera to open"
 check_invalid '- a\n- b\n' "the top level must be a mapping"
 
 run_rc rc "$D" --config "$WORK/missing.yaml"
