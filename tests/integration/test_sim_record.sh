@@ -35,7 +35,7 @@ python3 -c "import sys; sys.exit(0 if 0.5 < $z < 1.5 else 1)" || fail "IMU z acc
 
 log "ground truth"
 truth="$WORK/a.mcap.truth"
-for f in trajectory.tum rig.yaml run.yaml scene.yaml trajectory.yaml; do [[ -s "$truth/$f" ]] || fail "no $truth/$f"; done
+for f in trajectory.tum rig.yaml clocks.yaml run.yaml scene.yaml trajectory.yaml; do [[ -s "$truth/$f" ]] || fail "no $truth/$f"; done
 poses=$(grep -vc '^#' "$truth/trajectory.tum")
 expect_eq "$poses" 400 "TUM poses at 200 Hz for 2 s"
 python3 - "$truth/trajectory.tum" <<'PY' || fail "trajectory.tum is not TUM"
@@ -63,7 +63,7 @@ log "replay through the daemon, twice; the raw topics it publishes equal the rec
 node "$READER/hash-mcap.mjs" "$WORK/a.mcap" --topics "$RAW" > "$WORK/hash-sim.json"
 for run in 1 2; do
   start rec$run "$BIN/thermolio-record" --output "$WORK/replay$run" --topics raw/lidar,raw/imu,raw/thermal --status-interval-s 0
-  start daemon$run "$BIN/thermolio-daemon" --config /dev/null --device-id sim-rig --replay "$WORK/a.mcap" \
+  start daemon$run "$BIN/thermolio-daemon" --config /dev/null --device-id sim-rig --rig "$truth/rig.yaml" --replay "$WORK/a.mcap" \
     --replay-rate 0 --raw --exit-when-done
   wait_until 20 "daemon $run answers" "$BIN/thermolio-ctl" status --device sim-rig --timeout 2
   sleep 1  # the recorder's readers match the daemon's raw writers
