@@ -15,11 +15,16 @@ cmp -s <("$D" --print-default-config) "$WORK/default.yaml" || fail "--print-defa
 expect_eq "$(diff "$THERMOLIO_SOURCE_DIR/deploy/config/daemon.yaml" "$WORK/default.yaml" | grep -c '^[<>] [^#]')" "0" \
   "deploy/config/daemon.yaml matches --print-default-config (run deploy/update-docs.sh)"
 
-# The shipped configurations are valid as they are.
-for shipped in daemon.yaml sim.yaml; do
-  run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/$shipped" --check-config
-  expect_eq "$rc" 0 "deploy/config/$shipped passes --check-config ($rc_OUT)"
-done
+# The shipped configurations are valid as they are; sim.yaml's camera needs a rig file (no rig is built in):
+# the simulator's, deploy/config/sim-rig.yaml.
+run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/daemon.yaml" --check-config
+expect_eq "$rc" 0 "deploy/config/daemon.yaml passes --check-config ($rc_OUT)"
+run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --rig "$THERMOLIO_SOURCE_DIR/deploy/config/sim-rig.yaml" --check-config
+expect_eq "$rc" 0 "deploy/config/sim.yaml --rig deploy/config/sim-rig.yaml passes --check-config ($rc_OUT)"
+run_rc rc "$D" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --check-config
+[[ "$rc" != 0 ]] || fail "a camera without a rig file passed --check-config"
+expect_contains "$rc_OUT" "rig.file" "the refusal names rig.file"
+expect_contains "$rc_OUT" "--rig" "the refusal says what to do"
 
 check_invalid() {  # YAML, text the message must contain
   printf '%b' "$1" > "$WORK/bad.yaml"
@@ -43,7 +48,9 @@ check_invalid 'sensors:\n  lidar:\n    broadcast_port: 70000\n' "key 'sensors.li
 check_invalid 'sensors:\n  camera:\n    pixel_format: RGB8\n' "key 'sensors.camera.pixel_format': value 'RGB8' is not allowed; one of: Mono16, Mono14"
 check_invalid 'sensors:\n  lidar:\n    host_address: 192.168.1\n' "key 'sensors.lidar.host_address'"
 check_invalid 'sensors:\n  lidar:\n    device_addresses: [10.0.0.300]\n' "key 'sensors.lidar.device_addresses': item '10.0.0.300'"
-check_invalid 'sensors:\n  camera:\n    driver: aravis\n' "key 'sensors.camera.serial_number': say which camera to open"
+# (A camera needs a rig file before anything else is looked at: the LIO preset reads the rig's LiDAR model.)
+check_invalid "sensors:\n  camera:\n    driver: aravis\nrig:\n  file: \"$THERMOLIO_SOURCE_DIR/deploy/config/sim-rig.yaml\"\n" \
+  "key 'sensors.camera.serial_number': say which camera to open"
 check_invalid '- a\n- b\n' "the top level must be a mapping"
 
 run_rc rc "$D" --config "$WORK/missing.yaml"
