@@ -2,9 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
-#include <cstdio>
-#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,53 +14,51 @@ ConfigError::ConfigError(std::string source, std::string key, std::string messag
       key_(std::move(key)) {}
 
 namespace {
-
-std::string format_double(double v) {
-  // Shortest text that reads back as exactly the same double: the canonical text (and its hash) then
-  // tells any two different values apart, and --print-default-config round-trips.
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
-  std::string s(buf, ec == std::errc() ? end : buf);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a YAML float
-  return s;
-}
-
-std::string quote(const std::string& s) {
-  // YAML double-quoted scalar with escapes: safe and exact whatever the content (line breaks included).
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20 || c == 0x7f) {
-          char esc[8];
-          std::snprintf(esc, sizeof(esc), "\\x%02x", c);
-          out += esc;
-        } else {
-          out += static_cast<char>(c);
-        }
-    }
-  }
-  return out + "\"";
-}
-
+// "a number", "an integer".
+std::string a(const std::string& noun) { return (noun.find_first_of("aeiou") == 0 ? "an " : "a ") + noun; }
 }  // namespace
 
 struct ConfigSchema::Entry {
   std::string key;
   std::string help;
   bool runtime = false;
-  virtual ~Entry() = default;
-  virtual std::string type() const = 0;
-  virtual std::string allowed() const = 0;
-  virtual std::string value_text() const = 0;
-  // Parses and validates; assigns only when valid. Throws ConfigError(source, key, why).
-  virtual void assign(const YAML::Node& node, const std::string& source) = 0;
-  virtual void assign_text(std::string_view text, const std::string& source) {
+  void* field = nullptr;
+  std::shared_ptr<const KeyKind> kind;
+
+  std::string allowed_or_any() const {
+    const std::string a = kind->allowed();
+    return a.empty() ? "any " + kind->type() : a;
+  }
+  void require(const std::string& why, const std::string& source) const {
+    if (!why.empty()) throw ConfigError(source, key, why);
+  }
+  // Parses, checks and assigns a YAML value; assigns nothing when it is refused.
+  void assign(const YAML::Node& node, const std::string& source) const {
+    if (node.IsSequence()) {
+      if (!kind->is_list())
+        require("expected " + a(kind->type()) + " (" + allowed_or_any() + "), got a list", source);
+      std::vector<std::string> items;
+      for (const auto& item : node) {
+        if (!item.IsScalar()) require("every list item must be " + a(kind->item_type()), source);
+        items.push_back(item.Scalar());
+      }
+      require(kind->assign_list(field, items), source);
+      return;
+    }
+    if (!node.IsScalar()) {
+      if (kind->is_list()) require("expected " + a(kind->type()) + ", e.g. [a, b]", source);
+      require("expected " + a(kind->type()) + " (" + allowed_or_any() + "), got a " +
+                  (node.IsMap() ? "mapping" : "null value"),
+              source);
+    }
+    require(kind->assign_scalar(field, node.Scalar()), source);
+  }
+  void assign_text(std::string_view text, const std::string& source) const {
+    if (kind->type() == "string") {
+      // A bare string needs no YAML parsing (and must not be turned into a number or boolean).
+      require(kind->assign_scalar(field, std::string(text)), source);
+      return;
+    }
     YAML::Node node;
     try {
       node = YAML::Load(std::string(text));
@@ -72,127 +67,9 @@ struct ConfigSchema::Entry {
     }
     assign(node, source);
   }
-  [[noreturn]] void fail(const std::string& source, const std::string& why) const {
-    throw ConfigError(source, key, why);
-  }
-  void require_scalar(const YAML::Node& node, const std::string& source) const {
-    if (!node.IsScalar()) fail(source, "expected a " + type() + " (" + allowed_or_any() + "), got a " +
-                                           (node.IsMap() ? "mapping" : node.IsSequence() ? "list" : "null value"));
-  }
-  std::string allowed_or_any() const {
-    const std::string a = allowed();
-    return a.empty() ? "any " + type() : a;
-  }
 };
 
 namespace {
-
-struct StringEntry : ConfigSchema::Entry {
-  std::string* field;
-  std::vector<std::string> choices;
-  std::string rule;
-  std::function<bool(const std::string&)> valid;
-  std::string type() const override { return "string"; }
-  std::string allowed() const override {
-    if (!choices.empty()) {
-      std::string s = "one of: ";
-      for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
-      return s;
-    }
-    return rule;
-  }
-  std::string value_text() const override { return quote(*field); }
-  void assign(const YAML::Node& node, const std::string& source) override {
-    require_scalar(node, source);
-    const std::string v = node.Scalar();
-    if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
-      fail(source, "value '" + v + "' is not allowed; " + allowed());
-    }
-    if (valid && !valid(v)) fail(source, "value '" + v + "' is not allowed; " + rule);
-    *field = v;
-  }
-  void assign_text(std::string_view text, const std::string& source) override {
-    // A bare string needs no YAML parsing (and must not be turned into a number or boolean).
-    YAML::Node node(std::string{text});
-    assign(node, source);
-  }
-};
-
-struct IntEntry : ConfigSchema::Entry {
-  int64_t* field;
-  int64_t min, max;
-  std::string type() const override { return "integer"; }
-  std::string allowed() const override { return std::to_string(min) + " .. " + std::to_string(max); }
-  std::string value_text() const override { return std::to_string(*field); }
-  void assign(const YAML::Node& node, const std::string& source) override {
-    require_scalar(node, source);
-    const std::string& s = node.Scalar();
-    int64_t v = 0;
-    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size()) {
-      fail(source, "value '" + s + "' is not an integer; allowed " + allowed());
-    }
-    if (v < min || v > max) fail(source, "value " + s + " is out of range; allowed " + allowed());
-    *field = v;
-  }
-};
-
-struct DoubleEntry : ConfigSchema::Entry {
-  double* field;
-  double min, max;
-  std::string type() const override { return "number"; }
-  std::string allowed() const override { return format_double(min) + " .. " + format_double(max); }
-  std::string value_text() const override { return format_double(*field); }
-  void assign(const YAML::Node& node, const std::string& source) override {
-    require_scalar(node, source);
-    const std::string& s = node.Scalar();
-    double v = 0;
-    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) {
-      fail(source, "value '" + s + "' is not a number; allowed " + allowed());
-    }
-    if (v < min || v > max) fail(source, "value " + s + " is out of range; allowed " + allowed());
-    *field = v;
-  }
-};
-
-struct BoolEntry : ConfigSchema::Entry {
-  bool* field;
-  std::string type() const override { return "boolean"; }
-  std::string allowed() const override { return "true or false"; }
-  std::string value_text() const override { return *field ? "true" : "false"; }
-  void assign(const YAML::Node& node, const std::string& source) override {
-    require_scalar(node, source);
-    const std::string& s = node.Scalar();
-    if (s == "true") {
-      *field = true;
-    } else if (s == "false") {
-      *field = false;
-    } else {
-      fail(source, "value '" + s + "' is not a boolean; allowed true or false");
-    }
-  }
-};
-
-struct StringListEntry : ConfigSchema::Entry {
-  std::vector<std::string>* field;
-  std::string type() const override { return "list of strings"; }
-  std::string allowed() const override { return ""; }
-  std::string value_text() const override {
-    std::string s = "[";
-    for (size_t i = 0; i < field->size(); ++i) s += (i ? ", " : "") + quote((*field)[i]);
-    return s + "]";
-  }
-  void assign(const YAML::Node& node, const std::string& source) override {
-    if (!node.IsSequence()) fail(source, "expected a list of strings, e.g. [a, b]");
-    std::vector<std::string> v;
-    for (const auto& item : node) {
-      if (!item.IsScalar()) fail(source, "every list item must be a string");
-      v.push_back(item.Scalar());
-    }
-    *field = std::move(v);
-  }
-};
 
 void collect_unknown(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& keys,
                      const std::set<std::string>& groups, const std::string& source) {
@@ -222,61 +99,20 @@ ConfigSchema::~ConfigSchema() = default;
 ConfigSchema::ConfigSchema(ConfigSchema&&) noexcept = default;
 ConfigSchema& ConfigSchema::operator=(ConfigSchema&&) noexcept = default;
 
-namespace {
-// Creates an entry of type E with the parts every key has, appends it, and returns it for the rest.
-template <class E, class Field>
-E& append(std::vector<std::unique_ptr<ConfigSchema::Entry>>& entries, std::string key, Field* field,
-          std::string help, bool runtime) {
-  auto e = std::make_unique<E>();
+void ConfigSchema::add_entry(std::string key, void* field, std::string help, bool settable_at_run_time,
+                             std::shared_ptr<const KeyKind> kind) {
+  if (find(key) != nullptr) throw std::logic_error("configuration key '" + key + "' is bound twice");
+  auto e = std::make_unique<Entry>();
   e->key = std::move(key);
   e->help = std::move(help);
-  e->runtime = runtime;
+  e->runtime = settable_at_run_time;
   e->field = field;
-  E& ref = *e;
-  entries.push_back(std::move(e));
-  return ref;
-}
-}  // namespace
-
-ConfigSchema& ConfigSchema::add_string(std::string key, std::string* field, std::string help, bool runtime,
-                                       std::vector<std::string> allowed) {
-  append<StringEntry>(entries_, std::move(key), field, std::move(help), runtime).choices = std::move(allowed);
-  return *this;
+  e->kind = std::move(kind);
+  entries_.push_back(std::move(e));
 }
 
-ConfigSchema& ConfigSchema::add_string_checked(std::string key, std::string* field, std::string help,
-                                               std::string rule, std::function<bool(const std::string&)> valid,
-                                               bool runtime) {
-  auto& e = append<StringEntry>(entries_, std::move(key), field, std::move(help), runtime);
-  e.rule = std::move(rule);
-  e.valid = std::move(valid);
-  return *this;
-}
-
-ConfigSchema& ConfigSchema::add_int(std::string key, int64_t* field, int64_t min, int64_t max, std::string help,
-                                    bool runtime) {
-  auto& e = append<IntEntry>(entries_, std::move(key), field, std::move(help), runtime);
-  e.min = min;
-  e.max = max;
-  return *this;
-}
-
-ConfigSchema& ConfigSchema::add_double(std::string key, double* field, double min, double max, std::string help,
-                                       bool runtime) {
-  auto& e = append<DoubleEntry>(entries_, std::move(key), field, std::move(help), runtime);
-  e.min = min;
-  e.max = max;
-  return *this;
-}
-
-ConfigSchema& ConfigSchema::add_bool(std::string key, bool* field, std::string help, bool runtime) {
-  append<BoolEntry>(entries_, std::move(key), field, std::move(help), runtime);
-  return *this;
-}
-
-ConfigSchema& ConfigSchema::add_string_list(std::string key, std::vector<std::string>* field, std::string help) {
-  append<StringListEntry>(entries_, std::move(key), field, std::move(help), false);
-  return *this;
+void ConfigSchema::check(const std::string& source) const {
+  for (const auto& e : entries_) e->require(e->kind->refusal(e->field), source);
 }
 
 const ConfigSchema::Entry* ConfigSchema::find(std::string_view key) const {
@@ -334,13 +170,14 @@ void ConfigSchema::load_file(const std::string& path) {
 
 void ConfigSchema::set(std::string_view key, std::string_view value, bool allow_non_runtime) {
   const std::string source = "set " + std::string(key);
-  auto* e = const_cast<Entry*>(find(key));
+  const Entry* e = find(key);
   if (e == nullptr) {
     std::string runtime_keys;
     for (const auto& entry : entries_) {
       if (entry->runtime) runtime_keys += (runtime_keys.empty() ? "" : ", ") + entry->key;
     }
-    throw ConfigError(source, std::string(key), "unknown key (keys settable at run time: " + runtime_keys + ")");
+    throw ConfigError(source, std::string(key),
+                      "unknown key (keys settable at run time: " + runtime_keys + ")");
   }
   if (!e->runtime && !allow_non_runtime) {
     throw ConfigError(source, e->key, "cannot be changed while running; edit the config file and restart");
@@ -376,10 +213,10 @@ struct YamlGroup {
       }
       const auto& [leaf, e] = items[static_cast<size_t>(o)];
       out << indent << "# " << e->help;
-      const std::string allowed = e->allowed();
+      const std::string allowed = e->kind->allowed();
       if (!allowed.empty()) out << " [" << allowed << "]";
       if (e->runtime) out << " (settable at run time)";
-      out << "\n" << indent << leaf << ": " << e->value_text() << "\n";
+      out << "\n" << indent << leaf << ": " << e->kind->format(e->field) << "\n";
     }
   }
 };
@@ -403,13 +240,15 @@ std::string ConfigSchema::to_yaml() const {
 
 std::string ConfigSchema::canonical() const {
   std::string out;
-  for (const auto& e : entries_) out += e->key + ": " + e->value_text() + "\n";
+  for (const auto& e : entries_) out += e->key + ": " + e->kind->format(e->field) + "\n";
   return out;
 }
 
 std::vector<ConfigSchema::KeyInfo> ConfigSchema::keys() const {
   std::vector<KeyInfo> out;
-  for (const auto& e : entries_) out.push_back({e->key, e->type(), e->allowed(), e->help, e->value_text(), e->runtime});
+  for (const auto& e : entries_)
+    out.push_back(
+        {e->key, e->kind->type(), e->kind->allowed(), e->help, e->kind->format(e->field), e->runtime});
   return out;
 }
 

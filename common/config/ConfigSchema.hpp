@@ -1,31 +1,23 @@
 #pragma once
-// A declarative description of a program's YAML configuration: every key with its type, allowed range,
-// unit and help text, bound to the field of a Config struct that receives the value.
+// A program's configuration as a table of keys bound to the fields of Config objects: every key with its
+// type, allowed values, help and whether it may change at run time.
 //
-// One table drives loading (unknown key, wrong type or out-of-range value -> ConfigError naming the key and
-// what is allowed), --print-default-config (commented YAML), runtime `set KEY=VALUE`, and the canonical
-// text whose hash identifies the configuration in force.
+// The keys come from their declarations (common/config/Key.hpp): add_group() binds every key a Config type
+// declares; add() binds one key declared here (for a program's own few top-level settings). One table drives
+// loading (unknown key, wrong type or refused value -> ConfigError naming the key and what is allowed),
+// --print-default-config (commented YAML), `set KEY=VALUE` at run time and from command-line overrides, the
+// key reference tables, and the canonical text whose hash identifies the configuration in force.
 #include <cstdint>
-#include <functional>
-#include <limits>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "common/config/Check.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/Key.hpp"
+
 namespace thermolio::config {
-
-class ConfigError : public std::runtime_error {
- public:
-  ConfigError(std::string source, std::string key, std::string message);
-  const std::string& source() const noexcept { return source_; }
-  const std::string& key() const noexcept { return key_; }
-
- private:
-  std::string source_;
-  std::string key_;
-};
 
 class ConfigSchema {
  public:
@@ -34,19 +26,29 @@ class ConfigSchema {
   ConfigSchema(ConfigSchema&&) noexcept;
   ConfigSchema& operator=(ConfigSchema&&) noexcept;
 
-  // Keys are dotted paths ("dds.domain_id"); they map onto nested YAML mappings. `runtime` keys may be
-  // changed while the program runs (set-param).
-  ConfigSchema& add_string(std::string key, std::string* field, std::string help, bool runtime = false,
-                           std::vector<std::string> allowed = {});
-  // A string checked by a predicate; `rule` describes what is allowed, for messages and help.
-  ConfigSchema& add_string_checked(std::string key, std::string* field, std::string help, std::string rule,
-                                   std::function<bool(const std::string&)> valid, bool runtime = false);
-  ConfigSchema& add_int(std::string key, int64_t* field, int64_t min, int64_t max, std::string help,
-                        bool runtime = false);
-  ConfigSchema& add_double(std::string key, double* field, double min, double max, std::string help,
-                           bool runtime = false);
-  ConfigSchema& add_bool(std::string key, bool* field, std::string help, bool runtime = false);
-  ConfigSchema& add_string_list(std::string key, std::vector<std::string>* field, std::string help);
+  // Binds every key Config type C declares to the fields of *config, under `prefix.` (or at the top when
+  // prefix is empty). Keys are dotted paths ("dds.domain_id"); they map onto nested YAML mappings. The
+  // object must outlive the schema and stay where it is.
+  template <class C>
+  ConfigSchema& add_group(const std::string& prefix, C* config) {
+    auto* base = reinterpret_cast<unsigned char*>(config);
+    for (const KeyDecl& k : keys_of<C>()) {
+      add_entry(prefix.empty() ? k.name : prefix + "." + k.name, base + k.offset, k.help, k.runtime, k.kind);
+    }
+    return *this;
+  }
+  // Binds one key to *field.
+  template <class T>
+  ConfigSchema& add(std::string key, T* field, Check<T> check, std::string help,
+                    KeyFlags flags = KeyFlags::none) {
+    add_entry(std::move(key), field, std::move(help), flags == KeyFlags::runtime,
+              std::make_shared<detail::TypedKind<T>>(std::move(check)));
+    return *this;
+  }
+  template <class T>
+  ConfigSchema& add(std::string key, T* field, std::string help, KeyFlags flags = KeyFlags::none) {
+    return add(std::move(key), field, Check<T>{}, std::move(help), flags);
+  }
 
   // Loads YAML text; keys absent from the text keep their current (default) values.
   void load_yaml(std::string_view text, const std::string& source);
@@ -54,6 +56,9 @@ class ConfigSchema {
   // Sets one key from its textual value, as `set KEY=VALUE` does. Throws ConfigError when the key is
   // unknown, not changeable at run time (unless allow_non_runtime), or the value invalid.
   void set(std::string_view key, std::string_view value, bool allow_non_runtime = false);
+  // Checks that every bound field holds a value its key allows (after code changed fields directly);
+  // throws ConfigError(source, key, why) for the first that does not.
+  void check(const std::string& source) const;
 
   // Commented YAML of the current values (with help, ranges and units), loadable again.
   std::string to_yaml() const;
@@ -62,18 +67,20 @@ class ConfigSchema {
 
   struct KeyInfo {
     std::string key;
-    std::string type;      // "string", "integer", "number", "boolean", "list of strings"
-    std::string allowed;   // "0 .. 232", "one of: info, debug", ""
+    std::string type;     // "string", "integer", "number", "boolean", "list of strings", ...
+    std::string allowed;  // "0 .. 232", "one of: info, debug", ""
     std::string help;
-    std::string value;     // current value as YAML scalar text
+    std::string value;  // current value as YAML text
     bool runtime;
   };
   std::vector<KeyInfo> keys() const;
 
-  struct Entry;  // one key: defined in ConfigSchema.cpp
+  struct Entry;  // one bound key: defined in ConfigSchema.cpp
 
  private:
   std::vector<std::unique_ptr<Entry>> entries_;
+  void add_entry(std::string key, void* field, std::string help, bool settable_at_run_time,
+                 std::shared_ptr<const KeyKind> kind);
   const Entry* find(std::string_view key) const;
 };
 

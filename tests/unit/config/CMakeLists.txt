@@ -3,4 +3,5 @@ thermolio_unit_test(test_config
     LoadTest.cpp
     SetTest.cpp
     OutputTest.cpp
+    KeyTest.cpp
   LINK thermolio_common_config GTest::gmock)

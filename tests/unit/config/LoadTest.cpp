@@ -68,15 +68,15 @@ TEST(ConfigLoad, EveryKindOfValueIsAssigned) {
   EXPECT_EQ(out.config.tags, (std::vector<std::string>{"x", "y z", "w"}));
   EXPECT_EQ(out.config.level, "error");
   EXPECT_EQ(out.config.code, "abcd");
-  EXPECT_EQ(out.config.depth_m, 100);
-  EXPECT_EQ(out.config.speed_m_s, 0.0);
+  EXPECT_EQ(out.config.limits.inner.depth_m, 100);
+  EXPECT_EQ(out.config.limits.speed_m_s, 0.0);
 }
 
 TEST(ConfigLoad, NestedKeysInFlowStyleToo) {
   const LoadOutcome out = load("limits: {inner: {depth_m: 42}}\n");
   ASSERT_FALSE(out.failed) << out.message;
   WidgetConfig expected = kDefaults;
-  expected.depth_m = 42;
+  expected.limits.inner.depth_m = 42;
   EXPECT_EQ(out.config, expected);
 }
 
@@ -301,7 +301,7 @@ TEST_F(ConfigFile, ValuesAreReadFromTheFile) {
   config.schema().load_file(path);
   WidgetConfig expected = kDefaults;
   expected.count = 9;
-  expected.speed_m_s = 3.5;
+  expected.limits.speed_m_s = 3.5;
   EXPECT_EQ(config, expected);
 }
 

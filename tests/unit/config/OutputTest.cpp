@@ -28,8 +28,8 @@ WidgetConfig all_changed() {
   c.tags = {"one", "two"};
   c.level = "error";
   c.code = "zz";
-  c.depth_m = 55;
-  c.speed_m_s = 7.25;
+  c.limits.inner.depth_m = 55;
+  c.limits.speed_m_s = 7.25;
   return c;
 }
 
@@ -76,16 +76,16 @@ TEST(ConfigOutput, ToYamlRoundTripsNumbersExactly) {
   // configuration and its hash are supposed to identify what ran.
   WidgetConfig c;
   c.gain = 1.0 / 3.0;
-  c.speed_m_s = 0.1 + 0.2;  // 0.30000000000000004
+  c.limits.speed_m_s = 0.1 + 0.2;  // 0.30000000000000004
   const WidgetConfig loaded = round_trip(c);
   EXPECT_EQ(loaded.gain, c.gain) << "gain written as: " << c.schema().to_yaml();
-  EXPECT_EQ(loaded.speed_m_s, c.speed_m_s);
+  EXPECT_EQ(loaded.limits.speed_m_s, c.limits.speed_m_s);
 }
 
 TEST(ConfigOutput, ToYamlRoundTripsRangeBoundsAndIntegers) {
   WidgetConfig c;
   c.gain = 0.05;
-  c.speed_m_s = 10.0;
+  c.limits.speed_m_s = 10.0;
   c.offset = -5;
   c.count = 0;
   EXPECT_EQ(round_trip(c, all_changed()), c);
@@ -112,9 +112,9 @@ TEST(ConfigOutput, ToYamlRoundTripsWhenAGroupsKeysAreNotAdjacent) {
     int64_t a_x = 1, b_y = 2, a_z = 3;
     ConfigSchema schema() {
       ConfigSchema s;
-      s.add_int("a.x", &a_x, 0, 100, "first of group a");
-      s.add_int("b.y", &b_y, 0, 100, "only one of group b");
-      s.add_int("a.z", &a_z, 0, 100, "second of group a");
+      s.add<int64_t>("a.x", &a_x, {0, 100}, "first of group a");
+      s.add<int64_t>("b.y", &b_y, {0, 100}, "only one of group b");
+      s.add<int64_t>("a.z", &a_z, {0, 100}, "second of group a");
       return s;
     }
   };
@@ -162,8 +162,8 @@ TEST(ConfigOutput, CanonicalChangesWhenAnyValueChanges) {
   EXPECT_TRUE(differs([&](WidgetConfig& c) { c.tags = {}; }));
   EXPECT_TRUE(differs([&](WidgetConfig& c) { c.level = changed.level; }));
   EXPECT_TRUE(differs([&](WidgetConfig& c) { c.code = changed.code; }));
-  EXPECT_TRUE(differs([&](WidgetConfig& c) { c.depth_m = changed.depth_m; }));
-  EXPECT_TRUE(differs([&](WidgetConfig& c) { c.speed_m_s = changed.speed_m_s; }));
+  EXPECT_TRUE(differs([&](WidgetConfig& c) { c.limits.inner.depth_m = changed.limits.inner.depth_m; }));
+  EXPECT_TRUE(differs([&](WidgetConfig& c) { c.limits.speed_m_s = changed.limits.speed_m_s; }));
   // Changed through set() on a live schema, as `set-param` does.
   WidgetConfig live;
   ConfigSchema schema = live.schema();

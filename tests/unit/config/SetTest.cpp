@@ -65,7 +65,7 @@ TEST(ConfigSet, NonRuntimeKeysAreRefusedUnlessAllowed) {
   schema.set("count", "4", /*allow_non_runtime=*/true);
   EXPECT_EQ(config.count, 4);
   schema.set("limits.inner.depth_m", "77", true);
-  EXPECT_EQ(config.depth_m, 77);
+  EXPECT_EQ(config.limits.inner.depth_m, 77);
   schema.set("enabled", "true", true);
   EXPECT_TRUE(config.enabled);
   schema.set("tags", "[p, q]", true);

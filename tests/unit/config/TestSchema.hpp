@@ -10,17 +10,35 @@
 
 namespace thermolio::config::testing {
 
+// Keys nested two levels deep: limits.inner.depth_m, limits.speed_m_s.
+struct InnerLimits {
+  int64_t depth_m = key(&depth_m, "depth_m", 2, {1, 100}, "Depth limit in metres");
+  bool operator==(const InnerLimits&) const = default;
+};
+struct Limits {
+  InnerLimits inner = group(&inner, "inner");
+  double speed_m_s = key(&speed_m_s, "speed_m_s", 1.25, {0.0, 10.0}, "Speed limit in metres per second");
+  bool operator==(const Limits&) const = default;
+};
+
+inline bool is_short_code(const std::string& v) {
+  if (v.empty() || v.size() > 4) return false;
+  for (char c : v) {
+    if (c < 'a' || c > 'z') return false;
+  }
+  return true;
+}
+
 struct WidgetConfig {
-  std::string name = "rig";
-  int64_t count = 3;   // 0 .. 10
-  int64_t offset = 0;  // -5 .. 5
-  double gain = 0.5;   // 0.05 .. 2.5, runtime
-  bool enabled = false;
-  std::vector<std::string> tags = {"alpha"};
-  std::string level = "info";  // one of trace, info, error; runtime
-  std::string code = "ab";     // lower-case letters only
-  int64_t depth_m = 2;         // nested two levels: limits.inner.depth_m
-  double speed_m_s = 1.25;     // limits.speed_m_s
+  std::string name = key(&name, "name", "rig", "Widget name");
+  int64_t count = key(&count, "count", 3, {0, 10}, "Number of widgets");
+  int64_t offset = key(&offset, "offset", 0, {-5, 5}, "Signed offset");
+  double gain = key(&gain, "gain", 0.5, {0.05, 2.5}, "Amplifier gain", runtime);
+  bool enabled = key(&enabled, "enabled", false, "Whether the widget runs");
+  std::vector<std::string> tags = key(&tags, "tags", {"alpha"}, "Free-form tags");
+  std::string level = key(&level, "level", "info", {"trace", "info", "error"}, "Verbosity", runtime);
+  std::string code = key(&code, "code", "ab", {"1..4 lower-case letters", is_short_code}, "Short code");
+  Limits limits = group(&limits, "limits");
 
   bool operator==(const WidgetConfig&) const = default;
   // For gtest messages: the fields as C++ literals would show them (escapes visible).
@@ -34,28 +52,13 @@ struct WidgetConfig {
     *out << "{name=" << str(c.name) << " count=" << c.count << " offset=" << c.offset << " gain=" << c.gain
          << " enabled=" << c.enabled << " tags=[";
     for (const auto& t : c.tags) *out << str(t) << ",";
-    *out << "] level=" << str(c.level) << " code=" << str(c.code) << " depth_m=" << c.depth_m
-         << " speed_m_s=" << c.speed_m_s << "}";
+    *out << "] level=" << str(c.level) << " code=" << str(c.code) << " depth_m=" << c.limits.inner.depth_m
+         << " speed_m_s=" << c.limits.speed_m_s << "}";
   }
 
   ConfigSchema schema() {
     ConfigSchema s;
-    s.add_string("name", &name, "Widget name");
-    s.add_int("count", &count, 0, 10, "Number of widgets");
-    s.add_int("offset", &offset, -5, 5, "Signed offset");
-    s.add_double("gain", &gain, 0.05, 2.5, "Amplifier gain", true);
-    s.add_bool("enabled", &enabled, "Whether the widget runs");
-    s.add_string_list("tags", &tags, "Free-form tags");
-    s.add_string("level", &level, "Verbosity", true, {"trace", "info", "error"});
-    s.add_string_checked("code", &code, "Short code", "1..4 lower-case letters", [](const std::string& v) {
-      if (v.empty() || v.size() > 4) return false;
-      for (char c : v) {
-        if (c < 'a' || c > 'z') return false;
-      }
-      return true;
-    });
-    s.add_int("limits.inner.depth_m", &depth_m, 1, 100, "Depth limit in metres");
-    s.add_double("limits.speed_m_s", &speed_m_s, 0.0, 10.0, "Speed limit in metres per second");
+    s.add_group("", this);
     return s;
   }
 };

@@ -1,0 +1,286 @@
+#pragma once
+// One declaration per tunable. A component's Config struct declares each key where it declares the field,
+// in the field's default member initializer:
+//
+//   struct FusionConfig {
+//     double window_s = config::key(&window_s, "window_s", 0.1, {1e-3, 1.0},
+//                                   "A thermal frame paints the points measured within +-window_s/2, s");
+//     VoxelMapConfig map = config::group(&map, "map");
+//   };
+//
+// The field stays a plain `double` with its default; the struct stays a plain, copyable aggregate. From
+// that one statement every reader of configuration derives: ConfigSchema::add_group() binds the keys to an
+// object (YAML files, `set KEY=VALUE`, command-line overrides, --print-default-config, the README key
+// tables, the canonical text of the config hash), and config::validate_keys() checks a Config built in
+// code. A Config's validate() keeps only the rules that involve several keys.
+//
+// How: key() returns the default. When keys_of<T>() runs (once per type) it default-constructs a T while a
+// thread-local recorder is active, and each key() (and group(), which prefixes the keys of a nested Config)
+// records its name, check, help and the field's offset in the object (group() adds the nested Config's own
+// keys at the member's offset). Outside that, key() is a load of a thread-local pointer and a return.
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "common/config/Check.hpp"
+
+namespace thermolio::config {
+
+class ConfigError;
+
+// A key's flags: `runtime` keys may be changed while the program runs (set-param).
+enum class KeyFlags : unsigned { none = 0, runtime = 1 };
+inline constexpr KeyFlags runtime = KeyFlags::runtime;
+
+// One key of a Config type, as recorded: where its field is in the object and what it allows. The typed
+// parts (parse, check, format) live behind `kind`.
+struct KeyKind;
+struct KeyDecl {
+  std::string name;  // dotted path within the Config ("map.voxel_size_m")
+  std::string help;
+  bool runtime = false;
+  std::size_t offset = 0;  // of the field from the start of the Config object
+  std::shared_ptr<const KeyKind> kind;
+};
+
+// The typed half of a key, type-erased: reads a value from text (a scalar or a list's items), checks it,
+// writes it into the field, and formats the field. Every failure is a message without the key's name (the
+// caller adds source and key).
+struct KeyKind {
+  virtual ~KeyKind() = default;
+  virtual std::string type() const = 0;     // "number", "integer", "list of strings", ...
+  virtual std::string allowed() const = 0;  // "1 .. 64", "one of: a, b", ""
+  virtual bool is_list() const = 0;
+  virtual std::string item_type() const = 0;  // a list's items' type ("string"); "" for a scalar
+  virtual std::string format(const void* field) const = 0;  // YAML text of the value
+  // "" and the field written when the value is valid; else why not, the field untouched.
+  virtual std::string assign_scalar(void* field, const std::string& text) const = 0;
+  virtual std::string assign_list(void* field, const std::vector<std::string>& items) const = 0;
+  // "" when the field's current value passes the check, else why not.
+  virtual std::string refusal(const void* field) const = 0;
+};
+
+namespace detail {
+
+// Records the keys of one object while it is default-constructed (keys_of<T>()).
+struct KeyRecorder {
+  const unsigned char* base = nullptr;
+  std::size_t size = 0;
+  std::string prefix;  // "" or "map." while a nested group is constructed
+  std::vector<KeyDecl> keys;
+};
+inline thread_local KeyRecorder* active_recorder = nullptr;
+
+template <class T>
+struct is_enum_vector : std::false_type {};
+template <class U>
+struct is_enum_vector<std::vector<U>> : std::is_enum<U> {};
+
+template <class T>
+class TypedKind final : public KeyKind {
+ public:
+  explicit TypedKind(Check<T> check) : check_(std::move(check)) {}
+  std::string type() const override { return type_name<T>(); }
+  std::string allowed() const override { return check_.allowed(); }
+  bool is_list() const override { return is_vector<T>::value; }
+  std::string item_type() const override {
+    if constexpr (is_vector<T>::value) {
+      return type_name<typename T::value_type>();
+    } else {
+      return "";
+    }
+  }
+  std::string format(const void* field) const override {
+    const T& v = *static_cast<const T*>(field);
+    if constexpr (std::is_enum_v<T>) {
+      return check_.name_of(v);
+    } else if constexpr (is_enum_vector<T>::value) {
+      std::string s = "[";
+      for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + check_.item().name_of(v[i]);
+      return s + "]";
+    } else {
+      return format_value(v);
+    }
+  }
+  std::string assign_scalar(void* field, const std::string& text) const override {
+    if constexpr (is_vector<T>::value) {
+      return "expected a " + type() + ", e.g. [a, b]";
+    } else {
+      auto value = parse(check_, text);
+      if (!value) return "value '" + text + "' is not a" + article() + " " + type() + allowed_suffix();
+      return store(field, std::move(*value));
+    }
+  }
+  std::string assign_list(void* field, const std::vector<std::string>& items) const override {
+    if constexpr (is_vector<T>::value) {
+      using U = typename T::value_type;
+      T values;
+      for (const std::string& item : items) {
+        auto value = parse(check_.item(), item);
+        if (!value) return "item '" + item + "' is not a" + article_of(type_name<U>()) + " " + type_name<U>();
+        values.push_back(std::move(*value));
+      }
+      return store(field, std::move(values));
+    } else {
+      (void)field;
+      (void)items;
+      return "expected a " + type() + allowed_paren() + ", got a list";
+    }
+  }
+  std::string refusal(const void* field) const override {
+    return check_.refusal(*static_cast<const T*>(field));
+  }
+
+ private:
+  Check<T> check_;
+
+  template <class U>
+  static std::optional<U> parse(const Check<U>& check, const std::string& text) {
+    if constexpr (std::is_enum_v<U>) {
+      return check.value_named(text);
+    } else {
+      return parse_scalar<U>(text);
+    }
+  }
+  std::string store(void* field, T value) const {
+    std::string why = check_.refusal(value);
+    if (why.empty()) *static_cast<T*>(field) = std::move(value);
+    return why;
+  }
+  static std::string article_of(const std::string& word) {
+    return word.find_first_of("aeiou") == 0 ? "n" : "";
+  }
+  std::string article() const { return article_of(type()); }
+  std::string allowed_suffix() const {
+    const std::string a = allowed();
+    return a.empty() ? "" : "; allowed " + a;
+  }
+  std::string allowed_paren() const {
+    const std::string a = allowed();
+    return a.empty() ? "" : " (" + a + ")";
+  }
+};
+
+template <class T>
+std::vector<KeyDecl> record_keys() {
+  KeyRecorder recorder;
+  alignas(T) unsigned char storage[sizeof(T)];
+  recorder.base = storage;
+  recorder.size = sizeof(T);
+  KeyRecorder* const outer = active_recorder;
+  active_recorder = &recorder;
+  try {
+    T* object = ::new (static_cast<void*>(storage)) T();
+    object->~T();
+  } catch (...) {
+    active_recorder = outer;
+    throw;
+  }
+  active_recorder = outer;
+  // A Config built inside T's initializers other than through group() (a function returning one) would
+  // record its keys here without a prefix: such mistakes show as a name or a field recorded twice.
+  for (size_t i = 0; i < recorder.keys.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (recorder.keys[i].name == recorder.keys[j].name ||
+          recorder.keys[i].offset == recorder.keys[j].offset) {
+        throw std::logic_error("configuration key '" + recorder.keys[i].name +
+                               "' is declared twice in one Config" + " (same name or field as '" +
+                               recorder.keys[j].name +
+                               "': a nested Config not declared with config::group?)");
+      }
+    }
+  }
+  return std::move(recorder.keys);
+}
+
+}  // namespace detail
+
+// Declares the key `name` for `field` (a member of the Config being declared) and returns its default.
+// Use it as the field's default member initializer; see the top of this file.
+template <class T>
+T key(T* field, const char* name, std::type_identity_t<T> default_value, Check<std::type_identity_t<T>> check,
+      const char* help, KeyFlags flags = KeyFlags::none) {
+  detail::KeyRecorder* const r = detail::active_recorder;
+  if (r != nullptr) {
+    const auto* at = reinterpret_cast<const unsigned char*>(field);
+    if (at >= r->base && at + sizeof(T) <= r->base + r->size) {
+      if (const std::string why = check.refusal(default_value); !why.empty()) {
+        throw std::logic_error("configuration key '" + r->prefix + name + "': the default " + why);
+      }
+      r->keys.push_back(KeyDecl{r->prefix + name, help, flags == KeyFlags::runtime,
+                                static_cast<std::size_t>(at - r->base),
+                                std::make_shared<detail::TypedKind<T>>(std::move(check))});
+    }
+  }
+  return default_value;
+}
+
+// A key whose allowed values are all of its type's (booleans, free strings).
+template <class T>
+T key(T* field, const char* name, std::type_identity_t<T> default_value, const char* help,
+      KeyFlags flags = KeyFlags::none) {
+  return key(field, name, std::move(default_value), Check<T>{}, help, flags);
+}
+
+// The keys of Config type T, in declaration order (recorded once).
+template <class T>
+const std::vector<KeyDecl>& keys_of();
+
+// A nested Config whose keys come under `name.`:
+//   VoxelMapConfig map = config::group(&map, "map");
+// Its keys are G's own (keys_of<G>()), at the member's offset.
+template <class G>
+G group(G* member, const char* name) {
+  detail::KeyRecorder* const r = detail::active_recorder;
+  if (r != nullptr) {
+    const auto* at = reinterpret_cast<const unsigned char*>(member);
+    if (at >= r->base && at + sizeof(G) <= r->base + r->size) {
+      for (const KeyDecl& k : keys_of<G>()) {
+        r->keys.push_back(KeyDecl{r->prefix + name + "." + k.name, k.help, k.runtime,
+                                  static_cast<std::size_t>(at - r->base) + k.offset, k.kind});
+      }
+    }
+  }
+  // G's own keys are not recorded again while its default is built (wherever the ABI builds it).
+  struct Pause {
+    detail::KeyRecorder* saved = detail::active_recorder;
+    Pause() { detail::active_recorder = nullptr; }
+    ~Pause() { detail::active_recorder = saved; }
+  } pause;
+  return G{};
+}
+
+template <class T>
+const std::vector<KeyDecl>& keys_of() {
+  static const std::vector<KeyDecl> keys = detail::record_keys<T>();
+  return keys;
+}
+
+// Checks every key of a Config built in code against its declaration; throws KeyRefused(where.key, why) for
+// the first value its key does not allow. `where` is the group the Config stands under ("lio", "lio.map") or
+// "" at the top. A component's validate() calls it, then checks its rules across keys.
+template <class T>
+void validate_keys(const T& config, const std::string& where);
+
+}  // namespace thermolio::config
+
+#include "common/config/ConfigError.hpp"
+
+namespace thermolio::config {
+
+template <class T>
+void validate_keys(const T& config, const std::string& where) {
+  const auto* base = reinterpret_cast<const unsigned char*>(&config);
+  for (const KeyDecl& k : keys_of<T>()) {
+    if (std::string why = k.kind->refusal(base + k.offset); !why.empty()) {
+      throw KeyRefused(where.empty() ? k.name : where + "." + k.name, why);
+    }
+  }
+}
+
+}  // namespace thermolio::config
