@@ -13,8 +13,8 @@ thermolio_library(thermolio_daemon_core
           sensors/SensorHub.cpp sensors/RawPublisher.cpp sensors/DriverFactory.cpp
           replay/ReplaySource.cpp
           lio/Trajectory.cpp lio/LioStatsFile.cpp lio/LioMessages.cpp lio/LioStage.cpp lio/LioPublisher.cpp
-          lio/LioConfigKeys.cpp lio/RecordedLidarModel.cpp
-          fusion/FusionConfigKeys.cpp fusion/FusionStage.cpp fusion/FusedCloudPublisher.cpp fusion/MapTilePublisher.cpp
+          lio/RecordedLidarModel.cpp
+          fusion/FusionStage.cpp fusion/FusedCloudPublisher.cpp fusion/MapTilePublisher.cpp
           calib/RigCompatibility.cpp calib/CalibrationStore.cpp calib/CalibrationPublisher.cpp calib/CaptureSolvers.cpp
           calib/RawCapture.cpp calib/CalibrationService.cpp
   PUBLIC_LINK thermolio_daemon_lidar thermolio_daemon_camera

@@ -52,7 +52,8 @@ Daemon::Daemon(const DaemonConfig& config, std::string config_source)
     state_ = State::Running;
   }
   spdlog::info("device '{}' in domain {} partition '{}', config {} ({}), version {}", device_id_,
-               participant_->domain_id(), config_.site, config_source_, config_hash_.substr(0, 12), util::software_version());
+               participant_->domain_id(), config_.site, config_source_, config_hash_.substr(0, 12),
+               util::software_version());
 }
 
 Daemon::~Daemon() {
@@ -72,14 +73,14 @@ void Daemon::build_calibration() {
   CalibrationServiceConfig cc;
   cc.rig_file_configured = !config_.rig_file.empty();
   // Without rig.file the daemon starts from the built-in rig; a change still needs a file to be written to.
-  const std::filesystem::path rig_path = cc.rig_file_configured
-                                             ? std::filesystem::path(config_.rig_file)
-                                             : std::filesystem::path(config_.output_directory) / "calibration" / "rig.yaml";
+  const std::filesystem::path rig_path =
+      cc.rig_file_configured ? std::filesystem::path(config_.rig_file)
+                             : std::filesystem::path(config_.output_directory) / "calibration" / "rig.yaml";
   std::error_code ec;
   cc.store.rig_path = std::filesystem::absolute(rig_path, ec);  // replies and logs name it wherever read
   if (ec) cc.store.rig_path = rig_path;
-  cc.running.image_width_px = config_.camera.width_px;
-  cc.running.image_height_px = config_.camera.height_px;
+  cc.running.image_width_px = config_.camera.aravis.width_px;
+  cc.running.image_height_px = config_.camera.aravis.height_px;
   cc.capture_directory = std::filesystem::path(config_.output_directory) / "calibration-captures";
   cc.raw_published = config_.raw_publish;
   std::optional<rig::RigCalibration> previous;
@@ -88,24 +89,26 @@ void Daemon::build_calibration() {
     previous = CalibrationStore::load_previous(cc.store, &problem);
     if (!problem.empty()) spdlog::warn("calibration: the kept previous rig is ignored: {}", problem);
   }
-  calibration_ = std::make_unique<CalibrationService>(*participant_, device_id_, std::move(cc), config_.load_rig(),
-                                                      std::move(previous), capture_solvers());
+  calibration_ = std::make_unique<CalibrationService>(
+      *participant_, device_id_, std::move(cc), config_.load_rig(), std::move(previous), capture_solvers());
 }
 
 void Daemon::wire_calibration() {
   CalibrationHooks hooks;
-  // The LIO keeps the T_imu_lidar it started with, so its body frame stays that one: the fusion pairs every new
-  // T_cam_lidar with it (T_cam_body = T_cam_lidar * T_imu_lidar^-1, as DaemonConfig::fusion_stage_config).
+  // The LIO keeps the T_imu_lidar it started with, so its body frame stays that one: the fusion pairs every
+  // new T_cam_lidar with it (T_cam_body = T_cam_lidar * T_imu_lidar^-1, as
+  // DaemonConfig::fusion_stage_config).
   const rig::RigCalibration started = calibration_->in_force();
   const Eigen::Isometry3d lio_T_lidar_imu = started.T_imu_lidar.inverse();
   hooks.on_change = [this, lio_T_lidar_imu](const rig::RigCalibration& rig) {
     if (!fusion_) return;
-    fusion_->set_calibration(
-        {rig.camera.intrinsics, rig.camera.radiometry, rig.T_cam_lidar * lio_T_lidar_imu, rig.calibration.revision});
+    fusion_->set_calibration({rig.camera.intrinsics, rig.camera.radiometry, rig.T_cam_lidar * lio_T_lidar_imu,
+                              rig.calibration.revision});
   };
   hooks.consumers = [this, started_revision = started.calibration.revision] {
     nlohmann::json j;
-    j["fusion_revision"] = fusion_ ? nlohmann::json(fusion_->calibration_revision()) : nlohmann::json(nullptr);
+    j["fusion_revision"] =
+        fusion_ ? nlohmann::json(fusion_->calibration_revision()) : nlohmann::json(nullptr);
     j["lio_T_imu_lidar_revision"] = lio_ ? nlohmann::json(started_revision) : nlohmann::json(nullptr);
     return j;
   };
@@ -118,8 +121,9 @@ void Daemon::build_lio() {
   const rig::RigCalibration rig = calibration_->in_force();
   LioStageConfig sc = config_.lio_stage_config(rig);
   spdlog::info("lio: {} defaults (lio.preset {}), rig {}, T_imu_lidar translation [{:.3f} {:.3f} {:.3f}] m",
-               config_.lio.defaults_model, config_.lio.preset, config_.rig_file.empty() ? "built-in" : config_.rig_file,
-               sc.T_imu_lidar.translation().x(), sc.T_imu_lidar.translation().y(), sc.T_imu_lidar.translation().z());
+               config_.lio.defaults_model, config_.lio.preset,
+               config_.rig_file.empty() ? "built-in" : config_.rig_file, sc.T_imu_lidar.translation().x(),
+               sc.T_imu_lidar.translation().y(), sc.T_imu_lidar.translation().z());
   if (config_.fusion_active()) build_fusion(rig);
   lio_ = std::make_unique<LioStage>(std::move(sc), [this](lio::ScanResult&& r) {
     // With the fusion on, it publishes the cloud (with temperatures); the LIO publisher keeps the pose.
@@ -129,7 +133,8 @@ void Daemon::build_lio() {
       lio_publisher_->push_scan(std::move(r));
     }
   });
-  lio_publisher_ = std::make_unique<LioPublisher>(*participant_, device_id_, *lio_, config_.lio_publisher_config());
+  lio_publisher_ =
+      std::make_unique<LioPublisher>(*participant_, device_id_, *lio_, config_.lio_publisher_config());
 }
 
 void Daemon::build_fusion(const rig::RigCalibration& rig) {
@@ -137,11 +142,13 @@ void Daemon::build_fusion(const rig::RigCalibration& rig) {
   // A replay's output depends on the data only, not on how fast this machine processes it.
   fc.wall_clock_timeouts = config_.replay_file.empty();
   const Eigen::Vector3d t = fc.T_cam_body.translation();
-  spdlog::info("fusion: camera {} x {} px, T_cam_body translation [{:.3f} {:.3f} {:.3f}] m, window {} s, voxel {} m "
-               "({} m stationary), session {}",
-               fc.intrinsics.width_px, fc.intrinsics.height_px, t.x(), t.y(), t.z(), fc.fusion.window_s,
-               fc.fusion.voxel_size_m, fc.fusion.stationary_voxel_size_m, session_id_);
-  if (config_.lio.publish_cloud) fused_cloud_ = std::make_unique<FusedCloudPublisher>(*participant_, device_id_);
+  spdlog::info(
+      "fusion: camera {} x {} px, T_cam_body translation [{:.3f} {:.3f} {:.3f}] m, window {} s, voxel {} m "
+      "({} m stationary), session {}",
+      fc.intrinsics.width_px, fc.intrinsics.height_px, t.x(), t.y(), t.z(), fc.fusion.window_s,
+      fc.fusion.voxel_size_m, fc.fusion.stationary_voxel_size_m, session_id_);
+  if (config_.lio.publish_cloud)
+    fused_cloud_ = std::make_unique<FusedCloudPublisher>(*participant_, device_id_);
   fusion_ = std::make_unique<FusionStage>(std::move(fc), [this](FusedScan&& s) {
     if (fused_cloud_) fused_cloud_->push(std::move(s));
   });
@@ -150,7 +157,7 @@ void Daemon::build_fusion(const rig::RigCalibration& rig) {
   mc.tile_budget_kbit_s = config_.fusion.tile_budget_kbit_s;
   mc.tile_statistics = config_.fusion.tile_statistics;
   mc.session_id = session_id_;
-  mc.tile_size_m = config_.fusion.fusion_config().tile_size_m;
+  mc.tile_size_m = config_.fusion.config.tile_size_m;
   map_tiles_ = std::make_unique<MapTilePublisher>(*participant_, device_id_, *fusion_, mc);
 }
 
@@ -161,7 +168,8 @@ void Daemon::stop_fusion() {
     spdlog::warn("fusion: queued frames and scans not all processed at shutdown");
   }
   fusion_->stop();
-  if (fused_cloud_ && !fused_cloud_->drain(10.0)) spdlog::warn("fusion: queued clouds not all written at shutdown");
+  if (fused_cloud_ && !fused_cloud_->drain(10.0))
+    spdlog::warn("fusion: queued clouds not all written at shutdown");
   if (fused_cloud_) fused_cloud_->stop();
   map_tiles_->finish(5.0);
   const FusionStageCounters c = fusion_->counters();
@@ -173,19 +181,21 @@ void Daemon::stop_fusion() {
     bytes = m.memory_bytes();
     refused = m.refused();
   });
-  spdlog::info("fusion: {} frames fused of {} ({} unmatched, {} of a wrong size, {} dropped), {} scans ({} painted, "
-               "{} points), {} observations; map {} voxels in {} tiles ({:.1f} MB), {} refused (fusion.max_voxels), "
-               "{} sessions; {} map tiles published",
-               c.frames_fused, c.frames_received, c.frames_unmatched, c.frames_bad_size, c.frames_dropped,
-               c.scans_completed, c.scans_painted, c.points_painted, c.observations, voxels, tiles,
-               double(bytes) / 1e6, refused, c.sessions, map_tiles_->tiles_written());
+  spdlog::info(
+      "fusion: {} frames fused of {} ({} unmatched, {} of a wrong size, {} dropped), {} scans ({} painted, "
+      "{} points), {} observations; map {} voxels in {} tiles ({:.1f} MB), {} refused (fusion.max_voxels), "
+      "{} sessions; {} map tiles published",
+      c.frames_fused, c.frames_received, c.frames_unmatched, c.frames_bad_size, c.frames_dropped,
+      c.scans_completed, c.scans_painted, c.points_painted, c.observations, voxels, tiles,
+      double(bytes) / 1e6, refused, c.sessions, map_tiles_->tiles_written());
 }
 
 bool Daemon::write_map_file() {
   const std::string& path = config_.fusion.map_file;
   if (path.empty()) return true;
   if (!fusion_) {
-    spdlog::error("fusion.map_file {}: not written, the fusion is off (fusion.enabled and lio.enabled)", path);
+    spdlog::error("fusion.map_file {}: not written, the fusion is off (fusion.enabled and lio.enabled)",
+                  path);
     return false;
   }
   try {
@@ -210,8 +220,8 @@ void Daemon::build_sensors() {
   replay_ = add_sensor_drivers(config_, *sensors_);
   if (replay_ && (raw_ || lio_)) {
     // The replay waits for every consumer that must not lose samples.
-    replay_->set_backpressure([raw = raw_.get(), lio = lio_.get(), pub = lio_publisher_.get(), fusion = fusion_.get(),
-                               cloud = fused_cloud_.get()] {
+    replay_->set_backpressure([raw = raw_.get(), lio = lio_.get(), pub = lio_publisher_.get(),
+                               fusion = fusion_.get(), cloud = fused_cloud_.get()] {
       return (raw && raw->backlogged()) || (lio && lio->backlogged()) || (pub && pub->backlogged()) ||
              (fusion && fusion->backlogged()) || (cloud && cloud->backlogged());
     });
@@ -222,13 +232,15 @@ void Daemon::stop_lio() {
   if (!lio_) return;
   // At the end of a replay the last partial scan is processed too; on a signal only what was queued.
   const bool end_of_stream = replay_ && replay_->finished();
-  if (!lio_->drain(end_of_stream ? 60.0 : 5.0, end_of_stream)) spdlog::warn("lio: queued samples not all processed at shutdown");
+  if (!lio_->drain(end_of_stream ? 60.0 : 5.0, end_of_stream))
+    spdlog::warn("lio: queued samples not all processed at shutdown");
   lio_->stop();
-  if (lio_publisher_ && !lio_publisher_->drain(10.0)) spdlog::warn("lio: queued clouds not all written at shutdown");
+  if (lio_publisher_ && !lio_publisher_->drain(10.0))
+    spdlog::warn("lio: queued clouds not all written at shutdown");
   if (lio_publisher_) lio_publisher_->stop();
   const LioStageCounters c = lio_->counters();
-  spdlog::info("lio: {} scans processed, {} re-initialisations, {} trajectory poses; queue dropped {}", c.scans_processed,
-               c.resets, lio_->trajectory().size(), lio_->queue_health().dropped);
+  spdlog::info("lio: {} scans processed, {} re-initialisations, {} trajectory poses; queue dropped {}",
+               c.scans_processed, c.resets, lio_->trajectory().size(), lio_->queue_health().dropped);
 }
 
 bool Daemon::write_trajectory_file() {
@@ -287,9 +299,12 @@ void Daemon::request_shutdown(const std::string& reason) {
 
 std::string Daemon::state_name() const {
   switch (state_) {
-    case State::Idle: return "idle";
-    case State::Running: return "running";
-    case State::Stopping: return "stopping";
+    case State::Idle:
+      return "idle";
+    case State::Running:
+      return "running";
+    case State::Stopping:
+      return "stopping";
   }
   return "invalid";
 }
@@ -305,7 +320,8 @@ status::HealthSnapshot Daemon::snapshot() {
     h.sensors = sensors_->status();
     if (raw_) h.queues = raw_->queue_health();
     if (lio_) h.queues.push_back(lio_->queue_health());
-    if (lio_publisher_ && config_.lio_publisher_config().publish_cloud) h.queues.push_back(lio_publisher_->queue_health());
+    if (lio_publisher_ && config_.lio_publisher_config().publish_cloud)
+      h.queues.push_back(lio_publisher_->queue_health());
     if (fusion_) {
       for (const auto& q : fusion_->queue_health()) h.queues.push_back(q);
     }
@@ -339,9 +355,10 @@ void Daemon::health_loop() {
       if (watchdog) notify_watchdog();
       // Done when the replay was delivered and every consumer took all of it: the LIO stage processed its
       // last scan (end of stream), the clouds and the raw samples were written.
-      if (replay_ && config_.replay_exit_when_done && replay_->finished() && (!lio_ || lio_->drain(10.0, true)) &&
-          (!lio_publisher_ || lio_publisher_->drain(10.0)) && (!fusion_ || fusion_->drain(10.0, true)) &&
-          (!fused_cloud_ || fused_cloud_->drain(10.0)) && (!raw_ || raw_->drain(10.0))) {
+      if (replay_ && config_.replay_exit_when_done && replay_->finished() &&
+          (!lio_ || lio_->drain(10.0, true)) && (!lio_publisher_ || lio_publisher_->drain(10.0)) &&
+          (!fusion_ || fusion_->drain(10.0, true)) && (!fused_cloud_ || fused_cloud_->drain(10.0)) &&
+          (!raw_ || raw_->drain(10.0))) {
         if (raw_) raw_->wait_for_acks(5.0);
         request_shutdown("replay finished");
       }
@@ -387,7 +404,8 @@ void Daemon::register_commands() {
                   [this](const CommandRequest& r) { return on_set_param(r); });
   dispatcher_.add("save", {"name", "trajectory"}, "save [name=FOLDER_NAME] [trajectory=PATH.tum]",
                   [this](const CommandRequest& r) { return on_save(r); });
-  dispatcher_.add("lio-reset", {"why"}, "lio-reset [why=TEXT]", [this](const CommandRequest& r) { return on_lio_reset(r); });
+  dispatcher_.add("lio-reset", {"why"}, "lio-reset [why=TEXT]",
+                  [this](const CommandRequest& r) { return on_lio_reset(r); });
   dispatcher_.add("shutdown", {}, "shutdown", [this](const CommandRequest& r) { return on_shutdown(r); });
   calibration_->register_commands(dispatcher_);
 }
@@ -432,7 +450,8 @@ CommandResult Daemon::on_set_param(const CommandRequest& request) {
   util::set_log_level(config_.log_level);
   config_hash_ = util::sha256_hex(schema_.canonical());
   std::string changed;
-  for (const auto& [key, value] : request.arguments) changed += (changed.empty() ? "" : ", ") + key + "=" + value;
+  for (const auto& [key, value] : request.arguments)
+    changed += (changed.empty() ? "" : ", ") + key + "=" + value;
   spdlog::info("set {}", changed);
   return CommandResult::success("set " + changed, nlohmann::json{{"config_hash", config_hash_}}.dump());
 }
@@ -446,7 +465,8 @@ CommandResult Daemon::on_save(const CommandRequest& request) {
   }
   // The name becomes one folder under output.directory: no separators, no "..", nothing hidden.
   if (!is_valid_device_id(name) || name.front() == '.') {
-    return CommandResult::failure("save: name '" + name + "' must be 1..64 of A-Z a-z 0-9 _ . - and not start with '.'");
+    return CommandResult::failure("save: name '" + name +
+                                  "' must be 1..64 of A-Z a-z 0-9 _ . - and not start with '.'");
   }
   std::string output, yaml;
   {
@@ -470,7 +490,8 @@ CommandResult Daemon::on_save(const CommandRequest& request) {
   nlohmann::json payload{{"folder", std::filesystem::absolute(folder).string()}};
   if (lio_) {
     // The trajectory so far (TUM, body frame, raw-topic stamps) into the folder, or where `trajectory=` says.
-    const std::filesystem::path tum = trajectory_path.empty() ? folder / "trajectory.tum" : std::filesystem::path(trajectory_path);
+    const std::filesystem::path tum =
+        trajectory_path.empty() ? folder / "trajectory.tum" : std::filesystem::path(trajectory_path);
     try {
       payload["trajectory_poses"] = lio_->trajectory().write_tum(tum);
     } catch (const std::exception& e) {

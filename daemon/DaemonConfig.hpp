@@ -1,176 +1,192 @@
 #pragma once
-// Everything tunable in thermolio-daemon, with defaults. Loaded from --config YAML through the schema in
-// DaemonConfig.cpp; units are in the key names.
-//
-// The sensor drivers' settings are kept here as the schema's own types (integers, numbers, strings, lists),
-// with the drivers' defaults, and turned into the drivers' Config structs by livox_driver_config() and
-// aravis_camera_config(). Rules the per-key schema cannot express (list items, keys that depend on each
-// other) are checked by validate(), which the daemon runs after loading, like the schema's own checks.
+// Everything tunable in thermolio-daemon, with defaults. Every key is declared once, with its field
+// (common/config/Key.hpp): the daemon's own settings here, the components' in their Config structs, which
+// stand in the tree as groups (sensors.lidar.* are drivers::LivoxDriverConfig's keys, lio.* the LIO
+// stage's and lio::LioConfig's, fusion.* fusion::FusionConfig's). schema() binds them all; validate() checks
+// what no single key can: the rules across keys and the drivers in use. Units are in the key names.
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "common/config/ConfigSchema.hpp"
+#include "common/config/TextRules.hpp"
 #include "common/dds/Participant.hpp"
+#include "common/fusion/FusionConfig.hpp"
 #include "common/lio/LioConfig.hpp"
 #include "common/rig/RigCalibration.hpp"
-#include "common/timesync/ClockSyncConfig.hpp"
-#include "common/fusion/FusionConfig.hpp"
-#include "daemon/fusion/FusionConfigKeys.hpp"
-#include "daemon/lio/LioConfigKeys.hpp"
 #include "daemon/drivers/camera/AravisCameraConfig.hpp"
 #include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
 
 namespace thermolio::daemon {
 
-// The ClockSync tunables a user sets (see common/timesync/ClockSyncConfig.hpp); the rest keep their defaults.
-struct ClockSyncSettings {
-  double window_s = timesync::ClockSyncConfig{}.window_s;
-  int64_t min_samples = timesync::ClockSyncConfig{}.min_samples;
-  double outlier_delay_s = timesync::ClockSyncConfig{}.outlier_delay_s;
-  double max_drift_ppm = timesync::ClockSyncConfig{}.max_drift_ppm;
-  double fixed_offset_s = timesync::ClockSyncConfig{}.fixed_offset_s;
+using config::is_ipv4_address;
+using config::is_valid_device_id;
+using drivers::is_livox_broadcast_code;
 
-  timesync::ClockSyncConfig clock_sync_config() const;
-};
+// A file name thermolio's cloud writers take by its extension (.ply, .pcd, .las, .csv), or empty.
+bool is_empty_or_cloud_file(const std::string& path);
 
-// sensors.lidar.*: the Livox SDK1 driver (daemon/drivers/lidar/LivoxDriverConfig.hpp).
+// sensors.lidar.*: which driver, and the Livox SDK1 driver's own keys beside it.
 struct LidarSettings {
-  std::string driver = "none";  // "none" or "livox"
-  // Each broadcast code and each address is one selector; the first broadcasting device matching any is
-  // taken; both lists empty = the first device found.
-  std::vector<std::string> broadcast_codes;
-  std::vector<std::string> device_addresses;
-  std::string host_address = drivers::LivoxDriverConfig{}.host_address;
-  std::string listen_address = drivers::LivoxDriverConfig{}.listen_address;
-  int64_t broadcast_port = drivers::LivoxDriverConfig{}.broadcast_port;
-  int64_t data_port = drivers::LivoxDriverConfig{}.data_port;
-  int64_t cmd_port = drivers::LivoxDriverConfig{}.cmd_port;
-  int64_t imu_port = drivers::LivoxDriverConfig{}.imu_port;
-  int64_t device_command_port = drivers::LivoxDriverConfig{}.device_command_port;
-  double heartbeat_period_s = drivers::LivoxDriverConfig{}.heartbeat_period_s;
-  double ack_timeout_s = drivers::LivoxDriverConfig{}.ack_timeout_s;
-  int64_t command_retries = drivers::LivoxDriverConfig{}.command_retries;
-  double reconnect_after_s = drivers::LivoxDriverConfig{}.reconnect_after_s;
-  double stall_timeout_s = drivers::LivoxDriverConfig{}.stall_timeout_s;
-  int64_t expected_data_type = -1;  // -1: any of 0..5
-  bool imu_enabled = drivers::LivoxDriverConfig{}.enable_imu;
-  int64_t receive_buffer_bytes = drivers::LivoxDriverConfig{}.receive_buffer_bytes;
-  ClockSyncSettings clock_sync;
+  std::string driver =
+      config::key(&driver, "driver", "none", {"none", "livox"},
+                  "LiDAR driver: livox (Livox SDK1 over UDP: Mid-40, Mid-70, Avia, Horizon) or none");
+  drivers::LivoxDriverConfig livox = config::group(&livox, "");
 };
 
-// sensors.camera.*: the GigE Vision camera through Aravis (daemon/drivers/camera/AravisCameraConfig.hpp).
+// sensors.camera.*: which driver, and the Aravis camera's own keys beside it.
 struct CameraSettings {
-  std::string driver = "none";  // "none" or "aravis"
-  std::string serial_number;
-  std::string ip_address;
-  std::string device_id;
-  std::string pixel_format = drivers::camera::AravisCameraConfig{}.pixel_format;
-  double frame_rate_hz = drivers::camera::AravisCameraConfig{}.frame_rate_hz;
-  int64_t width_px = drivers::camera::AravisCameraConfig{}.width_px;
-  int64_t height_px = drivers::camera::AravisCameraConfig{}.height_px;
-  int64_t buffer_count = drivers::camera::AravisCameraConfig{}.buffer_count;
-  int64_t packet_size_bytes = drivers::camera::AravisCameraConfig{}.packet_size_bytes;
-  int64_t packet_delay_ns = drivers::camera::AravisCameraConfig{}.packet_delay_ns;
-  double stall_timeout_s = drivers::camera::AravisCameraConfig{}.stall_timeout_s;
-  double lost_timeout_s = drivers::camera::AravisCameraConfig{}.lost_timeout_s;
-  double reconnect_period_s = drivers::camera::AravisCameraConfig{}.reconnect_period_s;
-  ClockSyncSettings clock_sync;
+  std::string driver = config::key(&driver, "driver", "none", {"none", "aravis"},
+                                   "Thermal camera driver: aravis (GigE Vision through Aravis 0.8) or none");
+  drivers::camera::AravisCameraConfig aravis = config::group(&aravis, "");
 };
 
 struct LioStageConfig;      // daemon/lio/LioStage.hpp
 struct LioPublisherConfig;  // daemon/lio/LioPublisher.hpp
 
-// lio.*: the LIO stage (daemon/lio/) and the estimator's LioConfig (common/lio/LioConfig.hpp).
+// lio.*: the LIO stage (daemon/lio/) and, beside its keys, the estimator's (common/lio/LioConfig.hpp).
 struct LioSettings {
-  bool enabled = true;
-  // Which LiDAR's estimator defaults the lio.* estimator keys start from: mid70, avia, horizon, or auto
-  // (the model a replayed recording was made with, else the rig file's lidar.model). Keys the file sets
-  // override the preset's values.
-  std::string preset = "auto";
-  double pose_rate_hz = 50.0;
-  bool publish_cloud = true;
-  int64_t queue_capacity = 20000;
-  double reset_after_gap_s = 0.5;
-  std::string trajectory_file;  // write the trajectory (TUM) here at exit; --trajectory-out
-  std::string stats_file;       // one CSV line per scan; --lio-stats-out
-  std::string defaults_model = "avia";  // not a key: the model whose defaults `estimator` started from
-  // The estimator's keys: doubles and booleans in `estimator`, integers in `estimator_ints` (the schema binds
-  // int64); estimator_config() is the two together.
-  lio::LioConfig estimator = lio::lio_defaults_for("avia");
-  LioIntegerKeys estimator_ints = LioIntegerKeys::of(estimator);
-
-  lio::LioConfig estimator_config() const {
-    lio::LioConfig c = estimator;
-    estimator_ints.write(c);
-    return c;
-  }
+  bool enabled = config::key(&enabled, "enabled", true,
+                             "Run the LiDAR-inertial odometry: publish pose and cloud, keep the trajectory");
+  // Keys the file sets override the preset's values.
+  std::string preset =
+      config::key(&preset, "preset", "auto", {"auto", "mid70", "avia", "horizon"},
+                  "LiDAR whose estimator defaults the lio.* estimator keys start from (keys set in the file "
+                  "win); auto: the model of the replayed recording, else the rig file's lidar.model");
+  double pose_rate_hz = config::key(&pose_rate_hz, "pose_rate_hz", 50.0, {1.0, 1000.0},
+                                    "Rate of thermolio/pose (wall clock), from the IMU-propagated latest "
+                                    "state; a pose is sent only when newer than the last");
+  bool publish_cloud =
+      config::key(&publish_cloud, "publish_cloud", true,
+                  "Publish every processed scan on thermolio/cloud: deskewed world-frame points, "
+                  "Draco-encoded (with temperatures, by the fusion stage, when fusion.enabled)");
+  int64_t queue_capacity = config::key(
+      &queue_capacity, "queue_capacity", 20000, {16, 10'000'000},
+      "Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest "
+      "is dropped (counted in Health as queue 'lio'); a replay waits once it is half full");
+  double reset_after_gap_s = config::key(
+      &reset_after_gap_s, "reset_after_gap_s", 0.5, {0.0, 3600.0},
+      "An IMU gap (or a host clock step back) longer than this, seconds, re-initialises the LIO; 0: never");
+  std::string trajectory_file =
+      config::key(&trajectory_file, "trajectory_file", "",
+                  "Write the trajectory (TUM: t x y z qx qy qz qw, body = IMU frame, raw-topic stamps) here "
+                  "at exit; empty: only on `save` (--trajectory-out)");
+  std::string stats_file =
+      config::key(&stats_file, "stats_file", "",
+                  "Write one CSV line per scan here (stamp_ns, processing_ms, iterations, residuals, status, "
+                  "stationary, map_points, rss_bytes); empty: none (--lio-stats-out)");
+  // Not a key: the model whose defaults `estimator` started from.
+  std::string defaults_model = "avia";
+  // The estimator's keys (lio.scan.*, lio.map.*, lio.max_iterations, ...); the defaults shown are those of
+  // the preset in force.
+  lio::LioConfig estimator = config::group(&estimator, "");
 };
 
-struct FusionStageConfig;       // daemon/fusion/FusionStage.hpp
+struct FusionStageConfig;  // daemon/fusion/FusionStage.hpp
 
-// fusion.*, map.*: the thermal fusion stage (daemon/fusion/) and common/fusion's FusionConfig.
+// fusion.*, map.*: the thermal fusion stage (daemon/fusion/), its map tiles, and common/fusion's
+// FusionConfig.
 struct FusionSettings {
   // On by default: it runs whenever lio.enabled (it needs the poses). Without a camera (none configured, none
   // in the recording, or one that stopped) the scans pass through unpainted, as the LIO publisher would send
   // them, so turning it off is only needed to save the CPU.
-  bool enabled = true;
-  int64_t frame_queue_capacity = 100;  // thermal frames (2 s at 50 Hz) between the camera and the fusion
-  int64_t scan_queue_capacity = 20;    // scans (2 s at 10 Hz) between the LIO and the fusion
-  // A scan waits at most this long (wall time) for the frames around it; and when no frame arrived for this
-  // long the camera counts as absent and scans are not held back at all.
-  double camera_timeout_s = 0.5;
-  std::string map_file;       // write the map here at exit (by extension) and MAP.tlmap beside it; --map-out
-  double tile_rate_hz = 1.0;  // map.tile_rate_hz: changed tiles are republished at most this often
-  // map.tile_budget_kbit_s: encoded map tiles per second on thermolio/map_tile (with the cloud's ~1.2 Mbit/s,
-  // under the 4 Mbit/s a tablet on Wi-Fi keeps up with); tiles over it wait, longest-waiting first.
-  double tile_budget_kbit_s = 2500.0;
-  bool tile_statistics = false;  // map.tile_statistics: live tiles with every statistic (false: position + temperature)
-  // Every FusionConfig field as a key: doubles in `config`, integers in `ints`; fusion_config() joins them.
-  fusion::FusionConfig config;
-  FusionIntegerKeys ints = FusionIntegerKeys::of(config);
-
-  fusion::FusionConfig fusion_config() const {
-    fusion::FusionConfig c = config;
-    ints.write(c);
-    return c;
-  }
+  bool enabled =
+      config::key(&enabled, "fusion.enabled", true,
+                  "Run the thermal fusion (needs lio.enabled): temperatures on thermolio/cloud, the thermal "
+                  "voxel map, thermolio/map_tile; without a camera the scans pass through unpainted");
+  // 2 s at 50 Hz.
+  int64_t frame_queue_capacity = config::key(
+      &frame_queue_capacity, "fusion.frame_queue_capacity", 100, {4, 100000},
+      "Thermal frames queued in front of the fusion (and held waiting for their scans); when full the oldest "
+      "is dropped (counted in Health as queue 'fusion/frames'); a replay waits once it is half full");
+  // 2 s at 10 Hz.
+  int64_t scan_queue_capacity = config::key(
+      &scan_queue_capacity, "fusion.scan_queue_capacity", 20, {2, 100000},
+      "Scans queued between the LIO and the fusion; when full the oldest is dropped (queue 'fusion/scans')");
+  double camera_timeout_s =
+      config::key(&camera_timeout_s, "fusion.camera_timeout_s", 0.5, {0.01, 60.0},
+                  "A scan waits at most this long (s, wall time) for the thermal frames around it; with no "
+                  "frame for this long the camera counts as absent and scans go out unpainted at once");
+  std::string map_file =
+      config::key(&map_file, "fusion.map_file", "",
+                  {"empty or a file ending in .ply, .pcd, .las or .csv", is_empty_or_cloud_file},
+                  "Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map "
+                  "itself as MAP.tlmap beside it; empty: only on `save` (--map-out)");
+  double tile_rate_hz = config::key(&tile_rate_hz, "map.tile_rate_hz", 1.0, {0.01, 100.0},
+                                    "Rounds per second on thermolio/map_tile: each sends the changed map "
+                                    "tiles, longest-waiting first, within map.tile_budget_kbit_s, Hz");
+  // With the cloud's ~1.2 Mbit/s, under the 4 Mbit/s a tablet on Wi-Fi keeps up with.
+  double tile_budget_kbit_s =
+      config::key(&tile_budget_kbit_s, "map.tile_budget_kbit_s", 2500.0, {10.0, 1e6},
+                  "Bandwidth of thermolio/map_tile, kbit/s of encoded tiles: changed tiles beyond it wait "
+                  "for the next rounds (unused budget carries over one round; a tile larger than a round "
+                  "still goes, paid from the next); at exit every pending tile is sent");
+  bool tile_statistics = config::key(
+      &tile_statistics, "map.tile_statistics", false,
+      "Live map tiles carry every voxel statistic (std, min, max, observations, first/last time: ~9.6 B per "
+      "voxel); false: position and temperature only (~2.8 B). The saved map keeps them all");
+  fusion::FusionConfig config = config::group(&config, "fusion");
 };
 
 struct DaemonConfig {
-  std::string device_id;             // empty: the host name
-  std::string site = "default";      // DDS partition this rig publishes in
-  int64_t dds_domain_id = -1;        // -1: the domain of CYCLONEDDS_URI
-  std::string dds_profile;           // empty: CYCLONEDDS_URI
-  double health_period_s = 1.0;
-  std::string output_directory = "out";
-  std::string log_level = "info";
-  LidarSettings lidar;
-  CameraSettings camera;
-  bool start_on_launch = false;      // start acquisition right away instead of waiting for `start`
-  bool raw_publish = false;          // publish thermolio/raw/{lidar,imu,thermal}
-  std::string replay_file;           // non-empty: replay this recording instead of the live sensors
-  std::string replay_device_id;      // replay only this device's streams; empty: all
-  double replay_rate = 1.0;          // 1: recorded speed; 0: as fast as possible
-  bool replay_exit_when_done = false;  // shut down once the replay is delivered (batch reprocessing)
-  std::string rig_file;              // rig calibration (common/rig); empty: the built-in default rig
-  LioSettings lio;
-  FusionSettings fusion;
+  std::string device_id =
+      config::key(&device_id, "device_id", "",
+                  {"empty or " + std::string(config::kDeviceIdRule), config::is_empty_or_device_id},
+                  "Rig name used as the DDS key of every sample; empty: host name");
+  std::string site =
+      config::key(&site, "site", "default", {config::kDeviceIdRule, config::is_valid_device_id},
+                  "DDS partition of the site this rig works on");
+  int64_t dds_domain_id = config::key(&dds_domain_id, "dds.domain_id", -1, {-1, 232},
+                                      "DDS domain id; -1: the domain of CYCLONEDDS_URI");
+  std::string dds_profile =
+      config::key(&dds_profile, "dds.profile", "",
+                  "Cyclone DDS XML profile (deploy/cyclonedds/*.xml); empty: CYCLONEDDS_URI");
+  double health_period_s = config::key(&health_period_s, "health.period_s", 1.0, {0.1, 60.0},
+                                       "Period of the Health topic in seconds", config::runtime);
+  std::string output_directory =
+      config::key(&output_directory, "output.directory", "out",
+                  {"a non-empty path", [](const std::string& v) { return !v.empty(); }},
+                  "Folder for saved trajectories, maps and reports");
+  std::string log_level =
+      config::key(&log_level, "log.level", "info", {"trace", "debug", "info", "warn", "error"}, "Log level",
+                  config::runtime);
+  LidarSettings lidar = config::group(&lidar, "sensors.lidar");
+  CameraSettings camera = config::group(&camera, "sensors.camera");
+  bool start_on_launch = config::key(&start_on_launch, "pipeline.start_on_launch", false,
+                                     "Start acquisition at launch instead of on `start`");
+  bool raw_publish = config::key(&raw_publish, "raw.publish", false,
+                                 "Publish the sensor streams on raw/lidar, raw/imu, raw/thermal (lossless)");
+  std::string replay_file = config::key(
+      &replay_file, "replay.file", "",
+      "MCAP recording with raw topics to use as the sensor source instead of the drivers (--replay)");
+  std::string replay_device_id =
+      config::key(&replay_device_id, "replay.device_id", "",
+                  {"empty or " + std::string(config::kDeviceIdRule), config::is_empty_or_device_id},
+                  "Replay only this device's streams; empty: all");
+  double replay_rate = config::key(&replay_rate, "replay.rate", 1.0, {0.0, 1000.0},
+                                   "Replay speed: 1 = as recorded, 0 = as fast as possible");
+  bool replay_exit_when_done =
+      config::key(&replay_exit_when_done, "replay.exit_when_done", false,
+                  "Shut down when the replay has been delivered (batch reprocessing)");
+  std::string rig_file =
+      config::key(&rig_file, "rig.file", "",
+                  "Rig calibration file (common/rig/README.md: extrinsics T_imu_lidar, camera, clock "
+                  "offsets); empty: the built-in default rig, the one thermolio-sim simulates");
+  LioSettings lio = config::group(&lio, "lio");
+  FusionSettings fusion = config::group(&fusion, "");
 
   // The schema binds the keys to the fields of *this: keep the config at a fixed address while it lives.
   config::ConfigSchema schema();
-  // What the per-key schema cannot check: the items of the lists, and keys that depend on each other (a
-  // camera selector when the driver is aravis, width and height together, ...), then the drivers' own
-  // validation of the settings of the drivers in use. Throws config::ConfigError(source, key, why).
+  // What no single key checks: the rules across keys of the daemon, the estimator and the fusion, and the
+  // drivers in use (a camera selector when the driver is aravis, width and height together, ...); and the
+  // keys themselves again, for fields code changed after loading. Throws config::ConfigError(source, key,
+  // why).
   void validate(const std::string& source) const;
 
   dds::ParticipantConfig participant_config() const;
   // The effective device id (device_id, or the host name when empty).
   std::string resolved_device_id() const;
-  // The drivers' configurations (call validate() first: the conversions assume valid values).
-  drivers::LivoxDriverConfig livox_driver_config() const;
-  drivers::camera::AravisCameraConfig aravis_camera_config() const;
 
   // The rig file (rig.file), or the built-in default rig (the paper's, which the simulator uses) when empty.
   // Throws config::ConfigError naming the file and the key.
@@ -192,17 +208,10 @@ struct DaemonConfig {
   FusionStageConfig fusion_stage_config(const rig::RigCalibration& rig, const std::string& session_id) const;
 };
 
-// Loads a configuration with lio.preset honoured: `load` (the file, then the command line, into a schema bound
-// to `config`) runs once; when the preset stands for another LiDAR than the estimator keys' defaults, they are
-// reset to that LiDAR's (apply_lio_preset) and `load` runs again, so whatever the file and command line set
-// still wins. Throws config::ConfigError (source, "lio.preset") for a model without LIO defaults.
+// Loads a configuration with lio.preset honoured: `load` (the file, then the command line, into a schema
+// bound to `config`) runs once; when the preset stands for another LiDAR than the estimator keys' defaults,
+// they are reset to that LiDAR's (apply_lio_preset) and `load` runs again, so whatever the file and command
+// line set still wins. Throws config::ConfigError (source, "lio.preset") for a model without LIO defaults.
 void load_with_lio_preset(DaemonConfig& config, const std::function<void()>& load, const std::string& source);
-
-// A device id is what other programs type after --device: 1..64 of [A-Za-z0-9_.-].
-bool is_valid_device_id(const std::string& id);
-// Dotted-quad IPv4 text ("192.168.1.50"), as inet_pton accepts it.
-bool is_ipv4_address(const std::string& text);
-// A Livox broadcast code: the serial on the device's label, 1..15 of [A-Za-z0-9].
-bool is_livox_broadcast_code(const std::string& text);
 
 }  // namespace thermolio::daemon

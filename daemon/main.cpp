@@ -1,16 +1,17 @@
 // thermolio-daemon: the headless process on the rig's computer. Acquires the sensors, runs LIO and the
 // thermal fusion, and publishes pose, clouds, map tiles and health over Cyclone DDS.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
-
 #include <yaml-cpp/yaml.h>
 
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <functional>
 #include <iostream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "common/config/ConfigSchema.hpp"
 #include "common/util/Logging.hpp"
@@ -31,7 +32,8 @@ bool file_sets_key(const std::string& path, const std::string& dotted) {
     std::size_t start = 0;
     while (true) {
       const std::size_t dot = dotted.find('.', start);
-      const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      const std::string part =
+          dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
       if (!node.IsMap() || !node[part]) return false;
       node = node[part];
       if (dot == std::string::npos) return true;
@@ -84,15 +86,18 @@ int main(int argc, char** argv) {
   bool exit_when_done = false, raw = false, start = false;
   std::optional<int64_t> domain;
 
-  CLI::App app{"thermolio-daemon: acquires the LiDAR, IMU and thermal camera, runs LiDAR-inertial odometry and "
-               "thermal fusion, and publishes over Cyclone DDS.\nThe DDS domain and profile come from "
-               "CYCLONEDDS_URI unless --domain / --dds-profile (or the dds.* config keys) say otherwise."};
+  CLI::App app{
+      "thermolio-daemon: acquires the LiDAR, IMU and thermal camera, runs LiDAR-inertial odometry and "
+      "thermal fusion, and publishes over Cyclone DDS.\nThe DDS domain and profile come from "
+      "CYCLONEDDS_URI unless --domain / --dds-profile (or the dds.* config keys) say otherwise."};
   app.set_version_flag("--version", std::string(thermolio::util::software_version()));
   app.add_option("-c,--config", config_path, "YAML configuration file (see --print-default-config)")
       ->check(CLI::ExistingFile);
-  app.add_flag("--print-default-config", print_default, "Print the default configuration with every key and exit");
+  app.add_flag("--print-default-config", print_default,
+               "Print the default configuration with every key and exit");
   bool print_reference = false;
-  app.add_flag("--print-config-reference", print_reference, "Print the configuration keys as a Markdown table and exit");
+  app.add_flag("--print-config-reference", print_reference,
+               "Print the configuration keys as a Markdown table and exit");
   app.add_flag("--check-config", check_only, "Validate the configuration and exit (0 valid, 2 invalid)");
   app.add_option("--device-id", device_id, "Override device_id");
   app.add_option("--site", site, "Override site (the DDS partition)");
@@ -101,21 +106,33 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "Override log.level (trace, debug, info, warn, error)");
   app.add_option("--replay", replay, "Use this MCAP recording's raw topics as the sensors (sets replay.file)")
       ->check(CLI::ExistingFile);
-  app.add_option("--replay-rate", replay_rate, "Override replay.rate (1 = as recorded, 0 = as fast as possible)");
-  app.add_flag("--exit-when-done", exit_when_done, "Set replay.exit_when_done: exit once the replay is delivered");
+  app.add_option("--replay-rate", replay_rate,
+                 "Override replay.rate (1 = as recorded, 0 = as fast as possible)");
+  app.add_flag("--exit-when-done", exit_when_done,
+               "Set replay.exit_when_done: exit once the replay is delivered");
   app.add_flag("--raw", raw, "Set raw.publish: publish the raw sensor topics");
   app.add_flag("--start", start, "Set pipeline.start_on_launch: start acquisition at once");
   std::optional<std::string> rig_file, trajectory_out, lio_stats_out;
-  app.add_option("--rig", rig_file, "Override rig.file (the rig calibration: extrinsics, camera, clock offsets)")
+  app.add_option("--rig", rig_file,
+                 "Override rig.file (the rig calibration: extrinsics, camera, clock offsets)")
       ->check(CLI::ExistingFile);
-  app.add_option("--trajectory-out", trajectory_out,
-                 "Set lio.trajectory_file: write the LIO trajectory (TUM, body frame) there at exit. With --replay it "
-                 "also implies replay.rate 0 and replay.exit_when_done unless those are set");
-  app.add_option("--lio-stats-out", lio_stats_out, "Set lio.stats_file: one CSV line of LIO statistics per scan");
+  app.add_option(
+      "--trajectory-out", trajectory_out,
+      "Set lio.trajectory_file: write the LIO trajectory (TUM, body frame) there at exit. With --replay it "
+      "also implies replay.rate 0 and replay.exit_when_done unless those are set");
+  app.add_option("--lio-stats-out", lio_stats_out,
+                 "Set lio.stats_file: one CSV line of LIO statistics per scan");
+  std::vector<std::string> overrides;
+  app.add_option(
+      "--set", overrides,
+      "KEY=VALUE: set any configuration key (see --print-config-reference) after the file; repeatable; "
+      "the options above are shorthands for their keys");
   std::optional<std::string> map_out;
-  app.add_option("--map-out", map_out,
-                 "Set fusion.map_file: write the thermal map there at exit (.ply, .pcd, .las or .csv) and MAP.tlmap "
-                 "beside it. With --replay it also implies replay.rate 0 and replay.exit_when_done unless those are set");
+  app.add_option(
+      "--map-out", map_out,
+      "Set fusion.map_file: write the thermal map there at exit (.ply, .pcd, .las or .csv) and MAP.tlmap "
+      "beside it. With --replay it also implies replay.rate 0 and replay.exit_when_done unless those are "
+      "set");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -154,10 +171,18 @@ int main(int argc, char** argv) {
     if (trajectory_out) schema.set("lio.trajectory_file", *trajectory_out, true);
     if (lio_stats_out) schema.set("lio.stats_file", *lio_stats_out, true);
     if (map_out) schema.set("fusion.map_file", *map_out, true);
+    for (const std::string& pair : overrides) {
+      const std::size_t eq = pair.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw ConfigError("--set " + pair, "", "expected KEY=VALUE, e.g. --set lio.max_iterations=3");
+      }
+      schema.set(pair.substr(0, eq), pair.substr(eq + 1), true);
+    }
     if ((trajectory_out || map_out) && replay) {
       // Batch reprocessing: as fast as possible, and exit once the trajectory (and the map) is complete.
       if (!replay_rate && !file_sets_key(config_path, "replay.rate")) schema.set("replay.rate", "0", true);
-      if (!file_sets_key(config_path, "replay.exit_when_done")) schema.set("replay.exit_when_done", "true", true);
+      if (!file_sets_key(config_path, "replay.exit_when_done"))
+        schema.set("replay.exit_when_done", "true", true);
     }
   };
   try {

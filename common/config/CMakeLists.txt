@@ -1,3 +1,5 @@
 thermolio_library(thermolio_common_config
-  SOURCES ConfigSchema.cpp
+  SOURCES
+    ConfigSchema.cpp
+    TextRules.cpp
   PRIVATE_LINK yaml-cpp)

@@ -19,6 +19,7 @@
 // records its name, check, help and the field's offset in the object (group() adds the nested Config's own
 // keys at the member's offset). Outside that, key() is a load of a thread-local pointer and a return.
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <new>
 #include <stdexcept>
@@ -112,7 +113,20 @@ class TypedKind final : public KeyKind {
       return "expected a " + type() + ", e.g. [a, b]";
     } else {
       auto value = parse(check_, text);
-      if (!value) return "value '" + text + "' is not a" + article() + " " + type() + allowed_suffix();
+      if (!value) {
+        if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+          // An integer the field's type cannot hold is out of range, not "not an integer".
+          const size_t sign = !text.empty() && text[0] == '-' ? 1 : 0;
+          if (text.size() > sign && text.find_first_not_of("0123456789", sign) == std::string::npos) {
+            const std::string a = allowed();
+            return "value " + text + " is out of range; allowed " +
+                   (a.empty() ? format_value(std::numeric_limits<T>::min()) + " .. " +
+                                    format_value(std::numeric_limits<T>::max())
+                              : a);
+          }
+        }
+        return "value '" + text + "' is not a" + article() + " " + type() + allowed_suffix();
+      }
       return store(field, std::move(*value));
     }
   }
@@ -233,7 +247,8 @@ const std::vector<KeyDecl>& keys_of();
 
 // A nested Config whose keys come under `name.`:
 //   VoxelMapConfig map = config::group(&map, "map");
-// Its keys are G's own (keys_of<G>()), at the member's offset.
+// Its keys are G's own (keys_of<G>()), at the member's offset. An empty name puts them beside the
+// enclosing Config's own keys (a driver's keys next to the daemon's choice of driver).
 template <class G>
 G group(G* member, const char* name) {
   detail::KeyRecorder* const r = detail::active_recorder;
@@ -241,7 +256,8 @@ G group(G* member, const char* name) {
     const auto* at = reinterpret_cast<const unsigned char*>(member);
     if (at >= r->base && at + sizeof(G) <= r->base + r->size) {
       for (const KeyDecl& k : keys_of<G>()) {
-        r->keys.push_back(KeyDecl{r->prefix + name + "." + k.name, k.help, k.runtime,
+        const std::string prefix = *name == '\0' ? r->prefix : r->prefix + name + ".";
+        r->keys.push_back(KeyDecl{prefix + k.name, k.help, k.runtime,
                                   static_cast<std::size_t>(at - r->base) + k.offset, k.kind});
       }
     }
@@ -272,6 +288,14 @@ void validate_keys(const T& config, const std::string& where);
 #include "common/config/ConfigError.hpp"
 
 namespace thermolio::config {
+
+// Throws KeyRefused(where.key, "value V RULE") for a rule across keys: refuse("lio.scan", "max_range_m",
+// 0.2, "must be larger than min_range_m").
+template <class T>
+[[noreturn]] void refuse(const std::string& where, const std::string& key, const T& value,
+                         const std::string& rule) {
+  throw KeyRefused(where.empty() ? key : where + "." + key, "value " + format_plain(value) + " " + rule);
+}
 
 template <class T>
 void validate_keys(const T& config, const std::string& where) {

@@ -20,4 +20,4 @@ thermolio_library(thermolio_common_lio
     StaticInitialiser.cpp
     StationaryDetector.cpp
     VoxelMap.cpp
-  PUBLIC_LINK thermolio_common_livox Eigen3::Eigen spdlog::spdlog)
+  PUBLIC_LINK thermolio_common_config thermolio_common_livox Eigen3::Eigen spdlog::spdlog)

@@ -5,93 +5,196 @@
 #include <string>
 #include <string_view>
 
+#include "common/config/Key.hpp"
 #include "common/lio/ScanAssembler.hpp"
 #include "common/lio/VoxelMap.hpp"
 
 namespace thermolio::lio {
 
 struct LioConfig {
-  ScanAssemblerConfig scan;  // packets -> 10 Hz scans
-  VoxelMapConfig map;        // the iVox-like local map
+  ScanAssemblerConfig scan = config::group(&scan, "scan");  // packets -> 10 Hz scans
+  VoxelMapConfig map = config::group(&map, "map");          // the iVox-like local map
 
   // ---- scan preprocessing
-  double downsample_leaf_m = 0.5;      // voxel filter of the scan before the update (FAST-LIO's 0.5 m)
-  int min_points_per_scan = 50;        // fewer downsampled points: the scan is not used for an update
+  // voxel filter of the scan before the update (FAST-LIO's 0.5 m)
+  double downsample_leaf_m =
+      config::key(&downsample_leaf_m, "downsample_leaf_m", 0.5, {0.0, 100.0},
+                  "Voxel-grid leaf (m) the scan is downsampled with before the update; 0: no downsampling");
+  int min_points_per_scan = config::key(&min_points_per_scan, "min_points_per_scan", 50, {3, 1'000'000},
+                                        "A scan with fewer downsampled points is not used for an update");
   // The map takes the scan through a finer filter than the update (0: every point): local planes then come
   // from points a few cm apart instead of a leaf apart, which matters on small structure (window reveals,
   // steps) and for the first scan, which alone makes the map. The map's own density bound still applies.
-  double map_insert_leaf_m = 0.2;
+  double map_insert_leaf_m =
+      config::key(&map_insert_leaf_m, "map_insert_leaf_m", 0.2, config::non_negative,
+                  "Voxel-grid leaf (m) the scan is filtered with before it is inserted into the map (finer "
+                  "than lio.downsample_leaf_m); 0: every point");
 
   // ---- IMU model (continuous densities; the BMI088's datasheet values times ~5 for unmodelled effects:
   // vibration, the constant-input step, scale errors). Gyro 0.014 deg/s/sqrt(Hz), acc 175 ug/sqrt(Hz) typ.
-  double gyro_noise_density_rad_s_sqrt_hz = 1.2e-3;
-  double acc_noise_density_m_s2_sqrt_hz = 1.0e-2;
-  double gyro_bias_walk_rad_s2_sqrt_hz = 1.0e-4;
-  double acc_bias_walk_m_s3_sqrt_hz = 1.0e-3;
-  double imu_max_gap_s = 0.1;          // a longer gap between IMU samples is reported (propagation bridges it)
+  double gyro_noise_density_rad_s_sqrt_hz =
+      config::key(&gyro_noise_density_rad_s_sqrt_hz, "gyro_noise_density_rad_s_sqrt_hz", 1.2e-3,
+                  config::positive, "Gyroscope white noise density, rad/s/sqrt(Hz)");
+  double acc_noise_density_m_s2_sqrt_hz =
+      config::key(&acc_noise_density_m_s2_sqrt_hz, "acc_noise_density_m_s2_sqrt_hz", 1.0e-2, config::positive,
+                  "Accelerometer white noise density, m/s^2/sqrt(Hz)");
+  double gyro_bias_walk_rad_s2_sqrt_hz =
+      config::key(&gyro_bias_walk_rad_s2_sqrt_hz, "gyro_bias_walk_rad_s2_sqrt_hz", 1.0e-4, config::positive,
+                  "Gyroscope bias random walk, rad/s^2/sqrt(Hz)");
+  double acc_bias_walk_m_s3_sqrt_hz =
+      config::key(&acc_bias_walk_m_s3_sqrt_hz, "acc_bias_walk_m_s3_sqrt_hz", 1.0e-3, config::positive,
+                  "Accelerometer bias random walk, m/s^3/sqrt(Hz)");
+  double imu_max_gap_s =
+      config::key(&imu_max_gap_s, "imu_max_gap_s", 0.1, {config::positive, 3600.0},
+                  "A longer gap between IMU samples (s) is counted and reported; propagation bridges it");
 
   // ---- initialisation from a static period
-  double init_duration_s = 1.0;        // static IMU needed before tracking starts
-  double init_max_gyro_std_rad_s = 0.05;  // per-axis std of the rate above this: moving, keep waiting
-  double init_max_acc_std_m_s2 = 0.3;     // per-axis std of the specific force above this: moving
+  double init_duration_s =
+      config::key(&init_duration_s, "init_duration_s", 1.0, {0.05, 60.0},
+                  "Static IMU time (s) needed to initialise gravity and gyro bias before tracking starts");
+  double init_max_gyro_std_rad_s = config::key(
+      &init_max_gyro_std_rad_s, "init_max_gyro_std_rad_s", 0.05, config::positive,
+      "Initialisation waits while the per-axis std of the angular rate (rad/s) is above this (moving)");
+  double init_max_acc_std_m_s2 = config::key(
+      &init_max_acc_std_m_s2, "init_max_acc_std_m_s2", 0.3, config::positive,
+      "Initialisation waits while the per-axis std of the specific force (m/s^2) is above this (moving)");
   // A rig that starts moving smoothly (a walk accelerating from rest) stays under the std limits; the change
   // of the mean between the window's two halves shows it. At the defaults' IMU noise a half-window mean
   // has a std of ~0.0012 rad/s and ~0.01 m/s^2, so these are > 10 sigma of noise and below a walk's start.
-  double init_max_gyro_change_rad_s = 0.02;  // per-axis |mean(second half) - mean(first half)| of the rate
-  double init_max_acc_change_m_s2 = 0.1;     // the same for the specific force
-  double init_gravity_min_m_s2 = 9.0;     // a mean specific force outside this range: not at rest / bad IMU
-  double init_gravity_max_m_s2 = 10.6;
+  double init_max_gyro_change_rad_s =
+      config::key(&init_max_gyro_change_rad_s, "init_max_gyro_change_rad_s", 0.02, config::positive,
+                  "Initialisation waits while the mean angular rate (rad/s) of the window's newer half "
+                  "differs from the older half's by more than this on an axis (a smooth start of motion)");
+  double init_max_acc_change_m_s2 =
+      config::key(&init_max_acc_change_m_s2, "init_max_acc_change_m_s2", 0.1, config::positive,
+                  "Initialisation waits while the mean specific force (m/s^2) of the window's newer half "
+                  "differs from the older half's by more than this on an axis");
+  double init_gravity_min_m_s2 =
+      config::key(&init_gravity_min_m_s2, "init_gravity_min_m_s2", 9.0, {1.0, 20.0},
+                  "A mean specific force below this (m/s^2) during initialisation: not at rest or a bad IMU");
+  double init_gravity_max_m_s2 =
+      config::key(&init_gravity_max_m_s2, "init_gravity_max_m_s2", 10.6, {1.0, 20.0},
+                  "A mean specific force above this (m/s^2) during initialisation: not at rest or a bad IMU");
   // Initial 1-sigma of the error state after initialisation.
-  double init_rotation_sigma_rad = 0.01;
-  double init_velocity_sigma_m_s = 0.05;
-  double init_gyro_bias_sigma_rad_s = 0.01;
-  double init_acc_bias_sigma_m_s2 = 0.05;
+  double init_rotation_sigma_rad =
+      config::key(&init_rotation_sigma_rad, "init_rotation_sigma_rad", 0.01, config::positive,
+                  "Initial 1-sigma of the rotation error after initialisation, rad");
+  double init_velocity_sigma_m_s =
+      config::key(&init_velocity_sigma_m_s, "init_velocity_sigma_m_s", 0.05, config::positive,
+                  "Initial 1-sigma of the velocity error, m/s");
+  double init_gyro_bias_sigma_rad_s =
+      config::key(&init_gyro_bias_sigma_rad_s, "init_gyro_bias_sigma_rad_s", 0.01, config::positive,
+                  "Initial 1-sigma of the gyroscope bias, rad/s");
+  double init_acc_bias_sigma_m_s2 =
+      config::key(&init_acc_bias_sigma_m_s2, "init_acc_bias_sigma_m_s2", 0.05, config::positive,
+                  "Initial 1-sigma of the accelerometer bias, m/s^2");
   // Loose on purpose: a hand-held "static" start is rarely static (a walk that starts at once, a wobble), so
   // the initial gravity direction can be off by a degree or two; the filter re-tilts gravity (world roll and
   // pitch) from the LiDAR instead of explaining the tilt with a wrong accelerometer bias.
-  double init_gravity_sigma_m_s2 = 0.2;
+  double init_gravity_sigma_m_s2 =
+      config::key(&init_gravity_sigma_m_s2, "init_gravity_sigma_m_s2", 0.2, config::positive,
+                  "Initial 1-sigma of the gravity vector, m/s^2");
 
   // ---- LiDAR-IMU extrinsic online (off: T_imu_lidar is taken as exact)
-  bool estimate_extrinsic = false;
-  double extrinsic_rotation_sigma_rad = 0.02;
-  double extrinsic_translation_sigma_m = 0.02;
+  bool estimate_extrinsic = config::key(
+      &estimate_extrinsic, "estimate_extrinsic", false,
+      "Estimate the LiDAR-IMU extrinsic online (false: the rig file's T_imu_lidar is taken as exact)");
+  double extrinsic_rotation_sigma_rad =
+      config::key(&extrinsic_rotation_sigma_rad, "extrinsic_rotation_sigma_rad", 0.02, config::positive,
+                  "Prior 1-sigma of the extrinsic rotation when estimated, rad");
+  double extrinsic_translation_sigma_m =
+      config::key(&extrinsic_translation_sigma_m, "extrinsic_translation_sigma_m", 0.02, config::positive,
+                  "Prior 1-sigma of the extrinsic translation when estimated, m");
 
   // ---- iterated update (point-to-plane)
-  int plane_neighbours = 5;                 // k nearest map points per scan point
-  double plane_max_neighbour_distance_m = 1.5;  // the k-th neighbour farther than this: no plane
-  double plane_fit_max_distance_m = 0.1;    // a neighbour farther than this from the fitted plane: not planar
-  double plane_min_score = 0.9;             // FAST-LIO's s = 1 - 0.9 |r| / sqrt(|p|) must exceed this
-  double point_to_plane_sigma_m = 0.03;     // measurement noise of one residual (range noise + plane fit)
-  int max_iterations = 4;                   // IEKF iterations per scan (FAST-LIO's 4)
-  double convergence_rotation_rad = 1e-4;   // increment below both: converged
-  double convergence_translation_m = 1e-3;
-  double reassociate_rotation_rad = 0.005;  // iterate moved more than this since the last neighbour search:
-  double reassociate_translation_m = 0.05;  //   search again (else planes are kept, residuals recomputed)
+  int plane_neighbours =
+      config::key(&plane_neighbours, "plane_neighbours", 5, {3, static_cast<int>(VoxelMap::kMaxNeighbours)},
+                  "Nearest map points a plane is fitted to, per scan point");
+  double plane_max_neighbour_distance_m =
+      config::key(&plane_max_neighbour_distance_m, "plane_max_neighbour_distance_m", 1.5, config::positive,
+                  "The farthest of those neighbours beyond this (m): no plane for that point");
+  double plane_fit_max_distance_m = config::key(
+      &plane_fit_max_distance_m, "plane_fit_max_distance_m", 0.1, config::positive,
+      "A neighbour farther than this (m) from the fitted plane: the patch is not planar, no residual");
+  // FAST-LIO's s = 1 - 0.9 |r| / sqrt(|p|) must exceed this
+  double plane_min_score =
+      config::key(&plane_min_score, "plane_min_score", 0.9, {0.0, 1.0},
+                  "Outlier rejection: FAST-LIO's score 1 - 0.9 |r| / sqrt(|p|) must exceed this (0 .. 1)");
+  double point_to_plane_sigma_m =
+      config::key(&point_to_plane_sigma_m, "point_to_plane_sigma_m", 0.03, config::positive,
+                  "Measurement noise of one point-to-plane residual, m (range noise + plane fit)");
+  // IEKF iterations per scan (FAST-LIO's 4)
+  int max_iterations =
+      config::key(&max_iterations, "max_iterations", 4, {1, 50}, "Iterated EKF iterations per scan at most");
+  double convergence_rotation_rad = config::key(
+      &convergence_rotation_rad, "convergence_rotation_rad", 1e-4, config::positive,
+      "Converged when the rotation increment (rad) is below this (and the translation's below its own)");
+  double convergence_translation_m = config::key(
+      &convergence_translation_m, "convergence_translation_m", 1e-3, config::positive,
+      "Converged when the translation increment (m) is below this (and the rotation's below its own)");
+  // An iterate moved more than these since the last neighbour search: search again (else planes are kept,
+  // residuals recomputed).
+  double reassociate_rotation_rad = config::key(
+      &reassociate_rotation_rad, "reassociate_rotation_rad", 0.005, config::positive,
+      "Nearest neighbours are searched again once an iterate rotated this far (rad) since the last search");
+  // search again (else planes are kept, residuals recomputed)
+  double reassociate_translation_m = config::key(
+      &reassociate_translation_m, "reassociate_translation_m", 0.05, config::positive,
+      "Nearest neighbours are searched again once an iterate moved this far (m) since the last search");
 
   // ---- degeneracy: eigenvalues of the pose information (rotation scaled by the mean range, per residual)
   // Below: that direction is not updated, status Degenerate. A single plane gives ~1e-5 (noise only); a view
   // of a deck underside with a pier edge ~5e-4 and that pier still fixes the yaw: remapping it away costs
   // accuracy (fast-turns drift 0.22 -> 0.35 % at 1e-3), hence this low value.
-  double degenerate_min_eigenvalue = 0.0003;
+  double degenerate_min_eigenvalue =
+      config::key(&degenerate_min_eigenvalue, "degenerate_min_eigenvalue", 0.0003, {0.0, 1.0},
+                  "Smallest normalised eigenvalue (0 .. 1) of the pose information below which a direction "
+                  "is not updated and the status is DEGENERATE (a wall-only view, a long corridor)");
 
   // ---- divergence -> Diverged and re-initialisation
-  double diverge_max_speed_m_s = 10;       // a handheld rig does not move faster
-  double diverge_max_gyro_bias_rad_s = 0.2;
-  double diverge_max_acc_bias_m_s2 = 2.0;
-  int diverge_min_residuals = 30;          // fewer valid residuals than this in a scan is a poor scan ...
-  int diverge_max_poor_scans = 20;         // ... and this many in a row is divergence (2 s at 10 Hz)
+  // a handheld rig does not move faster
+  double diverge_max_speed_m_s =
+      config::key(&diverge_max_speed_m_s, "diverge_max_speed_m_s", 10, config::positive,
+                  "An estimated speed above this (m/s) is divergence: DIVERGED, then re-initialisation");
+  double diverge_max_gyro_bias_rad_s =
+      config::key(&diverge_max_gyro_bias_rad_s, "diverge_max_gyro_bias_rad_s", 0.2, config::positive,
+                  "A gyroscope bias estimate above this (rad/s) is divergence");
+  double diverge_max_acc_bias_m_s2 =
+      config::key(&diverge_max_acc_bias_m_s2, "diverge_max_acc_bias_m_s2", 2.0, config::positive,
+                  "An accelerometer bias estimate above this (m/s^2) is divergence");
+  int diverge_min_residuals =
+      config::key(&diverge_min_residuals, "diverge_min_residuals", 30, {0, 1'000'000},
+                  "A scan with fewer valid residuals is a poor scan (see lio.diverge_max_poor_scans)");
+  // 20 poor scans in a row: 2 s at 10 Hz.
+  int diverge_max_poor_scans = config::key(&diverge_max_poor_scans, "diverge_max_poor_scans", 20,
+                                           {1, 1'000'000}, "This many poor scans in a row is divergence");
 
   // ---- zero-velocity (stationary) flag, with hysteresis
-  double stationary_window_s = 0.5;          // IMU window of the test
-  double stationary_max_gyro_std_rad_s = 0.01;
-  double stationary_max_acc_std_m_s2 = 0.05;
-  double stationary_max_speed_m_s = 0.05;    // estimated speed
-  double stationary_max_rate_rad_s = 0.02;   // mean rate minus the gyro bias (a turn on the spot moves)
-  double stationary_exit_factor = 2.0;       // leave only once a measure exceeds its threshold times this
+  double stationary_window_s = config::key(&stationary_window_s, "stationary_window_s", 0.5, {0.05, 10.0},
+                                           "IMU window (s) of the zero-velocity (stationary) test");
+  double stationary_max_gyro_std_rad_s =
+      config::key(&stationary_max_gyro_std_rad_s, "stationary_max_gyro_std_rad_s", 0.01, config::positive,
+                  "Stationary only while the per-axis std of the angular rate (rad/s) is below this");
+  double stationary_max_acc_std_m_s2 =
+      config::key(&stationary_max_acc_std_m_s2, "stationary_max_acc_std_m_s2", 0.05, config::positive,
+                  "Stationary only while the per-axis std of the specific force (m/s^2) is below this");
+  double stationary_max_speed_m_s =
+      config::key(&stationary_max_speed_m_s, "stationary_max_speed_m_s", 0.05, config::positive,
+                  "Stationary only while the estimated speed (m/s) is below this");
+  double stationary_max_rate_rad_s =
+      config::key(&stationary_max_rate_rad_s, "stationary_max_rate_rad_s", 0.02, config::positive,
+                  "Stationary only while the bias-corrected mean angular rate (rad/s) is below this (a turn "
+                  "on the spot is motion)");
+  double stationary_exit_factor =
+      config::key(&stationary_exit_factor, "stationary_exit_factor", 2.0, {1.0, 100.0},
+                  "Hysteresis: the flag clears only once a measure exceeds its threshold times this");
 
-  int max_queued_scans = 20;   // scans waiting for IMU beyond this are dropped (oldest first), counted
+  int max_queued_scans =
+      config::key(&max_queued_scans, "max_queued_scans", 20, {1, 10000},
+                  "Scans waiting for IMU coverage beyond this are dropped, oldest first (counted)");
 
-  // Throws std::invalid_argument naming `where`.<key>, its value and what is allowed.
+  // The keys' own checks (config::validate_keys) and the rules across keys; throws config::KeyRefused
+  // (an std::invalid_argument) naming `where`.<key>, its value and what is allowed.
   void validate(const std::string& where) const;
 };
 

@@ -8,12 +8,6 @@
 namespace thermolio::lio {
 namespace {
 
-[[noreturn]] void refuse(const std::string& where, const char* key, double value, const char* rule) {
-  std::ostringstream s;
-  s << where << "." << key << " = " << value << ": " << rule;
-  throw std::invalid_argument(s.str());
-}
-
 // floor(a / b) for b > 0, also for negative a (integer division truncates towards zero).
 int64_t floor_div(int64_t a, int64_t b) {
   const int64_t q = a / b;
@@ -23,14 +17,13 @@ int64_t floor_div(int64_t a, int64_t b) {
 }  // namespace
 
 void ScanAssemblerConfig::validate(const std::string& where) const {
-  if (!(scan_period_s >= 0.001 && scan_period_s <= 10))
-    refuse(where, "scan_period_s", scan_period_s, "must be in [0.001, 10] s");
-  if (!(min_range_m >= 0 && std::isfinite(min_range_m)))
-    refuse(where, "min_range_m", min_range_m, "must be finite and >= 0");
-  if (!(max_range_m > min_range_m && std::isfinite(max_range_m)))
-    refuse(where, "max_range_m", max_range_m, "must be finite and > min_range_m");
-  if (!(backward_jump_reset_s >= scan_period_s && std::isfinite(backward_jump_reset_s)))
-    refuse(where, "backward_jump_reset_s", backward_jump_reset_s, "must be finite and >= scan_period_s");
+  config::validate_keys(*this, where);
+  using config::refuse;
+  if (max_range_m <= min_range_m)
+    refuse(where, "max_range_m", max_range_m, "must be larger than min_range_m");
+  if (backward_jump_reset_s < scan_period_s) {
+    refuse(where, "backward_jump_reset_s", backward_jump_reset_s, "must be at least scan_period_s");
+  }
 }
 
 ScanAssembler::ScanAssembler(ScanAssemblerConfig config) : config_(config) {
@@ -63,7 +56,8 @@ void ScanAssembler::hand_out(OpenScan& open, std::vector<Scan>& done) {
   done.push_back(std::move(open.scan));
 }
 
-void ScanAssembler::add_packet(int64_t packet_stamp_ns, const livox::DataPacket& packet, std::vector<Scan>& done) {
+void ScanAssembler::add_packet(int64_t packet_stamp_ns, const livox::DataPacket& packet,
+                               std::vector<Scan>& done) {
   if (packet.imu.has_value()) return;
   ++stats_.packets;
 
@@ -80,9 +74,11 @@ void ScanAssembler::add_packet(int64_t packet_stamp_ns, const livox::DataPacket&
   // Every period that ended at or before this packet's first point is complete.
   std::size_t complete = 0;
   while (complete < open_.size() && open_[complete].scan.end_ns <= packet_stamp_ns) {
-    if (!open_[complete].scan.points.empty()) hand_out(open_[complete], done);
-    else handed_out_end_ns_ = std::max(handed_out_end_ns_.value_or(open_[complete].scan.end_ns),
-                                       open_[complete].scan.end_ns);
+    if (!open_[complete].scan.points.empty())
+      hand_out(open_[complete], done);
+    else
+      handed_out_end_ns_ =
+          std::max(handed_out_end_ns_.value_or(open_[complete].scan.end_ns), open_[complete].scan.end_ns);
     ++complete;
   }
   open_.erase(open_.begin(), open_.begin() + static_cast<std::ptrdiff_t>(complete));

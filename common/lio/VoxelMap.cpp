@@ -32,31 +32,23 @@ std::vector<std::array<int32_t, 3>> neighbour_offsets(int neighbourhood) {
   return out;
 }
 
-[[noreturn]] void refuse(const std::string& where, const char* key, double value, const char* rule) {
-  std::ostringstream s;
-  s << where << "." << key << " = " << value << ": " << rule;
-  throw std::invalid_argument(s.str());
+bool finite(const Eigen::Vector3f& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
 }
-
-bool finite(const Eigen::Vector3f& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
 
 }  // namespace
 
 void VoxelMapConfig::validate(const std::string& where) const {
-  if (!(voxel_size_m >= 0.01 && voxel_size_m <= 100))
-    refuse(where, "voxel_size_m", voxel_size_m, "must be in [0.01, 100] m");
-  // Each voxel reserves room for the bound (12 B a point), so the bound is also the memory per voxel.
-  if (max_points_per_voxel < 1 || max_points_per_voxel > 256)
-    refuse(where, "max_points_per_voxel", max_points_per_voxel, "must be in [1, 256]");
-  if (!(min_point_spacing_m >= 0 && min_point_spacing_m <= voxel_size_m))
-    refuse(where, "min_point_spacing_m", min_point_spacing_m, "must be in [0, voxel_size_m]");
-  if (!(window_radius_m > voxel_size_m && std::isfinite(window_radius_m)))
-    refuse(where, "window_radius_m", window_radius_m, "must be finite and larger than voxel_size_m");
-  if (search_neighbourhood != 1 && search_neighbourhood != 7 && search_neighbourhood != 19 &&
-      search_neighbourhood != 27)
-    refuse(where, "search_neighbourhood", search_neighbourhood, "must be 1, 7, 19 or 27");
-  if (!(recentre_min_travel_m >= 0 && recentre_min_travel_m < window_radius_m))
-    refuse(where, "recentre_min_travel_m", recentre_min_travel_m, "must be in [0, window_radius_m)");
+  config::validate_keys(*this, where);
+  using config::refuse;
+  if (min_point_spacing_m > voxel_size_m) {
+    refuse(where, "min_point_spacing_m", min_point_spacing_m, "must be at most voxel_size_m");
+  }
+  if (window_radius_m <= voxel_size_m)
+    refuse(where, "window_radius_m", window_radius_m, "must be larger than voxel_size_m");
+  if (recentre_min_travel_m >= window_radius_m) {
+    refuse(where, "recentre_min_travel_m", recentre_min_travel_m, "must be less than window_radius_m");
+  }
 }
 
 VoxelMap::VoxelMap(VoxelMapConfig config) : config_(config) {
@@ -327,7 +319,8 @@ std::size_t VoxelMap::search(const Eigen::Vector3f& q, std::size_t k, float max_
       if (found == k) bound = best_d[k - 1];
     }
   }
-  for (std::size_t i = 0; i < found; ++i) emit(Eigen::Vector3f(best_p[i][0], best_p[i][1], best_p[i][2]), best_d[i]);
+  for (std::size_t i = 0; i < found; ++i)
+    emit(Eigen::Vector3f(best_p[i][0], best_p[i][1], best_p[i][2]), best_d[i]);
   return found;
 }
 

@@ -16,6 +16,7 @@
 // reads of the 7..27 cells overlap instead of following one another; it allocates nothing.
 // nearest() is const and keeps no scratch state: any number of threads may query concurrently (but not
 // while another inserts or recentres).
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -23,22 +24,35 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
+#include "common/config/Key.hpp"
 
 namespace thermolio::lio {
 
 struct VoxelMapConfig {
-  double voxel_size_m = 0.5;          // hash cell size (Faster-LIO's default resolution)
-  int max_points_per_voxel = 20;      // bounded density: a full voxel takes no more points (1..256; every
-                                      // voxel reserves this many, 12 B each)
-  double min_point_spacing_m = 0.1;   // a new point closer than this to one in its voxel is not added
-  double window_radius_m = 100;       // voxels farther than this from the rig are dropped on recentre()
-  int search_neighbourhood = 7;       // 1 (own voxel), 7 (faces) or 19/27 cells searched by nearest()
+  // hash cell size (Faster-LIO's default resolution)
+  double voxel_size_m = config::key(&voxel_size_m, "voxel_size_m", 0.5, {0.01, 100.0},
+                                    "Cell size of the voxel-hash map, metres");
+  int max_points_per_voxel =
+      config::key(&max_points_per_voxel, "max_points_per_voxel", 20, {1, 256},
+                  "Map points a voxel holds at most (bounded density; each voxel reserves 12 B per point)");
+  double min_point_spacing_m = config::key(
+      &min_point_spacing_m, "min_point_spacing_m", 0.1, {0.0, 100.0},
+      "A new point closer than this (m) to one already in its voxel is not added; at most voxel_size_m");
+  double window_radius_m = config::key(
+      &window_radius_m, "window_radius_m", 100, {config::positive, 1e6},
+      "Voxels farther than this (m) from the rig are dropped: the local map follows the rig (memory bound)");
+  int search_neighbourhood =
+      config::key(&search_neighbourhood, "search_neighbourhood", 7,
+                  {"1, 7, 19 or 27", [](const int& n) { return n == 1 || n == 7 || n == 19 || n == 27; }},
+                  "Voxels searched for nearest neighbours: 1 (own), 7 (faces), 19 (edges) or 27 (all)");
   // recentre() sweeps the map (O(voxels)) only once the rig has moved this far since the last sweep, so
   // the window edge is at most this much late; 0 sweeps on every call.
-  double recentre_min_travel_m = 1.0;
+  double recentre_min_travel_m = config::key(
+      &recentre_min_travel_m, "recentre_min_travel_m", 1.0, {0.0, 1e6},
+      "The map window is swept once the rig moved this far (m) since the last sweep; 0: every scan");
 
-  // Throws std::invalid_argument naming `where`.<key> and its value.
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key> and its value.
   void validate(const std::string& where) const;
 };
 
@@ -90,7 +104,7 @@ class VoxelMap {
 
   Eigen::Vector3d voxel_centre(const std::array<int32_t, 3>& key) const;
   static uint64_t hash(int32_t x, int32_t y, int32_t z);
-  uint32_t find_slot(int32_t x, int32_t y, int32_t z) const;  // kEmpty if absent
+  uint32_t find_slot(int32_t x, int32_t y, int32_t z) const;             // kEmpty if absent
   uint32_t probe(uint64_t home, int32_t x, int32_t y, int32_t z) const;  // find_slot from the home index
   uint32_t find_or_add_slot(int32_t x, int32_t y, int32_t z);
   void erase_entry(std::size_t table_index);
@@ -117,8 +131,8 @@ class VoxelMap {
   std::vector<Entry> table_;  // size a power of two
   uint64_t table_mask_ = 0;
   int table_shift_ = 64;
-  std::vector<Voxel> voxels_;   // by slot
-  std::vector<float> blocks_;   // by slot, block_floats_ each
+  std::vector<Voxel> voxels_;  // by slot
+  std::vector<float> blocks_;  // by slot, block_floats_ each
   std::vector<uint32_t> free_slots_;
 
   std::size_t point_count_ = 0;

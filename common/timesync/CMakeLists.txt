@@ -4,4 +4,5 @@ thermolio_library(thermolio_common_timesync
   SOURCES
     ClockSyncConfig.cpp
     LowerEnvelopeFit.cpp
-    ClockSync.cpp)
+    ClockSync.cpp
+  PUBLIC_LINK thermolio_common_config)

@@ -1,51 +1,20 @@
 #include "common/timesync/ClockSyncConfig.hpp"
 
-#include <cmath>
-#include <cstdint>
-#include <stdexcept>
-#include <string>
-
 namespace thermolio::timesync {
-namespace {
 
-[[noreturn]] void refuse(const char* field, double value, const char* rule) {
-  throw std::invalid_argument(std::string("ClockSyncConfig::") + field + " = " + std::to_string(value) +
-                              ": must be " + rule);
-}
-
-[[noreturn]] void refuse(const char* field, int64_t value, const char* rule) {
-  throw std::invalid_argument(std::string("ClockSyncConfig::") + field + " = " + std::to_string(value) +
-                              ": must be " + rule);
-}
-
-}  // namespace
-
-void validate(const ClockSyncConfig& config) {
-  if (!(std::isfinite(config.window_s) && config.window_s > 0)) refuse("window_s", config.window_s, "> 0");
-  if (!(std::isfinite(config.bucket_s) && config.bucket_s > 0 && config.bucket_s <= config.window_s)) {
-    refuse("bucket_s", config.bucket_s, "> 0 and <= window_s");
-  }
+void validate(const ClockSyncConfig& config, const std::string& where) {
+  config::validate_keys(config, where);
+  using config::refuse;
+  if (config.bucket_s > config.window_s)
+    refuse(where, "bucket_s", config.bucket_s, "must be at most window_s");
   if (config.window_s / config.bucket_s > 100000) {
-    refuse("bucket_s", config.bucket_s, ">= window_s / 100000 (at most 100000 sub-windows)");
+    refuse(where, "bucket_s", config.bucket_s,
+           "must be at least window_s / 100000 (at most 100000 sub-windows)");
   }
-  if (config.min_samples < 1) refuse("min_samples", config.min_samples, ">= 1");
-  if (!(std::isfinite(config.max_drift_ppm) && config.max_drift_ppm >= 0 && config.max_drift_ppm < 1e5)) {
-    refuse("max_drift_ppm", config.max_drift_ppm, ">= 0 and < 100000");
-  }
-  if (!(std::isfinite(config.outlier_delay_s) && config.outlier_delay_s > 0)) {
-    refuse("outlier_delay_s", config.outlier_delay_s, "> 0");
-  }
-  if (!(std::isfinite(config.jump_threshold_s) && config.jump_threshold_s >= config.outlier_delay_s)) {
-    refuse("jump_threshold_s", config.jump_threshold_s, ">= outlier_delay_s");
-  }
-  if (config.jump_confirm_samples < 1) {
-    refuse("jump_confirm_samples", config.jump_confirm_samples, ">= 1");
-  }
-  if (!(std::isfinite(config.reacquire_after_s) && config.reacquire_after_s > 0)) {
-    refuse("reacquire_after_s", config.reacquire_after_s, "> 0");
-  }
-  if (!(std::isfinite(config.fixed_offset_s) && std::abs(config.fixed_offset_s) < 1e6)) {
-    refuse("fixed_offset_s", config.fixed_offset_s, "finite and within +-1e6 s");
+  // A delayed outlier must be told apart from a jump: the outlier bound stays below the jump threshold.
+  if (config.outlier_delay_s >= config.jump_threshold_s) {
+    refuse(where, "outlier_delay_s", config.outlier_delay_s,
+           "must be less than jump_threshold_s (" + config::format_plain(config.jump_threshold_s) + ")");
   }
 }
 

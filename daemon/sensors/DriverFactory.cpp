@@ -25,9 +25,10 @@ ReplaySource* add_sensor_drivers(const DaemonConfig& config, SensorHub& hub) {
 
   if (config.lidar.driver == "livox") {
     try {
-      hub.add(std::make_unique<drivers::LivoxDriver>(config.livox_driver_config(), hub.lidar_callbacks()));
+      hub.add(std::make_unique<drivers::LivoxDriver>(config.lidar.livox, hub.lidar_callbacks()));
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(std::string("sensors.lidar: the Livox driver refuses the configuration: ") + e.what());
+      throw std::runtime_error(std::string("sensors.lidar: the Livox driver refuses the configuration: ") +
+                               e.what());
     }
   } else {
     hub.add_not_configured("lidar", "sensors.lidar.driver is none");
@@ -36,7 +37,7 @@ ReplaySource* add_sensor_drivers(const DaemonConfig& config, SensorHub& hub) {
 
   if (config.camera.driver == "aravis") {
     try {
-      hub.add(std::make_unique<drivers::camera::AravisCamera>(config.aravis_camera_config(), hub.thermal_callback()));
+      hub.add(std::make_unique<drivers::camera::AravisCamera>(config.camera.aravis, hub.thermal_callback()));
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(std::string("sensors.camera: the Aravis driver refuses the configuration: ") +
                                e.what());

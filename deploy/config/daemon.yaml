@@ -21,9 +21,9 @@ sensors:
   lidar:
     # LiDAR driver: livox (Livox SDK1 over UDP: Mid-40, Mid-70, Avia, Horizon) or none [one of: none, livox]
     driver: "none"
-    # Livox broadcast codes (serials, 1..15 of A-Z a-z 0-9) to accept; with device_addresses: the first broadcasting device matching any entry is taken; both empty: the first device found
+    # Livox broadcast codes (serials) to accept; with device_addresses: the first broadcasting device matching any entry is taken; both empty: the first device found [every item 1..15 of A-Z a-z 0-9]
     broadcast_codes: []
-    # IPv4 addresses of Livox devices to accept (see broadcast_codes)
+    # IPv4 addresses of Livox devices to accept (see broadcast_codes) [every item an IPv4 address (a.b.c.d)]
     device_addresses: []
     # This host's address on the LiDAR's network, announced in the handshake; the data, command and IMU sockets are bound on it (127.0.0.1 with the simulator) [an IPv4 address (a.b.c.d)]
     host_address: "192.168.1.50"
@@ -39,33 +39,47 @@ sensors:
     imu_port: 0
     # UDP port the device takes commands on (65000 on SDK1 devices); 0 = the source port of its broadcasts [0 .. 65535]
     device_command_port: 65000
-    # Seconds between heartbeats (a device drops a host after ~3 s without one) [0.1 .. 2.0]
+    # Seconds between heartbeats (a device drops a host after ~3 s without one); 0: never (tests of the device's timeout) [0.0 or 0.1 .. 2.0]
     heartbeat_period_s: 1.0
-    # Seconds to wait for a command's ack before sending it again [0.01 .. 5.0]
+    # Seconds to wait for a command's ack before sending it again [> 0.0 and <= 5.0]
     ack_timeout_s: 0.5
     # Times an unacknowledged command is sent again before the device is given up [0 .. 20]
     command_retries: 3
-    # Seconds without heartbeat ack or data after which the link is lost and the device searched for again; longer than heartbeat_period_s [0.5 .. 60.0]
+    # Seconds without heartbeat ack or data after which the link is lost and the device searched for again; longer than heartbeat_period_s [> 0.0 and <= 60.0]
     reconnect_after_s: 3.0
-    # Seconds without point or IMU data while connected before the sensor is reported stalled; at most reconnect_after_s [0.05 .. 10.0]
+    # Seconds without point or IMU data while connected before the sensor is reported stalled; at most reconnect_after_s [> 0.0 and <= 10.0]
     stall_timeout_s: 0.5
     # Livox point data type the pipeline expects; packets of another type are counted malformed; -1 = any [-1 .. 5]
     expected_data_type: -1
     # Ask the device to push its IMU (Avia, Horizon; the Mid-70 has none) [true or false]
     imu_enabled: true
+    # Time between firings, ns; 0 = the model's (Mid-70 10 us, Avia/Horizon 4.167 us) [0.0 .. 1e+09]
+    point_interval_ns: 0.0
+    # The device's IMU push rate, Hz: the expected gap between IMU stamps [> 0.0]
+    imu_rate_hz: 200.0
+    # A jump of the device stamps larger than this (s, or backwards) is a discontinuity (reboot, clock set), not lost packets [> 0.0]
+    max_gap_s: 60.0
+    clock_sync:
+      # Sliding window (device time, s) over which the device clock's offset and drift are fitted to the host clock; longer resolves drift better, shorter follows a changing drift sooner [1.0 .. 600.0]
+      window_s: 30.0
+      # Sub-window (s) of which only the lowest-delay sample is kept; at most window_s, and at most 100000 of them in a window [> 0.0]
+      bucket_s: 0.25
+      # Samples needed after a (re)connection before the device stamps are mapped onto the host clock (until then host stamps are receive times) [1 .. 100000]
+      min_samples: 20
+      # Largest drift (ppm) the device clock may have against the host clock; fits beyond it are bounded [0.0 .. 1000.0]
+      max_drift_ppm: 500.0
+      # A sample this far (s) from the mapping is a clock jump candidate (device reboot, clock set); above outlier_delay_s [> 0.0]
+      jump_threshold_s: 0.5
+      # Consecutive consistent jump candidates that declare a jump (fewer are outliers) [1 .. 100000]
+      jump_confirm_samples: 5
+      # Once locked, a sample this far (s) from the mapping is ignored as a delayed outlier; below jump_threshold_s [> 0.0]
+      outlier_delay_s: 0.01
+      # Every sample rejected for this long (s, host time): the mapping is acquired again, as after a jump [> 0.0]
+      reacquire_after_s: 2.0
+      # Constant (s) added to every mapped stamp, from calibration: the latency no receive-time statistic observes (transit, exposure to stamp) [-1.0 .. 1.0]
+      fixed_offset_s: 0.0
     # Kernel receive buffer asked for the point-data socket, bytes (capped by net.core.rmem_max) [0 .. 268435456]
     receive_buffer_bytes: 4194304
-    clock_sync:
-      # Sliding window (device time, s) over which the LiDAR clock's offset and drift are fitted to the host clock; longer resolves drift better, shorter follows a changing drift sooner [1.0 .. 600.0]
-      window_s: 30.0
-      # Samples needed after a (re)connection before the LiDAR stamps are mapped onto the host clock (until then host stamps are receive times) [1 .. 100000]
-      min_samples: 20
-      # Once locked, a LiDAR sample this far (s) from the mapping is ignored as a delayed outlier [1e-04 .. 0.4]
-      outlier_delay_s: 0.01
-      # Largest drift (ppm) the LiDAR clock may have against the host clock; fits beyond it are bounded [0.0 .. 1000.0]
-      max_drift_ppm: 500.0
-      # Constant (s) added to every mapped LiDAR stamp, from calibration: the latency no receive-time statistic observes (transit, exposure to stamp) [-1.0 .. 1.0]
-      fixed_offset_s: 0.0
   camera:
     # Thermal camera driver: aravis (GigE Vision through Aravis 0.8) or none [one of: none, aravis]
     driver: "none"
@@ -77,7 +91,7 @@ sensors:
     device_id: ""
     # Pixel format to set (both arrive as 16-bit words; Mono14 in the low 14 bits); the camera must offer it [one of: Mono16, Mono14]
     pixel_format: "Mono16"
-    # Acquisition frame rate in Hz [0.1 .. 1000.0]
+    # Acquisition frame rate in Hz [> 0.0 and <= 1000.0]
     frame_rate_hz: 50.0
     # Image width in pixels; 0 (with height_px 0) keeps the camera's [0 .. 16384]
     width_px: 0
@@ -85,26 +99,34 @@ sensors:
     height_px: 0
     # Frame buffers queued to the stream; a frame arriving while all are held is dropped [2 .. 1024]
     buffer_count: 16
-    # GVSP packet size in bytes, 0 or at least 576 (0 keeps the camera's; jumbo 8000-9000 where the network allows) [0 .. 65000]
+    # GVSP packet size in bytes (0 keeps the camera's; jumbo 8000-9000 where the network allows) [0 or 576 .. 65000]
     packet_size_bytes: 0
     # Delay between GVSP packets the camera inserts, ns, to spread bursts on shared links; 0 keeps the camera's [0 .. 10000000]
     packet_delay_ns: 0
-    # Seconds without a complete frame while streaming before the camera is reported stalled; longer than a frame period [0.05 .. 60.0]
+    # Seconds without a complete frame while streaming before the camera is reported stalled; longer than a frame period [> 0.0 and <= 60.0]
     stall_timeout_s: 0.5
-    # Seconds without a frame after which the camera is lost, closed and searched for again; at least stall_timeout_s [0.1 .. 600.0]
+    # Seconds without a frame after which the camera is lost, closed and searched for again; at least stall_timeout_s [> 0.0 and <= 600.0]
     lost_timeout_s: 3.0
-    # Seconds between searches for the camera, and between attempts to configure one that refused [0.1 .. 60.0]
+    # Seconds between searches for the camera, and between attempts to configure one that refused [> 0.0 and <= 60.0]
     reconnect_period_s: 1.0
     clock_sync:
-      # Sliding window (device time, s) over which the camera clock's offset and drift are fitted to the host clock; longer resolves drift better, shorter follows a changing drift sooner [1.0 .. 600.0]
+      # Sliding window (device time, s) over which the device clock's offset and drift are fitted to the host clock; longer resolves drift better, shorter follows a changing drift sooner [1.0 .. 600.0]
       window_s: 30.0
-      # Samples needed after a (re)connection before the camera stamps are mapped onto the host clock (until then host stamps are receive times) [1 .. 100000]
+      # Sub-window (s) of which only the lowest-delay sample is kept; at most window_s, and at most 100000 of them in a window [> 0.0]
+      bucket_s: 0.25
+      # Samples needed after a (re)connection before the device stamps are mapped onto the host clock (until then host stamps are receive times) [1 .. 100000]
       min_samples: 20
-      # Once locked, a camera sample this far (s) from the mapping is ignored as a delayed outlier [1e-04 .. 0.4]
-      outlier_delay_s: 0.01
-      # Largest drift (ppm) the camera clock may have against the host clock; fits beyond it are bounded [0.0 .. 1000.0]
+      # Largest drift (ppm) the device clock may have against the host clock; fits beyond it are bounded [0.0 .. 1000.0]
       max_drift_ppm: 500.0
-      # Constant (s) added to every mapped camera stamp, from calibration: the latency no receive-time statistic observes (transit, exposure to stamp) [-1.0 .. 1.0]
+      # A sample this far (s) from the mapping is a clock jump candidate (device reboot, clock set); above outlier_delay_s [> 0.0]
+      jump_threshold_s: 0.5
+      # Consecutive consistent jump candidates that declare a jump (fewer are outliers) [1 .. 100000]
+      jump_confirm_samples: 5
+      # Once locked, a sample this far (s) from the mapping is ignored as a delayed outlier; below jump_threshold_s [> 0.0]
+      outlier_delay_s: 0.01
+      # Every sample rejected for this long (s, host time): the mapping is acquired again, as after a jump [> 0.0]
+      reacquire_after_s: 2.0
+      # Constant (s) added to every mapped stamp, from calibration: the latency no receive-time statistic observes (transit, exposure to stamp) [-1.0 .. 1.0]
       fixed_offset_s: 0.0
 pipeline:
   # Start acquisition at launch instead of on `start` [true or false]
@@ -119,7 +141,7 @@ replay:
   device_id: ""
   # Replay speed: 1 = as recorded, 0 = as fast as possible [0.0 .. 1000.0]
   rate: 1.0
-  # Shut down when the replay has been delivered [true or false]
+  # Shut down when the replay has been delivered (batch reprocessing) [true or false]
   exit_when_done: false
 rig:
   # Rig calibration file (common/rig/README.md: extrinsics T_imu_lidar, camera, clock offsets); empty: the built-in default rig, the one thermolio-sim simulates
@@ -146,7 +168,7 @@ lio:
     scan_period_s: 0.1
     # Returns closer than this, metres, are dropped (the rig itself, the operator) [0.0 .. 1000.0]
     min_range_m: 0.5
-    # Returns farther than this, metres, are dropped; above lio.scan.min_range_m [1e-12 .. 10000.0]
+    # Returns farther than this, metres, are dropped; above lio.scan.min_range_m [> 0.0 and <= 10000.0]
     max_range_m: 200.0
     # Dual-return data types: keep only the first (strongest) return [true or false]
     first_return_only: false
@@ -159,9 +181,9 @@ lio:
     max_points_per_voxel: 20
     # A new point closer than this (m) to one already in its voxel is not added; at most voxel_size_m [0.0 .. 100.0]
     min_point_spacing_m: 0.1
-    # Voxels farther than this (m) from the rig are dropped: the local map follows the rig (memory bound) [1e-12 .. 1e+06]
+    # Voxels farther than this (m) from the rig are dropped: the local map follows the rig (memory bound) [> 0.0 and <= 1e+06]
     window_radius_m: 100.0
-    # Voxels searched for nearest neighbours: 1 (own), 7 (faces), 19 (edges) or 27 (all) [1 .. 27]
+    # Voxels searched for nearest neighbours: 1 (own), 7 (faces), 19 (edges) or 27 (all) [1, 7, 19 or 27]
     search_neighbourhood: 7
     # The map window is swept once the rig moved this far (m) since the last sweep; 0: every scan [0.0 .. 1e+06]
     recentre_min_travel_m: 1.0
@@ -169,73 +191,75 @@ lio:
   downsample_leaf_m: 0.5
   # A scan with fewer downsampled points is not used for an update [3 .. 1000000]
   min_points_per_scan: 50
-  # Gyroscope white noise density, rad/s/sqrt(Hz) [1e-12 .. 1e+09]
+  # Voxel-grid leaf (m) the scan is filtered with before it is inserted into the map (finer than lio.downsample_leaf_m); 0: every point [>= 0.0]
+  map_insert_leaf_m: 0.2
+  # Gyroscope white noise density, rad/s/sqrt(Hz) [> 0.0]
   gyro_noise_density_rad_s_sqrt_hz: 0.0012
-  # Accelerometer white noise density, m/s^2/sqrt(Hz) [1e-12 .. 1e+09]
+  # Accelerometer white noise density, m/s^2/sqrt(Hz) [> 0.0]
   acc_noise_density_m_s2_sqrt_hz: 0.01
-  # Gyroscope bias random walk, rad/s^2/sqrt(Hz) [1e-12 .. 1e+09]
+  # Gyroscope bias random walk, rad/s^2/sqrt(Hz) [> 0.0]
   gyro_bias_walk_rad_s2_sqrt_hz: 1e-04
-  # Accelerometer bias random walk, m/s^3/sqrt(Hz) [1e-12 .. 1e+09]
+  # Accelerometer bias random walk, m/s^3/sqrt(Hz) [> 0.0]
   acc_bias_walk_m_s3_sqrt_hz: 0.001
-  # A longer gap between IMU samples (s) is counted and reported; propagation bridges it [1e-12 .. 3600.0]
+  # A longer gap between IMU samples (s) is counted and reported; propagation bridges it [> 0.0 and <= 3600.0]
   imu_max_gap_s: 0.1
   # Static IMU time (s) needed to initialise gravity and gyro bias before tracking starts [0.05 .. 60.0]
   init_duration_s: 1.0
-  # Initialisation waits while the per-axis std of the angular rate (rad/s) is above this (moving) [1e-12 .. 1e+09]
+  # Initialisation waits while the per-axis std of the angular rate (rad/s) is above this (moving) [> 0.0]
   init_max_gyro_std_rad_s: 0.05
-  # Initialisation waits while the per-axis std of the specific force (m/s^2) is above this (moving) [1e-12 .. 1e+09]
+  # Initialisation waits while the per-axis std of the specific force (m/s^2) is above this (moving) [> 0.0]
   init_max_acc_std_m_s2: 0.3
-  # Initialisation waits while the mean angular rate (rad/s) of the window's newer half differs from the older half's by more than this on an axis (a smooth start of motion) [1e-12 .. 1e+09]
+  # Initialisation waits while the mean angular rate (rad/s) of the window's newer half differs from the older half's by more than this on an axis (a smooth start of motion) [> 0.0]
   init_max_gyro_change_rad_s: 0.02
-  # Initialisation waits while the mean specific force (m/s^2) of the window's newer half differs from the older half's by more than this on an axis [1e-12 .. 1e+09]
+  # Initialisation waits while the mean specific force (m/s^2) of the window's newer half differs from the older half's by more than this on an axis [> 0.0]
   init_max_acc_change_m_s2: 0.1
   # A mean specific force below this (m/s^2) during initialisation: not at rest or a bad IMU [1.0 .. 20.0]
   init_gravity_min_m_s2: 9.0
   # A mean specific force above this (m/s^2) during initialisation: not at rest or a bad IMU [1.0 .. 20.0]
   init_gravity_max_m_s2: 10.6
-  # Initial 1-sigma of the rotation error after initialisation, rad [1e-12 .. 1e+09]
+  # Initial 1-sigma of the rotation error after initialisation, rad [> 0.0]
   init_rotation_sigma_rad: 0.01
-  # Initial 1-sigma of the velocity error, m/s [1e-12 .. 1e+09]
+  # Initial 1-sigma of the velocity error, m/s [> 0.0]
   init_velocity_sigma_m_s: 0.05
-  # Initial 1-sigma of the gyroscope bias, rad/s [1e-12 .. 1e+09]
+  # Initial 1-sigma of the gyroscope bias, rad/s [> 0.0]
   init_gyro_bias_sigma_rad_s: 0.01
-  # Initial 1-sigma of the accelerometer bias, m/s^2 [1e-12 .. 1e+09]
+  # Initial 1-sigma of the accelerometer bias, m/s^2 [> 0.0]
   init_acc_bias_sigma_m_s2: 0.05
-  # Initial 1-sigma of the gravity vector, m/s^2 [1e-12 .. 1e+09]
+  # Initial 1-sigma of the gravity vector, m/s^2 [> 0.0]
   init_gravity_sigma_m_s2: 0.2
   # Estimate the LiDAR-IMU extrinsic online (false: the rig file's T_imu_lidar is taken as exact) [true or false]
   estimate_extrinsic: false
-  # Prior 1-sigma of the extrinsic rotation when estimated, rad [1e-12 .. 1e+09]
+  # Prior 1-sigma of the extrinsic rotation when estimated, rad [> 0.0]
   extrinsic_rotation_sigma_rad: 0.02
-  # Prior 1-sigma of the extrinsic translation when estimated, m [1e-12 .. 1e+09]
+  # Prior 1-sigma of the extrinsic translation when estimated, m [> 0.0]
   extrinsic_translation_sigma_m: 0.02
   # Nearest map points a plane is fitted to, per scan point [3 .. 64]
   plane_neighbours: 5
-  # The farthest of those neighbours beyond this (m): no plane for that point [1e-12 .. 1e+09]
+  # The farthest of those neighbours beyond this (m): no plane for that point [> 0.0]
   plane_max_neighbour_distance_m: 1.5
-  # A neighbour farther than this (m) from the fitted plane: the patch is not planar, no residual [1e-12 .. 1e+09]
+  # A neighbour farther than this (m) from the fitted plane: the patch is not planar, no residual [> 0.0]
   plane_fit_max_distance_m: 0.1
   # Outlier rejection: FAST-LIO's score 1 - 0.9 |r| / sqrt(|p|) must exceed this (0 .. 1) [0.0 .. 1.0]
   plane_min_score: 0.9
-  # Measurement noise of one point-to-plane residual, m (range noise + plane fit) [1e-12 .. 1e+09]
+  # Measurement noise of one point-to-plane residual, m (range noise + plane fit) [> 0.0]
   point_to_plane_sigma_m: 0.03
   # Iterated EKF iterations per scan at most [1 .. 50]
   max_iterations: 4
-  # Converged when the rotation increment (rad) is below this (and the translation's below its own) [1e-12 .. 1e+09]
+  # Converged when the rotation increment (rad) is below this (and the translation's below its own) [> 0.0]
   convergence_rotation_rad: 1e-04
-  # Converged when the translation increment (m) is below this (and the rotation's below its own) [1e-12 .. 1e+09]
+  # Converged when the translation increment (m) is below this (and the rotation's below its own) [> 0.0]
   convergence_translation_m: 0.001
-  # Nearest neighbours are searched again once an iterate rotated this far (rad) since the last search [1e-12 .. 1e+09]
+  # Nearest neighbours are searched again once an iterate rotated this far (rad) since the last search [> 0.0]
   reassociate_rotation_rad: 0.005
-  # Nearest neighbours are searched again once an iterate moved this far (m) since the last search [1e-12 .. 1e+09]
+  # Nearest neighbours are searched again once an iterate moved this far (m) since the last search [> 0.0]
   reassociate_translation_m: 0.05
   # Smallest normalised eigenvalue (0 .. 1) of the pose information below which a direction is not updated and the status is DEGENERATE (a wall-only view, a long corridor) [0.0 .. 1.0]
   degenerate_min_eigenvalue: 3e-04
-  # An estimated speed above this (m/s) is divergence: DIVERGED, then re-initialisation [1e-12 .. 1e+09]
+  # An estimated speed above this (m/s) is divergence: DIVERGED, then re-initialisation [> 0.0]
   diverge_max_speed_m_s: 10.0
-  # A gyroscope bias estimate above this (rad/s) is divergence [1e-12 .. 1e+09]
+  # A gyroscope bias estimate above this (rad/s) is divergence [> 0.0]
   diverge_max_gyro_bias_rad_s: 0.2
-  # An accelerometer bias estimate above this (m/s^2) is divergence [1e-12 .. 1e+09]
+  # An accelerometer bias estimate above this (m/s^2) is divergence [> 0.0]
   diverge_max_acc_bias_m_s2: 2.0
   # A scan with fewer valid residuals is a poor scan (see lio.diverge_max_poor_scans) [0 .. 1000000]
   diverge_min_residuals: 30
@@ -243,13 +267,13 @@ lio:
   diverge_max_poor_scans: 20
   # IMU window (s) of the zero-velocity (stationary) test [0.05 .. 10.0]
   stationary_window_s: 0.5
-  # Stationary only while the per-axis std of the angular rate (rad/s) is below this [1e-12 .. 1e+09]
+  # Stationary only while the per-axis std of the angular rate (rad/s) is below this [> 0.0]
   stationary_max_gyro_std_rad_s: 0.01
-  # Stationary only while the per-axis std of the specific force (m/s^2) is below this [1e-12 .. 1e+09]
+  # Stationary only while the per-axis std of the specific force (m/s^2) is below this [> 0.0]
   stationary_max_acc_std_m_s2: 0.05
-  # Stationary only while the estimated speed (m/s) is below this [1e-12 .. 1e+09]
+  # Stationary only while the estimated speed (m/s) is below this [> 0.0]
   stationary_max_speed_m_s: 0.05
-  # Stationary only while the bias-corrected mean angular rate (rad/s) is below this (a turn on the spot is motion) [1e-12 .. 1e+09]
+  # Stationary only while the bias-corrected mean angular rate (rad/s) is below this (a turn on the spot is motion) [> 0.0]
   stationary_max_rate_rad_s: 0.02
   # Hysteresis: the flag clears only once a measure exceeds its threshold times this [1.0 .. 100.0]
   stationary_exit_factor: 2.0
@@ -264,9 +288,9 @@ fusion:
   scan_queue_capacity: 20
   # A scan waits at most this long (s, wall time) for the thermal frames around it; with no frame for this long the camera counts as absent and scans go out unpainted at once [0.01 .. 60.0]
   camera_timeout_s: 0.5
-  # Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map itself as MAP.tlmap beside it; empty: only on `save` (--map-out)
+  # Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map itself as MAP.tlmap beside it; empty: only on `save` (--map-out) [empty or a file ending in .ply, .pcd, .las or .csv]
   map_file: ""
-  # A thermal frame paints the LiDAR points measured within +-window_s/2 of its exposure, seconds (0.1 at 50 Hz: ~5 observations per point) [0.001 .. 1.0]
+  # A thermal frame paints the LiDAR points measured within +-window_s/2 of its exposure, seconds (0.1 at 50 Hz: ~5 observations per point) [> 0.0 and <= 1.0]
   window_s: 0.1
   # Occlusion z-buffer cell, pixels: the projected points are sparse, so the nearest depth is kept per cell [1 .. 64]
   zbuffer_cell_px: 8
@@ -278,25 +302,25 @@ fusion:
   occlusion_tolerance_relative: 0.02
   # Mixed pixels: a point whose image neighbourhood of this radius (px) steps by more than edge_guard_step_k is not painted from that frame (sky behind an edge); 0: off [0 .. 8]
   edge_guard_px: 2
-  # Largest step of the image within edge_guard_px of a painted point, kelvin (defects and cracks step by a few K, the sky behind an edge by 10-20 K) [0.001 .. 1000.0]
+  # Largest step of the image within edge_guard_px of a painted point, kelvin (defects and cracks step by a few K, the sky behind an edge by 10-20 K) [> 0.0]
   edge_guard_step_k: 5.0
-  # Emissivity of surfaces whose material is unknown, (0, 1] (concrete 0.94, brick 0.93) [0.001 .. 1.0]
+  # Emissivity of surfaces whose material is unknown, (0, 1] (concrete 0.94, brick 0.93) [> 0.0 and <= 1.0]
   emissivity: 0.95
-  # Apparent temperature of the surroundings the surfaces reflect, degC [-99.0 .. 299.0]
+  # Apparent temperature of the surroundings the surfaces reflect, degC [-100.0 .. 300.0]
   reflected_temperature_c: 20.0
   # Surfaces facing up (normal within 60 deg of vertical: roads, decks) reflect the sky: corrected with sky_temperature_c instead of reflected_temperature_c [true or false]
   reflect_sky_on_upward_surfaces: false
-  # Apparent temperature of the sky (a clear sky is 10-20 K below the air), degC; used with reflect_sky_on_upward_surfaces [-99.0 .. 299.0]
+  # Apparent temperature of the sky (a clear sky is 10-20 K below the air), degC; used with reflect_sky_on_upward_surfaces [-100.0 .. 300.0]
   sky_temperature_c: 0.0
   # Points closer to the camera than this (m) receive no temperature (the rig, the operator) [0.0 .. 10000.0]
   min_range_m: 0.5
-  # Points farther from the camera than this (m) receive no temperature; above fusion.min_range_m [0.001 .. 1e+05]
+  # Points farther from the camera than this (m) receive no temperature; above fusion.min_range_m [> 0.0 and <= 1e+05]
   max_range_m: 60.0
-  # Views at more than this angle from the surface normal are rejected, degrees [0.001 .. 90.0]
+  # Views at more than this angle from the surface normal are rejected, degrees [> 0.0 and <= 90.0]
   max_incidence_deg: 75.0
   # Pixels this close to the image border are rejected; the weight ramps up over the next 4x this, pixels [0.0 .. 99.0]
   border_margin_px: 4.0
-  # Motion blur weight 1 / (1 + (|omega| / this)^2): the angular rate (rad/s) that halves an observation's weight [1e-06 .. 1000.0]
+  # Motion blur weight 1 / (1 + (|omega| / this)^2): the angular rate (rad/s) that halves an observation's weight [> 0.0]
   blur_rate_scale_rad_s: 1.0
   # Support of the per-point surface normal (a plane fit per voxel of this size, m) for the incidence angle [0.02 .. 5.0]
   normal_voxel_m: 0.25

@@ -46,6 +46,18 @@ check_invalid 'sensors:\n  lidar:\n    device_addresses: [10.0.0.300]\n' "key 's
 check_invalid 'sensors:\n  camera:\n    driver: aravis\n' "key 'sensors.camera.serial_number': say which camera to open"
 check_invalid '- a\n- b\n' "the top level must be a mapping"
 
+# --set KEY=VALUE reaches any key through the same schema as the file, after it.
+run_rc rc "$D" --config "$WORK/default.yaml" --set lio.max_iterations=3 --set fusion.window_s=0.05 --check-config
+expect_eq "$rc" 0 "--set of two keys ($rc_OUT)"
+run_rc rc "$D" --config "$WORK/default.yaml" --set lio.max_iterations=99
+expect_eq "$rc" 2 "exit code for --set out of range"
+expect_contains "$rc_OUT" "key 'lio.max_iterations': value 99 is out of range; allowed 1 .. 50" "--set out of range"
+run_rc rc "$D" --set lio.max_iterations
+expect_eq "$rc" 2 "exit code for --set without ="
+expect_contains "$rc_OUT" "expected KEY=VALUE" "--set without ="
+run_rc rc "$D" --set no.such_key=1
+expect_contains "$rc_OUT" "key 'no.such_key': unknown key" "--set of an unknown key"
+
 run_rc rc "$D" --config "$WORK/missing.yaml"
 expect_eq "$rc" 2 "exit code for a missing config file"
 run_rc rc "$D" --no-such-option

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <pthread.h>
+#include <spdlog/spdlog.h>
 #include <time.h>
 
 #include <algorithm>
@@ -13,8 +14,6 @@
 #include <cstring>
 #include <mutex>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 #include "common/livox/Commands.hpp"
 #include "common/timesync/ClockSync.hpp"
@@ -31,7 +30,8 @@ constexpr int kMaxDatagramsPerWake = 256;  // per socket, so one busy socket can
 constexpr int kSyncFiguresEvery = 64;      // packets between copies of the ClockSync figures into Health
 
 std::int64_t steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 std::int64_t seconds_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
@@ -112,7 +112,7 @@ struct LivoxDriver::Impl {
   Phase shared_phase = Phase::kSearching;
   bool lost = false;  // a link loss not yet recovered from
   std::string reason = "not started";
-  std::string abnormal;      // device status bits in words
+  std::string abnormal;       // device status bits in words
   bool device_fatal = false;  // motor/system error, or work state error
   std::string imu_problem;    // IMU push refused
   bool imu_wanted = true;     // false once a model without IMU is found
@@ -139,8 +139,13 @@ struct LivoxDriver::Impl {
   }
 
   void send_command(Step step, const livox::Frame& frame) {
-    Pending p{step, livox::encode_frame(frame), frame.cmd_set, frame.cmd_id, frame.seq,
-              steady_ns() + seconds_ns(config.ack_timeout_s), config.command_retries};
+    Pending p{step,
+              livox::encode_frame(frame),
+              frame.cmd_set,
+              frame.cmd_id,
+              frame.seq,
+              steady_ns() + seconds_ns(config.ack_timeout_s),
+              config.command_retries};
     cmd_socket.send_to(device_cmd, p.bytes);
     pending = std::move(p);
   }
@@ -169,13 +174,18 @@ struct LivoxDriver::Impl {
   }
 
   bool matches(const livox::BroadcastMessage& b, const std::string& ip) const {
-    if (config.devices.empty()) return true;
+    if (config.devices.empty() && config.broadcast_codes.empty() && config.device_addresses.empty())
+      return true;
     for (const auto& d : config.devices) {
-      if ((d.broadcast_code.empty() || d.broadcast_code == b.broadcast_code) && (d.ip.empty() || d.ip == ip)) {
+      if ((d.broadcast_code.empty() || d.broadcast_code == b.broadcast_code) &&
+          (d.ip.empty() || d.ip == ip)) {
         return true;
       }
     }
-    return false;
+    const auto listed = [](const std::vector<std::string>& list, const std::string& v) {
+      return std::find(list.begin(), list.end(), v) != list.end();
+    };
+    return listed(config.broadcast_codes, b.broadcast_code) || listed(config.device_addresses, ip);
   }
 
   void on_broadcast(const ReceivedDatagram& d) {
@@ -196,8 +206,8 @@ struct LivoxDriver::Impl {
     if (!matches(b, ip)) return;
     const std::optional<LivoxModel> m = livox_model(b.device_type);
     if (!m) {
-      set_reason("ignoring " + b.broadcast_code + " at " + ip + ": device type " + std::to_string(b.device_type) +
-                 " is not a LiDAR this driver serves");
+      set_reason("ignoring " + b.broadcast_code + " at " + ip + ": device type " +
+                 std::to_string(b.device_type) + " is not a LiDAR this driver serves");
       return;
     }
     if (b.broadcast_code != device_code) {
@@ -244,8 +254,8 @@ struct LivoxDriver::Impl {
     switch (step) {
       case Step::kHandshake:
         if (code != 0) {
-          start_searching("device " + device_code + " refused the handshake (return code " + std::to_string(code) +
-                          "): another host may own it");
+          start_searching("device " + device_code + " refused the handshake (return code " +
+                          std::to_string(code) + "): another host may own it");
           return;
         }
         last_ack_ns = steady_ns();
@@ -326,7 +336,8 @@ struct LivoxDriver::Impl {
     point_gaps.set_expected_gap_ns(static_cast<double>(layout.firings) * interval_ns);
     const std::uint64_t missing = point_gaps.observe(stamp);
     // The device sends a packet once its last firing is measured: that instant pairs with the receive time.
-    const auto span_ns = static_cast<std::int64_t>(std::llround(static_cast<double>(layout.firings - 1) * interval_ns));
+    const auto span_ns =
+        static_cast<std::int64_t>(std::llround(static_cast<double>(layout.firings - 1) * interval_ns));
     sync->add(stamp + span_ns, d.receive_realtime_ns);
     const std::optional<std::int64_t> mapped = sync->to_host(stamp);
     last_point_ns = steady_ns();
@@ -397,11 +408,11 @@ struct LivoxDriver::Impl {
       return;
     }
     const bool is_imu = packet.imu.has_value();
-    if (!is_imu && config.expected_data_type && packet.header.data_type != *config.expected_data_type) {
+    if (!is_imu && config.expected_data_type >= 0 && packet.header.data_type != config.expected_data_type) {
       count_malformed(imu_port);
       set_reason("device sends data type " + std::to_string(packet.header.data_type) + " (" +
                  std::string(livox::data_type_name(packet.header.data_type)) + "), the config expects " +
-                 std::to_string(*config.expected_data_type) + ": packets dropped");
+                 std::to_string(config.expected_data_type) + ": packets dropped");
       return;
     }
     try {
@@ -426,11 +437,13 @@ struct LivoxDriver::Impl {
         start_searching("no handshake ack from " + device_code + " at " + ip_string(device_cmd) + " after " +
                         std::to_string(config.command_retries + 1) + " tries; searching");
       } else {
-        link_lost("no ack to " + std::string(pending->step == Step::kStartSampling ? "start sampling" : "IMU push") +
+        link_lost("no ack to " +
+                  std::string(pending->step == Step::kStartSampling ? "start sampling" : "IMU push") +
                   " after " + std::to_string(config.command_retries + 1) + " tries");
       }
     }
-    const bool connected = phase == Phase::kStartingSampling || phase == Phase::kEnablingImu || phase == Phase::kRunning;
+    const bool connected =
+        phase == Phase::kStartingSampling || phase == Phase::kEnablingImu || phase == Phase::kRunning;
     if (!connected) return;
     if (config.heartbeat_period_s > 0 && now >= next_heartbeat_ns) {
       cmd_socket.send_to(device_cmd, livox::encode_message(livox::HeartbeatRequest{}, next_seq++));
@@ -449,10 +462,18 @@ struct LivoxDriver::Impl {
       const std::optional<ReceivedDatagram> d = socket.receive(buffer);
       if (!d) return;
       switch (which) {
-        case 0: on_broadcast(*d); break;
-        case 1: on_command_socket(*d); break;
-        case 2: on_data_socket(*d, false); break;
-        default: on_data_socket(*d, true); break;
+        case 0:
+          on_broadcast(*d);
+          break;
+        case 1:
+          on_command_socket(*d);
+          break;
+        case 2:
+          on_data_socket(*d, false);
+          break;
+        default:
+          on_data_socket(*d, true);
+          break;
       }
     }
   }
@@ -494,7 +515,8 @@ struct LivoxDriver::Impl {
       for (int i = 0; i < static_cast<int>(kBindRetryS * 10) && !stop_requested; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
       }
-      if (!stop_requested && open_sockets()) spdlog::info("LivoxDriver: sockets bound on {}", config.host_address);
+      if (!stop_requested && open_sockets())
+        spdlog::info("LivoxDriver: sockets bound on {}", config.host_address);
     }
     if (!stop_requested) loop();
   }
@@ -525,7 +547,8 @@ struct LivoxDriver::Impl {
     }
     if (phase != Phase::kSearching && phase != Phase::kHandshaking) {
       // Leave the device free for the next host instead of streaming into a closed port for 3 s.
-      cmd_socket.send_to(device_cmd, livox::encode_message(livox::StartStopSamplingRequest{false}, next_seq++));
+      cmd_socket.send_to(device_cmd,
+                         livox::encode_message(livox::StartStopSamplingRequest{false}, next_seq++));
       cmd_socket.send_to(device_cmd, livox::encode_message(livox::DisconnectRequest{}, next_seq++));
     }
   }
@@ -538,18 +561,22 @@ struct LivoxDriver::Impl {
     const std::int64_t stall = seconds_ns(config.stall_timeout_s);
     auto connected_state = [&](std::int64_t last_ns) {
       if (last_ns == 0 || last_ns < shared_running_since_ns) {
-        return now - shared_running_since_ns > stall ? thermolio_msg_SENSOR_STALLED : thermolio_msg_SENSOR_CONNECTED;
+        return now - shared_running_since_ns > stall ? thermolio_msg_SENSOR_STALLED
+                                                     : thermolio_msg_SENSOR_CONNECTED;
       }
       return now - last_ns > stall ? thermolio_msg_SENSOR_STALLED : thermolio_msg_SENSOR_STREAMING;
     };
     auto state_of = [&](std::int64_t last_ns) {
       if (!running) return thermolio_msg_SENSOR_NOT_CONFIGURED;
       switch (shared_phase) {
-        case Phase::kSearching: return lost ? thermolio_msg_SENSOR_LOST : thermolio_msg_SENSOR_SEARCHING;
+        case Phase::kSearching:
+          return lost ? thermolio_msg_SENSOR_LOST : thermolio_msg_SENSOR_SEARCHING;
         case Phase::kHandshaking:
         case Phase::kStartingSampling:
-        case Phase::kEnablingImu: return thermolio_msg_SENSOR_CONNECTING;
-        case Phase::kRunning: return connected_state(last_ns);
+        case Phase::kEnablingImu:
+          return thermolio_msg_SENSOR_CONNECTING;
+        case Phase::kRunning:
+          return connected_state(last_ns);
       }
       return thermolio_msg_SENSOR_ERROR;
     };

@@ -1,57 +1,45 @@
 #include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
 
-#include <arpa/inet.h>
-
-#include <cmath>
-#include <stdexcept>
+#include <algorithm>
+#include <cctype>
+#include <utility>
 
 namespace thermolio::drivers {
-namespace {
 
-[[noreturn]] void refuse(const std::string& field, const std::string& value, const std::string& why) {
-  throw std::invalid_argument("LivoxDriverConfig." + field + " = " + value + ": " + why);
+bool is_livox_broadcast_code(const std::string& text) {
+  // The broadcast carries the code in a 16-byte field, NUL-terminated: 15 characters at most.
+  return !text.empty() && text.size() <= 15 &&
+         std::all_of(text.begin(), text.end(), [](unsigned char c) { return c < 0x80 && std::isalnum(c); });
 }
 
-void require_ipv4(const std::string& value, const std::string& field) {
-  in_addr a{};
-  if (inet_pton(AF_INET, value.c_str(), &a) != 1) refuse(field, "\"" + value + "\"", "not an IPv4 address");
-}
-
-void require_positive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) refuse(field, std::to_string(value), "must be positive and finite");
-}
-
-}  // namespace
-
-void validate(const LivoxDriverConfig& c) {
+void validate(const LivoxDriverConfig& c, const std::string& where) {
+  config::validate_keys(c, where);
+  using config::refuse;
   for (std::size_t i = 0; i < c.devices.size(); ++i) {
     const auto& d = c.devices[i];
     const std::string field = "devices[" + std::to_string(i) + "]";
-    if (d.broadcast_code.empty() && d.ip.empty()) refuse(field, "{}", "give a broadcast_code, an ip or both");
-    if (d.broadcast_code.size() > 15) refuse(field + ".broadcast_code", d.broadcast_code, "at most 15 characters");
-    if (!d.ip.empty()) require_ipv4(d.ip, field + ".ip");
+    if (d.broadcast_code.empty() && d.ip.empty()) {
+      throw config::KeyRefused(where + "." + field, "give a broadcast_code, an ip or both");
+    }
+    if (d.broadcast_code.size() > 15)
+      refuse(where, field + ".broadcast_code", d.broadcast_code, "has more than 15 characters");
+    if (!d.ip.empty() && !config::is_ipv4_address(d.ip))
+      refuse(where, field + ".ip", d.ip, "is not an IPv4 address");
   }
-  require_ipv4(c.host_address, "host_address");
-  require_ipv4(c.listen_address, "listen_address");
-  if (!std::isfinite(c.heartbeat_period_s) || c.heartbeat_period_s < 0.0) {
-    refuse("heartbeat_period_s", std::to_string(c.heartbeat_period_s), "must be >= 0 (0 = no heartbeat)");
+  // The host's sockets must not share a port (0 = each gets its own ephemeral one).
+  const std::pair<const char*, std::uint16_t> ports[] = {{"broadcast_port", c.broadcast_port},
+                                                         {"data_port", c.data_port},
+                                                         {"cmd_port", c.cmd_port},
+                                                         {"imu_port", c.imu_port}};
+  for (std::size_t i = 0; i < std::size(ports); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (ports[i].second != 0 && ports[i].second == ports[j].second) {
+        refuse(where, ports[i].first, ports[i].second,
+               "is already " + where + "." + ports[j].first + "; each socket needs its own port (or 0)");
+      }
+    }
   }
-  require_positive(c.ack_timeout_s, "ack_timeout_s");
-  if (c.command_retries < 0 || c.command_retries > 100) {
-    refuse("command_retries", std::to_string(c.command_retries), "must be in [0, 100]");
-  }
-  require_positive(c.reconnect_after_s, "reconnect_after_s");
-  require_positive(c.stall_timeout_s, "stall_timeout_s");
-  if (c.expected_data_type && *c.expected_data_type > 5) {
-    refuse("expected_data_type", std::to_string(*c.expected_data_type), "point data types are 0..5");
-  }
-  if (!std::isfinite(c.point_interval_ns) || c.point_interval_ns < 0.0 || c.point_interval_ns > 1e9) {
-    refuse("point_interval_ns", std::to_string(c.point_interval_ns), "must be 0 (the model's) or in (0, 1e9]");
-  }
-  require_positive(c.imu_rate_hz, "imu_rate_hz");
-  require_positive(c.max_gap_s, "max_gap_s");
-  if (c.receive_buffer_bytes < 0) refuse("receive_buffer_bytes", std::to_string(c.receive_buffer_bytes), "must be >= 0");
-  timesync::validate(c.clock_sync);
+  timesync::validate(c.clock_sync, where + ".clock_sync");
 }
 
 }  // namespace thermolio::drivers

@@ -118,13 +118,17 @@ TEST(Key, RefusesWhatEachKindDoesNotAllowNamingKeyAndAllowedValues) {
   EXPECT_THAT(refusal("k: {timeout_s: soon}\n"), HasSubstr("not a duration in seconds"));
   EXPECT_THAT(refusal("k: {packet_size_bytes: 100}\n"), HasSubstr("allowed 0 or 576 .. 9000"));
   EXPECT_THAT(refusal("k: {max_voxels: -1}\n"),
-              HasSubstr("key 'k.max_voxels': value '-1' is not an integer"));
+              HasSubstr("key 'k.max_voxels': value -1 is out of range; allowed 1 .. 1000000"));
+  EXPECT_THAT(refusal("k: {max_voxels: 1.5}\n"),
+              HasSubstr("key 'k.max_voxels': value '1.5' is not an integer"));
+  EXPECT_THAT(refusal("k: {max_voxels: 99999999999999999999999}\n"),
+              HasSubstr("is out of range; allowed 1 .. 1000000"));
   EXPECT_THAT(refusal("k: {weights: [0.5, 2]}\n"),
               HasSubstr("key 'k.weights': item '2.0' is not allowed; 0.0 .. 1.0"));
   EXPECT_THAT(refusal("k: {weights: [x]}\n"), HasSubstr("item 'x' is not a number"));
   EXPECT_THAT(refusal("k: {weights: 0.5}\n"), HasSubstr("expected a list of numbers"));
   EXPECT_THAT(refusal("k: {inner: {port: 70000}}\n"),
-              HasSubstr("key 'k.inner.port': value '70000' is not an integer"));
+              HasSubstr("key 'k.inner.port': value 70000 is out of range; allowed 1024 .. 65535"));
   EXPECT_THAT(refusal("k: {inner: {port: 80}}\n"),
               HasSubstr("key 'k.inner.port': value 80 is out of range; allowed 1024 .. 65535"));
   EXPECT_THAT(refusal("k: {trailing: [1]}\n"),

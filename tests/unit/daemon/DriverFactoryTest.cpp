@@ -54,14 +54,14 @@ TEST(DriverFactory, InvalidConfigurationIsRefusedNamingTheKey) {
 TEST(DriverFactory, LiveDriversStartSearchingAgainstNothingAndStopPromptly) {
   DaemonConfig config;
   config.lidar.driver = "livox";
-  config.lidar.host_address = "127.0.0.1";
-  config.lidar.listen_address = "127.0.0.1";
-  config.lidar.broadcast_port = 0;  // ephemeral: no Livox device (or parallel test) sends there
+  config.lidar.livox.host_address = "127.0.0.1";
+  config.lidar.livox.listen_address = "127.0.0.1";
+  config.lidar.livox.broadcast_port = 0;  // ephemeral: no Livox device (or parallel test) sends there
   config.camera.driver = "aravis";
   // A loopback address where nothing listens (GigE servers of other tests bind 127.0.0.1 only), opened
   // directly: no discovery leaves the host.
-  config.camera.ip_address = "127.0.0.213";
-  config.camera.reconnect_period_s = 0.1;
+  config.camera.aravis.selector.ip_address = "127.0.0.213";
+  config.camera.aravis.reconnect_period_s = 0.1;
   SensorHub hub(nullptr);
   EXPECT_EQ(add_sensor_drivers(config, hub), nullptr);
 

@@ -29,7 +29,8 @@ const std::map<std::string, Field>& fields() {
       {"fusion.reflected_temperature_c", [](const C& c) { return c.reflected_temperature_c; }},
       {"fusion.edge_guard_px", [](const C& c) { return double(c.edge_guard_px); }},
       {"fusion.edge_guard_step_k", [](const C& c) { return c.edge_guard_step_k; }},
-      {"fusion.reflect_sky_on_upward_surfaces", [](const C& c) { return double(c.reflect_sky_on_upward_surfaces); }},
+      {"fusion.reflect_sky_on_upward_surfaces",
+       [](const C& c) { return double(c.reflect_sky_on_upward_surfaces); }},
       {"fusion.sky_temperature_c", [](const C& c) { return c.sky_temperature_c; }},
       {"fusion.min_range_m", [](const C& c) { return c.min_range_m; }},
       {"fusion.max_range_m", [](const C& c) { return c.max_range_m; }},
@@ -58,9 +59,9 @@ TEST(FusionConfigKeys, EveryFieldHasOneDocumentedKey) {
     EXPECT_FALSE(keys.at(key).runtime) << key;
   }
   // The defaults are FusionConfig's.
-  EXPECT_EQ(c.fusion.fusion_config().window_s, fusion::FusionConfig{}.window_s);
-  EXPECT_EQ(c.fusion.fusion_config().max_voxels, fusion::FusionConfig{}.max_voxels);
-  EXPECT_EQ(c.fusion.fusion_config().zbuffer_cell_px, fusion::FusionConfig{}.zbuffer_cell_px);
+  EXPECT_EQ(c.fusion.config.window_s, fusion::FusionConfig{}.window_s);
+  EXPECT_EQ(c.fusion.config.max_voxels, fusion::FusionConfig{}.max_voxels);
+  EXPECT_EQ(c.fusion.config.zbuffer_cell_px, fusion::FusionConfig{}.zbuffer_cell_px);
 }
 
 TEST(FusionConfigKeys, EachKeySetsItsFieldAndNoOther) {
@@ -80,7 +81,7 @@ TEST(FusionConfigKeys, EachKeySetsItsFieldAndNoOther) {
     }
     if (key == "fusion.reflect_sky_on_upward_surfaces") text = "true";
     ASSERT_NO_THROW(schema.set(key, text, true)) << key << " = " << text;
-    const fusion::FusionConfig after = c.fusion.fusion_config();
+    const fusion::FusionConfig after = c.fusion.config;
     for (const auto& [other, f] : fields()) {
       if (other == key) {
         EXPECT_NE(f(after), f(defaults)) << key << " = " << text << " did not reach its field";
@@ -102,15 +103,16 @@ TEST(FusionConfigKeys, RulesAcrossFieldsAreRefusedByKey) {
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(e.key(), "fusion.stationary_voxel_size_m") << e.what();
   }
+  // A map file of an unknown format: the key's own rule refuses it as it is set.
   DaemonConfig d;
   config::ConfigSchema ds = d.schema();
-  ds.set("fusion.map_file", "map.obj", true);
   try {
-    d.validate("test.yaml");
+    ds.set("fusion.map_file", "map.obj", true);
     FAIL() << "a map file of an unknown format accepted";
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(e.key(), "fusion.map_file") << e.what();
   }
+  EXPECT_EQ(d.fusion.map_file, "");
 }
 
 TEST(FusionConfigKeys, DaemonKeysReachTheStageAndThePublishers) {
