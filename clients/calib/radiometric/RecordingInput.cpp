@@ -206,17 +206,19 @@ RecordingInputSummary read_recording_set_points(
       const cv::Size this_size(int(v.width), int(v.height));
       if (size.empty()) size = this_size;
       if (this_size != size) {
-        throw std::invalid_argument(what + ": a " + std::to_string(v.width) + "x" + std::to_string(v.height) +
-                                    " frame among " + std::to_string(size.width) + "x" + std::to_string(size.height) +
-                                    " frames (one camera per calibration: choose it with --recording-device)");
+        throw MixedFrameSizesError(what + ": a " + std::to_string(v.width) + "x" + std::to_string(v.height) +
+                                   " frame among " + std::to_string(size.width) + "x" +
+                                   std::to_string(size.height) +
+                                   " frames (one camera per calibration: choose it with --recording-device)");
       }
       if (!binner) binner.emplace(schedule[window], summary.origin_ns, start_ns(schedule[window]), config.bin_s);
       // The decoded buffer viewed as an image (no copy): the binner accumulates it at once.
       const cv::Mat1w frame(size.height, size.width, const_cast<std::uint16_t*>(v.pixels.data()));
       binner->add(stamp, frame);
       ++summary.frames_used;
-    } catch (const std::invalid_argument& e) {
-      if (std::string(e.what()).find("frames (one camera") != std::string::npos) throw;
+    } catch (const MixedFrameSizesError&) {
+      throw;
+    } catch (const std::invalid_argument&) {
       ++summary.malformed;  // a bad message: counted, the rest goes on
     }
   }

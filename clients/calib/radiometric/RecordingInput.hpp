@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,14 @@ struct ScheduleWindow {
 // Throws std::invalid_argument naming the CSV and the line: a missing or wrong header, a bad number, an empty
 // or reversed window, overlapping or unordered windows, UTC columns on some rows only, no rows.
 std::vector<ScheduleWindow> read_schedule(const std::string& csv_path);
+
+// A frame whose size differs from the frames before it: the recording holds several cameras on one channel
+// set. Fatal (unlike a malformed message, which is counted and skipped): averaging two cameras' frames would
+// calibrate neither. A std::invalid_argument, so callers that catch those still report it.
+class MixedFrameSizesError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
 
 struct RecordingInputConfig {
   std::string device_id;  // only raw/thermal channels of this device (empty: any)
@@ -65,8 +74,8 @@ struct RecordingInputSummary {
 
 // Calls on_set_point once per window that holds frames, in schedule order, with the window's binned frames
 // (times in seconds since the schedule's t = 0; validation left false: the caller decides). Throws
-// std::invalid_argument naming the file for an unreadable MCAP, no raw/thermal channel (of the device), no
-// frame inside any window, or frames of differing sizes.
+// std::invalid_argument naming the file for an unreadable MCAP, no raw/thermal channel (of the device) or no
+// frame inside any window, and MixedFrameSizesError (naming the message) for frames of differing sizes.
 RecordingInputSummary read_recording_set_points(
     const std::string& mcap_path, const std::vector<ScheduleWindow>& schedule, const RecordingInputConfig& config,
     const std::function<void(calib::SetPointCapture, const ScheduleWindow&)>& on_set_point);

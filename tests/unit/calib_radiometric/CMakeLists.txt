@@ -2,7 +2,7 @@
 # rectangle drawn, the settle test against the first-order closed form, the K/B fit against a camera with a
 # known band, the effective band against a known band, the simulated camera's true response and FLIR's
 # Planck-constant curve, the whole procedure on the simulated blackbody bench against the imager's truth,
-# and the command's inputs (set-point lists, the --images references CSV).
+# and the command's inputs (set-point lists, the --images references CSV, a recording's bad frames).
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 thermolio_unit_test(test_calib_radiometric
   SOURCES
@@ -13,6 +13,7 @@ thermolio_unit_test(test_calib_radiometric
     BlackbodyBenchTest.cpp
     CalibrationPlotTest.cpp
     CommandInputTest.cpp
+    RecordingInputErrorsTest.cpp
   LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody thermolio_calib_cli_radiometric_inputs opencv_imgcodecs)
 
 # The recording path (thermolio-calib radiometric --recording): thermolio-sim's blackbody mode recorded
