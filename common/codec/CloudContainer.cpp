@@ -1,7 +1,5 @@
 #include "common/codec/CloudContainer.hpp"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -10,6 +8,8 @@
 #include "common/codec/CloudAttributes.hpp"
 #include "common/codec/CodecError.hpp"
 #include "common/codec/HexFormat.hpp"
+#include "common/util/Crc32.hpp"
+#include "common/util/LittleEndian.hpp"
 
 namespace thermolio::codec {
 namespace {
@@ -17,38 +17,11 @@ namespace {
 constexpr std::size_t kCrcCoveredHeaderBytes = 16;
 constexpr std::uint16_t kKnownFlags = kAttributeFlagMask | kFlagKdTree;
 
-void put_u16(std::uint8_t* out, std::uint16_t v) {
-  out[0] = static_cast<std::uint8_t>(v);
-  out[1] = static_cast<std::uint8_t>(v >> 8);
-}
-void put_u32(std::uint8_t* out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-std::uint16_t get_u16(const std::uint8_t* in) { return static_cast<std::uint16_t>(in[0] | (in[1] << 8)); }
-std::uint32_t get_u32(const std::uint8_t* in) {
-  std::uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(in[i]) << (8 * i);
-  return v;
-}
-
-// zlib takes uInt lengths; feed it in pieces so a payload near 4 GiB is still covered whole.
-std::uint32_t crc_update(uLong crc, std::span<const std::uint8_t> bytes) {
-  constexpr std::size_t kChunk = 1u << 30;
-  while (!bytes.empty()) {
-    const std::size_t n = std::min(bytes.size(), kChunk);
-    crc = ::crc32(crc, bytes.data(), static_cast<uInt>(n));
-    bytes = bytes.subspan(n);
-  }
-  return static_cast<std::uint32_t>(crc);
-}
-
 }  // namespace
 
 std::uint32_t container_crc32(std::span<const std::uint8_t> header_prefix,
                               std::span<const std::uint8_t> payload) {
-  uLong crc = ::crc32(0L, Z_NULL, 0);
-  crc = crc_update(crc, header_prefix);
-  return crc_update(crc, payload);
+  return util::crc32_update(util::crc32(header_prefix), payload);
 }
 
 std::vector<std::uint8_t> write_container(const ContainerHeader& header,
@@ -63,15 +36,15 @@ std::vector<std::uint8_t> write_container(const ContainerHeader& header,
   }
   std::vector<std::uint8_t> out(kContainerHeaderSize + payload.size());
   std::memcpy(out.data(), kContainerMagic.data(), kContainerMagic.size());
-  put_u16(out.data() + 4, kContainerFormatVersion);
+  util::store_u16_le(out.data() + 4, kContainerFormatVersion);
   const std::uint16_t flags =
       header.attribute_flags | (header.method == DracoMethod::kKdTree ? kFlagKdTree : std::uint16_t{0});
-  put_u16(out.data() + 6, flags);
-  put_u32(out.data() + 8, header.point_count);
-  put_u32(out.data() + 12, static_cast<std::uint32_t>(payload.size()));
+  util::store_u16_le(out.data() + 6, flags);
+  util::store_u32_le(out.data() + 8, header.point_count);
+  util::store_u32_le(out.data() + 12, static_cast<std::uint32_t>(payload.size()));
   if (!payload.empty()) std::memcpy(out.data() + kContainerHeaderSize, payload.data(), payload.size());
   const std::uint32_t crc = container_crc32(std::span(out.data(), kCrcCoveredHeaderBytes), payload);
-  put_u32(out.data() + 16, crc);
+  util::store_u32_le(out.data() + 16, crc);
   return out;
 }
 
@@ -88,13 +61,13 @@ ContainerHeader read_container_header(std::span<const std::uint8_t> bytes, const
                                                      " bytes is shorter than the 20-byte header");
   }
   const std::uint8_t* h = bytes.data();
-  const std::uint16_t version = get_u16(h + 4);
+  const std::uint16_t version = util::load_u16_le(h + 4);
   if (version != kContainerFormatVersion) {
     throw CodecError(CodecErrorKind::kUnsupportedVersion, "format version " + std::to_string(version) +
                                                               ", this reader knows only version " +
                                                               std::to_string(kContainerFormatVersion));
   }
-  const std::uint16_t flags = get_u16(h + 6);
+  const std::uint16_t flags = util::load_u16_le(h + 6);
   if ((flags & ~kKnownFlags) != 0) {
     throw CodecError(CodecErrorKind::kCorrupt, "header flags " + hex(flags) + " have unknown bits " +
                                                    hex(static_cast<std::uint16_t>(flags & ~kKnownFlags)));
@@ -102,9 +75,9 @@ ContainerHeader read_container_header(std::span<const std::uint8_t> bytes, const
   ContainerHeader header;
   header.attribute_flags = flags & kAttributeFlagMask;
   header.method = (flags & kFlagKdTree) != 0 ? DracoMethod::kKdTree : DracoMethod::kSequential;
-  header.point_count = get_u32(h + 8);
-  header.payload_length = get_u32(h + 12);
-  header.crc32 = get_u32(h + 16);
+  header.point_count = util::load_u32_le(h + 8);
+  header.payload_length = util::load_u32_le(h + 12);
+  header.crc32 = util::load_u32_le(h + 16);
 
   const std::size_t available = bytes.size() - kContainerHeaderSize;
   if (available < header.payload_length) {

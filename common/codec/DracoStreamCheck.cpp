@@ -10,6 +10,7 @@
 
 #include "common/codec/CloudAttributes.hpp"
 #include "common/codec/CodecError.hpp"
+#include "common/util/LittleEndian.hpp"
 
 namespace thermolio::codec {
 namespace {
@@ -35,15 +36,13 @@ class StreamReader {
   }
   std::uint16_t u16(const char* field) {
     need(2, field);
-    const auto v = static_cast<std::uint16_t>(bytes_[pos_] | (bytes_[pos_ + 1] << 8));
+    const std::uint16_t v = util::load_u16_le(bytes_.data() + pos_);
     pos_ += 2;
     return v;
   }
   std::uint32_t u32(const char* field) {
     need(4, field);
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i)
-      v |= static_cast<std::uint32_t>(bytes_[pos_ + static_cast<std::size_t>(i)]) << (8 * i);
+    const std::uint32_t v = util::load_u32_le(bytes_.data() + pos_);
     pos_ += 4;
     return v;
   }

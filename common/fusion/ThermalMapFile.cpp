@@ -14,7 +14,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "common/codec/Crc32.hpp"
+#include "common/util/Crc32.hpp"
+#include "common/util/LittleEndian.hpp"
 
 namespace thermolio::fusion {
 namespace {
@@ -48,20 +49,13 @@ std::string tag_name(uint32_t tag) {
 }
 
 // Little-endian appends.
-void put_u32(std::vector<uint8_t>& out, uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-}
-void put_u64(std::vector<uint8_t>& out, uint64_t v) {
-  for (int i = 0; i < 8; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-}
-void put_u16(std::vector<uint8_t>& out, uint16_t v) {
-  out.push_back(static_cast<uint8_t>(v));
-  out.push_back(static_cast<uint8_t>(v >> 8));
-}
-void put_i32(std::vector<uint8_t>& out, int32_t v) { put_u32(out, static_cast<uint32_t>(v)); }
-void put_i64(std::vector<uint8_t>& out, int64_t v) { put_u64(out, static_cast<uint64_t>(v)); }
-void put_f32(std::vector<uint8_t>& out, float v) { put_u32(out, std::bit_cast<uint32_t>(v)); }
-void put_f64(std::vector<uint8_t>& out, double v) { put_u64(out, std::bit_cast<uint64_t>(v)); }
+void put_u32(std::vector<uint8_t>& out, uint32_t v) { util::append_u32_le(out, v); }
+void put_u64(std::vector<uint8_t>& out, uint64_t v) { util::append_u64_le(out, v); }
+void put_u16(std::vector<uint8_t>& out, uint16_t v) { util::append_u16_le(out, v); }
+void put_i32(std::vector<uint8_t>& out, int32_t v) { util::append_i32_le(out, v); }
+void put_i64(std::vector<uint8_t>& out, int64_t v) { util::append_i64_le(out, v); }
+void put_f32(std::vector<uint8_t>& out, float v) { util::append_f32_le(out, v); }
+void put_f64(std::vector<uint8_t>& out, double v) { util::append_f64_le(out, v); }
 
 // A file written through a buffer, with fsync before close; throws naming the path.
 class FileWriter {
@@ -108,11 +102,11 @@ class SectionWriter {
     std::vector<uint8_t> frame;
     put_u32(frame, tag);
     put_u64(frame, payload_length);
-    crc_ = codec::crc32_update(0, frame);
+    crc_ = util::crc32_update(0, frame);
     file_.write(frame);
   }
   void write(const std::vector<uint8_t>& piece) {
-    crc_ = codec::crc32_update(crc_, piece);
+    crc_ = util::crc32_update(crc_, piece);
     file_.write(piece);
   }
   void finish() {
@@ -148,22 +142,9 @@ class Reader {
     pos_ += n;
     return out;
   }
-  uint16_t u16(const char* field) {
-    const auto b = take(2, field);
-    return static_cast<uint16_t>(b[0] | (b[1] << 8));
-  }
-  uint32_t u32(const char* field) {
-    const auto b = take(4, field);
-    uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(b[static_cast<std::size_t>(i)]) << (8 * i);
-    return v;
-  }
-  uint64_t u64(const char* field) {
-    const auto b = take(8, field);
-    uint64_t v = 0;
-    for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(b[static_cast<std::size_t>(i)]) << (8 * i);
-    return v;
-  }
+  uint16_t u16(const char* field) { return util::load_u16_le(take(2, field).data()); }
+  uint32_t u32(const char* field) { return util::load_u32_le(take(4, field).data()); }
+  uint64_t u64(const char* field) { return util::load_u64_le(take(8, field).data()); }
   int32_t i32(const char* field) { return static_cast<int32_t>(u32(field)); }
   int64_t i64(const char* field) { return static_cast<int64_t>(u64(field)); }
   float f32(const char* field) { return std::bit_cast<float>(u32(field)); }
@@ -198,7 +179,7 @@ Section read_section(Reader& in, uint32_t expected_tag) {
   const std::span<const uint8_t> payload = in.take(static_cast<std::size_t>(length), "section payload");
   const std::size_t crc_offset = in.pos();
   const uint32_t stored = in.u32("section CRC");
-  const uint32_t crc = codec::crc32_update(codec::crc32_update(0, frame), payload);
+  const uint32_t crc = util::crc32_update(util::crc32_update(0, frame), payload);
   if (crc != stored) {
     in.fail_at(crc_offset, "CRC-32 of section \"" + tag_name(tag) + "\" does not match (corrupt file)");
   }
@@ -216,7 +197,7 @@ void save_map(const ThermalVoxelMap& map, const std::string& path) {
     b.push_back(0);
     put_u16(b, kMapFileVersion);
     put_u32(b, kSectionCount);
-    put_u32(b, codec::crc32_update(0, b));
+    put_u32(b, util::crc32_update(0, b));
     file.write(b);
 
     const FusionConfig& c = map.config();
@@ -318,7 +299,7 @@ ThermalVoxelMap load_map_from_bytes(std::span<const uint8_t> bytes, const std::s
   const uint16_t version = h.u16("version");
   const uint32_t sections = h.u32("section count");
   const uint32_t stored_crc = h.u32("header CRC");
-  if (codec::crc32_update(0, header.first(12)) != stored_crc)
+  if (util::crc32_update(0, header.first(12)) != stored_crc)
     in.fail_at(12, "CRC-32 of the file header does not match");
   if (version != kMapFileVersion) {
     in.fail_at(6, "format version " + std::to_string(version) + ", this reader knows version " +

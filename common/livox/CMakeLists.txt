@@ -8,3 +8,4 @@ thermolio_library(thermolio_common_livox
     DataPacket.cpp
     ProtocolError.cpp
     StatusCode.cpp)
+target_link_libraries(thermolio_common_livox PUBLIC thermolio_common_util)

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "common/mcap/Records.hpp"
+#include "common/util/LittleEndian.hpp"
 
 namespace thermolio::mcap {
 
@@ -19,20 +20,16 @@ class FormatError : public std::runtime_error {
 
 // A little-endian u64 at the start of `b`, which the caller has checked holds at least 8 bytes (record
 // lengths in the framing, before a ByteReader is set up).
-inline std::uint64_t load_u64_le(ByteSpan b) {
-  std::uint64_t v = 0;
-  for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(b[i]) << (8 * i);
-  return v;
-}
+inline std::uint64_t load_u64_le(ByteSpan b) { return util::load_u64_le(b.data()); }
 
 class ByteReader {
  public:
   ByteReader(ByteSpan bytes, std::string_view what) : bytes_(bytes), what_(what) {}
 
   std::uint8_t u8() { return static_cast<std::uint8_t>(take(1)[0]); }
-  std::uint16_t u16() { return static_cast<std::uint16_t>(little_endian(2)); }
-  std::uint32_t u32() { return static_cast<std::uint32_t>(little_endian(4)); }
-  std::uint64_t u64() { return little_endian(8); }
+  std::uint16_t u16() { return util::load_u16_le(take(2).data()); }
+  std::uint32_t u32() { return util::load_u32_le(take(4).data()); }
+  std::uint64_t u64() { return util::load_u64_le(take(8).data()); }
 
   ByteSpan bytes(std::uint64_t n) { return take(n); }
   ByteSpan u32_prefixed_bytes() { return take(u32()); }
@@ -56,12 +53,6 @@ class ByteReader {
     const ByteSpan s = bytes_.subspan(pos_, static_cast<std::size_t>(n));
     pos_ += static_cast<std::size_t>(n);
     return s;
-  }
-  std::uint64_t little_endian(int n) {
-    const ByteSpan s = take(static_cast<std::uint64_t>(n));
-    std::uint64_t v = 0;
-    for (int i = 0; i < n; ++i) v |= static_cast<std::uint64_t>(s[i]) << (8 * i);
-    return v;
   }
 
   ByteSpan bytes_;

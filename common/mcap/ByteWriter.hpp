@@ -7,6 +7,7 @@
 
 #include "common/mcap/Opcode.hpp"
 #include "common/mcap/Records.hpp"
+#include "common/util/LittleEndian.hpp"
 
 namespace thermolio::mcap {
 
@@ -15,9 +16,9 @@ class ByteWriter {
   explicit ByteWriter(ByteVector& out) : out_(out) {}
 
   void u8(std::uint8_t v) { out_.push_back(std::byte{v}); }
-  void u16(std::uint16_t v) { little_endian(v, 2); }
-  void u32(std::uint32_t v) { little_endian(v, 4); }
-  void u64(std::uint64_t v) { little_endian(v, 8); }
+  void u16(std::uint16_t v) { util::append_u16_le(out_, v); }
+  void u32(std::uint32_t v) { util::append_u32_le(out_, v); }
+  void u64(std::uint64_t v) { util::append_u64_le(out_, v); }
 
   void bytes(ByteSpan b) { out_.insert(out_.end(), b.begin(), b.end()); }
   void string(std::string_view s) {
@@ -38,7 +39,7 @@ class ByteWriter {
   }
   void end_u32_length(std::size_t at) {
     const std::uint32_t n = checked_u32(out_.size() - at - 4, "map or array");
-    for (int i = 0; i < 4; ++i) out_[at + i] = std::byte(static_cast<std::uint8_t>(n >> (8 * i)));
+    util::store_u32_le(out_.data() + at, n);
   }
 
   // Record framing: opcode + u64 content length, patched by end_record().
@@ -50,15 +51,12 @@ class ByteWriter {
   }
   void end_record(std::size_t at) {
     const std::uint64_t n = out_.size() - at - 8;
-    for (int i = 0; i < 8; ++i) out_[at + i] = std::byte(static_cast<std::uint8_t>(n >> (8 * i)));
+    util::store_u64_le(out_.data() + at, n);
   }
 
   ByteVector& buffer() { return out_; }
 
  private:
-  void little_endian(std::uint64_t v, int n) {
-    for (int i = 0; i < n; ++i) out_.push_back(std::byte(static_cast<std::uint8_t>(v >> (8 * i))));
-  }
   static std::uint32_t checked_u32(std::size_t n, const char* what) {
     if (n > 0xFFFFFFFFu) {
       throw std::length_error(std::string("MCAP ") + what + " of " + std::to_string(n) +

@@ -4,7 +4,6 @@ thermolio_library(thermolio_common_mcap
     ByteSource.cpp
     ChunkBuilder.cpp
     Compressor.cpp
-    Crc32.cpp
     Decompressor.cpp
     FileSink.cpp
     FileStart.cpp
@@ -18,6 +17,7 @@ thermolio_library(thermolio_common_mcap
     RecordStream.cpp
     Recovery.cpp
     SummaryBuilder.cpp
+  PUBLIC_LINK thermolio_common_util
   PRIVATE_LINK
     PkgConfig::ZSTD
     PkgConfig::LZ4)

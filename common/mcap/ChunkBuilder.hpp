@@ -5,9 +5,9 @@
 #include <cstdint>
 
 #include "common/mcap/Compressor.hpp"
-#include "common/mcap/Crc32.hpp"
 #include "common/mcap/MessageIndexBuilder.hpp"
 #include "common/mcap/Records.hpp"
+#include "common/util/Crc32.hpp"
 
 namespace thermolio::mcap {
 
@@ -34,7 +34,7 @@ class ChunkBuilder {
 
  private:
   ByteVector records_;
-  Crc32 crc_;
+  util::Crc32 crc_;
   MessageIndexBuilder index_;
   std::uint64_t message_count_ = 0;
   std::uint64_t start_time_ns_ = 0;

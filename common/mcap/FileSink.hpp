@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <initializer_list>
 
-#include "common/mcap/Crc32.hpp"
 #include "common/mcap/Records.hpp"
+#include "common/util/Crc32.hpp"
 
 namespace thermolio::mcap {
 
@@ -43,7 +43,7 @@ class FileSink {
 
   int fd_ = -1;
   std::uint64_t offset_ = 0;
-  Crc32 crc_;
+  util::Crc32 crc_;
   std::filesystem::path path_;
 };
 

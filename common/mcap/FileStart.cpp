@@ -6,6 +6,7 @@
 #include "common/mcap/McapError.hpp"
 #include "common/mcap/Opcode.hpp"
 #include "common/mcap/RecordDecoder.hpp"
+#include "common/util/LittleEndian.hpp"
 
 namespace thermolio::mcap {
 
@@ -28,8 +29,7 @@ FileStart read_file_start(const ByteSource& source) {
   if (op != static_cast<std::uint8_t>(Opcode::Header)) {
     return fail("expected a Header record after the magic, found " + std::string(opcode_name(op)));
   }
-  std::uint64_t length = 0;
-  for (int i = 0; i < 8; ++i) length |= static_cast<std::uint64_t>(prefix[1 + i]) << (8 * i);
+  const std::uint64_t length = util::load_u64_le(prefix.data() + 1);
   if (length > size - at - kRecordPrefixBytes) return fail("incomplete Header record");
   try {
     start.header =

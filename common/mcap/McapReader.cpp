@@ -4,11 +4,11 @@
 #include <optional>
 
 #include "common/mcap/ByteReader.hpp"
-#include "common/mcap/Crc32.hpp"
 #include "common/mcap/FileStart.hpp"
 #include "common/mcap/McapError.hpp"
 #include "common/mcap/Opcode.hpp"
 #include "common/mcap/RecordDecoder.hpp"
+#include "common/util/Crc32.hpp"
 
 namespace thermolio::mcap {
 namespace {
@@ -97,7 +97,7 @@ bool McapReader::read_summary() {
   const ByteSpan summary = source_->read(
       footer.summary_start, static_cast<std::size_t>(footer_offset - footer.summary_start), scratch);
   if (options_.verify_crcs && footer.summary_crc != 0) {
-    Crc32 crc;
+    util::Crc32 crc;
     crc.update(summary);
     crc.update(footer_prefix);
     if (crc.value() != footer.summary_crc) {

@@ -1,10 +1,10 @@
 #include "common/mcap/RecordStream.hpp"
 
 #include "common/mcap/ByteReader.hpp"
-#include "common/mcap/Crc32.hpp"
 #include "common/mcap/McapError.hpp"
 #include "common/mcap/Opcode.hpp"
 #include "common/mcap/RecordDecoder.hpp"
+#include "common/util/Crc32.hpp"
 
 namespace thermolio::mcap {
 namespace {
@@ -128,7 +128,7 @@ bool RecordStream::load_chunk(std::uint64_t record_offset, ByteSpan body) {
   decompressor_.decompress(chunk.header.compression, chunk.records, chunk.header.uncompressed_size,
                            options_.max_chunk_bytes, chunk_buffer_);
   if (options_.verify_crcs && chunk.header.uncompressed_crc != 0) {
-    const std::uint32_t crc = crc32(chunk_buffer_);
+    const std::uint32_t crc = util::crc32(chunk_buffer_);
     if (crc != chunk.header.uncompressed_crc) {
       fail(record_offset, "Chunk CRC mismatch: records have CRC " + std::to_string(crc) + ", chunk says " +
                               std::to_string(chunk.header.uncompressed_crc));

@@ -1,8 +1,8 @@
 #include "common/mcap/SummaryBuilder.hpp"
 
-#include "common/mcap/Crc32.hpp"
 #include "common/mcap/Opcode.hpp"
 #include "common/mcap/RecordEncoder.hpp"
+#include "common/util/Crc32.hpp"
 
 namespace thermolio::mcap {
 
@@ -72,7 +72,7 @@ ByteVector SummaryBuilder::encode_tail(std::uint64_t data_end_offset, std::uint3
   const std::size_t footer_begin = out.size();
   append_footer(out, footer);
   // The summary CRC covers the summary and summary offset sections and the footer up to summary_crc.
-  Crc32 crc;
+  util::Crc32 crc;
   crc.update(ByteSpan(out).subspan(summary_begin, footer_begin + kRecordPrefixBytes + 16 - summary_begin));
   footer.summary_crc = crc.value();
   out.resize(footer_begin);

@@ -1,4 +1,5 @@
 find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # The version every program reports: project version plus `git describe` when built from a checkout.
 execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${THERMOLIO_SOURCE_DIR}
@@ -12,6 +13,6 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp CONTENT
   "#include \"common/util/Version.hpp\"\nnamespace thermolio::util {\nstd::string_view software_version() { return \"@THERMOLIO_VERSION_STRING@\"; }\n}  // namespace thermolio::util\n" @ONLY)
 
 thermolio_library(thermolio_common_util
-  SOURCES Time.cpp Sha256.cpp Logging.cpp TumFormat.cpp TextCells.cpp ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
+  SOURCES Time.cpp Sha256.cpp Crc32.cpp Logging.cpp TumFormat.cpp TextCells.cpp ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
   PUBLIC_LINK spdlog::spdlog
-  PRIVATE_LINK OpenSSL::Crypto)
+  PRIVATE_LINK OpenSSL::Crypto ZLIB::ZLIB)

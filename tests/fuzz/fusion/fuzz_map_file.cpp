@@ -11,8 +11,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "common/codec/Crc32.hpp"
 #include "common/fusion/ThermalMapFile.hpp"
+#include "common/util/Crc32.hpp"
+#include "common/util/LittleEndian.hpp"
 
 namespace {
 
@@ -37,22 +38,17 @@ void load_and_check(std::span<const std::uint8_t> bytes) {
   }
 }
 
-void put_u32(std::uint8_t* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-
 std::vector<std::uint8_t> with_fixed_crcs(std::span<const std::uint8_t> in) {
   std::vector<std::uint8_t> b(in.begin(), in.end());
   if (b.size() < 16) return b;
-  put_u32(b.data() + 12, thermolio::codec::crc32_update(0, std::span(b.data(), 12)));
+  thermolio::util::store_u32_le(b.data() + 12, thermolio::util::crc32_update(0, std::span(b.data(), 12)));
   std::size_t pos = 16;
   while (b.size() - pos >= 12) {
-    std::uint64_t length = 0;
-    for (int i = 0; i < 8; ++i)
-      length |= static_cast<std::uint64_t>(b[pos + 4 + static_cast<std::size_t>(i)]) << (8 * i);
+    const std::uint64_t length = thermolio::util::load_u64_le(b.data() + pos + 4);
     if (length > b.size() - pos - 12 || b.size() - pos - 12 - length < 4) break;
     const std::size_t end = pos + 12 + static_cast<std::size_t>(length);
-    put_u32(b.data() + end, thermolio::codec::crc32_update(0, std::span(b.data() + pos, end - pos)));
+    thermolio::util::store_u32_le(b.data() + end,
+                                  thermolio::util::crc32_update(0, std::span(b.data() + pos, end - pos)));
     pos = end + 4;
   }
   return b;

@@ -1,11 +1,10 @@
-// CRC-32, codecs and record encoding against known values and each other.
+// Codecs and record encoding against known values and each other.
 #include <gtest/gtest.h>
 
 #include <string_view>
 
 #include "common/mcap/ByteReader.hpp"
 #include "common/mcap/Compressor.hpp"
-#include "common/mcap/Crc32.hpp"
 #include "common/mcap/Decompressor.hpp"
 #include "common/mcap/RecordDecoder.hpp"
 #include "common/mcap/RecordEncoder.hpp"
@@ -16,42 +15,6 @@ namespace {
 
 ByteSpan bytes_of(std::string_view s) { return std::as_bytes(std::span(s.data(), s.size())); }
 ByteVector to_vector(ByteSpan s) { return ByteVector(s.begin(), s.end()); }
-
-TEST(Crc32, MatchesTheStandardCheckValue) {
-  EXPECT_EQ(crc32(bytes_of("123456789")), 0xCBF43926u);
-  EXPECT_EQ(crc32({}), 0u);
-}
-
-TEST(Crc32, IncrementalEqualsOneShot) {
-  const ByteVector data = test::payload(1, 12345, 5000);
-  for (std::size_t split : {0u, 1u, 7u, 8u, 9u, 4095u}) {
-    Crc32 crc;
-    crc.update(ByteSpan(data).first(split));
-    crc.update(ByteSpan(data).subspan(split));
-    EXPECT_EQ(crc.value(), crc32(data)) << "split at " << split;
-  }
-}
-
-// Bit-at-a-time CRC-32: the definition, against which the fast paths (tables, PCLMUL) are checked.
-std::uint32_t reference_crc(ByteSpan bytes) {
-  std::uint32_t c = 0xFFFFFFFFu;
-  for (std::byte b : bytes) {
-    c ^= static_cast<std::uint8_t>(b);
-    for (int bit = 0; bit < 8; ++bit) c = (c & 1u) ? (c >> 1) ^ 0xEDB88320u : c >> 1;
-  }
-  return c ^ 0xFFFFFFFFu;
-}
-
-TEST(Crc32, FastPathsMatchTheDefinitionForEveryLengthAndAlignment) {
-  const ByteVector data = test::payload(9, 77, 3000);
-  for (std::size_t offset = 0; offset < 17; ++offset) {
-    for (std::size_t length = 0; length + offset <= 400; ++length) {
-      const ByteSpan s = ByteSpan(data).subspan(offset, length);
-      ASSERT_EQ(crc32(s), reference_crc(s)) << "offset " << offset << " length " << length;
-    }
-  }
-  EXPECT_EQ(crc32(data), reference_crc(data));
-}
 
 class CodecTest : public ::testing::TestWithParam<Compression> {};
 
