@@ -1,6 +1,7 @@
-# common/: the library every program links. Pure computation and file formats; no threads of its own.
+# common/: the library every program links. Pure computation and file formats; no threads of its own, and no
+# sockets outside net/ (the one small I/O library, for the Livox driver and emulator).
 # One static library per area, named thermolio_common_<area>.
-foreach(area util config dds status codec mcap recording livox timesync camera radiometry rig lio fusion mapio render calib)
+foreach(area util config dds status codec mcap recording livox net timesync camera radiometry rig lio fusion mapio render calib)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -9,5 +9,4 @@ thermolio_library(thermolio_sim_livox
     LivoxEmulatorConfig.cpp
     LivoxPacketMaker.cpp
     PacketLoss.cpp
-    UdpEndpoint.cpp
-  PUBLIC_LINK thermolio_common_livox thermolio_sim_sensors Threads::Threads)
+  PUBLIC_LINK thermolio_common_livox thermolio_common_net thermolio_sim_sensors Threads::Threads)

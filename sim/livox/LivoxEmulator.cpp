@@ -1,6 +1,5 @@
 #include "sim/livox/LivoxEmulator.hpp"
 
-#include <arpa/inet.h>
 #include <pthread.h>
 #include <sys/prctl.h>
 #include <time.h>
@@ -45,12 +44,6 @@ Frame return_code_ack(const Frame& request, std::uint8_t code) {
   return ack;
 }
 
-std::string ip_of(const sockaddr_in& a) {
-  char text[INET_ADDRSTRLEN] = {};
-  inet_ntop(AF_INET, &a.sin_addr, text, sizeof text);
-  return text;
-}
-
 }  // namespace
 
 LivoxEmulator::LivoxEmulator(const LivoxEmulatorConfig& config, LidarPointSource& points, ImuSource* imu)
@@ -60,8 +53,8 @@ LivoxEmulator::LivoxEmulator(const LivoxEmulatorConfig& config, LidarPointSource
       power_on_steady_(Clock::now()),
       power_on_realtime_ns_(realtime_ns()),
       status_code_(config.status_code) {
-  ipv4_address(config_.bind_address, 0);       // refuse a bad address now, not in start()
-  ipv4_address(config_.broadcast_address, 0);
+  net::ipv4_address(config_.bind_address, 0);  // refuse a bad address now, not in start()
+  net::ipv4_address(config_.broadcast_address, 0);
 }
 
 LivoxEmulator::~LivoxEmulator() { stop(); }
@@ -73,10 +66,11 @@ double LivoxEmulator::now_true_s() const {
 void LivoxEmulator::start() {
   std::lock_guard lock(mutex_);
   if (running_) return;
-  command_socket_ = UdpEndpoint(config_.bind_address, bound_command_port_ ? bound_command_port_ : config_.command_port);
+  command_socket_ =
+      net::UdpSocket(config_.bind_address, bound_command_port_ ? bound_command_port_ : config_.command_port);
   command_socket_.enable_broadcast();
   bound_command_port_ = command_socket_.port();
-  data_socket_ = UdpEndpoint(config_.bind_address, 0);
+  data_socket_ = net::UdpSocket(config_.bind_address, 0);
   host_.reset();
   sampling_ = imu_push_ = false;
   counters_.send_thread_cpu_s = 0;
@@ -96,8 +90,8 @@ void LivoxEmulator::stop() {
   command_thread_.join();
   send_thread_.join();
   std::lock_guard lock(mutex_);
-  command_socket_ = UdpEndpoint();
-  data_socket_ = UdpEndpoint();
+  command_socket_ = net::UdpSocket();
+  data_socket_ = net::UdpSocket();
   host_.reset();
   sampling_ = imu_push_ = false;
   running_ = false;
@@ -164,7 +158,7 @@ void LivoxEmulator::reply(const Frame& ack) {
 
 void LivoxEmulator::command_loop() {
   std::array<std::byte, 2048> buffer{};
-  const sockaddr_in broadcast_to = ipv4_address(config_.broadcast_address, config_.broadcast_port);
+  const sockaddr_in broadcast_to = net::ipv4_address(config_.broadcast_address, config_.broadcast_port);
   const livox::Bytes broadcast = livox::encode_message(
       livox::BroadcastMessage{config_.broadcast_code, static_cast<std::uint8_t>(config_.device_type), 0}, 0);
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.broadcast_period_s));
@@ -197,9 +191,8 @@ void LivoxEmulator::command_loop() {
     }
     const auto wait_ms = std::max<long>(
         0, static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(next_event - Clock::now()).count()));
-    sockaddr_in from{};
-    const auto n = command_socket_.receive(buffer, from, static_cast<int>(wait_ms));
-    if (n) handle_command(std::span<const std::byte>(buffer.data(), *n), from);
+    const auto d = command_socket_.receive(buffer, static_cast<int>(wait_ms));
+    if (d) handle_command(std::span<const std::byte>(buffer.data(), d->size), d->from);
   }
 }
 
@@ -212,7 +205,7 @@ void LivoxEmulator::handle_command(std::span<const std::byte> datagram, const so
   }
   const Frame& frame = *decoded.frame;
   ++counters_.commands_received;
-  const std::string from_ip = ip_of(from);
+  const std::string from_ip = net::ip_string(from);
   try {
     if (livox::frame_is<livox::HandshakeRequest>(frame)) {
       const auto request = livox::from_frame<livox::HandshakeRequest>(frame);
@@ -225,9 +218,9 @@ void LivoxEmulator::handle_command(std::span<const std::byte> datagram, const so
         return;
       }
       host_ = LivoxHostLink{host_ip, request.data_port, request.cmd_port, request.imu_port};
-      host_cmd_address_ = request.cmd_port ? ipv4_address(host_ip, request.cmd_port) : from;
-      host_data_address_ = ipv4_address(host_ip, request.data_port);
-      host_imu_address_ = ipv4_address(host_ip, request.imu_port ? request.imu_port : request.data_port);
+      host_cmd_address_ = request.cmd_port ? net::ipv4_address(host_ip, request.cmd_port) : from;
+      host_data_address_ = net::ipv4_address(host_ip, request.data_port);
+      host_imu_address_ = net::ipv4_address(host_ip, request.imu_port ? request.imu_port : request.data_port);
       host_last_heard_ = Clock::now();
       sampling_ = imu_push_ = false;
       ++counters_.handshakes;

@@ -24,8 +24,8 @@
 // Threads: one for commands and broadcasts, one paced sender. The sources are called only from the sender
 // and must outlive the emulator.
 #include <atomic>
-#include <condition_variable>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -34,10 +34,10 @@
 #include <vector>
 
 #include "common/livox/CommandFrame.hpp"
+#include "common/net/UdpSocket.hpp"
 #include "sim/livox/EmulatedSources.hpp"
 #include "sim/livox/LivoxEmulatorConfig.hpp"
 #include "sim/livox/LivoxPacketMaker.hpp"
-#include "sim/livox/UdpEndpoint.hpp"
 
 namespace thermolio::sim {
 
@@ -120,8 +120,8 @@ class LivoxEmulator {
   std::condition_variable wake_;
   bool running_ = false;
   std::uint16_t bound_command_port_ = 0;
-  UdpEndpoint command_socket_;
-  UdpEndpoint data_socket_;
+  net::UdpSocket command_socket_;
+  net::UdpSocket data_socket_;
   std::optional<LivoxHostLink> host_;
   sockaddr_in host_cmd_address_{};
   sockaddr_in host_data_address_{};

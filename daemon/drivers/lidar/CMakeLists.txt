@@ -7,6 +7,5 @@ thermolio_library(thermolio_daemon_lidar
     LivoxDriverConfig.cpp
     LivoxModel.cpp
     LivoxStatusText.cpp
-    UdpSocket.cpp
-  PUBLIC_LINK thermolio_common_livox thermolio_common_timesync thermolio_common_status Threads::Threads
+  PUBLIC_LINK thermolio_common_livox thermolio_common_net thermolio_common_timesync thermolio_common_status Threads::Threads
   PRIVATE_LINK spdlog::spdlog)

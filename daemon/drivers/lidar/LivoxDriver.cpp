@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <pthread.h>
+#include <spdlog/spdlog.h>
 #include <time.h>
 
 #include <algorithm>
@@ -14,17 +15,21 @@
 #include <mutex>
 #include <thread>
 
-#include <spdlog/spdlog.h>
-
 #include "common/livox/Commands.hpp"
+#include "common/net/UdpSocket.hpp"
 #include "common/timesync/ClockSync.hpp"
 #include "daemon/drivers/lidar/LivoxModel.hpp"
 #include "daemon/drivers/lidar/LivoxStatusText.hpp"
 #include "daemon/drivers/lidar/TimestampGapCounter.hpp"
-#include "daemon/drivers/lidar/UdpSocket.hpp"
 
 namespace thermolio::drivers {
 namespace {
+
+using net::ip_string;
+using net::ipv4_address;
+using net::ReceivedDatagram;
+using net::UdpSocket;
+using net::UdpSocketOptions;
 
 constexpr int kMaxPollMs = 20;             // link checks and stop requests are seen this often
 constexpr int kMaxDatagramsPerWake = 256;  // per socket, so one busy socket cannot starve the others
@@ -461,10 +466,13 @@ struct LivoxDriver::Impl {
   static constexpr double kBindRetryS = 2.0;
   bool open_sockets() {
     try {
-      broadcast_socket = UdpSocket(config.listen_address, config.broadcast_port);
-      cmd_socket = UdpSocket(config.host_address, config.cmd_port);
-      data_socket = UdpSocket(config.host_address, config.data_port, config.receive_buffer_bytes);
-      imu_socket = UdpSocket(config.host_address, config.imu_port);
+      // Non-blocking: the driver's one thread polls all four and must never wait on a send.
+      const UdpSocketOptions options{.non_blocking = true};
+      broadcast_socket = UdpSocket(config.listen_address, config.broadcast_port, options);
+      cmd_socket = UdpSocket(config.host_address, config.cmd_port, options);
+      data_socket = UdpSocket(config.host_address, config.data_port,
+                              {.receive_buffer_bytes = config.receive_buffer_bytes, .non_blocking = true});
+      imu_socket = UdpSocket(config.host_address, config.imu_port, options);
     } catch (const std::exception& e) {
       broadcast_socket = UdpSocket();
       cmd_socket = UdpSocket();

@@ -10,18 +10,18 @@
 
 #include <algorithm>
 #include <atomic>
-#include <functional>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <thread>
 #include <vector>
 
+#include "common/net/UdpSocket.hpp"
 #include "daemon/drivers/lidar/LivoxDriver.hpp"
 #include "sim/livox/AnalyticSources.hpp"
 #include "sim/livox/LivoxEmulator.hpp"
 #include "sim/livox/LivoxPacketMaker.hpp"
-#include "sim/livox/UdpEndpoint.hpp"
 
 using namespace thermolio;
 using Clock = std::chrono::steady_clock;
@@ -94,8 +94,8 @@ void bench_receive(double seconds) {
   sim::LivoxPacketMaker maker(emulator_config(0), sphere, nullptr);
   std::vector<livox::Bytes> pool;
   for (std::uint64_t n = 0; n < 256; ++n) pool.push_back(maker.point_packet(n, 0));
-  sim::UdpEndpoint blaster("127.0.0.1", 0);
-  const sockaddr_in to = sim::ipv4_address("127.0.0.1", driver.ports().data);
+  net::UdpSocket blaster("127.0.0.1", 0);
+  const sockaddr_in to = net::ipv4_address("127.0.0.1", driver.ports().data);
   std::uint64_t stamp_ns = 1'000'000'000'000;
 
   for (double multiple : {1.0, 10.0, 20.0, 0.0}) {

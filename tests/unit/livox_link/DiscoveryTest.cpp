@@ -4,7 +4,7 @@
 #include <array>
 
 #include "common/livox/Commands.hpp"
-#include "sim/livox/UdpEndpoint.hpp"
+#include "common/net/UdpSocket.hpp"
 #include "tests/unit/livox_link/LinkTestSupport.hpp"
 
 namespace thermolio::test {
@@ -73,23 +73,21 @@ TEST(LivoxLinkDiscovery, SelectorByIpAndCodeTakesTheDevice) {
 
 // A host as plain sockets: hear the broadcast, handshake, then heartbeat or fall silent.
 struct RawHost {
-  sim::UdpEndpoint broadcast_listener{"127.0.0.1", 0};
-  sim::UdpEndpoint command{"127.0.0.1", 0};
+  net::UdpSocket broadcast_listener{"127.0.0.1", 0};
+  net::UdpSocket command{"127.0.0.1", 0};
   std::array<std::byte, 2048> buffer{};
 
   std::optional<sockaddr_in> next_broadcast(int timeout_ms) {
-    sockaddr_in from{};
-    const auto n = broadcast_listener.receive(buffer, from, timeout_ms);
-    if (!n) return std::nullopt;
-    const auto frame = livox::decode_frame(livox::ByteSpan(buffer.data(), *n));
+    const auto d = broadcast_listener.receive(buffer, timeout_ms);
+    if (!d) return std::nullopt;
+    const auto frame = livox::decode_frame(livox::ByteSpan(buffer.data(), d->size));
     EXPECT_TRUE(livox::frame_is<livox::BroadcastMessage>(frame));
-    return from;
+    return d->from;
   }
   std::optional<livox::Frame> next_ack(int timeout_ms) {
-    sockaddr_in from{};
-    const auto n = command.receive(buffer, from, timeout_ms);
-    if (!n) return std::nullopt;
-    return livox::decode_frame(livox::ByteSpan(buffer.data(), *n));
+    const auto d = command.receive(buffer, timeout_ms);
+    if (!d) return std::nullopt;
+    return livox::decode_frame(livox::ByteSpan(buffer.data(), d->size));
   }
 };
 

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "common/livox/Commands.hpp"
-#include "sim/livox/UdpEndpoint.hpp"
+#include "common/net/UdpSocket.hpp"
 #include "tests/unit/livox_link/LinkTestSupport.hpp"
 
 namespace thermolio::test {
@@ -166,10 +166,10 @@ TEST(LivoxLinkStream, MalformedDatagramsAreCountedAndDoNotDisturbTheStream) {
   ASSERT_TRUE(wait_until([&] { return link.lidar_in(thermolio_msg_SENSOR_STREAMING); }, 5.0))
       << link.lidar().detail;
   const auto ports = link.driver->ports();
-  sim::UdpEndpoint attacker("127.0.0.1", 0);
-  const sockaddr_in data_port = sim::ipv4_address("127.0.0.1", ports.data);
-  const sockaddr_in cmd_port = sim::ipv4_address("127.0.0.1", ports.cmd);
-  const sockaddr_in broadcast_port = sim::ipv4_address("127.0.0.1", ports.broadcast);
+  net::UdpSocket attacker("127.0.0.1", 0);
+  const sockaddr_in data_port = net::ipv4_address("127.0.0.1", ports.data);
+  const sockaddr_in cmd_port = net::ipv4_address("127.0.0.1", ports.cmd);
+  const sockaddr_in broadcast_port = net::ipv4_address("127.0.0.1", ports.broadcast);
 
   // A valid type-2 packet to start from.
   livox::DataPacketHeader h;

@@ -1,6 +1,7 @@
-#include "daemon/drivers/lidar/UdpSocket.hpp"
+#include "common/net/UdpSocket.hpp"
 
 #include <arpa/inet.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
@@ -11,7 +12,7 @@
 #include <system_error>
 #include <utility>
 
-namespace thermolio::drivers {
+namespace thermolio::net {
 
 sockaddr_in ipv4_address(const std::string& ip, std::uint16_t port) {
   sockaddr_in a{};
@@ -29,16 +30,21 @@ std::string ip_string(const sockaddr_in& a) {
   return text;
 }
 
-UdpSocket::UdpSocket(const std::string& ip, std::uint16_t port, int receive_buffer_bytes) {
+std::string endpoint_string(const sockaddr_in& a) {
+  return ip_string(a) + ":" + std::to_string(ntohs(a.sin_port));
+}
+
+UdpSocket::UdpSocket(const std::string& ip, std::uint16_t port, const UdpSocketOptions& options) {
   const sockaddr_in address = ipv4_address(ip, port);
-  const std::string where = ip + ":" + std::to_string(port);
-  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  const std::string where = endpoint_string(address);
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | (options.non_blocking ? SOCK_NONBLOCK : 0), 0);
   if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "UDP socket for " + where);
   const int one = 1;
   ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one);
-  if (receive_buffer_bytes > 0) {
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &receive_buffer_bytes, sizeof receive_buffer_bytes);
+  if (options.receive_buffer_bytes > 0) {
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &options.receive_buffer_bytes,
+                 sizeof options.receive_buffer_bytes);
   }
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
     const int error = errno;
@@ -68,7 +74,12 @@ UdpSocket& UdpSocket::operator=(UdpSocket&& other) noexcept {
   return *this;
 }
 
-bool UdpSocket::send_to(const sockaddr_in& to, livox::ByteSpan bytes) {
+void UdpSocket::enable_broadcast() {
+  const int one = 1;
+  ::setsockopt(fd_, SOL_SOCKET, SO_BROADCAST, &one, sizeof one);
+}
+
+bool UdpSocket::send_to(const sockaddr_in& to, std::span<const std::byte> bytes) {
   const ssize_t sent =
       ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
   return sent == static_cast<ssize_t>(bytes.size());
@@ -104,4 +115,10 @@ std::optional<ReceivedDatagram> UdpSocket::receive(std::span<std::byte> buffer) 
   return d;
 }
 
-}  // namespace thermolio::drivers
+std::optional<ReceivedDatagram> UdpSocket::receive(std::span<std::byte> buffer, int timeout_ms) {
+  pollfd p{fd_, POLLIN, 0};
+  if (::poll(&p, 1, timeout_ms) <= 0 || !(p.revents & POLLIN)) return std::nullopt;
+  return receive(buffer);
+}
+
+}  // namespace thermolio::net
