@@ -15,7 +15,7 @@ thermolio_library(thermolio_analyze_trajectory
     trajectory/EndDrift.cpp
     trajectory/Evaluation.cpp
     trajectory/EvaluationReport.cpp
-  PUBLIC_LINK Eigen3::Eigen nlohmann_json::nlohmann_json)
+  PUBLIC_LINK thermolio_common_util Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 thermolio_library(thermolio_analyze_plot
   SOURCES trajectory/TrajectoryPlot.cpp
@@ -32,4 +32,4 @@ thermolio_library(thermolio_analyze_map
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_analyze_map thermolio_common_mapio
-       thermolio_common_render thermolio_common_util CLI11::CLI11 nlohmann_json::nlohmann_json)
+       thermolio_common_render thermolio_common_util thermolio_client_cli CLI11::CLI11 nlohmann_json::nlohmann_json)

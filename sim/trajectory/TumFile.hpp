@@ -3,21 +3,16 @@
 //   timestamp tx ty tz qx qy qz qw
 // eight space-separated numbers, timestamp in seconds, translation in metres, the unit quaternion of the
 // rotation (Hamilton, x y z w), pose = the sensor's frame in the world frame (T_world_sensor). Lines
-// starting with '#' are comments. This is what evo (`evo_ape tum ...`) and the TUM tools read.
+// starting with '#' are comments. This is what evo (`evo_ape tum ...`) and the TUM tools read. The lines are
+// common/util/TumFormat's, which also reads them back (util::read_tum_file).
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <fstream>
 #include <string>
-#include <vector>
 
 #include "common/util/TumFormat.hpp"
 
 namespace thermolio::sim {
-
-struct TumPose {
-  int64_t stamp_ns = 0;
-  Eigen::Isometry3d T_world_sensor = Eigen::Isometry3d::Identity();
-};
 
 class TumWriter {
  public:
@@ -46,9 +41,5 @@ class TumWriter {
 
 // "12.000000345" etc.: seconds with exactly nine decimals, for any int64 (negative too).
 using util::format_tum_stamp;
-
-// Reads a TUM file. Throws std::runtime_error naming the file and line when a line does not have eight
-// numbers or the quaternion is not of unit norm (within 1e-6).
-std::vector<TumPose> read_tum_file(const std::string& path);
 
 }  // namespace thermolio::sim

@@ -1,7 +1,8 @@
 #pragma once
 // Trajectories read from TUM RGB-D files (`t x y z qx qy qz qw` per line, '#' comments), as the simulator's
-// ground truth and the daemon's --trajectory-out write them. Stamps are kept as integer nanoseconds: a
-// double holds a UTC epoch stamp (~1.7e9 s) only to ~0.2 us, too coarse to interpolate 200 Hz truth.
+// ground truth and the daemon's --trajectory-out write them, through the project's one TUM reader
+// (common/util/TumFormat.hpp). Stamps are kept as integer nanoseconds: a double holds a UTC epoch stamp
+// (~1.7e9 s) only to ~0.2 us, too coarse to interpolate 200 Hz truth.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <istream>
@@ -10,6 +11,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "common/util/TumFormat.hpp"
 
 namespace thermolio::analyze {
 
@@ -30,10 +33,8 @@ struct StampedPose {
 
 using Trajectory = std::vector<StampedPose>;
 
-// Seconds as written in TUM files to nanoseconds. Plain decimals ("1700000000.123456789", "-3", "5.")
-// are parsed digit by digit, exactly (decimals beyond the ninth are rounded); other notations ("1.7e9")
-// through long double. nullopt when the text is not a finite number or does not fit int64 ns.
-std::optional<int64_t> parse_tum_stamp_ns(std::string_view text);
+// Seconds as written in TUM files to nanoseconds, exactly (see util::parse_tum_stamp_ns).
+using util::parse_tum_stamp_ns;
 
 // Reads a whole TUM file. Throws InputError "PATH:LINE: why" for a line without eight numbers, a
 // quaternion that is not of unit norm (within 1e-3; small deviations are normalised away), or a stamp not

@@ -10,8 +10,9 @@
 #include <sstream>
 
 #include "common/rig/RigCalibration.hpp"
+#include "common/util/TumFormat.hpp"
 #include "sim/trajectory/GroundTruthWriter.hpp"
-#include "sim/trajectory/Trajectory.hpp"
+#include "sim/trajectory/SimulatedPath.hpp"
 #include "sim/trajectory/TumFile.hpp"
 
 namespace thermolio::sim {
@@ -25,6 +26,23 @@ std::string temp_dir(const std::string& name) {
   return dir.string();
 }
 
+struct TumPose {
+  int64_t stamp_ns = 0;
+  Eigen::Isometry3d T_world_sensor = Eigen::Isometry3d::Identity();
+};
+
+// The file read back through the project's TUM reader, as poses.
+std::vector<TumPose> read_tum_file(const std::string& path) {
+  std::vector<TumPose> poses;
+  for (const util::TumLine& l : util::read_tum_file(path)) {
+    TumPose p{l.stamp_ns, Eigen::Isometry3d::Identity()};
+    p.T_world_sensor.linear() = Eigen::Quaterniond(l.qw, l.qx, l.qy, l.qz).normalized().toRotationMatrix();
+    p.T_world_sensor.translation() = Eigen::Vector3d(l.x_m, l.y_m, l.z_m);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
 std::vector<std::string> data_lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> out;
@@ -34,8 +52,8 @@ std::vector<std::string> data_lines(const std::string& path) {
   return out;
 }
 
-Trajectory walk() {
-  return Trajectory::load_file(std::string(THERMOLIO_SOURCE_DIR) + "/sim/trajectories/walk.yaml");
+SimulatedPath walk() {
+  return SimulatedPath::load_file(std::string(THERMOLIO_SOURCE_DIR) + "/sim/trajectories/walk.yaml");
 }
 
 TEST(Tum, StampsAreExactNanoseconds) {
@@ -50,7 +68,7 @@ TEST(Tum, WrittenFileFollowsTheFormatAndReadsBackToTheSamePoses) {
   const std::string dir = temp_dir("tum");
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/trajectory.tum";
-  const Trajectory t = walk();
+  const SimulatedPath t = walk();
   std::vector<TumPose> written;
   const int64_t epoch_ns = 1765660000000000000LL;  // a 2025 UTC stamp: beyond what a double holds in ns
   {
@@ -117,7 +135,7 @@ TEST(GroundTruthWriter, WritesRigAndTrajectoryIntoTheTruthFolder) {
   rig::RigCalibration rig = rig::default_rig();
   rig.lidar.true_clock = rig::DeviceClockTruth{3.25, 30.0};
   rig.camera.true_clock = rig::DeviceClockTruth{-1.5, -20.0};
-  const Trajectory t = walk();
+  const SimulatedPath t = walk();
   {
     GroundTruthWriter truth(dir, rig);
     truth.write_text("trajectory.yaml", "kind: walk\n");
