@@ -16,7 +16,7 @@
 #include "sim/scene/RayCaster.hpp"
 #include "sim/scene/Scene.hpp"
 #include "sim/scene/TemperatureField.hpp"
-#include "sim/trajectory/Trajectory.hpp"
+#include "sim/trajectory/SimulatedPath.hpp"
 
 namespace thermolio::sim {
 
@@ -34,7 +34,7 @@ class SimulatedWorld {
   const Scene& scene() const { return *scene_; }
   const RayCaster& caster() const { return *caster_; }
   const TemperatureField& field() const { return *field_; }
-  const Trajectory& trajectory() const { return *trajectory_; }
+  const SimulatedPath& trajectory() const { return *trajectory_; }
   const rig::RigCalibration& rig() const { return rig_; }
   const std::string& scene_path() const { return scene_path_; }
   const std::string& trajectory_path() const { return trajectory_path_; }
@@ -50,7 +50,7 @@ class SimulatedWorld {
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<RayCaster> caster_;
   std::unique_ptr<TemperatureField> field_;
-  std::unique_ptr<Trajectory> trajectory_;
+  std::unique_ptr<SimulatedPath> trajectory_;
   rig::RigCalibration rig_;
   Eigen::Isometry3d T_lidar_cam_;
   double time_of_day_offset_h_ = 0;

@@ -6,7 +6,7 @@ thermolio_library(thermolio_sim_trajectory
     QuinticSpline.cpp
     BandLimitedNoise.cpp
     TrajectoryConfig.cpp
-    Trajectory.cpp
+    SimulatedPath.cpp
     PoseTable.cpp
     TumFile.cpp
     GroundTruthWriter.cpp

@@ -5,7 +5,7 @@
 
 namespace thermolio::sim {
 
-PoseTable::PoseTable(const Trajectory& trajectory, double start_s, double end_s, double rate_hz)
+PoseTable::PoseTable(const SimulatedPath& trajectory, double start_s, double end_s, double rate_hz)
     : start_s_(start_s), rate_hz_(rate_hz) {
   if (!std::isfinite(start_s) || !std::isfinite(end_s) || !(end_s > start_s)) {
     throw std::invalid_argument("PoseTable: need finite start_s < end_s");

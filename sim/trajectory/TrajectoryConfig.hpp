@@ -43,8 +43,8 @@ struct Waypoint {
 struct MotionConfig {
   // Nominal speed between waypoints. Kind defaults: walk 1.0, drone 2.0.
   double speed_m_s = 1.0;
-  // Limits of the planned path (gait and jitter come on top, see Trajectory): the timing is stretched until
-  // they hold. Walk defaults 1.4 m/s, 1.0 m/s^2, 60 deg/s (the maximum allowed for walk); drone 3.0,
+  // Limits of the planned path (gait and jitter come on top, see SimulatedPath): the timing is stretched
+  // until they hold. Walk defaults 1.4 m/s, 1.0 m/s^2, 60 deg/s (the maximum allowed for walk); drone 3.0,
   // 1.5, 45; hold 0.5, 0.5, 30 (unused by a still pose).
   double max_speed_m_s = 1.4;
   double max_accel_m_s2 = 1.0;

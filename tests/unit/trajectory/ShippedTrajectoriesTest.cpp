@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "TrajectoryTestUtil.hpp"
-#include "sim/trajectory/Trajectory.hpp"
+#include "sim/trajectory/SimulatedPath.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -13,7 +13,7 @@ namespace {
 using test::extremes;
 
 std::string shipped(const std::string& name) {
-  return Trajectory::file_for_name(name, std::string(THERMOLIO_SOURCE_DIR) + "/sim/trajectories");
+  return SimulatedPath::file_for_name(name, std::string(THERMOLIO_SOURCE_DIR) + "/sim/trajectories");
 }
 
 struct Box {
@@ -49,7 +49,7 @@ const Box kPierNorth{{-1.5, 7.1, 0}, {1.5, 7.9, 5.0}};
 const Box kFacade{{12.0, -18, 0}, {12.3, 18, 9}};
 
 // Fraction of samples in [t0, t1] whose optical axis (body x) hits one of the boxes within 25 m.
-double fraction_looking_at(const Trajectory& t, double t0, double t1, const std::vector<Box>& boxes) {
+double fraction_looking_at(const SimulatedPath& t, double t0, double t1, const std::vector<Box>& boxes) {
   int hits = 0, count = 0;
   for (double s = t0; s <= t1; s += 0.05, ++count) {
     const Eigen::Isometry3d T = t.pose_at(s);
@@ -64,7 +64,7 @@ double fraction_looking_at(const Trajectory& t, double t0, double t1, const std:
   return static_cast<double>(hits) / count;
 }
 
-void expect_outside(const Trajectory& t, const std::vector<Box>& solids, double clearance_m) {
+void expect_outside(const SimulatedPath& t, const std::vector<Box>& solids, double clearance_m) {
   for (double s = 0; s <= t.duration_s(); s += 0.05) {
     const Eigen::Vector3d p = t.pose_at(s).translation();
     for (const Box& b : solids) {
@@ -75,12 +75,12 @@ void expect_outside(const Trajectory& t, const std::vector<Box>& solids, double 
   }
 }
 
-void expect_consistent(const Trajectory& t) {
+void expect_consistent(const SimulatedPath& t) {
   for (double s = 0.031; s < t.duration_s() + 2; s += 0.377) test::expect_consistent_derivatives(t, s);
 }
 
 TEST(ShippedTrajectories, OverpassWalk) {
-  const Trajectory walk = Trajectory::load_file(shipped("walk"));
+  const SimulatedPath walk = SimulatedPath::load_file(shipped("walk"));
   EXPECT_EQ(walk.config().scene, "overpass");
   EXPECT_EQ(walk.config().kind, TrajectoryKind::kWalk);
   EXPECT_GT(walk.duration_s(), 30.0);  // covers thermolio-sim --duration 30
@@ -103,7 +103,7 @@ TEST(ShippedTrajectories, OverpassWalk) {
 }
 
 TEST(ShippedTrajectories, OverpassHold) {
-  const Trajectory hold = Trajectory::load_file(shipped("hold"));
+  const SimulatedPath hold = SimulatedPath::load_file(shipped("hold"));
   EXPECT_EQ(hold.config().kind, TrajectoryKind::kHold);
   EXPECT_DOUBLE_EQ(hold.duration_s(), 60.0);
   const auto e = extremes(hold, 0, 60, 0.02);
@@ -117,7 +117,7 @@ TEST(ShippedTrajectories, OverpassHold) {
 }
 
 TEST(ShippedTrajectories, OverpassDrone) {
-  const Trajectory drone = Trajectory::load_file(shipped("drone"));
+  const SimulatedPath drone = SimulatedPath::load_file(shipped("drone"));
   EXPECT_EQ(drone.config().kind, TrajectoryKind::kDrone);
   EXPECT_GT(drone.duration_s(), 30.0);
   const auto e = extremes(drone, 0, drone.duration_s());
@@ -136,7 +136,7 @@ TEST(ShippedTrajectories, OverpassDrone) {
 }
 
 TEST(ShippedTrajectories, HallWalk) {
-  const Trajectory walk = Trajectory::load_file(shipped("hall-walk"));
+  const SimulatedPath walk = SimulatedPath::load_file(shipped("hall-walk"));
   EXPECT_EQ(walk.config().scene, "hall");
   EXPECT_GT(walk.duration_s(), 30.0);
   const auto e = extremes(walk, 0, walk.duration_s());
@@ -155,7 +155,7 @@ TEST(ShippedTrajectories, HallWalk) {
 }
 
 // The LIO benchmark sequences (tests/bench/lio): a 2 s still start, about 2 minutes, limits of a walk.
-void expect_still_start(const Trajectory& t) {
+void expect_still_start(const SimulatedPath& t) {
   EXPECT_DOUBLE_EQ(t.config().start_hold_s, 2.0);
   const auto e = extremes(t, 0, 2.0, 0.005);
   // Held still with a little tremor (a tenth of the walk's jitter): < 2 mm, < 2 deg/s, < 0.3 m/s^2.
@@ -165,7 +165,7 @@ void expect_still_start(const Trajectory& t) {
   EXPECT_GT(t.at(4.0).velocity_world_m_s.norm(), 0.1);  // and then it goes
 }
 
-void expect_walk_limits(const Trajectory& t) {
+void expect_walk_limits(const SimulatedPath& t) {
   const auto e = extremes(t, 0, t.duration_s());
   EXPECT_LT(e.speed_m_s, 1.6);
   EXPECT_LE(e.turn_rate_deg_s, 60.0);
@@ -181,7 +181,7 @@ const Box kStairNorth{{-1.5, 13.0, 0}, {1.5, 23, 5.6}};
 const Box kStairSouth{{-1.5, -23, 0}, {1.5, -13.0, 5.6}};
 
 TEST(ShippedTrajectories, OverpassLoop) {
-  const Trajectory loop = Trajectory::load_file(shipped("overpass-loop"));
+  const SimulatedPath loop = SimulatedPath::load_file(shipped("overpass-loop"));
   EXPECT_EQ(loop.config().scene, "overpass");
   EXPECT_EQ(loop.config().after_end, AfterEnd::kLoop);
   EXPECT_GT(loop.path_duration_s(), 110.0);
@@ -206,7 +206,7 @@ TEST(ShippedTrajectories, OverpassLoop) {
 }
 
 TEST(ShippedTrajectories, HallLoop) {
-  const Trajectory loop = Trajectory::load_file(shipped("hall-loop"));
+  const SimulatedPath loop = SimulatedPath::load_file(shipped("hall-loop"));
   EXPECT_EQ(loop.config().scene, "hall");
   EXPECT_GT(loop.path_duration_s(), 110.0);
   EXPECT_LT(loop.path_duration_s(), 130.0);
@@ -225,7 +225,7 @@ TEST(ShippedTrajectories, HallLoop) {
 }
 
 TEST(ShippedTrajectories, FastTurns) {
-  const Trajectory turns = Trajectory::load_file(shipped("fast-turns"));
+  const SimulatedPath turns = SimulatedPath::load_file(shipped("fast-turns"));
   EXPECT_EQ(turns.config().scene, "overpass");
   EXPECT_GE(turns.duration_s(), 120.0);
   expect_still_start(turns);
@@ -248,10 +248,10 @@ TEST(ShippedTrajectories, FastTurns) {
 }
 
 TEST(ShippedTrajectories, NamesMapToFiles) {
-  EXPECT_EQ(Trajectory::file_for_name("walk", "/x"), "/x/walk.yaml");
-  EXPECT_EQ(Trajectory::file_for_name("my/own.yaml", "/x"), "my/own.yaml");
-  EXPECT_EQ(Trajectory::file_for_name("own.yaml", "/x"), "own.yaml");
-  EXPECT_THROW(Trajectory::load_file(shipped("no-such-trajectory")), config::ConfigError);
+  EXPECT_EQ(SimulatedPath::file_for_name("walk", "/x"), "/x/walk.yaml");
+  EXPECT_EQ(SimulatedPath::file_for_name("my/own.yaml", "/x"), "my/own.yaml");
+  EXPECT_EQ(SimulatedPath::file_for_name("own.yaml", "/x"), "own.yaml");
+  EXPECT_THROW(SimulatedPath::load_file(shipped("no-such-trajectory")), config::ConfigError);
 }
 
 }  // namespace

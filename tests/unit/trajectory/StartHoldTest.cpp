@@ -6,7 +6,7 @@
 #include "TrajectoryTestUtil.hpp"
 #include "common/config/ConfigSchema.hpp"
 #include "sim/sensors/ImuNoiseModel.hpp"
-#include "sim/trajectory/Trajectory.hpp"
+#include "sim/trajectory/SimulatedPath.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -33,7 +33,7 @@ TEST(StartHold, StillOverTheHoldThenThePathDelayed) {
     c->jitter.position_rms_m = c->jitter.attitude_rms_deg = 0;
     c->gait.vertical_amplitude_m = c->gait.lateral_amplitude_m = 0;
   }
-  const Trajectory a(held), b(plain);
+  const SimulatedPath a(held), b(plain);
   EXPECT_NEAR(a.path_duration_s(), b.path_duration_s() + 2.5, 1e-9);
   EXPECT_NEAR(a.knot_times_s().front(), 2.5, 1e-12);
   const Eigen::Isometry3d start = b.pose_at(0);
@@ -53,9 +53,9 @@ TEST(StartHold, StillOverTheHoldThenThePathDelayed) {
 }
 
 TEST(StartHold, JitterScaledDuringTheHoldAndRampedWithExactDerivatives) {
-  const Trajectory still(config("start_hold_s: 2.0\n"));
-  const Trajectory tremor(config("start_hold_s: 2.0\nstart_hold_jitter_scale: 0.1\n"));
-  const Trajectory full(config(""));
+  const SimulatedPath still(config("start_hold_s: 2.0\n"));
+  const SimulatedPath tremor(config("start_hold_s: 2.0\nstart_hold_jitter_scale: 0.1\n"));
+  const SimulatedPath full(config(""));
   const Eigen::Isometry3d p0 = still.pose_at(0);
   for (double t = 0; t <= 2.0; t += 0.05) EXPECT_TRUE(still.pose_at(t).isApprox(p0, 1e-15));
   // With a scale of 0.1 the rig wanders a tenth of the full jitter (walk: 4 mm, 0.5 deg RMS per axis).
@@ -88,7 +88,7 @@ waypoints:
   - {position: [5, 5], yaw_deg: 180}
   - {position: [0, 0], yaw_deg: 360}
 )";
-  const Trajectory t(TrajectoryConfig::from_yaml(loop, "loop.yaml"));
+  const SimulatedPath t(TrajectoryConfig::from_yaml(loop, "loop.yaml"));
   const double lap = t.path_duration_s() - 3.0;
   for (double s = 3.0; s < 3.0 + lap; s += 0.37) {
     const Eigen::Isometry3d a = t.pose_at(s), b = t.pose_at(s + lap), c = t.pose_at(s + 2 * lap);

@@ -4,7 +4,7 @@
 
 #include "TrajectoryTestUtil.hpp"
 #include "sim/trajectory/PoseTable.hpp"
-#include "sim/trajectory/Trajectory.hpp"
+#include "sim/trajectory/SimulatedPath.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -13,8 +13,8 @@ using test::expect_consistent_derivatives;
 using test::extremes;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Trajectory from_yaml(const std::string& text) {
-  return Trajectory(TrajectoryConfig::from_yaml(text, "test.yaml"));
+SimulatedPath from_yaml(const std::string& text) {
+  return SimulatedPath(TrajectoryConfig::from_yaml(text, "test.yaml"));
 }
 
 const char* kWalk = R"(
@@ -30,7 +30,7 @@ waypoints:
 )";
 
 TEST(Trajectory, WalkDerivativesMatchFiniteDifferencesOfThePose) {
-  const Trajectory walk = from_yaml(kWalk);
+  const SimulatedPath walk = from_yaml(kWalk);
   ASSERT_GT(walk.path_duration_s(), 15.0);
   // Many times, including ones beside the knots (where the pieces meet) and past the end.
   for (double t = 0.013; t < walk.path_duration_s() + 3; t += 0.0917) expect_consistent_derivatives(walk, t);
@@ -41,7 +41,7 @@ TEST(Trajectory, WalkDerivativesMatchFiniteDifferencesOfThePose) {
 }
 
 TEST(Trajectory, WalkKeepsItsLimits) {
-  const Trajectory walk = from_yaml(kWalk);
+  const SimulatedPath walk = from_yaml(kWalk);
   const auto e = extremes(walk, -1, walk.path_duration_s() + 2);
   // Planned path <= 1.4 m/s; gait and jitter add a few cm/s.
   EXPECT_LT(e.speed_m_s, 1.55);
@@ -59,7 +59,7 @@ TEST(Trajectory, WalkBobsAtTheStepFrequencyWhileWalking) {
   TrajectoryConfig c = TrajectoryConfig::from_yaml(kWalk, "t");
   c.jitter.position_rms_m = 0;
   c.jitter.attitude_rms_deg = 0;
-  const Trajectory walk(c);
+  const SimulatedPath walk(c);
   // Mid-leg (walking at ~1 m/s): z - 1.6 oscillates with ~1 cm amplitude at 1.8 Hz. Project onto the
   // step-frequency sinusoids over whole periods.
   const double f = c.gait.step_frequency_hz, t0 = walk.knot_times_s()[1] - 1.0;
@@ -83,7 +83,7 @@ TEST(Trajectory, LooksAtItsTargetsAtWaypoints) {
   TrajectoryConfig c = TrajectoryConfig::from_yaml(kWalk, "t");
   c.jitter = {0, 0, 0.2, 3.0, 6};
   c.gait.vertical_amplitude_m = c.gait.lateral_amplitude_m = 0;
-  const Trajectory walk(c);
+  const SimulatedPath walk(c);
   // Waypoint 0 at t = 0 looks at (10, 5, 5) from (0, 0, 1.6).
   const Eigen::Isometry3d T0 = walk.pose_at(0);
   const Eigen::Vector3d to_target = (Eigen::Vector3d(10, 5, 5) - T0.translation()).normalized();
@@ -100,7 +100,7 @@ TEST(Trajectory, LooksAtItsTargetsAtWaypoints) {
 
 TEST(Trajectory, TurnsOnTheSpotWithinTheTurnRate) {
   // Walk out and back: the 180 deg turn happens during the stop and takes at least pi / max rate.
-  const Trajectory walk = from_yaml(R"(
+  const SimulatedPath walk = from_yaml(R"(
 kind: walk
 start_time_of_day: 12
 jitter: {attitude_rms_deg: 0.0}
@@ -122,7 +122,7 @@ waypoints:
 }
 
 TEST(Trajectory, HoldIsStillWithoutTremorAndMeasuresGravity) {
-  const Trajectory hold = from_yaml(R"(
+  const SimulatedPath hold = from_yaml(R"(
 kind: hold
 start_time_of_day: "16:01"
 duration_s: 30
@@ -143,7 +143,7 @@ waypoints:
 }
 
 TEST(Trajectory, HoldTremorIsSmallAndConsistent) {
-  const Trajectory hold = from_yaml(R"(
+  const SimulatedPath hold = from_yaml(R"(
 kind: hold
 start_time_of_day: "16:01"
 duration_s: 30
@@ -161,7 +161,7 @@ waypoints:
 }
 
 TEST(Trajectory, DroneFollowsAltitudeAndDerivativesAreConsistent) {
-  const Trajectory drone = from_yaml(R"(
+  const SimulatedPath drone = from_yaml(R"(
 kind: drone
 start_time_of_day: "9.5"
 waypoints:
@@ -179,10 +179,10 @@ waypoints:
 }
 
 TEST(Trajectory, SameSeedSameTrajectoryOtherSeedOther) {
-  const Trajectory a = from_yaml(kWalk), b = from_yaml(kWalk);
+  const SimulatedPath a = from_yaml(kWalk), b = from_yaml(kWalk);
   std::string other = kWalk;
   other.replace(other.find("seed: 3"), 7, "seed: 4");
-  const Trajectory c = from_yaml(other);
+  const SimulatedPath c = from_yaml(other);
   for (double t = 0; t < 20; t += 0.77) {
     EXPECT_EQ(a.pose_at(t).matrix(), b.pose_at(t).matrix());
   }
@@ -190,7 +190,7 @@ TEST(Trajectory, SameSeedSameTrajectoryOtherSeedOther) {
 }
 
 TEST(Trajectory, LoopRepeatsSmoothly) {
-  const Trajectory loop = from_yaml(R"(
+  const SimulatedPath loop = from_yaml(R"(
 kind: walk
 start_time_of_day: "22:10"
 after_end: loop
@@ -227,7 +227,7 @@ TEST(TrajectoryConfig, TimeOfDay) {
 
 void expect_config_error(const std::string& text, const std::string& key) {
   try {
-    Trajectory t(TrajectoryConfig::from_yaml(text, "bad.yaml"));
+    SimulatedPath t(TrajectoryConfig::from_yaml(text, "bad.yaml"));
     ADD_FAILURE() << "no error, expected one for " << key;
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(e.source(), "bad.yaml");
@@ -271,7 +271,7 @@ namespace thermolio::sim {
 namespace {
 
 TEST(Trajectory, MotionOfAnOffsetPointMatchesFiniteDifferences) {
-  const Trajectory walk = Trajectory::load_file(default_trajectory_directory() + "/walk.yaml");
+  const SimulatedPath walk = SimulatedPath::load_file(default_trajectory_directory() + "/walk.yaml");
   // The LiDAR origin of the Avia in IMU (body) coordinates.
   const Eigen::Vector3d r(0.04165, 0.02326, -0.0284);
   const double h = 1e-5;
@@ -292,7 +292,7 @@ TEST(Trajectory, MotionOfAnOffsetPointMatchesFiniteDifferences) {
 }
 
 TEST(PoseTable, InterpolatesWithinMicrometres) {
-  const Trajectory walk = Trajectory::load_file(default_trajectory_directory() + "/walk.yaml");
+  const SimulatedPath walk = SimulatedPath::load_file(default_trajectory_directory() + "/walk.yaml");
   const PoseTable table(walk, 0.0, 40.0, 1000.0);
   double worst_m = 0, worst_rad = 0;
   for (double t = 0.00037; t < 40; t += 0.0123) {

@@ -6,14 +6,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/trajectory/Trajectory.hpp"
+#include "sim/trajectory/SimulatedPath.hpp"
 
 namespace thermolio::sim::test {
 
 constexpr double kGravity = 9.80665;
 
 // Central differences of the pose (step h) against the analytic derivatives at time t.
-inline void expect_consistent_derivatives(const Trajectory& trajectory, double t, double h = 1e-5) {
+inline void expect_consistent_derivatives(const SimulatedPath& trajectory, double t, double h = 1e-5) {
   const TrajectorySample s = trajectory.at(t);
   const TrajectorySample p = trajectory.at(t + h), m = trajectory.at(t - h);
   const Eigen::Vector3d v_fd = (p.T_world_body.translation() - m.T_world_body.translation()) / (2 * h);
@@ -39,7 +39,7 @@ struct MotionExtremes {
   Eigen::Vector3d max_position = Eigen::Vector3d::Constant(-1e9);
 };
 
-inline MotionExtremes extremes(const Trajectory& trajectory, double t0, double t1, double step_s = 0.005) {
+inline MotionExtremes extremes(const SimulatedPath& trajectory, double t0, double t1, double step_s = 0.005) {
   MotionExtremes e;
   for (double t = t0; t <= t1; t += step_s) {
     const TrajectorySample s = trajectory.at(t);

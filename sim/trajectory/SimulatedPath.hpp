@@ -1,5 +1,7 @@
 #pragma once
 // The true motion of the rig in a simulation, as a smooth function of time built from a trajectory file.
+// A path (a pose at any instant, with exact derivatives), not a trajectory in the sense of the daemon and
+// thermolio-analyze (a list of stamped poses, such as an estimate or the TUM truth written from this path).
 //
 // The body frame is the IMU frame (x forward, y left, z up): trajectory.tum records it, the IMU measures
 // it, and the LiDAR and camera poses follow through the rig's extrinsics:
@@ -58,12 +60,12 @@ RigidPointMotion motion_of_point(const TrajectorySample& sample, const Eigen::Ve
 // sim/trajectories.
 std::string default_trajectory_directory();
 
-class Trajectory {
+class SimulatedPath {
  public:
   // Plans the motion. Throws config::ConfigError(config.source, key, why) when the waypoints cannot be
   // followed within the limits (e.g. jitter alone exceeds the turn-rate budget) or a loop does not close.
-  explicit Trajectory(const TrajectoryConfig& config);
-  static Trajectory load_file(const std::string& path);
+  explicit SimulatedPath(const TrajectoryConfig& config);
+  static SimulatedPath load_file(const std::string& path);
   // <directory>/<name>.yaml (e.g. directory = default_trajectory_directory()); a name holding '/' or ending
   // in ".yaml" is returned as it is (a path).
   static std::string file_for_name(const std::string& name, const std::string& directory);

@@ -1,4 +1,4 @@
-#include "sim/trajectory/Trajectory.hpp"
+#include "sim/trajectory/SimulatedPath.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,7 +35,7 @@ std::string text_of(double v) {
 
 }  // namespace
 
-struct Trajectory::Knot {
+struct SimulatedPath::Knot {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   bool stop = false;       // zero velocity and acceleration here
   bool departure = false;  // the second knot of a dwell
@@ -43,7 +43,7 @@ struct Trajectory::Knot {
   std::size_t waypoint_index = 0;
 };
 
-Trajectory::Trajectory(const TrajectoryConfig& config) : config_(config) {
+SimulatedPath::SimulatedPath(const TrajectoryConfig& config) : config_(config) {
   std::mt19937_64 engine(config_.seed);
   const JitterConfig& j = config_.jitter;
   for (int axis = 0; axis < 6; ++axis) {
@@ -68,8 +68,8 @@ Trajectory::Trajectory(const TrajectoryConfig& config) : config_(config) {
   plan();
 }
 
-Trajectory Trajectory::load_file(const std::string& path) {
-  return Trajectory(TrajectoryConfig::load_file(path));
+SimulatedPath SimulatedPath::load_file(const std::string& path) {
+  return SimulatedPath(TrajectoryConfig::load_file(path));
 }
 
 std::string default_trajectory_directory() {
@@ -91,12 +91,12 @@ RigidPointMotion motion_of_point(const TrajectorySample& s, const Eigen::Vector3
   return m;
 }
 
-std::string Trajectory::file_for_name(const std::string& name, const std::string& directory) {
+std::string SimulatedPath::file_for_name(const std::string& name, const std::string& directory) {
   if (name.find('/') != std::string::npos || (name.size() > 5 && name.ends_with(".yaml"))) return name;
   return directory + "/" + name + ".yaml";
 }
 
-void Trajectory::plan() {
+void SimulatedPath::plan() {
   const MotionConfig& motion = config_.motion;
   const std::vector<Waypoint>& wps = config_.waypoints;
   if (wps.empty()) throw ConfigError(config_.source, "waypoints", "needs at least one waypoint");
@@ -177,7 +177,7 @@ void Trajectory::plan() {
   for (double& k : knot_times_s_) k += config_.start_hold_s;
 }
 
-void Trajectory::build_splines(const std::vector<Knot>& knots, const std::vector<double>& durations) {
+void SimulatedPath::build_splines(const std::vector<Knot>& knots, const std::vector<double>& durations) {
   const std::size_t n = knots.size();
   knot_times_s_.assign(n, 0.0);
   for (std::size_t k = 0; k + 1 < n; ++k) knot_times_s_[k + 1] = knot_times_s_[k] + durations[k];
@@ -292,7 +292,7 @@ void Trajectory::build_splines(const std::vector<Knot>& knots, const std::vector
   pitch_ = QuinticSpline(angle_knots(pitch));
 }
 
-Jet Trajectory::jitter_scale_at(double t_s) const {
+Jet SimulatedPath::jitter_scale_at(double t_s) const {
   const double hold = config_.start_hold_s, s0 = config_.start_hold_jitter_scale;
   if (hold <= 0.0 || t_s >= hold + kJitterRampS) return Jet::constant(1.0);
   if (t_s <= hold) return Jet::constant(s0);
@@ -305,7 +305,7 @@ Jet Trajectory::jitter_scale_at(double t_s) const {
   return {s0 + k * S, k * S1 * r, k * S2 * r * r, k * S3 * r * r * r};
 }
 
-Trajectory::Jets Trajectory::jets_at(double t_s) const {
+SimulatedPath::Jets SimulatedPath::jets_at(double t_s) const {
   const bool holding = t_s < config_.start_hold_s || t_s < 0.0;
   double tau = std::max(t_s - config_.start_hold_s, 0.0);
   double yaw_offset = 0.0;
@@ -368,7 +368,7 @@ Eigen::Matrix3d rotation_zyx(double yaw, double pitch, double roll) {
 
 }  // namespace
 
-Eigen::Isometry3d Trajectory::pose_at(double t_s) const {
+Eigen::Isometry3d SimulatedPath::pose_at(double t_s) const {
   const Jets j = jets_at(t_s);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = rotation_zyx(j.yaw.v, j.pitch.v, j.roll.v);
@@ -376,7 +376,7 @@ Eigen::Isometry3d Trajectory::pose_at(double t_s) const {
   return T;
 }
 
-TrajectorySample Trajectory::at(double t_s) const {
+TrajectorySample SimulatedPath::at(double t_s) const {
   const Jets j = jets_at(t_s);
   TrajectorySample out;
   out.t_s = t_s;
@@ -400,7 +400,7 @@ TrajectorySample Trajectory::at(double t_s) const {
   return out;
 }
 
-double Trajectory::time_of_day_h(double t_s) const {
+double SimulatedPath::time_of_day_h(double t_s) const {
   const double h = std::fmod(config_.start_time_of_day_h + t_s / 3600.0, 24.0);
   return h < 0 ? h + 24.0 : h;
 }
