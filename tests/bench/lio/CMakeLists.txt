@@ -18,11 +18,12 @@ endif()
 
 # bench_lio_replay: a recording's raw/lidar + raw/imu through the LIO Estimator as fast as possible; writes the
 # trajectory (TUM), prints per-scan median / p99 / max processing time, iterations, peak RSS and, with the
-# simulator's truth beside the file, a quick ATE (Umeyama SE(3)) and end drift.
+# simulator's truth beside the file, thermolio-analyze's ATE and end drift. --set takes the daemon's lio.* keys
+# (its config schema), so it links the daemon's core library.
 #   build/bin/bench_lio_replay FILE.mcap [--out EST.tum] [--truth DIR] [--model avia|mid70]
 if(TARGET thermolio_common_lio)
   add_executable(bench_lio_replay bench_lio_replay.cpp)
-  target_link_libraries(bench_lio_replay PRIVATE thermolio_common_lio thermolio_common_mcap thermolio_common_dds
-                        thermolio_common_rig CLI11::CLI11)
+  target_link_libraries(bench_lio_replay PRIVATE thermolio_common_lio thermolio_common_recording
+                        thermolio_common_rig thermolio_analyze_trajectory thermolio_daemon_core CLI11::CLI11)
   thermolio_target_defaults(bench_lio_replay)
 endif()
