@@ -1,5 +1,5 @@
-# One folder per client program: thermolio-<verb>.
-foreach(client record ctl analyze calib)
+# One folder per client program: thermolio-<verb>; cli/ holds what those with subcommands share.
+foreach(client cli record ctl analyze calib)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${client}/CMakeLists.txt)
     add_subdirectory(${client})
   endif()

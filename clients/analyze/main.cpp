@@ -1,8 +1,6 @@
 // thermolio-analyze: offline evaluation of recordings and trajectories. One subcommand per file; main()
 // only parses and dispatches.
 #include <CLI/CLI.hpp>
-#include <cstdio>
-#include <exception>
 #include <vector>
 
 #include "clients/analyze/ExportCommand.hpp"
@@ -21,18 +19,5 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Subcommand> commands{add_traj_command(app), add_export_command(app),
                                          add_render_command(app)};
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
-  }
-  try {
-    for (const Subcommand& c : commands) {
-      if (c.app->parsed()) return c.run();
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "thermolio-analyze: %s\n", e.what());
-    return kExitOutputError;
-  }
-  return kExitBadInput;
+  return thermolio::cli::run_subcommands(app, commands, "thermolio-analyze", argc, argv);
 }

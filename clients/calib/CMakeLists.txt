@@ -6,4 +6,4 @@ endforeach()
 thermolio_program(thermolio-calib
   SOURCES main.cpp
   LINK thermolio_calib_cli_radiometric thermolio_calib_cli_intrinsic thermolio_calib_cli_extrinsic
-       thermolio_calib_cli_rig thermolio_common_util CLI11::CLI11)
+       thermolio_calib_cli_rig thermolio_common_util thermolio_client_cli CLI11::CLI11)

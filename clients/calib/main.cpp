@@ -1,8 +1,6 @@
 // thermolio-calib: radiometric, intrinsic and targetless LiDAR-thermal extrinsic calibration (paper
 // §3.2-3.3), offline on recordings, files or the simulator, or driving a live rig over DDS commands.
 #include <CLI/CLI.hpp>
-#include <cstdio>
-#include <exception>
 #include <vector>
 
 #include "clients/calib/extrinsic/ExtrinsicCommand.hpp"
@@ -25,18 +23,5 @@ int main(int argc, char** argv) {
   for (auto add : {add_radiometric_commands, add_intrinsic_commands, add_extrinsic_commands, add_rig_commands}) {
     for (Subcommand& c : add(app)) commands.push_back(std::move(c));
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
-  }
-  try {
-    for (const Subcommand& c : commands) {
-      if (c.app->parsed()) return c.run();
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "thermolio-calib: %s\n", e.what());
-    return kExitOutputError;
-  }
-  return kExitBadInput;
+  return thermolio::cli::run_subcommands(app, commands, "thermolio-calib", argc, argv);
 }
