@@ -51,7 +51,7 @@ class FieldWriter {
 
  private:
   template <typename T>
-    requires kIsWireScalar<T>
+  requires kIsWireScalar<T>
   void field(T v) {
     if constexpr (sizeof(T) == 1) w_.u8(v);
     if constexpr (sizeof(T) == 2) w_.u16(v);
@@ -98,7 +98,7 @@ class FieldReader {
 
  private:
   template <typename T>
-    requires kIsWireScalar<T>
+  requires kIsWireScalar<T>
   void field(T& v) {
     if constexpr (sizeof(T) == 1) v = r_.u8();
     if constexpr (sizeof(T) == 2) v = r_.u16();
@@ -188,8 +188,8 @@ void fields(IO& io, R& index) {
 template <typename IO, RecordOf<ChunkIndex> R>
 void fields(IO& io, R& c) {
   io(c.message_start_time_ns, c.message_end_time_ns, c.chunk_start_offset, c.chunk_length,
-     named(c.message_index_offsets, "Chunk Index message_index_offsets"), c.message_index_length, c.compression,
-     c.compressed_size, c.uncompressed_size);
+     named(c.message_index_offsets, "Chunk Index message_index_offsets"), c.message_index_length,
+     c.compression, c.compressed_size, c.uncompressed_size);
 }
 template <typename IO, RecordOf<AttachmentIndex> R>
 void fields(IO& io, R& a) {
