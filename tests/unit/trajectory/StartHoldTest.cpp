@@ -11,16 +11,7 @@
 namespace thermolio::sim {
 namespace {
 
-const std::string kBase = R"(
-kind: walk
-start_time_of_day: "09:00"
-seed: 3
-waypoints:
-  - {position: [0, 0], look_at: [10, 5, 5]}
-  - {position: [6, 1]}
-  - {position: [10, 6], dwell_s: 0.5}
-  - {position: [4, 6], yaw_deg: 200, pitch_deg: 10}
-)";
+const std::string& kBase = test::kFourWaypointWalkYaml;
 
 TrajectoryConfig config(const std::string& extra) {
   return TrajectoryConfig::from_yaml(kBase + extra, "hold-test.yaml");

@@ -17,17 +17,7 @@ SimulatedPath from_yaml(const std::string& text) {
   return SimulatedPath(TrajectoryConfig::from_yaml(text, "test.yaml"));
 }
 
-const char* kWalk = R"(
-kind: walk
-start_time_of_day: "09:00"
-seed: 3
-waypoints:
-  - {position: [0, 0], look_at: [10, 5, 5]}
-  - {position: [6, 1]}
-  - {position: [10, 6], dwell_s: 0.5}
-  - {position: [4, 6], yaw_deg: 200, pitch_deg: 10}
-  - {position: [0, 2], look_at: [-5, -5, 3]}
-)";
+const std::string kWalk = test::kFourWaypointWalkYaml + "  - {position: [0, 2], look_at: [-5, -5, 3]}\n";
 
 TEST(Trajectory, WalkDerivativesMatchFiniteDifferencesOfThePose) {
   const SimulatedPath walk = from_yaml(kWalk);

@@ -5,12 +5,26 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "sim/trajectory/SimulatedPath.hpp"
 
 namespace thermolio::sim::test {
 
 constexpr double kGravity = 9.80665;
+
+// A walk through four waypoints (a look-at, a dwell, a turn with pitch): the base the tests add keys or
+// waypoints to.
+inline const std::string kFourWaypointWalkYaml = R"(
+kind: walk
+start_time_of_day: "09:00"
+seed: 3
+waypoints:
+  - {position: [0, 0], look_at: [10, 5, 5]}
+  - {position: [6, 1]}
+  - {position: [10, 6], dwell_s: 0.5}
+  - {position: [4, 6], yaw_deg: 200, pitch_deg: 10}
+)";
 
 // Central differences of the pose (step h) against the analytic derivatives at time t.
 inline void expect_consistent_derivatives(const SimulatedPath& trajectory, double t, double h = 1e-5) {
