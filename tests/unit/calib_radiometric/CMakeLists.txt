@@ -14,7 +14,8 @@ thermolio_unit_test(test_calib_radiometric
     CalibrationPlotTest.cpp
     CommandInputTest.cpp
     RecordingInputErrorsTest.cpp
-  LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody thermolio_calib_cli_radiometric_inputs opencv_imgcodecs)
+  LINK thermolio_common_calib_radiometric thermolio_sim_calib_blackbody thermolio_calib_cli_radiometric_inputs
+       thermolio_common_recording opencv_imgcodecs)
 
 # The recording path (thermolio-calib radiometric --recording): thermolio-sim's blackbody mode recorded
 # in-process (sim/app record_run), cut by its schedule, analysed and scored against the imager's truth; the

@@ -47,8 +47,9 @@ fs::path write_recording(const std::string& name, const std::vector<Frame>& fram
   return path;
 }
 
+// One window over the frames (0 .. 0.3 s from the first message), covered whole.
 RecordingInputSummary read(const fs::path& path) {
-  const std::vector<ScheduleWindow> schedule{{0.0, 1.0, 30.0, std::nullopt, std::nullopt}};
+  const std::vector<ScheduleWindow> schedule{{0.0, 0.4, 30.0, std::nullopt, std::nullopt}};
   RecordingInputConfig config;
   config.bin_s = 0.5;
   return read_recording_set_points(path.string(), schedule, config,
