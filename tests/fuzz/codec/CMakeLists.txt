@@ -2,8 +2,7 @@
 # codec so its code carries the fuzzer's coverage and sanitizer instrumentation. Run (from the repository root):
 #   build-fuzz/bin/fuzz_cloud_decoder -max_total_time=120 -max_len=4096 -dict=tests/fuzz/codec/codec.dict \
 #       build-fuzz/codec-corpus tests/fuzz/codec/corpus
-find_package(ZLIB REQUIRED)
-thermolio_fuzz_instrumented_copy(thermolio_common_codec LINK draco::draco ZLIB::ZLIB)
+thermolio_fuzz_instrumented_copy(thermolio_common_codec LINK draco::draco thermolio_common_util)
 thermolio_fuzz_target(fuzz_cloud_decoder SOURCES fuzz_cloud_decoder.cpp LINK thermolio_common_codec_fuzz)
 
 # Regenerates tests/fuzz/codec/corpus/ (a plain program, not instrumented).

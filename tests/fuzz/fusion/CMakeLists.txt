@@ -12,7 +12,7 @@ set(_map_sources
   ${THERMOLIO_SOURCE_DIR}/common/fusion/ThermalMapFile.cpp)
 add_library(thermolio_fusion_map_fuzz STATIC ${_map_sources})
 target_include_directories(thermolio_fusion_map_fuzz PUBLIC ${THERMOLIO_SOURCE_DIR})
-target_link_libraries(thermolio_fusion_map_fuzz PUBLIC Eigen3::Eigen thermolio_common_codec)
+target_link_libraries(thermolio_fusion_map_fuzz PUBLIC Eigen3::Eigen thermolio_common_codec thermolio_common_util)
 target_compile_options(thermolio_fusion_map_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                        -fno-omit-frame-pointer)
 thermolio_target_defaults(thermolio_fusion_map_fuzz)
@@ -20,5 +20,5 @@ thermolio_fuzz_target(fuzz_map_file SOURCES fuzz_map_file.cpp LINK thermolio_fus
 
 add_executable(fuzz_map_file_make_seeds make_seed_corpus.cpp ${_map_sources})
 target_include_directories(fuzz_map_file_make_seeds PRIVATE ${THERMOLIO_SOURCE_DIR})
-target_link_libraries(fuzz_map_file_make_seeds PRIVATE Eigen3::Eigen thermolio_common_codec)
+target_link_libraries(fuzz_map_file_make_seeds PRIVATE Eigen3::Eigen thermolio_common_codec thermolio_common_util)
 thermolio_target_defaults(fuzz_map_file_make_seeds)
