@@ -144,7 +144,7 @@ replay:
   # Shut down when the replay has been delivered (batch reprocessing) [true or false]
   exit_when_done: false
 rig:
-  # Rig calibration file (common/rig/README.md: extrinsics T_imu_lidar, camera, clock offsets); empty: the built-in default rig, the one thermolio-sim simulates
+  # Rig calibration file (common/rig/README.md: extrinsics T_imu_lidar, camera, clock offsets); needed when a camera runs (the simulator's: deploy/config/sim-rig.yaml); empty with a LiDAR alone: the Avia's factory IMU offset
   file: ""
 lio:
   # Run the LiDAR-inertial odometry: publish pose and cloud, keep the trajectory [true or false]

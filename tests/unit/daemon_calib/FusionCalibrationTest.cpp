@@ -14,35 +14,19 @@
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/fusion/FusionStage.hpp"
-#include "sim/rig/DefaultRig.hpp"
 #include "tests/unit/dds/LoopbackDomain.hpp"
+#include "tests/unit/support/WallScene.hpp"
 
 namespace thermolio::daemon {
 namespace {
 
-constexpr int64_t kEpochNs = 1'796'000'000'000'000'000;
-constexpr int64_t kMs = 1'000'000;
-constexpr double kWallX = 5.0;
+using testing::kEpochNs;
+using testing::kMs;
+using testing::kWallX;
+using testing::truth_c;
 
 // The wall x = 5 m in front of a rig standing at the origin (body = world).
-double truth_c(const Eigen::Vector3d& p) { return 25.0 + 1.5 * p.y() + 0.8 * p.z(); }
-
-struct Wall {
-  rig::RigCalibration rig = sim::default_rig();
-  Eigen::Isometry3d T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
-  radiometry::RadiometricModel radiometry{rig.camera.radiometry};  // the camera's true radiometry
-  fusion::FusionConfig fusion;
-  std::vector<Eigen::Vector3d> rays;  // per pixel, camera frame (the true camera model)
-
-  Wall() {
-    const camera::PinholeCamera camera(rig.camera.intrinsics);
-    const auto& k = rig.camera.intrinsics;
-    rays.resize(std::size_t(k.width_px) * k.height_px);
-    for (int v = 0; v < k.height_px; ++v) {
-      for (int u = 0; u < k.width_px; ++u) rays[std::size_t(v) * k.width_px + u] = *camera.unproject({u, v});
-    }
-  }
-
+struct Wall : testing::WallScene {
   FusionStageConfig config(double gain_factor) const {
     FusionStageConfig c;
     c.fusion = fusion;
@@ -57,25 +41,14 @@ struct Wall {
 
   // The frame through the rig's true camera and radiometry.
   drivers::ThermalFrame render(int64_t t_ns, uint64_t number) const {
-    const auto& k = rig.camera.intrinsics;
     drivers::ThermalFrame f;
     f.host_stamp_ns = f.host_receive_ns = t_ns;
     f.host_stamp_mapped = true;
     f.frame_number = number;
-    f.width = uint32_t(k.width_px);
-    f.height = uint32_t(k.height_px);
+    f.width = uint32_t(rig.camera.intrinsics.width_px);
+    f.height = uint32_t(rig.camera.intrinsics.height_px);
     f.pixel_format = "Mono16";
-    f.pixels.resize(std::size_t(k.width_px) * k.height_px);
-    const Eigen::Isometry3d T_world_cam = T_cam_body.inverse();
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      const Eigen::Vector3d d = T_world_cam.linear() * rays[i];
-      const Eigen::Vector3d o = T_world_cam.translation();
-      double temperature = fusion.reflected_temperature_c;
-      if (d.x() > 1e-6) temperature = truth_c(o + d * ((kWallX - o.x()) / d.x()));
-      const double dn =
-          radiometry.dn_from_scene(temperature, fusion.emissivity, fusion.reflected_temperature_c);
-      f.pixels[i] = uint16_t(std::clamp(std::lround(dn), 0L, 65535L));
-    }
+    f.pixels = render_dn(Eigen::Isometry3d::Identity());
     return f;
   }
 

@@ -5,4 +5,4 @@
 thermolio_unit_test(test_fusion_pipeline
   SOURCES
     FusionPipelineTest.cpp
-  LINK thermolio_common_fusion thermolio_common_rig)
+  LINK thermolio_common_fusion thermolio_common_rig thermolio_sim_rig)

@@ -11,40 +11,24 @@
 #include <cmath>
 #include <vector>
 
-#include "common/camera/PinholeCamera.hpp"
 #include "common/fusion/FusionPipeline.hpp"
 #include "common/fusion/ThermalVoxelMap.hpp"
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/rig/RigCalibration.hpp"
+#include "tests/unit/support/WallScene.hpp"
 
 namespace thermolio::fusion {
 namespace {
 
-constexpr int64_t kEpochNs = 1'796'000'000'000'000'000;  // a 2026 host stamp
-constexpr int64_t kMs = 1'000'000;
+using testing::kEpochNs;
+using testing::kMs;
+using testing::kWallX;
+using testing::truth_c;
 constexpr int64_t kMonoNs = 5'000'000'000'000;  // the caller's monotonic clock at the start
-constexpr double kWallX = 5.0;
 constexpr double kSpeedMS = 0.5;
 constexpr int kWallPoints = 41 * 31;
 
-double truth_c(const Eigen::Vector3d& p) { return 25.0 + 1.5 * p.y() + 0.8 * p.z(); }
-
-struct Scene {
-  rig::RigCalibration rig = rig::default_rig();
-  Eigen::Isometry3d T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
-  camera::PinholeCamera camera{rig.camera.intrinsics};
-  radiometry::RadiometricModel radiometry{rig.camera.radiometry};  // the camera's true radiometry
-  FusionConfig fusion;
-  std::vector<Eigen::Vector3d> rays;  // per pixel, camera frame
-
-  Scene() {
-    const auto& k = rig.camera.intrinsics;
-    rays.resize(std::size_t(k.width_px) * k.height_px);
-    for (int v = 0; v < k.height_px; ++v) {
-      for (int u = 0; u < k.width_px; ++u) rays[std::size_t(v) * k.width_px + u] = *camera.unproject({u, v});
-    }
-  }
-
+struct Scene : testing::WallScene {
   FusionPipelineConfig config() const {
     FusionPipelineConfig c;
     c.fusion = fusion;
@@ -56,65 +40,23 @@ struct Scene {
     return c;
   }
 
-  static Eigen::Isometry3d T_world_body(int64_t t_ns) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = Eigen::Vector3d(0, kSpeedMS * double(t_ns - kEpochNs) * 1e-9, 0);
-    return T;
-  }
+  static Eigen::Isometry3d T_world_body(int64_t t_ns) { return testing::walking_pose(t_ns, kSpeedMS); }
 
   // The frame exposed at kEpochNs + t_ms.
   TimedThermalFrame render(int64_t t_ms, uint64_t number = 0) const {
     const int64_t t_ns = kEpochNs + t_ms * kMs;
-    const auto& k = rig.camera.intrinsics;
     TimedThermalFrame f;
     f.stamp_ns = t_ns;
     f.stamp_mapped = true;
     f.frame_number = number;
-    f.width_px = uint32_t(k.width_px);
-    f.height_px = uint32_t(k.height_px);
-    f.dn.resize(rays.size());
-    const Eigen::Isometry3d T_world_cam = T_world_body(t_ns) * T_cam_body.inverse();
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      const Eigen::Vector3d d = T_world_cam.linear() * rays[i];
-      const Eigen::Vector3d o = T_world_cam.translation();
-      double temperature = fusion.reflected_temperature_c;  // the sky behind
-      if (d.x() > 1e-6) temperature = truth_c(o + d * ((kWallX - o.x()) / d.x()));
-      const double dn =
-          radiometry.dn_from_scene(temperature, fusion.emissivity, fusion.reflected_temperature_c);
-      f.dn[i] = uint16_t(std::clamp(std::lround(dn), 0L, 65535L));
-    }
+    f.width_px = uint32_t(rig.camera.intrinsics.width_px);
+    f.height_px = uint32_t(rig.camera.intrinsics.height_px);
+    f.dn = render_dn(T_world_body(t_ns));
     return f;
   }
 
-  // Scan k covers [k, k + 1) x 100 ms: a grid of wall points, each measured at its own time.
   static lio::ScanResult scan(int k, lio::LioStatus status = lio::LioStatus::Tracking) {
-    lio::ScanResult r;
-    const int64_t start = kEpochNs + k * 100 * kMs, end = start + 100 * kMs;
-    r.state.stamp_ns = end;
-    r.state.status = status;
-    const Eigen::Isometry3d T_end = T_world_body(end);
-    r.state.p_world_body_m = T_end.translation();
-    r.state.R_world_body = Eigen::Quaterniond(T_end.linear());
-    r.map_seeded = k == 0;
-    const int ny = 41, nz = 31, n = ny * nz;
-    for (int i = 0; i < n; ++i) {
-      const double y = -2.0 + 0.1 * (i % ny) + T_end.translation().y(), z = -1.5 + 0.1 * (i / ny);
-      r.world_points_m.emplace_back(float(kWallX), float(y), float(z));
-      r.intensity.push_back(float(i % 200));
-      const int64_t t = start + int64_t((i + 0.5) / n * 100 * kMs);
-      r.point_time_s.push_back(float(double(t - end) * 1e-9));
-    }
-    if (status == lio::LioStatus::Tracking) {
-      for (int64_t t = start; t <= end; t += 5 * kMs) {  // 200 Hz
-        lio::TimedBodyPose p;
-        p.stamp_ns = t;
-        const Eigen::Isometry3d T = T_world_body(t);
-        p.p_world_body_m = T.translation();
-        p.q_world_body = Eigen::Quaterniond(T.linear());
-        r.body_track.push_back(p);
-      }
-    }
-    return r;
+    return testing::wall_scan(k, kSpeedMS, status);
   }
 };
 
