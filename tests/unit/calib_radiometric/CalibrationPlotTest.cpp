@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/calib/radiometric/CalibrationPlot.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::calib {
 namespace {
@@ -28,7 +29,8 @@ CalibrationPlotInput input() {
 }
 
 TEST(CalibrationPlot, WritesAPngOfTheConfiguredSize) {
-  const auto path = std::filesystem::temp_directory_path() / "thermolio_calib_radiometric_plot.png";
+  const test::ScratchDir scratch("thermolio-calib-radiometric-plot");
+  const auto path = scratch / "plot.png";
   CalibrationPlotConfig c;
   c.width_px = 900;
   c.height_px = 400;
@@ -39,7 +41,6 @@ TEST(CalibrationPlot, WritesAPngOfTheConfiguredSize) {
   EXPECT_EQ(img.rows, 400);
   // Something was drawn: not all white.
   EXPECT_LT(cv::mean(img)[0], 254.0);
-  std::filesystem::remove(path);
 }
 
 TEST(CalibrationPlot, RefusesBadInputAndPaths) {

@@ -8,6 +8,7 @@
 
 #include "clients/calib/radiometric/ImageFolderInput.hpp"
 #include "clients/calib/radiometric/SetPointList.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::calib_cli {
 namespace {
@@ -24,9 +25,8 @@ TEST(SetPointList, RangesAndLists) {
 }
 
 struct Folder {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "thermolio_calib_radiometric_images";
-  Folder() { std::filesystem::create_directories(dir); }
-  ~Folder() { std::filesystem::remove_all(dir); }
+  test::ScratchDir scratch{"thermolio-calib-radiometric-images"};
+  std::filesystem::path dir = scratch.path();
   std::string csv(const std::string& text) const {
     const auto p = dir / "refs.csv";
     std::ofstream(p) << text;

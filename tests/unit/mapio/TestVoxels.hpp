@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/fusion/VoxelRecord.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::mapio::test {
 
@@ -46,19 +47,7 @@ inline std::vector<fusion::VoxelRecord> make_voxels(std::size_t n = 50) {
   return voxels;
 }
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "thermolio-mapio-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using TempDir = thermolio::test::ScratchDir;
 
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,6 +1,5 @@
 #pragma once
 // Shared helpers of the MCAP unit tests: a scratch directory, a deterministic recording, file bytes.
-#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
@@ -14,28 +13,11 @@
 #include "common/mcap/McapError.hpp"
 #include "common/mcap/McapReader.hpp"
 #include "common/mcap/McapWriter.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::mcap::test {
 
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string templ = (std::filesystem::temp_directory_path() / "thermolio-mcap-XXXXXX").string();
-    if (::mkdtemp(templ.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = templ;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using thermolio::test::ScratchDir;
 
 inline ByteVector read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
