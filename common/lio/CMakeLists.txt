@@ -14,6 +14,7 @@ thermolio_library(thermolio_common_lio
     ImuWindow.cpp
     IteratedUpdate.cpp
     LioConfig.cpp
+    LioPipeline.cpp
     LioState.cpp
     PlaneFit.cpp
     ScanAssemblerConfig.cpp
