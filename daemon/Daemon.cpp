@@ -123,8 +123,8 @@ void Daemon::build_lio() {
   LioStageConfig sc = config_.lio_stage_config(rig);
   spdlog::info("lio: {} defaults (lio.preset {}), rig {}, T_imu_lidar translation [{:.3f} {:.3f} {:.3f}] m",
                config_.lio.defaults_model, config_.lio.preset,
-               config_.rig_file.empty() ? "LiDAR-only (no rig.file)" : config_.rig_file, sc.T_imu_lidar.translation().x(),
-               sc.T_imu_lidar.translation().y(), sc.T_imu_lidar.translation().z());
+               config_.rig_file.empty() ? "LiDAR-only (no rig.file)" : config_.rig_file, sc.pipeline.T_imu_lidar.translation().x(),
+               sc.pipeline.T_imu_lidar.translation().y(), sc.pipeline.T_imu_lidar.translation().z());
   if (config_.fusion_active()) build_fusion(rig);
   lio_ = std::make_unique<LioStage>(std::move(sc), [this](lio::ScanResult&& r) {
     // With the fusion on, it publishes the cloud (with temperatures); the LIO publisher keeps the pose.

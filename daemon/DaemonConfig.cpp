@@ -132,11 +132,11 @@ void load_with_lio_preset(DaemonConfig& config, const std::function<void()>& loa
 
 LioStageConfig DaemonConfig::lio_stage_config(const rig::RigCalibration& rig) const {
   LioStageConfig c;
-  c.lio = lio.estimator;
+  c.pipeline.lio = lio.estimator;
+  c.pipeline.T_imu_lidar = rig.T_imu_lidar;
+  c.pipeline.reset_after_gap_s = lio.reset_after_gap_s;
   c.lidar_model = lio.defaults_model;
-  c.T_imu_lidar = rig.T_imu_lidar;
   c.queue_capacity = static_cast<std::size_t>(lio.queue_capacity);
-  c.reset_after_gap_s = lio.reset_after_gap_s;
   c.stats_file = lio.stats_file;
   return c;
 }

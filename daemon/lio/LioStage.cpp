@@ -5,19 +5,16 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "common/livox/scan/ImuConversion.hpp"
 #include "common/util/Time.hpp"
 #include "daemon/health/ProcessStats.hpp"
 
 namespace thermolio::daemon {
 
 void LioStageConfig::validate() const {
-  lio.validate("lio");
+  pipeline.validate();
   if (queue_capacity < 16)
     throw std::invalid_argument("lio.queue_capacity: " + std::to_string(queue_capacity) + " is below 16");
-  if (!(imu_g_m_s2 > 0)) throw std::invalid_argument("lio stage: imu_g_m_s2 must be > 0");
   if (!(snapshot_period_s >= 0)) throw std::invalid_argument("lio stage: snapshot_period_s must be >= 0");
-  if (!T_imu_lidar.matrix().allFinite()) throw std::invalid_argument("rig: T_imu_lidar is not finite");
 }
 
 LioStage::LioStage(LioStageConfig config, ScanCallback on_scan)
@@ -26,14 +23,17 @@ LioStage::LioStage(LioStageConfig config, ScanCallback on_scan)
       queue_("lio", config_.queue_capacity),
       worker_("lio", std::chrono::milliseconds(20)) {
   config_.validate();
-  estimator_ = std::make_unique<lio::Estimator>(config_.lio, config_.T_imu_lidar);
-  assembler_ = std::make_unique<lio::ScanAssembler>(config_.lio.scan);
+  pipeline_ = std::make_unique<livox::LivoxLioPipeline>(config_.pipeline);
   if (!config_.stats_file.empty()) stats_ = std::make_unique<LioStatsFile>(config_.stats_file);
   StageWorker::Hooks hooks;
   hooks.take_requests = [this] { take_reset_request(); };
   hooks.pass = [this](std::chrono::milliseconds wait, uint64_t& handled) { pass(wait, handled); };
   hooks.queues_empty = [this] { return queue_.empty(); };
-  hooks.end_of_stream = [this] { end_of_stream(); };
+  hooks.end_of_stream = [this] {
+    hand_out(pipeline_->finish());
+    refresh_snapshot(true);
+    if (stats_) stats_->flush();
+  };
   hooks.on_error = [this](const std::exception& e) {
     // The estimator refused something it should have handled (a bug or a pathological input): start over
     // rather than stop tracking for good.
@@ -43,6 +43,11 @@ LioStage::LioStage(LioStageConfig config, ScanCallback on_scan)
     } catch (const std::exception& e2) {
       spdlog::error("lio: reset failed: {}", e2.what());
     }
+  };
+  hooks.after_pass = [this] {
+    std::lock_guard lock(mutex_);
+    static_cast<livox::LivoxLioPipelineCounters&>(counters_) = pipeline_->counters();
+    counters_.callback_errors = callback_errors_;
   };
   hooks.close_queues = [this] { queue_.close(); };
   worker_.start(std::move(hooks));
@@ -109,10 +114,17 @@ void LioStage::take_reset_request() {
   if (why) reset(*why);
 }
 
+void LioStage::reset(const std::string& why) {
+  pipeline_->reset(why);
+  refresh_snapshot(true);
+}
+
 void LioStage::pass(std::chrono::milliseconds wait, uint64_t& handled) {
   // A batch: the first item waited for, then whatever is already there (bounded, so a reset request or a
   // stop is seen soon).
-  const auto visit = [this](const Item& i) { i.is_imu ? handle_imu(i) : handle_lidar(i); };
+  const auto visit = [this](const Item& i) {
+    i.is_imu ? pipeline_->add_imu(i.stamp_ns, i.imu) : pipeline_->add_packet(i.stamp_ns, i.packet);
+  };
   if (std::optional<Item> first = queue_.pop(wait)) {
     ++handled;
     visit(*first);
@@ -123,141 +135,63 @@ void LioStage::pass(std::chrono::milliseconds wait, uint64_t& handled) {
       visit(*next);
     }
   }
-  process_ready();
-  refresh_snapshot(false);
+  std::vector<lio::LioPipelineScan> scans = pipeline_->poll();
+  const bool any = !scans.empty();
+  hand_out(std::move(scans));
+  refresh_snapshot(any);
 }
 
-void LioStage::handle_lidar(const Item& item) {
-  {
-    std::lock_guard lock(mutex_);
-    ++counters_.lidar_packets;
-  }
-  done_scans_.clear();
-  assembler_->add_packet(item.stamp_ns, item.packet, done_scans_);
-  for (lio::Scan& scan : done_scans_) {
-    estimator_->add_scan(std::move(scan));
-    ++scans_pending_;
-    std::lock_guard lock(mutex_);
-    ++counters_.scans_assembled;
-  }
-  if (!done_scans_.empty()) process_ready();
-}
-
-void LioStage::handle_imu(const Item& item) {
-  if (last_imu_ns_ && config_.reset_after_gap_s > 0) {
-    const int64_t gap_ns = item.stamp_ns - *last_imu_ns_;
-    const auto limit_ns = static_cast<int64_t>(config_.reset_after_gap_s * 1e9);
-    if (gap_ns > limit_ns || gap_ns < -limit_ns) {
-      reset(gap_ns > 0 ? "IMU gap of " + std::to_string(double(gap_ns) * 1e-9) + " s"
-                       : "host clock stepped back " + std::to_string(double(-gap_ns) * 1e-9) + " s");
-    }
-  }
-  last_imu_ns_ = item.stamp_ns;
-  estimator_->add_imu(lio::imu_from_livox(item.stamp_ns, item.imu, config_.imu_g_m_s2));
-  {
-    std::lock_guard lock(mutex_);
-    ++counters_.imu_samples;
-  }
-  if (scans_pending_ > 0) process_ready();
-}
-
-void LioStage::process_ready() {
-  if (scans_pending_ == 0) return;
-  std::vector<lio::ScanResult> results = estimator_->process();
-  if (results.empty()) return;
-  scans_pending_ -= std::min<uint64_t>(scans_pending_, results.size());
-  for (lio::ScanResult& r : results) take(std::move(r));
-  refresh_snapshot(true);
-}
-
-void LioStage::take(lio::ScanResult&& r) {
-  const lio::LioState& s = r.state;
-  note_status(s);
-  // Poses while tracking (degenerate included: the pose is still the best there is). Before initialisation
-  // there is no world frame yet, and a diverged pose is not one.
-  if (s.status == lio::LioStatus::Tracking || s.status == lio::LioStatus::Degenerate) {
-    trajectory_.add({s.stamp_ns, s.R_world_body, s.p_world_body_m, 0});
-  }
-  if (stats_) {
-    LioStatsRow row;
-    row.stamp_ns = s.stamp_ns;
-    row.processing_ms = r.processing_ms;
-    row.iterations = r.iterations;
-    row.residuals = r.residuals;
-    row.status = lio::to_string(s.status);
-    row.stationary = s.stationary;
-    row.map_points = estimator_->map().point_count();
-    row.rss_bytes = ProcessStats::rss_bytes();
-    stats_->write(row);
-  }
-  {
-    std::lock_guard lock(mutex_);
-    ++counters_.scans_processed;
-    ++snapshot_.scans_processed;
-  }
-  const bool diverged = s.status == lio::LioStatus::Diverged;
-  const std::string detail = s.detail;
-  if (on_scan_) {
-    try {
-      on_scan_(std::move(r));
-    } catch (const std::exception& e) {
-      uint64_t n;
-      {
-        std::lock_guard lock(mutex_);
-        n = counters_.callback_errors++;
+void LioStage::hand_out(std::vector<lio::LioPipelineScan>&& scans) {
+  for (lio::LioPipelineScan& scan : scans) {
+    const lio::LioState& s = scan.result.state;
+    note_status(s);
+    if (scan.has_pose()) {
+      if (scan.world_frame != trajectory_world_frame_) {
+        trajectory_.start_segment();
+        trajectory_world_frame_ = scan.world_frame;
       }
-      if (n == 0) spdlog::warn("lio: scan consumer: {} (further errors only counted)", e.what());
+      trajectory_.add({s.stamp_ns, s.R_world_body, s.p_world_body_m, 0});
+    }
+    if (stats_) {
+      LioStatsRow row;
+      row.stamp_ns = s.stamp_ns;
+      row.processing_ms = scan.result.processing_ms;
+      row.iterations = scan.result.iterations;
+      row.residuals = scan.result.residuals;
+      row.status = lio::to_string(s.status);
+      row.stationary = s.stationary;
+      row.map_points = scan.map_points;
+      row.rss_bytes = ProcessStats::rss_bytes();
+      stats_->write(row);
+    }
+    if (!on_scan_) continue;
+    try {
+      on_scan_(std::move(scan.result));
+    } catch (const std::exception& e) {
+      if (callback_errors_++ == 0)
+        spdlog::warn("lio: scan consumer: {} (further errors only counted)", e.what());
     }
   }
-  // The estimator re-initialises by itself after a divergence (a new world frame: a new trajectory segment);
-  // should it stay diverged anyway, the stage resets it.
-  if (diverged) {
-    trajectory_.start_segment();
-    if (++diverged_scans_ >= 3) reset("diverged: " + detail);
-  } else {
-    diverged_scans_ = 0;
-  }
 }
 
-void LioStage::end_of_stream() {
-  while (std::optional<lio::Scan> scan = assembler_->flush()) {
-    estimator_->add_scan(std::move(*scan));
-    ++scans_pending_;
-    std::lock_guard lock(mutex_);
-    ++counters_.scans_assembled;
-  }
-  process_ready();
-  refresh_snapshot(true);
-  if (stats_) stats_->flush();
-}
-
-void LioStage::reset(const std::string& why) {
-  spdlog::info("lio: re-initialising ({})", why);
-  estimator_->reset(why);
-  // Points already assembled belong to the old stream: a new assembler starts clean at the next packet.
-  assembler_ = std::make_unique<lio::ScanAssembler>(config_.lio.scan);
-  scans_pending_ = 0;
-  diverged_scans_ = 0;
-  last_imu_ns_.reset();
-  trajectory_.start_segment();
-  // The count and the Initialising state are published together: a reader that sees the new reset count
-  // never sees the old state.
-  refresh_snapshot(true, true);
-}
-
-void LioStage::refresh_snapshot(bool force, bool count_reset) {
+void LioStage::refresh_snapshot(bool force) {
   const int64_t now = util::monotonic_ns();
+  const lio::LioPipelineCounters& c = pipeline_->lio().counters();
+  // A reset is published at once, with the state it produced: a reader that sees the new reset count never
+  // sees the old state.
+  {
+    std::lock_guard lock(mutex_);
+    force = force || c.resets != snapshot_.resets;
+  }
   if (!force && double(now - last_snapshot_mono_ns_) * 1e-9 < config_.snapshot_period_s) return;
   last_snapshot_mono_ns_ = now;
-  lio::LioState state = estimator_->latest();
+  lio::LioState state = pipeline_->lio().latest();
   note_status(state);
   std::lock_guard lock(mutex_);
-  if (count_reset) {
-    ++counters_.resets;
-    ++snapshot_.resets;
-  }
   snapshot_.state = std::move(state);
   snapshot_.valid = true;
+  snapshot_.scans_processed = c.scans_processed;
+  snapshot_.resets = c.resets;
 }
 
 void LioStage::note_status(const lio::LioState& state) {

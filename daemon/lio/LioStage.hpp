@@ -1,18 +1,19 @@
 #pragma once
-// The daemon's LIO stage: between the sensor drivers and the publishers. The drivers' callbacks copy each
+// The daemon's LIO stage: between the sensor drivers and the publishers, the thread around
+// livox::LivoxLioPipeline (scan assembly from Livox packets into lio::LioPipeline; common/lio/LioPipeline.hpp
+// says what the LIO does: estimator, re-initialisation, world frames). The drivers' callbacks copy each
 // LiDAR packet and IMU reading into one bounded queue (arrival order kept; never blocks a driver; on
-// overload the oldest item is dropped and counted in Health), and the stage's own thread assembles scans
-// (lio::ScanAssembler), feeds the estimator (lio::Estimator) and hands every processed scan to the
-// publishers, the trajectory and the statistics file. The thread is a daemon/pipeline/StageWorker.
+// overload the oldest item is dropped and counted in Health), and the stage's worker (daemon/pipeline/
+// StageWorker) hands them to the pipeline and every processed scan to the trajectory, the statistics file
+// and the scan callback (the publishers).
 //
 // A replay must not lose data: it polls backlogged() and waits (daemon/replay/ReplaySource.hpp), and at the
 // end drain(end_of_stream = true) hands the assembler's last partial scan to the estimator and waits until
 // everything queued was processed.
 //
 // Re-initialisation without restarting the daemon: request_reset() (the `lio-reset` command, a restart of
-// acquisition), a gap in the IMU stream longer than reset_after_gap_s or a step back of the host clock
-// (sensors restarted, clock stepped), and a Diverged estimator all reset the estimator to Initialising and
-// start a new world frame (a new trajectory segment).
+// acquisition) is taken before the next item; the pipeline re-initialises by itself on an IMU gap or a step
+// back of the host clock, and on repeated divergence. Each starts a new trajectory segment.
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cstdint>
@@ -22,12 +23,11 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <string_view>
+#include <vector>
 
-#include "common/lio/Estimator.hpp"
-#include "common/lio/LioConfig.hpp"
+#include "common/lio/LioState.hpp"
 #include "common/livox/DataPacket.hpp"
-#include "common/livox/scan/ScanAssembler.hpp"
+#include "common/livox/scan/LivoxLioPipeline.hpp"
 #include "common/status/HealthSnapshot.hpp"
 #include "daemon/lio/LioStatsFile.hpp"
 #include "daemon/lio/Trajectory.hpp"
@@ -37,18 +37,11 @@
 namespace thermolio::daemon {
 
 struct LioStageConfig {
-  lio::LioConfig lio;                // estimator and scan assembly
-  std::string lidar_model = "avia";  // the model lio's defaults are for (log only)
-  Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();  // from the rig file
+  livox::LivoxLioPipelineConfig pipeline;  // the algorithm: estimator, scan assembly, re-initialisation
+  std::string lidar_model = "avia";        // the model pipeline.lio's defaults are for (log only)
   // Items (LiDAR packets + IMU samples) the queue holds: 20 000 = ~7 s of an Avia (2500 packets/s) and
   // its 200 Hz IMU, so a scan that takes 10x its budget once loses nothing.
   std::size_t queue_capacity = 20000;
-  // Livox sends acceleration in g; this is the unit 'g', not the local gravity (the estimator estimates
-  // that).
-  double imu_g_m_s2 = lio::kStandardGravityMS2;
-  // A gap in the IMU longer than this (sensors stopped and started, a lost link) re-initialises: the
-  // propagation across it would be meaningless. <= 0: never.
-  double reset_after_gap_s = 0.5;
   // The shared latest state (what the pose publisher reads) is refreshed at most this often, wall time.
   double snapshot_period_s = 0.005;
   std::filesystem::path stats_file;  // non-empty: one CSV line per scan (LioStatsFile.hpp)
@@ -65,12 +58,8 @@ struct LioSnapshot {
   uint64_t resets = 0;
 };
 
-struct LioStageCounters {
-  uint64_t lidar_packets = 0;  // taken from the queue
-  uint64_t imu_samples = 0;
-  uint64_t scans_assembled = 0;
-  uint64_t scans_processed = 0;
-  uint64_t resets = 0;
+// lidar_packets, imu_samples: taken from the queue; scans_added: assembled scans.
+struct LioStageCounters : livox::LivoxLioPipelineCounters {
   uint64_t callback_errors = 0;  // exceptions from the scan callback (logged once)
 };
 
@@ -121,14 +110,9 @@ class LioStage {
 
   void pass(std::chrono::milliseconds wait, uint64_t& handled);
   void take_reset_request();
-  void handle_lidar(const Item& item);
-  void handle_imu(const Item& item);
-  void process_ready();
-  void end_of_stream();
   void reset(const std::string& why);
-  void take(lio::ScanResult&& result);
-  // count_reset: also count a reset, under the same lock as the state it produced.
-  void refresh_snapshot(bool force, bool count_reset = false);
+  void hand_out(std::vector<lio::LioPipelineScan>&& scans);
+  void refresh_snapshot(bool force);
   void note_status(const lio::LioState& state);
 
   LioStageConfig config_;
@@ -136,17 +120,13 @@ class LioStage {
   BoundedQueue<Item> queue_;
   Trajectory trajectory_;
 
-  // LIO thread only.
-  std::unique_ptr<lio::Estimator> estimator_;
-  std::unique_ptr<lio::ScanAssembler> assembler_;
+  // The worker only.
+  std::unique_ptr<livox::LivoxLioPipeline> pipeline_;
   std::unique_ptr<LioStatsFile> stats_;
-  std::vector<lio::Scan> done_scans_;
-  std::optional<int64_t> last_imu_ns_;
+  uint32_t trajectory_world_frame_ = 0;  // the pipeline's world frame of the trajectory's current segment
   int64_t last_snapshot_mono_ns_ = 0;
-  uint64_t scans_pending_ = 0;  // added to the estimator, not yet returned
-  int diverged_scans_ = 0;      // consecutive results with status Diverged
+  uint64_t callback_errors_ = 0;
   std::optional<lio::LioStatus> logged_status_;
-  std::string logged_detail_;
 
   mutable std::mutex mutex_;  // guards snapshot_, counters_, reset_why_
   LioSnapshot snapshot_;

@@ -12,8 +12,3 @@ namespace thermolio::livox {
 lio::ImuSample imu_from_livox(int64_t stamp_ns, const ImuSample& s, double g_m_s2 = lio::kStandardGravityMS2);
 
 }  // namespace thermolio::livox
-
-namespace thermolio::lio {
-// Until the LIO stage (daemon/lio/LioStage, being rewritten as a pipeline in issue 11) names livox::.
-using livox::imu_from_livox;
-}  // namespace thermolio::lio

@@ -73,9 +73,3 @@ class ScanAssembler {
 };
 
 }  // namespace thermolio::livox
-
-namespace thermolio::lio {
-// Until the LIO stage (daemon/lio/LioStage, being rewritten as a pipeline in issue 11) names livox::.
-using livox::ScanAssembler;
-using livox::ScanAssemblerStats;
-}  // namespace thermolio::lio

@@ -150,9 +150,9 @@ struct Feed {
 
 LioStageConfig stage_config(const Feed& feed) {
   LioStageConfig c;
-  c.lio = lio::lio_defaults_for("mid70");
+  c.pipeline.lio = lio::lio_defaults_for("mid70");
+  c.pipeline.T_imu_lidar = feed.T_imu_lidar;
   c.lidar_model = "mid70";
-  c.T_imu_lidar = feed.T_imu_lidar;
   return c;
 }
 
@@ -181,8 +181,8 @@ TEST(LioStage, TracksASyntheticRunAndKeepsTheTrajectoryInTheRawTimeBase) {
   EXPECT_EQ(stage.queue_health().dropped, 0u);
   EXPECT_EQ(c.resets, 0u);
   // 5 s of 10 Hz scans; the last one (flushed at the end of the stream) may lack IMU to its end.
-  EXPECT_GE(c.scans_assembled, 50u);
-  EXPECT_LE(c.scans_assembled, 51u);
+  EXPECT_GE(c.scans_added, 50u);
+  EXPECT_LE(c.scans_added, 51u);
   EXPECT_GE(c.scans_processed, 49u);
 
   const std::vector<TrajectoryPose> poses = stage.trajectory().poses();
@@ -300,7 +300,7 @@ TEST(LioStage, AFullQueueDropsTheOldestAndCountsEveryItem) {
 
 TEST(LioStage, RefusesAnInvalidConfigurationByName) {
   LioStageConfig c;
-  c.lio.map.voxel_size_m = -1;
+  c.pipeline.lio.map.voxel_size_m = -1;
   try {
     LioStage stage(c);
     FAIL() << "no exception";
