@@ -141,13 +141,14 @@ void Daemon::build_lio() {
 void Daemon::build_fusion(const rig::RigCalibration& rig) {
   FusionStageConfig fc = config_.fusion_stage_config(rig, session_id_);
   // A replay's output depends on the data only, not on how fast this machine processes it.
-  fc.wall_clock_timeouts = config_.replay_file.empty();
-  const Eigen::Vector3d t = fc.T_cam_body.translation();
+  fc.pipeline.wall_clock_timeouts = config_.replay_file.empty();
+  const fusion::FusionPipelineConfig& fp = fc.pipeline;
+  const Eigen::Vector3d t = fp.T_cam_body.translation();
   spdlog::info(
       "fusion: camera {} x {} px, T_cam_body translation [{:.3f} {:.3f} {:.3f}] m, window {} s, voxel {} m "
       "({} m stationary), session {}",
-      fc.intrinsics.width_px, fc.intrinsics.height_px, t.x(), t.y(), t.z(), fc.fusion.window_s,
-      fc.fusion.voxel_size_m, fc.fusion.stationary_voxel_size_m, session_id_);
+      fp.intrinsics.width_px, fp.intrinsics.height_px, t.x(), t.y(), t.z(), fp.fusion.window_s,
+      fp.fusion.voxel_size_m, fp.fusion.stationary_voxel_size_m, session_id_);
   if (config_.lio.publish_cloud)
     fused_cloud_ = std::make_unique<FusedCloudPublisher>(*participant_, device_id_);
   fusion_ = std::make_unique<FusionStage>(std::move(fc), [this](FusedScan&& s) {

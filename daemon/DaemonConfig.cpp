@@ -151,16 +151,19 @@ LioPublisherConfig DaemonConfig::lio_publisher_config() const {
 FusionStageConfig DaemonConfig::fusion_stage_config(const rig::RigCalibration& rig,
                                                     const std::string& session_id) const {
   FusionStageConfig c;
-  c.fusion = fusion.config;
-  c.intrinsics = rig.camera.intrinsics;
-  c.radiometry = rig.camera.radiometry;
+  fusion::FusionPipelineConfig& p = c.pipeline;
+  p.fusion = fusion.config;
+  p.intrinsics = rig.camera.intrinsics;
+  p.radiometry = rig.camera.radiometry;
   // Body = IMU: p_cam = T_cam_lidar * p_lidar = T_cam_lidar * T_imu_lidar^-1 * p_body.
-  c.T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
+  p.T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
+  // fusion.frame_queue_capacity bounds both the queue and the frames held for their scans (its help says so).
+  p.max_held_frames = static_cast<std::size_t>(fusion.frame_queue_capacity);
+  p.camera_timeout_s = fusion.camera_timeout_s;
+  p.session_id = session_id;
+  p.calibration_revision = rig.calibration.revision;
   c.frame_queue_capacity = static_cast<std::size_t>(fusion.frame_queue_capacity);
   c.scan_queue_capacity = static_cast<std::size_t>(fusion.scan_queue_capacity);
-  c.camera_timeout_s = fusion.camera_timeout_s;
-  c.session_id = session_id;
-  c.calibration_revision = rig.calibration.revision;
   return c;
 }
 

@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "common/camera/PinholeCamera.hpp"
 #include "common/fusion/ThermalVoxelMap.hpp"
 #include "common/util/Time.hpp"
 
@@ -30,26 +29,9 @@ fusion::TimedThermalFrame pipeline_frame(drivers::ThermalFrame&& frame) {
 }  // namespace
 
 void FusionStageConfig::validate() const {
-  fusion.validate();
-  camera::validate(intrinsics);
   if (frame_queue_capacity < 4) throw std::invalid_argument("fusion.frame_queue_capacity: below 4");
   if (scan_queue_capacity < 2) throw std::invalid_argument("fusion.scan_queue_capacity: below 2");
-  pipeline_config().validate();
-}
-
-fusion::FusionPipelineConfig FusionStageConfig::pipeline_config() const {
-  fusion::FusionPipelineConfig c;
-  c.fusion = fusion;
-  c.intrinsics = intrinsics;
-  c.radiometry = radiometry;
-  c.T_cam_body = T_cam_body;
-  c.max_held_frames = frame_queue_capacity;
-  c.camera_timeout_s = camera_timeout_s;
-  c.session_id = session_id;
-  c.wall_clock_timeouts = wall_clock_timeouts;
-  c.max_retained_scans = max_retained_scans;
-  c.calibration_revision = calibration_revision;
-  return c;
+  pipeline.validate();
 }
 
 FusionStage::FusionStage(FusionStageConfig config, CloudCallback on_cloud)
@@ -59,8 +41,8 @@ FusionStage::FusionStage(FusionStageConfig config, CloudCallback on_cloud)
       scans_("fusion/scans", config_.scan_queue_capacity),
       worker_("fusion", std::chrono::milliseconds(10)) {
   config_.validate();
-  pipeline_ = std::make_unique<fusion::FusionPipeline>(config_.pipeline_config());
-  calibration_revision_ = config_.calibration_revision;
+  pipeline_ = std::make_unique<fusion::FusionPipeline>(config_.pipeline);
+  calibration_revision_ = config_.pipeline.calibration_revision;
   StageWorker::Hooks hooks;
   hooks.take_requests = [this] { take_new_calibration(); };
   hooks.pass = [this](std::chrono::milliseconds wait, uint64_t& handled) { pass(wait, handled); };
@@ -156,7 +138,7 @@ bool FusionStage::backlogged() const {
   const int64_t last_scan = last_scan_mono_ns_;
   const bool scans_flowing = last_scan > 0 && util::monotonic_ns() - last_scan < kNsPerS;
   std::lock_guard lock(mutex_);
-  return scans_flowing && held_count_ * 2 > config_.frame_queue_capacity;
+  return scans_flowing && held_count_ * 2 > config_.pipeline.max_held_frames;
 }
 
 std::vector<status::QueueStatus> FusionStage::queue_health() const {
@@ -165,7 +147,7 @@ std::vector<status::QueueStatus> FusionStage::queue_health() const {
   std::lock_guard lock(mutex_);
   // The frames held waiting for their scans are part of the same buffer, as seen from outside.
   f.depth += static_cast<uint32_t>(held_count_);
-  f.capacity += static_cast<uint32_t>(config_.frame_queue_capacity);
+  f.capacity += static_cast<uint32_t>(config_.pipeline.max_held_frames);
   f.dropped += counters_.frames_dropped;
   return {f, s};
 }
@@ -187,8 +169,7 @@ void FusionStage::read_map(const std::function<void(const fusion::ThermalVoxelMa
 
 void FusionStage::set_calibration(const FusionCalibration& c) {
   // Built here (the caller's thread): a bad calibration throws to the caller and the one in use stays.
-  auto next = std::make_unique<fusion::PreparedCalibration>(
-      fusion::prepare_calibration(config_.pipeline_config(), c));
+  auto next = std::make_unique<fusion::PreparedCalibration>(fusion::prepare_calibration(config_.pipeline, c));
   std::lock_guard lock(mutex_);
   pending_calibration_ = std::move(next);
 }

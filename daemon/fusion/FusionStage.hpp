@@ -11,7 +11,6 @@
 // Order: one scan at a time, and before it every frame queued so far: a frame is always queued before the
 // scan that needs it (the LIO emits a scan only after data later than its frames), so the scan finds its
 // frames held whatever the threads' timing (a replay gives the same result on any machine).
-#include <Eigen/Geometry>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -20,12 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "common/camera/CameraIntrinsics.hpp"
 #include "common/fusion/FusedScan.hpp"
-#include "common/fusion/FusionConfig.hpp"
 #include "common/fusion/FusionPipeline.hpp"
 #include "common/lio/LioState.hpp"
-#include "common/radiometry/RadiometricParameters.hpp"
 #include "common/status/HealthSnapshot.hpp"
 #include "daemon/drivers/SensorDriver.hpp"
 #include "daemon/pipeline/BoundedQueue.hpp"
@@ -38,26 +34,15 @@ class ThermalVoxelMap;
 namespace thermolio::daemon {
 
 struct FusionStageConfig {
-  fusion::FusionConfig fusion;
-  camera::CameraIntrinsics intrinsics;  // the rig's camera; frames of another size are refused
-  radiometry::RadiometricParameters radiometry;
-  Eigen::Isometry3d T_cam_body = Eigen::Isometry3d::Identity();  // body (IMU) -> camera optical
-  std::size_t frame_queue_capacity = 100;                        // 2 s of 50 Hz frames
-  std::size_t scan_queue_capacity = 20;                          // 2 s of 10 Hz scans
-  double camera_timeout_s = 0.5;
-  std::string session_id;  // the map's first session
-  // Live: a scan also stops waiting for frames after camera_timeout_s of wall time. A replay turns this off,
-  // so that its output depends on the data only (whatever the machine's load): a scan then waits until a
-  // frame after it arrived, or the scans ran camera_timeout_s (data time) past the newest frame, or the end.
-  bool wall_clock_timeouts = true;
-  // Scans whose points a frame may still need are retained up to this many (memory bound).
-  std::size_t max_retained_scans = 4;
-  int64_t calibration_revision = 0;  // the rig's calibration.revision the camera part above comes from
+  // The algorithm (camera, radiometry, T_cam_body, camera_timeout_s, wall_clock_timeouts, session, ...).
+  // Live, wall_clock_timeouts makes a scan also stop waiting for frames after camera_timeout_s of wall time;
+  // a replay turns it off, so that its output depends on the data only (whatever the machine's load).
+  fusion::FusionPipelineConfig pipeline;
+  std::size_t frame_queue_capacity = 100;  // 2 s of 50 Hz frames
+  std::size_t scan_queue_capacity = 20;    // 2 s of 10 Hz scans
 
   // Throws std::invalid_argument naming the field.
   void validate() const;
-  // The algorithm's part (frame_queue_capacity also bounds the frames it holds for their points).
-  fusion::FusionPipelineConfig pipeline_config() const;
 };
 
 // The rig's camera part the stage fuses with, replaced while it runs (calib-apply, calib-rollback).

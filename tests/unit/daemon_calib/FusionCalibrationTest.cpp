@@ -29,13 +29,13 @@ using testing::truth_c;
 struct Wall : testing::WallScene {
   FusionStageConfig config(double gain_factor) const {
     FusionStageConfig c;
-    c.fusion = fusion;
-    c.intrinsics = rig.camera.intrinsics;
-    c.radiometry = rig.camera.radiometry;
-    c.radiometry.gain_k *= gain_factor;
-    c.T_cam_body = T_cam_body;
-    c.session_id = "test";
-    c.wall_clock_timeouts = false;
+    c.pipeline.fusion = fusion;
+    c.pipeline.intrinsics = rig.camera.intrinsics;
+    c.pipeline.radiometry = rig.camera.radiometry;
+    c.pipeline.radiometry.gain_k *= gain_factor;
+    c.pipeline.T_cam_body = T_cam_body;
+    c.pipeline.session_id = "test";
+    c.pipeline.wall_clock_timeouts = false;
     return c;
   }
 
@@ -126,7 +126,7 @@ TEST(FusionCalibration, ANewCalibrationIsUsedForTheNextFrames) {
     EXPECT_GT(error, 1.0) << "a 5 % gain error must show (else the test below proves nothing)";
   }
   FusionStageConfig config = wall.config(1.05);
-  config.calibration_revision = 3;
+  config.pipeline.calibration_revision = 3;
   FusionStage fixed(config, collect(fixed_out));
   EXPECT_EQ(fixed.calibration_revision(), 3);
   FusionCalibration truth{wall.rig.camera.intrinsics, wall.rig.camera.radiometry, wall.T_cam_body, 4};

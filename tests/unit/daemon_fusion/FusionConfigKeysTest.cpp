@@ -120,7 +120,9 @@ TEST(FusionConfigKeys, DaemonKeysReachTheStageAndThePublishers) {
   DaemonConfig c;
   config::ConfigSchema schema = c.schema();
   schema.load_yaml(
-      "fusion:\n  enabled: true\n  window_s: 0.08\n  map_file: out/m.ply\nmap:\n  tile_rate_hz: 2.5\n", "t");
+      "fusion:\n  enabled: true\n  window_s: 0.08\n  map_file: out/m.ply\n  frame_queue_capacity: 40\nmap:\n"
+      "  tile_rate_hz: 2.5\n",
+      "t");
   c.validate("t");
   EXPECT_TRUE(c.fusion_active());
   EXPECT_EQ(c.fusion.tile_rate_hz, 2.5);
@@ -129,13 +131,16 @@ TEST(FusionConfigKeys, DaemonKeysReachTheStageAndThePublishers) {
   EXPECT_FALSE(c.lio_publisher_config().publish_cloud);
   const rig::RigCalibration rig = sim::default_rig();
   const FusionStageConfig sc = c.fusion_stage_config(rig, "s1");
-  EXPECT_EQ(sc.fusion.window_s, 0.08);
-  EXPECT_EQ(sc.session_id, "s1");
-  EXPECT_EQ(sc.intrinsics, rig.camera.intrinsics);
+  EXPECT_EQ(sc.pipeline.fusion.window_s, 0.08);
+  EXPECT_EQ(sc.pipeline.session_id, "s1");
+  EXPECT_EQ(sc.pipeline.intrinsics, rig.camera.intrinsics);
+  // The key bounds the queue and the frames the pipeline holds for their scans alike (its help says so).
+  EXPECT_EQ(sc.frame_queue_capacity, 40u);
+  EXPECT_EQ(sc.pipeline.max_held_frames, 40u);
   // T_cam_body maps a body (IMU) point to the camera as T_cam_lidar after T_lidar_imu.
   const Eigen::Vector3d p_body(1.0, -2.0, 0.5);
   const Eigen::Vector3d via_lidar = rig.T_cam_lidar * (rig.T_imu_lidar.inverse() * p_body);
-  EXPECT_LT((sc.T_cam_body * p_body - via_lidar).norm(), 1e-12);
+  EXPECT_LT((sc.pipeline.T_cam_body * p_body - via_lidar).norm(), 1e-12);
   // Off: the LIO publisher sends the cloud again; off with the LIO too.
   schema.set("fusion.enabled", "false", true);
   EXPECT_FALSE(c.fusion_active());

@@ -32,12 +32,12 @@ constexpr double kSpeedMS = 0.5;
 struct Scene : testing::WallScene {
   FusionStageConfig config() const {
     FusionStageConfig c;
-    c.fusion = fusion;
-    c.intrinsics = rig.camera.intrinsics;
-    c.radiometry = rig.camera.radiometry;
-    c.T_cam_body = T_cam_body;
-    c.session_id = "test-session";
-    c.wall_clock_timeouts = false;  // deterministic: the data decides
+    c.pipeline.fusion = fusion;
+    c.pipeline.intrinsics = rig.camera.intrinsics;
+    c.pipeline.radiometry = rig.camera.radiometry;
+    c.pipeline.T_cam_body = T_cam_body;
+    c.pipeline.session_id = "test-session";
+    c.pipeline.wall_clock_timeouts = false;  // deterministic: the data decides
     return c;
   }
 
@@ -183,8 +183,8 @@ TEST(FusionStage, LiveAScanStopsWaitingAfterCameraTimeoutOfWallTime) {
   const Scene& s = scene();
   Collector out;
   FusionStageConfig config = s.config();
-  config.wall_clock_timeouts = true;
-  config.camera_timeout_s = 0.2;
+  config.pipeline.wall_clock_timeouts = true;
+  config.pipeline.camera_timeout_s = 0.2;
   FusionStage stage(config, out.callback());
   const auto start = std::chrono::steady_clock::now();
   stage.push_frame(s.render(kEpochNs + 50 * kMs, 0));
@@ -235,7 +235,7 @@ TEST(FusionStage, ReinitialisationStartsANewMapSession) {
 
 TEST(FusionStage, RefusesAnInvalidConfigByField) {
   FusionStageConfig c = scene().config();
-  c.fusion.window_s = -1;
+  c.pipeline.fusion.window_s = -1;
   try {
     FusionStage stage(c);
     FAIL() << "accepted";
