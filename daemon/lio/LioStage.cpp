@@ -121,9 +121,15 @@ void LioStage::reset(const std::string& why) {
 
 void LioStage::pass(std::chrono::milliseconds wait, uint64_t& handled) {
   // A batch: the first item waited for, then whatever is already there (bounded, so a reset request or a
-  // stop is seen soon).
+  // stop is seen soon). Each item's results go out at once, and the shared state with them: the pose
+  // publisher samples it at its own rate, so a state refreshed only once a batch would thin the poses out
+  // while a replay runs faster than real time.
   const auto visit = [this](const Item& i) {
     i.is_imu ? pipeline_->add_imu(i.stamp_ns, i.imu) : pipeline_->add_packet(i.stamp_ns, i.packet);
+    std::vector<lio::LioPipelineScan> scans = pipeline_->poll();
+    if (scans.empty()) return;
+    hand_out(std::move(scans));
+    refresh_snapshot(true);
   };
   if (std::optional<Item> first = queue_.pop(wait)) {
     ++handled;
@@ -135,10 +141,7 @@ void LioStage::pass(std::chrono::milliseconds wait, uint64_t& handled) {
       visit(*next);
     }
   }
-  std::vector<lio::LioPipelineScan> scans = pipeline_->poll();
-  const bool any = !scans.empty();
-  hand_out(std::move(scans));
-  refresh_snapshot(any);
+  refresh_snapshot(false);
 }
 
 void LioStage::hand_out(std::vector<lio::LioPipelineScan>&& scans) {
