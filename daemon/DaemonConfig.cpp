@@ -135,7 +135,6 @@ LioStageConfig DaemonConfig::lio_stage_config(const rig::RigCalibration& rig) co
   c.pipeline.lio = lio.estimator;
   c.pipeline.T_imu_lidar = rig.T_imu_lidar;
   c.pipeline.reset_after_gap_s = lio.reset_after_gap_s;
-  c.lidar_model = lio.defaults_model;
   c.queue_capacity = static_cast<std::size_t>(lio.queue_capacity);
   c.stats_file = lio.stats_file;
   return c;

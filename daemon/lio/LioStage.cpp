@@ -149,6 +149,7 @@ void LioStage::hand_out(std::vector<lio::LioPipelineScan>&& scans) {
     const lio::LioState& s = scan.result.state;
     note_status(s);
     if (scan.has_pose()) {
+      // Poses of another world frame start a new segment (one, however many re-initialisations lay between).
       if (scan.world_frame != trajectory_world_frame_) {
         trajectory_.start_segment();
         trajectory_world_frame_ = scan.world_frame;

@@ -14,7 +14,6 @@
 // Re-initialisation without restarting the daemon: request_reset() (the `lio-reset` command, a restart of
 // acquisition) is taken before the next item; the pipeline re-initialises by itself on an IMU gap or a step
 // back of the host clock, and on repeated divergence. Each starts a new trajectory segment.
-#include <Eigen/Geometry>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -38,7 +37,6 @@ namespace thermolio::daemon {
 
 struct LioStageConfig {
   livox::LivoxLioPipelineConfig pipeline;  // the algorithm: estimator, scan assembly, re-initialisation
-  std::string lidar_model = "avia";        // the model pipeline.lio's defaults are for (log only)
   // Items (LiDAR packets + IMU samples) the queue holds: 20 000 = ~7 s of an Avia (2500 packets/s) and
   // its 200 Hz IMU, so a scan that takes 10x its budget once loses nothing.
   std::size_t queue_capacity = 20000;

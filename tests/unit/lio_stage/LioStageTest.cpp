@@ -152,7 +152,6 @@ LioStageConfig stage_config(const Feed& feed) {
   LioStageConfig c;
   c.pipeline.lio = lio::lio_defaults_for("mid70");
   c.pipeline.T_imu_lidar = feed.T_imu_lidar;
-  c.lidar_model = "mid70";
   return c;
 }
 
