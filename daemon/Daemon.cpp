@@ -123,8 +123,8 @@ void Daemon::build_lio() {
   LioStageConfig sc = config_.lio_stage_config(rig);
   spdlog::info("lio: {} defaults (lio.preset {}), rig {}, T_imu_lidar translation [{:.3f} {:.3f} {:.3f}] m",
                config_.lio.defaults_model, config_.lio.preset,
-               config_.rig_file.empty() ? "LiDAR-only (no rig.file)" : config_.rig_file, sc.T_imu_lidar.translation().x(),
-               sc.T_imu_lidar.translation().y(), sc.T_imu_lidar.translation().z());
+               config_.rig_file.empty() ? "LiDAR-only (no rig.file)" : config_.rig_file, sc.pipeline.T_imu_lidar.translation().x(),
+               sc.pipeline.T_imu_lidar.translation().y(), sc.pipeline.T_imu_lidar.translation().z());
   if (config_.fusion_active()) build_fusion(rig);
   lio_ = std::make_unique<LioStage>(std::move(sc), [this](lio::ScanResult&& r) {
     // With the fusion on, it publishes the cloud (with temperatures); the LIO publisher keeps the pose.
@@ -141,13 +141,14 @@ void Daemon::build_lio() {
 void Daemon::build_fusion(const rig::RigCalibration& rig) {
   FusionStageConfig fc = config_.fusion_stage_config(rig, session_id_);
   // A replay's output depends on the data only, not on how fast this machine processes it.
-  fc.wall_clock_timeouts = config_.replay_file.empty();
-  const Eigen::Vector3d t = fc.T_cam_body.translation();
+  fc.pipeline.wall_clock_timeouts = config_.replay_file.empty();
+  const fusion::FusionPipelineConfig& fp = fc.pipeline;
+  const Eigen::Vector3d t = fp.T_cam_body.translation();
   spdlog::info(
       "fusion: camera {} x {} px, T_cam_body translation [{:.3f} {:.3f} {:.3f}] m, window {} s, voxel {} m "
       "({} m stationary), session {}",
-      fc.intrinsics.width_px, fc.intrinsics.height_px, t.x(), t.y(), t.z(), fc.fusion.window_s,
-      fc.fusion.voxel_size_m, fc.fusion.stationary_voxel_size_m, session_id_);
+      fp.intrinsics.width_px, fp.intrinsics.height_px, t.x(), t.y(), t.z(), fp.fusion.window_s,
+      fp.fusion.voxel_size_m, fp.fusion.stationary_voxel_size_m, session_id_);
   if (config_.lio.publish_cloud)
     fused_cloud_ = std::make_unique<FusedCloudPublisher>(*participant_, device_id_);
   fusion_ = std::make_unique<FusionStage>(std::move(fc), [this](FusedScan&& s) {
