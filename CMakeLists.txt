@@ -1,4 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
+# The default build (RelWithDebInfo) carries line tables only (-g1): crash backtraces and profiles name
+# file:line, and a build takes a third less compile time than with full debug information (-g); the code is
+# the same. Configure -DCMAKE_BUILD_TYPE=Debug for a debugger session with variables.
+set(CMAKE_C_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1")
 project(thermolio VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "3D thermographic inspection: LiDAR-inertial odometry fused with calibrated LWIR")
 

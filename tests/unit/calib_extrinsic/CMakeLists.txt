@@ -13,5 +13,6 @@ thermolio_unit_test(test_calib_extrinsic
     EdgeMatchingTest.cpp
     ExtrinsicSolverTest.cpp
     ExtrinsicFiguresTest.cpp
-  LINK thermolio_common_calib_extrinsic thermolio_common_camera opencv_core opencv_imgproc opencv_imgcodecs)
+  LINK thermolio_common_calib_extrinsic thermolio_common_camera opencv_core opencv_imgproc opencv_imgcodecs
+  SLOW ExtrinsicSolver.TwentyNoisyStartsMeetTheTarget)
 target_include_directories(test_calib_extrinsic SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

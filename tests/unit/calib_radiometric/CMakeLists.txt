@@ -22,4 +22,5 @@ thermolio_unit_test(test_calib_radiometric
 # blackbody camera's frame-by-frame stepping against the first-order transient in closed form.
 thermolio_unit_test(test_calib_radiometric_recording
   SOURCES RecordingPathTest.cpp BlackbodyCameraTest.cpp
-  LINK thermolio_calib_cli_radiometric_inputs thermolio_common_calib_radiometric thermolio_sim_app opencv_core)
+  LINK thermolio_calib_cli_radiometric_inputs thermolio_common_calib_radiometric thermolio_sim_app opencv_core
+  SLOW RecordingPath.BlackbodyRecordingCalibratesAgainstTheImagersTruth)
