@@ -1,9 +1,4 @@
 cmake_minimum_required(VERSION 3.25)
-# The default build (RelWithDebInfo) carries line tables only (-g1): crash backtraces and profiles name
-# file:line, and a build takes a third less compile time than with full debug information (-g); the code is
-# the same. Configure -DCMAKE_BUILD_TYPE=Debug for a debugger session with variables.
-set(CMAKE_C_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1")
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1")
 project(thermolio VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "3D thermographic inspection: LiDAR-inertial odometry fused with calibrated LWIR")
 
@@ -14,6 +9,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# The default build (RelWithDebInfo) carries line tables only (-g1): crash backtraces and profiles name
+# file:line, and it compiles a third faster than with full debug information (-g); the code is the same.
+# Configure -DCMAKE_BUILD_TYPE=Debug for a debugger session with variables. Flags a user set are kept.
+foreach(lang C CXX)
+  if(CMAKE_${lang}_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
+    set(CMAKE_${lang}_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "RelWithDebInfo flags" FORCE)
+  endif()
+endforeach()
 
 option(THERMOLIO_BUILD_TESTS "Build unit and integration tests" ON)
 option(THERMOLIO_BUILD_BENCH "Build benchmarks under tests/bench" ON)

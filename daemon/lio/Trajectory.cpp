@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "common/util/Folders.hpp"
+
 namespace thermolio::daemon {
 
 std::string format_tum_line(const TrajectoryPose& pose) {
@@ -57,11 +59,7 @@ std::vector<TrajectoryPose> Trajectory::poses() const {
 
 std::size_t Trajectory::write_tum(const std::filesystem::path& path) const {
   const std::vector<TrajectoryPose> copy = poses();
-  std::error_code ec;
-  if (path.has_parent_path()) {
-    std::filesystem::create_directories(path.parent_path(), ec);
-    if (ec) throw std::runtime_error(path.string() + ": cannot create the folder: " + ec.message());
-  }
+  util::create_parent_folder(path);
   const std::filesystem::path tmp = path.string() + ".part";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -78,6 +76,7 @@ std::size_t Trajectory::write_tum(const std::filesystem::path& path) const {
     out.flush();
     if (!out) throw std::runtime_error(tmp.string() + ": write error");
   }
+  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw std::runtime_error(path.string() + ": cannot rename " + tmp.string() + " onto it: " + ec.message());
   return copy.size();

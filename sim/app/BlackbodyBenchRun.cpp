@@ -7,20 +7,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "common/util/Folders.hpp"
 #include "sim/app/SimOptions.hpp"
 #include "sim/calib/blackbody/BlackbodyRig.hpp"
 
 namespace thermolio::sim {
-namespace {
-
-std::filesystem::path make_folder(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(dir.string() + ": cannot create the folder: " + ec.message());
-  return dir;
-}
-
-}  // namespace
 
 BlackbodyBenchReport run_blackbody_bench(const BlackbodyBenchOptions& o) {
   if (o.out_dir.empty()) throw std::invalid_argument("--out: a folder is needed");
@@ -44,14 +35,14 @@ BlackbodyBenchReport run_blackbody_bench(const BlackbodyBenchOptions& o) {
   BlackbodyRig bench(c);
 
   BlackbodyBenchReport report;
-  report.truth_rig = (make_folder(out / "truth") / "rig.yaml").string();
+  report.truth_rig = (util::create_folder(out / "truth") / "rig.yaml").string();
   truth.save_file(report.truth_rig);
   for (const BlackbodyBenchSeries& series : o.series) {
     if (series.name.empty() || series.name == "truth" || series.name.find('/') != std::string::npos)
       throw std::invalid_argument("--series '" + series.name + "': a name (not 'truth', no '/') is needed");
     if (series.set_points_c.empty())
       throw std::invalid_argument("--series " + series.name + ": no set point");
-    const std::filesystem::path dir = make_folder(out / series.name);
+    const std::filesystem::path dir = util::create_folder(out / series.name);
     const std::string csv = (dir / "references.csv").string();
     std::ofstream references(csv, std::ios::trunc);
     if (!references) throw std::runtime_error(csv + ": cannot be written");

@@ -8,19 +8,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "common/util/Folders.hpp"
 #include "sim/app/SimOptions.hpp"
 
 namespace thermolio::sim {
-namespace {
-
-std::filesystem::path make_folder(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(dir.string() + ": cannot create the folder: " + ec.message());
-  return dir;
-}
-
-}  // namespace
 
 CheckerboardViewsReport run_checkerboard_views(const CheckerboardViewsOptions& o) {
   if (o.out_dir.empty()) throw std::invalid_argument("--out: a folder is needed");
@@ -28,8 +19,8 @@ CheckerboardViewsReport run_checkerboard_views(const CheckerboardViewsOptions& o
   const std::filesystem::path out(o.out_dir);
   const rig::RigCalibration truth = simulated_rig(SimOptions{});
   CheckerboardViewsReport report;
-  report.frames_dir = make_folder(out / "frames").string();
-  const std::filesystem::path truth_dir = make_folder(out / "truth");
+  report.frames_dir = util::create_folder(out / "frames").string();
+  const std::filesystem::path truth_dir = util::create_folder(out / "truth");
   report.truth_rig = (truth_dir / "rig.yaml").string();
   truth.save_file(report.truth_rig);
   report.true_corners_csv = (truth_dir / "true-corners.csv").string();

@@ -4,13 +4,13 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "common/util/Folders.hpp"
+
 namespace thermolio::sim {
 
 GroundTruthWriter::GroundTruthWriter(const std::string& directory, const rig::RigCalibration& rig)
     : directory_(directory) {
-  std::error_code ec;
-  std::filesystem::create_directories(directory_, ec);
-  if (ec) throw std::runtime_error(directory_ + ": cannot create the ground-truth folder: " + ec.message());
+  util::create_folder(directory_);
   rig.save_file(rig_path());
   tum_ = std::make_unique<TumWriter>(trajectory_path(),
                                      "Thermo-LIO simulator ground truth: IMU/body frame in the world frame.\n"

@@ -12,6 +12,7 @@
 #include "common/fusion/VoxelRecord.hpp"
 #include "common/mapio/Colormap.hpp"
 #include "common/render/Renderer.hpp"
+#include "common/util/Folders.hpp"
 
 namespace thermolio::calib {
 namespace {
@@ -221,10 +222,7 @@ ExtrinsicFigurePaths write_extrinsic_figures(const ExtrinsicFigureInput& input, 
                                              const std::string& prefix, const ExtrinsicFigureConfig& config) {
   config.validate();
   require_image(input.temperature_c);
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw std::runtime_error(out_dir + ": cannot create the directory: " + ec.message());
-  const std::filesystem::path dir(out_dir);
+  const std::filesystem::path dir = util::create_folder(out_dir);
   ExtrinsicFigurePaths paths;
   paths.thermal_edges_png = (dir / (prefix + "_thermal_edges.png")).string();
   write_png(paths.thermal_edges_png, render_thermal_edges(*input.temperature_c, input.thermal_edges, config));
