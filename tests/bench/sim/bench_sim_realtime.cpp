@@ -22,7 +22,11 @@
 //   build-*/bin/bench_sim_realtime [--seconds S] [--scene overpass|hall] [--trajectory
 //   walk|hold|drone|hall-walk]
 //                                  [--time-of-day HH:MM] [--thermal-rate-hz R] [--lidar avia|mid70|horizon]
-//                                  [--breakdown-frames N]
+//                                  [--breakdown-frames N] [--digest]
+//
+// --digest prints a CRC-32 of every LiDAR packet, every IMU packet and every thermal frame, in the order
+// made: two builds that print the same digests made the same output bit for bit (how a speed-up shows it
+// changes nothing). The CRC is taken inside the timed loop, so leave it off for the time figures.
 #include <time.h>
 
 #include <CLI/CLI.hpp>
@@ -36,6 +40,7 @@
 #include <vector>
 
 #include "common/camera/PinholeCamera.hpp"
+#include "common/util/Crc32.hpp"
 #include "sim/app/SimOptions.hpp"
 #include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/SimulatedWorld.hpp"
@@ -111,6 +116,7 @@ int main(int argc, char** argv) {
   double seconds = 10.0;
   std::string time_of_day;
   int breakdown_frames = 25;
+  bool digest = false;
   CLI::App app{
       "bench_sim_realtime: the simulator's LiDAR + IMU + thermal streams on one thread vs real time"};
   app.add_option("--seconds", seconds, "Simulated seconds")
@@ -134,6 +140,8 @@ int main(int argc, char** argv) {
   app.add_option("--breakdown-frames", breakdown_frames, "Frames of the thermal cost breakdown (0: skip)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  app.add_flag("--digest", digest,
+               "Print a CRC-32 of every packet and frame made (to compare builds bit for bit; costs time)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -171,6 +179,7 @@ int main(int argc, char** argv) {
     const double frame_period_s = 1.0 / o.thermal_frame_rate_hz;
     std::vector<std::uint16_t> pixels(std::size_t(thermal.width_px()) * thermal.height_px());
     Cost lidar_cost, imu_cost, thermal_cost;
+    util::Crc32 lidar_crc, imu_crc, thermal_crc;
     std::uint64_t packet = 0, imu_index = 0, frame = 0, bytes_made = 0, pixel_sum = 0;
     const double run_cpu0 = thread_cpu_s(), run_wall0 = wall_s();
     // The clocks are read when the stream changes, not around every item: CLOCK_THREAD_CPUTIME_ID is a system
@@ -197,18 +206,25 @@ int main(int argc, char** argv) {
       if (t >= seconds) break;
       if (t == t_lidar) {
         switch_to(&lidar_cost);
-        bytes_made += maker.point_packet(packet, 0).size();
+        const livox::Bytes bytes = maker.point_packet(packet, 0);
+        bytes_made += bytes.size();
+        if (digest) lidar_crc.update(bytes);
         ++lidar_cost.count;
         ++packet;
       } else if (t == t_imu) {
         switch_to(&imu_cost);
-        bytes_made += maker.imu_packet(imu_index, 0).size();
+        const livox::Bytes bytes = maker.imu_packet(imu_index, 0);
+        bytes_made += bytes.size();
+        if (digest) imu_crc.update(bytes);
         ++imu_cost.count;
         ++imu_index;
       } else {
         switch_to(&thermal_cost);
         thermal.render(t, pixels);
         pixel_sum += pixels[pixels.size() / 2];
+        if (digest)
+          thermal_crc.update(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(pixels.data()),
+                                                           pixels.size() * sizeof(std::uint16_t)));
         ++thermal_cost.count;
         ++frame;
       }
@@ -253,6 +269,9 @@ int main(int argc, char** argv) {
                 100.0 * thermal_cost.cpu_s / seconds);
     std::printf("(checksums so nothing is optimised away: %llu bytes, %llu)\n",
                 static_cast<unsigned long long>(bytes_made), static_cast<unsigned long long>(pixel_sum));
+    if (digest)
+      std::printf("DIGEST (CRC-32 of everything made, in order): LiDAR %08x, IMU %08x, thermal %08x\n",
+                  lidar_crc.value(), imu_crc.value(), thermal_crc.value());
 
     // --- Where a thermal frame's time goes: a replica of ThermalRenderer::render from the public APIs. ---
     if (breakdown_frames > 0) {
