@@ -106,6 +106,47 @@ void intersect_packets(RTCScene s, RTCIntersectContext* ctx, const Scene& scene,
   }
 }
 
+// Many rays from one origin (a camera's pixels): the same packets as intersect_packets, but the lanes that
+// do not change between packets (origin, tnear, time, mask, id, flags) are written once, and a hit's point
+// is made from the caller's origin and direction, the very floats the packet held. Embree writes only tfar
+// and the hit fields of a packet, so the results are those of intersect_packets bit for bit (a unit test
+// compares the two).
+void intersect_packets_from(RTCScene s, RTCIntersectContext* ctx, const Scene& scene,
+                            const Eigen::Vector3f& origin, std::span<const Eigen::Vector3f> directions,
+                            std::span<RayHit> hits, float tnear, float tfar) {
+  alignas(64) RTCRayHit16 p;
+  alignas(64) int valid[16];
+  for (std::size_t k = 0; k < 16; ++k) {
+    p.ray.org_x[k] = origin.x();
+    p.ray.org_y[k] = origin.y();
+    p.ray.org_z[k] = origin.z();
+    p.ray.tnear[k] = tnear;
+    p.ray.time[k] = 0.0f;
+    p.ray.mask[k] = 0xFFFFFFFFu;
+    p.ray.id[k] = static_cast<unsigned>(k);
+    p.ray.flags[k] = 0;
+  }
+  const std::size_t count = directions.size();
+  for (std::size_t begin = 0; begin < count; begin += 16) {
+    const std::size_t n = std::min<std::size_t>(16, count - begin);
+    for (std::size_t k = 0; k < 16; ++k) {
+      const bool live = k < n;
+      valid[k] = live ? -1 : 0;
+      const Eigen::Vector3f d = live ? directions[begin + k] : Eigen::Vector3f::UnitX();
+      p.ray.dir_x[k] = d.x();
+      p.ray.dir_y[k] = d.y();
+      p.ray.dir_z[k] = d.z();
+      p.ray.tfar[k] = tfar;
+      p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, s, ctx, &p);
+    for (std::size_t k = 0; k < n; ++k)
+      fill_hit(scene, origin, directions[begin + k], p.ray.tfar[k], p.hit.geomID[k], p.hit.primID[k],
+               hits[begin + k]);
+  }
+}
+
 RTCRayHit single_rayhit(const Ray& r, float tnear, float tfar) {
   RTCRayHit rh;
   rh.ray.org_x = r.origin.x();
@@ -215,6 +256,14 @@ void RayCaster::intersect(const Eigen::Vector3f& origin, std::span<const Eigen::
                           std::span<RayHit> hits, float max_distance_m) const {
   if (directions.size() != hits.size())
     throw std::invalid_argument("RayCaster::intersect: directions and hits differ in size");
+  if (config_.query_mode == RayQueryMode::kPacket16) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    if (config_.coherent_rays) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    intersect_packets_from(embree_->all, &ctx, scene_, origin, directions, hits, config_.ray_start_offset_m,
+                           max_distance_m);
+    return;
+  }
   intersect_any(embree_->all, config_.query_mode, config_.coherent_rays, scene_, directions.size(),
                 [&](std::size_t i) { return Ray{origin, directions[i]}; }, hits, config_.ray_start_offset_m,
                 max_distance_m);

@@ -14,6 +14,9 @@
 // one thread (CPU time): thermal 640x512 frame 57-61 M rays/s in packets, 56-57 M with rtcIntersect1M,
 // 12-13 M with a loop of rtcIntersect1; Avia LiDAR rays 47-51 M / 40-41 M / 15 M. 4x4 pixel tiles instead of
 // 16 x 1 row strips made no difference beyond the run-to-run noise (+-10 %), so pass rays in natural order.
+// The one-origin batch (camera pixels) writes the lanes that stay the same (origin, tnear, mask ...) once
+// per batch, not per packet, and takes the hit's point from the caller's floats: bench_sim_realtime, overpass
+// walk, the frame's primary cast 5.4 -> 4.0 ms, the same hits bit for bit.
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>

@@ -123,6 +123,63 @@ TEST(RayCaster, QueryModesAgreeWithSingleRays) {
   EXPECT_THROW(RayCaster(scene).intersect(rays, wrong), std::invalid_argument);
 }
 
+// The one-origin batch (a camera's pixels) has its own packet loop, with the origin lanes written once: its
+// hits must be those of the same rays given one by one as Ray{origin, direction} to the general batch, bit
+// for bit (the thermal frames must not change by a speed-up), whatever the query mode.
+TEST(RayCaster, OneOriginBatchIsBitIdenticalToTheRayBatch) {
+  const Scene scene = Scene::load(test::shipped_scene("hall"));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const Eigen::Vector3f origin(-6.0f, 0.3f, 1.6f);
+  std::vector<Eigen::Vector3f> directions(4096 + 5);  // a tail packet of 5
+  std::vector<Ray> rays(directions.size());
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    directions[i] = Eigen::Vector3f(1.0f, 0.8f * u(rng), 0.6f * u(rng)).normalized();
+    rays[i] = {origin, directions[i]};
+  }
+  for (RayQueryMode mode : {RayQueryMode::kSingle, RayQueryMode::kPacket16, RayQueryMode::kStream}) {
+    RayCasterConfig config;
+    config.query_mode = mode;
+    const RayCaster caster(scene, config);
+    std::vector<RayHit> from_origin(directions.size()), from_rays(directions.size());
+    caster.intersect(origin, directions, from_origin, 30.0f);
+    caster.intersect(rays, from_rays, 30.0f);
+    std::size_t hit_count = 0;
+    for (std::size_t i = 0; i < directions.size(); ++i) {
+      const RayHit &a = from_origin[i], &b = from_rays[i];
+      ASSERT_EQ(a.surface_id, b.surface_id) << i;
+      ASSERT_EQ(a.triangle_id, b.triangle_id) << i;
+      // Bit for bit: == on floats (inf == inf for the misses).
+      ASSERT_EQ(a.distance_m, b.distance_m) << i;
+      ASSERT_EQ(a.point, b.point) << i;
+      ASSERT_EQ(a.normal, b.normal) << i;
+      hit_count += a.hit();
+    }
+    EXPECT_GT(hit_count, directions.size() / 4);
+    EXPECT_LT(hit_count, directions.size());  // misses are compared too
+  }
+}
+
+// Shadow batches tell Embree their rays are coherent: the answers must be those of single rays.
+TEST(RayCaster, CoherentOcclusionBatchAgreesWithSingleRays) {
+  const Scene scene = Scene::load(test::shipped_scene("hall"));
+  const std::vector<Ray> rays = random_rays(2000 + 3, 5);
+  for (bool coherent : {true, false}) {
+    RayCasterConfig config;
+    config.coherent_rays = coherent;
+    const RayCaster caster(scene, config);
+    std::vector<std::uint8_t> blocked(rays.size());
+    caster.occluded(rays, blocked, 20.0f, true);
+    std::size_t blocked_count = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      ASSERT_EQ(blocked[i] != 0, caster.occluded(rays[i], 20.0f, true)) << i;
+      blocked_count += blocked[i];
+    }
+    EXPECT_GT(blocked_count, 0u);
+    EXPECT_LT(blocked_count, rays.size());
+  }
+}
+
 // A unit cube as OBJ (1-based, quads) and as PLY (0-based triangles), both wound outwards.
 const char* kCubeObj = R"(v -0.5 -0.5 -0.5
 v 0.5 -0.5 -0.5
