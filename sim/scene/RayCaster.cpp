@@ -294,6 +294,8 @@ void RayCaster::occluded(std::span<const Ray> rays, std::span<std::uint8_t> bloc
   RTCScene s = shadow_casters_only ? embree_->casters : embree_->all;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
+  // Not flagged coherent: Embree's coherent packet traversal answers some shadow rays differently (hall,
+  // 12:45: other thermal frames, bench_sim_realtime --digest), for a tenth of the shadow rays' time.
   alignas(64) RTCRay16 p;
   alignas(64) int valid[16];
   for (std::size_t begin = 0; begin < rays.size(); begin += 16) {
