@@ -160,24 +160,21 @@ TEST(RayCaster, OneOriginBatchIsBitIdenticalToTheRayBatch) {
   }
 }
 
-// Shadow batches tell Embree their rays are coherent: the answers must be those of single rays.
-TEST(RayCaster, CoherentOcclusionBatchAgreesWithSingleRays) {
+// The shadow batch (16-ray packets, not flagged coherent: Embree's coherent traversal answered some rays
+// differently) gives the answers of single rays.
+TEST(RayCaster, OcclusionBatchAgreesWithSingleRays) {
   const Scene scene = Scene::load(test::shipped_scene("hall"));
   const std::vector<Ray> rays = random_rays(2000 + 3, 5);
-  for (bool coherent : {true, false}) {
-    RayCasterConfig config;
-    config.coherent_rays = coherent;
-    const RayCaster caster(scene, config);
-    std::vector<std::uint8_t> blocked(rays.size());
-    caster.occluded(rays, blocked, 20.0f, true);
-    std::size_t blocked_count = 0;
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      ASSERT_EQ(blocked[i] != 0, caster.occluded(rays[i], 20.0f, true)) << i;
-      blocked_count += blocked[i];
-    }
-    EXPECT_GT(blocked_count, 0u);
-    EXPECT_LT(blocked_count, rays.size());
+  const RayCaster caster(scene);
+  std::vector<std::uint8_t> blocked(rays.size());
+  caster.occluded(rays, blocked, 20.0f, true);
+  std::size_t blocked_count = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    ASSERT_EQ(blocked[i] != 0, caster.occluded(rays[i], 20.0f, true)) << i;
+    blocked_count += blocked[i];
   }
+  EXPECT_GT(blocked_count, 0u);
+  EXPECT_LT(blocked_count, rays.size());
 }
 
 // A unit cube as OBJ (1-based, quads) and as PLY (0-based triangles), both wound outwards.
