@@ -116,14 +116,15 @@ float TemperatureField::Snapshot::shade_fraction(const Eigen::Vector3f& p) const
   return f;
 }
 
-SurfaceSample TemperatureField::Snapshot::unshadowed(std::size_t surface_id, const Eigen::Vector3f& p,
-                                                     const Eigen::Vector3f& n, float& sun_term_c) const {
+void TemperatureField::Snapshot::unshadowed(std::size_t surface_id, const Eigen::Vector3f& p,
+                                            const Eigen::Vector3f& n, SurfaceSample& out,
+                                            float& sun_term_c) const {
   const TemperatureField& f = *field_;
   if (surface_id >= f.surfaces_.size())
     throw std::out_of_range("TemperatureField: surface id " + std::to_string(surface_id) + " is not in scene '" +
                             f.scene_.name() + "'");
   const CompiledSurface& cs = f.surfaces_[surface_id];
-  SurfaceSample out;
+  out = SurfaceSample{};
   out.surface_id = static_cast<std::int32_t>(surface_id);
   out.emissivity = cs.emissivity;
   out.reflectivity = cs.reflectivity;
@@ -151,13 +152,13 @@ SurfaceSample TemperatureField::Snapshot::unshadowed(std::size_t surface_id, con
     out.sun_fraction = lit;
     sun_term_c = cs.sun_response_c * irradiance_ * cos_incidence * lit;
   }
-  return out;
 }
 
 SurfaceSample TemperatureField::Snapshot::sample(std::size_t surface_id, const Eigen::Vector3f& point_world,
                                                  const Eigen::Vector3f& normal_world) const {
   float sun_term_c = 0.0f;
-  SurfaceSample out = unshadowed(surface_id, point_world, normal_world, sun_term_c);
+  SurfaceSample out;
+  unshadowed(surface_id, point_world, normal_world, out, sun_term_c);
   if (sun_term_c > 0.0f && field_->config_.ray_cast_shadows) {
     const Ray r{point_world + field_->config_.shadow_ray_offset_m * normal_world, sun_dir_};
     if (field_->caster_.occluded(r, std::numeric_limits<float>::infinity(), true)) {
@@ -199,7 +200,7 @@ void TemperatureField::Snapshot::sample(std::span<const RayHit> hits, std::span<
         continue;
       }
       float sun_term_c = 0.0f;
-      o = unshadowed(static_cast<std::size_t>(h.surface_id), h.point, h.normal, sun_term_c);
+      unshadowed(static_cast<std::size_t>(h.surface_id), h.point, h.normal, o, sun_term_c);
       if (sun_term_c > 0.0f && shadows) {
         rays[pending] = {h.point + field_->config_.shadow_ray_offset_m * h.normal, sun_dir_};
         index[pending] = static_cast<std::uint32_t>(begin + k);

@@ -133,9 +133,11 @@ class TemperatureField::Snapshot {
 
  private:
   friend class TemperatureField;
-  // Everything but the ray-cast shadow; needs_shadow_ray set when the sun would heat the point.
-  SurfaceSample unshadowed(std::size_t surface_id, const Eigen::Vector3f& p, const Eigen::Vector3f& n,
-                           float& sun_term_c) const;
+  // Everything but the ray-cast shadow, into out; sun_term_c > 0 when the sun would heat the point. Fills
+  // the caller's sample in place: returned by value, the batch's copy of it stalled on a store-forward
+  // (a third of the batch's own time, perf).
+  void unshadowed(std::size_t surface_id, const Eigen::Vector3f& p, const Eigen::Vector3f& n,
+                  SurfaceSample& out, float& sun_term_c) const;
   float shade_fraction(const Eigen::Vector3f& p) const;
 
   const TemperatureField* field_ = nullptr;
