@@ -27,9 +27,7 @@ void ThermalRenderer::render(double t_s, std::span<std::uint16_t> pixels) {
   const Eigen::Isometry3d pose = world_.T_world_cam(t_s);
   const Eigen::Matrix3f R = pose.rotation().cast<float>();
   const Eigen::Vector3f origin = pose.translation().cast<float>();
-  const auto& rays = rays_.rays();
-  for (std::size_t i = 0; i < rays.size(); ++i) directions_world_[i] = R * rays[i];
-  world_.caster().intersect(origin, directions_world_, hits_, max_distance_m_);
+  world_.caster().intersect(origin, R, rays_.rays(), directions_world_, hits_, max_distance_m_);
   const TemperatureField::Snapshot now = world_.field().at(world_.time_of_day_h(t_s));
   now.sample(hits_, samples_);
   assemble_scene_samples(world_.caster(), now, directions_world_, hits_, samples_, max_distance_m_, scene_,

@@ -110,12 +110,14 @@ void intersect_packets(RTCScene s, RTCIntersectContext* ctx, const Scene& scene,
 // do not change between packets (origin, tnear, time, mask, id, flags) are written once, and a hit's point
 // is made from the caller's origin and direction, the very floats the packet held. Embree writes only tfar
 // and the hit fields of a packet, so the results are those of intersect_packets bit for bit (a unit test
-// compares the two).
+// compares the two). direction_at(i) gives ray i's direction (and may store it for the caller).
+template <typename DirectionAt>
 void intersect_packets_from(RTCScene s, RTCIntersectContext* ctx, const Scene& scene,
-                            const Eigen::Vector3f& origin, std::span<const Eigen::Vector3f> directions,
+                            const Eigen::Vector3f& origin, std::size_t count, DirectionAt direction_at,
                             std::span<RayHit> hits, float tnear, float tfar) {
   alignas(64) RTCRayHit16 p;
   alignas(64) int valid[16];
+  Eigen::Vector3f d[16];
   for (std::size_t k = 0; k < 16; ++k) {
     p.ray.org_x[k] = origin.x();
     p.ray.org_y[k] = origin.y();
@@ -126,24 +128,22 @@ void intersect_packets_from(RTCScene s, RTCIntersectContext* ctx, const Scene& s
     p.ray.id[k] = static_cast<unsigned>(k);
     p.ray.flags[k] = 0;
   }
-  const std::size_t count = directions.size();
   for (std::size_t begin = 0; begin < count; begin += 16) {
     const std::size_t n = std::min<std::size_t>(16, count - begin);
     for (std::size_t k = 0; k < 16; ++k) {
       const bool live = k < n;
       valid[k] = live ? -1 : 0;
-      const Eigen::Vector3f d = live ? directions[begin + k] : Eigen::Vector3f::UnitX();
-      p.ray.dir_x[k] = d.x();
-      p.ray.dir_y[k] = d.y();
-      p.ray.dir_z[k] = d.z();
+      d[k] = live ? direction_at(begin + k) : Eigen::Vector3f::UnitX();
+      p.ray.dir_x[k] = d[k].x();
+      p.ray.dir_y[k] = d[k].y();
+      p.ray.dir_z[k] = d[k].z();
       p.ray.tfar[k] = tfar;
       p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
       p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
     rtcIntersect16(valid, s, ctx, &p);
     for (std::size_t k = 0; k < n; ++k)
-      fill_hit(scene, origin, directions[begin + k], p.ray.tfar[k], p.hit.geomID[k], p.hit.primID[k],
-               hits[begin + k]);
+      fill_hit(scene, origin, d[k], p.ray.tfar[k], p.hit.geomID[k], p.hit.primID[k], hits[begin + k]);
   }
 }
 
@@ -260,13 +260,35 @@ void RayCaster::intersect(const Eigen::Vector3f& origin, std::span<const Eigen::
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     if (config_.coherent_rays) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    intersect_packets_from(embree_->all, &ctx, scene_, origin, directions, hits, config_.ray_start_offset_m,
+    intersect_packets_from(embree_->all, &ctx, scene_, origin, directions.size(),
+                           [&](std::size_t i) { return directions[i]; }, hits, config_.ray_start_offset_m,
                            max_distance_m);
     return;
   }
   intersect_any(embree_->all, config_.query_mode, config_.coherent_rays, scene_, directions.size(),
                 [&](std::size_t i) { return Ray{origin, directions[i]}; }, hits, config_.ray_start_offset_m,
                 max_distance_m);
+}
+
+void RayCaster::intersect(const Eigen::Vector3f& origin, const Eigen::Matrix3f& R_world_sensor,
+                          std::span<const Eigen::Vector3f> directions_sensor,
+                          std::span<Eigen::Vector3f> directions_world, std::span<RayHit> hits,
+                          float max_distance_m) const {
+  if (directions_sensor.size() != hits.size() || directions_world.size() != hits.size())
+    throw std::invalid_argument("RayCaster::intersect: directions and hits differ in size");
+  if (config_.query_mode != RayQueryMode::kPacket16) {
+    for (std::size_t i = 0; i < directions_sensor.size(); ++i)
+      directions_world[i] = R_world_sensor * directions_sensor[i];
+    intersect(origin, directions_world, hits, max_distance_m);
+    return;
+  }
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  if (config_.coherent_rays) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  intersect_packets_from(
+      embree_->all, &ctx, scene_, origin, directions_sensor.size(),
+      [&](std::size_t i) { return directions_world[i] = R_world_sensor * directions_sensor[i]; }, hits,
+      config_.ray_start_offset_m, max_distance_m);
 }
 
 RayHit RayCaster::intersect(const Ray& ray, float max_distance_m) const {

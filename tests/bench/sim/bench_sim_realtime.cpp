@@ -13,10 +13,9 @@
 // GVSP packetisation and sending of the frames (bench_gige), MCAP writing (bench_mcap).
 //
 // Then, on a separate pass over the first frames, the thermal frame's cost broken down with the public APIs
-// (a replica of ThermalRenderer::render, checked bit for bit against it): pixel rays to world, primary ray
-// cast, temperatures (with and without the sun-shadow rays), mirror rays and the SceneSample assembly, the
-// edge pixels integrated over their area (EdgeSupersampler), and
-// the imager (Planck look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's
+// (a replica of ThermalRenderer::render, checked bit for bit against it): the pose, the pixel rays rotated to
+// world as they are cast (one pass), temperatures (with and without the sun-shadow rays), mirror rays and the
+// SceneSample assembly, the edge pixels integrated over their area (EdgeSupersampler), and the imager (Planck look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's
 // fill (pose interpolation, ray cast, range noise) and the packing of the datagram.
 //
 //   build-*/bin/bench_sim_realtime [--seconds S] [--scene overpass|hall] [--trajectory
@@ -315,13 +314,14 @@ int main(int argc, char** argv) {
         }
         const double t = double(std::max(k, 0)) * frame_period_s;
         c_ref += cpu_of([&] { reference.render(t, ref_pixels); });
+        // The pose, then the pixel rays rotated to world as they are cast (one pass, as the renderer does).
         c_dirs += cpu_of([&] {
           const Eigen::Isometry3d pose = world.T_world_cam(t);
-          const Eigen::Matrix3f R = pose.rotation().cast<float>();
-          for (std::size_t i = 0; i < np; ++i) dirs[i] = R * rays.rays()[i];
+          sink += pose.translation().x();
         });
         const Eigen::Vector3f origin = world.T_world_cam(t).translation().cast<float>();
-        c_cast += cpu_of([&] { world.caster().intersect(origin, dirs, hits, max_distance_m); });
+        const Eigen::Matrix3f R_cam = world.T_world_cam(t).rotation().cast<float>();
+        c_cast += cpu_of([&] { world.caster().intersect(origin, R_cam, rays.rays(), dirs, hits, max_distance_m); });
         const double tod = world.time_of_day_h(t);
         TemperatureField::Snapshot now = world.field().at(tod);
         c_temp += cpu_of([&] {
@@ -406,8 +406,8 @@ int main(int argc, char** argv) {
       const auto part = [&](const char* name, double c) {
         std::printf("  %-58s %8.2f ms %6.1f %%\n", name, c * to_ms, 100.0 * c / parts);
       };
-      part("pixel rays to world (pose, 327 680 rotations)", c_dirs);
-      part("primary ray cast (Embree, 16-ray packets)", c_cast);
+      part("camera pose at the frame's time", c_dirs);
+      part("pixel rays to world + primary cast (one pass, 16-ray packets)", c_cast);
       part("temperatures: field snapshot + sample (incl. sun-shadow rays)", c_temp);
       part("mirror rays + SceneSample assembly", c_assemble);
       part("edge pixels: 4 sub-pixel rays each (EdgeSupersampler)", c_edges);

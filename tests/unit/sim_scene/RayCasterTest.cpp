@@ -125,12 +125,14 @@ TEST(RayCaster, QueryModesAgreeWithSingleRays) {
 
 // The one-origin batch (a camera's pixels) has its own packet loop, with the origin lanes written once: its
 // hits must be those of the same rays given one by one as Ray{origin, direction} to the general batch, bit
-// for bit (the thermal frames must not change by a speed-up), whatever the query mode.
+// for bit (the thermal frames must not change by a speed-up), whatever the query mode; and so must those of
+// its sensor-frame form, against rotating the rays first.
 TEST(RayCaster, OneOriginBatchIsBitIdenticalToTheRayBatch) {
   const Scene scene = Scene::load(test::shipped_scene("hall"));
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   const Eigen::Vector3f origin(-6.0f, 0.3f, 1.6f);
+  const Eigen::Matrix3f R = Eigen::AngleAxisf(0.3f, Eigen::Vector3f(0.2f, -0.3f, 1.0f).normalized()).toRotationMatrix();
   std::vector<Eigen::Vector3f> directions(4096 + 5);  // a tail packet of 5
   std::vector<Ray> rays(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i) {
@@ -144,8 +146,21 @@ TEST(RayCaster, OneOriginBatchIsBitIdenticalToTheRayBatch) {
     std::vector<RayHit> from_origin(directions.size()), from_rays(directions.size());
     caster.intersect(origin, directions, from_origin, 30.0f);
     caster.intersect(rays, from_rays, 30.0f);
+    // The sensor-frame form, which rotates as it casts: the same world directions and hits as rotating first.
+    std::vector<Eigen::Vector3f> world(directions.size()), rotated_first(directions.size());
+    std::vector<RayHit> from_sensor(directions.size()), from_rotated(directions.size());
+    for (std::size_t i = 0; i < directions.size(); ++i) rotated_first[i] = R * directions[i];
+    caster.intersect(origin, R, directions, world, from_sensor, 30.0f);
+    caster.intersect(origin, rotated_first, from_rotated, 30.0f);
     std::size_t hit_count = 0;
     for (std::size_t i = 0; i < directions.size(); ++i) {
+      ASSERT_EQ(world[i], rotated_first[i]) << i;
+      const RayHit &c = from_sensor[i], &e = from_rotated[i];
+      ASSERT_EQ(c.surface_id, e.surface_id) << i;
+      ASSERT_EQ(c.triangle_id, e.triangle_id) << i;
+      ASSERT_EQ(c.distance_m, e.distance_m) << i;
+      ASSERT_EQ(c.point, e.point) << i;
+      ASSERT_EQ(c.normal, e.normal) << i;
       const RayHit &a = from_origin[i], &b = from_rays[i];
       ASSERT_EQ(a.surface_id, b.surface_id) << i;
       ASSERT_EQ(a.triangle_id, b.triangle_id) << i;
