@@ -57,8 +57,10 @@ RTCScene build_scene(RTCDevice device, const Scene& scene, bool casters_only) {
   return s;
 }
 
-inline void fill_hit(const Scene& scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float tfar,
-                     unsigned geom, unsigned prim, RayHit& out) {
+// Inlined into the packet loops (GCC kept it a call: ~3 % of a simulated second's time in the call itself).
+[[gnu::always_inline]] inline void fill_hit(const Scene& scene, const Eigen::Vector3f& origin,
+                                            const Eigen::Vector3f& dir, float tfar, unsigned geom, unsigned prim,
+                                            RayHit& out) {
   if (geom == RTC_INVALID_GEOMETRY_ID) {
     out = RayHit{};
     return;
