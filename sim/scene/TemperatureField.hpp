@@ -24,7 +24,10 @@
 // A Snapshot points at its field (keep the field alive); it is immutable, so threads may share one.
 // Cost (bench_sim_raycast, overpass, one thread): a 640x512 frame of rays plus temperatures runs at 34 M
 // rays/s at 12:45 (shadow rays for the sunlit fifth of the pixels) and 41 M at night, against 59 M for the
-// rays alone - so shadows are not cached; ray_cast_shadows = false leaves only the shade regions.
+// rays alone - so shadows are not cached; ray_cast_shadows = false leaves only the shade regions. Nor are
+// they skipped where provably lit: an exact grid on the plane normal to the sun (issue 11.7) ruled out 2/3
+// of the overpass walk's shadow rays, but those are the unoccluded ones Embree answers quickly, and filling
+// and asking the grid cost ~1 ms a frame more than it saved.
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
