@@ -59,8 +59,8 @@ RTCScene build_scene(RTCDevice device, const Scene& scene, bool casters_only) {
 
 // Inlined into the packet loops (GCC kept it a call: ~3 % of a simulated second's time in the call itself).
 [[gnu::always_inline]] inline void fill_hit(const Scene& scene, const Eigen::Vector3f& origin,
-                                            const Eigen::Vector3f& dir, float tfar, unsigned geom, unsigned prim,
-                                            RayHit& out) {
+                                            const Eigen::Vector3f& dir, float tfar, unsigned geom,
+                                            unsigned prim, RayHit& out) {
   if (geom == RTC_INVALID_GEOMETRY_ID) {
     out = RayHit{};
     return;
@@ -262,9 +262,9 @@ void RayCaster::intersect(const Eigen::Vector3f& origin, std::span<const Eigen::
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     if (config_.coherent_rays) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    intersect_packets_from(embree_->all, &ctx, scene_, origin, directions.size(),
-                           [&](std::size_t i) { return directions[i]; }, hits, config_.ray_start_offset_m,
-                           max_distance_m);
+    intersect_packets_from(
+        embree_->all, &ctx, scene_, origin, directions.size(), [&](std::size_t i) { return directions[i]; },
+        hits, config_.ray_start_offset_m, max_distance_m);
     return;
   }
   intersect_any(embree_->all, config_.query_mode, config_.coherent_rays, scene_, directions.size(),

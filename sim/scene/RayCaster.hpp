@@ -91,8 +91,9 @@ class RayCaster {
   // rays instead of a rotation pass and a cast pass. The same floats and hits, bit for bit, as rotating
   // first and calling the form above. All spans of one size.
   void intersect(const Eigen::Vector3f& origin, const Eigen::Matrix3f& R_world_sensor,
-                 std::span<const Eigen::Vector3f> directions_sensor, std::span<Eigen::Vector3f> directions_world,
-                 std::span<RayHit> hits, float max_distance_m = std::numeric_limits<float>::infinity()) const;
+                 std::span<const Eigen::Vector3f> directions_sensor,
+                 std::span<Eigen::Vector3f> directions_world, std::span<RayHit> hits,
+                 float max_distance_m = std::numeric_limits<float>::infinity()) const;
   RayHit intersect(const Ray& ray, float max_distance_m = std::numeric_limits<float>::infinity()) const;
 
   // True when something lies on the ray within max_distance_m. Shadow queries only see surfaces with

@@ -118,9 +118,11 @@ float TemperatureField::Snapshot::shade_fraction(const Eigen::Vector3f& p) const
 
 // Inlined into the batch loop: the call's own cost (saving and restoring registers) was a quarter of this
 // function's time (perf), paid ~150 000 times a frame.
-[[gnu::always_inline]] inline void TemperatureField::Snapshot::unshadowed(std::size_t surface_id, const Eigen::Vector3f& p,
-                                            const Eigen::Vector3f& n, SurfaceSample& out,
-                                            float& sun_term_c) const {
+[[gnu::always_inline]] inline void TemperatureField::Snapshot::unshadowed(std::size_t surface_id,
+                                                                          const Eigen::Vector3f& p,
+                                                                          const Eigen::Vector3f& n,
+                                                                          SurfaceSample& out,
+                                                                          float& sun_term_c) const {
   const TemperatureField& f = *field_;
   if (surface_id >= f.surfaces_.size())
     throw std::out_of_range("TemperatureField: surface id " + std::to_string(surface_id) + " is not in scene '" +

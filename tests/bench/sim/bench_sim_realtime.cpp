@@ -15,8 +15,9 @@
 // Then, on a separate pass over the first frames, the thermal frame's cost broken down with the public APIs
 // (a replica of ThermalRenderer::render, checked bit for bit against it): the pose, the pixel rays rotated to
 // world as they are cast (one pass), temperatures (with and without the sun-shadow rays), mirror rays and the
-// SceneSample assembly, the edge pixels integrated over their area (EdgeSupersampler), and the imager (Planck look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's
-// fill (pose interpolation, ray cast, range noise) and the packing of the datagram.
+// SceneSample assembly, the edge pixels integrated over their area (EdgeSupersampler), and the imager (Planck
+// look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's fill (pose
+// interpolation, ray cast, range noise) and the packing of the datagram.
 //
 //   build-*/bin/bench_sim_realtime [--seconds S] [--scene overpass|hall] [--trajectory
 //   walk|hold|drone|hall-walk]
@@ -222,8 +223,8 @@ int main(int argc, char** argv) {
         thermal.render(t, pixels);
         pixel_sum += pixels[pixels.size() / 2];
         if (digest)
-          thermal_crc.update(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(pixels.data()),
-                                                           pixels.size() * sizeof(std::uint16_t)));
+          thermal_crc.update(std::span<const std::uint8_t>(
+              reinterpret_cast<const std::uint8_t*>(pixels.data()), pixels.size() * sizeof(std::uint16_t)));
         ++thermal_cost.count;
         ++frame;
       }
@@ -321,7 +322,8 @@ int main(int argc, char** argv) {
         });
         const Eigen::Vector3f origin = world.T_world_cam(t).translation().cast<float>();
         const Eigen::Matrix3f R_cam = world.T_world_cam(t).rotation().cast<float>();
-        c_cast += cpu_of([&] { world.caster().intersect(origin, R_cam, rays.rays(), dirs, hits, max_distance_m); });
+        c_cast +=
+            cpu_of([&] { world.caster().intersect(origin, R_cam, rays.rays(), dirs, hits, max_distance_m); });
         const double tod = world.time_of_day_h(t);
         TemperatureField::Snapshot now = world.field().at(tod);
         c_temp += cpu_of([&] {

@@ -132,7 +132,8 @@ TEST(RayCaster, OneOriginBatchIsBitIdenticalToTheRayBatch) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   const Eigen::Vector3f origin(-6.0f, 0.3f, 1.6f);
-  const Eigen::Matrix3f R = Eigen::AngleAxisf(0.3f, Eigen::Vector3f(0.2f, -0.3f, 1.0f).normalized()).toRotationMatrix();
+  const Eigen::Matrix3f R =
+      Eigen::AngleAxisf(0.3f, Eigen::Vector3f(0.2f, -0.3f, 1.0f).normalized()).toRotationMatrix();
   std::vector<Eigen::Vector3f> directions(4096 + 5);  // a tail packet of 5
   std::vector<Ray> rays(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i) {
