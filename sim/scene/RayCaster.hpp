@@ -14,6 +14,9 @@
 // one thread (CPU time): thermal 640x512 frame 57-61 M rays/s in packets, 56-57 M with rtcIntersect1M,
 // 12-13 M with a loop of rtcIntersect1; Avia LiDAR rays 47-51 M / 40-41 M / 15 M. 4x4 pixel tiles instead of
 // 16 x 1 row strips made no difference beyond the run-to-run noise (+-10 %), so pass rays in natural order.
+// The one-origin batch (camera pixels) writes the lanes that stay the same (origin, tnear, mask ...) once
+// per batch, not per packet, and takes the hit's point from the caller's floats: bench_sim_realtime, overpass
+// walk, the frame's primary cast 5.4 -> 4.0 ms, the same hits bit for bit.
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
@@ -83,6 +86,14 @@ class RayCaster {
   // Many rays from one origin (a sensor).
   void intersect(const Eigen::Vector3f& origin, std::span<const Eigen::Vector3f> directions,
                  std::span<RayHit> hits, float max_distance_m = std::numeric_limits<float>::infinity()) const;
+  // ... given in the sensor's frame: ray i runs along R_world_sensor * directions_sensor[i], which is
+  // stored in directions_world[i] (for the caller's later use) as the packets are filled: one pass over the
+  // rays instead of a rotation pass and a cast pass. The same floats and hits, bit for bit, as rotating
+  // first and calling the form above. All spans of one size.
+  void intersect(const Eigen::Vector3f& origin, const Eigen::Matrix3f& R_world_sensor,
+                 std::span<const Eigen::Vector3f> directions_sensor,
+                 std::span<Eigen::Vector3f> directions_world, std::span<RayHit> hits,
+                 float max_distance_m = std::numeric_limits<float>::infinity()) const;
   RayHit intersect(const Ray& ray, float max_distance_m = std::numeric_limits<float>::infinity()) const;
 
   // True when something lies on the ray within max_distance_m. Shadow queries only see surfaces with

@@ -24,7 +24,10 @@
 // A Snapshot points at its field (keep the field alive); it is immutable, so threads may share one.
 // Cost (bench_sim_raycast, overpass, one thread): a 640x512 frame of rays plus temperatures runs at 34 M
 // rays/s at 12:45 (shadow rays for the sunlit fifth of the pixels) and 41 M at night, against 59 M for the
-// rays alone - so shadows are not cached; ray_cast_shadows = false leaves only the shade regions.
+// rays alone - so shadows are not cached; ray_cast_shadows = false leaves only the shade regions. Nor are
+// they skipped where provably lit: an exact grid on the plane normal to the sun (issue 11.7) ruled out 2/3
+// of the overpass walk's shadow rays, but those are the unoccluded ones Embree answers quickly, and filling
+// and asking the grid cost ~1 ms a frame more than it saved.
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
@@ -133,9 +136,11 @@ class TemperatureField::Snapshot {
 
  private:
   friend class TemperatureField;
-  // Everything but the ray-cast shadow; needs_shadow_ray set when the sun would heat the point.
-  SurfaceSample unshadowed(std::size_t surface_id, const Eigen::Vector3f& p, const Eigen::Vector3f& n,
-                           float& sun_term_c) const;
+  // Everything but the ray-cast shadow, into out; sun_term_c > 0 when the sun would heat the point. Fills
+  // the caller's sample in place: returned by value, the batch's copy of it stalled on a store-forward
+  // (a third of the batch's own time, perf).
+  void unshadowed(std::size_t surface_id, const Eigen::Vector3f& p, const Eigen::Vector3f& n,
+                  SurfaceSample& out, float& sun_term_c) const;
   float shade_fraction(const Eigen::Vector3f& p) const;
 
   const TemperatureField* field_ = nullptr;

@@ -13,16 +13,20 @@
 // GVSP packetisation and sending of the frames (bench_gige), MCAP writing (bench_mcap).
 //
 // Then, on a separate pass over the first frames, the thermal frame's cost broken down with the public APIs
-// (a replica of ThermalRenderer::render, checked bit for bit against it): pixel rays to world, primary ray
-// cast, temperatures (with and without the sun-shadow rays), mirror rays and the SceneSample assembly, the
-// edge pixels integrated over their area (EdgeSupersampler), and
-// the imager (Planck look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's
-// fill (pose interpolation, ray cast, range noise) and the packing of the datagram.
+// (a replica of ThermalRenderer::render, checked bit for bit against it): the pose, the pixel rays rotated to
+// world as they are cast (one pass), temperatures (with and without the sun-shadow rays), mirror rays and the
+// SceneSample assembly, the edge pixels integrated over their area (EdgeSupersampler), and the imager (Planck
+// look-ups, noise, DN); and the LiDAR packet's cost split into the SceneLidarSource's fill (pose
+// interpolation, ray cast, range noise) and the packing of the datagram.
 //
 //   build-*/bin/bench_sim_realtime [--seconds S] [--scene overpass|hall] [--trajectory
 //   walk|hold|drone|hall-walk]
 //                                  [--time-of-day HH:MM] [--thermal-rate-hz R] [--lidar avia|mid70|horizon]
-//                                  [--breakdown-frames N]
+//                                  [--breakdown-frames N] [--digest]
+//
+// --digest prints a CRC-32 of every LiDAR packet, every IMU packet and every thermal frame, in the order
+// made: two builds that print the same digests made the same output bit for bit (how a speed-up shows it
+// changes nothing). The CRC is taken inside the timed loop, so leave it off for the time figures.
 #include <time.h>
 
 #include <CLI/CLI.hpp>
@@ -36,6 +40,7 @@
 #include <vector>
 
 #include "common/camera/PinholeCamera.hpp"
+#include "common/util/Crc32.hpp"
 #include "sim/app/SimOptions.hpp"
 #include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/SimulatedWorld.hpp"
@@ -111,6 +116,7 @@ int main(int argc, char** argv) {
   double seconds = 10.0;
   std::string time_of_day;
   int breakdown_frames = 25;
+  bool digest = false;
   CLI::App app{
       "bench_sim_realtime: the simulator's LiDAR + IMU + thermal streams on one thread vs real time"};
   app.add_option("--seconds", seconds, "Simulated seconds")
@@ -134,6 +140,8 @@ int main(int argc, char** argv) {
   app.add_option("--breakdown-frames", breakdown_frames, "Frames of the thermal cost breakdown (0: skip)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  app.add_flag("--digest", digest,
+               "Print a CRC-32 of every packet and frame made (to compare builds bit for bit; costs time)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -171,6 +179,7 @@ int main(int argc, char** argv) {
     const double frame_period_s = 1.0 / o.thermal_frame_rate_hz;
     std::vector<std::uint16_t> pixels(std::size_t(thermal.width_px()) * thermal.height_px());
     Cost lidar_cost, imu_cost, thermal_cost;
+    util::Crc32 lidar_crc, imu_crc, thermal_crc;
     std::uint64_t packet = 0, imu_index = 0, frame = 0, bytes_made = 0, pixel_sum = 0;
     const double run_cpu0 = thread_cpu_s(), run_wall0 = wall_s();
     // The clocks are read when the stream changes, not around every item: CLOCK_THREAD_CPUTIME_ID is a system
@@ -197,18 +206,25 @@ int main(int argc, char** argv) {
       if (t >= seconds) break;
       if (t == t_lidar) {
         switch_to(&lidar_cost);
-        bytes_made += maker.point_packet(packet, 0).size();
+        const livox::Bytes bytes = maker.point_packet(packet, 0);
+        bytes_made += bytes.size();
+        if (digest) lidar_crc.update(bytes);
         ++lidar_cost.count;
         ++packet;
       } else if (t == t_imu) {
         switch_to(&imu_cost);
-        bytes_made += maker.imu_packet(imu_index, 0).size();
+        const livox::Bytes bytes = maker.imu_packet(imu_index, 0);
+        bytes_made += bytes.size();
+        if (digest) imu_crc.update(bytes);
         ++imu_cost.count;
         ++imu_index;
       } else {
         switch_to(&thermal_cost);
         thermal.render(t, pixels);
         pixel_sum += pixels[pixels.size() / 2];
+        if (digest)
+          thermal_crc.update(std::span<const std::uint8_t>(
+              reinterpret_cast<const std::uint8_t*>(pixels.data()), pixels.size() * sizeof(std::uint16_t)));
         ++thermal_cost.count;
         ++frame;
       }
@@ -253,6 +269,9 @@ int main(int argc, char** argv) {
                 100.0 * thermal_cost.cpu_s / seconds);
     std::printf("(checksums so nothing is optimised away: %llu bytes, %llu)\n",
                 static_cast<unsigned long long>(bytes_made), static_cast<unsigned long long>(pixel_sum));
+    if (digest)
+      std::printf("DIGEST (CRC-32 of everything made, in order): LiDAR %08x, IMU %08x, thermal %08x\n",
+                  lidar_crc.value(), imu_crc.value(), thermal_crc.value());
 
     // --- Where a thermal frame's time goes: a replica of ThermalRenderer::render from the public APIs. ---
     if (breakdown_frames > 0) {
@@ -296,13 +315,15 @@ int main(int argc, char** argv) {
         }
         const double t = double(std::max(k, 0)) * frame_period_s;
         c_ref += cpu_of([&] { reference.render(t, ref_pixels); });
+        // The pose, then the pixel rays rotated to world as they are cast (one pass, as the renderer does).
         c_dirs += cpu_of([&] {
           const Eigen::Isometry3d pose = world.T_world_cam(t);
-          const Eigen::Matrix3f R = pose.rotation().cast<float>();
-          for (std::size_t i = 0; i < np; ++i) dirs[i] = R * rays.rays()[i];
+          sink += pose.translation().x();
         });
         const Eigen::Vector3f origin = world.T_world_cam(t).translation().cast<float>();
-        c_cast += cpu_of([&] { world.caster().intersect(origin, dirs, hits, max_distance_m); });
+        const Eigen::Matrix3f R_cam = world.T_world_cam(t).rotation().cast<float>();
+        c_cast +=
+            cpu_of([&] { world.caster().intersect(origin, R_cam, rays.rays(), dirs, hits, max_distance_m); });
         const double tod = world.time_of_day_h(t);
         TemperatureField::Snapshot now = world.field().at(tod);
         c_temp += cpu_of([&] {
@@ -387,8 +408,8 @@ int main(int argc, char** argv) {
       const auto part = [&](const char* name, double c) {
         std::printf("  %-58s %8.2f ms %6.1f %%\n", name, c * to_ms, 100.0 * c / parts);
       };
-      part("pixel rays to world (pose, 327 680 rotations)", c_dirs);
-      part("primary ray cast (Embree, 16-ray packets)", c_cast);
+      part("camera pose at the frame's time", c_dirs);
+      part("pixel rays to world + primary cast (one pass, 16-ray packets)", c_cast);
       part("temperatures: field snapshot + sample (incl. sun-shadow rays)", c_temp);
       part("mirror rays + SceneSample assembly", c_assemble);
       part("edge pixels: 4 sub-pixel rays each (EdgeSupersampler)", c_edges);
