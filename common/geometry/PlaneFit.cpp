@@ -16,7 +16,7 @@ struct Eigen3 {
 };
 
 // The smallest eigenvalue of a symmetric positive semi-definite 3x3 matrix and its eigenvector, without a
-// general eigen solver (tests/unit/geometry/PlaneFitTest.cpp checks it against Eigen's iterative solver).
+// general eigen solver (tests/unit/common/geometry/PlaneFitTest.cpp checks it against Eigen's iterative solver).
 // Eigenvalues are the roots of p(l) = l^3 - a l^2 + b l - c (a = trace, b = sum of principal 2x2 minors,
 // c = det). p has only real roots, so Newton's method started left of all of them climbs monotonically to
 // the smallest (quadratically once near it; a patch's normal eigenvalue is far below the other two, so 3-5

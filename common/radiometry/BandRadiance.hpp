@@ -4,7 +4,7 @@
 // the integrand is smooth on each), geometrically spaced at about 48 per e-fold of wavelength with 8 nodes
 // each; a knot interval narrower than that (a finely tabulated curve) is one panel of 4 nodes, whose error
 // there is still ~(width/lambda)^8. Against the exact series form the 8-14 um band agrees to 1e-11 relative
-// from -60 to +300 C (tests/unit/radiometry). This is the exact, slow path (tens of microseconds for a
+// from -60 to +300 C (tests/unit/common/radiometry). This is the exact, slow path (tens of microseconds for a
 // band, ~0.1 ms for a finely tabulated curve); per-pixel work uses BandRadianceTable.
 #include "common/radiometry/SpectralResponse.hpp"
 

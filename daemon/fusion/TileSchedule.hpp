@@ -8,7 +8,7 @@
 // A tile larger than the credit is sent anyway when it is first in line and the credit is clear of debt (it
 // would starve otherwise); the overdraft is paid from the following rounds. So after n rounds the bytes sent are
 // at most n * budget + (largest tile - budget), and a round sends more than two rounds' budget only as one tile.
-// Header-only and free of DDS and of the map, so the policy is tested on its own (tests/unit/daemon_fusion).
+// Header-only and free of DDS and of the map, so the policy is tested on its own (tests/unit/daemon/fusion).
 // Not thread-safe: the publisher calls it under its round lock.
 #include <algorithm>
 #include <cstddef>

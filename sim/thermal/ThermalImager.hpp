@@ -11,7 +11,7 @@
 // (MicrobolometerResponse: soft 7.7 / 13.6 um edges, cavity absorption, coating ripple). A calibration that
 // assumes a rectangular 8-14 um band fits its own K', B' against this camera and inherits a small model
 // error: fitted over 30..50 C (the paper's set points, noise-free) it reads within 13 mK there, but
-// +0.27 K at 80 C and +1.04 K at -20 C (tests/unit/sim_thermal/TrueResponseTest prints the table).
+// +0.27 K at 80 C and +1.04 K at -20 C (tests/unit/sim/thermal/TrueResponseTest prints the table).
 #include <cstdint>
 #include <memory>
 #include <span>

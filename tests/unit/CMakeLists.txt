@@ -1,4 +1,6 @@
-# Unit tests: one GoogleTest executable per area (tests/unit/<area>/), labelled "unit".
+# Unit tests: the folders mirror the source (tests/unit/common/lio tests common/lio, tests/unit/daemon/lio tests
+# daemon/lio), so a file's tests are found from its path. One GoogleTest executable per folder, named after
+# the path (test_common_lio_estimator, test_daemon_lio), labelled "unit".
 # thermolio_unit_test(NAME SOURCES ... LINK ... [SLOW pattern ...]): the tests matching a SLOW pattern
 # (GoogleTest filter syntax, e.g. Suite.Name or Suite.*) are labelled "slow" as well. The sanitizer pass of CI
 # leaves them out (deploy/test.sh --sanitize), and `ctest -L unit -LE slow` is the quick loop; list a test
@@ -28,9 +30,13 @@ function(thermolio_unit_test name)
   endif()
 endfunction()
 
-file(GLOB _areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir ${_areas})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# Every folder below with a CMakeLists.txt is a test area, at any depth (tests/unit/daemon and
+# tests/unit/daemon/lio alike). Found by a glob rather than listed per tree level: the tree is already the
+# list, and an area missing from a hand-written list would drop its tests without a word. The folders between
+# (tests/unit/common/calib) only group and hold no CMakeLists.txt; support/ holds shared helpers.
+file(GLOB_RECURSE _area_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(SORT _area_lists)
+foreach(list_file ${_area_lists})
+  get_filename_component(dir ${list_file} DIRECTORY)
+  add_subdirectory(${dir})
 endforeach()

@@ -17,7 +17,7 @@
 
 #include "common/codec/ThermalCloudCodec.hpp"
 #include "tests/bench/codec/SyntheticScenes.hpp"
-#include "tests/unit/codec/CloudMatching.hpp"
+#include "tests/unit/common/codec/CloudMatching.hpp"
 
 namespace {
 

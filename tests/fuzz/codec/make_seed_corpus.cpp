@@ -10,7 +10,7 @@
 #include "common/codec/CloudAttributes.hpp"
 #include "common/codec/CloudContainer.hpp"
 #include "common/codec/ThermalCloudCodec.hpp"
-#include "tests/unit/codec/TestClouds.hpp"
+#include "tests/unit/common/codec/TestClouds.hpp"
 
 int main(int argc, char** argv) {
   using namespace thermolio::codec;

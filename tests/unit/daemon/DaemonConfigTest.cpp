@@ -196,9 +196,9 @@ void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
   EXPECT_EQ(a.lio.stats_file, b.lio.stats_file);
 }
 
-// The estimator's own keys (every LioConfig field, tests/unit/lio_stage/LioConfigKeysTest.cpp covers them).
-// The estimator's lio.* keys and the FusionConfig fusion.* keys: tests/unit/lio_stage/LioConfigKeysTest.cpp
-// and tests/unit/daemon_fusion/FusionConfigKeysTest.cpp check them field by field.
+// The estimator's own keys (every LioConfig field, tests/unit/daemon/lio/LioConfigKeysTest.cpp covers them).
+// The estimator's lio.* keys and the FusionConfig fusion.* keys: tests/unit/daemon/lio/LioConfigKeysTest.cpp
+// and tests/unit/daemon/fusion/FusionConfigKeysTest.cpp check them field by field.
 bool is_estimator_key(const std::string& key) {
   return (key.rfind("lio.", 0) == 0 || key.rfind("fusion.", 0) == 0) &&
          fields_as_text(DaemonConfig{}).count(key) == 0;
@@ -568,7 +568,7 @@ TEST(DaemonConfig, EveryValueInItsRangeGivesDriverConfigsTheDriversAccept) {
           k.key.find("reconnect") != std::string::npos || k.key.find("heartbeat") != std::string::npos ||
           k.key.find("_px") != std::string::npos || k.key.find("frame_rate") != std::string::npos ||
           k.key.find("packet_size") != std::string::npos || k.key.rfind("lio.", 0) == 0) {
-        continue;  // (the estimator's rules across keys: tests/unit/lio_stage/LioConfigKeysTest.cpp)
+        continue;  // (the estimator's rules across keys: tests/unit/daemon/lio/LioConfigKeysTest.cpp)
       }
       if (dots != std::string::npos) {
         schema.set(k.key, low ? k.allowed.substr(0, dots) : k.allowed.substr(dots + 4), true);

@@ -1,0 +1,3 @@
+thermolio_unit_test(test_common_recording
+  SOURCES RawTopicsTest.cpp
+  LINK thermolio_common_recording GTest::gmock)

@@ -1,7 +1,0 @@
-thermolio_unit_test(test_config
-  SOURCES
-    LoadTest.cpp
-    SetTest.cpp
-    OutputTest.cpp
-    KeyTest.cpp
-  LINK thermolio_common_config GTest::gmock)

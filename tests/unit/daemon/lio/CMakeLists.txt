@@ -1,0 +1,7 @@
+thermolio_unit_test(test_daemon_lio
+  SOURCES
+    TrajectoryTest.cpp
+    LioStageTest.cpp
+    LioMessagesTest.cpp
+    LioConfigKeysTest.cpp
+  LINK thermolio_daemon_core)

@@ -1,3 +1,0 @@
-thermolio_unit_test(test_recording
-  SOURCES RawTopicsTest.cpp
-  LINK thermolio_common_recording GTest::gmock)

@@ -1,6 +1,0 @@
-thermolio_unit_test(test_timesync
-  SOURCES
-    LowerEnvelopeFitTest.cpp
-    ClockSyncAccuracyTest.cpp
-    ClockSyncEventsTest.cpp
-  LINK thermolio_common_timesync)
