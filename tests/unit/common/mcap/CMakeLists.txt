@@ -15,6 +15,7 @@ foreach(tool mcap_write_fixture mcap_read_fixture)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE thermolio_common_mcap)
   thermolio_target_defaults(${tool})
+  add_dependencies(unit-tests ${tool})
 endforeach()
 
 add_test(NAME mcap_independent_reader

@@ -16,5 +16,6 @@ target_link_libraries(test_daemon_drivers_camera PRIVATE thermolio_sim_gige ther
 target_compile_definitions(test_daemon_drivers_camera PRIVATE THERMOLIO_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}"
                            ARV_FAKE_GV_CAMERA="${ARV_FAKE_GV_CAMERA}")
 thermolio_target_defaults(test_daemon_drivers_camera)
+add_dependencies(unit-tests test_daemon_drivers_camera)
 gtest_discover_tests(test_daemon_drivers_camera PROPERTIES LABELS unit RESOURCE_LOCK gige_loopback
                      DISCOVERY_TIMEOUT 30)
