@@ -15,9 +15,8 @@ McapSink::~McapSink() { close(); }
 
 void McapSink::open_next() {
   if (writer_.is_open()) {
-    const uint64_t size = writer_.bytes_written();
     writer_.close();
-    closed_bytes_ += size;
+    closed_bytes_ += writer_.bytes_written();  // after close: the part's summary and footer count too
   }
   char part[16];
   std::snprintf(part, sizeof(part), "-%03d.mcap", part_++);
@@ -48,13 +47,12 @@ void McapSink::flush() {
 
 void McapSink::close() {
   if (!writer_.is_open()) return;
-  const uint64_t size = writer_.bytes_written();
   try {
     writer_.close();
   } catch (const mcap::McapError& e) {
     spdlog::error("closing {}: {}", writer_.path().string(), e.what());
   }
-  closed_bytes_ += size;
+  closed_bytes_ += writer_.bytes_written();  // what reached the file, summary and footer included
 }
 
 }  // namespace thermolio::record
