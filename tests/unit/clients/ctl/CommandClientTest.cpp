@@ -27,12 +27,12 @@ struct SeenCommand {
 
 // Answers each command it takes (but skips the first `ignore_first` it sees, as if they were lost), after
 // first sending a reply with a wrong request id. Runs on its own thread until destroyed.
-class StandInRig {
+class AnsweringRig {
  public:
-  explicit StandInRig(int ignore_first = 0, bool answer = true) : ignore_first_(ignore_first), answer_(answer) {
+  explicit AnsweringRig(int ignore_first = 0, bool answer = true) : ignore_first_(ignore_first), answer_(answer) {
     thread_ = std::thread([this] { run(); });
   }
-  ~StandInRig() {
+  ~AnsweringRig() {
     stop_ = true;
     thread_.join();
   }
@@ -92,7 +92,7 @@ class StandInRig {
 
 TEST(CommandClient, SendsTheRequestAndReturnsItsOwnReply) {
   dds::Participant client_side{dds::ParticipantConfig{}};
-  StandInRig rig;
+  AnsweringRig rig;
   CommandClient client(client_side, "ctl-test");
   const Reply reply = client.call("rig-7", rig.guid(), "set-param", {{"lio.voxel_size_m", "0.5"}, {"x", "y"}},
                                   Clock::now() + std::chrono::seconds(10));
@@ -113,7 +113,7 @@ TEST(CommandClient, SendsTheRequestAndReturnsItsOwnReply) {
 
 TEST(CommandClient, TwoCallsCarryDifferentRequestIds) {
   dds::Participant client_side{dds::ParticipantConfig{}};
-  StandInRig rig;
+  AnsweringRig rig;
   CommandClient client(client_side, "ctl-test");
   EXPECT_EQ(client.call("rig-7", rig.guid(), "status", {}, Clock::now() + std::chrono::seconds(10)).message, "status");
   EXPECT_EQ(client.call("rig-7", rig.guid(), "save", {}, Clock::now() + std::chrono::seconds(10)).message, "save");
@@ -124,7 +124,7 @@ TEST(CommandClient, TwoCallsCarryDifferentRequestIds) {
 
 TEST(CommandClient, ResendsARequestTheRigDidNotAnswer) {
   dds::Participant client_side{dds::ParticipantConfig{}};
-  StandInRig rig(/*ignore_first=*/1);
+  AnsweringRig rig(/*ignore_first=*/1);
   CommandClient client(client_side, "ctl-test");
   const Reply reply = client.call("rig-7", rig.guid(), "status", {}, Clock::now() + std::chrono::seconds(10));
   EXPECT_EQ(reply.message, "status");
@@ -150,7 +150,7 @@ TEST(CommandClient, ARigWithoutCommandEndpointsTimesOut) {
 
 TEST(CommandClient, ARigThatNeverAnswersTimesOutNamingTheVerb) {
   dds::Participant client_side{dds::ParticipantConfig{}};
-  StandInRig rig(0, /*answer=*/false);
+  AnsweringRig rig(0, /*answer=*/false);
   CommandClient client(client_side, "ctl-test");
   try {
     client.call("rig-7", rig.guid(), "shutdown", {}, Clock::now() + std::chrono::milliseconds(1500));

@@ -29,7 +29,7 @@ thermolio_msg_Health health(const std::string& device, const std::string& state,
 }
 
 // A rig as the directory sees one: a participant of its own publishing Health.
-struct StandInRig {
+struct HealthPublishingRig {
   dds::Participant participant{dds::ParticipantConfig{}};
   std::unique_ptr<dds::Writer<thermolio_msg_Health>> writer =
       std::make_unique<dds::Writer<thermolio_msg_Health>>(participant);
@@ -41,7 +41,7 @@ struct StandInRig {
 
 TEST(FleetDirectory, FindsEachRigWithItsHealthAndParticipant) {
   dds::Participant client{dds::ParticipantConfig{}};
-  StandInRig a, b;
+  HealthPublishingRig a, b;
   a.publish("rig-a", "running", "north", 11);
   b.publish("rig-b", "idle", "south", 22);
   FleetDirectory fleet(client);  // joins late: Health is transient local, the latest sample still arrives
@@ -68,7 +68,7 @@ TEST(FleetDirectory, FindsEachRigWithItsHealthAndParticipant) {
 
 TEST(FleetDirectory, ARigNobodyPublishesIsNotFoundBeforeTheDeadline) {
   dds::Participant client{dds::ParticipantConfig{}};
-  StandInRig a;
+  HealthPublishingRig a;
   a.publish("rig-a", "running", "", 1);
   FleetDirectory fleet(client);
   const auto start = Clock::now();
@@ -79,7 +79,7 @@ TEST(FleetDirectory, ARigNobodyPublishesIsNotFoundBeforeTheDeadline) {
 
 TEST(FleetDirectory, ARigThatStopsOrLosesItsWriterIsNoLongerAlive) {
   dds::Participant client{dds::ParticipantConfig{}};
-  StandInRig a, b;
+  HealthPublishingRig a, b;
   a.publish("rig-a", "running", "", 1);
   b.publish("rig-b", "running", "", 1);
   FleetDirectory fleet(client);
@@ -98,7 +98,7 @@ TEST(FleetDirectory, ARigThatStopsOrLosesItsWriterIsNoLongerAlive) {
 
 TEST(FleetDirectory, WaitForAnyCollectsTheRigsHeardWithinTheSettleTime) {
   dds::Participant client{dds::ParticipantConfig{}};
-  StandInRig a, b;
+  HealthPublishingRig a, b;
   a.publish("rig-a", "running", "", 1);
   b.publish("rig-b", "running", "", 1);
   FleetDirectory fleet(client);

@@ -19,7 +19,7 @@ using testing::load;
 using testing::LoadOutcome;
 using testing::WidgetConfig;
 
-const WidgetConfig kDefaults{};
+using testing::kDefaults;
 
 // The outcome of a load that must fail: asserts it did, and that the error names the source and key.
 LoadOutcome expect_refused(const std::string& yaml, const std::string& key) {

@@ -15,7 +15,7 @@ namespace {
 using ::testing::HasSubstr;
 using testing::WidgetConfig;
 
-const WidgetConfig kDefaults{};
+using testing::kDefaults;
 
 // A configuration differing from the defaults in every field.
 WidgetConfig all_changed() {

@@ -13,7 +13,7 @@ namespace {
 using ::testing::HasSubstr;
 using testing::WidgetConfig;
 
-const WidgetConfig kDefaults{};
+using testing::kDefaults;
 
 // The ConfigError of a set() that must fail.
 ConfigError refused_set(ConfigSchema& schema, std::string_view key, std::string_view value,

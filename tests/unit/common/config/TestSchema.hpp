@@ -63,6 +63,9 @@ struct WidgetConfig {
   }
 };
 
+// A WidgetConfig as declared, to compare against.
+inline const WidgetConfig kDefaults{};
+
 // Loads `yaml` into a fresh WidgetConfig; returns the ConfigError's text ("" when it loaded).
 struct LoadOutcome {
   WidgetConfig config;

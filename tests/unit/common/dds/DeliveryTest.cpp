@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "HealthSample.hpp"
 #include "LoopbackDomain.hpp"
 #include "common/dds/Message.hpp"
 #include "common/dds/Participant.hpp"
@@ -19,12 +20,7 @@ namespace {
 using testing::eventually;
 using testing::take_valid;
 
-thermolio_msg_Health health(const std::string& device_id, int64_t stamp_ns) {
-  thermolio_msg_Health msg{};
-  msg.device_id = borrow(device_id);
-  msg.stamp_ns = stamp_ns;
-  return msg;
-}
+using testing::health;
 
 ParticipantConfig in_partition(std::string partition) {
   ParticipantConfig config;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 
+#include "HealthSample.hpp"
 #include "LoopbackDomain.hpp"
 #include "common/dds/Error.hpp"
 #include "common/dds/Participant.hpp"
@@ -28,13 +29,7 @@ ParticipantConfig profile_config() {
   return config;
 }
 
-// A Health sample with only the key and a stamp set.
-thermolio_msg_Health health(const std::string& device_id, int64_t stamp_ns) {
-  thermolio_msg_Health msg{};
-  msg.device_id = borrow(device_id);
-  msg.stamp_ns = stamp_ns;
-  return msg;
-}
+using testing::health;
 
 TEST(Participant, WithoutADomainIdJoinsTheDomainOfCycloneddsUri) {
   Participant participant({});

@@ -17,11 +17,12 @@
 
 #include "common/fusion/FrameFusion.hpp"
 #include "common/fusion/SurfaceNormals.hpp"
+#include "tests/unit/support/Angles.hpp"
 
 namespace thermolio::fusion {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using thermolio::test::kDeg;
 constexpr double kEmissivity = 0.95;
 constexpr double kReflectedC = 20.0;
 

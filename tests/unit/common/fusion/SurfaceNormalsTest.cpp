@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "common/fusion/SurfaceNormals.hpp"
+#include "tests/unit/support/Angles.hpp"
 
 namespace thermolio::fusion {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using thermolio::test::kDeg;
 
 // Points on the plane through `origin` spanned by a, b (unit), within [0, extent]^2, with normal noise.
 void add_plane(std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& origin, const Eigen::Vector3d& a,

@@ -19,7 +19,6 @@ using testing::max_mapping_error_s;
 using testing::SyntheticLink;
 using testing::TrueClock;
 
-constexpr int64_t kDeviceStartNs = 3'600'000'000'000;  // the device has been up for an hour
 
 struct RateCase {
   const char* name;
@@ -40,10 +39,10 @@ TEST_P(ClockSyncAccuracy, MappingErrorAfter5sIsWithinBound) {
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     TrueClock truth;
     truth.drift_ppm = c.drift_ppm;
-    truth.ref_device_ns = kDeviceStartNs + 17'000'000'000;
+    truth.ref_device_ns = testing::kDeviceStartNs + 17'000'000'000;
     SyntheticLink link(truth, c.rate_hz, seed);
     ClockSync sync;
-    const auto samples = link.stream(kDeviceStartNs, 5.0);
+    const auto samples = link.stream(testing::kDeviceStartNs, 5.0);
     feed(sync, samples);
     ASSERT_EQ(sync.state(), ClockSyncState::kLocked);
     const double error_s =
@@ -65,7 +64,7 @@ TEST_P(ClockSyncAccuracy, DriftAfter30sIsWithin2ppm) {
     truth.drift_ppm = c.drift_ppm;
     SyntheticLink link(truth, c.rate_hz, seed);
     ClockSync sync;
-    const auto samples = link.stream(kDeviceStartNs, 30.0);
+    const auto samples = link.stream(testing::kDeviceStartNs, 30.0);
     feed(sync, samples);
     report(std::string(c.name) + "_seed" + std::to_string(seed) + "_drift_error_30s_ppm",
            sync.drift_ppm() - c.drift_ppm);
@@ -87,7 +86,7 @@ TEST_P(ClockSyncAccuracy, SlidingWindowKeepsTheBound) {
   truth.drift_ppm = c.drift_ppm;
   SyntheticLink link(truth, c.rate_hz, 21);
   ClockSync sync;
-  const auto samples = link.stream(kDeviceStartNs, 90.0);
+  const auto samples = link.stream(testing::kDeviceStartNs, 90.0);
   feed(sync, samples);
   const int64_t newest = samples.back().device_ns;
   const double error_s = max_mapping_error_s(sync, truth, newest - 30'000'000'000, newest);
@@ -107,7 +106,7 @@ TEST_P(ClockSyncAccuracy, LoadedLinkWithStallsKeepsTheBound) {
   loaded.jitter_sigma_s = 100e-6;
   loaded.spike_probability = 0.05;
   SyntheticLink link(truth, c.rate_hz, 31, loaded);
-  auto samples = link.stream(kDeviceStartNs, 10.0);
+  auto samples = link.stream(testing::kDeviceStartNs, 10.0);
   const int64_t first_host = samples.front().host_ns;
   for (testing::Sample& s : samples) {
     const int64_t since_ns = (s.host_ns - first_host) % 1'700'000'000;

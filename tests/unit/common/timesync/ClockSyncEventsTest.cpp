@@ -20,13 +20,12 @@ using testing::Sample;
 using testing::SyntheticLink;
 using testing::TrueClock;
 
-constexpr int64_t kDeviceStartNs = 3'600'000'000'000;
 constexpr int64_t kSecondNs = 1'000'000'000;
 
 TEST(ClockSyncEvents, NoSamplesMeansNoMapping) {
   const ClockSync sync;
   EXPECT_EQ(sync.state(), ClockSyncState::kInitialising);
-  EXPECT_FALSE(sync.to_host(kDeviceStartNs).has_value());
+  EXPECT_FALSE(sync.to_host(testing::kDeviceStartNs).has_value());
   EXPECT_EQ(sync.offset_s(), 0.0);
   EXPECT_EQ(sync.accepted_count(), 0);
   EXPECT_EQ(sync.rejected_count(), 0);
@@ -37,13 +36,13 @@ TEST(ClockSyncEvents, LocksAfterMinSamples) {
   config.min_samples = 20;
   ClockSync sync(config);
   SyntheticLink link(TrueClock{}, 1000.0, 3);
-  const auto samples = link.stream(kDeviceStartNs, 1.0);
+  const auto samples = link.stream(testing::kDeviceStartNs, 1.0);
   for (int i = 0; i < 19; ++i) sync.add(samples[i].device_ns, samples[i].host_ns);
   EXPECT_EQ(sync.state(), ClockSyncState::kInitialising);
-  EXPECT_FALSE(sync.to_host(kDeviceStartNs).has_value());
+  EXPECT_FALSE(sync.to_host(testing::kDeviceStartNs).has_value());
   sync.add(samples[19].device_ns, samples[19].host_ns);
   EXPECT_EQ(sync.state(), ClockSyncState::kLocked);
-  EXPECT_TRUE(sync.to_host(kDeviceStartNs).has_value());
+  EXPECT_TRUE(sync.to_host(testing::kDeviceStartNs).has_value());
 }
 
 TEST(ClockSyncEvents, FixedOffsetIsAddedToEveryMappedTime) {
@@ -52,10 +51,10 @@ TEST(ClockSyncEvents, FixedOffsetIsAddedToEveryMappedTime) {
   ClockSync plain;
   ClockSync shifted(with_offset);
   SyntheticLink link(TrueClock{}, 50.0, 4);
-  const auto samples = link.stream(kDeviceStartNs, 5.0);
+  const auto samples = link.stream(testing::kDeviceStartNs, 5.0);
   feed(plain, samples);
   feed(shifted, samples);
-  for (int64_t d : {kDeviceStartNs, kDeviceStartNs + 2 * kSecondNs, kDeviceStartNs + 9 * kSecondNs}) {
+  for (int64_t d : {testing::kDeviceStartNs, testing::kDeviceStartNs + 2 * kSecondNs, testing::kDeviceStartNs + 9 * kSecondNs}) {
     ASSERT_TRUE(plain.to_host(d) && shifted.to_host(d));
     EXPECT_EQ(*shifted.to_host(d) - *plain.to_host(d), 12'500'000);
   }
@@ -68,12 +67,12 @@ TEST(ClockSyncEvents, ClockJumpIsDetectedAndRecovered) {
   TrueClock before;
   SyntheticLink link(before, 1000.0, 5);
   ClockSync sync;
-  feed(sync, link.stream(kDeviceStartNs, 10.0));
+  feed(sync, link.stream(testing::kDeviceStartNs, 10.0));
   ASSERT_EQ(sync.state(), ClockSyncState::kLocked);
   ASSERT_EQ(sync.jump_count(), 0);
 
   TrueClock after = before;
-  after.offset_ns = before.host_of(kDeviceStartNs + 10 * kSecondNs) + 2 * kSecondNs;  // rebooted, 2 s to boot
+  after.offset_ns = before.host_of(testing::kDeviceStartNs + 10 * kSecondNs) + 2 * kSecondNs;  // rebooted, 2 s to boot
   after.drift_ppm = -30.0;
   link.set_clock(after);
   const auto rebooted = link.stream(0, 5.0);
@@ -102,14 +101,14 @@ TEST(ClockSyncEvents, IsolatedGlitchesAreRejectedNotJumps) {
   TrueClock truth;
   SyntheticLink link(truth, 1000.0, 6);
   ClockSync sync;
-  auto samples = link.stream(kDeviceStartNs, 10.0);
+  auto samples = link.stream(testing::kDeviceStartNs, 10.0);
   // A corrupted stamp every 500 packets (device stamp off by 7 s) and a burst of four more.
   for (std::size_t i = 1000; i < samples.size(); i += 500) samples[i].device_ns += 7 * kSecondNs;
   for (std::size_t i = 6000; i < 6004; ++i) samples[i].device_ns -= 3 * kSecondNs;
   feed(sync, samples);
   EXPECT_EQ(sync.jump_count(), 0);
   EXPECT_EQ(sync.state(), ClockSyncState::kLocked);
-  EXPECT_LE(max_mapping_error_s(sync, truth, kDeviceStartNs, samples.back().device_ns), 50e-6);
+  EXPECT_LE(max_mapping_error_s(sync, truth, testing::kDeviceStartNs, samples.back().device_ns), 50e-6);
 }
 
 // A host clock step smaller than jump_threshold_s but far beyond any delay: re-acquired, not ignored forever.
@@ -117,11 +116,11 @@ TEST(ClockSyncEvents, ModerateStepIsReacquired) {
   TrueClock truth;
   SyntheticLink link(truth, 1000.0, 7);
   ClockSync sync;
-  feed(sync, link.stream(kDeviceStartNs, 10.0));
+  feed(sync, link.stream(testing::kDeviceStartNs, 10.0));
   TrueClock stepped = truth;
   stepped.offset_ns += 80'000'000;  // 80 ms
   link.set_clock(stepped);
-  const auto after = link.stream(kDeviceStartNs + 10 * kSecondNs, 8.0);
+  const auto after = link.stream(testing::kDeviceStartNs + 10 * kSecondNs, 8.0);
   feed(sync, after);
   EXPECT_EQ(sync.jump_count(), 1);
   EXPECT_EQ(sync.state(), ClockSyncState::kLocked);
@@ -132,7 +131,7 @@ TEST(ClockSyncEvents, ModerateStepIsReacquired) {
 TEST(ClockSyncEvents, OutOfOrderStampsWithinTheWindowAreUsed) {
   TrueClock truth;
   SyntheticLink link(truth, 1000.0, 8);
-  auto samples = link.stream(kDeviceStartNs, 10.0);
+  auto samples = link.stream(testing::kDeviceStartNs, 10.0);
   // Reorder in blocks of 64 packets, as a receive thread pool or a NIC with several queues would.
   for (std::size_t i = 0; i + 64 <= samples.size(); i += 64) {
     std::shuffle(samples.begin() + static_cast<std::ptrdiff_t>(i),
@@ -141,17 +140,17 @@ TEST(ClockSyncEvents, OutOfOrderStampsWithinTheWindowAreUsed) {
   ClockSync sync;
   feed(sync, samples);
   EXPECT_EQ(sync.jump_count(), 0);
-  const int64_t newest = kDeviceStartNs + 10 * kSecondNs;
-  EXPECT_LE(max_mapping_error_s(sync, truth, kDeviceStartNs, newest), 50e-6);
+  const int64_t newest = testing::kDeviceStartNs + 10 * kSecondNs;
+  EXPECT_LE(max_mapping_error_s(sync, truth, testing::kDeviceStartNs, newest), 50e-6);
 
   // A stamp older than the window is refused and changes nothing.
   const auto before = *sync.to_host(newest);
   const auto rejected = sync.rejected_count();
   ClockSync longer(sync);
-  feed(longer, link.stream(kDeviceStartNs + 10 * kSecondNs, 30.0));
+  feed(longer, link.stream(testing::kDeviceStartNs + 10 * kSecondNs, 30.0));
   const auto newest_longer = *longer.to_host(newest);
   const auto rejected_longer = longer.rejected_count();
-  longer.add(kDeviceStartNs + kSecondNs, truth.host_of(kDeviceStartNs + kSecondNs) - 1'000'000);
+  longer.add(testing::kDeviceStartNs + kSecondNs, truth.host_of(testing::kDeviceStartNs + kSecondNs) - 1'000'000);
   EXPECT_EQ(longer.rejected_count(), rejected_longer + 1);
   EXPECT_EQ(*longer.to_host(newest), newest_longer);
   EXPECT_EQ(*sync.to_host(newest), before);
@@ -165,14 +164,14 @@ TEST(ClockSyncEvents, ExtremeStampsNeverOverflow) {
   sync.add(kMin, kMax);  // host - device overflows
   EXPECT_EQ(sync.rejected_count(), 1);
   SyntheticLink link(TrueClock{}, 1000.0, 9);
-  feed(sync, link.stream(kDeviceStartNs, 2.0));
+  feed(sync, link.stream(testing::kDeviceStartNs, 2.0));
   ASSERT_EQ(sync.state(), ClockSyncState::kLocked);
   sync.add(kMax, kMax);
   sync.add(kMin, 0);
   EXPECT_EQ(sync.jump_count(), 0);
   EXPECT_FALSE(sync.to_host(kMax).has_value());
   EXPECT_FALSE(sync.to_host(kMin).has_value());
-  EXPECT_TRUE(sync.to_host(kDeviceStartNs).has_value());
+  EXPECT_TRUE(sync.to_host(testing::kDeviceStartNs).has_value());
 }
 
 TEST(ClockSyncEvents, BadConfigurationsAreRefusedByName) {

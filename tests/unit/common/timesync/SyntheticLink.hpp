@@ -11,6 +11,9 @@
 
 namespace thermolio::timesync::testing {
 
+// Where a test's device clock starts: the device has been up for an hour.
+inline constexpr int64_t kDeviceStartNs = 3'600'000'000'000;
+
 struct TrueClock {
   int64_t offset_ns = 1'234'500'000'000;  // 1234.5 s
   double drift_ppm = 50.0;

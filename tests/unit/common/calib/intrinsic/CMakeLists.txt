@@ -9,5 +9,7 @@ thermolio_unit_test(test_common_calib_intrinsic
     SimulatedCalibrationTest.cpp
     RealImagesTest.cpp
   LINK thermolio_common_calib_intrinsic thermolio_sim_calib_checkerboard
-       opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d GTest::gmock)
+       opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d GTest::gmock
+  # 18.6 s under AddressSanitizer: it renders and detects the whole simulated set of views.
+  SLOW SimulatedIntrinsics.FullSetMeetsTheTargetsAndMatchesOpenCv)
 target_include_directories(test_common_calib_intrinsic SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -23,7 +23,7 @@ DataPacket packet_at(double t_ms) {
   DataPacket p;
   p.timestamp_ns = std::llround(t_ms * 1e6);
   for (int i = 0; i < 10; ++i) {
-    LidarPoint pt;
+    livox::LidarPoint pt;
     pt.x_m = 5.0f;
     pt.y_m = 0.1f * float(i);
     pt.z_m = 0.5f;
