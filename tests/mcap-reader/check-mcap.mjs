@@ -12,6 +12,8 @@ import { open } from "node:fs/promises";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
 
+import { fileReadable } from "./indexed-file.mjs";
+
 const args = process.argv.slice(2);
 const asJson = args.includes("--json");
 const files = args.filter((a) => a !== "--json");
@@ -45,16 +47,7 @@ function countMessage(result, message) {
 }
 
 async function readIndexed(handle, size, result) {
-  const readable = {
-    size: async () => BigInt(size),
-    read: async (offset, length) => {
-      const buffer = new Uint8Array(Number(length));
-      const { bytesRead } = await handle.read(buffer, 0, buffer.length, Number(offset));
-      if (bytesRead !== buffer.length) throw new Error(`short read at ${offset}: ${bytesRead} of ${length} bytes`);
-      return buffer;
-    },
-  };
-  const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+  const reader = await McapIndexedReader.Initialize({ readable: fileReadable(handle, size), decompressHandlers });
   result.reader = "indexed";
   result.footerValid = true;
   result.summaryValid = true;

@@ -11,8 +11,8 @@ import { open } from "node:fs/promises";
 
 import { McapIndexedReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
-import { parseIDL } from "@foxglove/omgidl-parser";
-import { MessageReader } from "@foxglove/omgidl-serialization";
+
+import { fileReadable, omgidlMessageReader } from "./indexed-file.mjs";
 
 const args = process.argv.slice(2);
 const asJson = args.includes("--json");
@@ -31,15 +31,7 @@ for (const file of files) {
   const handle = await open(file, "r");
   const result = { file, topics: {}, errors: [] };
   try {
-    const readable = {
-      size: async () => BigInt((await handle.stat()).size),
-      read: async (offset, length) => {
-        const buffer = new Uint8Array(Number(length));
-        await handle.read(buffer, 0, Number(length), Number(offset));
-        return buffer;
-      },
-    };
-    const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
+    const reader = await McapIndexedReader.Initialize({ readable: fileReadable(handle), decompressHandlers });
     const readers = new Map();  // schema id -> MessageReader
     for (const [id, schema] of reader.schemasById) {
       if (schema.encoding !== "omgidl") {
@@ -47,8 +39,7 @@ for (const file of files) {
         continue;
       }
       try {
-        const definitions = parseIDL(new TextDecoder().decode(schema.data));
-        readers.set(id, new MessageReader(schema.name, definitions));
+        readers.set(id, omgidlMessageReader(schema));
       } catch (e) {
         result.errors.push(`schema ${schema.name}: ${e.message}`);
       }

@@ -13,8 +13,8 @@ import { createWriteStream } from "node:fs";
 
 import { McapIndexedReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
-import { parseIDL } from "@foxglove/omgidl-parser";
-import { MessageReader } from "@foxglove/omgidl-serialization";
+
+import { fileReadable, omgidlMessageReader } from "./indexed-file.mjs";
 
 function usage(why) {
   console.error(`fields-mcap: ${why}\nusage: node fields-mcap.mjs FILE --topic TOPIC --fields a,b --out OUT.jsonl`);
@@ -53,22 +53,17 @@ const out = createWriteStream(opts.out);
 let count = 0;
 let failed = 0;
 try {
-  const readable = {
-    size: async () => BigInt((await handle.stat()).size),
-    read: async (offset, length) => {
-      const buffer = new Uint8Array(Number(length));
-      await handle.read(buffer, 0, Number(length), Number(offset));
-      return buffer;
-    },
-  };
-  const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers: await loadDecompressHandlers() });
+  const reader = await McapIndexedReader.Initialize({
+    readable: fileReadable(handle),
+    decompressHandlers: await loadDecompressHandlers(),
+  });
   const channelIds = [...reader.channelsById.values()].filter((c) => c.topic === opts.topic).map((c) => c.id);
   const readers = new Map();  // channel id -> MessageReader
   for (const id of channelIds) {
     const channel = reader.channelsById.get(id);
     const schema = reader.schemasById.get(channel.schemaId);
     if (!schema || schema.encoding !== "omgidl") throw new Error(`${opts.topic}: no omgidl schema`);
-    readers.set(id, new MessageReader(schema.name, parseIDL(new TextDecoder().decode(schema.data))));
+    readers.set(id, omgidlMessageReader(schema));
   }
   if (channelIds.length > 0) {
     for await (const message of reader.readMessages({ topics: [opts.topic] })) {

@@ -12,6 +12,8 @@ import { open } from "node:fs/promises";
 import { McapIndexedReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
 
+import { fileReadable } from "./indexed-file.mjs";
+
 const args = process.argv.slice(2);
 const topicsAt = args.indexOf("--topics");
 const wanted = topicsAt >= 0 ? new Set(args[topicsAt + 1].split(",")) : null;
@@ -23,14 +25,7 @@ if (files.length !== 1) {
 const handle = await open(files[0], "r");
 try {
   const reader = await McapIndexedReader.Initialize({
-    readable: {
-      size: async () => BigInt((await handle.stat()).size),
-      read: async (offset, length) => {
-        const buffer = new Uint8Array(Number(length));
-        await handle.read(buffer, 0, Number(length), Number(offset));
-        return buffer;
-      },
-    },
+    readable: fileReadable(handle),
     decompressHandlers: await loadDecompressHandlers(),
   });
   const out = {};
