@@ -20,6 +20,8 @@ done
 [[ -n "$DOMAIN" ]] || { echo "FAIL [$TEST_NAME]: no free DDS domain (all 200 locks under /tmp held)" >&2; exit 1; }
 export CYCLONEDDS_URI="file://$THERMOLIO_SOURCE_DIR/deploy/cyclonedds/loopback.xml,<Domain Id=\"$DOMAIN\"/>"
 BIN="$THERMOLIO_BIN"
+# The tests' Python helpers (tum_poses.py) for their `python3 - <<'PY'` checks.
+export PYTHONPATH="$THERMOLIO_SOURCE_DIR/tests/integration${PYTHONPATH:+:$PYTHONPATH}"
 declare -A BG_PIDS=()
 CLEANUP_HOOKS=()   # commands run at exit, after the background processes are gone
 FAILED=0

@@ -37,6 +37,7 @@ recorded=("$WORK"/rec/*.mcap)
 log "the map against the simulator's truth"
 python3 - "$WORK/map.ply" "$WORK/est.tum" "$TRUTH/trajectory.tum" "$WORK/sample.txt" <<'PY' || fail "map checks (above)"
 import bisect, math, random, struct, sys
+from tum_poses import aligner, read_tum
 ply_path, est_path, truth_path, sample_path = sys.argv[1:]
 data = open(ply_path, 'rb').read()
 end = data.index(b'end_header\n') + len(b'end_header\n')
@@ -59,30 +60,12 @@ print(f"temperature median {median:.2f} degC, 1 % {temps[len(temps) // 100]:.2f}
 assert all(math.isfinite(t) and -40 < t < 150 for t in temps), "temperatures outside the camera's range"
 assert all(r['observations'] >= 1 for r in rows)
 
-def tum(path):
-    out = []
-    for line in open(path):
-        if line.startswith('#') or not line.strip():
-            continue
-        f = line.split()
-        sec, _, frac = f[0].partition('.')
-        out.append((int(sec) * 10**9 + int(frac.ljust(9, '0')), [float(x) for x in f[1:4]], [float(x) for x in f[4:8]]))
-    return out
-def rot(q):  # x y z w -> 3x3
-    x, y, z, w = q
-    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-def mul(A, v): return [sum(A[i][k] * v[k] for k in range(3)) for i in range(3)]
-def mulT(A, v): return [sum(A[k][i] * v[k] for k in range(3)) for i in range(3)]
-est, truth = tum(est_path), tum(truth_path)
+est, truth = read_tum(est_path), read_tum(truth_path)
 tt = [r[0] for r in truth]
 t0, pe0, qe0 = est[0]
 i = min(max(bisect.bisect_left(tt, t0), 0), len(tt) - 1)
 _, pt0, qt0 = truth[i]
-Rt0, Re0 = rot(qt0), rot(qe0)
-def to_scene(p):  # LIO world -> scene: T_truth(t0) * T_est(t0)^-1
-    return [a + b for a, b in zip(mul(Rt0, mulT(Re0, [x - y for x, y in zip(p, pe0)])), pt0)]
+to_scene = aligner(pe0, qe0, pt0, qt0)  # LIO world -> scene
 random.seed(1)
 sample = random.sample(rows, min(400, len(rows)))
 with open(sample_path, 'w') as out:

@@ -42,10 +42,9 @@ node "$READER/fields-mcap.mjs" "${recorded[0]}" --topic thermolio/cloud --fields
 import { open } from "node:fs/promises";
 import { McapIndexedReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
+import { fileReadable } from "./indexed-file.mjs";
 const h = await open(process.argv[1], "r");
-const readable = { size: async () => BigInt((await h.stat()).size),
-  read: async (o, n) => { const b = new Uint8Array(Number(n)); await h.read(b, 0, Number(n), Number(o)); return b; } };
-const r = await McapIndexedReader.Initialize({ readable, decompressHandlers: await loadDecompressHandlers() });
+const r = await McapIndexedReader.Initialize({ readable: fileReadable(h), decompressHandlers: await loadDecompressHandlers() });
 const t = [];
 for await (const m of r.readMessages({ topics: ["thermolio/pose"] })) t.push(m.logTime.toString());
 console.log(t.join("\n"));
@@ -53,21 +52,10 @@ await h.close();' "${recorded[0]}") > "$WORK/pose-logtime.txt" || fail "reading 
 
 python3 - "$truth" "$WORK/est.tum" "$WORK/stats.csv" "$WORK/pose.jsonl" "$WORK/cloud.jsonl" "$WORK/pose-logtime.txt" <<'PY' || fail "LIO output checks (above)"
 import bisect, csv, json, math, sys
+from tum_poses import aligner, read_tum
 truth_path, est_path, stats_path, pose_path, cloud_path, logtime_path = sys.argv[1:]
 
-def tum(path):
-    rows = []
-    for line in open(path):
-        if line.startswith('#') or not line.strip():
-            continue
-        f = line.split()
-        assert len(f) == 8, f"{path}: a line without 8 fields: {line!r}"
-        sec, _, frac = f[0].partition('.')
-        assert len(frac) == 9, f"{path}: stamp {f[0]} has not 9 decimals"
-        rows.append((int(sec) * 10**9 + int(frac), [float(x) for x in f[1:4]], [float(x) for x in f[4:8]]))
-    return rows
-
-truth, est = tum(truth_path), tum(est_path)
+truth, est = read_tum(truth_path), read_tum(est_path)
 assert len(est) > 50, f"only {len(est)} estimated poses for 10 s of 10 Hz scans"
 assert all(b[0] > a[0] for a, b in zip(est, est[1:])), "estimated stamps not increasing"
 assert all(abs(math.sqrt(sum(x * x for x in q)) - 1) < 1e-6 for _, _, q in est), "non-unit quaternions"
@@ -85,21 +73,11 @@ def truth_at(t):
     w = (t - ta) / (tb - ta)
     return [a + w * (b - a) for a, b in zip(pa, pb)], (qa if w < 0.5 else qb)
 
-def rot(q):  # x y z w -> 3x3
-    x, y, z, w = q
-    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-def mul(A, v): return [sum(A[i][k] * v[k] for k in range(3)) for i in range(3)]
-def mulT(A, v): return [sum(A[k][i] * v[k] for k in range(3)) for i in range(3)]
-
-# The LIO world frame is the body at initialisation: align it on the first estimated pose,
-# T_align = T_truth(t0) * T_est(t0)^-1, and compare where the rig ends up.
+# The LIO world frame is the body at initialisation: align it on the first estimated pose and compare where
+# the rig ends up.
 t0, pe0, qe0 = est[0]
 pt0, qt0 = truth_at(t0)
-Rt0, Re0 = rot(qt0), rot(qe0)
-def aligned(p):  # est world -> truth world
-    return [a + b for a, b in zip(mul(Rt0, mulT(Re0, [x - y for x, y in zip(p, pe0)])), pt0)]
+aligned = aligner(pe0, qe0, pt0, qt0)  # est world -> truth world
 tn, pen, _ = est[-1]
 ptn, _ = truth_at(tn)
 err = math.dist(aligned(pen), ptn)
