@@ -12,7 +12,7 @@ thermolio_library(thermolio_daemon_core
           system/Systemd.cpp
           sensors/SensorHub.cpp sensors/RawPublisher.cpp sensors/DriverFactory.cpp
           replay/ReplaySource.cpp pipeline/StageWorker.cpp
-          lio/Trajectory.cpp lio/LioStatsFile.cpp lio/LioMessages.cpp lio/LioStage.cpp lio/LioPublisher.cpp
+          lio/TrajectoryRecorder.cpp lio/LioStatsFile.cpp lio/LioMessages.cpp lio/LioStage.cpp lio/LioPublisher.cpp
           lio/RecordedLidarModel.cpp
           fusion/FusionStage.cpp fusion/FusedCloudPublisher.cpp fusion/MapTilePublisher.cpp
           calib/RigCompatibility.cpp calib/CalibrationStore.cpp calib/CalibrationPublisher.cpp calib/CaptureSolvers.cpp

@@ -29,7 +29,7 @@
 #include "common/livox/scan/LivoxLioPipeline.hpp"
 #include "common/status/HealthSnapshot.hpp"
 #include "daemon/lio/LioStatsFile.hpp"
-#include "daemon/lio/Trajectory.hpp"
+#include "daemon/lio/TrajectoryRecorder.hpp"
 #include "daemon/pipeline/BoundedQueue.hpp"
 #include "daemon/pipeline/StageWorker.hpp"
 
@@ -91,8 +91,8 @@ class LioStage {
   LioSnapshot latest() const;
   lio::LioStatus status() const;
   LioStageCounters counters() const;
-  const Trajectory& trajectory() const { return trajectory_; }
-  Trajectory& trajectory() { return trajectory_; }
+  const TrajectoryRecorder& trajectory() const { return trajectory_; }
+  TrajectoryRecorder& trajectory() { return trajectory_; }
 
   // Stops the thread (idempotent); whatever is still queued is left unprocessed.
   void stop();
@@ -116,7 +116,7 @@ class LioStage {
   LioStageConfig config_;
   ScanCallback on_scan_;
   BoundedQueue<Item> queue_;
-  Trajectory trajectory_;
+  TrajectoryRecorder trajectory_;
 
   // The worker only.
   std::unique_ptr<livox::LivoxLioPipeline> pipeline_;

@@ -1,6 +1,6 @@
 thermolio_unit_test(test_daemon_lio
   SOURCES
-    TrajectoryTest.cpp
+    TrajectoryRecorderTest.cpp
     LioStageTest.cpp
     LioMessagesTest.cpp
     LioConfigKeysTest.cpp

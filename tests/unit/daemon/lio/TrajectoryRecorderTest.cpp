@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "daemon/lio/LioStatsFile.hpp"
-#include "daemon/lio/Trajectory.hpp"
+#include "daemon/lio/TrajectoryRecorder.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -64,8 +64,8 @@ TEST(TumLine, EightFieldsReadingBackTheSameDoubles) {
   EXPECT_EQ(v[6], q.w());
 }
 
-TEST(Trajectory, KeepsTimeOrderAndRefusesWhatBreaksIt) {
-  Trajectory t;
+TEST(TrajectoryRecorder, KeepsTimeOrderAndRefusesWhatBreaksIt) {
+  TrajectoryRecorder t;
   EXPECT_TRUE(t.add({100, {1, 0, 0, 0}, {0, 0, 0}, 0}));
   EXPECT_TRUE(t.add({200, {1, 0, 0, 0}, {1, 0, 0}, 0}));
   EXPECT_FALSE(t.add({200, {1, 0, 0, 0}, {2, 0, 0}, 0}));  // same stamp
@@ -76,9 +76,9 @@ TEST(Trajectory, KeepsTimeOrderAndRefusesWhatBreaksIt) {
   EXPECT_EQ(t.refused(), 4u);
 }
 
-TEST(Trajectory, WritesTumThatReadsBackAndMarksReinitialisations) {
+TEST(TrajectoryRecorder, WritesTumThatReadsBackAndMarksReinitialisations) {
   const auto dir = temp_dir("tum");
-  Trajectory t;
+  TrajectoryRecorder t;
   for (int i = 0; i < 5; ++i) {
     Eigen::Quaterniond q(Eigen::AngleAxisd(0.1 * i, Eigen::Vector3d::UnitZ()));
     t.add({1'796'000'000'000'000'000 + i * 100'000'000LL, q, {0.5 * i, 0, 1.6}, 0});
@@ -104,8 +104,8 @@ TEST(Trajectory, WritesTumThatReadsBackAndMarksReinitialisations) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Trajectory, UnwritablePathIsNamed) {
-  Trajectory t;
+TEST(TrajectoryRecorder, UnwritablePathIsNamed) {
+  TrajectoryRecorder t;
   t.add({1, {1, 0, 0, 0}, {0, 0, 0}, 0});
   try {
     t.write_tum("/proc/no/such/dir/est.tum");

@@ -1,4 +1,4 @@
-#include "daemon/lio/Trajectory.hpp"
+#include "daemon/lio/TrajectoryRecorder.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -16,7 +16,7 @@ std::string format_tum_line(const TrajectoryPose& pose) {
   return util::format_tum_line(pose.stamp_ns, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
 }
 
-bool Trajectory::add(const TrajectoryPose& pose) {
+bool TrajectoryRecorder::add(const TrajectoryPose& pose) {
   const bool finite = pose.p_world_body_m.allFinite() && pose.R_world_body.coeffs().allFinite() &&
                       pose.R_world_body.norm() > 0.5;
   std::lock_guard lock(mutex_);
@@ -30,34 +30,34 @@ bool Trajectory::add(const TrajectoryPose& pose) {
   return true;
 }
 
-void Trajectory::start_segment() {
+void TrajectoryRecorder::start_segment() {
   std::lock_guard lock(mutex_);
   if (!poses_.empty() && poses_.back().segment == segment_) ++segment_;
 }
 
-void Trajectory::clear() {
+void TrajectoryRecorder::clear() {
   std::lock_guard lock(mutex_);
   poses_.clear();
   segment_ = 0;
   refused_ = 0;
 }
 
-std::size_t Trajectory::size() const {
+std::size_t TrajectoryRecorder::size() const {
   std::lock_guard lock(mutex_);
   return poses_.size();
 }
 
-uint64_t Trajectory::refused() const {
+uint64_t TrajectoryRecorder::refused() const {
   std::lock_guard lock(mutex_);
   return refused_;
 }
 
-std::vector<TrajectoryPose> Trajectory::poses() const {
+std::vector<TrajectoryPose> TrajectoryRecorder::poses() const {
   std::lock_guard lock(mutex_);
   return poses_;
 }
 
-std::size_t Trajectory::write_tum(const std::filesystem::path& path) const {
+std::size_t TrajectoryRecorder::write_tum(const std::filesystem::path& path) const {
   const std::vector<TrajectoryPose> copy = poses();
   util::create_parent_folder(path);
   const std::filesystem::path tmp = path.string() + ".part";

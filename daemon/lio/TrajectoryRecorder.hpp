@@ -1,8 +1,9 @@
 #pragma once
-// The estimated trajectory of a session: the body (IMU) pose at the end of every processed scan, kept in
-// memory (10 Hz scans: ~60 B a pose, ~2 MB an hour) and written as TUM on `save` and at exit
+// The recorder of a session's estimated trajectory: the body (IMU) pose at the end of every processed scan,
+// kept in memory (10 Hz scans: ~60 B a pose, ~2 MB an hour) and written as TUM on `save` and at exit
 // (--trajectory-out). Stamps are the raw topics' stamp_ns (host clock, UTC ns), the time base of the
-// simulator's FILE.truth/trajectory.tum, so the two compare directly.
+// simulator's FILE.truth/trajectory.tum, so the two compare directly. (Not the trajectories the simulator
+// follows, sim/trajectory, nor the ones thermolio-analyze evaluates, clients/analyze/trajectory.)
 //
 // TUM: one line per pose, "t x y z qx qy qz qw": t in seconds with all nine decimals of the nanoseconds
 // (integer arithmetic: exact), the body origin in the LIO world frame (m) and the unit quaternion
@@ -31,7 +32,7 @@ using util::format_tum_stamp;
 std::string format_tum_line(const TrajectoryPose& pose);
 
 // Thread-safe: the LIO thread appends, the command and main threads write files.
-class Trajectory {
+class TrajectoryRecorder {
  public:
   // Appends a pose; poses that do not advance in time (a replay started again, a clock step back) are
   // refused and counted, so the file stays strictly increasing in t as TUM tools expect.
