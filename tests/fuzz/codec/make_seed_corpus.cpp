@@ -3,26 +3,25 @@
 // ([selector byte][Draco stream]).
 //   make_codec_seed_corpus tests/fuzz/codec/corpus
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/codec/CloudAttributes.hpp"
 #include "common/codec/CloudContainer.hpp"
 #include "common/codec/ThermalCloudCodec.hpp"
+#include "tests/fuzz/SeedCorpus.hpp"
 #include "tests/unit/common/codec/TestClouds.hpp"
 
 int main(int argc, char** argv) {
   using namespace thermolio::codec;
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s <corpus directory>\n", argv[0]);
-    return 2;
-  }
-  const std::string dir = argv[1];
+  const std::optional<std::filesystem::path> corpus = thermolio::fuzz::seed_corpus_dir(argc, argv);
+  if (!corpus) return 2;
+  const std::string dir = corpus->string();
   int written = 0;
   auto write = [&](const std::string& name, const std::vector<std::uint8_t>& bytes) {
-    std::ofstream out(dir + "/" + name, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    thermolio::fuzz::write_seed_file(*corpus / name, bytes);
     ++written;
   };
   for (const bool keep_order : {false, true}) {

@@ -2,17 +2,18 @@
 // tiles with negative indices, two sessions).
 //   fuzz_map_file_make_seeds tests/fuzz/fusion/corpus
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "common/fusion/ThermalMapFile.hpp"
+#include "tests/fuzz/SeedCorpus.hpp"
 
 int main(int argc, char** argv) {
   using namespace thermolio::fusion;
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s <corpus directory>\n", argv[0]);
-    return 2;
-  }
-  const std::string dir = argv[1];
+  const std::optional<std::filesystem::path> corpus = thermolio::fuzz::seed_corpus_dir(argc, argv);
+  if (!corpus) return 2;
+  const std::string dir = corpus->string();
   FusionConfig config;
   config.max_voxels = 10000;
   save_map(ThermalVoxelMap(config, ""), dir + "/empty.tlmap");

@@ -1,32 +1,28 @@
 // Writes the seed corpus of fuzz_livox_packets: one valid frame of each typed message and one data packet of
 // each data type. Usage: fuzz_livox_make_seeds OUT_DIR
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/livox/Commands.hpp"
 #include "common/livox/DataPacket.hpp"
+#include "tests/fuzz/SeedCorpus.hpp"
 
 using namespace thermolio::livox;
 
 namespace {
 
 void write(const std::filesystem::path& dir, const std::string& name, const Bytes& bytes) {
-  std::ofstream out(dir / name, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  thermolio::fuzz::write_seed_file(dir / name, bytes);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUT_DIR\n", argv[0]);
-    return 2;
-  }
-  const std::filesystem::path dir = argv[1];
-  std::filesystem::create_directories(dir);
+  const std::optional<std::filesystem::path> corpus = thermolio::fuzz::seed_corpus_dir(argc, argv);
+  if (!corpus) return 2;
+  const std::filesystem::path& dir = *corpus;
   write(dir, "broadcast", encode_message(BroadcastMessage{"3GGDJ6K00100011", 6, 0}, 0));
   write(dir, "handshake", encode_message(HandshakeRequest{{192, 168, 1, 50}, 55501, 56501, 57501}, 1));
   write(dir, "handshake_ack", encode_message(HandshakeAck{0}, 1));

@@ -1,14 +1,15 @@
 // Writes the small seed corpus of fuzz_mcap_reader (committed in corpus/): tiny files for each
 // compression, with and without summary, cut off mid-chunk, and an empty one.
 // Usage: fuzz_mcap_make_seeds OUT_DIR
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/mcap/McapWriter.hpp"
+#include "tests/fuzz/SeedCorpus.hpp"
 
 using namespace thermolio::mcap;
 
@@ -37,12 +38,9 @@ void write_seed(const std::filesystem::path& path, Compression compression, int 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUT_DIR\n", argv[0]);
-    return 2;
-  }
-  const std::filesystem::path dir = argv[1];
-  std::filesystem::create_directories(dir);
+  const std::optional<std::filesystem::path> corpus = thermolio::fuzz::seed_corpus_dir(argc, argv);
+  if (!corpus) return 2;
+  const std::filesystem::path& dir = *corpus;
   write_seed(dir / "none.mcap", Compression::None, 7);
   write_seed(dir / "zstd.mcap", Compression::Zstd, 7);
   write_seed(dir / "lz4.mcap", Compression::Lz4, 7);
@@ -51,7 +49,6 @@ int main(int argc, char** argv) {
   std::ifstream in(dir / "zstd.mcap", std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   bytes.resize(bytes.size() * 2 / 3);
-  std::ofstream(dir / "zstd-truncated.mcap", std::ios::binary)
-      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  thermolio::fuzz::write_seed_file(dir / "zstd-truncated.mcap", bytes);
   return 0;
 }
