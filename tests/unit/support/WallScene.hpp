@@ -9,10 +9,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/camera/PinholeCamera.hpp"
 #include "common/fusion/FusionConfig.hpp"
+#include "common/fusion/FusionPipeline.hpp"
 #include "common/lio/LioState.hpp"
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/rig/RigCalibration.hpp"
@@ -40,6 +42,19 @@ struct WallScene {
     for (int v = 0; v < k.height_px; ++v) {
       for (int u = 0; u < k.width_px; ++u) rays[std::size_t(v) * k.width_px + u] = *camera.unproject({u, v});
     }
+  }
+
+  // The fusion pipeline for this rig (its true camera and radiometry) and the scene's fusion settings,
+  // deterministic: no wall-clock timeouts, the data decides.
+  fusion::FusionPipelineConfig pipeline_config(const std::string& session_id) const {
+    fusion::FusionPipelineConfig c;
+    c.fusion = fusion;
+    c.intrinsics = rig.camera.intrinsics;
+    c.radiometry = rig.camera.radiometry;
+    c.T_cam_body = T_cam_body;
+    c.session_id = session_id;
+    c.wall_clock_timeouts = false;
+    return c;
   }
 
   // The image (DN, row-major) the camera sees from body pose T_world_body; pixels that miss the wall see a
@@ -98,5 +113,15 @@ inline lio::ScanResult wall_scan(int k, double speed_m_s, lio::LioStatus status 
   }
   return r;
 }
+
+// The scene of the fusion pipeline's and the fusion stage's tests: the rig walking sideways at 0.5 m/s past
+// the wall, poses and scans of that walk.
+struct WalkingWallScene : WallScene {
+  static constexpr double kSpeedMS = 0.5;
+  static Eigen::Isometry3d T_world_body(int64_t t_ns) { return walking_pose(t_ns, kSpeedMS); }
+  static lio::ScanResult scan(int k, lio::LioStatus status = lio::LioStatus::Tracking) {
+    return wall_scan(k, kSpeedMS, status);
+  }
+};
 
 }  // namespace thermolio::testing

@@ -22,25 +22,13 @@ namespace {
 
 using testing::kEpochNs;
 using testing::kMs;
-using testing::kWallX;
 using testing::truth_c;
 constexpr int64_t kMonoNs = 5'000'000'000'000;  // the caller's monotonic clock at the start
-constexpr double kSpeedMS = 0.5;
 constexpr int kWallPoints = 41 * 31;
 
-struct Scene : testing::WallScene {
-  FusionPipelineConfig config() const {
-    FusionPipelineConfig c;
-    c.fusion = fusion;
-    c.intrinsics = rig.camera.intrinsics;
-    c.radiometry = rig.camera.radiometry;
-    c.T_cam_body = T_cam_body;
-    c.session_id = "test-session";
-    c.wall_clock_timeouts = false;  // the data decides (each test that wants the wall clock says so)
-    return c;
-  }
-
-  static Eigen::Isometry3d T_world_body(int64_t t_ns) { return testing::walking_pose(t_ns, kSpeedMS); }
+struct Scene : testing::WalkingWallScene {
+  // The data decides (each test that wants the wall clock says so).
+  FusionPipelineConfig config() const { return pipeline_config("test-session"); }
 
   // The frame exposed at kEpochNs + t_ms.
   TimedThermalFrame render(int64_t t_ms, uint64_t number = 0) const {
@@ -53,10 +41,6 @@ struct Scene : testing::WallScene {
     f.height_px = uint32_t(rig.camera.intrinsics.height_px);
     f.dn = render_dn(T_world_body(t_ns));
     return f;
-  }
-
-  static lio::ScanResult scan(int k, lio::LioStatus status = lio::LioStatus::Tracking) {
-    return testing::wall_scan(k, kSpeedMS, status);
   }
 };
 

@@ -15,6 +15,7 @@
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/fusion/FusionStage.hpp"
 #include "tests/unit/common/dds/LoopbackDomain.hpp"
+#include "tests/unit/daemon/fusion/WallFrame.hpp"
 #include "tests/unit/support/WallScene.hpp"
 
 namespace thermolio::daemon {
@@ -29,27 +30,14 @@ using testing::truth_c;
 struct Wall : testing::WallScene {
   FusionStageConfig config(double gain_factor) const {
     FusionStageConfig c;
-    c.pipeline.fusion = fusion;
-    c.pipeline.intrinsics = rig.camera.intrinsics;
-    c.pipeline.radiometry = rig.camera.radiometry;
+    c.pipeline = pipeline_config("test");
     c.pipeline.radiometry.gain_k *= gain_factor;
-    c.pipeline.T_cam_body = T_cam_body;
-    c.pipeline.session_id = "test";
-    c.pipeline.wall_clock_timeouts = false;
     return c;
   }
 
   // The frame through the rig's true camera and radiometry.
   drivers::ThermalFrame render(int64_t t_ns, uint64_t number) const {
-    drivers::ThermalFrame f;
-    f.host_stamp_ns = f.host_receive_ns = t_ns;
-    f.host_stamp_mapped = true;
-    f.frame_number = number;
-    f.width = uint32_t(rig.camera.intrinsics.width_px);
-    f.height = uint32_t(rig.camera.intrinsics.height_px);
-    f.pixel_format = "Mono16";
-    f.pixels = render_dn(Eigen::Isometry3d::Identity());
-    return f;
+    return testing::wall_frame(*this, t_ns, number, Eigen::Isometry3d::Identity());
   }
 
   static lio::ScanResult scan(int k) {

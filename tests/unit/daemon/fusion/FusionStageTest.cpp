@@ -18,6 +18,7 @@
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/fusion/FusionStage.hpp"
+#include "tests/unit/daemon/fusion/WallFrame.hpp"
 #include "tests/unit/support/WallScene.hpp"
 
 namespace thermolio::daemon {
@@ -25,38 +26,17 @@ namespace {
 
 using testing::kEpochNs;
 using testing::kMs;
-using testing::kWallX;
 using testing::truth_c;
-constexpr double kSpeedMS = 0.5;
 
-struct Scene : testing::WallScene {
+struct Scene : testing::WalkingWallScene {
   FusionStageConfig config() const {
     FusionStageConfig c;
-    c.pipeline.fusion = fusion;
-    c.pipeline.intrinsics = rig.camera.intrinsics;
-    c.pipeline.radiometry = rig.camera.radiometry;
-    c.pipeline.T_cam_body = T_cam_body;
-    c.pipeline.session_id = "test-session";
-    c.pipeline.wall_clock_timeouts = false;  // deterministic: the data decides
+    c.pipeline = pipeline_config("test-session");
     return c;
   }
 
-  static Eigen::Isometry3d T_world_body(int64_t t_ns) { return testing::walking_pose(t_ns, kSpeedMS); }
-
   drivers::ThermalFrame render(int64_t t_ns, uint64_t number) const {
-    drivers::ThermalFrame f;
-    f.host_stamp_ns = f.host_receive_ns = t_ns;
-    f.host_stamp_mapped = true;
-    f.frame_number = number;
-    f.width = uint32_t(rig.camera.intrinsics.width_px);
-    f.height = uint32_t(rig.camera.intrinsics.height_px);
-    f.pixel_format = "Mono16";
-    f.pixels = render_dn(T_world_body(t_ns));
-    return f;
-  }
-
-  static lio::ScanResult scan(int k, lio::LioStatus status = lio::LioStatus::Tracking) {
-    return testing::wall_scan(k, kSpeedMS, status);
+    return testing::wall_frame(*this, t_ns, number, T_world_body(t_ns));
   }
 };
 
