@@ -13,23 +13,16 @@
 namespace thermolio::lio {
 namespace {
 
-constexpr int64_t kImuPeriodNs = 5'000'000;  // 200 Hz
+using test::kImuPeriodNs;
 
-// Static for 1.5 s (initialisation), then a smooth wander with zero velocity and acceleration at its start.
+// The runs' wander (SyntheticRig), turning about all three axes and pitched 0.05 rad from the start.
 Eigen::Isometry3d wander(double t) {
-  const double s = std::max(0.0, t - 1.5);
-  const auto bump = [s](double a, double w) { return a * std::pow(1 - std::cos(w * s), 2); };
+  const auto bump = [t](double a, double w) { return test::wander_bump(t, a, w); };
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(bump(0.8, 0.6), bump(-0.5, 0.45), 1.4 + bump(0.1, 0.8));
+  T.translation() = test::wander_position(t);
   T.linear() = (Eigen::AngleAxisd(bump(0.4, 0.5), Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(0.05 + bump(0.05, 0.7), Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(bump(-0.05, 0.9), Eigen::Vector3d::UnitX())).toRotationMatrix();
-  return T;
-}
-
-Eigen::Isometry3d extrinsic() {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(0.04, 0.02, -0.03);
   return T;
 }
 
@@ -46,11 +39,7 @@ struct RunOutput {
 // Feeds IMU (with an optional fault) and scans in time order, as a driver would.
 RunOutput run(Estimator& est, const test::PoseFunction& pose, const std::vector<test::ScenePlane>& planes, double t1,
               const std::function<void(ImuSample&)>& fault = {}, double range_noise_m = 0.01) {
-  test::LidarSimConfig lidar;
-  lidar.T_imu_lidar = extrinsic();
-  lidar.range_noise_m = range_noise_m;
-  lidar.half_fov_rad = 1.0;  // +-57 deg: the side walls too
-  const std::vector<Scan> scans = test::simulate_scans(planes, pose, 0.0, t1, lidar);
+  const std::vector<Scan> scans = test::simulate_scans(planes, pose, 0.0, t1, test::run_lidar(range_noise_m));
   RunOutput r;
   std::size_t next_scan = 0;
   for (int64_t t = 0; t <= int64_t(t1 * 1e9) + 50'000'000; t += kImuPeriodNs) {
@@ -73,7 +62,7 @@ Eigen::Isometry3d truth_in_estimator_world(const test::PoseFunction& pose, doubl
 
 TEST(Estimator, TracksAKnownTrajectoryInABoxRoom) {
   const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
-  Estimator est(test_config(), extrinsic());
+  Estimator est(test_config(), test::run_T_imu_lidar());
   EXPECT_EQ(est.status(), LioStatus::NotStarted);
   const RunOutput r = run(est, wander, planes, 9.0);
   ASSERT_GT(r.results.size(), 80u);
@@ -138,7 +127,7 @@ TEST(Estimator, TracksAKnownTrajectoryInABoxRoom) {
 TEST(Estimator, ASingleWallIsDegenerateAndSaysWhichWay) {
   // Only the wall x = 6: translation in y and z and rotation about x are unobserved by the LiDAR.
   const std::vector<test::ScenePlane> wall{{Eigen::Vector3d(-1, 0, 0), 6.0}};
-  Estimator est(test_config(), extrinsic());
+  Estimator est(test_config(), test::run_T_imu_lidar());
   const test::PoseFunction still = [](double) { return wander(0); };
   // Little range noise: the normals of 5-point neighbourhoods 0.1-0.3 m across tilt by noise / spread, and
   // noisy normals would fake some information along the wall.
@@ -161,7 +150,7 @@ TEST(Estimator, ASingleWallIsDegenerateAndSaysWhichWay) {
 
 TEST(Estimator, DivergenceResetsAndTrackingResumes) {
   const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
-  Estimator est(test_config(), extrinsic());
+  Estimator est(test_config(), test::run_T_imu_lidar());
   const test::PoseFunction still = [](double) { return wander(0); };
   // A broken accelerometer for 0.3 s at t = 3 s: 300 m/s^2 drives the speed far past any hand-held motion.
   const auto fault = [](ImuSample& s) {
@@ -188,7 +177,7 @@ TEST(Estimator, DivergenceResetsAndTrackingResumes) {
 TEST(Estimator, WaitsForImuAndSaysSo) {
   LioConfig c = test_config();
   c.max_queued_scans = 3;
-  Estimator est(c, extrinsic());
+  Estimator est(c, test::run_T_imu_lidar());
   const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
   test::LidarSimConfig lidar;
   const std::vector<Scan> scans = test::simulate_scans(planes, wander, 0.0, 1.0, lidar);
@@ -205,7 +194,7 @@ TEST(Estimator, WaitsForImuAndSaysSo) {
 
 TEST(Estimator, StationaryFlagFollowsTheMotion) {
   const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
-  Estimator est(test_config(), extrinsic());
+  Estimator est(test_config(), test::run_T_imu_lidar());
   const RunOutput r = run(est, wander, planes, 5.0);
   bool still_seen = false, moving_seen = false;
   for (const ScanResult& res : r.results) {
@@ -251,16 +240,17 @@ TEST(Estimator, OnlineExtrinsicMovesTowardsTheTrueOne) {
   const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
   LioConfig c = test_config();
   c.estimate_extrinsic = true;
-  Eigen::Isometry3d wrong = extrinsic();
+  const Eigen::Isometry3d truth_T_imu_lidar = test::run_T_imu_lidar();
+  Eigen::Isometry3d wrong = truth_T_imu_lidar;
   wrong.translation() += Eigen::Vector3d(0.03, -0.02, 0.0);
   wrong.linear() = Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   Estimator est(c, wrong);
   const RunOutput r = run(est, wander, planes, 9.0);
   const LioState last = r.results.back().state;
   ASSERT_EQ(last.status, LioStatus::Tracking) << last.detail;
-  const double t_before = (wrong.translation() - extrinsic().translation()).norm();
-  const double t_after = (last.T_imu_lidar.translation() - extrinsic().translation()).norm();
-  const double r_after = Eigen::AngleAxisd(last.T_imu_lidar.linear() * extrinsic().linear().transpose()).angle();
+  const double t_before = (wrong.translation() - truth_T_imu_lidar.translation()).norm();
+  const double t_after = (last.T_imu_lidar.translation() - truth_T_imu_lidar.translation()).norm();
+  const double r_after = Eigen::AngleAxisd(last.T_imu_lidar.linear() * truth_T_imu_lidar.linear().transpose()).angle();
   EXPECT_LT(t_after, 1.5 * t_before) << last.T_imu_lidar.translation().transpose();
   EXPECT_LT(r_after, 0.3 * M_PI / 180);
   const Eigen::Isometry3d truth = truth_in_estimator_world(wander, double(last.stamp_ns) * 1e-9);
@@ -277,7 +267,7 @@ TEST(Estimator, ImuWithoutLidarKeepsTheBufferBounded) {
   // Initialised and tracking, then the LiDAR stops for 30 s while the IMU goes on: the state coasts on the
   // IMU (the rig is still, so it stays put) and the buffer holds a few seconds, not 30.
   const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
-  Estimator est(test_config(), extrinsic());
+  Estimator est(test_config(), test::run_T_imu_lidar());
   const test::PoseFunction still = [](double) { return wander(0); };
   const RunOutput r = run(est, still, planes, 3.0);
   ASSERT_EQ(r.results.back().state.status, LioStatus::Tracking);

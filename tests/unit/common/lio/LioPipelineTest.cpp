@@ -13,15 +13,14 @@
 namespace thermolio::lio {
 namespace {
 
-constexpr int64_t kImuPeriodNs = 5'000'000;  // 200 Hz
+using test::kImuPeriodNs;
 constexpr int64_t kS = 1'000'000'000;
 
-// Static for 1.5 s (initialisation), then a smooth wander starting with zero velocity and acceleration.
+// The runs' wander (SyntheticRig), turning about z and y only.
 Eigen::Isometry3d wander(double t) {
-  const double s = std::max(0.0, t - 1.5);
-  const auto bump = [s](double a, double w) { return a * std::pow(1 - std::cos(w * s), 2); };
+  const auto bump = [t](double a, double w) { return test::wander_bump(t, a, w); };
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(bump(0.8, 0.6), bump(-0.5, 0.45), 1.4 + bump(0.1, 0.8));
+  T.translation() = test::wander_position(t);
   T.linear() = (Eigen::AngleAxisd(bump(0.4, 0.5), Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(bump(0.05, 0.7), Eigen::Vector3d::UnitY()))
                    .toRotationMatrix();
@@ -30,17 +29,11 @@ Eigen::Isometry3d wander(double t) {
 
 Eigen::Isometry3d still(double) { return wander(0); }
 
-Eigen::Isometry3d extrinsic() {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(0.04, 0.02, -0.03);
-  return T;
-}
-
 LioPipelineConfig test_config() {
   LioPipelineConfig c;
   c.lio = lio_defaults_for("avia");
   c.lio.downsample_leaf_m = 0.3;
-  c.T_imu_lidar = extrinsic();
+  c.T_imu_lidar = test::run_T_imu_lidar();
   return c;
 }
 
@@ -66,11 +59,7 @@ struct Feed {
 
   // Feeds IMU samples and scans in time order (a scan once the IMU passed its end); returns every result.
   std::vector<LioPipelineScan> feed(LioPipeline& p, uint64_t* scans_fed = nullptr) const {
-    test::LidarSimConfig lidar;
-    lidar.T_imu_lidar = extrinsic();
-    lidar.range_noise_m = 0.01;
-    lidar.half_fov_rad = 1.0;
-    const std::vector<Scan> scans = test::simulate_scans(room(), pose, 0.0, duration_s, lidar);
+    const std::vector<Scan> scans = test::simulate_scans(room(), pose, 0.0, duration_s, test::run_lidar(0.01));
     std::vector<LioPipelineScan> out;
     const auto take = [&] {
       for (LioPipelineScan& s : p.poll()) out.push_back(std::move(s));

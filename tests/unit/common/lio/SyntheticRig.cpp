@@ -1,5 +1,6 @@
 #include "SyntheticRig.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -15,6 +16,29 @@ std::vector<ScenePlane> box_room(const Eigen::Vector3d& lo, const Eigen::Vector3
     p.push_back({-n, hi(a)});   // x_a = hi_a, normal -a
   }
   return p;
+}
+
+Eigen::Isometry3d run_T_imu_lidar() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.04, 0.02, -0.03);
+  return T;
+}
+
+double wander_bump(double t_s, double a, double w) {
+  const double s = std::max(0.0, t_s - 1.5);
+  return a * std::pow(1 - std::cos(w * s), 2);
+}
+
+Eigen::Vector3d wander_position(double t_s) {
+  return {wander_bump(t_s, 0.8, 0.6), wander_bump(t_s, -0.5, 0.45), 1.4 + wander_bump(t_s, 0.1, 0.8)};
+}
+
+LidarSimConfig run_lidar(double range_noise_m) {
+  LidarSimConfig lidar;
+  lidar.T_imu_lidar = run_T_imu_lidar();
+  lidar.range_noise_m = range_noise_m;
+  lidar.half_fov_rad = 1.0;
+  return lidar;
 }
 
 double cast(const std::vector<ScenePlane>& planes, const Eigen::Vector3d& o, const Eigen::Vector3d& d,

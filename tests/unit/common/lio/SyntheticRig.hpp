@@ -3,6 +3,7 @@
 // (ray casting in closed form), a smooth body trajectory given as a function of time, the exact IMU it
 // implies (angular rate and specific force by central differences of the pose), and LiDAR scans from a
 // rosette-like pattern cast from the LiDAR pose at each point's own time.
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -38,6 +39,17 @@ struct LidarSimConfig {
   Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();
   unsigned seed = 1;
 };
+
+// The runs of the estimator's and the pipeline's tests: a 200 Hz IMU, the LiDAR mounted with an offset and
+// no rotation, its rosette widened to +-57 deg (the side walls too).
+inline constexpr int64_t kImuPeriodNs = 5'000'000;
+// Their wander: static for 1.5 s (initialisation), then smooth bumps a (1 - cos(w s))^2 of s = t - 1.5 (zero
+// velocity and acceleration where they start). The position of the wander, and one bump (for the tests' own
+// rotations).
+Eigen::Vector3d wander_position(double t_s);
+double wander_bump(double t_s, double a, double w);
+Eigen::Isometry3d run_T_imu_lidar();
+LidarSimConfig run_lidar(double range_noise_m = 0.01);
 
 // Scans of 100 ms covering [t0, t1), LiDAR frame points with host stamps (ns since 0).
 std::vector<Scan> simulate_scans(const std::vector<ScenePlane>& planes, const PoseFunction& pose, double t0_s,
