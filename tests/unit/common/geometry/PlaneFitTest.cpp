@@ -10,23 +10,13 @@
 #include <random>
 
 #include "common/geometry/PlaneFit.hpp"
+#include "tests/unit/support/PointSets.hpp"
 
 namespace thermolio::geometry {
 namespace {
 
-// n points in a square patch of half-side half_m around `centre` on the plane of `normal`, displaced along
-// the normal by N(0, sigma_m).
-std::vector<Eigen::Vector3d> patch(const Eigen::Vector3d& normal, const Eigen::Vector3d& centre,
-                                   double half_m, double sigma_m, int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-half_m, half_m);
-  std::normal_distribution<double> noise(0, sigma_m);
-  const Eigen::Vector3d a = normal.unitOrthogonal();
-  const Eigen::Vector3d b = normal.cross(a);
-  std::vector<Eigen::Vector3d> pts;
-  for (int i = 0; i < n; ++i) pts.push_back(centre + u(rng) * a + u(rng) * b + noise(rng) * normal);
-  return pts;
-}
+using testing::plane_patch;
+using testing::two_pass_moments;
 
 TEST(GeometryPlaneFit, BothSolversAgreeWithEigensIterativeSolver) {
   std::mt19937 rng(5);
@@ -35,13 +25,8 @@ TEST(GeometryPlaneFit, BothSolversAgreeWithEigensIterativeSolver) {
   for (int trial = 0; trial < 500; ++trial) {
     const Eigen::Vector3d normal = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
     const Eigen::Vector3d centre = Eigen::Vector3d(g(rng), g(rng), g(rng)) * 50.0;
-    const auto pts = patch(normal, centre, 0.5, 0.005 + 0.001 * (trial % 20), 4 + trial % 30, 100 + trial);
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : pts) mean += p;
-    mean /= double(pts.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
-    cov /= double(pts.size());
+    const auto pts = plane_patch(normal, centre, 0.5, 0.005 + 0.001 * (trial % 20), 4 + trial % 30, 100 + trial);
+    const auto [mean, cov] = two_pass_moments(pts);
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> truth(cov);
     if (truth.eigenvalues()(0) > 0.5 * truth.eigenvalues()(1)) continue;  // normal not well defined
     for (const PlaneEigenSolver solver : {PlaneEigenSolver::kSmallestNewton, PlaneEigenSolver::kIterative}) {
@@ -63,7 +48,7 @@ TEST(GeometryPlaneFit, BothSolversAgreeWithEigensIterativeSolver) {
 }
 
 TEST(GeometryPlaneFit, FromMomentsEqualsFromPoints) {
-  const auto pts = patch(Eigen::Vector3d(0.3, -0.2, 0.9).normalized(), {4, 5, 6}, 0.4, 0.01, 40, 9);
+  const auto pts = plane_patch(Eigen::Vector3d(0.3, -0.2, 0.9).normalized(), {4, 5, 6}, 0.4, 0.01, 40, 9);
   PointMoments m;
   for (const auto& p : pts) m.add(p);
   const PlaneFitOptions o;

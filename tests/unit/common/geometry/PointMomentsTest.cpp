@@ -5,6 +5,7 @@
 #include <random>
 
 #include "common/geometry/PointMoments.hpp"
+#include "tests/unit/support/PointSets.hpp"
 
 namespace thermolio::geometry {
 namespace {
@@ -19,12 +20,7 @@ TEST(PointMoments, MatchesTwoPassMeanAndCovarianceFarFromTheOrigin) {
       points.emplace_back(far + 3 * g(rng), -far + g(rng), 2.0 + 0.1 * g(rng));
       m.add(points.back());
     }
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : points) mean += p;
-    mean /= double(points.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
-    cov /= double(points.size());
+    const auto [mean, cov] = testing::two_pass_moments(points);
     EXPECT_EQ(m.count(), 50u);
     EXPECT_LT((m.mean() - mean).norm(), 1e-9 * (1 + far));
     // 1e-6 of the smallest variance (1e-6 m^2): far coordinates must not wash out the spread.

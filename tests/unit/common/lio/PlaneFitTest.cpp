@@ -1,5 +1,7 @@
-// fit_plane against known planes with noise, and its refusals: a bent (two-plane) set, collinear and too few
-// points.
+// lio::fit_plane, the LIO's choice of common/geometry's plane fit (Newton solver, float points, the FAST-LIO
+// point-distance test, degeneracy at a spread ratio of 1e-4; geometry's own options and solvers:
+// tests/unit/common/geometry): against known planes with noise, also 2 km from the origin, and its
+// refusals: a bent (two-plane) set, collinear and too few points, and degeneracy exactly at its threshold.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,22 +11,17 @@
 #include <Eigen/Geometry>
 
 #include "common/lio/PlaneFit.hpp"
+#include "tests/unit/support/PointSets.hpp"
 
 namespace thermolio::lio {
 namespace {
 
-// n points on the plane normal.x + offset = 0 in a square patch of half-side half_m around its foot point
-// `centre`, displaced along the normal by N(0, sigma).
+// testing::plane_patch in the float points the LIO fits (centre: the plane's foot point).
 std::vector<Eigen::Vector3f> patch(const Eigen::Vector3d& normal, const Eigen::Vector3d& centre, double half_m,
                                    double sigma_m, int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-half_m, half_m);
-  std::normal_distribution<double> noise(0, sigma_m);
-  const Eigen::Vector3d a = normal.unitOrthogonal();
-  const Eigen::Vector3d b = normal.cross(a);
   std::vector<Eigen::Vector3f> pts;
-  for (int i = 0; i < n; ++i)
-    pts.push_back((centre + u(rng) * a + u(rng) * b + (sigma_m > 0 ? noise(rng) : 0.0) * normal).cast<float>());
+  for (const Eigen::Vector3d& p : testing::plane_patch(normal, centre, half_m, sigma_m, n, seed))
+    pts.push_back(p.cast<float>());
   return pts;
 }
 
@@ -96,12 +93,7 @@ TEST(PlaneFit, NormalIsTheLeastVarianceDirectionOfEigensIterativeSolver) {
     const double sigma = std::pow(10.0, -4 + 3.5 * u(rng));  // 0.1 mm .. 0.3 m
     const int n = 3 + trial % 18;
     const auto pts = patch(normal, centre, 0.5, sigma, n, 1000 + trial);
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : pts) mean += p.cast<double>();
-    mean /= n;
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& p : pts) cov += (p.cast<double>() - mean) * (p.cast<double>() - mean).transpose();
-    cov /= n;
+    const auto [mean, cov] = testing::two_pass_moments(pts);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     const Eigen::Vector3d l = eig.eigenvalues();
     const auto plane = fit_plane(pts, 10.0f);  // no distance refusal: only degeneracy
