@@ -65,6 +65,17 @@ RecordReport record_run(const SimOptions& o) {
   std::vector<uint16_t> pixels(camera ? std::size_t(thermal.width_px()) * thermal.height_px() : 0);
   livox::DataPacket parsed;
   double next_progress_s = 1.0;
+  // An IMU sample received by the host at stamp_ns (the Livox's own or a separate IMU's).
+  const auto write_imu = [&](const livox::ImuSample& s, int64_t stamp_ns, int64_t device_stamp_ns) {
+    thermolio_msg_RawImu m{};
+    m.device_id = dds::borrow(o.device_id);
+    m.stamp_ns = stamp_ns;
+    m.device_stamp_ns = device_stamp_ns;
+    m.receive_ns = stamp_ns;
+    m.angular_velocity_rad_s = {s.gyro_x_rad_s, s.gyro_y_rad_s, s.gyro_z_rad_s};
+    m.linear_acceleration_g = {s.acc_x_g, s.acc_y_g, s.acc_z_g};
+    channels.write(m, o.device_id, m.stamp_ns);
+  };
   while (true) {
     // The next sample of each stream by its time; write the earliest.
     const double t_lidar = maker.packet_first_shot_time_s(packet);
@@ -95,28 +106,13 @@ RecordReport record_run(const SimOptions& o) {
       ++packet;
     } else if (t == t_imu && external_imu) {
       // A separate IMU (e.g. beside a Mid-70), read and stamped by the host: no device clock of its own.
-      const livox::ImuSample s = external_imu->sample(t);
-      thermolio_msg_RawImu m{};
-      m.device_id = dds::borrow(o.device_id);
-      m.stamp_ns = epoch_ns + ns_of(t);
-      m.device_stamp_ns = m.stamp_ns;
-      m.receive_ns = m.stamp_ns;
-      m.angular_velocity_rad_s = {s.gyro_x_rad_s, s.gyro_y_rad_s, s.gyro_z_rad_s};
-      m.linear_acceleration_g = {s.acc_x_g, s.acc_y_g, s.acc_z_g};
-      channels.write(m, o.device_id, m.stamp_ns);
+      const int64_t stamp_ns = epoch_ns + ns_of(t);
+      write_imu(external_imu->sample(t), stamp_ns, stamp_ns);
       ++imu_index;
     } else if (t == t_imu) {
       const livox::Bytes bytes = maker.imu_packet(imu_index, 0);
       livox::parse_data_packet(bytes, point_interval_ns, parsed);
-      const livox::ImuSample& s = *parsed.imu;
-      thermolio_msg_RawImu m{};
-      m.device_id = dds::borrow(o.device_id);
-      m.stamp_ns = epoch_ns + ns_of(t);
-      m.device_stamp_ns = parsed.timestamp_ns;
-      m.receive_ns = m.stamp_ns;
-      m.angular_velocity_rad_s = {s.gyro_x_rad_s, s.gyro_y_rad_s, s.gyro_z_rad_s};
-      m.linear_acceleration_g = {s.acc_x_g, s.acc_y_g, s.acc_z_g};
-      channels.write(m, o.device_id, m.stamp_ns);
+      write_imu(*parsed.imu, epoch_ns + ns_of(t), parsed.timestamp_ns);
       ++imu_index;
     } else {
       sensors.render_thermal(t, pixels);
