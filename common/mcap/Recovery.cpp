@@ -56,22 +56,12 @@ class Rewriter {
       case Opcode::Chunk:
         start_chunk(r);
         break;
-      case Opcode::Attachment: {
-        AttachmentIndex index = parse_attachment_for_index(r.body);
-        index.offset = sink_.offset();
-        index.length = kRecordPrefixBytes + r.length;
-        copy(r);
-        summary_.add_attachment(index);
+      case Opcode::Attachment:
+        summary_.add_attachment(copy_indexed(r, parse_attachment_for_index(r.body)));
         break;
-      }
-      case Opcode::Metadata: {
-        MetadataIndex index = parse_metadata_for_index(r.body);
-        index.offset = sink_.offset();
-        index.length = kRecordPrefixBytes + r.length;
-        copy(r);
-        summary_.add_metadata(index);
+      case Opcode::Metadata:
+        summary_.add_metadata(copy_indexed(r, parse_metadata_for_index(r.body)));
         break;
-      }
       default:
         // Application-defined records (0x80+) are kept; Message Index records are rebuilt, and summary
         // records or Data End do not belong here.
@@ -114,6 +104,16 @@ class Rewriter {
 
  private:
   void copy(const DataRecord& r) { sink_.write({record_prefix(r.opcode, r.length), r.body}); }
+
+  // Copies a record that the summary indexes (an attachment, a metadata record): its index entry, with where
+  // the copy lands in the output.
+  template <typename Index>
+  Index copy_indexed(const DataRecord& r, Index index) {
+    index.offset = sink_.offset();
+    index.length = kRecordPrefixBytes + r.length;
+    copy(r);
+    return index;
+  }
 
   void schema_or_channel(const DataRecord& r, bool copy_record) {
     if (static_cast<Opcode>(r.opcode) == Opcode::Schema) {
