@@ -8,6 +8,7 @@
 // says which). device_stamp_ns is the device's own stamp, untouched, for replay and for clock-sync tests.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -48,6 +49,16 @@ struct ThermalFrame {
   std::string pixel_format;  // GenICam name: "Mono16", "Mono14"
   std::vector<uint16_t> pixels;  // row-major DN
 };
+
+// Stamps a sample (LidarPacket, ImuReading, ThermalFrame) by the rule above: host_stamp_ns is mapped_ns, the
+// device stamp mapped through the clock sync, or the receive time while the sync gives no mapping.
+template <typename Sample>
+void set_stamps(Sample& sample, int64_t host_receive_ns, int64_t device_stamp_ns, std::optional<int64_t> mapped_ns) {
+  sample.host_receive_ns = host_receive_ns;
+  sample.host_stamp_ns = mapped_ns.value_or(host_receive_ns);
+  sample.host_stamp_mapped = mapped_ns.has_value();
+  sample.device_stamp_ns = device_stamp_ns;
+}
 
 struct LidarCallbacks {
   std::function<void(const LidarPacket&)> on_points;

@@ -452,15 +452,10 @@ void AravisCamera::handle_buffer(Session& session, void* opaque_buffer) {
 
   ThermalFrame frame;
   const guint64 system_stamp = arv_buffer_get_system_timestamp(buffer);
-  frame.host_receive_ns = system_stamp != 0 ? static_cast<int64_t>(system_stamp) : realtime_now_ns();
-  frame.device_stamp_ns = static_cast<int64_t>(arv_buffer_get_timestamp(buffer));
-  session.sync.add(frame.device_stamp_ns, frame.host_receive_ns);
-  if (const std::optional<int64_t> mapped = session.sync.to_host(frame.device_stamp_ns)) {
-    frame.host_stamp_ns = *mapped;
-    frame.host_stamp_mapped = true;
-  } else {
-    frame.host_stamp_ns = frame.host_receive_ns;
-  }
+  const int64_t receive_ns = system_stamp != 0 ? static_cast<int64_t>(system_stamp) : realtime_now_ns();
+  const auto device_stamp_ns = static_cast<int64_t>(arv_buffer_get_timestamp(buffer));
+  session.sync.add(device_stamp_ns, receive_ns);
+  set_stamps(frame, receive_ns, device_stamp_ns, session.sync.to_host(device_stamp_ns));
   frame.frame_number = block_id;
   frame.width = static_cast<uint32_t>(width);
   frame.height = static_cast<uint32_t>(height);

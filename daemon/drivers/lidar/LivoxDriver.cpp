@@ -371,10 +371,7 @@ struct LivoxDriver::Impl {
     }
     if (!callbacks.on_points) return;
     LidarPacket out;
-    out.host_receive_ns = d.receive_realtime_ns;
-    out.host_stamp_ns = mapped.value_or(d.receive_realtime_ns);
-    out.host_stamp_mapped = mapped.has_value();
-    out.device_stamp_ns = stamp;
+    set_stamps(out, d.receive_realtime_ns, stamp, mapped);
     out.sensor_model = model.name;
     out.bytes = std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(buffer.data()), d.size);
     out.parsed = &packet;
@@ -393,10 +390,7 @@ struct LivoxDriver::Impl {
     }
     if (!callbacks.on_imu) return;
     ImuReading out;
-    out.host_receive_ns = d.receive_realtime_ns;
-    out.host_stamp_ns = mapped.value_or(d.receive_realtime_ns);
-    out.host_stamp_mapped = mapped.has_value();
-    out.device_stamp_ns = stamp;
+    set_stamps(out, d.receive_realtime_ns, stamp, mapped);
     out.sample = *packet.imu;
     callbacks.on_imu(out);
   }
