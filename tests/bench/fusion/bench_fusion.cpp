@@ -16,26 +16,14 @@
 #include "common/fusion/FrameFusion.hpp"
 #include "common/fusion/SurfaceNormals.hpp"
 #include "common/radiometry/RadiometricModel.hpp"
+#include "tests/bench/BenchSupport.hpp"
 
 using namespace thermolio;
 
 namespace {
 
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-std::string load_average() {
-  std::FILE* f = std::fopen("/proc/loadavg", "r");
-  if (!f) return "unknown";
-  char buffer[64] = {};
-  const bool ok = std::fgets(buffer, sizeof buffer, f) != nullptr;
-  std::fclose(f);
-  std::string text = ok ? buffer : "unknown";
-  return text.substr(0, text.find(' ', text.find(' ', text.find(' ') + 1) + 1));
-}
+using thermolio::bench::thread_cpu_s;
+using thermolio::bench::load_average;
 
 // Points on a wall (x = 9 + small relief) and a pillar (x in [4, 4.4]) in front of a camera at the origin
 // looking along +x, spread over the camera's view plus a margin (what a LiDAR scan beyond the camera's

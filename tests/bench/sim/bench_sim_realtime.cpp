@@ -49,18 +49,15 @@
 #include "sim/thermal/PixelRays.hpp"
 #include "sim/thermal/ThermalImager.hpp"
 #include "sim/trajectory/TrajectoryConfig.hpp"
+#include "tests/bench/BenchSupport.hpp"
 
 namespace {
+
+using thermolio::bench::thread_cpu_s;
 
 using namespace thermolio;
 using namespace thermolio::sim;
 using Clock = std::chrono::steady_clock;
-
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double wall_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 

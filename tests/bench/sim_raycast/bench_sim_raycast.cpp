@@ -23,8 +23,11 @@
 #include "sim/scene/SceneLoader.hpp"
 #include "sim/scene/TemperatureField.hpp"
 #include "sim/sensors/LivoxScanPattern.hpp"
+#include "tests/bench/BenchSupport.hpp"
 
 namespace {
+
+using thermolio::bench::thread_cpu_s;
 
 using namespace thermolio::sim;
 using Clock = std::chrono::steady_clock;
@@ -36,12 +39,6 @@ constexpr double kThermalRaysPerS = kWidth * kHeight * kFrameRateHz;
 constexpr float kMaxRangeM = 200.0f;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // Rays per second of this thread's CPU time (what one core does when it is ours; the machine is shared, so
 // wall time mostly measures the neighbours): the best run and the median.

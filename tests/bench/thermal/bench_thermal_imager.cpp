@@ -12,22 +12,20 @@
 #include <vector>
 
 #include "sim/thermal/ThermalImager.hpp"
+#include "tests/bench/BenchSupport.hpp"
 
 using namespace thermolio::sim;
 
 namespace {
+
+using thermolio::bench::thread_cpu_s;
+using thermolio::bench::load_average;
 
 struct Result {
   double frames_per_s;      // wall clock
   double frames_per_cpu_s;  // this thread's CPU time: what the code costs, even on a loaded machine
   double checksum;
 };
-
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 Result run(ThermalImager& imager, const std::vector<SceneSample>& scene, double seconds) {
   std::vector<std::uint16_t> frame(imager.pixel_count());
@@ -43,16 +41,6 @@ Result run(ThermalImager& imager, const std::vector<SceneSample>& scene, double 
     elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return {frames / elapsed_s, frames / (thread_cpu_s() - cpu_start_s), checksum};
-}
-
-std::string load_average() {
-  std::FILE* f = std::fopen("/proc/loadavg", "r");
-  if (!f) return "unknown";
-  char buffer[64] = {};
-  const bool ok = std::fgets(buffer, sizeof buffer, f) != nullptr;
-  std::fclose(f);
-  std::string text = ok ? buffer : "unknown";
-  return text.substr(0, text.find(' ', text.find(' ', text.find(' ') + 1) + 1));
 }
 
 }  // namespace
