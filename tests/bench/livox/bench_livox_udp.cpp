@@ -22,6 +22,7 @@
 #include "sim/livox/AnalyticSources.hpp"
 #include "sim/livox/LivoxEmulator.hpp"
 #include "sim/livox/LivoxPacketMaker.hpp"
+#include "tests/unit/daemon/drivers/lidar/LinkTestSupport.hpp"
 
 using namespace thermolio;
 using Clock = std::chrono::steady_clock;
@@ -30,34 +31,16 @@ namespace {
 
 constexpr double kAviaPacketsPerSecond = 2500.0;  // 240 000 pts/s in 96-point type-2 packets
 
-bool wait_until(const std::function<bool()>& condition, double timeout_s) {
-  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
-  while (Clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
+using test::wait_until;
 
 drivers::LivoxDriverConfig driver_config() {
-  drivers::LivoxDriverConfig c;
-  c.host_address = "127.0.0.1";
-  c.listen_address = "127.0.0.1";
-  c.broadcast_port = 0;
-  c.device_command_port = 0;
+  drivers::LivoxDriverConfig c = test::loopback_driver_config();
   c.reconnect_after_s = 5.0;
   return c;
 }
 
 sim::LivoxEmulatorConfig emulator_config(std::uint16_t broadcast_port) {
-  sim::LivoxEmulatorConfig c;
-  c.device_type = livox::DeviceType::kAvia;
-  c.bind_address = "127.0.0.1";
-  c.command_port = 0;
-  c.broadcast_address = "127.0.0.1";
-  c.broadcast_port = broadcast_port;
-  c.broadcast_period_s = 0.05;
-  return c;
+  return test::loopback_emulator_config(livox::DeviceType::kAvia, broadcast_port);
 }
 
 struct Consumer {

@@ -27,13 +27,19 @@ inline bool wait_until(const std::function<bool()>& condition, double timeout_s)
   return condition();
 }
 
-// Short timeouts so a test takes a second or two, not the real device's 3 s.
-inline drivers::LivoxDriverConfig fast_driver_config() {
+// The driver on 127.0.0.1 with ephemeral ports; the device's timings.
+inline drivers::LivoxDriverConfig loopback_driver_config() {
   drivers::LivoxDriverConfig c;
   c.host_address = "127.0.0.1";
   c.listen_address = "127.0.0.1";
   c.broadcast_port = 0;
   c.device_command_port = 0;
+  return c;
+}
+
+// Short timeouts so a test takes a second or two, not the real device's 3 s.
+inline drivers::LivoxDriverConfig fast_driver_config() {
+  drivers::LivoxDriverConfig c = loopback_driver_config();
   c.heartbeat_period_s = 0.1;
   c.ack_timeout_s = 0.2;
   c.command_retries = 3;
@@ -42,15 +48,22 @@ inline drivers::LivoxDriverConfig fast_driver_config() {
   return c;
 }
 
-inline sim::LivoxEmulatorConfig fast_emulator_config(livox::DeviceType type, std::uint16_t broadcast_port) {
+// The emulator on 127.0.0.1 with an ephemeral command port, broadcasting every 50 ms to the driver's
+// broadcast_port.
+inline sim::LivoxEmulatorConfig loopback_emulator_config(livox::DeviceType type, std::uint16_t broadcast_port) {
   sim::LivoxEmulatorConfig c;
   c.device_type = type;
-  c.broadcast_code = type == livox::DeviceType::kMid70 ? "3GGDJ6K00100101" : "1PQDH7600100321";
   c.bind_address = "127.0.0.1";
   c.command_port = 0;
   c.broadcast_address = "127.0.0.1";
   c.broadcast_port = broadcast_port;
   c.broadcast_period_s = 0.05;
+  return c;
+}
+
+inline sim::LivoxEmulatorConfig fast_emulator_config(livox::DeviceType type, std::uint16_t broadcast_port) {
+  sim::LivoxEmulatorConfig c = loopback_emulator_config(type, broadcast_port);
+  c.broadcast_code = type == livox::DeviceType::kMid70 ? "3GGDJ6K00100101" : "1PQDH7600100321";
   c.heartbeat_timeout_s = 0.5;
   return c;
 }
