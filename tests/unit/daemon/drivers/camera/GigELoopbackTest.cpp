@@ -17,15 +17,9 @@
 #include "sim/gige/GigECameraServer.hpp"
 #include "tests/unit/daemon/drivers/camera/GigETestSupport.hpp"
 
-namespace thermolio {
+namespace thermolio::drivers::camera::gige_test {
 namespace {
 
-using drivers::ThermalFrame;
-using drivers::camera::AravisCamera;
-using drivers::camera::AravisCameraConfig;
-using gige_test::eventually;
-using gige_test::FrameCollector;
-using gige_test::state_of;
 using namespace std::chrono_literals;
 using sim::gige::FrameRequest;
 using sim::gige::GigECameraServer;
@@ -272,4 +266,4 @@ TEST(GigECameraServer, RejectsBadConfiguration) {
 }
 
 }  // namespace
-}  // namespace thermolio
+}  // namespace thermolio::drivers::camera::gige_test

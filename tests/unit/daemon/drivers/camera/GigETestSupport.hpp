@@ -1,5 +1,6 @@
 #pragma once
 // Shared by the GigE loopback tests: a thread-safe collector of the driver's frames, and waiting with a bound.
+// The tests live in this namespace, inside the driver's: its types need no using-declarations.
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -9,7 +10,7 @@
 
 #include "daemon/drivers/SensorDriver.hpp"
 
-namespace thermolio::gige_test {
+namespace thermolio::drivers::camera::gige_test {
 
 class FrameCollector {
  public:
@@ -51,4 +52,4 @@ inline thermolio_msg_SensorState state_of(const drivers::SensorDriver& driver) {
   return driver.status().front().state;
 }
 
-}  // namespace thermolio::gige_test
+}  // namespace thermolio::drivers::camera::gige_test

@@ -17,15 +17,9 @@
 
 extern char** environ;
 
-namespace thermolio {
+namespace thermolio::drivers::camera::gige_test {
 namespace {
 
-using drivers::ThermalFrame;
-using drivers::camera::AravisCamera;
-using drivers::camera::AravisCameraConfig;
-using gige_test::eventually;
-using gige_test::FrameCollector;
-using gige_test::state_of;
 using namespace std::chrono_literals;
 
 // Runs arv-fake-gv-camera-0.8 -i 127.0.0.1 -s <serial> for the life of the object.
@@ -145,4 +139,4 @@ TEST(StockFakeCamera, RefusedPixelFormatIsAnErrorNamingIt) {
 }
 
 }  // namespace
-}  // namespace thermolio
+}  // namespace thermolio::drivers::camera::gige_test
