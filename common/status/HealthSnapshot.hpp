@@ -30,6 +30,9 @@ struct QueueStatus {
   uint32_t depth = 0;
   uint32_t capacity = 0;
   uint64_t dropped = 0;
+
+  // A source that can wait (a replay) should: more than half of this queue is waiting.
+  bool more_than_half_full() const { return std::size_t(depth) * 2 > capacity; }
 };
 
 struct HealthSnapshot {

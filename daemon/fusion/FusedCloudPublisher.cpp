@@ -29,23 +29,12 @@ void FusedCloudPublisher::stop() {
 
 void FusedCloudPublisher::push(FusedScan&& scan) {
   if (stop_) return;
-  ++pending_;
-  if (!queue_.push(std::move(scan))) --pending_;
+  queue_.push(std::move(scan));
 }
 
-bool FusedCloudPublisher::drain(double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (pending_ > 0) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
-}
+bool FusedCloudPublisher::drain(double timeout_s) { return queue_.drain(timeout_s); }
 
-bool FusedCloudPublisher::backlogged() const {
-  const status::QueueStatus h = queue_.health();
-  return std::size_t(h.depth) * 2 > h.capacity;
-}
+bool FusedCloudPublisher::backlogged() const { return queue_.more_than_half_full(); }
 
 void FusedCloudPublisher::loop() {
   while (true) {
@@ -55,7 +44,7 @@ void FusedCloudPublisher::loop() {
       continue;
     }
     write(*s);
-    --pending_;
+    queue_.done();
   }
 }
 

@@ -11,7 +11,7 @@
 #include "common/dds/Participant.hpp"
 #include "common/dds/Writer.hpp"
 #include "daemon/fusion/FusionStage.hpp"
-#include "daemon/pipeline/BoundedQueue.hpp"
+#include "daemon/pipeline/PublishQueue.hpp"
 
 namespace thermolio::daemon {
 
@@ -49,8 +49,8 @@ class FusedCloudPublisher {
   std::string device_id_;
   FusedCloudPublisherConfig config_;
   dds::Writer<thermolio_msg_Cloud> writer_;
-  BoundedQueue<FusedScan> queue_;
-  std::atomic<uint64_t> pending_{0}, written_{0}, errors_{0};
+  PublishQueue<FusedScan> queue_;
+  std::atomic<uint64_t> written_{0}, errors_{0};
   uint64_t sequence_ = 0;  // publisher thread only
   std::atomic<bool> stop_{false};
   std::thread thread_;

@@ -129,8 +129,7 @@ void FusionStage::publish_counters() {
 }
 
 bool FusionStage::backlogged() const {
-  if (StageWorker::more_than_half_full(frames_.health()) ||
-      StageWorker::more_than_half_full(scans_.health())) {
+  if (frames_.health().more_than_half_full() || scans_.health().more_than_half_full()) {
     return true;
   }
   // Frames held for scans that have not come yet: wait while scans still arrive (they will release the

@@ -38,23 +38,12 @@ void LioPublisher::stop() {
 
 void LioPublisher::push_scan(lio::ScanResult&& result) {
   if (!config_.publish_cloud || stop_) return;
-  ++clouds_pending_;
-  if (!clouds_.push(std::move(result))) --clouds_pending_;
+  clouds_.push(std::move(result));
 }
 
-bool LioPublisher::drain(double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (clouds_pending_ > 0) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
-}
+bool LioPublisher::drain(double timeout_s) { return clouds_.drain(timeout_s); }
 
-bool LioPublisher::backlogged() const {
-  const status::QueueStatus h = clouds_.health();
-  return std::size_t(h.depth) * 2 > h.capacity;
-}
+bool LioPublisher::backlogged() const { return clouds_.more_than_half_full(); }
 
 void LioPublisher::count_error(const char* what, const std::exception& e) {
   if (write_errors_++ == 0) spdlog::warn("lio: {}: {} (further errors are only counted)", what, e.what());
@@ -95,7 +84,7 @@ void LioPublisher::cloud_loop() {
       continue;
     }
     write_cloud(*r);
-    --clouds_pending_;
+    clouds_.done();
   }
 }
 

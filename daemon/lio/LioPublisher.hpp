@@ -16,7 +16,7 @@
 #include "common/dds/Participant.hpp"
 #include "common/dds/Writer.hpp"
 #include "daemon/lio/LioStage.hpp"
-#include "daemon/pipeline/BoundedQueue.hpp"
+#include "daemon/pipeline/PublishQueue.hpp"
 
 namespace thermolio::daemon {
 
@@ -66,8 +66,7 @@ class LioPublisher {
   LioPublisherConfig config_;
   dds::Writer<thermolio_msg_Pose> pose_writer_;
   dds::Writer<thermolio_msg_Cloud> cloud_writer_;
-  BoundedQueue<lio::ScanResult> clouds_;
-  std::atomic<uint64_t> clouds_pending_{0};
+  PublishQueue<lio::ScanResult> clouds_;
   std::atomic<uint64_t> poses_written_{0}, clouds_written_{0}, write_errors_{0};
   uint64_t cloud_sequence_ = 0;  // cloud thread only
   std::mutex stop_mutex_;

@@ -86,7 +86,7 @@ void LioStage::request_reset(std::string why) {
   reset_why_ = std::move(why);
 }
 
-bool LioStage::backlogged() const { return StageWorker::more_than_half_full(queue_.health()); }
+bool LioStage::backlogged() const { return queue_.health().more_than_half_full(); }
 
 bool LioStage::drain(double timeout_s, bool end_of_stream) { return worker_.drain(timeout_s, end_of_stream); }
 

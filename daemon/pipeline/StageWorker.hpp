@@ -69,11 +69,6 @@ class StageWorker {
   void stop();
   bool stopped() const { return stop_; }
 
-  // A source that can wait (a replay) should: more than half of this queue is waiting.
-  static bool more_than_half_full(const status::QueueStatus& queue) {
-    return std::size_t(queue.depth) * 2 > queue.capacity;
-  }
-
  private:
   void run();
 

@@ -99,7 +99,7 @@ void RawPublisher::wait_for_acks(double timeout_s) {
 
 bool RawPublisher::backlogged() const {
   for (const auto& q : queue_health()) {
-    if (q.depth * 2 > q.capacity) return true;
+    if (q.more_than_half_full()) return true;
   }
   return false;
 }

@@ -83,11 +83,11 @@ TEST(StageWorker, ItemsDroppedOnOverloadDoNotKeepDrainWaiting) {
   Summer s(true, true);
   for (int i = 1; i <= 20; ++i) s.worker.push(s.queue, int(i));  // capacity 8: the 12 oldest are dropped
   EXPECT_EQ(s.queue.health().dropped, 12u);
-  EXPECT_TRUE(StageWorker::more_than_half_full(s.queue.health()));
+  EXPECT_TRUE(s.queue.health().more_than_half_full());
   s.hold = false;
   ASSERT_TRUE(s.worker.drain(10.0));
   EXPECT_EQ(s.seen, (std::vector<int>{13, 14, 15, 16, 17, 18, 19, 20}));
-  EXPECT_FALSE(StageWorker::more_than_half_full(s.queue.health()));
+  EXPECT_FALSE(s.queue.health().more_than_half_full());
 }
 
 TEST(StageWorker, APassThatThrowsIsReportedAndTheWorkerGoesOn) {
