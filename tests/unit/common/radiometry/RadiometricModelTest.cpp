@@ -9,6 +9,7 @@
 #include "common/radiometry/BandRadiance.hpp"
 #include "common/radiometry/Planck.hpp"
 #include "common/radiometry/RadiometricModel.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 
 namespace thermolio::radiometry {
 namespace {
@@ -87,12 +88,7 @@ TEST(RadiometricModel, LowEmissivityPullsTheReadingTowardsTheSurroundings) {
 
 TEST(RadiometricModel, RejectsBadParametersAndOutOfRangeDn) {
   auto expect_field = [](RadiometricParameters p, const std::string& field) {
-    try {
-      RadiometricModel model(p);
-      ADD_FAILURE() << "no throw for " << field;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
+    testing::expect_throw_naming([&] { RadiometricModel model(p); }, field);
   };
   auto p = parameters();
   p.gain_k = 0.0;

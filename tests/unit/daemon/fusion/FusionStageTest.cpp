@@ -19,6 +19,7 @@
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/fusion/FusionStage.hpp"
 #include "tests/unit/daemon/fusion/WallFrame.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 #include "tests/unit/support/WallScene.hpp"
 
 namespace thermolio::daemon {
@@ -216,12 +217,7 @@ TEST(FusionStage, ReinitialisationStartsANewMapSession) {
 TEST(FusionStage, RefusesAnInvalidConfigByField) {
   FusionStageConfig c = scene().config();
   c.pipeline.fusion.window_s = -1;
-  try {
-    FusionStage stage(c);
-    FAIL() << "accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("window_s"), std::string::npos) << e.what();
-  }
+  testing::expect_throw_naming([&] { FusionStage stage(c); }, "window_s");
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/lio/LioStage.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -300,12 +301,7 @@ TEST(LioStage, AFullQueueDropsTheOldestAndCountsEveryItem) {
 TEST(LioStage, RefusesAnInvalidConfigurationByName) {
   LioStageConfig c;
   c.pipeline.lio.map.voxel_size_m = -1;
-  try {
-    LioStage stage(c);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("lio.map.voxel_size_m"), std::string::npos) << e.what();
-  }
+  testing::expect_throw_naming([&] { LioStage stage(c); }, "lio.map.voxel_size_m");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include "sim/livox/AnalyticSources.hpp"
 #include "sim/livox/LivoxPacketMaker.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -90,12 +91,7 @@ TEST(LivoxEmulatorConfig, RefusesOutOfRangeFieldsByName) {
   auto refused = [&](auto edit, const char* field) {
     LivoxEmulatorConfig c;
     edit(c);
-    try {
-      LivoxPacketMaker maker(c, source, nullptr);
-      ADD_FAILURE() << field << " accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
+    testing::expect_throw_naming([&] { LivoxPacketMaker maker(c, source, nullptr); }, field);
   };
   refused([](LivoxEmulatorConfig& c) { c.data_type = 6; }, "data_type");
   refused([](LivoxEmulatorConfig& c) { c.broadcast_code = "0123456789abcdef"; }, "broadcast_code");

@@ -4,6 +4,7 @@
 
 #include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
 #include "daemon/drivers/lidar/TimestampGapCounter.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 
 namespace thermolio::drivers {
 namespace {
@@ -34,12 +35,7 @@ TEST(LivoxDriverConfig, RefusesOutOfRangeFieldsByName) {
   auto refused = [](auto edit, const char* field) {
     LivoxDriverConfig c;
     edit(c);
-    try {
-      validate(c);
-      ADD_FAILURE() << field << " accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
+    testing::expect_throw_naming([&] { validate(c); }, field);
   };
   refused([](LivoxDriverConfig& c) { c.host_address = "localhost"; }, "host_address");
   refused([](LivoxDriverConfig& c) { c.devices = {{"", ""}}; }, "devices[0]");
