@@ -15,6 +15,7 @@
 
 #include "common/render/Renderer.hpp"
 #include "tests/unit/common/render/TestClouds.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 
 namespace thermolio::render {
 namespace {
@@ -244,20 +245,10 @@ TEST_F(RendererTest, EmptyOrUnusableInputFailsNamingThePath) {
   EXPECT_FALSE(fs::exists(p));
   std::vector<fusion::VoxelRecord> nan(10);
   for (auto& r : nan) r.position_m.setConstant(std::numeric_limits<float>::quiet_NaN());
-  try {
-    render_png(nan, RenderConfig{}, p);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("finite position"), std::string::npos) << e.what();
-  }
+  testing::expect_throw_naming([&] { render_png(nan, RenderConfig{}, p); }, "finite position");
   RenderConfig bad;
   bad.width_px = 10;
-  try {
-    render_png(test::hot_square_before_plane(), bad, p);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("RenderConfig.width_px"), std::string::npos) << e.what();
-  }
+  testing::expect_throw_naming([&] { render_png(test::hot_square_before_plane(), bad, p); }, "RenderConfig.width_px");
 }
 
 TEST_F(RendererTest, UnwritablePathFailsNamingIt) {
@@ -277,12 +268,7 @@ TEST(RenderConfigTest, ValidateNamesTheField) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c = RenderConfig{};
   c.range = mapio::TemperatureRange{30, 20};
-  try {
-    c.validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("RenderConfig.range"), std::string::npos);
-  }
+  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.range");
   c = RenderConfig{};
   c.eye_m = Eigen::Vector3d(1, 2, 3);
   c.target_m = Eigen::Vector3d(1, 2, 3);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/util/TextCells.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 
 namespace thermolio::util {
 namespace {
@@ -21,12 +22,8 @@ TEST(TextCells, OnlyWholeFiniteNumbersParse) {
   EXPECT_DOUBLE_EQ(parse_finite_double("-10.25", "f"), -10.25);
   EXPECT_DOUBLE_EQ(parse_finite_double("+3e2", "f"), 300.0);
   for (const char* bad : {"", "3x", "nan", "inf", "1e999", " 3", "--1"}) {
-    try {
-      parse_finite_double(bad, "refs.csv line 4");
-      ADD_FAILURE() << "accepted '" << bad << "'";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("refs.csv line 4"), std::string::npos) << e.what();
-    }
+    SCOPED_TRACE(std::string("'") + bad + "'");
+    testing::expect_throw_naming([&] { parse_finite_double(bad, "refs.csv line 4"); }, "refs.csv line 4");
   }
 }
 

@@ -13,6 +13,7 @@
 #include "daemon/calib/RawCapture.hpp"
 #include "daemon/replay/ReplaySource.hpp"
 #include "tests/unit/common/dds/LoopbackDomain.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -158,12 +159,8 @@ TEST(RawCapture, BadSettingsAreRefusedByName) {
   c.device_id = "rig-a";
   for (const double d : {0.0, -1.0, 601.0, std::nan("")}) {
     c.duration_s = d;
-    try {
-      RawCapture capture(p, c);
-      ADD_FAILURE() << "duration " << d << " accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("duration_s"), std::string::npos) << e.what();
-    }
+    SCOPED_TRACE("duration " + std::to_string(d));
+    testing::expect_throw_naming([&] { RawCapture capture(p, c); }, "duration_s");
   }
   c.duration_s = 1;
   c.path = "/proc/forbidden/x.mcap";

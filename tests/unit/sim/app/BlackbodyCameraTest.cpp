@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/app/BlackbodyCamera.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -71,12 +72,7 @@ TEST(BlackbodyCamera, LiveRequestsCatchUpAndRepeat) {
 TEST(BlackbodyCamera, BadOptionsAreRefusedByName) {
   BlackbodyOptions o = two_set_points();
   o.time_constant_s = 0;
-  try {
-    BlackbodyCamera c(o, small_imager(), 0.1);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--blackbody-time-constant-s"), std::string::npos) << e.what();
-  }
+  testing::expect_throw_naming([&] { BlackbodyCamera c(o, small_imager(), 0.1); }, "--blackbody-time-constant-s");
   o = two_set_points();
   o.set_points_c = {30.0, 250.0};
   EXPECT_THROW(BlackbodyCamera(o, small_imager(), 0.1), std::invalid_argument);
