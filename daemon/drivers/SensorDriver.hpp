@@ -53,7 +53,8 @@ struct ThermalFrame {
 // Stamps a sample (LidarPacket, ImuReading, ThermalFrame) by the rule above: host_stamp_ns is mapped_ns, the
 // device stamp mapped through the clock sync, or the receive time while the sync gives no mapping.
 template <typename Sample>
-void set_stamps(Sample& sample, int64_t host_receive_ns, int64_t device_stamp_ns, std::optional<int64_t> mapped_ns) {
+void set_stamps(Sample& sample, int64_t host_receive_ns, int64_t device_stamp_ns,
+                std::optional<int64_t> mapped_ns) {
   sample.host_receive_ns = host_receive_ns;
   sample.host_stamp_ns = mapped_ns.value_or(host_receive_ns);
   sample.host_stamp_mapped = mapped_ns.has_value();

@@ -22,8 +22,8 @@ using namespace thermolio;
 
 namespace {
 
-using thermolio::bench::thread_cpu_s;
 using thermolio::bench::load_average;
+using thermolio::bench::thread_cpu_s;
 
 // Points on a wall (x = 9 + small relief) and a pillar (x in [4, 4.4]) in front of a camera at the origin
 // looking along +x, spread over the camera's view plus a margin (what a LiDAR scan beyond the camera's

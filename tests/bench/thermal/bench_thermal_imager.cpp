@@ -18,8 +18,8 @@ using namespace thermolio::sim;
 
 namespace {
 
-using thermolio::bench::thread_cpu_s;
 using thermolio::bench::load_average;
+using thermolio::bench::thread_cpu_s;
 
 struct Result {
   double frames_per_s;      // wall clock

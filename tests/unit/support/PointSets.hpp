@@ -19,7 +19,8 @@ inline std::vector<Eigen::Vector3d> plane_patch(const Eigen::Vector3d& normal, c
   const Eigen::Vector3d a = normal.unitOrthogonal();
   const Eigen::Vector3d b = normal.cross(a);
   std::vector<Eigen::Vector3d> pts;
-  for (int i = 0; i < n; ++i) pts.push_back(centre + u(rng) * a + u(rng) * b + (sigma_m > 0 ? noise(rng) : 0.0) * normal);
+  for (int i = 0; i < n; ++i)
+    pts.push_back(centre + u(rng) * a + u(rng) * b + (sigma_m > 0 ? noise(rng) : 0.0) * normal);
   return pts;
 }
 

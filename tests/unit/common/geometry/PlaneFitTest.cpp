@@ -25,7 +25,8 @@ TEST(GeometryPlaneFit, BothSolversAgreeWithEigensIterativeSolver) {
   for (int trial = 0; trial < 500; ++trial) {
     const Eigen::Vector3d normal = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
     const Eigen::Vector3d centre = Eigen::Vector3d(g(rng), g(rng), g(rng)) * 50.0;
-    const auto pts = plane_patch(normal, centre, 0.5, 0.005 + 0.001 * (trial % 20), 4 + trial % 30, 100 + trial);
+    const auto pts =
+        plane_patch(normal, centre, 0.5, 0.005 + 0.001 * (trial % 20), 4 + trial % 30, 100 + trial);
     const auto [mean, cov] = two_pass_moments(pts);
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> truth(cov);
     if (truth.eigenvalues()(0) > 0.5 * truth.eigenvalues()(1)) continue;  // normal not well defined

@@ -250,7 +250,8 @@ TEST(Estimator, OnlineExtrinsicMovesTowardsTheTrueOne) {
   ASSERT_EQ(last.status, LioStatus::Tracking) << last.detail;
   const double t_before = (wrong.translation() - truth_T_imu_lidar.translation()).norm();
   const double t_after = (last.T_imu_lidar.translation() - truth_T_imu_lidar.translation()).norm();
-  const double r_after = Eigen::AngleAxisd(last.T_imu_lidar.linear() * truth_T_imu_lidar.linear().transpose()).angle();
+  const double r_after =
+      Eigen::AngleAxisd(last.T_imu_lidar.linear() * truth_T_imu_lidar.linear().transpose()).angle();
   EXPECT_LT(t_after, 1.5 * t_before) << last.T_imu_lidar.translation().transpose();
   EXPECT_LT(r_after, 0.3 * M_PI / 180);
   const Eigen::Isometry3d truth = truth_in_estimator_world(wander, double(last.stamp_ns) * 1e-9);

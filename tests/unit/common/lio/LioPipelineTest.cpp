@@ -59,7 +59,8 @@ struct Feed {
 
   // Feeds IMU samples and scans in time order (a scan once the IMU passed its end); returns every result.
   std::vector<LioPipelineScan> feed(LioPipeline& p, uint64_t* scans_fed = nullptr) const {
-    const std::vector<Scan> scans = test::simulate_scans(room(), pose, 0.0, duration_s, test::run_lidar(0.01));
+    const std::vector<Scan> scans =
+        test::simulate_scans(room(), pose, 0.0, duration_s, test::run_lidar(0.01));
     std::vector<LioPipelineScan> out;
     const auto take = [&] {
       for (LioPipelineScan& s : p.poll()) out.push_back(std::move(s));

@@ -17,8 +17,8 @@ namespace thermolio::lio {
 namespace {
 
 // testing::plane_patch in the float points the LIO fits (centre: the plane's foot point).
-std::vector<Eigen::Vector3f> patch(const Eigen::Vector3d& normal, const Eigen::Vector3d& centre, double half_m,
-                                   double sigma_m, int n, unsigned seed) {
+std::vector<Eigen::Vector3f> patch(const Eigen::Vector3d& normal, const Eigen::Vector3d& centre,
+                                   double half_m, double sigma_m, int n, unsigned seed) {
   std::vector<Eigen::Vector3f> pts;
   for (const Eigen::Vector3d& p : testing::plane_patch(normal, centre, half_m, sigma_m, n, seed))
     pts.push_back(p.cast<float>());

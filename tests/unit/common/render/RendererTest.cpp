@@ -248,7 +248,8 @@ TEST_F(RendererTest, EmptyOrUnusableInputFailsNamingThePath) {
   testing::expect_throw_naming([&] { render_png(nan, RenderConfig{}, p); }, "finite position");
   RenderConfig bad;
   bad.width_px = 10;
-  testing::expect_throw_naming([&] { render_png(test::hot_square_before_plane(), bad, p); }, "RenderConfig.width_px");
+  testing::expect_throw_naming([&] { render_png(test::hot_square_before_plane(), bad, p); },
+                               "RenderConfig.width_px");
 }
 
 TEST_F(RendererTest, UnwritablePathFailsNamingIt) {

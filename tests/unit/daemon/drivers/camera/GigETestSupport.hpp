@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the GigE loopback tests: a thread-safe collector of the driver's frames, and waiting with a bound.
-// The tests live in this namespace, inside the driver's: its types need no using-declarations.
+// Shared by the GigE loopback tests: a thread-safe collector of the driver's frames, and waiting with a
+// bound. The tests live in this namespace, inside the driver's: its types need no using-declarations.
 #include <chrono>
 #include <condition_variable>
 #include <functional>

@@ -50,7 +50,8 @@ inline drivers::LivoxDriverConfig fast_driver_config() {
 
 // The emulator on 127.0.0.1 with an ephemeral command port, broadcasting every 50 ms to the driver's
 // broadcast_port.
-inline sim::LivoxEmulatorConfig loopback_emulator_config(livox::DeviceType type, std::uint16_t broadcast_port) {
+inline sim::LivoxEmulatorConfig loopback_emulator_config(livox::DeviceType type,
+                                                         std::uint16_t broadcast_port) {
   sim::LivoxEmulatorConfig c;
   c.device_type = type;
   c.bind_address = "127.0.0.1";
