@@ -2,7 +2,6 @@
 // world positions must carry the colormap's colour, the colour bar its gradient, the scale bar the
 // view's true scale (measured on the rendered plane), and bad input must fail with a clear error.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "common/render/Renderer.hpp"
 #include "tests/unit/common/render/TestClouds.hpp"
 #include "tests/unit/support/ExpectThrow.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::render {
 namespace {
@@ -24,14 +24,8 @@ namespace fs = std::filesystem;
 
 class RendererTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("thermolio-render-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return scratch_.file(name); }
+  thermolio::test::ScratchDir scratch_{"thermolio-render-test"};
 };
 
 cv::Vec3b expected_bgr(mapio::Colormap map, const mapio::TemperatureRange& range, double t_c) {

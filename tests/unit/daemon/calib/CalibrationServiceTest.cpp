@@ -3,7 +3,6 @@
 // rig_yaml parts is joined, refusals keep the revision and publish nothing new, and a capture replies at once
 // while other verbs keep being answered, then reports its counts and a registered solver's proposal.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
@@ -12,6 +11,7 @@
 #include "daemon/calib/CalibrationService.hpp"
 #include "sim/rig/DefaultRig.hpp"
 #include "tests/unit/common/dds/LoopbackDomain.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -23,14 +23,10 @@ using dds::testing::take_valid;
 class CalibrationServiceTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("thermolio-calib-service-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
     config_.store.rig_path = dir_ / "rig.yaml";
     config_.rig_file_configured = true;
     config_.capture_directory = dir_ / "captures";
   }
-  void TearDown() override { fs::remove_all(dir_); }
   std::unique_ptr<CalibrationService> make(const CaptureSolvers& solvers) {
     auto s = std::make_unique<CalibrationService>(daemon_side_, "rig-a", config_, sim::default_rig(),
                                                   std::nullopt, solvers);
@@ -61,7 +57,8 @@ class CalibrationServiceTest : public ::testing::Test {
     return r;
   }
 
-  fs::path dir_;
+  thermolio::test::ScratchDir scratch_{"thermolio-calib-service"};
+  const fs::path dir_ = scratch_ / "service";  // not there yet: the service creates what it writes
   CalibrationServiceConfig config_;
   dds::Participant daemon_side_{dds::ParticipantConfig{}};
   dds::Participant client_side_{dds::ParticipantConfig{}};

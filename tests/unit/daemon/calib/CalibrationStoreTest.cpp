@@ -3,7 +3,6 @@
 // new revision; anything refused (malformed YAML, unknown key, another image size or LiDAR, too large, an
 // file that cannot be written) leaves the rig in force unchanged in memory and on disk.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +10,7 @@
 
 #include "daemon/calib/CalibrationStore.hpp"
 #include "sim/rig/DefaultRig.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -21,15 +21,10 @@ constexpr int64_t kNow = 1'766'120'462'000'000'000;  // 2025-12-19T05:01:02Z
 class CalibrationStoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("thermolio-calib-store-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     config_.rig_path = dir_ / "rig.yaml";
     start_ = sim::default_rig();
     start_.save_file(config_.rig_path.string());
   }
-  void TearDown() override { fs::remove_all(dir_); }
   static std::string read(const fs::path& p) {
     std::ifstream in(p);
     std::ostringstream s;
@@ -54,7 +49,8 @@ class CalibrationStoreTest : public ::testing::Test {
     return "";
   }
 
-  fs::path dir_;
+  thermolio::test::ScratchDir scratch_{"thermolio-calib-store"};
+  const fs::path dir_ = scratch_.path();
   CalibrationStoreConfig config_;
   rig::RigCalibration start_;
 };
