@@ -2,7 +2,6 @@
 // recording with raw/thermal channels) without rig.file, naming the key and what to do, and runs a LiDAR
 // alone on rig::lidar_only_rig().
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -11,6 +10,7 @@
 #include "common/recording/TopicChannels.hpp"
 #include "daemon/DaemonConfig.hpp"
 #include "sim/rig/DefaultRig.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -18,10 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-  const fs::path dir =
-      fs::temp_directory_path() / ("thermolio_rig_requirement_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+  // This program's scratch folder, removed at exit.
+  static const thermolio::test::ScratchDir dir("thermolio-rig-requirement");
+  return dir.path();
 }
 
 // A recording whose channels carry `topics` for device "rig-a" (no messages needed: the channel says it).

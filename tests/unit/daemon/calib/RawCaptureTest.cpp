@@ -2,7 +2,6 @@
 // capture runs is in the file, only for its own device, and reads back through the daemon's own replay
 // source (what `thermolio-daemon --replay` and the offline procedures use) with the published stamps.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "daemon/replay/ReplaySource.hpp"
 #include "tests/unit/common/dds/LoopbackDomain.hpp"
 #include "tests/unit/support/ExpectThrow.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -67,9 +67,9 @@ struct RawWriters {
 };
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("thermolio-raw-capture-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  // This program's scratch folder, removed at exit.
+  static const thermolio::test::ScratchDir dir("thermolio-raw-capture");
+  return dir.path();
 }
 
 TEST(RawCapture, RecordsItsDevicesRawTopicsInTheFormatTheReplayReads) {

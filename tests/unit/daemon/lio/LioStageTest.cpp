@@ -16,6 +16,7 @@
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/lio/LioStage.hpp"
 #include "tests/unit/support/ExpectThrow.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -163,8 +164,7 @@ struct Collected {
 
 TEST(LioStage, TracksASyntheticRunAndKeepsTheTrajectoryInTheRawTimeBase) {
   Feed feed;
-  const auto dir = std::filesystem::temp_directory_path() / ("lio_stage_run_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const thermolio::test::ScratchDir dir("thermolio-lio-stage-run");
   LioStageConfig config = stage_config(feed);
   config.stats_file = dir / "stats.csv";
   Collected got;
@@ -242,7 +242,6 @@ TEST(LioStage, TracksASyntheticRunAndKeepsTheTrajectoryInTheRawTimeBase) {
   }
   EXPECT_EQ(uint64_t(rows), c.scans_processed);
   EXPECT_GE(tracking, 35);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(LioStage, ResetOnRequestAndOnAnImuGapStartsANewSegment) {

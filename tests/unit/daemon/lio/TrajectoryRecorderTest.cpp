@@ -12,12 +12,15 @@
 
 #include "daemon/lio/LioStatsFile.hpp"
 #include "daemon/lio/TrajectoryRecorder.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
 
 std::filesystem::path temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("lio_stage_" + name + "_" + std::to_string(::getpid()));
+  // This program's scratch folder, removed at exit.
+  static const thermolio::test::ScratchDir scratch("thermolio-lio-files");
+  const auto d = scratch / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

@@ -4,8 +4,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +15,7 @@
 #include "common/mcap/McapWriter.hpp"
 #include "common/recording/TopicChannels.hpp"
 #include "daemon/replay/ReplaySource.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -33,8 +32,8 @@ struct Delivered {
 };
 
 fs::path temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("thermolio-replay-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  // This program's scratch folder, removed at exit.
+  static const thermolio::test::ScratchDir dir("thermolio-replay-test");
   return dir / name;
 }
 
