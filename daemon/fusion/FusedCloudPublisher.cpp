@@ -37,32 +37,16 @@ bool FusedCloudPublisher::drain(double timeout_s) { return queue_.drain(timeout_
 bool FusedCloudPublisher::backlogged() const { return queue_.more_than_half_full(); }
 
 void FusedCloudPublisher::loop() {
-  while (true) {
-    std::optional<FusedScan> s = queue_.pop(std::chrono::milliseconds(100));
-    if (!s) {
-      if (stop_) return;
-      continue;
-    }
-    write(*s);
-    queue_.done();
-  }
+  queue_.serve(stop_, [this](const FusedScan& scan) { write(scan); });
 }
 
 void FusedCloudPublisher::write(const FusedScan& scan) {
   try {
     if (scan.cloud.empty()) return;
     const codec::EncodedCloud encoded = codec::encode(scan.cloud, config_.encoding);
-    thermolio_msg_Cloud m{};
-    m.device_id = dds::borrow(device_id_);
-    m.stamp_ns = scan.state.stamp_ns;
-    m.sequence_number = sequence_++;
-    m.frame_id = dds::borrow(config_.frame_id);
-    m.body_to_world = transform_of(scan.state);
-    m.point_count = static_cast<uint32_t>(scan.cloud.size());
-    m.has_temperature = scan.cloud.has_temperature();
-    m.has_point_time = scan.cloud.has_time();
-    m.draco = dds::borrow_sequence<dds_sequence_octet>(std::span(encoded.bytes));
-    writer_.write(m, scan.state.stamp_ns);
+    writer_.write(
+        cloud_message(scan.state, scan.cloud, encoded.bytes, device_id_, config_.frame_id, sequence_++),
+        scan.state.stamp_ns);
     ++written_;
   } catch (const std::exception& e) {
     if (errors_++ == 0) spdlog::warn("fusion: cloud: {} (further errors are only counted)", e.what());

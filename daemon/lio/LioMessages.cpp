@@ -42,6 +42,22 @@ thermolio_msg_Pose pose_message(const lio::LioState& state, const std::string& d
   return m;
 }
 
+thermolio_msg_Cloud cloud_message(const lio::LioState& state, const codec::ThermalCloud& cloud,
+                                  const std::vector<std::uint8_t>& draco, const std::string& device_id,
+                                  const std::string& frame_id, uint64_t sequence_number) {
+  thermolio_msg_Cloud m{};
+  m.device_id = dds::borrow(device_id);
+  m.stamp_ns = state.stamp_ns;
+  m.sequence_number = sequence_number;
+  m.frame_id = dds::borrow(frame_id);
+  m.body_to_world = transform_of(state);
+  m.point_count = static_cast<uint32_t>(cloud.size());
+  m.has_temperature = cloud.has_temperature();
+  m.has_point_time = cloud.has_time();
+  m.draco = dds::borrow_sequence<dds_sequence_octet>(std::span(draco));
+  return m;
+}
+
 codec::ThermalCloud cloud_of(const lio::ScanResult& result) {
   codec::ThermalCloud cloud;
   const std::size_t n = result.world_points_m.size();

@@ -77,15 +77,7 @@ void LioPublisher::pose_loop() {
 }
 
 void LioPublisher::cloud_loop() {
-  while (true) {
-    std::optional<lio::ScanResult> r = clouds_.pop(std::chrono::milliseconds(100));
-    if (!r) {
-      if (stop_) return;
-      continue;
-    }
-    write_cloud(*r);
-    clouds_.done();
-  }
+  clouds_.serve(stop_, [this](const lio::ScanResult& result) { write_cloud(result); });
 }
 
 void LioPublisher::write_cloud(const lio::ScanResult& result) {
@@ -93,17 +85,10 @@ void LioPublisher::write_cloud(const lio::ScanResult& result) {
     const codec::ThermalCloud cloud = cloud_of(result);
     if (cloud.empty()) return;  // nothing to show (a scan whose points were all refused)
     const codec::EncodedCloud encoded = codec::encode(cloud, config_.cloud_encoding);
-    thermolio_msg_Cloud m{};
-    m.device_id = dds::borrow(device_id_);
-    m.stamp_ns = result.state.stamp_ns;
-    m.sequence_number = cloud_sequence_++;
-    m.frame_id = dds::borrow(config_.frame_id);
-    m.body_to_world = transform_of(result.state);
-    m.point_count = static_cast<uint32_t>(cloud.size());
-    m.has_temperature = false;
-    m.has_point_time = cloud.has_time();
-    m.draco = dds::borrow_sequence<dds_sequence_octet>(std::span(encoded.bytes));
-    cloud_writer_.write(m, result.state.stamp_ns);
+    // No temperature: cloud_of gives none (the fusion stage paints it).
+    cloud_writer_.write(
+        cloud_message(result.state, cloud, encoded.bytes, device_id_, config_.frame_id, cloud_sequence_++),
+        result.state.stamp_ns);
     ++clouds_written_;
   } catch (const std::exception& e) {
     count_error("cloud", e);

@@ -3,8 +3,8 @@
 // FusedCloudPublisher): a BoundedQueue and the count of items pushed and not yet published, so that
 // drain() knows when the thread caught up. (A stage's thread keeps the same count in StageWorker.)
 //
-// Thread-safety: push(), drain(), more_than_half_full(), health() and close() from any thread; pop() and
-// done() from the publisher's thread.
+// Thread-safety: push(), drain(), more_than_half_full(), health() and close() from any thread; serve() on
+// the publisher's thread.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -27,9 +27,21 @@ class PublishQueue {
     ++pending_;
     if (!queue_.push(std::move(item))) --pending_;
   }
-  std::optional<T> pop(std::chrono::milliseconds timeout) { return queue_.pop(timeout); }
-  // The publisher's thread is done with an item it popped.
-  void done() { --pending_; }
+
+  // The publisher's thread: publishes each item as it arrives; returns once `stop` is set and nothing came
+  // for 100 ms.
+  template <class Publish>
+  void serve(const std::atomic<bool>& stop, Publish&& publish) {
+    while (true) {
+      std::optional<T> item = queue_.pop(std::chrono::milliseconds(100));
+      if (!item) {
+        if (stop) return;
+        continue;
+      }
+      publish(*item);
+      --pending_;
+    }
+  }
 
   // Waits until every item pushed so far is done; false on timeout.
   bool drain(double timeout_s) const {
