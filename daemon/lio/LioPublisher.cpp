@@ -38,23 +38,12 @@ void LioPublisher::stop() {
 
 void LioPublisher::push_scan(lio::ScanResult&& result) {
   if (!config_.publish_cloud || stop_) return;
-  ++clouds_pending_;
-  if (!clouds_.push(std::move(result))) --clouds_pending_;
+  clouds_.push(std::move(result));
 }
 
-bool LioPublisher::drain(double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (clouds_pending_ > 0) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
-}
+bool LioPublisher::drain(double timeout_s) { return clouds_.drain(timeout_s); }
 
-bool LioPublisher::backlogged() const {
-  const status::QueueStatus h = clouds_.health();
-  return std::size_t(h.depth) * 2 > h.capacity;
-}
+bool LioPublisher::backlogged() const { return clouds_.more_than_half_full(); }
 
 void LioPublisher::count_error(const char* what, const std::exception& e) {
   if (write_errors_++ == 0) spdlog::warn("lio: {}: {} (further errors are only counted)", what, e.what());
@@ -88,15 +77,7 @@ void LioPublisher::pose_loop() {
 }
 
 void LioPublisher::cloud_loop() {
-  while (true) {
-    std::optional<lio::ScanResult> r = clouds_.pop(std::chrono::milliseconds(100));
-    if (!r) {
-      if (stop_) return;
-      continue;
-    }
-    write_cloud(*r);
-    --clouds_pending_;
-  }
+  clouds_.serve(stop_, [this](const lio::ScanResult& result) { write_cloud(result); });
 }
 
 void LioPublisher::write_cloud(const lio::ScanResult& result) {
@@ -104,17 +85,10 @@ void LioPublisher::write_cloud(const lio::ScanResult& result) {
     const codec::ThermalCloud cloud = cloud_of(result);
     if (cloud.empty()) return;  // nothing to show (a scan whose points were all refused)
     const codec::EncodedCloud encoded = codec::encode(cloud, config_.cloud_encoding);
-    thermolio_msg_Cloud m{};
-    m.device_id = dds::borrow(device_id_);
-    m.stamp_ns = result.state.stamp_ns;
-    m.sequence_number = cloud_sequence_++;
-    m.frame_id = dds::borrow(config_.frame_id);
-    m.body_to_world = transform_of(result.state);
-    m.point_count = static_cast<uint32_t>(cloud.size());
-    m.has_temperature = false;
-    m.has_point_time = cloud.has_time();
-    m.draco = dds::borrow_sequence<dds_sequence_octet>(std::span(encoded.bytes));
-    cloud_writer_.write(m, result.state.stamp_ns);
+    // No temperature: cloud_of gives none (the fusion stage paints it).
+    cloud_writer_.write(
+        cloud_message(result.state, cloud, encoded.bytes, device_id_, config_.frame_id, cloud_sequence_++),
+        result.state.stamp_ns);
     ++clouds_written_;
   } catch (const std::exception& e) {
     count_error("cloud", e);

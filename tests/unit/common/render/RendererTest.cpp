@@ -2,7 +2,6 @@
 // world positions must carry the colormap's colour, the colour bar its gradient, the scale bar the
 // view's true scale (measured on the rendered plane), and bad input must fail with a clear error.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -15,6 +14,8 @@
 
 #include "common/render/Renderer.hpp"
 #include "tests/unit/common/render/TestClouds.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::render {
 namespace {
@@ -23,14 +24,8 @@ namespace fs = std::filesystem;
 
 class RendererTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("thermolio-render-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return scratch_.file(name); }
+  thermolio::test::ScratchDir scratch_{"thermolio-render-test"};
 };
 
 cv::Vec3b expected_bgr(mapio::Colormap map, const mapio::TemperatureRange& range, double t_c) {
@@ -244,20 +239,11 @@ TEST_F(RendererTest, EmptyOrUnusableInputFailsNamingThePath) {
   EXPECT_FALSE(fs::exists(p));
   std::vector<fusion::VoxelRecord> nan(10);
   for (auto& r : nan) r.position_m.setConstant(std::numeric_limits<float>::quiet_NaN());
-  try {
-    render_png(nan, RenderConfig{}, p);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("finite position"), std::string::npos) << e.what();
-  }
+  testing::expect_throw_naming([&] { render_png(nan, RenderConfig{}, p); }, "finite position");
   RenderConfig bad;
   bad.width_px = 10;
-  try {
-    render_png(test::hot_square_before_plane(), bad, p);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("RenderConfig.width_px"), std::string::npos) << e.what();
-  }
+  testing::expect_throw_naming([&] { render_png(test::hot_square_before_plane(), bad, p); },
+                               "RenderConfig.width_px");
 }
 
 TEST_F(RendererTest, UnwritablePathFailsNamingIt) {
@@ -277,12 +263,7 @@ TEST(RenderConfigTest, ValidateNamesTheField) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c = RenderConfig{};
   c.range = mapio::TemperatureRange{30, 20};
-  try {
-    c.validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("RenderConfig.range"), std::string::npos);
-  }
+  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.range");
   c = RenderConfig{};
   c.eye_m = Eigen::Vector3d(1, 2, 3);
   c.target_m = Eigen::Vector3d(1, 2, 3);

@@ -2,7 +2,6 @@
 // capture runs is in the file, only for its own device, and reads back through the daemon's own replay
 // source (what `thermolio-daemon --replay` and the offline procedures use) with the published stamps.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -13,6 +12,8 @@
 #include "daemon/calib/RawCapture.hpp"
 #include "daemon/replay/ReplaySource.hpp"
 #include "tests/unit/common/dds/LoopbackDomain.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -66,9 +67,9 @@ struct RawWriters {
 };
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("thermolio-raw-capture-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  // This program's scratch folder, removed at exit.
+  static const thermolio::test::ScratchDir dir("thermolio-raw-capture");
+  return dir.path();
 }
 
 TEST(RawCapture, RecordsItsDevicesRawTopicsInTheFormatTheReplayReads) {
@@ -158,12 +159,8 @@ TEST(RawCapture, BadSettingsAreRefusedByName) {
   c.device_id = "rig-a";
   for (const double d : {0.0, -1.0, 601.0, std::nan("")}) {
     c.duration_s = d;
-    try {
-      RawCapture capture(p, c);
-      ADD_FAILURE() << "duration " << d << " accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("duration_s"), std::string::npos) << e.what();
-    }
+    SCOPED_TRACE("duration " + std::to_string(d));
+    testing::expect_throw_naming([&] { RawCapture capture(p, c); }, "duration_s");
   }
   c.duration_s = 1;
   c.path = "/proc/forbidden/x.mcap";

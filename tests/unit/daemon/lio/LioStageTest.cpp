@@ -15,6 +15,8 @@
 
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/lio/LioStage.hpp"
+#include "tests/unit/support/ExpectThrow.hpp"
+#include "tests/unit/support/ScratchDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -162,8 +164,7 @@ struct Collected {
 
 TEST(LioStage, TracksASyntheticRunAndKeepsTheTrajectoryInTheRawTimeBase) {
   Feed feed;
-  const auto dir = std::filesystem::temp_directory_path() / ("lio_stage_run_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const thermolio::test::ScratchDir dir("thermolio-lio-stage-run");
   LioStageConfig config = stage_config(feed);
   config.stats_file = dir / "stats.csv";
   Collected got;
@@ -241,7 +242,6 @@ TEST(LioStage, TracksASyntheticRunAndKeepsTheTrajectoryInTheRawTimeBase) {
   }
   EXPECT_EQ(uint64_t(rows), c.scans_processed);
   EXPECT_GE(tracking, 35);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(LioStage, ResetOnRequestAndOnAnImuGapStartsANewSegment) {
@@ -300,12 +300,7 @@ TEST(LioStage, AFullQueueDropsTheOldestAndCountsEveryItem) {
 TEST(LioStage, RefusesAnInvalidConfigurationByName) {
   LioStageConfig c;
   c.pipeline.lio.map.voxel_size_m = -1;
-  try {
-    LioStage stage(c);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("lio.map.voxel_size_m"), std::string::npos) << e.what();
-  }
+  testing::expect_throw_naming([&] { LioStage stage(c); }, "lio.map.voxel_size_m");
 }
 
 }  // namespace
