@@ -81,19 +81,20 @@ class Check {
   std::function<bool(const T&)> valid_;
 };
 
-// A list: every item checked by the item's Check (an empty list is allowed unless a rule says otherwise).
-template <class U>
-class Check<std::vector<U>> {
+// A list (std::vector, or one of a fixed length: common/config/ValueText.hpp's fixed_list): every item
+// checked by the item's Check (an empty vector is allowed).
+template <class L, class U>
+class ListCheck {
  public:
-  Check() = default;
-  Check(Check<U> item) : item_(std::move(item)) {}  // NOLINT: a list's check is its items' check
+  ListCheck() = default;
+  ListCheck(Check<U> item) : item_(std::move(item)) {}  // NOLINT: a list's check is its items' check
 
-  std::string refusal(const std::vector<U>& items) const {
-    for (const U& item : items) {
-      const std::string why = item_.refusal(item);
+  std::string refusal(const L& items) const {
+    for (size_t i = 0; i < static_cast<size_t>(items.size()); ++i) {
+      const std::string why = item_.refusal(items[i]);
       if (!why.empty()) {
         const std::string allowed = item_.allowed();
-        return "item '" + format_plain(item) + "' is not allowed" + (allowed.empty() ? "" : "; " + allowed);
+        return "item '" + format_plain(items[i]) + "' is not allowed" + (allowed.empty() ? "" : "; " + allowed);
       }
     }
     return "";
@@ -106,6 +107,15 @@ class Check<std::vector<U>> {
 
  private:
   Check<U> item_;
+};
+template <class U>
+class Check<std::vector<U>> : public ListCheck<std::vector<U>, U> {
+  using ListCheck<std::vector<U>, U>::ListCheck;
+};
+template <class T>
+  requires fixed_list<T>::value
+class Check<T> : public ListCheck<T, typename fixed_list<T>::item> {
+  using ListCheck<T, typename fixed_list<T>::item>::ListCheck;
 };
 
 // ---------------------------------------------------------------------------------------------------------

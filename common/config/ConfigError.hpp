@@ -11,10 +11,12 @@ class ConfigError : public std::runtime_error {
   ConfigError(std::string source, std::string key, std::string message);
   const std::string& source() const noexcept { return source_; }
   const std::string& key() const noexcept { return key_; }
+  const std::string& reason() const noexcept { return reason_; }  // the message without source and key
 
  private:
   std::string source_;
   std::string key_;
+  std::string reason_;
 };
 
 // A value a Config's own checks refuse (a key's declared range, or a rule across keys), thrown by a

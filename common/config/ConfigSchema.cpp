@@ -2,16 +2,20 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace thermolio::config {
 
 ConfigError::ConfigError(std::string source, std::string key, std::string message)
     : std::runtime_error(source + ": " + (key.empty() ? std::string() : "key '" + key + "': ") + message),
       source_(std::move(source)),
-      key_(std::move(key)) {}
+      key_(std::move(key)),
+      reason_(std::move(message)) {}
 
 namespace {
 // "a number", "an integer".
@@ -24,34 +28,39 @@ struct ConfigSchema::Entry {
   bool runtime = false;
   void* field = nullptr;
   std::shared_ptr<const KeyKind> kind;
+  unsigned required_parts = 0;  // as KeyDecl's
 
   std::string allowed_or_any() const {
     const std::string a = kind->allowed();
     return a.empty() ? "any " + kind->type() : a;
   }
-  void require(const std::string& why, const std::string& source) const {
-    if (!why.empty()) throw ConfigError(source, key, why);
+  // `where` names the key in messages (its full path when it belongs to an item of a list).
+  void require(const std::string& why, const std::string& source, const std::string& where = "") const {
+    if (!why.empty()) throw ConfigError(source, where.empty() ? key : where, why);
   }
   // Parses, checks and assigns a YAML value; assigns nothing when it is refused.
-  void assign(const YAML::Node& node, const std::string& source) const {
+  void assign(const YAML::Node& node, const std::string& source, const std::string& where = "") const {
     if (node.IsSequence()) {
       if (!kind->is_list())
-        require("expected " + a(kind->type()) + " (" + allowed_or_any() + "), got a list", source);
+        require("expected " + a(kind->type()) + " (" + allowed_or_any() + "), got a list", source, where);
       std::vector<std::string> items;
       for (const auto& item : node) {
-        if (!item.IsScalar()) require("every list item must be " + a(kind->item_type()), source);
+        if (!item.IsScalar()) require("every list item must be " + a(kind->item_type()), source, where);
         items.push_back(item.Scalar());
       }
-      require(kind->assign_list(field, items), source);
+      std::size_t bad = items.size();
+      const std::string why = kind->assign_list(field, items, &bad);
+      if (bad < items.size()) require(why, source, (where.empty() ? key : where) + "[" + std::to_string(bad) + "]");
+      require(why, source, where);
       return;
     }
     if (!node.IsScalar()) {
-      if (kind->is_list()) require("expected " + a(kind->type()) + ", e.g. [a, b]", source);
+      if (kind->is_list()) require("expected " + a(kind->type()) + ", e.g. [a, b]", source, where);
       require("expected " + a(kind->type()) + " (" + allowed_or_any() + "), got a " +
                   (node.IsMap() ? "mapping" : "null value"),
-              source);
+              source, where);
     }
-    require(kind->assign_scalar(field, node.Scalar()), source);
+    require(kind->assign_scalar(field, node.Scalar()), source, where);
   }
   void assign_text(std::string_view text, const std::string& source) const {
     if (kind->type() == "string") {
@@ -71,24 +80,108 @@ struct ConfigSchema::Entry {
 
 namespace {
 
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+// Refuses every key of the mapping `node` (at `prefix` among the entries' keys) that no entry declares;
+// messages name the key below `path`.
 void collect_unknown(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& keys,
-                     const std::set<std::string>& groups, const std::string& source) {
+                     const std::set<std::string>& groups, const std::string& source, const std::string& path) {
   std::set<std::string> seen;  // yaml-cpp accepts duplicate keys (first wins): refuse them instead
   for (const auto& item : node) {
-    if (!item.first.IsScalar()) throw ConfigError(source, prefix, "mapping keys must be plain names");
-    const std::string key = prefix.empty() ? item.first.Scalar() : prefix + "." + item.first.Scalar();
-    if (!seen.insert(key).second) throw ConfigError(source, key, "duplicate key");
+    if (!item.first.IsScalar())
+      throw ConfigError(source, join(path, prefix), "mapping keys must be plain names");
+    const std::string key = join(prefix, item.first.Scalar());
+    if (!seen.insert(key).second) throw ConfigError(source, join(path, key), "duplicate key");
     if (keys.count(key)) continue;
     if (groups.count(key)) {
-      if (!item.second.IsMap()) throw ConfigError(source, key, "expected a mapping (a group of keys)");
-      collect_unknown(item.second, key, keys, groups, source);
+      if (!item.second.IsMap())
+        throw ConfigError(source, join(path, key), "expected a mapping (a group of keys)");
+      collect_unknown(item.second, key, keys, groups, source, path);
       continue;
     }
     std::string known;
     for (const auto& k : keys) {
       if (k.rfind(prefix, 0) == 0) known += (known.empty() ? "" : ", ") + k;
     }
-    throw ConfigError(source, key, "unknown key (known keys here: " + known + ")");
+    throw ConfigError(source, join(path, key), "unknown key (known keys here: " + known + ")");
+  }
+}
+
+// The node at the dotted key below the mapping `map`, if there is one.
+std::optional<YAML::Node> find_node(const YAML::Node& map, std::string_view key) {
+  if (!map.IsMap()) return std::nullopt;
+  const size_t dot = key.find('.');
+  const YAML::Node child = map[std::string(key.substr(0, dot))];
+  if (!child.IsDefined()) return std::nullopt;
+  if (dot == std::string_view::npos) return child;
+  return find_node(child, key.substr(dot + 1));
+}
+
+// Reads the mapping `root` into the entries, whose keys are relative to it; `path` (the mapping's own key,
+// "" at the top) prefixes the keys in messages.
+void load_mapping(const YAML::Node& root, const std::vector<ConfigSchema::Entry>& entries,
+                  const std::string& source, const std::string& path) {
+  const YAML::Node map = root.IsNull() ? YAML::Node(YAML::NodeType::Map) : root;
+  if (!map.IsMap()) throw ConfigError(source, path, "expected a mapping of keys");
+  // Required keys first: a misspelt required key is reported as missing rather than as unknown.
+  for (const auto& e : entries) {
+    YAML::Node node = map;
+    size_t begin = 0;
+    for (unsigned part = 0; e.required_parts >> part != 0 && node.IsMap(); ++part) {
+      const size_t end = e.key.find('.', begin);
+      const YAML::Node child = std::as_const(node)[e.key.substr(begin, end - begin)];
+      if (!child.IsDefined()) {
+        if (e.required_parts & (1u << part))
+          throw ConfigError(source, join(path, e.key.substr(0, end)), "required key is missing");
+        break;
+      }
+      node.reset(child);
+      if (end == std::string::npos) break;
+      begin = end + 1;
+    }
+  }
+  std::set<std::string> keys, groups;
+  for (const auto& e : entries) {
+    keys.insert(e.key);
+    for (size_t dot = e.key.find('.'); dot != std::string::npos; dot = e.key.find('.', dot + 1)) {
+      groups.insert(e.key.substr(0, dot));
+    }
+  }
+  collect_unknown(map, "", keys, groups, source, path);
+
+  for (const auto& e : entries) {
+    const std::optional<YAML::Node> node = find_node(map, e.key);
+    if (!node) continue;
+    const std::string where = join(path, e.key);
+    const std::vector<KeyDecl>* item_keys = e.kind->item_keys();
+    if (item_keys == nullptr) {
+      e.assign(*node, source, where);
+      continue;
+    }
+    // A list of groups: each item read through the item's keys, bound to its place in the list.
+    const std::string& name_key = e.kind->keyed_by();
+    if (name_key.empty() ? !node->IsSequence() : !node->IsMap())
+      throw ConfigError(source, where, "expected " + a(e.kind->type()));
+    auto* first = static_cast<unsigned char*>(e.kind->resize(e.field, node->size()));
+    std::set<std::string> names;
+    std::size_t i = 0;
+    for (auto it = node->begin(); it != node->end(); ++it, ++i) {
+      unsigned char* item = first + i * e.kind->item_size();
+      std::vector<ConfigSchema::Entry> item_entries;
+      for (const KeyDecl& k : *item_keys)
+        item_entries.push_back({k.name, k.help, k.runtime, item + k.offset, k.kind, k.required_parts});
+      if (name_key.empty()) {
+        load_mapping(*it, item_entries, source, where + "[" + std::to_string(i) + "]");
+        continue;
+      }
+      const std::string name = it->first.Scalar();
+      if (!names.insert(name).second) throw ConfigError(source, join(where, name), "duplicate key");
+      const auto named = std::find_if(item_entries.begin(), item_entries.end(),
+                                      [&](const ConfigSchema::Entry& k) { return k.key == name_key; });
+      named->require(named->kind->assign_scalar(named->field, name), source, join(where, name));
+      item_entries.erase(named);
+      load_mapping(it->second, item_entries, source, join(where, name));
+    }
   }
 }
 
@@ -100,7 +193,7 @@ ConfigSchema::ConfigSchema(ConfigSchema&&) noexcept = default;
 ConfigSchema& ConfigSchema::operator=(ConfigSchema&&) noexcept = default;
 
 void ConfigSchema::add_entry(std::string key, void* field, std::string help, bool settable_at_run_time,
-                             std::shared_ptr<const KeyKind> kind) {
+                             std::shared_ptr<const KeyKind> kind, unsigned required_parts) {
   if (find(key) != nullptr) throw std::logic_error("configuration key '" + key + "' is bound twice");
   auto e = std::make_unique<Entry>();
   e->key = std::move(key);
@@ -108,6 +201,7 @@ void ConfigSchema::add_entry(std::string key, void* field, std::string help, boo
   e->runtime = settable_at_run_time;
   e->field = field;
   e->kind = std::move(kind);
+  e->required_parts = required_parts;
   entries_.push_back(std::move(e));
 }
 
@@ -129,35 +223,10 @@ void ConfigSchema::load_yaml(std::string_view text, const std::string& source) {
   } catch (const YAML::ParserException& e) {
     throw ConfigError(source, "", "not valid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
-  if (root.IsNull()) return;  // an empty file: all defaults
-  if (!root.IsMap()) throw ConfigError(source, "", "the top level must be a mapping of keys");
-
-  std::set<std::string> keys, groups;
-  for (const auto& e : entries_) {
-    keys.insert(e->key);
-    for (size_t dot = e->key.find('.'); dot != std::string::npos; dot = e->key.find('.', dot + 1)) {
-      groups.insert(e->key.substr(0, dot));
-    }
-  }
-  collect_unknown(root, "", keys, groups, source);
-
-  for (auto& e : entries_) {
-    YAML::Node node = YAML::Clone(root);
-    std::string_view rest = e->key;
-    bool present = true;
-    while (present) {
-      const size_t dot = rest.find('.');
-      const std::string part(rest.substr(0, dot));
-      if (!node.IsMap() || !node[part]) {
-        present = false;
-        break;
-      }
-      node = node[part];
-      if (dot == std::string_view::npos) break;
-      rest.remove_prefix(dot + 1);
-    }
-    if (present) e->assign(node, source);
-  }
+  if (!root.IsNull() && !root.IsMap()) throw ConfigError(source, "", "the top level must be a mapping of keys");
+  std::vector<Entry> entries;
+  for (const auto& e : entries_) entries.push_back(*e);
+  load_mapping(root, entries, source, "");  // an empty file: all defaults
 }
 
 void ConfigSchema::load_file(const std::string& path) {

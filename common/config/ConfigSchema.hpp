@@ -32,8 +32,10 @@ class ConfigSchema {
   template <class C>
   ConfigSchema& add_group(const std::string& prefix, C* config) {
     auto* base = reinterpret_cast<unsigned char*>(config);
+    const unsigned shift = prefix.empty() ? 0 : detail::depth_of(prefix) + 1;
     for (const KeyDecl& k : keys_of<C>()) {
-      add_entry(prefix.empty() ? k.name : prefix + "." + k.name, base + k.offset, k.help, k.runtime, k.kind);
+      add_entry(prefix.empty() ? k.name : prefix + "." + k.name, base + k.offset, k.help, k.runtime, k.kind,
+                k.required_parts << shift);
     }
     return *this;
   }
@@ -41,8 +43,9 @@ class ConfigSchema {
   template <class T>
   ConfigSchema& add(std::string key, T* field, Check<T> check, std::string help,
                     KeyFlags flags = KeyFlags::none) {
-    add_entry(std::move(key), field, std::move(help), flags == KeyFlags::runtime,
-              std::make_shared<detail::TypedKind<T>>(std::move(check)));
+    const unsigned required_parts = has(flags, required) ? 1u << detail::depth_of(key) : 0u;
+    add_entry(std::move(key), field, std::move(help), has(flags, runtime),
+              std::make_shared<detail::TypedKind<T>>(std::move(check)), required_parts);
     return *this;
   }
   template <class T>
@@ -50,7 +53,10 @@ class ConfigSchema {
     return add(std::move(key), field, Check<T>{}, std::move(help), flags);
   }
 
-  // Loads YAML text; keys absent from the text keep their current (default) values.
+  // Loads YAML text; keys absent from the text keep their current (default) values, except that a required
+  // key (or group) must be there when the mapping it belongs in is. Lists of groups are read item by item,
+  // their keys named with the index ("surfaces[2].size_m"). Throws ConfigError(source, key, why) for the
+  // first problem: a missing required key, an unknown key, a wrong type or a refused value.
   void load_yaml(std::string_view text, const std::string& source);
   void load_file(const std::string& path);
   // Sets one key from its textual value, as `set KEY=VALUE` does. Throws ConfigError when the key is
@@ -80,7 +86,7 @@ class ConfigSchema {
  private:
   std::vector<std::unique_ptr<Entry>> entries_;
   void add_entry(std::string key, void* field, std::string help, bool settable_at_run_time,
-                 std::shared_ptr<const KeyKind> kind);
+                 std::shared_ptr<const KeyKind> kind, unsigned required_parts);
   const Entry* find(std::string_view key) const;
 };
 

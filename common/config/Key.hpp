@@ -34,9 +34,18 @@ namespace thermolio::config {
 
 class ConfigError;
 
-// A key's flags: `runtime` keys may be changed while the program runs (set-param).
-enum class KeyFlags : unsigned { none = 0, runtime = 1 };
+// A key's flags: `runtime` keys may be changed while the program runs (set-param); a `required` key (or group)
+// must be given whenever the mapping it belongs in is (its default is never used, so its check does not
+// apply to the default).
+enum class KeyFlags : unsigned { none = 0, runtime = 1, required = 2 };
 inline constexpr KeyFlags runtime = KeyFlags::runtime;
+inline constexpr KeyFlags required = KeyFlags::required;
+constexpr KeyFlags operator|(KeyFlags a, KeyFlags b) {
+  return static_cast<KeyFlags>(static_cast<unsigned>(a) | static_cast<unsigned>(b));
+}
+constexpr bool has(KeyFlags flags, KeyFlags flag) {
+  return (static_cast<unsigned>(flags) & static_cast<unsigned>(flag)) != 0;
+}
 
 // One key of a Config type, as recorded: where its field is in the object and what it allows. The typed
 // parts (parse, check, format) live behind `kind`.
@@ -47,6 +56,9 @@ struct KeyDecl {
   bool runtime = false;
   std::size_t offset = 0;  // of the field from the start of the Config object
   std::shared_ptr<const KeyKind> kind;
+  // Bit i set: the i-th part of the dotted name (0 = the outermost group) must be present when the mapping
+  // holding it is.
+  unsigned required_parts = 0;
 };
 
 // The typed half of a key, type-erased: reads a value from text (a scalar or a list's items), checks it,
@@ -61,9 +73,26 @@ struct KeyKind {
   virtual std::string format(const void* field) const = 0;  // YAML text of the value
   // "" and the field written when the value is valid; else why not, the field untouched.
   virtual std::string assign_scalar(void* field, const std::string& text) const = 0;
-  virtual std::string assign_list(void* field, const std::vector<std::string>& items) const = 0;
+  // An item that is not a value of the item type sets *bad_item to its index.
+  virtual std::string assign_list(void* field, const std::vector<std::string>& items,
+                                  std::size_t* bad_item) const = 0;
   // "" when the field's current value passes the check, else why not.
   virtual std::string refusal(const void* field) const = 0;
+
+  // A list of groups (config::group_list): each item is a mapping read through item_keys(). resize() makes
+  // the field hold `count` default items and returns the first; item_size() is the distance between items.
+  // keyed_by(): the items are a mapping from name to item, the name going to this key of the item.
+  virtual const std::vector<KeyDecl>* item_keys() const { return nullptr; }
+  virtual void* resize(void* field, std::size_t count) const {
+    (void)field;
+    (void)count;
+    return nullptr;
+  }
+  virtual std::size_t item_size() const { return 0; }
+  virtual const std::string& keyed_by() const {
+    static const std::string none;
+    return none;
+  }
 };
 
 namespace detail {
@@ -82,16 +111,38 @@ struct is_enum_vector : std::false_type {};
 template <class U>
 struct is_enum_vector<std::vector<U>> : std::is_enum<U> {};
 
+// The item type of a list (void for a scalar).
+template <class L>
+struct item_of {
+  using type = void;
+};
+template <class U>
+struct item_of<std::vector<U>> {
+  using type = U;
+};
+template <class L>
+  requires fixed_list<L>::value
+struct item_of<L> {
+  using type = typename fixed_list<L>::item;
+};
+
+// The dotted name's number of parts less one ("a.b" -> 1).
+inline unsigned depth_of(const std::string& name) {
+  unsigned n = 0;
+  for (char c : name) n += c == '.';
+  return n;
+}
+
 template <class T>
 class TypedKind final : public KeyKind {
  public:
   explicit TypedKind(Check<T> check) : check_(std::move(check)) {}
   std::string type() const override { return type_name<T>(); }
   std::string allowed() const override { return check_.allowed(); }
-  bool is_list() const override { return is_vector<T>::value; }
+  bool is_list() const override { return is_list_v<T>; }
   std::string item_type() const override {
-    if constexpr (is_vector<T>::value) {
-      return type_name<typename T::value_type>();
+    if constexpr (is_list_v<T>) {
+      return type_name<Item>();
     } else {
       return "";
     }
@@ -109,8 +160,8 @@ class TypedKind final : public KeyKind {
     }
   }
   std::string assign_scalar(void* field, const std::string& text) const override {
-    if constexpr (is_vector<T>::value) {
-      return "expected a " + type() + ", e.g. [a, b]";
+    if constexpr (is_list_v<T>) {
+      return "expected a " + type() + (fixed_list<T>::value ? "" : ", e.g. [a, b]");
     } else {
       auto value = parse(check_, text);
       if (!value) {
@@ -130,19 +181,31 @@ class TypedKind final : public KeyKind {
       return store(field, std::move(*value));
     }
   }
-  std::string assign_list(void* field, const std::vector<std::string>& items) const override {
-    if constexpr (is_vector<T>::value) {
-      using U = typename T::value_type;
-      T values;
-      for (const std::string& item : items) {
-        auto value = parse(check_.item(), item);
-        if (!value) return "item '" + item + "' is not a" + article_of(type_name<U>()) + " " + type_name<U>();
-        values.push_back(std::move(*value));
+  std::string assign_list(void* field, const std::vector<std::string>& items,
+                          std::size_t* bad_item) const override {
+    if constexpr (is_list_v<T>) {
+      T values{};
+      if constexpr (fixed_list<T>::value) {
+        if (items.size() != fixed_list<T>::size)
+          return "expected a " + type() + ", got " + std::to_string(items.size());
+      }
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        auto value = parse(check_.item(), items[i]);
+        if (!value) {
+          *bad_item = i;
+          return "item '" + items[i] + "' is not a" + article_of(type_name<Item>()) + " " + type_name<Item>();
+        }
+        if constexpr (fixed_list<T>::value) {
+          values[i] = std::move(*value);
+        } else {
+          values.push_back(std::move(*value));
+        }
       }
       return store(field, std::move(values));
     } else {
       (void)field;
       (void)items;
+      (void)bad_item;
       return "expected a " + type() + allowed_paren() + ", got a list";
     }
   }
@@ -151,6 +214,7 @@ class TypedKind final : public KeyKind {
   }
 
  private:
+  using Item = typename item_of<T>::type;
   Check<T> check_;
 
   template <class U>
@@ -223,12 +287,11 @@ T key(T* field, const char* name, std::type_identity_t<T> default_value, Check<s
   if (r != nullptr) {
     const auto* at = reinterpret_cast<const unsigned char*>(field);
     if (at >= r->base && at + sizeof(T) <= r->base + r->size) {
-      if (const std::string why = check.refusal(default_value); !why.empty()) {
-        throw std::logic_error("configuration key '" + r->prefix + name + "': the default " + why);
-      }
-      r->keys.push_back(KeyDecl{r->prefix + name, help, flags == KeyFlags::runtime,
-                                static_cast<std::size_t>(at - r->base),
-                                std::make_shared<detail::TypedKind<T>>(std::move(check))});
+      const std::string why = has(flags, required) ? std::string() : check.refusal(default_value);
+      if (!why.empty()) throw std::logic_error("configuration key '" + r->prefix + name + "': the default " + why);
+      r->keys.push_back(KeyDecl{r->prefix + name, help, has(flags, runtime), static_cast<std::size_t>(at - r->base),
+                                std::make_shared<detail::TypedKind<T>>(std::move(check)),
+                                has(flags, required) ? 1u << detail::depth_of(r->prefix + name) : 0u});
     }
   }
   return default_value;
@@ -248,17 +311,22 @@ const std::vector<KeyDecl>& keys_of();
 // A nested Config whose keys come under `name.`:
 //   VoxelMapConfig map = config::group(&map, "map");
 // Its keys are G's own (keys_of<G>()), at the member's offset. An empty name puts them beside the
-// enclosing Config's own keys (a driver's keys next to the daemon's choice of driver).
+// enclosing Config's own keys (a driver's keys next to the daemon's choice of driver). A group that is
+// not `required` may be left out of a file (its keys keep their defaults, required ones included).
 template <class G>
-G group(G* member, const char* name) {
+G group(G* member, const char* name, KeyFlags flags = KeyFlags::none) {
   detail::KeyRecorder* const r = detail::active_recorder;
   if (r != nullptr) {
     const auto* at = reinterpret_cast<const unsigned char*>(member);
     if (at >= r->base && at + sizeof(G) <= r->base + r->size) {
+      const std::string prefix = *name == '\0' ? r->prefix : r->prefix + name + ".";
+      const unsigned shift = detail::depth_of(prefix);
+      // A required group "a.b" needs both of its parts.
+      const unsigned own = has(flags, required) ? (1u << shift) - 1 : 0u;
       for (const KeyDecl& k : keys_of<G>()) {
-        const std::string prefix = *name == '\0' ? r->prefix : r->prefix + name + ".";
         r->keys.push_back(KeyDecl{prefix + k.name, k.help, k.runtime,
-                                  static_cast<std::size_t>(at - r->base) + k.offset, k.kind});
+                                  static_cast<std::size_t>(at - r->base) + k.offset, k.kind,
+                                  (k.required_parts << shift) | own});
       }
     }
   }
@@ -275,6 +343,79 @@ template <class T>
 const std::vector<KeyDecl>& keys_of() {
   static const std::vector<KeyDecl> keys = detail::record_keys<T>();
   return keys;
+}
+
+namespace detail {
+
+template <class G>
+class GroupListKind final : public KeyKind {
+ public:
+  explicit GroupListKind(std::string keyed_by) : keyed_by_(std::move(keyed_by)) {}
+  std::string type() const override { return keyed_by_.empty() ? "list of mappings" : "mapping of names"; }
+  std::string allowed() const override { return ""; }
+  bool is_list() const override { return true; }
+  std::string item_type() const override { return "mapping"; }
+  std::string format(const void* field) const override {
+    const auto& items = *static_cast<const std::vector<G>*>(field);
+    std::string s = "[";
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      s += i ? ", {" : "{";
+      const auto* item = reinterpret_cast<const unsigned char*>(&items[i]);
+      for (std::size_t j = 0; j < keys_of<G>().size(); ++j) {
+        const KeyDecl& k = keys_of<G>()[j];
+        s += (j ? ", " : "") + k.name + ": " + k.kind->format(item + k.offset);
+      }
+      s += "}";
+    }
+    return s + "]";
+  }
+  std::string assign_scalar(void*, const std::string&) const override { return "expected a " + type(); }
+  std::string assign_list(void*, const std::vector<std::string>&, std::size_t*) const override {
+    return "expected a " + type();
+  }
+  std::string refusal(const void* field) const override {
+    const auto& items = *static_cast<const std::vector<G>*>(field);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const auto* item = reinterpret_cast<const unsigned char*>(&items[i]);
+      for (const KeyDecl& k : keys_of<G>()) {
+        if (std::string why = k.kind->refusal(item + k.offset); !why.empty())
+          return "item " + std::to_string(i) + ": " + k.name + ": " + why;
+      }
+    }
+    return "";
+  }
+  const std::vector<KeyDecl>* item_keys() const override { return &keys_of<G>(); }
+  void* resize(void* field, std::size_t count) const override {
+    auto& items = *static_cast<std::vector<G>*>(field);
+    items.assign(count, G{});
+    return items.data();
+  }
+  std::size_t item_size() const override { return sizeof(G); }
+  const std::string& keyed_by() const override { return keyed_by_; }
+
+ private:
+  std::string keyed_by_;
+};
+
+}  // namespace detail
+
+// A list of nested Configs: in the file a list of mappings, item i's keys named "name[i].key":
+//   std::vector<SurfaceSpec> surfaces = config::group_list(&surfaces, "surfaces", config::required);
+// With `keyed_by`, the file holds a mapping from names to items instead ("materials.stone.emissivity"), each
+// name going to the item's key `keyed_by` (which the item's mapping then may not give itself).
+template <class G>
+std::vector<G> group_list(std::vector<G>* member, const char* name, KeyFlags flags = KeyFlags::none,
+                          const char* keyed_by = "") {
+  detail::KeyRecorder* const r = detail::active_recorder;
+  if (r != nullptr) {
+    const auto* at = reinterpret_cast<const unsigned char*>(member);
+    if (at >= r->base && at + sizeof(*member) <= r->base + r->size) {
+      r->keys.push_back(KeyDecl{r->prefix + name, "", false, static_cast<std::size_t>(at - r->base),
+                                std::make_shared<detail::GroupListKind<G>>(keyed_by),
+                                has(flags, required) ? 1u << detail::depth_of(r->prefix + name) : 0u});
+    }
+  }
+  return {};
 }
 
 // Checks every key of a Config built in code against its declaration; throws KeyRefused(where.key, why) for

@@ -2,6 +2,7 @@
 // The text of a configuration value of each kind a key may have (numbers, booleans, strings, durations in
 // seconds, lists of these) in YAML: written so that it reads back as exactly the same value, and read with
 // nothing left over. Enums are text through their Check's names (common/config/Check.hpp).
+#include <array>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -24,6 +25,24 @@ template <class T>
 struct is_vector : std::false_type {};
 template <class U>
 struct is_vector<std::vector<U>> : std::true_type {};
+
+// A list of a fixed number of values: std::array<U, N>, or a fixed-size column vector such as Eigen's
+// Vector3d (recognised by its members, so that this header needs no Eigen).
+template <class T>
+struct fixed_list : std::false_type {};
+template <class U, std::size_t N>
+struct fixed_list<std::array<U, N>> : std::true_type {
+  using item = U;
+  static constexpr std::size_t size = N;
+};
+template <class T>
+  requires(T::ColsAtCompileTime == 1 && T::RowsAtCompileTime > 0)
+struct fixed_list<T> : std::true_type {
+  using item = typename T::Scalar;
+  static constexpr std::size_t size = T::RowsAtCompileTime;
+};
+template <class T>
+inline constexpr bool is_list_v = is_vector<T>::value || fixed_list<T>::value;
 
 // YAML double-quoted scalar with escapes: safe and exact whatever the content (line breaks included).
 inline std::string quote_yaml(const std::string& s) {
@@ -81,9 +100,9 @@ std::string format_value(const T& v) {
     return quote_yaml(v);
   } else if constexpr (is_duration<T>::value) {
     return format_double(std::chrono::duration<double>(v).count());
-  } else if constexpr (is_vector<T>::value) {
+  } else if constexpr (is_list_v<T>) {
     std::string s = "[";
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_value(v[i]);
+    for (size_t i = 0; i < static_cast<size_t>(v.size()); ++i) s += (i ? ", " : "") + format_value(v[i]);
     return s + "]";
   } else {
     static_assert(sizeof(T) == 0, "no text for this type of configuration value");
@@ -118,6 +137,8 @@ std::string type_name() {
   } else if constexpr (is_vector<T>::value) {
     const std::string item = type_name<typename T::value_type>();
     return "list of " + (item == "boolean" ? std::string("booleans") : item + "s");
+  } else if constexpr (fixed_list<T>::value) {
+    return "list of " + std::to_string(fixed_list<T>::size) + " " + type_name<typename fixed_list<T>::item>() + "s";
   } else {
     static_assert(sizeof(T) == 0, "no type name for this type of configuration value");
   }

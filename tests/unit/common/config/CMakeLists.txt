@@ -4,4 +4,5 @@ thermolio_unit_test(test_common_config
     SetTest.cpp
     OutputTest.cpp
     KeyTest.cpp
+    TreeTest.cpp
   LINK thermolio_common_config GTest::gmock)
