@@ -1,64 +1,55 @@
 #include "common/rig/RigCalibration.hpp"
 
 #include <algorithm>
-#include <charconv>
+#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include "common/radiometry/SpectralResponse.hpp"
-#include "common/rig/StrictYaml.hpp"
 
 namespace thermolio::rig {
+
+using config::ConfigError;
 
 namespace {
 
 constexpr double kQuaternionNormTolerance = 1e-6;
 
-std::string format_double(double v) {
-  // Shortest text that reads back as the same double: save -> load is exact.
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
-  std::string s(buf, ec == std::errc() ? end : buf);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
+using config::format_double;
+using config::quote_yaml;
 
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20 || c == 0x7f) {
-      char esc[8];
-      std::snprintf(esc, sizeof(esc), "\\x%02x", c);
-      out += esc;
-    } else {
-      out += static_cast<char>(c);
+// A transform as the file writes it: translation and unit quaternion.
+struct TransformText {
+  std::array<double, 3> translation_m =
+      config::key(&translation_m, "translation_m", {0.0, 0.0, 0.0}, "[x, y, z], m", config::required);
+  std::array<double, 4> rotation_xyzw = config::key(&rotation_xyzw, "rotation_xyzw", {0.0, 0.0, 0.0, 1.0},
+                                                    "Unit quaternion [qx, qy, qz, qw]", config::required);
+
+  Eigen::Isometry3d to_transform(const std::string& source, const std::string& key) const {
+    const auto& q = rotation_xyzw;
+    Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);  // Eigen's constructor takes w first
+    const double norm = quat.norm();
+    if (std::abs(norm - 1.0) > kQuaternionNormTolerance) {
+      throw ConfigError(source, key + ".rotation_xyzw",
+                        "quaternion norm is " + format_double(norm) + "; expected 1 (within 1e-6)");
     }
+    quat.normalize();
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = quat.toRotationMatrix();
+    T.translation() = Eigen::Vector3d(translation_m[0], translation_m[1], translation_m[2]);
+    return T;
   }
-  return out + "\"";
-}
+};
 
-Eigen::Isometry3d read_transform(const StrictMap& parent, const std::string& key) {
-  const StrictMap m = parent.map(key);
-  const std::vector<double> t = m.numbers("translation_m", 3);
-  const std::vector<double> q = m.numbers("rotation_xyzw", 4);
-  Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);  // Eigen's constructor takes w first
-  const double norm = quat.norm();
-  if (std::abs(norm - 1.0) > kQuaternionNormTolerance) {
-    m.fail("rotation_xyzw", "quaternion norm is " + format_double(norm) + "; expected 1 (within 1e-6)");
-  }
-  quat.normalize();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = quat.toRotationMatrix();
-  T.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-  return T;
-}
+// The rig file: the rig's own keys, and the extrinsics section its transforms are written in.
+struct RigFile {
+  RigCalibration rig = config::group(&rig, "");
+  TransformText T_cam_lidar = config::group(&T_cam_lidar, "extrinsics.T_cam_lidar", config::required);
+  TransformText T_imu_lidar = config::group(&T_imu_lidar, "extrinsics.T_imu_lidar", config::required);
+};
 
 void write_transform(std::ostringstream& out, const std::string& name, const Eigen::Isometry3d& T,
                      const std::string& comment) {
@@ -148,74 +139,19 @@ void RigCalibration::validate(const std::string& source) const {
 }
 
 RigCalibration RigCalibration::from_yaml(const std::string& text, const std::string& source) {
-  const StrictMap root(parse_yaml_text(text, source), source);
-  RigCalibration rig;
-  rig.version = root.string("version");
-  if (rig.version != kRigFormatVersion) {
-    root.fail("version", "unsupported version '" + rig.version + "'; this build reads \"" +
-                             std::string(kRigFormatVersion) + "\"");
+  RigFile file;
+  config::ConfigSchema schema;
+  schema.add_group("", &file);
+  schema.load_yaml(text, source);
+  RigCalibration& rig = file.rig;
+  const radiometry::RadiometricParameters& r = rig.camera.radiometry;
+  if (r.response_relative.size() != r.response_wavelengths_um.size()) {
+    throw ConfigError(source, "camera.radiometry.spectral_response.relative",
+                      "expected a list of " + std::to_string(r.response_wavelengths_um.size()) +
+                          " numbers (one per wavelength_um), got " + std::to_string(r.response_relative.size()));
   }
-
-  if (root.has("calibration")) {
-    const StrictMap cal = root.map("calibration");
-    CalibrationProvenance& p = rig.calibration;
-    p.revision = cal.integer("revision");
-    if (p.revision < 0 || p.revision > kMaxCalibrationRevision) {
-      cal.fail("revision", "must be in 0 .. " + std::to_string(kMaxCalibrationRevision) + ", got " +
-                               std::to_string(p.revision));
-    }
-    p.source = cal.string_or("source", "");
-    p.applied_by = cal.string_or("applied_by", "");
-    p.applied_utc = cal.string_or("applied_utc", "");
-    if (cal.has("replaces_revision")) p.replaces_revision = cal.integer("replaces_revision");
-  }
-
-  const StrictMap lidar = root.map("lidar");
-  rig.lidar.model = lidar.string("model");
-  rig.lidar.fixed_offset_s = lidar.number_or("fixed_offset_s", 0.0);
-
-  const StrictMap cam = root.map("camera");
-  rig.camera.serial = cam.string_or("serial", "");
-  rig.camera.ip = cam.string_or("ip", "");
-  rig.camera.fixed_offset_s = cam.number_or("fixed_offset_s", 0.0);
-  const StrictMap in = cam.map("intrinsics");
-  camera::CameraIntrinsics& k = rig.camera.intrinsics;
-  auto int_in_range = [&](const char* key) {
-    const int64_t v = in.integer(key);
-    if (v <= 0 || v > 100000) in.fail(key, "must be in 1 .. 100000, got " + std::to_string(v));
-    return static_cast<int>(v);
-  };
-  k.width_px = int_in_range("width_px");
-  k.height_px = int_in_range("height_px");
-  k.fx_px = in.number("fx_px");
-  if (!(k.fx_px > 0)) in.fail("fx_px", "focal length must be positive, got " + format_double(k.fx_px));
-  k.fy_px = in.number("fy_px");
-  if (!(k.fy_px > 0)) in.fail("fy_px", "focal length must be positive, got " + format_double(k.fy_px));
-  k.cx_px = in.number("cx_px");
-  k.cy_px = in.number("cy_px");
-  k.k1 = in.number_or("k1", 0.0);
-  k.k2 = in.number_or("k2", 0.0);
-  k.p1 = in.number_or("p1", 0.0);
-  k.p2 = in.number_or("p2", 0.0);
-  k.k3 = in.number_or("k3", 0.0);
-
-  const StrictMap rad = cam.map("radiometry");
-  radiometry::RadiometricParameters& r = rig.camera.radiometry;
-  r.gain_k = rad.number("gain_k");
-  r.offset_b = rad.number("offset_b");
-  r.band_min_um = rad.number_or("band_min_um", r.band_min_um);
-  r.band_max_um = rad.number_or("band_max_um", r.band_max_um);
-  r.default_emissivity = rad.number_or("default_emissivity", r.default_emissivity);
-  if (rad.has("spectral_response")) {
-    const StrictMap response = rad.map("spectral_response");
-    r.response_wavelengths_um = response.numbers("wavelength_um");
-    r.response_relative = response.numbers("relative", r.response_wavelengths_um.size());
-  }
-
-  const StrictMap ext = root.map("extrinsics");
-  rig.T_cam_lidar = read_transform(ext, "T_cam_lidar");
-  rig.T_imu_lidar = read_transform(ext, "T_imu_lidar");
-  root.finish();
+  rig.T_cam_lidar = file.T_cam_lidar.to_transform(source, "extrinsics.T_cam_lidar");
+  rig.T_imu_lidar = file.T_imu_lidar.to_transform(source, "extrinsics.T_imu_lidar");
   rig.validate(source);
   return rig;
 }
@@ -236,25 +172,25 @@ std::string RigCalibration::to_yaml() const {
   out << "# Thermo-LIO rig calibration (format: common/rig/README.md).\n"
          "# Frames: LiDAR and IMU x forward, y left, z up; camera optical z forward, x right, y down.\n"
          "version: "
-      << quote(version) << "\n\n";
+      << quote_yaml(version) << "\n\n";
   if (calibration.is_set()) {
     const CalibrationProvenance& p = calibration;
     out << "# Which calibration this is: a daemon bumps the revision on every calib-apply / calib-rollback.\n";
     out << "calibration:\n";
     out << "  revision: " << p.revision << "\n";
-    if (!p.source.empty()) out << "  source: " << quote(p.source) << "\n";
-    if (!p.applied_by.empty()) out << "  applied_by: " << quote(p.applied_by) << "\n";
-    if (!p.applied_utc.empty()) out << "  applied_utc: " << quote(p.applied_utc) << "\n";
+    if (!p.source.empty()) out << "  source: " << quote_yaml(p.source) << "\n";
+    if (!p.applied_by.empty()) out << "  applied_by: " << quote_yaml(p.applied_by) << "\n";
+    if (!p.applied_utc.empty()) out << "  applied_utc: " << quote_yaml(p.applied_utc) << "\n";
     if (p.replaces_revision >= 0) out << "  replaces_revision: " << p.replaces_revision << "\n";
     out << "\n";
   }
   out << "lidar:\n";
-  out << "  model: " << quote(lidar.model) << "\n";
+  out << "  model: " << quote_yaml(lidar.model) << "\n";
   out << "  # Added to every mapped LiDAR/IMU stamp by the time sync (the IMU runs on the LiDAR's clock).\n";
   out << "  fixed_offset_s: " << format_double(lidar.fixed_offset_s) << "\n";
   out << "\ncamera:\n";
-  if (!camera.serial.empty()) out << "  serial: " << quote(camera.serial) << "\n";
-  if (!camera.ip.empty()) out << "  ip: " << quote(camera.ip) << "\n";
+  if (!camera.serial.empty()) out << "  serial: " << quote_yaml(camera.serial) << "\n";
+  if (!camera.ip.empty()) out << "  ip: " << quote_yaml(camera.ip) << "\n";
   out << "  fixed_offset_s: " << format_double(camera.fixed_offset_s) << "\n";
   out << "  # Pinhole + OpenCV distortion (k1, k2, p1, p2, k3); pixel (0, 0) is the centre of the top-left "
          "pixel.\n";

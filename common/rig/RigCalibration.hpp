@@ -24,22 +24,25 @@ namespace thermolio::rig {
 // The only rig format version this code reads and writes.
 inline constexpr const char* kRigFormatVersion = "1";
 
+// The rig file's keys are declared with the fields (config::key); the extrinsics are read in RigCalibration.cpp.
 struct LidarCalibration {
   // Livox model: "mid70", "avia", "horizon" (others accepted: the file records what the rig carries).
-  std::string model = "avia";
+  std::string model = config::key(&model, "model", "avia", "Livox model (mid70, avia, horizon, ...)", config::required);
   // Added by the time sync to the mapped host time of every LiDAR and IMU stamp (ClockSyncConfig's
   // fixed_offset_s): a measured constant latency. The Avia's IMU runs on the LiDAR's clock.
-  double fixed_offset_s = 0.0;
+  double fixed_offset_s =
+      config::key(&fixed_offset_s, "fixed_offset_s", 0.0, "Added to every mapped LiDAR and IMU stamp, s");
   bool operator==(const LidarCalibration&) const = default;
 };
 
 struct CameraCalibration {
-  camera::CameraIntrinsics intrinsics;
-  radiometry::RadiometricParameters radiometry;
-  double fixed_offset_s = 0.0;  // as LidarCalibration::fixed_offset_s, for frame stamps
+  camera::CameraIntrinsics intrinsics = config::group(&intrinsics, "intrinsics", config::required);
+  radiometry::RadiometricParameters radiometry = config::group(&radiometry, "radiometry", config::required);
+  // As LidarCalibration::fixed_offset_s, for frame stamps.
+  double fixed_offset_s = config::key(&fixed_offset_s, "fixed_offset_s", 0.0, "Added to every frame stamp, s");
   // Optional hints for finding the camera (empty: not given); the daemon config may override them.
-  std::string serial;
-  std::string ip;
+  std::string serial = config::key(&serial, "serial", "", "Camera serial number (a hint)");
+  std::string ip = config::key(&ip, "ip", "", "Camera IPv4 address (a hint)");
   bool operator==(const CameraCalibration&) const = default;
 };
 
@@ -48,11 +51,16 @@ struct CameraCalibration {
 // thermolio/calibration sample and every log line can say which calibration was in force. A file without the
 // section is revision 0 (never applied through a daemon).
 struct CalibrationProvenance {
-  int64_t revision = 0;         // 0 .. 1e12
-  std::string source;           // what produced the parameters ("thermolio-calib extrinsic --recording X")
-  std::string applied_by;       // who applied it (the command's client), empty when never applied
-  std::string applied_utc;      // ISO 8601 UTC, e.g. "2026-12-19T05:01:02Z"; empty when never applied
-  int64_t replaces_revision = -1;  // the revision it replaced in force; -1: none
+  int64_t revision = config::key(&revision, "revision", int64_t{0}, "Revision, 0 .. 1e12", config::required);
+  // What produced the parameters ("thermolio-calib extrinsic --recording X").
+  std::string source = config::key(&source, "source", "", "What produced the parameters");
+  // Who applied it (the command's client), empty when never applied.
+  std::string applied_by = config::key(&applied_by, "applied_by", "", "Who applied it");
+  // ISO 8601 UTC, e.g. "2026-12-19T05:01:02Z"; empty when never applied.
+  std::string applied_utc = config::key(&applied_utc, "applied_utc", "", "When it was applied, ISO 8601 UTC");
+  // The revision it replaced in force; -1: none.
+  int64_t replaces_revision =
+      config::key(&replaces_revision, "replaces_revision", int64_t{-1}, "The revision it replaced; -1: none");
   bool operator==(const CalibrationProvenance&) const = default;
   // Whether the file needs the section at all (something differs from the defaults).
   bool is_set() const { return *this != CalibrationProvenance{}; }
@@ -62,10 +70,11 @@ struct CalibrationProvenance {
 inline constexpr int64_t kMaxCalibrationRevision = 1'000'000'000'000;
 
 struct RigCalibration {
-  std::string version = kRigFormatVersion;
-  CalibrationProvenance calibration;
-  LidarCalibration lidar;
-  CameraCalibration camera;
+  std::string version =
+      config::key(&version, "version", kRigFormatVersion, "Rig format version (this build reads \"1\")", config::required);
+  CalibrationProvenance calibration = config::group(&calibration, "calibration");
+  LidarCalibration lidar = config::group(&lidar, "lidar", config::required);
+  CameraCalibration camera = config::group(&camera, "camera", config::required);
   Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();
 

@@ -1,29 +1,8 @@
 #include "sim/rig/DeviceClockTruth.hpp"
 
-#include <charconv>
-#include <cmath>
-
-#include "common/rig/StrictYaml.hpp"
+#include "common/config/ConfigSchema.hpp"
 
 namespace thermolio::sim {
-namespace {
-
-std::string format_double(double v) {
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
-  std::string s(buf, ec == std::errc() ? end : buf);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
-
-DeviceClockTruth read_clock(const rig::StrictMap& root, const std::string& key) {
-  const rig::StrictMap m = root.map(key);
-  DeviceClockTruth c{m.number("offset_s"), m.number("drift_ppm")};
-  if (std::abs(c.drift_ppm) >= 1e5) m.fail("drift_ppm", "must be within +-1e5 ppm");
-  return c;
-}
-
-}  // namespace
 
 std::string truth_clocks_yaml(const TruthClocks& clocks) {
   std::string out =
@@ -33,23 +12,23 @@ std::string truth_clocks_yaml(const TruthClocks& clocks) {
       "clock.\n";
   for (const auto& [name, c] : {std::pair{"lidar", clocks.lidar}, std::pair{"camera", clocks.camera}}) {
     out += std::string(name) + ":\n";
-    out += "  offset_s: " + format_double(c.offset_s) + "\n";
-    out += "  drift_ppm: " + format_double(c.drift_ppm) + "\n";
+    out += "  offset_s: " + config::format_double(c.offset_s) + "\n";
+    out += "  drift_ppm: " + config::format_double(c.drift_ppm) + "\n";
   }
   return out;
 }
 
 TruthClocks truth_clocks_from_yaml(const std::string& text, const std::string& source) {
-  const rig::StrictMap root(rig::parse_yaml_text(text, source), source);
-  TruthClocks clocks{read_clock(root, "lidar"), read_clock(root, "camera")};
-  root.finish();
+  TruthClocks clocks;
+  config::ConfigSchema schema;
+  schema.add_group("", &clocks).load_yaml(text, source);
   return clocks;
 }
 
 TruthClocks load_truth_clocks(const std::string& path) {
-  const rig::StrictMap root(rig::parse_yaml_file(path), path);
-  TruthClocks clocks{read_clock(root, "lidar"), read_clock(root, "camera")};
-  root.finish();
+  TruthClocks clocks;
+  config::ConfigSchema schema;
+  schema.add_group("", &clocks).load_file(path);
   return clocks;
 }
 

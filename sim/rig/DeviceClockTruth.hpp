@@ -6,13 +6,18 @@
 // clocks.yaml beside rig.yaml:
 //   lidar:  {offset_s, drift_ppm}   the LiDAR's clock (the Avia's IMU runs on it)
 //   camera: {offset_s, drift_ppm}   the camera's clock
+#include <cmath>
 #include <string>
+
+#include "common/config/Key.hpp"
 
 namespace thermolio::sim {
 
 struct DeviceClockTruth {
-  double offset_s = 0.0;
-  double drift_ppm = 0.0;
+  double offset_s = config::key(&offset_s, "offset_s", 0.0, "Device clock at true time 0, s", config::required);
+  double drift_ppm = config::key(&drift_ppm, "drift_ppm", 0.0,
+                                 {"within +-1e5 ppm", [](const double& ppm) { return std::abs(ppm) < 1e5; }},
+                                 "Rate error, ppm (positive: runs fast)", config::required);
   double device_time_s(double true_time_s) const { return offset_s + (1.0 + drift_ppm * 1e-6) * true_time_s; }
   double true_time_s(double device_time_s) const {
     return (device_time_s - offset_s) / (1.0 + drift_ppm * 1e-6);
@@ -21,8 +26,8 @@ struct DeviceClockTruth {
 };
 
 struct TruthClocks {
-  DeviceClockTruth lidar;
-  DeviceClockTruth camera;
+  DeviceClockTruth lidar = config::group(&lidar, "lidar", config::required);
+  DeviceClockTruth camera = config::group(&camera, "camera", config::required);
   bool operator==(const TruthClocks&) const = default;
 };
 

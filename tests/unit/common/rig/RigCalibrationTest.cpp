@@ -142,7 +142,7 @@ TEST(RigCalibration, ErrorsNameFileAndKey) {
   expect_error(edit(good, "    rotation_xyzw: .*", "    rotation_xyzw: [0, 0, 1]"),
                "extrinsics.T_cam_lidar.rotation_xyzw", "4 numbers");
   expect_error(edit(good, "    translation_m: .*", "    translation_m: [0, .nan, 1]"),
-               "extrinsics.T_cam_lidar.translation_m[1]", "finite");
+               "extrinsics.T_cam_lidar.translation_m[1]", "not a number");
   expect_error(edit(good, "  model: .*", "  model: \"avia\"\n  modle: mid70"), "lidar.modle", "unknown key");
   expect_error(edit(good, "version: .*", "version: \"2\""), "version", "unsupported");
   expect_error(edit(good, "    gain_k: .*", "    gain_k: 0"), "camera.radiometry.gain_k", "positive");
