@@ -104,18 +104,31 @@ class ListCheck {
     return a.empty() ? "" : "every item " + a;
   }
   const Check<U>& item() const { return item_; }
+  // A list of a fixed length may give only its first n items (the others keep their value): a plane's size
+  // [x, y] in a vector [x, y, z].
+  ListCheck at_least(std::size_t n) && {
+    min_items_ = n;
+    return std::move(*this);
+  }
+  std::size_t min_items() const { return min_items_; }
 
  private:
   Check<U> item_;
+  std::size_t min_items_ = fixed_list<L>::value ? fixed_list<L>::size : 0;
 };
 template <class U>
 class Check<std::vector<U>> : public ListCheck<std::vector<U>, U> {
+ public:
   using ListCheck<std::vector<U>, U>::ListCheck;
+  Check(ListCheck<std::vector<U>, U> list) : ListCheck<std::vector<U>, U>(std::move(list)) {}  // NOLINT
 };
 template <class T>
   requires fixed_list<T>::value
 class Check<T> : public ListCheck<T, typename fixed_list<T>::item> {
+ public:
   using ListCheck<T, typename fixed_list<T>::item>::ListCheck;
+  Check(ListCheck<T, typename fixed_list<T>::item> list)  // NOLINT: at_least() returns the list check
+      : ListCheck<T, typename fixed_list<T>::item>(std::move(list)) {}
 };
 
 // ---------------------------------------------------------------------------------------------------------

@@ -43,6 +43,23 @@ struct ConfigSchema::Entry {
     if (node.IsSequence()) {
       if (!kind->is_list())
         require("expected " + a(kind->type()) + " (" + allowed_or_any() + "), got a list", source, where);
+      if (kind->takes_rows() && node.size() > 0 && node[0].IsSequence()) {
+        std::vector<std::vector<std::string>> rows;
+        std::size_t bad = node.size();
+        for (std::size_t r = 0; r < node.size() && bad == node.size(); ++r) {
+          const YAML::Node row = node[r];
+          if (!row.IsSequence()) bad = r;
+          rows.emplace_back();
+          for (const auto& item : row) {
+            if (!item.IsScalar()) bad = r;
+            rows.back().push_back(item.IsScalar() ? item.Scalar() : "");
+          }
+        }
+        const std::string why = bad < node.size() ? "expected a list of values" : kind->assign_rows(field, rows, &bad);
+        if (bad < node.size()) require(why, source, (where.empty() ? key : where) + "[" + std::to_string(bad) + "]");
+        require(why, source, where);
+        return;
+      }
       std::vector<std::string> items;
       for (const auto& item : node) {
         if (!item.IsScalar()) require("every list item must be " + a(kind->item_type()), source, where);
@@ -120,7 +137,8 @@ std::optional<YAML::Node> find_node(const YAML::Node& map, std::string_view key)
 // Reads the mapping `root` into the entries, whose keys are relative to it; `path` (the mapping's own key,
 // "" at the top) prefixes the keys in messages.
 void load_mapping(const YAML::Node& root, const std::vector<ConfigSchema::Entry>& entries,
-                  const std::string& source, const std::string& path) {
+                  const std::string& source, const std::string& path,
+                  std::map<std::string, std::size_t, std::less<>>& given) {
   const YAML::Node map = root.IsNull() ? YAML::Node(YAML::NodeType::Map) : root;
   if (!map.IsMap()) throw ConfigError(source, path, "expected a mapping of keys");
   // Required keys first: a misspelt required key is reported as missing rather than as unknown.
@@ -153,6 +171,7 @@ void load_mapping(const YAML::Node& root, const std::vector<ConfigSchema::Entry>
     const std::optional<YAML::Node> node = find_node(map, e.key);
     if (!node) continue;
     const std::string where = join(path, e.key);
+    given[where] = node->IsScalar() ? 0 : node->size();
     const std::vector<KeyDecl>* item_keys = e.kind->item_keys();
     if (item_keys == nullptr) {
       e.assign(*node, source, where);
@@ -171,7 +190,7 @@ void load_mapping(const YAML::Node& root, const std::vector<ConfigSchema::Entry>
       for (const KeyDecl& k : *item_keys)
         item_entries.push_back({k.name, k.help, k.runtime, item + k.offset, k.kind, k.required_parts});
       if (name_key.empty()) {
-        load_mapping(*it, item_entries, source, where + "[" + std::to_string(i) + "]");
+        load_mapping(*it, item_entries, source, where + "[" + std::to_string(i) + "]", given);
         continue;
       }
       const std::string name = it->first.Scalar();
@@ -180,7 +199,7 @@ void load_mapping(const YAML::Node& root, const std::vector<ConfigSchema::Entry>
                                       [&](const ConfigSchema::Entry& k) { return k.key == name_key; });
       named->require(named->kind->assign_scalar(named->field, name), source, join(where, name));
       item_entries.erase(named);
-      load_mapping(it->second, item_entries, source, join(where, name));
+      load_mapping(it->second, item_entries, source, join(where, name), given);
     }
   }
 }
@@ -226,7 +245,8 @@ void ConfigSchema::load_yaml(std::string_view text, const std::string& source) {
   if (!root.IsNull() && !root.IsMap()) throw ConfigError(source, "", "the top level must be a mapping of keys");
   std::vector<Entry> entries;
   for (const auto& e : entries_) entries.push_back(*e);
-  load_mapping(root, entries, source, "");  // an empty file: all defaults
+  given_.clear();
+  load_mapping(root, entries, source, "", given_);  // an empty file: all defaults
 }
 
 void ConfigSchema::load_file(const std::string& path) {

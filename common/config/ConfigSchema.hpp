@@ -8,6 +8,8 @@
 // --print-default-config (commented YAML), `set KEY=VALUE` at run time and from command-line overrides, the
 // key reference tables, and the canonical text whose hash identifies the configuration in force.
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -59,6 +61,9 @@ class ConfigSchema {
   // first problem: a missing required key, an unknown key, a wrong type or a refused value.
   void load_yaml(std::string_view text, const std::string& source);
   void load_file(const std::string& path);
+  // Every key the last load read, by its full path ("surfaces[2].size_m"), with the number of items of a
+  // list (0 for a scalar): for rules that depend on which keys a file gives.
+  const std::map<std::string, std::size_t, std::less<>>& given() const { return given_; }
   // Sets one key from its textual value, as `set KEY=VALUE` does. Throws ConfigError when the key is
   // unknown, not changeable at run time (unless allow_non_runtime), or the value invalid.
   void set(std::string_view key, std::string_view value, bool allow_non_runtime = false);
@@ -85,6 +90,7 @@ class ConfigSchema {
 
  private:
   std::vector<std::unique_ptr<Entry>> entries_;
+  std::map<std::string, std::size_t, std::less<>> given_;
   void add_entry(std::string key, void* field, std::string help, bool settable_at_run_time,
                  std::shared_ptr<const KeyKind> kind, unsigned required_parts);
   const Entry* find(std::string_view key) const;

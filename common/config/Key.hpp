@@ -78,6 +78,16 @@ struct KeyKind {
                                   std::size_t* bad_item) const = 0;
   // "" when the field's current value passes the check, else why not.
   virtual std::string refusal(const void* field) const = 0;
+  // A list of lists ([[5, 26.0], [9, 28.5]]), for kinds of their own (config::custom_key); a bad row sets
+  // *bad_row to its index.
+  virtual bool takes_rows() const { return false; }
+  virtual std::string assign_rows(void* field, const std::vector<std::vector<std::string>>& rows,
+                                  std::size_t* bad_row) const {
+    (void)field;
+    (void)rows;
+    (void)bad_row;
+    return "";
+  }
 
   // A list of groups (config::group_list): each item is a mapping read through item_keys(). resize() makes
   // the field hold `count` default items and returns the first; item_size() is the distance between items.
@@ -186,8 +196,14 @@ class TypedKind final : public KeyKind {
     if constexpr (is_list_v<T>) {
       T values{};
       if constexpr (fixed_list<T>::value) {
-        if (items.size() != fixed_list<T>::size)
-          return "expected a " + type() + ", got " + std::to_string(items.size());
+        const std::size_t min = check_.min_items();
+        if (items.size() < min || items.size() > fixed_list<T>::size) {
+          return "expected a " +
+                 (min == fixed_list<T>::size ? type()
+                                             : "list of " + std::to_string(min) + " .. " + type().substr(8)) +
+                 ", got " + std::to_string(items.size());
+        }
+        values = *static_cast<const T*>(field);
       }
       for (std::size_t i = 0; i < items.size(); ++i) {
         auto value = parse(check_.item(), items[i]);
@@ -280,21 +296,30 @@ std::vector<KeyDecl> record_keys() {
 
 // Declares the key `name` for `field` (a member of the Config being declared) and returns its default.
 // Use it as the field's default member initializer; see the top of this file.
+// A key of a value type of its own, read, checked and written by `kind` (a DiurnalCurve given as a number or
+// as [hour, value] rows); otherwise as key() below.
 template <class T>
-T key(T* field, const char* name, std::type_identity_t<T> default_value, Check<std::type_identity_t<T>> check,
-      const char* help, KeyFlags flags = KeyFlags::none) {
+T custom_key(T* field, const char* name, T default_value, std::shared_ptr<const KeyKind> kind, const char* help,
+             KeyFlags flags = KeyFlags::none) {
   detail::KeyRecorder* const r = detail::active_recorder;
   if (r != nullptr) {
     const auto* at = reinterpret_cast<const unsigned char*>(field);
     if (at >= r->base && at + sizeof(T) <= r->base + r->size) {
-      const std::string why = has(flags, required) ? std::string() : check.refusal(default_value);
+      const std::string why = has(flags, required) ? std::string() : kind->refusal(&default_value);
       if (!why.empty()) throw std::logic_error("configuration key '" + r->prefix + name + "': the default " + why);
       r->keys.push_back(KeyDecl{r->prefix + name, help, has(flags, runtime), static_cast<std::size_t>(at - r->base),
-                                std::make_shared<detail::TypedKind<T>>(std::move(check)),
-                                has(flags, required) ? 1u << detail::depth_of(r->prefix + name) : 0u});
+                                std::move(kind), has(flags, required) ? 1u << detail::depth_of(r->prefix + name) : 0u});
     }
   }
   return default_value;
+}
+
+template <class T>
+T key(T* field, const char* name, std::type_identity_t<T> default_value, Check<std::type_identity_t<T>> check,
+      const char* help, KeyFlags flags = KeyFlags::none) {
+  if (detail::active_recorder == nullptr) return default_value;
+  return custom_key(field, name, std::move(default_value), std::make_shared<detail::TypedKind<T>>(std::move(check)),
+                    help, flags);
 }
 
 // A key whose allowed values are all of its type's (booleans, free strings).

@@ -29,7 +29,9 @@ struct is_vector<std::vector<U>> : std::true_type {};
 // A list of a fixed number of values: std::array<U, N>, or a fixed-size column vector such as Eigen's
 // Vector3d (recognised by its members, so that this header needs no Eigen).
 template <class T>
-struct fixed_list : std::false_type {};
+struct fixed_list : std::false_type {
+  static constexpr std::size_t size = 0;
+};
 template <class U, std::size_t N>
 struct fixed_list<std::array<U, N>> : std::true_type {
   using item = U;

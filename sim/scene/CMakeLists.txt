@@ -14,6 +14,6 @@ thermolio_library(thermolio_sim_scene
     RayCaster.cpp
     TemperatureField.cpp
   PUBLIC_LINK Eigen3::Eigen
-  PRIVATE_LINK embree assimp::assimp yaml-cpp)
+  PRIVATE_LINK thermolio_common_config embree assimp::assimp)
 # Shipped scenes are found by name from the source tree (THERMOLIO_SCENE_DIR in the environment overrides).
 target_compile_definitions(thermolio_sim_scene PRIVATE THERMOLIO_SCENE_DIR="${THERMOLIO_SOURCE_DIR}/sim/scenes")

@@ -1,5 +1,7 @@
 #include "sim/scene/DiurnalCurve.hpp"
 
+#include "common/config/Key.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -82,6 +84,83 @@ double DiurnalCurve::at(double hour) const {
   const double s2 = s * s, s3 = s2 * s;
   return (2 * s3 - 3 * s2 + 1) * a.value + (s3 - 2 * s2 + s) * dh * tangents_[prev] +
          (-2 * s3 + 3 * s2) * b.value + (s3 - s2) * dh * tangents_[next];
+}
+
+}  // namespace thermolio::sim
+
+namespace thermolio::sim {
+namespace {
+
+class DiurnalCurveKind final : public config::KeyKind {
+ public:
+  DiurnalCurveKind(double min, double max) : min_(min), max_(max) {}
+  std::string type() const override { return "number or list of [hour, value] pairs"; }
+  std::string allowed() const override {
+    return "values " + config::format_value(min_) + " .. " + config::format_value(max_) + ", hours 0 .. <24";
+  }
+  bool is_list() const override { return true; }
+  std::string item_type() const override { return "pair"; }
+  std::string format(const void* field) const override {
+    const auto& curve = *static_cast<const DiurnalCurve*>(field);
+    if (curve.points().size() == 1 && curve.points()[0].hour == 0.0)
+      return config::format_value(curve.points()[0].value);
+    std::string s = "[";
+    for (const auto& p : curve.points())
+      s += (s.size() > 1 ? ", [" : "[") + config::format_value(p.hour) + ", " + config::format_value(p.value) + "]";
+    return s + "]";
+  }
+  std::string assign_scalar(void* field, const std::string& text) const override {
+    const auto v = config::parse_scalar<double>(text);
+    if (!v) return "expected a " + type();
+    if (std::string why = value_refusal(*v); !why.empty()) return why;
+    *static_cast<DiurnalCurve*>(field) = DiurnalCurve(*v);
+    return "";
+  }
+  std::string assign_list(void*, const std::vector<std::string>&, std::size_t*) const override {
+    return "expected a " + type();
+  }
+  bool takes_rows() const override { return true; }
+  std::string assign_rows(void* field, const std::vector<std::vector<std::string>>& rows,
+                          std::size_t* bad_row) const override {
+    std::vector<DiurnalCurve::Point> points;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      *bad_row = i;
+      if (rows[i].size() != 2) return "expected a pair [hour, value]";
+      const auto hour = config::parse_scalar<double>(rows[i][0]);
+      const auto value = config::parse_scalar<double>(rows[i][1]);
+      if (!hour || !value) return "expected a pair of numbers [hour, value]";
+      if (!(*hour >= 0.0 && *hour < kDayH))
+        return "hour " + config::format_value(*hour) + " is out of range; allowed 0 .. <24";
+      for (const auto& p : points) {
+        if (p.hour == *hour) return "hour " + config::format_value(*hour) + " is given twice";
+      }
+      if (std::string why = value_refusal(*value); !why.empty()) return why;
+      points.push_back({*hour, *value});
+    }
+    *bad_row = rows.size();
+    *static_cast<DiurnalCurve*>(field) = DiurnalCurve(std::move(points));
+    return "";
+  }
+  std::string refusal(const void* field) const override {
+    for (const auto& p : static_cast<const DiurnalCurve*>(field)->points()) {
+      if (std::string why = value_refusal(p.value); !why.empty()) return why;
+    }
+    return "";
+  }
+
+ private:
+  double min_, max_;
+  std::string value_refusal(double v) const {
+    if (v >= min_ && v <= max_) return "";
+    return "value " + config::format_value(v) + " is out of range; allowed " + config::format_value(min_) + " .. " +
+           config::format_value(max_);
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<const config::KeyKind> diurnal_curve_key(double min_value, double max_value) {
+  return std::make_shared<DiurnalCurveKind>(min_value, max_value);
 }
 
 }  // namespace thermolio::sim

@@ -3,8 +3,13 @@
 // periodic monotone cubic (Fritsch-Carlson tangents, wrapping from the last point to the first through
 // midnight). Monotone means no overshoot: between two points the curve stays between their values, so a
 // curve of surface temperatures never invents a peak nobody wrote down.
+#include <memory>
 #include <utility>
 #include <vector>
+
+namespace thermolio::config {
+struct KeyKind;
+}
 
 namespace thermolio::sim {
 
@@ -35,5 +40,9 @@ class DiurnalCurve {
   std::vector<double> tangents_;  // dvalue/dhour at each point
   double mean_ = 0.0, min_ = 0.0, max_ = 0.0;
 };
+
+// How a scene file gives a curve (config::custom_key): a number (a constant), or a list of [hour, value]
+// pairs, hours in [0, 24) each given once and values in [min_value, max_value].
+std::shared_ptr<const config::KeyKind> diurnal_curve_key(double min_value, double max_value);
 
 }  // namespace thermolio::sim

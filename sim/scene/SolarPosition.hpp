@@ -5,18 +5,26 @@
 // (Meinel's model on the Kasten-Young air mass) so a low sun heats less than a high one.
 #include <Eigen/Core>
 
+#include "common/config/Key.hpp"
+
 namespace thermolio::sim {
 
 struct SiteLocation {
-  double latitude_deg = 31.3;    // north positive (Suzhou)
-  double longitude_deg = 120.7;  // east positive
-  int day_of_year = 200;         // 1..366 (200: 19 July)
-  int year = 2026;               // 1901..2099; moves the sun by less than 0.2 deg from year to year
+  // North positive (Suzhou).
+  double latitude_deg = config::key(&latitude_deg, "latitude_deg", 31.3, {-90.0, 90.0}, "Latitude, deg north");
+  // East positive.
+  double longitude_deg =
+      config::key(&longitude_deg, "longitude_deg", 120.7, {-180.0, 180.0}, "Longitude, deg east");
+  int day_of_year = config::key(&day_of_year, "day_of_year", 200, {1, 366}, "Day of the year (200: 19 July)");
+  // Moves the sun by less than 0.2 deg from year to year.
+  int year = config::key(&year, "year", 2026, {1901, 2099}, "Year");
   // Time zone of the times of day used everywhere in a scene (hours east of UTC). China Standard Time is
   // UTC+8; longitude / 15 makes times of day local mean solar time.
-  double utc_offset_h = 8.0;
+  double utc_offset_h =
+      config::key(&utc_offset_h, "utc_offset_h", 8.0, {-14.0, 14.0}, "Time zone of the times of day, h east of UTC");
   // Compass bearing (degrees clockwise from north) of the world +x axis; 90 = world x east, y north.
-  double world_x_bearing_deg = 90.0;
+  double world_x_bearing_deg = config::key(&world_x_bearing_deg, "world_x_bearing_deg", 90.0, {-360.0, 360.0},
+                                           "Compass bearing of world +x, deg clockwise from north");
 };
 
 struct SunPosition {

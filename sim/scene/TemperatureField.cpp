@@ -18,8 +18,9 @@ float smoothstep(float e0, float e1, float x) {
 // ends, wrapping past midnight when from > to.
 double shade_weight(double t, const ShadeRegion& r) {
   auto wrap = [](double h) { return std::fmod(std::fmod(h, 24.0) + 24.0, 24.0); };
-  const double duration = (r.to_h - r.from_h >= 24.0) ? 24.0 : wrap(r.to_h - r.from_h);
-  const double since = wrap(t - r.from_h);
+  const auto [from_h, to_h] = r.hours;
+  const double duration = (to_h - from_h >= 24.0) ? 24.0 : wrap(to_h - from_h);
+  const double since = wrap(t - from_h);
   if (since >= duration) return 0.0;
   if (r.fade_h <= 0.0 || duration >= 24.0) return 1.0;
   return std::clamp(std::min(since, duration - since) / r.fade_h, 0.0, 1.0);

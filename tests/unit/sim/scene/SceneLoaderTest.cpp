@@ -84,7 +84,7 @@ TEST(SceneLoader, BadFilesNameTheFileAndTheKey) {
       {"unknown surface key", "surfaces:\n  - {name: s, material: stone, shape: box, size_m: [1, 1, 1], sise: 2}\n",
        "surfaces[0].sise", "unknown key"},
       {"wrong type", "surfaces:\n  - {name: s, material: stone, shape: box, size_m: [1, one, 1]}\n",
-       "surfaces[0].size_m", "expected a number"},
+       "surfaces[0].size_m[1]", "not a number"},
       {"wrong list length", "surfaces:\n  - {name: s, material: stone, shape: box, size_m: [1, 1]}\n",
        "surfaces[0].size_m", "3 numbers"},
       {"out of range", "surfaces:\n  - {name: s, material: stone, shape: cylinder, radius_m: 1, height_m: 1, "
@@ -95,7 +95,7 @@ TEST(SceneLoader, BadFilesNameTheFileAndTheKey) {
       {"unknown material", "surfaces:\n  - {name: s, material: gold, shape: box, size_m: [1, 1, 1]}\n",
        "surfaces[0].material", "unknown material"},
       {"unknown shape", "surfaces:\n  - {name: s, material: stone, shape: torus}\n", "surfaces[0].shape",
-       "unknown shape"},
+       "one of: box, plane, cylinder, sphere, mesh"},
       {"missing key", "surfaces:\n  - {name: s, shape: box, size_m: [1, 1, 1]}\n", "surfaces[0].material",
        "missing"},
       {"duplicate surface", good_surface() + "  - {name: s, material: stone, shape: box, size_m: [1, 1, 1]}\n",
@@ -105,7 +105,7 @@ TEST(SceneLoader, BadFilesNameTheFileAndTheKey) {
        "defects[0].surface", "unknown surface"},
       {"unknown defect kind",
        good_surface() + "defects:\n  - {kind: rust, surface: s, centre_m: [0,0,0], radius_m: 1, delta_t_c: -1}\n",
-       "defects[0].kind", "unknown defect kind"},
+       "defects[0].kind", "one of: moisture, crack, delamination"},
       {"bad curve hour", good_surface() + "ambient_temperature_c: [[25, 20]]\n", "ambient_temperature_c[0]",
        "out of range"},
       {"repeated curve hour", good_surface() + "sky_temperature_c: [[3, 10], [3, 12]]\n", "sky_temperature_c[1]",
@@ -115,6 +115,21 @@ TEST(SceneLoader, BadFilesNameTheFileAndTheKey) {
        "shade_regions[0].max_m", "must exceed"},
       {"location out of range", good_surface() + "location: {latitude_deg: 95}\n", "location.latitude_deg",
        "out of range"},
+      {"key of another shape", "surfaces:\n  - {name: s, material: stone, shape: box, size_m: [1, 1, 1], caps: true}\n",
+       "surfaces[0].caps", "unknown key for shape box"},
+      {"plane with a box's size", "surfaces:\n  - {name: s, material: stone, shape: plane, size_m: [1, 1, 1]}\n",
+       "surfaces[0].size_m", "2 numbers"},
+      {"repeat without its step", "surfaces:\n  - {name: s, material: stone, shape: box, size_m: [1, 1, 1], "
+                                  "repeat: {count: 2}}\n",
+       "surfaces[0].repeat.step_m", "missing"},
+      {"patch with a line",
+       good_surface() + "defects:\n  - {kind: moisture, surface: s, centre_m: [0,0,0], to_m: [1,0,0], radius_m: 1, "
+                        "delta_t_c: -1}\n",
+       "defects[0].centre_m", "either centre_m or from_m and to_m"},
+      {"crack with a radius",
+       good_surface() + "defects:\n  - {kind: crack, surface: s, from_m: [0,0,0], to_m: [1,0,0], radius_m: 1, "
+                        "delta_t_c: -1}\n",
+       "defects[0].radius_m", "unknown key for a crack"},
   };
   for (const BadCase& c : cases) {
     const std::string path = write_file(std::string("bad_") + std::to_string(&c - cases.data()) + ".yaml",
