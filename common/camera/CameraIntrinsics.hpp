@@ -9,7 +9,8 @@ namespace thermolio::camera {
 
 struct CameraIntrinsics {
   int width_px = config::key(&width_px, "width_px", 640, {1, 100000}, "Image width, px", config::required);
-  int height_px = config::key(&height_px, "height_px", 512, {1, 100000}, "Image height, px", config::required);
+  int height_px =
+      config::key(&height_px, "height_px", 512, {1, 100000}, "Image height, px", config::required);
   double fx_px = config::key(&fx_px, "fx_px", 0.0, "Focal length along x, px", config::required);
   double fy_px = config::key(&fy_px, "fy_px", 0.0, "Focal length along y, px", config::required);
   double cx_px = config::key(&cx_px, "cx_px", 0.0, "Principal point x, px", config::required);

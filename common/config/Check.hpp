@@ -94,7 +94,8 @@ class ListCheck {
       const std::string why = item_.refusal(items[i]);
       if (!why.empty()) {
         const std::string allowed = item_.allowed();
-        return "item '" + format_plain(items[i]) + "' is not allowed" + (allowed.empty() ? "" : "; " + allowed);
+        return "item '" + format_plain(items[i]) + "' is not allowed" +
+               (allowed.empty() ? "" : "; " + allowed);
       }
     }
     return "";
@@ -123,8 +124,7 @@ class Check<std::vector<U>> : public ListCheck<std::vector<U>, U> {
   Check(ListCheck<std::vector<U>, U> list) : ListCheck<std::vector<U>, U>(std::move(list)) {}  // NOLINT
 };
 template <class T>
-  requires fixed_list<T>::value
-class Check<T> : public ListCheck<T, typename fixed_list<T>::item> {
+requires fixed_list<T>::value class Check<T> : public ListCheck<T, typename fixed_list<T>::item> {
  public:
   using ListCheck<T, typename fixed_list<T>::item>::ListCheck;
   Check(ListCheck<T, typename fixed_list<T>::item> list)  // NOLINT: at_least() returns the list check

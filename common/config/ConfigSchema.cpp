@@ -55,8 +55,10 @@ struct ConfigSchema::Entry {
             rows.back().push_back(item.IsScalar() ? item.Scalar() : "");
           }
         }
-        const std::string why = bad < node.size() ? "expected a list of values" : kind->assign_rows(field, rows, &bad);
-        if (bad < node.size()) require(why, source, (where.empty() ? key : where) + "[" + std::to_string(bad) + "]");
+        const std::string why =
+            bad < node.size() ? "expected a list of values" : kind->assign_rows(field, rows, &bad);
+        if (bad < node.size())
+          require(why, source, (where.empty() ? key : where) + "[" + std::to_string(bad) + "]");
         require(why, source, where);
         return;
       }
@@ -67,7 +69,8 @@ struct ConfigSchema::Entry {
       }
       std::size_t bad = items.size();
       const std::string why = kind->assign_list(field, items, &bad);
-      if (bad < items.size()) require(why, source, (where.empty() ? key : where) + "[" + std::to_string(bad) + "]");
+      if (bad < items.size())
+        require(why, source, (where.empty() ? key : where) + "[" + std::to_string(bad) + "]");
       require(why, source, where);
       return;
     }
@@ -97,12 +100,15 @@ struct ConfigSchema::Entry {
 
 namespace {
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
 
 // Refuses every key of the mapping `node` (at `prefix` among the entries' keys) that no entry declares;
 // messages name the key below `path`.
 void collect_unknown(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& keys,
-                     const std::set<std::string>& groups, const std::string& source, const std::string& path) {
+                     const std::set<std::string>& groups, const std::string& source,
+                     const std::string& path) {
   std::set<std::string> seen;  // yaml-cpp accepts duplicate keys (first wins): refuse them instead
   for (const auto& item : node) {
     if (!item.first.IsScalar())
@@ -242,7 +248,8 @@ void ConfigSchema::load_yaml(std::string_view text, const std::string& source) {
   } catch (const YAML::ParserException& e) {
     throw ConfigError(source, "", "not valid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
-  if (!root.IsNull() && !root.IsMap()) throw ConfigError(source, "", "the top level must be a mapping of keys");
+  if (!root.IsNull() && !root.IsMap())
+    throw ConfigError(source, "", "the top level must be a mapping of keys");
   std::vector<Entry> entries;
   for (const auto& e : entries_) entries.push_back(*e);
   given_.clear();

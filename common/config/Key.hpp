@@ -34,9 +34,9 @@ namespace thermolio::config {
 
 class ConfigError;
 
-// A key's flags: `runtime` keys may be changed while the program runs (set-param); a `required` key (or group)
-// must be given whenever the mapping it belongs in is (its default is never used, so its check does not
-// apply to the default).
+// A key's flags: `runtime` keys may be changed while the program runs (set-param); a `required` key (or
+// group) must be given whenever the mapping it belongs in is (its default is never used, so its check does
+// not apply to the default).
 enum class KeyFlags : unsigned { none = 0, runtime = 1, required = 2 };
 inline constexpr KeyFlags runtime = KeyFlags::runtime;
 inline constexpr KeyFlags required = KeyFlags::required;
@@ -131,8 +131,7 @@ struct item_of<std::vector<U>> {
   using type = U;
 };
 template <class L>
-  requires fixed_list<L>::value
-struct item_of<L> {
+requires fixed_list<L>::value struct item_of<L> {
   using type = typename fixed_list<L>::item;
 };
 
@@ -299,16 +298,18 @@ std::vector<KeyDecl> record_keys() {
 // A key of a value type of its own, read, checked and written by `kind` (a DiurnalCurve given as a number or
 // as [hour, value] rows); otherwise as key() below.
 template <class T>
-T custom_key(T* field, const char* name, T default_value, std::shared_ptr<const KeyKind> kind, const char* help,
-             KeyFlags flags = KeyFlags::none) {
+T custom_key(T* field, const char* name, T default_value, std::shared_ptr<const KeyKind> kind,
+             const char* help, KeyFlags flags = KeyFlags::none) {
   detail::KeyRecorder* const r = detail::active_recorder;
   if (r != nullptr) {
     const auto* at = reinterpret_cast<const unsigned char*>(field);
     if (at >= r->base && at + sizeof(T) <= r->base + r->size) {
       const std::string why = has(flags, required) ? std::string() : kind->refusal(&default_value);
-      if (!why.empty()) throw std::logic_error("configuration key '" + r->prefix + name + "': the default " + why);
-      r->keys.push_back(KeyDecl{r->prefix + name, help, has(flags, runtime), static_cast<std::size_t>(at - r->base),
-                                std::move(kind), has(flags, required) ? 1u << detail::depth_of(r->prefix + name) : 0u});
+      if (!why.empty())
+        throw std::logic_error("configuration key '" + r->prefix + name + "': the default " + why);
+      r->keys.push_back(KeyDecl{r->prefix + name, help, has(flags, runtime),
+                                static_cast<std::size_t>(at - r->base), std::move(kind),
+                                has(flags, required) ? 1u << detail::depth_of(r->prefix + name) : 0u});
     }
   }
   return default_value;
@@ -318,8 +319,8 @@ template <class T>
 T key(T* field, const char* name, std::type_identity_t<T> default_value, Check<std::type_identity_t<T>> check,
       const char* help, KeyFlags flags = KeyFlags::none) {
   if (detail::active_recorder == nullptr) return default_value;
-  return custom_key(field, name, std::move(default_value), std::make_shared<detail::TypedKind<T>>(std::move(check)),
-                    help, flags);
+  return custom_key(field, name, std::move(default_value),
+                    std::make_shared<detail::TypedKind<T>>(std::move(check)), help, flags);
 }
 
 // A key whose allowed values are all of its type's (booleans, free strings).

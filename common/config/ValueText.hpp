@@ -38,8 +38,7 @@ struct fixed_list<std::array<U, N>> : std::true_type {
   static constexpr std::size_t size = N;
 };
 template <class T>
-  requires(T::ColsAtCompileTime == 1 && T::RowsAtCompileTime > 0)
-struct fixed_list<T> : std::true_type {
+requires(T::ColsAtCompileTime == 1 && T::RowsAtCompileTime > 0) struct fixed_list<T> : std::true_type {
   using item = typename T::Scalar;
   static constexpr std::size_t size = T::RowsAtCompileTime;
 };
@@ -140,7 +139,8 @@ std::string type_name() {
     const std::string item = type_name<typename T::value_type>();
     return "list of " + (item == "boolean" ? std::string("booleans") : item + "s");
   } else if constexpr (fixed_list<T>::value) {
-    return "list of " + std::to_string(fixed_list<T>::size) + " " + type_name<typename fixed_list<T>::item>() + "s";
+    return "list of " + std::to_string(fixed_list<T>::size) + " " +
+           type_name<typename fixed_list<T>::item>() + "s";
   } else {
     static_assert(sizeof(T) == 0, "no type name for this type of configuration value");
   }

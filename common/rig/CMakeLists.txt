@@ -1,5 +1,5 @@
 # thermolio_common_rig: the rig calibration file (intrinsics, radiometry, extrinsics, clock offsets) and the
-# strict YAML reader it and the simulator's trajectory files use.
+# strict YAML reader the simulator's trajectory files still use.
 find_package(Eigen3 REQUIRED)
 thermolio_library(thermolio_common_rig
   SOURCES

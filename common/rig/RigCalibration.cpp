@@ -148,7 +148,8 @@ RigCalibration RigCalibration::from_yaml(const std::string& text, const std::str
   if (r.response_relative.size() != r.response_wavelengths_um.size()) {
     throw ConfigError(source, "camera.radiometry.spectral_response.relative",
                       "expected a list of " + std::to_string(r.response_wavelengths_um.size()) +
-                          " numbers (one per wavelength_um), got " + std::to_string(r.response_relative.size()));
+                          " numbers (one per wavelength_um), got " +
+                          std::to_string(r.response_relative.size()));
   }
   rig.T_cam_lidar = file.T_cam_lidar.to_transform(source, "extrinsics.T_cam_lidar");
   rig.T_imu_lidar = file.T_imu_lidar.to_transform(source, "extrinsics.T_imu_lidar");

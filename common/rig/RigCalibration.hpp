@@ -24,10 +24,12 @@ namespace thermolio::rig {
 // The only rig format version this code reads and writes.
 inline constexpr const char* kRigFormatVersion = "1";
 
-// The rig file's keys are declared with the fields (config::key); the extrinsics are read in RigCalibration.cpp.
+// The rig file's keys are declared with the fields (config::key); the extrinsics are read in
+// RigCalibration.cpp.
 struct LidarCalibration {
   // Livox model: "mid70", "avia", "horizon" (others accepted: the file records what the rig carries).
-  std::string model = config::key(&model, "model", "avia", "Livox model (mid70, avia, horizon, ...)", config::required);
+  std::string model =
+      config::key(&model, "model", "avia", "Livox model (mid70, avia, horizon, ...)", config::required);
   // Added by the time sync to the mapped host time of every LiDAR and IMU stamp (ClockSyncConfig's
   // fixed_offset_s): a measured constant latency. The Avia's IMU runs on the LiDAR's clock.
   double fixed_offset_s =
@@ -39,7 +41,8 @@ struct CameraCalibration {
   camera::CameraIntrinsics intrinsics = config::group(&intrinsics, "intrinsics", config::required);
   radiometry::RadiometricParameters radiometry = config::group(&radiometry, "radiometry", config::required);
   // As LidarCalibration::fixed_offset_s, for frame stamps.
-  double fixed_offset_s = config::key(&fixed_offset_s, "fixed_offset_s", 0.0, "Added to every frame stamp, s");
+  double fixed_offset_s =
+      config::key(&fixed_offset_s, "fixed_offset_s", 0.0, "Added to every frame stamp, s");
   // Optional hints for finding the camera (empty: not given); the daemon config may override them.
   std::string serial = config::key(&serial, "serial", "", "Camera serial number (a hint)");
   std::string ip = config::key(&ip, "ip", "", "Camera IPv4 address (a hint)");
@@ -70,8 +73,8 @@ struct CalibrationProvenance {
 inline constexpr int64_t kMaxCalibrationRevision = 1'000'000'000'000;
 
 struct RigCalibration {
-  std::string version =
-      config::key(&version, "version", kRigFormatVersion, "Rig format version (this build reads \"1\")", config::required);
+  std::string version = config::key(&version, "version", kRigFormatVersion,
+                                    "Rig format version (this build reads \"1\")", config::required);
   CalibrationProvenance calibration = config::group(&calibration, "calibration");
   LidarCalibration lidar = config::group(&lidar, "lidar", config::required);
   CameraCalibration camera = config::group(&camera, "camera", config::required);

@@ -1,8 +1,11 @@
 #pragma once
-// Strict reading of hand-written YAML files whose shape ConfigSchema's flat key table cannot describe (lists
-// of numbers, lists of mappings): every read names the dotted key, wrong types and bad values throw
-// config::ConfigError(file, key, why), and finish() rejects every key that nobody read, so a misspelt key is
-// an error instead of a silently ignored line.
+// Strict reading of hand-written YAML files: every read names the dotted key, wrong types and bad values
+// throw config::ConfigError(file, key, why), and finish() rejects every key that nobody read, so a misspelt
+// key is an error instead of a silently ignored line.
+//
+// Only the trajectory reader (sim/trajectory/TrajectoryConfig.cpp) still uses it; the rig file, the true
+// clocks and scene files declare their keys with their structs and read through config::ConfigSchema, as
+// trajectories should too (issue 11.1) — then this file goes.
 //
 //   StrictMap root(YAML::LoadFile(path), path);
 //   double fx = root.map("camera").map("intrinsics").number("fx_px");

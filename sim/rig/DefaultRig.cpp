@@ -7,8 +7,8 @@ namespace thermolio::sim {
 
 rig::RigCalibration default_rig() {
   constexpr double kDeg = std::numbers::pi / 180.0;
-  rig::RigCalibration rig;
-  rig.lidar.model = "avia";
+  // A Livox Avia with its built-in IMU at the factory offset, as a daemon without a rig file has it.
+  rig::RigCalibration rig = rig::lidar_only_rig();
 
   camera::CameraIntrinsics& k = rig.camera.intrinsics;
   k.width_px = 640;
@@ -45,12 +45,6 @@ rig::RigCalibration default_rig() {
   T_lidar_cam.linear() = mount.linear() * rig::optical_from_lidar_rotation().transpose();
   T_lidar_cam.translation() = camera_in_lidar_m;
   rig.T_cam_lidar = T_lidar_cam.inverse();
-
-  // Livox Avia: the built-in IMU's axes are parallel to the LiDAR's, and the LiDAR origin lies at
-  // (0.04165, 0.02326, -0.0284) m in the IMU frame — FAST-LIO's config/avia.yaml extrinsic_T with identity
-  // extrinsic_R, i.e. the IMU sits at (-0.04165, -0.02326, 0.0284) m in LiDAR coordinates.
-  rig.T_imu_lidar = Eigen::Isometry3d::Identity();
-  rig.T_imu_lidar.translation() = Eigen::Vector3d(0.04165, 0.02326, -0.0284);
   return rig;
 }
 

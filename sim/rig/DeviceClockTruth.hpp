@@ -14,7 +14,8 @@
 namespace thermolio::sim {
 
 struct DeviceClockTruth {
-  double offset_s = config::key(&offset_s, "offset_s", 0.0, "Device clock at true time 0, s", config::required);
+  double offset_s =
+      config::key(&offset_s, "offset_s", 0.0, "Device clock at true time 0, s", config::required);
   double drift_ppm = config::key(&drift_ppm, "drift_ppm", 0.0,
                                  {"within +-1e5 ppm", [](const double& ppm) { return std::abs(ppm) < 1e5; }},
                                  "Rate error, ppm (positive: runs fast)", config::required);

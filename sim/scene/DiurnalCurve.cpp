@@ -1,11 +1,11 @@
 #include "sim/scene/DiurnalCurve.hpp"
 
-#include "common/config/Key.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "common/config/Key.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -106,7 +106,8 @@ class DiurnalCurveKind final : public config::KeyKind {
       return config::format_value(curve.points()[0].value);
     std::string s = "[";
     for (const auto& p : curve.points())
-      s += (s.size() > 1 ? ", [" : "[") + config::format_value(p.hour) + ", " + config::format_value(p.value) + "]";
+      s += (s.size() > 1 ? ", [" : "[") + config::format_value(p.hour) + ", " +
+           config::format_value(p.value) + "]";
     return s + "]";
   }
   std::string assign_scalar(void* field, const std::string& text) const override {
@@ -152,8 +153,8 @@ class DiurnalCurveKind final : public config::KeyKind {
   double min_, max_;
   std::string value_refusal(double v) const {
     if (v >= min_ && v <= max_) return "";
-    return "value " + config::format_value(v) + " is out of range; allowed " + config::format_value(min_) + " .. " +
-           config::format_value(max_);
+    return "value " + config::format_value(v) + " is out of range; allowed " + config::format_value(min_) +
+           " .. " + config::format_value(max_);
   }
 };
 

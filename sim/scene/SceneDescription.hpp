@@ -23,10 +23,11 @@ inline const config::Check<Eigen::Vector3d> kWorldCoordinateM{config::Check<doub
 struct Material {
   std::string name = config::key(&name, "name", "", "The material's name (its key under materials)");
   // 8-14 um band, 0..1.
-  double emissivity = config::key(&emissivity, "emissivity", 0.93, {0.01, 1.0}, "Emissivity, 8-14 um", config::required);
+  double emissivity =
+      config::key(&emissivity, "emissivity", 0.93, {0.01, 1.0}, "Emissivity, 8-14 um", config::required);
   // LiDAR (905 nm) diffuse reflectance, 0..1.
-  double reflectivity =
-      config::key(&reflectivity, "reflectivity", 0.3, {0.0, 1.0}, "LiDAR (905 nm) reflectance", config::required);
+  double reflectivity = config::key(&reflectivity, "reflectivity", 0.3, {0.0, 1.0},
+                                    "LiDAR (905 nm) reflectance", config::required);
   // Glass, polished metal: the reflected part of the radiance is mirror-like.
   bool specular = config::key(&specular, "specular", false, "Mirror-like reflection (glass, polished metal)");
   // Shaded surface temperature over the day.
@@ -35,8 +36,8 @@ struct Material {
                          diurnal_curve_key(kSceneMinTemperatureC, kSceneMaxTemperatureC),
                          "Shaded surface temperature over the day, degC", config::required);
   // Extra degC under full sun at normal incidence (sun at the zenith).
-  double sun_response_c =
-      config::key(&sun_response_c, "sun_response_c", 0.0, {0.0, 60.0}, "Extra degC under full sun at normal incidence");
+  double sun_response_c = config::key(&sun_response_c, "sun_response_c", 0.0, {0.0, 60.0},
+                                      "Extra degC under full sun at normal incidence");
 };
 
 enum class SurfaceShape { kBox, kPlane, kCylinder, kSphere, kMesh };
@@ -71,12 +72,14 @@ struct SurfaceSpec {
   int segments = config::key(&segments, "segments", 24, {3, 1024}, "Segments around a cylinder or sphere");
   bool caps = config::key(&caps, "caps", true, "Cylinder end discs");
   // The file's path as given; after loading, absolute (resolved against the scene file).
-  std::string mesh_path = config::key(&mesh_path, "file", "", "Mesh file (OBJ, PLY), relative to the scene file");
+  std::string mesh_path =
+      config::key(&mesh_path, "file", "", "Mesh file (OBJ, PLY), relative to the scene file");
   double scale = config::key(&scale, "scale", 1.0, {1e-6, 1e6}, "Mesh scale");
   // Copies along a step: count instances, the k-th shifted by k * repeat_step_m (world frame).
   int repeat_count = config::key(&repeat_count, "repeat.count", 1, {1, 10000}, "Number of copies");
-  Eigen::Vector3d repeat_step_m = config::key(&repeat_step_m, "repeat.step_m", Eigen::Vector3d::Zero(),
-                                              kWorldCoordinateM, "Shift from one copy to the next, m", config::required);
+  Eigen::Vector3d repeat_step_m =
+      config::key(&repeat_step_m, "repeat.step_m", Eigen::Vector3d::Zero(), kWorldCoordinateM,
+                  "Shift from one copy to the next, m", config::required);
   bool casts_shadow = config::key(&casts_shadow, "casts_shadow", true, "Casts a shadow");
 };
 
@@ -91,13 +94,14 @@ struct DefectSpec {
                                  {DefectKind::kCrack, "crack"},
                                  {DefectKind::kDelamination, "delamination"}},
                                 "Kind of defect", config::required);
-  std::string surface = config::key(&surface, "surface", "", "The surface it is on (its name)", config::required);
+  std::string surface =
+      config::key(&surface, "surface", "", "The surface it is on (its name)", config::required);
   std::size_t surface_index = 0;  // of `surface` in SceneDescription::surfaces
   // A round patch is given by centre_m (then from_m == to_m == centre_m), a streak or crack by from_m, to_m.
-  Eigen::Vector3d centre_m =
-      config::key(&centre_m, "centre_m", Eigen::Vector3d::Zero(), kWorldCoordinateM, "Centre of a round patch, m");
-  Eigen::Vector3d from_m =
-      config::key(&from_m, "from_m", Eigen::Vector3d::Zero(), kWorldCoordinateM, "Start of a streak or crack, m");
+  Eigen::Vector3d centre_m = config::key(&centre_m, "centre_m", Eigen::Vector3d::Zero(), kWorldCoordinateM,
+                                         "Centre of a round patch, m");
+  Eigen::Vector3d from_m = config::key(&from_m, "from_m", Eigen::Vector3d::Zero(), kWorldCoordinateM,
+                                       "Start of a streak or crack, m");
   Eigen::Vector3d to_m =
       config::key(&to_m, "to_m", Eigen::Vector3d::Zero(), kWorldCoordinateM, "End of a streak or crack, m");
   double radius_m = config::key(&radius_m, "radius_m", 0.5, {1e-3, 100.0}, "Patch or streak radius, m");
@@ -107,27 +111,30 @@ struct DefectSpec {
   double edge_softness_m =
       config::key(&edge_softness_m, "edge_softness_m", 0.1, {0.0, 100.0}, "Width of the soft edge, m");
   // moisture, crack: signed change in degC (wet and cracked concrete is usually colder: negative).
-  // delamination: the contrast at the warmest time of the day (positive, 0 .. 20); it scales with the heat flow.
+  // delamination: the contrast at the warmest time of the day (positive, 0 .. 20); it scales with the heat
+  // flow.
   double delta_t_c =
       config::key(&delta_t_c, "delta_t_c", -1.0, {-20.0, 20.0}, "Temperature change, degC", config::required);
   // Only points whose surface normal is within 60 deg of this apply (the face the defect is on); zero: any.
-  Eigen::Vector3d normal = config::key(&normal, "normal", Eigen::Vector3d::Zero(), config::Check<double>{-1.0, 1.0},
-                                       "Normal of the face it is on (normalised); zero: any");
+  Eigen::Vector3d normal =
+      config::key(&normal, "normal", Eigen::Vector3d::Zero(), config::Check<double>{-1.0, 1.0},
+                  "Normal of the face it is on (normalised); zero: any");
 };
 
 // Where the sun is (partly) blocked without geometry to cast the shadow: an axis-aligned world box, active
 // between two times of day.
 struct ShadeRegion {
   std::string name = config::key(&name, "name", "", "Name", config::required);
-  Eigen::Vector3d min_m =
-      config::key(&min_m, "min_m", Eigen::Vector3d::Zero(), kWorldCoordinateM, "Lower corner, m", config::required);
-  Eigen::Vector3d max_m =
-      config::key(&max_m, "max_m", Eigen::Vector3d::Zero(), kWorldCoordinateM, "Upper corner, m", config::required);
+  Eigen::Vector3d min_m = config::key(&min_m, "min_m", Eigen::Vector3d::Zero(), kWorldCoordinateM,
+                                      "Lower corner, m", config::required);
+  Eigen::Vector3d max_m = config::key(&max_m, "max_m", Eigen::Vector3d::Zero(), kWorldCoordinateM,
+                                      "Upper corner, m", config::required);
   // [from_h, to_h]: active for from_h <= t < to_h (wrapping past midnight when from_h > to_h).
   std::array<double, 2> hours =
       config::key(&hours, "hours", {0.0, 24.0}, config::Check<double>{0.0, 24.0}, "[from_h, to_h], h");
   // Fraction of the direct sun still arriving (0 full shade, 0.3 dappled).
-  double sun_fraction = config::key(&sun_fraction, "sun_fraction", 0.0, {0.0, 1.0}, "Fraction of the sun arriving");
+  double sun_fraction =
+      config::key(&sun_fraction, "sun_fraction", 0.0, {0.0, 1.0}, "Fraction of the sun arriving");
   // The shade sets in and lifts linearly over this long at both ends (a shadow edge sweeping across), so the
   // temperature never jumps in time; 0: at once.
   double fade_h = config::key(&fade_h, "fade_h", 0.0, {0.0, 12.0}, "Fade in and out, h");
@@ -137,9 +144,9 @@ struct SceneDescription {
   std::string file;  // where it came from (for messages)
   std::string name = config::key(&name, "name", "", "Scene name", config::required);
   SiteLocation location = config::group(&location, "location");
-  DiurnalCurve ambient_temperature_c =
-      config::custom_key(&ambient_temperature_c, "ambient_temperature_c", DiurnalCurve(28.0),
-                         diurnal_curve_key(kSceneMinTemperatureC, kSceneMaxTemperatureC), "Air temperature, degC");
+  DiurnalCurve ambient_temperature_c = config::custom_key(
+      &ambient_temperature_c, "ambient_temperature_c", DiurnalCurve(28.0),
+      diurnal_curve_key(kSceneMinTemperatureC, kSceneMaxTemperatureC), "Air temperature, degC");
   // Effective radiometric temperature of the sky, what a ray hitting nothing sees (clear summer skies are
   // 10-20 degC colder than the air).
   DiurnalCurve sky_temperature_c =

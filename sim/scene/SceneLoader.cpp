@@ -49,35 +49,43 @@ const ShapeKeys kShapeKeys[] = {
 
 void check_surface(SurfaceSpec& s, const std::string& at, const Given& given,
                    const std::vector<Material>& materials, const std::string& base_dir) {
-  const auto m = std::find_if(materials.begin(), materials.end(), [&](const Material& x) { return x.name == s.material; });
+  const auto m = std::find_if(materials.begin(), materials.end(),
+                              [&](const Material& x) { return x.name == s.material; });
   if (m == materials.end()) given.fail(at + ".material", "unknown material '" + s.material + "'");
   s.material_index = static_cast<std::size_t>(m - materials.begin());
   const ShapeKeys& shape = kShapeKeys[static_cast<int>(s.shape)];
   for (const char* k : {"size_m", "radius_m", "height_m", "segments", "caps", "file", "scale"}) {
-    const auto takes = [&](const std::vector<std::string>& keys) { return std::find(keys.begin(), keys.end(), k) != keys.end(); };
+    const auto takes = [&](const std::vector<std::string>& keys) {
+      return std::find(keys.begin(), keys.end(), k) != keys.end();
+    };
     if (takes(shape.required)) given.require(at + "." + k);
-    if (!takes(shape.required) && !takes(shape.optional)) given.refuse(at + "." + k, std::string("shape ") + shape.name);
+    if (!takes(shape.required) && !takes(shape.optional))
+      given.refuse(at + "." + k, std::string("shape ") + shape.name);
   }
   if (s.shape == SurfaceShape::kBox || s.shape == SurfaceShape::kPlane) {
     const std::size_t count = s.shape == SurfaceShape::kBox ? 3 : 2;
     const std::size_t got = given.keys.find(at + ".size_m")->second;
     if (got != count)
-      given.fail(at + ".size_m", "expected a list of " + std::to_string(count) + " numbers, got " + std::to_string(got));
+      given.fail(at + ".size_m",
+                 "expected a list of " + std::to_string(count) + " numbers, got " + std::to_string(got));
     if (s.shape == SurfaceShape::kPlane) s.size_m.z() = 0.0;
   }
   if (s.shape == SurfaceShape::kSphere && s.segments < 4)
-    given.fail(at + ".segments", "value " + std::to_string(s.segments) + " is out of range; allowed 4 .. 1024");
+    given.fail(at + ".segments",
+               "value " + std::to_string(s.segments) + " is out of range; allowed 4 .. 1024");
   if (s.shape == SurfaceShape::kMesh) {
     std::filesystem::path p(s.mesh_path);
     if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
-    if (!std::filesystem::is_regular_file(p)) given.fail(at + ".file", "mesh file '" + p.string() + "' not found");
+    if (!std::filesystem::is_regular_file(p))
+      given.fail(at + ".file", "mesh file '" + p.string() + "' not found");
     s.mesh_path = p.lexically_normal().string();
   }
 }
 
 void check_defect(DefectSpec& d, const std::string& at, const Given& given,
                   const std::vector<SurfaceSpec>& surfaces) {
-  const auto s = std::find_if(surfaces.begin(), surfaces.end(), [&](const SurfaceSpec& x) { return x.name == d.surface; });
+  const auto s = std::find_if(surfaces.begin(), surfaces.end(),
+                              [&](const SurfaceSpec& x) { return x.name == d.surface; });
   if (s == surfaces.end()) given.fail(at + ".surface", "unknown surface '" + d.surface + "'");
   d.surface_index = static_cast<std::size_t>(s - surfaces.begin());
   if (d.normal.norm() > 0.0) d.normal.normalize();
@@ -88,8 +96,8 @@ void check_defect(DefectSpec& d, const std::string& at, const Given& given,
     d.half_width_m = 0.5 * d.width_m;
     if (!given.has(at + ".edge_softness_m")) d.edge_softness_m = d.half_width_m;
     if (d.edge_softness_m > 1.0)
-      given.fail(at + ".edge_softness_m", "value " + config::format_value(d.edge_softness_m) +
-                                              " is out of range; allowed 0.0 .. 1.0");
+      given.fail(at + ".edge_softness_m",
+                 "value " + config::format_value(d.edge_softness_m) + " is out of range; allowed 0.0 .. 1.0");
   } else {
     // A round patch at centre_m, or a streak (water running down a wall) from from_m to to_m.
     given.refuse(at + ".width_m", d.kind == DefectKind::kMoisture ? "moisture" : "a delamination");

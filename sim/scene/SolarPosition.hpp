@@ -11,7 +11,8 @@ namespace thermolio::sim {
 
 struct SiteLocation {
   // North positive (Suzhou).
-  double latitude_deg = config::key(&latitude_deg, "latitude_deg", 31.3, {-90.0, 90.0}, "Latitude, deg north");
+  double latitude_deg =
+      config::key(&latitude_deg, "latitude_deg", 31.3, {-90.0, 90.0}, "Latitude, deg north");
   // East positive.
   double longitude_deg =
       config::key(&longitude_deg, "longitude_deg", 120.7, {-180.0, 180.0}, "Longitude, deg east");
@@ -20,8 +21,8 @@ struct SiteLocation {
   int year = config::key(&year, "year", 2026, {1901, 2099}, "Year");
   // Time zone of the times of day used everywhere in a scene (hours east of UTC). China Standard Time is
   // UTC+8; longitude / 15 makes times of day local mean solar time.
-  double utc_offset_h =
-      config::key(&utc_offset_h, "utc_offset_h", 8.0, {-14.0, 14.0}, "Time zone of the times of day, h east of UTC");
+  double utc_offset_h = config::key(&utc_offset_h, "utc_offset_h", 8.0, {-14.0, 14.0},
+                                    "Time zone of the times of day, h east of UTC");
   // Compass bearing (degrees clockwise from north) of the world +x axis; 90 = world x east, y north.
   double world_x_bearing_deg = config::key(&world_x_bearing_deg, "world_x_bearing_deg", 90.0, {-360.0, 360.0},
                                            "Compass bearing of world +x, deg clockwise from north");

@@ -74,14 +74,16 @@ TEST(Tree, RequiredKeysAndGroupsMustBeThere) {
 }
 
 TEST(Tree, ErrorsNameTheKeyWithTheListIndex) {
-  EXPECT_EQ(error_of(kSingle + "items: [{name: a}, {name: b, sise: 2}]\n").substr(0, 22), "items[1].sise: unknown");
+  EXPECT_EQ(error_of(kSingle + "items: [{name: a}, {name: b, sise: 2}]\n").substr(0, 22),
+            "items[1].sise: unknown");
   EXPECT_EQ(error_of(kSingle + "items: [{name: a, size_m: [1, 2]}]\n"),
             "items[0].size_m: expected a list of 3 numbers, got 2");
   EXPECT_EQ(error_of(kSingle + "items: [{name: a, size_m: [1, x, 2]}]\n"),
             "items[0].size_m[1]: item 'x' is not a number");
   EXPECT_THAT(error_of(kSingle + "items: [{name: a, size_m: [1, 20, 2]}]\n"),
               HasSubstr("items[0].size_m: item '20.0' is not allowed"));
-  EXPECT_THAT(error_of(kSingle + "named: {first: {size_m: [1, 1]}}\n"), HasSubstr("named.first.size_m: expected"));
+  EXPECT_THAT(error_of(kSingle + "named: {first: {size_m: [1, 1]}}\n"),
+              HasSubstr("named.first.size_m: expected"));
   EXPECT_THAT(error_of(kSingle + "named: {first: {name: x}}\n"), HasSubstr("named.first.name: unknown key"));
   EXPECT_THAT(error_of(kSingle + "items: {a: 1}\n"), HasSubstr("items: expected a list of mappings"));
   EXPECT_THAT(error_of(kSingle + "items: [3]\n"), HasSubstr("items[0]: expected a mapping"));
@@ -91,7 +93,8 @@ TEST(Tree, ListsOfGroupsAreCheckedAndFormatted) {
   Tree tree = load(kSingle + "items: [{name: a}]\n");
   ConfigSchema schema;
   schema.add_group("", &tree);
-  EXPECT_THAT(schema.canonical(), HasSubstr("items: [{name: \"a\", size_m: [1.0, 1.0, 1.0], repeat.count: 1}]"));
+  EXPECT_THAT(schema.canonical(),
+              HasSubstr("items: [{name: \"a\", size_m: [1.0, 1.0, 1.0], repeat.count: 1}]"));
   tree.items[0].count = 10;
   EXPECT_THROW(schema.check("code"), ConfigError);
 }

@@ -3,4 +3,4 @@ thermolio_unit_test(test_common_rig
   SOURCES
     RigCalibrationTest.cpp
     StrictYamlTest.cpp
-  LINK thermolio_common_rig)
+  LINK thermolio_common_rig thermolio_common_camera)

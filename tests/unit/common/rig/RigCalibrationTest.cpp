@@ -7,6 +7,7 @@
 #include <numbers>
 #include <regex>
 
+#include "common/camera/PinholeCamera.hpp"
 #include "common/rig/RigCalibration.hpp"
 
 namespace thermolio::rig {
@@ -22,20 +23,11 @@ std::string temp_path(const std::string& name) {
 }
 
 // A valid rig with distortion and no short decimals (the paper's numbers are sim/rig's default_rig, tested in
-// tests/unit/sim/rig).
+// tests/unit/sim/rig): a camera of the paper's field of view from the common factory.
 RigCalibration example_rig() {
   RigCalibration rig;
-  camera::CameraIntrinsics& k = rig.camera.intrinsics;
-  k.width_px = 640;
-  k.height_px = 512;
-  k.fx_px = 320.0 / std::tan(44.25 * kDeg);
-  k.fy_px = 256.0 / std::tan(36.6 * kDeg);
-  k.cx_px = 319.5;
-  k.cy_px = 255.5;
-  k.k1 = -0.08;
-  k.k2 = 0.015;
-  k.p1 = 0.0004;
-  k.p2 = -0.0003;
+  rig.camera.intrinsics =
+      camera::intrinsics_from_field_of_view(640, 512, 88.5, 73.2, {-0.08, 0.015, 0.0004, -0.0003});
   rig.camera.radiometry.gain_k = 250.0;
   rig.camera.radiometry.offset_b = 2000.0;
   Eigen::Isometry3d T_lidar_cam = Eigen::Isometry3d::Identity();
