@@ -131,6 +131,22 @@ requires fixed_list<T>::value class Check<T> : public ListCheck<T, typename fixe
       : ListCheck<T, typename fixed_list<T>::item>(std::move(list)) {}
 };
 
+// A value that may be absent: checked as the value when it is there.
+template <class U>
+class Check<std::optional<U>> {
+ public:
+  Check() = default;
+  Check(Check<U> value) : value_(std::move(value)) {}  // NOLINT: an optional's check is its value's
+  Check(U min, U max) : value_(min, max) {}
+  Check(Positive p, U max) : value_(p, max) {}
+  std::string refusal(const std::optional<U>& v) const { return v ? value_.refusal(*v) : ""; }
+  std::string allowed() const { return value_.allowed(); }
+  const Check<U>& value() const { return value_; }
+
+ private:
+  Check<U> value_;
+};
+
 // ---------------------------------------------------------------------------------------------------------
 
 template <class T>

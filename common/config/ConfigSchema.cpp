@@ -106,9 +106,10 @@ std::string join(const std::string& path, const std::string& key) {
 
 // Refuses every key of the mapping `node` (at `prefix` among the entries' keys) that no entry declares;
 // messages name the key below `path`.
+// Groups present go to `given`.
 void collect_unknown(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& keys,
-                     const std::set<std::string>& groups, const std::string& source,
-                     const std::string& path) {
+                     const std::set<std::string>& groups, const std::string& source, const std::string& path,
+                     std::map<std::string, std::size_t, std::less<>>& given) {
   std::set<std::string> seen;  // yaml-cpp accepts duplicate keys (first wins): refuse them instead
   for (const auto& item : node) {
     if (!item.first.IsScalar())
@@ -119,7 +120,8 @@ void collect_unknown(const YAML::Node& node, const std::string& prefix, const st
     if (groups.count(key)) {
       if (!item.second.IsMap())
         throw ConfigError(source, join(path, key), "expected a mapping (a group of keys)");
-      collect_unknown(item.second, key, keys, groups, source, path);
+      given[join(path, key)] = item.second.size();
+      collect_unknown(item.second, key, keys, groups, source, path, given);
       continue;
     }
     std::string known;
@@ -171,7 +173,7 @@ void load_mapping(const YAML::Node& root, const std::vector<ConfigSchema::Entry>
       groups.insert(e.key.substr(0, dot));
     }
   }
-  collect_unknown(map, "", keys, groups, source, path);
+  collect_unknown(map, "", keys, groups, source, path, given);
 
   for (const auto& e : entries) {
     const std::optional<YAML::Node> node = find_node(map, e.key);

@@ -61,8 +61,8 @@ class ConfigSchema {
   // first problem: a missing required key, an unknown key, a wrong type or a refused value.
   void load_yaml(std::string_view text, const std::string& source);
   void load_file(const std::string& path);
-  // Every key the last load read, by its full path ("surfaces[2].size_m"), with the number of items of a
-  // list (0 for a scalar): for rules that depend on which keys a file gives.
+  // Every key and group the last load read, by its full path ("surfaces[2].size_m"), with the number of
+  // items of a list or mapping (0 for a scalar): for rules that depend on which keys a file gives.
   const std::map<std::string, std::size_t, std::less<>>& given() const { return given_; }
   // Sets one key from its textual value, as `set KEY=VALUE` does. Throws ConfigError when the key is
   // unknown, not changeable at run time (unless allow_non_runtime), or the value invalid.

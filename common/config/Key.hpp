@@ -171,6 +171,10 @@ class TypedKind final : public KeyKind {
   std::string assign_scalar(void* field, const std::string& text) const override {
     if constexpr (is_list_v<T>) {
       return "expected a " + type() + (fixed_list<T>::value ? "" : ", e.g. [a, b]");
+    } else if constexpr (is_optional<T>::value) {
+      auto value = parse_scalar<typename T::value_type>(text);
+      if (!value) return "value '" + text + "' is not a" + article() + " " + type() + allowed_suffix();
+      return store(field, T(std::move(*value)));
     } else {
       auto value = parse(check_, text);
       if (!value) {

@@ -42,6 +42,12 @@ requires(T::ColsAtCompileTime == 1 && T::RowsAtCompileTime > 0) struct fixed_lis
   using item = typename T::Scalar;
   static constexpr std::size_t size = T::RowsAtCompileTime;
 };
+// A value a file may leave out (no default): std::optional<U>.
+template <class T>
+struct is_optional : std::false_type {};
+template <class U>
+struct is_optional<std::optional<U>> : std::true_type {};
+
 template <class T>
 inline constexpr bool is_list_v = is_vector<T>::value || fixed_list<T>::value;
 
@@ -91,7 +97,9 @@ inline std::string format_double(double v) {
 // A value as YAML text (strings quoted).
 template <class T>
 std::string format_value(const T& v) {
-  if constexpr (std::is_same_v<T, bool>) {
+  if constexpr (is_optional<T>::value) {
+    return v ? format_value(*v) : "null";
+  } else if constexpr (std::is_same_v<T, bool>) {
     return v ? "true" : "false";
   } else if constexpr (std::is_floating_point_v<T>) {
     return format_double(static_cast<double>(v));
@@ -123,7 +131,9 @@ std::string format_plain(const T& v) {
 // The name of a key's type, for help and messages.
 template <class T>
 std::string type_name() {
-  if constexpr (std::is_same_v<T, bool>) {
+  if constexpr (is_optional<T>::value) {
+    return type_name<typename T::value_type>();
+  } else if constexpr (std::is_same_v<T, bool>) {
     return "boolean";
   } else if constexpr (std::is_enum_v<T>) {
     return "name";

@@ -1,8 +1,7 @@
-# thermolio_common_rig: the rig calibration file (intrinsics, radiometry, extrinsics, clock offsets) and the
-# strict YAML reader the simulator's trajectory files still use.
+# thermolio_common_rig: the rig calibration file (intrinsics, radiometry, extrinsics, clock offsets), read
+# through the configuration schema.
 find_package(Eigen3 REQUIRED)
 thermolio_library(thermolio_common_rig
   SOURCES
-    StrictYaml.cpp
     RigCalibration.cpp
-  PUBLIC_LINK thermolio_common_config thermolio_common_radiometry yaml-cpp Eigen3::Eigen)
+  PUBLIC_LINK thermolio_common_config thermolio_common_radiometry Eigen3::Eigen)

@@ -5,4 +5,4 @@ thermolio_library(thermolio_sim_rig
   SOURCES
     DefaultRig.cpp
     DeviceClockTruth.cpp
-  PUBLIC_LINK thermolio_common_rig Eigen3::Eigen yaml-cpp)
+  PUBLIC_LINK thermolio_common_rig Eigen3::Eigen)

@@ -2,5 +2,4 @@
 thermolio_unit_test(test_common_rig
   SOURCES
     RigCalibrationTest.cpp
-    StrictYamlTest.cpp
   LINK thermolio_common_rig thermolio_common_camera)
