@@ -81,19 +81,21 @@ class Check {
   std::function<bool(const T&)> valid_;
 };
 
-// A list: every item checked by the item's Check (an empty list is allowed unless a rule says otherwise).
-template <class U>
-class Check<std::vector<U>> {
+// A list (std::vector, or one of a fixed length: common/config/ValueText.hpp's fixed_list): every item
+// checked by the item's Check (an empty vector is allowed).
+template <class L, class U>
+class ListCheck {
  public:
-  Check() = default;
-  Check(Check<U> item) : item_(std::move(item)) {}  // NOLINT: a list's check is its items' check
+  ListCheck() = default;
+  ListCheck(Check<U> item) : item_(std::move(item)) {}  // NOLINT: a list's check is its items' check
 
-  std::string refusal(const std::vector<U>& items) const {
-    for (const U& item : items) {
-      const std::string why = item_.refusal(item);
+  std::string refusal(const L& items) const {
+    for (size_t i = 0; i < static_cast<size_t>(items.size()); ++i) {
+      const std::string why = item_.refusal(items[i]);
       if (!why.empty()) {
         const std::string allowed = item_.allowed();
-        return "item '" + format_plain(item) + "' is not allowed" + (allowed.empty() ? "" : "; " + allowed);
+        return "item '" + format_plain(items[i]) + "' is not allowed" +
+               (allowed.empty() ? "" : "; " + allowed);
       }
     }
     return "";
@@ -103,9 +105,46 @@ class Check<std::vector<U>> {
     return a.empty() ? "" : "every item " + a;
   }
   const Check<U>& item() const { return item_; }
+  // A list of a fixed length may give only its first n items (the others keep their value): a plane's size
+  // [x, y] in a vector [x, y, z].
+  ListCheck at_least(std::size_t n) && {
+    min_items_ = n;
+    return std::move(*this);
+  }
+  std::size_t min_items() const { return min_items_; }
 
  private:
   Check<U> item_;
+  std::size_t min_items_ = fixed_list<L>::value ? fixed_list<L>::size : 0;
+};
+template <class U>
+class Check<std::vector<U>> : public ListCheck<std::vector<U>, U> {
+ public:
+  using ListCheck<std::vector<U>, U>::ListCheck;
+  Check(ListCheck<std::vector<U>, U> list) : ListCheck<std::vector<U>, U>(std::move(list)) {}  // NOLINT
+};
+template <class T>
+requires fixed_list<T>::value class Check<T> : public ListCheck<T, typename fixed_list<T>::item> {
+ public:
+  using ListCheck<T, typename fixed_list<T>::item>::ListCheck;
+  Check(ListCheck<T, typename fixed_list<T>::item> list)  // NOLINT: at_least() returns the list check
+      : ListCheck<T, typename fixed_list<T>::item>(std::move(list)) {}
+};
+
+// A value that may be absent: checked as the value when it is there.
+template <class U>
+class Check<std::optional<U>> {
+ public:
+  Check() = default;
+  Check(Check<U> value) : value_(std::move(value)) {}  // NOLINT: an optional's check is its value's
+  Check(U min, U max) : value_(min, max) {}
+  Check(Positive p, U max) : value_(p, max) {}
+  std::string refusal(const std::optional<U>& v) const { return v ? value_.refusal(*v) : ""; }
+  std::string allowed() const { return value_.allowed(); }
+  const Check<U>& value() const { return value_; }
+
+ private:
+  Check<U> value_;
 };
 
 // ---------------------------------------------------------------------------------------------------------

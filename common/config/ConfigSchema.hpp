@@ -8,6 +8,8 @@
 // --print-default-config (commented YAML), `set KEY=VALUE` at run time and from command-line overrides, the
 // key reference tables, and the canonical text whose hash identifies the configuration in force.
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -32,8 +34,10 @@ class ConfigSchema {
   template <class C>
   ConfigSchema& add_group(const std::string& prefix, C* config) {
     auto* base = reinterpret_cast<unsigned char*>(config);
+    const unsigned shift = prefix.empty() ? 0 : detail::depth_of(prefix) + 1;
     for (const KeyDecl& k : keys_of<C>()) {
-      add_entry(prefix.empty() ? k.name : prefix + "." + k.name, base + k.offset, k.help, k.runtime, k.kind);
+      add_entry(prefix.empty() ? k.name : prefix + "." + k.name, base + k.offset, k.help, k.runtime, k.kind,
+                k.required_parts << shift);
     }
     return *this;
   }
@@ -41,8 +45,9 @@ class ConfigSchema {
   template <class T>
   ConfigSchema& add(std::string key, T* field, Check<T> check, std::string help,
                     KeyFlags flags = KeyFlags::none) {
-    add_entry(std::move(key), field, std::move(help), flags == KeyFlags::runtime,
-              std::make_shared<detail::TypedKind<T>>(std::move(check)));
+    const unsigned required_parts = has(flags, required) ? 1u << detail::depth_of(key) : 0u;
+    add_entry(std::move(key), field, std::move(help), has(flags, runtime),
+              std::make_shared<detail::TypedKind<T>>(std::move(check)), required_parts);
     return *this;
   }
   template <class T>
@@ -50,9 +55,15 @@ class ConfigSchema {
     return add(std::move(key), field, Check<T>{}, std::move(help), flags);
   }
 
-  // Loads YAML text; keys absent from the text keep their current (default) values.
+  // Loads YAML text; keys absent from the text keep their current (default) values, except that a required
+  // key (or group) must be there when the mapping it belongs in is. Lists of groups are read item by item,
+  // their keys named with the index ("surfaces[2].size_m"). Throws ConfigError(source, key, why) for the
+  // first problem: a missing required key, an unknown key, a wrong type or a refused value.
   void load_yaml(std::string_view text, const std::string& source);
   void load_file(const std::string& path);
+  // Every key and group the last load read, by its full path ("surfaces[2].size_m"), with the number of
+  // items of a list or mapping (0 for a scalar): for rules that depend on which keys a file gives.
+  const std::map<std::string, std::size_t, std::less<>>& given() const { return given_; }
   // Sets one key from its textual value, as `set KEY=VALUE` does. Throws ConfigError when the key is
   // unknown, not changeable at run time (unless allow_non_runtime), or the value invalid.
   void set(std::string_view key, std::string_view value, bool allow_non_runtime = false);
@@ -79,8 +90,9 @@ class ConfigSchema {
 
  private:
   std::vector<std::unique_ptr<Entry>> entries_;
+  std::map<std::string, std::size_t, std::less<>> given_;
   void add_entry(std::string key, void* field, std::string help, bool settable_at_run_time,
-                 std::shared_ptr<const KeyKind> kind);
+                 std::shared_ptr<const KeyKind> kind, unsigned required_parts);
   const Entry* find(std::string_view key) const;
 };
 
