@@ -26,7 +26,7 @@ struct Tree {
   std::vector<Item> named = group_list(&named, "named", KeyFlags::none, "name");
 };
 
-Tree load(const std::string& yaml) {
+Tree load_tree(const std::string& yaml) {
   Tree tree;
   ConfigSchema schema;
   schema.add_group("", &tree).load_yaml(yaml, "tree.yaml");
@@ -35,7 +35,7 @@ Tree load(const std::string& yaml) {
 
 std::string error_of(const std::string& yaml) {
   try {
-    (void)load(yaml);
+    (void)load_tree(yaml);
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.source(), "tree.yaml");
     return e.key() + ": " + e.reason();
@@ -46,7 +46,7 @@ std::string error_of(const std::string& yaml) {
 const std::string kSingle = "version: '1'\nsingle: {name: s}\n";
 
 TEST(Tree, ReadsListsOfGroupsAndNamedGroups) {
-  const Tree tree = load(kSingle +
+  const Tree tree = load_tree(kSingle +
                          "items:\n  - {name: a, size_m: [1, 2, 3]}\n  - {name: b, repeat: {count: 4}}\n"
                          "named:\n  first: {size_m: [4, 5, 6]}\n  second: {}\n");
   EXPECT_EQ(tree.single.name, "s");
@@ -90,7 +90,7 @@ TEST(Tree, ErrorsNameTheKeyWithTheListIndex) {
 }
 
 TEST(Tree, ListsOfGroupsAreCheckedAndFormatted) {
-  Tree tree = load(kSingle + "items: [{name: a}]\n");
+  Tree tree = load_tree(kSingle + "items: [{name: a}]\n");
   ConfigSchema schema;
   schema.add_group("", &tree);
   EXPECT_THAT(schema.canonical(),
