@@ -22,6 +22,12 @@ option(THERMOLIO_BUILD_TESTS "Build unit and integration tests" ON)
 option(THERMOLIO_BUILD_BENCH "Build benchmarks under tests/bench" ON)
 option(THERMOLIO_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 set(THERMOLIO_SANITIZE "" CACHE STRING "Sanitizers for our targets, e.g. address,undefined")
+# Unity builds: each target compiles its sources a few at a time in one translation unit (unit-test
+# programs: all at once, tests/unit/CMakeLists.txt), so the heavy headers (Eigen, PCL, OpenCV, GoogleTest)
+# are parsed once a batch instead of once a file. Every file keeps its internal names distinct within its
+# target for this. OFF builds file by file, e.g. to see which file a compile error is in.
+option(THERMOLIO_UNITY_BUILD "Build targets as unity (batched) translation units" ON)
+set(CMAKE_UNITY_BUILD ${THERMOLIO_UNITY_BUILD})
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -14,7 +14,7 @@ std::string hex(std::uint32_t v, int digits) {
   return text;
 }
 
-[[noreturn]] void fail(ProtocolErrorKind kind, std::size_t size, const std::string& what) {
+[[noreturn]] void fail_frame(ProtocolErrorKind kind, std::size_t size, const std::string& what) {
   throw ProtocolError(kind, "command frame of " + std::to_string(size) + " bytes: " + what);
 }
 
@@ -44,48 +44,49 @@ Bytes encode_frame(const Frame& frame) {
 
 Frame decode_frame(ByteSpan bytes) {
   const std::size_t size = bytes.size();
-  if (size == 0) fail(ProtocolErrorKind::kTruncated, size, "truncated: empty");
+  if (size == 0) fail_frame(ProtocolErrorKind::kTruncated, size, "truncated: empty");
   if (load_u8(bytes.data()) != kStartOfFrame) {
-    fail(ProtocolErrorKind::kBadStartOfFrame, size,
-         "bad sof " + hex(load_u8(bytes.data()), 2) + " (expected 0xaa)");
+    fail_frame(ProtocolErrorKind::kBadStartOfFrame, size,
+               "bad sof " + hex(load_u8(bytes.data()), 2) + " (expected 0xaa)");
   }
   if (size < kHeaderBytes) {
-    fail(ProtocolErrorKind::kTruncated, size,
-         "truncated: header needs " + std::to_string(kHeaderBytes) + " bytes");
+    fail_frame(ProtocolErrorKind::kTruncated, size,
+               "truncated: header needs " + std::to_string(kHeaderBytes) + " bytes");
   }
   const std::uint16_t stored_crc16 = load_u16_le(bytes.data() + kPreambleBytes);
   const std::uint16_t computed_crc16 = preamble_crc16(bytes.first(kPreambleBytes));
   if (stored_crc16 != computed_crc16) {
-    fail(ProtocolErrorKind::kPreambleCrcMismatch, size,
-         "preamble CRC mismatch (stored " + hex(stored_crc16, 4) + ", computed " + hex(computed_crc16, 4) +
-             ")");
+    fail_frame(ProtocolErrorKind::kPreambleCrcMismatch, size,
+               "preamble CRC mismatch (stored " + hex(stored_crc16, 4) + ", computed " +
+                   hex(computed_crc16, 4) + ")");
   }
   const std::uint8_t version = load_u8(bytes.data() + 1);
   if (version != kProtocolVersion)
-    fail(ProtocolErrorKind::kBadVersion, size, "unsupported version " + std::to_string(version));
+    fail_frame(ProtocolErrorKind::kBadVersion, size, "unsupported version " + std::to_string(version));
   const std::size_t length = load_u16_le(bytes.data() + 2);
   if (length < kMinFrameBytes) {
-    fail(
+    fail_frame(
         ProtocolErrorKind::kLengthMismatch, size,
         "length field " + std::to_string(length) + " is below the minimum " + std::to_string(kMinFrameBytes));
   }
   if (size < length) {
-    fail(ProtocolErrorKind::kTruncated, size,
-         "truncated: length field says " + std::to_string(length) + " bytes");
+    fail_frame(ProtocolErrorKind::kTruncated, size,
+               "truncated: length field says " + std::to_string(length) + " bytes");
   }
   if (size > length) {
-    fail(ProtocolErrorKind::kLengthMismatch, size,
-         "length mismatch: length field says " + std::to_string(length) + " bytes");
+    fail_frame(ProtocolErrorKind::kLengthMismatch, size,
+               "length mismatch: length field says " + std::to_string(length) + " bytes");
   }
   const std::uint8_t packet_type = load_u8(bytes.data() + 4);
   if (packet_type > static_cast<std::uint8_t>(PacketType::kMessage)) {
-    fail(ProtocolErrorKind::kBadPacketType, size, "unknown packet type " + std::to_string(packet_type));
+    fail_frame(ProtocolErrorKind::kBadPacketType, size, "unknown packet type " + std::to_string(packet_type));
   }
   const std::uint32_t stored_crc32 = load_u32_le(bytes.data() + length - 4);
   const std::uint32_t computed_crc32 = frame_crc32(bytes.first(length - 4));
   if (stored_crc32 != computed_crc32) {
-    fail(ProtocolErrorKind::kFrameCrcMismatch, size,
-         "frame CRC mismatch (stored " + hex(stored_crc32, 8) + ", computed " + hex(computed_crc32, 8) + ")");
+    fail_frame(
+        ProtocolErrorKind::kFrameCrcMismatch, size,
+        "frame CRC mismatch (stored " + hex(stored_crc32, 8) + ", computed " + hex(computed_crc32, 8) + ")");
   }
   Frame frame;
   frame.packet_type = static_cast<PacketType>(packet_type);

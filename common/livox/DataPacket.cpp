@@ -32,7 +32,7 @@ std::string describe_type(std::uint8_t data_type) {
   return "data type " + std::to_string(data_type) + " (" + std::string(data_type_name(data_type)) + ")";
 }
 
-[[noreturn]] void fail(ProtocolErrorKind kind, std::size_t size, const std::string& what) {
+[[noreturn]] void fail_packet(ProtocolErrorKind kind, std::size_t size, const std::string& what) {
   throw ProtocolError(kind, "data packet of " + std::to_string(size) + " bytes: " + what);
 }
 
@@ -152,17 +152,18 @@ DataPacket parse_data_packet(ByteSpan bytes, double point_interval_ns) {
 void parse_data_packet(ByteSpan bytes, double point_interval_ns, DataPacket& out) {
   const std::size_t size = bytes.size();
   if (size < kDataHeaderBytes) {
-    fail(ProtocolErrorKind::kTruncated, size,
-         "truncated, the header needs " + std::to_string(kDataHeaderBytes));
+    fail_packet(ProtocolErrorKind::kTruncated, size,
+                "truncated, the header needs " + std::to_string(kDataHeaderBytes));
   }
   const DataPacketHeader header = read_header(bytes);
   const std::optional<DataTypeLayout> layout = layout_of(header.data_type);
   if (!layout)
-    fail(ProtocolErrorKind::kUnknownDataType, size, "unknown data type " + std::to_string(header.data_type));
+    fail_packet(ProtocolErrorKind::kUnknownDataType, size,
+                "unknown data type " + std::to_string(header.data_type));
   if (size != layout->packet_bytes()) {
-    fail(ProtocolErrorKind::kWrongPacketSize, size,
-         describe_type(header.data_type) + " needs exactly " + std::to_string(layout->packet_bytes()) +
-             " bytes");
+    fail_packet(ProtocolErrorKind::kWrongPacketSize, size,
+                describe_type(header.data_type) + " needs exactly " + std::to_string(layout->packet_bytes()) +
+                    " bytes");
   }
   if (!(point_interval_ns >= 0.0 && point_interval_ns <= kMaxPointIntervalNs)) {
     throw std::invalid_argument("parse_data_packet: point interval " + std::to_string(point_interval_ns) +
@@ -177,8 +178,9 @@ void parse_data_packet(ByteSpan bytes, double point_interval_ns, DataPacket& out
   const auto span_ns =
       static_cast<std::int64_t>(static_cast<double>(layout->firings) * point_interval_ns) + 1;
   if (out.timestamp_ns > INT64_MAX - span_ns) {
-    fail(ProtocolErrorKind::kBadTimestamp, size,
-         "timestamp " + std::to_string(out.timestamp_ns) + " ns leaves no room for the packet's point times");
+    fail_packet(
+        ProtocolErrorKind::kBadTimestamp, size,
+        "timestamp " + std::to_string(out.timestamp_ns) + " ns leaves no room for the packet's point times");
   }
 
   const std::byte* p = bytes.data() + kDataHeaderBytes;

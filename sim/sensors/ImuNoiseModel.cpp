@@ -5,10 +5,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/util/Angles.hpp"
+
 namespace thermolio::sim {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using util::kRadPerDeg;
 constexpr double kMicroG_m_s2 = 1e-6 * kStandardGravity_m_s2;
 constexpr double kMilliG_m_s2 = 1e-3 * kStandardGravity_m_s2;
 
@@ -45,7 +47,7 @@ ImuNoiseModel::ImuNoiseModel(const ImuNoiseModelConfig& config) : config_(config
   require_non_negative_finite(config_.gyro_turn_on_bias_sigma_deg_s, "gyro_turn_on_bias_sigma_deg_s");
   require_non_negative_finite(config_.accel_turn_on_bias_sigma_mg, "accel_turn_on_bias_sigma_mg");
 
-  gyro_bias_rad_s_ = config_.gyro_turn_on_bias_sigma_deg_s * kDegToRad * gaussian_vector();
+  gyro_bias_rad_s_ = config_.gyro_turn_on_bias_sigma_deg_s * kRadPerDeg * gaussian_vector();
   accel_bias_m_s2_ = config_.accel_turn_on_bias_sigma_mg * kMilliG_m_s2 * gaussian_vector();
 }
 
@@ -71,7 +73,7 @@ ImuMeasurement ImuNoiseModel::sample(const Eigen::Vector3d& true_angular_velocit
   accel_bias_m_s2_ += config_.accel_bias_random_walk_m_s3_per_sqrt_hz * sqrt_dt * gaussian_vector();
 
   // White noise of density D averaged over a step dt has sigma = D / sqrt(dt) (Kalibr's discretisation).
-  const double gyro_white_sigma_rad_s = config_.gyro_noise_density_deg_s_per_sqrt_hz * kDegToRad / sqrt_dt;
+  const double gyro_white_sigma_rad_s = config_.gyro_noise_density_deg_s_per_sqrt_hz * kRadPerDeg / sqrt_dt;
   const double accel_white_sigma_m_s2 = config_.accel_noise_density_ug_per_sqrt_hz * kMicroG_m_s2 / sqrt_dt;
 
   ImuMeasurement measurement;

@@ -7,10 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/util/Angles.hpp"
+
 namespace thermolio::sim {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using util::kRadPerDeg;
 
 void require_positive_finite(double value, const char* field) {
   if (!std::isfinite(value) || value <= 0.0) {
@@ -92,8 +94,8 @@ Eigen::Vector3d LivoxScanPattern::ray_direction_at(double t_s) const {
   const std::complex<double> deflection =
       0.5 * std::polar(1.0, rotation_phase_rad(config_.prism1_rate_hz, t_s)) +
       0.5 * std::polar(1.0, -rotation_phase_rad(config_.prism2_rate_hz, t_s));
-  const double half_h_rad = 0.5 * config_.fov_horizontal_deg * kDegToRad;
-  const double half_v_rad = 0.5 * config_.fov_vertical_deg * kDegToRad;
+  const double half_h_rad = 0.5 * config_.fov_horizontal_deg * kRadPerDeg;
+  const double half_v_rad = 0.5 * config_.fov_vertical_deg * kRadPerDeg;
 
   if (config_.fov_shape == LivoxFovShape::kCircular) {
     // |r| can exceed 1 by a rounding ulp; the cone must not.

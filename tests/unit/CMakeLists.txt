@@ -7,7 +7,6 @@
 # here when it takes over 5 s under AddressSanitizer (ctest's own timing in build-asan tells).
 # The target `unit-tests` builds every unit-test executable and nothing else (the sanitizer pass needs no
 # programs).
-option(THERMOLIO_UNITY_TESTS "Build each unit-test program as one translation unit" ON)
 add_custom_target(unit-tests)
 function(thermolio_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK;SLOW" ${ARGN})
@@ -15,11 +14,10 @@ function(thermolio_unit_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE THERMOLIO_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}")
   thermolio_target_defaults(${name})
-  # One translation unit per test program: a folder's test files share most of their headers (GoogleTest,
-  # Eigen, the code under test), which were 35-40 % of each file's compile time. Test files therefore keep
-  # their helpers in distinct names (a folder is one program anyway). THERMOLIO_UNITY_TESTS=OFF builds them
-  # one by one, e.g. to see which file a compile error is in.
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ${THERMOLIO_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 0)
+  # One translation unit per test program (THERMOLIO_UNITY_BUILD): a folder's test files share most of their
+  # headers (GoogleTest, Eigen, the code under test), which were 35-40 % of each file's compile time. Test
+  # files therefore keep their helpers in distinct names (a folder is one program anyway).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD_BATCH_SIZE 0)
   add_dependencies(unit-tests ${name})
   if(ARG_SLOW)
     list(JOIN ARG_SLOW ":" slow)

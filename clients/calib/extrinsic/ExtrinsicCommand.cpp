@@ -58,13 +58,11 @@ struct ExtrinsicOptions {
   std::string device_id;
 };
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-
 json score_json(const PoseScore& s) {
   return {{"rotation_error_deg", s.rotation_deg},
           {"translation_error_m", s.translation_m},
-          {"rotation_error_axis_deg", vec(s.rotation_axis_deg)},
-          {"translation_error_axis_m", vec(s.translation_axis_m)}};
+          {"rotation_error_axis_deg", axis_json(s.rotation_axis_deg)},
+          {"translation_error_axis_m", axis_json(s.translation_axis_m)}};
 }
 
 calib::ExtrinsicSolverConfig solver_config(const ExtrinsicOptions& o, bool noise_model) {
@@ -313,8 +311,8 @@ int run_extrinsic(ExtrinsicOptions o) {
   const json summary = noise_model.to_json();
   report["rotation_error_deg"] = summary["max_rotation_error_deg"];
   report["translation_error_m"] = summary["max_translation_error_m"];
-  report["rotation_error_axis_deg"] = vec(r.max_abs);
-  report["translation_error_axis_m"] = vec(t.max_abs);
+  report["rotation_error_axis_deg"] = axis_json(r.max_abs);
+  report["translation_error_axis_m"] = axis_json(t.max_abs);
   char head[256];
   std::snprintf(head, sizeof head, "%d trials, initial errors up to %.2f deg and %.3f m; tolerance %.2f deg, %.3f m per axis\n",
                 o.trials, o.init_error_deg, o.init_error_m, o.tolerance.max_rotation_deg,

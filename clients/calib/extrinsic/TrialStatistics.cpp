@@ -5,13 +5,16 @@
 namespace thermolio::calib_cli {
 namespace {
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-
-nlohmann::json axis_json(const AxisStatistics& s) {
-  return {{"mean", vec(s.mean)}, {"std", vec(s.std_dev)}, {"rms", vec(s.rms)}, {"max_abs", vec(s.max_abs)}};
+nlohmann::json statistics_json(const AxisStatistics& s) {
+  return {{"mean", axis_json(s.mean)},
+          {"std", axis_json(s.std_dev)},
+          {"rms", axis_json(s.rms)},
+          {"max_abs", axis_json(s.max_abs)}};
 }
 
 }  // namespace
+
+nlohmann::json axis_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
 void TrialStatistics::add(bool solver_converged, const PoseScore& score) {
   accepted_.push_back(solver_converged);
@@ -65,8 +68,8 @@ nlohmann::json TrialStatistics::to_json() const {
           {"max_rotation_error_deg", max_rot},
           {"max_translation_error_m", max_trans},
           {"max_translation_axis_error_m", max_trans_axis},
-          {"rotation_error_deg", axis_json(rotation_deg())},
-          {"translation_error_m", axis_json(translation_m())}};
+          {"rotation_error_deg", statistics_json(rotation_deg())},
+          {"translation_error_m", statistics_json(translation_m())}};
 }
 
 }  // namespace thermolio::calib_cli

@@ -17,6 +17,9 @@ struct AxisStatistics {
   Eigen::Vector3d max_abs = Eigen::Vector3d::Zero();
 };
 
+// [x, y, z]: how the extrinsic reports write a per-axis figure.
+nlohmann::json axis_json(const Eigen::Vector3d& v);
+
 class TrialStatistics {
  public:
   explicit TrialStatistics(std::string solver, ConvergenceTolerance tolerance)

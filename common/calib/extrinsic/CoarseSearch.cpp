@@ -7,17 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/calib/extrinsic/FieldRules.hpp"
 #include "common/calib/extrinsic/PointToLineResidual.hpp"
 
 namespace thermolio::calib {
 namespace {
-
-void require(bool ok, const char* field, const std::string& what, double value) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("CoarseSearchConfig.") + field + " " + what + ", got " +
-                                std::to_string(value));
-  }
-}
 
 double mean_truncated_distance(const std::vector<Eigen::Vector3d>& points, const camera::PinholeCamera& camera,
                                const cv::Mat1f& distance, const Eigen::Isometry3d& T, double truncation_px) {
@@ -60,6 +54,7 @@ void search_grid(const std::vector<Eigen::Vector3d>& points, const camera::Pinho
 }  // namespace
 
 void CoarseSearchConfig::validate() const {
+  const FieldRules require("CoarseSearchConfig");
   require(std::isfinite(rotation_range_deg) && rotation_range_deg >= 0 && rotation_range_deg <= 30,
           "rotation_range_deg", "must be in [0, 30]", rotation_range_deg);
   require(std::isfinite(rotation_step_deg) && rotation_step_deg > 0, "rotation_step_deg", "must be positive",

@@ -6,19 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/calib/extrinsic/FieldRules.hpp"
+
 namespace thermolio::calib {
-namespace {
-
-void require(bool ok, const char* field, const std::string& what, double value) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("EdgeMatchingConfig.") + field + " " + what + ", got " +
-                                std::to_string(value));
-  }
-}
-
-}  // namespace
 
 void EdgeMatchingConfig::validate() const {
+  const FieldRules require("EdgeMatchingConfig");
   require(k_neighbours >= 2 && k_neighbours <= 100, "k_neighbours", "must be in 2 .. 100", k_neighbours);
   require(std::isfinite(match_radius_px) && match_radius_px > 0, "match_radius_px", "must be positive",
           match_radius_px);

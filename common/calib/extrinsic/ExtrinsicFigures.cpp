@@ -19,7 +19,7 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-double percentile(std::vector<float> values, double pct) {
+double nearest_rank_percentile(std::vector<float> values, double pct) {
   if (values.empty()) return 0;
   const auto k = static_cast<std::size_t>(std::lround(pct / 100.0 * static_cast<double>(values.size() - 1)));
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
@@ -32,7 +32,7 @@ mapio::TemperatureRange robust_image_range(const cv::Mat1f& image) {
   for (const float t : image) {
     if (std::isfinite(t)) finite.push_back(t);
   }
-  return {percentile(finite, 1), percentile(finite, 99)};
+  return {nearest_rank_percentile(finite, 1), nearest_rank_percentile(finite, 99)};
 }
 
 cv::Vec3b bgr(const std::array<uint8_t, 3>& rgb) { return {rgb[2], rgb[1], rgb[0]}; }
@@ -192,8 +192,8 @@ cv::Mat3b render_depth_overlay(const ExtrinsicFigureInput& input, const Extrinsi
   }
   double min_depth = config.min_depth_m, max_depth = config.max_depth_m;
   if (max_depth <= 0) {
-    min_depth = percentile(depths, 2);
-    max_depth = std::max(percentile(depths, 98), min_depth + 0.1);
+    min_depth = nearest_rank_percentile(depths, 2);
+    max_depth = std::max(nearest_rank_percentile(depths, 98), min_depth + 0.1);
   }
   const mapio::TemperatureRange depth_range{min_depth, max_depth};
   for (int v = 0; v < out.rows; ++v) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/calib/extrinsic/CoarseSearch.hpp"
+#include "common/calib/extrinsic/FieldRules.hpp"
 #include "common/calib/extrinsic/LidarPointNoise.hpp"
 #include "common/calib/extrinsic/PointToLineResidual.hpp"
 #include "common/calib/extrinsic/ThermalEdgeIndex.hpp"
@@ -21,13 +22,6 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
-
-void require(bool ok, const char* field, const std::string& what, double value) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("ExtrinsicSolverConfig.") + field + " " + what + ", got " +
-                                std::to_string(value));
-  }
-}
 
 bool positive_finite(double value) { return std::isfinite(value) && value > 0; }
 
@@ -181,6 +175,7 @@ EdgeMatchingConfig matching_config(const ExtrinsicSolverConfig& config, double r
 }  // namespace
 
 void ExtrinsicSolverConfig::validate() const {
+  const FieldRules require("ExtrinsicSolverConfig");
   require(positive_finite(pixel_sigma_px), "pixel_sigma_px", "must be positive", pixel_sigma_px);
   require(std::isfinite(bearing_sigma_rad) && bearing_sigma_rad >= 0, "bearing_sigma_rad", "must be >= 0",
           bearing_sigma_rad);

@@ -16,7 +16,7 @@ void require(bool ok, const char* field, const std::string& what, double value) 
   }
 }
 
-double percentile(std::vector<float> values, double pct) {
+double interpolated_percentile(std::vector<float> values, double pct) {
   if (values.empty()) return 0;
   const double position = pct / 100.0 * static_cast<double>(values.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(position));
@@ -87,9 +87,9 @@ ThermalEdges detect_thermal_edges(const cv::Mat1f& temperature_c, const ThermalE
     }
   }
   if (finite.empty()) throw std::invalid_argument("detect_thermal_edges: temperature image has no finite pixel");
-  const auto lo = static_cast<float>(percentile(finite, config.clip_low_pct));
-  const auto hi = static_cast<float>(percentile(finite, config.clip_high_pct));
-  const auto median = static_cast<float>(percentile(finite, 50.0));
+  const auto lo = static_cast<float>(interpolated_percentile(finite, config.clip_low_pct));
+  const auto hi = static_cast<float>(interpolated_percentile(finite, config.clip_high_pct));
+  const auto median = static_cast<float>(interpolated_percentile(finite, 50.0));
   cv::Mat1f clipped(temperature_c.size());
   for (int v = 0; v < temperature_c.rows; ++v) {
     for (int u = 0; u < temperature_c.cols; ++u) {
@@ -112,8 +112,8 @@ ThermalEdges detect_thermal_edges(const cv::Mat1f& temperature_c, const ThermalE
   cv::magnitude(gx, gy, magnitude);
 
   ThermalEdges result;
-  const double high_pct_value = percentile(std::vector<float>(magnitude.begin(), magnitude.end()),
-                                           config.high_threshold_pct);
+  const double high_pct_value = interpolated_percentile(
+      std::vector<float>(magnitude.begin(), magnitude.end()), config.high_threshold_pct);
   const double high = std::max(high_pct_value, config.min_gradient_k_per_px);
   const double low = std::max(high * config.low_high_ratio, config.min_gradient_k_per_px);
   result.high_threshold_k_per_px = high;

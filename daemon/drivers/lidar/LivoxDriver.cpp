@@ -42,9 +42,6 @@ std::int64_t steady_ns() {
 }
 std::int64_t seconds_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
-enum class Phase { kSearching, kHandshaking, kStartingSampling, kEnablingImu, kRunning };
-enum class Step { kHandshake, kStartSampling, kEnableImu };
-
 const LivoxDriverConfig& validated(const LivoxDriverConfig& config) {
   validate(config);
   return config;
@@ -65,6 +62,11 @@ std::string seconds_text(double s) {
 }  // namespace
 
 struct LivoxDriver::Impl {
+  // Nested rather than in the file's anonymous namespace: in a unity build this file is compiled inside
+  // another, and GCC (-Wsubobject-linkage) refuses members of a named class whose type has internal linkage.
+  enum class Phase { kSearching, kHandshaking, kStartingSampling, kEnablingImu, kRunning };
+  enum class Step { kHandshake, kStartSampling, kEnableImu };
+
   Impl(const LivoxDriverConfig& c, LidarCallbacks cb)
       : config(validated(c)),
         callbacks(std::move(cb)),
@@ -626,7 +628,7 @@ void LivoxDriver::start() {
     d.imu_wanted = d.config.enable_imu;
   }
   d.stop_requested = false;
-  d.phase = Phase::kSearching;
+  d.phase = Impl::Phase::kSearching;
   if (!d.open_sockets()) {
     // Not fatal: on a rig the daemon may start before the LiDAR's interface has its address (boot, cable
     // plugged in later). The lidar reports ERROR with the reason and the thread keeps trying.

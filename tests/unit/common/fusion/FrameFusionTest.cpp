@@ -17,12 +17,12 @@
 
 #include "common/fusion/FrameFusion.hpp"
 #include "common/fusion/SurfaceNormals.hpp"
-#include "tests/unit/support/Angles.hpp"
+#include "common/util/Angles.hpp"
 
 namespace thermolio::fusion {
 namespace {
 
-using thermolio::test::kDeg;
+using util::kRadPerDeg;
 constexpr double kEmissivity = 0.95;
 constexpr double kReflectedC = 20.0;
 
@@ -44,9 +44,9 @@ camera::CameraIntrinsics intrinsics(bool distorted) {
 
 // Optical frame (z forward, x right, y down) looking along yaw/pitch in a z-up world.
 Eigen::Matrix3d look_rotation(double yaw_deg, double pitch_deg) {
-  const Eigen::Vector3d forward(std::cos(pitch_deg * kDeg) * std::cos(yaw_deg * kDeg),
-                                std::cos(pitch_deg * kDeg) * std::sin(yaw_deg * kDeg),
-                                std::sin(pitch_deg * kDeg));
+  const Eigen::Vector3d forward(std::cos(pitch_deg * kRadPerDeg) * std::cos(yaw_deg * kRadPerDeg),
+                                std::cos(pitch_deg * kRadPerDeg) * std::sin(yaw_deg * kRadPerDeg),
+                                std::sin(pitch_deg * kRadPerDeg));
   const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d down = forward.cross(right);
   Eigen::Matrix3d R;
@@ -275,7 +275,7 @@ void pillar_occlusion(bool distorted, bool with_normals, bool paint_half, int po
   scene.wall_x_m = 8.0;
   // A 0.6 m pillar 4 m in front of the camera, on its optical axis, taller than the view.
   const Eigen::Vector3d c = s.T_world_cam.translation();
-  const double y_axis = c.y() + std::tan(8.0 * kDeg) * (4.2 - c.x());
+  const double y_axis = c.y() + std::tan(8.0 * kRadPerDeg) * (4.2 - c.x());
   scene.pillar = Box{{4.0, y_axis - 0.3, -5.0}, {4.4, y_axis + 0.3, 10.0}};
   s.render(scene);
   // The LiDAR sits 15 cm to the camera's right: it sees wall behind the pillar's left edge that the camera
@@ -385,7 +385,7 @@ TEST(FrameFusion, ObliqueWallDoesNotOccludeItselfWithNormals) {
     const Eigen::Vector3d q = cloud.points[i].cast<double>();
     const auto border = s.border_px(q);
     if (!border || *border < 25.0 || normals[i].isZero()) continue;
-    if (std::abs((c - q).x()) / (c - q).norm() < std::cos(72.0 * kDeg)) continue;
+    if (std::abs((c - q).x()) / (c - q).norm() < std::cos(72.0 * kRadPerDeg)) continue;
     ++eligible;
     painted += observed[i];
     painted_without += observed_without[i];

@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "common/fusion/SurfaceNormals.hpp"
-#include "tests/unit/support/Angles.hpp"
+#include "common/util/Angles.hpp"
 
 namespace thermolio::fusion {
 namespace {
 
-using thermolio::test::kDeg;
+using util::kRadPerDeg;
 
 // Points on the plane through `origin` spanned by a, b (unit), within [0, extent]^2, with normal noise.
 void add_plane(std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& origin, const Eigen::Vector3d& a,
@@ -48,7 +48,7 @@ TEST(SurfaceNormals, NoisyPlanesGiveTheirNormalTowardsTheViewpoint) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (normals[i].isZero()) continue;
       ASSERT_NEAR(normals[i].norm(), 1.0f, 1e-5f);
-      error_deg.push_back(std::acos(std::min(1.0, double(normals[i].dot(expected)))) / kDeg);
+      error_deg.push_back(std::acos(std::min(1.0, double(normals[i].dot(expected)))) / kRadPerDeg);
     }
     const std::size_t with_normal = error_deg.size();
     std::sort(error_deg.begin(), error_deg.end());
