@@ -64,3 +64,7 @@ if(THERMOLIO_BUILD_TESTS OR THERMOLIO_BUILD_BENCH OR THERMOLIO_BUILD_FUZZ)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(THERMOLIO_UNITY_BUILD)
+  thermolio_relocatable_unity()
+endif()
