@@ -141,11 +141,7 @@ int main(int argc, char** argv) {
 
   auto schema = config.schema();
   if (print_reference) {
-    std::cout << "| key | type | allowed | default | run time | meaning |\n|---|---|---|---|---|---|\n";
-    for (const auto& k : schema.keys()) {
-      std::cout << "| `" << k.key << "` | " << k.type << " | " << k.allowed << " | `" << k.value << "` | "
-                << (k.runtime ? "yes" : "") << " | " << k.help << " |\n";
-    }
+    std::cout << schema.reference_table();
     return 0;
   }
   if (print_default) {
@@ -171,13 +167,7 @@ int main(int argc, char** argv) {
     if (trajectory_out) schema.set("lio.trajectory_file", *trajectory_out, true);
     if (lio_stats_out) schema.set("lio.stats_file", *lio_stats_out, true);
     if (map_out) schema.set("fusion.map_file", *map_out, true);
-    for (const std::string& pair : overrides) {
-      const std::size_t eq = pair.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        throw ConfigError("--set " + pair, "", "expected KEY=VALUE, e.g. --set lio.max_iterations=3");
-      }
-      schema.set(pair.substr(0, eq), pair.substr(eq + 1), true);
-    }
+    for (const std::string& pair : overrides) schema.set_assignment(pair);
     if ((trajectory_out || map_out) && replay) {
       // Batch reprocessing: as fast as possible, and exit once the trajectory (and the map) is complete.
       if (!replay_rate && !file_sets_key(config_path, "replay.rate")) schema.set("replay.rate", "0", true);

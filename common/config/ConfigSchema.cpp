@@ -283,6 +283,30 @@ void ConfigSchema::set(std::string_view key, std::string_view value, bool allow_
   e->assign_text(value, source);
 }
 
+void ConfigSchema::set_assignment(std::string_view assignment, const std::string& option,
+                                  const std::string& default_group) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ConfigError(option + " " + std::string(assignment), "",
+                      "expected KEY=VALUE, e.g. " + option + " " +
+                          (entries_.empty() ? std::string("key") : entries_.front()->key) + "=...");
+  }
+  std::string key(assignment.substr(0, eq));
+  if (!default_group.empty() && find(key) == nullptr && find(default_group + "." + key) != nullptr) {
+    key = default_group + "." + key;
+  }
+  set(key, assignment.substr(eq + 1), true);
+}
+
+std::string ConfigSchema::reference_table() const {
+  std::string out = "| key | type | allowed | default | run time | meaning |\n|---|---|---|---|---|---|\n";
+  for (const KeyInfo& k : keys()) {
+    out += "| `" + k.key + "` | " + k.type + " | " + k.allowed + " | `" + k.value + "` | " +
+           (k.runtime ? "yes" : "") + " | " + k.help + " |\n";
+  }
+  return out;
+}
+
 namespace {
 // Entries arranged as nested groups, each group at the place of its first key, so that keys of one group
 // declared apart still come out under a single mapping.

@@ -67,6 +67,12 @@ class ConfigSchema {
   // Sets one key from its textual value, as `set KEY=VALUE` does. Throws ConfigError when the key is
   // unknown, not changeable at run time (unless allow_non_runtime), or the value invalid.
   void set(std::string_view key, std::string_view value, bool allow_non_runtime = false);
+  // One command-line override, "KEY=VALUE" (`--set lio.max_iterations=3`), as set(KEY, VALUE, true); keys
+  // without a dot are looked for under `default_group` first when one is given ("max_iterations" is
+  // "lio.max_iterations" with default_group "lio"). Throws ConfigError naming `option` when the text is not
+  // KEY=VALUE, and as set() does.
+  void set_assignment(std::string_view assignment, const std::string& option = "--set",
+                      const std::string& default_group = "");
   // Checks that every bound field holds a value its key allows (after code changed fields directly);
   // throws ConfigError(source, key, why) for the first that does not.
   void check(const std::string& source) const;
@@ -85,6 +91,9 @@ class ConfigSchema {
     bool runtime;
   };
   std::vector<KeyInfo> keys() const;
+  // The keys as a Markdown table (key, type, allowed, default, run time, meaning): a program's
+  // --print-config-reference and the README key tables.
+  std::string reference_table() const;
 
   struct Entry;  // one bound key: defined in ConfigSchema.cpp
 

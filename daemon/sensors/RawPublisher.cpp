@@ -1,11 +1,12 @@
 #include "daemon/sensors/RawPublisher.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <stdexcept>
 
-#include <spdlog/spdlog.h>
-
 #include "common/dds/Error.hpp"
+#include "common/recording/RawMessages.hpp"
 
 namespace thermolio::daemon {
 
@@ -109,39 +110,22 @@ std::vector<status::QueueStatus> RawPublisher::queue_health() const {
 }
 
 void RawPublisher::write(const RawLidarSample& s) {
-  thermolio_msg_RawLidarPacket m{};
-  m.device_id = dds::borrow(device_id_);
-  m.stamp_ns = s.stamp_ns;
-  m.device_stamp_ns = s.device_stamp_ns;
-  m.receive_ns = s.receive_ns;
-  m.sensor_model = dds::borrow(s.sensor_model);
-  m.packet = dds::borrow_sequence<dds_sequence_octet>(std::span(s.packet));
-  lidar_writer_.write(m, s.stamp_ns);
+  lidar_writer_.write(recording::raw_lidar_message(device_id_, {s.stamp_ns, s.device_stamp_ns, s.receive_ns},
+                                                   s.sensor_model, s.packet),
+                      s.stamp_ns);
 }
 
 void RawPublisher::write(const RawImuSample& s) {
-  thermolio_msg_RawImu m{};
-  m.device_id = dds::borrow(device_id_);
-  m.stamp_ns = s.stamp_ns;
-  m.device_stamp_ns = s.device_stamp_ns;
-  m.receive_ns = s.receive_ns;
-  m.angular_velocity_rad_s = {s.sample.gyro_x_rad_s, s.sample.gyro_y_rad_s, s.sample.gyro_z_rad_s};
-  m.linear_acceleration_g = {s.sample.acc_x_g, s.sample.acc_y_g, s.sample.acc_z_g};
-  imu_writer_.write(m, s.stamp_ns);
+  imu_writer_.write(
+      recording::raw_imu_message(device_id_, {s.stamp_ns, s.device_stamp_ns, s.receive_ns}, s.sample),
+      s.stamp_ns);
 }
 
 void RawPublisher::write(const RawThermalSample& s) {
-  thermolio_msg_RawThermalFrame m{};
-  m.device_id = dds::borrow(device_id_);
-  m.stamp_ns = s.host_stamp_ns;
-  m.device_stamp_ns = s.device_stamp_ns;
-  m.receive_ns = s.host_receive_ns;
-  m.frame_number = s.frame_number;
-  m.width = s.width;
-  m.height = s.height;
-  m.pixel_format = dds::borrow(s.pixel_format);
-  m.pixels = dds::borrow_sequence<dds_sequence_uint16>(std::span(s.pixels));
-  thermal_writer_.write(m, s.host_stamp_ns);
+  thermal_writer_.write(
+      recording::raw_thermal_message(device_id_, {s.host_stamp_ns, s.device_stamp_ns, s.host_receive_ns},
+                                     s.frame_number, s.width, s.height, s.pixel_format, s.pixels),
+      s.host_stamp_ns);
 }
 
 }  // namespace thermolio::daemon

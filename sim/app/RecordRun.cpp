@@ -10,6 +10,7 @@
 
 #include "common/livox/DataPacket.hpp"
 #include "common/mcap/McapWriter.hpp"
+#include "common/recording/RawMessages.hpp"
 #include "common/recording/TopicChannels.hpp"
 #include "sim/app/SimRuns.hpp"
 #include "sim/app/SimulatedSensors.hpp"
@@ -67,14 +68,8 @@ RecordReport record_run(const SimOptions& o) {
   double next_progress_s = 1.0;
   // An IMU sample received by the host at stamp_ns (the Livox's own or a separate IMU's).
   const auto write_imu = [&](const livox::ImuSample& s, int64_t stamp_ns, int64_t device_stamp_ns) {
-    thermolio_msg_RawImu m{};
-    m.device_id = dds::borrow(o.device_id);
-    m.stamp_ns = stamp_ns;
-    m.device_stamp_ns = device_stamp_ns;
-    m.receive_ns = stamp_ns;
-    m.angular_velocity_rad_s = {s.gyro_x_rad_s, s.gyro_y_rad_s, s.gyro_z_rad_s};
-    m.linear_acceleration_g = {s.acc_x_g, s.acc_y_g, s.acc_z_g};
-    channels.write(m, o.device_id, m.stamp_ns);
+    channels.write(recording::raw_imu_message(o.device_id, {stamp_ns, device_stamp_ns, stamp_ns}, s),
+                   o.device_id, stamp_ns);
   };
   while (true) {
     // The next sample of each stream by its time; write the earliest.
@@ -94,15 +89,12 @@ RecordReport record_run(const SimOptions& o) {
       ++packet;
     } else if (t == t_lidar) {
       const livox::Bytes bytes = maker.point_packet(packet, 0);
-      thermolio_msg_RawLidarPacket m{};
-      m.device_id = dds::borrow(o.device_id);
-      m.stamp_ns = epoch_ns + ns_of(t);
-      m.device_stamp_ns = maker.device_time_ns(t);
-      m.receive_ns = epoch_ns + ns_of(maker.packet_ready_time_s(packet));
-      m.sensor_model = dds::borrow(model);
-      m.packet = dds::borrow_sequence<dds_sequence_octet>(
-          std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
-      channels.write(m, o.device_id, m.stamp_ns);
+      const recording::RawStamps stamps{epoch_ns + ns_of(t), maker.device_time_ns(t),
+                                        epoch_ns + ns_of(maker.packet_ready_time_s(packet))};
+      channels.write(recording::raw_lidar_message(
+                         o.device_id, stamps, model,
+                         std::span(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size())),
+                     o.device_id, stamps.stamp_ns);
       ++packet;
     } else if (t == t_imu && external_imu) {
       // A separate IMU (e.g. beside a Mid-70), read and stamped by the host: no device clock of its own.
@@ -116,18 +108,12 @@ RecordReport record_run(const SimOptions& o) {
       ++imu_index;
     } else {
       sensors.render_thermal(t, pixels);
-      thermolio_msg_RawThermalFrame m{};
-      const std::string format = o.thermal_pixel_format;
-      m.device_id = dds::borrow(o.device_id);
-      m.stamp_ns = epoch_ns + ns_of(t);
-      m.device_stamp_ns = camera_clock.device_ns(m.stamp_ns);
-      m.receive_ns = m.stamp_ns;
-      m.frame_number = frame;
-      m.width = uint32_t(thermal.width_px());
-      m.height = uint32_t(thermal.height_px());
-      m.pixel_format = dds::borrow(format);
-      m.pixels = dds::borrow_sequence<dds_sequence_uint16>(std::span(pixels));
-      channels.write(m, o.device_id, m.stamp_ns);
+      const int64_t stamp_ns = epoch_ns + ns_of(t);
+      channels.write(
+          recording::raw_thermal_message(o.device_id, {stamp_ns, camera_clock.device_ns(stamp_ns), stamp_ns},
+                                         frame, uint32_t(thermal.width_px()), uint32_t(thermal.height_px()),
+                                         o.thermal_pixel_format, pixels),
+          o.device_id, stamp_ns);
       ++frame;
     }
     if (t >= next_progress_s) {

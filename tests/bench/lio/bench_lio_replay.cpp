@@ -54,13 +54,7 @@ double percentile(std::vector<double> v, double q) {
 void apply_sets(const std::vector<std::string>& sets, lio::LioConfig& config) {
   config::ConfigSchema schema;
   schema.add_group("lio", &config);
-  for (const std::string& kv : sets) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw config::ConfigError("--set", kv, "expected KEY=VALUE");
-    std::string key = kv.substr(0, eq);
-    if (key.rfind("lio.", 0) != 0) key = "lio." + key;
-    schema.set(key, kv.substr(eq + 1), true);
-  }
+  for (const std::string& kv : sets) schema.set_assignment(kv, "--set", "lio");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -202,6 +203,16 @@ TEST(ConfigOutput, KeysDescribeTypeRangeAndCurrentValue) {
   EXPECT_EQ(keys[6].allowed, "one of: trace, info, error");
   EXPECT_EQ(keys[7].allowed, "1..4 lower-case letters");
   EXPECT_EQ(keys[8].key, "limits.inner.depth_m");
+}
+
+TEST(ConfigOutput, ReferenceTableHasAHeaderAndOneRowPerKey) {
+  WidgetConfig c;
+  const ConfigSchema schema = c.schema();
+  const std::string table = schema.reference_table();
+  EXPECT_EQ(table.rfind("| key | type | allowed | default | run time | meaning |\n|---|", 0), 0u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(table.begin(), table.end(), '\n')), schema.keys().size() + 2);
+  EXPECT_THAT(table, HasSubstr("| `gain` | number | 0.05 .. 2.5 | `0.5` | yes | Amplifier gain |\n"));
+  EXPECT_THAT(table, HasSubstr("| `count` | integer | 0 .. 10 | `3` |  | Number of widgets |\n"));
 }
 
 TEST(ConfigOutput, SchemaCanBeMovedAndStillBindsTheFields) {

@@ -102,5 +102,41 @@ TEST(ConfigSet, StringValuesAreTakenVerbatim) {
   }
 }
 
+TEST(ConfigSet, AssignmentsSetAnyKeyAndTryTheDefaultGroupForUndottedKeys) {
+  WidgetConfig config;
+  ConfigSchema schema = config.schema();
+  schema.set_assignment("count=7");  // not a runtime key: a command-line override may set it
+  schema.set_assignment("limits.speed_m_s=2.5");
+  schema.set_assignment("speed_m_s=3", "--set", "limits");
+  schema.set_assignment("gain=1.5", "--set", "limits");  // no limits.gain: the key at the top
+  WidgetConfig expected = kDefaults;
+  expected.count = 7;
+  expected.limits.speed_m_s = 3.0;
+  expected.gain = 1.5;
+  EXPECT_EQ(config, expected);
+}
+
+TEST(ConfigSet, AssignmentsWithoutKeyOrEqualsSignAreRefusedNamingTheOption) {
+  WidgetConfig config;
+  ConfigSchema schema = config.schema();
+  for (const char* bad : {"count", "=4", ""}) {
+    try {
+      schema.set_assignment(bad, "--override");
+      ADD_FAILURE() << "'" << bad << "' was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.source(), std::string("--override ") + bad);
+      EXPECT_THAT(e.what(), HasSubstr("expected KEY=VALUE"));
+    }
+  }
+  try {
+    schema.set_assignment("count=11");
+    ADD_FAILURE() << "count=11 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "count");
+    EXPECT_THAT(e.what(), HasSubstr("0 .. 10"));
+  }
+  EXPECT_EQ(config, kDefaults);
+}
+
 }  // namespace
 }  // namespace thermolio::config
