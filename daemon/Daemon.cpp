@@ -149,15 +149,12 @@ void Daemon::build_fusion(const rig::RigCalibration& rig) {
       "({} m stationary), session {}",
       fp.intrinsics.width_px, fp.intrinsics.height_px, t.x(), t.y(), t.z(), fp.fusion.window_s,
       fp.fusion.voxel_size_m, fp.fusion.stationary_voxel_size_m, session_id_);
-  if (config_.lio.publish_cloud)
+  if (config_.lio.publisher.publish_cloud)
     fused_cloud_ = std::make_unique<FusedCloudPublisher>(*participant_, device_id_);
   fusion_ = std::make_unique<FusionStage>(std::move(fc), [this](FusedScan&& s) {
     if (fused_cloud_) fused_cloud_->push(std::move(s));
   });
-  MapTilePublisherConfig mc;
-  mc.tile_rate_hz = config_.fusion.tile_rate_hz;
-  mc.tile_budget_kbit_s = config_.fusion.tile_budget_kbit_s;
-  mc.tile_statistics = config_.fusion.tile_statistics;
+  MapTilePublisherConfig mc = config_.fusion.map;
   mc.session_id = session_id_;
   mc.tile_size_m = config_.fusion.config.tile_size_m;
   map_tiles_ = std::make_unique<MapTilePublisher>(*participant_, device_id_, *fusion_, mc);

@@ -141,9 +141,8 @@ LioStageConfig DaemonConfig::lio_stage_config(const rig::RigCalibration& rig) co
 }
 
 LioPublisherConfig DaemonConfig::lio_publisher_config() const {
-  LioPublisherConfig c;
-  c.pose_rate_hz = lio.pose_rate_hz;
-  c.publish_cloud = lio.publish_cloud && !fusion_active();
+  LioPublisherConfig c = lio.publisher;
+  c.publish_cloud = c.publish_cloud && !fusion_active();  // the fusion publishes the cloud instead
   return c;
 }
 

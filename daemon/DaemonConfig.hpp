@@ -17,6 +17,8 @@
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/drivers/camera/AravisCameraConfig.hpp"
 #include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
+#include "daemon/fusion/MapTilePublisherConfig.hpp"
+#include "daemon/lio/LioPublisherConfig.hpp"
 
 namespace thermolio::daemon {
 
@@ -42,8 +44,7 @@ struct CameraSettings {
   drivers::camera::AravisCameraConfig aravis = config::group(&aravis, "");
 };
 
-struct LioStageConfig;      // daemon/lio/LioStage.hpp
-struct LioPublisherConfig;  // daemon/lio/LioPublisher.hpp
+struct LioStageConfig;  // daemon/lio/LioStage.hpp
 
 // lio.*: the LIO stage (daemon/lio/) and, beside its keys, the estimator's (common/lio/LioConfig.hpp).
 struct LioSettings {
@@ -54,13 +55,8 @@ struct LioSettings {
       config::key(&preset, "preset", "auto", {"auto", "mid70", "avia", "horizon"},
                   "LiDAR whose estimator defaults the lio.* estimator keys start from (keys set in the file "
                   "win); auto: the model of the replayed recording, else the rig file's lidar.model");
-  double pose_rate_hz = config::key(&pose_rate_hz, "pose_rate_hz", 50.0, {1.0, 1000.0},
-                                    "Rate of thermolio/pose (wall clock), from the IMU-propagated latest "
-                                    "state; a pose is sent only when newer than the last");
-  bool publish_cloud =
-      config::key(&publish_cloud, "publish_cloud", true,
-                  "Publish every processed scan on thermolio/cloud: deskewed world-frame points, "
-                  "Draco-encoded (with temperatures, by the fusion stage, when fusion.enabled)");
+  // lio.pose_rate_hz, lio.publish_cloud
+  LioPublisherConfig publisher = config::group(&publisher, "");
   int64_t queue_capacity = config::key(
       &queue_capacity, "queue_capacity", 20000, {16, 10'000'000},
       "Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest "
@@ -113,19 +109,7 @@ struct FusionSettings {
                   {"empty or a file ending in .ply, .pcd, .las or .csv", is_empty_or_cloud_file},
                   "Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map "
                   "itself as MAP.tlmap beside it; empty: only on `save` (--map-out)");
-  double tile_rate_hz = config::key(&tile_rate_hz, "map.tile_rate_hz", 1.0, {0.01, 100.0},
-                                    "Rounds per second on thermolio/map_tile: each sends the changed map "
-                                    "tiles, longest-waiting first, within map.tile_budget_kbit_s, Hz");
-  // With the cloud's ~1.2 Mbit/s, under the 4 Mbit/s a tablet on Wi-Fi keeps up with.
-  double tile_budget_kbit_s =
-      config::key(&tile_budget_kbit_s, "map.tile_budget_kbit_s", 2500.0, {10.0, 1e6},
-                  "Bandwidth of thermolio/map_tile, kbit/s of encoded tiles: changed tiles beyond it wait "
-                  "for the next rounds (unused budget carries over one round; a tile larger than a round "
-                  "still goes, paid from the next); at exit every pending tile is sent");
-  bool tile_statistics = config::key(
-      &tile_statistics, "map.tile_statistics", false,
-      "Live map tiles carry every voxel statistic (std, min, max, observations, first/last time: ~9.6 B per "
-      "voxel); false: position and temperature only (~2.8 B). The saved map keeps them all");
+  MapTilePublisherConfig map = config::group(&map, "map");
   fusion::FusionConfig config = config::group(&config, "fusion");
 };
 

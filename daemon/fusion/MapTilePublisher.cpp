@@ -13,14 +13,9 @@
 namespace thermolio::daemon {
 namespace {
 
-// Bytes per round of the budget; throws naming the key for a value the schema would refuse.
+// Bytes per round of the budget; throws naming the key for a value its declaration refuses.
 double budget_bytes_per_round(const MapTilePublisherConfig& c) {
-  if (!(c.tile_rate_hz > 0) || !std::isfinite(c.tile_rate_hz)) {
-    throw std::invalid_argument("map.tile_rate_hz must be > 0, got " + std::to_string(c.tile_rate_hz));
-  }
-  if (!(c.tile_budget_kbit_s > 0) || !std::isfinite(c.tile_budget_kbit_s)) {
-    throw std::invalid_argument("map.tile_budget_kbit_s must be > 0, got " + std::to_string(c.tile_budget_kbit_s));
-  }
+  c.validate();
   return c.tile_budget_kbit_s * 1000.0 / 8.0 / c.tile_rate_hz;
 }
 

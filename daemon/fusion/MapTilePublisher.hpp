@@ -24,21 +24,10 @@
 #include "common/dds/Writer.hpp"
 #include "common/fusion/TileCodec.hpp"
 #include "daemon/fusion/FusionStage.hpp"
+#include "daemon/fusion/MapTilePublisherConfig.hpp"
 #include "daemon/fusion/TileSchedule.hpp"
 
 namespace thermolio::daemon {
-
-struct MapTilePublisherConfig {
-  double tile_rate_hz = 1.0;  // map.tile_rate_hz: rounds per second
-  // map.tile_budget_kbit_s: encoded tile bytes per second (1 kbit = 1000 bit); with the cloud's ~1.2 Mbit/s the
-  // two stay under the 4 Mbit/s a tablet on Wi-Fi keeps up with.
-  double tile_budget_kbit_s = 2500.0;
-  // map.tile_statistics: false sends light tiles (position, temperature, voxel size: ~2.8 B/voxel); true every
-  // statistic (std, min, max, observations, first/last time: ~9.6 B/voxel). The saved map keeps them all.
-  bool tile_statistics = false;
-  std::string session_id;     // MapTile.session_id: the daemon's session (UTC start + device)
-  double tile_size_m = 4.0;   // fusion.tile_size_m, sent in every tile
-};
 
 class MapTilePublisher {
  public:

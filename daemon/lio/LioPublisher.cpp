@@ -18,7 +18,7 @@ LioPublisher::LioPublisher(dds::Participant& participant, std::string device_id,
       pose_writer_(participant),
       cloud_writer_(participant),
       clouds_("lio/cloud", config_.cloud_queue_scans) {
-  if (!(config_.pose_rate_hz > 0)) throw std::invalid_argument("lio.pose_rate_hz must be > 0");
+  config_.validate();
   pose_thread_ = std::thread([this] { pose_loop(); });
   if (config_.publish_cloud) cloud_thread_ = std::thread([this] { cloud_loop(); });
 }

@@ -12,26 +12,13 @@
 #include <string>
 #include <thread>
 
-#include "common/codec/EncodeOptions.hpp"
 #include "common/dds/Participant.hpp"
 #include "common/dds/Writer.hpp"
+#include "daemon/lio/LioPublisherConfig.hpp"
 #include "daemon/lio/LioStage.hpp"
 #include "daemon/pipeline/PublishQueue.hpp"
 
 namespace thermolio::daemon {
-
-struct LioPublisherConfig {
-  double pose_rate_hz = 50.0;      // the default; Estimator::latest() is IMU-rate (200 Hz) fresh
-  bool publish_cloud = true;
-  std::size_t cloud_queue_scans = 8;  // ~0.8 s of 10 Hz scans
-  std::string frame_id = "world";     // the LIO world frame: gravity-aligned, fixed at initialisation
-  // Scans are in acquisition order: the sequential method keeps it and is smaller (EncodeOptions.hpp).
-  codec::EncodeOptions cloud_encoding = [] {
-    codec::EncodeOptions o;
-    o.keep_order = true;
-    return o;
-  }();
-};
 
 class LioPublisher {
  public:

@@ -61,6 +61,13 @@ expect_contains "$(echo "$answer" | grep -v '^#' | sed -n 2p)" "nan" "a point in
 
 log "replay through the daemon, twice; the raw topics it publishes equal the recording's"
 node "$READER/hash-mcap.mjs" "$WORK/a.mcap" --topics "$RAW" > "$WORK/hash-sim.json"
+# Without --topics every topic is digested, the raw ones as with it.
+node "$READER/hash-mcap.mjs" "$WORK/a.mcap" > "$WORK/hash-all.json" || fail "hash of every topic"
+python3 - "$WORK/hash-all.json" "$WORK/hash-sim.json" "$RAW" <<'PY' || fail "every-topic digest vs the raw topics' digest"
+import json, sys
+every, raw = (json.load(open(p)) for p in sys.argv[1:3])
+assert all(every[t] == raw[t] for t in sys.argv[3].split(",")), (every, raw)
+PY
 for run in 1 2; do
   start rec$run "$BIN/thermolio-record" --output "$WORK/replay$run" --topics raw/lidar,raw/imu,raw/thermal --status-interval-s 0
   start daemon$run "$BIN/thermolio-daemon" --config /dev/null --device-id sim-rig --rig "$truth/rig.yaml" --replay "$WORK/a.mcap" \

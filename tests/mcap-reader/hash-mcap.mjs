@@ -16,9 +16,10 @@ import { fileReadable } from "./indexed-file.mjs";
 
 const args = process.argv.slice(2);
 const topicsAt = args.indexOf("--topics");
-const wanted = topicsAt >= 0 ? new Set(args[topicsAt + 1].split(",")) : null;
-const files = args.filter((a, i) => !(i === topicsAt || i === topicsAt + 1));
-if (files.length !== 1) {
+const topicList = topicsAt >= 0 ? args[topicsAt + 1] : undefined;
+const wanted = topicList ? new Set(topicList.split(",")) : null;
+const files = topicsAt >= 0 ? args.filter((a, i) => i !== topicsAt && i !== topicsAt + 1) : args;
+if (files.length !== 1 || (topicsAt >= 0 && !topicList)) {
   console.error("usage: node hash-mcap.mjs FILE [--topics a,b]");
   process.exit(2);
 }

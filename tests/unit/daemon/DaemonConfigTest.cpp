@@ -103,8 +103,8 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"rig.file", q(c.rig_file)},
       {"lio.enabled", bool_text(c.lio.enabled)},
       {"lio.preset", q(c.lio.preset)},
-      {"lio.pose_rate_hz", yaml_number(c.lio.pose_rate_hz)},
-      {"lio.publish_cloud", bool_text(c.lio.publish_cloud)},
+      {"lio.pose_rate_hz", yaml_number(c.lio.publisher.pose_rate_hz)},
+      {"lio.publish_cloud", bool_text(c.lio.publisher.publish_cloud)},
       {"lio.queue_capacity", std::to_string(c.lio.queue_capacity)},
       {"lio.reset_after_gap_s", yaml_number(c.lio.reset_after_gap_s)},
       {"lio.trajectory_file", q(c.lio.trajectory_file)},
@@ -114,9 +114,9 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"fusion.scan_queue_capacity", std::to_string(c.fusion.scan_queue_capacity)},
       {"fusion.camera_timeout_s", yaml_number(c.fusion.camera_timeout_s)},
       {"fusion.map_file", q(c.fusion.map_file)},
-      {"map.tile_rate_hz", yaml_number(c.fusion.tile_rate_hz)},
-      {"map.tile_budget_kbit_s", yaml_number(c.fusion.tile_budget_kbit_s)},
-      {"map.tile_statistics", bool_text(c.fusion.tile_statistics)}};
+      {"map.tile_rate_hz", yaml_number(c.fusion.map.tile_rate_hz)},
+      {"map.tile_budget_kbit_s", yaml_number(c.fusion.map.tile_budget_kbit_s)},
+      {"map.tile_statistics", bool_text(c.fusion.map.tile_statistics)}};
   add_clock_sync_fields(m, "sensors.lidar", c.lidar.livox.clock_sync);
   add_clock_sync_fields(m, "sensors.camera", c.camera.aravis.clock_sync);
   return m;
@@ -188,8 +188,8 @@ void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
   EXPECT_EQ(a.rig_file, b.rig_file);
   EXPECT_EQ(a.lio.enabled, b.lio.enabled);
   EXPECT_EQ(a.lio.preset, b.lio.preset);
-  EXPECT_EQ(a.lio.pose_rate_hz, b.lio.pose_rate_hz);
-  EXPECT_EQ(a.lio.publish_cloud, b.lio.publish_cloud);
+  EXPECT_EQ(a.lio.publisher.pose_rate_hz, b.lio.publisher.pose_rate_hz);
+  EXPECT_EQ(a.lio.publisher.publish_cloud, b.lio.publisher.publish_cloud);
   EXPECT_EQ(a.lio.queue_capacity, b.lio.queue_capacity);
   EXPECT_EQ(a.lio.reset_after_gap_s, b.lio.reset_after_gap_s);
   EXPECT_EQ(a.lio.trajectory_file, b.lio.trajectory_file);
@@ -274,8 +274,8 @@ DaemonConfig non_default() {
   c.rig_file = "/etc/thermolio/rig.yaml";
   c.lio.enabled = false;
   c.lio.preset = "mid70";
-  c.lio.pose_rate_hz = 100.0;
-  c.lio.publish_cloud = false;
+  c.lio.publisher.pose_rate_hz = 100.0;
+  c.lio.publisher.publish_cloud = false;
   c.lio.queue_capacity = 5000;
   c.lio.reset_after_gap_s = 2.0;
   c.lio.trajectory_file = "/tmp/est.tum";
@@ -285,9 +285,9 @@ DaemonConfig non_default() {
   c.fusion.scan_queue_capacity = 12;
   c.fusion.camera_timeout_s = 1.5;
   c.fusion.map_file = "/tmp/map.las";
-  c.fusion.tile_rate_hz = 0.5;
-  c.fusion.tile_budget_kbit_s = 800.0;
-  c.fusion.tile_statistics = true;
+  c.fusion.map.tile_rate_hz = 0.5;
+  c.fusion.map.tile_budget_kbit_s = 800.0;
+  c.fusion.map.tile_statistics = true;
   return c;
 }
 

@@ -125,7 +125,7 @@ TEST(FusionConfigKeys, DaemonKeysReachTheStageAndThePublishers) {
       "t");
   c.validate("t");
   EXPECT_TRUE(c.fusion_active());
-  EXPECT_EQ(c.fusion.tile_rate_hz, 2.5);
+  EXPECT_EQ(c.fusion.map.tile_rate_hz, 2.5);
   EXPECT_EQ(c.fusion.map_file, "out/m.ply");
   // The fusion publishes the cloud; the LIO publisher keeps the pose only.
   EXPECT_FALSE(c.lio_publisher_config().publish_cloud);
