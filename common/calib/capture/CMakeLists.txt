@@ -6,5 +6,5 @@ find_package(OpenCV REQUIRED COMPONENTS core)
 thermolio_library(thermolio_common_calib_capture
   SOURCES
     CaptureConfig.cpp
-  PUBLIC_LINK Eigen3::Eigen opencv_core)
+  PUBLIC_LINK thermolio_common_config Eigen3::Eigen opencv_core)
 target_include_directories(thermolio_common_calib_capture SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -15,7 +15,7 @@ thermolio_library(thermolio_common_calib_extrinsic
     CoarseSearch.cpp
     ExtrinsicSolver.cpp
     ExtrinsicFigures.cpp
-  PUBLIC_LINK thermolio_common_camera Eigen3::Eigen opencv_core
+  PUBLIC_LINK thermolio_common_config thermolio_common_camera Eigen3::Eigen opencv_core
   PRIVATE_LINK thermolio_common_render thermolio_common_mapio thermolio_common_fusion thermolio_common_util opencv_imgproc
                opencv_imgcodecs ${PCL_LIBRARIES})
 target_include_directories(thermolio_common_calib_extrinsic SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/calib/extrinsic/FieldRules.hpp"
 #include "common/calib/extrinsic/PointToLineResidual.hpp"
 
 namespace thermolio::calib {
@@ -53,19 +52,15 @@ void search_grid(const std::vector<Eigen::Vector3d>& points, const camera::Pinho
 
 }  // namespace
 
-void CoarseSearchConfig::validate() const {
-  const FieldRules require("CoarseSearchConfig");
-  require(std::isfinite(rotation_range_deg) && rotation_range_deg >= 0 && rotation_range_deg <= 30,
-          "rotation_range_deg", "must be in [0, 30]", rotation_range_deg);
-  require(std::isfinite(rotation_step_deg) && rotation_step_deg > 0, "rotation_step_deg", "must be positive",
-          rotation_step_deg);
-  require(rotation_range_deg / rotation_step_deg <= 15, "rotation_step_deg",
-          "must be at least rotation_range_deg / 15 (the grid is (2 range / step + 1)^3 poses)", rotation_step_deg);
-  require(std::isfinite(truncation_px) && truncation_px > 0, "truncation_px", "must be positive", truncation_px);
-  require(std::isfinite(refine_step_deg) && refine_step_deg >= 0, "refine_step_deg", "must be >= 0", refine_step_deg);
-  require(refine_step_deg == 0 || rotation_step_deg / refine_step_deg <= 15, "refine_step_deg",
-          "must be at least rotation_step_deg / 15", refine_step_deg);
-  require(max_points >= 10, "max_points", "must be >= 10", static_cast<double>(max_points));
+void CoarseSearchConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  // The grid is (2 range / step + 1)^3 poses.
+  if (rotation_range_deg / rotation_step_deg > 15) {
+    config::refuse(where, "rotation_step_deg", rotation_step_deg, "must be at least rotation_range_deg / 15");
+  }
+  if (refine_step_deg != 0 && rotation_step_deg / refine_step_deg > 15) {
+    config::refuse(where, "refine_step_deg", refine_step_deg, "must be at least rotation_step_deg / 15");
+  }
 }
 
 CoarseSearchResult coarse_rotation_search(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,

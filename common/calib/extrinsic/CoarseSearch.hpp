@@ -7,23 +7,38 @@
 // scored by the mean distance of the projected LiDAR edge points to the nearest thermal edge pixel,
 // truncated at a radius (a distance transform of the edge mask, computed once).
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <string>
 
+#include "common/calib/KeyChecks.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/PinholeCamera.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct CoarseSearchConfig {
-  double rotation_range_deg = 4.0;   // grid spans +-range per axis
-  double rotation_step_deg = 1.0;
+  double rotation_range_deg =
+      config::key(&rotation_range_deg, "rotation_range_deg", 4.0, {0.0, 30.0},
+                  "The rotation grid spans +-this about each axis of the initial guess, degrees");
+  double rotation_step_deg =
+      config::key(&rotation_step_deg, "rotation_step_deg", 1.0, config::positive,
+                  "Step of the rotation grid, degrees; at least rotation_range_deg / 15");
   // A second grid of this step over +-rotation_step_deg around the best pose of the first (0: none).
-  double refine_step_deg = 0.25;
-  double truncation_px = 30.0;       // distance beyond which a point scores as this
+  double refine_step_deg =
+      config::key(&refine_step_deg, "refine_step_deg", 0.25, config::non_negative,
+                  "Step of a second grid over +-rotation_step_deg around the best pose, degrees (0: none)");
+  double truncation_px = config::key(&truncation_px, "truncation_px", 30.0, config::positive,
+                                     "A projected edge point scores its distance to the nearest thermal edge "
+                                     "pixel up to this, pixels");
   // At most this many edge points (evenly spread over the list) are scored per pose.
-  std::size_t max_points = 400;
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  std::size_t max_points =
+      config::key(&max_points, "max_points", std::size_t{400}, at_least<std::size_t>(10),
+                  "At most this many LiDAR edge points (evenly spread) are scored per pose");
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>. The solver fills this Config from its own keys (ExtrinsicSolverConfig::coarse_*).
+  void validate(const std::string& where = "extrinsic.coarse") const;
 };
 
 struct CoarseSearchResult {

@@ -6,22 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/calib/extrinsic/FieldRules.hpp"
-
 namespace thermolio::calib {
 
-void EdgeMatchingConfig::validate() const {
-  const FieldRules require("EdgeMatchingConfig");
-  require(k_neighbours >= 2 && k_neighbours <= 100, "k_neighbours", "must be in 2 .. 100", k_neighbours);
-  require(std::isfinite(match_radius_px) && match_radius_px > 0, "match_radius_px", "must be positive",
-          match_radius_px);
-  require(std::isfinite(max_direction_angle_deg) && max_direction_angle_deg > 0 && max_direction_angle_deg <= 90,
-          "max_direction_angle_deg", "must be in (0, 90]", max_direction_angle_deg);
-  require(std::isfinite(max_line_thickness_px) && max_line_thickness_px > 0, "max_line_thickness_px",
-          "must be positive", max_line_thickness_px);
-  require(std::isfinite(direction_step_m) && direction_step_m > 0, "direction_step_m", "must be positive",
-          direction_step_m);
-}
+void EdgeMatchingConfig::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 std::vector<EdgeMatch> match_edges(const LidarEdges& lidar_edges, const ThermalEdgeIndex& thermal_index,
                                    const camera::PinholeCamera& camera, const Eigen::Isometry3d& T_cam_lidar,

@@ -8,24 +8,36 @@
 // edge (the projected edge direction must be orthogonal to the thermal gradient n).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 #include "common/calib/extrinsic/ThermalEdgeIndex.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/PinholeCamera.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct EdgeMatchingConfig {
-  int k_neighbours = 5;                 // kappa of Eq. 5
-  double match_radius_px = 30;          // all k neighbours within this distance of the projection
-  double max_direction_angle_deg = 15;  // projected LiDAR edge vs image line
+  int k_neighbours =
+      config::key(&k_neighbours, "k_neighbours", 5, {2, 100},
+                  "Thermal edge pixels the line of a match is fitted through (kappa of Eq. 5)");
+  double match_radius_px = config::key(&match_radius_px, "match_radius_px", 30.0, config::positive,
+                                       "All k neighbours lie within this distance of the projection, pixels");
+  double max_direction_angle_deg =
+      config::key(&max_direction_angle_deg, "max_direction_angle_deg", 15.0, {config::positive, 90.0},
+                  "Largest angle between the projected LiDAR edge and the image line, degrees");
   // Collinearity: RMS distance of the neighbours from their line, sqrt(lambda_min / k).
-  double max_line_thickness_px = 1.0;
+  double max_line_thickness_px =
+      config::key(&max_line_thickness_px, "max_line_thickness_px", 1.0, config::positive,
+                  "Largest RMS distance of the neighbours from their line, pixels (collinearity)");
   // Step along the LiDAR edge used to project its direction (a chord, so distortion is included).
-  double direction_step_m = 0.05;
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  double direction_step_m = config::key(&direction_step_m, "direction_step_m", 0.05, config::positive,
+                                        "Chord along the LiDAR edge whose projection gives its image "
+                                        "direction, metres");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>. The
+  // solver fills this Config stage by stage from its own keys (ExtrinsicSolverConfig).
+  void validate(const std::string& where = "extrinsic.matching") const;
 };
 
 struct EdgeMatch {

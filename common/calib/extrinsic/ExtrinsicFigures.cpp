@@ -90,20 +90,10 @@ void write_png(const std::string& path, const cv::Mat& image) {
 
 }  // namespace
 
-void ExtrinsicFigureConfig::validate() const {
-  auto fail = [](const char* field, const std::string& what) {
-    throw std::invalid_argument(std::string("ExtrinsicFigureConfig.") + field + " " + what);
-  };
-  if (!std::isfinite(min_depth_m) || !std::isfinite(max_depth_m) || min_depth_m < 0 || max_depth_m < 0) {
-    fail("min_depth_m/max_depth_m", "must be finite and >= 0");
-  }
-  if (max_depth_m > 0 && max_depth_m <= min_depth_m) fail("max_depth_m", "must exceed min_depth_m");
-  if (point_radius_px < 0 || point_radius_px > 10) fail("point_radius_px", "must be in 0 .. 10");
-  if (upscale < 1 || upscale > 8) fail("upscale", "must be in 1 .. 8");
-  if (cloud_width_px < 64 || cloud_height_px < 64) fail("cloud_width_px/cloud_height_px", "must be >= 64");
-  if (!(cloud_voxel_size_m > 0) || !std::isfinite(cloud_voxel_size_m)) fail("cloud_voxel_size_m", "must be positive");
-  if (!std::isfinite(cloud_azimuth_deg) || !std::isfinite(cloud_elevation_deg) || std::abs(cloud_elevation_deg) >= 90) {
-    fail("cloud_azimuth_deg/cloud_elevation_deg", "must be finite, elevation within (-90, 90)");
+void ExtrinsicFigureConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  if (max_depth_m > 0 && max_depth_m <= min_depth_m) {
+    config::refuse(where, "max_depth_m", max_depth_m, "must exceed min_depth_m (or be 0)");
   }
 }
 

@@ -13,24 +13,44 @@
 #include <string>
 #include <vector>
 
+#include "common/calib/KeyChecks.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/CameraIntrinsics.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct ExtrinsicFigureConfig {
   // Depth colour scale; 0: the 2nd..98th percentile of the projected depths.
-  double min_depth_m = 0, max_depth_m = 0;
-  int point_radius_px = 1;        // of the projected cloud points (edge points are drawn 2 px)
-  int upscale = 2;                // image figures are enlarged by this (nearest neighbour) for reading
-  int cloud_width_px = 1600, cloud_height_px = 1000;
-  double cloud_voxel_size_m = 0.05;  // splat size of the colourised cloud
+  double min_depth_m = config::key(&min_depth_m, "min_depth_m", 0.0, config::non_negative,
+                                   "Near end of the depth colour scale, metres (with max_depth_m 0: the 2nd "
+                                   "percentile of the projected depths)");
+  double max_depth_m = config::key(&max_depth_m, "max_depth_m", 0.0, config::non_negative,
+                                   "Far end of the depth colour scale, metres; above min_depth_m, or 0: the "
+                                   "2nd..98th percentile of the projected depths");
+  int point_radius_px =
+      config::key(&point_radius_px, "point_radius_px", 1, {0, 10},
+                  "Radius of the projected cloud points, pixels (edge points are drawn 2 px)");
+  int upscale = config::key(&upscale, "upscale", 2, {1, 8},
+                            "Image figures are enlarged by this factor (nearest neighbour) for reading");
+  int cloud_width_px = config::key(&cloud_width_px, "cloud_width_px", 1600, at_least(64),
+                                   "Width of the colourised-cloud figure, pixels");
+  int cloud_height_px = config::key(&cloud_height_px, "cloud_height_px", 1000, at_least(64),
+                                    "Height of the colourised-cloud figure, pixels");
+  double cloud_voxel_size_m = config::key(&cloud_voxel_size_m, "cloud_voxel_size_m", 0.05, config::positive,
+                                          "Splat size of the colourised cloud, metres");
   // Direction from the cloud towards the eye of the colourised-cloud view, LiDAR frame (x forward, z up):
   // azimuth counter-clockwise from +x, elevation above the horizontal. 200 / 25: behind the sensor, above.
-  double cloud_azimuth_deg = 200, cloud_elevation_deg = 25;
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  double cloud_azimuth_deg =
+      config::key(&cloud_azimuth_deg, "cloud_azimuth_deg", 200.0, config::Check<double>{},
+                  "Colourised-cloud view: azimuth of the eye counter-clockwise from the LiDAR's +x, degrees");
+  double cloud_elevation_deg =
+      config::key(&cloud_elevation_deg, "cloud_elevation_deg", 25.0, interval(-90, false, 90, false),
+                  "Colourised-cloud view: elevation of the eye above the LiDAR's horizontal, degrees");
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>.
+  void validate(const std::string& where = "extrinsic.figures") const;
 };
 
 struct ExtrinsicFigureInput {

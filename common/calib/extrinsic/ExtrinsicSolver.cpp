@@ -10,7 +10,6 @@
 #include <stdexcept>
 
 #include "common/calib/extrinsic/CoarseSearch.hpp"
-#include "common/calib/extrinsic/FieldRules.hpp"
 #include "common/calib/extrinsic/LidarPointNoise.hpp"
 #include "common/calib/extrinsic/PointToLineResidual.hpp"
 #include "common/calib/extrinsic/ThermalEdgeIndex.hpp"
@@ -22,8 +21,6 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
-
-bool positive_finite(double value) { return std::isfinite(value) && value > 0; }
 
 std::string format(double value, int precision = 3) {
   std::ostringstream out;
@@ -46,9 +43,10 @@ class ResidualModel {
   ResidualModel(const LidarEdges& edges, const camera::PinholeCamera& camera, const ExtrinsicSolverConfig& config)
       : edges_(edges), camera_(camera), config_(config) {
     if (config.use_noise_model) {
-      const LidarNoiseConfig noise{config.bearing_sigma_rad, config.range_sigma_m};
       covariances_.reserve(edges.points.size());
-      for (const auto& point : edges.points) covariances_.push_back(lidar_point_covariance(point.point_m, noise));
+      for (const auto& point : edges.points) {
+        covariances_.push_back(lidar_point_covariance(point.point_m, config.noise));
+      }
     }
   }
 
@@ -174,53 +172,27 @@ EdgeMatchingConfig matching_config(const ExtrinsicSolverConfig& config, double r
 
 }  // namespace
 
-void ExtrinsicSolverConfig::validate() const {
-  const FieldRules require("ExtrinsicSolverConfig");
-  require(positive_finite(pixel_sigma_px), "pixel_sigma_px", "must be positive", pixel_sigma_px);
-  require(std::isfinite(bearing_sigma_rad) && bearing_sigma_rad >= 0, "bearing_sigma_rad", "must be >= 0",
-          bearing_sigma_rad);
-  require(std::isfinite(range_sigma_m) && range_sigma_m >= 0, "range_sigma_m", "must be >= 0", range_sigma_m);
-  require(k_neighbours >= 2 && k_neighbours <= 100, "k_neighbours", "must be in 2 .. 100", k_neighbours);
-  require(!match_radius_px.empty(), "match_radius_px", "must list at least one radius", 0);
-  for (std::size_t i = 0; i < match_radius_px.size(); ++i) {
-    require(positive_finite(match_radius_px[i]), "match_radius_px", "entries must be positive", match_radius_px[i]);
-    if (i > 0) {
-      require(match_radius_px[i] <= match_radius_px[i - 1], "match_radius_px", "must not grow from stage to stage",
-              match_radius_px[i]);
+void ExtrinsicSolverConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  using config::refuse;
+  if (match_radius_px.empty())
+    refuse(where, "match_radius_px", match_radius_px, "must list at least one radius");
+  for (std::size_t i = 1; i < match_radius_px.size(); ++i) {
+    if (match_radius_px[i] > match_radius_px[i - 1]) {
+      refuse(where, "match_radius_px", match_radius_px, "must not grow from stage to stage");
     }
   }
-  require(std::isfinite(max_direction_angle_deg) && max_direction_angle_deg > 0 && max_direction_angle_deg <= 90,
-          "max_direction_angle_deg", "must be in (0, 90]", max_direction_angle_deg);
-  require(positive_finite(max_line_thickness_px), "max_line_thickness_px", "must be positive",
-          max_line_thickness_px);
-  require(max_iterations >= 1 && max_iterations <= 1000, "max_iterations", "must be in 1 .. 1000", max_iterations);
-  require(positive_finite(step_tolerance_rad), "step_tolerance_rad", "must be positive", step_tolerance_rad);
-  require(positive_finite(step_tolerance_m), "step_tolerance_m", "must be positive", step_tolerance_m);
-  require(std::isfinite(huber_threshold_sigma) && huber_threshold_sigma >= 0, "huber_threshold_sigma",
-          "must be >= 0", huber_threshold_sigma);
-  require(std::isfinite(outlier_gate_mad) && outlier_gate_mad >= 0, "outlier_gate_mad", "must be >= 0",
-          outlier_gate_mad);
-  require(std::isfinite(outlier_floor_sigma) && outlier_floor_sigma > 0, "outlier_floor_sigma", "must be positive",
-          outlier_floor_sigma);
-  require(std::isfinite(prior_rotation_sigma_deg) && prior_rotation_sigma_deg >= 0, "prior_rotation_sigma_deg",
-          "must be >= 0", prior_rotation_sigma_deg);
-  require(std::isfinite(prior_translation_sigma_m) && prior_translation_sigma_m >= 0, "prior_translation_sigma_m",
-          "must be >= 0", prior_translation_sigma_m);
-  require(std::isfinite(coarse_rotation_range_deg) && coarse_rotation_range_deg >= 0, "coarse_rotation_range_deg",
-          "must be >= 0", coarse_rotation_range_deg);
-  require(positive_finite(coarse_rotation_step_deg), "coarse_rotation_step_deg", "must be positive",
-          coarse_rotation_step_deg);
-  require(min_matches >= 6, "min_matches", "must be >= 6 (six unknowns)", static_cast<double>(min_matches));
-  require(std::isfinite(min_match_fraction) && min_match_fraction >= 0 && min_match_fraction <= 1,
-          "min_match_fraction", "must be in [0, 1]", min_match_fraction);
-  require(std::isfinite(min_direction_spread) && min_direction_spread >= 0 && min_direction_spread <= 1,
-          "min_direction_spread", "must be in [0, 1]", min_direction_spread);
-  require(positive_finite(max_rotation_sigma_deg), "max_rotation_sigma_deg", "must be positive",
-          max_rotation_sigma_deg);
-  require(positive_finite(max_translation_sigma_m), "max_translation_sigma_m", "must be positive",
-          max_translation_sigma_m);
-  require(positive_finite(max_correction_deg), "max_correction_deg", "must be positive", max_correction_deg);
-  require(positive_finite(max_correction_m), "max_correction_m", "must be positive", max_correction_m);
+  // CoarseSearchConfig's limits, where the search runs: its grid is (2 range / step + 1)^3 poses.
+  if (coarse_search && coarse_rotation_range_deg > 0) {
+    if (coarse_rotation_range_deg > 30) {
+      refuse(where, "coarse_rotation_range_deg", coarse_rotation_range_deg,
+             "must be at most 30 with coarse_search");
+    }
+    if (coarse_rotation_range_deg / coarse_rotation_step_deg > 15) {
+      refuse(where, "coarse_rotation_step_deg", coarse_rotation_step_deg,
+             "must be at least coarse_rotation_range_deg / 15");
+    }
+  }
 }
 
 PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {

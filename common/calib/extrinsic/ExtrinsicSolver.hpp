@@ -19,62 +19,119 @@
 #include <string>
 #include <vector>
 
+#include "common/calib/KeyChecks.hpp"
 #include "common/calib/extrinsic/EdgeMatching.hpp"
+#include "common/calib/extrinsic/LidarPointNoise.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/CameraIntrinsics.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct ExtrinsicSolverConfig {
-  bool use_noise_model = true;
-  double pixel_sigma_px = 1.5;        // sigma_I of Eq. 10
-  double bearing_sigma_rad = 0.0017;  // LiDAR bearing noise on S^2 (Eq. 6)
-  double range_sigma_m = 0.02;        // LiDAR range noise (Eq. 7)
-  int k_neighbours = 5;               // kappa of Eq. 5
-  std::vector<double> match_radius_px = {30, 20, 10, 5};  // one stage per radius, must shrink
-  double max_direction_angle_deg = 15;
-  double max_line_thickness_px = 1.0;
-  int max_iterations = 30;            // per stage
+  bool use_noise_model = config::key(
+      &use_noise_model, "use_noise_model", true,
+      "Weigh each residual by its own variance (the LiDAR/pixel noise model); false: the unweighted "
+      "point-to-line baseline");
+  double pixel_sigma_px = config::key(&pixel_sigma_px, "pixel_sigma_px", 1.5, config::positive,
+                                      "Pixel noise of a thermal edge, 1 sigma (sigma_I of Eq. 10), pixels");
+  LidarNoiseConfig noise = config::group(&noise, "noise");  // LiDAR bearing and range noise (Eq. 6-7)
+  int k_neighbours =
+      config::key(&k_neighbours, "k_neighbours", 5, {2, 100},
+                  "Thermal edge pixels the line of a match is fitted through (kappa of Eq. 5)");
+  std::vector<double> match_radius_px = config::key(
+      &match_radius_px, "match_radius_px", {30, 20, 10, 5}, config::Check<double>(config::positive),
+      "Match radius of each stage, pixels: one stage per radius, never growing (wide radii pull a "
+      "poor start in, narrow ones keep the close, right matches)");
+  double max_direction_angle_deg =
+      config::key(&max_direction_angle_deg, "max_direction_angle_deg", 15.0, {config::positive, 90.0},
+                  "Largest angle between a projected LiDAR edge and its image line, degrees");
+  double max_line_thickness_px =
+      config::key(&max_line_thickness_px, "max_line_thickness_px", 1.0, config::positive,
+                  "Largest RMS distance of a match's thermal edge pixels from their line, pixels");
+  int max_iterations = config::key(&max_iterations, "max_iterations", 30, {1, 1000},
+                                   "Levenberg-Marquardt iterations per stage at most");
   // A stage ends when the step is below both (rotation rad, translation m).
-  double step_tolerance_rad = 1e-7;
-  double step_tolerance_m = 1e-6;
+  double step_tolerance_rad =
+      config::key(&step_tolerance_rad, "step_tolerance_rad", 1e-7, config::positive,
+                  "A stage ends when its step rotates less than this, radians (and moves less than "
+                  "step_tolerance_m)");
+  double step_tolerance_m =
+      config::key(&step_tolerance_m, "step_tolerance_m", 1e-6, config::positive,
+                  "A stage ends when its step moves less than this, metres (and rotates "
+                  "less than step_tolerance_rad)");
   // Huber threshold in sigmas of each residual (0: plain least squares).
-  double huber_threshold_sigma = 2.0;
+  double huber_threshold_sigma =
+      config::key(&huber_threshold_sigma, "huber_threshold_sigma", 2.0, config::non_negative,
+                  "Huber threshold in standard deviations of each residual (0: plain least squares)");
   // Outlier gate: matches with |r| / sigma_r above outlier_gate_mad x 1.4826 x the median of |r| / sigma_r
   // (and above outlier_floor_sigma) are dropped each iteration (0: keep all). A gate of 3 also dropped
   // right matches while the first, wide stage was still far off (2 of 20 synthetic starts lost).
-  double outlier_gate_mad = 5.0;
-  double outlier_floor_sigma = 1.0;
+  double outlier_gate_mad =
+      config::key(&outlier_gate_mad, "outlier_gate_mad", 5.0, config::non_negative,
+                  "Matches whose normalised residual exceeds this many robust standard deviations (1.4826 x "
+                  "MAD) are dropped each iteration (0: keep all)");
+  double outlier_floor_sigma =
+      config::key(&outlier_floor_sigma, "outlier_floor_sigma", 1.0, config::positive,
+                  "The outlier gate never drops a match within this many of its own standard deviations");
   // The initial guess (the rig's CAD) as a weak prior on the pose, per axis (0: none). It only matters in
   // directions the edges barely observe; the verdict still refuses a result those leave poorly constrained.
-  double prior_rotation_sigma_deg = 5.0;
-  double prior_translation_sigma_m = 0.2;
+  double prior_rotation_sigma_deg =
+      config::key(&prior_rotation_sigma_deg, "prior_rotation_sigma_deg", 5.0, config::non_negative,
+                  "The initial guess as a weak prior on the rotation, 1 sigma per axis, degrees (0: none)");
+  double prior_translation_sigma_m =
+      config::key(&prior_translation_sigma_m, "prior_translation_sigma_m", 0.2, config::non_negative,
+                  "The initial guess as a weak prior on the translation, 1 sigma per axis, metres (0: none)");
   // Coarse rotation search around the initial guess before the fine solve (CoarseSearch.hpp): on by
   // default, a CAD guess a few degrees off in a scene of parallel edges converges to a wrong neighbour
   // without it (simulated calibration scene, 3 deg / 10 cm starts: 5 of 20 right without, 18 of 20 with a
   // 1 deg grid, 20 of 20 with 0.5 deg). The grid is refined at a quarter of the step.
-  bool coarse_search = true;
-  double coarse_rotation_range_deg = 4.0;
-  double coarse_rotation_step_deg = 0.5;
+  bool coarse_search = config::key(&coarse_search, "coarse_search", true,
+                                   "Search a grid of rotations about the initial guess before the fine solve "
+                                   "(a CAD guess a few degrees off among parallel edges needs it)");
+  double coarse_rotation_range_deg = config::key(
+      &coarse_rotation_range_deg, "coarse_rotation_range_deg", 4.0, config::non_negative,
+      "The coarse search's grid spans +-this about each axis, degrees (0: no search; at most 30)");
+  double coarse_rotation_step_deg =
+      config::key(&coarse_rotation_step_deg, "coarse_rotation_step_deg", 0.5, config::positive,
+                  "Step of the coarse search's grid, degrees (refined at a quarter of it); at least "
+                  "coarse_rotation_range_deg / 15");
 
   // Verdicts.
-  std::size_t min_matches = 30;  // in every stage
+  std::size_t min_matches =
+      config::key(&min_matches, "min_matches", std::size_t{30}, at_least<std::size_t>(6),
+                  "Fewer matches in any stage: refused (six unknowns)");
   // Of the edge points inside the image, at least this fraction must match at the last radius: a solve
   // that settled on wrong neighbouring edges leaves many points without a parallel edge nearby.
-  double min_match_fraction = 0.6;
+  double min_match_fraction =
+      config::key(&min_match_fraction, "min_match_fraction", 0.6, {0.0, 1.0},
+                  "Least fraction of the edge points inside the image that match at the last radius");
   // Image-line normals must span two directions: the smaller eigenvalue of their 2x2 second moment over
   // the larger at least this (edges in one direction leave a rotation and a translation unobservable).
-  double min_direction_spread = 0.05;
+  double min_direction_spread =
+      config::key(&min_direction_spread, "min_direction_spread", 0.05, {0.0, 1.0},
+                  "Least ratio of the smaller to the larger eigenvalue of the image lines' normals' second "
+                  "moment (edges in one direction only: degenerate)");
   // Standard deviations of the result (from its covariance) above these: degenerate geometry.
-  double max_rotation_sigma_deg = 0.5;
-  double max_translation_sigma_m = 0.05;
+  double max_rotation_sigma_deg =
+      config::key(&max_rotation_sigma_deg, "max_rotation_sigma_deg", 0.5, config::positive,
+                  "A result whose rotation is less certain than this, 1 sigma per axis, degrees: degenerate");
+  double max_translation_sigma_m = config::key(
+      &max_translation_sigma_m, "max_translation_sigma_m", 0.05, config::positive,
+      "A result whose translation is less certain than this, 1 sigma per axis, metres: degenerate");
   // A result further than this from the initial guess: diverged.
-  double max_correction_deg = 15;
-  double max_correction_m = 0.5;
+  double max_correction_deg =
+      config::key(&max_correction_deg, "max_correction_deg", 15.0, config::positive,
+                  "A result rotated further than this from the initial guess, degrees: "
+                  "diverged");
+  double max_correction_m = config::key(&max_correction_m, "max_correction_m", 0.5, config::positive,
+                                        "A result moved further than this from the initial guess, metres: "
+                                        "diverged");
 
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>.
+  void validate(const std::string& where = "extrinsic.solver") const;
 };
 
 struct ExtrinsicStage {

@@ -9,16 +9,7 @@
 
 namespace thermolio::calib {
 
-void LidarNoiseConfig::validate() const {
-  if (!std::isfinite(bearing_sigma_rad) || bearing_sigma_rad < 0) {
-    throw std::invalid_argument("LidarNoiseConfig.bearing_sigma_rad must be finite and >= 0, got " +
-                                std::to_string(bearing_sigma_rad));
-  }
-  if (!std::isfinite(range_sigma_m) || range_sigma_m < 0) {
-    throw std::invalid_argument("LidarNoiseConfig.range_sigma_m must be finite and >= 0, got " +
-                                std::to_string(range_sigma_m));
-  }
-}
+void LidarNoiseConfig::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 Eigen::Matrix<double, 3, 2> tangent_basis(const Eigen::Vector3d& w) {
   // Cross with the coordinate axis least aligned with w: never near-parallel, so N1 is well defined.

@@ -6,14 +6,22 @@
 //   Sigma_P = A diag(sigma_d^2, sigma_w^2, sigma_w^2) A^T,  A = [w, -d [w]x N(w)]   (Eq. 8-9)
 // i.e. an ellipsoid elongated along the ray by the range noise and widened across it by d * sigma_w.
 #include <Eigen/Core>
+#include <string>
+
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct LidarNoiseConfig {
-  double bearing_sigma_rad = 0.0017;  // ~0.1 deg: Livox Mid-70 angular precision
-  double range_sigma_m = 0.02;        // 2 cm: Livox Mid-70 range precision at 20 m
-  // Throws std::invalid_argument naming the field (must be finite and >= 0).
-  void validate() const;
+  // ~0.1 deg: Livox Mid-70 angular precision
+  double bearing_sigma_rad =
+      config::key(&bearing_sigma_rad, "bearing_sigma_rad", 0.0017, config::non_negative,
+                  "LiDAR bearing noise, 1 sigma on the unit sphere (Eq. 6), radians");
+  // 2 cm: Livox Mid-70 range precision at 20 m
+  double range_sigma_m = config::key(&range_sigma_m, "range_sigma_m", 0.02, config::non_negative,
+                                     "LiDAR range noise, 1 sigma (Eq. 7), metres");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "extrinsic.solver.noise") const;
 };
 
 // An orthonormal basis [N1 N2] of the tangent plane of the unit vector w (any rotation about w is as good:

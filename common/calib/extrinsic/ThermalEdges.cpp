@@ -9,13 +9,6 @@
 namespace thermolio::calib {
 namespace {
 
-void require(bool ok, const char* field, const std::string& what, double value) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("ThermalEdgeConfig.") + field + " " + what + ", got " +
-                                std::to_string(value));
-  }
-}
-
 double interpolated_percentile(std::vector<float> values, double pct) {
   if (values.empty()) return 0;
   const double position = pct / 100.0 * static_cast<double>(values.size() - 1);
@@ -42,26 +35,7 @@ double bilinear(const cv::Mat1f& image, double u, double v) {
 
 }  // namespace
 
-void ThermalEdgeConfig::validate() const {
-  require(std::isfinite(clip_low_pct) && clip_low_pct >= 0 && clip_low_pct < 50, "clip_low_pct",
-          "must be in [0, 50)", clip_low_pct);
-  require(std::isfinite(clip_high_pct) && clip_high_pct > 50 && clip_high_pct <= 100, "clip_high_pct",
-          "must be in (50, 100]", clip_high_pct);
-  require(std::isfinite(smoothing_sigma_px) && smoothing_sigma_px >= 0 && smoothing_sigma_px <= 20,
-          "smoothing_sigma_px", "must be in [0, 20]", smoothing_sigma_px);
-  require(std::isfinite(high_threshold_pct) && high_threshold_pct > 0 && high_threshold_pct < 100,
-          "high_threshold_pct", "must be in (0, 100)", high_threshold_pct);
-  require(std::isfinite(low_high_ratio) && low_high_ratio > 0 && low_high_ratio <= 1, "low_high_ratio",
-          "must be in (0, 1]", low_high_ratio);
-  require(std::isfinite(min_gradient_k_per_px) && min_gradient_k_per_px > 0, "min_gradient_k_per_px",
-          "must be positive", min_gradient_k_per_px);
-  require(std::isfinite(min_contrast_k) && min_contrast_k >= 0, "min_contrast_k", "must be >= 0",
-          min_contrast_k);
-  require(std::isfinite(contrast_offset_px) && contrast_offset_px > 0 && contrast_offset_px <= 20,
-          "contrast_offset_px", "must be in (0, 20]", contrast_offset_px);
-  require(min_segment_length_px >= 1, "min_segment_length_px", "must be >= 1", min_segment_length_px);
-  require(border_margin_px >= 1, "border_margin_px", "must be >= 1", border_margin_px);
-}
+void ThermalEdgeConfig::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 ThermalEdges detect_thermal_edges(const cv::Mat1f& temperature_c, const ThermalEdgeConfig& config) {
   config.validate();

@@ -15,6 +15,6 @@ thermolio_library(thermolio_common_calib_intrinsic
     ModelDifference.cpp
     CoverageMap.cpp
     IntrinsicReport.cpp
-  PUBLIC_LINK thermolio_common_camera Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+  PUBLIC_LINK thermolio_common_config thermolio_common_camera Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core opencv_imgproc
               opencv_calib3d)
 target_include_directories(thermolio_common_calib_intrinsic SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -9,26 +9,12 @@
 
 namespace thermolio::calib {
 
-void validate(const ChessboardDetectorConfig& c) {
-  try {
-    validate(c.preprocess);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("ChessboardDetectorConfig.preprocess: ") + e.what());
-  }
+void validate(const ChessboardDetectorConfig& c, const std::string& where) {
+  config::validate_keys(c, where);
+  validate(c.preprocess, where.empty() ? "preprocess" : where + ".preprocess");
   if (!c.use_sector_based && !c.use_classic) {
-    throw std::invalid_argument("ChessboardDetectorConfig: use_sector_based and use_classic are both off");
-  }
-  if (c.subpixel_half_window_px < 1) {
-    throw std::invalid_argument("ChessboardDetectorConfig.subpixel_half_window_px must be >= 1, got " +
-                                std::to_string(c.subpixel_half_window_px));
-  }
-  if (c.subpixel_max_iterations < 1) {
-    throw std::invalid_argument("ChessboardDetectorConfig.subpixel_max_iterations must be >= 1, got " +
-                                std::to_string(c.subpixel_max_iterations));
-  }
-  if (!std::isfinite(c.subpixel_epsilon_px) || c.subpixel_epsilon_px <= 0.0) {
-    throw std::invalid_argument("ChessboardDetectorConfig.subpixel_epsilon_px must be positive, got " +
-                                std::to_string(c.subpixel_epsilon_px));
+    config::refuse(where, "use_classic", c.use_classic,
+                   "must be true when use_sector_based is false (no detector)");
   }
 }
 

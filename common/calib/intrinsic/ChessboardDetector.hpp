@@ -11,25 +11,40 @@
 
 #include "common/calib/intrinsic/ChessboardGeometry.hpp"
 #include "common/calib/intrinsic/ThermalPreprocessing.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct ChessboardDetectorConfig {
-  ThermalPreprocessConfig preprocess;
-  bool try_inverted = true;      // also look for the board in the inverted frame
-  bool use_sector_based = true;  // findChessboardCornersSB
-  bool use_classic = true;       // findChessboardCorners (+ cornerSubPix), after the sector-based one failed
+  ThermalPreprocessConfig preprocess = config::group(&preprocess, "preprocess");
+  bool try_inverted =
+      config::key(&try_inverted, "try_inverted", true, "Also look for the board in the inverted frame");
+  bool use_sector_based = config::key(&use_sector_based, "use_sector_based", true,
+                                      "Detect with OpenCV's sector-based findChessboardCornersSB");
+  bool use_classic = config::key(&use_classic, "use_classic", true,
+                                 "Detect with the classic findChessboardCorners after the sector-based one "
+                                 "failed");
   // The classic detector on the inverted frame too. Off by default: where it fails (a board too small or too
   // oblique) it searches for seconds per frame, and the sector-based detector reads both polarities anyway.
-  bool classic_try_inverted = false;
-  bool refine_subpixel = true;      // cornerSubPix on every detection
-  int subpixel_half_window_px = 8;  // upper bound; shrunk to stay within half a square
-  int subpixel_max_iterations = 40;
-  double subpixel_epsilon_px = 1e-3;
+  bool classic_try_inverted =
+      config::key(&classic_try_inverted, "classic_try_inverted", false,
+                  "The classic detector on the inverted frame too (slow where it fails: seconds per frame)");
+  bool refine_subpixel =
+      config::key(&refine_subpixel, "refine_subpixel", true, "Refine every detection with cornerSubPix");
+  // upper bound; shrunk to stay within half a square
+  int subpixel_half_window_px = config::key(
+      &subpixel_half_window_px, "subpixel_half_window_px", 8, at_least(1),
+      "Largest half-size of the cornerSubPix window, pixels (shrunk to stay within half a square)");
+  int subpixel_max_iterations = config::key(&subpixel_max_iterations, "subpixel_max_iterations", 40,
+                                            at_least(1), "cornerSubPix iterations at most");
+  double subpixel_epsilon_px =
+      config::key(&subpixel_epsilon_px, "subpixel_epsilon_px", 1e-3, config::positive,
+                  "cornerSubPix stops when a corner moves less than this, pixels");
 };
 
-// Throws std::invalid_argument naming the field (preprocess.*, subpixel_*), or when no detector is enabled.
-void validate(const ChessboardDetectorConfig& config);
+// The keys' own checks (preprocess.* too) and the rules across keys; throws config::KeyRefused (an
+// std::invalid_argument) naming `where`.<key>, e.g. when no detector is enabled.
+void validate(const ChessboardDetectorConfig& config, const std::string& where = "intrinsic.detector");
 
 struct ChessboardDetection {
   bool found = false;

@@ -8,12 +8,7 @@
 
 namespace thermolio::calib {
 
-void validate(const CoverageMapConfig& c) {
-  if (c.cells_x < 1)
-    throw std::invalid_argument("CoverageMapConfig.cells_x must be >= 1, got " + std::to_string(c.cells_x));
-  if (c.cells_y < 1)
-    throw std::invalid_argument("CoverageMapConfig.cells_y must be >= 1, got " + std::to_string(c.cells_y));
-}
+void validate(const CoverageMapConfig& c, const std::string& where) { config::validate_keys(c, where); }
 
 namespace {
 

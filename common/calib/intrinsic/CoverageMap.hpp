@@ -5,19 +5,24 @@
 // red rejected) and its corners, and states two figures: the share of the image area under at least one
 // used board, and the share of grid cells holding at least one used corner.
 #include <opencv2/core/mat.hpp>
+#include <string>
 #include <vector>
 
+#include "common/calib/KeyChecks.hpp"
 #include "common/calib/intrinsic/ChessboardGeometry.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct CoverageMapConfig {
-  int cells_x = 10;  // grid for cell_fraction
-  int cells_y = 8;
+  int cells_x = config::key(&cells_x, "cells_x", 10, at_least(1),
+                            "Columns of the grid whose share of cells the boards cover (cell_fraction)");
+  int cells_y = config::key(&cells_y, "cells_y", 8, at_least(1),
+                            "Rows of the grid whose share of cells the boards cover (cell_fraction)");
 };
 
-// Throws std::invalid_argument naming the field.
-void validate(const CoverageMapConfig& config);
+// The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+void validate(const CoverageMapConfig& config, const std::string& where = "intrinsic.coverage");
 
 struct CoverageView {
   std::vector<cv::Point2f> corners;  // geometry.corner_count(), row by row

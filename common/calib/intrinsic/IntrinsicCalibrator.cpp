@@ -11,31 +11,8 @@
 
 namespace thermolio::calib {
 
-void validate(const IntrinsicCalibrationConfig& c) {
-  auto positive = [](double value, const char* field) {
-    if (!std::isfinite(value) || value <= 0.0) {
-      throw std::invalid_argument(std::string("IntrinsicCalibrationConfig.") + field +
-                                  " must be positive, got " + std::to_string(value));
-    }
-  };
-  // Zhang's closed form needs 3 views for 5 unknowns of K (2 constraints per view); 3 is the floor.
-  if (c.min_views < 3) {
-    throw std::invalid_argument("IntrinsicCalibrationConfig.min_views must be >= 3, got " +
-                                std::to_string(c.min_views));
-  }
-  positive(c.max_rms_px, "max_rms_px");
-  positive(c.outlier_factor, "outlier_factor");
-  positive(c.outlier_floor_px, "outlier_floor_px");
-  if (!std::isfinite(c.max_rejected_fraction) || c.max_rejected_fraction < 0.0 ||
-      c.max_rejected_fraction >= 1.0) {
-    throw std::invalid_argument("IntrinsicCalibrationConfig.max_rejected_fraction must be in [0, 1), got " +
-                                std::to_string(c.max_rejected_fraction));
-  }
-  if (c.max_iterations < 1) {
-    throw std::invalid_argument("IntrinsicCalibrationConfig.max_iterations must be >= 1, got " +
-                                std::to_string(c.max_iterations));
-  }
-  positive(c.epsilon, "epsilon");
+void validate(const IntrinsicCalibrationConfig& c, const std::string& where) {
+  config::validate_keys(c, where);
 }
 
 namespace {

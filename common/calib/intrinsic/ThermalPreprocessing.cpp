@@ -9,24 +9,10 @@
 
 namespace thermolio::calib {
 
-void validate(const ThermalPreprocessConfig& c) {
-  auto percentile_ok = [](double p) { return std::isfinite(p) && p >= 0.0 && p <= 100.0; };
-  if (!percentile_ok(c.low_percentile)) {
-    throw std::invalid_argument("ThermalPreprocessConfig.low_percentile must be in [0, 100], got " +
-                                std::to_string(c.low_percentile));
-  }
-  if (!percentile_ok(c.high_percentile) || c.high_percentile <= c.low_percentile) {
-    throw std::invalid_argument(
-        "ThermalPreprocessConfig.high_percentile must be in (low_percentile, 100], got " +
-        std::to_string(c.high_percentile));
-  }
-  if (!std::isfinite(c.clahe_clip_limit) || c.clahe_clip_limit < 0.0) {
-    throw std::invalid_argument("ThermalPreprocessConfig.clahe_clip_limit must be >= 0 and finite, got " +
-                                std::to_string(c.clahe_clip_limit));
-  }
-  if (c.clahe_tiles < 1) {
-    throw std::invalid_argument("ThermalPreprocessConfig.clahe_tiles must be >= 1, got " +
-                                std::to_string(c.clahe_tiles));
+void validate(const ThermalPreprocessConfig& c, const std::string& where) {
+  config::validate_keys(c, where);
+  if (c.high_percentile <= c.low_percentile) {
+    config::refuse(where, "high_percentile", c.high_percentile, "must be above low_percentile");
   }
 }
 

@@ -10,20 +10,31 @@
 //      (heater layout) and a background that is brighter than the board.
 // Ordinary 8-bit photographs pass through the same steps (colour is converted to grey first).
 #include <opencv2/core/mat.hpp>
+#include <string>
+
+#include "common/calib/KeyChecks.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct ThermalPreprocessConfig {
-  double low_percentile = 0.5;    // maps to 0
-  double high_percentile = 99.5;  // maps to 255
+  double low_percentile =
+      config::key(&low_percentile, "low_percentile", 0.5, {0.0, 100.0},
+                  "This percentile of the frame's values maps to 0 of the 8-bit stretch, %");
+  double high_percentile = config::key(&high_percentile, "high_percentile", 99.5, {0.0, 100.0},
+                                       "This percentile of the frame's values maps to 255 of the 8-bit "
+                                       "stretch, %; above low_percentile");
   // CLAHE clip limit (OpenCV's meaning: a multiple of the mean histogram bin); 0 turns CLAHE off.
-  double clahe_clip_limit = 2.0;
-  int clahe_tiles = 8;  // tiles per image side
+  double clahe_clip_limit =
+      config::key(&clahe_clip_limit, "clahe_clip_limit", 2.0, config::non_negative,
+                  "CLAHE clip limit, a multiple of the mean histogram bin (OpenCV's meaning); 0: no CLAHE");
+  int clahe_tiles = config::key(&clahe_tiles, "clahe_tiles", 8, at_least(1), "CLAHE tiles per image side");
 };
 
-// Throws std::invalid_argument naming the field: percentiles outside [0, 100] or low >= high, a negative or
-// non-finite clip limit, clahe_tiles < 1.
-void validate(const ThermalPreprocessConfig& config);
+// The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+// naming `where`.<key>.
+void validate(const ThermalPreprocessConfig& config,
+              const std::string& where = "intrinsic.detector.preprocess");
 
 // One channel of any depth (8/16-bit unsigned, 32/64-bit float) or 3/4-channel 8/16-bit colour -> 8 bit by
 // the percentile stretch. Throws std::invalid_argument for an empty image, another type, or non-finite

@@ -9,15 +9,7 @@
 
 namespace thermolio::calib {
 
-void BeamCellConfig::validate() const {
-  if (!(cell_size_deg > 0 && cell_size_deg <= 10)) {
-    throw std::invalid_argument("BeamCellConfig.cell_size_deg: must be in (0, 10], got " + std::to_string(cell_size_deg));
-  }
-  if (!(range_gap_m > 0) || !std::isfinite(range_gap_m)) {
-    throw std::invalid_argument("BeamCellConfig.range_gap_m: must be finite and > 0");
-  }
-  if (min_points < 1) throw std::invalid_argument("BeamCellConfig.min_points: must be >= 1");
-}
+void BeamCellConfig::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 std::vector<Eigen::Vector3d> beam_cell_means(const std::vector<Eigen::Vector3f>& points_m, const BeamCellConfig& config) {
   config.validate();

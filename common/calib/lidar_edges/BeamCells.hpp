@@ -7,16 +7,26 @@
 // by sqrt(points in the cell). Points of one cell whose ranges differ by more than a gap belong to
 // different surfaces (a silhouette crosses the cell) and are averaged separately.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
+
+#include "common/calib/KeyChecks.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct BeamCellConfig {
-  double cell_size_deg = 0.2;  // azimuth and elevation bin (0.2 deg: 1 cm at 3 m, 2.4 cm at 7 m)
-  double range_gap_m = 0.10;   // a larger jump between sorted ranges in a cell starts another surface
-  int min_points = 3;          // fewer points in a cell's range cluster: dropped (stray returns)
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  // 0.2 deg: 1 cm at 3 m, 2.4 cm at 7 m
+  double cell_size_deg = config::key(&cell_size_deg, "cell_size_deg", 0.2, {config::positive, 10.0},
+                                     "Azimuth and elevation bin of the beam cells, degrees");
+  double range_gap_m =
+      config::key(&range_gap_m, "range_gap_m", 0.10, config::positive,
+                  "A larger jump between the sorted ranges of a cell starts another surface, "
+                  "metres");
+  int min_points = config::key(&min_points, "min_points", 3, at_least(1),
+                               "A cell's range cluster with fewer points is dropped (stray returns)");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "extrinsic.lidar_edges.beam_cells") const;
 };
 
 // One mean point per (angular cell, range cluster), LiDAR frame. Non-finite points and the origin are

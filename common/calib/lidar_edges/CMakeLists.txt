@@ -9,7 +9,7 @@ thermolio_library(thermolio_common_calib_lidar_edges
     PlaneFit.cpp
     PlaneIntersection.cpp
     LidarEdgeExtractor.cpp
-  PUBLIC_LINK Eigen3::Eigen
+  PUBLIC_LINK thermolio_common_config Eigen3::Eigen
   PRIVATE_LINK thermolio_common_geometry ${PCL_LIBRARIES})
 # PCL's headers only reach the .cpp files; SYSTEM keeps their warnings out of -Werror.
 target_include_directories(thermolio_common_calib_lidar_edges SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

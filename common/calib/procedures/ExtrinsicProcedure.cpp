@@ -13,6 +13,13 @@ nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x
 
 }  // namespace
 
+void ExtrinsicProcedureConfig::validate(const std::string& where) const {
+  const std::string prefix = where.empty() ? "" : where + ".";
+  lidar_edges.validate(prefix + "lidar_edges");
+  thermal_edges.validate(prefix + "thermal_edges");
+  solver.validate(prefix + "solver");
+}
+
 ExtrinsicSolution solve_extrinsic_best(const LidarEdges& lidar, const ThermalEdges& thermal,
                                        const camera::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& initial,
                                        const ExtrinsicSolverConfig& config) {
@@ -32,6 +39,7 @@ ExtrinsicProcedureResult run_extrinsic_procedure(const StaticCapture& capture,
                                                  const camera::CameraIntrinsics& intrinsics,
                                                  const Eigen::Isometry3d& initial,
                                                  const ExtrinsicProcedureConfig& config) {
+  config.validate();
   ExtrinsicProcedureResult r;
   spdlog::info("extrinsic: LiDAR edges of {} points ...", capture.points_lidar_m.size());
   r.lidar = extract_lidar_edges(capture.points_lidar_m, config.lidar_edges);

@@ -14,14 +14,19 @@
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/calib/lidar_edges/LidarEdgeConfig.hpp"
 #include "common/camera/CameraIntrinsics.hpp"
+#include "common/config/Key.hpp"
 #include "common/rig/RigCalibration.hpp"
 
 namespace thermolio::calib {
 
+// The stages' Configs, as thermolio-calib extrinsic exposes them: extrinsic.lidar_edges.*,
+// extrinsic.thermal_edges.*, extrinsic.solver.*.
 struct ExtrinsicProcedureConfig {
-  LidarEdgeConfig lidar_edges;
-  ThermalEdgeConfig thermal_edges;
-  ExtrinsicSolverConfig solver;
+  LidarEdgeConfig lidar_edges = config::group(&lidar_edges, "lidar_edges");
+  ThermalEdgeConfig thermal_edges = config::group(&thermal_edges, "thermal_edges");
+  ExtrinsicSolverConfig solver = config::group(&solver, "solver");
+  // Every stage's keys and rules; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "extrinsic") const;
 };
 
 struct ExtrinsicProcedureResult {

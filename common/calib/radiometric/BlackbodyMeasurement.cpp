@@ -20,12 +20,11 @@ std::string name_of(double reference_c) {
 
 }  // namespace
 
-void BlackbodyMeasurementConfig::validate() const {
-  roi.validate();
-  settle.validate();
-  if (locate_frames < 1) throw std::invalid_argument("BlackbodyMeasurementConfig.locate_frames must be >= 1");
-  if (!(nominal_band_min_um > 0.0 && nominal_band_max_um > nominal_band_min_um))
-    throw std::invalid_argument("BlackbodyMeasurementConfig.nominal_band_min_um/max_um must be 0 < min < max");
+void BlackbodyMeasurementConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  if (nominal_band_max_um <= nominal_band_min_um) {
+    config::refuse(where, "nominal_band_max_um", nominal_band_max_um, "must be above nominal_band_min_um");
+  }
 }
 
 std::vector<CalibrationSample> BlackbodyMeasurementResult::samples() const {

@@ -15,9 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "common/calib/KeyChecks.hpp"
 #include "common/calib/radiometric/LinearBandFit.hpp"
 #include "common/calib/radiometric/SettleTest.hpp"
 #include "common/calib/radiometric/SourceRoi.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
@@ -30,16 +32,24 @@ struct SetPointCapture {
 };
 
 struct BlackbodyMeasurementConfig {
-  SourceRoiConfig roi;
-  std::optional<cv::Rect> given_roi_px;  // use this ROI instead of locating the source
-  SettleTestConfig settle;
+  SourceRoiConfig roi = config::group(&roi, "roi");
+  std::optional<cv::Rect> given_roi_px;  // use this ROI instead of locating the source (--roi)
+  SettleTestConfig settle = config::group(&settle, "settle");
   // Frames (from the end) whose mean the source is located in.
-  std::size_t locate_frames = 5;
+  std::size_t locate_frames =
+      config::key(&locate_frames, "locate_frames", std::size_t{5}, at_least<std::size_t>(1),
+                  "The source is located in the mean of this many frames from the end of a set point");
   // Nominal band of the first K/B fit that gives dDN/dT for the drift test.
-  double nominal_band_min_um = 8.0;
-  double nominal_band_max_um = 14.0;
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  double nominal_band_min_um = config::key(&nominal_band_min_um, "nominal_band_min_um", 8.0, config::positive,
+                                           "Lower edge of the nominal band of the first K/B fit (dDN/dT for "
+                                           "the drift test), micrometres");
+  double nominal_band_max_um =
+      config::key(&nominal_band_max_um, "nominal_band_max_um", 14.0, config::positive,
+                  "Upper edge of the nominal band of the first K/B fit, micrometres; "
+                  "above nominal_band_min_um");
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>.
+  void validate(const std::string& where = "radiometric") const;
 };
 
 struct BlackbodyMeasurementResult {

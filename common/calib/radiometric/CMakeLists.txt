@@ -12,6 +12,6 @@ thermolio_library(thermolio_common_calib_radiometric
     BlackbodyMeasurement.cpp
     CalibrationPlot.cpp
     TruthComparison.cpp
-  PUBLIC_LINK thermolio_common_radiometry opencv_core
+  PUBLIC_LINK thermolio_common_config thermolio_common_radiometry opencv_core
   PRIVATE_LINK opencv_imgproc opencv_imgcodecs Eigen3::Eigen)
 target_include_directories(thermolio_common_calib_radiometric SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -83,11 +83,7 @@ void marker(cv::Mat3b& img, cv::Point p, const cv::Scalar& colour, bool filled) 
 
 }  // namespace
 
-void CalibrationPlotConfig::validate() const {
-  if (width_px < 400 || height_px < 300 || width_px > 8000 || height_px > 8000)
-    throw std::invalid_argument("CalibrationPlotConfig.width_px/height_px must be 400..8000 x 300..8000, got " +
-                                std::to_string(width_px) + " x " + std::to_string(height_px));
-}
+void CalibrationPlotConfig::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 void write_calibration_plot(const std::string& png_path, const CalibrationPlotInput& input,
                             const CalibrationPlotConfig& config) {

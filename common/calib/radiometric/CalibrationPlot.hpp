@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/calib/radiometric/LinearBandFit.hpp"
+#include "common/config/Key.hpp"
 #include "common/radiometry/RadiometricParameters.hpp"
 
 namespace thermolio::calib {
@@ -19,10 +20,12 @@ struct ErrorCurve {
 };
 
 struct CalibrationPlotConfig {
-  int width_px = 1400;
-  int height_px = 620;
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  int width_px =
+      config::key(&width_px, "width_px", 1400, {400, 8000}, "Width of the calibration plot, pixels");
+  int height_px =
+      config::key(&height_px, "height_px", 620, {300, 8000}, "Height of the calibration plot, pixels");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "radiometric.plot") const;
 };
 
 struct CalibrationPlotInput {

@@ -46,14 +46,14 @@ Projection project(const std::vector<CalibrationSample>& fit, const BlackbodySou
 
 }  // namespace
 
-void EffectiveBandFitConfig::validate() const {
-  if (!(lower_limit_um > 0.0 && upper_limit_um > lower_limit_um))
-    throw std::invalid_argument("EffectiveBandFitConfig.lower_limit_um/upper_limit_um must satisfy 0 < lower < upper");
-  if (!(min_band_width_um > 0.0)) throw std::invalid_argument("EffectiveBandFitConfig.min_band_width_um must be positive");
-  if (max_iterations < 1) throw std::invalid_argument("EffectiveBandFitConfig.max_iterations must be >= 1");
-  if (!(step_tolerance_um > 0.0)) throw std::invalid_argument("EffectiveBandFitConfig.step_tolerance_um must be positive");
-  if (!(jacobian_step_um > 0.0 && jacobian_step_um < min_band_width_um))
-    throw std::invalid_argument("EffectiveBandFitConfig.jacobian_step_um must be positive and below min_band_width_um");
+void EffectiveBandFitConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  using config::refuse;
+  if (upper_limit_um <= lower_limit_um)
+    refuse(where, "upper_limit_um", upper_limit_um, "must be above lower_limit_um");
+  if (jacobian_step_um >= min_band_width_um) {
+    refuse(where, "jacobian_step_um", jacobian_step_um, "must be below min_band_width_um");
+  }
 }
 
 EffectiveBandFit fit_effective_band(const std::vector<CalibrationSample>& samples, const BlackbodySource& source,
@@ -80,8 +80,8 @@ EffectiveBandFit fit_effective_band(const std::vector<CalibrationSample>& sample
                                 std::to_string(tmax->temperature_c - tmin->temperature_c) +
                                 " K; the band's shape needs a wide range (tens of kelvin)");
   }
-  double a = std::isfinite(config.initial_band_min_um) ? config.initial_band_min_um : template_parameters.band_min_um;
-  double b = std::isfinite(config.initial_band_max_um) ? config.initial_band_max_um : template_parameters.band_max_um;
+  double a = config.initial_band_min_um.value_or(template_parameters.band_min_um);
+  double b = config.initial_band_max_um.value_or(template_parameters.band_max_um);
   auto feasible = [&](double x, double y) {
     return x >= config.lower_limit_um && y <= config.upper_limit_um && y - x >= config.min_band_width_um;
   };

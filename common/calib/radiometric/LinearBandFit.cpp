@@ -11,13 +11,7 @@
 
 namespace thermolio::calib {
 
-void BlackbodySource::validate() const {
-  if (!(emissivity > 0.0 && emissivity <= 1.0))
-    throw std::invalid_argument("BlackbodySource.emissivity must be in (0, 1], got " + std::to_string(emissivity));
-  if (!std::isfinite(ambient_temperature_c) || ambient_temperature_c <= -273.15)
-    throw std::invalid_argument("BlackbodySource.ambient_temperature_c must be a finite temperature, got " +
-                                std::to_string(ambient_temperature_c));
-}
+void BlackbodySource::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 CalibrationEvaluation evaluate_calibration(const radiometry::RadiometricParameters& parameters,
                                            const std::vector<CalibrationSample>& samples,

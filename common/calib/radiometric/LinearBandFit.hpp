@@ -10,16 +10,23 @@
 #include <string>
 #include <vector>
 
+#include "common/config/Key.hpp"
 #include "common/radiometry/RadiometricParameters.hpp"
 
 namespace thermolio::calib {
 
 // The calibration source and the room it stands in.
 struct BlackbodySource {
-  double emissivity = 0.98;             // of the source's emissive surface, in the camera's band
-  double ambient_temperature_c = 22.0;  // what it reflects (the paper's lab: 22 +- 1 C)
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  double emissivity =
+      config::key(&emissivity, "emissivity", 0.98, {config::positive, 1.0},
+                  "Emissivity of the blackbody source's surface in the camera's band, (0, 1]");
+  // what it reflects (the paper's lab: 22 +- 1 C)
+  double ambient_temperature_c =
+      config::key(&ambient_temperature_c, "ambient_temperature_c", 22.0,
+                  {"above -273.15", [](const double& t) { return t > -273.15; }},
+                  "Temperature of the surroundings the source reflects, degC (the paper's lab: 22 +- 1)");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "radiometric.source") const;
 };
 
 struct CalibrationSample {

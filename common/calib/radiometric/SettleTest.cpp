@@ -30,14 +30,7 @@ FrameStatistics roi_statistics(const cv::Mat1w& frame, const cv::Mat1b& roi_mask
   return {time_s, mean[0], stddev[0]};
 }
 
-void SettleTestConfig::validate() const {
-  if (!(window_s > 0.0) || !std::isfinite(window_s))
-    throw std::invalid_argument("SettleTestConfig.window_s must be positive, got " + std::to_string(window_s));
-  if (!(max_drift_mk_per_s > 0.0) || !std::isfinite(max_drift_mk_per_s))
-    throw std::invalid_argument("SettleTestConfig.max_drift_mk_per_s must be positive, got " +
-                                std::to_string(max_drift_mk_per_s));
-  if (min_settled_frames < 2) throw std::invalid_argument("SettleTestConfig.min_settled_frames must be >= 2");
-}
+void SettleTestConfig::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 SetPointMeasurement analyse_set_point(double reference_temperature_c, std::span<const FrameStatistics> frames,
                                       double dn_per_kelvin, const SettleTestConfig& config) {

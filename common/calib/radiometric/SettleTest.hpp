@@ -14,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "common/calib/KeyChecks.hpp"
+#include "common/config/Key.hpp"
+
 namespace thermolio::calib {
 
 struct FrameStatistics {
@@ -27,11 +30,15 @@ struct FrameStatistics {
 FrameStatistics roi_statistics(const cv::Mat1w& frame, const cv::Mat1b& roi_mask, double time_s);
 
 struct SettleTestConfig {
-  double window_s = 60.0;             // length of the sliding window of the drift slope
-  double max_drift_mk_per_s = 0.5;    // |drift| below this counts as settled
-  std::size_t min_settled_frames = 5; // fewer settled frames: the set point is refused
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  double window_s = config::key(&window_s, "window_s", 60.0, config::positive,
+                                "Length of the sliding window the drift slope is fitted over, seconds");
+  double max_drift_mk_per_s = config::key(&max_drift_mk_per_s, "max_drift_mk_per_s", 0.5, config::positive,
+                                          "A frame counts as settled when the drift is below this, mK/s");
+  std::size_t min_settled_frames =
+      config::key(&min_settled_frames, "min_settled_frames", std::size_t{5}, at_least<std::size_t>(2),
+                  "A set point with fewer settled frames is refused");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "radiometric.settle") const;
 };
 
 struct SetPointMeasurement {

@@ -41,22 +41,7 @@ void fail(std::string* why, const std::string& text) {
 
 }  // namespace
 
-void SourceRoiConfig::validate() const {
-  if (!(roi_fraction_of_source >= 0.8 && roi_fraction_of_source <= 1.0)) {
-    throw std::invalid_argument("SourceRoiConfig.roi_fraction_of_source must be in [0.8, 1] (paper §3.2a), got " +
-                                std::to_string(roi_fraction_of_source));
-  }
-  if (!(min_contrast_dn > 0.0) || !std::isfinite(min_contrast_dn))
-    throw std::invalid_argument("SourceRoiConfig.min_contrast_dn must be positive, got " +
-                                std::to_string(min_contrast_dn));
-  if (!(min_source_fraction_of_image > 0.0 && min_source_fraction_of_image < 1.0))
-    throw std::invalid_argument("SourceRoiConfig.min_source_fraction_of_image must be in (0, 1), got " +
-                                std::to_string(min_source_fraction_of_image));
-  if (border_px < 1) throw std::invalid_argument("SourceRoiConfig.border_px must be >= 1");
-  if (!(centre_fraction > 0.0 && centre_fraction <= 0.5))
-    throw std::invalid_argument("SourceRoiConfig.centre_fraction must be in (0, 0.5], got " +
-                                std::to_string(centre_fraction));
-}
+void SourceRoiConfig::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 std::optional<SourceRoi> locate_source(const cv::Mat1w& frame, const SourceRoiConfig& config, std::string* why) {
   config.validate();

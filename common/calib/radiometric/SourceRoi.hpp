@@ -11,21 +11,35 @@
 #include <optional>
 #include <string>
 
+#include "common/calib/KeyChecks.hpp"
+#include "common/config/Key.hpp"
+
 namespace thermolio::calib {
 
 struct SourceRoiConfig {
   // Fraction of the source's pixels the ROI keeps (the paper: >= 0.8).
-  double roi_fraction_of_source = 0.85;
+  double roi_fraction_of_source =
+      config::key(&roi_fraction_of_source, "roi_fraction_of_source", 0.85, {0.8, 1.0},
+                  "Fraction of the located source's pixels the ROI keeps (paper §3.2a: at least 0.8)");
   // Least |median DN of the centre - median DN of the border| that counts as a visible source.
-  double min_contrast_dn = 20.0;
+  double min_contrast_dn =
+      config::key(&min_contrast_dn, "min_contrast_dn", 20.0, config::positive,
+                  "Least |median DN of the centre - median DN of the border| that counts "
+                  "as a visible source, DN");
   // Least fraction of the image the source must cover (an extended source fills most of the view).
-  double min_source_fraction_of_image = 0.05;
+  double min_source_fraction_of_image =
+      config::key(&min_source_fraction_of_image, "min_source_fraction_of_image", 0.05,
+                  interval(0, false, 1, false), "Least fraction of the image the located source must cover");
   // Width of the image border whose median DN is the background, px.
-  int border_px = 8;
+  int border_px = config::key(&border_px, "border_px", 8, at_least(1),
+                              "Width of the image border whose median DN is the background, pixels");
   // Side of the central square whose median DN is the source's, as a fraction of the image's smaller side.
-  double centre_fraction = 0.1;
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  double centre_fraction =
+      config::key(&centre_fraction, "centre_fraction", 0.1, {config::positive, 0.5},
+                  "Side of the central square whose median DN is the source's, as a fraction of the image's "
+                  "smaller side");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "radiometric.roi") const;
 };
 
 struct SourceRoi {

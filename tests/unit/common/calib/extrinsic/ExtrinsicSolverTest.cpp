@@ -153,15 +153,15 @@ TEST(ExtrinsicSolver, NoiseModelIsAtLeastAsAccurateAsTheBaselineOnNoisyPoints) {
   const ThermalEdges thermal = detect_thermal_edges(image);
   const LidarEdges clean = test::scene_edges(scene, truth, 0.04);
   ExtrinsicSolverConfig weighted = without_coarse_search();
-  weighted.bearing_sigma_rad = 0.003;
-  weighted.range_sigma_m = 0.10;
+  weighted.noise.bearing_sigma_rad = 0.003;
+  weighted.noise.range_sigma_m = 0.10;
   ExtrinsicSolverConfig baseline = weighted;
   baseline.use_noise_model = false;
   double sum_weighted = 0, sum_baseline = 0, sum_normalised2 = 0;
   const int trials = 4;
   for (int trial = 0; trial < trials; ++trial) {
     LidarEdges noisy = clean;
-    test::add_lidar_noise(noisy, weighted.bearing_sigma_rad, weighted.range_sigma_m, 100 + trial);
+    test::add_lidar_noise(noisy, weighted.noise.bearing_sigma_rad, weighted.noise.range_sigma_m, 100 + trial);
     const Eigen::Isometry3d start = test::perturbed(truth, 2.0, 0.05, 200 + trial);
     const auto a = solve_extrinsic(noisy, thermal, intrinsics, start, weighted);
     const auto b = solve_extrinsic(noisy, thermal, intrinsics, start, baseline);
@@ -253,7 +253,7 @@ TEST(ExtrinsicSolverRefusals, InvalidConfigNamesTheField) {
     solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, view.T_cam_lidar, config);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ExtrinsicSolverConfig.match_radius_px"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("extrinsic.solver.match_radius_px"), std::string::npos) << e.what();
   }
   ThermalEdges small = default_thermal_edges();
   small.mask = cv::Mat1b(100, 100, uint8_t{0});

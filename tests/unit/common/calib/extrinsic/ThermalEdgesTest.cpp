@@ -147,7 +147,7 @@ TEST(ThermalEdgesRobustness, RefusesBadInputNamingIt) {
     detect_thermal_edges(cv::Mat1f(64, 64, 20.0F), config);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ThermalEdgeConfig.min_contrast_k"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("extrinsic.thermal_edges.min_contrast_k"), std::string::npos);
   }
 }
 
