@@ -1,6 +1,6 @@
 # thermolio-calib: the calibration suite's client (paper §3.2-3.3). One folder per procedure, each a
 # library registering its subcommands; main.cpp only parses and dispatches.
-foreach(part sim_input radiometric intrinsic extrinsic rig)
+foreach(part command_config sim_input radiometric intrinsic extrinsic rig)
   add_subdirectory(${part})
 endforeach()
 thermolio_program(thermolio-calib

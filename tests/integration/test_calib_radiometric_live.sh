@@ -10,11 +10,25 @@
 #                 simulator's truth rig (the camera's true response, K and B)
 # Expected: the set points the capture covers whole (at least 5 of 30..50) settle, validation (38, 46) within
 # 0.1 C, the fit within 0.1 C of the truth over its range, --write-rig writes the rig with the new radiometry.
+# The run takes its drift-test window from a --config file (radiometric.settle.window_s), which is
+# --print-default-config's output edited: the printed defaults load back, and a refused key names itself.
 # resource-lock: gige_loopback
 # (GigE Vision's GVCP port 3956 and the Livox ports 55000/65000 on 127.0.0.1 are fixed: one user at a time.)
 source "$(dirname "$0")/lib.sh"
 CALIB=("$BIN/thermolio-calib")
 cd "$WORK"  # the daemon's output.directory ("out") lands in the work dir
+
+log "thermolio-calib radiometric's keys: --print-default-config loads back through --config"
+"${CALIB[@]}" radiometric --print-default-config > "$WORK/radiometric-defaults.yaml" || fail "--print-default-config"
+grep -q "^    window_s: 60.0$" "$WORK/radiometric-defaults.yaml" || fail "no settle.window_s default in $(head -c 1500 "$WORK/radiometric-defaults.yaml")"
+"${CALIB[@]}" radiometric --config "$WORK/radiometric-defaults.yaml" --print-config > "$WORK/radiometric-loaded.yaml" \
+  || fail "--config of the printed defaults"
+diff <(tail -n +2 "$WORK/radiometric-defaults.yaml") <(tail -n +2 "$WORK/radiometric-loaded.yaml") \
+  || fail "the printed defaults did not load back unchanged"
+sed 's/^    window_s: 60.0$/    window_s: 3.0/' "$WORK/radiometric-defaults.yaml" > "$WORK/radiometric.yaml"
+run_rc rc "${CALIB[@]}" radiometric --config "$WORK/radiometric.yaml" --set settle.window_s=0
+expect_eq "$rc" 2 "a refused key: exit code ($rc_OUT)"
+[[ "$rc_OUT" == *"radiometric.settle.window_s"* ]] || fail "the refusal does not name the key: $rc_OUT"
 
 log "simulator live in blackbody mode"
 start sim "$BIN/thermolio-sim" --scene overpass --live --duration 0 --truth "$WORK/truth" --thermal-rate-hz 5 \
@@ -34,7 +48,7 @@ wait_until 30 "the camera streaming" bash -c "'$BIN/thermolio-ctl' status --devi
 log "thermolio-calib radiometric --live: capture on the rig until the schedule ends, then calibrate"
 rc=0
 "${CALIB[@]}" radiometric --live --references "$SCHEDULE" --device sim-rig --timeout 10 \
-  --frame-interval-s 0.5 --settle-window-s 3 --validate 38,46 --truth "$WORK/truth/rig.yaml" \
+  --frame-interval-s 0.5 --config "$WORK/radiometric.yaml" --validate 38,46 --truth "$WORK/truth/rig.yaml" \
   --out "$WORK/calib-out" --write-rig "$WORK/calibrated.yaml" --json > "$WORK/result.json" 2> "$WORK/calib.log" || rc=$?
 expect_eq "$rc" 0 "thermolio-calib radiometric --live exit code ($(tail -n 20 "$WORK/calib.log"))"
 summary=$(python3 - "$WORK/result.json" <<'PY'
@@ -45,7 +59,7 @@ used = [w["temperature_c"] for w in d["recording"]["windows"] if w["mean_frames"
 assert len(used) >= 5 and min(used) >= 30, used  # the warm-up is cut, 30..50 whole
 assert d["recording"]["schedule_clock"] == "utc"
 assert d["validation_points"] == 2, d["validation_points"]
-assert all(p["settled"] for p in d["measurement"]["set_points"])
+assert all(p["settled"] for p in d["measurement"]["set_points"])  # in 10 s dwells: the 3 s window of --config
 assert d["max_abs_error_c"] <= 0.1, d["max_abs_error_c"]          # validation
 assert d["truth"]["max_abs_error_c"] <= 0.1, d["truth"]["max_abs_error_c"]
 print("set points %s, K %.3f, B %.2f, validation max |dT| %.4f C, against the truth %.4f C, %s" % (

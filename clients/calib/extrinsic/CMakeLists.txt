@@ -8,7 +8,7 @@ thermolio_library(thermolio_calib_cli_extrinsic
     TrialStatistics.cpp
     SimInput.cpp
     ExtrinsicCommand.cpp
-  PUBLIC_LINK CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE_LINK thermolio_common_calib_procedures thermolio_common_calib_recording_io thermolio_common_calib_capture
-               thermolio_common_calib_lidar_edges thermolio_common_calib_extrinsic thermolio_calib_cli_sim_input
+  PUBLIC_LINK CLI11::CLI11 Eigen3::Eigen nlohmann_json::nlohmann_json thermolio_calib_cli_command_config
+              thermolio_common_calib_procedures thermolio_common_calib_capture thermolio_common_calib_extrinsic
+  PRIVATE_LINK thermolio_common_calib_recording_io thermolio_common_calib_lidar_edges thermolio_calib_cli_sim_input
                thermolio_common_rig thermolio_common_util spdlog::spdlog)

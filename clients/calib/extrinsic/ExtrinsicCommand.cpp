@@ -13,6 +13,7 @@
 #include <optional>
 #include <random>
 
+#include "clients/calib/command_config/CommandConfig.hpp"
 #include "clients/calib/extrinsic/InitialGuess.hpp"
 #include "clients/calib/extrinsic/PoseScore.hpp"
 #include "clients/calib/extrinsic/SimInput.hpp"
@@ -46,16 +47,17 @@ struct ExtrinsicOptions {
   bool init_error_given = false;
   std::uint64_t seed = 1;
   int trials = 0;
-  bool unweighted = false;
-  bool coarse_search = true;
-  double start_s = 0.0;
-  double duration_s = 15.0;
+  bool unweighted = false;           // shorthand: extrinsic.solver.use_noise_model=false
+  bool no_coarse_search = false;     // shorthand: extrinsic.solver.coarse_search=false
+  std::optional<double> start_s;     // shorthand: extrinsic.capture.start_s
+  std::optional<double> duration_s;  // shorthand: extrinsic.capture.duration_s
   double sim_frame_rate_hz = 50.0;
   std::string sim_scene = "calibration";
   std::string sim_trajectory = "calib-tripod";
   std::string sim_program;
   ConvergenceTolerance tolerance;
-  std::string device_id;
+  std::optional<std::string> device_id;  // shorthand: extrinsic.capture.device_id
+  CommandConfig config;                  // --config, --set, --print-default-config, --print-config
 };
 
 json score_json(const PoseScore& s) {
@@ -65,10 +67,9 @@ json score_json(const PoseScore& s) {
           {"translation_error_axis_m", axis_json(s.translation_axis_m)}};
 }
 
-calib::ExtrinsicSolverConfig solver_config(const ExtrinsicOptions& o, bool noise_model) {
-  calib::ExtrinsicSolverConfig c;
+calib::ExtrinsicSolverConfig solver_config(const ExtrinsicSettings& settings, bool noise_model) {
+  calib::ExtrinsicSolverConfig c = settings.procedure.solver;
   c.use_noise_model = noise_model;
-  c.coarse_search = o.coarse_search;
   return c;
 }
 
@@ -109,7 +110,8 @@ std::string format_statistics(const TrialStatistics& t) {
   return buf;
 }
 
-void write_figures(const ExtrinsicOptions& o, const calib::StaticCapture& capture, const calib::ThermalEdges& thermal,
+void write_figures(const ExtrinsicOptions& o, const ExtrinsicSettings& settings,
+                   const calib::StaticCapture& capture, const calib::ThermalEdges& thermal,
                    const calib::LidarEdges& lidar, const camera::CameraIntrinsics& intrinsics,
                    const Eigen::Isometry3d& T, const std::string& prefix, json& report) {
   if (o.no_figures) return;
@@ -121,7 +123,8 @@ void write_figures(const ExtrinsicOptions& o, const calib::StaticCapture& captur
   in.intrinsics = intrinsics;
   in.T_cam_lidar = T;
   try {
-    const calib::ExtrinsicFigurePaths paths = calib::write_extrinsic_figures(in, o.out_dir, prefix);
+    const calib::ExtrinsicFigurePaths paths =
+        calib::write_extrinsic_figures(in, o.out_dir, prefix, settings.figures);
     report["figures"][prefix] = {{"thermal_edges", paths.thermal_edges_png},
                                  {"lidar_depth", paths.depth_overlay_png},
                                  {"colourised_cloud", paths.colourised_cloud_png}};
@@ -131,7 +134,7 @@ void write_figures(const ExtrinsicOptions& o, const calib::StaticCapture& captur
   }
 }
 
-int run_extrinsic(ExtrinsicOptions o) {
+int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) {
   util::setup_logging("thermolio-calib", "info");
   if (o.sim == !o.recording.empty()) {
     std::fprintf(stderr, "thermolio-calib extrinsic: give exactly one of --sim and --recording\n");
@@ -154,7 +157,7 @@ int run_extrinsic(ExtrinsicOptions o) {
     if (o.sim) {
       SimInputConfig sc;
       sc.work_dir = o.work_dir;
-      sc.duration_s = std::max(o.duration_s + o.start_s, 1.0);
+      sc.duration_s = std::max(settings.capture.duration_s + settings.capture.start_s, 1.0);
       sc.thermal_frame_rate_hz = o.sim_frame_rate_hz;
       sc.seed = o.seed;
       sc.scene = o.sim_scene;
@@ -175,11 +178,8 @@ int run_extrinsic(ExtrinsicOptions o) {
   json report = {{"procedure", "extrinsic"}, {"source", o.sim ? "sim" : recording}, {"recording", recording}};
   calib::StaticCapture capture;
   try {
-    calib::CaptureConfig cc;
-    cc.start_s = o.start_s;
-    cc.duration_s = o.duration_s;
-    cc.device_id = o.device_id;
-    spdlog::info("capture: {} from {:.1f} s for {:.1f} s", recording, o.start_s, o.duration_s);
+    const calib::CaptureConfig& cc = settings.capture;
+    spdlog::info("capture: {} from {:.1f} s for {:.1f} s", recording, cc.start_s, cc.duration_s);
     capture = calib::capture_from_recording(recording, rig.camera.radiometry, cc);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "thermolio-calib extrinsic: %s\n", e.what());
@@ -206,13 +206,15 @@ int run_extrinsic(ExtrinsicOptions o) {
   };
 
   spdlog::info("LiDAR edges: voxels, planes, intersections ...");
-  const calib::LidarEdges lidar = calib::extract_lidar_edges(capture.points_lidar_m);
+  const calib::LidarEdges lidar =
+      calib::extract_lidar_edges(capture.points_lidar_m, settings.procedure.lidar_edges);
   report["lidar_edges"] = {{"planes", lidar.plane_count}, {"lines", lidar.lines.size()}, {"points", lidar.points.size()}};
   spdlog::info("LiDAR edges: {} planes, {} depth-continuous lines, {} edge points", lidar.plane_count,
                lidar.lines.size(), lidar.points.size());
   if (const std::string verdict = calib::lidar_edges_verdict(lidar); !verdict.empty()) return refuse(verdict);
 
-  const calib::ThermalEdges thermal = calib::detect_thermal_edges(capture.temperature_c);
+  const calib::ThermalEdges thermal =
+      calib::detect_thermal_edges(capture.temperature_c, settings.procedure.thermal_edges);
   report["thermal_edges"] = {{"pixels", thermal.pixels.size()},
                              {"high_threshold_k_per_px", thermal.high_threshold_k_per_px}};
   spdlog::info("thermal edges: {} pixels", thermal.pixels.size());
@@ -228,8 +230,10 @@ int run_extrinsic(ExtrinsicOptions o) {
     if (o.init_error_given || (o.sim && o.rig_path.empty())) {
       initial = perturb_pose(rig.T_cam_lidar, o.init_error_deg, o.init_error_m, rng);
     }
-    const calib::ExtrinsicSolution s = calib::solve_extrinsic_best(lidar, thermal, intrinsics, initial, solver_config(o, !o.unweighted));
-    report["solver"] = o.unweighted ? "unweighted" : "noise_model";
+    const calib::ExtrinsicSolverConfig& solver = settings.procedure.solver;
+    const calib::ExtrinsicSolution s =
+        calib::solve_extrinsic_best(lidar, thermal, intrinsics, initial, solver);
+    report["solver"] = solver.use_noise_model ? "noise_model" : "unweighted";
     report["converged"] = s.converged;
     report["verdict"] = s.verdict;
     report["solution"] = calib::extrinsic_solution_json(s);
@@ -243,7 +247,8 @@ int run_extrinsic(ExtrinsicOptions o) {
       report["within_tolerance"] = within_tolerance(score, o.tolerance);
       summary += format_score("initial ", initial_score) + format_score("estimate", score);
     }
-    write_figures(o, capture, thermal, lidar, intrinsics, s.converged ? s.T_cam_lidar : initial, "extrinsic", report);
+    write_figures(o, settings, capture, thermal, lidar, intrinsics, s.converged ? s.T_cam_lidar : initial,
+                  "extrinsic", report);
     if (!s.converged) return refuse(s.verdict);
     if (!o.write_rig.empty()) {
       rig::RigCalibration out = rig;
@@ -272,7 +277,8 @@ int run_extrinsic(ExtrinsicOptions o) {
     const PoseScore initial_score = score_pose(initial, truth->T_cam_lidar);
     json row = {{"trial", i}, {"initial_error", score_json(initial_score)}};
     for (const bool weighted : {true, false}) {
-      const calib::ExtrinsicSolution s = calib::solve_extrinsic_best(lidar, thermal, intrinsics, initial, solver_config(o, weighted));
+      const calib::ExtrinsicSolution s =
+          calib::solve_extrinsic_best(lidar, thermal, intrinsics, initial, solver_config(settings, weighted));
       const PoseScore score = score_pose(s.T_cam_lidar, truth->T_cam_lidar);
       (weighted ? noise_model : baseline).add(s.converged, score);
       json r = score_json(score);
@@ -282,7 +288,8 @@ int run_extrinsic(ExtrinsicOptions o) {
       r["matches"] = s.matches;
       r["rms_residual_px"] = s.rms_residual_px;
       row[weighted ? "noise_model" : "unweighted"] = r;
-      if (weighted && i == 0) write_figures(o, capture, thermal, lidar, intrinsics, s.T_cam_lidar, "extrinsic", report);
+      if (weighted && i == 0)
+        write_figures(o, settings, capture, thermal, lidar, intrinsics, s.T_cam_lidar, "extrinsic", report);
     }
     spdlog::info("trial {}/{}: initial {:.2f} deg {:.3f} m -> noise model {:.4f} deg {:.4f} m{}, unweighted {:.4f} deg "
                  "{:.4f} m{}",
@@ -323,6 +330,19 @@ int run_extrinsic(ExtrinsicOptions o) {
 
 }  // namespace
 
+void ExtrinsicSettings::validate(const std::string& where) const {
+  const std::string prefix = where.empty() ? "" : where + ".";
+  capture.validate(prefix + "capture");
+  procedure.validate(where);
+  figures.validate(prefix + "figures");
+}
+
+config::ConfigSchema extrinsic_schema(ExtrinsicSettings* settings) {
+  config::ConfigSchema schema;
+  schema.add_group("extrinsic", settings);
+  return schema;
+}
+
 std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
   auto options = std::make_shared<ExtrinsicOptions>();
   CLI::App* app = parent.add_subcommand(
@@ -358,14 +378,21 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
                   "Solve this many times from random initial errors (noise model and unweighted baseline) and report "
                   "the convergence rate and per-axis errors (needs a truth)")
       ->capture_default_str();
-  app->add_flag("--unweighted", options->unweighted, "Single run: the unweighted point-to-line baseline solver");
-  app->add_flag("!--no-coarse-search", options->coarse_search,
-                "Skip the coarse rotation search (by default the solve runs with and without it and keeps the result "
-                "matching more edges)");
-  app->add_option("--start-s", options->start_s, "Capture window start after the recording's first message")
-      ->capture_default_str();
-  app->add_option("--duration-s", options->duration_s, "Capture window length (and --sim recording length)")
-      ->capture_default_str();
+  app->add_flag(
+      "--unweighted", options->unweighted,
+      "Single run: the unweighted point-to-line baseline solver (sets extrinsic.solver.use_noise_model "
+      "false)");
+  app->add_flag(
+      "--no-coarse-search", options->no_coarse_search,
+      "Skip the coarse rotation search (sets extrinsic.solver.coarse_search false; by default the solve "
+      "runs with and without it and keeps the result matching more edges)");
+  app->add_option(
+      "--start-s", options->start_s,
+      "Capture window start after the recording's first message, s (sets extrinsic.capture.start_s, "
+      "default 0)");
+  app->add_option("--duration-s", options->duration_s,
+                  "Capture window length (and --sim recording length), s (sets extrinsic.capture.duration_s, "
+                  "default 15)");
   app->add_option("--sim-frame-rate-hz", options->sim_frame_rate_hz, "--sim: thermal frame rate")->capture_default_str();
   app->add_option("--sim-scene", options->sim_scene, "--sim: a shipped scene's name or a scene file")
       ->capture_default_str();
@@ -373,18 +400,33 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
                   "--sim: a shipped trajectory's name or a trajectory file (the rig must stand still)")
       ->capture_default_str();
   add_sim_program_option(*app, options->sim_program);
-  app->add_option("--device-id", options->device_id, "Only this device's channels of the recording");
+  app->add_option("--device-id", options->device_id,
+                  "Only this device's channels of the recording (sets extrinsic.capture.device_id)");
   app->add_option("--tolerance-deg", options->tolerance.max_rotation_deg, "Convergence: rotation error at most")
       ->capture_default_str();
   app->add_option("--tolerance-m", options->tolerance.max_translation_axis_m,
                   "Convergence: translation error per axis at most")
       ->capture_default_str();
+  options->config.add_options(*app, "extrinsic");
   return {{app, [options, ideg, im] {
              ExtrinsicOptions o = *options;
              o.init_error_given = ideg->count() > 0 || im->count() > 0;
              if (o.init_error_given && ideg->count() == 0) o.init_error_deg = 0;
              if (o.init_error_given && im->count() == 0) o.init_error_m = 0;
-             return run_extrinsic(o);
+             ExtrinsicSettings settings;
+             config::ConfigSchema schema = extrinsic_schema(&settings);
+             const auto shorthands = [&o](config::ConfigSchema& s) {
+               if (o.unweighted) s.set("extrinsic.solver.use_noise_model", "false", true);
+               if (o.no_coarse_search) s.set("extrinsic.solver.coarse_search", "false", true);
+               if (o.start_s) s.set("extrinsic.capture.start_s", config::format_value(*o.start_s), true);
+               if (o.duration_s)
+                 s.set("extrinsic.capture.duration_s", config::format_value(*o.duration_s), true);
+               if (o.device_id) s.set("extrinsic.capture.device_id", *o.device_id, true);
+             };
+             if (const auto exit = o.config.apply(schema, shorthands, [&settings] { settings.validate(); })) {
+               return *exit;
+             }
+             return run_extrinsic(o, settings);
            }}};
 }
 

@@ -7,8 +7,8 @@ thermolio_library(thermolio_calib_cli_intrinsic
     IntrinsicCommand.cpp
     IntrinsicInputs.cpp
     RecordingFrames.cpp
-  PUBLIC_LINK CLI11::CLI11
-  PRIVATE_LINK thermolio_common_calib_intrinsic thermolio_calib_cli_sim_input thermolio_common_rig
+  PUBLIC_LINK CLI11::CLI11 thermolio_calib_cli_command_config thermolio_common_calib_intrinsic
+  PRIVATE_LINK thermolio_calib_cli_sim_input thermolio_common_rig
                thermolio_common_mcap thermolio_common_recording thermolio_common_util nlohmann_json::nlohmann_json
                opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
 target_include_directories(thermolio_calib_cli_intrinsic SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "clients/calib/command_config/CommandConfig.hpp"
 #include "clients/calib/intrinsic/IntrinsicInputs.hpp"
 #include "clients/calib/sim_input/SimProgram.hpp"
 #include "common/calib/intrinsic/ChessboardDetector.hpp"
@@ -42,8 +43,11 @@ struct IntrinsicOptions {
   std::string out_dir = "calib-out";
   std::string rig_path;
   std::string write_rig_path;
-  calib::IntrinsicCalibrationConfig calibration;
-  bool no_clahe = false;
+  std::optional<int> min_views;      // shorthand: intrinsic.calibration.min_views
+  std::optional<double> max_rms_px;  // shorthand: intrinsic.calibration.max_rms_px
+  bool fix_k3 = false;               // shorthand: intrinsic.calibration.fix_k3=true
+  bool no_clahe = false;             // shorthand: intrinsic.detector.preprocess.clahe_clip_limit=0
+  CommandConfig config;              // --config, --set, --print-default-config, --print-config
   bool save_frames = false;
   double target_focal_percent = 0.5;
   double target_model_difference_px = 0.3;
@@ -93,7 +97,7 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error(path + ": cannot be written");
 }
 
-int run_intrinsic(const IntrinsicOptions& o) {
+int run_intrinsic(const IntrinsicOptions& o, const IntrinsicSettings& settings) {
   auto fail_input = [](const std::string& why) {
     std::fprintf(stderr, "thermolio-calib intrinsic: %s\n", why.c_str());
     return kExitBadInput;
@@ -115,8 +119,7 @@ int run_intrinsic(const IntrinsicOptions& o) {
     return fail_input(e.what());
   }
 
-  calib::ChessboardDetectorConfig detector;
-  if (o.no_clahe) detector.preprocess.clahe_clip_limit = 0.0;
+  const calib::ChessboardDetectorConfig& detector = settings.detector;
   std::vector<DetectedFrame> detected;
   std::vector<std::string> not_detected;
   std::optional<cv::Size> image_size;
@@ -205,7 +208,7 @@ int run_intrinsic(const IntrinsicOptions& o) {
   for (const DetectedFrame& f : detected) views.push_back({f.name, f.corners});
   std::fprintf(stderr, "intrinsic: calibrating on %zu of %zu frames\n", views.size(), frames);
   const calib::IntrinsicCalibrationResult result =
-      calib::calibrate_intrinsics(views, geometry, *image_size, o.calibration);
+      calib::calibrate_intrinsics(views, geometry, *image_size, settings.calibration);
 
   nlohmann::json report = calib::intrinsic_result_json(result);
   report["source"] = o.sim ? "sim" : !o.images_dir.empty() ? "images" : "recording";
@@ -233,7 +236,8 @@ int run_intrinsic(const IntrinsicOptions& o) {
     for (std::size_t i = 0; i < views.size(); ++i) {
       coverage_views.push_back({views[i].corners, result.views[i].rejected});
     }
-    const calib::Coverage coverage = calib::image_coverage(coverage_views, geometry, *image_size);
+    const calib::Coverage coverage =
+        calib::image_coverage(coverage_views, geometry, *image_size, settings.coverage);
     report["coverage"] = {{"area_fraction", coverage.area_fraction},
                           {"cell_fraction", coverage.cell_fraction},
                           {"max_overlap", coverage.max_overlap}};
@@ -329,6 +333,19 @@ int run_intrinsic(const IntrinsicOptions& o) {
 
 }  // namespace
 
+void IntrinsicSettings::validate(const std::string& where) const {
+  const std::string prefix = where.empty() ? "" : where + ".";
+  calib::validate(detector, prefix + "detector");
+  calib::validate(calibration, prefix + "calibration");
+  calib::validate(coverage, prefix + "coverage");
+}
+
+config::ConfigSchema intrinsic_schema(IntrinsicSettings* settings) {
+  config::ConfigSchema schema;
+  schema.add_group("intrinsic", settings);
+  return schema;
+}
+
 std::vector<Subcommand> add_intrinsic_commands(CLI::App& parent) {
   auto options = std::make_shared<IntrinsicOptions>();
   CLI::App* app = parent.add_subcommand(
@@ -382,14 +399,16 @@ std::vector<Subcommand> add_intrinsic_commands(CLI::App& parent) {
       "--rig", options->rig_path,
       "the rig to start from (its image size is checked; default for --sim: the simulator's rig)");
   app->add_option("--write-rig", options->write_rig_path, "write the rig with the estimated intrinsics here");
-  app->add_option("--min-views", options->calibration.min_views, "refuse with fewer usable views")
-      ->capture_default_str()
-      ->check(CLI::Range(3, 10000));
-  app->add_option("--max-rms-px", options->calibration.max_rms_px, "refuse above this reprojection RMS")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app->add_flag("--fix-k3", options->calibration.fix_k3, "keep k3 = 0 (narrow lenses)");
-  app->add_flag("--no-clahe", options->no_clahe, "no adaptive histogram equalisation before detection");
+  app->add_option("--min-views", options->min_views,
+                  "refuse with fewer usable views (sets intrinsic.calibration.min_views, default 6)");
+  app->add_option(
+      "--max-rms-px", options->max_rms_px,
+      "refuse above this reprojection RMS, px (sets intrinsic.calibration.max_rms_px, default 1)");
+  app->add_flag("--fix-k3", options->fix_k3,
+                "keep k3 = 0, narrow lenses (sets intrinsic.calibration.fix_k3)");
+  app->add_flag("--no-clahe", options->no_clahe,
+                "no adaptive histogram equalisation before detection (sets "
+                "intrinsic.detector.preprocess.clahe_clip_limit 0)");
   app->add_flag("--save-frames", options->save_frames,
                 "write every input frame to OUT/frames/NAME.png (16-bit for thermal)");
   app->add_option("--target-focal-percent", options->target_focal_percent,
@@ -400,7 +419,23 @@ std::vector<Subcommand> add_intrinsic_commands(CLI::App& parent) {
                   "with a truth rig: refuse when the model difference exceeds this anywhere in the image")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  return {Subcommand{app, [options] { return run_intrinsic(*options); }}};
+  options->config.add_options(*app, "intrinsic");
+  return {Subcommand{
+      app, [options] {
+        const IntrinsicOptions& o = *options;
+        IntrinsicSettings settings;
+        config::ConfigSchema schema = intrinsic_schema(&settings);
+        const auto shorthands = [&o](config::ConfigSchema& s) {
+          if (o.min_views) s.set("intrinsic.calibration.min_views", std::to_string(*o.min_views), true);
+          if (o.max_rms_px)
+            s.set("intrinsic.calibration.max_rms_px", config::format_value(*o.max_rms_px), true);
+          if (o.fix_k3) s.set("intrinsic.calibration.fix_k3", "true", true);
+          if (o.no_clahe) s.set("intrinsic.detector.preprocess.clahe_clip_limit", "0", true);
+        };
+        if (const auto exit = o.config.apply(schema, shorthands, [&settings] { settings.validate(); }))
+          return *exit;
+        return run_intrinsic(o, settings);
+      }}};
 }
 
 }  // namespace thermolio::calib_cli

@@ -14,6 +14,6 @@ thermolio_library(thermolio_calib_cli_radiometric
     RadiometricCommand.cpp
     RadiometricReport.cpp
     LiveCapture.cpp
-  PUBLIC_LINK CLI11::CLI11 thermolio_calib_cli_rig
-  PRIVATE_LINK thermolio_calib_cli_radiometric_inputs thermolio_common_calib_radiometric thermolio_calib_cli_sim_input
+  PUBLIC_LINK CLI11::CLI11 thermolio_calib_cli_rig thermolio_calib_cli_command_config thermolio_common_calib_radiometric
+  PRIVATE_LINK thermolio_calib_cli_radiometric_inputs thermolio_calib_cli_sim_input
                thermolio_common_rig nlohmann_json::nlohmann_json opencv_imgcodecs)

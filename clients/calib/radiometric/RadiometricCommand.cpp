@@ -20,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "clients/calib/command_config/CommandConfig.hpp"
 #include "clients/calib/radiometric/ImageFolderInput.hpp"
 #include "clients/calib/radiometric/LiveCapture.hpp"
 #include "clients/calib/radiometric/RadiometricReport.hpp"
@@ -60,13 +61,13 @@ struct RadiometricOptions {
   double fpn_sigma_dn = 0.0;
   double offset_drift_dn_per_min = 0.0;
   std::string roi;
-  double roi_fraction = 0.85;
+  std::optional<double> roi_fraction;  // shorthand: radiometric.roi.roi_fraction_of_source
   double source_emissivity = 0.98;
   double ambient_c = 22.0;
-  std::vector<double> band_um{8.0, 14.0};
-  double settle_window_s = 60.0;
-  double max_drift_mk_per_s = 0.5;
-  std::size_t min_settled_frames = 5;
+  std::vector<double> band_um;                    // shorthand: radiometric.nominal_band_min_um, _max_um
+  std::optional<double> settle_window_s;          // shorthand: radiometric.settle.window_s
+  std::optional<double> max_drift_mk_per_s;       // shorthand: radiometric.settle.max_drift_mk_per_s
+  std::optional<std::size_t> min_settled_frames;  // shorthand: radiometric.settle.min_settled_frames
   double max_error_c = 0.2;
   double wide_max_error_c = 0.15;
   bool json = false;
@@ -76,6 +77,8 @@ struct RadiometricOptions {
   bool repeat_first = false;
   std::string work_dir = "calib-work";  // --sim: the simulator's series and truth in WORK/radiometric-sim
   std::string sim_program;
+  CommandConfig config;          // --config, --set, --print-default-config, --print-config
+  RadiometricSettings settings;  // what they and the shorthands make
 };
 
 // Input errors (exit 2) apart from a refused result (exit 3).
@@ -87,9 +90,10 @@ struct OutputFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void write_plot(const std::string& path, const calib::CalibrationPlotInput& input) {
+void write_plot(const std::string& path, const calib::CalibrationPlotInput& input,
+                const calib::CalibrationPlotConfig& config) {
   try {
-    calib::write_calibration_plot(path, input);
+    calib::write_calibration_plot(path, input, config);
   } catch (const std::runtime_error& e) {
     throw OutputFailure(e.what());
   }
@@ -110,14 +114,8 @@ cv::Rect parse_roi(const std::string& text) {
 }
 
 calib::BlackbodyMeasurementConfig measurement_config(const RadiometricOptions& o) {
-  calib::BlackbodyMeasurementConfig c;
-  c.roi.roi_fraction_of_source = o.roi_fraction;
+  calib::BlackbodyMeasurementConfig c = o.settings.measurement;
   if (!o.roi.empty()) c.given_roi_px = parse_roi(o.roi);
-  c.settle.window_s = o.settle_window_s;
-  c.settle.max_drift_mk_per_s = o.max_drift_mk_per_s;
-  c.settle.min_settled_frames = o.min_settled_frames;
-  c.nominal_band_min_um = o.band_um[0];
-  c.nominal_band_max_um = o.band_um[1];
   c.validate();
   return c;
 }
@@ -327,8 +325,6 @@ int run_radiometric(const RadiometricOptions& o) {
       throw std::invalid_argument(std::string(o.live ? "--live" : "--recording") +
                                   " needs --references SCHEDULE.csv (start_s,end_s,temperature_c[,start_utc_ns,end_utc_ns])");
     if (!o.recording_path.empty() || o.live) schedule = read_schedule(o.references_csv);
-    if (o.band_um.size() != 2 || !(o.band_um[0] > 0.0 && o.band_um[1] > o.band_um[0]))
-      throw std::invalid_argument("--band MIN,MAX: needs 0 < MIN < MAX in um");
     source.validate();
     validation = parse_set_points(o.validate, "--validate");
     measurement_config(o);
@@ -403,8 +399,8 @@ int run_radiometric(const RadiometricOptions& o) {
   report["input"] = o.sim ? "sim" : o.live ? "live" : !o.recording_path.empty() ? "recording" : "images";
   report["source"] = {{"emissivity", source.emissivity}, {"ambient_temperature_c", source.ambient_temperature_c}};
   radiometry::RadiometricParameters template_parameters = rig->camera.radiometry;
-  template_parameters.band_min_um = o.band_um[0];
-  template_parameters.band_max_um = o.band_um[1];
+  template_parameters.band_min_um = o.settings.measurement.nominal_band_min_um;
+  template_parameters.band_max_um = o.settings.measurement.nominal_band_max_um;
   std::optional<radiometry::RadiometricParameters> chosen;
   std::string verdict = "ok";
   int code = kExitOk;
@@ -480,7 +476,7 @@ int run_radiometric(const RadiometricOptions& o) {
       }
       calib::EffectiveBandFit wide;
       try {
-        wide = calib::fit_effective_band(wide_samples, source, template_parameters);
+        wide = calib::fit_effective_band(wide_samples, source, template_parameters, o.settings.band_fit);
       } catch (const std::invalid_argument& e) {
         throw Refused(std::string("the effective-band fit failed: ") + e.what());
       }
@@ -531,7 +527,7 @@ int run_radiometric(const RadiometricOptions& o) {
       report["wide_range"] = w;
       report["band_fit_outside_range"] = band_outside;
       const std::string wide_png = (std::filesystem::path(o.out_dir) / "radiometric-wide.png").string();
-      write_plot(wide_png, wide_plot);
+      write_plot(wide_png, wide_plot, o.settings.plot);
       report["wide_range"]["plot_png"] = wide_png;
       chosen = wide.parameters;
       if (!wide.converged || wide.evaluation.max_abs_error_c > o.wide_max_error_c) {
@@ -543,7 +539,7 @@ int run_radiometric(const RadiometricOptions& o) {
       }
     }
     const std::string band_png = (std::filesystem::path(o.out_dir) / "radiometric-band.png").string();
-    write_plot(band_png, band_plot);
+    write_plot(band_png, band_plot, o.settings.plot);
     report["plot_png"] = band_png;
   } catch (const Refused& e) {
     verdict = e.what();
@@ -585,6 +581,19 @@ int run_radiometric(const RadiometricOptions& o) {
 }
 
 }  // namespace
+
+void RadiometricSettings::validate(const std::string& where) const {
+  const std::string prefix = where.empty() ? "" : where + ".";
+  measurement.validate(where);
+  band_fit.validate(prefix + "band_fit");
+  plot.validate(prefix + "plot");
+}
+
+config::ConfigSchema radiometric_schema(RadiometricSettings* settings) {
+  config::ConfigSchema schema;
+  schema.add_group("radiometric", settings);
+  return schema;
+}
 
 std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
   auto options = std::make_shared<RadiometricOptions>();
@@ -647,15 +656,27 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
   app->add_option("--fpn-sigma-dn", o.fpn_sigma_dn, "--sim: fixed-pattern noise")->capture_default_str()->check(CLI::NonNegativeNumber);
   app->add_option("--offset-drift-dn-per-min", o.offset_drift_dn_per_min, "--sim: offset drift of the camera")->capture_default_str();
   app->add_option("--roi", o.roi, "x,y,w,h: use this ROI instead of locating the source");
-  app->add_option("--roi-fraction", o.roi_fraction, "fraction of the located source the ROI covers (>= 0.8)")
-      ->capture_default_str()->check(CLI::Range(0.8, 1.0));
+  app->add_option(
+      "--roi-fraction", o.roi_fraction,
+      "fraction of the located source the ROI covers, 0.8 .. 1 (sets radiometric.roi.roi_fraction_of_source, "
+      "default 0.85)");
   app->add_option("--source-emissivity", o.source_emissivity, "the blackbody's emissivity")->capture_default_str();
   app->add_option("--ambient-c", o.ambient_c, "the room temperature the source reflects")->capture_default_str();
-  app->add_option("--band", o.band_um, "MIN,MAX: the nominal band of the K/B fit, um")->delimiter(',')->expected(2)->capture_default_str();
-  app->add_option("--settle-window-s", o.settle_window_s, "window of the DN drift test")->capture_default_str()->check(CLI::PositiveNumber);
-  app->add_option("--max-drift-mk-s", o.max_drift_mk_per_s, "drift below which a frame counts as settled, mK/s")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  app->add_option("--min-settled-frames", o.min_settled_frames, "fewer settled frames refuse the set point")->capture_default_str();
+  app->add_option(
+         "--band", o.band_um,
+         "MIN,MAX: the nominal band of the K/B fit, um (sets radiometric.nominal_band_min_um and _max_um, "
+         "default 8,14)")
+      ->delimiter(',')
+      ->expected(2);
+  app->add_option("--settle-window-s", o.settle_window_s,
+                  "window of the DN drift test, s (sets radiometric.settle.window_s, default 60)");
+  app->add_option(
+      "--max-drift-mk-s", o.max_drift_mk_per_s,
+      "drift below which a frame counts as settled, mK/s (sets radiometric.settle.max_drift_mk_per_s, "
+      "default 0.5)");
+  app->add_option(
+      "--min-settled-frames", o.min_settled_frames,
+      "fewer settled frames refuse the set point (sets radiometric.settle.min_settled_frames, default 5)");
   app->add_option("--max-error-c", o.max_error_c, "refuse when a validation point reads off by more (paper: 0.2)")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app->add_option("--wide-max-error-c", o.wide_max_error_c, "refuse when the wide model is off by more at a set point")
@@ -671,7 +692,34 @@ std::vector<Subcommand> add_radiometric_commands(CLI::App& parent) {
   app->add_option("--save-frames", o.save_frames_dir,
                   "--sim: also write the nominal series' frames as 16-bit PNGs and DIR/references.csv (--images input)");
   app->add_option("--truth", o.truth_path, "score against this truth rig's radiometry (--sim: the simulated camera)");
-  return {{app, [options] { return run_radiometric(*options); }}};
+  o.config.add_options(*app, "radiometric");
+  return {
+      {app, [options] {
+         RadiometricOptions run = *options;
+         config::ConfigSchema schema = radiometric_schema(&run.settings);
+         const auto shorthands = [&run](config::ConfigSchema& s) {
+           if (run.roi_fraction) {
+             s.set("radiometric.roi.roi_fraction_of_source", config::format_value(*run.roi_fraction), true);
+           }
+           if (run.band_um.size() == 2) {
+             s.set("radiometric.nominal_band_min_um", config::format_value(run.band_um[0]), true);
+             s.set("radiometric.nominal_band_max_um", config::format_value(run.band_um[1]), true);
+           }
+           if (run.settle_window_s)
+             s.set("radiometric.settle.window_s", config::format_value(*run.settle_window_s), true);
+           if (run.max_drift_mk_per_s) {
+             s.set("radiometric.settle.max_drift_mk_per_s", config::format_value(*run.max_drift_mk_per_s),
+                   true);
+           }
+           if (run.min_settled_frames) {
+             s.set("radiometric.settle.min_settled_frames", std::to_string(*run.min_settled_frames), true);
+           }
+         };
+         if (const auto exit = run.config.apply(schema, shorthands, [&run] { run.settings.validate(); })) {
+           return *exit;
+         }
+         return run_radiometric(run);
+       }}};
 }
 
 }  // namespace thermolio::calib_cli

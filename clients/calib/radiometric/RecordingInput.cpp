@@ -124,11 +124,7 @@ std::vector<ScheduleWindow> read_schedule(const std::string& csv_path) {
   return out;
 }
 
-void RecordingInputConfig::validate() const {
-  if (!(bin_s > 0.0 && std::isfinite(bin_s) && bin_s <= 3600.0))
-    throw std::invalid_argument("RecordingInputConfig.bin_s (--frame-interval-s) must be in (0, 3600] s, got " +
-                                std::to_string(bin_s));
-}
+void RecordingInputConfig::validate(const std::string& where) const { config::validate_keys(*this, where); }
 
 RecordingInputSummary read_recording_set_points(
     const std::string& path, const std::vector<ScheduleWindow>& schedule, const RecordingInputConfig& config,

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "common/calib/radiometric/BlackbodyMeasurement.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib_cli {
 
@@ -46,12 +47,18 @@ class MixedFrameSizesError : public std::invalid_argument {
 };
 
 struct RecordingInputConfig {
-  std::string device_id;  // only raw/thermal channels of this device (empty: any)
-  double bin_s = 5.0;     // frames averaged over bins this long
-  bool relative = false;  // use start_s/end_s from the recording's start even when the UTC columns are there
-  bool keep_partial_windows = false;  // analyse windows the recording covers only in part
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  std::string device_id = config::key(&device_id, "device_id", std::string(),
+                                      "Only the raw/thermal channels of this device (empty: any)");
+  double bin_s = config::key(&bin_s, "bin_s", 5.0, {config::positive, 3600.0},
+                             "The recording's frames are averaged over bins this long, seconds");
+  bool relative =
+      config::key(&relative, "relative", false,
+                  "Take the schedule's start_s/end_s from the recording's start even when its UTC "
+                  "columns are there");
+  bool keep_partial_windows = config::key(&keep_partial_windows, "keep_partial_windows", false,
+                                          "Analyse the schedule's windows the recording covers only in part");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "radiometric.recording") const;
 };
 
 struct RecordingWindowSummary {
