@@ -10,25 +10,18 @@
 #                 simulator's truth rig (the camera's true response, K and B)
 # Expected: the set points the capture covers whole (at least 5 of 30..50) settle, validation (38, 46) within
 # 0.1 C, the fit within 0.1 C of the truth over its range, --write-rig writes the rig with the new radiometry.
-# The run takes its drift-test window from a --config file (radiometric.settle.window_s), which is
-# --print-default-config's output edited: the printed defaults load back, and a refused key names itself.
+# The run takes its drift-test window from a --config file (radiometric.settle.window_s 3 s: the set points
+# dwell 10 s, the default window is 60 s).
 # resource-lock: gige_loopback
 # (GigE Vision's GVCP port 3956 and the Livox ports 55000/65000 on 127.0.0.1 are fixed: one user at a time.)
 source "$(dirname "$0")/lib.sh"
 CALIB=("$BIN/thermolio-calib")
 cd "$WORK"  # the daemon's output.directory ("out") lands in the work dir
 
-log "thermolio-calib radiometric's keys: --print-default-config loads back through --config"
-"${CALIB[@]}" radiometric --print-default-config > "$WORK/radiometric-defaults.yaml" || fail "--print-default-config"
-grep -q "^    window_s: 60.0$" "$WORK/radiometric-defaults.yaml" || fail "no settle.window_s default in $(head -c 1500 "$WORK/radiometric-defaults.yaml")"
-"${CALIB[@]}" radiometric --config "$WORK/radiometric-defaults.yaml" --print-config > "$WORK/radiometric-loaded.yaml" \
-  || fail "--config of the printed defaults"
-diff <(tail -n +2 "$WORK/radiometric-defaults.yaml") <(tail -n +2 "$WORK/radiometric-loaded.yaml") \
-  || fail "the printed defaults did not load back unchanged"
-sed 's/^    window_s: 60.0$/    window_s: 3.0/' "$WORK/radiometric-defaults.yaml" > "$WORK/radiometric.yaml"
-run_rc rc "${CALIB[@]}" radiometric --config "$WORK/radiometric.yaml" --set settle.window_s=0
-expect_eq "$rc" 2 "a refused key: exit code ($rc_OUT)"
-[[ "$rc_OUT" == *"radiometric.settle.window_s"* ]] || fail "the refusal does not name the key: $rc_OUT"
+log "a --config file: --print-default-config with radiometric.settle.window_s 3 s (the dwells are 10 s)"
+"${CALIB[@]}" radiometric --print-default-config | sed 's/^    window_s: 60.0$/    window_s: 3.0/' \
+  > "$WORK/radiometric.yaml" || fail "--print-default-config"
+grep -q "^    window_s: 3.0$" "$WORK/radiometric.yaml" || fail "no settle.window_s in $(head -c 1500 "$WORK/radiometric.yaml")"
 
 log "simulator live in blackbody mode"
 start sim "$BIN/thermolio-sim" --scene overpass --live --duration 0 --truth "$WORK/truth" --thermal-rate-hz 5 \

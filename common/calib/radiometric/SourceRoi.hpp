@@ -24,8 +24,8 @@ struct SourceRoiConfig {
   // Least |median DN of the centre - median DN of the border| that counts as a visible source.
   double min_contrast_dn =
       config::key(&min_contrast_dn, "min_contrast_dn", 20.0, config::positive,
-                  "Least |median DN of the centre - median DN of the border| that counts "
-                  "as a visible source, DN");
+                  "Least difference between the median DN of the centre and of the border (either sign) that "
+                  "counts as a visible source, DN");
   // Least fraction of the image the source must cover (an extended source fills most of the view).
   double min_source_fraction_of_image =
       config::key(&min_source_fraction_of_image, "min_source_fraction_of_image", 0.05,
