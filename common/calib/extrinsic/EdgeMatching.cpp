@@ -12,8 +12,13 @@ void EdgeMatchingConfig::validate(const std::string& where) const { config::vali
 
 std::vector<EdgeMatch> match_edges(const LidarEdges& lidar_edges, const ThermalEdgeIndex& thermal_index,
                                    const camera::PinholeCamera& camera, const Eigen::Isometry3d& T_cam_lidar,
-                                   const EdgeMatchingConfig& config, EdgeMatchStats* stats) {
+                                   const EdgeMatchingConfig& config, double match_radius_px,
+                                   EdgeMatchStats* stats) {
   config.validate();
+  if (!(match_radius_px > 0) || !std::isfinite(match_radius_px)) {
+    throw std::invalid_argument("match_edges: match_radius_px must be positive, got " +
+                                std::to_string(match_radius_px));
+  }
   EdgeMatchStats counts;
   counts.edge_points = lidar_edges.points.size();
   std::vector<EdgeMatch> matches;
@@ -27,7 +32,7 @@ std::vector<EdgeMatch> match_edges(const LidarEdges& lidar_edges, const ThermalE
     if (!pixel) continue;
     ++counts.projected;
 
-    const auto neighbours = thermal_index.nearest(*pixel, config.k_neighbours, config.match_radius_px);
+    const auto neighbours = thermal_index.nearest(*pixel, config.k_neighbours, match_radius_px);
     if (neighbours.size() < k) {
       ++counts.too_few_neighbours;
       continue;

@@ -22,8 +22,6 @@ struct EdgeMatchingConfig {
   int k_neighbours =
       config::key(&k_neighbours, "k_neighbours", 5, {2, 100},
                   "Thermal edge pixels the line of a match is fitted through (kappa of Eq. 5)");
-  double match_radius_px = config::key(&match_radius_px, "match_radius_px", 30.0, config::positive,
-                                       "All k neighbours lie within this distance of the projection, pixels");
   double max_direction_angle_deg =
       config::key(&max_direction_angle_deg, "max_direction_angle_deg", 15.0, {config::positive, 90.0},
                   "Largest angle between the projected LiDAR edge and the image line, degrees");
@@ -35,9 +33,8 @@ struct EdgeMatchingConfig {
   double direction_step_m = config::key(&direction_step_m, "direction_step_m", 0.05, config::positive,
                                         "Chord along the LiDAR edge whose projection gives its image "
                                         "direction, metres");
-  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>. The
-  // solver fills this Config stage by stage from its own keys (ExtrinsicSolverConfig).
-  void validate(const std::string& where = "extrinsic.matching") const;
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "extrinsic.solver.matching") const;
 };
 
 struct EdgeMatch {
@@ -59,8 +56,11 @@ struct EdgeMatchStats {
   std::size_t matched = 0;
 };
 
+// All k neighbours of a match lie within match_radius_px (> 0) of its projection: the radius is the solver's
+// stage (ExtrinsicSolverConfig::match_radius_px), not a setting of the matching.
 std::vector<EdgeMatch> match_edges(const LidarEdges& lidar_edges, const ThermalEdgeIndex& thermal_index,
                                    const camera::PinholeCamera& camera, const Eigen::Isometry3d& T_cam_lidar,
-                                   const EdgeMatchingConfig& config, EdgeMatchStats* stats = nullptr);
+                                   const EdgeMatchingConfig& config, double match_radius_px,
+                                   EdgeMatchStats* stats = nullptr);
 
 }  // namespace thermolio::calib

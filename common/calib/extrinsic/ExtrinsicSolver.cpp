@@ -161,15 +161,6 @@ void add_prior(NormalEquations& eq, const Eigen::Isometry3d& T, const Eigen::Iso
   eq.cost += e.dot(weight.asDiagonal() * e);
 }
 
-EdgeMatchingConfig matching_config(const ExtrinsicSolverConfig& config, double radius_px) {
-  EdgeMatchingConfig m;
-  m.k_neighbours = config.k_neighbours;
-  m.match_radius_px = radius_px;
-  m.max_direction_angle_deg = config.max_direction_angle_deg;
-  m.max_line_thickness_px = config.max_line_thickness_px;
-  return m;
-}
-
 }  // namespace
 
 void ExtrinsicSolverConfig::validate(const std::string& where) const {
@@ -251,11 +242,10 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
   for (const double radius : config.match_radius_px) {
     ExtrinsicStage stage;
     stage.match_radius_px = radius;
-    const EdgeMatchingConfig matching = matching_config(config, radius);
     double lambda = 1e-4;
     for (int iteration = 0; iteration < config.max_iterations; ++iteration) {
       // Data association with the current estimate (the matches follow the estimate).
-      matches = match_edges(lidar_edges, index, camera, T, matching, &stage.match_stats);
+      matches = match_edges(lidar_edges, index, camera, T, config.matching, radius, &stage.match_stats);
       ++stage.iterations;
       ++solution.iterations;
       if (matches.size() < config.min_matches) break;
@@ -288,7 +278,7 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
       }
     }
     // The stage's statistics at its final estimate.
-    matches = match_edges(lidar_edges, index, camera, T, matching, &stage.match_stats);
+    matches = match_edges(lidar_edges, index, camera, T, config.matching, radius, &stage.match_stats);
     const std::size_t associated = matches.size();
     matches = model.inliers(matches, T);
     stage.outliers = associated - matches.size();
@@ -303,11 +293,12 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
       const auto& s = stage.match_stats;
       solution.T_cam_lidar = T;
       solution.verdict = "no matches: only " + std::to_string(matches.size()) + " of " +
-                         std::to_string(s.edge_points) + " LiDAR edge points (" + std::to_string(s.projected) +
-                         " inside the image) lie within " + format(radius, 1) +
+                         std::to_string(s.edge_points) + " LiDAR edge points (" +
+                         std::to_string(s.projected) + " inside the image) lie within " + format(radius, 1) +
                          " px of a parallel thermal edge (need " + std::to_string(config.min_matches) + "; " +
-                         std::to_string(s.too_few_neighbours) + " without " + std::to_string(config.k_neighbours) +
-                         " edge pixels near, " + std::to_string(s.not_collinear) + " not collinear, " +
+                         std::to_string(s.too_few_neighbours) + " without " +
+                         std::to_string(config.matching.k_neighbours) + " edge pixels near, " +
+                         std::to_string(s.not_collinear) + " not collinear, " +
                          std::to_string(s.not_parallel) + " not parallel)";
       return solution;
     }

@@ -37,19 +37,12 @@ struct ExtrinsicSolverConfig {
   double pixel_sigma_px = config::key(&pixel_sigma_px, "pixel_sigma_px", 1.5, config::positive,
                                       "Pixel noise of a thermal edge, 1 sigma (sigma_I of Eq. 10), pixels");
   LidarNoiseConfig noise = config::group(&noise, "noise");  // LiDAR bearing and range noise (Eq. 6-7)
-  int k_neighbours =
-      config::key(&k_neighbours, "k_neighbours", 5, {2, 100},
-                  "Thermal edge pixels the line of a match is fitted through (kappa of Eq. 5)");
   std::vector<double> match_radius_px = config::key(
       &match_radius_px, "match_radius_px", {30, 20, 10, 5}, config::Check<double>(config::positive),
       "Match radius of each stage, pixels: one stage per radius, never growing (wide radii pull a "
       "poor start in, narrow ones keep the close, right matches)");
-  double max_direction_angle_deg =
-      config::key(&max_direction_angle_deg, "max_direction_angle_deg", 15.0, {config::positive, 90.0},
-                  "Largest angle between a projected LiDAR edge and its image line, degrees");
-  double max_line_thickness_px =
-      config::key(&max_line_thickness_px, "max_line_thickness_px", 1.0, config::positive,
-                  "Largest RMS distance of a match's thermal edge pixels from their line, pixels");
+  // Data association (Eq. 5, the parallel-direction check), re-done every iteration at the stage's radius.
+  EdgeMatchingConfig matching = config::group(&matching, "matching");
   int max_iterations = config::key(&max_iterations, "max_iterations", 30, {1, 1000},
                                    "Levenberg-Marquardt iterations per stage at most");
   // A stage ends when the step is below both (rotation rad, translation m).

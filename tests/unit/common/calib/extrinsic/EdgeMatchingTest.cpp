@@ -39,9 +39,8 @@ TEST(EdgeMatching, AtTheTrueExtrinsicMatchesLieOnTheirLines) {
   const ThermalEdgeIndex index(thermal);
   const camera::PinholeCamera camera(view.intrinsics);
   EdgeMatchingConfig config;
-  config.match_radius_px = 5;
   EdgeMatchStats stats;
-  const auto matches = match_edges(view.lidar_edges, index, camera, view.T_cam_lidar, config, &stats);
+  const auto matches = match_edges(view.lidar_edges, index, camera, view.T_cam_lidar, config, 5.0, &stats);
   ASSERT_GT(stats.projected, 300u);
   EXPECT_GT(static_cast<double>(matches.size()), 0.8 * static_cast<double>(stats.projected));
   std::vector<double> distances;
@@ -78,13 +77,14 @@ TEST(EdgeMatching, RejectsNonParallelPairs) {
   }
   EdgeMatchingConfig config;
   EdgeMatchStats stats;
-  const auto matched = match_edges(along, index, camera, Eigen::Isometry3d::Identity(), config, &stats);
+  const auto matched = match_edges(along, index, camera, Eigen::Isometry3d::Identity(), config, 30.0, &stats);
   EXPECT_EQ(matched.size(), 20u);
   for (const auto& m : matched) {
     EXPECT_NEAR(std::abs(m.line_normal.y()), 1.0, 1e-9);
     EXPECT_NEAR(m.distance_px, 0.0, 1e-9);
   }
-  EXPECT_TRUE(match_edges(across, index, camera, Eigen::Isometry3d::Identity(), config, &stats).empty());
+  EXPECT_TRUE(
+      match_edges(across, index, camera, Eigen::Isometry3d::Identity(), config, 30.0, &stats).empty());
   EXPECT_EQ(stats.not_parallel, 20u);
   // A blob instead of a line: not collinear.
   ThermalEdges blob;
@@ -95,7 +95,8 @@ TEST(EdgeMatching, RejectsNonParallelPairs) {
   LidarEdges one;
   one.points.push_back({Eigen::Vector3d((100 - 159.5) / 300 * z, y, z), Eigen::Vector3d::UnitX(), 0});
   config.k_neighbours = 20;
-  EXPECT_TRUE(match_edges(one, blob_index, camera, Eigen::Isometry3d::Identity(), config, &stats).empty());
+  EXPECT_TRUE(
+      match_edges(one, blob_index, camera, Eigen::Isometry3d::Identity(), config, 30.0, &stats).empty());
   EXPECT_EQ(stats.not_collinear, 1u);
 }
 
