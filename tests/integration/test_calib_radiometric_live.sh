@@ -10,11 +10,18 @@
 #                 simulator's truth rig (the camera's true response, K and B)
 # Expected: the set points the capture covers whole (at least 5 of 30..50) settle, validation (38, 46) within
 # 0.1 C, the fit within 0.1 C of the truth over its range, --write-rig writes the rig with the new radiometry.
+# The run takes its drift-test window from a --config file (radiometric.settle.window_s 3 s: the set points
+# dwell 10 s, the default window is 60 s).
 # resource-lock: gige_loopback
 # (GigE Vision's GVCP port 3956 and the Livox ports 55000/65000 on 127.0.0.1 are fixed: one user at a time.)
 source "$(dirname "$0")/lib.sh"
 CALIB=("$BIN/thermolio-calib")
 cd "$WORK"  # the daemon's output.directory ("out") lands in the work dir
+
+log "a --config file: --print-default-config with radiometric.settle.window_s 3 s (the dwells are 10 s)"
+"${CALIB[@]}" radiometric --print-default-config | sed 's/^    window_s: 60.0$/    window_s: 3.0/' \
+  > "$WORK/radiometric.yaml" || fail "--print-default-config"
+grep -q "^    window_s: 3.0$" "$WORK/radiometric.yaml" || fail "no settle.window_s in $(head -c 1500 "$WORK/radiometric.yaml")"
 
 log "simulator live in blackbody mode"
 start sim "$BIN/thermolio-sim" --scene overpass --live --duration 0 --truth "$WORK/truth" --thermal-rate-hz 5 \
@@ -34,7 +41,7 @@ wait_until 30 "the camera streaming" bash -c "'$BIN/thermolio-ctl' status --devi
 log "thermolio-calib radiometric --live: capture on the rig until the schedule ends, then calibrate"
 rc=0
 "${CALIB[@]}" radiometric --live --references "$SCHEDULE" --device sim-rig --timeout 10 \
-  --frame-interval-s 0.5 --settle-window-s 3 --validate 38,46 --truth "$WORK/truth/rig.yaml" \
+  --frame-interval-s 0.5 --config "$WORK/radiometric.yaml" --validate 38,46 --truth "$WORK/truth/rig.yaml" \
   --out "$WORK/calib-out" --write-rig "$WORK/calibrated.yaml" --json > "$WORK/result.json" 2> "$WORK/calib.log" || rc=$?
 expect_eq "$rc" 0 "thermolio-calib radiometric --live exit code ($(tail -n 20 "$WORK/calib.log"))"
 summary=$(python3 - "$WORK/result.json" <<'PY'
@@ -45,7 +52,7 @@ used = [w["temperature_c"] for w in d["recording"]["windows"] if w["mean_frames"
 assert len(used) >= 5 and min(used) >= 30, used  # the warm-up is cut, 30..50 whole
 assert d["recording"]["schedule_clock"] == "utc"
 assert d["validation_points"] == 2, d["validation_points"]
-assert all(p["settled"] for p in d["measurement"]["set_points"])
+assert all(p["settled"] for p in d["measurement"]["set_points"])  # in 10 s dwells: the 3 s window of --config
 assert d["max_abs_error_c"] <= 0.1, d["max_abs_error_c"]          # validation
 assert d["truth"]["max_abs_error_c"] <= 0.1, d["truth"]["max_abs_error_c"]
 print("set points %s, K %.3f, B %.2f, validation max |dT| %.4f C, against the truth %.4f C, %s" % (

@@ -8,24 +8,33 @@
 // edge (the projected edge direction must be orthogonal to the thermal gradient n).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 #include "common/calib/extrinsic/ThermalEdgeIndex.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/PinholeCamera.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct EdgeMatchingConfig {
-  int k_neighbours = 5;                 // kappa of Eq. 5
-  double match_radius_px = 30;          // all k neighbours within this distance of the projection
-  double max_direction_angle_deg = 15;  // projected LiDAR edge vs image line
+  int k_neighbours =
+      config::key(&k_neighbours, "k_neighbours", 5, {2, 100},
+                  "Thermal edge pixels the line of a match is fitted through (kappa of Eq. 5)");
+  double max_direction_angle_deg =
+      config::key(&max_direction_angle_deg, "max_direction_angle_deg", 15.0, {config::positive, 90.0},
+                  "Largest angle between the projected LiDAR edge and the image line, degrees");
   // Collinearity: RMS distance of the neighbours from their line, sqrt(lambda_min / k).
-  double max_line_thickness_px = 1.0;
+  double max_line_thickness_px =
+      config::key(&max_line_thickness_px, "max_line_thickness_px", 1.0, config::positive,
+                  "Largest RMS distance of the neighbours from their line, pixels (collinearity)");
   // Step along the LiDAR edge used to project its direction (a chord, so distortion is included).
-  double direction_step_m = 0.05;
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  double direction_step_m = config::key(&direction_step_m, "direction_step_m", 0.05, config::positive,
+                                        "Chord along the LiDAR edge whose projection gives its image "
+                                        "direction, metres");
+  // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
+  void validate(const std::string& where = "extrinsic.solver.matching") const;
 };
 
 struct EdgeMatch {
@@ -47,8 +56,11 @@ struct EdgeMatchStats {
   std::size_t matched = 0;
 };
 
+// All k neighbours of a match lie within match_radius_px (> 0) of its projection: the radius is the solver's
+// stage (ExtrinsicSolverConfig::match_radius_px), not a setting of the matching.
 std::vector<EdgeMatch> match_edges(const LidarEdges& lidar_edges, const ThermalEdgeIndex& thermal_index,
                                    const camera::PinholeCamera& camera, const Eigen::Isometry3d& T_cam_lidar,
-                                   const EdgeMatchingConfig& config, EdgeMatchStats* stats = nullptr);
+                                   const EdgeMatchingConfig& config, double match_radius_px,
+                                   EdgeMatchStats* stats = nullptr);
 
 }  // namespace thermolio::calib
