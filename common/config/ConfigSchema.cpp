@@ -270,12 +270,30 @@ void ConfigSchema::set(std::string_view key, std::string_view value, bool allow_
   const std::string source = "set " + std::string(key);
   const Entry* e = find(key);
   if (e == nullptr) {
-    std::string runtime_keys;
+    if (!allow_non_runtime) {
+      std::string runtime_keys;
+      for (const auto& entry : entries_) {
+        if (entry->runtime) runtime_keys += (runtime_keys.empty() ? "" : ", ") + entry->key;
+      }
+      throw ConfigError(source, std::string(key),
+                        "unknown key (keys settable at run time: " +
+                            (runtime_keys.empty() ? std::string("none") : runtime_keys) + ")");
+    }
+    // A command line may set any key: name those whose last part is the one given, as a misplaced group is
+    // the likely mistake, else point at the reference.
+    const std::string_view leaf =
+        key.substr(key.rfind('.') == std::string_view::npos ? 0 : key.rfind('.') + 1);
+    std::string alike;
     for (const auto& entry : entries_) {
-      if (entry->runtime) runtime_keys += (runtime_keys.empty() ? "" : ", ") + entry->key;
+      const std::string& k = entry->key;
+      if (k.size() >= leaf.size() && k.compare(k.size() - leaf.size(), leaf.size(), leaf) == 0 &&
+          (k.size() == leaf.size() || k[k.size() - leaf.size() - 1] == '.')) {
+        alike += (alike.empty() ? "" : ", ") + k;
+      }
     }
     throw ConfigError(source, std::string(key),
-                      "unknown key (keys settable at run time: " + runtime_keys + ")");
+                      alike.empty() ? "unknown key (the program's --print-config-reference lists its keys)"
+                                    : "unknown key; did you mean " + alike + "?");
   }
   if (!e->runtime && !allow_non_runtime) {
     throw ConfigError(source, e->key, "cannot be changed while running; edit the config file and restart");

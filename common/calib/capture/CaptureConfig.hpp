@@ -3,7 +3,7 @@
 // stands still ~15 s while the Livox's non-repetitive pattern fills the field of view).
 #include <string>
 
-#include "common/calib/KeyChecks.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -32,7 +32,7 @@ struct CaptureConfig {
   double min_lidar_span_s = config::key(&min_lidar_span_s, "min_lidar_span_s", 1.0, config::non_negative,
                                         "A capture whose LiDAR data spans less than this is refused, "
                                         "seconds; at most duration_s");
-  int min_thermal_frames = config::key(&min_thermal_frames, "min_thermal_frames", 1, at_least(1),
+  int min_thermal_frames = config::key(&min_thermal_frames, "min_thermal_frames", 1, config::at_least(1),
                                        "A capture with fewer thermal frames is refused");
 
   // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)

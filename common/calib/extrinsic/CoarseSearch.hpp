@@ -10,10 +10,10 @@
 #include <cstddef>
 #include <string>
 
-#include "common/calib/KeyChecks.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/PinholeCamera.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -34,7 +34,7 @@ struct CoarseSearchConfig {
                                      "pixel up to this, pixels");
   // At most this many edge points (evenly spread over the list) are scored per pose.
   std::size_t max_points =
-      config::key(&max_points, "max_points", std::size_t{400}, at_least<std::size_t>(10),
+      config::key(&max_points, "max_points", std::size_t{400}, config::at_least<std::size_t>(10),
                   "At most this many LiDAR edge points (evenly spread) are scored per pose");
   // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
   // naming `where`.<key>. The solver fills this Config from its own keys (ExtrinsicSolverConfig::coarse_*).

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "common/calib/KeyChecks.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/CameraIntrinsics.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -34,9 +34,9 @@ struct ExtrinsicFigureConfig {
                   "Radius of the projected cloud points, pixels (edge points are drawn 2 px)");
   int upscale = config::key(&upscale, "upscale", 2, {1, 8},
                             "Image figures are enlarged by this factor (nearest neighbour) for reading");
-  int cloud_width_px = config::key(&cloud_width_px, "cloud_width_px", 1600, at_least(64),
+  int cloud_width_px = config::key(&cloud_width_px, "cloud_width_px", 1600, config::at_least(64),
                                    "Width of the colourised-cloud figure, pixels");
-  int cloud_height_px = config::key(&cloud_height_px, "cloud_height_px", 1000, at_least(64),
+  int cloud_height_px = config::key(&cloud_height_px, "cloud_height_px", 1000, config::at_least(64),
                                     "Height of the colourised-cloud figure, pixels");
   double cloud_voxel_size_m = config::key(&cloud_voxel_size_m, "cloud_voxel_size_m", 0.05, config::positive,
                                           "Splat size of the colourised cloud, metres");
@@ -46,7 +46,7 @@ struct ExtrinsicFigureConfig {
       config::key(&cloud_azimuth_deg, "cloud_azimuth_deg", 200.0, config::Check<double>{},
                   "Colourised-cloud view: azimuth of the eye counter-clockwise from the LiDAR's +x, degrees");
   double cloud_elevation_deg =
-      config::key(&cloud_elevation_deg, "cloud_elevation_deg", 25.0, interval(-90, false, 90, false),
+      config::key(&cloud_elevation_deg, "cloud_elevation_deg", 25.0, config::interval(-90, false, 90, false),
                   "Colourised-cloud view: elevation of the eye above the LiDAR's horizontal, degrees");
   // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
   // naming `where`.<key>.

@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "common/calib/KeyChecks.hpp"
 #include "common/calib/extrinsic/EdgeMatching.hpp"
 #include "common/calib/extrinsic/LidarPointNoise.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/CameraIntrinsics.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -93,7 +93,7 @@ struct ExtrinsicSolverConfig {
 
   // Verdicts.
   std::size_t min_matches =
-      config::key(&min_matches, "min_matches", std::size_t{30}, at_least<std::size_t>(6),
+      config::key(&min_matches, "min_matches", std::size_t{30}, config::at_least<std::size_t>(6),
                   "Fewer matches in any stage: refused (six unknowns)");
   // Of the edge points inside the image, at least this fraction must match at the last radius: a solve
   // that settled on wrong neighbouring edges leaves many points without a parallel edge nearby.

@@ -18,17 +18,18 @@
 #include <string>
 #include <vector>
 
-#include "common/calib/KeyChecks.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct ThermalEdgeConfig {
   // Robust normalisation: percentiles of the finite temperatures the image is clipped to.
-  double clip_low_pct = config::key(&clip_low_pct, "clip_low_pct", 0.5, interval(0, true, 50, false),
+  double clip_low_pct = config::key(&clip_low_pct, "clip_low_pct", 0.5, config::interval(0, true, 50, false),
                                     "Temperatures below this percentile of the image are clipped to it, %");
-  double clip_high_pct = config::key(&clip_high_pct, "clip_high_pct", 99.5, interval(50, false, 100, true),
-                                     "Temperatures above this percentile of the image are clipped to it, %");
+  double clip_high_pct =
+      config::key(&clip_high_pct, "clip_high_pct", 99.5, config::interval(50, false, 100, true),
+                  "Temperatures above this percentile of the image are clipped to it, %");
   // Gaussian smoothing before the gradients (sigma in pixels; 0 turns it off).
   double smoothing_sigma_px =
       config::key(&smoothing_sigma_px, "smoothing_sigma_px", 1.0, {0.0, 20.0},
@@ -36,7 +37,7 @@ struct ThermalEdgeConfig {
   // Canny thresholds: the high threshold is this percentile of the gradient magnitudes over the image,
   // the low one high * low_high_ratio; both at least min_gradient_k_per_px.
   double high_threshold_pct =
-      config::key(&high_threshold_pct, "high_threshold_pct", 90.0, interval(0, false, 100, false),
+      config::key(&high_threshold_pct, "high_threshold_pct", 90.0, config::interval(0, false, 100, false),
                   "Canny's high threshold is this percentile of the image's gradient magnitudes, %");
   double low_high_ratio = config::key(&low_high_ratio, "low_high_ratio", 0.4, {config::positive, 1.0},
                                       "Canny's low threshold as a fraction of the high one");
@@ -51,12 +52,13 @@ struct ThermalEdgeConfig {
       config::key(&contrast_offset_px, "contrast_offset_px", 2.5, {config::positive, 20.0},
                   "The contrast is taken between the two sides this far along the gradient, pixels");
   // Connected edge segments (8-neighbourhood) with fewer pixels are dropped.
-  int min_segment_length_px = config::key(&min_segment_length_px, "min_segment_length_px", 15, at_least(1),
-                                          "Connected edge segments with fewer pixels are dropped");
+  int min_segment_length_px =
+      config::key(&min_segment_length_px, "min_segment_length_px", 15, config::at_least(1),
+                  "Connected edge segments with fewer pixels are dropped");
   // Edge pixels within this distance of the image border or of a non-finite pixel are dropped (the
   // smoothing and Sobel kernels see padding there).
   int border_margin_px =
-      config::key(&border_margin_px, "border_margin_px", 3, at_least(1),
+      config::key(&border_margin_px, "border_margin_px", 3, config::at_least(1),
                   "Edge pixels this close to the image border or a non-finite pixel are dropped, pixels");
   // Sub-pixel localisation along the gradient (step 6 above).
   bool subpixel = config::key(&subpixel, "subpixel", true,

@@ -11,6 +11,7 @@
 
 #include "common/calib/intrinsic/ChessboardGeometry.hpp"
 #include "common/calib/intrinsic/ThermalPreprocessing.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -33,10 +34,10 @@ struct ChessboardDetectorConfig {
       config::key(&refine_subpixel, "refine_subpixel", true, "Refine every detection with cornerSubPix");
   // upper bound; shrunk to stay within half a square
   int subpixel_half_window_px = config::key(
-      &subpixel_half_window_px, "subpixel_half_window_px", 8, at_least(1),
+      &subpixel_half_window_px, "subpixel_half_window_px", 8, config::at_least(1),
       "Largest half-size of the cornerSubPix window, pixels (shrunk to stay within half a square)");
   int subpixel_max_iterations = config::key(&subpixel_max_iterations, "subpixel_max_iterations", 40,
-                                            at_least(1), "cornerSubPix iterations at most");
+                                            config::at_least(1), "cornerSubPix iterations at most");
   double subpixel_epsilon_px =
       config::key(&subpixel_epsilon_px, "subpixel_epsilon_px", 1e-3, config::positive,
                   "cornerSubPix stops when a corner moves less than this, pixels");

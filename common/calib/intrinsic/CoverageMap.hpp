@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "common/calib/KeyChecks.hpp"
 #include "common/calib/intrinsic/ChessboardGeometry.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct CoverageMapConfig {
-  int cells_x = config::key(&cells_x, "cells_x", 10, at_least(1),
+  int cells_x = config::key(&cells_x, "cells_x", 10, config::at_least(1),
                             "Columns of the grid whose share of cells the boards cover (cell_fraction)");
-  int cells_y = config::key(&cells_y, "cells_y", 8, at_least(1),
+  int cells_y = config::key(&cells_y, "cells_y", 8, config::at_least(1),
                             "Rows of the grid whose share of cells the boards cover (cell_fraction)");
 };
 

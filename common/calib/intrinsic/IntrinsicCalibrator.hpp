@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "common/calib/KeyChecks.hpp"
 #include "common/calib/intrinsic/ChessboardGeometry.hpp"
 #include "common/camera/CameraIntrinsics.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
 
 struct IntrinsicCalibrationConfig {
   // Zhang's closed form needs 3 views for 5 unknowns of K (2 constraints per view); 3 is the floor.
-  int min_views =
-      config::key(&min_views, "min_views", 6, at_least(3), "Fewer usable views (after rejection): refused");
+  int min_views = config::key(&min_views, "min_views", 6, config::at_least(3),
+                              "Fewer usable views (after rejection): refused");
   double max_rms_px = config::key(&max_rms_px, "max_rms_px", 1.0, config::positive,
                                   "An overall reprojection RMS above this is refused, pixels");
   // A view is an outlier when its RMS exceeds max(outlier_factor * median view RMS, outlier_floor_px); the
@@ -31,10 +31,10 @@ struct IntrinsicCalibrationConfig {
   double outlier_floor_px = config::key(&outlier_floor_px, "outlier_floor_px", 0.5, config::positive,
                                         "A view whose RMS is below this is never an outlier, pixels");
   double max_rejected_fraction =
-      config::key(&max_rejected_fraction, "max_rejected_fraction", 0.3, interval(0, true, 1, false),
+      config::key(&max_rejected_fraction, "max_rejected_fraction", 0.3, config::interval(0, true, 1, false),
                   "Never reject more than this share of the views");
   bool fix_k3 = config::key(&fix_k3, "fix_k3", false, "Keep k3 = 0 (narrow lenses: k3 is poorly observable)");
-  int max_iterations = config::key(&max_iterations, "max_iterations", 200, at_least(1),
+  int max_iterations = config::key(&max_iterations, "max_iterations", 200, config::at_least(1),
                                    "Levenberg-Marquardt iterations of cv::calibrateCamera at most");
   double epsilon = config::key(&epsilon, "epsilon", 1e-12, config::positive,
                                "cv::calibrateCamera stops when a step changes the parameters less than this");

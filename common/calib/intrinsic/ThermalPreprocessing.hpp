@@ -12,7 +12,7 @@
 #include <opencv2/core/mat.hpp>
 #include <string>
 
-#include "common/calib/KeyChecks.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -28,7 +28,8 @@ struct ThermalPreprocessConfig {
   double clahe_clip_limit =
       config::key(&clahe_clip_limit, "clahe_clip_limit", 2.0, config::non_negative,
                   "CLAHE clip limit, a multiple of the mean histogram bin (OpenCV's meaning); 0: no CLAHE");
-  int clahe_tiles = config::key(&clahe_tiles, "clahe_tiles", 8, at_least(1), "CLAHE tiles per image side");
+  int clahe_tiles =
+      config::key(&clahe_tiles, "clahe_tiles", 8, config::at_least(1), "CLAHE tiles per image side");
 };
 
 // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)

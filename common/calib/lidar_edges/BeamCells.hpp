@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "common/calib/KeyChecks.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -23,7 +23,7 @@ struct BeamCellConfig {
       config::key(&range_gap_m, "range_gap_m", 0.10, config::positive,
                   "A larger jump between the sorted ranges of a cell starts another surface, "
                   "metres");
-  int min_points = config::key(&min_points, "min_points", 3, at_least(1),
+  int min_points = config::key(&min_points, "min_points", 3, config::at_least(1),
                                "A cell's range cluster with fewer points is dropped (stray returns)");
   // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
   void validate(const std::string& where = "extrinsic.lidar_edges.beam_cells") const;

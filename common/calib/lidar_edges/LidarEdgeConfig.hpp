@@ -4,8 +4,8 @@
 // Defaults suit a Livox Avia / Mid-70 scan of ~15 s of a scene 2..15 m away (2 cm range noise).
 #include <string>
 
-#include "common/calib/KeyChecks.hpp"
 #include "common/calib/lidar_edges/BeamCells.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -24,7 +24,7 @@ struct LidarEdgeConfig {
                                        "voxel_size_m");
   // Region growing (PCL): neighbours joined while their normals differ by less than this and a region
   // grows on only from points whose curvature is below the threshold.
-  int region_neighbours = config::key(&region_neighbours, "region_neighbours", 20, at_least(3),
+  int region_neighbours = config::key(&region_neighbours, "region_neighbours", 20, config::at_least(3),
                                       "Neighbours region growing looks at per point");
   double smoothness_threshold_deg =
       config::key(&smoothness_threshold_deg, "smoothness_threshold_deg", 4.0, config::positive,
@@ -35,7 +35,7 @@ struct LidarEdgeConfig {
   // A region becomes a plane with at least this many voxels, after dropping voxels farther than
   // plane_inlier_distance_m from its least-squares plane, when the RMS distance of the rest is below
   // max_plane_rms_m.
-  int min_plane_points = config::key(&min_plane_points, "min_plane_points", 80, at_least(3),
+  int min_plane_points = config::key(&min_plane_points, "min_plane_points", 80, config::at_least(3),
                                      "A region becomes a plane with at least this many voxels (inliers)");
   double plane_inlier_distance_m =
       config::key(&plane_inlier_distance_m, "plane_inlier_distance_m", 0.03, config::positive,
@@ -46,7 +46,7 @@ struct LidarEdgeConfig {
   // Only planes meeting at more than this angle (and less than 180 minus it) make an edge: the paper's
   // non-parallel pairs; shallower ones locate their line poorly.
   double min_plane_angle_deg =
-      config::key(&min_plane_angle_deg, "min_plane_angle_deg", 30.0, interval(0, false, 90, false),
+      config::key(&min_plane_angle_deg, "min_plane_angle_deg", 30.0, config::interval(0, false, 90, false),
                   "Only planes meeting at more than this angle (and less than 180 minus it) make an edge, "
                   "degrees");
   // Depth continuity: a stretch of the line is kept where BOTH planes have scan points (beam-cell means)

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "common/calib/KeyChecks.hpp"
 #include "common/calib/radiometric/LinearBandFit.hpp"
 #include "common/calib/radiometric/SettleTest.hpp"
 #include "common/calib/radiometric/SourceRoi.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -37,7 +37,7 @@ struct BlackbodyMeasurementConfig {
   SettleTestConfig settle = config::group(&settle, "settle");
   // Frames (from the end) whose mean the source is located in.
   std::size_t locate_frames =
-      config::key(&locate_frames, "locate_frames", std::size_t{5}, at_least<std::size_t>(1),
+      config::key(&locate_frames, "locate_frames", std::size_t{5}, config::at_least<std::size_t>(1),
                   "The source is located in the mean of this many frames from the end of a set point");
   // Nominal band of the first K/B fit that gives dDN/dT for the drift test.
   double nominal_band_min_um = config::key(&nominal_band_min_um, "nominal_band_min_um", 8.0, config::positive,

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/calib/radiometric/LinearBandFit.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 #include "common/radiometry/RadiometricParameters.hpp"
 
@@ -38,7 +39,7 @@ struct EffectiveBandFitConfig {
                                       "lower_limit_um");
   double min_band_width_um = config::key(&min_band_width_um, "min_band_width_um", 0.2, config::positive,
                                          "The fitted band's edges stay at least this far apart, micrometres");
-  int max_iterations = config::key(&max_iterations, "max_iterations", 100, at_least(1),
+  int max_iterations = config::key(&max_iterations, "max_iterations", 100, config::at_least(1),
                                    "Levenberg-Marquardt iterations of the band fit at most");
   // converged when an accepted step moves both edges less than this
   double step_tolerance_um = config::key(&step_tolerance_um, "step_tolerance_um", 1e-7, config::positive,

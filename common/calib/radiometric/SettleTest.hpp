@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "common/calib/KeyChecks.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -35,7 +35,7 @@ struct SettleTestConfig {
   double max_drift_mk_per_s = config::key(&max_drift_mk_per_s, "max_drift_mk_per_s", 0.5, config::positive,
                                           "A frame counts as settled when the drift is below this, mK/s");
   std::size_t min_settled_frames =
-      config::key(&min_settled_frames, "min_settled_frames", std::size_t{5}, at_least<std::size_t>(2),
+      config::key(&min_settled_frames, "min_settled_frames", std::size_t{5}, config::at_least<std::size_t>(2),
                   "A set point with fewer settled frames is refused");
   // The keys' own checks; throws config::KeyRefused (an std::invalid_argument) naming `where`.<key>.
   void validate(const std::string& where = "radiometric.settle") const;

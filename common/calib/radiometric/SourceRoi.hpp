@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "common/calib/KeyChecks.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::calib {
@@ -27,11 +27,11 @@ struct SourceRoiConfig {
                   "Least difference between the median DN of the centre and of the border (either sign) that "
                   "counts as a visible source, DN");
   // Least fraction of the image the source must cover (an extended source fills most of the view).
-  double min_source_fraction_of_image =
-      config::key(&min_source_fraction_of_image, "min_source_fraction_of_image", 0.05,
-                  interval(0, false, 1, false), "Least fraction of the image the located source must cover");
+  double min_source_fraction_of_image = config::key(
+      &min_source_fraction_of_image, "min_source_fraction_of_image", 0.05,
+      config::interval(0, false, 1, false), "Least fraction of the image the located source must cover");
   // Width of the image border whose median DN is the background, px.
-  int border_px = config::key(&border_px, "border_px", 8, at_least(1),
+  int border_px = config::key(&border_px, "border_px", 8, config::at_least(1),
                               "Width of the image border whose median DN is the background, pixels");
   // Side of the central square whose median DN is the source's, as a fraction of the image's smaller side.
   double centre_fraction =

@@ -129,6 +129,19 @@ TEST(ConfigSet, AssignmentsWithoutKeyOrEqualsSignAreRefusedNamingTheOption) {
     }
   }
   try {
+    schema.set_assignment("speed_m_s=2");  // in a group: the message names the key it may have meant
+    ADD_FAILURE() << "speed_m_s=2 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "speed_m_s");
+    EXPECT_THAT(e.what(), HasSubstr("did you mean limits.speed_m_s?"));
+  }
+  try {
+    schema.set_assignment("no_such_key=2");
+    ADD_FAILURE() << "no_such_key=2 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--print-config-reference"));
+  }
+  try {
     schema.set_assignment("count=11");
     ADD_FAILURE() << "count=11 was accepted";
   } catch (const ConfigError& e) {
