@@ -7,19 +7,17 @@
 
 namespace thermolio::radiometry {
 
+void BandRadianceTableConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  if (max_temperature_c <= min_temperature_c)
+    config::refuse(where, "max_temperature_c", max_temperature_c, "must be above min_temperature_c");
+  if ((max_temperature_c - min_temperature_c) / step_k > 1e7)
+    config::refuse(where, "step_k", step_k, "gives more than 1e7 nodes over the temperature range");
+}
+
 BandRadianceTable::BandRadianceTable(const SpectralResponse& response, const BandRadianceTableConfig& config)
     : response_(response), config_(config) {
-  if (!std::isfinite(config.min_temperature_c) || kelvin_from_celsius(config.min_temperature_c) <= 0.0) {
-    throw std::invalid_argument(
-        "BandRadianceTableConfig.min_temperature_c must be finite and above -273.15, got " +
-        std::to_string(config.min_temperature_c));
-  }
-  if (!std::isfinite(config.max_temperature_c) || config.max_temperature_c <= config.min_temperature_c) {
-    throw std::invalid_argument(
-        "BandRadianceTableConfig.max_temperature_c must be finite and above "
-        "min_temperature_c, got " +
-        std::to_string(config.max_temperature_c));
-  }
+  config.validate();
   const double span_k = config.max_temperature_c - config.min_temperature_c;
   if (!std::isfinite(config.step_k) || config.step_k <= 0.0 || span_k / config.step_k > 1e7) {
     throw std::invalid_argument(

@@ -12,15 +12,27 @@
 #include <string>
 #include <vector>
 
+#include "common/config/Key.hpp"
+#include "common/radiometry/Planck.hpp"
 #include "common/radiometry/SpectralResponse.hpp"
 
 namespace thermolio::radiometry {
 
 struct BandRadianceTableConfig {
   // The range covers a clear night sky (about -60 C effective in the LWIR) to hot machinery.
-  double min_temperature_c = -100.0;
-  double max_temperature_c = 300.0;
-  double step_k = 0.25;
+  double min_temperature_c =
+      config::key(&min_temperature_c, "min_temperature_c", -100.0,
+                  {"> -273.15 (above 0 K)", [](const double& t_c) { return kelvin_from_celsius(t_c) > 0.0; }},
+                  "Lowest temperature of the L(T) table, degC (scenes colder than this are refused)");
+  double max_temperature_c =
+      config::key(&max_temperature_c, "max_temperature_c", 300.0,
+                  "Highest temperature of the L(T) table, degC; above min_temperature_c");
+  double step_k = config::key(&step_k, "step_k", 0.25, config::positive,
+                              "Spacing of the table's nodes, kelvin (at most 1e7 nodes over the range)");
+
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>.
+  void validate(const std::string& where = "BandRadianceTableConfig") const;
 };
 
 class BandRadianceTable {

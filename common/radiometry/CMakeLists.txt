@@ -7,4 +7,5 @@ thermolio_library(thermolio_common_radiometry
     BandRadiance.cpp
     BandRadianceTable.cpp
     RadiometricModel.cpp
-    GainOffsetFit.cpp)
+    GainOffsetFit.cpp
+  PUBLIC_LINK thermolio_common_config)

@@ -17,12 +17,7 @@ constexpr float kOffsets[EdgeSupersampler::kSubsamples][2] = {
 EdgeSupersampler::EdgeSupersampler(const PixelRays& rays, const radiometry::BandRadianceTable& table,
                                    const EdgeSupersamplerConfig& config)
     : rays_(rays), table_(table), config_(config) {
-  if (!(config.face_angle_deg > 0.0 && config.face_angle_deg < 180.0))
-    throw std::invalid_argument("EdgeSupersamplerConfig.face_angle_deg must be in (0, 180)");
-  if (!(config.depth_step_fraction > 0.0 && std::isfinite(config.depth_step_fraction)))
-    throw std::invalid_argument("EdgeSupersamplerConfig.depth_step_fraction must be positive");
-  if (!(config.min_contrast_k >= 0.0 && std::isfinite(config.min_contrast_k)))
-    throw std::invalid_argument("EdgeSupersamplerConfig.min_contrast_k must be >= 0");
+  config::validate_keys(config, "EdgeSupersamplerConfig");
   if (rays.width_px() < 2 || rays.height_px() < 2)
     throw std::invalid_argument("EdgeSupersampler needs an image of at least 2 x 2 pixels");
   min_normal_dot_ = static_cast<float>(std::cos(config.face_angle_deg * std::numbers::pi / 180.0));

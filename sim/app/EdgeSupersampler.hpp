@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "common/config/Key.hpp"
 #include "common/radiometry/BandRadianceTable.hpp"
 #include "sim/app/SceneSampleAssembly.hpp"
 #include "sim/thermal/PixelRays.hpp"
@@ -23,15 +24,24 @@
 namespace thermolio::sim {
 
 struct EdgeSupersamplerConfig {
-  bool enabled = true;
+  bool enabled = config::key(&enabled, "enabled", true,
+                             "Integrate the pixels on edges between surfaces with four sub-pixel rays");
   // Neighbours whose normals differ by more than this angle are different faces.
-  double face_angle_deg = 25.0;
+  double face_angle_deg = config::key(
+      &face_angle_deg, "face_angle_deg", 25.0,
+      {"> 0 and < 180", [](const double& deg) { return deg > 0.0 && deg < 180.0; }},
+      "Neighbours whose surface normals differ by more than this angle are different faces, degrees");
   // Neighbours on the same face whose hit distances differ by more than this fraction of the nearer one
   // are a depth step (a surface folding behind itself).
-  double depth_step_fraction = 0.05;
+  double depth_step_fraction =
+      config::key(&depth_step_fraction, "depth_step_fraction", 0.05, config::positive,
+                  "Neighbours whose hit distances differ by more than this fraction of the nearer one are a "
+                  "depth step");
   // ... and only where the two centre rays see temperatures (object or reflected) this far apart, or
   // different emissivities.
-  double min_contrast_k = 0.05;
+  double min_contrast_k = config::key(&min_contrast_k, "min_contrast_k", 0.05, config::non_negative,
+                                      "Only edges whose two sides differ by this much (object or reflected "
+                                      "temperature, kelvin) or in emissivity are integrated");
 };
 
 class EdgeSupersampler {

@@ -4,4 +4,5 @@ include(ThermolioAravis)
 
 thermolio_library(thermolio_sim_gige
   SOURCES DeviceClock.cpp GigECameraServer.cpp
+  PUBLIC_LINK thermolio_common_config
   PRIVATE_LINK thermolio_aravis spdlog::spdlog)

@@ -6,17 +6,8 @@
 
 namespace thermolio::sim::gige {
 
-void validate(const DeviceClockConfig& config) {
-  // 2^63 ns is 292 years: far beyond any power-on time, so the sum with run time cannot overflow.
-  if (!std::isfinite(config.device_clock_at_start_s) || config.device_clock_at_start_s < 0.0 ||
-      config.device_clock_at_start_s > 1.0e9) {
-    throw std::invalid_argument("DeviceClockConfig.device_clock_at_start_s must be in [0, 1e9] s, got " +
-                                std::to_string(config.device_clock_at_start_s));
-  }
-  if (!std::isfinite(config.drift_ppm) || std::abs(config.drift_ppm) >= 1000.0) {
-    throw std::invalid_argument("DeviceClockConfig.drift_ppm must be in (-1000, 1000), got " +
-                                std::to_string(config.drift_ppm));
-  }
+void validate(const DeviceClockConfig& config, const std::string& where) {
+  config::validate_keys(config, where);
 }
 
 DeviceClock::DeviceClock(const DeviceClockConfig& config, int64_t host_start_ns)

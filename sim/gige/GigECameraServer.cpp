@@ -35,8 +35,10 @@ constexpr guint32 kModelNameAddress = 0x0068;
 constexpr guint32 kBootstrapStringBytes = 32;
 constexpr size_t kSerialNumberBytes = 16;
 constexpr uint16_t kGvcpPort = 3956;
-// The fake camera's sensor (ARV_FAKE_CAMERA_SENSOR_WIDTH/HEIGHT): Width and Height cannot exceed it.
-constexpr uint32_t kSensorMaxPx = ARV_FAKE_CAMERA_SENSOR_WIDTH;
+static_assert(kFakeCameraSensorMaxPx == ARV_FAKE_CAMERA_SENSOR_WIDTH &&
+              kFakeCameraSensorMaxPx == ARV_FAKE_CAMERA_SENSOR_HEIGHT);
+static_assert(kSerialNumberBytes == 16 && kBootstrapStringBytes == 32,
+              "bootstrap_string_check's lengths in GigECameraServer.hpp");
 
 std::optional<ArvPixelFormat> pixel_format_value(std::string_view name) {
   if (name == "Mono16") return ARV_PIXEL_FORMAT_MONO_16;
@@ -49,14 +51,6 @@ bool printable_ascii(const std::string& text) {
     if (c < 0x20 || c > 0x7e) return false;
   }
   return true;
-}
-
-void check_string(const std::string& value, size_t capacity, const char* field) {
-  if (value.empty() || value.size() >= capacity || !printable_ascii(value)) {
-    throw std::invalid_argument(std::string("GigECameraServerConfig.") + field + " must be 1.." +
-                                std::to_string(capacity - 1) + " printable ASCII characters, got '" + value +
-                                "'");
-  }
 }
 
 // The IPv4 address Aravis will bind for an interface given by address or name (it tries both, in this
@@ -140,33 +134,15 @@ int64_t realtime_now_ns() {
 
 }  // namespace
 
-void validate(const GigECameraServerConfig& config) {
-  if (config.interface.empty()) throw std::invalid_argument("GigECameraServerConfig.interface is empty");
-  check_string(config.serial_number, kSerialNumberBytes, "serial_number");
-  check_string(config.vendor_name, kBootstrapStringBytes, "vendor_name");
-  check_string(config.model_name, kBootstrapStringBytes, "model_name");
-  if (config.width_px == 0 || config.width_px > kSensorMaxPx) {
-    throw std::invalid_argument("GigECameraServerConfig.width_px must be 1.." + std::to_string(kSensorMaxPx) +
-                                ", got " + std::to_string(config.width_px));
-  }
-  if (config.height_px == 0 || config.height_px > kSensorMaxPx) {
-    throw std::invalid_argument("GigECameraServerConfig.height_px must be 1.." + std::to_string(kSensorMaxPx) +
-                                ", got " + std::to_string(config.height_px));
-  }
-  if (!pixel_format_value(config.pixel_format)) {
-    throw std::invalid_argument("GigECameraServerConfig.pixel_format must be Mono16 or Mono14, got '" +
-                                config.pixel_format + "'");
-  }
-  if (!std::isfinite(config.frame_rate_hz) || config.frame_rate_hz < 0.1 || config.frame_rate_hz > 1000.0) {
-    throw std::invalid_argument("GigECameraServerConfig.frame_rate_hz must be in [0.1, 1000], got " +
-                                std::to_string(config.frame_rate_hz));
-  }
-  if (!std::isfinite(config.gvsp_lost_packet_ratio) || config.gvsp_lost_packet_ratio < 0.0 ||
-      config.gvsp_lost_packet_ratio > 1.0) {
-    throw std::invalid_argument("GigECameraServerConfig.gvsp_lost_packet_ratio must be in [0, 1], got " +
-                                std::to_string(config.gvsp_lost_packet_ratio));
-  }
-  validate(config.device_clock);
+config::Check<std::string> bootstrap_string_check(std::size_t max_chars) {
+  return {"1 .. " + std::to_string(max_chars) + " printable ASCII characters",
+          [max_chars](const std::string& text) {
+            return !text.empty() && text.size() <= max_chars && printable_ascii(text);
+          }};
+}
+
+void validate(const GigECameraServerConfig& config, const std::string& where) {
+  config::validate_keys(config, where);
 }
 
 struct GigECameraServer::Impl {

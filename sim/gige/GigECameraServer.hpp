@@ -38,30 +38,49 @@
 #include <string>
 #include <string_view>
 
+#include "common/config/Key.hpp"
 #include "sim/gige/DeviceClock.hpp"
 
 namespace thermolio::sim::gige {
 
+// The fake camera's sensor (Aravis's ARV_FAKE_CAMERA_SENSOR_WIDTH/HEIGHT): Width and Height cannot exceed it.
+inline constexpr uint32_t kFakeCameraSensorMaxPx = 2048;
+
+// A GigE Vision bootstrap string of at most max_chars printable ASCII characters (not empty).
+config::Check<std::string> bootstrap_string_check(std::size_t max_chars);
+
 struct GigECameraServerConfig {
   // Interface to listen on, by name ("lo", "eth0") or IPv4 address ("127.0.0.1"), as Aravis accepts.
-  std::string interface = "127.0.0.1";
+  std::string interface = config::key(&interface, "interface", "127.0.0.1",
+                                      {"not empty", [](const std::string& name) { return !name.empty(); }},
+                                      "Interface to serve the camera on, by name (lo, eth0) or IPv4 address");
   // GigE Vision strings (bootstrap register sizes: serial < 16, vendor and model < 32 characters).
-  std::string serial_number = "TLSIM0001";
-  std::string vendor_name = "Thermo-LIO";
-  std::string model_name = "SimLWIR-640";
+  std::string serial_number = config::key(&serial_number, "serial_number", "TLSIM0001",
+                                          bootstrap_string_check(15), "The camera's serial number");
+  std::string vendor_name = config::key(&vendor_name, "vendor_name", "Thermo-LIO", bootstrap_string_check(31),
+                                        "The camera's vendor name, as discovery reports it");
+  std::string model_name = config::key(&model_name, "model_name", "SimLWIR-640", bootstrap_string_check(31),
+                                       "The camera's model name, as discovery reports it");
   // Defaults a client finds before it configures the camera (the paper's MV-CI003-GL-N6: 640 x 512, 50 Hz).
   // A client may change them through GenICam; frames follow what the client set.
-  uint32_t width_px = 640;
-  uint32_t height_px = 512;
-  std::string pixel_format = "Mono16";  // "Mono16" or "Mono14"
-  double frame_rate_hz = 50.0;          // 0.1 .. 1000 (the fake camera's AcquisitionFramePeriod range)
-  DeviceClockConfig device_clock;
+  uint32_t width_px = config::key(&width_px, "width_px", 640, {1, kFakeCameraSensorMaxPx},
+                                  "Image width a client finds before it configures the camera, pixels");
+  uint32_t height_px = config::key(&height_px, "height_px", 512, {1, kFakeCameraSensorMaxPx},
+                                   "Image height a client finds before it configures the camera, pixels");
+  std::string pixel_format = config::key(&pixel_format, "pixel_format", "Mono16", {"Mono16", "Mono14"},
+                                         "Pixel format a client finds before it configures the camera");
+  // The fake camera's AcquisitionFramePeriod range.
+  double frame_rate_hz = config::key(&frame_rate_hz, "frame_rate_hz", 50.0, {0.1, 1000.0},
+                                     "Frame rate a client finds before it configures the camera, Hz");
+  DeviceClockConfig device_clock = config::group(&device_clock, "device_clock");
   // Fraction of GVSP packets the camera drops on purpose (0 .. 1), for tests of incomplete frames.
-  double gvsp_lost_packet_ratio = 0.0;
+  double gvsp_lost_packet_ratio =
+      config::key(&gvsp_lost_packet_ratio, "gvsp_lost_packet_ratio", 0.0, {0.0, 1.0},
+                  "Fraction of GVSP packets the camera drops on purpose (tests of incomplete frames)");
 };
 
-// Throws std::invalid_argument naming the field that is wrong and its value.
-void validate(const GigECameraServerConfig& config);
+// Throws config::KeyRefused (an std::invalid_argument) naming the field that is wrong and its value.
+void validate(const GigECameraServerConfig& config, const std::string& where = "GigECameraServerConfig");
 
 // One frame the camera is about to send.
 struct FrameRequest {

@@ -7,11 +7,7 @@ namespace thermolio::sim {
 
 SphereSource::SphereSource(const LivoxScanPatternConfig& pattern, const SphereSourceConfig& config)
     : pattern_(pattern), config_(config) {
-  if (!(config_.radius_m > 0.0) || !(config_.second_return_extra_m >= 0.0)) {
-    throw std::invalid_argument("SphereSourceConfig: radius_m " + std::to_string(config_.radius_m) +
-                                " must be > 0 and second_return_extra_m " +
-                                std::to_string(config_.second_return_extra_m) + " >= 0");
-  }
+  config::validate_keys(config_, "SphereSourceConfig");
 }
 
 EmulatedReturn SphereSource::truth(std::uint64_t k, std::size_t r) const {

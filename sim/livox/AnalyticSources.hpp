@@ -4,6 +4,7 @@
 // still (the IMU measures gravity plus its noise).
 #include <cstdint>
 
+#include "common/config/Key.hpp"
 #include "sim/livox/EmulatedSources.hpp"
 #include "sim/sensors/ImuNoiseModel.hpp"
 #include "sim/sensors/LivoxScanPattern.hpp"
@@ -11,12 +12,17 @@
 namespace thermolio::sim {
 
 struct SphereSourceConfig {
-  double radius_m = 10.0;
+  double radius_m = config::key(&radius_m, "radius_m", 10.0, config::positive,
+                                "Radius of the sphere around the LiDAR every shot hits, metres");
   // With two returns per shot (data types 4, 5), the second return lies this much farther along the ray
   // (a semi-transparent inner shell in front of a wall).
-  double second_return_extra_m = 2.5;
+  double second_return_extra_m =
+      config::key(&second_return_extra_m, "second_return_extra_m", 2.5, config::non_negative,
+                  "Dual returns: the second lies this much farther along the ray, metres");
   // Every n-th shot has no return (the device sends a zero point); 0 = every shot hits.
-  std::uint64_t no_return_every_n_shots = 50;
+  std::uint64_t no_return_every_n_shots =
+      config::key(&no_return_every_n_shots, "no_return_every_n_shots", std::uint64_t{50},
+                  "Every n-th shot has no return (a zero point); 0: every shot hits");
 };
 
 // Shot k: point = radius * ray_direction(k) of the pattern; reflectivity (k * 7) mod 256 so that points are

@@ -5,4 +5,4 @@ thermolio_library(thermolio_sim_sensors
   SOURCES
     LivoxScanPattern.cpp
     ImuNoiseModel.cpp
-  PUBLIC_LINK Eigen3::Eigen)
+  PUBLIC_LINK thermolio_common_config Eigen3::Eigen)

@@ -14,13 +14,6 @@ using util::kRadPerDeg;
 constexpr double kMicroG_m_s2 = 1e-6 * kStandardGravity_m_s2;
 constexpr double kMilliG_m_s2 = 1e-3 * kStandardGravity_m_s2;
 
-void require_non_negative_finite(double value, const char* field) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("ImuNoiseModelConfig.") + field +
-                                " must be >= 0 and finite, got " + std::to_string(value));
-  }
-}
-
 void require_finite(const Eigen::Vector3d& value, const char* name) {
   if (!value.allFinite()) {
     throw std::invalid_argument(std::string("ImuNoiseModel::sample: ") + name + " is not finite: [" +
@@ -32,21 +25,7 @@ void require_finite(const Eigen::Vector3d& value, const char* name) {
 }  // namespace
 
 ImuNoiseModel::ImuNoiseModel(const ImuNoiseModelConfig& config) : config_(config), gaussian_(config.seed) {
-  if (!std::isfinite(config_.sample_rate_hz) || config_.sample_rate_hz <= 0.0) {
-    throw std::invalid_argument("ImuNoiseModelConfig.sample_rate_hz must be positive and finite, got " +
-                                std::to_string(config_.sample_rate_hz));
-  }
-  require_non_negative_finite(config_.gyro_noise_density_deg_s_per_sqrt_hz,
-                              "gyro_noise_density_deg_s_per_sqrt_hz");
-  require_non_negative_finite(config_.accel_noise_density_ug_per_sqrt_hz,
-                              "accel_noise_density_ug_per_sqrt_hz");
-  require_non_negative_finite(config_.gyro_bias_random_walk_rad_s2_per_sqrt_hz,
-                              "gyro_bias_random_walk_rad_s2_per_sqrt_hz");
-  require_non_negative_finite(config_.accel_bias_random_walk_m_s3_per_sqrt_hz,
-                              "accel_bias_random_walk_m_s3_per_sqrt_hz");
-  require_non_negative_finite(config_.gyro_turn_on_bias_sigma_deg_s, "gyro_turn_on_bias_sigma_deg_s");
-  require_non_negative_finite(config_.accel_turn_on_bias_sigma_mg, "accel_turn_on_bias_sigma_mg");
-
+  config::validate_keys(config_, "ImuNoiseModelConfig");
   gyro_bias_rad_s_ = config_.gyro_turn_on_bias_sigma_deg_s * kRadPerDeg * gaussian_vector();
   accel_bias_m_s2_ = config_.accel_turn_on_bias_sigma_mg * kMilliG_m_s2 * gaussian_vector();
 }

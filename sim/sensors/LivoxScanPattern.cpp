@@ -14,13 +14,6 @@ namespace {
 
 using util::kRadPerDeg;
 
-void require_positive_finite(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string("LivoxScanPatternConfig.") + field +
-                                " must be positive and finite, got " + std::to_string(value));
-  }
-}
-
 // Phase of a rotation after t seconds, reduced to [0, 2 pi) through the fractional revolution count, so
 // hours-long runs keep full precision instead of feeding std::cos an argument of millions of radians.
 double rotation_phase_rad(double rate_hz, double t_s) {
@@ -43,29 +36,21 @@ LivoxScanPatternConfig avia_scan_pattern_config() {
   return config;
 }
 
+void LivoxScanPatternConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  if (prism1_rate_hz == prism2_rate_hz) {
+    config::refuse(where, "prism2_rate_hz", prism2_rate_hz,
+                   "equals prism1_rate_hz; equal rates trace one fixed line, not a rosette");
+  }
+  if (fov_shape == LivoxFovShape::kCircular && fov_horizontal_deg != fov_vertical_deg) {
+    config::refuse(where, "fov_vertical_deg", fov_vertical_deg,
+                   "must equal fov_horizontal_deg (" + config::format_value(fov_horizontal_deg) +
+                       ") for a circular FoV");
+  }
+}
+
 LivoxScanPattern::LivoxScanPattern(const LivoxScanPatternConfig& config) : config_(config) {
-  require_positive_finite(config_.point_rate_hz, "point_rate_hz");
-  require_positive_finite(config_.fov_horizontal_deg, "fov_horizontal_deg");
-  require_positive_finite(config_.fov_vertical_deg, "fov_vertical_deg");
-  require_positive_finite(config_.prism1_rate_hz, "prism1_rate_hz");
-  require_positive_finite(config_.prism2_rate_hz, "prism2_rate_hz");
-  if (config_.fov_horizontal_deg >= 180.0 || config_.fov_vertical_deg >= 180.0) {
-    throw std::invalid_argument("LivoxScanPatternConfig: FoV must be below 180 deg, got " +
-                                std::to_string(config_.fov_horizontal_deg) + " x " +
-                                std::to_string(config_.fov_vertical_deg));
-  }
-  if (config_.prism1_rate_hz == config_.prism2_rate_hz) {
-    throw std::invalid_argument("LivoxScanPatternConfig: prism1_rate_hz and prism2_rate_hz are both " +
-                                std::to_string(config_.prism1_rate_hz) +
-                                "; equal rates trace one fixed line, not a rosette");
-  }
-  if (config_.fov_shape == LivoxFovShape::kCircular &&
-      config_.fov_horizontal_deg != config_.fov_vertical_deg) {
-    throw std::invalid_argument(
-        "LivoxScanPatternConfig: a circular FoV needs fov_horizontal_deg == "
-        "fov_vertical_deg, got " +
-        std::to_string(config_.fov_horizontal_deg) + " and " + std::to_string(config_.fov_vertical_deg));
-  }
+  config_.validate();
 }
 
 double LivoxScanPattern::time_of_point_s(std::uint64_t point_index) const {

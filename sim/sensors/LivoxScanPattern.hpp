@@ -19,6 +19,9 @@
 // t = n / point_rate_hz, computed from n rather than accumulated, so times stay exact over hours.
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
+
+#include "common/config/Key.hpp"
 
 namespace thermolio::sim {
 
@@ -27,23 +30,43 @@ enum class LivoxFovShape {
   kRectangular,  // Avia, Horizon: azimuth x elevation
 };
 
+// A full FoV width: above 0 and below 180 deg.
+inline config::Check<double> livox_fov_check() {
+  return {"> 0 and < 180", [](const double& deg) { return deg > 0.0 && deg < 180.0; }};
+}
+
 // Defaults: a Livox Mid-70.
 struct LivoxScanPatternConfig {
   // Mid-70: 100 000 points/s, one every 10 us (datasheet). Avia: 240 000 points/s (single return).
-  double point_rate_hz = 100'000.0;
+  double point_rate_hz = config::key(&point_rate_hz, "point_rate_hz", 100'000.0, config::positive,
+                                     "Laser shots per second, Hz (Mid-70: 100 000, Avia: 240 000)");
   // Full FoV widths. Mid-70: 70.4 deg circular (both the same). Avia: 70.4 deg horizontal x 77.2 deg
   // vertical.
-  double fov_horizontal_deg = 70.4;
-  double fov_vertical_deg = 70.4;
-  LivoxFovShape fov_shape = LivoxFovShape::kCircular;
+  double fov_horizontal_deg =
+      config::key(&fov_horizontal_deg, "fov_horizontal_deg", 70.4, livox_fov_check(),
+                  "Full horizontal field of view, degrees (a circular one: its diameter)");
+  double fov_vertical_deg =
+      config::key(&fov_vertical_deg, "fov_vertical_deg", 70.4, livox_fov_check(),
+                  "Full vertical field of view, degrees; circular: equal to the horizontal");
+  LivoxFovShape fov_shape =
+      config::key(&fov_shape, "fov_shape", LivoxFovShape::kCircular,
+                  {{LivoxFovShape::kCircular, "circular"}, {LivoxFovShape::kRectangular, "rectangular"}},
+                  "Shape of the field of view: circular (Mid-70) or rectangular (Avia)");
   // Prism rates in revolutions/s, opposite senses. Their sum sets the passes across the FoV per second (700:
   // 70 diameters in 0.1 s, lines ~1.6 deg apart at the rim, so the circle is outlined in 0.1 s); at 10 us a
   // point, the beam moves 0.77 deg between shots through the centre, under a 1 deg cell. Their difference
   // (11.8038 Hz) turns each pass 3.035 deg from the last, not a fraction of 180 deg with a small denominator,
   // so a second's 700 diameters land in new places and the circle is nearly full after 1 s. Rates in doubles
   // are rational, so the pattern does repeat: after 1 / gcd(f1, f2) = 10 000 s with these 0.1 mHz values.
-  double prism1_rate_hz = 355.9019;
-  double prism2_rate_hz = 344.0981;
+  double prism1_rate_hz = config::key(&prism1_rate_hz, "prism1_rate_hz", 355.9019, config::positive,
+                                      "Rotation rate of the first prism, revolutions per second");
+  double prism2_rate_hz = config::key(&prism2_rate_hz, "prism2_rate_hz", 344.0981, config::positive,
+                                      "Rotation rate of the second prism (opposite sense), revolutions per "
+                                      "second; not equal to prism1_rate_hz");
+
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>.
+  void validate(const std::string& where = "LivoxScanPatternConfig") const;
 };
 
 // Avia: 70.4 x 77.2 deg, 240 000 points/s, with faster prisms so the denser shots still land < 1 deg apart
@@ -52,8 +75,9 @@ LivoxScanPatternConfig avia_scan_pattern_config();
 
 class LivoxScanPattern {
  public:
-  // Throws std::invalid_argument naming the field when a rate or FoV is not positive and finite, a FoV is
-  // 180 deg or more, or the two prism rates are equal (the rosette would collapse onto one fixed line).
+  // Throws std::invalid_argument naming the field for a config validate() refuses: a rate or FoV not
+  // positive and finite, a FoV of 180 deg or more, or equal prism rates (the rosette would collapse onto one
+  // fixed line).
   explicit LivoxScanPattern(const LivoxScanPatternConfig& config = {});
 
   const LivoxScanPatternConfig& config() const { return config_; }

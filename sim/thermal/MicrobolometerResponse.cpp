@@ -10,36 +10,19 @@
 namespace thermolio::sim {
 namespace {
 
-void require_positive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string("MicrobolometerResponseConfig.") + field +
-                                " must be positive and finite, got " + std::to_string(value));
-  }
-}
-
 double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 }  // namespace
 
+void MicrobolometerResponseConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  if (table_max_um <= table_min_um + table_step_um) {
+    config::refuse(where, "table_max_um", table_max_um, "must be above table_min_um + table_step_um");
+  }
+}
+
 radiometry::SpectralResponse microbolometer_response(const MicrobolometerResponseConfig& c) {
-  require_positive(c.cut_on_um, "cut_on_um");
-  require_positive(c.cut_on_width_um, "cut_on_width_um");
-  require_positive(c.cut_off_um, "cut_off_um");
-  require_positive(c.cut_off_width_um, "cut_off_width_um");
-  require_positive(c.ripple_period_um, "ripple_period_um");
-  require_positive(c.cavity_gap_um, "cavity_gap_um");
-  require_positive(c.table_min_um, "table_min_um");
-  require_positive(c.table_step_um, "table_step_um");
-  if (!std::isfinite(c.ripple_amplitude) || c.ripple_amplitude < 0.0 || c.ripple_amplitude >= 1.0) {
-    throw std::invalid_argument("MicrobolometerResponseConfig.ripple_amplitude must be in [0, 1), got " +
-                                std::to_string(c.ripple_amplitude));
-  }
-  if (!std::isfinite(c.table_max_um) || c.table_max_um <= c.table_min_um + c.table_step_um) {
-    throw std::invalid_argument(
-        "MicrobolometerResponseConfig.table_max_um must be above table_min_um + "
-        "table_step_um, got " +
-        std::to_string(c.table_max_um));
-  }
+  c.validate();
   const auto knots =
       static_cast<std::size_t>(std::floor((c.table_max_um - c.table_min_um) / c.table_step_um + 1e-9)) + 1;
   std::vector<double> wavelengths(knots), response(knots);

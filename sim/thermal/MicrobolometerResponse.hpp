@@ -20,26 +20,49 @@
 // The product resembles the published 7.5-13.5 um responses of VOx camera cores (e.g. FLIR Tau 2 / Boson
 // datasheets "7.5 - 13.5 um"). Tabulated every 0.05 um from 6.5 to 15.5 um (beyond which it is < 0.2 %);
 // the tabulated, linearly interpolated curve is the truth (it is within 0.2 % of the formula).
+#include <string>
+
+#include "common/config/Key.hpp"
 #include "common/radiometry/SpectralResponse.hpp"
 
 namespace thermolio::sim {
 
 struct MicrobolometerResponseConfig {
-  double cut_on_um = 7.7;          // 50 % point of the rising edge
-  double cut_on_width_um = 0.16;   // logistic scale: 10-90 % over 0.70 um
-  double cut_off_um = 13.6;        // 50 % point of the falling edge
-  double cut_off_width_um = 0.23;  // 10-90 % over 1.0 um
-  double ripple_amplitude = 0.03;  // relative, coating interference
-  double ripple_period_um = 1.3;
-  double cavity_gap_um = 2.5;  // absorption peak at 4 * gap
-  double table_min_um = 6.5;
-  double table_max_um = 15.5;
-  double table_step_um = 0.05;
+  double cut_on_um = config::key(&cut_on_um, "cut_on_um", 7.7, config::positive,
+                                 "50 % point of the optics' rising edge, micrometres");
+  double cut_on_width_um = config::key(&cut_on_width_um, "cut_on_width_um", 0.16, config::positive,
+                                       "Logistic scale of the rising edge, micrometres (10-90 % over 4.39x)");
+  double cut_off_um = config::key(&cut_off_um, "cut_off_um", 13.6, config::positive,
+                                  "50 % point of the optics' falling edge, micrometres");
+  double cut_off_width_um =
+      config::key(&cut_off_width_um, "cut_off_width_um", 0.23, config::positive,
+                  "Logistic scale of the falling edge, micrometres (10-90 % over 4.39x)");
+  double ripple_amplitude =
+      config::key(&ripple_amplitude, "ripple_amplitude", 0.03,
+                  {"0 .. below 1", [](const double& a) { return a >= 0.0 && a < 1.0; }},
+                  "Relative amplitude of the coatings' interference ripple (0.03: +-3 %)");
+  double ripple_period_um = config::key(&ripple_period_um, "ripple_period_um", 1.3, config::positive,
+                                        "Period of the coatings' interference ripple, micrometres");
+  double cavity_gap_um =
+      config::key(&cavity_gap_um, "cavity_gap_um", 2.5, config::positive,
+                  "Membrane-to-reflector gap of the detector, micrometres (absorption peak "
+                  "at 4x)");
+  double table_min_um = config::key(&table_min_um, "table_min_um", 6.5, config::positive,
+                                    "Shortest wavelength of the tabulated response, micrometres");
+  double table_max_um = config::key(&table_max_um, "table_max_um", 15.5, config::positive,
+                                    "Longest wavelength of the tabulated response, micrometres; above "
+                                    "table_min_um + table_step_um");
+  double table_step_um = config::key(&table_step_um, "table_step_um", 0.05, config::positive,
+                                     "Spacing of the tabulated response, micrometres");
+
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>.
+  void validate(const std::string& where = "MicrobolometerResponseConfig") const;
 };
 
-// The curve above as a tabulated SpectralResponse. Throws std::invalid_argument naming the field when a
-// width, period, gap or step is not positive and finite, the ripple is not in [0, 1), or the table range
-// is empty or not positive.
+// The curve above as a tabulated SpectralResponse. Throws std::invalid_argument naming the field for a
+// config validate() refuses: a width, period, gap or step not positive and finite, the ripple not in [0, 1),
+// or the table range empty or not positive.
 radiometry::SpectralResponse microbolometer_response(const MicrobolometerResponseConfig& config = {});
 
 }  // namespace thermolio::sim

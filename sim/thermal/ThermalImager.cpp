@@ -15,36 +15,8 @@ constexpr std::size_t kSigmaNodes = 4096;
 // A separate stream for the fixed pattern, so switching FPN on does not change the temporal noise.
 constexpr std::uint64_t kFixedPatternStream = 0x9E3779B97F4A7C15ull;
 
-void require_non_negative(double value, const char* field) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("ThermalImagerConfig.") + field +
-                                " must be >= 0 and finite, got " + std::to_string(value));
-  }
-}
-
 const ThermalImagerConfig& validated(const ThermalImagerConfig& c) {
-  if (c.width_px <= 0 || c.height_px <= 0) {
-    throw std::invalid_argument("ThermalImagerConfig.width_px/height_px must be positive, got " +
-                                std::to_string(c.width_px) + " x " + std::to_string(c.height_px));
-  }
-  if (c.bits != 14 && c.bits != 16) {
-    throw std::invalid_argument("ThermalImagerConfig.bits must be 14 or 16, got " + std::to_string(c.bits));
-  }
-  require_non_negative(c.netd_mk, "netd_mk");
-  require_non_negative(c.fpn_sigma_dn, "fpn_sigma_dn");
-  if (!std::isfinite(c.fpn_period_s) || c.fpn_period_s <= 0.0) {
-    throw std::invalid_argument("ThermalImagerConfig.fpn_period_s must be positive and finite, got " +
-                                std::to_string(c.fpn_period_s));
-  }
-  if (!std::isfinite(c.offset_drift_dn_per_min)) {
-    throw std::invalid_argument("ThermalImagerConfig.offset_drift_dn_per_min must be finite");
-  }
-  if (!std::isfinite(c.gain_dn_per_w_m2_sr) || c.gain_dn_per_w_m2_sr <= 0.0) {
-    throw std::invalid_argument("ThermalImagerConfig.gain_dn_per_w_m2_sr must be positive and finite, got " +
-                                std::to_string(c.gain_dn_per_w_m2_sr));
-  }
-  if (!std::isfinite(c.offset_dn))
-    throw std::invalid_argument("ThermalImagerConfig.offset_dn must be finite");
+  config::validate_keys(c, "ThermalImagerConfig");
   return c;
 }
 

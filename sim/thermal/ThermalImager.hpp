@@ -34,37 +34,48 @@ struct SceneSample {
 };
 
 struct ThermalImagerConfig {
-  int width_px = 640;  // paper Table 1
-  int height_px = 512;
+  int width_px =
+      config::key(&width_px, "width_px", 640, config::positive, "Image width, pixels (paper Table 1: 640)");
+  int height_px = config::key(&height_px, "height_px", 512, config::positive,
+                              "Image height, pixels (paper Table 1: 512)");
   // Temporal noise as a temperature (paper Table 1: < 35 mK at F1.0, 25 C). 0 turns the noise off.
-  double netd_mk = 35.0;
+  double netd_mk =
+      config::key(&netd_mk, "netd_mk", 35.0, config::non_negative,
+                  "Temporal noise as a temperature at every scene temperature, millikelvin (0: off)");
   // Truth gain and offset with respect to the true response: -20 C gives ~3005 DN, 25 C ~7089 DN,
   // +80 C ~15120 DN (inside 14 bits); -60 C sky ~1000 DN; 14 bits saturate at ~86 C, 16 bits at ~300 C.
   // dDN/dT is ~115 DN/K at 25 C, so NETD 35 mK is ~4 DN of noise.
-  double gain_dn_per_w_m2_sr = 150.0;
-  double offset_dn = -150.0;
+  double gain_dn_per_w_m2_sr =
+      config::key(&gain_dn_per_w_m2_sr, "gain_dn_per_w_m2_sr", 150.0, config::positive,
+                  "True gain K of DN = K L + B, DN per W/(m^2 sr) of in-band radiance");
+  double offset_dn = config::key(&offset_dn, "offset_dn", -150.0, "True offset B of DN = K L + B, DN");
   // 16 (Mono16) or 14 (Mono14: values 0..16383 in 16-bit words).
-  int bits = 16;
-  MicrobolometerResponseConfig response;
+  int bits = config::key(&bits, "bits", 16, {"14 or 16", [](const int& b) { return b == 14 || b == 16; }},
+                         "Bits per pixel: 16 (Mono16) or 14 (Mono14: 0 .. 16383 in 16-bit words)");
+  MicrobolometerResponseConfig response = config::group(&response, "response");
   // Fixed-pattern noise: a per-pixel offset of this standard deviation (0: off). Uncorrected FPN of an
   // uncooled core wanders between shutter corrections, so the pattern turns slowly: it is
   // cos(w t) P1 + sin(w t) P2 for two fixed N(0, 1) patterns, with one turn per fpn_period_s; any instant
   // has the stated sigma, and the pattern decorrelates over a quarter period.
-  double fpn_sigma_dn = 0.0;
-  double fpn_period_s = 1800.0;
+  double fpn_sigma_dn =
+      config::key(&fpn_sigma_dn, "fpn_sigma_dn", 0.0, config::non_negative,
+                  "Standard deviation of the slowly turning fixed-pattern offset, DN (0: off)");
+  double fpn_period_s = config::key(&fpn_period_s, "fpn_period_s", 1800.0, config::positive,
+                                    "One turn of the fixed pattern takes this long, seconds");
   // Offset drift of the whole frame (housing warming up), DN per minute of time_s (0: off).
-  double offset_drift_dn_per_min = 0.0;
+  double offset_drift_dn_per_min = config::key(&offset_drift_dn_per_min, "offset_drift_dn_per_min", 0.0,
+                                               "Offset drift of the whole frame, DN per minute (0: off)");
   // Range of scene temperatures the imager accepts (the L(T) table).
-  radiometry::BandRadianceTableConfig table;
+  radiometry::BandRadianceTableConfig table = config::group(&table, "table");
   // Same seed, same sequence of render calls: the same frames, on any platform (see FastGaussian).
-  std::uint64_t seed = 1;
+  std::uint64_t seed =
+      config::key(&seed, "seed", std::uint64_t{1}, "Seed of the temporal and fixed-pattern noise");
 };
 
 class ThermalImager {
  public:
-  // Throws std::invalid_argument naming the field when a size is not positive, bits is not 14 or 16,
-  // netd_mk / fpn_sigma_dn is negative or not finite, fpn_period_s is not positive, the drift is not
-  // finite, the gain is not positive or the response / table configuration is invalid.
+  // Throws config::KeyRefused (an std::invalid_argument) naming the field its key's check refuses (a size
+  // not positive, bits not 14 or 16, a negative noise, ...) or the response / table configuration refuses.
   explicit ThermalImager(const ThermalImagerConfig& config = {});
 
   const ThermalImagerConfig& config() const { return config_; }

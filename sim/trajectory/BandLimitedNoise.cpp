@@ -6,15 +6,14 @@
 
 namespace thermolio::sim {
 
+void BandLimitedNoiseConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  if (max_frequency_hz < min_frequency_hz)
+    config::refuse(where, "max_frequency_hz", max_frequency_hz, "must be at least min_frequency_hz");
+}
+
 BandLimitedNoise::BandLimitedNoise(const BandLimitedNoiseConfig& config, std::mt19937_64& engine) {
-  if (!(config.rms >= 0) || !std::isfinite(config.rms)) {
-    throw std::invalid_argument("BandLimitedNoise: rms must be >= 0 and finite");
-  }
-  if (!(config.min_frequency_hz > 0) || !(config.max_frequency_hz >= config.min_frequency_hz) ||
-      !std::isfinite(config.max_frequency_hz)) {
-    throw std::invalid_argument("BandLimitedNoise: need 0 < min_frequency_hz <= max_frequency_hz");
-  }
-  if (config.components < 1) throw std::invalid_argument("BandLimitedNoise: components must be >= 1");
+  config.validate();
   // One component per logarithmic bin of the band, at a random place inside its bin.
   const double log_min = std::log(config.min_frequency_hz);
   const double log_span = std::log(config.max_frequency_hz) - log_min;

@@ -6,17 +6,27 @@
 // mapping is ours).
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "common/config/Key.hpp"
 #include "sim/trajectory/Jet.hpp"
 
 namespace thermolio::sim {
 
 struct BandLimitedNoiseConfig {
-  double rms = 0.0;  // RMS over time of the signal, in the caller's unit
-  double min_frequency_hz = 0.2;
-  double max_frequency_hz = 3.0;
-  int components = 6;
+  double rms = config::key(&rms, "rms", 0.0, config::non_negative,
+                           "RMS over time of the signal, in the caller's unit (0: no signal)");
+  double min_frequency_hz = config::key(&min_frequency_hz, "min_frequency_hz", 0.2, config::positive,
+                                        "Lower edge of the band the components are spread over, Hz");
+  double max_frequency_hz = config::key(&max_frequency_hz, "max_frequency_hz", 3.0, config::positive,
+                                        "Upper edge of the band, Hz; at least min_frequency_hz");
+  int components = config::key(&components, "components", 6, config::positive,
+                               "Number of sinusoids, one per logarithmic bin of the band");
+
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>.
+  void validate(const std::string& where = "BandLimitedNoiseConfig") const;
 };
 
 // Uniform doubles in [0, 1) from a standard engine, identical on every platform.
@@ -25,8 +35,7 @@ inline double uniform01(std::mt19937_64& engine) { return static_cast<double>(en
 class BandLimitedNoise {
  public:
   BandLimitedNoise() = default;
-  // Draws the components from `engine`. Throws std::invalid_argument when rms < 0, the band is not
-  // 0 < min <= max, or components < 1.
+  // Draws the components from `engine`. Throws std::invalid_argument for a config validate() refuses.
   BandLimitedNoise(const BandLimitedNoiseConfig& config, std::mt19937_64& engine);
 
   Jet at(double t_s) const;

@@ -5,28 +5,16 @@
 #include <string>
 
 namespace thermolio::sim {
-namespace {
 
-void require(bool ok, const char* field, const std::string& why, double value) {
-  if (!ok) throw std::invalid_argument(std::string("BlackbodyRigConfig.") + field + " " + why + ", got " + std::to_string(value));
-}
-
-}  // namespace
-
-void BlackbodyRigConfig::validate() const {
-  require(source_emissivity > 0.0 && source_emissivity <= 1.0, "source_emissivity", "must be in (0, 1]", source_emissivity);
-  require(std::isfinite(ambient_temperature_c) && ambient_temperature_c >= imager.table.min_temperature_c &&
-              ambient_temperature_c <= imager.table.max_temperature_c,
-          "ambient_temperature_c", "must be inside the imager's table", ambient_temperature_c);
-  require(source_width_fraction > 0.0 && source_width_fraction <= 1.0, "source_width_fraction", "must be in (0, 1]",
-          source_width_fraction);
-  require(source_height_fraction > 0.0 && source_height_fraction <= 1.0, "source_height_fraction",
-          "must be in (0, 1]", source_height_fraction);
-  require(time_constant_s > 0.0 && std::isfinite(time_constant_s), "time_constant_s", "must be positive", time_constant_s);
-  require(frame_interval_s > 0.0 && std::isfinite(frame_interval_s), "frame_interval_s", "must be positive",
-          frame_interval_s);
-  require(dwell_s >= frame_interval_s && std::isfinite(dwell_s) && dwell_s / frame_interval_s <= 1e5, "dwell_s",
-          "must be at least one frame interval and at most 1e5 of them", dwell_s);
+void BlackbodyRigConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  using config::refuse;
+  if (ambient_temperature_c < imager.table.min_temperature_c ||
+      ambient_temperature_c > imager.table.max_temperature_c)
+    refuse(where, "ambient_temperature_c", ambient_temperature_c, "must be inside the imager's table");
+  if (dwell_s < frame_interval_s || dwell_s / frame_interval_s > 1e5) {
+    refuse(where, "dwell_s", dwell_s, "must be at least one frame interval and at most 1e5 of them");
+  }
 }
 
 BlackbodyRig::BlackbodyRig(const BlackbodyRigConfig& config)

@@ -9,6 +9,7 @@
 // the room: L = eps L(T) + (1 - eps) L(T_ambient); the background is the room itself (emissivity 1 at the
 // ambient). Seeded and deterministic: the same config and the same commands give the same frames.
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "sim/thermal/ThermalImager.hpp"
@@ -16,17 +17,32 @@
 namespace thermolio::sim {
 
 struct BlackbodyRigConfig {
-  ThermalImagerConfig imager;             // size, NETD, FPN, drift, seed (the true response is its default)
-  double source_emissivity = 0.98;
-  double ambient_temperature_c = 22.0;
+  // Size, NETD, FPN, drift, seed (the true response is its default).
+  ThermalImagerConfig imager = config::group(&imager, "imager");
+  double source_emissivity =
+      config::key(&source_emissivity, "source_emissivity", 0.98, {config::positive, 1.0},
+                  "Emissivity of the blackbody's surface, (0, 1]");
+  double ambient_temperature_c = config::key(
+      &ambient_temperature_c, "ambient_temperature_c", 22.0,
+      "Temperature of the room the source stands in and reflects, degC; inside the imager's table");
   // Size of the source in the image, as fractions of the image's width and height (centred).
-  double source_width_fraction = 0.8;
-  double source_height_fraction = 0.8;
-  double time_constant_s = 60.0;          // first-order approach to the set point
-  double dwell_s = 600.0;                 // time at each set point (the paper: > 15 min)
-  double frame_interval_s = 5.0;          // one frame captured every this long during a dwell
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
+  double source_width_fraction =
+      config::key(&source_width_fraction, "source_width_fraction", 0.8, {config::positive, 1.0},
+                  "Width of the source in the image, as a fraction of the image's width (centred)");
+  double source_height_fraction =
+      config::key(&source_height_fraction, "source_height_fraction", 0.8, {config::positive, 1.0},
+                  "Height of the source in the image, as a fraction of the image's height (centred)");
+  double time_constant_s =
+      config::key(&time_constant_s, "time_constant_s", 60.0, config::positive,
+                  "Time constant of the source's first-order approach to a set point, s");
+  // The paper: > 15 min.
+  double dwell_s = config::key(&dwell_s, "dwell_s", 600.0, config::positive,
+                               "Time at each set point, seconds; 1 .. 1e5 frame intervals");
+  double frame_interval_s = config::key(&frame_interval_s, "frame_interval_s", 5.0, config::positive,
+                                        "One frame is captured every this long during a dwell, seconds");
+  // The keys' own checks and the rules across keys; throws config::KeyRefused (an std::invalid_argument)
+  // naming `where`.<key>.
+  void validate(const std::string& where = "BlackbodyRigConfig") const;
 };
 
 struct BlackbodyFrame {

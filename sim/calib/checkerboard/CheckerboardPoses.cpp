@@ -11,26 +11,14 @@
 
 namespace thermolio::sim {
 
-void validate(const CheckerboardPoseConfig& c) {
-  auto fail = [](const char* field, const std::string& why) {
-    throw std::invalid_argument(std::string("CheckerboardPoseConfig.") + field + " " + why);
-  };
-  if (!std::isfinite(c.min_distance_m) || c.min_distance_m <= 0.0) fail("min_distance_m", "must be positive");
-  if (!std::isfinite(c.max_distance_m) || c.max_distance_m < c.min_distance_m) {
-    fail("max_distance_m", "must be >= min_distance_m");
-  }
-  if (!std::isfinite(c.min_tilt_deg) || c.min_tilt_deg < 0.0) fail("min_tilt_deg", "must be >= 0");
-  if (!std::isfinite(c.max_tilt_deg) || c.max_tilt_deg < c.min_tilt_deg || c.max_tilt_deg >= 80.0) {
-    fail("max_tilt_deg", "must be in [min_tilt_deg, 80)");
-  }
-  if (!std::isfinite(c.max_roll_deg) || c.max_roll_deg < 0.0) fail("max_roll_deg", "must be >= 0");
-  if (!std::isfinite(c.edge_margin_px) || c.edge_margin_px < 0.0) fail("edge_margin_px", "must be >= 0");
-  if (!std::isfinite(c.min_corner_spacing_px) || c.min_corner_spacing_px < 0.0) {
-    fail("min_corner_spacing_px", "must be >= 0");
-  }
-  if (c.candidates_per_view < 1) fail("candidates_per_view", "must be >= 1");
+void validate(const CheckerboardPoseConfig& c, const std::string& where) {
+  config::validate_keys(c, where);
+  if (c.max_distance_m < c.min_distance_m)
+    config::refuse(where, "max_distance_m", c.max_distance_m, "must be at least min_distance_m");
+  if (c.max_tilt_deg < c.min_tilt_deg)
+    config::refuse(where, "max_tilt_deg", c.max_tilt_deg, "must be at least min_tilt_deg");
   if (c.max_draws_per_view < c.candidates_per_view)
-    fail("max_draws_per_view", "must be >= candidates_per_view");
+    config::refuse(where, "max_draws_per_view", c.max_draws_per_view, "must be at least candidates_per_view");
 }
 
 namespace {

@@ -7,27 +7,8 @@
 
 namespace thermolio::sim {
 
-void validate(const HeatedCheckerboardConfig& c) {
-  auto fail = [](const char* field, const std::string& why) {
-    throw std::invalid_argument(std::string("HeatedCheckerboardConfig.") + field + " " + why);
-  };
-  if (c.squares_cols < 4) fail("squares_cols", "must be >= 4, got " + std::to_string(c.squares_cols));
-  if (c.squares_rows < 4) fail("squares_rows", "must be >= 4, got " + std::to_string(c.squares_rows));
-  if (!std::isfinite(c.square_m) || c.square_m <= 0.0) fail("square_m", "must be positive");
-  if (!std::isfinite(c.margin_m) || c.margin_m < 0.0) fail("margin_m", "must be >= 0");
-  if (!std::isfinite(c.warm_temperature_c)) fail("warm_temperature_c", "must be finite");
-  if (!std::isfinite(c.cold_temperature_c)) fail("cold_temperature_c", "must be finite");
-  if (!std::isfinite(c.warm_gradient_k_per_m)) fail("warm_gradient_k_per_m", "must be finite");
-  if (!(c.board_emissivity > 0.0 && c.board_emissivity <= 1.0)) fail("board_emissivity", "must be in (0, 1]");
-  if (!std::isfinite(c.reflected_temperature_c)) fail("reflected_temperature_c", "must be finite");
-  if (!std::isfinite(c.background_temperature_c)) fail("background_temperature_c", "must be finite");
-  if (c.edge_supersampling < 1 || c.edge_supersampling > 64) {
-    fail("edge_supersampling", "must be in [1, 64], got " + std::to_string(c.edge_supersampling));
-  }
-  if (!std::isfinite(c.optics_blur_sigma_px) || c.optics_blur_sigma_px < 0.0 ||
-      c.optics_blur_sigma_px > 5.0) {
-    fail("optics_blur_sigma_px", "must be in [0, 5], got " + std::to_string(c.optics_blur_sigma_px));
-  }
+void validate(const HeatedCheckerboardConfig& c, const std::string& where) {
+  config::validate_keys(c, where);
 }
 
 namespace {

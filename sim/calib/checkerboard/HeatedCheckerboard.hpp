@@ -23,34 +23,54 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "common/camera/PinholeCamera.hpp"
+#include "common/config/Key.hpp"
 #include "sim/thermal/ThermalImager.hpp"
 
 namespace thermolio::sim {
 
+// At least 4 squares along a side (3 inner corners).
+inline config::Check<int> checkerboard_squares_check() {
+  return {">= 4", [](const int& n) { return n >= 4; }};
+}
+
 struct HeatedCheckerboardConfig {
-  int squares_cols = 9;  // 8 x 6 inner corners
-  int squares_rows = 7;
-  double square_m = 0.06;
+  int squares_cols = config::key(&squares_cols, "squares_cols", 9, checkerboard_squares_check(),
+                                 "Squares along the board's x axis (9: 8 inner corners)");
+  int squares_rows = config::key(&squares_rows, "squares_rows", 7, checkerboard_squares_check(),
+                                 "Squares along the board's y axis (7: 6 inner corners)");
+  double square_m = config::key(&square_m, "square_m", 0.06, config::positive, "Edge of one square, metres");
   // Cold frame around the squares. Narrow: the inner corners can then come close to the image border, where
   // the distortion is largest (the wall, 5 K colder than the cold squares, gives the detectors their edge).
-  double margin_m = 0.01;
-  double warm_temperature_c = 31.0;
-  double cold_temperature_c = 26.0;
+  double margin_m = config::key(&margin_m, "margin_m", 0.01, config::non_negative,
+                                "Width of the cold frame around the squares, metres");
+  double warm_temperature_c =
+      config::key(&warm_temperature_c, "warm_temperature_c", 31.0, "Temperature of the heated squares, degC");
+  double cold_temperature_c = config::key(&cold_temperature_c, "cold_temperature_c", 26.0,
+                                          "Temperature of the unheated squares and the frame, degC");
   // Heater non-uniformity: the warm squares get warmer along the board's x axis by this much per metre
   // (about 0.5 K over a 0.54 m board), so the detector cannot rely on a perfectly uniform board.
-  double warm_gradient_k_per_m = 1.0;
-  double board_emissivity = 0.95;
-  double reflected_temperature_c = 21.0;   // what the board mirrors (the room)
-  double background_temperature_c = 21.0;  // the wall behind (blackbody)
-  int edge_supersampling = 16;             // samples per pixel side where an edge crosses the pixel
-  double optics_blur_sigma_px = 0.6;       // the lens's point-spread function (0: none)
+  double warm_gradient_k_per_m =
+      config::key(&warm_gradient_k_per_m, "warm_gradient_k_per_m", 1.0,
+                  "Heater non-uniformity along the board's x axis, kelvin per metre");
+  double board_emissivity = config::key(&board_emissivity, "board_emissivity", 0.95, {config::positive, 1.0},
+                                        "Emissivity of the board's surface, (0, 1]");
+  double reflected_temperature_c = config::key(&reflected_temperature_c, "reflected_temperature_c", 21.0,
+                                               "Apparent temperature of the room the board mirrors, degC");
+  double background_temperature_c =
+      config::key(&background_temperature_c, "background_temperature_c", 21.0,
+                  "Temperature of the wall behind the board (a blackbody), degC");
+  int edge_supersampling = config::key(&edge_supersampling, "edge_supersampling", 16, {1, 64},
+                                       "Samples per pixel side where an edge crosses the pixel");
+  double optics_blur_sigma_px = config::key(&optics_blur_sigma_px, "optics_blur_sigma_px", 0.6, {0.0, 5.0},
+                                            "Sigma of the lens's point-spread function, pixels (0: none)");
 };
 
-// Throws std::invalid_argument naming the field.
-void validate(const HeatedCheckerboardConfig& config);
+// Throws config::KeyRefused (an std::invalid_argument) naming the field.
+void validate(const HeatedCheckerboardConfig& config, const std::string& where = "HeatedCheckerboardConfig");
 
 struct CheckerboardFrame {
   int width_px = 0;

@@ -98,6 +98,9 @@ TEST(LivoxEmulatorConfig, RefusesOutOfRangeFieldsByName) {
   refused([](LivoxEmulatorConfig& c) { c.device_type = livox::DeviceType::kHub; }, "device_type");
   refused([](LivoxEmulatorConfig& c) { c.clock_offset_s = -1; }, "clock_offset_s");
   refused([](LivoxEmulatorConfig& c) { c.heartbeat_timeout_s = 0; }, "heartbeat_timeout_s");
+  refused([](LivoxEmulatorConfig& c) { c.packets_per_wake = 0; }, "LivoxEmulatorConfig.packets_per_wake");
+  refused([](LivoxEmulatorConfig& c) { c.device_type = livox::DeviceType::kTele; },
+          "one of: mid70, avia, horizon");
 }
 
 }  // namespace

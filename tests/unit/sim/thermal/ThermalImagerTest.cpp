@@ -203,7 +203,13 @@ TEST(ThermalImager, RejectsBadConfigAndScenes) {
   expect_field(c, "width_px");
   c = small();
   c.response.cut_on_width_um = 0.0;
-  expect_field(c, "cut_on_width_um");
+  expect_field(c, "ThermalImagerConfig.response.cut_on_width_um");
+  c = small();
+  c.table.step_k = -0.25;
+  expect_field(c, "ThermalImagerConfig.table.step_k");
+  c = small();
+  c.offset_drift_dn_per_min = NAN;
+  expect_field(c, "offset_drift_dn_per_min");
 
   ThermalImager imager(small());
   EXPECT_THROW(imager.render(std::vector<SceneSample>(10), 0.0), std::invalid_argument);
