@@ -19,7 +19,7 @@ thermolio_library(thermolio_analyze_trajectory
 
 thermolio_library(thermolio_analyze_plot
   SOURCES trajectory/TrajectoryPlot.cpp
-  PUBLIC_LINK thermolio_analyze_trajectory
+  PUBLIC_LINK thermolio_analyze_trajectory thermolio_common_config
   PRIVATE_LINK opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(thermolio_analyze_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

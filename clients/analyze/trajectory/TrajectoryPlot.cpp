@@ -198,9 +198,10 @@ void draw_scale_bar(cv::Mat& img, const Axes& a, double font) {
 
 void write_trajectory_plot(const std::string& path, const TrajectoryEvaluation& ev,
                            const TrajectoryPlotConfig& config) {
-  if (config.width_px < 320 || config.height_px < 240 || config.width_px > 10000 || config.height_px > 10000) {
-    throw std::invalid_argument(path + ": plot size " + std::to_string(config.width_px) + "x" +
-                                std::to_string(config.height_px) + " is outside 320x240 .. 10000x10000");
+  try {
+    config::validate_keys(config, "plot");
+  } catch (const config::KeyRefused& e) {
+    throw std::invalid_argument(path + ": " + e.what());
   }
   const auto& poses = ev.association.poses;
   if (poses.empty()) throw std::invalid_argument(path + ": nothing to plot (no associated poses)");

@@ -7,14 +7,17 @@
 #include <string>
 
 #include "clients/analyze/trajectory/Evaluation.hpp"
+#include "common/config/Key.hpp"
 
 namespace thermolio::analyze {
 
 struct TrajectoryPlotConfig {
-  int width_px = 1600;               // readable on a screen and in a report at this size
-  int height_px = 900;
-  bool colour_by_error = false;      // estimate coloured by its ATE position error (turbo map, with a bar)
-  std::string label;                 // run label for the title
+  // Readable on a screen and in a report at this size.
+  int width_px = config::key(&width_px, "width_px", 1600, {320, 10000}, "Width of the plot, pixels");
+  int height_px = config::key(&height_px, "height_px", 900, {240, 10000}, "Height of the plot, pixels");
+  bool colour_by_error = config::key(&colour_by_error, "colour_by_error", false,
+                                     "Colour the estimate by its ATE position error (turbo map, with a bar)");
+  std::string label = config::key(&label, "label", "", "Label of the run in the plot's title");
 };
 
 // Line colours (B, G, R) so tests and readers can find them in the image.
@@ -22,7 +25,8 @@ inline constexpr std::array<uint8_t, 3> kTruthColourBgr{200, 110, 20};      // b
 inline constexpr std::array<uint8_t, 3> kEstimateColourBgr{20, 60, 230};    // red
 
 // Writes the plot to `path` (format from its extension, e.g. .png). Throws std::runtime_error naming the
-// path when it cannot be written, std::invalid_argument for a size below 320x240 or above 10000x10000.
+// path when it cannot be written, std::invalid_argument naming the path and the key for a config its keys
+// refuse (a size below 320x240 or above 10000x10000).
 void write_trajectory_plot(const std::string& path, const TrajectoryEvaluation& ev,
                            const TrajectoryPlotConfig& config);
 

@@ -268,6 +268,15 @@ TEST(RenderConfigTest, ValidateNamesTheField) {
   c.eye_m = Eigen::Vector3d(1, 2, 3);
   c.target_m = Eigen::Vector3d(1, 2, 3);
   EXPECT_THROW(c.validate(), std::invalid_argument);
+  // The keys' own ranges (declared with the fields) and the rule on `up` that no key's range expresses.
+  c = RenderConfig{};
+  c.splat_scale = 0;
+  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.splat_scale");
+  c = RenderConfig{};
+  c.up = Eigen::Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 1);
+  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.up");
+  c.up = Eigen::Vector3d::Zero();
+  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.up");
 }
 
 }  // namespace

@@ -92,7 +92,13 @@ TEST_F(TrajectoryPlotTest, ARunawayEstimateLeavesTheTruthReadable) {
 TEST_F(TrajectoryPlotTest, BadSizeAndUnwritablePathAreErrorsNamingThePath) {
   TrajectoryPlotConfig tiny;
   tiny.width_px = 10;
-  EXPECT_THROW(write_trajectory_plot((dir_ / "a.png").string(), ev_, tiny), std::invalid_argument);
+  const std::string small = (dir_ / "a.png").string();
+  try {
+    write_trajectory_plot(small, ev_, tiny);
+    ADD_FAILURE() << "no error for a plot 10 px wide";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(small + ": plot.width_px"), std::string::npos) << e.what();
+  }
   const std::string unwritable = (dir_ / "no_such_folder" / "plot.png").string();
   try {
     write_trajectory_plot(unwritable, ev_, TrajectoryPlotConfig{});
