@@ -32,4 +32,5 @@ thermolio_library(thermolio_analyze_map
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_analyze_map thermolio_common_mapio
-       thermolio_common_render thermolio_common_util thermolio_client_cli CLI11::CLI11 nlohmann_json::nlohmann_json)
+       thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
+       nlohmann_json::nlohmann_json)

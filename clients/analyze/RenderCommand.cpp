@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "clients/analyze/MapCommandOptions.hpp"
+#include "common/config/ConfigSchema.hpp"
 #include "common/render/Renderer.hpp"
 
 namespace thermolio::analyze {
@@ -18,6 +19,7 @@ struct RenderOptions {
   std::string out_path;
   bool ortho = false;
   std::vector<double> eye_m, target_m;
+  std::vector<std::string> sets;  // --set KEY=VALUE over config, after the other options
   render::RenderConfig config;
 };
 
@@ -42,8 +44,14 @@ int run_render(RenderOptions o) {
   if (c.title.empty())
     c.title = "Thermal model \u2013 " + std::filesystem::path(map.path).filename().string();
   try {
+    config::ConfigSchema schema;
+    schema.add_group("", &c);
+    for (const std::string& assignment : o.sets) schema.set_assignment(assignment);
     c.validate();
   } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "thermolio-analyze render: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "thermolio-analyze render: %s\n", e.what());
     return kExitBadInput;
   }
@@ -61,9 +69,10 @@ int run_render(RenderOptions o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
       "wrote %s (%dx%d, %s, %zu of %zu voxels in view, %s %.2f .. %.2f degC%s, scale bar %g m) in %.1f s\n",
-      o.out_path.c_str(), c.width_px, c.height_px, o.ortho ? "orthographic" : "perspective", s.voxels_in_view,
-      s.voxels, std::string(mapio::colormap_name(c.colormap)).c_str(), s.range.min_c, s.range.max_c,
-      s.range_robust ? " (1st-99th percentile)" : "", s.scale_bar_m, seconds);
+      o.out_path.c_str(), c.width_px, c.height_px,
+      c.projection == render::RenderConfig::Projection::kOrthographic ? "orthographic" : "perspective",
+      s.voxels_in_view, s.voxels, std::string(mapio::colormap_name(c.colormap)).c_str(), s.range.min_c,
+      s.range.max_c, s.range_robust ? " (1st-99th percentile)" : "", s.scale_bar_m, seconds);
   return kExitOk;
 }
 
@@ -110,6 +119,13 @@ Subcommand add_render_command(CLI::App& parent) {
       ->check(CLI::Range(0.0, 256.0))
       ->capture_default_str();
   app->add_option("--title", o->config.title, "Title line (default: 'Thermal model - FILE')");
+  std::string keys;  // from the declarations (common/render/RenderConfig.hpp)
+  for (const config::KeyDecl& k : config::keys_of<render::RenderConfig>()) {
+    const std::string allowed = k.kind->allowed();
+    keys += "\n  " + k.name + (allowed.empty() ? "" : " (" + allowed + ")") + ": " + k.help;
+  }
+  app->add_option("--set", o->sets,
+                  "KEY=VALUE, repeatable: a key of the rendering, over the options above. Keys:" + keys);
   return {app, [o] { return run_render(*o); }};
 }
 

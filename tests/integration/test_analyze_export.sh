@@ -59,6 +59,19 @@ expect_eq "$R" 0 "render --recording --ortho"
 expect_eq "$(png_size "$WORK/front.png")" "800x600" "render --recording PNG size"
 run_rc R "$A" render --cloud "$WORK/map.ply" --out "$WORK/cloud.png" --elevation-deg 90 --ortho
 expect_eq "$R" 0 "render --cloud"
+# --set: the renderer's keys beyond the options, over them; a refused value or an unknown key is bad input.
+run_rc R "$A" render --map "$WORK/map.tlmap" --out "$WORK/set.png" --width-px 800 --set height_px=640 \
+  --set splat_scale=3 --set eye_dome_strength=0 --set projection=orthographic --set show_info=false
+expect_eq "$R" 0 "render --set"
+expect_eq "$(png_size "$WORK/set.png")" "800x640" "render --set PNG size"
+expect_contains "$R_OUT" "orthographic" "render --set projection"
+run_rc R "$A" render --map "$WORK/map.tlmap" --out "$WORK/set2.png" --set splat_scale=99
+expect_eq "$R" 2 "render --set out of range"
+expect_contains "$R_OUT" "splat_scale" "render --set names the key"
+[[ ! -e "$WORK/set2.png" ]] || fail "a PNG was written for a refused --set"
+run_rc R "$A" render --map "$WORK/map.tlmap" --out "$WORK/set2.png" --set no_such_key=1
+expect_eq "$R" 2 "render --set unknown key"
+expect_contains "$R_OUT" "no_such_key" "render --set unknown key named"
 file "$WORK/cloud.png" | grep -q "PNG image data" || fail "render --cloud: not a PNG"
 
 # --- bad input: exit 2 with a message naming the input
