@@ -46,13 +46,6 @@ std::optional<ArvPixelFormat> pixel_format_value(std::string_view name) {
   return std::nullopt;
 }
 
-bool printable_ascii(const std::string& text) {
-  for (unsigned char c : text) {
-    if (c < 0x20 || c > 0x7e) return false;
-  }
-  return true;
-}
-
 // The IPv4 address Aravis will bind for an interface given by address or name (it tries both, in this
 // order); nullopt when none matches.
 std::optional<in_addr> interface_address(const std::string& interface) {
@@ -133,13 +126,6 @@ int64_t realtime_now_ns() {
 }
 
 }  // namespace
-
-config::Check<std::string> bootstrap_string_check(std::size_t max_chars) {
-  return {"1 .. " + std::to_string(max_chars) + " printable ASCII characters",
-          [max_chars](const std::string& text) {
-            return !text.empty() && text.size() <= max_chars && printable_ascii(text);
-          }};
-}
 
 void validate(const GigECameraServerConfig& config, const std::string& where) {
   config::validate_keys(config, where);

@@ -46,8 +46,18 @@ namespace thermolio::sim::gige {
 // The fake camera's sensor (Aravis's ARV_FAKE_CAMERA_SENSOR_WIDTH/HEIGHT): Width and Height cannot exceed it.
 inline constexpr uint32_t kFakeCameraSensorMaxPx = 2048;
 
-// A GigE Vision bootstrap string of at most max_chars printable ASCII characters (not empty).
-config::Check<std::string> bootstrap_string_check(std::size_t max_chars);
+// A GigE Vision bootstrap string of at most max_chars printable ASCII characters (not empty). Inline: the
+// config is used without the server (the daemon's tests build one for their emulated camera).
+inline config::Check<std::string> bootstrap_string_check(std::size_t max_chars) {
+  return {"1 .. " + std::to_string(max_chars) + " printable ASCII characters",
+          [max_chars](const std::string& text) {
+            if (text.empty() || text.size() > max_chars) return false;
+            for (unsigned char c : text) {
+              if (c < 0x20 || c > 0x7e) return false;
+            }
+            return true;
+          }};
+}
 
 struct GigECameraServerConfig {
   // Interface to listen on, by name ("lo", "eth0") or IPv4 address ("127.0.0.1"), as Aravis accepts.
