@@ -290,10 +290,13 @@ int main(int argc, char** argv) {
       int cols = 0, rows = 0;
       char x = 0;
       std::istringstream in(board_squares);
-      if (!(in >> cols >> x >> rows) || x != 'x' || !in.eof() || cols < 3 || rows < 3) {
+      const std::string allowed = sim::checkerboard_squares_check().allowed();
+      if (!(in >> cols >> x >> rows) || x != 'x' || !in.eof() ||
+          !sim::checkerboard_squares_check().refusal(cols).empty() ||
+          !sim::checkerboard_squares_check().refusal(rows).empty()) {
         std::fprintf(stderr,
-                     "thermolio-sim checkerboard-views: --board-squares '%s': want COLSxROWS, each >= 3\n",
-                     board_squares.c_str());
+                     "thermolio-sim checkerboard-views: --board-squares '%s': want COLSxROWS, each %s\n",
+                     board_squares.c_str(), allowed.c_str());
         return kExitUsage;
       }
       cv_options.board.squares_cols = cols;

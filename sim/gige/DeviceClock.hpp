@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::sim::gige {
@@ -24,10 +25,8 @@ struct DeviceClockConfig {
                   "Device clock reading when the server starts, seconds (0: counts from the start)");
   // Device rate relative to the host: +10 means the device clock gains 10 us per second of host time.
   // A camera's crystal is within +-50 ppm.
-  double drift_ppm =
-      config::key(&drift_ppm, "drift_ppm", 0.0,
-                  {"> -1000 and < 1000", [](const double& ppm) { return std::abs(ppm) < 1000.0; }},
-                  "Device clock rate error, ppm (+10: gains 10 us per second of host time)");
+  double drift_ppm = config::key(&drift_ppm, "drift_ppm", 0.0, config::interval(-1000, false, 1000, false),
+                                 "Device clock rate error, ppm (+10: gains 10 us per second of host time)");
 };
 
 // Throws config::KeyRefused (an std::invalid_argument) naming the field that is out of range and its value.

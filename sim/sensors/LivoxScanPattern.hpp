@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 
 namespace thermolio::sim {
@@ -31,9 +32,7 @@ enum class LivoxFovShape {
 };
 
 // A full FoV width: above 0 and below 180 deg.
-inline config::Check<double> livox_fov_check() {
-  return {"> 0 and < 180", [](const double& deg) { return deg > 0.0 && deg < 180.0; }};
-}
+inline config::Check<double> livox_fov_check() { return config::interval(0, false, 180, false); }
 
 // Defaults: a Livox Mid-70.
 struct LivoxScanPatternConfig {

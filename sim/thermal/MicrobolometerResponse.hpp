@@ -22,6 +22,7 @@
 // the tabulated, linearly interpolated curve is the truth (it is within 0.2 % of the formula).
 #include <string>
 
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 #include "common/radiometry/SpectralResponse.hpp"
 
@@ -38,8 +39,7 @@ struct MicrobolometerResponseConfig {
       config::key(&cut_off_width_um, "cut_off_width_um", 0.23, config::positive,
                   "Logistic scale of the falling edge, micrometres (10-90 % over 4.39x)");
   double ripple_amplitude =
-      config::key(&ripple_amplitude, "ripple_amplitude", 0.03,
-                  {"0 .. below 1", [](const double& a) { return a >= 0.0 && a < 1.0; }},
+      config::key(&ripple_amplitude, "ripple_amplitude", 0.03, config::interval(0, true, 1, false),
                   "Relative amplitude of the coatings' interference ripple (0.03: +-3 %)");
   double ripple_period_um = config::key(&ripple_period_um, "ripple_period_um", 1.3, config::positive,
                                         "Period of the coatings' interference ripple, micrometres");

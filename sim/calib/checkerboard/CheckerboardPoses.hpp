@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/config/CheckRules.hpp"
 #include "sim/calib/checkerboard/HeatedCheckerboard.hpp"
 
 namespace thermolio::sim {
@@ -27,8 +28,7 @@ struct CheckerboardPoseConfig {
                                     "Smallest angle between the board's normal and the line of sight to its "
                                     "centre, degrees");
   double max_tilt_deg =
-      config::key(&max_tilt_deg, "max_tilt_deg", 60.0,
-                  {"0 .. below 80", [](const double& deg) { return deg >= 0.0 && deg < 80.0; }},
+      config::key(&max_tilt_deg, "max_tilt_deg", 60.0, config::interval(0, true, 80, false),
                   "Largest angle between the board's normal and the line of sight, degrees; at least "
                   "min_tilt_deg");
   double max_roll_deg = config::key(&max_roll_deg, "max_roll_deg", 45.0, config::non_negative,

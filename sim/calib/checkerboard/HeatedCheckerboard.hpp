@@ -27,15 +27,14 @@
 #include <vector>
 
 #include "common/camera/PinholeCamera.hpp"
+#include "common/config/CheckRules.hpp"
 #include "common/config/Key.hpp"
 #include "sim/thermal/ThermalImager.hpp"
 
 namespace thermolio::sim {
 
 // At least 4 squares along a side (3 inner corners).
-inline config::Check<int> checkerboard_squares_check() {
-  return {">= 4", [](const int& n) { return n >= 4; }};
-}
+inline config::Check<int> checkerboard_squares_check() { return config::at_least(4); }
 
 struct HeatedCheckerboardConfig {
   int squares_cols = config::key(&squares_cols, "squares_cols", 9, checkerboard_squares_check(),

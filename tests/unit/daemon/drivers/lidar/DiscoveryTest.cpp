@@ -182,7 +182,10 @@ TEST(LivoxLinkRecovery, EmulatorStoppedAndRestartedGivesLostThenStreamingWithThe
   const auto resumed_at = std::chrono::steady_clock::now();
   const auto after = link.lidar();
   EXPECT_GT(after.received, lost.received);
-  EXPECT_EQ(link.imu_status().state, thermolio_msg_SENSOR_STREAMING);
+  // The IMU's state follows its own next packet (200 Hz), which a loaded machine may deliver a little after
+  // the LiDAR's.
+  EXPECT_TRUE(wait_until([&] { return link.imu_status().state == thermolio_msg_SENSOR_STREAMING; }, 2.0))
+      << "IMU state " << link.imu_status().state;
 
   // The device clock ran on through the outage, so the stamps show the gap: dropped covers at least the
   // time the emulator was stopped and at most the time until streaming resumed (both at the packet rate).
