@@ -156,7 +156,7 @@ void Daemon::build_fusion(const rig::RigCalibration& rig) {
   });
   MapTilePublisherConfig mc = config_.fusion.map;
   mc.session_id = session_id_;
-  mc.tile_size_m = config_.fusion.config.tile_size_m;
+  mc.tile_size_m = config_.fusion.config().tile_size_m;
   map_tiles_ = std::make_unique<MapTilePublisher>(*participant_, device_id_, *fusion_, mc);
 }
 

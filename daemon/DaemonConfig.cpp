@@ -41,8 +41,8 @@ void DaemonConfig::validate(const std::string& source) const {
              "must not exceed sensors.lidar.reconnect_after_s (" +
                  config::format_plain(livox.reconnect_after_s) + ")");
     }
-    lio.estimator.validate("lio");
-    fusion.config.validate("fusion");
+    lio.estimator().validate("lio");
+    fusion.config().validate("fusion");
     // The drivers' own rules hold for the settings in the file whichever driver is chosen (switching one on
     // later must not reveal an error); only the camera to open is needed just when the aravis driver runs.
     drivers::validate(livox, "sensors.lidar");
@@ -111,7 +111,7 @@ std::string DaemonConfig::lio_preset_model() const {
 }
 
 void DaemonConfig::apply_lio_preset(const std::string& model) {
-  lio.estimator = lio::lio_defaults_for(model);
+  lio.estimator() = lio::lio_defaults_for(model);
   lio.defaults_model = model;
 }
 
@@ -131,12 +131,8 @@ void load_with_lio_preset(DaemonConfig& config, const std::function<void()>& loa
 }
 
 LioStageConfig DaemonConfig::lio_stage_config(const rig::RigCalibration& rig) const {
-  LioStageConfig c;
-  c.pipeline.lio = lio.estimator;
+  LioStageConfig c = lio.stage;
   c.pipeline.T_imu_lidar = rig.T_imu_lidar;
-  c.pipeline.reset_after_gap_s = lio.reset_after_gap_s;
-  c.queue_capacity = static_cast<std::size_t>(lio.queue_capacity);
-  c.stats_file = lio.stats_file;
   return c;
 }
 
@@ -148,20 +144,16 @@ LioPublisherConfig DaemonConfig::lio_publisher_config() const {
 
 FusionStageConfig DaemonConfig::fusion_stage_config(const rig::RigCalibration& rig,
                                                     const std::string& session_id) const {
-  FusionStageConfig c;
+  FusionStageConfig c = fusion.stage;
   fusion::FusionPipelineConfig& p = c.pipeline;
-  p.fusion = fusion.config;
   p.intrinsics = rig.camera.intrinsics;
   p.radiometry = rig.camera.radiometry;
   // Body = IMU: p_cam = T_cam_lidar * p_lidar = T_cam_lidar * T_imu_lidar^-1 * p_body.
   p.T_cam_body = rig.T_cam_lidar * rig.T_imu_lidar.inverse();
   // fusion.frame_queue_capacity bounds both the queue and the frames held for their scans (its help says so).
-  p.max_held_frames = static_cast<std::size_t>(fusion.frame_queue_capacity);
-  p.camera_timeout_s = fusion.camera_timeout_s;
+  p.max_held_frames = c.frame_queue_capacity;
   p.session_id = session_id;
   p.calibration_revision = rig.calibration.revision;
-  c.frame_queue_capacity = static_cast<std::size_t>(fusion.frame_queue_capacity);
-  c.scan_queue_capacity = static_cast<std::size_t>(fusion.scan_queue_capacity);
   return c;
 }
 

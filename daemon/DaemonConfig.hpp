@@ -17,8 +17,10 @@
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/drivers/camera/AravisCameraConfig.hpp"
 #include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
+#include "daemon/fusion/FusionStageConfig.hpp"
 #include "daemon/fusion/MapTilePublisherConfig.hpp"
 #include "daemon/lio/LioPublisherConfig.hpp"
+#include "daemon/lio/LioStageConfig.hpp"
 
 namespace thermolio::daemon {
 
@@ -44,9 +46,8 @@ struct CameraSettings {
   drivers::camera::AravisCameraConfig aravis = config::group(&aravis, "");
 };
 
-struct LioStageConfig;  // daemon/lio/LioStage.hpp
-
-// lio.*: the LIO stage (daemon/lio/) and, beside its keys, the estimator's (common/lio/LioConfig.hpp).
+// lio.*: the LIO stage (daemon/lio/), its publisher, and through the stage the estimator's keys
+// (common/lio/LioConfig.hpp).
 struct LioSettings {
   bool enabled = config::key(&enabled, "enabled", true,
                              "Run the LiDAR-inertial odometry: publish pose and cloud, keep the trajectory");
@@ -57,29 +58,19 @@ struct LioSettings {
                   "win); auto: the model of the replayed recording, else the rig file's lidar.model");
   // lio.pose_rate_hz, lio.publish_cloud
   LioPublisherConfig publisher = config::group(&publisher, "");
-  int64_t queue_capacity = config::key(
-      &queue_capacity, "queue_capacity", 20000, {16, 10'000'000},
-      "Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest "
-      "is dropped (counted in Health as queue 'lio'); a replay waits once it is half full");
-  double reset_after_gap_s = config::key(
-      &reset_after_gap_s, "reset_after_gap_s", 0.5, {0.0, 3600.0},
-      "An IMU gap (or a host clock step back) longer than this, seconds, re-initialises the LIO; 0: never");
   std::string trajectory_file =
       config::key(&trajectory_file, "trajectory_file", "",
                   "Write the trajectory (TUM: t x y z qx qy qz qw, body = IMU frame, raw-topic stamps) here "
                   "at exit; empty: only on `save` (--trajectory-out)");
-  std::string stats_file =
-      config::key(&stats_file, "stats_file", "",
-                  "Write one CSV line per scan here (stamp_ns, processing_ms, iterations, residuals, status, "
-                  "stationary, map_points, rss_bytes); empty: none (--lio-stats-out)");
-  // Not a key: the model whose defaults `estimator` started from.
+  // lio.queue_capacity, lio.stats_file, lio.reset_after_gap_s and the estimator's keys (lio.scan.*,
+  // lio.map.*, lio.max_iterations, ...; the defaults shown are those of the preset in force).
+  LioStageConfig stage = config::group(&stage, "");
+  // Not a key: the model whose defaults the estimator's keys started from.
   std::string defaults_model = "avia";
-  // The estimator's keys (lio.scan.*, lio.map.*, lio.max_iterations, ...); the defaults shown are those of
-  // the preset in force.
-  lio::LioConfig estimator = config::group(&estimator, "");
-};
 
-struct FusionStageConfig;  // daemon/fusion/FusionStage.hpp
+  lio::LioConfig& estimator() { return stage.pipeline.lio; }
+  const lio::LioConfig& estimator() const { return stage.pipeline.lio; }
+};
 
 // fusion.*, map.*: the thermal fusion stage (daemon/fusion/), its map tiles, and common/fusion's
 // FusionConfig.
@@ -91,26 +82,18 @@ struct FusionSettings {
       config::key(&enabled, "fusion.enabled", true,
                   "Run the thermal fusion (needs lio.enabled): temperatures on thermolio/cloud, the thermal "
                   "voxel map, thermolio/map_tile; without a camera the scans pass through unpainted");
-  // 2 s at 50 Hz.
-  int64_t frame_queue_capacity = config::key(
-      &frame_queue_capacity, "fusion.frame_queue_capacity", 100, {4, 100000},
-      "Thermal frames queued in front of the fusion (and held waiting for their scans); when full the oldest "
-      "is dropped (counted in Health as queue 'fusion/frames'); a replay waits once it is half full");
-  // 2 s at 10 Hz.
-  int64_t scan_queue_capacity = config::key(
-      &scan_queue_capacity, "fusion.scan_queue_capacity", 20, {2, 100000},
-      "Scans queued between the LIO and the fusion; when full the oldest is dropped (queue 'fusion/scans')");
-  double camera_timeout_s =
-      config::key(&camera_timeout_s, "fusion.camera_timeout_s", 0.5, {0.01, 60.0},
-                  "A scan waits at most this long (s, wall time) for the thermal frames around it; with no "
-                  "frame for this long the camera counts as absent and scans go out unpainted at once");
+  // fusion.frame_queue_capacity, fusion.scan_queue_capacity, fusion.camera_timeout_s and the fusion's keys
+  // (common/fusion/FusionConfig.hpp).
+  FusionStageConfig stage = config::group(&stage, "fusion");
   std::string map_file =
       config::key(&map_file, "fusion.map_file", "",
                   {"empty or a file ending in .ply, .pcd, .las or .csv", is_empty_or_cloud_file},
                   "Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map "
                   "itself as MAP.tlmap beside it; empty: only on `save` (--map-out)");
   MapTilePublisherConfig map = config::group(&map, "map");
-  fusion::FusionConfig config = config::group(&config, "fusion");
+
+  fusion::FusionConfig& config() { return stage.pipeline.fusion; }
+  const fusion::FusionConfig& config() const { return stage.pipeline.fusion; }
 };
 
 struct DaemonConfig {

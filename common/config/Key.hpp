@@ -448,6 +448,19 @@ std::vector<G> group_list(std::vector<G>* member, const char* name, KeyFlags fla
   return {};
 }
 
+// A member of a Config whose type declares keys of its own but which is not among this Config's keys: wiring
+// the code sets (the rig's camera inside a pipeline's Config, which the rig file reads, not the daemon's):
+//   camera::CameraIntrinsics intrinsics = config::unbound<camera::CameraIntrinsics>();
+// Constructed with the recorder paused, so keys_of() of the enclosing Config does not take its keys.
+template <class T>
+T unbound() {
+  struct Pause {
+    detail::KeyRecorder* outer = std::exchange(detail::active_recorder, nullptr);
+    ~Pause() { detail::active_recorder = outer; }
+  } pause;
+  return T{};
+}
+
 // Checks every key of a Config built in code against its declaration; throws KeyRefused(where.key, why) for
 // the first value its key does not allow. `where` is the group the Config stands under ("lio", "lio.map") or
 // "" at the top. A component's validate() calls it, then checks its rules across keys.

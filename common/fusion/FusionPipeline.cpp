@@ -48,13 +48,11 @@ PreparedCalibration::PreparedCalibration(PreparedCalibration&&) noexcept = defau
 PreparedCalibration& PreparedCalibration::operator=(PreparedCalibration&&) noexcept = default;
 PreparedCalibration::~PreparedCalibration() = default;
 
-void FusionPipelineConfig::validate() const {
-  fusion.validate();
+void FusionPipelineConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  fusion.validate(where);
   camera::validate(intrinsics);
   if (max_held_frames < 1) throw std::invalid_argument("fusion pipeline: max_held_frames must be >= 1");
-  if (!(camera_timeout_s > 0) || !std::isfinite(camera_timeout_s)) {
-    throw std::invalid_argument("fusion.camera_timeout_s must be > 0");
-  }
   if (max_retained_scans < 2) throw std::invalid_argument("fusion stage: max_retained_scans must be >= 2");
   if (!T_cam_body.matrix().allFinite()) throw std::invalid_argument("rig: T_cam_body is not finite");
 }

@@ -46,6 +46,7 @@
 #include "common/camera/CameraIntrinsics.hpp"
 #include "common/fusion/FusedScan.hpp"
 #include "common/fusion/FusionConfig.hpp"
+#include "common/fusion/FusionPipelineConfig.hpp"
 #include "common/lio/LioState.hpp"
 #include "common/radiometry/RadiometricParameters.hpp"
 
@@ -62,24 +63,6 @@ class ThermalVoxelMap;
 class FrameFusion;
 class PoseTrack;
 struct Observation;
-
-struct FusionPipelineConfig {
-  FusionConfig fusion;
-  camera::CameraIntrinsics intrinsics;  // the rig's camera; frames of another size are refused
-  radiometry::RadiometricParameters radiometry;
-  Eigen::Isometry3d T_cam_body = Eigen::Isometry3d::Identity();  // body (IMU) -> camera optical
-  std::size_t max_held_frames = 100;  // frames waiting for their points (2 s of 50 Hz frames)
-  double camera_timeout_s = 0.5;
-  std::string session_id;  // the map's first session
-  // Live: the now_ns given count too (see poll). Off (a replay): the output depends on the data only.
-  bool wall_clock_timeouts = true;
-  // Scans whose points a frame may still need are retained up to this many (memory bound).
-  std::size_t max_retained_scans = 4;
-  int64_t calibration_revision = 0;  // the rig's calibration.revision the camera part above comes from
-
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
-};
 
 // A thermal frame as the camera delivered it.
 struct TimedThermalFrame {

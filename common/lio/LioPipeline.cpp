@@ -10,10 +10,10 @@
 
 namespace thermolio::lio {
 
-void LioPipelineConfig::validate() const {
-  lio.validate("lio");
+void LioPipelineConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  lio.validate(where);
   if (!T_imu_lidar.matrix().allFinite()) throw std::invalid_argument("rig: T_imu_lidar is not finite");
-  if (std::isnan(reset_after_gap_s)) throw std::invalid_argument("lio.reset_after_gap_s is not a number");
   if (reset_after_diverged_scans < 1) {
     throw std::invalid_argument("lio pipeline: reset_after_diverged_scans " +
                                 std::to_string(reset_after_diverged_scans) + " is below 1");

@@ -27,25 +27,13 @@
 #include <vector>
 
 #include "common/lio/LioConfig.hpp"
+#include "common/lio/LioPipelineConfig.hpp"
 #include "common/lio/LioState.hpp"
 #include "common/lio/LioTypes.hpp"
 
 namespace thermolio::lio {
 
 class Estimator;
-
-struct LioPipelineConfig {
-  LioConfig lio;                                                  // the estimator and its scans' period
-  Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d::Identity();  // from the rig file
-  // A gap in the IMU (or a step back of its stamps) longer than this re-initialises. <= 0: never.
-  double reset_after_gap_s = 0.5;
-  // Consecutive Diverged results after which the pipeline resets the estimator (which re-initialises by
-  // itself after each one: three in a row means that does not help).
-  int reset_after_diverged_scans = 3;
-
-  // Throws std::invalid_argument naming the field ("lio.<key>" for the estimator's).
-  void validate() const;
-};
 
 // One processed scan as the pipeline hands it out.
 struct LioPipelineScan {

@@ -28,10 +28,9 @@ fusion::TimedThermalFrame pipeline_frame(drivers::ThermalFrame&& frame) {
 
 }  // namespace
 
-void FusionStageConfig::validate() const {
-  if (frame_queue_capacity < 4) throw std::invalid_argument("fusion.frame_queue_capacity: below 4");
-  if (scan_queue_capacity < 2) throw std::invalid_argument("fusion.scan_queue_capacity: below 2");
-  pipeline.validate();
+void FusionStageConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  pipeline.validate(where);
 }
 
 FusionStage::FusionStage(FusionStageConfig config, CloudCallback on_cloud)

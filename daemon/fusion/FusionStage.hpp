@@ -24,6 +24,7 @@
 #include "common/lio/LioState.hpp"
 #include "common/status/HealthSnapshot.hpp"
 #include "daemon/drivers/SensorDriver.hpp"
+#include "daemon/fusion/FusionStageConfig.hpp"
 #include "daemon/pipeline/BoundedQueue.hpp"
 #include "daemon/pipeline/StageWorker.hpp"
 
@@ -32,18 +33,6 @@ class ThermalVoxelMap;
 }
 
 namespace thermolio::daemon {
-
-struct FusionStageConfig {
-  // The algorithm (camera, radiometry, T_cam_body, camera_timeout_s, wall_clock_timeouts, session, ...).
-  // Live, wall_clock_timeouts makes a scan also stop waiting for frames after camera_timeout_s of wall time;
-  // a replay turns it off, so that its output depends on the data only (whatever the machine's load).
-  fusion::FusionPipelineConfig pipeline;
-  std::size_t frame_queue_capacity = 100;  // 2 s of 50 Hz frames
-  std::size_t scan_queue_capacity = 20;    // 2 s of 10 Hz scans
-
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
-};
 
 // The rig's camera part the stage fuses with, replaced while it runs (calib-apply, calib-rollback).
 using FusionCalibration = fusion::FusionCalibration;

@@ -10,10 +10,9 @@
 
 namespace thermolio::daemon {
 
-void LioStageConfig::validate() const {
-  pipeline.validate();
-  if (queue_capacity < 16)
-    throw std::invalid_argument("lio.queue_capacity: " + std::to_string(queue_capacity) + " is below 16");
+void LioStageConfig::validate(const std::string& where) const {
+  config::validate_keys(*this, where);
+  pipeline.validate(where);
   if (!(snapshot_period_s >= 0)) throw std::invalid_argument("lio stage: snapshot_period_s must be >= 0");
 }
 

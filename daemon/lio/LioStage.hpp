@@ -28,25 +28,13 @@
 #include "common/livox/DataPacket.hpp"
 #include "common/livox/scan/LivoxLioPipeline.hpp"
 #include "common/status/HealthSnapshot.hpp"
+#include "daemon/lio/LioStageConfig.hpp"
 #include "daemon/lio/LioStatsFile.hpp"
 #include "daemon/lio/TrajectoryRecorder.hpp"
 #include "daemon/pipeline/BoundedQueue.hpp"
 #include "daemon/pipeline/StageWorker.hpp"
 
 namespace thermolio::daemon {
-
-struct LioStageConfig {
-  livox::LivoxLioPipelineConfig pipeline;  // the algorithm: estimator, scan assembly, re-initialisation
-  // Items (LiDAR packets + IMU samples) the queue holds: 20 000 = ~7 s of an Avia (2500 packets/s) and
-  // its 200 Hz IMU, so a scan that takes 10x its budget once loses nothing.
-  std::size_t queue_capacity = 20000;
-  // The shared latest state (what the pose publisher reads) is refreshed at most this often, wall time.
-  double snapshot_period_s = 0.005;
-  std::filesystem::path stats_file;  // non-empty: one CSV line per scan (LioStatsFile.hpp)
-
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
-};
 
 // What the publishers and Health read, refreshed by the LIO thread.
 struct LioSnapshot {

@@ -155,14 +155,14 @@ lio:
   pose_rate_hz: 50.0
   # Publish every processed scan on thermolio/cloud: deskewed world-frame points, Draco-encoded (with temperatures, by the fusion stage, when fusion.enabled) [true or false]
   publish_cloud: true
-  # Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest is dropped (counted in Health as queue 'lio'); a replay waits once it is half full [16 .. 10000000]
-  queue_capacity: 20000
-  # An IMU gap (or a host clock step back) longer than this, seconds, re-initialises the LIO; 0: never [0.0 .. 3600.0]
-  reset_after_gap_s: 0.5
   # Write the trajectory (TUM: t x y z qx qy qz qw, body = IMU frame, raw-topic stamps) here at exit; empty: only on `save` (--trajectory-out)
   trajectory_file: ""
+  # Items (LiDAR packets + IMU samples) the queue in front of the estimator holds; when full the oldest is dropped (counted in Health as queue 'lio'); a replay waits once it is half full [16 .. 10000000]
+  queue_capacity: 20000
   # Write one CSV line per scan here (stamp_ns, processing_ms, iterations, residuals, status, stationary, map_points, rss_bytes); empty: none (--lio-stats-out)
   stats_file: ""
+  # An IMU gap (or a host clock step back) longer than this, seconds, re-initialises the LIO; 0: never [0.0 .. 3600.0]
+  reset_after_gap_s: 0.5
   scan:
     # LiDAR scan period, seconds: packets are cut into scans at multiples of it on the host clock (0.1: 10 Hz scans) [0.001 .. 10.0]
     scan_period_s: 0.1
@@ -288,8 +288,6 @@ fusion:
   scan_queue_capacity: 20
   # A scan waits at most this long (s, wall time) for the thermal frames around it; with no frame for this long the camera counts as absent and scans go out unpainted at once [0.01 .. 60.0]
   camera_timeout_s: 0.5
-  # Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map itself as MAP.tlmap beside it; empty: only on `save` (--map-out) [empty or a file ending in .ply, .pcd, .las or .csv]
-  map_file: ""
   # A thermal frame paints the LiDAR points measured within +-window_s/2 of its exposure, seconds (0.1 at 50 Hz: ~5 observations per point) [> 0.0 and <= 1.0]
   window_s: 0.1
   # Occlusion z-buffer cell, pixels: the projected points are sparse, so the nearest depth is kept per cell [1 .. 64]
@@ -332,6 +330,8 @@ fusion:
   tile_size_m: 4.0
   # Bounded memory: beyond this many voxels new voxels are refused (counted, logged); existing ones keep being updated (30 M is ~2 GB) [1000 .. 2000000000]
   max_voxels: 30000000
+  # Write the thermal map here at exit (.ply, .pcd, .las or .csv by extension) and the map itself as MAP.tlmap beside it; empty: only on `save` (--map-out) [empty or a file ending in .ply, .pcd, .las or .csv]
+  map_file: ""
 map:
   # Rounds per second on thermolio/map_tile: each sends the changed map tiles, longest-waiting first, within map.tile_budget_kbit_s, Hz [0.01 .. 100.0]
   tile_rate_hz: 1.0

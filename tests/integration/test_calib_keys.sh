@@ -18,7 +18,7 @@ for cmd in extrinsic intrinsic radiometric; do
     || fail "$cmd: the printed defaults did not load back unchanged"
   "${CALIB[@]}" "$cmd" --print-config-reference > "$WORK/$cmd-keys.md" || fail "$cmd --print-config-reference"
   contains_block "$THERMOLIO_SOURCE_DIR/clients/calib/$cmd/README.md" "$WORK/$cmd-keys.md" \
-    || fail "clients/calib/$cmd/README.md's key table differs from thermolio-calib $cmd --print-config-reference"
+    || fail "clients/calib/$cmd/README.md's key table differs from thermolio-calib $cmd --print-config-reference (run deploy/update-docs.sh)"
 done
 
 log "extrinsic: a file, then --set on top"

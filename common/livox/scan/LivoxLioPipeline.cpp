@@ -6,8 +6,8 @@
 
 namespace thermolio::livox {
 
-void LivoxLioPipelineConfig::validate() const {
-  lio::LioPipelineConfig::validate();
+void LivoxLioPipelineConfig::validate(const std::string& where) const {
+  lio::LioPipelineConfig::validate(where);
   if (!(imu_g_m_s2 > 0)) throw std::invalid_argument("lio stage: imu_g_m_s2 must be > 0");
 }
 

@@ -13,18 +13,10 @@
 
 #include "common/lio/LioPipeline.hpp"
 #include "common/livox/DataPacket.hpp"
+#include "common/livox/scan/LivoxLioPipelineConfig.hpp"
 #include "common/livox/scan/ScanAssembler.hpp"
 
 namespace thermolio::livox {
-
-struct LivoxLioPipelineConfig : lio::LioPipelineConfig {
-  // Livox sends acceleration in g; this is the unit 'g', not the local gravity (the estimator estimates
-  // that).
-  double imu_g_m_s2 = lio::kStandardGravityMS2;
-
-  // Throws std::invalid_argument naming the field.
-  void validate() const;
-};
 
 struct LivoxLioPipelineCounters : lio::LioPipelineCounters {
   uint64_t lidar_packets = 0;  // add_packet calls

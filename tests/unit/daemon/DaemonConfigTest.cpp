@@ -105,14 +105,14 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"lio.preset", q(c.lio.preset)},
       {"lio.pose_rate_hz", yaml_number(c.lio.publisher.pose_rate_hz)},
       {"lio.publish_cloud", bool_text(c.lio.publisher.publish_cloud)},
-      {"lio.queue_capacity", std::to_string(c.lio.queue_capacity)},
-      {"lio.reset_after_gap_s", yaml_number(c.lio.reset_after_gap_s)},
+      {"lio.queue_capacity", std::to_string(c.lio.stage.queue_capacity)},
+      {"lio.reset_after_gap_s", yaml_number(c.lio.stage.pipeline.reset_after_gap_s)},
       {"lio.trajectory_file", q(c.lio.trajectory_file)},
-      {"lio.stats_file", q(c.lio.stats_file)},
+      {"lio.stats_file", q(c.lio.stage.stats_file)},
       {"fusion.enabled", bool_text(c.fusion.enabled)},
-      {"fusion.frame_queue_capacity", std::to_string(c.fusion.frame_queue_capacity)},
-      {"fusion.scan_queue_capacity", std::to_string(c.fusion.scan_queue_capacity)},
-      {"fusion.camera_timeout_s", yaml_number(c.fusion.camera_timeout_s)},
+      {"fusion.frame_queue_capacity", std::to_string(c.fusion.stage.frame_queue_capacity)},
+      {"fusion.scan_queue_capacity", std::to_string(c.fusion.stage.scan_queue_capacity)},
+      {"fusion.camera_timeout_s", yaml_number(c.fusion.stage.pipeline.camera_timeout_s)},
       {"fusion.map_file", q(c.fusion.map_file)},
       {"map.tile_rate_hz", yaml_number(c.fusion.map.tile_rate_hz)},
       {"map.tile_budget_kbit_s", yaml_number(c.fusion.map.tile_budget_kbit_s)},
@@ -190,10 +190,10 @@ void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
   EXPECT_EQ(a.lio.preset, b.lio.preset);
   EXPECT_EQ(a.lio.publisher.pose_rate_hz, b.lio.publisher.pose_rate_hz);
   EXPECT_EQ(a.lio.publisher.publish_cloud, b.lio.publisher.publish_cloud);
-  EXPECT_EQ(a.lio.queue_capacity, b.lio.queue_capacity);
-  EXPECT_EQ(a.lio.reset_after_gap_s, b.lio.reset_after_gap_s);
+  EXPECT_EQ(a.lio.stage.queue_capacity, b.lio.stage.queue_capacity);
+  EXPECT_EQ(a.lio.stage.pipeline.reset_after_gap_s, b.lio.stage.pipeline.reset_after_gap_s);
   EXPECT_EQ(a.lio.trajectory_file, b.lio.trajectory_file);
-  EXPECT_EQ(a.lio.stats_file, b.lio.stats_file);
+  EXPECT_EQ(a.lio.stage.stats_file, b.lio.stage.stats_file);
 }
 
 // The estimator's own keys (every LioConfig field, tests/unit/daemon/lio/LioConfigKeysTest.cpp covers them).
@@ -276,14 +276,14 @@ DaemonConfig non_default() {
   c.lio.preset = "mid70";
   c.lio.publisher.pose_rate_hz = 100.0;
   c.lio.publisher.publish_cloud = false;
-  c.lio.queue_capacity = 5000;
-  c.lio.reset_after_gap_s = 2.0;
+  c.lio.stage.queue_capacity = 5000;
+  c.lio.stage.pipeline.reset_after_gap_s = 2.0;
   c.lio.trajectory_file = "/tmp/est.tum";
-  c.lio.stats_file = "/tmp/stats.csv";
+  c.lio.stage.stats_file = "/tmp/stats.csv";
   c.fusion.enabled = false;
-  c.fusion.frame_queue_capacity = 60;
-  c.fusion.scan_queue_capacity = 12;
-  c.fusion.camera_timeout_s = 1.5;
+  c.fusion.stage.frame_queue_capacity = 60;
+  c.fusion.stage.scan_queue_capacity = 12;
+  c.fusion.stage.pipeline.camera_timeout_s = 1.5;
   c.fusion.map_file = "/tmp/map.las";
   c.fusion.map.tile_rate_hz = 0.5;
   c.fusion.map.tile_budget_kbit_s = 800.0;

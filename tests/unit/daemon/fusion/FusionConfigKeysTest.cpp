@@ -60,9 +60,9 @@ TEST(FusionConfigKeys, EveryFieldHasOneDocumentedKey) {
     EXPECT_FALSE(keys.at(key).runtime) << key;
   }
   // The defaults are FusionConfig's.
-  EXPECT_EQ(c.fusion.config.window_s, fusion::FusionConfig{}.window_s);
-  EXPECT_EQ(c.fusion.config.max_voxels, fusion::FusionConfig{}.max_voxels);
-  EXPECT_EQ(c.fusion.config.zbuffer_cell_px, fusion::FusionConfig{}.zbuffer_cell_px);
+  EXPECT_EQ(c.fusion.config().window_s, fusion::FusionConfig{}.window_s);
+  EXPECT_EQ(c.fusion.config().max_voxels, fusion::FusionConfig{}.max_voxels);
+  EXPECT_EQ(c.fusion.config().zbuffer_cell_px, fusion::FusionConfig{}.zbuffer_cell_px);
 }
 
 TEST(FusionConfigKeys, EachKeySetsItsFieldAndNoOther) {
@@ -82,7 +82,7 @@ TEST(FusionConfigKeys, EachKeySetsItsFieldAndNoOther) {
     }
     if (key == "fusion.reflect_sky_on_upward_surfaces") text = "true";
     ASSERT_NO_THROW(schema.set(key, text, true)) << key << " = " << text;
-    const fusion::FusionConfig after = c.fusion.config;
+    const fusion::FusionConfig after = c.fusion.config();
     for (const auto& [other, f] : fields()) {
       if (other == key) {
         EXPECT_NE(f(after), f(defaults)) << key << " = " << text << " did not reach its field";

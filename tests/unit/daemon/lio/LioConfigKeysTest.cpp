@@ -151,7 +151,7 @@ TEST(LioConfigKeys, EachKeySetsItsFieldAndNoOther) {
       if (integer) text = std::to_string(static_cast<long long>(v == before ? v + 1 : v));
     }
     ASSERT_NO_THROW(schema.set(key, text, true)) << key << " = " << text;
-    const lio::LioConfig after = c.lio.estimator;
+    const lio::LioConfig after = c.lio.estimator();
     for (const auto& [other, f] : fields()) {
       if (other == key) {
         EXPECT_NE(f(after), f(defaults)) << key << " = " << text << " did not reach its field";
@@ -171,13 +171,13 @@ TEST(LioConfigKeys, PresetStartsFromTheModelsDefaultsAndTheFileWins) {
   load_with_lio_preset(
       c, [&] { schema.load_yaml(yaml, "test.yaml"); }, "test.yaml");
   EXPECT_EQ(c.lio.defaults_model, "mid70");
-  EXPECT_EQ(c.lio.estimator.downsample_leaf_m, mid70.downsample_leaf_m);
-  EXPECT_EQ(c.lio.estimator.max_iterations, 7);
+  EXPECT_EQ(c.lio.estimator().downsample_leaf_m, mid70.downsample_leaf_m);
+  EXPECT_EQ(c.lio.estimator().max_iterations, 7);
   // A file value wins over the preset too.
   DaemonConfig d;
   config::ConfigSchema ds = d.schema();
   load_with_lio_preset(d, [&] { ds.load_yaml("lio:\n  preset: mid70\n  downsample_leaf_m: 0.25\n", "t"); }, "t");
-  EXPECT_EQ(d.lio.estimator.downsample_leaf_m, 0.25);
+  EXPECT_EQ(d.lio.estimator().downsample_leaf_m, 0.25);
   // auto without a replay or a rig file: the LiDAR-only rig's model (an Avia).
   DaemonConfig e;
   config::ConfigSchema es = e.schema();
