@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace thermolio::testing {
+namespace thermolio::test {
 
 template <class Exception = std::invalid_argument, class Call>
 void expect_throw_naming(Call&& call, const std::string& name) {
@@ -19,4 +19,4 @@ void expect_throw_naming(Call&& call, const std::string& name) {
   }
 }
 
-}  // namespace thermolio::testing
+}  // namespace thermolio::test

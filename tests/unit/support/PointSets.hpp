@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-namespace thermolio::testing {
+namespace thermolio::test {
 
 // n points in a square patch of half-side half_m around `centre` on the plane through it with the unit
 // `normal`, displaced along the normal by N(0, sigma_m) (none for sigma_m 0).
@@ -43,4 +43,4 @@ TwoPassMoments two_pass_moments(const std::vector<Point>& points) {
   return m;
 }
 
-}  // namespace thermolio::testing
+}  // namespace thermolio::test

@@ -20,7 +20,7 @@
 #include "common/rig/RigCalibration.hpp"
 #include "sim/rig/DefaultRig.hpp"
 
-namespace thermolio::testing {
+namespace thermolio::test {
 
 inline constexpr int64_t kEpochNs = 1'796'000'000'000'000'000;  // a 2026 host stamp
 inline constexpr int64_t kMs = 1'000'000;
@@ -124,4 +124,4 @@ struct WalkingWallScene : WallScene {
   }
 };
 
-}  // namespace thermolio::testing
+}  // namespace thermolio::test

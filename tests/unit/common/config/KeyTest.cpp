@@ -199,6 +199,28 @@ TEST(Key, DeclarationMistakesAreRefusedWhenTheKeysAreRecorded) {
   }
 }
 
+// A Config holding another Config as wiring: the member's own keys are not the holder's.
+struct Holder {
+  int level = key(&level, "level", 2, {0, 9}, "A key of the holder");
+  Inner wired = unbound<Inner>();  // its "port" key is not the holder's
+  Inner grouped = group(&grouped, "grouped");
+  Inner plain;  // a mistake: its key lands unprefixed among the holder's
+};
+
+TEST(Key, AnUnboundMemberKeepsItsDefaultsButNotItsKeys) {
+  const auto& keys = keys_of<Holder>();
+  ASSERT_EQ(keys.size(), 3u);
+  EXPECT_EQ(keys[0].name, "level");
+  EXPECT_EQ(keys[1].name, "grouped.port");
+  EXPECT_EQ(keys[2].name, "port");  // from `plain`
+  EXPECT_EQ(keys[2].offset, offsetof(Holder, plain) + offsetof(Inner, port));
+  EXPECT_EQ(Holder{}.wired.port, 56000);  // its default all the same
+  // (grouped.port, declared after the unbound member, is recorded: the recorder is back after it.)
+  Holder h;
+  h.wired.port = 1;  // outside any key's range: not checked, not the holder's
+  EXPECT_NO_THROW(validate_keys(h, "holder"));
+}
+
 TEST(Key, ASchemaCheckFindsAFieldChangedInCodeAfterBinding) {
   KindsConfig c;
   ConfigSchema s;

@@ -20,13 +20,13 @@
 namespace thermolio::fusion {
 namespace {
 
-using testing::kEpochNs;
-using testing::kMs;
-using testing::truth_c;
+using test::kEpochNs;
+using test::kMs;
+using test::truth_c;
 constexpr int64_t kMonoNs = 5'000'000'000'000;  // the caller's monotonic clock at the start
 constexpr int kWallPoints = 41 * 31;
 
-struct Scene : testing::WalkingWallScene {
+struct Scene : test::WalkingWallScene {
   // The data decides (each test that wants the wall clock says so).
   FusionPipelineConfig config() const { return pipeline_config("test-session"); }
 

@@ -15,8 +15,8 @@
 namespace thermolio::geometry {
 namespace {
 
-using testing::plane_patch;
-using testing::two_pass_moments;
+using test::plane_patch;
+using test::two_pass_moments;
 
 TEST(GeometryPlaneFit, BothSolversAgreeWithEigensIterativeSolver) {
   std::mt19937 rng(5);

@@ -20,7 +20,7 @@ TEST(PointMoments, MatchesTwoPassMeanAndCovarianceFarFromTheOrigin) {
       points.emplace_back(far + 3 * g(rng), -far + g(rng), 2.0 + 0.1 * g(rng));
       m.add(points.back());
     }
-    const auto [mean, cov] = testing::two_pass_moments(points);
+    const auto [mean, cov] = test::two_pass_moments(points);
     EXPECT_EQ(m.count(), 50u);
     EXPECT_LT((m.mean() - mean).norm(), 1e-9 * (1 + far));
     // 1e-6 of the smallest variance (1e-6 m^2): far coordinates must not wash out the spread.

@@ -16,11 +16,11 @@
 namespace thermolio::lio {
 namespace {
 
-// testing::plane_patch in the float points the LIO fits (centre: the plane's foot point).
+// test::plane_patch in the float points the LIO fits (centre: the plane's foot point).
 std::vector<Eigen::Vector3f> patch(const Eigen::Vector3d& normal, const Eigen::Vector3d& centre,
                                    double half_m, double sigma_m, int n, unsigned seed) {
   std::vector<Eigen::Vector3f> pts;
-  for (const Eigen::Vector3d& p : testing::plane_patch(normal, centre, half_m, sigma_m, n, seed))
+  for (const Eigen::Vector3d& p : test::plane_patch(normal, centre, half_m, sigma_m, n, seed))
     pts.push_back(p.cast<float>());
   return pts;
 }
@@ -93,7 +93,7 @@ TEST(PlaneFit, NormalIsTheLeastVarianceDirectionOfEigensIterativeSolver) {
     const double sigma = std::pow(10.0, -4 + 3.5 * u(rng));  // 0.1 mm .. 0.3 m
     const int n = 3 + trial % 18;
     const auto pts = patch(normal, centre, 0.5, sigma, n, 1000 + trial);
-    const auto [mean, cov] = testing::two_pass_moments(pts);
+    const auto [mean, cov] = test::two_pass_moments(pts);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     const Eigen::Vector3d l = eig.eigenvalues();
     const auto plane = fit_plane(pts, 10.0f);  // no distance refusal: only degeneracy

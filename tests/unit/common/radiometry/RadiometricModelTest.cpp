@@ -88,7 +88,7 @@ TEST(RadiometricModel, LowEmissivityPullsTheReadingTowardsTheSurroundings) {
 
 TEST(RadiometricModel, RejectsBadParametersAndOutOfRangeDn) {
   auto expect_field = [](RadiometricParameters p, const std::string& field) {
-    testing::expect_throw_naming([&] { RadiometricModel model(p); }, field);
+    test::expect_throw_naming([&] { RadiometricModel model(p); }, field);
   };
   auto p = parameters();
   p.gain_k = 0.0;

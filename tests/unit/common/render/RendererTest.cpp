@@ -239,11 +239,11 @@ TEST_F(RendererTest, EmptyOrUnusableInputFailsNamingThePath) {
   EXPECT_FALSE(fs::exists(p));
   std::vector<fusion::VoxelRecord> nan(10);
   for (auto& r : nan) r.position_m.setConstant(std::numeric_limits<float>::quiet_NaN());
-  testing::expect_throw_naming([&] { render_png(nan, RenderConfig{}, p); }, "finite position");
+  thermolio::test::expect_throw_naming([&] { render_png(nan, RenderConfig{}, p); }, "finite position");
   RenderConfig bad;
   bad.width_px = 10;
-  testing::expect_throw_naming([&] { render_png(test::hot_square_before_plane(), bad, p); },
-                               "RenderConfig.width_px");
+  thermolio::test::expect_throw_naming([&] { render_png(test::hot_square_before_plane(), bad, p); },
+                                       "RenderConfig.width_px");
 }
 
 TEST_F(RendererTest, UnwritablePathFailsNamingIt) {
@@ -263,7 +263,7 @@ TEST(RenderConfigTest, ValidateNamesTheField) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c = RenderConfig{};
   c.range = mapio::TemperatureRange{30, 20};
-  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.range");
+  thermolio::test::expect_throw_naming([&] { c.validate(); }, "RenderConfig.range");
   c = RenderConfig{};
   c.eye_m = Eigen::Vector3d(1, 2, 3);
   c.target_m = Eigen::Vector3d(1, 2, 3);
@@ -271,12 +271,12 @@ TEST(RenderConfigTest, ValidateNamesTheField) {
   // The keys' own ranges (declared with the fields) and the rule on `up` that no key's range expresses.
   c = RenderConfig{};
   c.splat_scale = 0;
-  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.splat_scale");
+  thermolio::test::expect_throw_naming([&] { c.validate(); }, "RenderConfig.splat_scale");
   c = RenderConfig{};
   c.up = Eigen::Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 1);
-  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.up");
+  thermolio::test::expect_throw_naming([&] { c.validate(); }, "RenderConfig.up");
   c.up = Eigen::Vector3d::Zero();
-  testing::expect_throw_naming([&] { c.validate(); }, "RenderConfig.up");
+  thermolio::test::expect_throw_naming([&] { c.validate(); }, "RenderConfig.up");
 }
 
 }  // namespace

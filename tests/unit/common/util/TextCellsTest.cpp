@@ -23,7 +23,7 @@ TEST(TextCells, OnlyWholeFiniteNumbersParse) {
   EXPECT_DOUBLE_EQ(parse_finite_double("+3e2", "f"), 300.0);
   for (const char* bad : {"", "3x", "nan", "inf", "1e999", " 3", "--1"}) {
     SCOPED_TRACE(std::string("'") + bad + "'");
-    testing::expect_throw_naming([&] { parse_finite_double(bad, "refs.csv line 4"); }, "refs.csv line 4");
+    test::expect_throw_naming([&] { parse_finite_double(bad, "refs.csv line 4"); }, "refs.csv line 4");
   }
 }
 

@@ -160,7 +160,7 @@ TEST(RawCapture, BadSettingsAreRefusedByName) {
   for (const double d : {0.0, -1.0, 601.0, std::nan("")}) {
     c.duration_s = d;
     SCOPED_TRACE("duration " + std::to_string(d));
-    testing::expect_throw_naming([&] { RawCapture capture(p, c); }, "duration_s");
+    test::expect_throw_naming([&] { RawCapture capture(p, c); }, "duration_s");
   }
   c.duration_s = 1;
   c.path = "/proc/forbidden/x.mcap";

@@ -21,13 +21,13 @@
 namespace thermolio::daemon {
 namespace {
 
-using testing::kEpochNs;
-using testing::kMs;
-using testing::kWallX;
-using testing::truth_c;
+using test::kEpochNs;
+using test::kMs;
+using test::kWallX;
+using test::truth_c;
 
 // The wall x = 5 m in front of a rig standing at the origin (body = world).
-struct Wall : testing::WallScene {
+struct Wall : test::WallScene {
   FusionStageConfig config(double gain_factor) const {
     FusionStageConfig c;
     c.pipeline = pipeline_config("test");
@@ -37,7 +37,7 @@ struct Wall : testing::WallScene {
 
   // The frame through the rig's true camera and radiometry.
   drivers::ThermalFrame render(int64_t t_ns, uint64_t number) const {
-    return testing::wall_frame(*this, t_ns, number, Eigen::Isometry3d::Identity());
+    return test::wall_frame(*this, t_ns, number, Eigen::Isometry3d::Identity());
   }
 
   static lio::ScanResult scan(int k) {

@@ -25,11 +25,11 @@
 namespace thermolio::daemon {
 namespace {
 
-using testing::kEpochNs;
-using testing::kMs;
-using testing::truth_c;
+using test::kEpochNs;
+using test::kMs;
+using test::truth_c;
 
-struct Scene : testing::WalkingWallScene {
+struct Scene : test::WalkingWallScene {
   FusionStageConfig config() const {
     FusionStageConfig c;
     c.pipeline = pipeline_config("test-session");
@@ -37,7 +37,7 @@ struct Scene : testing::WalkingWallScene {
   }
 
   drivers::ThermalFrame render(int64_t t_ns, uint64_t number) const {
-    return testing::wall_frame(*this, t_ns, number, T_world_body(t_ns));
+    return test::wall_frame(*this, t_ns, number, T_world_body(t_ns));
   }
 };
 
@@ -217,7 +217,7 @@ TEST(FusionStage, ReinitialisationStartsANewMapSession) {
 TEST(FusionStage, RefusesAnInvalidConfigByField) {
   FusionStageConfig c = scene().config();
   c.pipeline.fusion.window_s = -1;
-  testing::expect_throw_naming([&] { FusionStage stage(c); }, "window_s");
+  test::expect_throw_naming([&] { FusionStage stage(c); }, "window_s");
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "daemon/drivers/SensorDriver.hpp"
 #include "tests/unit/support/WallScene.hpp"
 
-namespace thermolio::testing {
+namespace thermolio::test {
 
 inline drivers::ThermalFrame wall_frame(const WallScene& scene, int64_t t_ns, uint64_t number,
                                         const Eigen::Isometry3d& T_world_body) {
@@ -22,4 +22,4 @@ inline drivers::ThermalFrame wall_frame(const WallScene& scene, int64_t t_ns, ui
   return f;
 }
 
-}  // namespace thermolio::testing
+}  // namespace thermolio::test

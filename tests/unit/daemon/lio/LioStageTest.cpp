@@ -300,7 +300,7 @@ TEST(LioStage, AFullQueueDropsTheOldestAndCountsEveryItem) {
 TEST(LioStage, RefusesAnInvalidConfigurationByName) {
   LioStageConfig c;
   c.pipeline.lio.map.voxel_size_m = -1;
-  testing::expect_throw_naming([&] { LioStage stage(c); }, "lio.map.voxel_size_m");
+  test::expect_throw_naming([&] { LioStage stage(c); }, "lio.map.voxel_size_m");
 }
 
 }  // namespace

@@ -72,8 +72,8 @@ TEST(BlackbodyCamera, LiveRequestsCatchUpAndRepeat) {
 TEST(BlackbodyCamera, BadOptionsAreRefusedByName) {
   BlackbodyOptions o = two_set_points();
   o.time_constant_s = 0;
-  testing::expect_throw_naming([&] { BlackbodyCamera c(o, small_imager(), 0.1); },
-                               "--blackbody-time-constant-s");
+  test::expect_throw_naming([&] { BlackbodyCamera c(o, small_imager(), 0.1); },
+                            "--blackbody-time-constant-s");
   o = two_set_points();
   o.set_points_c = {30.0, 250.0};
   EXPECT_THROW(BlackbodyCamera(o, small_imager(), 0.1), std::invalid_argument);

@@ -91,7 +91,7 @@ TEST(LivoxEmulatorConfig, RefusesOutOfRangeFieldsByName) {
   auto refused = [&](auto edit, const char* field) {
     LivoxEmulatorConfig c;
     edit(c);
-    testing::expect_throw_naming([&] { LivoxPacketMaker maker(c, source, nullptr); }, field);
+    test::expect_throw_naming([&] { LivoxPacketMaker maker(c, source, nullptr); }, field);
   };
   refused([](LivoxEmulatorConfig& c) { c.data_type = 6; }, "data_type");
   refused([](LivoxEmulatorConfig& c) { c.broadcast_code = "0123456789abcdef"; }, "broadcast_code");

@@ -184,7 +184,7 @@ TEST(ThermalImager, ClampsToTheBitRange) {
 
 TEST(ThermalImager, RejectsBadConfigAndScenes) {
   auto expect_field = [](ThermalImagerConfig c, const std::string& field) {
-    testing::expect_throw_naming([&] { ThermalImager imager(c); }, field);
+    test::expect_throw_naming([&] { ThermalImager imager(c); }, field);
   };
   auto c = small();
   c.bits = 12;
@@ -216,9 +216,9 @@ TEST(ThermalImager, RejectsBadConfigAndScenes) {
   auto scene = uniform(imager, {25.0, 1.0, 25.0});
   EXPECT_THROW(imager.render(scene, -1.0), std::invalid_argument);
   scene[37].emissivity = 0.0;
-  testing::expect_throw_naming([&] { imager.render(scene, 0.0); }, "pixel 37");
+  test::expect_throw_naming([&] { imager.render(scene, 0.0); }, "pixel 37");
   scene[37] = {500.0, 1.0, 25.0};
-  testing::expect_throw_naming<std::out_of_range>([&] { imager.render(scene, 0.0); }, "pixel 37 (u 5, v 1)");
+  test::expect_throw_naming<std::out_of_range>([&] { imager.render(scene, 0.0); }, "pixel 37 (u 5, v 1)");
   EXPECT_THROW(imager.ideal_dn({25.0, 1.5, 25.0}), std::invalid_argument);
   EXPECT_THROW(imager.ideal_dn({-150.0, 1.0, 25.0}), std::out_of_range);
   scene[37] = {25.0, 0.5, NAN};

@@ -35,7 +35,7 @@ TEST(LivoxDriverConfig, RefusesOutOfRangeFieldsByName) {
   auto refused = [](auto edit, const char* field) {
     LivoxDriverConfig c;
     edit(c);
-    testing::expect_throw_naming([&] { validate(c); }, field);
+    test::expect_throw_naming([&] { validate(c); }, field);
   };
   refused([](LivoxDriverConfig& c) { c.host_address = "localhost"; }, "host_address");
   refused([](LivoxDriverConfig& c) { c.devices = {{"", ""}}; }, "devices[0]");
