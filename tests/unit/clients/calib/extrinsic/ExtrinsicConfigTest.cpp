@@ -6,34 +6,19 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "clients/calib/extrinsic/ExtrinsicCommand.hpp"
+#include "tests/unit/clients/calib/CommandRun.hpp"
 
 namespace thermolio::calib_cli {
 namespace {
 
-struct ExtrinsicRun {
-  int exit_code = -1;
-  std::string out, err;
-};
+using test::CommandRun;
 
-// Parses `thermolio-calib extrinsic ARGS` and runs the command (which, with --print-config or a refused key,
-// ends before it looks at any input).
-ExtrinsicRun run_extrinsic_command(std::vector<std::string> args) {
-  CLI::App app{"thermolio-calib"};
-  const std::vector<Subcommand> commands = add_extrinsic_commands(app);
-  args.insert(args.begin(), {"thermolio-calib", "extrinsic"});
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  ExtrinsicRun run;
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  run.exit_code = commands.at(0).run();
-  run.out = ::testing::internal::GetCapturedStdout();
-  run.err = ::testing::internal::GetCapturedStderr();
-  return run;
+CommandRun run_extrinsic_command(std::vector<std::string> args) {
+  return test::run_calib_command("extrinsic", add_extrinsic_commands, std::move(args));
 }
 
 ExtrinsicSettings settings_from_yaml(const std::string& yaml) {
@@ -43,9 +28,9 @@ ExtrinsicSettings settings_from_yaml(const std::string& yaml) {
 }
 
 TEST(ExtrinsicCommandConfig, SetChangesTheSettingsTheCommandRunsWith) {
-  const ExtrinsicRun run = run_extrinsic_command({"--set", "extrinsic.solver.pixel_sigma_px=2.5", "--set",
-                                                  "thermal_edges.min_contrast_k=0.8", "--set",
-                                                  "solver.match_radius_px=[25, 8]", "--print-config"});
+  const CommandRun run = run_extrinsic_command({"--set", "extrinsic.solver.pixel_sigma_px=2.5", "--set",
+                                                "thermal_edges.min_contrast_k=0.8", "--set",
+                                                "solver.match_radius_px=[25, 8]", "--print-config"});
   ASSERT_EQ(run.exit_code, kExitOk) << run.err;
   const ExtrinsicSettings s = settings_from_yaml(run.out);
   EXPECT_DOUBLE_EQ(s.procedure.solver.pixel_sigma_px, 2.5);
@@ -58,8 +43,8 @@ TEST(ExtrinsicCommandConfig, SetChangesTheSettingsTheCommandRunsWith) {
 }
 
 TEST(ExtrinsicCommandConfig, OptionsAreShorthandsForTheirKeysAndSetWins) {
-  ExtrinsicRun run = run_extrinsic_command({"--unweighted", "--no-coarse-search", "--duration-s", "7.5",
-                                            "--start-s", "2", "--device-id", "rig-2", "--print-config"});
+  CommandRun run = run_extrinsic_command({"--unweighted", "--no-coarse-search", "--duration-s", "7.5",
+                                          "--start-s", "2", "--device-id", "rig-2", "--print-config"});
   ASSERT_EQ(run.exit_code, kExitOk) << run.err;
   ExtrinsicSettings s = settings_from_yaml(run.out);
   EXPECT_FALSE(s.procedure.solver.use_noise_model);
@@ -74,7 +59,7 @@ TEST(ExtrinsicCommandConfig, OptionsAreShorthandsForTheirKeysAndSetWins) {
 }
 
 TEST(ExtrinsicCommandConfig, RefusedValuesAndUnknownKeysNameTheKey) {
-  ExtrinsicRun run = run_extrinsic_command({"--set", "solver.pixel_sigma_px=-1", "--print-config"});
+  CommandRun run = run_extrinsic_command({"--set", "solver.pixel_sigma_px=-1", "--print-config"});
   EXPECT_EQ(run.exit_code, kExitBadInput);
   EXPECT_NE(run.err.find("extrinsic.solver.pixel_sigma_px"), std::string::npos) << run.err;
   EXPECT_EQ(run.out, "");
@@ -100,14 +85,14 @@ TEST(ExtrinsicCommandConfig, RefusedValuesAndUnknownKeysNameTheKey) {
 }
 
 TEST(ExtrinsicCommandConfig, PrintedDefaultsLoadBackThroughConfig) {
-  const ExtrinsicRun defaults =
+  const CommandRun defaults =
       run_extrinsic_command({"--print-default-config", "--set", "solver.max_iterations=7"});
   ASSERT_EQ(defaults.exit_code, kExitOk) << defaults.err;
   // The defaults, whatever else the command line sets.
   EXPECT_EQ(settings_from_yaml(defaults.out).procedure.solver.max_iterations, 30);
   const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "extrinsic-defaults.yaml";
   std::ofstream(file) << defaults.out;
-  const ExtrinsicRun loaded = run_extrinsic_command({"--config", file.string(), "--print-config"});
+  const CommandRun loaded = run_extrinsic_command({"--config", file.string(), "--print-config"});
   ASSERT_EQ(loaded.exit_code, kExitOk) << loaded.err;
   // Same keys and values (only the comment heading differs).
   EXPECT_EQ(loaded.out.substr(loaded.out.find('\n')), defaults.out.substr(defaults.out.find('\n')));

@@ -3,32 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "clients/calib/intrinsic/IntrinsicCommand.hpp"
+#include "tests/unit/clients/calib/CommandRun.hpp"
 
 namespace thermolio::calib_cli {
 namespace {
 
-struct IntrinsicRun {
-  int exit_code = -1;
-  std::string out, err;
-};
+using test::CommandRun;
 
-IntrinsicRun run_intrinsic_command(std::vector<std::string> args) {
-  CLI::App app{"thermolio-calib"};
-  const std::vector<Subcommand> commands = add_intrinsic_commands(app);
-  args.insert(args.begin(), {"thermolio-calib", "intrinsic"});
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  IntrinsicRun run;
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  run.exit_code = commands.at(0).run();
-  run.out = ::testing::internal::GetCapturedStdout();
-  run.err = ::testing::internal::GetCapturedStderr();
-  return run;
+CommandRun run_intrinsic_command(std::vector<std::string> args) {
+  return test::run_calib_command("intrinsic", add_intrinsic_commands, std::move(args));
 }
 
 IntrinsicSettings intrinsic_settings_from_yaml(const std::string& yaml) {
@@ -38,9 +25,9 @@ IntrinsicSettings intrinsic_settings_from_yaml(const std::string& yaml) {
 }
 
 TEST(IntrinsicCommandConfig, SetAndShorthandsChangeTheSettings) {
-  const IntrinsicRun run = run_intrinsic_command({"--min-views", "9", "--no-clahe", "--fix-k3", "--set",
-                                                  "calibration.outlier_factor=2.5", "--set",
-                                                  "intrinsic.coverage.cells_x=12", "--print-config"});
+  const CommandRun run = run_intrinsic_command({"--min-views", "9", "--no-clahe", "--fix-k3", "--set",
+                                                "calibration.outlier_factor=2.5", "--set",
+                                                "intrinsic.coverage.cells_x=12", "--print-config"});
   ASSERT_EQ(run.exit_code, kExitOk) << run.err;
   const IntrinsicSettings s = intrinsic_settings_from_yaml(run.out);
   EXPECT_EQ(s.calibration.min_views, 9);
@@ -52,7 +39,7 @@ TEST(IntrinsicCommandConfig, SetAndShorthandsChangeTheSettings) {
 }
 
 TEST(IntrinsicCommandConfig, RefusedValuesNameTheKey) {
-  IntrinsicRun run = run_intrinsic_command({"--min-views", "2"});
+  CommandRun run = run_intrinsic_command({"--min-views", "2"});
   EXPECT_EQ(run.exit_code, kExitBadInput);
   EXPECT_NE(run.err.find("intrinsic.calibration.min_views"), std::string::npos) << run.err;
 

@@ -3,36 +3,23 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "clients/calib/radiometric/RadiometricCommand.hpp"
+#include "tests/unit/clients/calib/CommandRun.hpp"
 
 namespace thermolio::calib_cli {
 namespace {
 
-struct RadiometricRun {
-  int exit_code = -1;
-  std::string out, err;
-};
+using test::CommandRun;
 
-RadiometricRun run_radiometric_command(std::vector<std::string> args) {
-  CLI::App app{"thermolio-calib"};
-  const std::vector<Subcommand> commands = add_radiometric_commands(app);
-  args.insert(args.begin(), {"thermolio-calib", "radiometric"});
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  RadiometricRun run;
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  run.exit_code = commands.at(0).run();
-  run.out = ::testing::internal::GetCapturedStdout();
-  run.err = ::testing::internal::GetCapturedStderr();
-  return run;
+CommandRun run_radiometric_command(std::vector<std::string> args) {
+  return test::run_calib_command("radiometric", add_radiometric_commands, std::move(args));
 }
 
 TEST(RadiometricCommandConfig, SetAndShorthandsChangeTheSettings) {
-  const RadiometricRun run =
+  const CommandRun run =
       run_radiometric_command({"--band", "7.5,13", "--min-settled-frames", "8", "--set", "settle.window_s=45",
                                "--set", "band_fit.max_iterations=50", "--print-config"});
   ASSERT_EQ(run.exit_code, kExitOk) << run.err;
@@ -47,7 +34,7 @@ TEST(RadiometricCommandConfig, SetAndShorthandsChangeTheSettings) {
 }
 
 TEST(RadiometricCommandConfig, RefusedValuesNameTheKey) {
-  RadiometricRun run = run_radiometric_command({"--roi-fraction", "0.7"});
+  CommandRun run = run_radiometric_command({"--roi-fraction", "0.7"});
   EXPECT_EQ(run.exit_code, kExitBadInput);
   EXPECT_NE(run.err.find("radiometric.roi.roi_fraction_of_source"), std::string::npos) << run.err;
   run = run_radiometric_command({"--band", "14,8"});
