@@ -43,8 +43,9 @@ Reply CommandClient::call(const std::string& device_id, const dds_guid_t& device
   for (;;) {
     for (const auto& r : replies_.take(16)) {
       if (!r.meta.valid_data || dds::view(r.sample->request_id) != request_id) continue;
-      return Reply{std::string(dds::view(r.sample->device_id)), r.sample->ok, std::string(dds::view(r.sample->message)),
-                   std::string(dds::view(r.sample->payload_json))};
+      return Reply{std::string(dds::view(r.sample->device_id)), r.sample->ok,
+                   std::string(dds::view(r.sample->message)), std::string(dds::view(r.sample->payload_json)),
+                   request_id};
     }
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) {

@@ -18,6 +18,7 @@ struct Reply {
   bool ok = false;
   std::string message;
   std::string payload_json;
+  std::string request_id;  // the request this answers (client id + counter)
 };
 
 class CommandTimeout : public std::runtime_error {

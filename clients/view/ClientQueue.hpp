@@ -1,0 +1,66 @@
+#pragma once
+// What waits to be sent to one page, in three lanes (PROTOCOL.md):
+//   control    small JSON messages (hello, rigs, health, pose, calibration, replies); a message with a
+//              coalescing key replaces the one of that key still waiting (only the newest pose matters)
+//   tiles      the model: map tiles in order, with the late-join `model` markers among them; a newer
+//              revision of a tile still waiting replaces it in place; never dropped
+//   droppable  scans and thermal previews: per stream (rig + kind) at most `capacity` wait; pushing more
+//              drops the oldest of that stream (a slow link sees fewer scans, never stale ones)
+// pop() serves control first, then alternates tiles and droppables so a late join does not freeze the live
+// scan and the live scan does not starve the model. Thread-safe: the DDS thread pushes, the socket's thread
+// pops.
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <list>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+
+#include "clients/view/Frame.hpp"
+
+namespace thermolio::view {
+
+struct ClientQueueCounters {
+  std::uint64_t frames_sent = 0;
+  std::uint64_t bytes_sent = 0;
+  std::uint64_t tiles_sent = 0;
+  std::uint64_t tiles_replaced = 0;     // a newer revision overtook one still waiting
+  std::uint64_t droppable_dropped = 0;  // scans and previews dropped for a slow link
+  std::uint64_t control_coalesced = 0;  // poses/health replaced by a newer one while waiting
+  std::size_t waiting_frames = 0;
+  std::size_t waiting_bytes = 0;
+};
+
+class ClientQueue {
+ public:
+  void push_control(FramePtr frame, const std::string& coalesce_key = {});
+  void push_tile(FramePtr frame, const std::string& tile_key);
+  // A marker in the tile lane (the model's begin/end), kept in order with the tiles.
+  void push_marker(FramePtr frame);
+  void push_droppable(FramePtr frame, const std::string& stream_key, std::size_t capacity);
+
+  // The next frame to send, or nullptr when nothing waits. Counts it as sent.
+  FramePtr pop();
+  bool empty() const;
+  ClientQueueCounters counters() const;
+
+ private:
+  struct Entry {
+    std::string key;  // coalescing / tile / stream key; empty: none
+    FramePtr frame;
+  };
+  void add_waiting(const FramePtr& frame);
+  void remove_waiting(const FramePtr& frame);
+
+  mutable std::mutex mutex_;
+  std::list<Entry> control_;
+  std::unordered_map<std::string, std::list<Entry>::iterator> control_by_key_;
+  std::list<Entry> tiles_;
+  std::unordered_map<std::string, std::list<Entry>::iterator> tiles_by_key_;
+  std::deque<Entry> droppable_;
+  bool last_was_tile_ = false;
+  ClientQueueCounters counters_;
+};
+
+}  // namespace thermolio::view
