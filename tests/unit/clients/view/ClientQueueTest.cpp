@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "clients/view/ClientQueue.hpp"
+
+namespace thermolio::view {
+namespace {
+
+FramePtr named(const std::string& name) { return text_frame({{"name", name}}); }
+std::string name_of(const FramePtr& f) {
+  return f ? nlohmann::json::parse(f->bytes)["name"].get<std::string>() : "-";
+}
+
+std::vector<std::string> drain(ClientQueue& q) {
+  std::vector<std::string> out;
+  while (FramePtr f = q.pop()) out.push_back(name_of(f));
+  return out;
+}
+
+TEST(ClientQueue, ControlGoesFirstAndACoalescedMessageKeepsOnlyTheNewest) {
+  ClientQueue q;
+  q.push_tile(named("tile"), "k");
+  q.push_control(named("hello"));
+  q.push_control(named("pose1"), "pose");
+  q.push_control(named("pose2"), "pose");
+  EXPECT_EQ(drain(q), (std::vector<std::string>{"hello", "pose2", "tile"}));
+  EXPECT_EQ(q.counters().control_coalesced, 1u);
+  EXPECT_TRUE(q.empty());
+}
+
+TEST(ClientQueue, ANewerTileRevisionReplacesTheWaitingOneInPlace) {
+  ClientQueue q;
+  q.push_marker(named("begin"));
+  q.push_tile(named("a1"), "a");
+  q.push_tile(named("b1"), "b");
+  q.push_marker(named("end"));
+  q.push_tile(named("a2"), "a");
+  EXPECT_EQ(drain(q), (std::vector<std::string>{"begin", "a2", "b1", "end"}));
+  const ClientQueueCounters c = q.counters();
+  EXPECT_EQ(c.tiles_sent, 2u);
+  EXPECT_EQ(c.tiles_replaced, 1u);
+  // Sent: a later revision is queued again.
+  q.push_tile(named("a3"), "a");
+  EXPECT_EQ(drain(q), (std::vector<std::string>{"a3"}));
+}
+
+TEST(ClientQueue, ASlowLinkDropsTheOldestScansOfThatStreamOnly) {
+  ClientQueue q;
+  for (int i = 0; i < 5; ++i) q.push_droppable(named("scanA" + std::to_string(i)), "scan A", 2);
+  q.push_droppable(named("imageA"), "image A", 1);
+  q.push_droppable(named("scanB0"), "scan B", 2);
+  EXPECT_EQ(drain(q), (std::vector<std::string>{"scanA3", "scanA4", "imageA", "scanB0"}));
+  EXPECT_EQ(q.counters().droppable_dropped, 3u);
+}
+
+TEST(ClientQueue, TilesAndScansTakeTurnsSoNeitherStarves) {
+  ClientQueue q;
+  for (int i = 0; i < 3; ++i) q.push_tile(named("t" + std::to_string(i)), std::to_string(i));
+  q.push_droppable(named("s0"), "scan", 2);
+  q.push_droppable(named("s1"), "scan", 2);
+  EXPECT_EQ(drain(q), (std::vector<std::string>{"t0", "s0", "t1", "s1", "t2"}));
+}
+
+TEST(ClientQueue, CountsWhatWaitsAndWhatWasSent) {
+  ClientQueue q;
+  const FramePtr a = named("a"), b = named("b");
+  q.push_tile(a, "a");
+  q.push_control(b);
+  ClientQueueCounters c = q.counters();
+  EXPECT_EQ(c.waiting_frames, 2u);
+  EXPECT_EQ(c.waiting_bytes, a->bytes.size() + b->bytes.size());
+  drain(q);
+  c = q.counters();
+  EXPECT_EQ(c.waiting_frames, 0u);
+  EXPECT_EQ(c.waiting_bytes, 0u);
+  EXPECT_EQ(c.frames_sent, 2u);
+  EXPECT_EQ(c.bytes_sent, a->bytes.size() + b->bytes.size());
+}
+
+TEST(Frame, ABinaryFrameIsHeaderLengthHeaderThenPayload) {
+  const std::vector<std::uint8_t> payload{'T', 'L', 'C', 'D', 0, 255};
+  const FramePtr f = binary_frame({{"type", "tile"}}, payload);
+  ASSERT_TRUE(f->binary);
+  const auto* b = reinterpret_cast<const std::uint8_t*>(f->bytes.data());
+  const std::uint32_t length = b[0] | (b[1] << 8) | (b[2] << 16) | (std::uint32_t(b[3]) << 24);
+  EXPECT_EQ(nlohmann::json::parse(f->bytes.substr(4, length)), (nlohmann::json{{"type", "tile"}}));
+  EXPECT_EQ(f->bytes.substr(4 + length), std::string(payload.begin(), payload.end()));
+}
+
+}  // namespace
+}  // namespace thermolio::view
