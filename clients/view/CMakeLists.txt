@@ -2,10 +2,15 @@
 # Only HttpServer.cpp sees Boost.Beast; the rest is plain code the unit tests and the fuzzer drive.
 find_package(Boost 1.74 REQUIRED)
 
+# What parses bytes from browsers (URLs, command bodies, page messages): alone, so its fuzz target
+# (tests/fuzz/view) builds it without DDS.
+thermolio_library(thermolio_client_view_text
+  SOURCES UrlText.cpp StaticFiles.cpp CommandRequest.cpp PageMessage.cpp
+  PUBLIC_LINK nlohmann_json::nlohmann_json)
+
 thermolio_library(thermolio_client_view
-  SOURCES Frame.cpp ClientQueue.cpp MessageJson.cpp ModelStore.cpp Hub.cpp UrlText.cpp StaticFiles.cpp
-          CommandRequest.cpp PageMessage.cpp
-  PUBLIC_LINK thermolio_common_status thermolio_common_dds nlohmann_json::nlohmann_json)
+  SOURCES Frame.cpp ClientQueue.cpp MessageJson.cpp ModelStore.cpp Hub.cpp
+  PUBLIC_LINK thermolio_client_view_text thermolio_common_status thermolio_common_dds nlohmann_json::nlohmann_json)
 
 thermolio_library(thermolio_client_view_server
   SOURCES ApiRouter.cpp CommandGateway.cpp DdsSource.cpp RecordingSource.cpp HttpServer.cpp
