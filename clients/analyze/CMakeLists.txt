@@ -1,6 +1,7 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
-# file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`). The maths live in trajectory/ (pure computation, no I/O but file reading),
-# the plot beside them in its own target so only it pulls OpenCV.
+# file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`, FoxgloveCommand: `foxglove`).
+# The maths live in trajectory/ (pure computation, no I/O but file reading), the plot beside them in its own
+# target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
@@ -29,8 +30,24 @@ thermolio_library(thermolio_analyze_map
   PUBLIC_LINK thermolio_common_fusion
   PRIVATE_LINK thermolio_common_mapio thermolio_common_mcap thermolio_common_dds)
 
+# Foxglove's message types beside ours (`foxglove`): conversions, their serialisation (idl/foxglove.idl) and the
+# file-to-file copy.
+thermolio_library(thermolio_analyze_foxglove
+  SOURCES
+    foxglove/FoxgloveCdr.cpp
+    foxglove/Transforms.cpp
+    foxglove/PointCloudPacking.cpp
+    foxglove/ImageConversion.cpp
+    foxglove/MapAccumulator.cpp
+    foxglove/TrajectoryAccumulator.cpp
+    foxglove/FoxgloveConverter.cpp
+    foxglove/FoxgloveRecording.cpp
+  PUBLIC_LINK thermolio_common_codec thermolio_common_dds thermolio_idl
+  PRIVATE_LINK thermolio_foxglove_idl thermolio_common_mcap Eigen3::Eigen)
+
 thermolio_program(thermolio-analyze
-  SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp
-  LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_analyze_map thermolio_common_mapio
+  SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
+  LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove
+       thermolio_common_mapio
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)
