@@ -6,6 +6,13 @@ add_executable(thermolio-test-make-map tools/make_test_map.cpp)
 target_link_libraries(thermolio-test-make-map PRIVATE thermolio_common_fusion thermolio_common_mcap thermolio_common_dds
                       CLI11::CLI11)
 thermolio_target_defaults(thermolio-test-make-map)
+# Thermal preview images, which the daemon does not publish yet (thermolio-analyze foxglove's test).
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+add_executable(thermolio-test-make-images tools/make_thermal_images.cpp)
+target_link_libraries(thermolio-test-make-images PRIVATE thermolio_common_recording opencv_core opencv_imgcodecs
+                      CLI11::CLI11)
+target_include_directories(thermolio-test-make-images SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+thermolio_target_defaults(thermolio-test-make-images)
 
 file(GLOB _itests ${CMAKE_CURRENT_SOURCE_DIR}/test_*.sh)
 foreach(script ${_itests})
