@@ -30,14 +30,18 @@ void ClientQueue::push_control(FramePtr frame, const std::string& coalesce_key) 
   if (!coalesce_key.empty()) control_by_key_[coalesce_key] = std::prev(control_.end());
 }
 
-void ClientQueue::push_tile(FramePtr frame, const std::string& tile_key) {
+void ClientQueue::push_tile(FramePtr frame, const std::string& tile_key, bool in_place) {
   std::lock_guard lock(mutex_);
   if (auto it = tiles_by_key_.find(tile_key); it != tiles_by_key_.end()) {
     remove_waiting(it->second->frame);
-    add_waiting(frame);
-    it->second->frame = std::move(frame);
     ++counters_.tiles_replaced;
-    return;
+    if (in_place) {
+      add_waiting(frame);
+      it->second->frame = std::move(frame);
+      return;
+    }
+    tiles_.erase(it->second);
+    tiles_by_key_.erase(it);
   }
   add_waiting(frame);
   tiles_.push_back({tile_key, std::move(frame)});

@@ -35,7 +35,10 @@ struct ClientQueueCounters {
 class ClientQueue {
  public:
   void push_control(FramePtr frame, const std::string& coalesce_key = {});
-  void push_tile(FramePtr frame, const std::string& tile_key);
+  // `in_place`: a waiting frame of the key is replaced where it waits (a live update); otherwise it is
+  // removed and the new one queued last (a tile of a `model` sequence, which must come after its `begin`
+  // marker).
+  void push_tile(FramePtr frame, const std::string& tile_key, bool in_place = true);
   // A marker in the tile lane (the model's begin/end), kept in order with the tiles.
   void push_marker(FramePtr frame);
   void push_droppable(FramePtr frame, const std::string& stream_key, std::size_t capacity);

@@ -41,6 +41,7 @@ Hub::Rig& Hub::rig_locked(const std::string& device_id) { return rigs_[device_id
 
 template <typename Push>
 void Hub::for_pages_locked(const std::string& device_id, Push&& push) {
+  if (rebuilding_) return;  // a seek refills the state; resend_models() tells the pages
   for (Page& page : pages_) {
     if (!page.rig.empty() && page.rig != device_id) continue;
     push(*page.queue);
@@ -166,6 +167,7 @@ void Hub::broadcast(const nlohmann::json& message, const std::string& coalesce_k
 
 void Hub::clear_models() {
   std::lock_guard lock(mutex_);
+  rebuilding_ = true;
   for (auto& [device_id, rig] : rigs_) {
     rig.model.clear();
     rig.anomalies.clear();
@@ -176,10 +178,15 @@ void Hub::clear_models() {
 
 void Hub::resend_models() {
   std::lock_guard lock(mutex_);
+  rebuilding_ = false;
   for (Page& page : pages_) {
     for (const auto& [device_id, rig] : rigs_) {
       if (!page.rig.empty() && page.rig != device_id) continue;
+      if (rig.health_frame) page.queue->push_control(rig.health_frame, "health\n" + device_id);
+      if (rig.calibration_frame) page.queue->push_control(rig.calibration_frame, "calibration\n" + device_id);
       if (rig.pose_frame) page.queue->push_control(rig.pose_frame, "pose\n" + device_id);
+      for (const auto& [id, frame] : rig.anomalies)
+        page.queue->push_control(frame, "anomaly\n" + device_id + '\n' + std::to_string(id));
       queue_model_locked(page, device_id, rig);
     }
     if (page.notify) page.notify();
@@ -200,7 +207,7 @@ void Hub::queue_model_locked(Page& page, const std::string& device_id, const Rig
   const std::string& session = rig.model.session_id();
   page.queue->push_marker(text_frame(model_marker(device_id, session, "begin", tiles.size())));
   for (const StoredTile* t : tiles)
-    page.queue->push_tile(t->frame, tile_queue_key(device_id, session, t->key));
+    page.queue->push_tile(t->frame, tile_queue_key(device_id, session, t->key), /*in_place=*/false);
   page.queue->push_marker(text_frame(model_marker(device_id, session, "end", tiles.size())));
 }
 

@@ -63,9 +63,10 @@ class Hub {
   void on_anomaly(const thermolio_msg_Anomaly& anomaly);
   // A text message for every page (e.g. the recording's timeline); `coalesce_key` as in ClientQueue.
   void broadcast(const nlohmann::json& message, const std::string& coalesce_key = {});
-  // Recording seek: forget every rig's model, poses and anomalies...
+  // Recording seek: forget every rig's model, poses and anomalies, and stop forwarding while the source
+  // refills them...
   void clear_models();
-  // ...and, once the sources refilled them, send each page the models again (a `model` sequence per rig).
+  // ...then send each page the models again (a `model` sequence per rig) and forward as before.
   void resend_models();
   // Once a second: the `rigs` message to every page.
   void tick();
@@ -118,6 +119,7 @@ class Hub {
   std::map<std::string, Rig> rigs_;
   std::vector<Page> pages_;
   std::uint64_t next_page_id_ = 1;
+  bool rebuilding_ = false;  // between clear_models() and resend_models()
 };
 
 }  // namespace thermolio::view

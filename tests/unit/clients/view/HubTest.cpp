@@ -106,6 +106,21 @@ TEST(Hub, ListsRigsFromTheirHealthWithProtocolWords) {
   EXPECT_EQ(hub.rigs_json()[0]["alive"], false);
 }
 
+TEST(Hub, AModelSequenceKeepsItsTilesBetweenItsMarkersEvenWhenOneWasWaiting) {
+  Hub hub;
+  TileSample t(0, 0, 0, 1, wall_voxels(0.0f, 5, 10.0f));
+  hub.on_tile(t.msg, {});
+  auto q = hub.connect("", {{"type", "hello"}}, {});  // the tile waits in q's model sequence
+  hub.resend_models();                                // a second sequence while the first still waits
+  std::vector<std::string> order;
+  for (const Parsed& m : drain_parsed(*q))
+    if (m.header["type"] == "model" || m.header["type"] == "tile")
+      order.push_back(m.header["type"].get<std::string>() +
+                      (m.header.contains("phase") ? ":" + m.header["phase"].get<std::string>() : ""));
+  EXPECT_EQ(order,
+            (std::vector<std::string>{"model:begin", "model:end", "model:begin", "tile", "model:end"}));
+}
+
 TEST(Hub, ClearAndResendGiveEveryPageTheModelAgain) {
   Hub hub;
   auto q = hub.connect("", {{"type", "hello"}}, {});
@@ -117,8 +132,9 @@ TEST(Hub, ClearAndResendGiveEveryPageTheModelAgain) {
   hub.on_tile(t.msg, {});
   hub.resend_models();
   const std::vector<Parsed> got = drain_parsed(*q);
-  EXPECT_EQ(types(got), (std::vector<std::string>{"model", "model", "tile", "model", "model"}));
-  EXPECT_EQ(got[3].header["tiles"], 1);
+  // Nothing is forwarded while the state is rebuilt; then one whole model sequence.
+  EXPECT_EQ(types(got), (std::vector<std::string>{"model", "tile", "model"}));
+  EXPECT_EQ(got[0].header["tiles"], 1);
   hub.disconnect(q);
   EXPECT_EQ(hub.page_count(), 0u);
 }
