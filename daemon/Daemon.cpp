@@ -23,6 +23,7 @@
 #include "daemon/lio/LioMessages.hpp"
 #include "daemon/lio/LioPublisher.hpp"
 #include "daemon/lio/LioStage.hpp"
+#include "daemon/preview/ThermalPreviewPublisher.hpp"
 #include "daemon/replay/ReplaySource.hpp"
 #include "daemon/sensors/DriverFactory.hpp"
 #include "daemon/sensors/RawPublisher.hpp"
@@ -45,6 +46,7 @@ Daemon::Daemon(const DaemonConfig& config, std::string config_source)
   register_commands();
   commands_ = std::make_unique<CommandServer>(*participant_, device_id_, dispatcher_);
   build_lio();
+  build_preview();
   build_sensors();
   wire_calibration();
   if (config_.start_on_launch) {
@@ -61,6 +63,7 @@ Daemon::~Daemon() {
   if (health_thread_.joinable()) health_thread_.join();
   if (command_thread_.joinable()) command_thread_.join();
   if (sensors_) sensors_->stop();
+  if (preview_) preview_->stop();
   // Each stage's thread hands its results to the next: upstream stops first.
   if (lio_) lio_->stop();
   if (lio_publisher_) lio_publisher_->stop();
@@ -102,6 +105,7 @@ void Daemon::wire_calibration() {
   const rig::RigCalibration started = calibration_->in_force();
   const Eigen::Isometry3d lio_T_lidar_imu = started.T_imu_lidar.inverse();
   hooks.on_change = [this, lio_T_lidar_imu](const rig::RigCalibration& rig) {
+    if (preview_) preview_->set_radiometry(rig.camera.radiometry);
     if (!fusion_) return;
     fusion_->set_calibration({rig.camera.intrinsics, rig.camera.radiometry, rig.T_cam_lidar * lio_T_lidar_imu,
                               rig.calibration.revision});
@@ -160,6 +164,17 @@ void Daemon::build_fusion(const rig::RigCalibration& rig) {
   map_tiles_ = std::make_unique<MapTilePublisher>(*participant_, device_id_, *fusion_, mc);
 }
 
+void Daemon::build_preview() {
+  if (config_.preview.rate_hz <= 0.0 || !config_.camera_in_use()) return;
+  const ThermalPreviewPublisherConfig pc = config_.preview_config();
+  preview_ = std::make_unique<ThermalPreviewPublisher>(*participant_, device_id_, pc,
+                                                       calibration_->in_force().camera.radiometry);
+  spdlog::info("preview: thermolio/thermal_image at {} Hz, {} ({} range), emissivity {}, reflected {} degC",
+               pc.rate_hz, pc.image.encoding == preview::PreviewEncoding::kJpeg ? "jpeg" : "png",
+               pc.image.range == preview::PreviewRange::kFixed ? "fixed" : "automatic",
+               pc.correction.emissivity, pc.correction.reflected_temperature_c);
+}
+
 void Daemon::stop_fusion() {
   if (!fusion_) return;
   // Whatever was queued is fused, and the scans still waiting for frames go out as they are.
@@ -215,7 +230,7 @@ bool Daemon::write_map_file() {
 
 void Daemon::build_sensors() {
   if (config_.raw_publish) raw_ = std::make_unique<RawPublisher>(*participant_, device_id_);
-  sensors_ = std::make_unique<SensorHub>(raw_.get(), lio_.get(), fusion_.get());
+  sensors_ = std::make_unique<SensorHub>(raw_.get(), lio_.get(), fusion_.get(), preview_.get());
   replay_ = add_sensor_drivers(config_, *sensors_);
   if (replay_ && (raw_ || lio_)) {
     // The replay waits for every consumer that must not lose samples.
@@ -274,6 +289,11 @@ int Daemon::run() {
   command_thread_.join();
   health_thread_.join();
   sensors_->stop();
+  if (preview_) {
+    if (!preview_->drain(5.0)) spdlog::warn("preview: queued frames not all published at shutdown");
+    preview_->stop();
+    spdlog::info("preview: {} thermal images published", preview_->images_written());
+  }
   stop_lio();
   stop_fusion();
   const bool trajectory_ok = write_trajectory_file();
@@ -325,6 +345,7 @@ status::HealthSnapshot Daemon::snapshot() {
       for (const auto& q : fusion_->queue_health()) h.queues.push_back(q);
     }
     if (fused_cloud_) h.queues.push_back(fused_cloud_->queue_health());
+    if (preview_) h.queues.push_back(preview_->queue_health());
     h.disk_free_bytes = ProcessStats::disk_free_bytes(config_.output_directory);
   }
   h.stamp_ns = util::now_ns();

@@ -27,6 +27,7 @@ class LioPublisher;
 class FusionStage;
 class FusedCloudPublisher;
 class MapTilePublisher;
+class ThermalPreviewPublisher;
 class CalibrationService;
 
 class Daemon {
@@ -57,6 +58,8 @@ class Daemon {
   void build_sensors();
   void stop_lio();
   void build_fusion(const rig::RigCalibration& rig);
+  // thermolio/thermal_image, when preview.rate_hz > 0 and a camera runs (or the replay has frames).
+  void build_preview();
   void stop_fusion();
   // Writes fusion.map_file (by extension) and MAP.tlmap beside it when set; false when not written (logged).
   bool write_map_file();
@@ -98,6 +101,7 @@ class Daemon {
   std::unique_ptr<FusionStage> fusion_;          // null unless fusion.enabled and lio.enabled
   std::unique_ptr<FusedCloudPublisher> fused_cloud_;  // with fusion_: thermolio/cloud
   std::unique_ptr<MapTilePublisher> map_tiles_;  // with fusion_: thermolio/map_tile (reads the stage's map)
+  std::unique_ptr<ThermalPreviewPublisher> preview_;  // null unless preview.rate_hz > 0 and a camera runs
   std::unique_ptr<SensorHub> sensors_;     // destroyed (drivers stopped) before lio_ and raw_
   ReplaySource* replay_ = nullptr;         // owned by sensors_ when replaying
   ProcessStats process_stats_;  // health thread only

@@ -43,6 +43,7 @@ void DaemonConfig::validate(const std::string& source) const {
     }
     lio.estimator().validate("lio");
     fusion.config().validate("fusion");
+    preview.validate("preview");
     // The drivers' own rules hold for the settings in the file whichever driver is chosen (switching one on
     // later must not reveal an error); only the camera to open is needed just when the aravis driver runs.
     drivers::validate(livox, "sensors.lidar");
@@ -74,14 +75,16 @@ std::string DaemonConfig::resolved_device_id() const {
   return is_valid_device_id(id) ? id : "thermolio";
 }
 
+bool DaemonConfig::camera_in_use() const {
+  return replay_file.empty() ? camera.driver != "none" : recording_has_thermal(replay_file, replay_device_id);
+}
+
 rig::RigCalibration DaemonConfig::load_rig() const {
   if (rig_file.empty()) {
     // No built-in rig: a camera's intrinsics, radiometry and T_cam_lidar are the rig's own, from its file. A
     // LiDAR alone runs on the Avia's factory IMU offset (rig::lidar_only_rig).
     const bool replaying = !replay_file.empty();
-    const bool camera_in_use =
-        replaying ? recording_has_thermal(replay_file, replay_device_id) : camera.driver != "none";
-    if (camera_in_use) {
+    if (camera_in_use()) {
       throw config::ConfigError(
           "daemon config", "rig.file",
           std::string(replaying ? "the replayed recording " + replay_file + " has thermal frames"
@@ -154,6 +157,13 @@ FusionStageConfig DaemonConfig::fusion_stage_config(const rig::RigCalibration& r
   p.max_held_frames = c.frame_queue_capacity;
   p.session_id = session_id;
   p.calibration_revision = rig.calibration.revision;
+  return c;
+}
+
+ThermalPreviewPublisherConfig DaemonConfig::preview_config() const {
+  ThermalPreviewPublisherConfig c = preview;
+  c.correction.emissivity = fusion.config().emissivity;
+  c.correction.reflected_temperature_c = fusion.config().reflected_temperature_c;
   return c;
 }
 

@@ -2,8 +2,9 @@
 // Everything tunable in thermolio-daemon, with defaults. Every key is declared once, with its field
 // (common/config/Key.hpp): the daemon's own settings here, the components' in their Config structs, which
 // stand in the tree as groups (sensors.lidar.* are drivers::LivoxDriverConfig's keys, lio.* the LIO
-// stage's and lio::LioConfig's, fusion.* fusion::FusionConfig's). schema() binds them all; validate() checks
-// what no single key can: the rules across keys and the drivers in use. Units are in the key names.
+// stage's and lio::LioConfig's, fusion.* fusion::FusionConfig's, preview.* the thermal preview's).
+// schema() binds them all; validate() checks what no single key can: the rules across keys and the drivers
+// in use. Units are in the key names.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -21,6 +22,7 @@
 #include "daemon/fusion/MapTilePublisherConfig.hpp"
 #include "daemon/lio/LioPublisherConfig.hpp"
 #include "daemon/lio/LioStageConfig.hpp"
+#include "daemon/preview/ThermalPreviewPublisherConfig.hpp"
 
 namespace thermolio::daemon {
 
@@ -143,6 +145,8 @@ struct DaemonConfig {
                   "LiDAR alone: the Avia's factory IMU offset");
   LioSettings lio = config::group(&lio, "lio");
   FusionSettings fusion = config::group(&fusion, "");
+  // preview.*: thermolio/thermal_image (daemon/preview/), whenever a camera runs.
+  ThermalPreviewPublisherConfig preview = config::group(&preview, "preview");
 
   // The schema binds the keys to the fields of *this: keep the config at a fixed address while it lives.
   config::ConfigSchema schema();
@@ -153,6 +157,9 @@ struct DaemonConfig {
   void validate(const std::string& source) const;
 
   dds::ParticipantConfig participant_config() const;
+  // Whether thermal frames will come: from the replayed recording (replay.file has raw/thermal of
+  // replay.device_id), else from a camera driver (sensors.camera.driver not none).
+  bool camera_in_use() const;
   // The effective device id (device_id, or the host name when empty).
   std::string resolved_device_id() const;
 
@@ -175,6 +182,8 @@ struct DaemonConfig {
   // The fusion stage's settings from the keys and the rig (camera, radiometry, T_cam_body =
   // T_cam_lidar * T_imu_lidar^-1), after validate().
   FusionStageConfig fusion_stage_config(const rig::RigCalibration& rig, const std::string& session_id) const;
+  // The preview publisher's settings: the preview.* keys and the fusion's surface correction.
+  ThermalPreviewPublisherConfig preview_config() const;
 };
 
 // Loads a configuration with lio.preset honoured: `load` (the file, then the command line, into a schema

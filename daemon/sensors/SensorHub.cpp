@@ -2,12 +2,14 @@
 
 #include "daemon/fusion/FusionStage.hpp"
 #include "daemon/lio/LioStage.hpp"
+#include "daemon/preview/ThermalPreviewPublisher.hpp"
 #include "daemon/sensors/RawPublisher.hpp"
 #include "daemon/sensors/RawSamples.hpp"
 
 namespace thermolio::daemon {
 
-SensorHub::SensorHub(RawPublisher* raw, LioStage* lio, FusionStage* fusion) : raw_(raw), lio_(lio), fusion_(fusion) {}
+SensorHub::SensorHub(RawPublisher* raw, LioStage* lio, FusionStage* fusion, ThermalPreviewPublisher* preview)
+    : raw_(raw), lio_(lio), fusion_(fusion), preview_(preview) {}
 
 SensorHub::~SensorHub() { stop(); }
 
@@ -41,6 +43,7 @@ drivers::LidarCallbacks SensorHub::lidar_callbacks() {
 drivers::ThermalCallback SensorHub::thermal_callback() {
   return [this](drivers::ThermalFrame&& frame) {
     ++thermal_frames_;
+    if (preview_) preview_->offer(frame);  // copies the pixels only when a preview is due
     // Both take the frame: the fusion gets a copy when the raw topic needs it too.
     if (fusion_) fusion_->push_frame(raw_ ? drivers::ThermalFrame(frame) : std::move(frame));
     if (raw_) raw_->push(std::move(frame));

@@ -1,8 +1,9 @@
 #pragma once
 // Where the sensor drivers meet the rest of the daemon: owns the drivers (or the replay source), hands them
-// the callbacks that copy their samples into the raw-topic publisher, the LIO stage's queue and the fusion
-// stage's (thermal frames), starts and stops them with the daemon's `start` / `stop`, and turns their link states and
-// counters into the per-sensor part of Health, with rates measured over the health period.
+// the callbacks that copy their samples into the raw-topic publisher, the LIO stage's queue, the fusion
+// stage's and the thermal preview (thermal frames), starts and stops them with the daemon's `start` /
+// `stop`, and turns their link states and counters into the per-sensor part of Health, with rates measured
+// over the health period.
 #include <atomic>
 #include <map>
 #include <memory>
@@ -18,12 +19,14 @@ namespace thermolio::daemon {
 class RawPublisher;
 class LioStage;
 class FusionStage;
+class ThermalPreviewPublisher;
 
 class SensorHub {
  public:
-  // `raw` may be null: raw topics off; `lio` may be null: LIO off; `fusion` may be null: fusion off. All
-  // must outlive the hub's drivers.
-  explicit SensorHub(RawPublisher* raw, LioStage* lio = nullptr, FusionStage* fusion = nullptr);
+  // `raw` may be null: raw topics off; `lio` may be null: LIO off; `fusion` may be null: fusion off;
+  // `preview` may be null: no thermal preview. All must outlive the hub's drivers.
+  explicit SensorHub(RawPublisher* raw, LioStage* lio = nullptr, FusionStage* fusion = nullptr,
+                     ThermalPreviewPublisher* preview = nullptr);
   ~SensorHub();
   SensorHub(const SensorHub&) = delete;
   SensorHub& operator=(const SensorHub&) = delete;
@@ -57,6 +60,7 @@ class SensorHub {
   RawPublisher* raw_;
   LioStage* lio_;
   FusionStage* fusion_;
+  ThermalPreviewPublisher* preview_;
   std::vector<std::unique_ptr<drivers::SensorDriver>> drivers_;
   std::vector<status::SensorStatus> not_configured_;
   std::atomic<bool> running_{false};

@@ -116,7 +116,16 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"fusion.map_file", q(c.fusion.map_file)},
       {"map.tile_rate_hz", yaml_number(c.fusion.map.tile_rate_hz)},
       {"map.tile_budget_kbit_s", yaml_number(c.fusion.map.tile_budget_kbit_s)},
-      {"map.tile_statistics", bool_text(c.fusion.map.tile_statistics)}};
+      {"map.tile_statistics", bool_text(c.fusion.map.tile_statistics)},
+      {"preview.rate_hz", yaml_number(c.preview.rate_hz)},
+      {"preview.encoding", c.preview.image.encoding == preview::PreviewEncoding::kJpeg ? "jpeg" : "png"},
+      {"preview.jpeg_quality", std::to_string(c.preview.image.jpeg_quality)},
+      {"preview.range", c.preview.image.range == preview::PreviewRange::kFixed ? "fixed" : "auto"},
+      {"preview.auto_percentile", yaml_number(c.preview.image.auto_percentile)},
+      {"preview.min_span_k", yaml_number(c.preview.image.min_span_k)},
+      {"preview.min_temperature_c", yaml_number(c.preview.image.min_temperature_c)},
+      {"preview.max_temperature_c", yaml_number(c.preview.image.max_temperature_c)},
+      {"preview.downscale", std::to_string(c.preview.image.downscale)}};
   add_clock_sync_fields(m, "sensors.lidar", c.lidar.livox.clock_sync);
   add_clock_sync_fields(m, "sensors.camera", c.camera.aravis.clock_sync);
   return m;
@@ -288,6 +297,15 @@ DaemonConfig non_default() {
   c.fusion.map.tile_rate_hz = 0.5;
   c.fusion.map.tile_budget_kbit_s = 800.0;
   c.fusion.map.tile_statistics = true;
+  c.preview.rate_hz = 2.0;
+  c.preview.image.encoding = preview::PreviewEncoding::kJpeg;
+  c.preview.image.jpeg_quality = 70;
+  c.preview.image.range = preview::PreviewRange::kFixed;
+  c.preview.image.auto_percentile = 2.0;
+  c.preview.image.min_span_k = 2.0;
+  c.preview.image.min_temperature_c = -10.0;
+  c.preview.image.max_temperature_c = 80.0;
+  c.preview.image.downscale = 2;
   return c;
 }
 
@@ -454,6 +472,21 @@ TEST(DaemonConfig, DriversAreNoneLivoxAndAravis) {
   EXPECT_EQ(refused_key("sensors: {camera: {driver: v4l2}}"), "sensors.camera.driver");
 }
 
+TEST(DaemonConfig, PreviewKeysAreCheckedAloneAndTogether) {
+  std::string message;
+  EXPECT_EQ(refused_key("preview: {rate_hz: 0, encoding: jpeg, jpeg_quality: 60, range: fixed}"), "");
+  EXPECT_EQ(refused_key("preview: {rate_hz: 0.05}", &message), "preview.rate_hz");
+  EXPECT_THAT(message, HasSubstr("0.1 .. 60"));
+  EXPECT_EQ(refused_key("preview: {encoding: webp}"), "preview.encoding");
+  EXPECT_EQ(refused_key("preview: {jpeg_quality: 0}"), "preview.jpeg_quality");
+  EXPECT_EQ(refused_key("preview: {range: minmax}"), "preview.range");
+  EXPECT_EQ(refused_key("preview: {auto_percentile: 50}"), "preview.auto_percentile");
+  EXPECT_EQ(refused_key("preview: {downscale: 9}"), "preview.downscale");
+  EXPECT_EQ(refused_key("preview: {min_temperature_c: 40, max_temperature_c: 40}", &message),
+            "preview.max_temperature_c");
+  EXPECT_THAT(message, HasSubstr("preview.min_temperature_c"));
+}
+
 TEST(DaemonConfig, BadLidarPortsAreRefusedNamingTheKey) {
   std::string message;
   EXPECT_EQ(refused_key("sensors: {lidar: {broadcast_port: 65536}}", &message),
@@ -556,24 +589,29 @@ TEST(DaemonConfig, EveryValueInItsRangeGivesDriverConfigsTheDriversAccept) {
     schema.set("sensors.camera.driver", "aravis", true);
     schema.set("sensors.camera.serial_number", "X", true);
     for (const auto& k : schema.keys()) {
-      // "A .. B", or "> A and <= B" (A itself excluded: only B is an extreme to set).
-      const auto dots = k.allowed.find(" .. ");
-      const auto upto = k.allowed.find(" and <= ");
+      // "A .. B", "V or A .. B" (one value besides the range: its ends are the extremes), or "> A and <= B"
+      // (A itself excluded: only B is an extreme to set).
+      const auto besides = k.allowed.find(" or ");
+      const std::string allowed = besides == std::string::npos ? k.allowed : k.allowed.substr(besides + 4);
+      const auto dots = allowed.find(" .. ");
+      const auto upto = allowed.find(" and <= ");
       if ((k.type != "integer" && k.type != "number") ||
           (dots == std::string::npos && upto == std::string::npos)) {
         continue;
       }
-      // Ports at the extremes would collide with each other; the rules between keys are tested above.
+      // Ports at the extremes would collide with each other, as would the preview's fixed range; the rules
+      // between keys are tested above.
       if (k.key.find("_port") != std::string::npos || k.key.find("timeout") != std::string::npos ||
           k.key.find("reconnect") != std::string::npos || k.key.find("heartbeat") != std::string::npos ||
           k.key.find("_px") != std::string::npos || k.key.find("frame_rate") != std::string::npos ||
-          k.key.find("packet_size") != std::string::npos || k.key.rfind("lio.", 0) == 0) {
+          k.key.find("packet_size") != std::string::npos || k.key.rfind("lio.", 0) == 0 ||
+          k.key == "preview.min_temperature_c" || k.key == "preview.max_temperature_c") {
         continue;  // (the estimator's rules across keys: tests/unit/daemon/lio/LioConfigKeysTest.cpp)
       }
       if (dots != std::string::npos) {
-        schema.set(k.key, low ? k.allowed.substr(0, dots) : k.allowed.substr(dots + 4), true);
+        schema.set(k.key, low ? allowed.substr(0, dots) : allowed.substr(dots + 4), true);
       } else if (!low) {
-        schema.set(k.key, k.allowed.substr(upto + 8), true);
+        schema.set(k.key, allowed.substr(upto + 8), true);
       }
     }
     EXPECT_NO_THROW(c.validate("extremes")) << (low ? "low" : "high");
