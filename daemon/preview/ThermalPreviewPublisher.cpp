@@ -45,7 +45,7 @@ void ThermalPreviewPublisher::stop() {
 }
 
 void ThermalPreviewPublisher::offer(const drivers::ThermalFrame& frame) {
-  if (stop_ || !schedule_.admit(frame.host_stamp_ns, util::monotonic_ns())) return;
+  if (stop_ || !schedule_.admit(util::monotonic_ns())) return;
   Job job;
   job.stamp_ns = frame.host_stamp_ns;
   job.frame_number = frame.frame_number;

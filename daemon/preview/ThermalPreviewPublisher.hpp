@@ -1,6 +1,6 @@
 #pragma once
 // Publishes the thermal camera's frames as previews on thermolio/thermal_image (issue 12): the frames
-// preview::PreviewSchedule admits (preview.rate_hz, by exposure stamp) are copied from the camera callback
+// preview::PreviewSchedule admits (preview.rate_hz of wall time) are copied from the camera callback
 // into a small queue (drop-oldest, Health queue "preview/frames"); this publisher's own thread converts
 // each to degrees Celsius through the rig's radiometric model in force and the fusion's surface correction
 // (radiometry::temperature_image), draws and encodes it (preview::encode_preview: PNG or JPEG with its

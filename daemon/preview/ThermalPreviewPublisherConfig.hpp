@@ -15,8 +15,8 @@ struct ThermalPreviewPublisherConfig {
   // A few Hz is what a tablet shows beside the 3D view; a 640 x 512 PNG is ~0.2-0.3 MB, so 4 Hz stays near
   // 1 MB/s. The camera's own rate is the upper bound whatever is set.
   double rate_hz = config::key(&rate_hz, "rate_hz", 4.0, config::Check<double>{0.1, 60.0}.or_exactly(0.0),
-                               "Previews per second of exposure time on thermolio/thermal_image (of the "
-                               "frames the camera delivers: at most its frame rate), Hz; 0: none published");
+                               "Previews per second (wall clock) on thermolio/thermal_image, of the frames "
+                               "the camera delivers (at most its frame rate), Hz; 0: none published");
   // preview.encoding, preview.jpeg_quality, preview.range, preview.auto_percentile, preview.min_span_k,
   // preview.min_temperature_c, preview.max_temperature_c, preview.downscale.
   preview::ThermalPreviewConfig image = config::group(&image, "");

@@ -1,8 +1,8 @@
 // The publisher end to end over a loopback DDS domain: a blackbody scene of two known temperatures (a 30 degC
 // background and a 45 degC square over a quarter of the image), rendered to DN through the radiometric model
-// and offered at 50 Hz, comes out on thermolio/thermal_image at about preview.rate_hz, stamped with its
-// frames, as a PNG of the camera's size whose grey levels read back to the two temperatures; after
-// set_radiometry (a calibration change) the same DN read as other temperatures.
+// and offered at 50 Hz, comes out on thermolio/thermal_image at about preview.rate_hz of wall time, stamped
+// with its frames' exposures, as a PNG of the camera's size whose grey levels read back to the two
+// temperatures; after set_radiometry (a calibration change) the same DN read as other temperatures.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -66,19 +66,21 @@ class PreviewPublisherTest : public ::testing::Test {
     return c;
   }
 
-  // Offers `seconds` of 50 Hz frames in real time (the schedule also paces by the wall clock) and collects
-  // what arrives.
+  // Offers `seconds` of 50 Hz frames in real time (the schedule paces by the wall clock) and collects what
+  // arrives; *wall_s: how long the offering took.
   std::vector<dds::Received<thermolio_msg_ThermalImage>> run(ThermalPreviewPublisher& publisher,
-                                                             double seconds, uint64_t first_number = 0) {
+                                                             double seconds, double* wall_s = nullptr) {
     std::vector<dds::Received<thermolio_msg_ThermalImage>> out;
+    const auto start = std::chrono::steady_clock::now();
     const int frames = static_cast<int>(seconds * 50);
     for (int i = 0; i < frames; ++i) {
-      publisher.offer(blackbody_frame(kT0 + (first_number + i) * 20 * kMs, first_number + i));
+      publisher.offer(blackbody_frame(kT0 + i * 20 * kMs, i));
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       for (auto& r : reader_.take()) {
         if (r.meta.valid_data) out.push_back(std::move(r));
       }
     }
+    if (wall_s) *wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_TRUE(publisher.drain(5.0));
     for (auto& r : dds::testing::take_valid(reader_, 1, std::chrono::milliseconds(300)))
       out.push_back(std::move(r));
@@ -109,11 +111,12 @@ std::pair<double, double> region_temperatures(const thermolio_msg_ThermalImage& 
 TEST_F(PreviewPublisherTest, PublishesDecodablePngsOfTheSceneAtTheConfiguredRate) {
   ThermalPreviewPublisher publisher(daemon_side_, "test-rig", config(), camera_radiometry());
   ASSERT_TRUE(dds::testing::eventually([&] { return reader_.matched_writers() == 1; }));
-  const auto images = run(publisher, 2.0);
-  // 2 s of exposure at 4 Hz: 8 (one more when the last frame lands on a due time); best effort on loopback
-  // loses none in practice, but a loaded machine may.
-  EXPECT_GE(images.size(), 6u);
-  EXPECT_LE(images.size(), 9u);
+  double wall_s = 0.0;
+  const auto images = run(publisher, 2.0, &wall_s);
+  // 4 Hz of the time the frames took to arrive (2 s, more when sleeps overrun), one more when the last
+  // frame lands on a due time; best effort on loopback loses none in practice.
+  EXPECT_GE(double(images.size()), 4.0 * wall_s - 1.5) << wall_s << " s";
+  EXPECT_LE(double(images.size()), 4.0 * wall_s + 1.5) << wall_s << " s";
   EXPECT_EQ(publisher.images_written(), images.size());
   for (std::size_t i = 0; i < images.size(); ++i) {
     const thermolio_msg_ThermalImage& m = *images[i].sample;
@@ -124,7 +127,10 @@ TEST_F(PreviewPublisherTest, PublishesDecodablePngsOfTheSceneAtTheConfiguredRate
     EXPECT_EQ(m.stamp_ns, kT0 + int64_t(m.frame_number) * 20 * kMs);
     EXPECT_EQ(images[i].meta.source_time_ns, m.stamp_ns);
     if (i > 0) {
-      EXPECT_NEAR(double(m.stamp_ns - images[i - 1].sample->stamp_ns) / kMs, 250.0, 20.0);
+      // 250 ms of arrival apart: fewer 20 ms frames arrive in that time when sleeps overrun.
+      const double apart_ms = double(m.stamp_ns - images[i - 1].sample->stamp_ns) / kMs;
+      EXPECT_GE(apart_ms, 100.0);
+      EXPECT_LE(apart_ms, 270.0);
     }
     // The automatic range is the two temperatures (1 % and 99 % fall in the background and the square).
     EXPECT_NEAR(m.min_temperature_c, kBackgroundC, 0.05);
