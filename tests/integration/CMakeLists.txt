@@ -6,6 +6,10 @@ add_executable(thermolio-test-make-map tools/make_test_map.cpp)
 target_link_libraries(thermolio-test-make-map PRIVATE thermolio_common_fusion thermolio_common_mcap thermolio_common_dds
                       CLI11::CLI11)
 thermolio_target_defaults(thermolio-test-make-map)
+add_executable(thermolio-test-thermal-images tools/thermal_images.cpp)
+target_link_libraries(thermolio-test-thermal-images PRIVATE thermolio_common_mcap thermolio_common_dds CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+thermolio_target_defaults(thermolio-test-thermal-images)
 
 file(GLOB _itests ${CMAKE_CURRENT_SOURCE_DIR}/test_*.sh)
 foreach(script ${_itests})

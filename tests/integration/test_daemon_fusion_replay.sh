@@ -7,7 +7,10 @@
 # map's temperatures are compared with the simulator's truth (`thermolio-sim truth-temperature`) at a sample
 # of voxels, after mapping the LIO world onto the scene with the truth pose at the first estimated pose: a
 # loose bound (the accuracy figures are the benchmark's). A recorder (a separate process) receives
-# thermolio/map_tile and thermolio/cloud, the clouds with temperatures (counted with `thermolio-record info`).
+# thermolio/map_tile and thermolio/cloud, the clouds with temperatures (counted with `thermolio-record info`),
+# and thermolio/thermal_image (preview.rate_hz set to 8 Hz): PNGs of the camera's size, decoded here by a
+# reader of our own (zlib), at about 8 Hz of wall time, grey 0 and 255 at the 1st and 99th percentiles, and
+# a temperature range that holds the surfaces the simulator says were seen.
 source "$(dirname "$0")/lib.sh"
 SECONDS_SIM=8
 
@@ -18,11 +21,11 @@ TRUTH="$WORK/op.mcap.truth"
 [[ -s "$TRUTH/trajectory.tum" ]] || fail "no ground truth in $TRUTH"
 
 log "a recorder for map_tile and cloud, then the daemon replays with --map-out"
-start rec "$BIN/thermolio-record" --output "$WORK/rec" --topics map_tile,cloud --status-interval-s 0
+start rec "$BIN/thermolio-record" --output "$WORK/rec" --topics map_tile,cloud,thermal_image --status-interval-s 0
 sleep 1  # the recorder is up before the daemon publishes (cloud is volatile)
 # The simulator's camera (intrinsics, radiometry) is the truth rig's, not the built-in default rig's.
 start daemon "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --rig "$TRUTH/rig.yaml" \
-  --replay "$WORK/op.mcap" --trajectory-out "$WORK/est.tum" --map-out "$WORK/map.ply"
+  --replay "$WORK/op.mcap" --trajectory-out "$WORK/est.tum" --map-out "$WORK/map.ply" --set preview.rate_hz=8
 wait_exit daemon 200
 expect_eq "$STOP_RC" 0 "daemon exit code after the replay"
 grep -q "map: .* voxels written to $WORK/map.ply and $WORK/map.tlmap" "$WORK/daemon.log" || fail "no 'map ... written' in the log"
@@ -104,6 +107,9 @@ offset = offsets[len(offsets) // 2]
 dev = sorted(abs(t - e - offset) for e, t in pairs)
 n = len(dev)
 print(f"truth - estimate: median {offset:.3f} degC; deviation from it median {dev[n // 2]:.3f}, 90 % {dev[n * 9 // 10]:.3f} degC")
+truths = sorted(t for _, t in pairs)
+with open(sys.argv[2] + '.summary', 'w') as out:  # for the preview's checks below
+    out.write(f"{offset} {truths[len(truths) // 20]} {truths[len(truths) // 2]} {truths[len(truths) * 19 // 20]}\n")
 assert abs(offset) < 10.0, f"median offset {offset:.3f} degC"
 assert dev[n // 2] < 0.3, f"median deviation {dev[n // 2]:.3f} degC: voxels painted from other surfaces"
 assert dev[n * 9 // 10] < 1.5, f"90th percentile deviation {dev[n * 9 // 10]:.3f} degC"
@@ -134,6 +140,76 @@ print(f"{painted} of {len(clouds)} clouds carry temperatures")
 assert painted > 0.4 * len(clouds), f"only {painted} of {len(clouds)} clouds painted"
 PY
 fi
+log "thermal previews: PNGs of the camera's size at about preview.rate_hz, ranges against the truth"
+"$BIN/thermolio-test-thermal-images" "${recorded[0]}" --out "$WORK/previews" > "$WORK/previews.jsonl" \
+  2> "$WORK/previews.log" || fail "thermolio-test-thermal-images: $(tail -3 "$WORK/previews.log")"
+python3 - "$WORK/previews.jsonl" "$TRUTH/rig.yaml" "$WORK/truth.txt.summary" <<'PY' || fail "thermal previews (above)"
+import json, re, struct, sys, zlib
+images = [json.loads(l) for l in open(sys.argv[1])]
+rig = open(sys.argv[2]).read()
+width, height = (int(re.search(rf"{k}:\s*(\d+)", rig).group(1)) for k in ("width_px", "height_px"))
+offset, truth_p5, truth_median, truth_p95 = map(float, open(sys.argv[3]).read().split())
+
+def png_grey(path):
+    # An 8-bit greyscale PNG by the specification (signature, IHDR, IDAT, the five row filters): a reader
+    # that shares nothing with OpenCV's encoder.
+    data = open(path, 'rb').read()
+    assert data[:8] == b'\x89PNG\r\n\x1a\n', f"{path}: not a PNG"
+    pos, idat, header = 8, b'', None
+    while pos < len(data):
+        length, kind = struct.unpack('>I4s', data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b'IHDR':
+            header = struct.unpack('>IIBBBBB', body)
+        elif kind == b'IDAT':
+            idat += body
+        pos += 12 + length
+    w, h, depth, colour, _, _, interlace = header
+    assert (depth, colour, interlace) == (8, 0, 0), f"{path}: depth {depth}, colour type {colour}, interlace {interlace}"
+    raw, rows, previous = zlib.decompress(idat), [], bytes(w)
+    for y in range(h):
+        f, line = raw[y * (w + 1)], bytearray(raw[y * (w + 1) + 1:(y + 1) * (w + 1)])
+        for x in range(w):
+            a = line[x - 1] if x else 0
+            b, c = previous[x], previous[x - 1] if x else 0
+            if f == 1: line[x] = (line[x] + a) & 255
+            elif f == 2: line[x] = (line[x] + b) & 255
+            elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        previous = line
+    return w, h, b''.join(rows)
+
+print(f"{len(images)} previews, {sum(i['bytes'] for i in images) / max(1, len(images)) / 1e3:.0f} kB each on average")
+assert len(images) >= 4, f"only {len(images)} thermal previews"
+assert all(i['device_id'] == 'sim-rig' and i['encoding'] == 'png' for i in images), images[0]
+# The schedule gives rate_hz on average (single gaps are whole frame periods of the replayed 10 Hz camera).
+rate = (len(images) - 1) / ((images[-1]['log_time_ns'] - images[0]['log_time_ns']) / 1e9)
+print(f"received at {rate:.2f} Hz on average (the recorder's receive times)")
+assert 5.5 < rate < 10.5, f"previews at {rate:.2f} Hz, preview.rate_hz is 8"
+assert all(b['stamp_ns'] > a['stamp_ns'] for a, b in zip(images, images[1:])), "exposure stamps not increasing"
+print(f"the seen surfaces (map voxels, truth): 5 % {truth_p5:.2f}, median {truth_median:.2f}, 95 % {truth_p95:.2f} degC; "
+      f"the rig's calibration is {offset:.3f} K off the simulated camera")
+for i in images[::max(1, len(images) // 4)]:
+    w, h, grey = png_grey(i['file'])
+    assert (w, h) == (width, height) == (i['width'], i['height']), f"{w} x {h} px, the camera {width} x {height}"
+    n = w * h
+    low, high = grey.count(0) / n, grey.count(255) / n
+    lo, hi = i['min_temperature_c'], i['max_temperature_c']
+    print(f"frame {i['frame_number']}: {lo:.2f} .. {hi:.2f} degC, grey 0 {100 * low:.1f} %, 255 {100 * high:.1f} %")
+    # The automatic range: at least 1 % of the pixels at or below grey 0, 1 % at or above 255.
+    assert low >= 0.009 and high >= 0.009, "grey 0 / 255 are not the 1st / 99th percentiles"
+    assert low + high < 0.5, "most of the image is clipped"
+    # The rig file's DN -> degC is `offset` off the simulator's true camera (the map check above): corrected
+    # by it, the range holds most of what the map says the camera saw, and is no wider than sky to sun.
+    assert lo + offset < truth_p5 + 1.0 and hi + offset > truth_p95 - 1.0, \
+        f"range {lo + offset:.2f} .. {hi + offset:.2f} degC (offset-corrected) misses the seen surfaces' {truth_p5:.2f} .. {truth_p95:.2f}"
+    assert lo + offset > 0.0 and hi + offset < 90.0, f"range {lo + offset:.2f} .. {hi + offset:.2f} degC for a summer noon"
+PY
+
 log "save: map.tlmap and map.ply of the map so far into the saved folder"
 { cat "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml"; printf 'output:\n  directory: "%s"\n' "$WORK/out"; } > "$WORK/save.yaml"
 start daemon2 "$BIN/thermolio-daemon" --config "$WORK/save.yaml" --rig "$TRUTH/rig.yaml" --replay "$WORK/op.mcap" --replay-rate 0
