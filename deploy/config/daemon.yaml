@@ -339,3 +339,22 @@ map:
   tile_budget_kbit_s: 2500.0
   # Live map tiles carry every voxel statistic (std, min, max, observations, first/last time: ~9.6 B per voxel); false: position and temperature only (~2.8 B). The saved map keeps them all [true or false]
   tile_statistics: false
+preview:
+  # Previews per second (wall clock) on thermolio/thermal_image, of the frames the camera delivers (at most its frame rate), Hz; 0: none published [0.0 or 0.1 .. 60.0]
+  rate_hz: 4.0
+  # Encoding of the preview: png (8-bit grey, lossless) or jpeg (smaller, preview.jpeg_quality) [one of: png, jpeg]
+  encoding: png
+  # JPEG quality of the preview, 1 .. 100 (with preview.encoding jpeg) [1 .. 100]
+  jpeg_quality: 85
+  # Temperatures mapped to grey 0 and 255: auto (each frame's preview.auto_percentile .. 100 - auto_percentile of its pixels, at least preview.min_span_k wide) or fixed (preview.min_temperature_c .. max_temperature_c) [one of: auto, fixed]
+  range: auto
+  # With preview.range auto: grey 0 is this percentile of the frame's temperatures, 255 the (100 - this) percentile, percent [0.0 <= x < 50.0]
+  auto_percentile: 1.0
+  # With preview.range auto: a frame's range is widened about its middle to at least this span, kelvin [0.01 .. 1000.0]
+  min_span_k: 1.0
+  # With preview.range fixed (and for a frame without a convertible pixel): the temperature of grey 0, degC [-273.0 .. 2000.0]
+  min_temperature_c: -20.0
+  # The temperature of grey 255 with preview.range fixed, degC; above preview.min_temperature_c [-273.0 .. 2000.0]
+  max_temperature_c: 60.0
+  # The preview is the frame reduced by this factor in each direction (the mean temperature of each block of n x n pixels); 1: full size [1 .. 8]
+  downscale: 1
