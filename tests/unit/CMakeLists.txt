@@ -8,11 +8,15 @@
 # The target `unit-tests` builds every unit-test executable and nothing else (the sanitizer pass needs no
 # programs).
 add_custom_target(unit-tests)
+# The tests that read files of the source tree find it in the environment at run time
+# (tests/unit/support/SourceDir.hpp), not in a compile-time define: an absolute path in the command line made
+# every test object a ccache miss in another clone.
+set(THERMOLIO_TEST_SOURCE_ENV "THERMOLIO_SOURCE_DIR=${THERMOLIO_SOURCE_DIR}")
 function(thermolio_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK;SLOW" ${ARGN})
+  set(source_env "${THERMOLIO_TEST_SOURCE_ENV}")
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE THERMOLIO_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}")
   thermolio_target_defaults(${name})
   # One translation unit per test program (THERMOLIO_UNITY_BUILD): a folder's test files share most of their
   # headers (GoogleTest, Eigen, the code under test), which were 35-40 % of each file's compile time. Test
@@ -21,16 +25,17 @@ function(thermolio_unit_test name)
   add_dependencies(unit-tests ${name})
   if(ARG_SLOW)
     list(JOIN ARG_SLOW ":" slow)
-    gtest_discover_tests(${name} TEST_FILTER "-${slow}" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+    gtest_discover_tests(${name} TEST_FILTER "-${slow}" PROPERTIES LABELS unit ENVIRONMENT "${source_env}"
+                         DISCOVERY_TIMEOUT 30)
     gtest_discover_tests(${name} TEST_FILTER "${slow}" TEST_LIST ${name}_slow
-                         PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+                         PROPERTIES LABELS unit ENVIRONMENT "${source_env}" DISCOVERY_TIMEOUT 30)
     # A list-valued label does not survive gtest_discover_tests' PROPERTIES; ctest includes this file after
     # the discovered tests, when their names are known.
     set(labels "${CMAKE_CURRENT_BINARY_DIR}/${name}_slow_labels.cmake")
     file(WRITE "${labels}" "if(${name}_slow)\n  set_tests_properties(\${${name}_slow} PROPERTIES LABELS \"unit;slow\")\nendif()\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels}")
   else()
-    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+    gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT "${source_env}" DISCOVERY_TIMEOUT 30)
   endif()
 endfunction()
 

@@ -7,5 +7,4 @@ idlc_generate(TARGET thermolio_bench_dds_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/B
 
 add_executable(bench_dds_latency bench_dds_latency.cpp Process.cpp Ddsperf.cpp)
 target_link_libraries(bench_dds_latency PRIVATE thermolio_bench_dds_idl thermolio_common_dds CLI11::CLI11)
-target_compile_definitions(bench_dds_latency PRIVATE THERMOLIO_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}")
 thermolio_target_defaults(bench_dds_latency)

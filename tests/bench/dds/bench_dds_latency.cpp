@@ -49,7 +49,12 @@ constexpr double kTargetRatio = 1.3;
 struct Options {
   std::string role = "ping";
   uint32_t domain_id = 220;  // above the ranges the DDS tests draw from (1..200)
-  std::string profile = THERMOLIO_SOURCE_DIR "/deploy/cyclonedds/loopback.xml";
+  // The source tree's loopback profile when THERMOLIO_SOURCE_DIR says where the tree is (run.sh passes
+  // --dds-profile itself); else empty: CYCLONEDDS_URI as it is.
+  std::string profile = [] {
+    const char* dir = std::getenv("THERMOLIO_SOURCE_DIR");
+    return dir && *dir ? std::string(dir) + "/deploy/cyclonedds/loopback.xml" : std::string();
+  }();
   std::vector<uint32_t> sample_bytes{1024, 204800};
   std::vector<uint32_t> round_trips{20000, 3000};  // measured, per size, after the warm-up
   uint32_t warmup_round_trips = 200;

@@ -7,6 +7,5 @@ if(TARGET thermolio_sim_app AND TARGET thermolio_analyze_trajectory)
   target_include_directories(bench_fusion_accuracy PRIVATE ${THERMOLIO_SOURCE_DIR})
   target_link_libraries(bench_fusion_accuracy PRIVATE thermolio_sim_app thermolio_analyze_trajectory
                         thermolio_common_camera thermolio_common_rig thermolio_common_mcap nlohmann_json::nlohmann_json CLI11::CLI11)
-  target_compile_definitions(bench_fusion_accuracy PRIVATE THERMOLIO_BENCH_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}")
   thermolio_target_defaults(bench_fusion_accuracy)
 endif()

@@ -15,6 +15,7 @@
 # --quick: 12 s recordings (a smoke run of the whole chain).
 set -euo pipefail
 SRC="$(cd "$(dirname "$0")/../../.." && pwd)"
+export THERMOLIO_SOURCE_DIR="$SRC"  # bench_fusion_accuracy finds run.yaml's relative scene paths there
 BIN="$SRC/build/bin"
 OUT=""
 DURATION_OVERPASS=30

@@ -1,4 +1,3 @@
 add_executable(bench_sim_raycast bench_sim_raycast.cpp)
 target_link_libraries(bench_sim_raycast PRIVATE thermolio_sim_scene thermolio_sim_sensors)
-target_compile_definitions(bench_sim_raycast PRIVATE THERMOLIO_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}")
 thermolio_target_defaults(bench_sim_raycast)

@@ -11,6 +11,7 @@
 #include "daemon/DaemonConfig.hpp"
 #include "sim/gige/GigECameraServer.hpp"
 #include "sim/livox/LivoxEmulatorConfig.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -622,7 +623,7 @@ TEST(DaemonConfig, EveryValueInItsRangeGivesDriverConfigsTheDriversAccept) {
 
 TEST(DaemonConfig, SimConfigIsValidAndMatchesTheSimulatorDefaults) {
   DaemonConfig c;
-  const std::string path = THERMOLIO_SOURCE_DIR "/deploy/config/sim.yaml";
+  const std::string path = thermolio::test::source_path("deploy/config/sim.yaml");
   ASSERT_NO_THROW(c.schema().load_file(path));
   ASSERT_NO_THROW(c.validate(path));
   EXPECT_EQ(c.device_id, "sim-rig");

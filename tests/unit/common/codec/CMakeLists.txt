@@ -6,5 +6,5 @@ thermolio_unit_test(test_common_codec
     HostileInputTest.cpp
     VoxelStatisticsTest.cpp
   LINK thermolio_common_codec)
-# VoxelStatisticsTest decodes the committed fuzz seeds, streams written before the voxel attributes existed.
-target_compile_definitions(test_common_codec PRIVATE THERMOLIO_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}")
+# VoxelStatisticsTest decodes the committed fuzz seeds, streams written before the voxel attributes existed
+# (found through THERMOLIO_SOURCE_DIR, which ctest sets).

@@ -15,6 +15,7 @@
 #include "common/codec/ThermalCloudCodec.hpp"
 #include "tests/unit/common/codec/CloudMatching.hpp"
 #include "tests/unit/common/codec/TestClouds.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::codec {
 namespace {
@@ -126,7 +127,7 @@ TEST(CodecVoxelStatistics, HeaderFlagWithoutItsAttributeIsRefused) {
 TEST(CodecVoxelStatistics, StreamsFromBeforeTheExtensionStillDecode) {
   // The fuzz seeds were written by the codec before the voxel attributes existed (and are kept as they
   // are): each must decode, with the same attributes as its name says and no voxel statistics.
-  const std::filesystem::path dir = std::filesystem::path(THERMOLIO_SOURCE_DIR) / "tests/fuzz/codec/corpus";
+  const std::filesystem::path dir = thermolio::test::source_path("tests/fuzz/codec/corpus");
   for (const char* name : {"kd_attrs7.tlcd", "seq_attrs7.tlcd", "kd_structured.tlcd", "seq_attrs0.tlcd"}) {
     std::ifstream in(dir / name, std::ios::binary);
     ASSERT_TRUE(in) << name;

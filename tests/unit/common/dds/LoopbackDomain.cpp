@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 
+#include "tests/unit/support/SourceDir.hpp"
+
 namespace thermolio::dds::testing {
 namespace {
 
@@ -29,6 +31,6 @@ class LoopbackDomainEnvironment : public ::testing::Environment {
 uint32_t test_domain_id() { return base_domain_id(); }
 uint32_t profile_domain_id() { return base_domain_id() + 1; }
 uint32_t spare_domain_id() { return base_domain_id() + 2; }
-std::string loopback_profile_path() { return THERMOLIO_SOURCE_DIR "/deploy/cyclonedds/loopback.xml"; }
+std::string loopback_profile_path() { return thermolio::test::source_path("deploy/cyclonedds/loopback.xml"); }
 
 }  // namespace thermolio::dds::testing

@@ -21,6 +21,7 @@
 
 #include "common/dds/Entity.hpp"
 #include "common/dds/Participant.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::dds {
 namespace {
@@ -38,7 +39,7 @@ constexpr dds_domainid_t kWifiDiscoveryOnWire = 217;  // both of the above appea
 constexpr uint32_t kLayerDomain = 218;
 
 std::string profile_path(const std::string& name) {
-  return std::string(THERMOLIO_SOURCE_DIR) + "/deploy/cyclonedds/" + name;
+  return thermolio::test::source_path("deploy/cyclonedds/" + name);
 }
 std::string file_uri(const std::string& path) { return "file://" + path; }
 

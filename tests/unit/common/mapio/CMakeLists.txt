@@ -17,9 +17,9 @@ find_package(nlohmann_json REQUIRED)
 add_executable(test_common_mapio_las_reader LasReaderTest.cpp)
 target_link_libraries(test_common_mapio_las_reader PRIVATE thermolio_common_mapio nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main)
-target_compile_definitions(test_common_mapio_las_reader PRIVATE THERMOLIO_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}")
 thermolio_target_defaults(test_common_mapio_las_reader)
 add_dependencies(unit-tests test_common_mapio_las_reader)
 # One ctest for the whole binary (as mcap_independent_reader), labelled so `ctest -L node` finds it.
 add_test(NAME mapio_las_independent_reader COMMAND test_common_mapio_las_reader)
-set_tests_properties(mapio_las_independent_reader PROPERTIES LABELS "unit;node" TIMEOUT 120)
+set_tests_properties(mapio_las_independent_reader PROPERTIES LABELS "unit;node" TIMEOUT 120
+                     ENVIRONMENT "${THERMOLIO_TEST_SOURCE_ENV}")

@@ -6,6 +6,7 @@
 
 #include "common/mapio/LasWriter.hpp"
 #include "tests/unit/common/mapio/TestVoxels.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::mapio {
 namespace {
@@ -13,17 +14,17 @@ namespace {
 using test::make_voxels;
 using test::TempDir;
 
-const std::string kReaderDir = std::string(THERMOLIO_SOURCE_DIR) + "/tests/las-reader";
+std::string las_reader_dir() { return thermolio::test::source_path("tests/las-reader"); }
 
 nlohmann::json read_with_copc(const TempDir& dir, const std::string& las) {
-  if (!std::filesystem::exists(kReaderDir + "/node_modules/copc")) {
+  if (!std::filesystem::exists(las_reader_dir() + "/node_modules/copc")) {
     ADD_FAILURE()
         << "copc is not installed: run `npm ci --prefix tests/las-reader` (deploy/install-deps.sh does)";
     return {};
   }
   std::string out;
   const int status =
-      test::run("node '" + kReaderDir + "/read-las.mjs' '" + las + "'", out, dir.file("copc.json"));
+      test::run("node '" + las_reader_dir() + "/read-las.mjs' '" + las + "'", out, dir.file("copc.json"));
   if (status != 0) {
     ADD_FAILURE() << "read-las.mjs failed (" << status << "): " << out;
     return {};

@@ -15,6 +15,7 @@
 #include "sim/app/CheckerboardViewsRun.hpp"
 #include "sim/app/SimOptions.hpp"
 #include "sim/calib/blackbody/BlackbodyRig.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -133,7 +134,7 @@ TEST(CalibrationBenches, CheckerboardViewsWritesFramesAndTrueCorners) {
 
 TEST(CalibrationBenches, TheShippedSimulatorRigIsTheSimulatedOne) {
   const rig::RigCalibration shipped =
-      rig::RigCalibration::load_file(std::string(THERMOLIO_SOURCE_DIR) + "/deploy/config/sim-rig.yaml");
+      rig::RigCalibration::load_file(thermolio::test::source_path("deploy/config/sim-rig.yaml"));
   EXPECT_TRUE(rig::approx_equal(shipped, simulated_rig(SimOptions{}), 1e-15))
       << "regenerate deploy/config/sim-rig.yaml: thermolio-sim checkerboard-views --views 1 --out DIR writes "
          "it to "

@@ -19,16 +19,20 @@
 #include "sim/app/SimOptions.hpp"
 #include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/ThermalRenderer.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::sim {
 namespace {
 
-const std::string kDir = std::string(THERMOLIO_SOURCE_DIR) + "/tests/unit/sim/app/";
+// A scene or trajectory file beside these tests.
+std::string app_test_file(const std::string& name) {
+  return thermolio::test::source_path("tests/unit/sim/app/" + name);
+}
 
 SimOptions options() {
   SimOptions o;
-  o.world.scene = kDir + "wall.yaml";
-  o.world.trajectory = kDir + "hold.yaml";
+  o.world.scene = app_test_file("wall.yaml");
+  o.world.trajectory = app_test_file("hold.yaml");
   return o;
 }
 
@@ -127,7 +131,7 @@ struct EdgeError {
 // radiance, against where the lens projects it.
 EdgeError panel_edge_error(const EdgeSupersamplerConfig& edges, std::size_t* edge_pixels) {
   SimOptions o = options();
-  o.world.scene = kDir + "panel.yaml";
+  o.world.scene = app_test_file("panel.yaml");
   o.thermal_netd_mk = 0.0;
   const SimulatedWorld world(o.world, simulated_rig(o));
   ThermalRenderer renderer(world, imager_config(o, world.rig().camera.intrinsics), edges);

@@ -24,11 +24,15 @@
 #include "sim/app/SimulatedWorld.hpp"
 #include "sim/livox/PacketLoss.hpp"
 #include "sim/sensors/ImuNoiseModel.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::sim {
 namespace {
 
-const std::string kDir = std::string(THERMOLIO_SOURCE_DIR) + "/tests/unit/sim/app/";
+// A scene or trajectory file beside these tests.
+std::string options_test_file(const std::string& name) {
+  return thermolio::test::source_path("tests/unit/sim/app/" + name);
+}
 
 TEST(PacketLoss, FractionWithinBinomialBoundsAndDeterministic) {
   const std::uint64_t n = 200000;
@@ -87,8 +91,8 @@ Recording record(SimOptions o, const std::string& name) {
 
 SimOptions wall_options() {
   SimOptions o;
-  o.world.scene = kDir + "wall.yaml";
-  o.world.trajectory = kDir + "start-hold-walk.yaml";
+  o.world.scene = options_test_file("wall.yaml");
+  o.world.trajectory = options_test_file("start-hold-walk.yaml");
   o.duration_s = 1.0;
   o.thermal_frame_rate_hz = 0.0;
   o.seed = 3;

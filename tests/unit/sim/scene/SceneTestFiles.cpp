@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "tests/unit/support/SourceDir.hpp"
+
 namespace thermolio::sim::test {
 
 std::filesystem::path scratch_dir() {
@@ -26,7 +28,7 @@ std::string write_file(const std::string& name, const std::string& text) {
 }
 
 std::string shipped_scene(const std::string& name) {
-  return std::string(THERMOLIO_SOURCE_DIR) + "/sim/scenes/" + name + ".yaml";
+  return thermolio::test::source_path("sim/scenes/" + name + ".yaml");
 }
 
 std::string basic_materials() {

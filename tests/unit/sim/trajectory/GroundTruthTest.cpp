@@ -15,6 +15,7 @@
 #include "sim/trajectory/GroundTruthWriter.hpp"
 #include "sim/trajectory/SimulatedPath.hpp"
 #include "sim/trajectory/TumFile.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -54,7 +55,7 @@ std::vector<std::string> data_lines(const std::string& path) {
 }
 
 SimulatedPath walk() {
-  return SimulatedPath::load_file(std::string(THERMOLIO_SOURCE_DIR) + "/sim/trajectories/walk.yaml");
+  return SimulatedPath::load_file(thermolio::test::source_path("sim/trajectories/walk.yaml"));
 }
 
 TEST(Tum, StampsAreExactNanoseconds) {

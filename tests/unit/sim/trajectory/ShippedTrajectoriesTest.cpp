@@ -6,6 +6,7 @@
 
 #include "TrajectoryTestUtil.hpp"
 #include "sim/trajectory/SimulatedPath.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::sim {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 using test::extremes;
 
 std::string shipped(const std::string& name) {
-  return SimulatedPath::file_for_name(name, std::string(THERMOLIO_SOURCE_DIR) + "/sim/trajectories");
+  return SimulatedPath::file_for_name(name, thermolio::test::source_path("sim/trajectories"));
 }
 
 struct Box {

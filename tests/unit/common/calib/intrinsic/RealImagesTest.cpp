@@ -16,15 +16,16 @@
 #include "common/calib/intrinsic/ChessboardDetector.hpp"
 #include "common/calib/intrinsic/IntrinsicCalibrator.hpp"
 #include "common/calib/intrinsic/OpenCvCameraModel.hpp"
+#include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::calib {
 namespace {
 
-const std::filesystem::path kData = std::filesystem::path(THERMOLIO_SOURCE_DIR) / "tests/data/checkerboard";
+std::filesystem::path checkerboard_data() { return thermolio::test::source_path("tests/data/checkerboard"); }
 
 std::vector<std::filesystem::path> sample_images() {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(kData / "opencv-left"))
+  for (const auto& entry : std::filesystem::directory_iterator(checkerboard_data() / "opencv-left"))
     files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
@@ -65,7 +66,7 @@ TEST(RealImages, MatchesOpenCvOnItsSamplePhotographs) {
   const double reference_rms = cv::calibrateCamera(object, reference_corners, size, K, D, rvecs, tvecs);
   const camera::CameraIntrinsics reference = intrinsics_from_opencv(K, D, size);
 
-  cv::FileStorage published((kData / "left_intrinsics.yml").string(), cv::FileStorage::READ);
+  cv::FileStorage published((checkerboard_data() / "left_intrinsics.yml").string(), cv::FileStorage::READ);
   ASSERT_TRUE(published.isOpened());
   cv::Mat published_K;
   published["camera_matrix"] >> published_K;

@@ -13,9 +13,8 @@ add_executable(test_daemon_drivers_camera
   StockFakeCameraTest.cpp)
 target_link_libraries(test_daemon_drivers_camera PRIVATE thermolio_sim_gige thermolio_daemon_camera thermolio_aravis
                       GTest::gtest GTest::gtest_main)
-target_compile_definitions(test_daemon_drivers_camera PRIVATE THERMOLIO_SOURCE_DIR="${THERMOLIO_SOURCE_DIR}"
-                           ARV_FAKE_GV_CAMERA="${ARV_FAKE_GV_CAMERA}")
+target_compile_definitions(test_daemon_drivers_camera PRIVATE ARV_FAKE_GV_CAMERA="${ARV_FAKE_GV_CAMERA}")
 thermolio_target_defaults(test_daemon_drivers_camera)
 add_dependencies(unit-tests test_daemon_drivers_camera)
 gtest_discover_tests(test_daemon_drivers_camera PROPERTIES LABELS unit RESOURCE_LOCK gige_loopback
-                     DISCOVERY_TIMEOUT 30)
+                     ENVIRONMENT "${THERMOLIO_TEST_SOURCE_ENV}" DISCOVERY_TIMEOUT 30)
