@@ -16,4 +16,7 @@ thermolio_library(thermolio_sim_scene
   PUBLIC_LINK Eigen3::Eigen
   PRIVATE_LINK thermolio_common_config embree assimp::assimp)
 # Shipped scenes are found by name from the source tree (THERMOLIO_SCENE_DIR in the environment overrides).
-target_compile_definitions(thermolio_sim_scene PRIVATE THERMOLIO_SCENE_DIR="${THERMOLIO_SOURCE_DIR}/sim/scenes")
+# The path goes to the one file that needs it: an absolute path in a define misses ccache in every new clone,
+# so only this file recompiles there, not the library.
+set_source_files_properties(SceneLoader.cpp PROPERTIES
+  COMPILE_DEFINITIONS "THERMOLIO_SCENE_DIR=\"${THERMOLIO_SOURCE_DIR}/sim/scenes\"")

@@ -11,6 +11,7 @@ thermolio_library(thermolio_sim_trajectory
     TumFile.cpp
     GroundTruthWriter.cpp
   PUBLIC_LINK thermolio_common_rig thermolio_common_util thermolio_sim_sensors Eigen3::Eigen)
-# The shipped trajectory files, for default_trajectory_directory() (overridable by THERMOLIO_TRAJECTORY_DIR).
-target_compile_definitions(thermolio_sim_trajectory
-  PRIVATE THERMOLIO_TRAJECTORY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../trajectories")
+# The shipped trajectory files, for default_trajectory_directory() (overridable by THERMOLIO_TRAJECTORY_DIR),
+# defined for that one file only (an absolute path misses ccache in a new clone; see sim/scene).
+set_source_files_properties(SimulatedPath.cpp PROPERTIES
+  COMPILE_DEFINITIONS "THERMOLIO_TRAJECTORY_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../trajectories\"")
