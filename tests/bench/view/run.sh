@@ -1,0 +1,199 @@
+#!/usr/bin/env bash
+# The gateway (thermolio-view) benchmarks of issue 12 §5, with stock WebSocket clients (client.mjs, npm `ws`):
+#   1. latency publish -> page, p50/p99, split at the gateway (DDS -> gateway, gateway -> client), with a
+#      stand-in rig whose samples are stamped at the write (bench_view_publisher stream: Mid-70 scans + poses),
+#      next to Cyclone's ddsperf one-way at the same sizes in the same run; the gateway's CPU for it, 0 and 3
+#      clients
+#   2. the real rig: thermolio-sim --live (--lidar mid70, then avia) + thermolio-daemon (deploy/config/sim.yaml
+#      with the raw topics off, as deploy/demo.sh) + thermolio-view: the gateway's CPU with 0 and 3 clients
+#      after the late-join burst, and per-client Mbit/s by message type (cross-checked with /api/clients)
+#   3. late join of a 1.5 M-voxel model (bench_view_publisher model: transient-local map tiles): connect ->
+#      `model` end with every tile, on loopback and over an emulated link (network namespace + veth, tbf
+#      20 Mbit/s both ways, 2 % random input loss by nftables in the client's namespace), alone and with the
+#      Mid-70 stream running
+# Prints figures; never fails on time. Builds nothing: the programs come from build/bin.
+# Usage: tests/bench/view/run.sh [--quick] [--seconds S] [--only latency,live,latejoin] [--bin DIR]
+#   --quick        shorter windows (about 2 minutes in all, of which the live part ~1 min)
+#   --seconds S    measuring window of each CPU/bandwidth step (default 20, quick 8)
+#   --only LIST    run only these parts
+#   --voxels N     voxels of the late-join model (default 1500000)
+# The live part needs the simulator's fixed ports (GVCP 3956, Livox 55000/65000): it waits for any other
+# thermolio-sim to end (up to 10 minutes), then skips. The emulated link needs root, ip, tc and nft.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+top="$(cd "$here/../../.." && pwd)"
+bin="${THERMOLIO_BIN:-$top/build/bin}"
+seconds=20 warmup=6 repeats=3 only="latency,live,latejoin" voxels=1500000 quick=0
+while (( $# )); do
+  case "$1" in
+    --quick) quick=1 seconds=8 warmup=4 repeats=2 ;;
+    --seconds) seconds="$2"; shift ;;
+    --only) only="$2"; shift ;;
+    --bin) bin="$2"; shift ;;
+    --voxels) voxels="$2"; shift ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
+    *) echo "run.sh: unknown option $1 (--help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+wants() { [[ ",$only," == *",$1,"* ]]; }
+for p in thermolio-view thermolio-sim thermolio-daemon bench_view_publisher; do
+  [[ -x "$bin/$p" ]] || { echo "run.sh: $bin/$p missing (deploy/build.sh builds it)" >&2; exit 1; }
+done
+if [[ ! -d "$here/node_modules/ws" ]]; then
+  (cd "$here" && npm ci --no-audit --no-fund >/dev/null) || { echo "run.sh: npm ci in $here failed" >&2; exit 1; }
+fi
+
+work="$(mktemp -d /tmp/thermolio-bench-view.XXXXXX)"
+mkdir -p "$work/web"
+echo '<!doctype html><title>bench</title>' > "$work/web/index.html"  # the gateway wants a web app; none is timed
+# A private DDS domain, claimed as tests/integration/lib.sh claims it (a lock held on fd 9 while we run).
+domain=""
+for try in $(seq 0 199); do
+  candidate=$(( 1 + ($$ + RANDOM + try) % 200 ))
+  exec 9> "/tmp/thermolio-dds-domain-$candidate.lock"
+  if flock -n 9; then domain=$candidate; break; fi
+  exec 9>&-
+done
+[[ -n "$domain" ]] || { echo "run.sh: no free DDS domain" >&2; exit 1; }
+export CYCLONEDDS_URI="file://$top/deploy/cyclonedds/loopback.xml,<Domain Id=\"$domain\"/>"
+
+declare -A pids=()
+netns="" veth=""
+start() { local name="$1"; shift; "$@" >"$work/$name.out" 2>"$work/$name.log" & pids[$name]=$!; }
+# stop NAME: SIGINT (each program closes cleanly), SIGKILL after 10 s.
+stop() {
+  local pid="${pids[$1]:-}"
+  [[ -n "$pid" ]] || return 0
+  kill -INT "$pid" 2>/dev/null || true
+  for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  kill -KILL "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+  unset "pids[$1]"
+}
+cleanup() {
+  for name in "${!pids[@]}"; do stop "$name"; done
+  [[ -n "$netns" ]] && ip netns del "$netns" 2>/dev/null || true
+  [[ -n "$veth" ]] && ip link del "$veth" 2>/dev/null || true
+  if [[ -n "${keep_work:-}" ]]; then echo "run.sh: logs kept in $work"; else rm -rf "$work"; fi
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+alive() { kill -0 "${pids[$1]}" 2>/dev/null || { keep_work=1; echo "run.sh: $1 exited; its log:"; tail -n 20 "$work/$1.log"; exit 1; }; }
+
+# gateway ADDRESS: starts thermolio-view on ADDRESS, port chosen by the system; sets gw_port.
+gateway() {
+  start view "$bin/thermolio-view" --bind "$1" --port 0 --web-root "$work/web"
+  gw_port=""
+  for _ in $(seq 100); do
+    gw_port=$(grep -o "http://$1:[0-9]*" "$work/view.out" 2>/dev/null | head -1 | sed 's/.*://') && [[ -n "$gw_port" ]] && break
+    sleep 0.1
+  done
+  [[ -n "$gw_port" ]] || { alive view; echo "run.sh: thermolio-view printed no URL" >&2; exit 1; }
+}
+client() { node "$here/client.mjs" "$@"; }
+rigs() { curl -sf "http://$1:$gw_port/api/rigs"; }
+
+echo "thermolio-view benchmarks: $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg), DDS domain $domain," \
+     "window ${seconds} s after ${warmup} s, $(cd "$top" && git rev-parse --short HEAD 2>/dev/null || echo '?')"
+
+# ---- 1. latency and CPU with the stand-in rig ---------------------------------------------------------------
+if wants latency; then
+  echo; echo "== 1. stand-in rig (bench_view_publisher stream: Mid-70 scans 10 Hz + poses 50 Hz, stamped at the write)"
+  "$bin/bench_view_publisher" ddsperf --domain "$domain" --size 400 --seconds $(( quick ? 4 : 6 )) > "$work/ddsperf-pose.json"
+  "$bin/bench_view_publisher" ddsperf --domain "$domain" --size 31000 --seconds $(( quick ? 4 : 6 )) > "$work/ddsperf-scan.json"
+  gateway 127.0.0.1
+  start pub "$bin/bench_view_publisher" stream --seconds $(( 2 * (warmup + seconds) + 10 ))
+  client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 0 --warmup-s "$warmup" --seconds "$seconds" \
+    --gateway-pid "${pids[view]}" > "$work/synthetic-0.json"
+  client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 3 --warmup-s "$warmup" --seconds "$seconds" \
+    --gateway-pid "${pids[view]}" > "$work/synthetic-3.json"
+  stop pub; stop view
+  python3 "$here/report.py" latency "$work/synthetic-0.json" "$work/synthetic-3.json" "$work/pub.out" \
+    "$work/ddsperf-pose.json" "$work/ddsperf-scan.json"
+fi
+
+# ---- 2. the real rig: simulator live + daemon ----------------------------------------------------------------
+if wants live; then
+  echo; echo "== 2. thermolio-sim --live + thermolio-daemon (deploy/config/sim.yaml, raw topics off) + thermolio-view"
+  for _ in $(seq 600); do pgrep -x thermolio-sim >/dev/null || break; sleep 1; done
+  if pgrep -x thermolio-sim >/dev/null; then
+    echo "   skipped: another thermolio-sim holds the simulator's fixed ports: $(pgrep -ax thermolio-sim | head -1)"
+  else
+    sed 's/^  publish: true .*$/  publish: false/' "$top/deploy/config/sim.yaml" > "$work/daemon.yaml"
+    printf 'output:\n  directory: "%s"\n' "$work/rig" >> "$work/daemon.yaml"
+    live_results=()
+    for lidar in mid70 avia; do
+      start sim "$bin/thermolio-sim" --scene overpass --trajectory walk --live --duration 0 --lidar "$lidar" \
+        --truth "$work/truth-$lidar"
+      for _ in $(seq 100); do [[ -s "$work/truth-$lidar/rig.yaml" ]] && break; sleep 0.1; done
+      alive sim
+      start daemon "$bin/thermolio-daemon" --config "$work/daemon.yaml" --rig "$work/truth-$lidar/rig.yaml"
+      gateway 127.0.0.1
+      # Until the rig tracks and its model grows (scans and tiles flow), at most 40 s.
+      for _ in $(seq 80); do
+        rigs 127.0.0.1 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); sys.exit(0 if r and r[0]["lio_status"] in ("tracking","degenerate") and r[0]["model"]["tiles"] > 0 else 1)' && break
+        sleep 0.5
+      done
+      for name in sim daemon view; do alive "$name"; done
+      client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 0 --warmup-s 1 --seconds "$seconds" \
+        --gateway-pid "${pids[view]}" > "$work/live-$lidar-0.json"
+      client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 3 --warmup-s "$warmup" --seconds "$seconds" \
+        --gateway-pid "${pids[view]}" > "$work/live-$lidar-3.json"
+      rigs 127.0.0.1 > "$work/live-$lidar-rigs.json" || true
+      stop view; stop daemon; stop sim
+      live_results+=("$lidar" "$work/live-$lidar-0.json" "$work/live-$lidar-3.json" "$work/live-$lidar-rigs.json")
+    done
+    python3 "$here/report.py" live "${live_results[@]}"
+  fi
+fi
+
+# ---- 3. late join of a large model ---------------------------------------------------------------------------
+if wants latejoin; then
+  echo; echo "== 3. late join of a $voxels-voxel model (bench_view_publisher model: transient-local map tiles)"
+  address=127.0.0.1
+  if [[ $(id -u) == 0 ]] && command -v nft >/dev/null && command -v tc >/dev/null; then
+    # The client's namespace behind a veth pair on a private /30; the gateway listens on the root side's
+    # address (which a client of the root namespace reaches through loopback).
+    netns="tlvb-$$" veth="tlvb$$a"
+    octet=$(( RANDOM % 250 ))
+    address="10.213.$octet.1"
+    ip netns add "$netns"
+    ip link add "$veth" type veth peer name "tlvb$$b"
+    ip link set "tlvb$$b" netns "$netns"
+    ip addr add "$address/30" dev "$veth" && ip link set "$veth" up
+    ip -n "$netns" addr add "10.213.$octet.2/30" dev "tlvb$$b"
+    ip -n "$netns" link set "tlvb$$b" up && ip -n "$netns" link set lo up
+    tc qdisc add dev "$veth" root tbf rate 20mbit burst 32kbit latency 400ms
+    ip netns exec "$netns" tc qdisc add dev "tlvb$$b" root tbf rate 20mbit burst 32kbit latency 400ms
+    printf 'table inet tlvb {\n chain input {\n  type filter hook input priority 0; policy accept;\n  numgen random mod 100 < 2 counter drop\n }\n}\n' |
+      ip netns exec "$netns" nft -f -
+  else
+    echo "   (no emulated link: it needs root, tc and nft (Debian nftables); loopback only)"
+  fi
+  gateway "$address"
+  start model "$bin/bench_view_publisher" model --voxels "$voxels"
+  for _ in $(seq 240); do
+    got=$(rigs "$address" 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); print(r[0]["model"]["voxels"] if r else 0)' || echo 0)
+    (( got >= voxels )) && break
+    alive model; sleep 0.5
+  done
+  (( got >= voxels )) || { keep_work=1; echo "run.sh: the gateway holds $got of $voxels voxels after 120 s" >&2; exit 1; }
+  client latejoin --url "ws://$address:$gw_port/ws" --repeats "$repeats" > "$work/join-loopback.json"
+  results=(loopback "$work/join-loopback.json")
+  if [[ -n "$netns" ]]; then
+    ip netns exec "$netns" node "$here/client.mjs" latejoin --url "ws://$address:$gw_port/ws" --repeats "$repeats" \
+      > "$work/join-link.json"
+    results+=("20 Mbit/s, 2 % loss" "$work/join-link.json")
+    start pub "$bin/bench_view_publisher" stream --seconds 600
+    sleep 2
+    ip netns exec "$netns" node "$here/client.mjs" latejoin --url "ws://$address:$gw_port/ws" --repeats "$repeats" \
+      > "$work/join-link-live.json"
+    stop pub
+    results+=("20 Mbit/s, 2 % loss, Mid-70 live" "$work/join-link-live.json")
+    ip netns exec "$netns" nft list ruleset > "$work/nft.txt"
+  fi
+  python3 "$here/report.py" latejoin "$work/model.out" "$work/nft.txt" "${results[@]}"
+  stop model; stop view
+fi
+echo; echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
