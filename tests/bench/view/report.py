@@ -91,8 +91,10 @@ def live(args):
         bandwidth_table(three)
         scan_sizes(three)
         l = three["latency"]["scan"]
-        print(f"   scan DDS->gateway p50 {fmt(l['dds_to_gateway']['p50_ms'])} ms (the daemon's source time is the "
-              f"scan's stamp, not its write), gateway->client p50 {fmt(l['gateway_to_client']['p50_ms'])} "
+        dds = l["dds_to_gateway"]["p50_ms"]
+        dds = "n/a (replayed: source times are the recording's)" if dds is None or dds > 3.6e6 else f"{dds:.2f} ms"
+        print(f"   scan source_ns -> gateway p50 {dds} (the daemon's source time is the scan's stamp, up to a "
+              f"scan before its write), gateway->client p50 {fmt(l['gateway_to_client']['p50_ms'])} "
               f"p99 {fmt(l['gateway_to_client']['p99_ms'])} ms")
 
 

@@ -4,34 +4,40 @@
 #      stand-in rig whose samples are stamped at the write (bench_view_publisher stream: Mid-70 scans + poses),
 #      next to Cyclone's ddsperf one-way at the same sizes in the same run; the gateway's CPU for it, 0 and 3
 #      clients
-#   2. the real rig: thermolio-sim --live (--lidar mid70, then avia) + thermolio-daemon (deploy/config/sim.yaml
-#      with the raw topics off, as deploy/demo.sh) + thermolio-view: the gateway's CPU with 0 and 3 clients
-#      after the late-join burst, and per-client Mbit/s by message type (cross-checked with /api/clients)
+#   2. the real rig: thermolio-daemon (deploy/config/sim.yaml with the raw topics off, as deploy/demo.sh) on the
+#      simulated overpass walk + thermolio-view: the gateway's CPU with 0 and 3 clients after the late-join
+#      burst, and per-client Mbit/s by message type (cross-checked with /api/clients). Avia: thermolio-sim --live
+#      and the daemon's real drivers; Mid-70: the simulator's recording replayed by the daemon in real time
+#      (the live simulator gives a Mid-70 no IMU; see below)
 #   3. late join of a 1.5 M-voxel model (bench_view_publisher model: transient-local map tiles): connect ->
 #      `model` end with every tile, on loopback and over an emulated link (network namespace + veth, tbf
 #      20 Mbit/s both ways, 2 % random input loss by nftables in the client's namespace), alone and with the
 #      Mid-70 stream running
 # Prints figures; never fails on time. Builds nothing: the programs come from build/bin.
-# Usage: tests/bench/view/run.sh [--quick] [--seconds S] [--only latency,live,latejoin] [--bin DIR]
-#   --quick        shorter windows (about 2 minutes in all, of which the live part ~1 min)
-#   --seconds S    measuring window of each CPU/bandwidth step (default 20, quick 8)
-#   --only LIST    run only these parts
-#   --voxels N     voxels of the late-join model (default 1500000)
-# The live part needs the simulator's fixed ports (GVCP 3956, Livox 55000/65000): it waits for any other
-# thermolio-sim to end (up to 10 minutes), then skips. The emulated link needs root, ip, tc and nft.
+# Usage: tests/bench/view/run.sh [--quick] [--seconds S] [--only latency,live,latejoin] [--voxels N]
+#                                 [--avia-replay] [--wait-sim-s S]
+#   --quick         shorter windows (about 3 minutes in all instead of about 5)
+#   --seconds S     measuring window of each CPU/bandwidth step (default 20, quick 8)
+#   --only LIST     run only these parts
+#   --voxels N      voxels of the late-join model (default 1500000)
+#   --avia-replay   the Avia from a recording too, not live (no simulator ports needed)
+#   --wait-sim-s S  how long to wait for another thermolio-sim to end before replaying the Avia (default 120)
+# THERMOLIO_BIN: the programs' folder (default build/bin). The live Avia needs the simulator's fixed ports (GVCP
+# 3956, Livox 55000/65000 on 127.0.0.1). The emulated link needs root, ip, tc and nft (Debian nftables).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 top="$(cd "$here/../../.." && pwd)"
 bin="${THERMOLIO_BIN:-$top/build/bin}"
-seconds=20 warmup=6 repeats=3 only="latency,live,latejoin" voxels=1500000 quick=0
+seconds=20 warmup=6 repeats=3 only="latency,live,latejoin" voxels=1500000 quick=0 wait_sim_s=120 avia_replay=0
 while (( $# )); do
   case "$1" in
     --quick) quick=1 seconds=8 warmup=4 repeats=2 ;;
     --seconds) seconds="$2"; shift ;;
     --only) only="$2"; shift ;;
-    --bin) bin="$2"; shift ;;
     --voxels) voxels="$2"; shift ;;
-    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
+    --avia-replay) avia_replay=1 ;;
+    --wait-sim-s) wait_sim_s="$2"; shift ;;
+    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option $1 (--help)" >&2; exit 2 ;;
   esac
   shift
@@ -113,39 +119,61 @@ if wants latency; then
     "$work/ddsperf-pose.json" "$work/ddsperf-scan.json"
 fi
 
-# ---- 2. the real rig: simulator live + daemon ----------------------------------------------------------------
+# ---- 2. the real rig: simulator + daemon ---------------------------------------------------------------------
+# The Avia live: thermolio-sim --live and the daemon's real Livox and Aravis drivers. The Mid-70 has no built-in
+# IMU and the live simulator serves no other (its --imu external is record-only), so the Mid-70 rig is the
+# simulator's recording (--imu external) replayed by the daemon in real time (--replay-rate 1): the same
+# pipeline, LIO, fusion and publishers, fed from the file instead of the drivers. `--avia-replay` (or a
+# simulator that stays busy for --wait-sim-s) replays the Avia the same way.
 if wants live; then
-  echo; echo "== 2. thermolio-sim --live + thermolio-daemon (deploy/config/sim.yaml, raw topics off) + thermolio-view"
-  for _ in $(seq 600); do pgrep -x thermolio-sim >/dev/null || break; sleep 1; done
-  if pgrep -x thermolio-sim >/dev/null; then
-    echo "   skipped: another thermolio-sim holds the simulator's fixed ports: $(pgrep -ax thermolio-sim | head -1)"
-  else
-    sed 's/^  publish: true .*$/  publish: false/' "$top/deploy/config/sim.yaml" > "$work/daemon.yaml"
-    printf 'output:\n  directory: "%s"\n' "$work/rig" >> "$work/daemon.yaml"
-    live_results=()
-    for lidar in mid70 avia; do
+  echo; echo "== 2. thermolio-sim + thermolio-daemon (deploy/config/sim.yaml, raw topics off) + thermolio-view"
+  sed 's/^  publish: true .*$/  publish: false/' "$top/deploy/config/sim.yaml" > "$work/daemon.yaml"
+  printf 'output:\n  directory: "%s"\n' "$work/rig" >> "$work/daemon.yaml"
+  live_results=()
+  replay_s=$(( 2 * seconds + warmup + 14 ))
+  for lidar in mid70 avia; do
+    source=replay
+    if [[ $lidar == avia && $avia_replay == 0 ]]; then
+      for _ in $(seq "$wait_sim_s"); do pgrep -x thermolio-sim >/dev/null || break; sleep 1; done
+      if pgrep -x thermolio-sim >/dev/null; then
+        echo "   (another thermolio-sim holds the simulator's fixed ports after ${wait_sim_s} s: the Avia is replayed)"
+      else
+        source=live
+      fi
+    fi
+    if [[ $source == live ]]; then
       start sim "$bin/thermolio-sim" --scene overpass --trajectory walk --live --duration 0 --lidar "$lidar" \
         --truth "$work/truth-$lidar"
       for _ in $(seq 100); do [[ -s "$work/truth-$lidar/rig.yaml" ]] && break; sleep 0.1; done
       alive sim
-      start daemon "$bin/thermolio-daemon" --config "$work/daemon.yaml" --rig "$work/truth-$lidar/rig.yaml"
-      gateway 127.0.0.1
-      # Until the rig tracks and its model grows (scans and tiles flow), at most 40 s.
-      for _ in $(seq 80); do
-        rigs 127.0.0.1 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); sys.exit(0 if r and r[0]["lio_status"] in ("tracking","degenerate") and r[0]["model"]["tiles"] > 0 else 1)' && break
-        sleep 0.5
-      done
-      for name in sim daemon view; do alive "$name"; done
-      client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 0 --warmup-s 1 --seconds "$seconds" \
-        --gateway-pid "${pids[view]}" > "$work/live-$lidar-0.json"
-      client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 3 --warmup-s "$warmup" --seconds "$seconds" \
-        --gateway-pid "${pids[view]}" > "$work/live-$lidar-3.json"
-      rigs 127.0.0.1 > "$work/live-$lidar-rigs.json" || true
-      stop view; stop daemon; stop sim
-      live_results+=("$lidar" "$work/live-$lidar-0.json" "$work/live-$lidar-3.json" "$work/live-$lidar-rigs.json")
+      rig="$work/truth-$lidar/rig.yaml"
+      start daemon "$bin/thermolio-daemon" --config "$work/daemon.yaml" --rig "$rig"
+    else
+      echo "   recording ${replay_s} s of the $lidar walk (thermolio-sim --record, as fast as it goes) ..."
+      imu=builtin; [[ $lidar == mid70 ]] && imu=external
+      "$bin/thermolio-sim" --scene overpass --trajectory walk --lidar "$lidar" --imu "$imu" --duration "$replay_s" \
+        --record "$work/$lidar.mcap" > "$work/record-$lidar.log" 2>&1
+      rig="$work/$lidar.mcap.truth/rig.yaml"
+      start daemon "$bin/thermolio-daemon" --config "$work/daemon.yaml" --rig "$rig" --replay "$work/$lidar.mcap" \
+        --replay-rate 1
+    fi
+    gateway 127.0.0.1
+    # Until the rig tracks and its model grows (scans and tiles flow), at most 40 s.
+    for _ in $(seq 80); do
+      rigs 127.0.0.1 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); sys.exit(0 if r and r[0]["lio_status"] in ("tracking","degenerate") and r[0]["model"]["tiles"] > 0 else 1)' && break
+      sleep 0.5
     done
-    python3 "$here/report.py" live "${live_results[@]}"
-  fi
+    for name in daemon view; do alive "$name"; done
+    client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 0 --warmup-s 1 --seconds "$seconds" \
+      --gateway-pid "${pids[view]}" > "$work/live-$lidar-0.json"
+    client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 3 --warmup-s "$warmup" --seconds "$seconds" \
+      --gateway-pid "${pids[view]}" > "$work/live-$lidar-3.json"
+    rigs 127.0.0.1 > "$work/live-$lidar-rigs.json" || true
+    stop view; stop daemon; stop sim
+    rm -f "$work/$lidar.mcap"
+    live_results+=("$lidar ($source)" "$work/live-$lidar-0.json" "$work/live-$lidar-3.json" "$work/live-$lidar-rigs.json")
+  done
+  python3 "$here/report.py" live "${live_results[@]}"
 fi
 
 # ---- 3. late join of a large model ---------------------------------------------------------------------------
