@@ -143,6 +143,7 @@ function lateJoinOnce(o) {
     const t0 = performance.now();
     const r = { open_ms: null, model_begin_ms: null, model_end_ms: null, tiles_announced: 0, tiles: 0,
                 tile_bytes: 0, voxels: 0, scans_meanwhile: 0, frames: 0, bytes: 0 };
+    const scanAges = [];  // receipt - gateway_ns of the scans that came during the model: the link's queue
     const pending = new Set();
     const ws = new WebSocket(o.url, { perMessageDeflate: false });
     const timer = setTimeout(() => { ws.terminate(); r.timed_out = true; resolve(r); }, o.timeoutS * 1000);
@@ -162,10 +163,12 @@ function lateJoinOnce(o) {
         r.voxels += header.voxel_count;
       } else if (header.type === 'scan' && pending.size) {
         r.scans_meanwhile += 1;
+        scanAges.push((nowNs() - header.gateway_ns) / 1e6);
       } else if (header.type === 'model' && header.phase === 'end') {
         pending.delete(header.device_id);
         if (!pending.size) {
           r.model_end_ms = performance.now() - t0;
+          r.scan_age_meanwhile = stats(scanAges);
           clearTimeout(timer);
           ws.terminate();
           resolve(r);

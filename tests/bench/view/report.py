@@ -98,6 +98,11 @@ def live(args):
               f"p99 {fmt(l['gateway_to_client']['p99_ms'])} ms")
 
 
+def age(join):
+    a = join.get("scan_age_meanwhile")
+    return f" ({fmt(a['p50_ms'], 0)} / {fmt(a['max_ms'], 0)})" if a and a["count"] else ""
+
+
 def latejoin(args):
     model = load(args[0])
     print(f"   model: {model['voxels']} voxels in {model['tiles']} tiles, {model['tile_bytes'] / 1e6:.2f} MB "
@@ -108,7 +113,7 @@ def latejoin(args):
         if m:
             print(f"   nftables dropped {m.group(1)} packets on the client's input in all")
     print("     link                              join | open ms | model end s (target) | tiles  MB    Mbit/s | "
-          "scans meanwhile")
+          "scans meanwhile: their gateway -> client p50 / max ms")
     for i in range(2, len(args), 2):
         label, joins = args[i], load(args[i + 1])["joins"]
         target = "<= 3" if label == "loopback" else "<= 15"
@@ -117,7 +122,7 @@ def latejoin(args):
             rate = mbit(j["tile_bytes"], (end - j["model_begin_ms"]) / 1e3) if end else None
             print(f"     {label:<34} {n:>4} | {fmt(j['open_ms'], 0):>7} | "
                   f"{(fmt(end / 1e3, 2) if end else 'timed out'):>11} ({target:>5}) | {j['tiles']:>5} "
-                  f"{j['tile_bytes'] / 1e6:5.2f} {fmt(rate, 1):>6} | {j['scans_meanwhile']}")
+                  f"{j['tile_bytes'] / 1e6:5.2f} {fmt(rate, 1):>6} | {j['scans_meanwhile']}{age(j)}")
 
 
 if __name__ == "__main__":
