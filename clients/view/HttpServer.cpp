@@ -3,6 +3,9 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <netinet/tcp.h>
+
+#include <boost/asio/detail/socket_option.hpp>
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
@@ -299,7 +302,11 @@ void HttpServer::Impl::accept() {
     if (stopping) return;
     if (!ec) {
       beast::error_code ignored;
-      socket.set_option(net::socket_base::send_buffer_size(config.page_send_buffer_bytes), ignored);
+      // Unsent bytes in the kernel are capped, not the buffer: a slow link's backlog then waits in the page's
+      // queue, where scans are dropped oldest-first, while a fast link keeps its whole congestion window.
+      const net::detail::socket_option::integer<IPPROTO_TCP, TCP_NOTSENT_LOWAT> not_sent_low_water(
+          config.page_unsent_limit_bytes);
+      socket.set_option(not_sent_low_water, ignored);
       socket.set_option(tcp::no_delay(true), ignored);
       std::make_shared<HttpSession>(std::move(socket), *this)->run();
     } else if (ec != net::error::operation_aborted) {

@@ -22,7 +22,7 @@ struct HttpServerConfig {
   std::uint16_t port = 8080;             // 0: any free port (see HttpServer::port())
   std::size_t max_request_body_bytes = 64 * 1024;
   std::size_t max_page_message_bytes = 64 * 1024;
-  int page_send_buffer_bytes = 256 * 1024;
+  int page_unsent_limit_bytes = 64 * 1024;  // TCP_NOTSENT_LOWAT of a page's socket: ~25 ms at 20 Mbit/s
   double page_idle_timeout_s = 30.0;  // a page that answers no ping for this long is gone (Wi-Fi lost)
   int threads = 1;
 };
