@@ -30,7 +30,7 @@ void ClientQueue::push_control(FramePtr frame, const std::string& coalesce_key) 
   if (!coalesce_key.empty()) control_by_key_[coalesce_key] = std::prev(control_.end());
 }
 
-void ClientQueue::push_tile(FramePtr frame, const std::string& tile_key, bool in_place) {
+void ClientQueue::push_tile(FramePtr frame, const std::string& tile_key, bool in_place, bool paced) {
   std::lock_guard lock(mutex_);
   if (auto it = tiles_by_key_.find(tile_key); it != tiles_by_key_.end()) {
     remove_waiting(it->second->frame);
@@ -44,7 +44,7 @@ void ClientQueue::push_tile(FramePtr frame, const std::string& tile_key, bool in
     tiles_by_key_.erase(it);
   }
   add_waiting(frame);
-  tiles_.push_back({tile_key, std::move(frame)});
+  tiles_.push_back({tile_key, std::move(frame), paced});
   tiles_by_key_[tile_key] = std::prev(tiles_.end());
 }
 
@@ -70,16 +70,52 @@ void ClientQueue::push_droppable(FramePtr frame, const std::string& stream_key, 
   droppable_.push_back({stream_key, std::move(frame)});
 }
 
-FramePtr ClientQueue::pop() {
+void ClientQueue::set_live_tile_budget(double bytes_per_s) {
+  std::lock_guard lock(mutex_);
+  budget_bytes_per_s_ = std::max(0.0, bytes_per_s);
+  tokens_bytes_ = budget_bytes_per_s_;
+  refilled_ = Clock::now();
+}
+
+void ClientQueue::refill(Clock::time_point now) {
+  if (budget_bytes_per_s_ <= 0) return;
+  const double elapsed_s = std::chrono::duration<double>(now - refilled_).count();
+  if (elapsed_s > 0) {
+    tokens_bytes_ = std::min(budget_bytes_per_s_, tokens_bytes_ + elapsed_s * budget_bytes_per_s_);
+    refilled_ = now;
+  }
+}
+
+// A paced tile goes once the budget is not in debt (it may then overdraw by its own size: tiles are sent whole).
+bool ClientQueue::tile_front_ready(Clock::time_point now) {
+  if (tiles_.empty()) return false;
+  if (!tiles_.front().paced || budget_bytes_per_s_ <= 0) return true;
+  refill(now);
+  return tokens_bytes_ >= 0;
+}
+
+std::optional<ClientQueue::Clock::duration> ClientQueue::paced_wait(Clock::time_point now) const {
+  std::lock_guard lock(mutex_);
+  if (tiles_.empty() || !tiles_.front().paced || budget_bytes_per_s_ <= 0) return std::nullopt;
+  const double elapsed_s = std::chrono::duration<double>(now - refilled_).count();
+  const double missing = -(tokens_bytes_ + elapsed_s * budget_bytes_per_s_);
+  if (missing <= 0) return Clock::duration::zero();
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(missing / budget_bytes_per_s_));
+}
+
+FramePtr ClientQueue::pop(Clock::time_point now) {
   std::lock_guard lock(mutex_);
   FramePtr out;
+  const bool tile_ready = tile_front_ready(now);
+  if (!tiles_.empty() && !tile_ready && (control_.empty() && droppable_.empty())) ++counters_.tiles_paced;
   if (!control_.empty()) {
     Entry& e = control_.front();
     if (!e.key.empty()) control_by_key_.erase(e.key);
     out = std::move(e.frame);
     control_.pop_front();
-  } else if (!tiles_.empty() && (droppable_.empty() || !last_was_tile_)) {
+  } else if (tile_ready && (droppable_.empty() || !last_was_tile_)) {
     Entry& e = tiles_.front();
+    if (e.paced && budget_bytes_per_s_ > 0) tokens_bytes_ -= double(e.frame->bytes.size());
     if (!e.key.empty()) {
       tiles_by_key_.erase(e.key);
       ++counters_.tiles_sent;

@@ -9,11 +9,13 @@
 // pop() serves control first, then alternates tiles and droppables so a late join does not freeze the live
 // scan and the live scan does not starve the model. Thread-safe: the DDS thread pushes, the socket's thread
 // pops.
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <list>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -28,6 +30,7 @@ struct ClientQueueCounters {
   std::uint64_t tiles_replaced = 0;     // a newer revision overtook one still waiting
   std::uint64_t droppable_dropped = 0;  // scans and previews dropped for a slow link
   std::uint64_t control_coalesced = 0;  // poses/health replaced by a newer one while waiting
+  std::uint64_t tiles_paced = 0;        // times a live tile waited for the page's tile budget
   std::size_t waiting_frames = 0;
   std::size_t waiting_bytes = 0;
 };
@@ -38,13 +41,20 @@ class ClientQueue {
   // `in_place`: a waiting frame of the key is replaced where it waits (a live update); otherwise it is
   // removed and the new one queued last (a tile of a `model` sequence, which must come after its `begin`
   // marker).
-  void push_tile(FramePtr frame, const std::string& tile_key, bool in_place = true);
+  // `paced`: a live update, subject to the tile budget; a tile of a model sequence is not.
+  void push_tile(FramePtr frame, const std::string& tile_key, bool in_place = true, bool paced = false);
   // A marker in the tile lane (the model's begin/end), kept in order with the tiles.
   void push_marker(FramePtr frame);
   void push_droppable(FramePtr frame, const std::string& stream_key, std::size_t capacity);
 
-  // The next frame to send, or nullptr when nothing waits. Counts it as sent.
-  FramePtr pop();
+  using Clock = std::chrono::steady_clock;
+  // Live tiles at most this many bytes per second on average (bursts up to one second's worth); 0: unpaced.
+  void set_live_tile_budget(double bytes_per_s);
+
+  // The next frame to send, or nullptr when nothing may be sent now. Counts it as sent.
+  FramePtr pop(Clock::time_point now = Clock::now());
+  // When pop() returned nullptr with paced tiles waiting: how long until the budget lets one go.
+  std::optional<Clock::duration> paced_wait(Clock::time_point now = Clock::now()) const;
   bool empty() const;
   ClientQueueCounters counters() const;
 
@@ -52,7 +62,10 @@ class ClientQueue {
   struct Entry {
     std::string key;  // coalescing / tile / stream key; empty: none
     FramePtr frame;
+    bool paced = false;
   };
+  void refill(Clock::time_point now);
+  bool tile_front_ready(Clock::time_point now);
   void add_waiting(const FramePtr& frame);
   void remove_waiting(const FramePtr& frame);
 
@@ -63,6 +76,9 @@ class ClientQueue {
   std::unordered_map<std::string, std::list<Entry>::iterator> tiles_by_key_;
   std::deque<Entry> droppable_;
   bool last_was_tile_ = false;
+  double budget_bytes_per_s_ = 0;
+  double tokens_bytes_ = 0;
+  Clock::time_point refilled_{};
   ClientQueueCounters counters_;
 };
 

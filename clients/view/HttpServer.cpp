@@ -91,7 +91,8 @@ namespace {
 // ---------------------------------------------------------------------------------------
 class PageSession : public std::enable_shared_from_this<PageSession> {
  public:
-  PageSession(tcp::socket&& socket, HttpServer::Impl& server) : ws_(std::move(socket)), server_(server) {}
+  PageSession(tcp::socket&& socket, HttpServer::Impl& server)
+      : ws_(std::move(socket)), server_(server), pace_timer_(ws_.get_executor()) {}
 
   void run(Request request) {
     const std::string rig =
@@ -138,7 +139,18 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
   void kick() {
     if (writing_ || closed_) return;
     FramePtr frame = queue_->pop();
-    if (!frame) return;
+    if (!frame) {
+      // Only paced tiles wait: come back when the page's tile budget lets the next one go.
+      if (const auto wait = queue_->paced_wait(); wait && !pacing_) {
+        pacing_ = true;
+        pace_timer_.expires_after(std::max<ClientQueue::Clock::duration>(*wait, std::chrono::milliseconds(5)));
+        pace_timer_.async_wait([self = shared_from_this()](beast::error_code ec) {
+          self->pacing_ = false;
+          if (!ec) self->kick();
+        });
+      }
+      return;
+    }
     writing_ = true;
     ws_.binary(frame->binary);
     const net::const_buffer buffer(frame->bytes.data(), frame->bytes.size());
@@ -188,6 +200,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
 
   void close() {
     if (closed_) return;
+    pace_timer_.cancel();
     ws_.async_close(websocket::close_code::going_away, [self = shared_from_this()](beast::error_code) {});
     finish();
   }
@@ -204,6 +217,8 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
   beast::flat_buffer buffer_;
   std::shared_ptr<ClientQueue> queue_;
   std::atomic<bool> kick_posted_{false};
+  net::steady_timer pace_timer_;
+  bool pacing_ = false;
   bool writing_ = false;
   bool closed_ = false;
   std::uint64_t session_id_ = 0;

@@ -133,7 +133,7 @@ void Hub::on_tile(const thermolio_msg_MapTile& tile, const Stamps& stamps) {
       q.push_marker(begin);
       q.push_marker(end);
     }
-    q.push_tile(frame, queue_key);
+    q.push_tile(frame, queue_key, /*in_place=*/true, /*paced=*/true);
   });
 }
 
@@ -214,6 +214,7 @@ void Hub::queue_model_locked(Page& page, const std::string& device_id, const Rig
 std::shared_ptr<ClientQueue> Hub::connect(const std::string& rig_filter, const nlohmann::json& hello,
                                           Notify notify) {
   auto queue = std::make_shared<ClientQueue>();
+  queue->set_live_tile_budget(config_.page_live_tile_kbit_s * 1000.0 / 8.0);
   std::lock_guard lock(mutex_);
   Page page{next_page_id_++, rig_filter, queue, std::move(notify), Clock::now()};
   queue->push_control(text_frame(hello));
@@ -337,6 +338,7 @@ nlohmann::json Hub::pages_json() const {
                      {"tiles_replaced", c.tiles_replaced},
                      {"droppable_dropped", c.droppable_dropped},
                      {"control_coalesced", c.control_coalesced},
+                     {"tiles_paced", c.tiles_paced},
                      {"waiting_frames", c.waiting_frames},
                      {"waiting_bytes", c.waiting_bytes}});
   }

@@ -90,3 +90,43 @@ TEST(Frame, ABinaryFrameIsHeaderLengthHeaderThenPayload) {
 
 }  // namespace
 }  // namespace thermolio::view
+
+namespace thermolio::view {
+namespace {
+
+TEST(ClientQueue, LiveTilesArePacedToTheBudgetAndCoalesceWhileTheyWait) {
+  using Clock = ClientQueue::Clock;
+  const auto tile = [](const std::string& name) { return text_frame({{"name", name}, {"pad", std::string(2000, 'x')}}); };
+  ClientQueue q;
+  q.set_live_tile_budget(1000.0);  // bytes per second: each ~2 kB tile puts the budget 2 s in debt
+  const Clock::time_point t0 = Clock::now() + std::chrono::milliseconds(1);
+  q.push_tile(tile("a"), "a", true, /*paced=*/true);
+  EXPECT_EQ(name_of(q.pop(t0)), "a");  // the budget starts with a second's worth
+  q.push_tile(tile("b1"), "b", true, true);
+  q.push_tile(tile("c1"), "c", true, true);
+  const Clock::time_point t1 = t0 + std::chrono::milliseconds(100);
+  EXPECT_FALSE(q.pop(t1));  // in debt: the tiles wait
+  const auto wait = q.paced_wait(t1);
+  ASSERT_TRUE(wait);
+  EXPECT_NEAR(std::chrono::duration<double>(*wait).count(), 0.001 * double(tile("a")->bytes.size() - 1000) - 0.1, 0.01);
+  q.push_tile(tile("b2"), "b", true, true);  // replaces the waiting b1 in its place
+  // Scans are not held back by the tile budget.
+  q.push_droppable(named("scan"), "scan", 2);
+  EXPECT_EQ(name_of(q.pop(t1)), "scan");
+  EXPECT_FALSE(q.pop(t1));
+  const Clock::time_point t2 = t1 + *wait + std::chrono::milliseconds(1);
+  EXPECT_EQ(name_of(q.pop(t2)), "b2");
+  EXPECT_FALSE(q.pop(t2));  // c1 waits for the next refill
+  EXPECT_GE(q.counters().tiles_paced, 2u);
+  EXPECT_EQ(q.counters().tiles_replaced, 1u);
+}
+
+TEST(ClientQueue, AModelSequenceIsNotPaced) {
+  ClientQueue q;
+  q.set_live_tile_budget(1.0);  // a byte a second
+  for (int i = 0; i < 5; ++i) q.push_tile(named("t" + std::to_string(i)), std::to_string(i), false, /*paced=*/false);
+  EXPECT_EQ(drain(q).size(), 5u);
+}
+
+}  // namespace
+}  // namespace thermolio::view
