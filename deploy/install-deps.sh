@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian package Thermo-LIO builds, runs and tests with, and the npm packages of the tests.
+# Installs every Debian package Thermo-LIO builds, runs and tests with, and the npm packages of the web app
+# and of the tests.
 # Idempotent: installs only what is missing (apt-get update only then), --no-install-recommends.
 # Usage: deploy/install-deps.sh [--runtime-only]
 set -euo pipefail
@@ -32,6 +33,7 @@ build_packages=(
   pcl-tools                         # pcl_ply2pcd etc.: independent readers of our PLY/PCD exports in the tests
   libgtest-dev libgmock-dev libbenchmark-dev
   python3                           # small helpers in the test scripts
+  chromium                          # the browser tests of the web app (tests/browser, headless)
 )
 
 packages=("${runtime_packages[@]}")
@@ -55,18 +57,19 @@ else
   echo "install-deps: all ${#packages[@]} Debian packages present"
 fi
 
-# Independent readers the tests check our files with, each pinned by its lockfile: the reference MCAP reader
-# (@mcap/core) for every recording, a LAS parser (the copc package) for every LAS export.
+# npm packages, each folder pinned by its lockfile: the web app's (three, draco3d, esbuild: bundled at build
+# time, so the rig serves it without internet), and for the tests the reference MCAP reader (@mcap/core) for
+# every recording, a LAS parser (the copc package) for every LAS export, playwright-core for the browser tests.
 if (( ! runtime_only )); then
-  for name in mcap-reader las-reader; do
-    reader="$top/tests/$name"
-    stamp="$reader/node_modules/.thermolio-lock"
-    if [[ ! -f "$stamp" ]] || ! cmp -s "$reader/package-lock.json" "$stamp"; then
-      echo "install-deps: npm ci in tests/$name"
-      npm ci --prefix "$reader" --no-audit --no-fund --loglevel=error
-      cp "$reader/package-lock.json" "$stamp"
+  for name in clients/view/web tests/mcap-reader tests/las-reader tests/browser; do
+    folder="$top/$name"
+    stamp="$folder/node_modules/.thermolio-lock"
+    if [[ ! -f "$stamp" ]] || ! cmp -s "$folder/package-lock.json" "$stamp"; then
+      echo "install-deps: npm ci in $name"
+      npm ci --prefix "$folder" --no-audit --no-fund --loglevel=error
+      cp "$folder/package-lock.json" "$stamp"
     else
-      echo "install-deps: npm packages of tests/$name present"
+      echo "install-deps: npm packages of $name present"
     fi
   done
 fi
