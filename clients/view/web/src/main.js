@@ -26,6 +26,7 @@ const state = {
   lastCommandReply: null,
   errors: [],
   framesRendered: 0,
+  messages: {},
   userMovedCamera: false,
   anomalies: new Map(),
 };
@@ -192,7 +193,15 @@ const timeline = new Timeline({
   send: (m) => connection.send(m),
 });
 
+function showLink() {
+  const link = $('link');
+  const s = state.connection;
+  link.textContent = s !== 'open' ? s : state.hello?.mode === 'recording' ? 'recording' : 'live';
+  link.className = `link ${s}`;
+}
+
 function onMessage(message, payload) {
+  state.messages[message.type] = (state.messages[message.type] ?? 0) + 1;
   switch (message.type) {
     case 'hello':
       state.hello = message;
@@ -201,6 +210,7 @@ function onMessage(message, payload) {
       }
       if (message.rig && !state.currentRig) state.currentRig = message.rig;
       applyReadOnly(message.read_only);
+      showLink();
       break;
     case 'rigs':
       onRigs(message.rigs ?? []);
@@ -260,9 +270,7 @@ const connection = new Connection({
   onState: (s) => {
     state.connection = s;
     if (s === 'open') state.opens += 1;
-    const link = $('link');
-    link.textContent = s === 'open' ? 'live' : s;
-    link.className = `link ${s}`;
+    showLink();
   },
   onError: (e) => reportError(e.message),
 });
@@ -352,6 +360,8 @@ $('isotherm-mode').addEventListener('change', (e) => palette.set({ isothermMode:
 for (const id of ['isotherm-low', 'isotherm-high']) {
   $(id).addEventListener('change', () => palette.set({ isothermLow: Number($('isotherm-low').value), isothermHigh: Number($('isotherm-high').value) }));
 }
+$('show-scan').addEventListener('change', (e) => scene.setLayerVisible('scan', e.target.checked));
+$('show-trajectory').addEventListener('change', (e) => scene.setLayerVisible('trajectory', e.target.checked));
 $('point-size').addEventListener('input', (e) => scene.setPointSizeFactor(Number(e.target.value)));
 syncPaletteInputs();
 
@@ -419,6 +429,7 @@ window.thermolioView = Object.freeze({
   get lastMeasurement() { return copy(tools.lastResult); },
   get errors() { return [...state.errors]; },
   get framesRendered() { return state.framesRendered; },
+  get messages() { return { ...state.messages }; },
   get decodeQueue() { return decoder.queued; },
   pick: (clientX, clientY) => copy(tools.pick(clientX, clientY)),
   project: (x, y, z) => scene.project(x, y, z),

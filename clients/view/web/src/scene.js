@@ -49,6 +49,7 @@ export class ThermalScene {
     };
     this.tiles = new Map();
     this.scan = null;
+    this.scanVisible = true;
     this.voxelSizeM = null;
     this.pointSizeFactor = 1;
     this.following = false;
@@ -198,7 +199,20 @@ export class ThermalScene {
     this.scan = new THREE.Points(geometry, painted ? this.scanMaterials.painted : this.scanMaterials.unpainted);
     this.scan.frustumCulled = false;
     this.scan.renderOrder = 1;
+    this.scan.visible = this.scanVisible;
     this.scene.add(this.scan);
+    this.changed();
+  }
+
+  setLayerVisible(layer, visible) {
+    if (layer === 'scan') {
+      this.scanVisible = visible;
+      if (this.scan) this.scan.visible = visible;
+    } else if (layer === 'trajectory') {
+      this.trajectory.visible = visible;
+    } else {
+      throw new Error(`unknown layer "${layer}"`);
+    }
     this.changed();
   }
 
@@ -367,7 +381,7 @@ export class ThermalScene {
 
   // The model voxel a tap at (clientX, clientY) lands on: of the drawn points covering that pixel, the one
   // nearest the camera (what the eye sees there); failing that, the nearest drawn point within a finger's
-  // width. Returns {tile, index, screenDistancePx} or null.
+  // width. Returns {tile, index, screenDistancePx, covering} or null (covering: the point is drawn over the pixel).
   voxelAt(clientX, clientY) {
     const rect = this.canvas.getBoundingClientRect();
     const sx = clientX - rect.left;
@@ -402,7 +416,7 @@ export class ThermalScene {
       }
     }
     const hit = covering ?? nearest;
-    return hit ? { tile: hit.tile, index: hit.index, screenDistancePx: Math.sqrt(hit.d2) } : null;
+    return hit ? { tile: hit.tile, index: hit.index, screenDistancePx: Math.sqrt(hit.d2), covering: hit === covering } : null;
   }
 
   tileNearScreenPoint(tile, sx, sy) {

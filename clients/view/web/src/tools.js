@@ -79,7 +79,7 @@ export class MeasureTools {
   // What a tap at (clientX, clientY) reads, without drawing anything.
   pick(clientX, clientY) {
     const hit = this.scene.voxelAt(clientX, clientY);
-    return hit ? voxelReading(hit.tile, hit.index, { screen_distance_px: round(hit.screenDistancePx, 2) }) : null;
+    return hit ? voxelReading(hit.tile, hit.index, { screen_distance_px: round(hit.screenDistancePx, 2), covering: hit.covering }) : null;
   }
 
   tap(clientX, clientY) {
@@ -187,6 +187,10 @@ export class MeasureTools {
       row(table, 'observations', result.observations === null ? '–' : String(Math.round(result.observations)));
       row(table, 'xyz', xyz(result.position_m));
       el.append(table);
+      if (result.temperature_std_c === null) {
+        // The daemon sends light tiles unless map.tile_statistics is on; the saved model has every statistic.
+        el.append(Object.assign(document.createElement('div'), { className: 'muted', textContent: 'live tiles without statistics (map.tile_statistics off)' }));
+      }
     } else if (result.kind === 'line') {
       row(table, 'distance', `${result.distance_m.toFixed(3)} m`);
       row(table, 'ΔT', `${result.delta_temperature_c >= 0 ? '+' : ''}${result.delta_temperature_c.toFixed(2)} °C`);
