@@ -36,7 +36,7 @@ function rigState(deviceId) {
   if (!r) {
     r = {
       tilesReceived: 0, tilesDrawn: 0, tilesEmpty: 0, tilesFailed: 0, scans: 0, poses: 0, previews: 0,
-      model: null, modelsCompleted: 0, lastPose: null, health: null,
+      model: null, modelsCompleted: 0, generation: 0, lastPose: null, health: null,
     };
     state.perRig.set(deviceId, r);
   }
@@ -77,11 +77,22 @@ function chooseRig(deviceId, switchSocket) {
 
 // ---- model tiles ------------------------------------------------------------------------------------
 
+// A `model` sequence is the rig's whole model (PROTOCOL.md): on its begin the page drops what it had of that
+// rig — another session's tiles, or, after a seek back in a recording, tiles from later — and its anomalies.
 function onModel(message) {
   const r = rigState(message.device_id);
   if (message.phase === 'begin') {
-    const existing = new Set([...scene.tiles.values()].filter((t) => t.deviceId === message.device_id).map((t) => t.key));
-    r.model = { phase: 'receiving', begin: message.tiles, expected: null, keys: new Set(), outstanding: 0, stale: existing, completed: false };
+    r.model = { phase: 'receiving', begin: message.tiles, expected: null, keys: new Set(), outstanding: 0, completed: false, sessionId: message.session_id ?? null };
+    r.tilesDrawn = 0;
+    r.tilesEmpty = 0;
+    r.generation += 1;
+    scene.retainTiles((tile) => tile.deviceId !== message.device_id);
+    for (const [key, a] of [...state.anomalies]) {
+      if (a.device_id !== message.device_id) continue;
+      state.anomalies.delete(key);
+      scene.removeAnomaly(a.anomaly_id);
+    }
+    if (isCurrent(message.device_id)) refreshPanels();
   } else if (message.phase === 'end' && r.model) {
     r.model.phase = 'ended';
     r.model.expected = message.tiles;
@@ -95,30 +106,27 @@ function maybeCompleteModel(deviceId) {
   if (!m || m.phase !== 'ended' || m.outstanding > 0 || m.completed) return;
   m.completed = true;
   r.modelsCompleted += 1;
-  // Tiles of an earlier session (or an earlier point of a recording) that this model no longer has.
-  if (isCurrent(deviceId)) scene.retainTiles((tile) => !m.stale.has(tile.key));
-  if (isCurrent(deviceId) && !state.userMovedCamera) scene.resetView();
+  if (isCurrent(deviceId) && !state.userMovedCamera && m.expected > 0) scene.resetView();
 }
 
 async function onTile(header, payload) {
   const r = rigState(header.device_id);
   r.tilesReceived += 1;
+  const generation = r.generation;
   const key = ThermalScene.tileKey(header);
   const m = r.model && r.model.phase === 'receiving' ? r.model : null;
   if (m) {
     m.keys.add(key);
     m.outstanding += 1;
   }
-  if (r.model) r.model.stale.delete(key);
   try {
     if (!isCurrent(header.device_id)) return;
-    if (scene.hasTileRevision(header)) {
-      r.tilesDrawn += 1;
-      return;
-    }
     const decoded = await decoder.decode(payload);
     if (decoded.count === 0) r.tilesEmpty += 1;
-    if (scene.setTile(header, decoded) || scene.hasTileRevision(header) || decoded.count === 0) r.tilesDrawn += 1;
+    // A begin since this tile arrived started another model: this tile belongs to the one dropped.
+    if (generation !== r.generation) return;
+    scene.setTile(header, decoded);
+    r.tilesDrawn += 1;
     if (state.userMovedCamera === false && scene.tiles.size === 1) scene.resetView();
   } catch (e) {
     r.tilesFailed += 1;

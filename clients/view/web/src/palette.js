@@ -75,7 +75,8 @@ const vertexShader = /* glsl */ `
       gl_PointSize = 0.0;
       return;
     }
-    gl_PointSize = clamp(pointSizeM * sizeScale * pixelsPerMetre / max(-viewPosition.z, 1e-3), 1.0, 64.0);
+    // At least 2 px: a 2 cm voxel seen from 30 m would be a fraction of a pixel, and the overview sparse.
+    gl_PointSize = clamp(pointSizeM * sizeScale * pixelsPerMetre / max(-viewPosition.z, 1e-3), 2.0, 64.0);
   }
 `;
 

@@ -114,7 +114,8 @@ export class ThermalScene {
     return `${header.device_id}/${header.key.join(',')}`;
   }
 
-  // Replaces the tile's points if this revision is newer (or from another session). Returns whether drawn.
+  // Replaces the tile's points unless what is drawn is this session's same or a newer revision (a model
+  // sequence starts from an empty rig, so a seek back in time is never refused here). Returns whether drawn.
   setTile(header, decoded) {
     const key = ThermalScene.tileKey(header);
     const old = this.tiles.get(key);
@@ -142,11 +143,6 @@ export class ThermalScene {
     return true;
   }
 
-  hasTileRevision(header) {
-    const old = this.tiles.get(ThermalScene.tileKey(header));
-    return Boolean(old && old.sessionId === header.session_id && old.revision >= header.revision);
-  }
-
   removeTile(key) {
     const tile = this.tiles.get(key);
     if (!tile) return;
@@ -156,7 +152,7 @@ export class ThermalScene {
     this.changed();
   }
 
-  // Keeps only the tiles `keep(tile)` says yes to (a new model sequence replaces the old session's).
+  // Keeps only the tiles `keep(tile)` says yes to.
   retainTiles(keep) {
     for (const [key, tile] of [...this.tiles]) if (!keep(tile)) this.removeTile(key);
   }
@@ -375,7 +371,7 @@ export class ThermalScene {
   // Drawn radius of a model point at view depth `depth` in CSS pixels (the shader's size rule).
   pointRadiusPx(depth) {
     const u = this.palette.uniforms;
-    const size = Math.min(Math.max(u.pointSizeM.value * u.pixelsPerMetre.value / Math.max(depth, 1e-3), 1), 64);
+    const size = Math.min(Math.max(u.pointSizeM.value * u.pixelsPerMetre.value / Math.max(depth, 1e-3), 2), 64);
     return size / 2 / this.renderer.getPixelRatio();
   }
 
@@ -407,7 +403,7 @@ export class ThermalScene {
         const d2 = (px - sx) ** 2 + (py - sy) ** 2;
         if (d2 > TAP_TOLERANCE_PX ** 2 && d2 > this.pointRadiusPx(w) ** 2) continue;
         if (!this.palette.visible(t[i])) continue;
-        const radius = Math.max(this.pointRadiusPx(w), 1.5);
+        const radius = this.pointRadiusPx(w);
         if (d2 <= radius * radius) {
           if (!covering || w < covering.depth) covering = { tile, index: i, depth: w, d2 };
         } else if (!nearest || d2 < nearest.d2) {

@@ -24,7 +24,9 @@ export function voxelReading(tile, index, extra = {}) {
     temperature_std_c: value('temperature_std_c'),
     temperature_min_c: value('temperature_min_c'),
     temperature_max_c: value('temperature_max_c'),
-    observations: value('observations'),
+    // A count, sent as a float quantised to better than ±0.5 (common/codec/EncodeOptions.hpp): rounding
+    // gives it back exactly.
+    observations: a.observations ? Math.round(a.observations[index]) : null,
     voxel_size_m: value('voxel_size_m') ?? tile.voxelSizeM,
     ...extra,
   };
