@@ -14,7 +14,7 @@ export async function launchBrowser() {
   return chromium.launch({ executablePath: CHROMIUM, headless: true, args: FLAGS });
 }
 
-// Opens url in a fresh context; every page error, console error and failed request is collected in
+// Opens url in a fresh context; every page error, console error, HTTP error and failed request is collected in
 // page.problems, and assertNoProblems(page) throws with all of them.
 export async function openPage(browser, url, { width = 1280, height = 800, touch = false } = {}) {
   const context = await browser.newContext({ viewport: { width, height }, hasTouch: touch, acceptDownloads: true });
@@ -22,7 +22,11 @@ export async function openPage(browser, url, { width = 1280, height = 800, touch
   page.problems = [];
   page.on('pageerror', (e) => page.problems.push(`page error: ${e.message}`));
   page.on('console', (m) => {
-    if (m.type() === 'error') page.problems.push(`console error: ${m.text()}`);
+    // Chromium logs every HTTP error status as a console error without the URL; 'response' below names it.
+    if (m.type() === 'error' && !m.text().startsWith('Failed to load resource')) page.problems.push(`console error: ${m.text()}`);
+  });
+  page.on('response', (r) => {
+    if (r.status() >= 400) page.problems.push(`HTTP ${r.status()}: ${r.request().method()} ${r.url()}`);
   });
   page.on('requestfailed', (r) => {
     // A dropped WebSocket is a test's own doing; anything else the page asked for should have arrived.
@@ -65,19 +69,19 @@ export async function viewState(page) {
   });
 }
 
-// Waits for the next frames to be drawn (a change is on the canvas, not only in the state).
-export async function waitForFrames(page, count = 2) {
-  const start = await page.evaluate(() => window.thermolioView.framesRendered);
-  await waitForView(page, `${count} more frames drawn`, (v, target) => v.framesRendered >= target, {
-    arg: start + count, timeoutMs: 30000,
-  });
+// Runs action() and waits until the page has drawn a frame after it (the page draws only on change, so a
+// frame counter read before the action is the only safe reference).
+export async function drawnAfter(page, action) {
+  const before = await page.evaluate(() => window.thermolioView.framesRendered);
+  await action();
+  await waitForView(page, 'a frame drawn after the action', (v, b) => v.framesRendered > b, { arg: before, timeoutMs: 30000 });
 }
 
-// The canvas as RGBA pixels, from a screenshot (what was composited, as an eye would see it).
-export async function canvasPixels(page, selector = '#canvas') {
-  const element = await page.$(selector);
-  const box = await element.boundingBox();
-  const png = await element.screenshot({ type: 'png' });
+// What is on screen as RGBA pixels (a screenshot of the whole viewport, as an eye would see it, indexed by
+// page coordinates: pixel (x, y) at ((y * width) + x) * 4), and the canvas's box in page coordinates.
+export async function screenPixels(page, selector = '#canvas') {
+  const box = await (await page.$(selector)).boundingBox();
+  const png = await page.screenshot({ type: 'png' });
   const rgba = await page.evaluate(async (b64) => {
     const blob = await (await fetch(`data:image/png;base64,${b64}`)).blob();
     const bitmap = await createImageBitmap(blob);
@@ -89,17 +93,7 @@ export async function canvasPixels(page, selector = '#canvas') {
   return { ...rgba, data: Uint8ClampedArray.from(rgba.data), box, png };
 }
 
-// Counts pixels whose colour is within `tolerance` (per channel) of any of `colours` ([r, g, b]).
-export function countPixelsNear(pixels, colours, tolerance = 12) {
-  let n = 0;
-  const d = pixels.data;
-  for (let i = 0; i < d.length; i += 4) {
-    for (const [r, g, b] of colours) {
-      if (Math.abs(d[i] - r) <= tolerance && Math.abs(d[i + 1] - g) <= tolerance && Math.abs(d[i + 2] - b) <= tolerance) {
-        n += 1;
-        break;
-      }
-    }
-  }
-  return n;
+export function pixelAt(pixels, pageX, pageY) {
+  const k = (Math.floor(pageY) * pixels.width + Math.floor(pageX)) * 4;
+  return [pixels.data[k], pixels.data[k + 1], pixels.data[k + 2]];
 }
