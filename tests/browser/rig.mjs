@@ -101,6 +101,13 @@ export class LoopbackRig {
       ...daemonSettings.flatMap((s) => ['--set', s])]);
   }
 
+  // A daemon with no sensors configured (deploy/config defaults): a rig that is heard, answers commands and
+  // has no model; several of them make a fleet without the simulator's fixed ports.
+  startSensorlessDaemon(deviceId) {
+    writeFileSync(join(this.work, 'sensorless.yaml'), `output:\n  directory: "${join(this.work, 'rigs')}"\n`);
+    this.start(deviceId, 'thermolio-daemon', ['-c', join(this.work, 'sensorless.yaml'), '--device-id', deviceId]);
+  }
+
   // thermolio-view on 127.0.0.1 (a free port unless given); resolves to its base URL.
   // name: a restarted gateway gets a new name (and log), so its URL is read from its own output.
   async startGateway({ name = 'view', port = 0, token = null } = {}) {
@@ -141,7 +148,7 @@ export class LoopbackRig {
 
   async stopAll({ keepWork = false } = {}) {
     const views = [...this.processes.keys()].filter((n) => n.startsWith('view'));
-    for (const name of [...views, 'daemon', 'sim', ...this.processes.keys()]) await this.stop(name);
+    for (const name of [...views, ...this.processes.keys()]) await this.stop(name);
     if (keepWork || this.failed) this.log(`logs kept in ${this.work}`);
     else rmSync(this.work, { recursive: true, force: true });
   }
