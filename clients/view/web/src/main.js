@@ -395,6 +395,11 @@ api.getSession()
   .then((session) => {
     state.session = session;
     applyReadOnly(session.read_only);
+    // The session already says a recording's span: the timeline shows before its first message does.
+    if (session.mode === 'recording' && session.recording && !timeline.state) {
+      const { start_ns: start, end_ns: end } = session.recording;
+      timeline.update({ start_ns: start, end_ns: end, position_ns: start, playing: false, rate: 1 });
+    }
   })
   .catch((e) => reportError(`GET /api/session: ${e.message}`));
 pointPlyLink($('download-ply'), state.currentRig);
