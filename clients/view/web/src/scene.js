@@ -337,7 +337,10 @@ export class ThermalScene {
     if (box.isEmpty()) box.setFromCenterAndSize(new THREE.Vector3(), new THREE.Vector3(20, 20, 5));
     const centre = box.getCenter(new THREE.Vector3());
     const radius = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 1);
-    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov) / 2);
+    // The narrower of the two fields of view decides: a tablet held upright is narrower than it is tall.
+    const verticalRad = THREE.MathUtils.degToRad(this.camera.fov);
+    const horizontalRad = 2 * Math.atan(Math.tan(verticalRad / 2) * this.camera.aspect);
+    const distance = radius / Math.sin(Math.min(verticalRad, horizontalRad) / 2);
     const direction = new THREE.Vector3(-0.6, -0.6, 0.55).normalize();
     this.controls.target.copy(centre);
     this.camera.position.copy(centre).addScaledVector(direction, distance);
