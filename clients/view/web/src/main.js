@@ -66,8 +66,8 @@ function isCurrent(deviceId) {
 function chooseRig(deviceId, switchSocket) {
   if (deviceId === state.currentRig) return;
   state.currentRig = deviceId;
-  scene.clear();
   tools.clear();
+  scene.clear();
   state.userMovedCamera = false;
   for (const r of state.perRig.values()) Object.assign(r, { tilesReceived: 0, tilesDrawn: 0, tilesEmpty: 0, model: null });
   pointPlyLink($('download-ply'), deviceId);

@@ -60,8 +60,18 @@ export class MeasureTools {
   clear() {
     this.pending = [];
     this.lastResult = null;
-    this.scene.overlays.clear();
+    this.clearOverlays();
     this.resultElement.hidden = true;
+    this.scene.changed();
+  }
+
+  // Markers, lines and boxes of the last measurement, with their GPU buffers.
+  clearOverlays() {
+    this.scene.overlays.traverse((o) => {
+      o.geometry?.dispose();
+      o.material?.dispose();
+    });
+    this.scene.overlays.clear();
     this.scene.changed();
   }
 
@@ -92,13 +102,13 @@ export class MeasureTools {
       return;
     }
     if (this.mode === 'point') {
-      this.scene.overlays.clear();
+      this.clearOverlays();
       this.addMarker(reading.position_m, 0xffffff);
       this.show({ kind: 'point', ...reading });
       return;
     }
     if (this.pending.length === 0) {
-      this.scene.overlays.clear();
+      this.clearOverlays();
       this.pending = [reading];
       this.addMarker(reading.position_m, 0xffffff);
       this.show({ kind: 'pending', message: `first ${this.mode === 'line' ? 'end' : 'corner'} at ${reading.temperature_c.toFixed(2)} °C — tap the second` });
