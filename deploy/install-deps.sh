@@ -34,6 +34,7 @@ build_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3                           # small helpers in the test scripts
   chromium                          # the browser tests of the web app (tests/browser, headless)
+  iproute2 nftables                 # the viewer benchmark's emulated Wi-Fi link (netns, veth, tbf, random drops)
 )
 
 packages=("${runtime_packages[@]}")
@@ -59,9 +60,10 @@ fi
 
 # npm packages, each folder pinned by its lockfile: the web app's (three, draco3d, esbuild: bundled at build
 # time, so the rig serves it without internet), and for the tests the reference MCAP reader (@mcap/core) for
-# every recording, a LAS parser (the copc package) for every LAS export, playwright-core for the browser tests.
+# every recording, a LAS parser (the copc package) for every LAS export, playwright-core for the browser tests,
+# and the stock WebSocket client (ws) of the viewer benchmark.
 if (( ! runtime_only )); then
-  for name in clients/view/web tests/mcap-reader tests/las-reader tests/browser; do
+  for name in clients/view/web tests/mcap-reader tests/las-reader tests/browser tests/bench/view; do
     folder="$top/$name"
     stamp="$folder/node_modules/.thermolio-lock"
     if [[ ! -f "$stamp" ]] || ! cmp -s "$folder/package-lock.json" "$stamp"; then

@@ -20,6 +20,6 @@ thermolio_library(thermolio_client_view_server
 thermolio_program(thermolio-view SOURCES main.cpp
   LINK thermolio_client_view_server thermolio_common_util CLI11::CLI11 spdlog::spdlog)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/web/CMakeLists.txt)
-  add_subdirectory(web)
-endif()
+# The gateway is built with the app it serves (THERMOLIO_TARGETS=thermolio-view gets both).
+add_subdirectory(web)
+add_dependencies(thermolio-view thermolio-view-web)

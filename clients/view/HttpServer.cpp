@@ -122,7 +122,8 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
         if (auto self = weak.lock()) self->close();
       });
     });
-    queue_ = server_.hub.connect(rig, server_.hooks.hello(rig), [weak, executor] {
+    const nlohmann::json hello = server_.hooks.hello(rig);
+    queue_ = server_.hub.connect(rig, hello, [weak, executor] {
       auto self = weak.lock();
       if (!self || self->kick_posted_.exchange(true)) return;
       net::post(executor, [weak] {
@@ -132,6 +133,10 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
         }
       });
     });
+    // A recording's page gets its timeline at once, also while paused (when none is broadcast).
+    if (const auto t = hello.find("timeline"); t != hello.end() && t->is_object()) {
+      queue_->push_control(text_frame(*t), "timeline");
+    }
     read();
     kick();
   }

@@ -246,15 +246,15 @@ std::size_t Hub::page_count() const {
 nlohmann::json Hub::rig_json_locked(const std::string& device_id, const Rig& rig,
                                     Clock::time_point now) const {
   const double silent_s = std::chrono::duration<double>(now - rig.last_heard).count();
-  nlohmann::json j{{"device_id", device_id},
-                   {"alive", rig.has_health && rig.alive && silent_s < config_.rig_silent_after_s}};
+  const bool alive = rig.has_health && rig.alive && (!config_.live || silent_s < config_.rig_silent_after_s);
+  nlohmann::json j{{"device_id", device_id}, {"alive", alive}};
   if (rig.has_health) {
     const nlohmann::json h = status::to_json(rig.health);
     for (const char* k :
          {"site", "state", "software_version", "uptime_s", "cpu_percent", "rss_bytes", "disk_free_bytes"})
       j[k] = h[k];
     j["lio_status"] = protocol_word(h["lio_status"].get<std::string>());
-    j["last_heard_s"] = silent_s;
+    j["last_heard_s"] = config_.live ? nlohmann::json(silent_s) : nlohmann::json(nullptr);
     nlohmann::json sensors = nlohmann::json::array();
     for (const auto& s : h["sensors"]) {
       sensors.push_back({{"name", s["name"]},

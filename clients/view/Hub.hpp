@@ -30,6 +30,7 @@ struct HubConfig {
   std::size_t max_waiting_scans_per_rig = 2;     // per page; more drops the oldest (a slow link)
   std::size_t max_waiting_previews_per_rig = 1;  // per page
   double rig_silent_after_s = 5.0;               // no Health for this long: the rig is shown as not alive
+  bool live = true;  // false for a recording: a rig heard in the file is alive, and silence means nothing
   // Live map-tile updates per page at most this fast (a late join's model is not paced); 0: as fast as they
   // come. The daemon's own tile budget (map.tile_budget_kbit_s, 2500 by default) is for every subscriber; a
   // tablet on Wi-Fi gets scans, poses and this (ClientQueue coalesces what waits).

@@ -173,6 +173,7 @@ void RecordingSource::dispatch(const mcap::MessageView& m, Apply apply) {
 
 void RecordingSource::loop() {
   auto next_timeline = std::chrono::steady_clock::now();
+  auto next_tick = next_timeline;
   for (;;) {
     std::optional<std::int64_t> seek_to;
     std::int64_t position = 0;
@@ -204,6 +205,10 @@ void RecordingSource::loop() {
       continue;
     }
     const auto now = std::chrono::steady_clock::now();
+    if (now >= next_tick) {
+      hub_.tick();  // the pages' `rigs` once a second, as live
+      next_tick = now + std::chrono::seconds(1);
+    }
     if (playing && now >= next_timeline) {
       hub_.broadcast(timeline(), "timeline");
       next_timeline = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -117,7 +117,9 @@ int main(int argc, char** argv) {
   try {
     std::string token;
     if (!token_file.empty()) token = read_token_file(token_file);
-    Hub hub;
+    HubConfig hub_config;
+    hub_config.live = recording.empty();
+    Hub hub(hub_config);
     StaticFiles files(web_root);
     std::unique_ptr<thermolio::dds::Participant> participant;
     std::unique_ptr<RecordingSource> player;

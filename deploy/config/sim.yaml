@@ -48,3 +48,5 @@ fusion:
   reflected_temperature_c: 32.0     # the air under the deck (scene ambient at 12:45)
   reflect_sky_on_upward_surfaces: true  # roads and the deck's top mirror the clear sky
   sky_temperature_c: 18.5           # the scene's sky at 12:45
+map:
+  tile_statistics: true             # tiles carry std, min/max, observations and times: a tap in thermolio-view shows them

@@ -32,7 +32,7 @@ export class LoopbackRig {
     for (let attempt = 0; attempt < 200; attempt++) {
       const candidate = 1 + ((process.pid + Math.floor(Math.random() * 1000) + attempt) % 200);
       const holder = spawn('flock', ['-n', '-E', '99', `/tmp/thermolio-dds-domain-${candidate}.lock`, '-c',
-        'echo locked; exec sleep 86400'], { stdio: ['ignore', 'pipe', 'ignore'] });
+        'echo locked; exec sleep 86400'], { stdio: ['ignore', 'pipe', 'ignore'], detached: true });
       const locked = await new Promise((resolve) => {
         holder.stdout.once('data', () => resolve(true));
         holder.once('exit', () => resolve(false));
@@ -132,10 +132,21 @@ export class LoopbackRig {
     return response;
   }
 
-  // SIGINT, then SIGKILL after 10 s.
+  // SIGINT, then SIGKILL after 10 s. The domain lock is flock and the sleep it runs, in a process group of their
+  // own: both go at once (a sleep left behind would hold the lock, and this process's pipe, for a day).
   async stop(name) {
     const child = this.processes.get(name);
     if (!child) return;
+    if (name === 'domain-lock') {
+      child.stdout?.destroy();
+      try {
+        process.kill(-child.pid, 'SIGKILL');
+      } catch {
+        // already gone
+      }
+      this.processes.delete(name);
+      return;
+    }
     if (!child.exited) {
       child.kill('SIGINT');
       const deadline = Date.now() + 10000;
