@@ -94,11 +94,21 @@ void Hub::on_cloud(const thermolio_msg_Cloud& cloud, const Stamps& stamps) {
 void Hub::on_thermal_image(const thermolio_msg_ThermalImage& image, const Stamps& stamps) {
   const std::string device_id(dds::view(image.device_id));
   const FramePtr frame = binary_frame(thermal_image_header(image, stamps), dds::elements(image.data));
+  const auto min_interval_ns =
+      config_.page_preview_max_hz > 0 ? static_cast<std::int64_t>(1e9 / config_.page_preview_max_hz) : 0;
   std::lock_guard lock(mutex_);
   rig_locked(device_id);
-  for_pages_locked(device_id, [&](ClientQueue& q) {
-    q.push_droppable(frame, "image\n" + device_id, config_.max_waiting_previews_per_rig);
-  });
+  if (rebuilding_) return;
+  for (Page& page : pages_) {
+    if (!page.rig.empty() && page.rig != device_id) continue;
+    // A few milliseconds of slack: previews at exactly the maximum rate are not halved by jitter.
+    const auto last = page.last_preview_ns.find(device_id);
+    if (last != page.last_preview_ns.end() && stamps.gateway_ns - last->second < min_interval_ns * 95 / 100)
+      continue;
+    page.last_preview_ns[device_id] = stamps.gateway_ns;
+    page.queue->push_droppable(frame, "image\n" + device_id, config_.max_waiting_previews_per_rig);
+    if (page.notify) page.notify();
+  }
 }
 
 void Hub::on_tile(const thermolio_msg_MapTile& tile, const Stamps& stamps) {
@@ -216,7 +226,7 @@ std::shared_ptr<ClientQueue> Hub::connect(const std::string& rig_filter, const n
   auto queue = std::make_shared<ClientQueue>();
   queue->set_live_tile_budget(config_.page_live_tile_kbit_s * 1000.0 / 8.0);
   std::lock_guard lock(mutex_);
-  Page page{next_page_id_++, rig_filter, queue, std::move(notify), Clock::now()};
+  Page page{next_page_id_++, rig_filter, queue, std::move(notify), Clock::now(), {}};
   queue->push_control(text_frame(hello));
   queue->push_control(text_frame(rigs_message_locked()), "rigs");
   for (const auto& [device_id, rig] : rigs_) {

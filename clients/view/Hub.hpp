@@ -35,6 +35,9 @@ struct HubConfig {
   // come. The daemon's own tile budget (map.tile_budget_kbit_s, 2500 by default) is for every subscriber; a
   // tablet on Wi-Fi gets scans, poses and this (ClientQueue coalesces what waits).
   double page_live_tile_kbit_s = 1500.0;
+  // Thermal previews per page and rig at most this often (the daemon's preview.rate_hz is for every
+  // subscriber; a 640 x 512 PNG is ~75 kB, 2.4 Mbit/s at 4 Hz); 0: every one. Paced on the gateway's clock.
+  double page_preview_max_hz = 1.0;
 };
 
 // What the command path needs to address a rig.
@@ -110,6 +113,7 @@ class Hub {
     std::shared_ptr<ClientQueue> queue;
     Notify notify;
     Clock::time_point connected;
+    std::map<std::string, std::int64_t> last_preview_ns;  // per rig: gateway_ns of the last preview queued
   };
 
   Rig& rig_locked(const std::string& device_id);

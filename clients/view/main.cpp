@@ -91,6 +91,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(kMinPlayRate, kMaxPlayRate))
       ->capture_default_str();
   app.add_flag("--paused", paused, "Recording: start paused at the beginning");
+  HubConfig hub_config;
+  app.add_option("--preview-max-hz", hub_config.page_preview_max_hz,
+                 "Thermal previews per page and rig at most this often (0: as the rig sends them)")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
   app.add_option("--web-root", web_root, "Folder of the built web app")->capture_default_str();
   app.add_flag("-v,--verbose", verbose, "Log every connection");
   try {
@@ -117,7 +122,6 @@ int main(int argc, char** argv) {
   try {
     std::string token;
     if (!token_file.empty()) token = read_token_file(token_file);
-    HubConfig hub_config;
     hub_config.live = recording.empty();
     Hub hub(hub_config);
     StaticFiles files(web_root);

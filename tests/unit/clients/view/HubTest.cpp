@@ -121,6 +121,28 @@ TEST(Hub, AModelSequenceKeepsItsTilesBetweenItsMarkersEvenWhenOneWasWaiting) {
             (std::vector<std::string>{"model:begin", "model:end", "model:begin", "tile", "model:end"}));
 }
 
+TEST(Hub, PreviewsArePacedPerPageAndRig) {
+  HubConfig config;
+  config.page_preview_max_hz = 1.0;
+  Hub hub(config);
+  auto q = hub.connect("", {{"type", "hello"}}, {});
+  drain_parsed(*q);
+  const std::string device = "rig-a", encoding = "png";
+  std::vector<std::uint8_t> png{0x89, 'P', 'N', 'G'};
+  thermolio_msg_ThermalImage image{};
+  image.device_id = dds::borrow(device);
+  image.encoding = dds::borrow(encoding);
+  image.data = dds::borrow_sequence<dds_sequence_octet>(std::span(png));
+  int received = 0;
+  // 4 Hz from the rig for 3 s: a page gets one a second.
+  for (int i = 0; i < 12; ++i) {
+    image.frame_number = std::uint64_t(i);
+    hub.on_thermal_image(image, {0, 1'000'000'000 + std::int64_t(i) * 250'000'000});
+    for (const Parsed& m : drain_parsed(*q)) received += m.header["type"] == "thermal_image";
+  }
+  EXPECT_EQ(received, 3);
+}
+
 TEST(Hub, ClearAndResendGiveEveryPageTheModelAgain) {
   Hub hub;
   auto q = hub.connect("", {{"type", "hello"}}, {});
