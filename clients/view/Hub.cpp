@@ -318,11 +318,6 @@ std::optional<RigAddress> Hub::rig_address(const std::string& device_id) const {
   return RigAddress{device_id, it->second.participant};
 }
 
-bool Hub::knows_rig(const std::string& device_id) const {
-  std::lock_guard lock(mutex_);
-  return rigs_.contains(device_id);
-}
-
 std::optional<ModelSnapshot> Hub::model(const std::string& device_id) const {
   std::lock_guard lock(mutex_);
   const auto it = rigs_.find(device_id);

@@ -90,7 +90,6 @@ class Hub {
   nlohmann::json rigs_json() const;
   std::optional<RigAddress> rig_address(const std::string& device_id) const;
   std::optional<ModelSnapshot> model(const std::string& device_id) const;
-  bool knows_rig(const std::string& device_id) const;
   // Per-page counters for /api/clients (bytes sent, drops): the bandwidth figures.
   nlohmann::json pages_json() const;
 
