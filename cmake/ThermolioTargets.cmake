@@ -4,10 +4,13 @@ function(thermolio_target_defaults target)
     $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror>
     $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Werror>)
   if(THERMOLIO_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${THERMOLIO_SANITIZE} -fno-omit-frame-pointer
+                           -fno-sanitize-recover=all)
     # GCC's maybe-uninitialized analysis sees through the sanitizers' instrumentation and reports false
     # positives inside libstdc++ (std::regex's std::function at -O1); the release build keeps the warning.
-    target_compile_options(${target} PRIVATE -fsanitize=${THERMOLIO_SANITIZE} -fno-omit-frame-pointer
-                           -fno-sanitize-recover=all -Wno-maybe-uninitialized)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
     target_link_options(${target} PRIVATE -fsanitize=${THERMOLIO_SANITIZE})
   endif()
 endfunction()

@@ -23,8 +23,13 @@ void add_plane(std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& orig
   std::uniform_real_distribution<double> s(0.0, extent);
   std::normal_distribution<double> e(0.0, noise_m);
   const Eigen::Vector3d n = a.cross(b).normalized();
-  for (int i = 0; i < count; ++i)
-    points.push_back((origin + s(rng) * a + s(rng) * b + e(rng) * n).cast<float>());
+  for (int i = 0; i < count; ++i) {
+    // One draw a statement: the order of operands' evaluation differs between compilers (GCC, Clang).
+    const double u = s(rng);
+    const double v = s(rng);
+    const double w = e(rng);
+    points.push_back((origin + u * a + v * b + w * n).cast<float>());
+  }
 }
 
 TEST(SurfaceNormals, NoisyPlanesGiveTheirNormalTowardsTheViewpoint) {
@@ -54,7 +59,10 @@ TEST(SurfaceNormals, NoisyPlanesGiveTheirNormalTowardsTheViewpoint) {
     std::sort(error_deg.begin(), error_deg.end());
     EXPECT_LT(error_deg[with_normal / 2], 1.5);
     EXPECT_LT(error_deg[with_normal * 90 / 100], 4.0);
-    EXPECT_LT(error_deg.back(), 25.0);  // oriented towards the viewpoint, never flipped
+    // A few voxels the plane only clips fit a handful of points and err by tens of degrees (the tilted plane's
+    // worst is 27 deg); a normal flipped away from the viewpoint would err by more than 90.
+    EXPECT_LT(error_deg[with_normal * 99 / 100], 15.0);
+    EXPECT_LT(error_deg.back(), 90.0);  // oriented towards the viewpoint, never flipped
     // Voxels cut by the plane at a corner hold few points; most points get a normal.
     EXPECT_GT(with_normal, 0.9 * static_cast<double>(points.size()));
   }

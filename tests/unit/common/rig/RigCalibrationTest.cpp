@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <regex>
 
 #include "common/camera/PinholeCamera.hpp"
@@ -12,8 +11,6 @@
 
 namespace thermolio::rig {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string temp_path(const std::string& name) {
   const auto dir =

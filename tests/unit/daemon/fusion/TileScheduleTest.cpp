@@ -55,10 +55,10 @@ std::vector<Sent> run_round(TileSchedule& s, FakeMap& map, double now_s, bool fl
 }
 
 TEST(TileSchedule, RefusesABudgetThatIsNotPositive) {
-  EXPECT_THROW(TileSchedule(0.0), std::invalid_argument);
-  EXPECT_THROW(TileSchedule(-5.0), std::invalid_argument);
-  EXPECT_THROW(TileSchedule(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
-  EXPECT_THROW(TileSchedule(std::numeric_limits<double>::infinity()), std::invalid_argument);
+  EXPECT_THROW(TileSchedule{0.0}, std::invalid_argument);
+  EXPECT_THROW(TileSchedule{-5.0}, std::invalid_argument);
+  EXPECT_THROW(TileSchedule{std::numeric_limits<double>::quiet_NaN()}, std::invalid_argument);
+  EXPECT_THROW(TileSchedule{std::numeric_limits<double>::infinity()}, std::invalid_argument);
 }
 
 TEST(TileSchedule, RandomChangesStayWithinTheBudgetGoLongestWaitingFirstAndAllArriveWithTheirLatestRevision) {

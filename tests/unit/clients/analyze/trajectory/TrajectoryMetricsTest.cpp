@@ -40,10 +40,14 @@ TEST(AbsoluteError, KnownTransformPlusNoiseGivesTheNoiseAndTheTransform) {
   // 10 Hz, between the truth's samples: the truth is interpolated; the estimate is the analytic pose.
   for (int64_t t = 2'300'000; t < 120'000'000'000; t += 100'000'000) {
     StampedPose p = transformed(T_est_truth, test::lissajous(kEpochNs + t));
-    const Eigen::Vector3d n(noise(rng), noise(rng), noise(rng));
+    // One draw a statement: the order of a call's arguments' evaluation differs between compilers.
+    Eigen::Vector3d n;
+    for (int k = 0; k < 3; ++k) n[k] = noise(rng);
     sum_sq += n.squaredNorm();
     p.position_m += n;
-    const Eigen::Vector3d axis = Eigen::Vector3d(uniform(rng), uniform(rng), uniform(rng)).normalized();
+    Eigen::Vector3d axis;
+    for (int k = 0; k < 3; ++k) axis[k] = uniform(rng);
+    axis.normalize();
     p.orientation = p.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(kRotationNoiseDeg * M_PI / 180, axis));
     estimate.push_back(p);
   }
@@ -56,7 +60,22 @@ TEST(AbsoluteError, KnownTransformPlusNoiseGivesTheNoiseAndTheTransform) {
   EXPECT_NEAR(ev.ate.position_m.rmse, noise_rms_m, 0.005 * noise_rms_m);
   EXPECT_NEAR(ev.ate.rotation_deg.rmse, kRotationNoiseDeg, 0.01);
   const Eigen::Isometry3d residual = ev.ate.alignment.T_truth_estimate * T_est_truth;   // identity if recovered
-  EXPECT_LT(rotation_angle_deg(residual.linear()), 0.01);
+  // The fitted rotation's standard error about axis k is noise / (sqrt(N) * r_k), r_k the rms distance of the
+  // positions from that axis through their centroid (12 m x 6 m figure, 2 cm noise: about 0.01 deg in all).
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const StampedPose& p : estimate) mean += p.position_m;
+  mean /= static_cast<double>(estimate.size());
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  for (const StampedPose& p : estimate) spread += (p.position_m - mean) * (p.position_m - mean).transpose();
+  spread /= static_cast<double>(estimate.size());
+  double variance_rad2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double r2_m2 = spread.trace() - spread(k, k);
+    variance_rad2 += 0.02 * 0.02 / (static_cast<double>(estimate.size()) * r2_m2);
+  }
+  const double standard_error_deg = std::sqrt(variance_rad2) * 180.0 / M_PI;
+  EXPECT_LT(rotation_angle_deg(residual.linear()), 4.0 * standard_error_deg);
+  EXPECT_GT(standard_error_deg, 0.001);  // the bound is a statistical one, not a loose constant
   EXPECT_LT(residual.translation().norm(), 0.003);
 }
 
