@@ -3,7 +3,7 @@
 // daemon on it and thermolio-view on loopback; a page loads the model and draws it in the iron palette
 // where the scene is hot and where it is cold; a tap on a voxel reads its temperature (and std and
 // observations) within 0.3 °C of that voxel in the gateway's model.ply (the daemon's own PLY, read here by an
-// independent parser); the camera's preview appears beside the view; a command from the page round-trips
+// independent parser), and the line and box tools measure what model.ply has there; the camera's preview appears beside the view; a command from the page round-trips
 // and its reply appears; a late-joining page
 // gets every tile; a page whose socket drops (the gateway restarted) reconnects and has the model again.
 //
@@ -180,6 +180,7 @@ async function main() {
   const pools = { cold: order.slice(0, tail), hot: order.slice(-tail).reverse() };
   const inside = (s) => s.visible && s.x > box.x + 20 && s.x < box.x + box.width - 20 && s.y > box.y + 80 && s.y < box.y + box.height - 80;
   const tappedPerPool = { cold: 0, hot: 0 };
+  const tapped = [];  // {s: screen point, j: model.ply index} of every voxel a tap read
   for (const [pool, indices] of Object.entries(pools)) {
     for (let n = 0; n < indices.length && tappedPerPool[pool] < 3; n += 7) {
       const i = indices[n];
@@ -209,9 +210,57 @@ async function main() {
         `±${m.temperature_std_c.toFixed(2)}, ${m.observations} obs; model.ply ${ply.columns.temperature[j].toFixed(2)} °C, ` +
         `${ply.columns.observations[j]} obs, ${(under.distanceM * 1000).toFixed(1)} mm away`);
       tappedPerPool[pool] += 1;
+      tapped.push({ s, j });
     }
   }
   check(tappedPerPool.cold >= 1 && tappedPerPool.hot >= 1, `taps on visible voxels: ${JSON.stringify(tappedPerPool)}; need a hot and a cold one`);
+
+  // The line and box tools on two of those voxels (the coldest and the hottest tapped), against model.ply.
+  const [first, second] = [tapped[0], tapped[tapped.length - 1]];
+  const plyPoint = (j) => [ply.columns.x[j], ply.columns.y[j], ply.columns.z[j]];
+  const twoTaps = async (tool) => {
+    await page.click(`#tools button[data-tool="${tool}"]`);
+    for (const { s } of [first, second]) {
+      const before = await page.evaluate(() => window.thermolioView.framesRendered);
+      await page.touchscreen.tap(s.x, s.y);
+      await waitForView(page, `the ${tool} tap to be measured`, (v, b) => v.lastMeasurement && v.framesRendered > b, { arg: before, timeoutMs: 20000 });
+    }
+    return page.evaluate(() => window.thermolioView.lastMeasurement);
+  };
+  const line = await twoTaps('line');
+  check(line.kind === 'line', `line tool: got ${JSON.stringify(line).slice(0, 200)}`);
+  const trueDistanceM = Math.hypot(...plyPoint(first.j).map((v, k) => v - plyPoint(second.j)[k]));
+  check(Math.abs(line.distance_m - trueDistanceM) <= 0.001, `line: ${line.distance_m.toFixed(4)} m, model.ply's voxels ${trueDistanceM.toFixed(4)} m apart`);
+  const trueDeltaC = ply.columns.temperature[second.j] - ply.columns.temperature[first.j];
+  check(Math.abs(line.delta_temperature_c - trueDeltaC) <= 0.01, `line: ΔT ${line.delta_temperature_c.toFixed(3)} °C, model.ply ${trueDeltaC.toFixed(3)} °C`);
+  const ends = [line.profile[0].temperature_c, line.profile[line.profile.length - 1].temperature_c];
+  check(Math.abs(ends[0] - ply.columns.temperature[first.j]) <= 0.01 && Math.abs(ends[1] - ply.columns.temperature[second.j]) <= 0.01,
+    `line: profile ends ${ends} °C, model.ply's voxels ${ply.columns.temperature[first.j]}, ${ply.columns.temperature[second.j]}`);
+  log(`line: ${line.distance_m.toFixed(3)} m (model.ply ${trueDistanceM.toFixed(3)}), ΔT ${line.delta_temperature_c.toFixed(2)} °C, ` +
+    `${line.profile.length}-sample profile`);
+
+  const boxResult = await twoTaps('box');
+  check(boxResult.kind === 'box', `box tool: got ${JSON.stringify(boxResult).slice(0, 200)}`);
+  // The same box over model.ply: voxel count, mean, and where the minimum and the maximum are.
+  const [lo, hi] = [boxResult.min_m, boxResult.max_m];
+  let count = 0, sum = 0, jMin = -1, jMax = -1;
+  for (let j = 0; j < ply.count; j++) {
+    const p = plyPoint(j);
+    if (p.some((v, k) => v < lo[k] || v > hi[k])) continue;
+    const t = ply.columns.temperature[j];
+    count += 1;
+    sum += t;
+    if (jMin < 0 || t < ply.columns.temperature[jMin]) jMin = j;
+    if (jMax < 0 || t > ply.columns.temperature[jMax]) jMax = j;
+  }
+  check(count > 0 && Math.abs(boxResult.voxels - count) <= Math.max(2, 0.001 * count), `box: ${boxResult.voxels} voxels, model.ply ${count} in the same box`);
+  check(Math.abs(boxResult.mean_c - sum / count) <= 0.01, `box: mean ${boxResult.mean_c.toFixed(3)} °C, model.ply ${(sum / count).toFixed(3)} °C`);
+  for (const [name, reading, j] of [['minimum', boxResult.minimum, jMin], ['maximum', boxResult.maximum, jMax]]) {
+    check(Math.abs(reading.temperature_c - ply.columns.temperature[j]) <= 0.01, `box: ${name} ${reading.temperature_c} °C, model.ply ${ply.columns.temperature[j]} °C`);
+  }
+  log(`box: ${boxResult.voxels} voxels (model.ply ${count}), mean ${boxResult.mean_c.toFixed(2)} °C, ` +
+    `min ${boxResult.minimum.temperature_c.toFixed(2)}, max ${boxResult.maximum.temperature_c.toFixed(2)} °C`);
+  await page.click('#tools button[data-tool="point"]');
 
   // A late-joining page gets every tile.
   const late = await openPage(browser, url);

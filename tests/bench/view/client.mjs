@@ -123,11 +123,18 @@ async function stream(o) {
     const b = before.find((q) => q.id === p.id);
     return sum + p.bytes_sent - (b ? b.bytes_sent : 0);
   }, 0);
+  // The gateway's own counters of each page over the window (GET /api/clients): how the queue treated it.
+  const counted = ['tiles_sent', 'tiles_replaced', 'tiles_paced', 'droppable_dropped', 'control_coalesced'];
+  const gatewayCounters = after.map((p) => {
+    const b = before.find((q) => q.id === p.id);
+    return Object.fromEntries(counted.map((k) => [k, p[k] - (b ? b[k] : 0)]));
+  });
   const offsets = pings.map((p) => p.offset_ms).sort((a, b) => a - b);
   return {
     mode: 'stream', clients: o.clients, window_s: windowS,
     gateway_cpu_percent: o.gatewayPid ? (100 * (cpu1 - cpu0)) / CLOCK_TICKS_PER_S / windowS : null,
     gateway_bytes_sent: gatewayBytes,
+    gateway_counters: gatewayCounters,
     per_client: sockets.map((c) => ({ bytes: c.bytes, frames: c.frames, by_type: c.byType })),
     scan_sizes: scanSizes,
     latency: Object.fromEntries(Object.entries(latency).map(([type, l]) => [type, {

@@ -44,6 +44,12 @@ def bandwidth_table(three):
     ours = sum(c["bytes"] for c in three["per_client"])
     print(f"   cross-check: the clients received {ours} B, GET /api/clients bytes_sent grew by "
           f"{three['gateway_bytes_sent']} B over the window (pongs and window edges differ)")
+    counters = three.get("gateway_counters") or []
+    if counters:
+        k = counters[0]
+        print(f"   page 0's queue over the window: tiles sent {k['tiles_sent']}, replaced while waiting "
+              f"{k['tiles_replaced']}, held by the tile budget {k['tiles_paced']} times; scans/previews dropped "
+              f"{k['droppable_dropped']}")
 
 
 def scan_sizes(three):
@@ -125,5 +131,16 @@ def latejoin(args):
                   f"{j['tile_bytes'] / 1e6:5.2f} {fmt(rate, 1):>6} | {j['scans_meanwhile']}{age(j)}")
 
 
+def chromium(args):
+    print("   in headless Chromium (the web app as built; latejoin-chromium.mjs), s from the page's navigation:")
+    print("     link                              join | model begins | last tile in | all decoded | drawn (target)")
+    for i in range(0, len(args), 2):
+        label, result = args[i], load(args[i + 1])
+        target = "<= 3" if label == "loopback" else "<= 15"
+        for n, j in enumerate(result["joins"]):
+            print(f"     {label:<34} {n:>4} | {j['page_model_begin_s']:12.2f} | {j['page_last_tile_s']:12.2f} | "
+                  f"{j['page_decoded_s']:11.2f} | {j['page_drawn_s']:5.2f} ({target})")
+
+
 if __name__ == "__main__":
-    {"latency": latency, "live": live, "latejoin": latejoin}[sys.argv[1]](sys.argv[2:])
+    {"latency": latency, "live": live, "latejoin": latejoin, "chromium": chromium}[sys.argv[1]](sys.argv[2:])

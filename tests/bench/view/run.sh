@@ -53,6 +53,8 @@ fi
 work="$(mktemp -d /tmp/thermolio-bench-view.XXXXXX)"
 mkdir -p "$work/web"
 echo '<!doctype html><title>bench</title>' > "$work/web/index.html"  # the gateway wants a web app; none is timed
+# ...but for the late join in Chromium (part 3), where the web app as built is what is timed.
+app="${THERMOLIO_WEB_ROOT:-$(dirname "$bin")/share/thermolio/web}"
 # A private DDS domain, claimed as tests/integration/lib.sh claims it (a lock held on fd 9 while we run).
 domain=""
 for try in $(seq 0 199); do
@@ -88,8 +90,8 @@ trap 'exit 130' INT TERM
 alive() { kill -0 "${pids[$1]}" 2>/dev/null || { keep_work=1; echo "run.sh: $1 exited; its log:"; tail -n 20 "$work/$1.log"; exit 1; }; }
 
 # gateway ADDRESS: starts thermolio-view on ADDRESS, port chosen by the system; sets gw_port.
-gateway() {
-  start view "$bin/thermolio-view" --bind "$1" --port 0 --web-root "$work/web"
+gateway() {  # ADDRESS [WEB_ROOT]
+  start view "$bin/thermolio-view" --bind "$1" --port 0 --web-root "${2:-$work/web}"
   gw_port=""
   for _ in $(seq 100); do
     gw_port=$(grep -o "http://$1:[0-9]*" "$work/view.out" 2>/dev/null | head -1 | sed 's/.*://') && [[ -n "$gw_port" ]] && break
@@ -199,7 +201,10 @@ if wants latejoin; then
   else
     echo "   (no emulated link: it needs root, tc and nft (Debian nftables); loopback only)"
   fi
-  gateway "$address"
+  chromium_too=0
+  [[ -f "$app/index.html" && -x "${THERMOLIO_CHROMIUM:-/usr/bin/chromium}" ]] && chromium_too=1
+  (( chromium_too )) || echo "   (no Chromium join: needs $app (built web app) and Debian's chromium)"
+  gateway "$address" "$( (( chromium_too )) && echo "$app" || echo "$work/web")"
   start model "$bin/bench_view_publisher" model --voxels "$voxels"
   for _ in $(seq 240); do
     got=$(rigs "$address" 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); print(r[0]["model"]["voxels"] if r else 0)' || echo 0)
@@ -209,10 +214,21 @@ if wants latejoin; then
   (( got >= voxels )) || { keep_work=1; echo "run.sh: the gateway holds $got of $voxels voxels after 120 s" >&2; exit 1; }
   client latejoin --url "ws://$address:$gw_port/ws" --repeats "$repeats" > "$work/join-loopback.json"
   results=(loopback "$work/join-loopback.json")
+  chromium=()
+  if (( chromium_too )); then
+    node "$here/latejoin-chromium.mjs" --url "http://$address:$gw_port/" --repeats "$repeats" --json \
+      > "$work/chromium-loopback.json" 2>"$work/chromium-loopback.log"
+    chromium=(loopback "$work/chromium-loopback.json")
+  fi
   if [[ -n "$netns" ]]; then
     ip netns exec "$netns" node "$here/client.mjs" latejoin --url "ws://$address:$gw_port/ws" --repeats "$repeats" \
       > "$work/join-link.json"
     results+=("20 Mbit/s, 2 % loss" "$work/join-link.json")
+    if (( chromium_too )); then
+      ip netns exec "$netns" node "$here/latejoin-chromium.mjs" --url "http://$address:$gw_port/" --repeats "$repeats" \
+        --json > "$work/chromium-link.json" 2>"$work/chromium-link.log"
+      chromium+=("20 Mbit/s, 2 % loss" "$work/chromium-link.json")
+    fi
     start pub "$bin/bench_view_publisher" stream --seconds 600
     sleep 2
     ip netns exec "$netns" node "$here/client.mjs" latejoin --url "ws://$address:$gw_port/ws" --repeats "$repeats" \
@@ -222,6 +238,7 @@ if wants latejoin; then
     ip netns exec "$netns" nft list ruleset > "$work/nft.txt"
   fi
   python3 "$here/report.py" latejoin "$work/model.out" "$work/nft.txt" "${results[@]}"
+  (( ${#chromium[@]} )) && python3 "$here/report.py" chromium "${chromium[@]}"
   stop model; stop view
 fi
 echo; echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -68,6 +68,7 @@ function chooseRig(deviceId, switchSocket) {
   state.currentRig = deviceId;
   tools.clear();
   scene.clear();
+  scene.setBusy(false);
   state.userMovedCamera = false;
   for (const r of state.perRig.values()) Object.assign(r, { tilesReceived: 0, tilesDrawn: 0, tilesEmpty: 0, model: null });
   pointPlyLink($('download-ply'), deviceId);
@@ -82,11 +83,15 @@ function chooseRig(deviceId, switchSocket) {
 function onModel(message) {
   const r = rigState(message.device_id);
   if (message.phase === 'begin') {
-    r.model = { phase: 'receiving', begin: message.tiles, expected: null, keys: new Set(), outstanding: 0, completed: false, sessionId: message.session_id ?? null };
+    // Times (performance.now(), ms) for the late-join figures: when the sequence began and ended, its last
+    // tile came, the last was decoded into the scene, and the first frame drawn after that.
+    r.model = { phase: 'receiving', begin: message.tiles, expected: null, keys: new Set(), outstanding: 0, completed: false,
+      sessionId: message.session_id ?? null, times: { beginMs: performance.now(), lastTileMs: null, endMs: null, completeMs: null, drawnMs: null } };
     r.tilesDrawn = 0;
     r.tilesEmpty = 0;
     r.generation += 1;
     scene.retainTiles((tile) => tile.deviceId !== message.device_id);
+    if (isCurrent(message.device_id)) scene.setBusy(true);
     for (const [key, a] of [...state.anomalies]) {
       if (a.device_id !== message.device_id) continue;
       state.anomalies.delete(key);
@@ -96,6 +101,7 @@ function onModel(message) {
   } else if (message.phase === 'end' && r.model) {
     r.model.phase = 'ended';
     r.model.expected = message.tiles;
+    r.model.times.endMs = performance.now();
     maybeCompleteModel(message.device_id);
   }
 }
@@ -105,6 +111,8 @@ function maybeCompleteModel(deviceId) {
   const m = r.model;
   if (!m || m.phase !== 'ended' || m.outstanding > 0 || m.completed) return;
   m.completed = true;
+  m.times.completeMs = performance.now();
+  if (isCurrent(deviceId)) scene.setBusy(false);
   r.modelsCompleted += 1;
   if (isCurrent(deviceId) && !state.userMovedCamera && m.expected > 0) scene.resetView();
 }
@@ -118,6 +126,7 @@ async function onTile(header, payload) {
   if (m) {
     m.keys.add(key);
     m.outstanding += 1;
+    m.times.lastTileMs = performance.now();
   }
   try {
     if (!isCurrent(header.device_id)) return;
@@ -378,6 +387,10 @@ let viewChanged = true;
 scene.onFrame = () => {
   state.framesRendered += 1;
   viewChanged = true;
+  for (const r of state.perRig.values()) {
+    const times = r.model?.completed ? r.model.times : null;
+    if (times && times.drawnMs === null) times.drawnMs = performance.now();
+  }
 };
 setInterval(() => {
   if (!palette.auto || !viewChanged || scene.tiles.size === 0) return;
@@ -419,7 +432,8 @@ function rigSummary(deviceId, r) {
     tilesFailed: r.tilesFailed,
     tilesInScene: [...scene.tiles.values()].filter((t) => t.deviceId === deviceId).length,
     voxelsInScene: [...scene.tiles.values()].filter((t) => t.deviceId === deviceId).reduce((n, t) => n + t.count, 0),
-    model: m ? { phase: m.phase, begin: m.begin, expected: m.expected, received: m.keys.size, outstanding: m.outstanding } : null,
+    model: m ? { phase: m.phase, begin: m.begin, expected: m.expected, received: m.keys.size, outstanding: m.outstanding,
+      times: { ...m.times } } : null,
     modelComplete: Boolean(m && m.completed && m.keys.size >= (m.expected ?? Infinity)),
     modelsCompleted: r.modelsCompleted,
     scans: r.scans,

@@ -7,6 +7,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 const FRUSTUM_DEPTH_M = 1.5;
 const TAP_TOLERANCE_PX = 20;
+const BUSY_FRAME_INTERVAL_MS = 500;
 
 export function quaternionFromWxyz([w, x, y, z]) {
   return new THREE.Quaternion(x, y, z, w);
@@ -18,11 +19,18 @@ function transformMatrix({ rotation, translation_m: t }) {
 }
 
 function boxOfPositions(positions) {
-  const box = new THREE.Box3();
+  // Plain numbers, no Vector3 a point: a late join brings a million of them to the main thread.
+  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
   for (let i = 0; i < positions.length; i += 3) {
-    box.expandByPoint(new THREE.Vector3(positions[i], positions[i + 1], positions[i + 2]));
+    const x = positions[i], y = positions[i + 1], z = positions[i + 2];
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+    if (z < minZ) minZ = z;
+    if (z > maxZ) maxZ = z;
   }
-  return box;
+  return new THREE.Box3(new THREE.Vector3(minX, minY, minZ), new THREE.Vector3(maxX, maxY, maxZ));
 }
 
 export class ThermalScene {
@@ -65,8 +73,13 @@ export class ThermalScene {
     this.resizeObserver.observe(canvas.parentElement);
     this.resize();
     palette.onChange(() => this.changed());
-    const loop = () => {
-      if (this.dirty) this.render();
+    // While a whole model streams in (a late join), frames are drawn at most every BUSY_FRAME_INTERVAL_MS: the
+    // main thread also receives the tiles, and a frame of a million points costs a software renderer (and a
+    // weak tablet) more than the tiles do.
+    this.busy = false;
+    this.lastRenderMs = -Infinity;
+    const loop = (nowMs) => {
+      if (this.dirty && (!this.busy || nowMs - this.lastRenderMs >= BUSY_FRAME_INTERVAL_MS)) this.render();
       requestAnimationFrame(loop);
     };
     requestAnimationFrame(loop);
@@ -100,8 +113,15 @@ export class ThermalScene {
     this.changed();
   }
 
+  // busy: a model sequence is streaming in (see the constructor).
+  setBusy(busy) {
+    this.busy = busy;
+    this.changed();
+  }
+
   render() {
     this.dirty = false;
+    this.lastRenderMs = performance.now();
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
     this.placeLabels();

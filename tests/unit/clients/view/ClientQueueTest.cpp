@@ -121,6 +121,34 @@ TEST(ClientQueue, LiveTilesArePacedToTheBudgetAndCoalesceWhileTheyWait) {
   EXPECT_EQ(q.counters().tiles_replaced, 1u);
 }
 
+// Tiles larger than a second of the budget (an Avia's near tiles with statistics are ~200 kB): over a long run
+// the bytes sent stay within the budget, plus the first second's worth and one tile of overdraw.
+TEST(ClientQueue, LargeLiveTilesAverageWithinTheBudget) {
+  using Clock = ClientQueue::Clock;
+  constexpr double kBudgetBytesPerS = 187'500.0;  // 1.5 Mbit/s
+  constexpr std::size_t kTileBytes = 215'000;
+  ClientQueue q;
+  q.set_live_tile_budget(kBudgetBytesPerS);
+  const Clock::time_point t0 = Clock::now() + std::chrono::milliseconds(1);
+  std::size_t tile_bytes = 0;
+  int pushed = 0;
+  constexpr int kSteps = 2000;  // 20 s in 10 ms steps
+  for (int step = 0; step < kSteps; ++step) {
+    const Clock::time_point now = t0 + std::chrono::milliseconds(10 * step);
+    if (step % 67 == 0) {  // 1.5 tiles a second, each a new key
+      q.push_tile(text_frame({{"name", "tile"}, {"pad", std::string(kTileBytes, 'x')}}),
+                  "k" + std::to_string(pushed++), true, /*paced=*/true);
+    }
+    if (step % 10 == 0) q.push_droppable(named("scan"), "scan", 2);
+    while (FramePtr f = q.pop(now)) {
+      if (f->bytes.size() > kTileBytes) tile_bytes += f->bytes.size();
+    }
+  }
+  const double seconds = 0.01 * kSteps;
+  EXPECT_LE(double(tile_bytes), kBudgetBytesPerS * (seconds + 1.0) + double(kTileBytes) + 100.0);
+  EXPECT_GE(double(tile_bytes), kBudgetBytesPerS * (seconds - 2.0));  // and it does not starve them either
+}
+
 TEST(ClientQueue, AModelSequenceIsNotPaced) {
   ClientQueue q;
   q.set_live_tile_budget(1.0);  // a byte a second
