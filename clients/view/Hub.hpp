@@ -33,8 +33,9 @@ struct HubConfig {
   bool live = true;  // false for a recording: a rig heard in the file is alive, and silence means nothing
   // Live map-tile updates per page at most this fast (a late join's model is not paced); 0: as fast as they
   // come. The daemon's own tile budget (map.tile_budget_kbit_s, 2500 by default) is for every subscriber; a
-  // tablet on Wi-Fi gets scans, poses and this (ClientQueue coalesces what waits).
-  double page_live_tile_kbit_s = 1500.0;
+  // tablet on Wi-Fi gets scans, poses and this (ClientQueue coalesces what waits). 1200 keeps a Mid-70 page
+  // (scans ~1.75 Mbit/s, previews 0.7, poses 0.2) under 4 Mbit/s (tests/bench/view/README.md).
+  double page_live_tile_kbit_s = 1200.0;
   // Thermal previews per page and rig at most this often (the daemon's preview.rate_hz is for every
   // subscriber; a 640 x 512 PNG is ~75 kB, 2.4 Mbit/s at 4 Hz); 0: every one. Paced on the gateway's clock.
   double page_preview_max_hz = 1.0;

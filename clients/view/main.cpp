@@ -96,6 +96,11 @@ int main(int argc, char** argv) {
                  "Thermal previews per page and rig at most this often (0: as the rig sends them)")
       ->check(CLI::Range(0.0, 60.0))
       ->capture_default_str();
+  app.add_option("--page-tile-kbit-s", hub_config.page_live_tile_kbit_s,
+                 "Live map-tile updates per page at most this fast, kbit/s (0: as the rig sends them; a late "
+                 "join's whole model is not paced)")
+      ->check(CLI::Range(0.0, 1.0e6))
+      ->capture_default_str();
   app.add_option("--web-root", web_root, "Folder of the built web app")->capture_default_str();
   app.add_flag("-v,--verbose", verbose, "Log every connection");
   try {
