@@ -1,10 +1,21 @@
 #include "clients/ctl/CommandClient.hpp"
 
+#include <unistd.h>
+
+#include <random>
 #include <thread>
 
 #include "common/util/Time.hpp"
 
 namespace thermolio::ctl {
+
+std::string make_client_id(const std::string& program) {
+  char host[128] = {};
+  gethostname(host, sizeof(host) - 1);
+  std::random_device rd;
+  return program + "-" + std::string(host) + "-" + std::to_string(getpid()) + "-" + std::to_string(rd() % 100000);
+}
+
 namespace {
 constexpr auto kResendInterval = std::chrono::milliseconds(1000);
 }  // namespace

@@ -26,6 +26,9 @@ class CommandTimeout : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A client id unique to this process: "<program>-<host>-<pid>-<random>" (a rig answers requests by it).
+std::string make_client_id(const std::string& program);
+
 class CommandClient {
  public:
   CommandClient(dds::Participant& participant, std::string client_id);

@@ -1,11 +1,9 @@
 // thermolio-ctl: lists the rigs of a DDS domain and sends them commands.
 #include <CLI/CLI.hpp>
-#include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <random>
 
 #include "clients/ctl/CommandClient.hpp"
 #include "clients/ctl/FleetDirectory.hpp"
@@ -23,13 +21,6 @@ using Clock = std::chrono::steady_clock;
 
 // Exit codes: 0 the rig(s) answered ok; 1 a rig answered with an error; 2 usage; 3 nobody answered in time.
 constexpr int kExitOk = 0, kExitRigError = 1, kExitUsage = 2, kExitTimeout = 3;
-
-std::string client_id() {
-  char host[128] = {};
-  gethostname(host, sizeof(host) - 1);
-  std::random_device rd;
-  return "ctl-" + std::string(host) + "-" + std::to_string(getpid()) + "-" + std::to_string(rd() % 100000);
-}
 
 std::string human_bytes(double bytes) {
   const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
@@ -197,7 +188,7 @@ int main(int argc, char** argv) {
       return kExitUsage;
     }
 
-    CommandClient client(participant, client_id());
+    CommandClient client(participant, thermolio::ctl::make_client_id("ctl"));
     int exit_code = kExitOk;
     nlohmann::json outputs = nlohmann::json::array();
     for (const auto* target : targets) {

@@ -1,10 +1,7 @@
 #include "clients/view/ApiRouter.hpp"
 
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -99,17 +96,8 @@ std::string model_ply(const ModelSnapshot& model) {
     const std::vector<fusion::VoxelRecord> v = fusion::decode_tile(tile.draco(), tile.stamp_ns);
     voxels.insert(voxels.end(), v.begin(), v.end());
   }
-  // write_ply writes a file atomically; a private temporary keeps one writer for every PLY we make.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path();
-  const std::filesystem::path path =
-      dir / ("thermolio-view-" + std::to_string(getpid()) + "-" +
-             std::to_string(std::hash<std::string>{}(model.device_id + model.session_id)) + ".ply");
-  mapio::write_ply(path.string(), voxels);
-  std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
-  bytes << in.rdbuf();
-  std::error_code ec;
-  std::filesystem::remove(path, ec);
+  mapio::write_ply(bytes, voxels, {}, "model.ply of " + model.device_id);
   return std::move(bytes).str();
 }
 

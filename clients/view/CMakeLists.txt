@@ -5,7 +5,7 @@ find_package(Boost 1.74 REQUIRED)
 # What parses bytes from browsers (URLs, command bodies, page messages): alone, so its fuzz target
 # (tests/fuzz/view) builds it without DDS.
 thermolio_library(thermolio_client_view_text
-  SOURCES UrlText.cpp StaticFiles.cpp CommandRequest.cpp PageMessage.cpp
+  SOURCES HttpTypes.cpp UrlText.cpp StaticFiles.cpp CommandRequest.cpp PageMessage.cpp
   PUBLIC_LINK nlohmann_json::nlohmann_json)
 
 thermolio_library(thermolio_client_view

@@ -1,27 +1,14 @@
 #include "clients/view/CommandGateway.hpp"
 
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <nlohmann/json.hpp>
-#include <random>
 
 #include "clients/ctl/CommandClient.hpp"
 #include "clients/view/CommandRequest.hpp"
 
 namespace thermolio::view {
-namespace {
-
-std::string gateway_client_id() {
-  char host[128] = {};
-  gethostname(host, sizeof(host) - 1);
-  std::random_device rd;
-  return "view-" + std::string(host) + "-" + std::to_string(getpid()) + "-" + std::to_string(rd() % 100000);
-}
-
-}  // namespace
-
 CommandGateway::CommandGateway(dds::Participant& participant, const Hub& hub, std::string token,
                                CommandGatewayConfig config)
     : participant_(participant), hub_(hub), token_(std::move(token)), config_(config) {
@@ -62,7 +49,7 @@ void CommandGateway::submit(const std::string& device_id, const std::string& aut
 }
 
 void CommandGateway::loop() {
-  ctl::CommandClient client(participant_, gateway_client_id());
+  ctl::CommandClient client(participant_, ctl::make_client_id("view"));
   for (;;) {
     Job job;
     {

@@ -2,24 +2,12 @@
 
 #include <algorithm>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "clients/view/UrlText.hpp"
 
 namespace thermolio::view {
-HttpResponse error_response(int status, const std::string& message) {
-  return json_response(nlohmann::json{{"error", message}}, status);
-}
-
-HttpResponse json_response(const nlohmann::json& body, int status) {
-  HttpResponse r;
-  r.status = status;
-  r.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  r.headers.emplace_back("Cache-Control", "no-store");
-  return r;
-}
 
 std::optional<std::string> safe_relative_path(std::string_view path) {
   if (path.empty() || path.front() != '/') return std::nullopt;

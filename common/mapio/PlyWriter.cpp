@@ -31,9 +31,9 @@ std::string shortest(T value) {
 
 }  // namespace
 
-void write_ply(const std::string& path, std::span<const fusion::VoxelRecord> voxels,
-               const ExportOptions& options) {
-  const ResolvedColours colours = resolve_colours(voxels, options, path);
+void write_ply(std::ostream& out, std::span<const fusion::VoxelRecord> voxels, const ExportOptions& options,
+               const std::string& name) {
+  const ResolvedColours colours = resolve_colours(voxels, options, name);
   const bool with_rgb = !colours.rgb.empty();
 
   std::ostringstream header;
@@ -62,7 +62,7 @@ void write_ply(const std::string& path, std::span<const fusion::VoxelRecord> vox
 
   constexpr std::size_t kBaseBytes = 3 * 4 + 4 * 4 + 4 + 2 * 8 + 4 + 4;
   const std::size_t record_bytes = kBaseBytes + (with_rgb ? 3 : 0);
-  write_file_atomically(path, [&](std::ostream& out) {
+  {
     const std::string text = header.str();
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     // Blocks of records keep memory flat for maps of tens of millions of voxels.
@@ -91,7 +91,12 @@ void write_ply(const std::string& path, std::span<const fusion::VoxelRecord> vox
       }
       out.write(block.data(), p - block.data());
     }
-  });
+  }
+}
+
+void write_ply(const std::string& path, std::span<const fusion::VoxelRecord> voxels,
+               const ExportOptions& options) {
+  write_file_atomically(path, [&](std::ostream& out) { write_ply(out, voxels, options, path); });
 }
 
 }  // namespace thermolio::mapio

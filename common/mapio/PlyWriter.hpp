@@ -1,6 +1,7 @@
 #pragma once
 // Binary little-endian PLY of thermal voxels: one vertex per voxel with every per-voxel field as a scalar
 // property (CloudCompare, MeshLab and PCL read them as scalar fields).
+#include <iosfwd>
 #include <span>
 #include <string>
 
@@ -18,5 +19,9 @@ namespace thermolio::mapio {
 // naming the path, a bad options.range std::invalid_argument.
 void write_ply(const std::string& path, std::span<const fusion::VoxelRecord> voxels,
                const ExportOptions& options = {});
+
+// The same bytes to a stream (a download served from memory); `name` stands for the output in error messages.
+void write_ply(std::ostream& out, std::span<const fusion::VoxelRecord> voxels, const ExportOptions& options,
+               const std::string& name);
 
 }  // namespace thermolio::mapio

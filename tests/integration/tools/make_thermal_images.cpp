@@ -1,5 +1,6 @@
-// thermolio-test-make-images: a recording with thermolio/thermal_image messages, which the daemon does not
-// publish yet, for the Foxglove conversion test. Written through recording::TopicChannels (the recorder's own
+// thermolio-test-make-images: a recording with thermolio/thermal_image messages of known content for the
+// Foxglove conversion test (the daemon's previews are only PNG or JPEG and vary with the walk; this also has
+// the raw "png16" the conversion must leave out). Written through recording::TopicChannels (the recorder's own
 // MCAP layout): one calibration (lidar_to_imu and lidar_to_camera of known values), then per frame a pose
 // and an image: a 64 x 48 gradient encoded as "png" or "jpeg" in turn, and every fourth frame a "png16"
 // (raw DN, which the conversion leaves out). Prints "N png, M jpeg, K png16".

@@ -398,6 +398,17 @@ export class ThermalScene {
     return size / 2 / this.renderer.getPixelRatio();
   }
 
+  // The one walk over the model's points that every query below shares: visit(tile, i, x, y, z, t) for every
+  // `stride`-th point of each tile that keepTile(tile) accepts (t: its temperature, °C).
+  forEachPoint(keepTile, visit, stride = 1) {
+    for (const tile of this.tiles.values()) {
+      if (!keepTile(tile)) continue;
+      const p = tile.position;
+      const t = tile.attributes.temperature_c;
+      for (let i = 0; i < tile.count; i += stride) visit(tile, i, p[3 * i], p[3 * i + 1], p[3 * i + 2], t[i]);
+    }
+  }
+
   // The model voxel a tap at (clientX, clientY) lands on: of the drawn points covering that pixel, the one
   // nearest the camera (what the eye sees there); failing that, the nearest drawn point within a finger's
   // width. Returns {tile, index, screenDistancePx, covering} or null (covering: the point is drawn over the pixel).
@@ -411,29 +422,21 @@ export class ThermalScene {
     const m = new THREE.Matrix4().multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse).elements;
     let covering = null;
     let nearest = null;
-    for (const tile of this.tiles.values()) {
-      if (!this.tileNearScreenPoint(tile, sx, sy)) continue;
-      const p = tile.position;
-      const t = tile.attributes.temperature_c;
-      for (let i = 0; i < tile.count; i++) {
-        const x = p[3 * i];
-        const y = p[3 * i + 1];
-        const z = p[3 * i + 2];
-        const w = m[3] * x + m[7] * y + m[11] * z + m[15];
-        if (w <= this.camera.near) continue;
-        const px = ((m[0] * x + m[4] * y + m[8] * z + m[12]) / w * 0.5 + 0.5) * width;
-        const py = (0.5 - (m[1] * x + m[5] * y + m[9] * z + m[13]) / w * 0.5) * height;
-        const d2 = (px - sx) ** 2 + (py - sy) ** 2;
-        if (d2 > TAP_TOLERANCE_PX ** 2 && d2 > this.pointRadiusPx(w) ** 2) continue;
-        if (!this.palette.visible(t[i])) continue;
-        const radius = this.pointRadiusPx(w);
-        if (d2 <= radius * radius) {
-          if (!covering || w < covering.depth) covering = { tile, index: i, depth: w, d2 };
-        } else if (!nearest || d2 < nearest.d2) {
-          nearest = { tile, index: i, depth: w, d2 };
-        }
+    this.forEachPoint((tile) => this.tileNearScreenPoint(tile, sx, sy), (tile, i, x, y, z, t) => {
+      const w = m[3] * x + m[7] * y + m[11] * z + m[15];
+      if (w <= this.camera.near) return;
+      const px = ((m[0] * x + m[4] * y + m[8] * z + m[12]) / w * 0.5 + 0.5) * width;
+      const py = (0.5 - (m[1] * x + m[5] * y + m[9] * z + m[13]) / w * 0.5) * height;
+      const d2 = (px - sx) ** 2 + (py - sy) ** 2;
+      const radius = this.pointRadiusPx(w);
+      if (d2 > TAP_TOLERANCE_PX ** 2 && d2 > radius * radius) return;
+      if (!this.palette.visible(t)) return;
+      if (d2 <= radius * radius) {
+        if (!covering || w < covering.depth) covering = { tile, index: i, depth: w, d2 };
+      } else if (!nearest || d2 < nearest.d2) {
+        nearest = { tile, index: i, depth: w, d2 };
       }
-    }
+    });
     const hit = covering ?? nearest;
     return hit ? { tile: hit.tile, index: hit.index, screenDistancePx: Math.sqrt(hit.d2), covering: hit === covering } : null;
   }
@@ -463,25 +466,17 @@ export class ThermalScene {
     this.camera.updateMatrixWorld();
     const projection = new THREE.Matrix4().multiplyMatrices(this.camera.projectionMatrix, this.camera.matrixWorldInverse);
     const frustum = new THREE.Frustum().setFromProjectionMatrix(projection);
-    const inView = [...this.tiles.values()].filter((tile) => frustum.intersectsBox(tile.box));
-    const total = inView.reduce((n, tile) => n + tile.count, 0);
-    const stride = Math.max(1, Math.ceil(total / maxSamples));
+    const inView = (tile) => frustum.intersectsBox(tile.box);
+    const total = [...this.tiles.values()].filter(inView).reduce((n, tile) => n + tile.count, 0);
     const m = projection.elements;
     const values = [];
-    for (const tile of inView) {
-      const p = tile.position;
-      const t = tile.attributes.temperature_c;
-      for (let i = 0; i < tile.count; i += stride) {
-        const x = p[3 * i];
-        const y = p[3 * i + 1];
-        const z = p[3 * i + 2];
-        const w = m[3] * x + m[7] * y + m[11] * z + m[15];
-        if (w <= 0) continue;
-        const cx = m[0] * x + m[4] * y + m[8] * z + m[12];
-        const cy = m[1] * x + m[5] * y + m[9] * z + m[13];
-        if (Math.abs(cx) <= w && Math.abs(cy) <= w) values.push(t[i]);
-      }
-    }
+    this.forEachPoint(inView, (tile, i, x, y, z, t) => {
+      const w = m[3] * x + m[7] * y + m[11] * z + m[15];
+      if (w <= 0) return;
+      const cx = m[0] * x + m[4] * y + m[8] * z + m[12];
+      const cy = m[1] * x + m[5] * y + m[9] * z + m[13];
+      if (Math.abs(cx) <= w && Math.abs(cy) <= w) values.push(t);
+    }, Math.max(1, Math.ceil(total / maxSamples)));
     return Float32Array.from(values);
   }
 
@@ -489,33 +484,20 @@ export class ThermalScene {
   nearestVoxel(point, radiusM) {
     let best = null;
     const r2 = radiusM * radiusM;
-    for (const tile of this.tiles.values()) {
-      if (tile.box.distanceToPoint(point) > radiusM) continue;
-      const p = tile.position;
-      for (let i = 0; i < tile.count; i++) {
-        const d2 = (p[3 * i] - point.x) ** 2 + (p[3 * i + 1] - point.y) ** 2 + (p[3 * i + 2] - point.z) ** 2;
-        if (d2 <= r2 && (!best || d2 < best.d2) && this.palette.visible(tile.attributes.temperature_c[i])) {
-          best = { tile, index: i, d2 };
-        }
-      }
-    }
+    this.forEachPoint((tile) => tile.box.distanceToPoint(point) <= radiusM, (tile, i, x, y, z, t) => {
+      const d2 = (x - point.x) ** 2 + (y - point.y) ** 2 + (z - point.z) ** 2;
+      if (d2 <= r2 && (!best || d2 < best.d2) && this.palette.visible(t)) best = { tile, index: i, d2 };
+    });
     return best;
   }
 
   // Calls visit(tile, index) for every drawn voxel inside box.
   forEachVoxelIn(box, visit) {
-    for (const tile of this.tiles.values()) {
-      if (!tile.box.intersectsBox(box)) continue;
-      const p = tile.position;
-      const t = tile.attributes.temperature_c;
-      for (let i = 0; i < tile.count; i++) {
-        const x = p[3 * i];
-        const y = p[3 * i + 1];
-        const z = p[3 * i + 2];
-        if (x < box.min.x || y < box.min.y || z < box.min.z || x > box.max.x || y > box.max.y || z > box.max.z) continue;
-        if (this.palette.visible(t[i])) visit(tile, i);
-      }
-    }
+    const { min, max } = box;
+    this.forEachPoint((tile) => tile.box.intersectsBox(box), (tile, i, x, y, z, t) => {
+      if (x < min.x || y < min.y || z < min.z || x > max.x || y > max.y || z > max.z) return;
+      if (this.palette.visible(t)) visit(tile, i);
+    });
   }
 
   // A PNG of exactly what is on screen.
