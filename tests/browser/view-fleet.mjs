@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // The fleet picker (issue 12 §2): with two rigs in the domain the page offers both; choosing one reconnects
-// the socket with ?rig= (PROTOCOL.md), after which the page hears only that rig; the health panel names it;
+// the socket with ?rig= (PROTOCOL.md), after which the page hears only that rig; the health panel names it
+// and shows its sensors' states as the rig reports them, the failing and the waiting ones marked;
 // a read-only gateway (no token file) refuses a command and the page shows the gateway's words. Two
 // sensorless daemons make the fleet: no simulator, no fixed ports.
 //
@@ -53,6 +54,19 @@ async function main() {
   await waitForView(page, `the socket reopened for ${other}`,
     (v, id) => v.connection === 'open' && v.currentRig === id && v.hello?.rig === id && v.opens >= 2, { arg: other, timeoutMs: 30000 });
   await rig.waitFor(`the health panel to name ${other}`, async () => (await page.textContent('#health')).includes(other), 15000);
+  // The health panel shows every sensor the rig reports (GET /api/rigs, from the rig's Health) with its state,
+  // and what is wrong stands out: a failed sensor in red, one still searching in amber.
+  const expectedClass = (state) => (['stalled', 'lost', 'error'].includes(state) ? 'bad'
+    : ['searching', 'connecting', 'connected', 'not_configured'].includes(state) ? 'warn' : '');
+  const reported = await rig.waitFor(`${other}'s sensors in the panel as in /api/rigs`, async () => {
+    const api = (await (await rig.api('api/rigs')).json()).find((r) => r.device_id === other);
+    const shown = await page.$$eval('#health table tr', (rows) => rows.slice(1).map((tr) =>
+      ({ name: tr.cells[0].textContent, state: tr.cells[1].textContent, className: tr.cells[1].className })));
+    const same = api?.sensors?.length > 0 && api.sensors.length === shown.length &&
+      api.sensors.every((s) => shown.some((r) => r.name === s.name && r.state === s.state && r.className === expectedClass(s.state)));
+    return same ? shown : null;
+  }, 15000);
+  rig.log(`health panel: ${reported.map((r) => `${r.name} ${r.state}${r.className ? ` (${r.className})` : ''}`).join(', ')}`);
   const heard = await page.evaluate(() => Object.keys(window.thermolioView.rigs));
   rig.log(`switched: hello.rig ${other}; rigs heard on the sockets ${heard.join(', ')}`);
 
