@@ -10,6 +10,7 @@
 #include "common/fusion/ThermalMapFile.hpp"
 #include "common/fusion/ThermalVoxelMap.hpp"
 #include "common/mapio/CloudWriter.hpp"
+#include "common/session/SessionManifest.hpp"
 #include "common/util/Logging.hpp"
 #include "common/util/Sha256.hpp"
 #include "common/util/Time.hpp"
@@ -298,6 +299,7 @@ int Daemon::run() {
   stop_fusion();
   const bool trajectory_ok = write_trajectory_file();
   const bool map_ok = write_map_file();
+  const bool session_ok = save_session_at_exit();
   if (raw_ && !raw_->drain(5.0)) spdlog::warn("raw topics: queued samples not all written at shutdown");
   // One last health sample says "stopping" so a viewer can tell a clean exit from a crash.
   try {
@@ -306,7 +308,7 @@ int Daemon::run() {
     spdlog::warn("final health sample not published: {}", e.what());
   }
   spdlog::info("stopped");
-  return trajectory_ok && map_ok ? 0 : 1;
+  return trajectory_ok && map_ok && session_ok ? 0 : 1;
 }
 
 void Daemon::request_shutdown(const std::string& reason) {
@@ -488,13 +490,26 @@ CommandResult Daemon::on_save(const CommandRequest& request) {
     return CommandResult::failure("save: name '" + name +
                                   "' must be 1..64 of A-Z a-z 0-9 _ . - and not start with '.'");
   }
-  std::string output, yaml;
+  std::string output;
   {
     std::lock_guard lock(mutex_);
     output = config_.output_directory;
-    yaml = schema_.to_yaml();
   }
-  const std::filesystem::path folder = std::filesystem::path(output) / name;
+  return save_session(std::filesystem::path(output) / name, trajectory_path);
+}
+
+CommandResult Daemon::save_session(const std::filesystem::path& folder, const std::string& trajectory_path) {
+  std::string yaml;
+  session::SessionManifest manifest;
+  {
+    std::lock_guard lock(mutex_);
+    yaml = schema_.to_yaml();
+    manifest.site = config_.site;
+    manifest.utc_offset_h = config_.session_utc_offset_h;
+  }
+  manifest.device_id = device_id_;
+  manifest.session_id = session_id_;
+  manifest.software_version = std::string(util::software_version());
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) return CommandResult::failure("save: cannot create " + folder.string() + ": " + ec.message());
@@ -506,19 +521,34 @@ CommandResult Daemon::on_save(const CommandRequest& request) {
     out.flush();
     if (!out) return CommandResult::failure("save: cannot write " + (folder / file).string());
   }
-  nlohmann::json files = {"config.yaml", "status.json"};
+  manifest.files["config"] = "config.yaml";
+  manifest.files["status"] = "status.json";
+  try {
+    // The rig in force now (a calibration applied during the session included): what the map was painted with.
+    calibration_->in_force().save_file((folder / "rig.yaml").string());
+    manifest.files["rig"] = "rig.yaml";
+  } catch (const std::exception& e) {
+    return CommandResult::failure(std::string("save: rig: ") + e.what());
+  }
   nlohmann::json payload{{"folder", std::filesystem::absolute(folder).string()}};
   if (lio_) {
     // The trajectory so far (TUM, body frame, raw-topic stamps) into the folder, or where `trajectory=` says.
     const std::filesystem::path tum =
         trajectory_path.empty() ? folder / "trajectory.tum" : std::filesystem::path(trajectory_path);
     try {
+      const std::vector<TrajectoryPose> poses = lio_->trajectory().poses();
       payload["trajectory_poses"] = lio_->trajectory().write_tum(tum);
+      manifest.poses = poses.size();
+      if (!poses.empty()) {
+        manifest.start_ns = poses.front().stamp_ns;
+        manifest.end_ns = poses.back().stamp_ns;
+        manifest.trajectory_segments = poses.back().segment - poses.front().segment + 1;
+      }
     } catch (const std::exception& e) {
       return CommandResult::failure(std::string("save: ") + e.what());
     }
     payload["trajectory"] = std::filesystem::absolute(tum).string();
-    if (trajectory_path.empty()) files.push_back("trajectory.tum");
+    if (trajectory_path.empty()) manifest.files["trajectory"] = "trajectory.tum";
   } else if (!trajectory_path.empty()) {
     return CommandResult::failure("save: no trajectory to write, lio.enabled is false");
   }
@@ -532,14 +562,39 @@ CommandResult Daemon::on_save(const CommandRequest& request) {
       });
       mapio::write_cloud((folder / "map.ply").string(), voxels);
       payload["map_voxels"] = voxels.size();
+      manifest.map_voxels = voxels.size();
     } catch (const std::exception& e) {
       return CommandResult::failure(std::string("save: map: ") + e.what());
     }
-    files.push_back("map.tlmap");
-    files.push_back("map.ply");
+    manifest.files["map"] = "map.tlmap";
+    manifest.files["cloud"] = "map.ply";
   }
+  // The manifest last: a folder with a session.json is a whole session.
+  manifest.saved_ns = util::now_ns();
+  {
+    const std::filesystem::path path = folder / session::kManifestFile;
+    std::ofstream out(path);
+    out << session::to_json(manifest).dump(2) << "\n";
+    out.flush();
+    if (!out) return CommandResult::failure("save: cannot write " + path.string());
+  }
+  nlohmann::json files = nlohmann::json::array();
+  for (const auto& [role, file] : manifest.files) files.push_back(file);
+  files.push_back(session::kManifestFile);
   payload["files"] = files;
   return CommandResult::success("saved to " + folder.string(), payload.dump());
+}
+
+bool Daemon::save_session_at_exit() {
+  const std::string& folder = config_.session_save_at_exit;
+  if (folder.empty()) return true;
+  const CommandResult r = save_session(folder, "");
+  if (!r.ok) {
+    spdlog::error("session.save_at_exit: {}", r.message);
+    return false;
+  }
+  spdlog::info("session: {}", r.message);
+  return true;
 }
 
 CommandResult Daemon::on_lio_reset(const CommandRequest& request) {

@@ -3,6 +3,7 @@
 // stages) the sensor drivers and the LIO/fusion pipeline. It only wires stages together.
 #include <atomic>
 #include <condition_variable>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -75,6 +76,11 @@ class Daemon {
   CommandResult on_stop(const CommandRequest&);
   CommandResult on_set_param(const CommandRequest&);
   CommandResult on_save(const CommandRequest&);
+  // The session so far into `folder` (created): config.yaml, status.json, rig.yaml, trajectory.tum (or at
+  // `trajectory_path`), map.tlmap + map.ply and session.json (common/session). What `save` and
+  // session.save_at_exit write.
+  CommandResult save_session(const std::filesystem::path& folder, const std::string& trajectory_path);
+  bool save_session_at_exit();
   CommandResult on_lio_reset(const CommandRequest&);
   CommandResult on_shutdown(const CommandRequest&);
 

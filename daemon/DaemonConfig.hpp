@@ -138,6 +138,14 @@ struct DaemonConfig {
   bool replay_exit_when_done =
       config::key(&replay_exit_when_done, "replay.exit_when_done", false,
                   "Shut down when the replay has been delivered (batch reprocessing)");
+  double session_utc_offset_h =
+      config::key(&session_utc_offset_h, "session.utc_offset_h", 0.0, {-14.0, 14.0},
+                  "The site's offset from UTC in hours (e.g. 8 for China Standard Time): a saved session's "
+                  "session.json gives its local time of day, which the analysis of epochs across the day reads");
+  std::string session_save_at_exit =
+      config::key(&session_save_at_exit, "session.save_at_exit", "",
+                  "Save the session into this folder at exit, as the `save` command does (--save-out); empty: "
+                  "not");
   std::string rig_file =
       config::key(&rig_file, "rig.file", "",
                   "Rig calibration file (common/rig/README.md: extrinsics T_imu_lidar, camera, clock "

@@ -133,6 +133,12 @@ int main(int argc, char** argv) {
       "Set fusion.map_file: write the thermal map there at exit (.ply, .pcd, .las or .csv) and MAP.tlmap "
       "beside it. With --replay it also implies replay.rate 0 and replay.exit_when_done unless those are "
       "set");
+  std::optional<std::string> save_out;
+  app.add_option(
+      "--save-out", save_out,
+      "Set session.save_at_exit: save the session (map, trajectory, rig, config, session.json) into this folder "
+      "at exit, as `save` does. With --replay it also implies replay.rate 0 and replay.exit_when_done unless "
+      "those are set");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -167,8 +173,9 @@ int main(int argc, char** argv) {
     if (trajectory_out) schema.set("lio.trajectory_file", *trajectory_out, true);
     if (lio_stats_out) schema.set("lio.stats_file", *lio_stats_out, true);
     if (map_out) schema.set("fusion.map_file", *map_out, true);
+    if (save_out) schema.set("session.save_at_exit", *save_out, true);
     for (const std::string& pair : overrides) schema.set_assignment(pair);
-    if ((trajectory_out || map_out) && replay) {
+    if ((trajectory_out || map_out || save_out) && replay) {
       // Batch reprocessing: as fast as possible, and exit once the trajectory (and the map) is complete.
       if (!replay_rate && !file_sets_key(config_path, "replay.rate")) schema.set("replay.rate", "0", true);
       if (!file_sets_key(config_path, "replay.exit_when_done"))

@@ -6,6 +6,7 @@
 #include "clients/analyze/ExportCommand.hpp"
 #include "clients/analyze/FoxgloveCommand.hpp"
 #include "clients/analyze/RenderCommand.hpp"
+#include "clients/analyze/SessionsCommand.hpp"
 #include "clients/analyze/TrajCommand.hpp"
 #include "common/util/Version.hpp"
 
@@ -13,12 +14,13 @@ int main(int argc, char** argv) {
   using namespace thermolio::analyze;
   CLI::App app{
       "thermolio-analyze: evaluate what the rig and the simulator produced; export and render the\n"
-      "thermal map; make a recording viewable in Foxglove.\n"
+      "thermal map; make a recording viewable in Foxglove; list saved sessions.\n"
       "Exit codes: 0 ok, 1 an output could not be written, 2 bad usage or input (missing file, "
       "malformed line, no overlap)."};
   app.set_version_flag("--version", std::string(thermolio::util::software_version()));
   app.require_subcommand(1);
   const std::vector<Subcommand> commands{add_traj_command(app), add_export_command(app),
-                                         add_render_command(app), add_foxglove_command(app)};
+                                         add_render_command(app), add_foxglove_command(app),
+                                         add_sessions_command(app)};
   return thermolio::cli::run_subcommands(app, commands, "thermolio-analyze", argc, argv);
 }

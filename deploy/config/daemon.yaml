@@ -143,6 +143,11 @@ replay:
   rate: 1.0
   # Shut down when the replay has been delivered (batch reprocessing) [true or false]
   exit_when_done: false
+session:
+  # The site's offset from UTC in hours (e.g. 8 for China Standard Time): a saved session's session.json gives its local time of day, which the analysis of epochs across the day reads [-14.0 .. 14.0]
+  utc_offset_h: 0.0
+  # Save the session into this folder at exit, as the `save` command does (--save-out); empty: not
+  save_at_exit: ""
 rig:
   # Rig calibration file (common/rig/README.md: extrinsics T_imu_lidar, camera, clock offsets); needed when a camera runs (the simulator's: deploy/config/sim-rig.yaml); empty with a LiDAR alone: the Avia's factory IMU offset
   file: ""

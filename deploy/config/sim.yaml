@@ -50,3 +50,5 @@ fusion:
   sky_temperature_c: 18.5           # the scene's sky at 12:45
 map:
   tile_statistics: true             # tiles carry std, min/max, observations and times: a tap in thermolio-view shows them
+session:
+  utc_offset_h: 8                   # the simulator's sites are at UTC+8 (their scenes' location.utc_offset_h): a saved session's local time of day

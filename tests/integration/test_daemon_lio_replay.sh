@@ -20,7 +20,8 @@ start rec "$BIN/thermolio-record" --output "$WORK/rec" --topics pose,cloud --sta
 sleep 1  # the recorder is up before the daemon publishes (pose and cloud are volatile)
 t0=$(date +%s%N)
 start daemon "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" \
-  --rig "$WORK/hall.mcap.truth/rig.yaml" --replay "$WORK/hall.mcap" --trajectory-out "$WORK/est.tum" --lio-stats-out "$WORK/stats.csv"
+  --rig "$WORK/hall.mcap.truth/rig.yaml" --replay "$WORK/hall.mcap" --trajectory-out "$WORK/est.tum" --lio-stats-out "$WORK/stats.csv" \
+  --save-out "$WORK/site/batch"
 wait_exit daemon 200
 wall_s=$(python3 -c "print(($(date +%s%N) - $t0) / 1e9)")
 expect_eq "$STOP_RC" 0 "daemon exit code after the replay"
@@ -120,6 +121,33 @@ assert len(clouds) > 0.8 * len(est), f"{len(clouds)} clouds for {len(est)} scans
 # With the fusion on (the default), a scan a thermal frame covered carries its painted points with temperatures.
 assert all(c[1] > 100 and c[2] in (True, False) and c[3] is True and c[4] > 0 for c in clouds), clouds[:3]
 PY
+log "the session --save-out wrote, as thermolio-analyze sessions reads it, against the simulator's clock"
+"$BIN/thermolio-analyze" sessions --session "$WORK/site/batch" --json > "$WORK/sessions.json" 2> "$WORK/sessions.err" \
+  || fail "analyze sessions: $(cat "$WORK/sessions.err")"
+python3 - "$WORK/sessions.json" "$WORK/est.tum" "$WORK/hall.mcap.truth/run.yaml" <<'PY' || fail "session manifest checks (above)"
+import json, re, sys
+sessions_path, est_path, run_path = sys.argv[1:]
+report = json.load(open(sessions_path))
+assert report["errors"] == [] and report["warnings"] == [] and report["skipped"] == [], report
+(s,) = report["sessions"]
+lines = [l.split() for l in open(est_path) if l.strip() and not l.startswith("#")]
+stamps = [int(l[0].replace(".", "")) for l in lines]  # TUM seconds with nine decimals: the ns exactly
+assert s["device_id"] == "sim-rig" and s["poses"] == len(lines), (s["device_id"], s["poses"], len(lines))
+assert s["start_ns"] == stamps[0] and s["end_ns"] == stamps[-1], (s["start_ns"], s["end_ns"], stamps[0], stamps[-1])
+assert s["map_voxels"] > 1000, s["map_voxels"]
+assert {"map", "trajectory", "rig", "config", "status", "cloud"} <= set(s["files"]), s["files"]
+# The simulator's own clock: its walk starts at start_time_of_day_h (local, the scene's site) at epoch_ns (UTC);
+# the daemon's time of day comes from the stamps and session.utc_offset_h. They must agree to the nanosecond's
+# worth of hours.
+run = open(run_path).read()
+start_h = float(re.search(r"^start_time_of_day_h: (\S+)", run, re.M).group(1))
+epoch_ns = int(re.search(r"^epoch_ns: (\S+)", run, re.M).group(1))
+expected_h = (start_h + (stamps[0] - epoch_ns) / 3.6e12) % 24
+print(f"session: {s['poses']} poses, {s['map_voxels']} voxels, local {s['time_of_day_start_h']:.4f} h "
+      f"(simulator {expected_h:.4f} h)")
+assert abs(s["time_of_day_start_h"] - expected_h) < 1e-6, (s["time_of_day_start_h"], expected_h)
+PY
+
 log "save: the trajectory so far into the saved folder, the same poses as the batch run (deterministic)"
 { cat "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml"; printf 'output:\n  directory: "%s"\n' "$WORK/out"; } > "$WORK/save.yaml"
 start daemon2 "$BIN/thermolio-daemon" --config "$WORK/save.yaml" --rig "$WORK/hall.mcap.truth/rig.yaml" --replay "$WORK/hall.mcap" --replay-rate 0
@@ -130,7 +158,7 @@ saved_enough() {
   [[ -f "$WORK/out/s1/trajectory.tum" ]] && (( $(grep -vc '^#' "$WORK/out/s1/trajectory.tum") >= want ))
 }
 wait_until 60 "a saved trajectory with $want poses" saved_enough
-for f in config.yaml status.json trajectory.tum; do [[ -s "$WORK/out/s1/$f" ]] || fail "save did not write $f"; done
+for f in config.yaml status.json trajectory.tum rig.yaml session.json; do [[ -s "$WORK/out/s1/$f" ]] || fail "save did not write $f"; done
 python3 - "$WORK/est.tum" "$WORK/out/s1/trajectory.tum" <<'PY' || fail "saved trajectory differs from the batch run's"
 import sys
 a = [l for l in open(sys.argv[1]) if not l.startswith('#')]
@@ -141,6 +169,13 @@ log "ctl: save --trajectory writes the TUM where asked; lio-reset re-initialises
 "$BIN/thermolio-ctl" save --device sim-rig --name s2 --trajectory "$WORK/asked.tum" --timeout 5 > "$WORK/save2.txt" 2>&1 \
   || fail "ctl save --trajectory: $(cat "$WORK/save2.txt")"
 [[ -s "$WORK/asked.tum" ]] || fail "save --trajectory did not write $WORK/asked.tum"
+log "analyze sessions --site: s1 and s2 listed; s2 (its trajectory written elsewhere) cannot be analysed"
+run_rc rc "$BIN/thermolio-analyze" sessions --site "$WORK/out"
+expect_eq "$rc" 2 "sessions --site with a session without its trajectory"
+expect_contains "$rc_OUT" "$WORK/out/s2: no trajectory" "the session without a trajectory named"
+expect_contains "$rc_OUT" "s1 " "s1 listed"
+run_rc rc "$BIN/thermolio-analyze" sessions --site "$WORK/out" --require map
+expect_eq "$rc" 0 "sessions --site --require map: $rc_OUT"
 "$BIN/thermolio-ctl" lio-reset --device sim-rig --why "integration test" --timeout 5 > "$WORK/reset.txt" 2>&1 \
   || fail "ctl lio-reset: $(cat "$WORK/reset.txt")"
 wait_until 10 "the reset in the daemon's log" grep -q "integration test" "$WORK/daemon2.log"

@@ -101,6 +101,8 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"replay.device_id", q(c.replay_device_id)},
       {"replay.rate", yaml_number(c.replay_rate)},
       {"replay.exit_when_done", bool_text(c.replay_exit_when_done)},
+      {"session.utc_offset_h", yaml_number(c.session_utc_offset_h)},
+      {"session.save_at_exit", q(c.session_save_at_exit)},
       {"rig.file", q(c.rig_file)},
       {"lio.enabled", bool_text(c.lio.enabled)},
       {"lio.preset", q(c.lio.preset)},
@@ -193,6 +195,8 @@ void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
   EXPECT_EQ(a.raw_publish, b.raw_publish);
   EXPECT_EQ(a.replay_file, b.replay_file);
   EXPECT_EQ(a.replay_device_id, b.replay_device_id);
+  EXPECT_EQ(a.session_utc_offset_h, b.session_utc_offset_h);
+  EXPECT_EQ(a.session_save_at_exit, b.session_save_at_exit);
   EXPECT_EQ(a.replay_rate, b.replay_rate);
   EXPECT_EQ(a.replay_exit_when_done, b.replay_exit_when_done);
   EXPECT_EQ(a.rig_file, b.rig_file);
@@ -281,6 +285,8 @@ DaemonConfig non_default() {
   c.replay_device_id = "rig-7";
   c.replay_rate = 0.5;
   c.replay_exit_when_done = true;
+  c.session_utc_offset_h = -5.5;
+  c.session_save_at_exit = "/data/sessions/evening";
   c.rig_file = "/etc/thermolio/rig.yaml";
   c.lio.enabled = false;
   c.lio.preset = "mid70";
