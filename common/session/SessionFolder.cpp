@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -44,13 +43,7 @@ SessionFolder load_session(const std::filesystem::path& dir) {
     throw SessionError(dir.string() + ": no " + std::string(kManifestFile) +
                        " (not a saved session, or saved by a version before session manifests: save it again)");
   }
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(manifest_path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw SessionError(manifest_path.string() + ": not JSON: " + e.what());
-  }
-  SessionFolder s{dir, manifest_from_json(j, manifest_path.string()), ""};
+  SessionFolder s{dir, parse_manifest(read_file(manifest_path), manifest_path.string()), ""};
   for (const auto& [role, name] : s.manifest.files) {
     if (!std::filesystem::is_regular_file(dir / name, ec)) {
       throw SessionError(dir.string() + ": " + std::string(kManifestFile) + " names " + role + " file " + name +

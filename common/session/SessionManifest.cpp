@@ -108,4 +108,15 @@ SessionManifest manifest_from_json(const nlohmann::json& j, const std::string& s
   return m;
 }
 
+SessionManifest parse_manifest(std::string_view text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error for malformed text, out_of_range for a number too large for any type (1E9999999).
+    throw SessionError(source + ": not JSON: " + e.what());
+  }
+  return manifest_from_json(j, source);
+}
+
 }  // namespace thermolio::session

@@ -18,6 +18,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace thermolio::session {
 
@@ -47,5 +48,8 @@ double local_time_of_day_h(int64_t utc_ns, double utc_offset_h);
 nlohmann::json to_json(const SessionManifest& manifest);
 // Throws SessionError "SOURCE: why" (a missing or mistyped key, another format or version).
 SessionManifest manifest_from_json(const nlohmann::json& j, const std::string& source);
+// The bytes of a session.json: anything that is no manifest (not JSON, a number beyond range, ...) is a
+// SessionError "SOURCE: why", never another exception.
+SessionManifest parse_manifest(std::string_view text, const std::string& source);
 
 }  // namespace thermolio::session

@@ -1,24 +1,18 @@
-// Bytes -> JSON -> SessionManifest: malformed JSON is nlohmann's parse_error, a malformed manifest
-// SessionError; a manifest that parses must survive to_json and parse again to the same fields.
+// Bytes -> SessionManifest (parse_manifest, what load_session reads a session.json with): whatever is no
+// manifest is a SessionError and nothing else; a manifest that parses survives to_json and parses again to
+// the same fields.
 #include <cstddef>
 #include <cstdint>
 #include <nlohmann/json.hpp>
-#include <string>
+#include <string_view>
 
 #include "common/session/SessionManifest.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   using namespace thermolio::session;
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
-    return 0;
-  }
   SessionManifest m;
   try {
-    m = manifest_from_json(j, "fuzz");
+    m = parse_manifest(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz");
   } catch (const SessionError&) {
     return 0;
   }

@@ -102,5 +102,13 @@ TEST(SessionManifest, MalformedManifestsAreRefusedNamingTheFileAndTheKey) {
   }
 }
 
+TEST(SessionManifest, BytesThatAreNoManifestAreASessionErrorWhateverTheirFault) {
+  // The fuzzer's find: a number beyond any type is nlohmann's out_of_range, not a parse_error.
+  for (const char* text : {"", "{", "[1, 2]", "{\"format\": 1E9999999}", "\xff\xfe", "{\"format\": \"thermolio-session\"}"}) {
+    EXPECT_THROW(parse_manifest(text, "s/session.json"), SessionError) << text;
+  }
+  EXPECT_EQ(parse_manifest(to_json(sample()).dump(), "s/session.json").device_id, "sim-rig");
+}
+
 }  // namespace
 }  // namespace thermolio::session
