@@ -71,6 +71,8 @@ async function stream(o) {
                     pose: { dds_to_gateway: [], gateway_to_client: [], total: [] } };
   const scanSizes = { frames: 0, points: 0, payload_bytes: 0 };
   const pings = [];
+  const tileLog = [];
+  const windowStart = { ms: 0 };
   for (let i = 0; i < o.clients; ++i) {
     const c = { byType: {}, bytes: 0, frames: 0, ws: new WebSocket(o.url, { perMessageDeflate: false }) };
     c.ws.on('message', (data, isBinary) => {
@@ -92,6 +94,12 @@ async function stream(o) {
         l.gateway_to_client.push((received - header.gateway_ns) / 1e6);
         l.total.push((received - header.source_ns) / 1e6);
       }
+      if (header.type === 'tile' && i === 0) {
+        // When each tile came and how long it had been in the gateway: a tile over the page's budget that is
+        // old waited (a backlog), a fresh one went at once.
+        tileLog.push({ t_s: (performance.now() - windowStart.ms) / 1000, bytes: data.length,
+                       age_ms: (received - header.gateway_ns) / 1e6 });
+      }
       if (header.type === 'scan' && i === 0) {
         scanSizes.frames += 1;
         scanSizes.points += header.point_count;
@@ -107,6 +115,7 @@ async function stream(o) {
   const before = await apiClients(o.url);
   const cpu0 = o.gatewayPid ? cpuTicks(o.gatewayPid) : 0;
   const t0 = performance.now();
+  windowStart.ms = t0;
   counting.on = true;
   const pinger = setInterval(() => {
     for (const c of sockets) c.ws.send(JSON.stringify({ type: 'ping', t: nowNs() }));
@@ -135,6 +144,7 @@ async function stream(o) {
     gateway_cpu_percent: o.gatewayPid ? (100 * (cpu1 - cpu0)) / CLOCK_TICKS_PER_S / windowS : null,
     gateway_bytes_sent: gatewayBytes,
     gateway_counters: gatewayCounters,
+    tiles_of_client_0: tileLog,
     per_client: sockets.map((c) => ({ bytes: c.bytes, frames: c.frames, by_type: c.byType })),
     scan_sizes: scanSizes,
     latency: Object.fromEntries(Object.entries(latency).map(([type, l]) => [type, {

@@ -44,6 +44,14 @@ def bandwidth_table(three):
     ours = sum(c["bytes"] for c in three["per_client"])
     print(f"   cross-check: the clients received {ours} B, GET /api/clients bytes_sent grew by "
           f"{three['gateway_bytes_sent']} B over the window (pongs and window edges differ)")
+    tiles = three.get("tiles_of_client_0") or []
+    if tiles:
+        bins = [0.0] * (int(s) + 1)
+        for t in tiles:
+            bins[min(int(t["t_s"]), len(bins) - 1)] += t["bytes"]
+        ages = sorted(t["age_ms"] for t in tiles)
+        print(f"   page 0's tiles per second of the window, Mbit/s: {' '.join(f'{b * 8 / 1e6:.2f}' for b in bins[:int(s)])}; "
+              f"their age in the gateway p50 {ages[len(ages) // 2]:.0f} ms, max {ages[-1]:.0f} ms")
     counters = three.get("gateway_counters") or []
     if counters:
         k = counters[0]
