@@ -85,6 +85,14 @@ def latency(args):
               f"{fmt(l['gateway_to_client']['p99_ms']):>5} | {fmt(l['total']['p50_ms']):>19} "
               f"{fmt(l['total']['p99_ms']):>5}                    | {dp['one_way_p50_us'] / 1e3:>19.3f} "
               f"{dp['one_way_p99_us'] / 1e3:>5.3f} ({dp['size_bytes']} B)")
+    if len(args) > 5:
+        b = load(args[5])
+        print(f"   in headless Chromium (latency-chromium.mjs, one page, {b['seconds']} s; page clock - gateway "
+              f"clock {fmt(b['clock_offset_p50_ms'], 3)} ms):")
+        for kind in ("scan", "pose"):
+            t, g = b[kind]["publish_to_browser"], b[kind]["gateway_to_browser"]
+            print(f"     {kind:<7} {t['count']:6d} | publish->browser p50 {fmt(t['p50_ms'])} p99 {fmt(t['p99_ms'])} "
+                  f"(target p50 <= 20) | gateway->browser p50 {fmt(g['p50_ms'])} p99 {fmt(g['p99_ms'])}")
     cpu_lines(zero, three)
     scan_sizes(three)
 

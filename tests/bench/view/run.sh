@@ -111,14 +111,20 @@ if wants latency; then
   "$bin/bench_view_publisher" ddsperf --domain "$domain" --size 400 --seconds $(( quick ? 4 : 6 )) > "$work/ddsperf-pose.json"
   "$bin/bench_view_publisher" ddsperf --domain "$domain" --size 31000 --seconds $(( quick ? 4 : 6 )) > "$work/ddsperf-scan.json"
   gateway 127.0.0.1
-  start pub "$bin/bench_view_publisher" stream --seconds $(( 2 * (warmup + seconds) + 10 ))
+  start pub "$bin/bench_view_publisher" stream --seconds $(( 3 * (warmup + seconds) + 10 ))
   client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 0 --warmup-s "$warmup" --seconds "$seconds" \
     --gateway-pid "${pids[view]}" > "$work/synthetic-0.json"
   client stream --url "ws://127.0.0.1:$gw_port/ws" --clients 3 --warmup-s "$warmup" --seconds "$seconds" \
     --gateway-pid "${pids[view]}" > "$work/synthetic-3.json"
+  # The same stream received in headless Chromium: the browser's own receive path.
+  browser_latency=""
+  if [[ -x "${THERMOLIO_CHROMIUM:-/usr/bin/chromium}" ]]; then
+    node "$here/latency-chromium.mjs" --url "http://127.0.0.1:$gw_port/" --seconds "$seconds" --json \
+      > "$work/chromium-latency.json" 2> "$work/chromium-latency.log" && browser_latency="$work/chromium-latency.json"
+  fi
   stop pub; stop view
   python3 "$here/report.py" latency "$work/synthetic-0.json" "$work/synthetic-3.json" "$work/pub.out" \
-    "$work/ddsperf-pose.json" "$work/ddsperf-scan.json"
+    "$work/ddsperf-pose.json" "$work/ddsperf-scan.json" $browser_latency
 fi
 
 # ---- 2. the real rig: simulator + daemon ---------------------------------------------------------------------
