@@ -87,8 +87,9 @@ Consistency check_consistency(const std::vector<SessionFolder>& sessions,
   Consistency c;
   std::set<std::filesystem::path> seen;
   for (const SessionFolder& s : sessions) {
-    const auto canonical = std::filesystem::weakly_canonical(s.dir);
-    if (!seen.insert(canonical).second) c.errors.push_back(s.dir.string() + ": given twice");
+    std::error_code ec;  // a folder that cannot be resolved counts as itself
+    const auto canonical = std::filesystem::weakly_canonical(s.dir, ec);
+    if (!seen.insert(ec ? s.dir : canonical).second) c.errors.push_back(s.dir.string() + ": given twice");
     for (const std::string& role : required_roles) {
       if (!s.manifest.files.count(role)) {
         c.errors.push_back(s.dir.string() + ": no " + role + why_absent(role));
