@@ -17,10 +17,23 @@ namespace {
 // AddressSanitizer every thread of the emulator and the driver runs several times slower and the wake-up
 // jitter of two parallel tests reaches the envelope (measured 290 us in CI): 1 ms there, still three orders
 // below the offset (1234 s) and the drift (30 ppm) that the mapping removes.
+// GCC says __SANITIZE_ADDRESS__, Clang (the sanitizer pass's compiler) __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)
+#define THERMOLIO_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define THERMOLIO_UNDER_ASAN 1
+#endif
+#endif
+#if defined(THERMOLIO_UNDER_ASAN)
 constexpr double kBoundUs = 1000.0;
+// The drift is fitted on the fastest packets' lower envelope; a sanitized, loaded sender leaves that envelope
+// tens of microseconds off at either end (measured 69 us in CI: -5 ppm fitted from 2 s). Twice the data halves
+// what that does to the fitted drift.
+constexpr double kDataS = 4.0;
 #else
 constexpr double kBoundUs = 200.0;
+constexpr double kDataS = 2.0;
 #endif
 
 TEST(LivoxLinkTimeMapping, OffsetAndDriftAreRemovedWithinTheLoopbackBound) {
@@ -30,7 +43,9 @@ TEST(LivoxLinkTimeMapping, OffsetAndDriftAreRemovedWithinTheLoopbackBound) {
   });
   ASSERT_TRUE(wait_until([&] { return link.lidar_in(thermolio_msg_SENSOR_STREAMING); }, 5.0))
       << link.lidar().detail;
-  ASSERT_TRUE(wait_until([&] { return link.recorder.point_count() > 2500 * 2; }, 6.0));  // ~2 s of Avia data
+  // kDataS of Avia data (2500 packets a second).
+  ASSERT_TRUE(wait_until([&] { return link.recorder.point_count() > static_cast<std::size_t>(2500 * kDataS); },
+                         4.0 + kDataS));
   const auto received = link.recorder.points();
 
   // The device stamps really carry the offset and drift (the test would prove nothing otherwise).
@@ -60,8 +75,8 @@ TEST(LivoxLinkTimeMapping, OffsetAndDriftAreRemovedWithinTheLoopbackBound) {
   const auto& last = received.back();
   EXPECT_GT(std::abs(static_cast<double>(last.host_ns - last.device_ns)), 1e9);
 
-  // The drift estimate, from ~2 s of data: 80 us of accumulated drift against the sender's jitter in its
-  // fastest packets (a few us; tens under sanitizers), so only roughly here; the 30 s window tightens it.
+  // The drift estimate, from kDataS of data: 80 us of accumulated drift a 2 s against the sender's jitter in
+  // its fastest packets (a few us; tens under sanitizers), so only roughly here; the 30 s window tightens it.
   // ClockSync reports host rate / device rate - 1: a device clock 40 ppm fast is -40 ppm.
   EXPECT_NEAR(link.lidar().sync_drift_ppm, -40.0, 30.0);
   EXPECT_GE(link.lidar().sync_residual_s, 0.0);
