@@ -19,6 +19,8 @@ runtime_packages=(
   libembree3-3 libassimp5           # simulator: ray casting, OBJ/PLY meshes
   libpcl-common1.13 libpcl-filters1.13 libpcl-kdtree1.13 libpcl-search1.13  # PCL (point-cloud algorithms)
   libpcl-io1.13                     # PCL: PCD export
+  libpcl-features1.13 libpcl-registration1.13 libpcl-sample-consensus1.13  # PCL: registering sessions (align)
+  libpcl-segmentation1.13 libpcl-octree1.13  # PCL: region growing (anomalies, components)
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406  # OpenCV: PNG views of the model, plots
   libopencv-contrib406 fonts-dejavu-core  # OpenCV's FreeType text (DejaVu Sans) in the model's PNG views
 )

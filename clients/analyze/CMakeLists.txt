@@ -31,6 +31,11 @@ thermolio_library(thermolio_analyze_map
   PUBLIC_LINK thermolio_common_fusion
   PRIVATE_LINK thermolio_common_mapio thermolio_common_mcap thermolio_common_dds)
 
+# The sessions an analysis command takes (--session, --site), loaded and checked together, and their maps.
+thermolio_library(thermolio_analyze_session
+  SOURCES session/SessionInputs.cpp
+  PUBLIC_LINK thermolio_common_session thermolio_common_fusion CLI11::CLI11)
+
 # Foxglove's message types beside ours (`foxglove`): conversions, their serialisation (idl/foxglove.idl) and the
 # file-to-file copy.
 thermolio_library(thermolio_analyze_foxglove
