@@ -53,8 +53,8 @@ thermolio_library(thermolio_analyze_foxglove
 
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
-          SessionsCommand.cpp
+          SessionsCommand.cpp AnomaliesCommand.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove
-       thermolio_common_mapio thermolio_common_session
+       thermolio_common_mapio thermolio_common_session thermolio_analyze_session thermolio_common_anomaly
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)

@@ -1,0 +1,5 @@
+# Anomaly detection on synthetic surfaces with known defects: a wall with a cold patch, a warm patch, a crack
+# and a sharp-edged "window", meeting a floor.
+thermolio_unit_test(test_common_anomaly
+  SOURCES AnomalyDetectorTest.cpp
+  LINK thermolio_common_anomaly)
