@@ -50,7 +50,7 @@ struct AnomalyConfig {
   double min_report_delta_c =
       config::key(&min_report_delta_c, "min_report_delta_c", 0.4, {0.0, 50.0},
                   "Clusters whose peak |dT| is below this are not reported, degC");
-  double min_report_area_m2 = config::key(&min_report_area_m2, "min_report_area_m2", 0.02, {0.0, 1000.0},
+  double min_report_area_m2 = config::key(&min_report_area_m2, "min_report_area_m2", 0.05, {0.0, 1000.0},
                                           "Clusters smaller than this are not reported (cracks: see "
                                           "min_crack_length_m), m^2");
   // --- kinds -------------------------------------------------------------------------------------
@@ -58,7 +58,7 @@ struct AnomalyConfig {
                                          "A cluster at most this wide ...");
   double crack_min_aspect = config::key(&crack_min_aspect, "crack_min_aspect", 4.0, {1.0, 1000.0},
                                         "... and this many times longer than wide is a crack");
-  double min_crack_length_m = config::key(&min_crack_length_m, "min_crack_length_m", 0.2, {0.0, 100.0},
+  double min_crack_length_m = config::key(&min_crack_length_m, "min_crack_length_m", 0.3, {0.0, 100.0},
                                           "Cracks shorter than this are not reported, m");
   double bridge_min_aspect = config::key(&bridge_min_aspect, "bridge_min_aspect", 3.0, {1.0, 1000.0},
                                          "A warm cluster this elongated (wider than a crack) is a thermal bridge; "
@@ -72,6 +72,10 @@ struct AnomalyConfig {
       config::key(&reflection_max_edge_width_m, "reflection_max_edge_width_m", 0.05, {0.0, 10.0},
                   "... whose contrast rises from 25 % to 75 % of its peak within this distance are set aside "
                   "as reflections (glass), m");
+  double reflection_margin_m =
+      config::key(&reflection_margin_m, "reflection_margin_m", 0.15, {0.0, 2.0},
+                  "Clusters mostly within this distance of a reflection (a window's frame, its blurred edge) are "
+                  "not reported, m (0: off)");
 };
 
 }  // namespace thermolio::anomaly

@@ -144,6 +144,28 @@ DetectionResult AnomalyDetector::detect(std::span<const SurfaceVoxel> voxels) co
     return e;
   };
 
+  // Reflections' borders: frames and mullions of another material, the reflection's own blurred edge. A
+  // cluster most of whose voxels lie within reflection_margin_m of a reflection is not reported. Cells of the
+  // margin's size: "within" is one cell, i.e. up to twice the margin.
+  geometry::VoxelGrid<geometry::NoContents> reflection_cells;
+  const double margin = std::max(config_.reflection_margin_m, voxel_size_m_);
+  const auto margin_cell = [&](std::uint32_t i) {
+    return geometry::voxel_key_of_scaled(Eigen::Vector3d(positions[i].cast<double>() / margin));
+  };
+  const auto near_reflection = [&](std::span<const std::uint32_t> cluster) {
+    if (reflection_cells.empty() || config_.reflection_margin_m <= 0) return false;
+    std::size_t near = 0;
+    for (std::uint32_t i : cluster) {
+      const geometry::VoxelKey k = margin_cell(i);
+      for (const geometry::VoxelKey& o : offsets)
+        if (reflection_cells.find(k + o) != geometry::VoxelGrid<geometry::NoContents>::kNone) {
+          ++near;
+          break;
+        }
+    }
+    return 2 * near > cluster.size();
+  };
+
   // Clusters of one examination. reflection_delta (per voxel, NaN: none) holds what an earlier pass set aside:
   // a cluster of the same sign touching it, at least half as strong, is the rest of that reflection.
   const auto find_clusters = [&](const Examination& e, std::span<const float> reflection_delta,
@@ -242,7 +264,18 @@ DetectionResult AnomalyDetector::detect(std::span<const SurfaceVoxel> voxels) co
   std::vector<std::uint8_t> excluded(n, 0);
   for (std::size_t i = 0; i < n; ++i) excluded[i] = std::isnan(reflection[i]) ? 0 : 1;
   const Examination second = examine(excluded);
-  find_clusters(second, reflection, result.anomalies, result.set_aside, nullptr);
+  std::vector<Anomaly> candidates;
+  find_clusters(second, std::vector<float>(reflection), candidates, result.set_aside, &reflection);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isnan(reflection[i])) reflection_cells.insert(margin_cell(static_cast<std::uint32_t>(i)));
+  for (Anomaly& a : candidates) {
+    if (near_reflection(a.voxel_indices)) {
+      result.set_aside.push_back({a.centroid_m, a.area_m2, a.delta_temperature_c, a.edge_width_m,
+                                  "at the border of a reflection (a window's frame)"});
+      continue;
+    }
+    result.anomalies.push_back(std::move(a));
+  }
 
   result.delta_temperature_c.assign(n, std::numeric_limits<float>::quiet_NaN());
   for (std::size_t i = 0; i < n; ++i)

@@ -97,3 +97,56 @@ def match(defects, anomalies, R_world_lio, t_world_lio, max_distance_m=0.35):
         else:
             matches.setdefault(best["index"], []).append(a)
     return matches, unmatched
+
+
+def face_axes(normal):
+    """Two unit tangents of a face: horizontal and (for a wall) vertical; for a floor or ceiling x and y."""
+    n = normal
+    if abs(n[2]) > 0.9:
+        return [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]
+    h = [-n[1], n[0], 0.0]
+    norm = math.hypot(h[0], h[1])
+    return [h[0] / norm, h[1] / norm, 0.0], [0.0, 0.0, 1.0]
+
+
+def clip_to_faces(defects, truth_dir, step_m=0.01):
+    """Each defect's half-weight footprint clipped to its surface's face (the rising damp's disc stops at the
+    ground; a streak from the parapet at the wall's top), for boxes without rotation: its area and centroid
+    replace the unclipped ones. Defects on other shapes are left as they are."""
+    scene = yaml.safe_load(open(f"{truth_dir}/scene.yaml"))
+    surfaces = {s["name"]: s for s in scene["surfaces"]}
+    for d in defects:
+        s = surfaces.get(d["surface"])
+        if not s or s.get("shape") != "box" or any(float(a) for a in s.get("rotation_deg", [0, 0, 0])) or not any(d["normal"]):
+            continue
+        lo = [float(p) - float(z) / 2 for p, z in zip(s["position_m"], s["size_m"])]
+        hi = [float(p) + float(z) / 2 for p, z in zip(s["position_m"], s["size_m"])]
+        u, v = face_axes(d["normal"])
+        r = d["half_width_m"]
+        reach = math.dist(d["from"], d["to"]) / 2 + r
+        c = d["centroid_m"]
+        count, acc = 0, [0.0, 0.0, 0.0]
+        k = int(reach / step_m) + 1
+        for i in range(-k, k + 1):
+            for j in range(-k, k + 1):
+                p = [c[m] + i * step_m * u[m] + j * step_m * v[m] for m in range(3)]
+                if distance_to_segment(p, d["from"], d["to"]) > r:
+                    continue
+                if not all(l - 1e-6 <= x <= h + 1e-6 for l, x, h in zip(lo, p, hi)):
+                    continue
+                count += 1
+                acc = [a + x for a, x in zip(acc, p)]
+        if count:
+            d["area_m2"] = count * step_m * step_m
+            d["centroid_m"] = [a / count for a in acc]
+    return defects
+
+
+def reference_points(d, distance_m):
+    """Points on the defect's face around it, distance_m beyond its half-weight edge: where its surface is
+    itself."""
+    u, v = face_axes(d["normal"]) if any(d["normal"]) else ([1.0, 0, 0], [0, 1.0, 0])
+    c = d["centroid_m"]
+    reach = math.dist(d["from"], d["to"]) / 2 + d["half_width_m"] + distance_m
+    return [[c[m] + sx * reach * u[m] + sy * reach * v[m] for m in range(3)]
+            for sx, sy in ((1, 0), (-1, 0), (0, 1), (0, -1))]
