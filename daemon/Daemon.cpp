@@ -19,6 +19,7 @@
 #include "daemon/commands/CommandServer.hpp"
 #include "daemon/fusion/FusedCloudPublisher.hpp"
 #include "daemon/fusion/FusionStage.hpp"
+#include "daemon/analysis/AnomalyPublisher.hpp"
 #include "daemon/fusion/MapTilePublisher.hpp"
 #include "daemon/health/HealthPublisher.hpp"
 #include "daemon/lio/LioMessages.hpp"
@@ -70,6 +71,7 @@ Daemon::~Daemon() {
   if (lio_publisher_) lio_publisher_->stop();
   if (fusion_) fusion_->stop();
   if (fused_cloud_) fused_cloud_->stop();
+  if (anomalies_) anomalies_->stop();
   if (map_tiles_) map_tiles_->stop();
 }
 
@@ -163,6 +165,10 @@ void Daemon::build_fusion(const rig::RigCalibration& rig) {
   mc.session_id = session_id_;
   mc.tile_size_m = config_.fusion.config().tile_size_m;
   map_tiles_ = std::make_unique<MapTilePublisher>(*participant_, device_id_, *fusion_, mc);
+  if (config_.anomaly.enabled) {
+    anomalies_ = std::make_unique<AnomalyPublisher>(*participant_, device_id_, session_id_, *fusion_, config_.anomaly);
+    spdlog::info("anomaly: examining the changed map tiles every {} s onto thermolio/anomaly", config_.anomaly.interval_s);
+  }
 }
 
 void Daemon::build_preview() {
@@ -186,6 +192,7 @@ void Daemon::stop_fusion() {
   if (fused_cloud_ && !fused_cloud_->drain(10.0))
     spdlog::warn("fusion: queued clouds not all written at shutdown");
   if (fused_cloud_) fused_cloud_->stop();
+  if (anomalies_) anomalies_->finish();
   map_tiles_->finish(5.0);
   const FusionStageCounters c = fusion_->counters();
   std::size_t voxels = 0, tiles = 0, bytes = 0;

@@ -27,6 +27,7 @@ class LioStage;
 class LioPublisher;
 class FusionStage;
 class FusedCloudPublisher;
+class AnomalyPublisher;
 class MapTilePublisher;
 class ThermalPreviewPublisher;
 class CalibrationService;
@@ -106,6 +107,7 @@ class Daemon {
   std::unique_ptr<LioPublisher> lio_publisher_;  // with lio_; stopped before it (it reads the stage)
   std::unique_ptr<FusionStage> fusion_;          // null unless fusion.enabled and lio.enabled
   std::unique_ptr<FusedCloudPublisher> fused_cloud_;  // with fusion_: thermolio/cloud
+  std::unique_ptr<AnomalyPublisher> anomalies_;  // with fusion_ when anomaly.enabled: thermolio/anomaly
   std::unique_ptr<MapTilePublisher> map_tiles_;  // with fusion_: thermolio/map_tile (reads the stage's map)
   std::unique_ptr<ThermalPreviewPublisher> preview_;  // null unless preview.rate_hz > 0 and a camera runs
   std::unique_ptr<SensorHub> sensors_;     // destroyed (drivers stopped) before lio_ and raw_

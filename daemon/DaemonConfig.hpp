@@ -12,6 +12,7 @@
 
 #include "common/config/ConfigSchema.hpp"
 #include "common/config/TextRules.hpp"
+#include "daemon/analysis/AnomalyPublisherConfig.hpp"
 #include "common/dds/Participant.hpp"
 #include "common/fusion/FusionConfig.hpp"
 #include "common/lio/LioConfig.hpp"
@@ -99,6 +100,8 @@ struct FusionSettings {
 };
 
 struct DaemonConfig {
+  // anomaly.*: live thermal anomalies on the map (daemon/analysis/AnomalyPublisher.hpp).
+  AnomalyPublisherConfig anomaly = config::group(&anomaly, "anomaly");
   std::string device_id =
       config::key(&device_id, "device_id", "",
                   {"empty or " + std::string(config::kDeviceIdRule), config::is_empty_or_device_id},

@@ -7,4 +7,5 @@ thermolio_library(thermolio_common_anomaly
     SurfacePatches.cpp
     SurfaceBackground.cpp
     AnomalyDetector.cpp
+    AnomalyTracker.cpp
   PUBLIC_LINK thermolio_common_geometry thermolio_common_config Eigen3::Eigen)

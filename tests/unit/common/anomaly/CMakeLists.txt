@@ -3,3 +3,6 @@
 thermolio_unit_test(test_common_anomaly
   SOURCES AnomalyDetectorTest.cpp
   LINK thermolio_common_anomaly)
+thermolio_unit_test(test_common_anomaly_tracker
+  SOURCES AnomalyTrackerTest.cpp
+  LINK thermolio_common_anomaly)
