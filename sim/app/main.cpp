@@ -16,6 +16,7 @@
 #include "sim/app/BlackbodyBenchRun.hpp"
 #include "sim/app/CheckerboardViewsRun.hpp"
 #include "sim/app/SimRuns.hpp"
+#include "sim/app/SimulatedWorld.hpp"
 #include "sim/app/TruthFolder.hpp"
 
 namespace {
@@ -24,14 +25,33 @@ constexpr int kExitUsage = 2;
 
 std::atomic<bool> g_stop{false};
 
-// Answers "stamp_ns x y z" lines (world metres) with the true surface temperature there and then.
+// How far in front of a surface point the truth looks back at it for the component column: further than the
+// 1 cm between a glass pane and the wall behind it, nearer than anything that stands in front of a surface.
+constexpr float kComponentLookBackM = 0.03f;
+
+// The structural class of what a sensor in front of the surface point `c` sees there: a ray from
+// kComponentLookBackM out along the surface's normal back to it. Mostly c's own surface; where two surfaces
+// lie closer than the voxels' noise (a window 1 cm in front of its wall) it is the front one, whichever of
+// the two is nearer to the point, since only the front one is ever measured.
+std::string seen_component(const thermolio::sim::SimulatedWorld& world,
+                           const thermolio::sim::ClosestSurfacePoint& c) {
+  using namespace thermolio::sim;
+  std::size_t id = std::size_t(c.surface_id);
+  const Ray back{c.point + kComponentLookBackM * c.normal, -c.normal};
+  if (const RayHit hit = world.caster().intersect(back, 2.0f * kComponentLookBackM); hit.hit())
+    id = std::size_t(hit.surface_id);
+  return kSurfaceComponentNames.name_of(world.scene().surface(id).component);
+}
+
+// Answers "stamp_ns x y z" lines (world metres) with the true surface temperature there and then, the
+// surface (the nearest within the tolerance) and the structural class seen there (seen_component).
 int truth_temperature(const std::string& truth_dir, double tolerance_m) {
   using namespace thermolio;
   const sim::TruthRun run = sim::read_truth_run(truth_dir);
   sim::SimulatedWorldConfig wc{run.scene_path, run.trajectory_path, run.time_of_day_override_h};
   const sim::SimulatedWorld world(wc, rig::RigCalibration::load_file(truth_dir + "/rig.yaml"));
   std::string line;
-  std::printf("# stamp_ns x_m y_m z_m temperature_c surface distance_m\n");
+  std::printf("# stamp_ns x_m y_m z_m temperature_c surface distance_m component\n");
   while (std::getline(std::cin, line)) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream in(line);
@@ -44,10 +64,11 @@ int truth_temperature(const std::string& truth_dir, double tolerance_m) {
     const double t_s = double(stamp - run.epoch_ns) * 1e-9;
     const auto truth = world.field().true_temperature({x, y, z}, world.time_of_day_h(t_s), float(tolerance_m));
     if (!truth) {
-      std::printf("%lld %g %g %g nan - -\n", stamp, x, y, z);
+      std::printf("%lld %g %g %g nan - - -\n", stamp, x, y, z);
     } else {
-      std::printf("%lld %g %g %g %.4f %s %.4f\n", stamp, x, y, z, truth->sample.temperature_c,
-                  world.scene().surface(std::size_t(truth->where.surface_id)).name.c_str(), truth->where.distance_m);
+      std::printf("%lld %g %g %g %.4f %s %.4f %s\n", stamp, x, y, z, truth->sample.temperature_c,
+                  world.scene().surface(std::size_t(truth->where.surface_id)).name.c_str(), truth->where.distance_m,
+                  seen_component(world, truth->where).c_str());
     }
   }
   return 0;

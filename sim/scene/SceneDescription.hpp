@@ -42,6 +42,23 @@ struct Material {
 
 enum class SurfaceShape { kBox, kPlane, kCylinder, kSphere, kMesh };
 
+// The structural class a surface belongs to, the truth `thermolio-analyze segment` is scored against (the
+// names are those of clients/analyze/segment/SurfaceClass.hpp; the simulator does not link it). "other":
+// anything that is none of the classes (lamp posts, planters, trees).
+enum class SurfaceComponent { kOther, kGround, kDeck, kWall, kColumn, kStair, kRamp, kWindow, kRailing, kCanopy };
+inline const config::Check<SurfaceComponent> kSurfaceComponentNames{{
+    {SurfaceComponent::kOther, "other"},
+    {SurfaceComponent::kGround, "ground"},
+    {SurfaceComponent::kDeck, "deck"},
+    {SurfaceComponent::kWall, "wall"},
+    {SurfaceComponent::kColumn, "column"},
+    {SurfaceComponent::kStair, "stair"},
+    {SurfaceComponent::kRamp, "ramp"},
+    {SurfaceComponent::kWindow, "window"},
+    {SurfaceComponent::kRailing, "railing"},
+    {SurfaceComponent::kCanopy, "canopy"},
+}};
+
 struct SurfaceSpec {
   std::string name = config::key(&name, "name", "", "Surface name (unique in the scene)", config::required);
   std::string material = config::key(&material, "material", "", "Its material's name", config::required);
@@ -81,6 +98,8 @@ struct SurfaceSpec {
       config::key(&repeat_step_m, "repeat.step_m", Eigen::Vector3d::Zero(), kWorldCoordinateM,
                   "Shift from one copy to the next, m", config::required);
   bool casts_shadow = config::key(&casts_shadow, "casts_shadow", true, "Casts a shadow");
+  SurfaceComponent component = config::key(&component, "component", SurfaceComponent::kOther,
+                                           kSurfaceComponentNames, "Structural class (segmentation truth)");
 };
 
 enum class DefectKind { kMoisture, kCrack, kDelamination };

@@ -39,54 +39,55 @@ materials:
     sun_response_c: 16
 
 surfaces:
-  - {name: ground, material: paving, shape: plane, size_m: [17, 40], position_m: [3.5, 0, 0]}
+  - {name: ground, component: ground, material: paving, shape: plane, size_m: [17, 40], position_m: [3.5, 0, 0]}
   # Wall 0.4 m thick; its front face is the facade x = 12, y in [-18, 18], z in [0, 9].
-  - {name: facade, material: brick, shape: box, size_m: [0.4, 36, 9], position_m: [12.2, 0, 4.5]}
+  - {name: facade, component: wall, material: brick, shape: box, size_m: [0.4, 36, 9], position_m: [12.2, 0, 4.5]}
   # Glass 1 cm in front of the facade. A plane's normal is local +z; pitch -90 turns it to -x, and then
   # size_m is [height (z), width (y)].
-  - {name: door, material: glass, shape: plane, size_m: [2.4, 2.0], position_m: [11.99, 0, 1.8], rotation_deg: [0, -90, 0]}
-  - {name: windows_g_south, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, -16.5, 1.9], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: windows_g_north, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 4.5, 1.9], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: windows_1_south, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, -16.5, 5.0], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: windows_1_north, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 4.5, 5.0], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: windows_1_middle, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 0, 5.0], rotation_deg: [0, -90, 0]}
-  - {name: windows_2, material: glass, shape: plane, size_m: [1.4, 2.0], position_m: [11.99, -16.5, 8.0], rotation_deg: [0, -90, 0], repeat: {count: 9, step_m: [0, 4.125, 0]}}
+  - {name: door, component: window, material: glass, shape: plane, size_m: [2.4, 2.0], position_m: [11.99, 0, 1.8], rotation_deg: [0, -90, 0]}
+  - {name: windows_g_south, component: window, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, -16.5, 1.9], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: windows_g_north, component: window, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 4.5, 1.9], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: windows_1_south, component: window, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, -16.5, 5.0], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: windows_1_north, component: window, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 4.5, 5.0], rotation_deg: [0, -90, 0], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: windows_1_middle, component: window, material: glass, shape: plane, size_m: [1.6, 2.0], position_m: [11.99, 0, 5.0], rotation_deg: [0, -90, 0]}
+  - {name: windows_2, component: window, material: glass, shape: plane, size_m: [1.4, 2.0], position_m: [11.99, -16.5, 8.0], rotation_deg: [0, -90, 0], repeat: {count: 9, step_m: [0, 4.125, 0]}}
   # Entrance: landing 0.6 m high in front of the door, a stair down towards -x, a 1:12 ramp towards +y.
-  - {name: landing, material: concrete, shape: box, size_m: [1.5, 4.0, 0.6], position_m: [11.25, 0, 0.3]}
-  - {name: stair, material: concrete, shape: mesh, file: meshes/stair_flight.obj, position_m: [10.5, 0, 0]}
+  - {name: landing, component: stair, material: concrete, shape: box, size_m: [1.5, 4.0, 0.6], position_m: [11.25, 0, 0.3]}
+  - {name: stair, component: stair, material: concrete, shape: mesh, file: meshes/stair_flight.obj, position_m: [10.5, 0, 0]}
   - name: ramp
+    component: ramp
     material: concrete
     shape: box
     size_m: [1.5, 7.225, 0.2]
     position_m: [11.25, 5.5917, 0.2003]
     rotation_deg: [-4.764, 0, 0]
-  - {name: canopy, material: concrete, shape: box, size_m: [1.2, 3.0, 0.15], position_m: [11.4, 0, 3.3]}
+  - {name: canopy, component: canopy, material: concrete, shape: box, size_m: [1.2, 3.0, 0.15], position_m: [11.4, 0, 3.3]}
   # Brick jambs either side of every window and of the door, 12 cm proud of the facade: the window
   # surrounds give the flat facade edges that fix a LiDAR along it (y).
-  - {name: jambs_g_south_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -17.55, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: jambs_g_south_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -15.45, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: jambs_g_north_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 3.45, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: jambs_g_north_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 5.55, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: jambs_1_south_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -17.55, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: jambs_1_south_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -15.45, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: jambs_1_north_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 3.45, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: jambs_1_north_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 5.55, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
-  - {name: jambs_1_middle_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -1.05, 5]}
-  - {name: jambs_1_middle_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 1.05, 5]}
-  - {name: jambs_2_left, material: brick, shape: box, size_m: [0.12, 0.1, 1.4], position_m: [11.94, -17.55, 8], repeat: {count: 9, step_m: [0, 4.125, 0]}}
-  - {name: jambs_2_right, material: brick, shape: box, size_m: [0.12, 0.1, 1.4], position_m: [11.94, -15.45, 8], repeat: {count: 9, step_m: [0, 4.125, 0]}}
-  - {name: jambs_door_left, material: brick, shape: box, size_m: [0.12, 0.1, 2.4], position_m: [11.94, -1.05, 1.8]}
-  - {name: jambs_door_right, material: brick, shape: box, size_m: [0.12, 0.1, 2.4], position_m: [11.94, 1.05, 1.8]}
+  - {name: jambs_g_south_left, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -17.55, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_g_south_right, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -15.45, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_g_north_left, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 3.45, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_g_north_right, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 5.55, 1.9], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_south_left, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -17.55, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_south_right, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -15.45, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_north_left, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 3.45, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_north_right, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 5.55, 5], repeat: {count: 4, step_m: [0, 4, 0]}}
+  - {name: jambs_1_middle_left, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, -1.05, 5]}
+  - {name: jambs_1_middle_right, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.6], position_m: [11.94, 1.05, 5]}
+  - {name: jambs_2_left, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.4], position_m: [11.94, -17.55, 8], repeat: {count: 9, step_m: [0, 4.125, 0]}}
+  - {name: jambs_2_right, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 1.4], position_m: [11.94, -15.45, 8], repeat: {count: 9, step_m: [0, 4.125, 0]}}
+  - {name: jambs_door_left, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 2.4], position_m: [11.94, -1.05, 1.8]}
+  - {name: jambs_door_right, component: wall, material: brick, shape: box, size_m: [0.12, 0.1, 2.4], position_m: [11.94, 1.05, 1.8]}
   # The hall's two wings come forward from both ends of the facade (a U round the forecourt): x 5 .. 12.4,
   # |y| 18 .. 26. Their inner faces (y = +-18) and the porch columns are what fix a LiDAR along the facade.
-  - {name: wing_north, material: brick, shape: box, size_m: [7.4, 8, 9], position_m: [8.7, 22, 4.5]}
-  - {name: wing_south, material: brick, shape: box, size_m: [7.4, 8, 9], position_m: [8.7, -22, 4.5]}
+  - {name: wing_north, component: wall, material: brick, shape: box, size_m: [7.4, 8, 9], position_m: [8.7, 22, 4.5]}
+  - {name: wing_south, component: wall, material: brick, shape: box, size_m: [7.4, 8, 9], position_m: [8.7, -22, 4.5]}
   # Porch columns on the landing under the canopy's ends.
-  - {name: porch_columns, material: concrete, shape: box, size_m: [0.3, 0.3, 2.625], position_m: [11.0, -1.3, 1.9125], repeat: {count: 2, step_m: [0, 2.6, 0]}}
+  - {name: porch_columns, component: column, material: concrete, shape: box, size_m: [0.3, 0.3, 2.625], position_m: [11.0, -1.3, 1.9125], repeat: {count: 2, step_m: [0, 2.6, 0]}}
   # Street lamps along the forecourt's edge (x = 9.5) and planters between them.
-  - {name: lamp_posts_south, material: painted_steel, shape: cylinder, radius_m: 0.08, height_m: 4.5, segments: 12, position_m: [9.5, -13, 2.25], repeat: {count: 2, step_m: [0, 6.5, 0]}}
-  - {name: lamp_posts_north, material: painted_steel, shape: cylinder, radius_m: 0.08, height_m: 4.5, segments: 12, position_m: [9.5, 6.5, 2.25], repeat: {count: 2, step_m: [0, 6.5, 0]}}
-  - {name: planters, material: concrete, shape: box, size_m: [1.0, 1.6, 0.7], position_m: [9.0, -9.75, 0.35], repeat: {count: 2, step_m: [0, 19.5, 0]}}
+  - {name: lamp_posts_south, component: other, material: painted_steel, shape: cylinder, radius_m: 0.08, height_m: 4.5, segments: 12, position_m: [9.5, -13, 2.25], repeat: {count: 2, step_m: [0, 6.5, 0]}}
+  - {name: lamp_posts_north, component: other, material: painted_steel, shape: cylinder, radius_m: 0.08, height_m: 4.5, segments: 12, position_m: [9.5, 6.5, 2.25], repeat: {count: 2, step_m: [0, 6.5, 0]}}
+  - {name: planters, component: other, material: concrete, shape: box, size_m: [1.0, 1.6, 0.7], position_m: [9.0, -9.75, 0.35], repeat: {count: 2, step_m: [0, 19.5, 0]}}
 
 defects:
   # Cracks from window corners and near the door (facade face x = 12, normal -x).

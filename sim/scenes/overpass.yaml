@@ -55,24 +55,26 @@ materials:
 
 surfaces:
   # Ground: asphalt road |y| <= 6, pavements 6..8, grass 8..20.
-  - {name: road, material: asphalt, shape: plane, size_m: [80, 12], position_m: [0, 0, 0]}
-  - {name: pavement_south, material: paving, shape: plane, size_m: [80, 2], position_m: [0, -7, 0]}
-  - {name: pavement_north, material: paving, shape: plane, size_m: [80, 2], position_m: [0, 7, 0]}
-  - {name: grass_south, material: grass, shape: plane, size_m: [80, 12], position_m: [0, -14, 0]}
-  - {name: grass_north, material: grass, shape: plane, size_m: [80, 12], position_m: [0, 14, 0]}
+  - {name: road, component: ground, material: asphalt, shape: plane, size_m: [80, 12], position_m: [0, 0, 0]}
+  - {name: pavement_south, component: ground, material: paving, shape: plane, size_m: [80, 2], position_m: [0, -7, 0]}
+  - {name: pavement_north, component: ground, material: paving, shape: plane, size_m: [80, 2], position_m: [0, 7, 0]}
+  - {name: grass_south, component: ground, material: grass, shape: plane, size_m: [80, 12], position_m: [0, -14, 0]}
+  - {name: grass_north, component: ground, material: grass, shape: plane, size_m: [80, 12], position_m: [0, 14, 0]}
 
   # Deck x in [-1.5, 1.5], y in [-14, 14], underside z = 5.0, top z = 5.6; piers at y = -7.5 and +7.5.
-  - {name: deck, material: concrete, shape: box, size_m: [3.0, 28.0, 0.6], position_m: [0, 0, 5.3]}
-  - {name: pier_south, material: concrete, shape: box, size_m: [2.4, 0.8, 5.0], position_m: [0, -7.5, 2.5]}
-  - {name: pier_north, material: concrete, shape: box, size_m: [2.4, 0.8, 5.0], position_m: [0, 7.5, 2.5]}
+  - {name: deck, component: deck, material: concrete, shape: box, size_m: [3.0, 28.0, 0.6], position_m: [0, 0, 5.3]}
+  - {name: pier_south, component: column, material: concrete, shape: box, size_m: [2.4, 0.8, 5.0], position_m: [0, -7.5, 2.5]}
+  - {name: pier_north, component: column, material: concrete, shape: box, size_m: [2.4, 0.8, 5.0], position_m: [0, 7.5, 2.5]}
   # Stair slabs from the deck ends (|y| = 14, z = 5.6) down to the ground at |y| = 22 (35 deg).
   - name: stair_north
+    component: stair
     material: concrete
     shape: box
     size_m: [3.0, 9.77, 0.3]
     position_m: [0, 17.914, 2.677]
     rotation_deg: [-35.0, 0, 0]
   - name: stair_south
+    component: stair
     material: concrete
     shape: box
     size_m: [3.0, 9.77, 0.3]
@@ -81,18 +83,21 @@ surfaces:
 
   # Railing along both deck edges, 1.1 m high: galvanised posts every 2 m (mesh), painted rails.
   - name: posts_east
+    component: railing
     material: galvanised_steel
     shape: mesh
     file: meshes/railing_post.ply
     position_m: [1.44, -14, 5.6]
     repeat: {count: 15, step_m: [0, 2, 0]}
   - name: posts_west
+    component: railing
     material: galvanised_steel
     shape: mesh
     file: meshes/railing_post.ply
     position_m: [-1.44, -14, 5.6]
     repeat: {count: 15, step_m: [0, 2, 0]}
   - name: top_rail_east
+    component: railing
     material: painted_steel
     shape: cylinder
     radius_m: 0.025
@@ -101,6 +106,7 @@ surfaces:
     position_m: [1.44, 0, 6.7]
     rotation_deg: [90, 0, 0]   # axis along y
   - name: top_rail_west
+    component: railing
     material: painted_steel
     shape: cylinder
     radius_m: 0.025
@@ -109,6 +115,7 @@ surfaces:
     position_m: [-1.44, 0, 6.7]
     rotation_deg: [90, 0, 0]
   - name: mid_rails
+    component: railing
     material: painted_steel
     shape: cylinder
     radius_m: 0.015
@@ -120,6 +127,7 @@ surfaces:
 
   # Trees on the south (y < 0) side beside the deck: their crowns shade the south half in the morning.
   - name: trunks_east
+    component: other
     material: bark
     shape: cylinder
     radius_m: 0.18
@@ -128,6 +136,7 @@ surfaces:
     position_m: [3.8, -8.5, 2.3]
     repeat: {count: 3, step_m: [0, -2.8, 0]}
   - name: trunks_west
+    component: other
     material: bark
     shape: cylinder
     radius_m: 0.18
@@ -136,6 +145,7 @@ surfaces:
     position_m: [-3.8, -8.5, 2.3]
     repeat: {count: 3, step_m: [0, -2.8, 0]}
   - name: crowns_east
+    component: other
     material: foliage
     shape: mesh
     file: meshes/tree_crown.obj
@@ -143,6 +153,7 @@ surfaces:
     position_m: [3.8, -8.5, 6.6]
     repeat: {count: 3, step_m: [0, -2.8, 0]}
   - name: crowns_west
+    component: other
     material: foliage
     shape: mesh
     file: meshes/tree_crown.obj
