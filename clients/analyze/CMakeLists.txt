@@ -1,6 +1,6 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
 # file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`, FoxgloveCommand: `foxglove`,
-# SessionsCommand: `sessions`).
+# SessionsCommand: `sessions`, SegmentCommand: `segment`).
 # The maths live in trajectory/ (pure computation, no I/O but file reading), the plot beside them in its own
 # target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
@@ -36,6 +36,21 @@ thermolio_library(thermolio_analyze_session
   SOURCES session/SessionInputs.cpp
   PUBLIC_LINK thermolio_common_session thermolio_common_fusion CLI11::CLI11)
 
+# The structural segmentation of a map (`segment`): a plain class over voxels, no I/O. PCL only in
+# PclRegions.cpp (its headers SYSTEM, so their warnings stay out of -Werror).
+find_package(PCL 1.10 REQUIRED COMPONENTS common segmentation search kdtree features filters sample_consensus)
+thermolio_library(thermolio_analyze_segment
+  SOURCES
+    segment/VoxelCells.cpp
+    segment/PclRegions.cpp
+    segment/StructureRules.cpp
+    segment/WindowFinder.cpp
+    segment/ComponentStats.cpp
+    segment/SurfaceSegmenter.cpp
+  PUBLIC_LINK thermolio_common_fusion thermolio_common_geometry thermolio_common_config Eigen3::Eigen
+  PRIVATE_LINK ${PCL_LIBRARIES})
+target_include_directories(thermolio_analyze_segment SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+
 # Foxglove's message types beside ours (`foxglove`): conversions, their serialisation (idl/foxglove.idl) and the
 # file-to-file copy.
 thermolio_library(thermolio_analyze_foxglove
@@ -53,8 +68,8 @@ thermolio_library(thermolio_analyze_foxglove
 
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
-          SessionsCommand.cpp
-  LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove
+          SessionsCommand.cpp SegmentCommand.cpp
+  LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove
        thermolio_common_mapio thermolio_common_session
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)
