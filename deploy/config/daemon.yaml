@@ -1,4 +1,53 @@
 # thermolio-daemon configuration (generated with `thermolio-daemon --print-default-config`).
+anomaly:
+  # Detect thermal anomalies on the map as it grows and publish them on thermolio/anomaly (needs fusion.enabled) [true or false]
+  enabled: true
+  # Examine the tiles changed since the last examination every this long, s (and the whole map once more at exit) [0.1 .. 3600.0]
+  interval_s: 3.0
+  # Niceness of the examination's thread: the LIO and the fusion come first [0 .. 19]
+  thread_nice: 10
+  # Surface cells: up to two planes are fitted in each cube of this edge, m [0.05 .. 5.0]
+  cell_size_m: 0.25
+  # A voxel lies on a cell's plane within this distance, m [0.001 .. 1.0]
+  plane_tolerance_m: 0.03
+  # Fewest voxels of a cell's plane (fewer: clutter, not examined) [3 .. 100000]
+  min_plane_voxels: 12
+  # Voxels this close to another surface (a corner, a step) are edges and are not examined, m [0.0 .. 1.0]
+  edge_margin_m: 0.06
+  # Background of a voxel: its surface's cells within this radius, m (wider than the largest anomaly, so that the surface's own temperature stays the most common one) [0.1 .. 20.0]
+  background_radius_m: 2.0
+  # Background: the most common temperature of the surface, within +-this (or twice the local scatter), degC [0.01 .. 10.0]
+  background_window_c: 0.2
+  # Cells whose planes differ by less than this belong to one surface, deg [0.1 .. 90.0]
+  same_surface_angle_deg: 15.0
+  # ... and whose centres lie this close to each other's plane, m [0.001 .. 1.0]
+  same_surface_offset_m: 0.05
+  # The camera's NETD, degC [0.0 .. 5.0]
+  camera_netd_c: 0.05
+  # A voxel is anomalous beyond this many standard deviations of its surface's local scatter (and its own noise) [1.0 .. 50.0]
+  detection_sigma: 4.0
+  # ... and at least this far from its background, degC [0.0 .. 50.0]
+  min_detection_delta_c: 0.25
+  # A cluster extends to where |dT| falls below this fraction of its peak [0.05 .. 0.95]
+  extent_fraction: 0.5
+  # Clusters whose peak |dT| is below this are not reported, degC [0.0 .. 50.0]
+  min_report_delta_c: 0.4
+  # Clusters smaller than this are not reported (cracks: see min_crack_length_m), m^2 [0.0 .. 1000.0]
+  min_report_area_m2: 0.05
+  # A cluster at most this wide ... [0.001 .. 1.0]
+  crack_max_width_m: 0.12
+  # ... and this many times longer than wide is a crack [1.0 .. 1000.0]
+  crack_min_aspect: 4.0
+  # Cracks shorter than this are not reported, m [0.0 .. 100.0]
+  min_crack_length_m: 0.3
+  # A warm cluster this elongated (wider than a crack) is a thermal bridge; a compact warm one a delamination [1.0 .. 1000.0]
+  bridge_min_aspect: 3.0
+  # Clusters at least this large ... [0.0 .. 1000.0]
+  reflection_min_area_m2: 0.5
+  # ... whose contrast rises from 25 % to 75 % of its peak within this distance are set aside as reflections (glass), m [0.0 .. 10.0]
+  reflection_max_edge_width_m: 0.05
+  # Clusters mostly within this distance of a reflection (a window's frame, its blurred edge) are not reported, m (0: off) [0.0 .. 2.0]
+  reflection_margin_m: 0.15
 # Rig name used as the DDS key of every sample; empty: host name [empty or 1..64 of A-Z a-z 0-9 _ . -]
 device_id: ""
 # DDS partition of the site this rig works on [1..64 of A-Z a-z 0-9 _ . -]
