@@ -116,6 +116,33 @@ async function main() {
   const voxelSizeM = ply.columns.voxel_size ? ply.columns.voxel_size[0] : 0.1;
   const index = new VoxelIndex(ply, voxelSizeM);
 
+  // The daemon's live anomalies (thermolio/anomaly) reach the page as markers on the model: each one's
+  // centroid lies on the model's surface (a voxel of model.ply within 6 cm), each has a label and a line in
+  // the panel, and their kinds and dT are the daemon's words and numbers.
+  await waitForView(page, 'the daemon\'s anomalies on the page',
+    (v, id) => v.anomalies.some((x) => x.device_id === id), { arg: DEVICE, timeoutMs: 60000 });
+  // One look at the state, the labels and the panel together (the daemon re-measures every few seconds).
+  const markers = await page.evaluate((id) => ({
+    anomalies: window.thermolioView.anomalies.filter((x) => x.device_id === id),
+    labels: [...document.querySelectorAll('#labels .label')].map((e) => e.textContent),
+    listed: document.querySelectorAll('#anomalies li:not(.muted)').length,
+  }), DEVICE);
+  const { anomalies } = markers;
+  log(`${anomalies.length} anomalies on the page: ${anomalies.map((a) => `${a.kind} ${a.delta_temperature_c.toFixed(2)}`).join(', ')}`);
+  for (const a of anomalies) {
+    check(['moisture', 'crack', 'delamination', 'thermal_bridge', 'unknown'].includes(a.kind), `anomaly kind ${a.kind}`);
+    check(Math.abs(a.delta_temperature_c) >= 0.25 && a.area_m2 > 0, `anomaly ${a.anomaly_id}: dT ${a.delta_temperature_c}, area ${a.area_m2}`);
+    const near = index.nearest(a.centroid_m);
+    check(near && near.distanceM < 0.06, `anomaly ${a.anomaly_id} at ${a.centroid_m} is ${near ? near.distanceM.toFixed(3) : 'far'} m from the model`);
+  }
+  check(markers.labels.length >= anomalies.length, `${markers.labels.length} marker labels for ${anomalies.length} anomalies`);
+  check(markers.listed === anomalies.length, `${markers.listed} anomalies listed in the panel for ${anomalies.length}`);
+  for (const a of anomalies) {
+    const sign = a.delta_temperature_c >= 0 ? '+' : '';
+    const text = `${a.kind} ${sign}${a.delta_temperature_c.toFixed(1)} °C`;
+    check(markers.labels.includes(text), `no marker label "${text}" (labels: ${markers.labels.join('; ')})`);
+  }
+
   // Fit the model, and let the auto range settle on it.
   await drawnAfter(page, () => page.click('#reset-view'));
   let lastRange = null;

@@ -451,6 +451,7 @@ window.thermolioView = Object.freeze({
   get currentRig() { return state.currentRig; },
   get rigs() { return Object.fromEntries([...state.perRig].map(([id, r]) => [id, rigSummary(id, r)])); },
   get lastCommandReply() { return copy(state.lastCommandReply); },
+  get anomalies() { return copy([...state.anomalies.values()]); },
   get palette() { return palette.snapshot(); },
   get tool() { return tools.mode; },
   get lastMeasurement() { return copy(tools.lastResult); },
