@@ -120,6 +120,30 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"map.tile_rate_hz", yaml_number(c.fusion.map.tile_rate_hz)},
       {"map.tile_budget_kbit_s", yaml_number(c.fusion.map.tile_budget_kbit_s)},
       {"map.tile_statistics", bool_text(c.fusion.map.tile_statistics)},
+      {"anomaly.enabled", bool_text(c.anomaly.enabled)},
+      {"anomaly.interval_s", yaml_number(c.anomaly.interval_s)},
+      {"anomaly.thread_nice", std::to_string(c.anomaly.thread_nice)},
+      {"anomaly.cell_size_m", yaml_number(c.anomaly.detection.cell_size_m)},
+      {"anomaly.plane_tolerance_m", yaml_number(c.anomaly.detection.plane_tolerance_m)},
+      {"anomaly.min_plane_voxels", std::to_string(c.anomaly.detection.min_plane_voxels)},
+      {"anomaly.edge_margin_m", yaml_number(c.anomaly.detection.edge_margin_m)},
+      {"anomaly.background_radius_m", yaml_number(c.anomaly.detection.background_radius_m)},
+      {"anomaly.background_window_c", yaml_number(c.anomaly.detection.background_window_c)},
+      {"anomaly.same_surface_angle_deg", yaml_number(c.anomaly.detection.same_surface_angle_deg)},
+      {"anomaly.same_surface_offset_m", yaml_number(c.anomaly.detection.same_surface_offset_m)},
+      {"anomaly.camera_netd_c", yaml_number(c.anomaly.detection.camera_netd_c)},
+      {"anomaly.detection_sigma", yaml_number(c.anomaly.detection.detection_sigma)},
+      {"anomaly.min_detection_delta_c", yaml_number(c.anomaly.detection.min_detection_delta_c)},
+      {"anomaly.extent_fraction", yaml_number(c.anomaly.detection.extent_fraction)},
+      {"anomaly.min_report_delta_c", yaml_number(c.anomaly.detection.min_report_delta_c)},
+      {"anomaly.min_report_area_m2", yaml_number(c.anomaly.detection.min_report_area_m2)},
+      {"anomaly.crack_max_width_m", yaml_number(c.anomaly.detection.crack_max_width_m)},
+      {"anomaly.crack_min_aspect", yaml_number(c.anomaly.detection.crack_min_aspect)},
+      {"anomaly.min_crack_length_m", yaml_number(c.anomaly.detection.min_crack_length_m)},
+      {"anomaly.bridge_min_aspect", yaml_number(c.anomaly.detection.bridge_min_aspect)},
+      {"anomaly.reflection_min_area_m2", yaml_number(c.anomaly.detection.reflection_min_area_m2)},
+      {"anomaly.reflection_max_edge_width_m", yaml_number(c.anomaly.detection.reflection_max_edge_width_m)},
+      {"anomaly.reflection_margin_m", yaml_number(c.anomaly.detection.reflection_margin_m)},
       {"preview.rate_hz", yaml_number(c.preview.rate_hz)},
       {"preview.encoding", c.preview.image.encoding == preview::PreviewEncoding::kJpeg ? "jpeg" : "png"},
       {"preview.jpeg_quality", std::to_string(c.preview.image.jpeg_quality)},
@@ -304,6 +328,30 @@ DaemonConfig non_default() {
   c.fusion.map.tile_rate_hz = 0.5;
   c.fusion.map.tile_budget_kbit_s = 800.0;
   c.fusion.map.tile_statistics = true;
+  c.anomaly.enabled = false;
+  c.anomaly.interval_s = 7.5;
+  c.anomaly.thread_nice = 15;
+  c.anomaly.detection.cell_size_m *= 1.5;
+  c.anomaly.detection.plane_tolerance_m *= 1.5;
+  c.anomaly.detection.min_plane_voxels += 3;
+  c.anomaly.detection.edge_margin_m *= 1.5;
+  c.anomaly.detection.background_radius_m *= 1.5;
+  c.anomaly.detection.background_window_c *= 1.5;
+  c.anomaly.detection.same_surface_angle_deg *= 1.5;
+  c.anomaly.detection.same_surface_offset_m *= 1.5;
+  c.anomaly.detection.camera_netd_c *= 1.5;
+  c.anomaly.detection.detection_sigma *= 1.5;
+  c.anomaly.detection.min_detection_delta_c *= 1.5;
+  c.anomaly.detection.extent_fraction *= 1.5;
+  c.anomaly.detection.min_report_delta_c *= 1.5;
+  c.anomaly.detection.min_report_area_m2 *= 1.5;
+  c.anomaly.detection.crack_max_width_m *= 1.5;
+  c.anomaly.detection.crack_min_aspect *= 1.5;
+  c.anomaly.detection.min_crack_length_m *= 1.5;
+  c.anomaly.detection.bridge_min_aspect *= 1.5;
+  c.anomaly.detection.reflection_min_area_m2 *= 1.5;
+  c.anomaly.detection.reflection_max_edge_width_m *= 1.5;
+  c.anomaly.detection.reflection_margin_m *= 1.5;
   c.preview.rate_hz = 2.0;
   c.preview.image.encoding = preview::PreviewEncoding::kJpeg;
   c.preview.image.jpeg_quality = 70;
