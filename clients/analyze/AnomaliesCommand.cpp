@@ -80,7 +80,8 @@ int run_anomalies(AnomaliesOptions o) {
   voxels.reserve(records.size());
   for (const fusion::VoxelRecord& r : records) {
     voxel_size_m = std::max(voxel_size_m, r.voxel_size_m);
-    voxels.push_back({r.position_m, r.temperature_c, r.temperature_std_c, r.observations});
+    voxels.push_back({r.position_m, r.temperature_c, r.temperature_std_c, r.observations,
+                      r.observations > 0 ? r.weight_sum / float(r.observations) : 1.0f});
   }
   std::fprintf(stderr, "%s: %s: %zu voxels of %.3f m; examining the surfaces\n", name, s.dir.c_str(), voxels.size(),
                voxel_size_m);

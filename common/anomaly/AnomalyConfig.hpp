@@ -33,6 +33,12 @@ struct AnomalyConfig {
                   "Cells whose planes differ by less than this belong to one surface, deg");
   double same_surface_offset_m = config::key(&same_surface_offset_m, "same_surface_offset_m", 0.05, {0.001, 1.0},
                                              "... and whose centres lie this close to each other's plane, m");
+  // A reading at grazing incidence is biased (emissivity falls off, the sky's reflection rises): a surface
+  // seen only that way, e.g. the far ground, looks colder than it is, so such voxels are not examined.
+  double min_observation_weight =
+      config::key(&min_observation_weight, "min_observation_weight", 0.1, {0.0, 1.0},
+                  "Voxels whose observations' mean quality weight (the fusion's incidence, range, border and "
+                  "blur factors) is below this are not examined");
   // --- detection ---------------------------------------------------------------------------------
   // The camera's NETD bounds a voxel's noise from below however many observations it averages.
   double camera_netd_c =

@@ -132,6 +132,7 @@ DetectionResult AnomalyDetector::detect(std::span<const SurfaceVoxel> voxels) co
       const std::int32_t p = patches.patch_of(static_cast<std::uint32_t>(i));
       if (p == SurfacePatches::kNoPatch || patches.is_edge(static_cast<std::uint32_t>(i))) continue;
       if (!excluded.empty() && excluded[i]) continue;
+      if (voxels[i].mean_weight < config_.min_observation_weight) continue;
       const PatchBackground& bg = backgrounds[static_cast<std::size_t>(p)];
       if (!bg.valid) continue;
       e.examined[i] = 1;

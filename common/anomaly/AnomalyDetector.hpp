@@ -35,6 +35,9 @@ struct SurfaceVoxel {
   float temperature_c = 0;
   float temperature_std_c = 0;
   std::uint32_t observations = 1;
+  // Mean quality weight of its observations (fusion::VoxelRecord weight_sum / observations; 1: unknown): the
+  // fusion's own rating of incidence, range, image border and motion blur.
+  float mean_weight = 1.0f;
 };
 
 struct DetectionResult {

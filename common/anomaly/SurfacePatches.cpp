@@ -158,6 +158,29 @@ void SurfacePatches::mark_edges(std::span<const Eigen::Vector3f> positions, cons
   const double cos_same = std::cos(config.same_surface_angle_deg * M_PI / 180.0);
   // A voxel is an edge when another surface's plane (a patch of a different orientation or offset, in its cell
   // or a neighbouring one) passes within the margin, inside that patch's cell grown by the margin.
+  // Clutter (a third plane in a cell: the next step of a stair; a railing's bars) is another surface too:
+  // voxels near a margin-sized cell holding several clutter voxels (not one stray return) are edges.
+  geometry::VoxelGrid<std::uint32_t> clutter_cells;
+  const auto margin_cell = [&](const Eigen::Vector3f& x) {
+    return geometry::voxel_key_of_scaled(Eigen::Vector3d(x.cast<double>() / margin));
+  };
+  for (std::size_t v = 0; v < positions.size(); ++v)
+    if (voxel_patch_[v] == kNoPatch) ++clutter_cells[clutter_cells.insert(margin_cell(positions[v])).first];
+  const auto is_clutter_cell = [&](const geometry::VoxelKey& k) {
+    const auto index = clutter_cells.find(k);
+    return index != geometry::VoxelGrid<std::uint32_t>::kNone &&
+           2 * clutter_cells[index] >= static_cast<std::uint32_t>(config.min_plane_voxels);
+  };
+  if (!clutter_cells.empty()) {
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+      if (voxel_patch_[v] == kNoPatch) continue;
+      const geometry::VoxelKey k = margin_cell(positions[v]);
+      for (int dx = -1; dx <= 1 && !edge_[v]; ++dx)
+        for (int dy = -1; dy <= 1 && !edge_[v]; ++dy)
+          for (int dz = -1; dz <= 1 && !edge_[v]; ++dz)
+            if (is_clutter_cell(k + geometry::VoxelKey{dx, dy, dz})) edge_[v] = 1;
+    }
+  }
   std::vector<std::uint32_t> others;
   for (std::size_t p = 0; p < patches_.size(); ++p) {
     const SurfacePatch& patch = patches_[p];

@@ -114,7 +114,8 @@ void AnomalyPublisher::examine(bool all) {
           for (int dz = -reach; dz <= reach; ++dz) wanted.insert({k.ix + dx, k.iy + dy, k.iz + dz});
     for (const fusion::TileKey& k : wanted)
       for (const fusion::VoxelRecord& r : map.tile_voxels(k))
-        voxels.push_back({r.position_m, r.temperature_c, r.temperature_std_c, r.observations});
+        voxels.push_back({r.position_m, r.temperature_c, r.temperature_std_c, r.observations,
+                          r.observations > 0 ? r.weight_sum / float(r.observations) : 1.0f});
   });
   if (changed.empty()) return;
   const anomaly::DetectionResult result = anomaly::AnomalyDetector(config_.detection, voxel_size_m).detect(voxels);
