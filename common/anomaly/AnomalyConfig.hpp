@@ -59,6 +59,11 @@ struct AnomalyConfig {
   double min_report_area_m2 = config::key(&min_report_area_m2, "min_report_area_m2", 0.05, {0.0, 1000.0},
                                           "Clusters smaller than this are not reported (cracks: see "
                                           "min_crack_length_m), m^2");
+  // Moisture, cracks and hollow layers change a surface's temperature by a few degrees; a shadow's edge on a
+  // sunlit road or a heat source (a lamp, an exhaust) by tens.
+  double max_defect_delta_c =
+      config::key(&max_defect_delta_c, "max_defect_delta_c", 8.0, {0.1, 200.0},
+                  "Clusters whose mean |dT| exceeds this are set aside (a sun/shade boundary, a heat source), degC");
   // --- kinds -------------------------------------------------------------------------------------
   double crack_max_width_m = config::key(&crack_max_width_m, "crack_max_width_m", 0.12, {0.001, 1.0},
                                          "A cluster at most this wide ...");
@@ -69,15 +74,17 @@ struct AnomalyConfig {
   double bridge_min_aspect = config::key(&bridge_min_aspect, "bridge_min_aspect", 3.0, {1.0, 1000.0},
                                          "A warm cluster this elongated (wider than a crack) is a thermal bridge; "
                                          "a compact warm one a delamination");
-  // Glass and polished metal mirror their surroundings: large regions of uniform, offset temperature with
-  // sharp edges. Material defects have soft edges (heat spreads), so a large sharp-edged region is set
-  // aside as a likely reflection rather than reported.
-  double reflection_min_area_m2 = config::key(&reflection_min_area_m2, "reflection_min_area_m2", 0.5, {0.0, 1000.0},
-                                              "Clusters at least this large ...");
+  // Material defects have soft edges (heat spreads); glass and polished metal mirror their surroundings and
+  // shadows fall on sunlit surfaces with sharp ones. A cluster (not a crack) whose contrast rises from 25 % to
+  // 75 % of its peak within reflection_max_edge_width_m is set aside; a large one is also a reflection that
+  // leaves every background.
   double reflection_max_edge_width_m =
-      config::key(&reflection_max_edge_width_m, "reflection_max_edge_width_m", 0.05, {0.0, 10.0},
-                  "... whose contrast rises from 25 % to 75 % of its peak within this distance are set aside "
-                  "as reflections (glass), m");
+      config::key(&reflection_max_edge_width_m, "reflection_max_edge_width_m", 0.04, {0.0, 10.0},
+                  "Clusters (not cracks) whose contrast rises from 25 % to 75 % of its peak within this distance "
+                  "are set aside: reflections (glass) and shadows, m");
+  double reflection_min_area_m2 =
+      config::key(&reflection_min_area_m2, "reflection_min_area_m2", 0.5, {0.0, 1000.0},
+                  "Sharp-edged clusters at least this large are reflections and leave every background, m^2");
   double reflection_margin_m =
       config::key(&reflection_margin_m, "reflection_margin_m", 0.15, {0.0, 2.0},
                   "Clusters mostly within this distance of a reflection (a window's frame, its blurred edge) are "

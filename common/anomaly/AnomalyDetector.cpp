@@ -6,7 +6,6 @@
 #include <deque>
 #include <limits>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "common/anomaly/SurfaceBackground.hpp"
 #include "common/anomaly/SurfacePatches.hpp"
@@ -69,16 +68,41 @@ class VoxelIndex {
 };
 
 // Area of points on a plane: the number of distinct cells of edge cell_m they fall in on the plane's axes.
+// Area of points on a plane: the cells of edge cell_m they fall in on the plane's axes, after a closing
+// (dilate, then erode, by one cell): the LiDAR's scan lines leave gaps of a cell or two between the voxels of
+// a surface seen once, and an area that counted only occupied cells would shrink with the sampling.
 double area_on_plane(std::span<const Eigen::Vector3d> points, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
                      double cell_m) {
-  std::unordered_set<std::uint64_t> cells;
+  if (points.empty()) return 0;
+  std::vector<std::pair<std::int64_t, std::int64_t>> cells;
   cells.reserve(points.size());
+  std::int64_t u0 = std::numeric_limits<std::int64_t>::max(), v0 = u0, u1 = std::numeric_limits<std::int64_t>::min(), v1 = u1;
   for (const Eigen::Vector3d& p : points) {
     const auto iu = static_cast<std::int64_t>(std::floor(p.dot(u) / cell_m));
     const auto iv = static_cast<std::int64_t>(std::floor(p.dot(v) / cell_m));
-    cells.insert((static_cast<std::uint64_t>(iu) << 32) ^ (static_cast<std::uint64_t>(iv) & 0xFFFFFFFFULL));
+    cells.emplace_back(iu, iv);
+    u0 = std::min(u0, iu), u1 = std::max(u1, iu), v0 = std::min(v0, iv), v1 = std::max(v1, iv);
   }
-  return static_cast<double>(cells.size()) * cell_m * cell_m;
+  // A raster with a border of two cells, so the dilation never leaves it.
+  const std::int64_t w = u1 - u0 + 5, h = v1 - v0 + 5;
+  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(w * h), 0), dilated(occupied.size(), 0);
+  for (const auto& [iu, iv] : cells) occupied[static_cast<std::size_t>((iv - v0 + 2) * w + (iu - u0 + 2))] = 1;
+  for (std::int64_t y = 1; y + 1 < h; ++y)
+    for (std::int64_t x = 1; x + 1 < w; ++x) {
+      std::uint8_t any = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) any |= occupied[static_cast<std::size_t>((y + dy) * w + x + dx)];
+      dilated[static_cast<std::size_t>(y * w + x)] = any;
+    }
+  std::size_t count = 0;
+  for (std::int64_t y = 1; y + 1 < h; ++y)
+    for (std::int64_t x = 1; x + 1 < w; ++x) {
+      std::uint8_t all = 1;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) all &= dilated[static_cast<std::size_t>((y + dy) * w + x + dx)];
+      count += all;
+    }
+  return static_cast<double>(count) * cell_m * cell_m;
 }
 
 double quantile(std::vector<double> values, double q) {
@@ -239,16 +263,24 @@ DetectionResult AnomalyDetector::detect(std::span<const SurfaceVoxel> voxels) co
       if (a.kind == AnomalyKind::kCrack ? a.length_m < config_.min_crack_length_m
                                         : a.area_m2 < config_.min_report_area_m2)
         continue;
-      const bool sharp_and_large =
-          a.area_m2 >= config_.reflection_min_area_m2 && a.edge_width_m <= config_.reflection_max_edge_width_m;
+      if (std::abs(a.delta_temperature_c) > config_.max_defect_delta_c) {
+        set_aside.push_back({a.centroid_m, a.area_m2, a.delta_temperature_c, a.edge_width_m,
+                             "stronger than a material defect: a sun and shade boundary or a heat source"});
+        continue;
+      }
+      // Heat spreads in a material, so a defect's contrast fades over centimetres; a sharp edge belongs to a
+      // reflection or a shadow. Large sharp regions (window glass) also leave every background.
+      const bool sharp = a.kind != AnomalyKind::kCrack && a.edge_width_m <= config_.reflection_max_edge_width_m;
+      const bool sharp_and_large = sharp && a.area_m2 >= config_.reflection_min_area_m2;
       const bool rest_of_reflection = a.kind != AnomalyKind::kCrack && touched_reflection_c != 0 &&
                                       (touched_reflection_c > 0) == warm &&
                                       std::abs(a.delta_temperature_c) >= 0.5 * std::abs(touched_reflection_c);
-      if (sharp_and_large || rest_of_reflection) {
+      if (sharp || rest_of_reflection) {
         set_aside.push_back({a.centroid_m, a.area_m2, a.delta_temperature_c, a.edge_width_m,
-                             sharp_and_large ? "large region with a sharp edge: a reflection (glass, metal)"
-                                             : "the rest of a reflection next to it"});
-        if (reflection_out)
+                             sharp_and_large      ? "large region with a sharp edge: a reflection (glass, metal)"
+                             : rest_of_reflection ? "the rest of a reflection next to it"
+                                                  : "a sharp edge: a reflection or a shadow, not a material defect"});
+        if (reflection_out && (sharp_and_large || rest_of_reflection))
           for (std::uint32_t i : grown) (*reflection_out)[i] = static_cast<float>(a.delta_temperature_c);
         continue;
       }

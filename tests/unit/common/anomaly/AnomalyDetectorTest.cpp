@@ -1,5 +1,6 @@
 // The detector against analytic truth: a 6 m x 3 m wall (x = 0, facing -x) of 2 cm voxels at 20 degC with
-// 30 mK of noise, standing on a floor at 15 degC; on the wall a cold round patch, a warm round patch, a
+// 30 mK of noise, standing on a floor at 15 degC; on the wall a cold round patch, a warm round patch (soft
+// edges of 15 cm, as heat spreads in a material), a
 // crack (a narrow cold line) and a sharp-edged cold rectangle (a window mirroring the sky). Each defect's
 // contrast is full up to r - edge/2 and falls smoothly to 0 at r + edge/2, as the simulator draws them, so
 // its half-maximum contour is the circle of radius r.
@@ -43,8 +44,8 @@ Scene make_scene(bool with_window) {
     for (double z = 0.01; z < 3.0; z += kVoxel) {
       const Eigen::Vector2d p(y, z);
       double t = 20.0;
-      t += -1.2 * smoothstep_weight((p - s.cold_centre).norm(), s.cold_radius, 0.1);
-      t += 1.0 * smoothstep_weight((p - s.warm_centre).norm(), s.warm_radius, 0.08);
+      t += -1.2 * smoothstep_weight((p - s.cold_centre).norm(), s.cold_radius, 0.15);
+      t += 1.0 * smoothstep_weight((p - s.warm_centre).norm(), s.warm_radius, 0.15);
       t += -0.8 * smoothstep_weight(distance_to_segment(p, s.crack_from, s.crack_to), s.crack_width / 2, 0.0);
       if (with_window && (p.array() >= s.window_lo.array()).all() && (p.array() <= s.window_hi.array()).all())
         t = 17.0;
