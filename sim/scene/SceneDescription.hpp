@@ -102,7 +102,7 @@ struct SurfaceSpec {
                                            kSurfaceComponentNames, "Structural class (segmentation truth)");
 };
 
-enum class DefectKind { kMoisture, kCrack, kDelamination };
+enum class DefectKind { kMoisture, kCrack, kDelamination, kThermalBridge };
 
 // A defect changes the temperature of one surface near a point or a line segment. Its weight is 1 up to
 // half_width - edge/2 from the segment, falls smoothly (smoothstep) to 0 at half_width + edge/2, and is 0
@@ -111,7 +111,8 @@ struct DefectSpec {
   DefectKind kind = config::key(&kind, "kind", DefectKind::kMoisture,
                                 {{DefectKind::kMoisture, "moisture"},
                                  {DefectKind::kCrack, "crack"},
-                                 {DefectKind::kDelamination, "delamination"}},
+                                 {DefectKind::kDelamination, "delamination"},
+                                 {DefectKind::kThermalBridge, "thermal_bridge"}},
                                 "Kind of defect", config::required);
   std::string surface =
       config::key(&surface, "surface", "", "The surface it is on (its name)", config::required);
@@ -130,6 +131,8 @@ struct DefectSpec {
   double edge_softness_m =
       config::key(&edge_softness_m, "edge_softness_m", 0.1, {0.0, 100.0}, "Width of the soft edge, m");
   // moisture, crack: signed change in degC (wet and cracked concrete is usually colder: negative).
+  // thermal_bridge: signed change in degC where a slab, a lintel or a column carries heat through the
+  // insulation (warmer outside when the inside is the warmer side, e.g. at night).
   // delamination: the contrast at the warmest time of the day (positive, 0 .. 20); it scales with the heat
   // flow.
   double delta_t_c =

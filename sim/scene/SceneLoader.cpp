@@ -100,7 +100,9 @@ void check_defect(DefectSpec& d, const std::string& at, const Given& given,
                  "value " + config::format_value(d.edge_softness_m) + " is out of range; allowed 0.0 .. 1.0");
   } else {
     // A round patch at centre_m, or a streak (water running down a wall) from from_m to to_m.
-    given.refuse(at + ".width_m", d.kind == DefectKind::kMoisture ? "moisture" : "a delamination");
+    given.refuse(at + ".width_m", d.kind == DefectKind::kMoisture       ? "moisture"
+                                  : d.kind == DefectKind::kThermalBridge ? "a thermal bridge"
+                                                                         : "a delamination");
     if (given.has(at + ".centre_m")) {
       if (given.has(at + ".from_m") || given.has(at + ".to_m"))
         given.fail(at + ".centre_m", "give either centre_m or from_m and to_m");

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Anomaly detection speed on what a user runs: the demo's own walk (the simulator's default scene and
-# trajectory, the overpass at 12:45) and the hall walk at 22:10, camera at its default 50 Hz, replayed into
+# trajectory, the overpass at 12:45), the hall walk at 22:10 and the residential block (thermal bridges), camera at its default 50 Hz, replayed into
 # sessions with the default daemon config. Prints per scene: voxels, the offline `thermolio-analyze
 # anomalies` time (its own load/detect split and the wall clock), anomalies and set-aside regions, and the
 # daemon's live examinations during the replay (count, the last one's voxels and seconds).
@@ -13,7 +13,7 @@ trap 'rm -rf "$work"' EXIT
 export CYCLONEDDS_URI="file://$top/deploy/cyclonedds/loopback.xml,<Domain Id=\"$(( 150 + RANDOM % 50 ))\"/>"
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 printf "%-22s %9s %8s %8s %8s %9s %9s  %s\n" scene voxels load_s detect_s wall_s anomalies set_aside "live examinations"
-for run in "overpass::" "hall:hall-walk:32"; do
+for run in "overpass::" "hall:hall-walk:32" "residential:residential-walk:30"; do
   IFS=: read -r scene trajectory duration <<< "$run"
   args=(--scene "$scene" --seed 5 --record "$work/$scene.mcap")
   [[ -n "$trajectory" ]] && args+=(--trajectory "$trajectory")
