@@ -51,6 +51,25 @@ thermolio_library(thermolio_analyze_foxglove
   PUBLIC_LINK thermolio_common_codec thermolio_common_dds thermolio_idl
   PRIVATE_LINK thermolio_foxglove_idl thermolio_common_mcap Eigen3::Eigen)
 
+# Registration of one session onto another (`align`, issue 13 section 2): one stage per file in align/, the
+# pipeline (SessionAligner) only wires them. PCL (normals, FPFH, kd-trees, GICP) stays inside this target's
+# .cpp files: its include folders are private, and SYSTEM keeps their warnings out of -Werror.
+find_package(PCL 1.10 REQUIRED COMPONENTS common features registration search kdtree filters sample_consensus)
+thermolio_library(thermolio_analyze_align
+  SOURCES
+    align/AlignCloud.cpp
+    align/CloudNormals.cpp
+    align/GlobalSearch.cpp
+    align/FineRegistration.cpp
+    align/SurfaceAgreement.cpp
+    align/FreeSpaceCheck.cpp
+    align/AlignmentAcceptance.cpp
+    align/SessionAligner.cpp
+  PUBLIC_LINK thermolio_analyze_trajectory thermolio_common_fusion thermolio_common_geometry
+              thermolio_common_config Eigen3::Eigen
+  PRIVATE_LINK ${PCL_LIBRARIES})
+target_include_directories(thermolio_analyze_align SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
           SessionsCommand.cpp
