@@ -1,6 +1,6 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
 # file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`, FoxgloveCommand: `foxglove`,
-# SessionsCommand: `sessions`).
+# SessionsCommand: `sessions`, AlignCommand: `align`).
 # The maths live in trajectory/ (pure computation, no I/O but file reading), the plot beside them in its own
 # target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
@@ -72,8 +72,8 @@ target_include_directories(thermolio_analyze_align SYSTEM PRIVATE ${PCL_INCLUDE_
 
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
-          SessionsCommand.cpp
+          SessionsCommand.cpp AlignCommand.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove
-       thermolio_common_mapio thermolio_common_session
+       thermolio_analyze_session thermolio_analyze_align thermolio_common_mapio thermolio_common_session
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)

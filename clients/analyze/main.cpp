@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <vector>
 
+#include "clients/analyze/AlignCommand.hpp"
 #include "clients/analyze/ExportCommand.hpp"
 #include "clients/analyze/FoxgloveCommand.hpp"
 #include "clients/analyze/RenderCommand.hpp"
@@ -21,6 +22,6 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Subcommand> commands{add_traj_command(app), add_export_command(app),
                                          add_render_command(app), add_foxglove_command(app),
-                                         add_sessions_command(app)};
+                                         add_sessions_command(app), add_align_command(app)};
   return thermolio::cli::run_subcommands(app, commands, "thermolio-analyze", argc, argv);
 }
