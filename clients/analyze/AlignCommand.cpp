@@ -110,6 +110,7 @@ nlohmann::json result_json(const align::AlignResult& r, const align::AlignConfig
     hypotheses.push_back({{"yaw_deg", h.global.yaw_deg},
                           {"support", h.global.inlier_keypoints},
                           {"refined", h.refined},
+                          {"joins", h.joins},
                           {"coarse_overlap", h.coarse_overlap_fraction}});
   }
   j["global"] = {{"keypoints_a", r.keypoints_a},

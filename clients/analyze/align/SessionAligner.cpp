@@ -93,15 +93,20 @@ AlignResult SessionAligner::align(const SessionMap& a, const SessionMap& b) cons
     return result;
   }
 
-  // 3. Coarse GICP of the best poses; the one laying most of B onto A goes on to the fine level.
+  // 3. Coarse GICP of the best poses. Hypotheses it brings to one pose are one basin, represented by the
+  // best supported of them (they come best first); the basin laying most of B onto A goes on to the fine
+  // level from its best member's coarse pose.
   begin_stage("gicp_coarse", "GICP on the coarse level");
   FineRegistration gicp(c.gicp, a_coarse, b_coarse, a_fine, b_fine);
   const SurfaceIndex a_coarse_index(a_coarse);
   const AgreementTolerance coarse_tolerance{c.coarse_neighbour_distance_m, c.coarse_surface_distance_m};
+  const auto same_pose = [&](const Eigen::Isometry3d& x, const Eigen::Isometry3d& y) {
+    return rms_displacement_m<Eigen::Vector3f>(b_coarse.points_m, x, y) < c.global.hypothesis_separation_m;
+  };
   const std::size_t refine =
       std::min<std::size_t>(result.hypotheses.size(), static_cast<std::size_t>(c.refined_hypotheses));
   std::vector<int> iterations(refine, 0);
-  double best_overlap = -1;
+  int start = -1;  // the member of the chosen basin with the best coarse overlap
   for (std::size_t i = 0; i < refine; ++i) {
     HypothesisOutcome& h = result.hypotheses[i];
     const RefinementStep step = gicp.refine_coarse(h.global.a_from_b);
@@ -110,25 +115,29 @@ AlignResult SessionAligner::align(const SessionMap& a, const SessionMap& b) cons
     h.coarse_overlap_fraction =
         a_coarse_index.agreement(b_coarse, h.coarse, coarse_tolerance).overlap_fraction;
     iterations[i] = step.iterations;
-    if (h.coarse_overlap_fraction > best_overlap) {
-      best_overlap = h.coarse_overlap_fraction;
-      result.chosen_hypothesis = static_cast<int>(i);
+    for (std::size_t j = 0; j < i && h.joins < 0; ++j) {
+      const HypothesisOutcome& earlier = result.hypotheses[j];
+      if (earlier.joins < 0 && same_pose(h.coarse, earlier.coarse)) h.joins = static_cast<int>(j);
+    }
+    if (start < 0 || h.coarse_overlap_fraction >
+                         result.hypotheses[static_cast<std::size_t>(start)].coarse_overlap_fraction) {
+      start = static_cast<int>(i);
+      result.chosen_hypothesis = h.joins < 0 ? static_cast<int>(i) : h.joins;
     }
   }
   end_stage();
   const HypothesisOutcome& chosen = result.hypotheses[static_cast<std::size_t>(result.chosen_hypothesis)];
-  result.coarse_iterations = iterations[static_cast<std::size_t>(result.chosen_hypothesis)];
+  const HypothesisOutcome& fine_start = result.hypotheses[static_cast<std::size_t>(start)];
+  result.coarse_iterations = iterations[static_cast<std::size_t>(start)];
 
-  // The runner-up: the best-supported other pose that did not refine onto the chosen one.
+  // The runner-up: the best-supported pose of another basin (or not refined, and elsewhere).
   AlignmentFigures& f = result.figures;
   f.global_support = chosen.global.inlier_keypoints;
   for (std::size_t i = 0; i < result.hypotheses.size(); ++i) {
-    if (static_cast<int>(i) == result.chosen_hypothesis) continue;
     const HypothesisOutcome& h = result.hypotheses[i];
-    const Eigen::Isometry3d& pose = h.refined ? h.coarse : h.global.a_from_b;
-    if (rms_displacement_m<Eigen::Vector3f>(b_coarse.points_m, pose, chosen.coarse) <
-        c.global.hypothesis_separation_m)
-      continue;
+    const int basin = h.joins < 0 ? static_cast<int>(i) : h.joins;
+    if (basin == result.chosen_hypothesis) continue;
+    if (same_pose(h.refined ? h.coarse : h.global.a_from_b, fine_start.coarse)) continue;
     f.runner_up_support = std::max(f.runner_up_support, h.global.inlier_keypoints);
   }
   f.peak_ratio = f.runner_up_support == 0
@@ -137,7 +146,7 @@ AlignResult SessionAligner::align(const SessionMap& a, const SessionMap& b) cons
 
   // 4. Fine GICP.
   begin_stage("gicp_fine", "GICP on the fine level");
-  const RefinementStep fine = gicp.refine_fine(chosen.coarse);
+  const RefinementStep fine = gicp.refine_fine(fine_start.coarse);
   result.a_from_b = fine.a_from_b;
   result.fine_iterations = fine.iterations;
   end_stage();

@@ -4,8 +4,9 @@
 //   1. both maps thinned to a fine and a coarse level (AlignCloud), normals on each (CloudNormals);
 //   2. global search over yaw and translation on the coarse level (GlobalSearch: gravity is known in both
 //      frames, z up, so roll and pitch are not searched);
-//   3. the best `refined_hypotheses` poses refined by GICP on the coarse level (FineRegistration); the one
-//      that lays most of B onto A's surface is kept, then refined by GICP on the fine level;
+//   3. the best `refined_hypotheses` poses refined by GICP on the coarse level (FineRegistration); those
+//      it brings to one pose count as one, and the pose that lays most of B onto A's surface is refined by
+//      GICP on the fine level;
 //   4. the figures at the final pose (SurfaceAgreement, FreeSpaceCheck, tilt, refinement, peak ratio)
 //      and the verdict (AlignmentAcceptance): trustworthy, or the reasons why not.
 // The result always carries the best pose found and its figures; a caller must not use the pose unless
@@ -74,6 +75,9 @@ struct HypothesisOutcome {
   Eigen::Isometry3d coarse = Eigen::Isometry3d::Identity();  // after GICP on the coarse level (if refined)
   bool refined = false;
   double coarse_overlap_fraction = 0;
+  // The better-supported hypothesis whose coarse pose this one's coarse pose coincides with (GICP brought
+  // both into one basin: one pose, not a rival), or -1.
+  int joins = -1;
 };
 
 struct StageTime {
@@ -89,8 +93,10 @@ struct AlignResult {
   std::vector<std::string> warnings;  // e.g. a check that could not run
   std::size_t fine_points_a = 0, fine_points_b = 0, coarse_points_a = 0, coarse_points_b = 0;
   std::size_t keypoints_a = 0, keypoints_b = 0, pairs = 0;
-  std::vector<HypothesisOutcome> hypotheses;  // the global search's, best first
-  int chosen_hypothesis = -1;                 // index into hypotheses
+  std::vector<HypothesisOutcome> hypotheses;  // the global search's, best supported first
+  // Index into hypotheses: the best supported of the basin whose coarse pose laid most of B onto A. The
+  // refinement checks compare the final pose with its global pose.
+  int chosen_hypothesis = -1;
   int coarse_iterations = 0, fine_iterations = 0;
   std::vector<StageTime> stages;
 };
