@@ -84,6 +84,9 @@ nlohmann::json result_json(const align::AlignResult& r, const align::AlignConfig
       {"points_b", s.points},
       {"constraint", s.weakest_constraint},
       {"constraint_weakest_direction", s.weakest_direction},
+      {"structure_points", f.structure.points},
+      {"structure_overlap", f.structure.overlap_fraction},
+      {"structure_ratio", f.structure_ratio},
       {"yaw_deg", f.yaw_deg},
       {"tilt_deg", f.tilt_deg},
       {"translation_m", ok ? nlohmann::json{t.x(), t.y(), t.z()} : nlohmann::json(nullptr)},
@@ -99,6 +102,7 @@ nlohmann::json result_json(const align::AlignResult& r, const align::AlignConfig
   j["limits"] = {{"min_overlap", acc.min_overlap_fraction},
                  {"max_rmse_m", acc.max_rmse_m},
                  {"min_constraint", acc.min_constraint},
+                 {"min_structure_ratio", acc.min_structure_ratio},
                  {"max_tilt_deg", acc.max_tilt_deg},
                  {"max_refinement_turn_deg", acc.max_refinement_turn_deg},
                  {"max_refinement_shift_m", acc.max_refinement_shift_m},
@@ -143,12 +147,13 @@ std::string figures_line(const align::AlignResult& r) {
   char line[512];
   std::snprintf(
       line, sizeof line,
-      "overlap %.3f, RMSE %.4f m, constraint %.4f (weakest %s), tilt %.2f deg, GICP from the global pose "
-      "%.2f deg / %.2f m, peak ratio %.2f (%zu vs %zu), free space A through B %s, B through A %s",
+      "overlap %.3f, RMSE %.4f m, constraint %.4f (weakest %s), structure %.3f (ratio %.2f), tilt %.2f deg, "
+      "GICP from the global pose %.2f deg / %.2f m, peak ratio %.2f (%zu vs %zu), free space A through B %s, "
+      "B through A %s",
       s.overlap_fraction, s.rmse_m, s.weakest_constraint,
-      s.weakest_direction.empty() ? "-" : s.weakest_direction.c_str(), f.tilt_deg, f.refinement_turn_deg,
-      f.refinement_shift_m, f.peak_ratio, f.global_support, f.runner_up_support,
-      fs(f.a_sees_through_b).c_str(), fs(f.b_sees_through_a).c_str());
+      s.weakest_direction.empty() ? "-" : s.weakest_direction.c_str(), f.structure.overlap_fraction,
+      f.structure_ratio, f.tilt_deg, f.refinement_turn_deg, f.refinement_shift_m, f.peak_ratio,
+      f.global_support, f.runner_up_support, fs(f.a_sees_through_b).c_str(), fs(f.b_sees_through_a).c_str());
   return line;
 }
 

@@ -7,6 +7,9 @@ namespace thermolio::analyze::align {
 
 namespace {
 
+// Fewer structure points than this: the structure rule does not apply.
+constexpr std::size_t kMinStructurePoints = 50;
+
 std::string format(const char* pattern, double a, double b) {
   char text[256];
   std::snprintf(text, sizeof text, pattern, a, b);
@@ -30,6 +33,12 @@ std::vector<std::string> refusal_reasons(const AlignmentFigures& f, const Accept
                          "the pose along ",
                          s.weakest_constraint, c.min_constraint) +
                   s.weakest_direction);
+  // Too few structure points to judge by (a scene of bare planes): the constraint rule speaks for it.
+  if (f.structure.points >= kMinStructurePoints && !(f.structure_ratio >= c.min_structure_ratio))
+    why.push_back(
+        format("B's structure (edges, corners, posts) lies on A's surface only %.2f times as often as "
+               "all of B (needs %.2f): planes agree, the rest does not",
+               f.structure_ratio, c.min_structure_ratio));
   if (!(f.tilt_deg <= c.max_tilt_deg))
     why.push_back(format("tilt %.2f deg between the gravity-aligned frames, above %.2f deg", f.tilt_deg,
                          c.max_tilt_deg));

@@ -156,6 +156,14 @@ AlignResult SessionAligner::align(const SessionMap& a, const SessionMap& b) cons
   const SurfaceIndex a_fine_index(a_fine);
   f.agreement =
       a_fine_index.agreement(b_fine, result.a_from_b, {c.neighbour_distance_m, c.surface_distance_m});
+  // The structure: B's points whose neighbourhood is not flat (edges, corners, posts, steps).
+  AlignCloud structure;
+  for (std::size_t i = 0; i < b_fine.size(); ++i)
+    if (b_fine.curvature[i] > c.structure_min_curvature) structure.points_m.push_back(b_fine.points_m[i]);
+  f.structure =
+      a_fine_index.agreement(structure, result.a_from_b, {c.neighbour_distance_m, c.surface_distance_m});
+  f.structure_ratio =
+      f.agreement.overlap_fraction > 0 ? f.structure.overlap_fraction / f.agreement.overlap_fraction : 0;
   f.yaw_deg = yaw_deg_of(result.a_from_b);
   f.tilt_deg = std::acos(std::clamp(result.a_from_b.linear()(2, 2), -1.0, 1.0)) * kDegPerRad;
   f.refinement_turn_deg = std::abs(wrapped_deg(f.yaw_deg - chosen.global.yaw_deg));

@@ -7,8 +7,9 @@
 //   3. the best `refined_hypotheses` poses refined by GICP on the coarse level (FineRegistration); those
 //      it brings to one pose count as one, and the pose that lays most of B onto A's surface is refined by
 //      GICP on the fine level;
-//   4. the figures at the final pose (SurfaceAgreement, FreeSpaceCheck, tilt, refinement, peak ratio)
-//      and the verdict (AlignmentAcceptance): trustworthy, or the reasons why not.
+//   4. the figures at the final pose (SurfaceAgreement of all of B and of its structure, FreeSpaceCheck,
+//      tilt, refinement, peak ratio) and the verdict (AlignmentAcceptance): trustworthy, or the reasons why
+//      not.
 // The result always carries the best pose found and its figures; a caller must not use the pose unless
 // `trustworthy`.
 //
@@ -52,6 +53,9 @@ struct AlignConfig {
                   "Fine agreement (overlap, RMSE): a point of B needs a point of A within this ...");
   double surface_distance_m = config::key(&surface_distance_m, "surface_distance_m", 0.05, {0.001, 5.0},
                                           "... and lies within this of A's surface, m");
+  double structure_min_curvature =
+      config::key(&structure_min_curvature, "structure_min_curvature", 0.08, {0.0, 0.34},
+                  "B's structure (edges, corners, posts): fine points whose surface variation is above this");
   GlobalSearchConfig global = config::group(&global, "global");
   FineRegistrationConfig gicp = config::group(&gicp, "gicp");
   FreeSpaceConfig free_space = config::group(&free_space, "free_space");

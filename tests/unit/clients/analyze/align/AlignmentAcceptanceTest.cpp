@@ -19,6 +19,10 @@ AlignmentFigures good_figures() {
   f.agreement.fitness_m2 = 0.015 * 0.015;
   f.agreement.weakest_constraint = 0.1;
   f.agreement.weakest_direction = "y";
+  f.structure.points = 200;
+  f.structure.inliers = 160;
+  f.structure.overlap_fraction = 0.8;
+  f.structure_ratio = 0.8 / 0.7;
   f.tilt_deg = 0.4;
   f.refinement_turn_deg = 0.2;
   f.refinement_shift_m = 0.1;
@@ -55,23 +59,29 @@ TEST(AlignmentAcceptance, EachFigureBeyondItsLimitIsRefusedByName) {
   f.agreement.weakest_constraint = 0.004;
   expect_one_refusal(f, "along y");
   f = good_figures();
+  f.structure_ratio = 0.4;
+  expect_one_refusal(f, "structure (edges, corners, posts) lies on A's surface only 0.40 times");
+  // Too few structure points to judge: no refusal from them.
+  f.structure.points = 10;
+  EXPECT_TRUE(refusal_reasons(f, AcceptanceConfig{}).empty());
+  f = good_figures();
   f.tilt_deg = 2.5;
   expect_one_refusal(f, "tilt 2.50 deg");
   f = good_figures();
-  f.refinement_turn_deg = 8;
-  expect_one_refusal(f, "turned the global pose by 8.00 deg");
+  f.refinement_turn_deg = 4;
+  expect_one_refusal(f, "turned the global pose by 4.00 deg");
   f = good_figures();
-  f.refinement_shift_m = 1.5;
-  expect_one_refusal(f, "moved the global pose by 1.50 m");
+  f.refinement_shift_m = 0.9;
+  expect_one_refusal(f, "moved the global pose by 0.90 m");
   f = good_figures();
-  f.peak_ratio = 1.1;
+  f.peak_ratio = 1.05;
   expect_one_refusal(f, "ambiguous");
   f = good_figures();
-  f.a_sees_through_b->conflict_fraction = 0.2;
-  expect_one_refusal(f, "A's LiDAR saw through 0.200");
+  f.a_sees_through_b->conflict_fraction = 0.05;
+  expect_one_refusal(f, "A's LiDAR saw through 0.050");
   f = good_figures();
-  f.b_sees_through_a->conflict_fraction = 0.2;
-  expect_one_refusal(f, "B's LiDAR saw through 0.200");
+  f.b_sees_through_a->conflict_fraction = 0.05;
+  expect_one_refusal(f, "B's LiDAR saw through 0.050");
 }
 
 TEST(AlignmentAcceptance, NotANumberNeverPasses) {
