@@ -34,6 +34,22 @@ foreach(script ${_itests})
     string(REPLACE "," ";" _lock "${_lock}")
     set_tests_properties(integration.${name} PROPERTIES RESOURCE_LOCK "${_lock}")
   endif()
-  # Re-run cmake when a script's header changes (a new or dropped lock).
+  # A script that takes minutes (several simulated sessions, heavy analysis) says so in a line
+  # `# labels: slow` (more labels comma-separated), so that `ctest -L integration -LE slow` leaves it out; a
+  # line `# timeout-s: N` raises its time limit above the default.
+  file(STRINGS ${script} _labels REGEX "^# labels: ")
+  if(_labels)
+    list(GET _labels 0 _label)
+    string(REGEX REPLACE "^# labels: *" "" _label "${_label}")
+    string(REPLACE "," ";" _label "${_label}")
+    set_tests_properties(integration.${name} PROPERTIES LABELS "integration;${_label}")
+  endif()
+  file(STRINGS ${script} _timeout REGEX "^# timeout-s: [0-9]+")
+  if(_timeout)
+    list(GET _timeout 0 _seconds)
+    string(REGEX REPLACE "^# timeout-s: *" "" _seconds "${_seconds}")
+    set_tests_properties(integration.${name} PROPERTIES TIMEOUT ${_seconds})
+  endif()
+  # Re-run cmake when a script's header changes (a new or dropped lock, label or time limit).
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${script})
 endforeach()
