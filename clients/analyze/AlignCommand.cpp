@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -28,6 +29,13 @@ struct AlignOptions {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+double cpu_seconds_since(std::clock_t t0) { return static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC; }
+
+// Wall clock and CPU time of the command's own parts (the aligner times its stages itself).
+struct CommandTimes {
+  double load_s = 0, load_cpu_s = 0, total_s = 0, total_cpu_s = 0;
+};
 
 // A finite number, or null (JSON has no infinity).
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -58,7 +66,7 @@ struct LoadedSession {
 };
 
 nlohmann::json result_json(const align::AlignResult& r, const align::AlignConfig& c, const LoadedSession& a,
-                           const LoadedSession& b, double load_s, double total_s,
+                           const LoadedSession& b, const CommandTimes& times,
                            const std::vector<std::string>& input_warnings) {
   const align::AlignmentFigures& f = r.figures;
   const align::SurfaceAgreement& s = f.agreement;
@@ -127,10 +135,15 @@ nlohmann::json result_json(const align::AlignResult& r, const align::AlignConfig
                  {"fine_a", r.fine_points_a},     {"fine_b", r.fine_points_b},
                  {"coarse_a", r.coarse_points_a}, {"coarse_b", r.coarse_points_b},
                  {"fine_leaf_m", c.fine_leaf_m},  {"coarse_leaf_m", c.coarse_leaf_m}};
-  nlohmann::json timings{{"load", load_s}};
-  for (const align::StageTime& st : r.stages) timings[st.stage] = st.seconds;
-  timings["total"] = total_s;
+  nlohmann::json timings{{"load", times.load_s}}, cpu{{"load", times.load_cpu_s}};
+  for (const align::StageTime& st : r.stages) {
+    timings[st.stage] = st.seconds;
+    cpu[st.stage] = st.cpu_seconds;
+  }
+  timings["total"] = times.total_s;
+  cpu["total"] = times.total_cpu_s;
   j["timings_s"] = timings;
+  j["cpu_s"] = cpu;
   return j;
 }
 
@@ -158,7 +171,7 @@ std::string figures_line(const align::AlignResult& r) {
 }
 
 void print_summary(const align::AlignResult& r, const LoadedSession& a, const LoadedSession& b,
-                   double total_s) {
+                   const CommandTimes& times) {
   std::printf("align: B %s onto A %s\n", b.folder->dir.string().c_str(), a.folder->dir.string().c_str());
   for (const auto& [label, s, fine, coarse] : {std::tuple{"A", &a, r.fine_points_a, r.coarse_points_a},
                                                std::tuple{"B", &b, r.fine_points_b, r.coarse_points_b}}) {
@@ -187,7 +200,8 @@ void print_summary(const align::AlignResult& r, const LoadedSession& a, const Lo
     std::snprintf(t, sizeof t, "%s%s %.1f", timings.empty() ? "" : ", ", st.stage.c_str(), st.seconds);
     timings += t;
   }
-  std::printf("  timings (s): %s; total %.1f\n", timings.c_str(), total_s);
+  std::printf("  timings (s, wall): load %.1f, %s; total %.1f (CPU %.1f)\n", times.load_s, timings.c_str(),
+              times.total_s, times.total_cpu_s);
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {
@@ -200,6 +214,8 @@ void write_json_file(const std::string& path, const nlohmann::json& j) {
 
 int run_align(const AlignOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  CommandTimes times;
   const auto progress = [&o, t0](std::string_view line) {
     if (!o.quiet)
       std::fprintf(stderr, "[align %6.1f s] %.*s\n", seconds_since(t0), static_cast<int>(line.size()),
@@ -238,7 +254,8 @@ int run_align(const AlignOptions& o) {
     std::fprintf(stderr, "thermolio-analyze align: %s\n", e.what());
     return kExitBadInput;
   }
-  const double load_s = seconds_since(t0);
+  times.load_s = seconds_since(t0);
+  times.load_cpu_s = cpu_seconds_since(cpu0);
   for (const std::string& w : inputs.warnings) progress("warning: " + w);
 
   align::SessionAligner aligner(config);
@@ -248,12 +265,13 @@ int run_align(const AlignOptions& o) {
   const align::AlignResult r =
       aligner.align({a.folder->dir.string(), a.voxels, a.trajectory ? &*a.trajectory : nullptr},
                     {b.folder->dir.string(), b.voxels, b.trajectory ? &*b.trajectory : nullptr});
-  const double total_s = seconds_since(t0);
-  const nlohmann::json j = result_json(r, config, a, b, load_s, total_s, inputs.warnings);
+  times.total_s = seconds_since(t0);
+  times.total_cpu_s = cpu_seconds_since(cpu0);
+  const nlohmann::json j = result_json(r, config, a, b, times, inputs.warnings);
   if (o.json) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    print_summary(r, a, b, total_s);
+    print_summary(r, a, b, times);
   }
   std::fflush(stdout);
   int rc = kExitOk;

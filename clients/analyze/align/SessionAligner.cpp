@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <optional>
 
@@ -40,15 +41,18 @@ AlignResult SessionAligner::align(const SessionMap& a, const SessionMap& b) cons
     if (progress_) progress_(line);
   };
   auto started = std::chrono::steady_clock::now();
+  std::clock_t started_cpu = std::clock();
   std::string stage_name;
   const auto begin_stage = [&](const std::string& name, std::string_view line) {
     started = std::chrono::steady_clock::now();
+    started_cpu = std::clock();
     stage_name = name;
     report(line);
   };
   const auto end_stage = [&] {
     result.stages.push_back(
-        {stage_name, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
+        {stage_name, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+         static_cast<double>(std::clock() - started_cpu) / CLOCKS_PER_SEC});
   };
 
   // 1. The levels and their normals.

@@ -86,7 +86,8 @@ struct HypothesisOutcome {
 
 struct StageTime {
   std::string stage;
-  double seconds = 0;  // wall clock
+  double seconds = 0;      // wall clock
+  double cpu_seconds = 0;  // the process's CPU time (std::clock): what the stage costs on a shared machine
 };
 
 struct AlignResult {
