@@ -1,6 +1,6 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
 # file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`, FoxgloveCommand: `foxglove`,
-# SessionsCommand: `sessions`, SegmentCommand: `segment`).
+# SessionsCommand: `sessions`, AnomaliesCommand: `anomalies`, SegmentCommand: `segment`, AlignCommand: `align`).
 # The maths live in trajectory/ (pure computation, no I/O but file reading), the plot beside them in its own
 # target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
@@ -66,11 +66,30 @@ thermolio_library(thermolio_analyze_foxglove
   PUBLIC_LINK thermolio_common_codec thermolio_common_dds thermolio_idl
   PRIVATE_LINK thermolio_foxglove_idl thermolio_common_mcap Eigen3::Eigen)
 
+# Registration of one session onto another (`align`, issue 13 section 2): one stage per file in align/, the
+# pipeline (SessionAligner) only wires them. PCL (normals, FPFH, kd-trees, GICP) stays inside this target's
+# .cpp files: its include folders are private, and SYSTEM keeps their warnings out of -Werror.
+find_package(PCL 1.10 REQUIRED COMPONENTS common features registration search kdtree filters sample_consensus)
+thermolio_library(thermolio_analyze_align
+  SOURCES
+    align/AlignCloud.cpp
+    align/CloudNormals.cpp
+    align/GlobalSearch.cpp
+    align/FineRegistration.cpp
+    align/SurfaceAgreement.cpp
+    align/FreeSpaceCheck.cpp
+    align/AlignmentAcceptance.cpp
+    align/SessionAligner.cpp
+  PUBLIC_LINK thermolio_analyze_trajectory thermolio_common_fusion thermolio_common_geometry
+              thermolio_common_config Eigen3::Eigen
+  PRIVATE_LINK ${PCL_LIBRARIES})
+target_include_directories(thermolio_analyze_align SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
-          SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp
-  LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_plot
-       thermolio_analyze_map thermolio_analyze_foxglove
+          SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp AlignCommand.cpp
+  LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_align
+       thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove
        thermolio_common_mapio thermolio_common_session thermolio_common_anomaly
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "clients/analyze/AnomaliesCommand.hpp"
+#include "clients/analyze/AlignCommand.hpp"
 #include "clients/analyze/ExportCommand.hpp"
 #include "clients/analyze/FoxgloveCommand.hpp"
 #include "clients/analyze/RenderCommand.hpp"
@@ -16,7 +17,8 @@ int main(int argc, char** argv) {
   using namespace thermolio::analyze;
   CLI::App app{
       "thermolio-analyze: evaluate what the rig and the simulator produced; export and render the\n"
-      "thermal map; make a recording viewable in Foxglove; list saved sessions.\n"
+      "thermal map; make a recording viewable in Foxglove; list saved sessions; find thermal anomalies,\n"
+      "structural components, and register one session onto another.\n"
       "Exit codes: 0 ok, 1 an output could not be written, 2 bad usage or input (missing file, "
       "malformed line, no overlap)."};
   app.set_version_flag("--version", std::string(thermolio::util::software_version()));
@@ -24,6 +26,6 @@ int main(int argc, char** argv) {
   const std::vector<Subcommand> commands{add_traj_command(app), add_export_command(app),
                                          add_render_command(app), add_foxglove_command(app),
                                          add_sessions_command(app), add_anomalies_command(app),
-                                         add_segment_command(app)};
+                                         add_segment_command(app), add_align_command(app)};
   return thermolio::cli::run_subcommands(app, commands, "thermolio-analyze", argc, argv);
 }
