@@ -101,3 +101,36 @@ run_rc() {
 json() { python3 -c "import json,sys; d=json.load(sys.stdin); print(eval(sys.argv[1], {'d': d}))" "$1"; }
 
 log "work dir $WORK, DDS domain $DOMAIN"
+
+# session_fixture VAR NAME SIM_OPTIONS...: a saved session of a simulator recording, made once per build and
+# shared by every test that asks for the same one (several tests analyse the hall walk; recording and
+# replaying it again for each would cost CI a minute): `thermolio-sim SIM_OPTIONS --record`, then the daemon
+# replays it with deploy/config/sim.yaml and --save-out. Kept under THERMOLIO_BUILD_DIR/test-sessions, keyed by
+# the options and the programs' and the config's content, made under a lock (tests run in parallel). Sets VAR
+# to the session folder, VAR_TRUTH to the truth folder, VAR_MCAP to the recording, VAR_LOG to the daemon's log.
+session_fixture() {
+  local var="$1" name="$2"
+  shift 2
+  local key
+  key=$( { printf '%s\n' "$@"; sha256sum "$BIN/thermolio-sim" "$BIN/thermolio-daemon" \
+           "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml"; } | sha256sum | cut -c1-12)
+  local root="${THERMOLIO_BUILD_DIR:-/tmp}/test-sessions"
+  local dir="$root/$name-$key"
+  mkdir -p "$root"
+  (
+    flock 9
+    if [[ ! -f "$dir/.done" ]]; then
+      rm -rf "$dir" && mkdir -p "$dir"
+      "$BIN/thermolio-sim" "$@" --record "$dir/run.mcap" > "$dir/sim.log" 2>&1 || exit 1
+      "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" \
+        --rig "$dir/run.mcap.truth/rig.yaml" --replay "$dir/run.mcap" --save-out "$dir/session" \
+        > "$dir/daemon.log" 2>&1 || exit 1
+      touch "$dir/.done"
+    fi
+  ) 9> "$dir.lock" || fail "session fixture $name ($*): $(tail -3 "$dir/sim.log" "$dir/daemon.log" 2>/dev/null)"
+  printf -v "$var" '%s' "$dir/session"
+  printf -v "${var}_TRUTH" '%s' "$dir/run.mcap.truth"
+  printf -v "${var}_MCAP" '%s' "$dir/run.mcap"
+  printf -v "${var}_LOG" '%s' "$dir/daemon.log"
+  log "session fixture $name: $dir"
+}

@@ -7,19 +7,16 @@
 # walk at 22:10 (glass, night). Prints recall, precision, false alarms per 100 m^2, centroid and area errors
 # and the kinds beside the issue's targets; asserts the figures this detector reaches per scene (the issue's
 # note says how far from the targets that is, and why).
+# timeout-s: 480
 source "$(dirname "$0")/lib.sh"
 
 # scene trajectory duration_s min_recall min_precision max_centroid_median_m max_area_median min_kind_rate
 score_scene() {
   local scene="$1" trajectory="$2" duration="$3"
-  log "$scene: record $trajectory ($duration s, camera at 10 Hz) and replay it into a session"
-  "$BIN/thermolio-sim" --scene "$scene" --trajectory "$trajectory" --duration "$duration" --thermal-rate-hz 10 \
-    --seed 3 --record "$WORK/$scene.mcap" > "$WORK/$scene-sim.log" 2>&1 \
-    || fail "thermolio-sim --record: $(tail -5 "$WORK/$scene-sim.log")"
-  "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" \
-    --rig "$WORK/$scene.mcap.truth/rig.yaml" --replay "$WORK/$scene.mcap" --save-out "$WORK/site/$scene" \
-    > "$WORK/$scene-daemon.log" 2>&1 || fail "daemon --replay: $(tail -5 "$WORK/$scene-daemon.log")"
-  grep -q "anomaly: [0-9]* examinations" "$WORK/$scene-daemon.log" || fail "the daemon examined no map for anomalies"
+  session_fixture S "$scene-$trajectory-${duration}s" --scene "$scene" --trajectory "$trajectory" --duration "$duration" \
+    --thermal-rate-hz 10 --seed 3
+  mkdir -p "$WORK/site" && ln -sfn "$S" "$WORK/site/$scene" && ln -sfn "$S_TRUTH" "$WORK/$scene.mcap.truth"
+  grep -q "anomaly: [0-9]* examinations" "$S_LOG" || fail "the daemon examined no map for anomalies"
 
   log "$scene: anomalies --json (the issue's contract), the map as CSV for the truth's coverage"
   "$BIN/thermolio-analyze" anomalies --session "$WORK/site/$scene" --json > "$WORK/$scene.json" 2> "$WORK/$scene.err" \
