@@ -10,22 +10,19 @@
 source "$(dirname "$0")/lib.sh"
 A="$BIN/thermolio-analyze"
 
-# session NAME SCENE TRAJECTORY DURATION SEED: record, then replay with --save-out into $WORK/site/NAME.
+# session NAME SCENE TRAJECTORY DURATION SEED: the saved session (lib.sh session_fixture, shared with the other
+# tests of the same recording) as $WORK/site/NAME, its truth as $WORK/NAME.mcap.truth.
 session() {
   local name="$1" scene="$2" trajectory="$3" duration="$4" seed="$5"
-  "$BIN/thermolio-sim" --scene "$scene" --trajectory "$trajectory" --duration "$duration" --thermal-rate-hz 10 \
-    --seed "$seed" --record "$WORK/$name.mcap" > "$WORK/sim-$name.log" 2>&1 \
-    || fail "thermolio-sim $name: $(tail -5 "$WORK/sim-$name.log")"
-  "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" \
-    --rig "$WORK/$name.mcap.truth/rig.yaml" --replay "$WORK/$name.mcap" --save-out "$WORK/site/$name" \
-    > "$WORK/daemon-$name.log" 2>&1 || fail "thermolio-daemon $name: $(tail -5 "$WORK/daemon-$name.log")"
-  rm -f "$WORK/$name.mcap"  # hundreds of MB; the truth folder beside it stays
+  session_fixture S "$scene-$trajectory-${duration}s" --scene "$scene" --trajectory "$trajectory" --duration "$duration" \
+    --thermal-rate-hz 10 --seed "$seed"
+  mkdir -p "$WORK/site" && ln -sfn "$S" "$WORK/site/$name" && ln -sfn "$S_TRUTH" "$WORK/$name.mcap.truth"
   [[ -s "$WORK/site/$name/map.tlmap" && -s "$WORK/site/$name/trajectory.tum" ]] || fail "no saved session $name"
 }
 
 log "simulate and save: hall-walk (32 s), hall-loop (60 s), pillar-pass (10 s)"
 session walk hall hall-walk 32 3
-session loop hall hall-loop 60 4
+session loop hall hall-loop 60 3
 session pillar pillar pillar-pass 10 5
 
 log "align loop onto walk (--json, --out)"

@@ -9,14 +9,8 @@
 source "$(dirname "$0")/lib.sh"
 
 log "record 60 s of the hall loop, replay it into a session"
-"$BIN/thermolio-sim" --scene hall --trajectory hall-loop --duration 60 --thermal-rate-hz 10 --seed 3 \
-  --record "$WORK/loop.mcap" > "$WORK/sim.log" 2>&1 || fail "thermolio-sim --record: $(tail -5 "$WORK/sim.log")"
-TRUTH="$WORK/loop.mcap.truth"
-"$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --rig "$TRUTH/rig.yaml" \
-  --replay "$WORK/loop.mcap" --save-out "$WORK/site/loop" > "$WORK/daemon.log" 2>&1 \
-  || fail "thermolio-daemon --replay: $(tail -5 "$WORK/daemon.log")"
-rm -f "$WORK/loop.mcap"
-SESSION="$WORK/site/loop"
+session_fixture SESSION hall-hall-loop-60s --scene hall --trajectory hall-loop --duration 60 --thermal-rate-hz 10 --seed 3
+TRUTH="$SESSION_TRUTH"
 
 log "segment"
 t0=$(date +%s%N)
