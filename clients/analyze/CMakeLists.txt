@@ -51,6 +51,22 @@ thermolio_library(thermolio_analyze_segment
   PRIVATE_LINK ${PCL_LIBRARIES})
 target_include_directories(thermolio_analyze_segment SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
+# Sessions of one structure at different times of day compared in one grid (`epochs`): plain classes, no I/O
+# but the transform file; the curves' plot beside them in its own target so only it pulls OpenCV.
+thermolio_library(thermolio_analyze_epochs
+  SOURCES
+    epochs/TransformFile.cpp
+    epochs/EpochGrid.cpp
+    epochs/EpochStatistics.cpp
+  PUBLIC_LINK thermolio_common_fusion thermolio_common_geometry thermolio_common_config Eigen3::Eigen
+  PRIVATE_LINK nlohmann_json::nlohmann_json)
+
+thermolio_library(thermolio_analyze_epochs_plot
+  SOURCES epochs/CurvesPlot.cpp
+  PUBLIC_LINK thermolio_analyze_epochs thermolio_common_config
+  PRIVATE_LINK opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(thermolio_analyze_epochs_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
 # Foxglove's message types beside ours (`foxglove`): conversions, their serialisation (idl/foxglove.idl) and the
 # file-to-file copy.
 thermolio_library(thermolio_analyze_foxglove
