@@ -211,7 +211,7 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
 
   // Title: what, how many cells, which epochs.
   const EpochCurves& ec = *input.curves;
-  std::string title = (config.label.empty() ? "" : config.label + " - ") + "temperature per component over the day";
+  std::string title = (config.label.empty() ? "" : config.label + " - ") + "temperature per component over the day, degC";
   char sub[512];
   std::snprintf(sub, sizeof sub, "%zu epochs, %s, %.0f cm cells; line: mean, dark band: 5-95 %%, light band: min-max",
                 epochs,
@@ -238,10 +238,6 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
   const auto panel_title = [&](const cv::Rect& area, const std::string& text, cv::Scalar colour) {
     plot_text(img, text, {area.x, area.y - int(10 * s)}, 1.15 * font, colour, std::max(1, int(std::lround(1.5 * s))));
   };
-  const auto axis_label = [&](const cv::Rect& area) {
-    const std::string yl = "degC";
-    plot_text(img, yl, {area.x - plot_text_size(yl, font).width - 6, area.y - int(10 * s)}, font);
-  };
 
   // Panel 0: every curve's mean together, with a legend on its right.
   {
@@ -253,7 +249,6 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
     if (y.empty()) y = {0, 1};
     const PanelAxes a{panel_rect(0, legend_w), t_axis, y.padded(1.0)};
     draw_panel_grid(img, a, times, font);
-    axis_label(a.area);
     panel_title(a.area, "means of every class", kPlotText);
     for (std::size_t e = 0; e < epochs; ++e) {  // the epochs' names along the top, staggered when close
       const int px = int(std::lround(a.to_px(times[e], 0).x));
@@ -289,7 +284,6 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
     if (y.empty()) y = {0, 1};
     const PanelAxes a{panel_rect(int(k) + 1, 0), t_axis, y.padded(1.0)};
     draw_panel_grid(img, a, times, font);
-    axis_label(a.area);
     const cv::Scalar colour = scalar_of(curve_colour_bgr(c.surface_class));
     std::size_t cells = 0;
     for (const ValueSummary& v : c.temperature_c) cells = std::max(cells, v.count);
