@@ -1,6 +1,6 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
 # file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`, FoxgloveCommand: `foxglove`,
-# SessionsCommand: `sessions`, SegmentCommand: `segment`).
+# SessionsCommand: `sessions`, SegmentCommand: `segment`, EpochsCommand: `epochs`).
 # The maths live in trajectory/ (pure computation, no I/O but file reading), the plot beside them in its own
 # target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
@@ -84,9 +84,9 @@ thermolio_library(thermolio_analyze_foxglove
 
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
-          SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp
+          SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp EpochsCommand.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_plot
-       thermolio_analyze_map thermolio_analyze_foxglove
+       thermolio_analyze_map thermolio_analyze_foxglove thermolio_analyze_epochs thermolio_analyze_epochs_plot
        thermolio_common_mapio thermolio_common_session thermolio_common_anomaly
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "clients/analyze/AnomaliesCommand.hpp"
+#include "clients/analyze/EpochsCommand.hpp"
 #include "clients/analyze/ExportCommand.hpp"
 #include "clients/analyze/FoxgloveCommand.hpp"
 #include "clients/analyze/RenderCommand.hpp"
@@ -24,6 +25,6 @@ int main(int argc, char** argv) {
   const std::vector<Subcommand> commands{add_traj_command(app), add_export_command(app),
                                          add_render_command(app), add_foxglove_command(app),
                                          add_sessions_command(app), add_anomalies_command(app),
-                                         add_segment_command(app)};
+                                         add_segment_command(app), add_epochs_command(app)};
   return thermolio::cli::run_subcommands(app, commands, "thermolio-analyze", argc, argv);
 }
