@@ -78,7 +78,8 @@ std::vector<Epoch> order_epochs(const std::vector<session::SessionFolder>& sessi
   for (const session::SessionFolder& s : sessions) {
     const session::SessionManifest& m = s.manifest;
     if (!m.has_data_span())
-      throw EpochInputError(s.dir.string() + ": session.json has no data span (start_ns, end_ns), so no time of day");
+      throw EpochInputError(s.dir.string() +
+                            ": session.json has no data span (start_ns, end_ns), so no time of day");
     Epoch e;
     e.session = &s;
     e.name = s.name();
@@ -91,8 +92,9 @@ std::vector<Epoch> order_epochs(const std::vector<session::SessionFolder>& sessi
   for (std::size_t i = 0; i < out.size(); ++i)
     for (std::size_t j = i + 1; j < out.size(); ++j)
       if (out[i].name == out[j].name)
-        throw EpochInputError("two sessions are named " + out[i].name + " (" + out[i].session->dir.string() + ", " +
-                              out[j].session->dir.string() + "): --transform and --reference could not tell them apart");
+        throw EpochInputError("two sessions are named " + out[i].name + " (" + out[i].session->dir.string() +
+                              ", " + out[j].session->dir.string() +
+                              "): --transform and --reference could not tell them apart");
   std::stable_sort(out.begin(), out.end(), [](const Epoch& a, const Epoch& b) {
     if (a.start_h != b.start_h) return a.start_h < b.start_h;
     return a.session->manifest.start_ns < b.session->manifest.start_ns;
@@ -106,15 +108,17 @@ std::string names_of(const std::vector<Epoch>& epoch_list) {
   return names;
 }
 
-std::size_t find_epoch(const std::vector<Epoch>& epoch_list, const std::string& name, const std::string& option) {
+std::size_t find_epoch(const std::vector<Epoch>& epoch_list, const std::string& name,
+                       const std::string& option) {
   for (std::size_t i = 0; i < epoch_list.size(); ++i)
     if (epoch_list[i].name == name) return i;
-  throw EpochInputError(option + ": no session named '" + name + "' among the sessions given (" + names_of(epoch_list) +
-                        ")");
+  throw EpochInputError(option + ": no session named '" + name + "' among the sessions given (" +
+                        names_of(epoch_list) + ")");
 }
 
 // --transform NAME=FILE for each session not in the reference's frame.
-void apply_transforms(std::vector<Epoch>& epoch_list, std::size_t reference, const std::vector<std::string>& args) {
+void apply_transforms(std::vector<Epoch>& epoch_list, std::size_t reference,
+                      const std::vector<std::string>& args) {
   for (Epoch& e : epoch_list) e.transform_source = "assumed";
   epoch_list[reference].transform_source = "reference";
   for (const std::string& arg : args) {
@@ -124,7 +128,8 @@ void apply_transforms(std::vector<Epoch>& epoch_list, std::size_t reference, con
     const std::string name = arg.substr(0, eq), file = arg.substr(eq + 1);
     const std::size_t i = find_epoch(epoch_list, name, "--transform " + arg);
     if (i == reference)
-      throw EpochInputError("--transform " + arg + ": " + name + " is the reference: its frame is the one the others "
+      throw EpochInputError("--transform " + arg + ": " + name +
+                            " is the reference: its frame is the one the others "
                             "are taken into");
     if (epoch_list[i].transform_source != "assumed")
       throw EpochInputError("--transform " + arg + ": a second transform for " + name);
@@ -138,8 +143,9 @@ void apply_transforms(std::vector<Epoch>& epoch_list, std::size_t reference, con
 }
 
 nlohmann::json summary_json(const epochs::ValueSummary& v) {
-  return {{"cells", v.count}, {"mean_c", v.mean}, {"median_c", v.median}, {"rms_c", v.rms}, {"std_c", v.stddev},
-          {"min_c", v.min},   {"max_c", v.max},   {"p5_c", v.p5},         {"p95_c", v.p95}};
+  return {{"cells", v.count}, {"mean_c", v.mean},  {"median_c", v.median},
+          {"rms_c", v.rms},   {"std_c", v.stddev}, {"min_c", v.min},
+          {"max_c", v.max},   {"p5_c", v.p5},      {"p95_c", v.p95}};
 }
 
 nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
@@ -148,7 +154,8 @@ nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
   return rows;
 }
 
-// A cell as a voxel record for the cloud writers and the renderer: its position, `value_c` as the temperature.
+// A cell as a voxel record for the cloud writers and the renderer: its position, `value_c` as the
+// temperature.
 fusion::VoxelRecord cell_record(const epochs::EpochCells& cells, std::size_t cell, float value_c,
                                 uint32_t observations) {
   fusion::VoxelRecord r;
@@ -172,7 +179,8 @@ mapio::TemperatureRange symmetric_range(std::span<const fusion::VoxelRecord> rec
   return {-half, half};
 }
 
-void write_cells_csv(const std::string& path, const epochs::EpochCells& cells, const std::vector<Epoch>& epoch_list) {
+void write_cells_csv(const std::string& path, const epochs::EpochCells& cells,
+                     const std::vector<Epoch>& epoch_list) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
   out << "x_m,y_m,z_m,class";
@@ -265,16 +273,17 @@ void compare_epochs(const EpochsOptions& o, EpochsResult& r) {
     for (std::size_t b = a + 1; b < list.size(); ++b) {
       r.pairs.push_back(epochs::compare_pair(r.cells, a, b, min_class_cells));
       if (!is_consecutive(r.pairs.back()) || !r.pairs.back().cells.empty()) continue;
-      std::string hint = "a session in another frame needs --transform NAME=FILE (thermolio-analyze align --json)";
+      std::string hint =
+          "a session in another frame needs --transform NAME=FILE (thermolio-analyze align --json)";
       for (const std::size_t i : {a, b})
         if (i != r.reference && list[i].transform_source != "assumed")
           hint = "check " + list[i].name + "'s --transform " + list[i].transform_source;
       char cell[32];
       std::snprintf(cell, sizeof cell, "%.3f m", r.cells.cell_size_m);
-      throw EpochInputError("sessions " + list[a].session->dir.string() + " (" + clock_of(list[a].start_h) + ") and " +
-                            list[b].session->dir.string() + " (" + clock_of(list[b].start_h) + ") share no cell of " +
-                            cell + ": they do not overlap in the reference frame (" + list[r.reference].name + "'s); " +
-                            hint);
+      throw EpochInputError("sessions " + list[a].session->dir.string() + " (" + clock_of(list[a].start_h) +
+                            ") and " + list[b].session->dir.string() + " (" + clock_of(list[b].start_h) +
+                            ") share no cell of " + cell + ": they do not overlap in the reference frame (" +
+                            list[r.reference].name + "'s); " + hint);
     }
   r.curves = epochs::class_curves(r.cells, min_class_cells);
   if (!r.curves.common_to_all)
@@ -294,8 +303,8 @@ nlohmann::json pair_json(const EpochsResult& r, const epochs::PairComparison& p)
                    {"classes", nlohmann::json::object()}};
   for (const epochs::ClassDelta& c : p.classes)
     j["classes"][std::string(epochs::class_label(c.surface_class))] = {{"delta_c", summary_json(c.delta_c)},
-                                                                        {"earlier_mean_c", c.earlier_mean_c},
-                                                                        {"later_mean_c", c.later_mean_c}};
+                                                                       {"earlier_mean_c", c.earlier_mean_c},
+                                                                       {"later_mean_c", c.later_mean_c}};
   return j;
 }
 
@@ -331,7 +340,8 @@ int write_outputs(const EpochsOptions& o, const EpochsResult& r, nlohmann::json&
     nlohmann::json& j = report["pairs"][k];
     std::vector<fusion::VoxelRecord> records;
     records.reserve(p.cells.size());
-    for (std::size_t i = 0; i < p.cells.size(); ++i) records.push_back(cell_record(cells, p.cells[i], p.delta_c[i], 1));
+    for (std::size_t i = 0; i < p.cells.size(); ++i)
+      records.push_back(cell_record(cells, p.cells[i], p.delta_c[i], 1));
     const std::string stem = pair_stem(r.epoch_list, p);
     attempt([&] {
       mapio::write_cloud((out_dir / (stem + ".ply")).string(), records);
@@ -340,8 +350,8 @@ int write_outputs(const EpochsOptions& o, const EpochsResult& r, nlohmann::json&
     const Epoch &a = r.epoch_list[p.earlier], &b = r.epoch_list[p.later];
     render::RenderConfig view = o.render;
     view.range = symmetric_range(records);
-    view.title = (o.render.title.empty() ? "" : o.render.title + " \u2013 ") + "\u0394T " + b.name + " \u2212 " +
-                 a.name + " (" + clock_of(b.start_h) + " \u2212 " + clock_of(a.start_h) + ")";
+    view.title = (o.render.title.empty() ? "" : o.render.title + " \u2013 ") + "\u0394T " + b.name +
+                 " \u2212 " + a.name + " (" + clock_of(b.start_h) + " \u2212 " + clock_of(a.start_h) + ")";
     attempt([&] {
       render::render_png(records, view, (out_dir / (stem + ".png")).string());
       j["delta_png"] = stem + ".png";
@@ -409,7 +419,8 @@ nlohmann::json report_json(const EpochsOptions& o, const EpochsResult& r) {
           {"min_cell_fill", o.config.min_cell_fill},
           {"min_class_cells", o.config.min_class_cells},
           {"segmented", r.segmented},
-          {"segmented_session", r.segmented ? nlohmann::json(r.epoch_list[r.segmented_epoch].name) : nlohmann::json()},
+          {"segmented_session",
+           r.segmented ? nlohmann::json(r.epoch_list[r.segmented_epoch].name) : nlohmann::json()},
           {"segmentation_notes", r.segmentation_notes},
           {"sessions", sessions},
           {"cells", r.cells.size()},
@@ -424,26 +435,28 @@ void print_summary(const EpochsOptions& o, const EpochsResult& r, double seconds
   const std::vector<Epoch>& list = r.epoch_list;
   const std::string classes =
       r.segmented ? "classes from " + list[r.segmented_epoch].name + "'s map" : std::string("not segmented");
-  std::printf("%zu epochs, reference frame %s; %zu cells of %.3f m, %zu seen in every epoch; %s\n", list.size(),
-              list[r.reference].name.c_str(), r.cells.size(), r.cells.cell_size_m, r.curves.cells, classes.c_str());
+  std::printf("%zu epochs, reference frame %s; %zu cells of %.3f m, %zu seen in every epoch; %s\n",
+              list.size(), list[r.reference].name.c_str(), r.cells.size(), r.cells.cell_size_m,
+              r.curves.cells, classes.c_str());
   std::printf("%-20s %6s %10s %9s  %s\n", "session", "time", "voxels", "cells", "transform");
   for (const Epoch& e : list)
     std::printf("%-20s %6s %10zu %9zu  %s\n", e.name.c_str(), clock_of(e.start_h).c_str(), e.voxels, e.cells,
                 e.transform_source.c_str());
-  std::printf("\n%-34s %9s %8s %8s %7s %7s %7s\n", "dT (later - earlier)", "cells", "mean_c", "median_c", "rms_c",
-              "p5_c", "p95_c");
+  std::printf("\n%-34s %9s %8s %8s %7s %7s %7s\n", "dT (later - earlier)", "cells", "mean_c", "median_c",
+              "rms_c", "p5_c", "p95_c");
   for (const epochs::PairComparison& p : r.pairs) {
     const epochs::ValueSummary& d = p.all.delta_c;
     const std::string label = list[p.later].name + " - " + list[p.earlier].name;
-    std::printf("%-34s %9zu %8.2f %8.2f %7.2f %7.2f %7.2f\n", label.c_str(), d.count, d.mean, d.median, d.rms, d.p5,
-                d.p95);
+    std::printf("%-34s %9zu %8.2f %8.2f %7.2f %7.2f %7.2f\n", label.c_str(), d.count, d.mean, d.median, d.rms,
+                d.p5, d.p95);
   }
   std::printf("\nmean temperature per class (degC) over the cells %s\n%-8s %9s",
               r.curves.common_to_all ? "seen in every epoch" : "of each epoch", "class", "cells");
   for (const Epoch& e : list) std::printf(" %7s", clock_of(e.start_h).c_str());
   std::printf("\n");
   for (const epochs::ClassCurve& c : r.curves.curves) {
-    std::printf("%-8s %9zu", std::string(epochs::class_label(c.surface_class)).c_str(), c.temperature_c[0].count);
+    std::printf("%-8s %9zu", std::string(epochs::class_label(c.surface_class)).c_str(),
+                c.temperature_c[0].count);
     for (const epochs::ValueSummary& v : c.temperature_c) std::printf(" %7.2f", v.mean);
     std::printf("\n");
   }
@@ -473,7 +486,8 @@ int run_epochs(EpochsOptions& o) {
     r.warnings = inputs.warnings;
     for (const std::string& w : r.warnings) std::fprintf(stderr, "%s: warning: %s\n", kProgram, w.c_str());
     r.epoch_list = order_epochs(inputs.sessions);
-    if (!o.reference.empty()) r.reference = find_epoch(r.epoch_list, o.reference, "--reference " + o.reference);
+    if (!o.reference.empty())
+      r.reference = find_epoch(r.epoch_list, o.reference, "--reference " + o.reference);
     r.segmented_epoch = o.segment_from.empty()
                             ? r.reference
                             : find_epoch(r.epoch_list, o.segment_from, "--segment-from " + o.segment_from);
@@ -531,9 +545,11 @@ Subcommand add_epochs_command(CLI::App& parent) {
       "epochs",
       "Sessions of one structure at different times of day compared cell by cell: each epoch's temperature\n"
       "per cell of a common grid in the reference session's frame, the change between epochs (dT = later -\n"
-      "earlier; statistics overall and per structural class, a cloud and a rendering per consecutive pair) and\n"
+      "earlier; statistics overall and per structural class, a cloud and a rendering per consecutive pair) "
+      "and\n"
       "per class the curves of mean, 5-95 % and min-max over the day.\n"
-      "Sessions are ordered by local time of day (session.json). The first, or --reference, defines the frame;\n"
+      "Sessions are ordered by local time of day (session.json). The first, or --reference, defines the "
+      "frame;\n"
       "the others are ASSUMED TO SHARE IT unless --transform NAME=FILE gives the 4x4 rigid `transform` that\n"
       "maps session NAME's frame into the reference's: the JSON `thermolio-analyze align --json` prints\n"
       "({\"transform\": [[...], [...], [...], [0, 0, 0, 1]], \"fitness\": ...}).\n"
@@ -543,17 +559,19 @@ Subcommand add_epochs_command(CLI::App& parent) {
   add_session_input_options(app, o->inputs);
   app->add_option("--out", o->out_dir, "Folder to write the outputs into (created if missing)")->required();
   app->add_flag("--json", o->json, "Print epochs.json to stdout instead of the table");
-  app->add_option("--transform", o->transforms,
-                  "NAME=FILE.json, repeatable: session NAME (its folder's name) is mapped into the reference frame "
-                  "by FILE's 4x4 `transform` (align --json); sessions without one are assumed in that frame");
+  app->add_option(
+      "--transform", o->transforms,
+      "NAME=FILE.json, repeatable: session NAME (its folder's name) is mapped into the reference frame "
+      "by FILE's 4x4 `transform` (align --json); sessions without one are assumed in that frame");
   app->add_option("--reference", o->reference,
                   "The session (folder name) whose frame the others are compared in; default: the earliest");
   app->add_option("--cell-m", o->config.cell_size_m, "Edge of the common cells (key cell_size_m), m")
       ->check(CLI::Range(0.005, 1.0))
       ->capture_default_str();
-  app->add_option("--segment-from", o->segment_from,
-                  "The session (folder name) whose map is segmented into components; default: the reference. A "
-                  "night-time session shows the windows (glass mirrors the cold sky), a sunny one may not");
+  app->add_option(
+      "--segment-from", o->segment_from,
+      "The session (folder name) whose map is segmented into components; default: the reference. A "
+      "night-time session shows the windows (glass mirrors the cold sky), a sunny one may not");
   app->add_flag("--no-segment", o->no_segment, "Skip the segmentation: no per-class figures");
   std::string keys;
   const auto list_keys = [&keys](const std::string& prefix, const std::vector<config::KeyDecl>& decls) {
@@ -564,8 +582,10 @@ Subcommand add_epochs_command(CLI::App& parent) {
   };
   list_keys("", config::keys_of<epochs::EpochsConfig>());
   list_keys("curves.", config::keys_of<epochs::CurvesPlotConfig>());
-  keys += "\n  segment.KEY: a key of `segment` (segment --help); render.KEY: a key of `render` (render --help)";
-  app->add_option("--set", o->sets, "KEY=VALUE, repeatable: a key of the comparison or its outputs. Keys:" + keys);
+  keys +=
+      "\n  segment.KEY: a key of `segment` (segment --help); render.KEY: a key of `render` (render --help)";
+  app->add_option("--set", o->sets,
+                  "KEY=VALUE, repeatable: a key of the comparison or its outputs. Keys:" + keys);
   return {app, [o] { return epochs_cli::run_epochs(*o); }};
 }
 

@@ -62,8 +62,8 @@ std::string tick_text(double v) {
   return buf;
 }
 
-void plot_text(cv::Mat& img, const std::string& text, cv::Point at, double scale, cv::Scalar colour = kPlotText,
-               int thickness = 1) {
+void plot_text(cv::Mat& img, const std::string& text, cv::Point at, double scale,
+               cv::Scalar colour = kPlotText, int thickness = 1) {
   cv::putText(img, text, at, kPlotFont, scale, colour, thickness, cv::LINE_AA);
 }
 
@@ -104,20 +104,23 @@ cv::Point sub_px(const cv::Point2d& p) {  // 4 fractional bits, for the LINE_AA 
   return {static_cast<int>(std::lround(p.x * 16)), static_cast<int>(std::lround(p.y * 16))};
 }
 
-void draw_panel_grid(cv::Mat& img, const PanelAxes& a, const std::vector<double>& epoch_times_h, double font) {
+void draw_panel_grid(cv::Mat& img, const PanelAxes& a, const std::vector<double>& epoch_times_h,
+                     double font) {
   const double step_t = hour_step(a.t_h.hi - a.t_h.lo), step_y = grid_step((a.y_c.hi - a.y_c.lo) / 5);
   for (double t = std::ceil(a.t_h.lo / step_t) * step_t; t <= a.t_h.hi; t += step_t) {
     const int px = static_cast<int>(std::lround(a.to_px(t, 0).x));
     cv::line(img, {px, a.area.y}, {px, a.area.y + a.area.height}, kPlotGrid, 1);
     const std::string s = clock_text(t);
-    plot_text(img, s, {px - plot_text_size(s, font).width / 2, a.area.y + a.area.height + int(20 * font / 0.45)},
+    plot_text(img, s,
+              {px - plot_text_size(s, font).width / 2, a.area.y + a.area.height + int(20 * font / 0.45)},
               font);
   }
   for (double y = std::ceil(a.y_c.lo / step_y) * step_y; y <= a.y_c.hi; y += step_y) {
     const int py = static_cast<int>(std::lround(a.to_px(a.t_h.lo, y).y));
     cv::line(img, {a.area.x, py}, {a.area.x + a.area.width, py}, kPlotGrid, 1);
     const std::string s = tick_text(y);
-    plot_text(img, s, {a.area.x - plot_text_size(s, font).width - 6, py + plot_text_size(s, font).height / 2}, font);
+    plot_text(img, s, {a.area.x - plot_text_size(s, font).width - 6, py + plot_text_size(s, font).height / 2},
+              font);
   }
   for (const double t : epoch_times_h) {  // the epochs: dashed verticals
     const int px = static_cast<int>(std::lround(a.to_px(t, 0).x));
@@ -128,8 +131,9 @@ void draw_panel_grid(cv::Mat& img, const PanelAxes& a, const std::vector<double>
 }
 
 // A translucent band between lo and hi over the epochs where both are finite.
-void draw_band(cv::Mat& img, const PanelAxes& a, const std::vector<double>& t_h, const std::vector<double>& lo,
-               const std::vector<double>& hi, cv::Scalar colour, double opacity) {
+void draw_band(cv::Mat& img, const PanelAxes& a, const std::vector<double>& t_h,
+               const std::vector<double>& lo, const std::vector<double>& hi, cv::Scalar colour,
+               double opacity) {
   std::vector<cv::Point> upper, lower;
   for (std::size_t e = 0; e < t_h.size(); ++e) {
     if (!std::isfinite(lo[e]) || !std::isfinite(hi[e])) continue;
@@ -145,8 +149,9 @@ void draw_band(cv::Mat& img, const PanelAxes& a, const std::vector<double>& t_h,
   cv::addWeighted(over, opacity, view, 1.0 - opacity, 0.0, view);
 }
 
-void draw_mean_line(cv::Mat& img, const PanelAxes& a, const std::vector<double>& t_h, const std::vector<double>& mean,
-                    cv::Scalar colour, double s, bool label_values, double font) {
+void draw_mean_line(cv::Mat& img, const PanelAxes& a, const std::vector<double>& t_h,
+                    const std::vector<double>& mean, cv::Scalar colour, double s, bool label_values,
+                    double font) {
   std::vector<cv::Point> line;
   for (std::size_t e = 0; e < t_h.size(); ++e)
     if (std::isfinite(mean[e])) line.push_back(sub_px(a.to_px(t_h[e], mean[e])));
@@ -154,8 +159,10 @@ void draw_mean_line(cv::Mat& img, const PanelAxes& a, const std::vector<double>&
   const cv::Point origin(a.area.x * 16, a.area.y * 16);
   std::vector<cv::Point> local;
   for (const cv::Point& p : line) local.push_back(p - origin);
-  if (local.size() >= 2) cv::polylines(view, local, false, colour, std::max(2, int(std::lround(2 * s))), cv::LINE_AA, 4);
-  for (const cv::Point& p : local) cv::circle(view, p, std::max(3, int(std::lround(5 * s))) * 16, colour, cv::FILLED, cv::LINE_AA, 4);
+  if (local.size() >= 2)
+    cv::polylines(view, local, false, colour, std::max(2, int(std::lround(2 * s))), cv::LINE_AA, 4);
+  for (const cv::Point& p : local)
+    cv::circle(view, p, std::max(3, int(std::lround(5 * s))) * 16, colour, cv::FILLED, cv::LINE_AA, 4);
   if (!label_values) return;
   for (std::size_t e = 0; e < t_h.size(); ++e) {
     if (!std::isfinite(mean[e])) continue;
@@ -182,7 +189,8 @@ std::array<uint8_t, 3> curve_colour_bgr(const std::optional<segment::SurfaceClas
   return surface_class ? kClassColoursBgr[static_cast<std::size_t>(*surface_class)] : kAllColourBgr;
 }
 
-void write_curves_plot(const std::string& path, const CurvesPlotInput& input, const CurvesPlotConfig& config) {
+void write_curves_plot(const std::string& path, const CurvesPlotInput& input,
+                       const CurvesPlotConfig& config) {
   try {
     config::validate_keys(config, "curves");
   } catch (const config::KeyRefused& e) {
@@ -197,8 +205,9 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
                                 std::to_string(epochs) + " times");
   for (const ClassCurve& c : curves)
     if (c.temperature_c.size() != epochs)
-      throw std::invalid_argument(path + ": the " + std::string(class_label(c.surface_class)) + " curve has " +
-                                  std::to_string(c.temperature_c.size()) + " epochs, want " + std::to_string(epochs));
+      throw std::invalid_argument(path + ": the " + std::string(class_label(c.surface_class)) +
+                                  " curve has " + std::to_string(c.temperature_c.size()) + " epochs, want " +
+                                  std::to_string(epochs));
 
   const int W = config.width_px;
   const double s = W / 1600.0;
@@ -211,10 +220,11 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
 
   // Title: what, how many cells, which epochs.
   const EpochCurves& ec = *input.curves;
-  std::string title = (config.label.empty() ? "" : config.label + " - ") + "temperature per component over the day, degC";
+  std::string title =
+      (config.label.empty() ? "" : config.label + " - ") + "temperature per component over the day, degC";
   char sub[512];
-  std::snprintf(sub, sizeof sub, "%zu epochs, %s, %.0f cm cells; line: mean, dark band: 5-95 %%, light band: min-max",
-                epochs,
+  std::snprintf(sub, sizeof sub,
+                "%zu epochs, %s, %.0f cm cells; line: mean, dark band: 5-95 %%, light band: min-max", epochs,
                 ec.common_to_all ? (std::to_string(ec.cells) + " cells seen in every epoch").c_str()
                                  : "no cell seen in every epoch: each epoch's own cells",
                 100 * input.cell_size_m);
@@ -236,7 +246,8 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
     return cv::Rect(x0 + left, y0 + top, cell_w - left - right, panel_h - top - bottom);
   };
   const auto panel_title = [&](const cv::Rect& area, const std::string& text, cv::Scalar colour) {
-    plot_text(img, text, {area.x, area.y - int(10 * s)}, 1.15 * font, colour, std::max(1, int(std::lround(1.5 * s))));
+    plot_text(img, text, {area.x, area.y - int(10 * s)}, 1.15 * font, colour,
+              std::max(1, int(std::lround(1.5 * s))));
   };
 
   // Panel 0: every curve's mean together, with a legend on its right.
@@ -258,13 +269,14 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
       plot_text(img, name, {x, a.area.y + int((16 + 14 * double(e % 2)) * s)}, 0.85 * font, kPlotAxis);
     }
     for (const ClassCurve& c : curves)
-      draw_mean_line(img, a, times, field_of(c, &ValueSummary::mean), scalar_of(curve_colour_bgr(c.surface_class)), s,
-                     false, font);
+      draw_mean_line(img, a, times, field_of(c, &ValueSummary::mean),
+                     scalar_of(curve_colour_bgr(c.surface_class)), s, false, font);
     int ly = a.area.y + int(8 * s);
     const int lx = a.area.x + a.area.width + int(14 * s);
     for (const ClassCurve& c : curves) {
       const cv::Scalar colour = scalar_of(curve_colour_bgr(c.surface_class));
-      cv::line(img, {lx, ly}, {lx + int(26 * s), ly}, colour, std::max(2, int(std::lround(3 * s))), cv::LINE_AA);
+      cv::line(img, {lx, ly}, {lx + int(26 * s), ly}, colour, std::max(2, int(std::lround(3 * s))),
+               cv::LINE_AA);
       plot_text(img, std::string(class_label(c.surface_class)), {lx + int(34 * s), ly + int(5 * s)}, font);
       ly += int(22 * s);
     }
@@ -287,7 +299,8 @@ void write_curves_plot(const std::string& path, const CurvesPlotInput& input, co
     const cv::Scalar colour = scalar_of(curve_colour_bgr(c.surface_class));
     std::size_t cells = 0;
     for (const ValueSummary& v : c.temperature_c) cells = std::max(cells, v.count);
-    panel_title(a.area, std::string(class_label(c.surface_class)) + " (" + std::to_string(cells) + " cells)", colour);
+    panel_title(a.area, std::string(class_label(c.surface_class)) + " (" + std::to_string(cells) + " cells)",
+                colour);
     draw_band(img, a, times, lo, hi, colour, 0.15);
     draw_band(img, a, times, p5, p95, colour, 0.35);
     draw_mean_line(img, a, times, mean, colour, s, true, font);

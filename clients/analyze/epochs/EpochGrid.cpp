@@ -30,7 +30,8 @@ void EpochGrid::add(std::size_t epoch, std::span<const fusion::VoxelRecord> voxe
                     const Eigen::Isometry3d& T_reference_epoch,
                     std::span<const segment::SurfaceClass> voxel_classes) {
   if (epoch >= epochs_)
-    throw std::invalid_argument("EpochGrid::add: epoch " + std::to_string(epoch) + " of " + std::to_string(epochs_));
+    throw std::invalid_argument("EpochGrid::add: epoch " + std::to_string(epoch) + " of " +
+                                std::to_string(epochs_));
   if (!voxel_classes.empty() && voxel_classes.size() != voxels.size())
     throw std::invalid_argument("EpochGrid::add: " + std::to_string(voxel_classes.size()) + " classes for " +
                                 std::to_string(voxels.size()) + " voxels");
@@ -57,7 +58,8 @@ void EpochGrid::add(std::size_t epoch, std::span<const fusion::VoxelRecord> voxe
     EpochSums& s = sums_[at];
     s.weight += static_cast<float>(w);
     s.weighted_temperature_c += static_cast<float>(w * v.temperature_c);
-    s.area_m2 += v.voxel_size_m > 0 && std::isfinite(v.voxel_size_m) ? v.voxel_size_m * v.voxel_size_m : cell_face_m2;
+    s.area_m2 +=
+        v.voxel_size_m > 0 && std::isfinite(v.voxel_size_m) ? v.voxel_size_m * v.voxel_size_m : cell_face_m2;
     ++s.voxels;
     position_[at].weighted_m += w * p;
     if (!voxel_classes.empty()) {

@@ -38,7 +38,9 @@ struct EpochCells {
   std::vector<std::optional<segment::SurfaceClass>> surface_class;
 
   std::size_t size() const { return position_m.size(); }
-  float temperature(std::size_t cell, std::size_t epoch) const { return temperature_c[cell * epochs + epoch]; }
+  float temperature(std::size_t cell, std::size_t epoch) const {
+    return temperature_c[cell * epochs + epoch];
+  }
   bool seen(std::size_t cell, std::size_t epoch) const { return !std::isnan(temperature(cell, epoch)); }
 };
 
@@ -52,7 +54,8 @@ class EpochGrid {
   // empty, holds a class per voxel (the segmentation of the reference's map) for the cells to vote with.
   // An epoch may be added in several parts. Throws std::invalid_argument for an epoch out of range or a class
   // list of another length than the voxels.
-  void add(std::size_t epoch, std::span<const fusion::VoxelRecord> voxels, const Eigen::Isometry3d& T_reference_epoch,
+  void add(std::size_t epoch, std::span<const fusion::VoxelRecord> voxels,
+           const Eigen::Isometry3d& T_reference_epoch,
            std::span<const segment::SurfaceClass> voxel_classes = {});
 
   // The cells holding at least one epoch's temperature; an epoch holds one where its voxels cover at least

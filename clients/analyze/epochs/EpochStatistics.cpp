@@ -77,8 +77,8 @@ std::string_view class_label(const std::optional<segment::SurfaceClass>& surface
 PairComparison compare_pair(const EpochCells& cells, std::size_t earlier, std::size_t later,
                             std::size_t min_class_cells) {
   if (earlier >= cells.epochs || later >= cells.epochs || earlier == later)
-    throw std::invalid_argument("compare_pair: epochs " + std::to_string(earlier) + " and " + std::to_string(later) +
-                                " of " + std::to_string(cells.epochs));
+    throw std::invalid_argument("compare_pair: epochs " + std::to_string(earlier) + " and " +
+                                std::to_string(later) + " of " + std::to_string(cells.epochs));
   PairComparison p;
   p.earlier = earlier;
   p.later = later;
@@ -123,7 +123,8 @@ EpochCurves class_curves(const EpochCells& cells, std::size_t min_class_cells) {
     for (std::size_t e = 0; e < cells.epochs; ++e) {
       if (!cells.seen(c, e)) continue;
       per_epoch[e].add(cells.surface_class[c], cells.temperature(c, e));
-      if (!counted && cells.surface_class[c]) ++class_cells[static_cast<std::size_t>(*cells.surface_class[c])];
+      if (!counted && cells.surface_class[c])
+        ++class_cells[static_cast<std::size_t>(*cells.surface_class[c])];
       counted = true;
     }
   }

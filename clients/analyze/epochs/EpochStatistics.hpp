@@ -49,7 +49,7 @@ struct EpochCurves {
   // Whether the curves are over the cells every epoch saw (the same surface at every time), or, when no
   // cell was seen by all, over each epoch's own cells.
   bool common_to_all = true;
-  std::size_t cells = 0;  // cells every epoch saw
+  std::size_t cells = 0;           // cells every epoch saw
   std::vector<ClassCurve> curves;  // "all" first, then the classes with at least min_class_cells cells
 };
 

@@ -22,7 +22,8 @@ Eigen::Isometry3d parse_transform_json(std::string_view text, const std::string&
     throw TransformFileError(source + ": not JSON: " + e.what());
   }
   if (!j.is_object() || !j.contains("transform"))
-    throw TransformFileError(source + ": no \"transform\" key (want {\"transform\": [[4 numbers] x 4], ...})");
+    throw TransformFileError(source +
+                             ": no \"transform\" key (want {\"transform\": [[4 numbers] x 4], ...})");
   const nlohmann::json& rows = j["transform"];
   if (!rows.is_array() || rows.size() != 4)
     throw TransformFileError(source + ": \"transform\" is not a list of 4 rows");

@@ -31,8 +31,10 @@ class CurvesPlotTest : public ::testing::Test {
              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".png");
     curves_.cells = 1000;
     curves_.curves.push_back({std::nullopt, {band(14, 4, 1000), band(21, 6, 1000), band(12, 3, 1000)}});
-    curves_.curves.push_back({segment::SurfaceClass::kWall, {band(15, 2, 600), band(24, 3, 600), band(13, 1, 600)}});
-    curves_.curves.push_back({segment::SurfaceClass::kGround, {band(13, 1, 400), band(19, 2, 400), band(11, 1, 400)}});
+    curves_.curves.push_back(
+        {segment::SurfaceClass::kWall, {band(15, 2, 600), band(24, 3, 600), band(13, 1, 600)}});
+    curves_.curves.push_back(
+        {segment::SurfaceClass::kGround, {band(13, 1, 400), band(19, 2, 400), band(11, 1, 400)}});
   }
   void TearDown() override { std::filesystem::remove(path_); }
 
@@ -57,7 +59,8 @@ TEST_F(CurvesPlotTest, DrawsAPanelPerClassAndTheMeansTogether) {
   for (int y = 0; y < img.rows; ++y)
     for (int x = 0; x < img.cols; ++x) {
       const cv::Vec3b c = img.at<cv::Vec3b>(y, x);
-      if (std::abs(c[0] - wall[0]) <= 6 && std::abs(c[1] - wall[1]) <= 6 && std::abs(c[2] - wall[2]) <= 6) ++wall_pixels;
+      if (std::abs(c[0] - wall[0]) <= 6 && std::abs(c[1] - wall[1]) <= 6 && std::abs(c[2] - wall[2]) <= 6)
+        ++wall_pixels;
     }
   // Two lines of ~13 hours across a third of the image, markers and the legend: far more than a swatch.
   EXPECT_GT(wall_pixels, 600);

@@ -28,7 +28,8 @@ fusion::VoxelRecord grid_voxel(const Eigen::Vector3d& p, double temperature_c, f
 // A 2 m x 1 m wall in the x-z plane (y = 3) on a 2 cm grid, each voxel at temperature_c(p). The voxels sit
 // 5 mm into their 2 cm squares, so that none lies on a 5 cm cell's face (0.005 + 0.02 i is never a multiple
 // of 0.05).
-std::vector<fusion::VoxelRecord> wall_voxels(const std::function<double(const Eigen::Vector3d&)>& temperature_c) {
+std::vector<fusion::VoxelRecord> wall_voxels(
+    const std::function<double(const Eigen::Vector3d&)>& temperature_c) {
   std::vector<fusion::VoxelRecord> out;
   for (int i = 0; i < 100; ++i)
     for (int k = 0; k < 50; ++k) {
@@ -53,15 +54,17 @@ TEST(EpochGrid, ACellHoldsTheWeightedMeanOfEachEpochsVoxels) {
   EXPECT_EQ(cells.voxels[0], 2u);
   EXPECT_EQ(cells.voxels[1], 2u);
   // The position: every epoch's voxels, weighted alike.
-  const Eigen::Vector3f expected = ((1 * Eigen::Vector3f(0.01f, 0.01f, 0.01f) + 3 * Eigen::Vector3f(0.03f, 0.02f, 0.04f) +
-                                     2 * Eigen::Vector3f(0.02f, 0.02f, 0.02f) + 2 * Eigen::Vector3f(0.04f, 0.01f, 0.01f)) /
-                                    8);
+  const Eigen::Vector3f expected =
+      ((1 * Eigen::Vector3f(0.01f, 0.01f, 0.01f) + 3 * Eigen::Vector3f(0.03f, 0.02f, 0.04f) +
+        2 * Eigen::Vector3f(0.02f, 0.02f, 0.02f) + 2 * Eigen::Vector3f(0.04f, 0.01f, 0.01f)) /
+       8);
   EXPECT_LT((cells.position_m[0] - expected).norm(), 1e-6);
 }
 
 TEST(EpochGrid, AVoxelWithoutWeightsCountsItsObservations) {
   EpochGrid grid(1, 0.05);
-  fusion::VoxelRecord a = grid_voxel({0.01, 0.01, 0.01}, 10.0, 0), b = grid_voxel({0.02, 0.01, 0.01}, 20.0, 0);
+  fusion::VoxelRecord a = grid_voxel({0.01, 0.01, 0.01}, 10.0, 0),
+                      b = grid_voxel({0.02, 0.01, 0.01}, 20.0, 0);
   a.observations = 3;
   b.observations = 1;
   const std::vector<fusion::VoxelRecord> voxels{a, b};
@@ -72,7 +75,8 @@ TEST(EpochGrid, AVoxelWithoutWeightsCountsItsObservations) {
 // 2 cm voxels in a 5 cm cell: each covers 0.16 of the cell's face.
 TEST(EpochGrid, AnEpochCoveringTooLittleOfACellHoldsNoTemperatureThere) {
   EpochGrid grid(2, 0.05);
-  const std::vector<fusion::VoxelRecord> two{grid_voxel({0.01, 0.01, 0.01}, 10.0), grid_voxel({0.02, 0.01, 0.01}, 12.0)};
+  const std::vector<fusion::VoxelRecord> two{grid_voxel({0.01, 0.01, 0.01}, 10.0),
+                                             grid_voxel({0.02, 0.01, 0.01}, 12.0)};
   const std::vector<fusion::VoxelRecord> one{grid_voxel({0.01, 0.02, 0.01}, 14.0)};
   grid.add(0, two, Eigen::Isometry3d::Identity());
   grid.add(1, one, Eigen::Isometry3d::Identity());
@@ -81,7 +85,7 @@ TEST(EpochGrid, AnEpochCoveringTooLittleOfACellHoldsNoTemperatureThere) {
   EXPECT_TRUE(strict.seen(0, 0));
   EXPECT_FALSE(strict.seen(0, 1));
   EXPECT_TRUE(std::isnan(strict.temperature(0, 1)));
-  EXPECT_EQ(strict.voxels[1], 1u);  // counted, though too few
+  EXPECT_EQ(strict.voxels[1], 1u);           // counted, though too few
   EXPECT_TRUE(grid.cells(0.16).seen(0, 1));  // exactly one voxel's face
   EXPECT_TRUE(grid.cells(0).seen(0, 1));
   // A cell no epoch covers enough of is no cell.
@@ -99,7 +103,8 @@ TEST(EpochGrid, AVoxelWithoutASizeCoversTheWholeCellFace) {
 
 TEST(EpochGrid, NonFiniteVoxelsAreSkipped) {
   EpochGrid grid(1, 0.05);
-  const std::vector<fusion::VoxelRecord> voxels{grid_voxel({std::nan(""), 0, 0}, 10.0), grid_voxel({0, 0, 0}, std::nan("")),
+  const std::vector<fusion::VoxelRecord> voxels{grid_voxel({std::nan(""), 0, 0}, 10.0),
+                                                grid_voxel({0, 0, 0}, std::nan("")),
                                                 grid_voxel({0.01, 0.01, 0.01}, 11.0)};
   grid.add(0, voxels, Eigen::Isometry3d::Identity());
   const EpochCells cells = grid.cells(0);
@@ -133,12 +138,14 @@ TEST(EpochGrid, ATransformTakesAnEpochIntoTheReferenceCells) {
   const auto temperature = [](const Eigen::Vector3d& p) { return 10.0 + p.x() - 0.5 * p.z(); };
   const std::vector<fusion::VoxelRecord> reference = wall_voxels(temperature);
   Eigen::Isometry3d T_reference_other = Eigen::Isometry3d::Identity();
-  T_reference_other.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()))
-                                   .toRotationMatrix();
+  T_reference_other.linear() =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   T_reference_other.translation() = Eigen::Vector3d(3.0, -1.0, 0.2);
-  std::vector<fusion::VoxelRecord> other = wall_voxels([&](const Eigen::Vector3d& p) { return temperature(p) + 2.0; });
-  for (fusion::VoxelRecord& v : other) v.position_m = (T_reference_other.inverse() * v.position_m.cast<double>()).cast<float>();
+  std::vector<fusion::VoxelRecord> other =
+      wall_voxels([&](const Eigen::Vector3d& p) { return temperature(p) + 2.0; });
+  for (fusion::VoxelRecord& v : other)
+    v.position_m = (T_reference_other.inverse() * v.position_m.cast<double>()).cast<float>();
 
   EpochGrid aligned(2, 0.05);
   aligned.add(0, reference, Eigen::Isometry3d::Identity());
@@ -160,7 +167,8 @@ TEST(EpochGrid, ATransformTakesAnEpochIntoTheReferenceCells) {
 // field stays right, and most cells still pair.
 TEST(EpochGrid, ASmallRegistrationErrorStillPairsMostCells) {
   const auto temperature = [](const Eigen::Vector3d& p) { return 15.0 + 0.8 * p.x(); };
-  std::vector<fusion::VoxelRecord> shifted = wall_voxels([&](const Eigen::Vector3d& p) { return temperature(p) + 1.0; });
+  std::vector<fusion::VoxelRecord> shifted =
+      wall_voxels([&](const Eigen::Vector3d& p) { return temperature(p) + 1.0; });
   for (fusion::VoxelRecord& v : shifted) v.position_m += Eigen::Vector3f(0.012f, 0.004f, -0.008f);
   EpochGrid grid(2, 0.05);
   grid.add(0, wall_voxels(temperature), Eigen::Isometry3d::Identity());
@@ -174,13 +182,15 @@ TEST(EpochGrid, ASmallRegistrationErrorStillPairsMostCells) {
 
 TEST(EpochGrid, ACellTakesTheClassMostOfItsReferenceVoxelsHave) {
   EpochGrid grid(2, 0.05);
-  const std::vector<fusion::VoxelRecord> reference{grid_voxel({0.01, 0.01, 0.01}, 10), grid_voxel({0.02, 0.01, 0.01}, 10),
-                                                   grid_voxel({0.03, 0.01, 0.01}, 10), grid_voxel({0.11, 0.01, 0.01}, 10)};
+  const std::vector<fusion::VoxelRecord> reference{
+      grid_voxel({0.01, 0.01, 0.01}, 10), grid_voxel({0.02, 0.01, 0.01}, 10),
+      grid_voxel({0.03, 0.01, 0.01}, 10), grid_voxel({0.11, 0.01, 0.01}, 10)};
   const std::vector<SurfaceClass> classes{SurfaceClass::kWindow, SurfaceClass::kWall, SurfaceClass::kWindow,
                                           SurfaceClass::kGround};
   grid.add(0, reference, Eigen::Isometry3d::Identity(), classes);
   // A cell only the second epoch saw has no class.
-  const std::vector<fusion::VoxelRecord> other{grid_voxel({0.02, 0.02, 0.02}, 11), grid_voxel({0.51, 0.01, 0.01}, 11)};
+  const std::vector<fusion::VoxelRecord> other{grid_voxel({0.02, 0.02, 0.02}, 11),
+                                               grid_voxel({0.51, 0.01, 0.01}, 11)};
   grid.add(1, other, Eigen::Isometry3d::Identity());
   const EpochCells cells = grid.cells(0);
   ASSERT_EQ(cells.size(), 3u);

@@ -56,10 +56,17 @@ TEST(EpochStatistics, SummarizesValuesAsNumpyWould) {
 
 TEST(EpochStatistics, ComparesThePairOverTheCellsBothSawAndPerClass) {
   // Epochs 0, 1, 2; walls warm by 2, the window by 5, the ground cools by 1; a cell epoch 1 did not see.
-  const EpochCells cells = make_cells(
-      {{10, 12, 11}, {11, 13, 12}, {12, 14, 13}, {20, 25, 21}, {15, 14, 15}, {16, 15, 16}, {30, kUnseen, 30}, {7, 6, 7}},
-      {SurfaceClass::kWall, SurfaceClass::kWall, SurfaceClass::kWall, SurfaceClass::kWindow, SurfaceClass::kGround,
-       SurfaceClass::kGround, SurfaceClass::kWall, std::nullopt});
+  const EpochCells cells =
+      make_cells({{10, 12, 11},
+                  {11, 13, 12},
+                  {12, 14, 13},
+                  {20, 25, 21},
+                  {15, 14, 15},
+                  {16, 15, 16},
+                  {30, kUnseen, 30},
+                  {7, 6, 7}},
+                 {SurfaceClass::kWall, SurfaceClass::kWall, SurfaceClass::kWall, SurfaceClass::kWindow,
+                  SurfaceClass::kGround, SurfaceClass::kGround, SurfaceClass::kWall, std::nullopt});
   const PairComparison p = compare_pair(cells, 0, 1, 2);
   EXPECT_EQ(p.earlier, 0u);
   EXPECT_EQ(p.later, 1u);
@@ -87,9 +94,9 @@ TEST(EpochStatistics, ComparesThePairOverTheCellsBothSawAndPerClass) {
 }
 
 TEST(EpochStatistics, CurvesAreOverTheCellsEveryEpochSaw) {
-  const EpochCells cells = make_cells({{10, 12, 11}, {14, 16, 15}, {20, 25, 21}, {30, kUnseen, 30}},
-                                      {SurfaceClass::kWall, SurfaceClass::kWall, SurfaceClass::kWindow,
-                                       SurfaceClass::kWall});
+  const EpochCells cells =
+      make_cells({{10, 12, 11}, {14, 16, 15}, {20, 25, 21}, {30, kUnseen, 30}},
+                 {SurfaceClass::kWall, SurfaceClass::kWall, SurfaceClass::kWindow, SurfaceClass::kWall});
   const EpochCurves curves = class_curves(cells, 1);
   EXPECT_TRUE(curves.common_to_all);
   EXPECT_EQ(curves.cells, 3u);

@@ -28,10 +28,11 @@ std::string refusal(const std::string& text) {
 std::string printed_transform() {
   const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
   char text[512];
-  std::snprintf(text, sizeof text,
-                "{\"transform\": [[%.6f, %.6f, 0, 1.5], [%.6f, %.6f, 0, -2.25], [0, 0, 1, 0.1], [0, 0, 0, 1]], "
-                "\"fitness\": 0.97, \"rmse_m\": 0.012}",
-                c, -s, s, c);
+  std::snprintf(
+      text, sizeof text,
+      "{\"transform\": [[%.6f, %.6f, 0, 1.5], [%.6f, %.6f, 0, -2.25], [0, 0, 1, 0.1], [0, 0, 0, 1]], "
+      "\"fitness\": 0.97, \"rmse_m\": 0.012}",
+      c, -s, s, c);
   return text;
 }
 
@@ -54,8 +55,9 @@ TEST(TransformFile, RefusesWhatIsNoRigidTransform) {
   EXPECT_NE(refusal("[1, 2]").find("no \"transform\""), std::string::npos);
   EXPECT_NE(refusal("{\"transform\": [[1,0,0,0],[0,1,0,0],[0,0,1,0]]}").find("not a list of 4 rows"),
             std::string::npos);
-  EXPECT_NE(refusal("{\"transform\": [[1,0,0,0],[0,1,0],[0,0,1,0],[0,0,0,1]]}").find("row 2 is not 4 numbers"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal("{\"transform\": [[1,0,0,0],[0,1,0],[0,0,1,0],[0,0,0,1]]}").find("row 2 is not 4 numbers"),
+      std::string::npos);
   EXPECT_NE(refusal("{\"transform\": [[1,0,0,0],[0,1,0,0],[0,0,1,\"x\"],[0,0,0,1]]}").find("row 3 item 4"),
             std::string::npos);
   EXPECT_NE(refusal("{\"transform\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}").find("last row"),
