@@ -1,6 +1,7 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
 # file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`, FoxgloveCommand: `foxglove`,
-# SessionsCommand: `sessions`, AnomaliesCommand: `anomalies`, SegmentCommand: `segment`, AlignCommand: `align`).
+# SessionsCommand: `sessions`, AnomaliesCommand: `anomalies`, SegmentCommand: `segment`, AlignCommand: `align`,
+# EpochsCommand: `epochs`).
 # The maths live in trajectory/ (pure computation, no I/O but file reading), the plot beside them in its own
 # target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
@@ -51,6 +52,22 @@ thermolio_library(thermolio_analyze_segment
   PRIVATE_LINK ${PCL_LIBRARIES})
 target_include_directories(thermolio_analyze_segment SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
+# Sessions of one structure at different times of day compared in one grid (`epochs`): plain classes, no I/O
+# but the transform file; the curves' plot beside them in its own target so only it pulls OpenCV.
+thermolio_library(thermolio_analyze_epochs
+  SOURCES
+    epochs/TransformFile.cpp
+    epochs/EpochGrid.cpp
+    epochs/EpochStatistics.cpp
+  PUBLIC_LINK thermolio_common_fusion thermolio_common_geometry thermolio_common_config Eigen3::Eigen
+  PRIVATE_LINK nlohmann_json::nlohmann_json)
+
+thermolio_library(thermolio_analyze_epochs_plot
+  SOURCES epochs/CurvesPlot.cpp
+  PUBLIC_LINK thermolio_analyze_epochs thermolio_common_config
+  PRIVATE_LINK opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(thermolio_analyze_epochs_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
 # Foxglove's message types beside ours (`foxglove`): conversions, their serialisation (idl/foxglove.idl) and the
 # file-to-file copy.
 thermolio_library(thermolio_analyze_foxglove
@@ -87,9 +104,10 @@ target_include_directories(thermolio_analyze_align SYSTEM PRIVATE ${PCL_INCLUDE_
 
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
-          SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp AlignCommand.cpp
+          SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp AlignCommand.cpp EpochsCommand.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_align
-       thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove
+       thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove thermolio_analyze_epochs
+       thermolio_analyze_epochs_plot
        thermolio_common_mapio thermolio_common_session thermolio_common_anomaly
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)
