@@ -22,6 +22,8 @@ anomaly:
   same_surface_angle_deg: 15.0
   # ... and whose centres lie this close to each other's plane, m [0.001 .. 1.0]
   same_surface_offset_m: 0.05
+  # Voxels whose observations' mean quality weight (the fusion's incidence, range, border and blur factors) is below this are not examined [0.0 .. 1.0]
+  min_observation_weight: 0.1
   # The camera's NETD, degC [0.0 .. 5.0]
   camera_netd_c: 0.05
   # A voxel is anomalous beyond this many standard deviations of its surface's local scatter (and its own noise) [1.0 .. 50.0]
@@ -34,6 +36,8 @@ anomaly:
   min_report_delta_c: 0.4
   # Clusters smaller than this are not reported (cracks: see min_crack_length_m), m^2 [0.0 .. 1000.0]
   min_report_area_m2: 0.05
+  # Clusters whose mean |dT| exceeds this are set aside (a sun/shade boundary, a heat source), degC [0.1 .. 200.0]
+  max_defect_delta_c: 8.0
   # A cluster at most this wide ... [0.001 .. 1.0]
   crack_max_width_m: 0.12
   # ... and this many times longer than wide is a crack [1.0 .. 1000.0]
@@ -42,10 +46,10 @@ anomaly:
   min_crack_length_m: 0.3
   # A warm cluster this elongated (wider than a crack) is a thermal bridge; a compact warm one a delamination [1.0 .. 1000.0]
   bridge_min_aspect: 3.0
-  # Clusters at least this large ... [0.0 .. 1000.0]
+  # Clusters (not cracks) whose contrast rises from 25 % to 75 % of its peak within this distance are set aside: reflections (glass) and shadows, m [0.0 .. 10.0]
+  reflection_max_edge_width_m: 0.04
+  # Sharp-edged clusters at least this large are reflections and leave every background, m^2 [0.0 .. 1000.0]
   reflection_min_area_m2: 0.5
-  # ... whose contrast rises from 25 % to 75 % of its peak within this distance are set aside as reflections (glass), m [0.0 .. 10.0]
-  reflection_max_edge_width_m: 0.05
   # Clusters mostly within this distance of a reflection (a window's frame, its blurred edge) are not reported, m (0: off) [0.0 .. 2.0]
   reflection_margin_m: 0.15
 # Rig name used as the DDS key of every sample; empty: host name [empty or 1..64 of A-Z a-z 0-9 _ . -]

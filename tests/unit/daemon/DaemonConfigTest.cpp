@@ -132,6 +132,8 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"anomaly.same_surface_angle_deg", yaml_number(c.anomaly.detection.same_surface_angle_deg)},
       {"anomaly.same_surface_offset_m", yaml_number(c.anomaly.detection.same_surface_offset_m)},
       {"anomaly.camera_netd_c", yaml_number(c.anomaly.detection.camera_netd_c)},
+      {"anomaly.max_defect_delta_c", yaml_number(c.anomaly.detection.max_defect_delta_c)},
+      {"anomaly.min_observation_weight", yaml_number(c.anomaly.detection.min_observation_weight)},
       {"anomaly.detection_sigma", yaml_number(c.anomaly.detection.detection_sigma)},
       {"anomaly.min_detection_delta_c", yaml_number(c.anomaly.detection.min_detection_delta_c)},
       {"anomaly.extent_fraction", yaml_number(c.anomaly.detection.extent_fraction)},
@@ -340,6 +342,8 @@ DaemonConfig non_default() {
   c.anomaly.detection.same_surface_angle_deg *= 1.5;
   c.anomaly.detection.same_surface_offset_m *= 1.5;
   c.anomaly.detection.camera_netd_c *= 1.5;
+  c.anomaly.detection.max_defect_delta_c *= 1.5;
+  c.anomaly.detection.min_observation_weight *= 1.5;
   c.anomaly.detection.detection_sigma *= 1.5;
   c.anomaly.detection.min_detection_delta_c *= 1.5;
   c.anomaly.detection.extent_fraction *= 1.5;
