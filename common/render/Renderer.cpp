@@ -111,6 +111,7 @@ Rendered render_mat(std::span<const fusion::VoxelRecord> voxels, const RenderCon
     throw std::invalid_argument(std::string("nothing to render: ") + e.what());
   }
   sum.target_distance_m = camera.target_distance_m();
+  sum.camera = camera;
   sum.range_robust = !config.range.has_value();
   const auto t_range = Clock::now();
   mapio::TemperatureRange range = config.range ? *config.range : mapio::robust_range(voxels);
@@ -184,6 +185,12 @@ Rendered render_mat(std::span<const fusion::VoxelRecord> voxels, const RenderCon
 }
 
 }  // namespace
+
+std::optional<Eigen::Vector2f> image_point(const RenderSummary& summary, const Eigen::Vector3f& p_world_m) {
+  float u = 0, v = 0, depth = 0;
+  if (!summary.camera.project(p_world_m, u, v, depth)) return std::nullopt;
+  return Eigen::Vector2f(static_cast<float>(summary.view_rect[0]) + u, static_cast<float>(summary.view_rect[1]) + v);
+}
 
 RenderedImage render_image(std::span<const fusion::VoxelRecord> voxels, const RenderConfig& config,
                            RenderSummary* summary) {

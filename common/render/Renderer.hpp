@@ -2,8 +2,10 @@
 // CPU rendering of the thermal voxel map into a PNG: fitted (or given) perspective / orthographic camera,
 // z-buffered splats coloured by temperature, eye-dome shading, title, °C colour bar, scale bar and axes.
 // No OpenCV in this header; the image comes back as plain BGR bytes for tests and benchmarks.
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "common/fusion/VoxelRecord.hpp"
 #include "common/mapio/Colormap.hpp"
 #include "common/render/RenderConfig.hpp"
+#include "common/render/ViewCamera.hpp"
 
 namespace thermolio::render {
 
@@ -26,10 +29,17 @@ struct RenderSummary {
   // the camera is fitted to (its centre is the principal point, its height spans the vertical field of
   // view); the colour bar's gradient (max at the top); the scale bar.
   std::array<int, 4> view_rect{}, fit_rect{}, colour_bar_rect{}, scale_bar_rect{};
+  // The camera the view was drawn with (it projects into view pixels; image_point() adds view_rect's corner),
+  // so that marks can be put on the image afterwards.
+  ViewCamera camera;
   // Milliseconds per stage (fit: camera and colour range, of which range_ms the robust range; splat incl.
   // hole filling; shade + colour; annotate; encode): for benchmarks.
   double fit_ms = 0, range_ms = 0, splat_ms = 0, shade_ms = 0, annotate_ms = 0, encode_ms = 0;
 };
+
+// Where a world point lands in the rendered image, image pixels (pixel i covers [i, i+1)); nullopt when it is
+// nearer than the camera's near plane or behind it. The point may lie outside the view (or the image).
+std::optional<Eigen::Vector2f> image_point(const RenderSummary& summary, const Eigen::Vector3f& p_world_m);
 
 struct RenderedImage {
   int width_px = 0, height_px = 0;
