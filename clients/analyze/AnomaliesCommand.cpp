@@ -1,6 +1,5 @@
 #include "clients/analyze/AnomaliesCommand.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,8 +7,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "clients/analyze/session/SessionAnomalies.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
-#include "common/anomaly/AnomalyDetector.hpp"
 #include "common/config/ConfigSchema.hpp"
 #include "common/mapio/CloudWriter.hpp"
 
@@ -75,18 +74,11 @@ int run_anomalies(AnomaliesOptions o) {
     return kExitBadInput;
   }
   const auto t1 = std::chrono::steady_clock::now();
-  float voxel_size_m = 0;
-  std::vector<anomaly::SurfaceVoxel> voxels;
-  voxels.reserve(records.size());
-  for (const fusion::VoxelRecord& r : records) {
-    voxel_size_m = std::max(voxel_size_m, r.voxel_size_m);
-    voxels.push_back({r.position_m, r.temperature_c, r.temperature_std_c, r.observations,
-                      r.observations > 0 ? r.weight_sum / float(r.observations) : 1.0f});
-  }
-  std::fprintf(stderr, "%s: %s: %zu voxels of %.3f m; examining the surfaces\n", name, s.dir.c_str(), voxels.size(),
-               voxel_size_m);
-  const anomaly::AnomalyDetector detector(o.config, voxel_size_m);
-  const anomaly::DetectionResult result = detector.detect(voxels);
+  std::fprintf(stderr, "%s: %s: %zu voxels of %.3f m; examining the surfaces\n", name, s.dir.c_str(), records.size(),
+               map_voxel_size_m(records));
+  const SessionAnomalies found = detect_session_anomalies(records, o.config);
+  const float voxel_size_m = found.voxel_size_m;
+  const anomaly::DetectionResult& result = found.result;
   const auto t2 = std::chrono::steady_clock::now();
   const auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
 

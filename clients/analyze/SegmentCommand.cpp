@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "clients/analyze/segment/ComponentTable.hpp"
 #include "clients/analyze/segment/SurfaceSegmenter.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
 #include "common/config/ConfigSchema.hpp"
@@ -47,22 +48,6 @@ nlohmann::json component_json(const SegmentedComponent& c) {
           {"temperature_p95_c", t.p95_c},
           {"hottest_m", point_json(t.hottest_m)},
           {"coldest_m", point_json(t.coldest_m)}};
-}
-
-struct ClassTotal {
-  std::size_t components = 0, voxels = 0;
-  double area_m2 = 0;
-};
-
-std::array<ClassTotal, segment::kSurfaceClassCount> class_totals(const Segmentation& s) {
-  std::array<ClassTotal, segment::kSurfaceClassCount> totals{};
-  for (const SegmentedComponent& c : s.components) {
-    ClassTotal& t = totals[static_cast<std::size_t>(c.surface_class)];
-    ++t.components;
-    t.voxels += c.voxels;
-    t.area_m2 += c.area_m2;
-  }
-  return totals;
 }
 
 // Every voxel: x y z (the map's frame), component id, class. CSV with a header line, or binary PLY whose
@@ -116,7 +101,7 @@ void print_table(const Segmentation& s, std::size_t voxels, double seconds) {
     std::printf("ground: normal [%.4f %.4f %.4f], %.3f m below the origin\n", s.ground_normal.x(),
                 s.ground_normal.y(), s.ground_normal.z(), s.ground_offset_m / s.ground_normal.z());
   std::printf("%-8s %9s %10s %8s %8s %8s %8s %8s\n", "class", "components", "voxels", "area_m2", "", "", "", "");
-  const auto totals = class_totals(s);
+  const auto totals = segment::class_totals(s);
   for (std::size_t k = 0; k < totals.size(); ++k)
     if (totals[k].components)
       std::printf("%-8s %9zu %10zu %8.1f\n", std::string(segment::kSurfaceClassNames[k]).c_str(),
@@ -124,7 +109,7 @@ void print_table(const Segmentation& s, std::size_t voxels, double seconds) {
   std::printf("\n%5s %-8s %9s %8s %7s %7s %7s %7s %7s  %-22s %-22s\n", "id", "class", "voxels", "area_m2",
               "mean_c", "min_c", "p5_c", "p95_c", "max_c", "hottest_m", "coldest_m");
   for (const SegmentedComponent& c : s.components) {
-    if (c.surface_class == SurfaceClass::kOther && c.area_m2 < 0.5) continue;  // clutter: JSON and labels only
+    if (segment::is_clutter(c)) continue;  // JSON and labels only
     const segment::TemperatureSummary& t = c.temperature;
     std::printf("%5u %-8s %9zu %8.2f %7.2f %7.2f %7.2f %7.2f %7.2f  %6.2f %6.2f %6.2f   %6.2f %6.2f %6.2f\n", c.id,
                 std::string(segment::surface_class_name(c.surface_class)).c_str(), c.voxels, c.area_m2, t.mean_c,
@@ -174,7 +159,7 @@ int run_segment(SegmentOptions& o) {
                      {"ground_offset_m", s.ground_offset_m}, {"notes", s.notes},
                      {"components", nlohmann::json::array()}, {"classes", nlohmann::json::object()}};
     for (const SegmentedComponent& c : s.components) j["components"].push_back(component_json(c));
-    const auto totals = class_totals(s);
+    const auto totals = segment::class_totals(s);
     for (std::size_t k = 0; k < totals.size(); ++k)
       j["classes"][std::string(segment::kSurfaceClassNames[k])] = {
           {"components", totals[k].components}, {"voxels", totals[k].voxels}, {"area_m2", totals[k].area_m2}};
