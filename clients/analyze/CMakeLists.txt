@@ -1,11 +1,11 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
 # file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`, FoxgloveCommand: `foxglove`,
 # SessionsCommand: `sessions`, AnomaliesCommand: `anomalies`, SegmentCommand: `segment`, AlignCommand: `align`,
-# EpochsCommand: `epochs`).
+# EpochsCommand: `epochs`, ReportCommand: `report`).
 # The maths live in trajectory/ (pure computation, no I/O but file reading), the plot beside them in its own
 # target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs freetype)
 
 thermolio_library(thermolio_analyze_trajectory
   SOURCES
@@ -32,10 +32,11 @@ thermolio_library(thermolio_analyze_map
   PUBLIC_LINK thermolio_common_fusion
   PRIVATE_LINK thermolio_common_mapio thermolio_common_mcap thermolio_common_dds)
 
-# The sessions an analysis command takes (--session, --site), loaded and checked together, and their maps.
+# The sessions an analysis command takes (--session, --site), loaded and checked together, their maps, and
+# the anomalies on a session's map (`anomalies` and `report` find the same).
 thermolio_library(thermolio_analyze_session
-  SOURCES session/SessionInputs.cpp
-  PUBLIC_LINK thermolio_common_session thermolio_common_fusion CLI11::CLI11)
+  SOURCES session/SessionInputs.cpp session/SessionAnomalies.cpp
+  PUBLIC_LINK thermolio_common_session thermolio_common_fusion thermolio_common_anomaly CLI11::CLI11)
 
 # The structural segmentation of a map (`segment`): a plain class over voxels, no I/O. PCL only in
 # PclRegions.cpp (its headers SYSTEM, so their warnings stay out of -Werror).
@@ -102,12 +103,33 @@ thermolio_library(thermolio_analyze_align
   PRIVATE_LINK ${PCL_LIBRARIES})
 target_include_directories(thermolio_analyze_align SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
+# The inspection report (`report`): gathering a session's results, its images (renderings, histograms), the
+# HTML and the PDF printed by Chromium. OpenCV in the image files only.
+thermolio_library(thermolio_analyze_report
+  SOURCES
+    report/HtmlWriter.cpp
+    report/PlotText.cpp
+    report/TemperatureStats.cpp
+    report/TemperatureHistogram.cpp
+    report/RunFacts.cpp
+    report/ReportViews.cpp
+    report/SessionReport.cpp
+    report/EpochsSection.cpp
+    report/ReportSections.cpp
+    report/PdfPrinter.cpp
+  PUBLIC_LINK thermolio_analyze_session thermolio_analyze_segment thermolio_common_anomaly thermolio_common_render
+              thermolio_common_rig thermolio_common_mapio thermolio_common_config Eigen3::Eigen
+  PRIVATE_LINK thermolio_common_util nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
+               opencv_freetype)
+target_include_directories(thermolio_analyze_report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
           SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp AlignCommand.cpp EpochsCommand.cpp
+          ReportCommand.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_align
        thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove thermolio_analyze_epochs
-       thermolio_analyze_epochs_plot
+       thermolio_analyze_epochs_plot thermolio_analyze_report
        thermolio_common_mapio thermolio_common_session thermolio_common_anomaly
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include "clients/analyze/ExportCommand.hpp"
 #include "clients/analyze/FoxgloveCommand.hpp"
 #include "clients/analyze/RenderCommand.hpp"
+#include "clients/analyze/ReportCommand.hpp"
 #include "clients/analyze/SegmentCommand.hpp"
 #include "clients/analyze/SessionsCommand.hpp"
 #include "clients/analyze/TrajCommand.hpp"
@@ -19,7 +20,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "thermolio-analyze: evaluate what the rig and the simulator produced; export and render the\n"
       "thermal map; make a recording viewable in Foxglove; list saved sessions; find thermal anomalies,\n"
-      "structural components, register one session onto another, and compare epochs across the day.\n"
+      "structural components, register one session onto another, compare epochs across the day, and write\n"
+      "an inspection report.\n"
       "Exit codes: 0 ok, 1 an output could not be written, 2 bad usage or input (missing file, "
       "malformed line, no overlap)."};
   app.set_version_flag("--version", std::string(thermolio::util::software_version()));
@@ -28,6 +30,6 @@ int main(int argc, char** argv) {
                                          add_render_command(app), add_foxglove_command(app),
                                          add_sessions_command(app), add_anomalies_command(app),
                                          add_segment_command(app), add_align_command(app),
-                                         add_epochs_command(app)};
+                                         add_epochs_command(app), add_report_command(app)};
   return thermolio::cli::run_subcommands(app, commands, "thermolio-analyze", argc, argv);
 }

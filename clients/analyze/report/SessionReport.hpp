@@ -1,0 +1,37 @@
+#pragma once
+// Gathers one session's part of the report: loads its map, runs the anomaly detector (as `anomalies`) and
+// the segmentation (as `segment`) side by side on two threads, places each anomaly on its component,
+// computes the temperature statistics, renders the views and histograms into the report folder, and reads
+// the calibration and the run's figures. No HTML here (ReportSections.cpp writes it).
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "clients/analyze/report/ReportContent.hpp"
+#include "clients/analyze/report/ReportViews.hpp"
+#include "clients/analyze/report/TemperatureHistogram.hpp"
+#include "clients/analyze/segment/SegmenterConfig.hpp"
+#include "common/anomaly/AnomalyConfig.hpp"
+#include "common/session/SessionFolder.hpp"
+
+namespace thermolio::analyze::report {
+
+struct ReportConfig {
+  anomaly::AnomalyConfig anomaly;
+  segment::SegmenterConfig segment;
+  ReportViewConfig views;
+  HistogramConfig histogram;
+  // Classes with fewer voxels get no histogram of their own (they are in the whole model's).
+  std::size_t min_class_histogram_voxels = 2000;
+};
+
+// A line of progress for the long stages ("walk: rendering the views").
+using ProgressFn = std::function<void(const std::string&)>;
+
+// Images go to `image_dir` (created). Throws session::SessionError when the map cannot be read or holds no
+// voxel, std::invalid_argument for a config the segmenter refuses, std::runtime_error naming the file when
+// an image cannot be written.
+SessionReport build_session_report(const session::SessionFolder& session, const std::filesystem::path& image_dir,
+                                   const ReportConfig& config, const ProgressFn& progress);
+
+}  // namespace thermolio::analyze::report
