@@ -24,6 +24,9 @@ runtime_packages=(
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406  # OpenCV: PNG views of the model, plots
   libopencv-contrib406 fonts-dejavu-core  # OpenCV's FreeType text (DejaVu Sans) in the model's PNG views
 )
+# Not on a rig: chromium, which `thermolio-analyze report` prints its PDF with. Reports are written where the
+# sessions are analysed (an office machine, where the build packages below bring it), and a rig would carry
+# a browser for nothing; without it the report's HTML is still written (exit 1, or --no-pdf).
 # What building and testing needs in addition.
 build_packages=(
   build-essential cmake ninja-build pkg-config git ccache
@@ -35,7 +38,8 @@ build_packages=(
   pcl-tools                         # pcl_ply2pcd etc.: independent readers of our PLY/PCD exports in the tests
   libgtest-dev libgmock-dev libbenchmark-dev
   python3                           # small helpers in the test scripts
-  chromium                          # the browser tests of the web app (tests/browser, headless)
+  chromium                          # the browser tests of the web app (tests/browser, headless); report's PDF
+  poppler-utils                     # pdfinfo, pdftoppm: independent readers of the report's PDF in the tests
   iproute2 nftables                 # the viewer benchmark's emulated Wi-Fi link (netns, veth, tbf, random drops)
 )
 

@@ -33,6 +33,7 @@ struct AnomalyEntry {
   std::string component_class;
   std::optional<ReportImage> crop;      // perspective view of the model around it
   std::optional<ReportImage> close_up;  // orthographic, looking along its surface's normal
+  mapio::TemperatureRange view_range;   // the colours of crop and close-up
 };
 
 struct ClassEntry {
@@ -58,6 +59,7 @@ struct SessionReport {
   std::string views_error;              // why renderings are missing, if they are
   // Anomalies (common/anomaly, as `thermolio-analyze anomalies`).
   std::vector<AnomalyEntry> anomalies;
+  std::size_t anomalies_without_views = 0;  // beyond ReportConfig::max_anomaly_views: in the table only
   std::size_t set_aside = 0;
   double examined_area_m2 = 0;
   bool has_recording = false;  // a session folder holds no thermal frames (yet): close-ups instead

@@ -25,21 +25,23 @@ p { margin: 1.5mm 0; }
 .note { color: #444; font-size: 8.8pt; }
 .warning { color: #8a1c00; }
 section.major { break-before: page; }
-section.first { break-before: auto; }
+section.first, section.follows { break-before: auto; }
+section.follows { margin-top: 8mm; }
 table { border-collapse: collapse; width: 100%; margin: 2mm 0 3mm 0; font-size: 8.2pt; }
 th, td { border-bottom: 0.2mm solid #d0d0d0; padding: 0.8mm 1.4mm; text-align: left; vertical-align: top; }
 th { background: #f1ece8; font-weight: bold; }
-td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; }
+td.num { white-space: nowrap; }
 tr { break-inside: avoid; }
 thead { display: table-header-group; }
-table.facts { width: auto; min-width: 60%; }
-table.facts th { background: none; width: 40mm; }
+table.facts th { background: none; width: 42mm; }
 figure { margin: 2mm 0 4mm 0; break-inside: avoid; }
 figure img { width: 100%; height: auto; display: block; border: 0.2mm solid #ddd; }
 figcaption { font-size: 8.4pt; color: #444; margin-top: 1mm; }
 .pair { display: grid; grid-template-columns: 1fr 1fr; gap: 3mm; }
 .pair figure { margin: 0; }
-.card { break-inside: avoid; margin: 0 0 5mm 0; padding: 2mm 0 0 0; border-top: 0.3mm solid #e0d4cc; }
+.card { break-inside: avoid; margin: 0 0 3mm 0; padding: 1.5mm 0 0 0; border-top: 0.3mm solid #e0d4cc; }
+.card p { margin: 0.5mm 0 1.5mm 0; font-size: 8.8pt; }
 .card h3 { margin-top: 0; }
 .howto { background: #f7f4f1; border-left: 1mm solid #b4441c; padding: 2mm 4mm; margin: 3mm 0; }
 .howto h2 { border: none; font-size: 12pt; margin-bottom: 1mm; }
@@ -192,11 +194,18 @@ std::string anomalies_section(const SessionReport& r) {
   out += t.html();
   if (r.anomalies.empty()) return out + "</section>\n";
   out += "<h3>Each anomaly</h3>\n";
+  out += "<p>Left: the model around the anomaly in perspective; right: its surface seen straight on (along its "
+         "normal), to true scale. A ring marks the anomaly; the colours span its surface's background temperature "
+         "plus and minus 1.5 times its peak ΔT (at least 1 °C), so that its contrast fills the palette.</p>\n";
   if (!r.has_recording)
     out += "<p class=\"note\">A session folder holds the model, not the thermal camera's frames, so no camera frame "
-           "of an anomaly is shown. Beside the view of the model around each anomaly, a close-up looks straight at "
-           "its surface. To see the frames, replay the session's recording (<code>thermolio-view --recording "
-           "FILE</code>).</p>\n";
+           "of an anomaly is shown here; the close-up stands in for it. To see the frames, replay the session's "
+           "recording (<code>thermolio-view --recording FILE</code>).</p>\n";
+  if (r.anomalies_without_views > 0)
+    out += "<p class=\"note\">" +
+           html_escape(printf_string("The %zu weakest anomalies are in the table only, without views.",
+                                     r.anomalies_without_views)) +
+           "</p>\n";
   for (const AnomalyEntry& e : r.anomalies) {
     const anomaly::Anomaly& a = e.anomaly;
     out += "<div class=\"card\" id=\"" + anomaly_anchor(r, e.id) + "\">\n<h3>" +
@@ -208,7 +217,16 @@ std::string anomalies_section(const SessionReport& r) {
                        num(a.area_m2, 3) + " m², " + num(a.length_m, 2) + " m long and " + num(a.width_m, 2) +
                        " m wide; at " + point_text(a.centroid_m) + " m") +
            (e.component_id ? html_escape(", on " + e.component_class + " " + std::to_string(*e.component_id)) : "") +
-           html_escape("; confidence " + num(a.confidence, 2) + ".") + "</p>\n<div class=\"pair\">\n";
+           html_escape("; confidence " + num(a.confidence, 2) + ".") +
+           (e.crop || e.close_up
+                ? html_escape(" Colours " + num(e.view_range.min_c, 2) + " to " + num(e.view_range.max_c, 2) + " °C.")
+                : "") +
+           "</p>\n";
+    if (!e.crop && !e.close_up) {
+      out += "</div>\n";
+      continue;
+    }
+    out += "<div class=\"pair\">\n";
     if (e.crop) out += html_figure(e.crop->png, e.crop->title, e.crop->caption);
     if (e.close_up) out += html_figure(e.close_up->png, e.close_up->title, e.close_up->caption);
     out += "</div>\n</div>\n";
@@ -279,16 +297,25 @@ std::string histograms_section(const SessionReport& r) {
   return out + "</section>\n";
 }
 
-void transform_rows(HtmlTable& t, const std::string& name, const Eigen::Isometry3d& T) {
+void translation_row(HtmlTable& t, const std::string& name, const Eigen::Isometry3d& T) {
   const Eigen::Vector3d p = T.translation();
-  const Eigen::Quaterniond q(T.rotation());
-  const Eigen::Vector3d ypr = T.rotation().eulerAngles(2, 1, 0) * kDegPerRad;
   t.add_row({html_escape(name + " translation"),
              html_escape(num(1000 * p.x(), 1) + ", " + num(1000 * p.y(), 1) + ", " + num(1000 * p.z(), 1) + " mm")});
-  t.add_row({html_escape(name + " rotation"),
-             html_escape("roll " + num(ypr[2], 3) + "°, pitch " + num(ypr[1], 3) + "°, yaw " + num(ypr[0], 3) +
-                         "° (quaternion x y z w " + num(q.x(), 6) + " " + num(q.y(), 6) + " " + num(q.z(), 6) + " " +
-                         num(q.w(), 6) + ")")});
+}
+
+std::string quaternion_text(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return "quaternion x y z w " + num(q.x(), 6) + " " + num(q.y(), 6) + " " + num(q.z(), 6) + " " + num(q.w(), 6);
+}
+
+// Roll, pitch, yaw (degrees) of R = Rz(yaw) Ry(pitch) Rx(roll).
+std::string rpy_text(const Eigen::Matrix3d& R) {
+  const Eigen::Vector3d ypr = R.eulerAngles(2, 1, 0) * kDegPerRad;
+  // eulerAngles keeps the first angle in [0, pi]: take the equivalent triple with the smaller angles.
+  Eigen::Vector3d alt(ypr[0] - 180.0, 180.0 - ypr[1], ypr[2] - 180.0);
+  for (int k = 0; k < 3; ++k) alt[k] = alt[k] > 180.0 ? alt[k] - 360.0 : alt[k] < -180.0 ? alt[k] + 360.0 : alt[k];
+  const Eigen::Vector3d& a = ypr.cwiseAbs().sum() <= alt.cwiseAbs().sum() ? ypr : alt;
+  return "roll " + num(a[2], 3) + "°, pitch " + num(a[1], 3) + "°, yaw " + num(a[0], 3) + "°";
 }
 
 std::string calibration_section(const SessionReport& r) {
@@ -319,12 +346,22 @@ std::string calibration_section(const SessionReport& r) {
   HtmlTable ext({{"LiDAR and extrinsics"}, {""}}, "facts");
   ext.add_row({"LiDAR", html_escape("Livox " + rig.lidar.model + ", time offset " +
                                     num(1000 * rig.lidar.fixed_offset_s, 2) + " ms")});
-  transform_rows(ext, "T_cam_lidar", rig.T_cam_lidar);
-  transform_rows(ext, "T_imu_lidar", rig.T_imu_lidar);
+  translation_row(ext, "T_cam_lidar", rig.T_cam_lidar);
+  // The camera's rotation as its turn away from looking exactly along the LiDAR's x axis: small angles a reader
+  // can judge (the rotation itself, into optical axes, is near a gimbal lock in roll/pitch/yaw).
+  const Eigen::Matrix3d R_cam_lidar = rig.T_cam_lidar.rotation();
+  // p_cam = R p_lidar and R = R0 when the camera looks along x (R0 = optical_from_lidar_rotation): the camera's
+  // axes in the LiDAR's frame are R^T, so R^T R0 is the turn that takes the nominal camera to the real one.
+  const Eigen::Matrix3d turn = R_cam_lidar.transpose() * rig::optical_from_lidar_rotation();
+  ext.add_row({"T_cam_lidar rotation", html_escape("looking along the LiDAR's x axis, turned by " + rpy_text(turn) +
+                                                   " (" + quaternion_text(R_cam_lidar) + ")")});
+  translation_row(ext, "T_imu_lidar", rig.T_imu_lidar);
+  ext.add_row({"T_imu_lidar rotation", html_escape(rpy_text(rig.T_imu_lidar.rotation()) + " (" +
+                                                   quaternion_text(rig.T_imu_lidar.rotation()) + ")")});
   out += ext.html();
   out += "<p class=\"note\">T_cam_lidar maps a point from the LiDAR's frame (x forward, y left, z up) into the "
          "camera's (z forward, x right, y down); T_imu_lidar into the IMU's. Roll, pitch and yaw about the fixed "
-         "x, y, z axes.</p>\n";
+         "x, y, z axes of the LiDAR.</p>\n";
   const rig::CalibrationProvenance& p = rig.calibration;
   if (p.is_set()) {
     out += "<p>" +
@@ -340,7 +377,7 @@ std::string calibration_section(const SessionReport& r) {
 }
 
 std::string run_section(const SessionReport& r) {
-  std::string out = "<section class=\"major\" id=\"" + anchor_prefix(r) + "-run\">\n<h2>The run</h2>\n";
+  std::string out = "<section class=\"major follows\" id=\"" + anchor_prefix(r) + "-run\">\n<h2>The run</h2>\n";
   const TrajectoryFacts& tr = r.trajectory;
   HtmlTable t({{"trajectory"}, {""}}, "facts");
   if (tr.error.empty()) {

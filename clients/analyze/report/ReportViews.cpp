@@ -110,7 +110,7 @@ double front_azimuth_deg(std::span<const fusion::VoxelRecord> voxels, std::span<
   mean /= static_cast<double>(trajectory_m.size());
   const Eigen::Vector2d d = mean - Eigen::Vector2d(xs[xs.size() / 2], ys[ys.size() / 2]);
   if (d.norm() < 0.1) return -90.0;
-  return std::atan2(d.y(), d.x()) / kRadPerDeg;
+  return std::round(std::atan2(d.y(), d.x()) / kRadPerDeg);  // whole degrees: the views' captions read better
 }
 
 Eigen::Vector3d observer_side_normal(const anomaly::Anomaly& a, std::span<const Eigen::Vector3d> trajectory_m) {
@@ -191,23 +191,28 @@ void render_anomaly_views(std::span<const fusion::VoxelRecord> voxels, AnomalyEn
   const Eigen::Vector3d c = a.centroid_m;
   const double half = std::max(config.crop_min_half_m, 1.2 * a.length_m);
   const mapio::TemperatureRange range = anomaly_range(a, config.crop_range_peaks);
+  entry.view_range = range;
   const std::string kind(anomaly::to_string(a.kind));
   const std::string title = printf_string("Anomaly %zu: ", entry.id) + kind + ", mean \u0394T " +
                             signed_c(a.delta_temperature_c);
-  const std::string range_text = printf_string("colours span its background %.2f \u00b0C \u00b1 %.2f \u00b0C",
-                                               a.background_c, 0.5 * (range.max_c - range.min_c));
   const PlotText text;
   const double s = config.crop_width_px / 1600.0;
 
   // The window of the model around it, and the slab of its own surface.
+  // The slab is a square on the surface: two directions across the normal.
+  const Eigen::Vector3d across1 =
+      (std::abs(normal.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).cross(normal).normalized();
+  const Eigen::Vector3d across2 = normal.cross(across1);
   std::vector<fusion::VoxelRecord> window, slab;
-  const double reach = 1.6 * half, slab_reach = 1.5 * half;
+  const double reach = 1.6 * half, slab_reach = 1.4 * half;
+  // As wide as the image's view is (its first direction is horizontal on a wall).
+  const double slab_aspect = std::max(1.0, 0.85 * config.crop_width_px / config.crop_height_px);
   for (const fusion::VoxelRecord& r : voxels) {
     const Eigen::Vector3d d = r.position_m.cast<double>() - c;
     if (!(d.cwiseAbs().maxCoeff() < reach)) continue;
     window.push_back(r);
-    const double off_plane = d.dot(normal);
-    if (std::abs(off_plane) < config.close_up_slab_m && (d - off_plane * normal).norm() < slab_reach)
+    if (std::abs(d.dot(normal)) < config.close_up_slab_m && std::abs(d.dot(across1)) < slab_aspect * slab_reach &&
+        std::abs(d.dot(across2)) < slab_reach)
       slab.push_back(r);
   }
   const auto ring_radius = [&](const render::RenderSummary& summary) {
@@ -253,8 +258,7 @@ void render_anomaly_views(std::span<const fusion::VoxelRecord> voxels, AnomalyEn
     const std::filesystem::path png = dir / printf_string("%sanomaly-%03zu-crop.png", prefix.c_str(), entry.id);
     render_marked(window, rc, png);
     entry.crop = ReportImage{png, "The model around it",
-                             printf_string("Perspective of the model within %.1f m of its centre (ring); ", reach) +
-                                 range_text + "."};
+                             printf_string("Around it: the model within %.1f m, in perspective.", reach)};
   }
   if (!slab.empty()) {
     render::RenderConfig rc;
@@ -269,12 +273,9 @@ void render_anomaly_views(std::span<const fusion::VoxelRecord> voxels, AnomalyEn
     rc.show_info = false;
     const std::filesystem::path png = dir / printf_string("%sanomaly-%03zu-close-up.png", prefix.c_str(), entry.id);
     render_marked(slab, rc, png);
-    entry.close_up = ReportImage{
-        png, "Close-up of its surface",
-        printf_string("Orthographic (true scale), looking straight at its surface along its normal; only the "
-                      "model within %.2f m of that surface; ",
-                      config.close_up_slab_m) +
-            range_text + "."};
+    entry.close_up = ReportImage{png, "Close-up of its surface",
+                                 printf_string("Its surface seen straight on, true scale (within %.2f m of it).",
+                                               config.close_up_slab_m)};
   }
 }
 

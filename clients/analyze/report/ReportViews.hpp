@@ -23,9 +23,9 @@ struct ReportViewConfig {
   int view_width_px = config::key(&view_width_px, "view_width_px", 1600, {320, 8000}, "Width of the model's views, px");
   int view_height_px =
       config::key(&view_height_px, "view_height_px", 1000, {200, 8000}, "Height of the model's views, px");
-  int crop_width_px = config::key(&crop_width_px, "crop_width_px", 960, {160, 4000}, "Width of an anomaly's views, px");
+  int crop_width_px = config::key(&crop_width_px, "crop_width_px", 640, {160, 4000}, "Width of an anomaly's views, px");
   int crop_height_px =
-      config::key(&crop_height_px, "crop_height_px", 640, {120, 4000}, "Height of an anomaly's views, px");
+      config::key(&crop_height_px, "crop_height_px", 360, {120, 4000}, "Height of an anomaly's views, px");
   // An anomaly's views show at least this much of the model on each side of its centroid (more for a larger
   // anomaly: 1.2 x its length).
   double crop_min_half_m =

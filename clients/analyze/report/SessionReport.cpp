@@ -146,8 +146,13 @@ SessionReport build_session_report(const session::SessionFolder& session, const 
   ModelViews views = render_model_views(voxels, r.anomalies, front, r.range, image_dir, "", config.views);
   r.views = std::move(views.views);
   r.overview = std::move(views.overview);
-  say(printf_string("rendering %zu anomalies' crops and close-ups", r.anomalies.size()));
+  say(printf_string("rendering %zu anomalies' crops and close-ups",
+                    std::min(r.anomalies.size(), config.max_anomaly_views)));
   for (AnomalyEntry& e : r.anomalies) {
+    if (e.id > config.max_anomaly_views) {
+      ++r.anomalies_without_views;
+      continue;
+    }
     try {
       render_anomaly_views(voxels, e, observer_side_normal(e.anomaly, r.trajectory.positions_m),
                            r.trajectory.positions_m, image_dir, "", config.views);
@@ -162,9 +167,12 @@ SessionReport build_session_report(const session::SessionFolder& session, const 
   r.histograms.push_back({all_png, "The whole model",
                           "Share of the model's voxels per temperature bin over the renderings' range; the bars "
                           "wear the renderings' colours."});
+  // The classes' plots are shown half as wide: twice the pixels' text size, no info line (the table has it).
   HistogramConfig small = config.histogram;
-  small.width_px = config.histogram.width_px / 2;
-  small.height_px = config.histogram.height_px * 3 / 4;
+  small.width_px = config.histogram.width_px * 4 / 7;
+  small.height_px = config.histogram.height_px;
+  small.font_px = 1.25 * config.histogram.font_px;
+  small.show_info = false;
   for (const ClassEntry& c : r.classes) {
     const std::size_t k = static_cast<std::size_t>(c.surface_class);
     if (class_temperatures[k].size() < config.min_class_histogram_voxels) continue;

@@ -22,7 +22,10 @@ struct ReportConfig {
   ReportViewConfig views;
   HistogramConfig histogram;
   // Classes with fewer voxels get no histogram of their own (they are in the whole model's).
-  std::size_t min_class_histogram_voxels = 2000;
+  std::size_t min_class_histogram_voxels = 5000;
+  // Anomalies beyond this many (the weakest) are listed in the table without views of their own: a bound on
+  // the report's time and size when a noisy session yields hundreds.
+  std::size_t max_anomaly_views = 60;
 };
 
 // A line of progress for the long stages ("walk: rendering the views").

@@ -61,21 +61,26 @@ void write_temperature_histogram(const std::string& png_path, std::span<const fl
   const TemperatureStats stats = temperature_stats(temperatures_c);
 
   const int W = config.width_px, H = config.height_px;
-  const double s = H / 520.0;  // sizes are designed for 520 px of height
+  const double font = config.font_px, title_font = 1.3 * config.font_px;
+  const auto px = [](double v) { return static_cast<int>(std::lround(v)); };
   cv::Mat img(H, W, CV_8UC3, kPlotBackground);
   const PlotText text;
-  const double font = 17 * s, title_font = 22 * s;
-  const int left = static_cast<int>(78 * s), right = static_cast<int>(24 * s);
-  const int top = static_cast<int>(66 * s), bottom = static_cast<int>(70 * s);
+  // Bands from the top: title, info line, the y axis' label, then the plot; tick labels and the x label below.
+  int baseline = px(1.7 * font);
+  text.draw(img, title, px(0.5 * font), baseline, title_font, 30, 30, 30, true);
+  if (config.show_info) {
+    const std::string info =
+        total == 0 ? std::string("no temperatures")
+                   : printf_string("%zu voxels   \u00b7   mean %.2f \u00b0C   \u00b7   5th\u201395th percentile %.2f "
+                                   "\u2013 %.2f \u00b0C   \u00b7   %.2f \u2013 %.2f \u00b0C overall",
+                                   total, stats.mean_c, stats.p5_c, stats.p95_c, stats.min_c, stats.max_c);
+    baseline += px(1.5 * font);
+    text.draw(img, info, px(0.5 * font), baseline, 0.9 * font, 100, 100, 100);
+  }
+  const int left = px(4.6 * font), right = px(1.4 * font);
+  const int top = baseline + px(3.0 * font), bottom = px(3.8 * font);
   const cv::Rect area(left, top, std::max(10, W - left - right), std::max(10, H - top - bottom));
-  text.draw(img, title, left, static_cast<int>(30 * s), title_font, 30, 30, 30, true);
-  const std::string info =
-      total == 0 ? std::string("no temperatures")
-                 : printf_string("%zu voxels   \u00b7   mean %.2f \u00b0C   \u00b7   5th\u201395th percentile %.2f \u2013 "
-                                 "%.2f \u00b0C   \u00b7   %.2f \u2013 %.2f \u00b0C overall",
-                                 total, stats.mean_c, stats.p5_c, stats.p95_c, stats.min_c, stats.max_c);
-  text.draw(img, info, left, static_cast<int>(54 * s), font * 0.9, 100, 100, 100);
-
+  const double s = font / 17.0;
   const std::size_t peak = std::max<std::size_t>(1, *std::max_element(counts.begin(), counts.end()));
   const double peak_pct = total ? 100.0 * static_cast<double>(peak) / static_cast<double>(total) : 1.0;
   const double y_step = round_step(peak_pct / 5);
@@ -88,20 +93,20 @@ void write_temperature_histogram(const std::string& png_path, std::span<const fl
     cv::line(img, {area.x, y}, {area.x + area.width, y}, kPlotGrid, 1);
     const std::string t = tick_text(v, y_step);
     const TextBox b = text.size(t, font);
-    text.draw(img, t, area.x - b.width_px - static_cast<int>(8 * s), y + b.height_px / 2, font, 30, 30, 30);
+    text.draw(img, t, area.x - b.width_px - px(0.5 * font), y + b.height_px / 2, font, 30, 30, 30);
   }
   const double x_step = round_step((range.max_c - range.min_c) / 10);
   for (double v = std::ceil(range.min_c / x_step) * x_step; v <= range.max_c + 1e-9; v += x_step) {
     const int x = static_cast<int>(std::lround(x_px(v)));
-    cv::line(img, {x, area.y + area.height}, {x, area.y + area.height + static_cast<int>(6 * s)}, kPlotAxis, 1);
+    cv::line(img, {x, area.y + area.height}, {x, area.y + area.height + px(0.35 * font)}, kPlotAxis, 1);
     const std::string t = tick_text(v, x_step);
     const TextBox b = text.size(t, font);
-    text.draw(img, t, x - b.width_px / 2, area.y + area.height + static_cast<int>(26 * s), font, 30, 30, 30);
+    text.draw(img, t, x - b.width_px / 2, area.y + area.height + px(1.6 * font), font, 30, 30, 30);
   }
   const std::string x_label = "temperature, \u00b0C", y_label = "% of voxels";
-  const TextBox xb = text.size(x_label, font);
-  text.draw(img, x_label, area.x + (area.width - xb.width_px) / 2, H - static_cast<int>(14 * s), font, 30, 30, 30);
-  text.draw(img, y_label, static_cast<int>(8 * s), area.y - static_cast<int>(10 * s), font, 30, 30, 30);
+  text.draw(img, x_label, area.x + (area.width - text.size(x_label, font).width_px) / 2, H - px(0.7 * font), font,
+            30, 30, 30);
+  text.draw(img, y_label, px(0.5 * font), area.y - px(1.6 * font), font, 30, 30, 30);
   // Bars in the palette's colour at their centre temperature, outlined so pale bars still show.
   for (int b = 0; b < bins; ++b) {
     const std::size_t n = counts[static_cast<std::size_t>(b)];
@@ -116,25 +121,31 @@ void write_temperature_histogram(const std::string& png_path, std::span<const fl
     cv::rectangle(img, bar, cv::Scalar(120, 120, 120), 1);
   }
   cv::rectangle(img, area, kPlotAxis, 1);
-  // Mean (solid) and the 5th / 95th percentiles (thin), where they fall inside the range.
-  const auto mark = [&](double t, int thickness, const std::string& label) {
+  // Mean (solid) and the 5th / 95th percentiles (thin), where they fall inside the range; the mean's label above
+  // the plot, the percentiles' just inside its top, each kept clear of the one before.
+  std::vector<cv::Rect> labels;
+  const auto mark = [&](double t, int thickness, const std::string& label, bool over) {
     if (!(t >= range.min_c && t <= range.max_c)) return;
-    const int x = static_cast<int>(std::lround(x_px(t)));
+    const int x = px(x_px(t));
     cv::line(img, {x, area.y}, {x, area.y + area.height}, cv::Scalar(200, 110, 20), thickness, cv::LINE_AA);
-    const TextBox b = text.size(label, font * 0.85);
-    const int lx = std::clamp(x - b.width_px / 2, area.x + 2, area.x + area.width - b.width_px - 2);
-    text.draw(img, label, lx, area.y - static_cast<int>(4 * s), font * 0.85, 200, 110, 20);
+    const TextBox b = text.size(label, 0.85 * font);
+    cv::Rect box(std::clamp(x - b.width_px / 2, area.x + 2, area.x + area.width - b.width_px - 2),
+                 over ? area.y - px(0.35 * font) - b.height_px : area.y + px(0.4 * font), b.width_px, b.height_px);
+    for (const cv::Rect& o : labels)
+      if ((o & box).area() > 0) box.y = o.y + o.height + px(0.3 * font);
+    labels.push_back(box);
+    text.draw(img, label, box.x, box.y + box.height, 0.85 * font, 200, 110, 20);
   };
   if (total > 0) {
-    mark(stats.p5_c, 1, "p5");
-    mark(stats.p95_c, 1, "p95");
-    mark(stats.mean_c, 2, "mean");
+    mark(stats.mean_c, std::max(2, px(2 * s)), "mean", true);
+    mark(stats.p5_c, 1, "p5", false);
+    mark(stats.p95_c, 1, "p95", false);
   }
   if (below + above > 0) {
-    const std::string beyond = printf_string("beyond the range: %zu below, %zu above", below, above);
-    const TextBox b = text.size(beyond, font * 0.85);
-    text.draw(img, beyond, area.x + area.width - b.width_px - static_cast<int>(6 * s),
-              area.y + static_cast<int>(22 * s), font * 0.85, 100, 100, 100);
+    // On the title's line, right-aligned: the only band with room to spare in a small plot.
+    const std::string beyond = printf_string("%zu below, %zu above the range", below, above);
+    const TextBox b = text.size(beyond, 0.8 * font);
+    text.draw(img, beyond, W - b.width_px - px(0.5 * font), px(1.7 * font), 0.8 * font, 100, 100, 100);
   }
   bool ok = false;
   try {
