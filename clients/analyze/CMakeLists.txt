@@ -112,6 +112,7 @@ thermolio_library(thermolio_analyze_report
     report/TemperatureStats.cpp
     report/TemperatureHistogram.cpp
     report/RunFacts.cpp
+    report/ReportText.cpp
     report/ReportViews.cpp
     report/SessionReport.cpp
     report/EpochsSection.cpp

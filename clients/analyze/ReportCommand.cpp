@@ -111,6 +111,11 @@ int run_report(const ReportOptions& o) {
   }
   std::size_t anomalies = 0;
   for (const report::SessionReport& r : doc.sessions) anomalies += r.anomalies.size();
+  const auto images_of = [](const report::SessionReport& r) {
+    std::size_t n = r.views.size() + r.histograms.size() + (r.overview ? 1 : 0);
+    for (const report::AnomalyEntry& e : r.anomalies) n += (e.crop ? 1 : 0) + (e.close_up ? 1 : 0);
+    return n;
+  };
   const double seconds = since();
   if (o.json) {
     nlohmann::json j{{"html", html_path.string()},
@@ -126,7 +131,7 @@ int run_report(const ReportOptions& o) {
                                {"voxels", r.voxels},
                                {"anomalies", r.anomalies.size()},
                                {"components", r.components.size() + r.clutter_components},
-                               {"images", r.views.size() + r.histograms.size() + (r.overview ? 1 : 0)},
+                               {"images", images_of(r)},
                                {"seconds", r.seconds},
                                {"warnings", r.warnings}});
     std::printf("%s\n", j.dump(2).c_str());

@@ -1,7 +1,7 @@
 #include "clients/analyze/report/EpochsSection.hpp"
 
 #include "clients/analyze/report/HtmlWriter.hpp"
-#include "clients/analyze/report/ReportSections.hpp"
+#include "clients/analyze/report/ReportText.hpp"
 
 namespace thermolio::analyze::report {
 

@@ -1,11 +1,12 @@
 #include "clients/analyze/report/ReportSections.hpp"
 
 #include <Eigen/Geometry>
+#include <cctype>
 #include <cmath>
-#include <ctime>
 #include <numbers>
 
 #include "clients/analyze/report/HtmlWriter.hpp"
+#include "clients/analyze/report/ReportText.hpp"
 #include "common/util/Time.hpp"
 
 namespace thermolio::analyze::report {
@@ -445,27 +446,6 @@ std::string run_section(const SessionReport& r) {
 }
 
 }  // namespace
-
-std::string local_time_text(int64_t utc_ns, double utc_offset_h) {
-  const auto offset_s = static_cast<int64_t>(std::llround(utc_offset_h * 3600.0));
-  const std::time_t local = static_cast<std::time_t>(utc_ns / 1'000'000'000 + offset_s);
-  std::tm tm{};
-  gmtime_r(&local, &tm);
-  char day[32];
-  std::strftime(day, sizeof day, "%Y-%m-%d %H:%M", &tm);
-  const int64_t minutes = std::abs(offset_s) / 60;
-  std::string zone = std::string("UTC") + (offset_s < 0 ? "\u2212" : "+") + std::to_string(minutes / 60);
-  if (minutes % 60) zone += printf_string(":%02d", static_cast<int>(minutes % 60));
-  return std::string(day) + " (" + zone + ")";
-}
-
-std::string duration_text(double seconds) {
-  if (!(seconds >= 0)) return "unknown";
-  const auto s = static_cast<long long>(std::llround(seconds));
-  if (s < 60) return printf_string("%lld s", s);
-  if (s < 3600) return printf_string("%lld min %02lld s", s / 60, s % 60);
-  return printf_string("%lld h %02lld min", s / 3600, (s % 3600) / 60);
-}
 
 std::string report_html(const ReportDocument& doc) {
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +

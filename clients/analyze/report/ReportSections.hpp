@@ -27,9 +27,4 @@ struct ReportDocument {
 // Throws std::runtime_error naming the PNG when an image cannot be embedded.
 std::string report_html(const ReportDocument& doc);
 
-// "2026-07-19 22:10 (UTC+8)": the site's local date and time of a UTC stamp.
-std::string local_time_text(int64_t utc_ns, double utc_offset_h);
-// "45 s", "3 min 05 s", "1 h 02 min".
-std::string duration_text(double seconds);
-
 }  // namespace thermolio::analyze::report

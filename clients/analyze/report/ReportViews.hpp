@@ -8,6 +8,7 @@
 // position (horizontally), so it shows the surfaces the camera saw.
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>

@@ -1,6 +1,7 @@
 #include "clients/analyze/report/SessionReport.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <future>
 #include <map>

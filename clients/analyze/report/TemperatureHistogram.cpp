@@ -142,10 +142,10 @@ void write_temperature_histogram(const std::string& png_path, std::span<const fl
     mark(stats.p95_c, 1, "p95", false);
   }
   if (below + above > 0) {
-    // On the title's line, right-aligned: the only band with room to spare in a small plot.
+    // On the y label's line, right-aligned: the band with room to spare in a small plot.
     const std::string beyond = printf_string("%zu below, %zu above the range", below, above);
     const TextBox b = text.size(beyond, 0.8 * font);
-    text.draw(img, beyond, W - b.width_px - px(0.5 * font), px(1.7 * font), 0.8 * font, 100, 100, 100);
+    text.draw(img, beyond, area.x + area.width - b.width_px, area.y - px(1.6 * font), 0.8 * font, 100, 100, 100);
   }
   bool ok = false;
   try {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "clients/analyze/report/PdfPrinter.hpp"
-#include "clients/analyze/report/ReportSections.hpp"
+#include "clients/analyze/report/ReportText.hpp"
 #include "clients/analyze/report/RunFacts.hpp"
 #include "clients/analyze/report/TemperatureStats.hpp"
 #include "tests/unit/support/ScratchDir.hpp"

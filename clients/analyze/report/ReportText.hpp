@@ -1,0 +1,13 @@
+#pragma once
+// How the report words times: the site's local date and time of a stamp, durations.
+#include <cstdint>
+#include <string>
+
+namespace thermolio::analyze::report {
+
+// "2026-07-19 22:10 (UTC+8)": the site's local date and time of a UTC stamp.
+std::string local_time_text(int64_t utc_ns, double utc_offset_h);
+// "45 s", "3 min 05 s", "1 h 02 min"; "unknown" for a negative or NaN duration.
+std::string duration_text(double seconds);
+
+}  // namespace thermolio::analyze::report
