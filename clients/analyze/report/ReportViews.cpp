@@ -84,6 +84,14 @@ bool inside_rect(const Eigen::Vector2f& p, const std::array<int, 4>& r) {
   return p.x() >= r[0] && p.y() >= r[1] && p.x() < r[0] + r[2] && p.y() < r[1] + r[3];
 }
 
+// The trajectory position nearest to `p` (the trajectory not empty).
+const Eigen::Vector3d& nearest_position(std::span<const Eigen::Vector3d> trajectory_m, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d* nearest = &trajectory_m.front();
+  for (const Eigen::Vector3d& q : trajectory_m)
+    if ((q - p).squaredNorm() < (*nearest - p).squaredNorm()) nearest = &q;
+  return *nearest;
+}
+
 // The colour range an anomaly's views use: its background +- k x its peak.
 mapio::TemperatureRange anomaly_range(const anomaly::Anomaly& a, double peaks) {
   const double half = std::max(1.0, peaks * std::abs(a.peak_delta_temperature_c));
@@ -116,10 +124,7 @@ double front_azimuth_deg(std::span<const fusion::VoxelRecord> voxels, std::span<
 Eigen::Vector3d observer_side_normal(const anomaly::Anomaly& a, std::span<const Eigen::Vector3d> trajectory_m) {
   Eigen::Vector3d n = a.normal.norm() > 1e-9 ? a.normal.normalized() : Eigen::Vector3d::UnitZ();
   if (trajectory_m.empty()) return std::abs(n.z()) > 0.7 && n.z() < 0 ? Eigen::Vector3d(-n) : n;
-  const Eigen::Vector3d* nearest = &trajectory_m.front();
-  for (const Eigen::Vector3d& p : trajectory_m)
-    if ((p - a.centroid_m).squaredNorm() < (*nearest - a.centroid_m).squaredNorm()) nearest = &p;
-  return n.dot(*nearest - a.centroid_m) < 0 ? Eigen::Vector3d(-n) : n;
+  return n.dot(nearest_position(trajectory_m, a.centroid_m) - a.centroid_m) < 0 ? Eigen::Vector3d(-n) : n;
 }
 
 ModelViews render_model_views(std::span<const fusion::VoxelRecord> voxels, std::span<const AnomalyEntry> anomalies,
@@ -198,14 +203,13 @@ void render_anomaly_views(std::span<const fusion::VoxelRecord> voxels, AnomalyEn
   const PlotText text;
   const double s = config.crop_width_px / 1600.0;
 
-  // The window of the model around it, and the slab of its own surface.
-  // The slab is a square on the surface: two directions across the normal.
+  // The window of the model around it (a cube), and the slab of its own surface: a rectangle across the normal,
+  // as wide as the image's view is (its first direction is horizontal on a wall).
   const Eigen::Vector3d across1 =
       (std::abs(normal.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).cross(normal).normalized();
   const Eigen::Vector3d across2 = normal.cross(across1);
   std::vector<fusion::VoxelRecord> window, slab;
   const double reach = 1.6 * half, slab_reach = 1.4 * half;
-  // As wide as the image's view is (its first direction is horizontal on a wall).
   const double slab_aspect = std::max(1.0, 0.85 * config.crop_width_px / config.crop_height_px);
   for (const fusion::VoxelRecord& r : voxels) {
     const Eigen::Vector3d d = r.position_m.cast<double>() - c;
@@ -234,10 +238,8 @@ void render_anomaly_views(std::span<const fusion::VoxelRecord> voxels, AnomalyEn
   // Perspective: leaning from the normal towards where the rig stood, and a little from above on a wall.
   Eigen::Vector3d eye_dir = normal;
   if (!trajectory_m.empty()) {
-    const Eigen::Vector3d* nearest = &trajectory_m.front();
-    for (const Eigen::Vector3d& p : trajectory_m)
-      if ((p - c).squaredNorm() < (*nearest - c).squaredNorm()) nearest = &p;
-    Eigen::Vector3d along = (*nearest - c) - (*nearest - c).dot(normal) * normal;
+    const Eigen::Vector3d to_rig = nearest_position(trajectory_m, c) - c;
+    const Eigen::Vector3d along = to_rig - to_rig.dot(normal) * normal;
     if (along.norm() > 1e-3) eye_dir += 0.6 * along.normalized();
   }
   if (std::abs(normal.z()) < 0.7) eye_dir += 0.35 * Eigen::Vector3d::UnitZ();
