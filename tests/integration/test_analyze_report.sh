@@ -4,14 +4,12 @@
 # every section, and every image is an embedded PNG whose signature and IHDR size are sound; the anomaly
 # table has as many rows as `thermolio-analyze anomalies --json` finds; the PDF (pdfinfo) has pages and each
 # page rendered by pdftoppm is not blank. Then the PDF's failure modes: no browser (exit 1, HTML written).
+# timeout-s: 360
 source "$(dirname "$0")/lib.sh"
 
-log "record the hall walk (22:10, 32 s, camera at 10 Hz) and replay it into a session"
-"$BIN/thermolio-sim" --scene hall --trajectory hall-walk --duration 32 --thermal-rate-hz 10 --seed 3 \
-  --record "$WORK/walk.mcap" > "$WORK/sim.log" 2>&1 || fail "thermolio-sim --record: $(tail -5 "$WORK/sim.log")"
-"$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --rig "$WORK/walk.mcap.truth/rig.yaml" \
-  --replay "$WORK/walk.mcap" --save-out "$WORK/site/walk" > "$WORK/daemon.log" 2>&1 \
-  || fail "daemon --replay: $(tail -5 "$WORK/daemon.log")"
+# The hall walk at 22:10 (32 s, camera at 10 Hz): lib.sh's session fixture, shared with the anomalies test.
+session_fixture S hall-hall-walk-32s --scene hall --trajectory hall-walk --duration 32 --thermal-rate-hz 10 --seed 3
+mkdir -p "$WORK/site" && ln -sfn "$S" "$WORK/site/walk"
 
 log "report --session (HTML and PDF)"
 t0=$(date +%s%N)
