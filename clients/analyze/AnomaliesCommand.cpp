@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "clients/analyze/session/SessionAnomalies.hpp"
+#include "clients/analyze/segment/AnomaliesOnGlass.hpp"
+#include "clients/analyze/segment/SurfaceSegmenter.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
 #include "common/config/ConfigSchema.hpp"
 #include "common/mapio/CloudWriter.hpp"
@@ -23,6 +26,7 @@ struct AnomaliesOptions {
   std::string delta_map_path;
   std::vector<std::string> sets;
   anomaly::AnomalyConfig config;
+  bool glass_filter = true;  // --no-glass-filter: keep the anomalies on window components
 };
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -76,7 +80,13 @@ int run_anomalies(AnomaliesOptions o) {
   const auto t1 = std::chrono::steady_clock::now();
   std::fprintf(stderr, "%s: %s: %zu voxels of %.3f m; examining the surfaces\n", name, s.dir.c_str(), records.size(),
                map_voxel_size_m(records));
-  const SessionAnomalies found = detect_session_anomalies(records, o.config);
+  // The segmentation (for the windows) runs beside the detection.
+  std::future<segment::Segmentation> segmenting;
+  if (o.glass_filter)
+    segmenting = std::async(std::launch::async, [&records] { return segment::SurfaceSegmenter().segment(records); });
+  SessionAnomalies found = detect_session_anomalies(records, o.config);
+  std::size_t on_glass = 0;
+  if (o.glass_filter) on_glass = segment::set_aside_anomalies_on_glass(found.result, segmenting.get());
   const float voxel_size_m = found.voxel_size_m;
   const anomaly::DetectionResult& result = found.result;
   const auto t2 = std::chrono::steady_clock::now();
@@ -93,6 +103,7 @@ int run_anomalies(AnomaliesOptions o) {
                    {"surface_patches", result.patches},
                    {"anomalies", nlohmann::json::array()},
                    {"set_aside", nlohmann::json::array()},
+                   {"set_aside_on_glass", on_glass},
                    {"warnings", inputs.warnings},
                    {"timings_s", {{"load", seconds(t0, t1)}, {"detect", seconds(t1, t2)}}}};
   for (std::size_t i = 0; i < result.anomalies.size(); ++i) j["anomalies"].push_back(anomaly_json(result.anomalies[i], i + 1));
@@ -162,6 +173,9 @@ Subcommand add_anomalies_command(CLI::App& parent) {
   add_session_input_options(app, o->inputs);
   app->add_flag("--json", o->json, "Print the result as JSON (anomalies, set_aside, examined area, timings)");
   app->add_option("--out", o->out_path, "Also write the JSON result to this file");
+  app->add_flag("!--no-glass-filter", o->glass_filter,
+                "Keep the anomalies on window components (by default the session is segmented, as `segment` "
+                "does, and anomalies on glass are set aside: a pane shows a reflection, not its temperature)");
   app->add_option("--delta-map", o->delta_map_path,
                   "Write the examined voxels with dT against their surface's background in place of the "
                   "temperature (.ply, .pcd, .las, .csv): `render --cloud` shows where the detector looks");

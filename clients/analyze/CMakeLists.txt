@@ -49,7 +49,9 @@ thermolio_library(thermolio_analyze_segment
     segment/WindowFinder.cpp
     segment/ComponentStats.cpp
     segment/SurfaceSegmenter.cpp
-  PUBLIC_LINK thermolio_common_fusion thermolio_common_geometry thermolio_common_config Eigen3::Eigen
+    segment/AnomaliesOnGlass.cpp
+  PUBLIC_LINK thermolio_common_fusion thermolio_common_geometry thermolio_common_config thermolio_common_anomaly
+              Eigen3::Eigen
   PRIVATE_LINK ${PCL_LIBRARIES})
 target_include_directories(thermolio_analyze_segment SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 

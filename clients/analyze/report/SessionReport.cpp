@@ -7,6 +7,7 @@
 #include <map>
 
 #include "clients/analyze/report/HtmlWriter.hpp"
+#include "clients/analyze/segment/AnomaliesOnGlass.hpp"
 #include "clients/analyze/segment/ComponentTable.hpp"
 #include "clients/analyze/segment/SurfaceSegmenter.hpp"
 #include "clients/analyze/session/SessionAnomalies.hpp"
@@ -57,6 +58,7 @@ SessionReport build_session_report(const session::SessionFolder& session, const 
   });
   SessionAnomalies found = detect_session_anomalies(voxels, config.anomaly);
   const segment::Segmentation seg = segmenting.get();
+  segment::set_aside_anomalies_on_glass(found.result, seg);  // as `anomalies` does
   say(printf_string("%zu anomalies, %zu components", found.result.anomalies.size(), seg.components.size()));
   r.set_aside = found.result.set_aside.size();
   r.examined_area_m2 = found.result.examined_area_m2;
