@@ -70,6 +70,46 @@ struct ReturnCodeAck {
   bool operator==(const ReturnCodeAck&) const = default;
 };
 
+// A request whose body is one byte (a mode or a setting).
+template <std::uint8_t Set, std::uint8_t Id>
+struct ByteRequest {
+  static constexpr CommandKey kKey{Set, Id, PacketType::kCommand};
+  std::uint8_t value = 0;
+  void encode_body(Bytes& out) const { append_u8(out, value); }
+  static ByteRequest decode_body(BodyReader& in) { return {in.u8()}; }
+  bool operator==(const ByteRequest&) const = default;
+};
+
+// An ack carrying a return code and one byte of value (a mode read back).
+template <std::uint8_t Set, std::uint8_t Id>
+struct ByteValueAck {
+  static constexpr CommandKey kKey{Set, Id, PacketType::kAck};
+  std::uint8_t return_code = 0;
+  std::uint8_t value = 0;
+  void encode_body(Bytes& out) const {
+    append_u8(out, return_code);
+    append_u8(out, value);
+  }
+  static ByteValueAck decode_body(BodyReader& in) {
+    ByteValueAck m;
+    m.return_code = in.u8();
+    m.value = in.u8();
+    return m;
+  }
+  bool operator==(const ByteValueAck&) const = default;
+};
+
+// Coordinate system of the point data: 0 cartesian (data types 0, 2, 4), 1 spherical (1, 3, 5).
+inline constexpr std::uint8_t kCoordinatesCartesian = 0;
+inline constexpr std::uint8_t kCoordinatesSpherical = 1;
+using CoordinateSystemRequest = ByteRequest<kGeneralSet, general_id::kCoordinateSystem>;
+using CoordinateSystemAck = ReturnCodeAck<kGeneralSet, general_id::kCoordinateSystem>;
+// Return mode: 0 single first, 1 single strongest, 2 dual, 3 triple (Avia).
+using SetReturnModeRequest = ByteRequest<kLidarSet, lidar_id::kSetReturnMode>;
+using SetReturnModeAck = ReturnCodeAck<kLidarSet, lidar_id::kSetReturnMode>;
+using GetReturnModeRequest = EmptyRequest<kLidarSet, lidar_id::kGetReturnMode>;
+using GetReturnModeAck = ByteValueAck<kLidarSet, lidar_id::kGetReturnMode>;
+
 using DeviceInfoRequest = EmptyRequest<kGeneralSet, general_id::kDeviceInfo>;
 using HeartbeatRequest = EmptyRequest<kGeneralSet, general_id::kHeartbeat>;
 using DisconnectRequest = EmptyRequest<kGeneralSet, general_id::kDisconnect>;
@@ -93,8 +133,12 @@ struct BroadcastMessage {
   bool operator==(const BroadcastMessage&) const = default;
 };
 
+// Host -> device. The Livox SDK sends it with packet type 1 (ack), not 0 (command), and has done so since its
+// first release (sdk_core/src/device_discovery.cpp); devices answer it either way. We send what the SDK sends,
+// and frame_is() takes both types for this message (kEitherRequestType).
 struct HandshakeRequest {
-  static constexpr CommandKey kKey{kGeneralSet, general_id::kHandshake, PacketType::kCommand};
+  static constexpr CommandKey kKey{kGeneralSet, general_id::kHandshake, PacketType::kAck};
+  static constexpr bool kEitherRequestType = true;
   std::array<std::uint8_t, 4> host_ip{};  // in wire order: {192, 168, 1, 50} for 192.168.1.50
   std::uint16_t data_port = 0;
   std::uint16_t cmd_port = 0;
@@ -179,10 +223,15 @@ Bytes encode_message(const Message& message, std::uint16_t seq) {
   return encode_frame(to_frame(message, seq));
 }
 
+// A message marked kEitherRequestType (the handshake) matches a frame of packet type 0 or 1.
 template <typename Message>
 bool frame_is(const Frame& frame) noexcept {
-  return frame.cmd_set == Message::kKey.cmd_set && frame.cmd_id == Message::kKey.cmd_id &&
-         frame.packet_type == Message::kKey.packet_type;
+  if (frame.cmd_set != Message::kKey.cmd_set || frame.cmd_id != Message::kKey.cmd_id) return false;
+  if constexpr (requires { Message::kEitherRequestType; }) {
+    return frame.packet_type == PacketType::kCommand || frame.packet_type == PacketType::kAck;
+  } else {
+    return frame.packet_type == Message::kKey.packet_type;
+  }
 }
 
 // Throws ProtocolError: kUnexpectedCommand when the frame is another command, kBadPayload for a body of the

@@ -88,7 +88,9 @@ sensors:
     data_port: 0
     # UDP port for command acks, told to the device in the handshake; 0 = ephemeral [0 .. 65535]
     cmd_port: 0
-    # UDP port for IMU packets, told to the device in the handshake; 0 = ephemeral [0 .. 65535]
+    # IMU packets to a socket of their own (imu_port) instead of the data port, which is what the Livox SDK asks a device for [true or false]
+    separate_imu_port: false
+    # UDP port for IMU packets with separate_imu_port, told to the device in the handshake; 0 = ephemeral [0 .. 65535]
     imu_port: 0
     # UDP port the device takes commands on (65000 on SDK1 devices); 0 = the source port of its broadcasts [0 .. 65535]
     device_command_port: 65000

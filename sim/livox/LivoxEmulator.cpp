@@ -199,7 +199,10 @@ void LivoxEmulator::command_loop() {
 void LivoxEmulator::handle_command(std::span<const std::byte> datagram, const sockaddr_in& from) {
   const livox::FrameResult decoded = livox::try_decode_frame(datagram);
   std::lock_guard lock(mutex_);
-  if (!decoded.ok() || decoded.frame->packet_type != livox::PacketType::kCommand) {
+  // Hosts send commands (packet type 0), but the handshake comes as type 1 from the Livox SDK (see
+  // livox::HandshakeRequest): a device answers it either way.
+  if (!decoded.ok() || (decoded.frame->packet_type != livox::PacketType::kCommand &&
+                        !livox::frame_is<livox::HandshakeRequest>(*decoded.frame))) {
     ++counters_.malformed_commands;
     return;
   }
@@ -234,9 +237,21 @@ void LivoxEmulator::handle_command(std::span<const std::byte> datagram, const so
     host_last_heard_ = Clock::now();
     if (livox::frame_is<livox::HeartbeatRequest>(frame)) {
       livox::from_frame<livox::HeartbeatRequest>(frame);
-      reply(livox::to_frame(livox::HeartbeatAck{0, 1, 0, status_code_}, frame.seq));
+      const double t = now_true_s();
+      if (t < config_.startup_s) {
+        const auto progress = static_cast<std::uint32_t>(std::clamp(100.0 * t / config_.startup_s, 0.0, 99.0));
+        reply(livox::to_frame(livox::HeartbeatAck{0, 0, 0, progress}, frame.seq));
+      } else {
+        reply(livox::to_frame(livox::HeartbeatAck{0, 1, 0, status_code_}, frame.seq));
+      }
     } else if (livox::frame_is<livox::StartStopSamplingRequest>(frame)) {
-      sampling_ = livox::from_frame<livox::StartStopSamplingRequest>(frame).start;
+      const bool start = livox::from_frame<livox::StartStopSamplingRequest>(frame).start;
+      if (start && now_true_s() < config_.startup_s) {
+        ++counters_.refused_while_initialising;
+        reply(return_code_ack(frame, 1));
+        return;
+      }
+      sampling_ = start;
       reply(livox::to_frame(livox::StartStopSamplingAck{0}, frame.seq));
     } else if (livox::frame_is<livox::SetImuPushFrequencyRequest>(frame)) {
       const auto request = livox::from_frame<livox::SetImuPushFrequencyRequest>(frame);
@@ -251,6 +266,22 @@ void LivoxEmulator::handle_command(std::span<const std::byte> datagram, const so
       livox::from_frame<livox::GetImuPushFrequencyRequest>(frame);
       reply(livox::to_frame(
           livox::GetImuPushFrequencyAck{0, imu_push_ ? livox::kImuPush200Hz : livox::kImuPushOff}, frame.seq));
+    } else if (livox::frame_is<livox::CoordinateSystemRequest>(frame)) {
+      // The coordinate system follows from the configured data type; switching it at run time is not
+      // emulated, so only the one the device already sends is accepted.
+      const auto request = livox::from_frame<livox::CoordinateSystemRequest>(frame);
+      const std::uint8_t sent = config_.data_type % 2 == 0 ? livox::kCoordinatesCartesian : livox::kCoordinatesSpherical;
+      reply(return_code_ack(frame, request.value == sent ? 0 : 1));
+    } else if (livox::frame_is<livox::SetReturnModeRequest>(frame)) {
+      // Single return (first or strongest: one surface per shot here) with data types 0..3, dual with 4, 5.
+      const auto request = livox::from_frame<livox::SetReturnModeRequest>(frame);
+      const bool dual = config_.data_type >= 4;
+      const bool ok = dual ? request.value == 2 : request.value <= 1;
+      if (ok) return_mode_ = request.value;
+      reply(return_code_ack(frame, ok ? 0 : 1));
+    } else if (livox::frame_is<livox::GetReturnModeRequest>(frame)) {
+      livox::from_frame<livox::GetReturnModeRequest>(frame);
+      reply(livox::to_frame(livox::GetReturnModeAck{0, return_mode_}, frame.seq));
     } else if (livox::frame_is<livox::DeviceInfoRequest>(frame)) {
       livox::from_frame<livox::DeviceInfoRequest>(frame);
       reply(livox::to_frame(livox::DeviceInfoAck{0, config_.firmware_version}, frame.seq));

@@ -12,6 +12,12 @@
 //     from the command socket, so its source port is the command port;
 //   - handshake (host IP, data/cmd/IMU ports): ack to the host's command port, start the heartbeat watch;
 //     the device then answers only that host's IP; a handshake from another IP is refused (return code 1);
+//   - handshake as the Livox SDK sends it (packet type 1) or as a command (type 0);
+//   - for startup_s after power-on: initialising (heartbeat ack work state 0, progress in %; start sampling
+//     refused with code 1), then normal;
+//   - coordinate system (0/5): the one the configured data type sends is acked, the other refused (not
+//     switched at run time); return mode (1/6, 1/7): single first/strongest with data types 0..3, dual with
+//     4 and 5, others refused;
 //   - heartbeat: ack with work state 1 (normal) and the status code; start/stop sampling; IMU push
 //     frequency set/get (refused, code 1, by a model without IMU); device info; disconnect; anything else
 //     is acked with return code 1;
@@ -59,6 +65,7 @@ struct LivoxEmulatorCounters {
   std::uint64_t commands_ignored = 0;     // from a host that is not connected
   std::uint64_t malformed_commands = 0;
   std::uint64_t handshakes = 0;
+  std::uint64_t refused_while_initialising = 0;  // start sampling within startup_s of power-on
   std::uint64_t hosts_dropped_by_timeout = 0;
   double send_thread_cpu_s = 0;           // CPU time of the paced sender since start()
   // How late point packets left against the instant their last shot fired (wake-up latency; the batch's
@@ -129,6 +136,7 @@ class LivoxEmulator {
   Clock::time_point host_last_heard_{};
   bool sampling_ = false;
   bool imu_push_ = false;
+  std::uint8_t return_mode_ = 0;  // as set by the host (SetReturnModeRequest); 0 single first
   std::uint32_t status_code_;
   LivoxEmulatorCounters counters_;
   std::vector<livox::Bytes> sent_points_;

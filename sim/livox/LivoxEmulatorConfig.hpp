@@ -56,6 +56,13 @@ struct LivoxEmulatorConfig {
       config::key(&heartbeat_timeout_s, "heartbeat_timeout_s", 3.0, config::positive,
                   "A connected host silent for this long (s) is dropped: sampling stops, broadcasts resume");
 
+  // Start-up: for this long after power-on the device is initialising (motor spin-up): heartbeat acks say
+  // work state 0 with the progress 0..100 %, and start sampling is refused (return code 1), so a host must
+  // wait for work state 1 (normal), as the Livox SDK's samples do.
+  double startup_s = config::key(&startup_s, "startup_s", 1.0, {0.0, 600.0},
+                                 "Seconds after power-on the device reports work state 0 (initialising) and "
+                                 "refuses to sample");
+
   // Point data type 0..5 (default 2, extended cartesian, what current firmware sends).
   std::uint8_t data_type =
       config::key(&data_type, "data_type", static_cast<std::uint8_t>(livox::DataType::kExtendedCartesian),

@@ -34,6 +34,7 @@ using net::UdpSocketOptions;
 constexpr int kMaxPollMs = 20;             // link checks and stop requests are seen this often
 constexpr int kMaxDatagramsPerWake = 256;  // per socket, so one busy socket cannot starve the others
 constexpr int kSyncFiguresEvery = 64;      // packets between copies of the ClockSync figures into Health
+constexpr double kReadyPollS = 0.2;        // heartbeat period while waiting for the normal work state
 
 std::int64_t steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -64,7 +65,7 @@ std::string seconds_text(double s) {
 struct LivoxDriver::Impl {
   // Nested rather than in the file's anonymous namespace: in a unity build this file is compiled inside
   // another, and GCC (-Wsubobject-linkage) refuses members of a named class whose type has internal linkage.
-  enum class Phase { kSearching, kHandshaking, kStartingSampling, kEnablingImu, kRunning };
+  enum class Phase { kSearching, kHandshaking, kWaitingForNormal, kStartingSampling, kEnablingImu, kRunning };
   enum class Step { kHandshake, kStartSampling, kEnableImu };
 
   Impl(const LivoxDriverConfig& c, LidarCallbacks cb)
@@ -244,8 +245,28 @@ struct LivoxDriver::Impl {
     h.host_ip = host_ip;
     h.data_port = data_socket.port();
     h.cmd_port = cmd_socket.port();
-    h.imu_port = imu_socket.port();
+    h.imu_port = config.separate_imu_port ? imu_socket.port() : data_socket.port();
     send_command(Step::kHandshake, h);
+  }
+
+  void start_sampling() {
+    phase = Phase::kStartingSampling;
+    publish_phase();
+    send_command(Step::kStartSampling, livox::StartStopSamplingRequest{true});
+  }
+
+  // While waiting for the normal work state: sample once the device reports it; say what it reports
+  // meanwhile (initialising with its progress, power-saving, standby).
+  void on_work_state(const livox::HeartbeatAck& ack) {
+    if (ack.work_state == 1) {
+      start_sampling();
+    } else if (ack.work_state == 0) {
+      set_reason(std::string(model.name) + " " + device_code + " initialising (" + std::to_string(ack.ack_msg) +
+                 " %), sampling once it reports normal");
+    } else {
+      set_reason(std::string(model.name) + " " + device_code + " reports work state " +
+                 work_state_name(ack.work_state) + "; sampling once it reports normal");
+    }
   }
 
   void enter_running() {
@@ -267,11 +288,18 @@ struct LivoxDriver::Impl {
           return;
         }
         last_ack_ns = steady_ns();
-        next_heartbeat_ns = last_ack_ns;
+        next_heartbeat_ns = last_ack_ns;  // at once: its ack tells whether the device is ready
         sync.emplace(config.clock_sync);
-        phase = Phase::kStartingSampling;
-        publish_phase();
-        send_command(Step::kStartSampling, livox::StartStopSamplingRequest{true});
+        if (config.heartbeat_period_s > 0) {
+          // As the Livox SDK does: sample once a heartbeat ack reports the normal work state (a device
+          // spinning up reports "initialising" and refuses to sample).
+          phase = Phase::kWaitingForNormal;
+          publish_phase();
+          set_reason("connected to " + std::string(model.name) + " " + device_code + ", waiting for its normal "
+                     "work state");
+        } else {
+          start_sampling();  // no heartbeats, nothing to wait on (tests of the device's own timeout)
+        }
         return;
       case Step::kStartSampling:
         if (code != 0) {
@@ -325,6 +353,7 @@ struct LivoxDriver::Impl {
         const auto ack = livox::from_frame<livox::HeartbeatAck>(frame);
         last_ack_ns = steady_ns();
         if (ack.work_state != 0) update_device_status(ack.ack_msg, ack.work_state);
+        if (phase == Phase::kWaitingForNormal) on_work_state(ack);
       } else if (livox::frame_is<livox::AbnormalStatusPush>(frame)) {
         update_device_status(livox::from_frame<livox::AbnormalStatusPush>(frame).status_code, std::nullopt);
       }
@@ -444,12 +473,15 @@ struct LivoxDriver::Impl {
                   " after " + std::to_string(config.command_retries + 1) + " tries");
       }
     }
-    const bool connected =
-        phase == Phase::kStartingSampling || phase == Phase::kEnablingImu || phase == Phase::kRunning;
+    const bool connected = phase == Phase::kWaitingForNormal || phase == Phase::kStartingSampling ||
+                           phase == Phase::kEnablingImu || phase == Phase::kRunning;
     if (!connected) return;
     if (config.heartbeat_period_s > 0 && now >= next_heartbeat_ns) {
       cmd_socket.send_to(device_cmd, livox::encode_message(livox::HeartbeatRequest{}, next_seq++));
-      next_heartbeat_ns = now + seconds_ns(config.heartbeat_period_s);
+      // Waiting for the normal state: ask more often, so sampling starts soon after the device is ready.
+      const double period_s = phase == Phase::kWaitingForNormal ? std::min(config.heartbeat_period_s, kReadyPollS)
+                                                                 : config.heartbeat_period_s;
+      next_heartbeat_ns = now + seconds_ns(period_s);
     }
     const std::int64_t limit = seconds_ns(config.reconnect_after_s);
     if (config.heartbeat_period_s > 0 && now - last_ack_ns > limit) {
@@ -490,7 +522,7 @@ struct LivoxDriver::Impl {
       cmd_socket = UdpSocket(config.host_address, config.cmd_port, options);
       data_socket = UdpSocket(config.host_address, config.data_port,
                               {.receive_buffer_bytes = config.receive_buffer_bytes, .non_blocking = true});
-      imu_socket = UdpSocket(config.host_address, config.imu_port, options);
+      if (config.separate_imu_port) imu_socket = UdpSocket(config.host_address, config.imu_port, options);
     } catch (const std::exception& e) {
       broadcast_socket = UdpSocket();
       cmd_socket = UdpSocket();
@@ -507,7 +539,8 @@ struct LivoxDriver::Impl {
     }
     std::lock_guard lock(mutex);
     socket_error.clear();
-    ports = {broadcast_socket.port(), data_socket.port(), cmd_socket.port(), imu_socket.port()};
+    ports = {broadcast_socket.port(), data_socket.port(), cmd_socket.port(),
+             config.separate_imu_port ? imu_socket.port() : data_socket.port()};
     return true;
   }
   std::string bind_error() const {
@@ -577,6 +610,7 @@ struct LivoxDriver::Impl {
         case Phase::kSearching:
           return lost ? thermolio_msg_SENSOR_LOST : thermolio_msg_SENSOR_SEARCHING;
         case Phase::kHandshaking:
+        case Phase::kWaitingForNormal:
         case Phase::kStartingSampling:
         case Phase::kEnablingImu:
           return thermolio_msg_SENSOR_CONNECTING;

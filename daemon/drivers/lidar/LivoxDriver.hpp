@@ -7,7 +7,9 @@
 //   lidar.status();          // {"lidar", "imu"} for Health
 //
 // What it does, in order: listen for device broadcasts on broadcast_port; take the first device matching
-// config.devices; handshake (host IP, data/cmd/IMU ports); start sampling; enable the IMU push (models with
+// config.devices; handshake (host IP, data/cmd/IMU ports; sent as the Livox SDK sends it, packet type 1, to
+// the device's command port 65000; IMU to the data port unless separate_imu_port); heartbeat until an ack
+// reports the normal work state (a device spinning up says "initialising"); start sampling; enable the IMU push (models with
 // an IMU, if enable_imu); heartbeat every heartbeat_period_s and read the acks (work state, status code);
 // receive point packets (types 0..5) and IMU packets (type 6) and deliver them, parsed, with host stamps.
 // Commands without an ack are retried (ack_timeout_s, command_retries). No heartbeat ack, or no data while

@@ -30,7 +30,7 @@ void validate(const LivoxDriverConfig& c, const std::string& where) {
   const std::pair<const char*, std::uint16_t> ports[] = {{"broadcast_port", c.broadcast_port},
                                                          {"data_port", c.data_port},
                                                          {"cmd_port", c.cmd_port},
-                                                         {"imu_port", c.imu_port}};
+                                                         {"imu_port", c.separate_imu_port ? c.imu_port : std::uint16_t{0}}};
   for (std::size_t i = 0; i < std::size(ports); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (ports[i].second != 0 && ports[i].second == ports[j].second) {

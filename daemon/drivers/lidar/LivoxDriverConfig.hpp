@@ -53,16 +53,22 @@ struct LivoxDriverConfig {
       &broadcast_port, "broadcast_port", 55000, {0, 65535},
       "UDP port where device broadcasts are received (Livox devices send to 55000); 0 = ephemeral");
   // Host ports told to the device in the handshake. The data and command sockets are bound on host_address.
-  // IMU packets go to imu_port (its own socket); IMU packets arriving on the data port are accepted too.
+  // IMU packets come to the data port, as the Livox SDK asks for them (its handshake names one port for
+  // both); with separate_imu_port they go to imu_port, a socket of their own.
   std::uint16_t data_port =
       config::key(&data_port, "data_port", 0, {0, 65535},
                   "UDP port for point data, told to the device in the handshake; 0 = ephemeral");
   std::uint16_t cmd_port =
       config::key(&cmd_port, "cmd_port", 0, {0, 65535},
                   "UDP port for command acks, told to the device in the handshake; 0 = ephemeral");
+  bool separate_imu_port =
+      config::key(&separate_imu_port, "separate_imu_port", false,
+                  "IMU packets to a socket of their own (imu_port) instead of the data port, which is what "
+                  "the Livox SDK asks a device for");
   std::uint16_t imu_port =
       config::key(&imu_port, "imu_port", 0, {0, 65535},
-                  "UDP port for IMU packets, told to the device in the handshake; 0 = ephemeral");
+                  "UDP port for IMU packets with separate_imu_port, told to the device in the handshake; 0 = "
+                  "ephemeral");
   // SDK1 devices listen on 65000; 0 is the emulator on an ephemeral port in tests.
   std::uint16_t device_command_port = config::key(
       &device_command_port, "device_command_port", 65000, {0, 65535},

@@ -68,6 +68,7 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"sensors.lidar.broadcast_port", std::to_string(c.lidar.livox.broadcast_port)},
       {"sensors.lidar.data_port", std::to_string(c.lidar.livox.data_port)},
       {"sensors.lidar.cmd_port", std::to_string(c.lidar.livox.cmd_port)},
+      {"sensors.lidar.separate_imu_port", c.lidar.livox.separate_imu_port ? "true" : "false"},
       {"sensors.lidar.imu_port", std::to_string(c.lidar.livox.imu_port)},
       {"sensors.lidar.device_command_port", std::to_string(c.lidar.livox.device_command_port)},
       {"sensors.lidar.heartbeat_period_s", yaml_number(c.lidar.livox.heartbeat_period_s)},
@@ -276,6 +277,7 @@ DaemonConfig non_default() {
   c.lidar.livox.broadcast_port = 55001;
   c.lidar.livox.data_port = 56001;
   c.lidar.livox.cmd_port = 56002;
+  c.lidar.livox.separate_imu_port = true;
   c.lidar.livox.imu_port = 56003;
   c.lidar.livox.device_command_port = 65001;
   c.lidar.livox.heartbeat_period_s = 0.75;
@@ -555,7 +557,7 @@ TEST(DaemonConfig, BadLidarPortsAreRefusedNamingTheKey) {
   EXPECT_EQ(refused_key("sensors: {lidar: {cmd_port: http}}"), "sensors.lidar.cmd_port");
   EXPECT_EQ(refused_key("sensors: {lidar: {device_command_port: 1e9}}"), "sensors.lidar.device_command_port");
   // Two of the host's sockets on one port cannot both be bound.
-  EXPECT_EQ(refused_key("sensors: {lidar: {data_port: 56000, imu_port: 56000}}", &message),
+  EXPECT_EQ(refused_key("sensors: {lidar: {separate_imu_port: true, data_port: 56000, imu_port: 56000}}", &message),
             "sensors.lidar.imu_port");
   EXPECT_THAT(message, HasSubstr("sensors.lidar.data_port"));
   EXPECT_EQ(refused_key("sensors: {lidar: {data_port: 55000}}"), "sensors.lidar.data_port");  // broadcast's

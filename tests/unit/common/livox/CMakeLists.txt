@@ -1,4 +1,5 @@
-# Livox SDK1 wire protocol: CRCs, command frames, typed messages, data packets, hostile input.
+# Livox SDK1 wire protocol: CRCs, command frames, typed messages, data packets, hostile input, and the stock
+# Livox SDK's own recorded bytes (tests/data/livox-sdk).
 thermolio_unit_test(test_common_livox
   SOURCES
     CommandFrameTest.cpp
@@ -6,4 +7,5 @@ thermolio_unit_test(test_common_livox
     CrcTest.cpp
     DataPacketTest.cpp
     RobustnessTest.cpp
+    SdkTranscriptTest.cpp
   LINK thermolio_common_livox)

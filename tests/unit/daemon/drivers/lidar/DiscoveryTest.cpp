@@ -96,6 +96,7 @@ TEST(LivoxLinkHeartbeat, EmulatorDropsASilentHostAfterTheTimeoutAndBroadcastsAga
   sim::SphereSource points(sim::LivoxScanPatternConfig{});
   auto config = fast_emulator_config(DeviceType::kMid70, host.broadcast_listener.port());
   config.heartbeat_timeout_s = 0.3;
+  config.startup_s = 0;  // ready at once: this is about the timeout (the start-up has its own test)
   sim::LivoxEmulator device(config, points);
   device.start();
 
@@ -148,7 +149,11 @@ TEST(LivoxLinkHeartbeat, EmulatorDropsASilentHostAfterTheTimeoutAndBroadcastsAga
 
 TEST(LivoxLinkHeartbeat, DriverWithoutHeartbeatIsDroppedByTheDeviceAndReconnects) {
   Link link(
-      DeviceType::kMid70, [](sim::LivoxEmulatorConfig& c) { c.heartbeat_timeout_s = 0.3; },
+      DeviceType::kMid70,
+      [](sim::LivoxEmulatorConfig& c) {
+        c.heartbeat_timeout_s = 0.3;
+        c.startup_s = 0;  // without heartbeats the driver cannot wait for "normal": it samples at once
+      },
       [](drivers::LivoxDriverConfig& c) {
         c.heartbeat_period_s = 0;  // never: the device must drop us
         c.reconnect_after_s = 0.3;

@@ -66,6 +66,7 @@ inline sim::LivoxEmulatorConfig fast_emulator_config(livox::DeviceType type, std
   sim::LivoxEmulatorConfig c = loopback_emulator_config(type, broadcast_port);
   c.broadcast_code = type == livox::DeviceType::kMid70 ? "3GGDJ6K00100101" : "1PQDH7600100321";
   c.heartbeat_timeout_s = 0.5;
+  c.startup_s = 0.2;  // the driver waits for "normal" each time; a real device takes seconds
   return c;
 }
 
