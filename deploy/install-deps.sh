@@ -67,9 +67,9 @@ fi
 # npm packages, each folder pinned by its lockfile: the web app's (three, draco3d, esbuild: bundled at build
 # time, so the rig serves it without internet), and for the tests the reference MCAP reader (@mcap/core) for
 # every recording, a LAS parser (the copc package) for every LAS export, playwright-core for the browser tests,
-# and the stock WebSocket client (ws) of the viewer benchmark.
+# the stock WebSocket client (ws) of the viewer benchmark, and node-mavlink, the MAVLink peer of the IMU tests.
 if (( ! runtime_only )); then
-  for name in clients/view/web tests/mcap-reader tests/las-reader tests/browser tests/bench/view; do
+  for name in clients/view/web tests/mcap-reader tests/las-reader tests/browser tests/bench/view tests/mavlink-peer; do
     folder="$top/$name"
     stamp="$folder/node_modules/.thermolio-lock"
     if [[ ! -f "$stamp" ]] || ! cmp -s "$folder/package-lock.json" "$stamp"; then
