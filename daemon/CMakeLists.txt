@@ -5,6 +5,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/drivers/lidar/CMakeLists.txt)
   add_subdirectory(drivers/lidar)
 endif()
+add_subdirectory(drivers/imu)
 thermolio_library(thermolio_daemon_core
   SOURCES DaemonConfig.cpp Daemon.cpp
           health/ProcessStats.cpp health/HealthPublisher.cpp
