@@ -71,6 +71,15 @@ thermolio_library(thermolio_analyze_epochs_plot
   PRIVATE_LINK opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(thermolio_analyze_epochs_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
+# The epochs analysis as one call over loaded sessions (`epochs` and the report's epochs section): the
+# sessions ordered and taken into one frame, gridded, segmented, compared; and its files (clouds, renderings,
+# cells.csv, the curves' plot) and JSON.
+thermolio_library(thermolio_analyze_epochs_analysis
+  SOURCES epochs/EpochsAnalysis.cpp epochs/EpochsOutputs.cpp
+  PUBLIC_LINK thermolio_analyze_epochs thermolio_analyze_epochs_plot thermolio_analyze_segment
+              thermolio_analyze_session thermolio_common_session thermolio_common_render thermolio_common_mapio
+              nlohmann_json::nlohmann_json)
+
 # Foxglove's message types beside ours (`foxglove`): conversions, their serialisation (idl/foxglove.idl) and the
 # file-to-file copy.
 thermolio_library(thermolio_analyze_foxglove
@@ -132,7 +141,7 @@ thermolio_program(thermolio-analyze
           ReportCommand.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_align
        thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove thermolio_analyze_epochs
-       thermolio_analyze_epochs_plot thermolio_analyze_report
+       thermolio_analyze_epochs_plot thermolio_analyze_epochs_analysis thermolio_analyze_report
        thermolio_common_mapio thermolio_common_session thermolio_common_anomaly
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)
