@@ -114,8 +114,9 @@ thermolio_library(thermolio_analyze_align
   PRIVATE_LINK ${PCL_LIBRARIES})
 target_include_directories(thermolio_analyze_align SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
-# The inspection report (`report`): gathering a session's results, its images (renderings, histograms), the
-# HTML and the PDF printed by Chromium. OpenCV in the image files only.
+# The inspection report (`report`): gathering a session's results, its images (renderings, histograms, the
+# best thermal frame of each anomaly from the session's recording), the epochs' figures of several sessions,
+# the HTML and the PDF printed by Chromium. OpenCV in the image files only.
 thermolio_library(thermolio_analyze_report
   SOURCES
     report/HtmlWriter.cpp
@@ -125,14 +126,16 @@ thermolio_library(thermolio_analyze_report
     report/RunFacts.cpp
     report/ReportText.cpp
     report/ReportViews.cpp
+    report/AnomalyFrames.cpp
     report/SessionReport.cpp
     report/EpochsSection.cpp
     report/ReportSections.cpp
     report/PdfPrinter.cpp
-  PUBLIC_LINK thermolio_analyze_session thermolio_analyze_segment thermolio_common_anomaly thermolio_common_render
-              thermolio_common_rig thermolio_common_mapio thermolio_common_config Eigen3::Eigen
-  PRIVATE_LINK thermolio_common_util nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs
-               opencv_freetype)
+  PUBLIC_LINK thermolio_analyze_session thermolio_analyze_segment thermolio_analyze_epochs_analysis
+              thermolio_analyze_trajectory thermolio_common_anomaly thermolio_common_render thermolio_common_rig
+              thermolio_common_camera thermolio_common_fusion thermolio_common_radiometry thermolio_common_mapio thermolio_common_config Eigen3::Eigen
+  PRIVATE_LINK thermolio_common_util thermolio_common_mcap thermolio_common_recording thermolio_common_dds
+               nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_freetype)
 target_include_directories(thermolio_analyze_report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 thermolio_program(thermolio-analyze

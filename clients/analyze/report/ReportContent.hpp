@@ -3,6 +3,8 @@
 // (ReportSections.cpp): the model's renderings and histograms as PNG files in the report folder, the
 // anomalies and where they lie, the components, the calibration and the run's figures.
 #include <cstddef>
+#include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -25,6 +27,17 @@ struct ReportImage {
   std::string caption;        // what it shows and how to read it
 };
 
+// The thermal frame shown of an anomaly (report --recording; AnomalyFrames.hpp chose it).
+struct FrameFacts {
+  int64_t stamp_ns = 0;  // the frame's exposure, UTC
+  uint64_t frame_number = 0;
+  std::size_t message_index = 0;  // in the recording, 1-based
+  int frame_width_px = 0, frame_height_px = 0;
+  Eigen::Vector2d centroid_px = Eigen::Vector2d::Zero();  // where the centroid projects in the frame
+  std::array<double, 4> crop_px{};  // the part shown: x, y (its top-left corner's edge), width, height, frame px
+  double range_m = 0, incidence_deg = 0, weight = 0;
+};
+
 struct AnomalyEntry {
   std::size_t id = 0;  // 1-based, in `thermolio-analyze anomalies`' order (strongest first)
   anomaly::Anomaly anomaly;
@@ -33,7 +46,9 @@ struct AnomalyEntry {
   std::string component_class;
   std::optional<ReportImage> crop;      // perspective view of the model around it
   std::optional<ReportImage> close_up;  // orthographic, looking along its surface's normal
-  mapio::TemperatureRange view_range;   // the colours of crop and close-up
+  mapio::TemperatureRange view_range;   // the colours of crop, close-up and frame
+  std::optional<ReportImage> frame;     // the best thermal frame, cropped around it (with a recording)
+  std::optional<FrameFacts> frame_facts;
 };
 
 struct ClassEntry {
@@ -62,7 +77,10 @@ struct SessionReport {
   std::size_t anomalies_without_views = 0;  // beyond ReportConfig::max_anomaly_views: in the table only
   std::size_t set_aside = 0;
   double examined_area_m2 = 0;
-  bool has_recording = false;  // a session folder holds no thermal frames (yet): close-ups instead
+  // The recording the frames come from (report --recording), how many of its frames lie within the session.
+  std::string recording;
+  std::size_t recording_frames = 0;
+  std::string recording_note;
   // Components (`thermolio-analyze segment`).
   std::vector<ClassEntry> classes;            // classes present, by area
   std::vector<ComponentEntry> components;     // the ones the table lists (not clutter), by area

@@ -56,13 +56,8 @@ a { color: #8a2f10; text-decoration: none; }
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-// A number with a real minus sign.
-std::string num(double v, int decimals) {
-  const std::string t = printf_string("%.*f", decimals, std::abs(v));
-  const bool negative = v < 0 && t.find_first_not_of("0.") != std::string::npos;
-  return (negative ? "\u2212" : "") + t;
-}
-std::string signed_num(double v, int decimals) { return (v >= 0 ? "+" : "") + num(v, decimals); }
+std::string num(double v, int decimals) { return number_text(v, decimals); }
+std::string signed_num(double v, int decimals) { return signed_number_text(v, decimals); }
 std::string point_text(const Eigen::Vector3d& p) { return num(p.x(), 2) + ", " + num(p.y(), 2) + ", " + num(p.z(), 2); }
 std::string thousands(std::size_t n) {
   const std::string d = std::to_string(n);
@@ -198,10 +193,23 @@ std::string anomalies_section(const SessionReport& r) {
   out += "<p>Left: the model around the anomaly in perspective; right: its surface seen straight on (along its "
          "normal), to true scale. A ring marks the anomaly; the colours span its surface's background temperature "
          "plus and minus 1.5 times its peak ΔT (at least 1 °C), so that its contrast fills the palette.</p>\n";
-  if (!r.has_recording)
+  if (r.recording.empty()) {
     out += "<p class=\"note\">A session folder holds the model, not the thermal camera's frames, so no camera frame "
            "of an anomaly is shown here; the close-up stands in for it. To see the frames, replay the session's "
-           "recording (<code>thermolio-view --recording FILE</code>).</p>\n";
+           "recording (<code>thermolio-view --recording FILE</code>), or give it to the report "
+           "(<code>--recording FILE</code>).</p>\n";
+  } else {
+    out += "<p>" +
+           html_escape(printf_string("Beside the model: the thermal camera's own frame that sees the anomaly best, "
+                                     "chosen among the %zu frames of the recording %s within this session: the "
+                                     "anomaly in front of the camera, well inside the image, as near and as "
+                                     "head-on as the walk came. Its pixels are converted to °C as the model's were "
+                                     "(emissivity 0.95) and wear the same colours; a ring marks the anomaly's "
+                                     "centre. What stood between the camera and the anomaly is not checked.",
+                                     r.recording_frames, r.recording.c_str())) +
+           "</p>\n";
+    if (!r.recording_note.empty()) out += "<p class=\"note\">" + html_escape(r.recording_note) + "</p>\n";
+  }
   if (r.anomalies_without_views > 0)
     out += "<p class=\"note\">" +
            html_escape(printf_string("The %zu weakest anomalies are in the table only, without views.",
@@ -229,8 +237,13 @@ std::string anomalies_section(const SessionReport& r) {
     }
     out += "<div class=\"pair\">\n";
     if (e.crop) out += html_figure(e.crop->png, e.crop->title, e.crop->caption);
+    if (e.frame) out += html_figure(e.frame->png, e.frame->title, e.frame->caption);
     if (e.close_up) out += html_figure(e.close_up->png, e.close_up->title, e.close_up->caption);
-    out += "</div>\n</div>\n";
+    out += "</div>\n";
+    if (!r.recording.empty() && !e.frame)
+      out += "<p class=\"note\">No frame of the recording shows it: none within the view range, in front of the "
+             "camera and well inside the image.</p>\n";
+    out += "</div>\n";
   }
   return out + "</section>\n";
 }

@@ -29,4 +29,12 @@ std::string duration_text(double seconds) {
   return printf_string("%lld h %02lld min", s / 3600, (s % 3600) / 60);
 }
 
+std::string number_text(double v, int decimals) {
+  const std::string t = printf_string("%.*f", decimals, std::abs(v));
+  const bool negative = v < 0 && t.find_first_not_of("0.") != std::string::npos;
+  return (negative ? "\u2212" : "") + t;
+}
+
+std::string signed_number_text(double v, int decimals) { return (v >= 0 ? "+" : "") + number_text(v, decimals); }
+
 }  // namespace thermolio::analyze::report

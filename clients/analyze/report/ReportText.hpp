@@ -1,5 +1,6 @@
 #pragma once
-// How the report words times: the site's local date and time of a stamp, durations.
+// How the report words times and numbers: the site's local date and time of a stamp, durations, numbers with
+// a real minus sign.
 #include <cstdint>
 #include <string>
 
@@ -9,5 +10,9 @@ namespace thermolio::analyze::report {
 std::string local_time_text(int64_t utc_ns, double utc_offset_h);
 // "45 s", "3 min 05 s", "1 h 02 min"; "unknown" for a negative or NaN duration.
 std::string duration_text(double seconds);
+// "1.25", "−0.40" (U+2212, not a hyphen; "0.00" for a negative that rounds to zero).
+std::string number_text(double v, int decimals);
+// "+1.25", "−0.40".
+std::string signed_number_text(double v, int decimals);
 
 }  // namespace thermolio::analyze::report

@@ -10,7 +10,9 @@
 
 #include "clients/analyze/report/HtmlWriter.hpp"
 #include "clients/analyze/report/PlotText.hpp"
+#include "common/render/Annotations.hpp"
 #include "common/render/Renderer.hpp"
+#include "common/session/SessionManifest.hpp"
 
 namespace thermolio::analyze::report {
 
@@ -279,6 +281,112 @@ void render_anomaly_views(std::span<const fusion::VoxelRecord> voxels, AnomalyEn
                                  printf_string("Its surface seen straight on, true scale (within %.2f m of it).",
                                                config.close_up_slab_m)};
   }
+}
+
+void render_frame_crop(AnomalyEntry& entry, const AnomalyFrame& frame, const camera::CameraIntrinsics& intrinsics,
+                       double utc_offset_h, const std::filesystem::path& dir, const std::string& prefix,
+                       const ReportViewConfig& config) {
+  const anomaly::Anomaly& a = entry.anomaly;
+  const radiometry::TemperatureImage& image = *frame.image;
+  const double tod_h = session::local_time_of_day_h(frame.stamp_ns, utc_offset_h);
+  const long tenths = std::lround(tod_h * 36000.0);  // of a second
+  const std::string clock = printf_string("%02ld:%02ld:%04.1f", (tenths / 36000) % 24, (tenths / 600) % 60,
+                                          static_cast<double>(tenths % 600) / 10.0);
+  render::RenderConfig rc;
+  rc.width_px = config.crop_width_px;
+  rc.height_px = config.crop_height_px;
+  rc.colormap = config.colormap;
+  rc.range = entry.view_range;
+  rc.title = printf_string("Anomaly %zu: camera frame at ", entry.id) + clock;
+  rc.show_info = false;
+  const render::Layout layout = render::make_layout(rc);
+  const render::Viewport& view = layout.view;
+
+  // The part of the frame: as much as the 3D crop shows (1.1 x its half-width each way) at the anomaly's
+  // distance, in the view's aspect, inside the frame. Coordinates of pixel edges: pixel i spans [i, i + 1).
+  const double focal_px = 0.5 * (intrinsics.fx_px + intrinsics.fy_px);
+  const double aspect = static_cast<double>(view.width_px) / view.height_px;
+  const double half_m = std::max(config.crop_min_half_m, 1.2 * a.length_m);
+  double h = std::max(24.0, 2.2 * half_m * focal_px / frame.view.range_m), w = h * aspect;
+  if (w > image.width_px) w = image.width_px, h = w / aspect;
+  if (h > image.height_px) h = image.height_px, w = h * aspect;
+  const Eigen::Vector2d centre = frame.view.centroid_px + Eigen::Vector2d(0.5, 0.5);
+  const double x0 = std::clamp(centre.x() - 0.5 * w, 0.0, image.width_px - w);
+  const double y0 = std::clamp(centre.y() - 0.5 * h, 0.0, image.height_px - h);
+  const double step = w / view.width_px;  // frame pixels per crop pixel
+
+  cv::Mat mat(rc.height_px, rc.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  bool above = false, below = false;
+  const auto at = [&image](int u, int v) {
+    u = std::clamp(u, 0, image.width_px - 1);
+    v = std::clamp(v, 0, image.height_px - 1);
+    return image.temperature_c[static_cast<std::size_t>(v) * image.width_px + u];
+  };
+  for (int j = 0; j < view.height_px; ++j) {
+    cv::Vec3b* row = mat.ptr<cv::Vec3b>(view.y_px + j) + view.x_px;
+    const double fy = y0 + (j + 0.5) * step - 0.5;  // pixel-centre coordinates
+    const int v0 = static_cast<int>(std::floor(fy));
+    const double ty = fy - v0;
+    for (int i = 0; i < view.width_px; ++i) {
+      const double fx = x0 + (i + 0.5) * step - 0.5;
+      const int u0 = static_cast<int>(std::floor(fx));
+      const double tx = fx - u0;
+      const double t = (1 - ty) * ((1 - tx) * at(u0, v0) + tx * at(u0 + 1, v0)) +
+                       ty * ((1 - tx) * at(u0, v0 + 1) + tx * at(u0 + 1, v0 + 1));
+      if (!std::isfinite(t)) {  // a dead or saturated pixel nearby
+        row[i] = cv::Vec3b(128, 128, 128);
+        continue;
+      }
+      above |= t > entry.view_range.max_c;
+      below |= t < entry.view_range.min_c;
+      const std::array<uint8_t, 3> rgb = mapio::colour(config.colormap, mapio::range_fraction(entry.view_range, t));
+      row[i] = cv::Vec3b(rgb[2], rgb[1], rgb[0]);
+    }
+  }
+  // The legend of the renderings: the colour bar, a scale bar at the anomaly's distance, the world's axes as
+  // this camera saw them (the camera of a ViewCamera looks as the thermal camera's optical frame does).
+  render::ViewCamera camera;
+  camera.projection = render::RenderConfig::Projection::kPerspective;
+  camera.R_cam_world = frame.T_world_cam.rotation().transpose().cast<float>();
+  camera.eye_m = frame.T_world_cam.translation().cast<float>();
+  camera.target_m = a.centroid_m;
+  camera.focal_px = static_cast<float>(focal_px / step);
+  render::Legend legend;
+  legend.title = rc.title;
+  legend.colormap = config.colormap;
+  legend.range = entry.view_range;
+  legend.above_range = above;
+  legend.below_range = below;
+  render::draw_annotations(mat, layout, legend, camera);
+  const PlotText text;
+  std::vector<cv::Rect> taken;
+  const cv::Point2f mark(static_cast<float>(view.x_px + (centre.x() - x0) / step),
+                         static_cast<float>(view.y_px + (centre.y() - y0) / step));
+  const double ring_m = 0.5 * std::max(a.length_m, 0.1) + 0.05;
+  draw_mark(mat, text, mark, static_cast<float>(ring_m * focal_px / frame.view.range_m / step), "",
+            19 * config.crop_width_px / 1600.0, taken);
+  const std::filesystem::path png = dir / printf_string("%sanomaly-%03zu-frame.png", prefix.c_str(), entry.id);
+  write_png(png, mat);
+
+  FrameFacts facts;
+  facts.stamp_ns = frame.stamp_ns;
+  facts.frame_number = frame.frame_number;
+  facts.message_index = frame.message_index;
+  facts.frame_width_px = image.width_px;
+  facts.frame_height_px = image.height_px;
+  facts.centroid_px = frame.view.centroid_px;
+  facts.crop_px = {x0, y0, w, h};
+  facts.range_m = frame.view.range_m;
+  facts.incidence_deg = frame.view.incidence_deg;
+  facts.weight = frame.view.weight;
+  entry.frame_facts = facts;
+  entry.frame = ReportImage{
+      png, "The camera's best frame of it",
+      printf_string("Thermal camera frame %llu at %s local time, %.1f m from it and %.0f\u00b0 off its surface's "
+                    "normal (the frame that sees it nearest and most head-on): %.0f \u00d7 %.0f of the frame's "
+                    "%d \u00d7 %d pixels, in the colours of the model beside it.",
+                    static_cast<unsigned long long>(frame.frame_number), clock.c_str(), frame.view.range_m,
+                    frame.view.incidence_deg, w, h, image.width_px, image.height_px)};
 }
 
 }  // namespace thermolio::analyze::report

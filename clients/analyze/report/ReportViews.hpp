@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "clients/analyze/report/AnomalyFrames.hpp"
 #include "clients/analyze/report/ReportContent.hpp"
 #include "common/config/Key.hpp"
 #include "common/fusion/VoxelRecord.hpp"
@@ -66,5 +67,15 @@ ModelViews render_model_views(std::span<const fusion::VoxelRecord> voxels, std::
 void render_anomaly_views(std::span<const fusion::VoxelRecord> voxels, AnomalyEntry& entry,
                           const Eigen::Vector3d& normal, std::span<const Eigen::Vector3d> trajectory_m,
                           const std::filesystem::path& dir, const std::string& prefix, const ReportViewConfig& config);
+
+// The anomaly's chosen thermal frame cropped around its projected centroid (the part of the frame that spans
+// what the 3D crop spans at the anomaly's distance, at least 24 px, kept inside the frame), resampled
+// bilinearly to the crop's size, in the palette over entry.view_range (the 3D crop's colours), with a ring at
+// the centroid, the degC colour bar, a scale bar true at the anomaly's distance and the world axes as the camera
+// saw them; into `dir`, set in entry.frame and entry.frame_facts. `utc_offset_h` words the frame's local time.
+// Throws std::runtime_error naming the PNG when it cannot be written.
+void render_frame_crop(AnomalyEntry& entry, const AnomalyFrame& frame, const camera::CameraIntrinsics& intrinsics,
+                       double utc_offset_h, const std::filesystem::path& dir, const std::string& prefix,
+                       const ReportViewConfig& config);
 
 }  // namespace thermolio::analyze::report

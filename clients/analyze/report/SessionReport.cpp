@@ -33,7 +33,8 @@ std::optional<uint32_t> majority_component(const anomaly::Anomaly& a, const segm
 }  // namespace
 
 SessionReport build_session_report(const session::SessionFolder& session, const std::filesystem::path& image_dir,
-                                   const ReportConfig& config, const ProgressFn& progress) {
+                                   const ReportConfig& config, const ProgressFn& progress,
+                                   const std::filesystem::path& recording) {
   const auto t0 = std::chrono::steady_clock::now();
   SessionReport r;
   r.session = session;
@@ -162,6 +163,36 @@ SessionReport build_session_report(const session::SessionFolder& session, const 
     } catch (const std::invalid_argument& ex) {
       r.warnings.push_back(printf_string("anomaly %zu: ", e.id) + ex.what());
     }
+  }
+
+  if (!recording.empty()) {
+    if (!session.manifest.files.count("trajectory"))
+      throw session::SessionError(session.dir.string() + ": no trajectory.tum: the frames of --recording " +
+                                  recording.string() + " are placed by it");
+    if (!r.rig)
+      throw session::SessionError(session.dir.string() + ": the frames of --recording " + recording.string() +
+                                  " need the rig's camera and extrinsics: " + r.rig_error);
+    say("choosing each anomaly's best thermal frame in " + recording.string());
+    const Trajectory trajectory = read_tum_trajectory(session.file("trajectory").string());
+    std::vector<AnomalyTarget> targets;
+    for (const AnomalyEntry& e : r.anomalies) {
+      if (e.id > config.max_anomaly_views) break;
+      targets.push_back({e.anomaly.centroid_m, observer_side_normal(e.anomaly, r.trajectory.positions_m)});
+    }
+    const RecordingFrames frames =
+        choose_anomaly_frames(recording, session.manifest.device_id, trajectory, *r.rig, targets, config.frames);
+    r.recording = recording.string();
+    r.recording_frames = frames.frames_in_span;
+    r.recording_note = frames.note;
+    std::size_t shown = 0;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      if (!frames.frames[i]) continue;
+      render_frame_crop(r.anomalies[i], *frames.frames[i], r.rig->camera.intrinsics, session.manifest.utc_offset_h,
+                        image_dir, "", config.views);
+      ++shown;
+    }
+    say(printf_string("%zu of %zu anomalies seen in the %zu frames within the session", shown, targets.size(),
+                      frames.frames_in_span));
   }
 
   say("drawing the histograms");

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "clients/analyze/report/AnomalyFrames.hpp"
 #include "clients/analyze/report/ReportContent.hpp"
 #include "clients/analyze/report/ReportViews.hpp"
 #include "clients/analyze/report/TemperatureHistogram.hpp"
@@ -20,6 +21,7 @@ struct ReportConfig {
   anomaly::AnomalyConfig anomaly;
   segment::SegmenterConfig segment;
   ReportViewConfig views;
+  FrameChoiceConfig frames;  // which thermal frame shows an anomaly best (with a recording)
   HistogramConfig histogram;
   // Classes with fewer voxels get no histogram of their own (they are in the whole model's).
   std::size_t min_class_histogram_voxels = 5000;
@@ -31,10 +33,14 @@ struct ReportConfig {
 // A line of progress for the long stages ("walk: rendering the views").
 using ProgressFn = std::function<void(const std::string&)>;
 
-// Images go to `image_dir` (created). Throws session::SessionError when the map cannot be read or holds no
-// voxel, std::invalid_argument for a config the segmenter refuses, std::runtime_error naming the file when
-// an image cannot be written.
+// Images go to `image_dir` (created). `recording` (empty: none) is the MCAP file the session was made from:
+// each anomaly with views gets its best thermal frame (AnomalyFrames.hpp) beside its crop. Throws
+// session::SessionError when the map cannot be read or holds no voxel, or a recording is given and the session
+// has no trajectory or rig; RecordingError for a recording that is not MCAP or does not cover the session;
+// InputError for a trajectory that cannot be read; std::invalid_argument for a config the segmenter refuses;
+// std::runtime_error naming the file when an image cannot be written.
 SessionReport build_session_report(const session::SessionFolder& session, const std::filesystem::path& image_dir,
-                                   const ReportConfig& config, const ProgressFn& progress);
+                                   const ReportConfig& config, const ProgressFn& progress,
+                                   const std::filesystem::path& recording = {});
 
 }  // namespace thermolio::analyze::report
