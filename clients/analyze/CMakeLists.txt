@@ -135,7 +135,7 @@ thermolio_library(thermolio_analyze_report
               thermolio_analyze_trajectory thermolio_common_anomaly thermolio_common_render thermolio_common_rig
               thermolio_common_camera thermolio_common_fusion thermolio_common_radiometry thermolio_common_mapio thermolio_common_config Eigen3::Eigen
   PRIVATE_LINK thermolio_common_util thermolio_common_mcap thermolio_common_recording thermolio_common_dds
-               nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_freetype)
+               yaml-cpp nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_freetype)
 target_include_directories(thermolio_analyze_report SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 thermolio_program(thermolio-analyze

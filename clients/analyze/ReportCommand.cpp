@@ -274,8 +274,9 @@ Subcommand add_report_command(CLI::App& parent) {
       "engineer: REPORT_DIR/report.html (self-contained: images embedded, no script, no network) and\n"
       "REPORT_DIR/report.pdf (A4, printed by headless Chromium). The model's views, the anomalies (as\n"
       "`anomalies` finds them) with a crop and close-up each, the components (as `segment`), temperature\n"
-      "histograms, the rig's calibration and the run's figures. Exit 1 when the PDF cannot be printed (the\n"
-      "HTML is still written).\n"
+      "histograms, the rig's calibration and the run's figures. Several sessions (times of day): the epochs'\n"
+      "curves and dT maps (as `epochs`). --recording FILE.mcap: each anomaly's best thermal frame beside its\n"
+      "crop. Exit 1 when the PDF cannot be printed (the HTML is still written).\n"
       "Example: thermolio-analyze report --session out/sessions/walk --out out/report");
   add_session_input_options(app, o->inputs);
   app->add_option("--out", o->out_dir, "The report folder: report.html, report.pdf and the images (created)")

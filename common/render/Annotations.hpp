@@ -1,7 +1,8 @@
 #pragma once
 // The 2D parts of a rendering around and over the 3D view: title and info line, °C colour bar with ticks,
-// scale bar in metres, axes triad; and the layout that places them. Internal to the renderer (cv::Mat is
-// only declared here: OpenCV stays in the .cpp files).
+// scale bar in metres, axes triad; and the layout that places them. The renderer's, and the report's thermal
+// frame crops (clients/analyze/report/ReportViews.cpp) wear the same legend (cv::Mat is only declared here:
+// OpenCV stays in the .cpp files).
 #include <array>
 #include <string>
 

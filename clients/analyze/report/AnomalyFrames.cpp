@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <yaml-cpp/yaml.h>
 
 #include "clients/analyze/trajectory/Association.hpp"
 #include "common/fusion/FrameFusion.hpp"
@@ -12,6 +13,7 @@
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/recording/RawTopics.hpp"
 #include "common/util/Angles.hpp"
+#include "clients/analyze/report/HtmlWriter.hpp"
 #include "common/util/Time.hpp"
 
 namespace thermolio::analyze::report {
@@ -65,6 +67,36 @@ FrameView view_of(const Eigen::Vector3d& c, const Eigen::Vector3d& n, const Eige
   return v;
 }
 
+radiometry::SurfaceCorrection session_surface_correction(const session::SessionFolder& session, std::string& note) {
+  const fusion::FusionConfig defaults;
+  const radiometry::SurfaceCorrection fallback{defaults.emissivity, defaults.reflected_temperature_c};
+  const std::string fallback_text = printf_string(" (emissivity %.2f, reflected %.1f \u00b0C)", fallback.emissivity,
+                                                  fallback.reflected_temperature_c);
+  if (!session.manifest.files.count("config")) {
+    note = "the session saved no config.yaml: its frames are corrected with the fusion's defaults" + fallback_text;
+    return fallback;
+  }
+  const std::string path = session.file("config").string();
+  try {
+    const YAML::Node fusion = YAML::LoadFile(path)["fusion"];
+    if (!fusion || !fusion["emissivity"] || !fusion["reflected_temperature_c"]) {
+      note = path + " has no fusion.emissivity or fusion.reflected_temperature_c: the fusion's defaults" + fallback_text;
+      return fallback;
+    }
+    const radiometry::SurfaceCorrection c{fusion["emissivity"].as<double>(),
+                                          fusion["reflected_temperature_c"].as<double>()};
+    if (!(c.emissivity > 0 && c.emissivity <= 1) || !std::isfinite(c.reflected_temperature_c)) {
+      note = path + ": fusion.emissivity or fusion.reflected_temperature_c out of range: the fusion's defaults" +
+             fallback_text;
+      return fallback;
+    }
+    return c;
+  } catch (const YAML::Exception& e) {
+    note = path + ": " + e.what() + ": the fusion's defaults" + fallback_text;
+    return fallback;
+  }
+}
+
 std::pair<int64_t, int64_t> recording_time_span(const std::filesystem::path& recording) {
   try {
     const mcap::McapReader reader(recording);
@@ -77,7 +109,8 @@ std::pair<int64_t, int64_t> recording_time_span(const std::filesystem::path& rec
 
 RecordingFrames choose_anomaly_frames(const std::filesystem::path& recording, const std::string& device_id,
                                       const Trajectory& trajectory, const rig::RigCalibration& rig,
-                                      std::span<const AnomalyTarget> targets, const FrameChoiceConfig& config) {
+                                      std::span<const AnomalyTarget> targets, const FrameChoiceConfig& config,
+                                      const radiometry::SurfaceCorrection& correction) {
   const std::string file = recording.string();
   std::optional<mcap::McapReader> reader;
   try {
@@ -158,7 +191,6 @@ RecordingFrames choose_anomaly_frames(const std::filesystem::path& recording, co
                          span_text(trajectory.front().stamp_ns, trajectory.back().stamp_ns) +
                          "): not the recording this session was made from");
   // Each chosen frame converted once, however many anomalies it shows.
-  const radiometry::SurfaceCorrection correction{fusion_defaults.emissivity, fusion_defaults.reflected_temperature_c};
   std::map<const Pixels*, std::shared_ptr<const radiometry::TemperatureImage>> converted;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     if (!out.frames[i]) continue;

@@ -8,7 +8,7 @@
 // and inside the image at least border_margin of its size from every edge; of those frames the one of the
 // largest fusion weight (fusion::ObservationWeights: head-on, near, not blurred by the camera turning) is
 // chosen. The chosen frames are converted to degC (radiometry::temperature_image, the rig's radiometric model
-// and the fusion's default emissivity and reflected temperature: the model's voxels were corrected alike).
+// and the emissivity and reflected temperature the session's fusion corrected the model's voxels with).
 //
 // Stamps: raw/thermal's stamp_ns is the exposure on the host clock, as the time sync mapped it when recording
 // (the rig's camera.fixed_offset_s already added); the daemon's replay and fusion use it as it stands, so the
@@ -32,6 +32,7 @@
 #include "common/fusion/ObservationWeight.hpp"
 #include "common/radiometry/TemperatureImage.hpp"
 #include "common/rig/RigCalibration.hpp"
+#include "common/session/SessionFolder.hpp"
 
 namespace thermolio::analyze::report {
 
@@ -90,11 +91,17 @@ struct AnomalyTarget {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
 };
 
-// Reads `recording` once. Throws RecordingError (see above; also when no frame lies within the trajectory's
+// The surface correction the session's fusion applied to its voxels (config.yaml's fusion.emissivity and
+// fusion.reflected_temperature_c), so that a frame's degC read as the model's do. The fusion's defaults, and a
+// note saying so, when the session saved no config.yaml or it lacks the keys or holds values out of range.
+radiometry::SurfaceCorrection session_surface_correction(const session::SessionFolder& session, std::string& note);
+
+// Reads `recording` once; the chosen frames are converted with `correction`. Throws RecordingError (see above; also when no frame lies within the trajectory's
 // span) and std::invalid_argument for a rig whose camera or radiometry the models refuse.
 RecordingFrames choose_anomaly_frames(const std::filesystem::path& recording, const std::string& device_id,
                                       const Trajectory& trajectory, const rig::RigCalibration& rig,
-                                      std::span<const AnomalyTarget> targets, const FrameChoiceConfig& config);
+                                      std::span<const AnomalyTarget> targets, const FrameChoiceConfig& config,
+                                      const radiometry::SurfaceCorrection& correction);
 
 // The time span of a recording's messages (log times, from its summary or a scan), for telling which session
 // a recording belongs to. Throws RecordingError naming the file when it is not MCAP or cannot be read.

@@ -80,6 +80,7 @@ struct SessionReport {
   // The recording the frames come from (report --recording), how many of its frames lie within the session.
   std::string recording;
   std::size_t recording_frames = 0;
+  double recording_emissivity = 0, recording_reflected_c = 0;  // the frames' surface correction
   std::string recording_note;
   // Components (`thermolio-analyze segment`).
   std::vector<ClassEntry> classes;            // classes present, by area

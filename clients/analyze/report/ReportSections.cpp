@@ -204,9 +204,11 @@ std::string anomalies_section(const SessionReport& r) {
                                      "chosen among the %zu frames of the recording %s within this session: the "
                                      "anomaly in front of the camera, well inside the image, as near and as "
                                      "head-on as the walk came. Its pixels are converted to °C as the model's were "
-                                     "(emissivity 0.95) and wear the same colours; a ring marks the anomaly's "
-                                     "centre. What stood between the camera and the anomaly is not checked.",
-                                     r.recording_frames, r.recording.c_str())) +
+                                     "(emissivity %.2f, reflected temperature %.1f °C) and wear the same colours; a "
+                                     "ring marks the anomaly's centre. What stood between the camera and the "
+                                     "anomaly is not checked.",
+                                     r.recording_frames, r.recording.c_str(), r.recording_emissivity,
+                                     r.recording_reflected_c)) +
            "</p>\n";
     if (!r.recording_note.empty()) out += "<p class=\"note\">" + html_escape(r.recording_note) + "</p>\n";
   }

@@ -179,11 +179,16 @@ SessionReport build_session_report(const session::SessionFolder& session, const 
       if (e.id > config.max_anomaly_views) break;
       targets.push_back({e.anomaly.centroid_m, observer_side_normal(e.anomaly, r.trajectory.positions_m)});
     }
-    const RecordingFrames frames =
-        choose_anomaly_frames(recording, session.manifest.device_id, trajectory, *r.rig, targets, config.frames);
+    std::string correction_note;
+    const radiometry::SurfaceCorrection correction = session_surface_correction(session, correction_note);
+    const RecordingFrames frames = choose_anomaly_frames(recording, session.manifest.device_id, trajectory, *r.rig,
+                                                         targets, config.frames, correction);
     r.recording = recording.string();
     r.recording_frames = frames.frames_in_span;
-    r.recording_note = frames.note;
+    r.recording_emissivity = correction.emissivity;
+    r.recording_reflected_c = correction.reflected_temperature_c;
+    for (const std::string* n : {&frames.note, static_cast<const std::string*>(&correction_note)})
+      if (!n->empty()) r.recording_note += (r.recording_note.empty() ? "" : "; ") + *n;
     std::size_t shown = 0;
     for (std::size_t i = 0; i < targets.size(); ++i) {
       if (!frames.frames[i]) continue;

@@ -79,7 +79,7 @@ TEST(AnomalyFrames, ARecordingThatIsNoMcapFileIsRefusedByName) {
   }
   rig::RigCalibration rig;
   rig.camera.intrinsics = intrinsics();
-  EXPECT_THROW(choose_anomaly_frames(file, "rig", {}, rig, {}, {}), RecordingError);
+  EXPECT_THROW(choose_anomaly_frames(file, "rig", {}, rig, {}, {}, {}), RecordingError);
 }
 
 }  // namespace
