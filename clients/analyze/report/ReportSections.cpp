@@ -48,7 +48,9 @@ figcaption { font-size: 8.4pt; color: #444; margin-top: 1mm; }
 .howto h2 { border: none; font-size: 12pt; margin-bottom: 1mm; }
 .howto dt { font-weight: bold; margin-top: 1.2mm; }
 .howto dd { margin: 0 0 0 5mm; }
-.hist { display: grid; grid-template-columns: 1fr 1fr; gap: 3mm; }
+.hist { display: grid; grid-template-columns: 1fr 1fr; gap: 3mm; margin-bottom: 0; }
+.hist figure { margin: 0; }
+section.major > :last-child { margin-bottom: 0; }
 code { font-family: "DejaVu Sans Mono", monospace; font-size: 8.5pt; }
 a { color: #8a2f10; text-decoration: none; }
 @media screen { body { padding: 8mm; } section.major { margin-top: 12mm; } }
