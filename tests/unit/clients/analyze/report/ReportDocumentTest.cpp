@@ -1,5 +1,5 @@
 // The whole document from a made-up session: its sections, the anomaly table's rows, escaping, embedded
-// images and no script or outside reference.
+// images and no script or outside reference; the epochs section from a made-up analysis of two sessions.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -102,6 +102,56 @@ TEST(ReportDocument, AMissingImageNamesTheFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("gone.png"), std::string::npos) << e.what();
   }
+}
+
+TEST(ReportDocument, EpochsSectionShowsTheFiguresTheChangesAndTheRegistration) {
+  const test::ScratchDir dir("report-epochs");
+  const std::vector<float> t{20.5f, 21.0f, 22.0f};
+  write_temperature_histogram(dir.file("curves.png"), t, {20, 25}, "curves", HistogramConfig{});
+  write_temperature_histogram(dir.file("delta.png"), t, {20, 25}, "delta", HistogramConfig{});
+  std::vector<session::SessionFolder> folders(2);
+  folders[0].dir = dir / "noon";
+  folders[1].dir = dir / "night";
+  epochs::EpochsResult r;
+  r.epoch_list.resize(2);
+  r.epoch_list[0].name = "noon";
+  r.epoch_list[0].start_h = r.epoch_list[0].mid_h = 12.75;
+  r.epoch_list[0].transform_source = "reference";
+  r.epoch_list[1].name = "night";
+  r.epoch_list[1].start_h = r.epoch_list[1].mid_h = 22 + 1.0 / 6;
+  r.epoch_list[1].transform_source = "night-onto-noon.json";
+  r.cells.cell_size_m = 0.05;
+  r.curves.cells = 1234;
+  epochs::PairComparison p;
+  p.earlier = 0;
+  p.later = 1;
+  p.cells = {0, 1, 2};
+  p.all.delta_c.mean = -5.25;
+  p.all.delta_c.median = -4.5;
+  p.all.delta_c.p5 = -17.75;
+  p.all.delta_c.p95 = -1.5;
+  epochs::ClassDelta wall;
+  wall.surface_class = segment::SurfaceClass::kWall;
+  wall.delta_c.mean = -3.75;
+  p.classes.push_back(wall);
+  r.pairs.push_back(p);
+  epochs::EpochsOutputs written;
+  written.curves_png = dir / "curves.png";
+  written.delta_maps.push_back({0, dir / "delta.png", {-18, 18}});
+
+  const EpochFigures f = epoch_figures(r, written, "out/epochs");
+  ASSERT_EQ(f.figures.size(), 2u);
+  EXPECT_EQ(f.figures[1].title, "Change from 12:45 to 22:10");
+  ASSERT_EQ(f.changes.size(), 1u);
+  EXPECT_EQ(f.changes[0].earlier, "12:45 (noon)");
+  const std::string html = epochs_section(folders, f);
+  EXPECT_EQ(count(html, "<img"), 2u);
+  EXPECT_EQ(count(html, "<tr>"), 3u + 2u);  // the sessions (a head, two rows) and the changes (a head, one row)
+  for (const char* text : {"\u22125.25", "\u22124.50", "\u221217.75", "\u22123.75", "wall (°C)", "1234 cells",
+                           "night-onto-noon.json", "out/epochs", "Temperatures through the day"})
+    EXPECT_NE(html.find(text), std::string::npos) << text;
+  EXPECT_EQ(html.find("One session gives"), std::string::npos);
+  EXPECT_NE(epochs_section({folders.data(), 1}, std::nullopt).find("One session gives"), std::string::npos);
 }
 
 }  // namespace
