@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "common/geometry/SegmentCells.hpp"
 #include "common/geometry/VoxelGrid.hpp"
 #include "common/geometry/VoxelNeighbours.hpp"
 
@@ -16,42 +17,6 @@ struct OtherCell {
   uint32_t rays_through = 0;
   uint32_t last_ray = std::numeric_limits<uint32_t>::max();  // a ray counts once per cell
 };
-
-// Visits the cells a segment crosses, in order (Amanatides & Woo 1987, "A fast voxel traversal algorithm").
-template <typename Visit>
-void traverse(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double cell_m, Visit&& visit) {
-  const Eigen::Vector3d d = to - from;
-  const double length = d.norm();
-  if (!(length > 0)) return;
-  const Eigen::Vector3d dir = d / length;
-  const Eigen::Vector3d s = from / cell_m;
-  if (!geometry::has_voxel_key(s) || !geometry::has_voxel_key(Eigen::Vector3d(to / cell_m))) return;
-  geometry::VoxelKey key = geometry::voxel_key_of_scaled(s);
-  int32_t* k[3] = {&key.x, &key.y, &key.z};
-  int step[3];
-  double t_max[3], t_delta[3];
-  for (int i = 0; i < 3; ++i) {
-    if (dir(i) > 0) {
-      step[i] = 1;
-      t_max[i] = ((*k[i] + 1) * cell_m - from(i)) / dir(i);
-      t_delta[i] = cell_m / dir(i);
-    } else if (dir(i) < 0) {
-      step[i] = -1;
-      t_max[i] = (*k[i] * cell_m - from(i)) / dir(i);
-      t_delta[i] = -cell_m / dir(i);
-    } else {
-      step[i] = 0;
-      t_max[i] = t_delta[i] = std::numeric_limits<double>::infinity();
-    }
-  }
-  for (;;) {
-    visit(key);
-    const int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    if (t_max[axis] > length) return;
-    *k[axis] += step[axis];
-    t_max[axis] += t_delta[axis];
-  }
-}
 
 }  // namespace
 
@@ -87,15 +52,15 @@ FreeSpaceConflicts free_space_conflicts(const AlignCloud& viewer, const AlignClo
     if (length <= c.start_margin_m + c.end_margin_m) continue;
     const Eigen::Vector3d dir = d / length;
     if (std::abs(dir.dot(n)) < min_cos_incidence) continue;
-    traverse(v + c.start_margin_m * dir, p - c.end_margin_m * dir, c.cell_m,
-             [&](const geometry::VoxelKey& key) {
-               const uint32_t index = other_cells.find(key);
-               if (index == geometry::VoxelGrid<OtherCell>::kNone) return;
-               OtherCell& cell = other_cells[index];
-               if (cell.last_ray == ray) return;
-               cell.last_ray = ray;
-               ++cell.rays_through;
-             });
+    geometry::traverse_segment_cells(v + c.start_margin_m * dir, p - c.end_margin_m * dir, c.cell_m,
+                                     [&](const geometry::VoxelKey& key) {
+                                       const uint32_t index = other_cells.find(key);
+                                       if (index == geometry::VoxelGrid<OtherCell>::kNone) return;
+                                       OtherCell& cell = other_cells[index];
+                                       if (cell.last_ray == ray) return;
+                                       cell.last_ray = ray;
+                                       ++cell.rays_through;
+                                     });
     ++ray;
   }
   result.rays = ray;

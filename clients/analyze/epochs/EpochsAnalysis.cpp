@@ -53,7 +53,8 @@ std::string names_of(const std::vector<Epoch>& epoch_list) {
   return names;
 }
 
-std::size_t find_epoch(const std::vector<Epoch>& epoch_list, const std::string& name, const std::string& option) {
+std::size_t find_epoch(const std::vector<Epoch>& epoch_list, const std::string& name,
+                       const std::string& option) {
   for (std::size_t i = 0; i < epoch_list.size(); ++i)
     if (epoch_list[i].name == name) return i;
   throw EpochInputError(option + ": no session named '" + name + "' among the sessions given (" +
@@ -61,7 +62,8 @@ std::size_t find_epoch(const std::vector<Epoch>& epoch_list, const std::string& 
 }
 
 // --transform NAME=FILE for each session not in the reference's frame.
-void apply_transforms(std::vector<Epoch>& epoch_list, std::size_t reference, const std::vector<std::string>& args) {
+void apply_transforms(std::vector<Epoch>& epoch_list, std::size_t reference,
+                      const std::vector<std::string>& args) {
   for (Epoch& e : epoch_list) e.transform_source = "assumed";
   epoch_list[reference].transform_source = "reference";
   for (const std::string& arg : args) {
@@ -132,7 +134,8 @@ void compare_epochs(const EpochsRequest& o, EpochsResult& r) {
     for (std::size_t b = a + 1; b < list.size(); ++b) {
       r.pairs.push_back(compare_pair(r.cells, a, b, min_class_cells));
       if (!is_consecutive(r.pairs.back()) || !r.pairs.back().cells.empty()) continue;
-      std::string hint = "a session in another frame needs --transform NAME=FILE (thermolio-analyze align --json)";
+      std::string hint =
+          "a session in another frame needs --transform NAME=FILE (thermolio-analyze align --json)";
       for (const std::size_t i : {a, b})
         if (i != r.reference && list[i].transform_source != "assumed")
           hint = "check " + list[i].name + "'s --transform " + list[i].transform_source;
@@ -160,14 +163,15 @@ std::string clock_of(double time_of_day_h) {
 EpochsResult analyse_epochs(std::span<const session::SessionFolder> sessions, const EpochsRequest& request,
                             const EpochsProgressFn& progress) {
   if (sessions.size() < 2)
-    throw EpochInputError("the epochs analysis needs at least two sessions, got " + std::to_string(sessions.size()));
+    throw EpochInputError("the epochs analysis needs at least two sessions, got " +
+                          std::to_string(sessions.size()));
   EpochsResult r;
   r.epoch_list = order_epochs(sessions);
   if (!request.reference.empty())
     r.reference = find_epoch(r.epoch_list, request.reference, "--reference " + request.reference);
-  r.segmented_epoch = request.segment_from.empty()
-                          ? r.reference
-                          : find_epoch(r.epoch_list, request.segment_from, "--segment-from " + request.segment_from);
+  r.segmented_epoch = request.segment_from.empty() ? r.reference
+                                                   : find_epoch(r.epoch_list, request.segment_from,
+                                                                "--segment-from " + request.segment_from);
   apply_transforms(r.epoch_list, r.reference, request.transforms);
   fill_cells(request, r, progress);
   const auto t_compare = std::chrono::steady_clock::now();

@@ -1,6 +1,6 @@
 #pragma once
-// The epochs analysis as one call, for `thermolio-analyze epochs` and the report's epochs section: sessions of
-// one structure at different times of day ordered by their local time of day, taken into the reference
+// The epochs analysis as one call, for `thermolio-analyze epochs` and the report's epochs section: sessions
+// of one structure at different times of day ordered by their local time of day, taken into the reference
 // session's frame (identity, or a --transform file each), their maps gridded into common cells (EpochGrid),
 // one map segmented for the classes, then every pair compared and the curves per class (EpochStatistics).
 // Reads the sessions' maps and the transform files; writes nothing (EpochsOutputs.hpp does).
@@ -37,9 +37,10 @@ class EpochInputError : public std::runtime_error {
 struct EpochsRequest {
   EpochsConfig config;
   segment::SegmenterConfig segment;
-  std::vector<std::string> transforms;  // NAME=FILE.json (align --json): session NAME into the reference frame
-  std::string reference;                // a session's folder name; "" the earliest
-  std::string segment_from;             // the session whose map is segmented; "" the reference
+  std::vector<std::string>
+      transforms;            // NAME=FILE.json (align --json): session NAME into the reference frame
+  std::string reference;     // a session's folder name; "" the earliest
+  std::string segment_from;  // the session whose map is segmented; "" the reference
   bool no_segment = false;
 };
 

@@ -15,8 +15,9 @@ namespace thermolio::analyze::epochs {
 namespace {
 
 nlohmann::json summary_json(const ValueSummary& v) {
-  return {{"cells", v.count}, {"mean_c", v.mean}, {"median_c", v.median}, {"rms_c", v.rms}, {"std_c", v.stddev},
-          {"min_c", v.min},   {"max_c", v.max},   {"p5_c", v.p5},         {"p95_c", v.p95}};
+  return {{"cells", v.count}, {"mean_c", v.mean},  {"median_c", v.median},
+          {"rms_c", v.rms},   {"std_c", v.stddev}, {"min_c", v.min},
+          {"max_c", v.max},   {"p5_c", v.p5},      {"p95_c", v.p95}};
 }
 
 nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
@@ -25,8 +26,10 @@ nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
   return rows;
 }
 
-// A cell as a voxel record for the cloud writers and the renderer: its position, `value_c` as the temperature.
-fusion::VoxelRecord cell_record(const EpochCells& cells, std::size_t cell, float value_c, uint32_t observations) {
+// A cell as a voxel record for the cloud writers and the renderer: its position, `value_c` as the
+// temperature.
+fusion::VoxelRecord cell_record(const EpochCells& cells, std::size_t cell, float value_c,
+                                uint32_t observations) {
   fusion::VoxelRecord r;
   r.position_m = cells.position_m[cell];
   r.temperature_c = r.temperature_min_c = r.temperature_max_c = value_c;
@@ -139,7 +142,8 @@ nlohmann::json epochs_json(const EpochsRequest& request, const EpochsResult& r) 
           {"min_cell_fill", request.config.min_cell_fill},
           {"min_class_cells", request.config.min_class_cells},
           {"segmented", r.segmented},
-          {"segmented_session", r.segmented ? nlohmann::json(r.epoch_list[r.segmented_epoch].name) : nlohmann::json()},
+          {"segmented_session",
+           r.segmented ? nlohmann::json(r.epoch_list[r.segmented_epoch].name) : nlohmann::json()},
           {"segmentation_notes", r.segmentation_notes},
           {"sessions", sessions},
           {"cells", r.cells.size()},
@@ -179,7 +183,8 @@ EpochsOutputs write_epochs_outputs(const EpochsResult& r, const EpochsOutputConf
     nlohmann::json& j = report["pairs"][k];
     std::vector<fusion::VoxelRecord> records;
     records.reserve(p.cells.size());
-    for (std::size_t i = 0; i < p.cells.size(); ++i) records.push_back(cell_record(cells, p.cells[i], p.delta_c[i], 1));
+    for (std::size_t i = 0; i < p.cells.size(); ++i)
+      records.push_back(cell_record(cells, p.cells[i], p.delta_c[i], 1));
     const std::string stem = pair_stem(r.epoch_list, p);
     attempt([&] {
       mapio::write_cloud((out_dir / (stem + ".ply")).string(), records);
@@ -208,7 +213,8 @@ EpochsOutputs write_epochs_outputs(const EpochsResult& r, const EpochsOutputConf
     times.push_back(e.mid_h);
   }
   attempt([&] {
-    write_curves_plot((out_dir / "curves.png").string(), {&r.curves, names, times, cells.cell_size_m}, config.curves);
+    write_curves_plot((out_dir / "curves.png").string(), {&r.curves, names, times, cells.cell_size_m},
+                      config.curves);
     outputs["curves_png"] = "curves.png";
     written.curves_png = out_dir / "curves.png";
   });

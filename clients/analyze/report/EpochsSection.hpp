@@ -21,10 +21,10 @@ namespace thermolio::analyze::report {
 
 // The change between two consecutive sessions, for the section's table.
 struct EpochChange {
-  std::string earlier, later;          // "22:10 (walk)"
-  double hours_apart = 0;              // between the sessions' middles
-  std::size_t cells = 0;               // seen in both
-  double mean_c = 0, median_c = 0, p5_c = 0, p95_c = 0;  // later - earlier
+  std::string earlier, later;                                // "22:10 (walk)"
+  double hours_apart = 0;                                    // between the sessions' middles
+  std::size_t cells = 0;                                     // seen in both
+  double mean_c = 0, median_c = 0, p5_c = 0, p95_c = 0;      // later - earlier
   std::vector<std::pair<std::string, double>> class_mean_c;  // per class: mean dT
 };
 
@@ -39,7 +39,8 @@ struct EpochFigures {
 EpochFigures epoch_figures(const epochs::EpochsResult& result, const epochs::EpochsOutputs& outputs,
                            const std::string& data_dir);
 
-// The HTML of the section (a <section> element). Throws std::runtime_error when a figure's PNG cannot be read.
+// The HTML of the section (a <section> element). Throws std::runtime_error when a figure's PNG cannot be
+// read.
 std::string epochs_section(std::span<const session::SessionFolder> sessions,
                            const std::optional<EpochFigures>& epochs);
 

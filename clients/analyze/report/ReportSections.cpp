@@ -207,8 +207,8 @@ std::string anomalies_section(const SessionReport& r) {
                                      "anomaly in front of the camera, well inside the image, as near and as "
                                      "head-on as the walk came. Its pixels are converted to °C as the model's were "
                                      "(emissivity %.2f, reflected temperature %.1f °C) and wear the same colours; a "
-                                     "ring marks the anomaly's centre. What stood between the camera and the "
-                                     "anomaly is not checked.",
+                                     "ring marks the anomaly's centre. Frames in which the model stands between "
+                                     "the camera and the anomaly are passed over.",
                                      r.recording_frames, r.recording.c_str(), r.recording_emissivity,
                                      r.recording_reflected_c)) +
            "</p>\n";

@@ -181,8 +181,9 @@ SessionReport build_session_report(const session::SessionFolder& session, const 
     }
     std::string correction_note;
     const radiometry::SurfaceCorrection correction = session_surface_correction(session, correction_note);
+    const OcclusionCells occlusion(voxels, config.frames.occlusion_cell_m);
     const RecordingFrames frames = choose_anomaly_frames(recording, session.manifest.device_id, trajectory, *r.rig,
-                                                         targets, config.frames, correction);
+                                                         targets, config.frames, correction, &occlusion);
     r.recording = recording.string();
     r.recording_frames = frames.frames_in_span;
     r.recording_emissivity = correction.emissivity;
@@ -196,8 +197,9 @@ SessionReport build_session_report(const session::SessionFolder& session, const 
                         image_dir, "", config.views);
       ++shown;
     }
-    say(printf_string("%zu of %zu anomalies seen in the %zu frames within the session", shown, targets.size(),
-                      frames.frames_in_span));
+    say(printf_string("%zu of %zu anomalies seen in the %zu frames within the session (%zu better views hidden "
+                      "behind the model)",
+                      shown, targets.size(), frames.frames_in_span, frames.occluded));
   }
 
   say("drawing the histograms");

@@ -1,6 +1,7 @@
 // Which thermal frame shows an anomaly: the conditions of view_of() one at a time on a camera whose pose and
-// intrinsics are known (a point straight ahead lands on the principal point), the weight preferring the nearer
-// and the more head-on view, and a recording that is no MCAP file refused by name.
+// intrinsics are known (a point straight ahead lands on the principal point), the weight preferring the
+// nearer and the more head-on view, a line of sight blocked by a post and not by the wall the anomaly is on,
+// and a recording that is no MCAP file refused by name.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,7 +24,8 @@ camera::CameraIntrinsics intrinsics() {
   return k;
 }
 
-// The camera at `eye` looking along +x of the world (optical z = world x, optical x = world -y, y = world -z).
+// The camera at `eye` looking along +x of the world (optical z = world x, optical x = world -y, y = world
+// -z).
 Eigen::Isometry3d looking_along_x(const Eigen::Vector3d& eye) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = rig::optical_from_lidar_rotation().transpose();  // R_world_cam
@@ -34,7 +36,7 @@ Eigen::Isometry3d looking_along_x(const Eigen::Vector3d& eye) {
 TEST(AnomalyFrames, ViewOfEachConditionAndTheWeightsPreference) {
   const camera::PinholeCamera cam(intrinsics());
   const fusion::ObservationWeights weights{fusion::FusionConfig{}};
-  const FrameChoiceConfig config;  // 15 m, 70 deg, 12 % margin
+  const FrameChoiceConfig config;                                 // 15 m, 70 deg, 12 % margin
   const Eigen::Vector3d wall_normal = -Eigen::Vector3d::UnitX();  // a wall at x = 5 facing the camera
   const Eigen::Vector3d c(5, 0, 1);
 
@@ -64,7 +66,27 @@ TEST(AnomalyFrames, ViewOfEachConditionAndTheWeightsPreference) {
   const Eigen::Vector3d slanted = Eigen::Vector3d(-1, 1, 0).normalized();  // 45 deg
   EXPECT_GT(ahead.weight, far);
   EXPECT_GT(ahead.weight, view_of(c, slanted, looking_along_x({0, 0, 1}), 0, cam, weights, config).weight);
-  EXPECT_GT(ahead.weight, view_of(c, wall_normal, looking_along_x({0, 0, 1}), 2.0, cam, weights, config).weight);
+  EXPECT_GT(ahead.weight,
+            view_of(c, wall_normal, looking_along_x({0, 0, 1}), 2.0, cam, weights, config).weight);
+}
+
+TEST(AnomalyFrames, APostBlocksTheLineOfSightTheAnomalysOwnWallDoesNot) {
+  std::vector<fusion::VoxelRecord> voxels;
+  const auto add = [&voxels](float x, float y, float z) {
+    fusion::VoxelRecord r;
+    r.position_m = {x, y, z};
+    voxels.push_back(r);
+  };
+  for (int i = 0; i < 200; ++i)  // a wall at x = 5, 4 m wide, 2 m high, 2 cm voxels
+    for (int j = 0; j < 100; ++j) add(5.0f, -2.0f + 0.02f * i, 0.02f * j);
+  for (int j = 0; j < 100; ++j) add(2.5f, 0.0f, 0.02f * j);  // a post at (2.5, 0)
+  const OcclusionCells cells(voxels, 0.1);
+  const Eigen::Vector3d anomaly(5, 0, 1);
+  EXPECT_TRUE(cells.blocks({0, 0, 1}, anomaly, 0.2, 0.5));      // straight through the post
+  EXPECT_FALSE(cells.blocks({0, -1, 1}, anomaly, 0.2, 0.5));    // past it
+  EXPECT_FALSE(cells.blocks({3, -3.4, 1}, anomaly, 0.2, 0.5));  // 60 deg off the wall's normal, along it
+  EXPECT_TRUE(cells.blocks({3, -3.4, 1}, anomaly, 0.2, 0.0));   // without the margin the wall itself blocks
+  EXPECT_FALSE(cells.blocks({4.8, 0, 1}, anomaly, 0.2, 0.5));   // nearer than the margins
 }
 
 TEST(AnomalyFrames, ARecordingThatIsNoMcapFileIsRefusedByName) {
@@ -79,7 +101,7 @@ TEST(AnomalyFrames, ARecordingThatIsNoMcapFileIsRefusedByName) {
   }
   rig::RigCalibration rig;
   rig.camera.intrinsics = intrinsics();
-  EXPECT_THROW(choose_anomaly_frames(file, "rig", {}, rig, {}, {}, {}), RecordingError);
+  EXPECT_THROW(choose_anomaly_frames(file, "rig", {}, rig, {}, {}, {}, nullptr), RecordingError);
 }
 
 }  // namespace
