@@ -5,12 +5,14 @@
 
 #include <charconv>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "daemon/DaemonConfig.hpp"
 #include "sim/gige/GigECameraServer.hpp"
 #include "sim/livox/LivoxEmulatorConfig.hpp"
+#include "tests/unit/support/KeyFieldTables.hpp"
 #include "tests/unit/support/SourceDir.hpp"
 
 namespace thermolio::daemon {
@@ -160,88 +162,31 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
   return m;
 }
 
-void expect_equal(const timesync::ClockSyncConfig& a, const timesync::ClockSyncConfig& b) {
-  EXPECT_EQ(a.window_s, b.window_s);
-  EXPECT_EQ(a.min_samples, b.min_samples);
-  EXPECT_EQ(a.outlier_delay_s, b.outlier_delay_s);
-  EXPECT_EQ(a.max_drift_ppm, b.max_drift_ppm);
-  EXPECT_EQ(a.fixed_offset_s, b.fixed_offset_s);
-  EXPECT_EQ(a.bucket_s, b.bucket_s);
-  EXPECT_EQ(a.jump_threshold_s, b.jump_threshold_s);
-  EXPECT_EQ(a.jump_confirm_samples, b.jump_confirm_samples);
-  EXPECT_EQ(a.reacquire_after_s, b.reacquire_after_s);
+// Every key's value as the schema shows it, walked: a key added to any of the structs is compared without
+// being listed here.
+std::map<std::string, std::string> values_by_key(DaemonConfig c) {
+  std::map<std::string, std::string> values;
+  for (const auto& k : c.schema().keys()) values[k.key] = k.value;
+  return values;
 }
 
+// Equal in every key the schema binds (the estimator's and the fusion's too), and in every field this file
+// reads apart from the schema.
 void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
-  EXPECT_EQ(a.device_id, b.device_id);
-  EXPECT_EQ(a.site, b.site);
-  EXPECT_EQ(a.dds_domain_id, b.dds_domain_id);
-  EXPECT_EQ(a.dds_profile, b.dds_profile);
-  EXPECT_EQ(a.health_period_s, b.health_period_s);
-  EXPECT_EQ(a.output_directory, b.output_directory);
-  EXPECT_EQ(a.log_level, b.log_level);
-  EXPECT_EQ(a.lidar.driver, b.lidar.driver);
-  EXPECT_EQ(a.lidar.livox.broadcast_codes, b.lidar.livox.broadcast_codes);
-  EXPECT_EQ(a.lidar.livox.device_addresses, b.lidar.livox.device_addresses);
-  EXPECT_EQ(a.lidar.livox.host_address, b.lidar.livox.host_address);
-  EXPECT_EQ(a.lidar.livox.listen_address, b.lidar.livox.listen_address);
-  EXPECT_EQ(a.lidar.livox.broadcast_port, b.lidar.livox.broadcast_port);
-  EXPECT_EQ(a.lidar.livox.data_port, b.lidar.livox.data_port);
-  EXPECT_EQ(a.lidar.livox.cmd_port, b.lidar.livox.cmd_port);
-  EXPECT_EQ(a.lidar.livox.imu_port, b.lidar.livox.imu_port);
-  EXPECT_EQ(a.lidar.livox.device_command_port, b.lidar.livox.device_command_port);
-  EXPECT_EQ(a.lidar.livox.heartbeat_period_s, b.lidar.livox.heartbeat_period_s);
-  EXPECT_EQ(a.lidar.livox.ack_timeout_s, b.lidar.livox.ack_timeout_s);
-  EXPECT_EQ(a.lidar.livox.command_retries, b.lidar.livox.command_retries);
-  EXPECT_EQ(a.lidar.livox.reconnect_after_s, b.lidar.livox.reconnect_after_s);
-  EXPECT_EQ(a.lidar.livox.stall_timeout_s, b.lidar.livox.stall_timeout_s);
-  EXPECT_EQ(a.lidar.livox.expected_data_type, b.lidar.livox.expected_data_type);
-  EXPECT_EQ(a.lidar.livox.enable_imu, b.lidar.livox.enable_imu);
-  EXPECT_EQ(a.lidar.livox.receive_buffer_bytes, b.lidar.livox.receive_buffer_bytes);
-  EXPECT_EQ(a.lidar.livox.point_interval_ns, b.lidar.livox.point_interval_ns);
-  EXPECT_EQ(a.lidar.livox.imu_rate_hz, b.lidar.livox.imu_rate_hz);
-  EXPECT_EQ(a.lidar.livox.max_gap_s, b.lidar.livox.max_gap_s);
-  expect_equal(a.lidar.livox.clock_sync, b.lidar.livox.clock_sync);
-  EXPECT_EQ(a.camera.driver, b.camera.driver);
-  EXPECT_EQ(a.camera.aravis.selector.serial_number, b.camera.aravis.selector.serial_number);
-  EXPECT_EQ(a.camera.aravis.selector.ip_address, b.camera.aravis.selector.ip_address);
-  EXPECT_EQ(a.camera.aravis.selector.device_id, b.camera.aravis.selector.device_id);
-  EXPECT_EQ(a.camera.aravis.pixel_format, b.camera.aravis.pixel_format);
-  EXPECT_EQ(a.camera.aravis.frame_rate_hz, b.camera.aravis.frame_rate_hz);
-  EXPECT_EQ(a.camera.aravis.width_px, b.camera.aravis.width_px);
-  EXPECT_EQ(a.camera.aravis.height_px, b.camera.aravis.height_px);
-  EXPECT_EQ(a.camera.aravis.buffer_count, b.camera.aravis.buffer_count);
-  EXPECT_EQ(a.camera.aravis.packet_size_bytes, b.camera.aravis.packet_size_bytes);
-  EXPECT_EQ(a.camera.aravis.packet_delay_ns, b.camera.aravis.packet_delay_ns);
-  EXPECT_EQ(a.camera.aravis.stall_timeout_s, b.camera.aravis.stall_timeout_s);
-  EXPECT_EQ(a.camera.aravis.lost_timeout_s, b.camera.aravis.lost_timeout_s);
-  EXPECT_EQ(a.camera.aravis.reconnect_period_s, b.camera.aravis.reconnect_period_s);
-  expect_equal(a.camera.aravis.clock_sync, b.camera.aravis.clock_sync);
-  EXPECT_EQ(a.start_on_launch, b.start_on_launch);
-  EXPECT_EQ(a.raw_publish, b.raw_publish);
-  EXPECT_EQ(a.replay_file, b.replay_file);
-  EXPECT_EQ(a.replay_device_id, b.replay_device_id);
-  EXPECT_EQ(a.session_utc_offset_h, b.session_utc_offset_h);
-  EXPECT_EQ(a.session_save_at_exit, b.session_save_at_exit);
-  EXPECT_EQ(a.replay_rate, b.replay_rate);
-  EXPECT_EQ(a.replay_exit_when_done, b.replay_exit_when_done);
-  EXPECT_EQ(a.rig_file, b.rig_file);
-  EXPECT_EQ(a.lio.enabled, b.lio.enabled);
-  EXPECT_EQ(a.lio.preset, b.lio.preset);
-  EXPECT_EQ(a.lio.publisher.pose_rate_hz, b.lio.publisher.pose_rate_hz);
-  EXPECT_EQ(a.lio.publisher.publish_cloud, b.lio.publisher.publish_cloud);
-  EXPECT_EQ(a.lio.stage.queue_capacity, b.lio.stage.queue_capacity);
-  EXPECT_EQ(a.lio.stage.pipeline.reset_after_gap_s, b.lio.stage.pipeline.reset_after_gap_s);
-  EXPECT_EQ(a.lio.trajectory_file, b.lio.trajectory_file);
-  EXPECT_EQ(a.lio.stage.stats_file, b.lio.stage.stats_file);
+  const auto schema_a = values_by_key(a), schema_b = values_by_key(b);
+  ASSERT_EQ(schema_a.size(), schema_b.size());
+  for (const auto& [key, value] : schema_a) EXPECT_EQ(value, schema_b.at(key)) << key;
+  const auto fields_a = fields_as_text(a), fields_b = fields_as_text(b);
+  for (const auto& [key, text] : fields_a) EXPECT_EQ(text, fields_b.at(key)) << key;
 }
 
-// The estimator's own keys (every LioConfig field, tests/unit/daemon/lio/LioConfigKeysTest.cpp covers them).
-// The estimator's lio.* keys and the FusionConfig fusion.* keys: tests/unit/daemon/lio/LioConfigKeysTest.cpp
-// and tests/unit/daemon/fusion/FusionConfigKeysTest.cpp check them field by field.
-bool is_estimator_key(const std::string& key) {
-  return (key.rfind("lio.", 0) == 0 || key.rfind("fusion.", 0) == 0) &&
-         fields_as_text(DaemonConfig{}).count(key) == 0;
+// The keys lio::LioConfig and fusion::FusionConfig declare, as the daemon binds them (lio.*, fusion.*):
+// tests/unit/daemon/lio/LioConfigKeysTest.cpp and tests/unit/daemon/fusion/FusionConfigKeysTest.cpp read
+// their fields, each against the struct's declarations; fields_as_text() reads all the others.
+std::set<std::string> estimator_keys() {
+  std::set<std::string> keys = test::declared_keys<lio::LioConfig>("lio");
+  keys.merge(test::declared_keys<fusion::FusionConfig>("fusion"));
+  return keys;
 }
 
 timesync::ClockSyncConfig non_default_clock_sync(double scale) {
@@ -378,19 +323,27 @@ TEST(DaemonConfig, NonDefaultDiffersInEveryKeyAndIsValid) {
 }
 
 TEST(DaemonConfig, SchemaCoversEveryFieldAndShowsTheStructDefaults) {
+  // Walks the schema: a key added anywhere (the daemon's own, a driver's, anomaly.*, preview.*, ...) fails
+  // here until a table written apart from the schema reads its field.
   DaemonConfig c;
-  std::vector<config::ConfigSchema::KeyInfo> keys;
-  for (const auto& k : c.schema().keys()) {
-    if (!is_estimator_key(k.key)) keys.push_back(k);
-  }
   const auto expected = fields_as_text(DaemonConfig{});
-  for (const auto& k : keys) EXPECT_TRUE(expected.count(k.key)) << "schema key without a field: " << k.key;
-  ASSERT_EQ(keys.size(), expected.size());
-  for (const auto& k : keys) {
-    ASSERT_TRUE(expected.count(k.key)) << "schema key without a field: " << k.key;
+  const auto estimator = estimator_keys();
+  std::set<std::string> bound;
+  for (const auto& k : c.schema().keys()) {
+    bound.insert(k.key);
+    if (estimator.count(k.key)) {
+      EXPECT_FALSE(expected.count(k.key)) << "an estimator key read here too: " << k.key;
+      continue;
+    }
+    if (!expected.count(k.key)) {
+      ADD_FAILURE() << "schema key without a field in fields_as_text(): " << k.key;
+      continue;
+    }
     EXPECT_EQ(k.value, expected.at(k.key)) << k.key;
     EXPECT_FALSE(k.help.empty()) << k.key;
   }
+  for (const auto& [key, text] : expected) EXPECT_TRUE(bound.count(key)) << "no schema key: " << key;
+  for (const auto& key : estimator) EXPECT_TRUE(bound.count(key)) << "an estimator key not bound: " << key;
 }
 
 TEST(DaemonConfig, EveryDefaultIsValidUnderItsOwnSchema) {

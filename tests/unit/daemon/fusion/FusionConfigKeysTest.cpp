@@ -12,6 +12,7 @@
 #include "daemon/fusion/FusionStage.hpp"
 #include "daemon/lio/LioPublisher.hpp"
 #include "sim/rig/DefaultRig.hpp"
+#include "tests/unit/support/KeyFieldTables.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -48,17 +49,9 @@ const std::map<std::string, Field>& fields() {
 }
 
 TEST(FusionConfigKeys, EveryFieldHasOneDocumentedKey) {
+  // Against FusionConfig's own declarations: a key added there fails here until the table reads its field.
   DaemonConfig c;
-  std::map<std::string, config::ConfigSchema::KeyInfo> keys;
-  for (const auto& k : c.schema().keys()) {
-    if (fields().count(k.key)) keys.emplace(k.key, k);
-  }
-  EXPECT_EQ(keys.size(), fields().size());
-  for (const auto& [key, field] : fields()) {
-    ASSERT_TRUE(keys.count(key)) << "no key for " << key;
-    EXPECT_GT(keys.at(key).help.size(), 20u) << key;
-    EXPECT_FALSE(keys.at(key).runtime) << key;
-  }
+  test::expect_table_reads_every_declared_key<fusion::FusionConfig>(fields(), "fusion", c.schema());
   // The defaults are FusionConfig's.
   EXPECT_EQ(c.fusion.config().window_s, fusion::FusionConfig{}.window_s);
   EXPECT_EQ(c.fusion.config().max_voxels, fusion::FusionConfig{}.max_voxels);
@@ -82,14 +75,7 @@ TEST(FusionConfigKeys, EachKeySetsItsFieldAndNoOther) {
     }
     if (key == "fusion.reflect_sky_on_upward_surfaces") text = "true";
     ASSERT_NO_THROW(schema.set(key, text, true)) << key << " = " << text;
-    const fusion::FusionConfig after = c.fusion.config();
-    for (const auto& [other, f] : fields()) {
-      if (other == key) {
-        EXPECT_NE(f(after), f(defaults)) << key << " = " << text << " did not reach its field";
-      } else {
-        EXPECT_EQ(f(after), f(defaults)) << "setting " << key << " changed " << other;
-      }
-    }
+    test::expect_only_its_field_changed(fields(), key, text, c.fusion.config(), defaults);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "daemon/DaemonConfig.hpp"
+#include "tests/unit/support/KeyFieldTables.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -114,17 +115,9 @@ const std::map<std::string, Field>& fields() {
 }
 
 TEST(LioConfigKeys, EveryFieldHasOneDocumentedKey) {
+  // Against LioConfig's own declarations: a key added there fails here until the table reads its field.
   DaemonConfig c;
-  std::map<std::string, config::ConfigSchema::KeyInfo> estimator_keys;
-  for (const auto& k : c.schema().keys()) {
-    if (fields().count(k.key)) estimator_keys.emplace(k.key, k);
-  }
-  EXPECT_EQ(estimator_keys.size(), fields().size());
-  for (const auto& [key, field] : fields()) {
-    ASSERT_TRUE(estimator_keys.count(key)) << "no key for " << key;
-    EXPECT_GT(estimator_keys.at(key).help.size(), 20u) << key;
-    EXPECT_FALSE(estimator_keys.at(key).runtime) << key;
-  }
+  test::expect_table_reads_every_declared_key<lio::LioConfig>(fields(), "lio", c.schema());
 }
 
 TEST(LioConfigKeys, EachKeySetsItsFieldAndNoOther) {
@@ -151,14 +144,7 @@ TEST(LioConfigKeys, EachKeySetsItsFieldAndNoOther) {
       if (integer) text = std::to_string(static_cast<long long>(v == before ? v + 1 : v));
     }
     ASSERT_NO_THROW(schema.set(key, text, true)) << key << " = " << text;
-    const lio::LioConfig after = c.lio.estimator();
-    for (const auto& [other, f] : fields()) {
-      if (other == key) {
-        EXPECT_NE(f(after), f(defaults)) << key << " = " << text << " did not reach its field";
-      } else {
-        EXPECT_EQ(f(after), f(defaults)) << "setting " << key << " changed " << other;
-      }
-    }
+    test::expect_only_its_field_changed(fields(), key, text, c.lio.estimator(), defaults);
   }
 }
 
