@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/util/Percentile.hpp"
+
 namespace thermolio::mapio {
 namespace {
 
@@ -34,19 +36,6 @@ std::array<uint8_t, 3> interpolate(std::span<const Anchor> anchors, double t) {
     return static_cast<uint8_t>(std::lround(x + f * (static_cast<double>(y) - x)));
   };
   return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b)};
-}
-
-// numpy.percentile's "linear" method, by selection (O(n)) rather than a full sort: maps have tens of
-// millions of voxels. Reorders `values`.
-double percentile(std::vector<double>& values, double pct) {
-  const double rank = pct / 100.0 * static_cast<double>(values.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(rank));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lo), values.end());
-  const double at_lo = values[lo];
-  if (lo + 1 >= values.size()) return at_lo;
-  // After nth_element everything beyond lo is >= values[lo]: the next order statistic is their minimum.
-  const double at_hi = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1, values.end());
-  return at_lo + (rank - static_cast<double>(lo)) * (at_hi - at_lo);
 }
 
 }  // namespace
@@ -100,8 +89,8 @@ TemperatureRange robust_range(std::span<const fusion::VoxelRecord> voxels, doubl
     if (std::isfinite(v.temperature_c)) temperatures.push_back(v.temperature_c);
   }
   if (temperatures.empty()) return {};
-  const double low = percentile(temperatures, low_pct);
-  const double high = percentile(temperatures, high_pct);
+  const double low = util::percentile(temperatures, low_pct, util::PercentileMethod::kLinear);
+  const double high = util::percentile(temperatures, high_pct, util::PercentileMethod::kLinear);
   return {low, high};
 }
 

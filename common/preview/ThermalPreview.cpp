@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "common/util/Percentile.hpp"
+
 namespace thermolio::preview {
 
 std::optional<double> finite_percentile(std::span<const float> values, double percent) {
@@ -15,15 +17,7 @@ std::optional<double> finite_percentile(std::span<const float> values, double pe
     if (std::isfinite(v)) finite.push_back(v);
   }
   if (finite.empty()) return std::nullopt;
-  const double position = std::clamp(percent, 0.0, 100.0) / 100.0 * static_cast<double>(finite.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(position));
-  std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(below), finite.end());
-  const double low = finite[below];
-  if (below + 1 >= finite.size()) return low;
-  // The next order statistic is the smallest of those after it.
-  const double high =
-      *std::min_element(finite.begin() + static_cast<std::ptrdiff_t>(below) + 1, finite.end());
-  return low + (position - static_cast<double>(below)) * (high - low);
+  return util::percentile(finite, std::clamp(percent, 0.0, 100.0), util::PercentileMethod::kLinear);
 }
 
 std::optional<GreyRange> automatic_range(std::span<const float> temperature_c, double auto_percentile,

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/util/Percentile.hpp"
+
 namespace thermolio::render {
 
 namespace {
@@ -16,7 +18,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // The fitted view leaves this much room around the cloud (1.12: 6 % on each side).
 constexpr double kFitMargin = 1.12;
 // Robust extent: a few stray voxels (a reflection, a passer-by) must not shrink the model to a dot.
-constexpr double kLowQuantile = 0.005, kHighQuantile = 0.995;
+constexpr double kLowPercentile = 0.5, kHighPercentile = 99.5;
 // Voxels this far (relative to the extent) outside the robust extent are strays for the perspective fit.
 constexpr double kInlierPad = 0.1;
 // Extents are computed on at most this many voxels (evenly strided): percentiles need no more.
@@ -28,13 +30,10 @@ struct Interval {
   double lo = 0, hi = 0;
 };
 
-Interval quantiles(std::vector<float>& values, double low = kLowQuantile, double high = kHighQuantile) {
-  const auto at = [&](double q) {
-    const auto k = static_cast<std::ptrdiff_t>(std::llround(q * static_cast<double>(values.size() - 1)));
-    std::nth_element(values.begin(), values.begin() + k, values.end());
-    return static_cast<double>(values[static_cast<std::size_t>(k)]);
-  };
-  return {at(low), at(high)};
+Interval percentiles(std::vector<float>& values, double low_pct = kLowPercentile,
+                     double high_pct = kHighPercentile) {
+  return {util::percentile(values, low_pct, util::PercentileMethod::kNearest),
+          util::percentile(values, high_pct, util::PercentileMethod::kNearest)};
 }
 
 // Robust extent of the voxels along the three rows of R (world axes when R is the identity).
@@ -58,7 +57,7 @@ std::array<Interval, 3> robust_extent(std::span<const fusion::VoxelRecord> voxel
     }
   }
   if (axis[0].empty()) throw std::invalid_argument("no voxel has a finite position");
-  return {quantiles(axis[0]), quantiles(axis[1]), quantiles(axis[2])};
+  return {percentiles(axis[0]), percentiles(axis[1]), percentiles(axis[2])};
 }
 
 // Rows right, down, forward of a camera looking along `forward` with `up` shown upwards; looking along up
@@ -132,7 +131,7 @@ void refine_perspective_fit(std::span<const fusion::VoxelRecord> voxels, bool re
     const double zoom = std::clamp(kFitMargin * std::max(bw / w, bh / h), 0.25, 4.0);
     // The extent is set by the nearer voxels: an image size ~ 1 / depth scales by 1 / zoom when the eye
     // moves by (zoom - 1) times their depth (moving by the target's distance would overshoot).
-    const double near_depth = quantiles(depths, 0.01, 0.99).lo;
+    const double near_depth = percentiles(depths, 1, 99).lo;
     distance = std::max(distance + (zoom - 1) * near_depth, 1e-3);
     cam.target_m = target;
     cam.eye_m = (target - forward * distance).cast<float>();

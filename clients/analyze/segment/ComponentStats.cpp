@@ -4,17 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "common/util/Percentile.hpp"
+
 namespace thermolio::analyze::segment {
-
-namespace {
-
-// Value at fraction q of sorted values (nearest rank).
-double quantile(const std::vector<float>& sorted, double q) {
-  const std::size_t i = static_cast<std::size_t>(std::floor(q * double(sorted.size() - 1) + 0.5));
-  return sorted[std::min(i, sorted.size() - 1)];
-}
-
-}  // namespace
 
 std::vector<SegmentedComponent> component_statistics(std::span<const fusion::VoxelRecord> voxels,
                                                      const VoxelCells& cells,
@@ -66,8 +58,8 @@ std::vector<SegmentedComponent> component_statistics(std::span<const fusion::Vox
     s.mean_c = sum[c] / double(t.size());
     s.min_c = t.front();
     s.max_c = t.back();
-    s.p5_c = quantile(t, 0.05);
-    s.p95_c = quantile(t, 0.95);
+    s.p5_c = util::sorted_percentile(t, 5, util::PercentileMethod::kNearest);
+    s.p95_c = util::sorted_percentile(t, 95, util::PercentileMethod::kNearest);
   }
   // Hot and cold spots: the cell means of each component's voxels in that cell.
   std::vector<double> hottest(out.size(), -std::numeric_limits<double>::infinity());

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <vector>
+
+#include "common/util/Percentile.hpp"
 
 namespace thermolio::analyze::segment {
 
@@ -24,10 +27,9 @@ int64_t pack(int32_t u, int32_t v) {
   return (static_cast<int64_t>(u) << 32) | static_cast<int64_t>(static_cast<uint32_t>(v));
 }
 
+// The upper median of an even count. Reorders `values`.
 double median_of(std::vector<double>& values) {
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  return *mid;
+  return util::percentile(values, 50, util::PercentileMethod::kNearest);
 }
 
 struct Rect {

@@ -13,17 +13,16 @@
 #include "common/mapio/Colormap.hpp"
 #include "common/render/Renderer.hpp"
 #include "common/util/Folders.hpp"
+#include "common/util/Percentile.hpp"
 
 namespace thermolio::calib {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-double nearest_rank_percentile(std::vector<float> values, double pct) {
-  if (values.empty()) return 0;
-  const auto k = static_cast<std::size_t>(std::lround(pct / 100.0 * static_cast<double>(values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
+// 0 for no values: an image without a finite pixel, a cloud of which no point projects. Reorders `values`.
+double nearest_rank_percentile(std::vector<float>& values, double pct) {
+  return values.empty() ? 0.0 : util::percentile(values, pct, util::PercentileMethod::kNearest);
 }
 
 mapio::TemperatureRange robust_image_range(const cv::Mat1f& image) {

@@ -14,6 +14,7 @@
 #include "common/calib/extrinsic/PointToLineResidual.hpp"
 #include "common/calib/extrinsic/ThermalEdgeIndex.hpp"
 #include "common/camera/PinholeCamera.hpp"
+#include "common/util/Percentile.hpp"
 
 namespace thermolio::calib {
 namespace {
@@ -96,10 +97,9 @@ class ResidualModel {
                                            match.line_normal);
       if (term) normalised[i] = std::abs(term->residual_px) / std::sqrt(variance(*term, match.point));
     }
-    std::vector<double> sorted = normalised;
-    const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-    std::nth_element(sorted.begin(), mid, sorted.end());
-    const double gate = std::max(config_.outlier_gate_mad * 1.4826 * *mid, config_.outlier_floor_sigma);
+    std::vector<double> reordered = normalised;
+    const double median = util::percentile(reordered, 50, util::PercentileMethod::kNearest);
+    const double gate = std::max(config_.outlier_gate_mad * 1.4826 * median, config_.outlier_floor_sigma);
     std::vector<EdgeMatch> kept;
     kept.reserve(matches.size());
     for (std::size_t i = 0; i < matches.size(); ++i) {
@@ -118,9 +118,7 @@ class ResidualModel {
 double median_abs(std::vector<double> values) {
   if (values.empty()) return 0;
   for (double& v : values) v = std::abs(v);
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  return *mid;
+  return util::percentile(values, 50, util::PercentileMethod::kNearest);  // the upper median of an even count
 }
 
 // Smaller over larger eigenvalue of the mean n n^T of the matched line normals.

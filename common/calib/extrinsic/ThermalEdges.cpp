@@ -5,21 +5,12 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "common/util/Percentile.hpp"
 
 namespace thermolio::calib {
 namespace {
-
-double interpolated_percentile(std::vector<float> values, double pct) {
-  if (values.empty()) return 0;
-  const double position = pct / 100.0 * static_cast<double>(values.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(position));
-  const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lo), values.end());
-  const double v_lo = values[lo];
-  if (hi == lo) return v_lo;
-  const double v_hi = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1, values.end());
-  return v_lo + (position - static_cast<double>(lo)) * (v_hi - v_lo);
-}
 
 // Bilinear sample, clamped to the image (callers stay inside the border margin; images have >= 2 columns
 // and rows).
@@ -61,9 +52,10 @@ ThermalEdges detect_thermal_edges(const cv::Mat1f& temperature_c, const ThermalE
     }
   }
   if (finite.empty()) throw std::invalid_argument("detect_thermal_edges: temperature image has no finite pixel");
-  const auto lo = static_cast<float>(interpolated_percentile(finite, config.clip_low_pct));
-  const auto hi = static_cast<float>(interpolated_percentile(finite, config.clip_high_pct));
-  const auto median = static_cast<float>(interpolated_percentile(finite, 50.0));
+  constexpr auto kLinear = util::PercentileMethod::kLinear;
+  const auto lo = static_cast<float>(util::percentile(finite, config.clip_low_pct, kLinear));
+  const auto hi = static_cast<float>(util::percentile(finite, config.clip_high_pct, kLinear));
+  const auto median = static_cast<float>(util::percentile(finite, 50.0, kLinear));
   cv::Mat1f clipped(temperature_c.size());
   for (int v = 0; v < temperature_c.rows; ++v) {
     for (int u = 0; u < temperature_c.cols; ++u) {
@@ -86,8 +78,8 @@ ThermalEdges detect_thermal_edges(const cv::Mat1f& temperature_c, const ThermalE
   cv::magnitude(gx, gy, magnitude);
 
   ThermalEdges result;
-  const double high_pct_value = interpolated_percentile(
-      std::vector<float>(magnitude.begin(), magnitude.end()), config.high_threshold_pct);
+  std::vector<float> magnitudes(magnitude.begin(), magnitude.end());
+  const double high_pct_value = util::percentile(magnitudes, config.high_threshold_pct, kLinear);
   const double high = std::max(high_pct_value, config.min_gradient_k_per_px);
   const double low = std::max(high * config.low_high_ratio, config.min_gradient_k_per_px);
   result.high_threshold_k_per_px = high;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "common/util/Percentile.hpp"
+
 namespace thermolio::calib {
 
 void validate(const ThermalPreprocessConfig& c, const std::string& where) {
@@ -29,12 +31,6 @@ cv::Mat single_channel(const cv::Mat& image) {
   throw std::invalid_argument("thermal preprocessing: unsupported image type (" +
                               std::to_string(image.channels()) + " channels of depth " +
                               std::to_string(image.depth()) + "); expected one channel or 8/16-bit colour");
-}
-
-// The p-th percentile (0..100) of `sorted` values by nearest rank.
-double percentile(const std::vector<double>& sorted, double p) {
-  const double position = p / 100.0 * static_cast<double>(sorted.size() - 1);
-  return sorted[static_cast<std::size_t>(std::lround(position))];
 }
 
 struct Stretch {
@@ -64,7 +60,9 @@ Stretch percentile_stretch(const cv::Mat& image, const ThermalPreprocessConfig& 
     for (int u = 0; u < values.cols; u += step) samples.push_back(row[u]);
   }
   std::sort(samples.begin(), samples.end());
-  return {values, percentile(samples, config.low_percentile), percentile(samples, config.high_percentile)};
+  constexpr auto kNearest = util::PercentileMethod::kNearest;
+  return {values, util::sorted_percentile(samples, config.low_percentile, kNearest),
+          util::sorted_percentile(samples, config.high_percentile, kNearest)};
 }
 
 }  // namespace

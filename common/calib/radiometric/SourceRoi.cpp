@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/util/Percentile.hpp"
+
 namespace thermolio::calib {
 namespace {
 
@@ -16,9 +18,7 @@ double median_of(const cv::Mat1w& region) {
     const auto* row = region.ptr<std::uint16_t>(r);
     v.insert(v.end(), row, row + region.cols);
   }
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
+  return util::percentile(v, 50, util::PercentileMethod::kNearest);  // the upper median of an even count
 }
 
 double border_median(const cv::Mat1w& frame, int border) {
@@ -30,9 +30,7 @@ double border_median(const cv::Mat1w& frame, int border) {
       if (full || c < border || c >= frame.cols - border) v.push_back(row[c]);
     }
   }
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
+  return util::percentile(v, 50, util::PercentileMethod::kNearest);
 }
 
 void fail(std::string* why, const std::string& text) {
