@@ -1,6 +1,5 @@
 #include "clients/analyze/SessionsCommand.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -21,14 +20,6 @@ struct SessionsOptions {
   bool json = false;
 };
 
-// "12:45" of a time of day in hours.
-std::string clock_text(double h) {
-  const int minutes = static_cast<int>(std::lround(h * 60.0)) % (24 * 60);
-  char text[8];
-  std::snprintf(text, sizeof text, "%02d:%02d", minutes / 60, minutes % 60);
-  return text;
-}
-
 nlohmann::json session_json(const session::SessionFolder& s) {
   nlohmann::json j = session::to_json(s.manifest);
   j["folder"] = s.dir.string();
@@ -45,9 +36,10 @@ void print_table(const std::vector<session::SessionFolder>& sessions) {
     const session::SessionManifest& m = s.manifest;
     const std::string start = m.has_data_span() ? util::format_utc(m.start_ns).substr(0, 19) : "-";
     const std::string local =
-        m.has_data_span() ? clock_text(session::local_time_of_day_h(m.start_ns, m.utc_offset_h)) + "-" +
-                                clock_text(session::local_time_of_day_h(m.end_ns, m.utc_offset_h))
-                          : "-";
+        m.has_data_span()
+            ? session::clock_text(session::local_time_of_day_h(m.start_ns, m.utc_offset_h)) + "-" +
+                  session::clock_text(session::local_time_of_day_h(m.end_ns, m.utc_offset_h))
+            : "-";
     const double duration_s = m.has_data_span() ? double(m.end_ns - m.start_ns) * 1e-9 : 0.0;
     std::printf("%-24s %-12s %-10s %-20s %-13s %7.1fs %7zu %9zu  %s\n", s.name().c_str(), m.device_id.c_str(),
                 m.site.c_str(), start.c_str(), local.c_str(), duration_s, m.poses, m.map_voxels,

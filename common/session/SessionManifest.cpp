@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <type_traits>
 #include <nlohmann/json.hpp>
 
@@ -45,6 +46,15 @@ double local_time_of_day_h(int64_t utc_ns, double utc_offset_h) {
   const int64_t in_day_ns = ((utc_ns % kNsPerDay) + kNsPerDay) % kNsPerDay;
   const double h = std::fmod(static_cast<double>(in_day_ns) / kNsPerHour + utc_offset_h + 48.0, 24.0);
   return h;
+}
+
+std::string clock_text(double time_of_day_h) {
+  constexpr long kMinutesPerDay = 24 * 60;
+  const long minutes =
+      ((std::lround(time_of_day_h * 60.0) % kMinutesPerDay) + kMinutesPerDay) % kMinutesPerDay;
+  char text[8];
+  std::snprintf(text, sizeof text, "%02ld:%02ld", minutes / 60, minutes % 60);
+  return text;
 }
 
 nlohmann::json to_json(const SessionManifest& m) {

@@ -44,6 +44,9 @@ struct SessionManifest {
 
 // Local time of day at the site, hours in [0, 24), of a UTC time.
 double local_time_of_day_h(int64_t utc_ns, double utc_offset_h);
+// "12:45": a time of day in hours (local_time_of_day_h) as a clock shows it, to the nearest minute; the clock
+// goes round, so 23:59:30 and later is "00:00", as is 24 h.
+std::string clock_text(double time_of_day_h);
 
 nlohmann::json to_json(const SessionManifest& manifest);
 // Throws SessionError "SOURCE: why" (a missing or mistyped key, another format or version).

@@ -45,6 +45,19 @@ TEST(SessionManifest, LocalTimeOfDayFromUtcAndTheSiteOffset) {
   EXPECT_NEAR(local_time_of_day_h(kUtc0445 + 1, 8.0), 12.75, 1e-9);  // a nanosecond later: no precision lost
 }
 
+TEST(SessionManifest, ClockTextIsHoursAndMinutesRoundedAndGoesRound) {
+  EXPECT_EQ(clock_text(0.0), "00:00");
+  EXPECT_EQ(clock_text(12.75), "12:45");
+  EXPECT_EQ(clock_text(9.0 + 5.0 / 60.0), "09:05");
+  EXPECT_EQ(clock_text(13.0 + 29.4 / 60.0), "13:29");
+  EXPECT_EQ(clock_text(13.0 + 29.6 / 60.0), "13:30");  // to the nearest minute, not cut
+  EXPECT_EQ(clock_text(23.0 + 59.4 / 60.0), "23:59");
+  EXPECT_EQ(clock_text(23.0 + 59.6 / 60.0), "00:00");  // rounds to 24:00, which the clock shows as midnight
+  EXPECT_EQ(clock_text(24.0), "00:00");
+  EXPECT_EQ(clock_text(-0.25), "23:45");  // a quarter of an hour before midnight
+  EXPECT_EQ(clock_text(local_time_of_day_h(kUtc0445, -5.0)), "23:45");
+}
+
 TEST(SessionManifest, RoundTripsThroughJsonWithItsTimesOfDay) {
   const SessionManifest m = sample();
   const nlohmann::json j = to_json(m);
