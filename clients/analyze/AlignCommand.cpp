@@ -13,6 +13,7 @@
 #include "clients/analyze/align/SessionAligner.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
 #include "common/config/ConfigSchema.hpp"
+#include "common/config/KeyHelp.hpp"
 
 namespace thermolio::analyze {
 
@@ -313,12 +314,10 @@ Subcommand add_align_command(CLI::App& parent) {
   app->add_flag("--json", o->json, "Print the result as JSON (transform, fitness, figures, timings)");
   app->add_option("--out", o->out_path, "Also write the result JSON to this file");
   app->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
-  std::string keys;  // from the declarations (clients/analyze/align/*.hpp)
-  for (const config::KeyDecl& k : config::keys_of<align::AlignConfig>()) {
-    const std::string allowed = k.kind->allowed();
-    keys += "\n  " + k.name + (allowed.empty() ? "" : " (" + allowed + ")") + ": " + k.help;
-  }
-  app->add_option("--set", o->sets, "KEY=VALUE, repeatable: a key of the alignment. Keys:" + keys);
+  // The keys from their declarations (clients/analyze/align/*.hpp).
+  app->add_option("--set", o->sets,
+                  "KEY=VALUE, repeatable: a key of the alignment. Keys:" +
+                      config::key_help_lines(config::keys_of<align::AlignConfig>()));
   return {app, [o] { return run_align(*o); }};
 }
 

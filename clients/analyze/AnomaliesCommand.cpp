@@ -13,6 +13,7 @@
 #include "clients/analyze/segment/SurfaceSegmenter.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
 #include "common/config/ConfigSchema.hpp"
+#include "common/config/KeyHelp.hpp"
 #include "common/mapio/CloudWriter.hpp"
 
 namespace thermolio::analyze {
@@ -179,12 +180,9 @@ Subcommand add_anomalies_command(CLI::App& parent) {
   app->add_option("--delta-map", o->delta_map_path,
                   "Write the examined voxels with dT against their surface's background in place of the "
                   "temperature (.ply, .pcd, .las, .csv): `render --cloud` shows where the detector looks");
-  std::string keys;
-  for (const config::KeyDecl& k : config::keys_of<anomaly::AnomalyConfig>()) {
-    const std::string allowed = k.kind->allowed();
-    keys += "\n  " + k.name + (allowed.empty() ? "" : " (" + allowed + ")") + ": " + k.help;
-  }
-  app->add_option("--set", o->sets, "KEY=VALUE, repeatable: a key of the detection. Keys:" + keys);
+  app->add_option("--set", o->sets,
+                  "KEY=VALUE, repeatable: a key of the detection. Keys:" +
+                      config::key_help_lines(config::keys_of<anomaly::AnomalyConfig>()));
   return {app, [o] { return run_anomalies(*o); }};
 }
 

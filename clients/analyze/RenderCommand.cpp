@@ -7,6 +7,7 @@
 
 #include "clients/analyze/MapCommandOptions.hpp"
 #include "common/config/ConfigSchema.hpp"
+#include "common/config/KeyHelp.hpp"
 #include "common/render/Renderer.hpp"
 
 namespace thermolio::analyze {
@@ -119,13 +120,10 @@ Subcommand add_render_command(CLI::App& parent) {
       ->check(CLI::Range(0.0, 256.0))
       ->capture_default_str();
   app->add_option("--title", o->config.title, "Title line (default: 'Thermal model - FILE')");
-  std::string keys;  // from the declarations (common/render/RenderConfig.hpp)
-  for (const config::KeyDecl& k : config::keys_of<render::RenderConfig>()) {
-    const std::string allowed = k.kind->allowed();
-    keys += "\n  " + k.name + (allowed.empty() ? "" : " (" + allowed + ")") + ": " + k.help;
-  }
+  // The keys from their declarations (common/render/RenderConfig.hpp).
   app->add_option("--set", o->sets,
-                  "KEY=VALUE, repeatable: a key of the rendering, over the options above. Keys:" + keys);
+                  "KEY=VALUE, repeatable: a key of the rendering, over the options above. Keys:" +
+                      config::key_help_lines(config::keys_of<render::RenderConfig>()));
   return {app, [o] { return run_render(*o); }};
 }
 

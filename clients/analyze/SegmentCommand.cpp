@@ -14,6 +14,7 @@
 #include "clients/analyze/segment/SurfaceSegmenter.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
 #include "common/config/ConfigSchema.hpp"
+#include "common/config/KeyHelp.hpp"
 
 namespace thermolio::analyze {
 
@@ -184,12 +185,9 @@ Subcommand add_segment_command(CLI::App& parent) {
   app->add_option("--labels-out", o->labels_out,
                   "Write every voxel's x,y,z, component id and class to FILE.csv, or to FILE.ply (a uint "
                   "component and a uchar class property; comments name the classes)");
-  std::string keys;
-  for (const config::KeyDecl& k : config::keys_of<segment::SegmenterConfig>()) {
-    const std::string allowed = k.kind->allowed();
-    keys += "\n  " + k.name + (allowed.empty() ? "" : " (" + allowed + ")") + ": " + k.help;
-  }
-  app->add_option("--set", o->sets, "KEY=VALUE, repeatable: a tunable of the segmentation. Keys:" + keys);
+  app->add_option("--set", o->sets,
+                  "KEY=VALUE, repeatable: a tunable of the segmentation. Keys:" +
+                      config::key_help_lines(config::keys_of<segment::SegmenterConfig>()));
   return {app, [o] { return run_segment(*o); }};
 }
 

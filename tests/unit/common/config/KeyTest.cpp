@@ -8,8 +8,10 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "common/config/ConfigSchema.hpp"
+#include "common/config/KeyHelp.hpp"
 #include "tests/unit/common/config/TestSchema.hpp"
 
 namespace thermolio::config {
@@ -235,6 +237,24 @@ TEST(Key, OneKeyBoundTwiceIsADeclarationError) {
   ConfigSchema s;
   s.add_group("k", &c);
   EXPECT_THROW(s.add_group("k", &c), std::logic_error);
+}
+
+struct HelpConfig {
+  int level = key(&level, "level", 3, {0, 10}, "How loud");
+  std::string label = key(&label, "label", "x", "Free text");
+  Inner inner = group(&inner, "inner");
+};
+
+TEST(Key, HelpLinesNameEachKeyWithWhatItAllowsAndItsHelp) {
+  EXPECT_EQ(key_help_lines(keys_of<HelpConfig>()),
+            "\n  level (0 .. 10): How loud"
+            "\n  label: Free text"
+            "\n  inner.port (1024 .. 65535): UDP port");
+  EXPECT_EQ(key_help_lines(keys_of<HelpConfig>(), "curves."),
+            "\n  curves.level (0 .. 10): How loud"
+            "\n  curves.label: Free text"
+            "\n  curves.inner.port (1024 .. 65535): UDP port");
+  EXPECT_EQ(key_help_lines({}), "");
 }
 
 }  // namespace
