@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "clients/analyze/JsonFile.hpp"
 #include "clients/analyze/align/SessionAligner.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
 #include "common/config/ConfigSchema.hpp"
@@ -203,14 +203,6 @@ void print_summary(const align::AlignResult& r, const LoadedSession& a, const Lo
   }
   std::printf("  timings (s, wall): load %.1f, %s; total %.1f (CPU %.1f)\n", times.load_s, timings.c_str(),
               times.total_s, times.total_cpu_s);
-}
-
-void write_json_file(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << j.dump(2) << "\n";
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": write error");
 }
 
 int run_align(const AlignOptions& o) {

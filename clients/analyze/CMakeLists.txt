@@ -129,7 +129,7 @@ target_include_directories(thermolio_analyze_report SYSTEM PRIVATE ${OpenCV_INCL
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
           SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp AlignCommand.cpp EpochsCommand.cpp
-          ReportCommand.cpp
+          ReportCommand.cpp JsonFile.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_align
        thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove thermolio_analyze_epochs
        thermolio_analyze_epochs_plot thermolio_analyze_report

@@ -2,10 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
+#include "clients/analyze/JsonFile.hpp"
 #include "clients/analyze/trajectory/EvaluationReport.hpp"
 #include "clients/analyze/trajectory/TrajectoryPlot.hpp"
 
@@ -28,14 +28,6 @@ std::string resolve_truth(const TrajOptions& o) {
   return (std::filesystem::path(o.truth_dir) / "trajectory.tum").string();
 }
 
-void write_json(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << j.dump(2) << "\n";
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": write error");
-}
-
 int run_traj(const TrajOptions& o) {
   ReportInputs inputs;
   TrajectoryEvaluation ev;
@@ -56,7 +48,7 @@ int run_traj(const TrajOptions& o) {
   // Each output on its own: a plot that fails still leaves the JSON the scripts read.
   if (!o.json_path.empty()) {
     try {
-      write_json(o.json_path, evaluation_json(ev, inputs, o.evaluation));
+      write_json_file(o.json_path, evaluation_json(ev, inputs, o.evaluation));
       std::printf("  report: %s\n", o.json_path.c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "thermolio-analyze traj: %s\n", e.what());
