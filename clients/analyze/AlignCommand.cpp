@@ -4,15 +4,16 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "clients/analyze/JsonFile.hpp"
 #include "clients/analyze/align/SessionAligner.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
 #include "common/config/ConfigSchema.hpp"
+#include "common/config/KeyHelp.hpp"
 
 namespace thermolio::analyze {
 
@@ -204,14 +205,6 @@ void print_summary(const align::AlignResult& r, const LoadedSession& a, const Lo
               times.total_s, times.total_cpu_s);
 }
 
-void write_json_file(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << j.dump(2) << "\n";
-  out.flush();
-  if (!out) throw std::runtime_error(path + ": write error");
-}
-
 int run_align(const AlignOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
@@ -313,12 +306,10 @@ Subcommand add_align_command(CLI::App& parent) {
   app->add_flag("--json", o->json, "Print the result as JSON (transform, fitness, figures, timings)");
   app->add_option("--out", o->out_path, "Also write the result JSON to this file");
   app->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
-  std::string keys;  // from the declarations (clients/analyze/align/*.hpp)
-  for (const config::KeyDecl& k : config::keys_of<align::AlignConfig>()) {
-    const std::string allowed = k.kind->allowed();
-    keys += "\n  " + k.name + (allowed.empty() ? "" : " (" + allowed + ")") + ": " + k.help;
-  }
-  app->add_option("--set", o->sets, "KEY=VALUE, repeatable: a key of the alignment. Keys:" + keys);
+  // The keys from their declarations (clients/analyze/align/*.hpp).
+  app->add_option("--set", o->sets,
+                  "KEY=VALUE, repeatable: a key of the alignment. Keys:" +
+                      config::key_help_lines(config::keys_of<align::AlignConfig>()));
   return {app, [o] { return run_align(*o); }};
 }
 
