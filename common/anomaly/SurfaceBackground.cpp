@@ -41,42 +41,16 @@ float dominant_value(std::vector<std::pair<float, std::uint32_t>>& items, float 
 
 }  // namespace
 
-std::vector<PatchBackground> surface_backgrounds(const SurfacePatches& patches, const AnomalyConfig& config) {
-  const std::vector<SurfacePatch>& all = patches.patches();
-  std::vector<PatchBackground> result(all.size());
-  const double radius = config.background_radius_m;
-  const double cos_same = std::cos(config.same_surface_angle_deg * M_PI / 180.0);
-  const int reach = static_cast<int>(std::ceil(radius / patches.cell_size_m()));
-  std::vector<std::pair<float, std::uint32_t>> medians, scatters;
-  for (std::size_t p = 0; p < all.size(); ++p) {
-    const SurfacePatch& patch = all[p];
-    medians.clear();
-    scatters.clear();
-    std::uint32_t support = 0;
-    for (int dx = -reach; dx <= reach; ++dx)
-      for (int dy = -reach; dy <= reach; ++dy)
-        for (int dz = -reach; dz <= reach; ++dz) {
-          if (dx * dx + dy * dy + dz * dz > (reach + 1) * (reach + 1)) continue;
-          for (std::uint32_t q : patches.patches_in_cell(patch.cell + geometry::VoxelKey{dx, dy, dz})) {
-            const SurfacePatch& other = all[q];
-            if (other.examined == 0) continue;
-            if ((other.plane.centroid_m - patch.plane.centroid_m).norm() > radius) continue;
-            if (std::abs(other.plane.normal.dot(patch.plane.normal)) < cos_same) continue;
-            if (std::abs(patch.plane.signed_distance_m(other.plane.centroid_m)) > config.same_surface_offset_m ||
-                std::abs(other.plane.signed_distance_m(patch.plane.centroid_m)) > config.same_surface_offset_m)
-              continue;
-            medians.emplace_back(other.median_c, other.examined);
-            scatters.emplace_back(other.mad_c, other.examined);
-            support += other.examined;
-          }
-        }
-    if (medians.empty()) continue;
-    result[p].scatter_c = 1.4826f * weighted_median(scatters);
-    const float half_width = std::max<float>(static_cast<float>(config.background_window_c), 2 * result[p].scatter_c);
-    result[p].background_c = dominant_value(medians, half_width);
-    result[p].support = support;
-    result[p].valid = true;
-  }
+PatchBackground background_of(std::vector<std::pair<float, std::uint32_t>>& medians,
+                              std::vector<std::pair<float, std::uint32_t>>& scatters, std::uint32_t support,
+                              const AnomalyConfig& config) {
+  PatchBackground result;
+  if (medians.empty()) return result;
+  result.scatter_c = 1.4826f * weighted_median(scatters);
+  const float half_width = std::max<float>(static_cast<float>(config.background_window_c), 2 * result.scatter_c);
+  result.background_c = dominant_value(medians, half_width);
+  result.support = support;
+  result.valid = true;
   return result;
 }
 

@@ -19,9 +19,7 @@ SessionAnomalies detect_session_anomalies(std::span<const fusion::VoxelRecord> r
   out.voxel_size_m = map_voxel_size_m(records);
   std::vector<anomaly::SurfaceVoxel> voxels;
   voxels.reserve(records.size());
-  for (const fusion::VoxelRecord& r : records)
-    voxels.push_back({r.position_m, r.temperature_c, r.temperature_std_c, r.observations,
-                      r.observations > 0 ? r.weight_sum / float(r.observations) : 1.0f});
+  for (const fusion::VoxelRecord& r : records) voxels.push_back(anomaly::surface_voxel(r));
   out.result = anomaly::AnomalyDetector(config, out.voxel_size_m).detect(voxels);
   return out;
 }
