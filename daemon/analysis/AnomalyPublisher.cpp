@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <set>
+#include <unordered_map>
 
 #include "common/anomaly/AnomalyDetector.hpp"
 #include "common/dds/Message.hpp"
@@ -56,10 +56,10 @@ void AnomalyPublisher::finish() {
   stop();
   examine(true);
   const AnomalyPublisherCounters c = counters();
-  spdlog::info("anomaly: {} examinations, {} anomalies tracked, {} samples written ({} errors); the last of {} "
-               "voxels took {:.2f} s",
+  spdlog::info("anomaly: {} examinations, {} anomalies tracked, {} samples written ({} errors); the last, of {} "
+               "voxels ({} changed), took {:.3f} s, the longest {:.3f} s",
                c.examinations, c.tracked, c.anomalies_written, c.write_errors, static_cast<std::size_t>(c.last_voxels),
-               c.last_examination_s);
+               static_cast<std::size_t>(c.last_changed_voxels), c.last_examination_s, c.max_examination_s);
 }
 
 AnomalyPublisherCounters AnomalyPublisher::counters() const {
@@ -85,57 +85,91 @@ void AnomalyPublisher::loop() {
   }
 }
 
+// A voxel's identity in its tile: its cell at its own level (the map keys voxels so; a record's mean position
+// lies in its cell), packed with 21 bits an axis (+-1 M cells) and the level.
+std::uint64_t AnomalyPublisher::voxel_id(const fusion::VoxelRecord& r, double map_voxel_size_m) {
+  const double size_m = r.voxel_size_m > 0 ? r.voxel_size_m : map_voxel_size_m;
+  const auto axis = [&](float x) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(double(x) / size_m))) & 0x1FFFFFu;
+  };
+  const std::uint64_t fine = size_m < map_voxel_size_m ? 1 : 0;
+  return (axis(r.position_m.x()) << 43) | (axis(r.position_m.y()) << 22) | (axis(r.position_m.z()) << 1) | fine;
+}
+
 void AnomalyPublisher::examine(bool all) {
   std::lock_guard examine_lock(examine_mutex_);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<fusion::TileKey> changed;
-  std::vector<anomaly::SurfaceVoxel> voxels;
-  double tile_size_m = 4.0, voxel_size_m = 0.02;
+  std::vector<std::pair<fusion::TileKey, std::vector<fusion::VoxelRecord>>> changed;
+  double voxel_size_m = 0.02;
   std::int64_t latest_stamp_ns = 0;  // data time (a replay's, not the wall clock's): when it was seen
-  // Which tiles have new observations, then their voxels and their neighbours' (the background's reach).
+  // The voxels of the tiles with new observations (their latest stamp moved), copied under the map's lock.
   stage_.read_map([&](const fusion::ThermalVoxelMap& map) {
-    tile_size_m = map.tile_size_m();
     voxel_size_m = map.config().voxel_size_m;
     for (const fusion::TileKey& key : map.tiles()) {
       const std::int64_t stamp = map.tile_stamp_ns(key);
       auto [it, inserted] = seen_stamps_.try_emplace(key, 0);
       if (all || stamp > it->second) {
-        if (map.tile_voxel_count(key) > 0) changed.push_back(key);
+        changed.emplace_back(key, map.tile_voxels(key));
         latest_stamp_ns = std::max(latest_stamp_ns, stamp);
         it->second = stamp;
       }
     }
-    if (changed.empty()) return;
-    const int reach = static_cast<int>(std::ceil(config_.detection.background_radius_m / tile_size_m));
-    std::set<fusion::TileKey> wanted;
-    for (const fusion::TileKey& k : changed)
-      for (int dx = -reach; dx <= reach; ++dx)
-        for (int dy = -reach; dy <= reach; ++dy)
-          for (int dz = -reach; dz <= reach; ++dz) wanted.insert({k.ix + dx, k.iy + dy, k.iz + dz});
-    for (const fusion::TileKey& k : wanted)
-      for (const fusion::VoxelRecord& r : map.tile_voxels(k))
-        voxels.push_back({r.position_m, r.temperature_c, r.temperature_std_c, r.observations,
-                          r.observations > 0 ? r.weight_sum / float(r.observations) : 1.0f});
   });
+  const auto t1 = std::chrono::steady_clock::now();
   if (changed.empty()) return;
-  const anomaly::DetectionResult result = anomaly::AnomalyDetector(config_.detection, voxel_size_m).detect(voxels);
-  std::vector<Eigen::AlignedBox3d> region;
-  for (const fusion::TileKey& k : changed) {
-    const Eigen::Vector3d lo(k.ix * tile_size_m, k.iy * tile_size_m, k.iz * tile_size_m);
-    region.emplace_back(lo, lo + Eigen::Vector3d::Constant(tile_size_m));
+  if (!detector_) detector_.emplace(config_.detection, voxel_size_m);
+  // Each voxel of those tiles keeps its detector index across examinations; the detector ignores the ones
+  // that did not change and forgets the ones that went.
+  std::size_t records = 0;
+  for (auto& [key, voxels] : changed) {
+    records += voxels.size();
+    std::unordered_map<std::uint64_t, std::uint32_t>& held = tile_indices_[key];
+    std::unordered_map<std::uint64_t, std::uint32_t> now;
+    now.reserve(voxels.size());
+    for (const fusion::VoxelRecord& r : voxels) {
+      std::uint64_t id = voxel_id(r, voxel_size_m);
+      while (now.count(id)) id = id * 0x9E3779B97F4A7C15ULL + 1;  // two records of one cell: rounding at its edge
+      std::uint32_t index;
+      if (const auto it = held.find(id); it != held.end()) {
+        index = it->second;
+        held.erase(it);
+      } else if (!free_indices_.empty()) {
+        index = free_indices_.back();
+        free_indices_.pop_back();
+      } else {
+        index = next_index_++;
+      }
+      now.emplace(id, index);
+      detector_->set(index, anomaly::surface_voxel(r));
+    }
+    for (const auto& [id, index] : held) {
+      detector_->erase(index);
+      free_indices_.push_back(index);
+    }
+    held.swap(now);
   }
-  const anomaly::TrackerUpdate update = tracker_.update(region, result.anomalies, latest_stamp_ns);
-  for (std::uint32_t id : update.changed)
-    if (const anomaly::TrackedAnomaly* t = tracker_.find(id)) write(*t);
+  const anomaly::ExaminationWork work = detector_->update();
+  const auto t2 = std::chrono::steady_clock::now();
+  // The tracker matches what changed against what it holds there.
+  anomaly::TrackerUpdate update;
+  if (!detector_->changed_region().empty()) {
+    update = tracker_.update(detector_->changed_region(), detector_->anomalies(), latest_stamp_ns);
+    for (std::uint32_t id : update.changed)
+      if (const anomaly::TrackedAnomaly* t = tracker_.find(id)) write(*t);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  spdlog::debug("anomaly: examined {} tiles ({} voxels) in {:.2f} s: {} anomalies there, {} dropped, {} tracked",
-                changed.size(), voxels.size(), seconds, update.changed.size(), update.dropped.size(),
-                tracker_.tracked().size());
+  spdlog::debug("anomaly: {} tiles ({} voxels, {} changed) copied in {:.3f} s, examined in {:.3f} s ({} cells "
+                "refitted, {} voxels re-examined): {} anomalies changed, {} dropped, {} tracked",
+                changed.size(), records, work.changed_voxels, std::chrono::duration<double>(t1 - t0).count(),
+                std::chrono::duration<double>(t2 - t1).count(), work.refitted_cells, work.reexamined_voxels,
+                update.changed.size(), update.dropped.size(), tracker_.tracked().size());
   std::lock_guard lock(counters_mutex_);
   ++counters_.examinations;
   counters_.tracked = tracker_.tracked().size();
   counters_.last_examination_s = seconds;
-  counters_.last_voxels = static_cast<double>(voxels.size());
+  counters_.last_voxels = static_cast<double>(detector_->voxel_count());
+  counters_.last_changed_voxels = static_cast<double>(work.changed_voxels);
+  counters_.max_examination_s = std::max(counters_.max_examination_s, seconds);
 }
 
 void AnomalyPublisher::write(const anomaly::TrackedAnomaly& t) {

@@ -1,21 +1,24 @@
 #pragma once
-// Live thermal anomalies (issue 13 §5): every anomaly.interval_s this thread looks at which map tiles have
-// new observations (their latest stamp moved), copies the voxels of those tiles and of their neighbours
-// (each voxel's background reaches background_radius_m beyond its tile) under the fusion stage's map lock,
-// runs common/anomaly's detector on them, and keeps what it finds in the changed tiles; AnomalyTracker gives
-// each anomaly a stable id across examinations, and every new or re-measured one is written to
-// thermolio/anomaly (reliable, transient local: a viewer that joins late gets the current set). finish()
-// examines the whole map once more. The thread runs at a raised niceness so the LIO and the fusion come
-// first on a loaded rig.
+// Live thermal anomalies (issue 13 §5, §8): every anomaly.interval_s this thread looks at which map tiles have
+// new observations (their latest stamp moved), copies those tiles' voxels under the fusion stage's map lock,
+// and hands them to one common/anomaly IncrementalAnomalyDetector that holds the whole map: it re-examines
+// only what the changed voxels affect, and its result equals a full examination of the map. AnomalyTracker
+// gives each anomaly a stable id across examinations (matched in the region where anomalies changed), and
+// every new or re-measured one is written to thermolio/anomaly (reliable, transient local: a viewer that
+// joins late gets the current set). finish() examines once more whatever changed since. The thread runs at
+// a raised niceness so the LIO and the fusion come first on a loaded rig.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
+#include "common/anomaly/AnomalyDetector.hpp"
 #include "common/anomaly/AnomalyTracker.hpp"
 #include "common/dds/Participant.hpp"
 #include "common/dds/Writer.hpp"
@@ -27,7 +30,8 @@ namespace thermolio::daemon {
 struct AnomalyPublisherCounters {
   std::uint64_t examinations = 0, anomalies_written = 0, write_errors = 0;
   std::size_t tracked = 0;
-  double last_examination_s = 0, last_voxels = 0;  // duration and input size of the last examination
+  double last_examination_s = 0, max_examination_s = 0;
+  double last_voxels = 0, last_changed_voxels = 0;  // voxels held by the last examination, and changed in it
 };
 
 class AnomalyPublisher {
@@ -48,15 +52,21 @@ class AnomalyPublisher {
   void loop();
   // Examines the tiles changed since the last call (all: every tile) and publishes.
   void examine(bool all);
+  static std::uint64_t voxel_id(const fusion::VoxelRecord& r, double map_voxel_size_m);
   void write(const anomaly::TrackedAnomaly& t);
 
   std::string device_id_, session_id_;
   FusionStage& stage_;
   AnomalyPublisherConfig config_;
   dds::Writer<thermolio_msg_Anomaly> writer_;
-  std::mutex examine_mutex_;  // one examination at a time; guards tracker_ and seen_stamps_
+  std::mutex examine_mutex_;  // one examination at a time; guards what follows up to counters_mutex_
   anomaly::AnomalyTracker tracker_;
   std::map<fusion::TileKey, std::int64_t> seen_stamps_;  // newest observation stamp examined, per tile
+  std::optional<anomaly::IncrementalAnomalyDetector> detector_;  // from the first examination (voxel size)
+  // Per tile, the detector index of each of its voxels (by voxel_id); indices of voxels gone are reused.
+  std::map<fusion::TileKey, std::unordered_map<std::uint64_t, std::uint32_t>> tile_indices_;
+  std::vector<std::uint32_t> free_indices_;
+  std::uint32_t next_index_ = 0;
   mutable std::mutex counters_mutex_;
   AnomalyPublisherCounters counters_;
   std::mutex wake_mutex_;
