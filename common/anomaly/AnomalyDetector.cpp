@@ -101,7 +101,7 @@ struct IncrementalAnomalyDetector::State {
   std::vector<std::uint32_t> visit_stamp;  // scratch: visited in this stage when == stamp
   std::uint32_t stamp = 0;
   std::vector<std::int32_t> owner;  // scratch for clustering, kNone between uses
-  std::size_t count = 0;
+  std::size_t count = 0, index_bound = 0;  // voxels held; 1 + the largest index set
   // Changes not yet examined.
   std::vector<std::uint8_t> pending_kind;  // 0 none, 1 set, 2 erase
   std::vector<SurfaceVoxel> pending_value;
@@ -119,6 +119,9 @@ struct IncrementalAnomalyDetector::State {
     geometry::Plane plane;
     VoxelKey cell;
     std::vector<std::uint32_t> members;
+    // The patches of its own surface within background_radius_m (itself included): what its background reads
+    // and, the relation being symmetric, whose backgrounds read it.
+    std::vector<std::uint32_t> surface;
     float median[2] = {0, 0}, mad[2] = {0, 0};
     std::uint32_t examined[2] = {0, 0};
     PatchBackground background[2];
@@ -130,6 +133,8 @@ struct IncrementalAnomalyDetector::State {
   std::vector<Patch> patches;
   std::vector<std::uint32_t> free_patches;
   std::size_t live_patches = 0;
+  // In this update: patches fitted, and old patches whose surface lost a patch to a refit.
+  std::vector<std::uint32_t> new_patches, bereaved_patches;
   geometry::VoxelGrid<std::vector<std::uint32_t>> blocks;
 
   // --- regions (per pass) and what their clusters gave
@@ -178,6 +183,7 @@ struct IncrementalAnomalyDetector::State {
   }
   template <typename F>
   void for_each_patch_near(const VoxelKey& cell, F&& f) const;
+  bool same_surface(const Patch& a, const Patch& b) const;
   bool active(std::uint32_t i, int p) const {
     return pass[p].examined[i] && std::abs(pass[p].residual[i]) >= region_threshold_c;
   }
@@ -212,8 +218,10 @@ IncrementalAnomalyDetector::State::State(const AnomalyConfig& c, double voxel_m)
       region_threshold_c(std::min(c.min_detection_delta_c, kGrowFraction * c.min_report_delta_c)),
       offsets27(geometry::neighbour_offsets(27)) {}
 
-void IncrementalAnomalyDetector::State::grow_to(std::size_t n) {
-  if (n <= voxel.size()) return;
+void IncrementalAnomalyDetector::State::grow_to(std::size_t needed) {
+  index_bound = std::max(index_bound, needed);
+  if (needed <= voxel.size()) return;
+  const std::size_t n = std::max(needed, voxel.size() + voxel.size() / 2);  // a slack: one resize, not one a voxel
   voxel.resize(n);
   alive.resize(n, 0), edge.resize(n, 0), clutter_counted.resize(n, 0), reflection_counted.resize(n, 0);
   next_in_key.resize(n, kNone), patch_of.resize(n, kNone);
@@ -335,14 +343,35 @@ void IncrementalAnomalyDetector::State::for_each_patch_near(const VoxelKey& cell
       }
 }
 
+// SurfaceBackground's rule: within background_radius_m (and the cell sphere the gathering covers), planes
+// agreeing in orientation and offset both ways.
+bool IncrementalAnomalyDetector::State::same_surface(const Patch& a, const Patch& b) const {
+  const std::int64_t dx = a.cell.x - b.cell.x, dy = a.cell.y - b.cell.y, dz = a.cell.z - b.cell.z;
+  if (dx * dx + dy * dy + dz * dz > std::int64_t{background_reach} * background_reach) return false;
+  if ((a.plane.centroid_m - b.plane.centroid_m).norm() > config.background_radius_m) return false;
+  if (std::abs(a.plane.normal.dot(b.plane.normal)) < cos_same) return false;
+  return std::abs(a.plane.signed_distance_m(b.plane.centroid_m)) <= config.same_surface_offset_m &&
+         std::abs(b.plane.signed_distance_m(a.plane.centroid_m)) <= config.same_surface_offset_m;
+}
+
 // Fits the planes of the cells marked refit again, and keeps the clutter counts up to date.
 void IncrementalAnomalyDetector::State::refit(std::vector<std::uint32_t>& refit_cells) {
   // Every old patch first: a voxel that moved between two refitted cells must not lose its new patch.
+  new_patches.clear(), bereaved_patches.clear();
+  ++stamp;
   for (std::uint32_t c : refit_cells) {
     Cell& cell = cells[c];
-    for (std::int32_t& id : cell.patch)
-      if (id != kNone) remove_patch(static_cast<std::uint32_t>(id)), id = kNone;
+    for (std::int32_t& id : cell.patch) {
+      if (id == kNone) continue;
+      for (std::uint32_t q : patches[static_cast<std::size_t>(id)].surface)
+        if (patches[q].mark != stamp) patches[q].mark = stamp, bereaved_patches.push_back(q);
+      remove_patch(static_cast<std::uint32_t>(id)), id = kNone;
+    }
   }
+  // Their neighbours forget them (before their ids are reused).
+  std::erase_if(bereaved_patches, [&](std::uint32_t q) { return !patches[q].alive; });
+  for (std::uint32_t q : bereaved_patches)
+    std::erase_if(patches[q].surface, [&](std::uint32_t x) { return !patches[x].alive; });
   std::vector<Eigen::Vector3f> positions;
   for (std::uint32_t c : refit_cells) {
     Cell& cell = cells[c];
@@ -371,6 +400,7 @@ void IncrementalAnomalyDetector::State::refit(std::vector<std::uint32_t>& refit_
       if (created) blocks[index].clear();
       blocks[index].push_back(id);
       cell.patch[k] = static_cast<std::int32_t>(id);
+      new_patches.push_back(id);
     }
     if (config.edge_margin_m > 0)
       for (std::uint32_t v : cell.voxels) {
@@ -386,6 +416,17 @@ void IncrementalAnomalyDetector::State::refit(std::vector<std::uint32_t>& refit_
           if (--clutter[index] == 0) clutter.erase(index);
         }
       }
+  }
+  // The new patches' surfaces; an old patch gains the new ones of its own (the relation is symmetric).
+  ++stamp;
+  for (std::uint32_t id : new_patches) patches[id].mark = stamp;
+  for (std::uint32_t id : new_patches) {
+    Patch& patch = patches[id];
+    for_each_patch_near(patch.cell, [&](std::uint32_t q) {
+      if (!same_surface(patch, patches[q])) return;
+      patch.surface.push_back(q);
+      if (patches[q].mark != stamp) patches[q].surface.push_back(id);
+    });
   }
   work.refitted_cells += refit_cells.size();
 }
@@ -473,21 +514,24 @@ bool IncrementalAnomalyDetector::State::remeasure(std::uint32_t id, int p) {
 // SurfaceBackground: the same-surface patches within background_radius_m.
 PatchBackground IncrementalAnomalyDetector::State::background(std::uint32_t id, int p) const {
   const Patch& patch = patches[id];
+  if (p == 1) {
+    // Where the first pass set no reflection aside, the second reads what the first read: the same result.
+    const bool as_first = std::all_of(patch.surface.begin(), patch.surface.end(), [&](std::uint32_t q) {
+      const Patch& o = patches[q];
+      return o.examined[1] == o.examined[0] && same(o.median[1], o.median[0]) && same(o.mad[1], o.mad[0]);
+    });
+    if (as_first) return patch.background[0];
+  }
   std::vector<std::pair<float, std::uint32_t>> medians, scatters;
   std::uint32_t support = 0;
-  const double radius = config.background_radius_m;
-  for_each_patch_near(patch.cell, [&](std::uint32_t q) {
+  medians.reserve(patch.surface.size()), scatters.reserve(patch.surface.size());
+  for (std::uint32_t q : patch.surface) {
     const Patch& other = patches[q];
-    if (other.examined[p] == 0) return;
-    if ((other.plane.centroid_m - patch.plane.centroid_m).norm() > radius) return;
-    if (std::abs(other.plane.normal.dot(patch.plane.normal)) < cos_same) return;
-    if (std::abs(patch.plane.signed_distance_m(other.plane.centroid_m)) > config.same_surface_offset_m ||
-        std::abs(other.plane.signed_distance_m(patch.plane.centroid_m)) > config.same_surface_offset_m)
-      return;
+    if (other.examined[p] == 0) continue;
     medians.emplace_back(other.median[p], other.examined[p]);
     scatters.emplace_back(other.mad[p], other.examined[p]);
     support += other.examined[p];
-  });
+  }
   return background_of(medians, scatters, support, config);
 }
 
@@ -698,25 +742,20 @@ void IncrementalAnomalyDetector::State::run_pass(int p, const std::vector<std::u
     for (std::uint32_t v : reflection1_changed)
       if (alive[v]) note_patch(patch_of[v]);
   }
-  // The cells whose patches' statistics the backgrounds around read changed (a refitted cell's did).
-  std::vector<VoxelKey> sources;
-  for (std::uint32_t c : nearby_cells)
-    if (cells[c].refit) sources.push_back(cells.key(c));
+  // The backgrounds that read a patch whose statistics changed, or that was fitted or went.
+  std::vector<std::uint32_t> changed_patches;
   for (std::uint32_t id : remeasure_list)
-    if (remeasure(id, p) && !cells[cells.find(patches[id].cell)].refit) sources.push_back(patches[id].cell);
-
-  // Backgrounds within reach of a source.
+    if (remeasure(id, p)) changed_patches.push_back(id);
   ++stamp;
   std::vector<std::uint32_t> background_list;
-  if (sources.size() * 8 > live_patches) {
-    for (std::uint32_t id = 0; id < patches.size(); ++id)
-      if (patches[id].alive) background_list.push_back(id);
-  } else {
-    for (const VoxelKey& s : sources)
-      for_each_patch_near(s, [&](std::uint32_t q) {
-        if (patches[q].mark != stamp) patches[q].mark = stamp, background_list.push_back(q);
-      });
-  }
+  const auto note_background = [&](std::uint32_t q) {
+    if (patches[q].mark != stamp) patches[q].mark = stamp, background_list.push_back(q);
+  };
+  for (std::uint32_t id : bereaved_patches) note_background(id);
+  for (std::uint32_t id : new_patches)
+    for (std::uint32_t q : patches[id].surface) note_background(q);
+  for (std::uint32_t id : changed_patches)
+    for (std::uint32_t q : patches[id].surface) note_background(q);
   std::vector<std::uint32_t> examine_list;
   const std::uint32_t voxel_stamp = ++stamp;
   const auto note_voxel = [&](std::uint32_t v) {
@@ -933,8 +972,8 @@ DetectionResult IncrementalAnomalyDetector::result() const {
       r.set_aside.push_back({c.anomaly.centroid_m, c.anomaly.area_m2, c.anomaly.delta_temperature_c,
                              c.anomaly.edge_width_m, "at the border of a reflection (a window's frame)"});
   r.voxels = s.count;
-  r.delta_temperature_c.assign(s.voxel.size(), kNaN);
-  for (std::size_t i = 0; i < s.voxel.size(); ++i) {
+  r.delta_temperature_c.assign(s.index_bound, kNaN);
+  for (std::size_t i = 0; i < s.index_bound; ++i) {
     if (!s.alive[i]) continue;
     if (s.pass[1].examined[i]) r.delta_temperature_c[i] = s.pass[1].residual[i];
     r.edge_voxels += s.edge[i];
