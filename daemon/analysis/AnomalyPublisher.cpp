@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "common/anomaly/AnomalyDetector.hpp"
@@ -99,7 +100,12 @@ std::uint64_t AnomalyPublisher::voxel_id(const fusion::VoxelRecord& r, double ma
 void AnomalyPublisher::examine(bool all) {
   std::lock_guard examine_lock(examine_mutex_);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::pair<fusion::TileKey, std::vector<fusion::VoxelRecord>>> changed;
+  struct ChangedTile {
+    fusion::TileKey key;
+    std::int64_t examined_stamp_ns;  // the tile's newest stamp at the previous examination
+    std::vector<fusion::VoxelRecord> voxels;
+  };
+  std::vector<ChangedTile> changed;
   double voxel_size_m = 0.02;
   std::int64_t latest_stamp_ns = 0;  // data time (a replay's, not the wall clock's): when it was seen
   // The voxels of the tiles with new observations (their latest stamp moved), copied under the map's lock.
@@ -109,7 +115,7 @@ void AnomalyPublisher::examine(bool all) {
       const std::int64_t stamp = map.tile_stamp_ns(key);
       auto [it, inserted] = seen_stamps_.try_emplace(key, 0);
       if (all || stamp > it->second) {
-        changed.emplace_back(key, map.tile_voxels(key));
+        changed.push_back({key, inserted ? std::numeric_limits<std::int64_t>::min() : it->second, map.tile_voxels(key)});
         latest_stamp_ns = std::max(latest_stamp_ns, stamp);
         it->second = stamp;
       }
@@ -121,23 +127,38 @@ void AnomalyPublisher::examine(bool all) {
   // Each voxel of those tiles keeps its detector index across examinations; the detector ignores the ones
   // that did not change and forgets the ones that went.
   std::size_t records = 0;
-  for (auto& [key, voxels] : changed) {
-    records += voxels.size();
-    std::unordered_map<std::uint64_t, std::uint32_t>& held = tile_indices_[key];
+  for (ChangedTile& tile : changed) {
+    records += tile.voxels.size();
+    std::unordered_map<std::uint64_t, std::uint32_t>& held = tile_indices_[tile.key];
+    const auto new_index = [&] {
+      if (free_indices_.empty()) return next_index_++;
+      const std::uint32_t index = free_indices_.back();
+      free_indices_.pop_back();
+      return index;
+    };
+    // Usually only voxels are added and observed again: those last observed after the previous
+    // examination are looked up, the rest are held already. Anything else (voxels gone: the map was
+    // cleared; two records of one cell; an observation older than that examination) shows in the count.
+    if (!all && tile.voxels.size() >= held.size()) {
+      for (const fusion::VoxelRecord& r : tile.voxels) {
+        if (r.last_ns <= tile.examined_stamp_ns) continue;
+        const auto [it, inserted] = held.try_emplace(voxel_id(r, voxel_size_m), 0);
+        if (inserted) it->second = new_index();
+        detector_->set(it->second, anomaly::surface_voxel(r));
+      }
+      if (held.size() == tile.voxels.size()) continue;
+    }
     std::unordered_map<std::uint64_t, std::uint32_t> now;
-    now.reserve(voxels.size());
-    for (const fusion::VoxelRecord& r : voxels) {
+    now.reserve(tile.voxels.size());
+    for (const fusion::VoxelRecord& r : tile.voxels) {
       std::uint64_t id = voxel_id(r, voxel_size_m);
       while (now.count(id)) id = id * 0x9E3779B97F4A7C15ULL + 1;  // two records of one cell: rounding at its edge
       std::uint32_t index;
       if (const auto it = held.find(id); it != held.end()) {
         index = it->second;
         held.erase(it);
-      } else if (!free_indices_.empty()) {
-        index = free_indices_.back();
-        free_indices_.pop_back();
       } else {
-        index = next_index_++;
+        index = new_index();
       }
       now.emplace(id, index);
       detector_->set(index, anomaly::surface_voxel(r));

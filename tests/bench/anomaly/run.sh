@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
 # Anomaly detection speed on what a user runs: the demo's own walk (the simulator's default scene and
-# trajectory, the overpass at 12:45), the hall walk at 22:10 and the residential block (thermal bridges), camera at its default 50 Hz, replayed into
-# sessions with the default daemon config. Prints per scene: voxels, the offline `thermolio-analyze
-# anomalies` time (its own load/detect split and the wall clock), anomalies and set-aside regions, and the
-# daemon's live examinations during the replay (count, the last one's voxels and seconds).
+# trajectory, the overpass at 12:45), the hall walk at 22:10 and the residential block (thermal bridges), camera
+# at its default 50 Hz, replayed into sessions with the default daemon config. Prints per scene: voxels, the
+# offline `thermolio-analyze anomalies` time (its own load/detect split and the wall clock), anomalies and
+# set-aside regions, and the daemon's live examinations during the replay (as fast as possible: count, the
+# last one's voxels, changed voxels and seconds, the longest).
+# Then the live path at the map's update rate (issue 13 §8):
+#   - the demo walk replayed as recorded (rate 1) with anomaly.interval_s=LIVE_INTERVAL_S (default 0.2): the
+#     daemon's examinations' changed voxels and seconds (median, p90, max) from its debug log;
+#   - bench_anomaly_incremental: a synthetic corridor walk grown to 0.5, 1.0 and 1.65 M voxels, per update
+#     (20 000 voxels observed again or new, then 5 000) the incremental examination's milliseconds beside a
+#     full examination of the same map.
 # Usage: tests/bench/anomaly/run.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
 bin="${1:-$top/build}/bin"
+live_interval_s="${LIVE_INTERVAL_S:-0.2}"
 work="$(mktemp -d /tmp/thermolio-bench-anomaly.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 export CYCLONEDDS_URI="file://$top/deploy/cyclonedds/loopback.xml,<Domain Id=\"$(( 150 + RANDOM % 50 ))\"/>"
@@ -33,3 +41,29 @@ print(f"{sys.argv[2]:22s} {r['voxels']:9d} {r['timings_s']['load']:8.2f} {r['tim
       f"{len(r['anomalies']):9d} {len(r['set_aside']):9d}  {sys.argv[5]}")
 PY
 done
+
+echo
+echo "live, the demo walk replayed as recorded, anomaly.interval_s=$live_interval_s:"
+"$bin/thermolio-daemon" --config "$top/deploy/config/sim.yaml" --rig "$work/overpass.mcap.truth/rig.yaml" \
+  --replay "$work/overpass.mcap" --replay-rate 1 --exit-when-done --log-level debug \
+  --set "anomaly.interval_s=$live_interval_s" > "$work/live-daemon.log" 2>&1
+python3 - "$work/live-daemon.log" <<'PY'
+import re, sys
+rows = [(int(m.group(1)), int(m.group(2)), float(m.group(3)) + float(m.group(4)))
+        for m in re.finditer(r"anomaly: \d+ tiles \((\d+) voxels, (\d+) changed\) copied in ([0-9.]+) s, examined in ([0-9.]+) s",
+                             open(sys.argv[1]).read())]
+if not rows:
+    sys.exit("no examinations in the daemon's log")
+def q(values, f):
+    values = sorted(values)
+    return values[int(f * (len(values) - 1))]
+copied, changed, seconds = zip(*rows)
+print(f"  {len(rows)} examinations; voxels copied (whole changed tiles) median {q(copied, .5)}, changed median "
+      f"{q(changed, .5)} p90 {q(changed, .9)} max {max(changed)}; ms median {1e3 * q(seconds, .5):.1f} "
+      f"p90 {1e3 * q(seconds, .9):.1f} max {1e3 * max(seconds):.1f}")
+PY
+
+echo
+"$bin/bench_anomaly_incremental" --sizes 500000,1000000,1650000 --updates 20 --step-m 0.1 --view-m 1.0
+echo
+"$bin/bench_anomaly_incremental" --sizes 1650000 --updates 20 --step-m 0.03 --view-m 0.25

@@ -1,0 +1,3 @@
+add_executable(bench_anomaly_incremental bench_anomaly_incremental.cpp)
+target_link_libraries(bench_anomaly_incremental PRIVATE thermolio_common_anomaly)
+thermolio_target_defaults(bench_anomaly_incremental)
