@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,6 +31,12 @@ thermolio_msg_AnomalyKind kind_of(anomaly::AnomalyKind k) {
 }
 
 thermolio_msg_Vector3 vector3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 }  // namespace
 
@@ -100,6 +107,7 @@ std::uint64_t AnomalyPublisher::voxel_id(const fusion::VoxelRecord& r, double ma
 void AnomalyPublisher::examine(bool all) {
   std::lock_guard examine_lock(examine_mutex_);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_s();
   struct ChangedTile {
     fusion::TileKey key;
     std::int64_t examined_stamp_ns;  // the tile's newest stamp at the previous examination
@@ -171,6 +179,7 @@ void AnomalyPublisher::examine(bool all) {
   }
   const anomaly::ExaminationWork work = detector_->update();
   const auto t2 = std::chrono::steady_clock::now();
+  const double cpu_s = thread_cpu_s() - cpu0;  // the thread is niced: on a busy rig its wall time is longer
   // The tracker matches what changed against what it holds there.
   anomaly::TrackerUpdate update;
   if (!detector_->changed_region().empty()) {
@@ -179,11 +188,13 @@ void AnomalyPublisher::examine(bool all) {
       if (const anomaly::TrackedAnomaly* t = tracker_.find(id)) write(*t);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  spdlog::debug("anomaly: {} tiles ({} voxels, {} changed) copied in {:.3f} s, examined in {:.3f} s ({} cells "
-                "refitted, {} voxels re-examined): {} anomalies changed, {} dropped, {} tracked",
+  spdlog::debug("anomaly: {} tiles ({} voxels, {} changed) copied in {:.3f} s, examined in {:.3f} s (CPU {:.3f} s "
+                "with the copy; {} cells refitted, {} backgrounds, {} voxels re-examined, {} re-clustered): {} "
+                "anomalies changed, {} dropped, {} tracked",
                 changed.size(), records, work.changed_voxels, std::chrono::duration<double>(t1 - t0).count(),
-                std::chrono::duration<double>(t2 - t1).count(), work.refitted_cells, work.reexamined_voxels,
-                update.changed.size(), update.dropped.size(), tracker_.tracked().size());
+                std::chrono::duration<double>(t2 - t1).count(), cpu_s, work.refitted_cells, work.background_patches,
+                work.reexamined_voxels, work.reclustered_voxels, update.changed.size(), update.dropped.size(),
+                tracker_.tracked().size());
   std::lock_guard lock(counters_mutex_);
   ++counters_.examinations;
   counters_.tracked = tracker_.tracked().size();

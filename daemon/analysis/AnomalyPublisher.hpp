@@ -2,11 +2,13 @@
 // Live thermal anomalies (issue 13 §5, §8): every anomaly.interval_s this thread looks at which map tiles have
 // new observations (their latest stamp moved), copies those tiles' voxels under the fusion stage's map lock,
 // and hands them to one common/anomaly IncrementalAnomalyDetector that holds the whole map: it re-examines
-// only what the changed voxels affect, and its result equals a full examination of the map. AnomalyTracker
-// gives each anomaly a stable id across examinations (matched in the region where anomalies changed), and
-// every new or re-measured one is written to thermolio/anomaly (reliable, transient local: a viewer that
-// joins late gets the current set). finish() examines once more whatever changed since. The thread runs at
-// a raised niceness so the LIO and the fusion come first on a loaded rig.
+// only what the changed voxels affect, and its result equals a full examination of the map as copied. The
+// cost of an examination follows the voxels observed since the last one (the camera's footprint over
+// interval_s, and 2 m around it: the backgrounds' reach), not the map's size. AnomalyTracker gives each
+// anomaly a stable id across examinations (matched in the region where anomalies changed), and every new or
+// re-measured one is written to thermolio/anomaly (reliable, transient local: a viewer that joins late gets
+// the current set). finish() examines once more whatever changed since. The thread runs at a raised
+// niceness so the LIO and the fusion come first on a loaded rig.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>

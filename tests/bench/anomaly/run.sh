@@ -49,18 +49,20 @@ echo "live, the demo walk replayed as recorded, anomaly.interval_s=$live_interva
   --set "anomaly.interval_s=$live_interval_s" > "$work/live-daemon.log" 2>&1
 python3 - "$work/live-daemon.log" <<'PY'
 import re, sys
-rows = [(int(m.group(1)), int(m.group(2)), float(m.group(3)) + float(m.group(4)))
-        for m in re.finditer(r"anomaly: \d+ tiles \((\d+) voxels, (\d+) changed\) copied in ([0-9.]+) s, examined in ([0-9.]+) s",
-                             open(sys.argv[1]).read())]
+rows = [(int(m.group(1)), int(m.group(2)), float(m.group(3)) + float(m.group(4)), float(m.group(5)))
+        for m in re.finditer(r"anomaly: \d+ tiles \((\d+) voxels, (\d+) changed\) copied in ([0-9.]+) s, "
+                             r"examined in ([0-9.]+) s \(CPU ([0-9.]+) s", open(sys.argv[1]).read())]
 if not rows:
     sys.exit("no examinations in the daemon's log")
 def q(values, f):
     values = sorted(values)
     return values[int(f * (len(values) - 1))]
-copied, changed, seconds = zip(*rows)
+rows = rows[:-1]  # the last is finish()'s, matching every tile again
+copied, changed, seconds, cpu = zip(*rows)
 print(f"  {len(rows)} examinations; voxels copied (whole changed tiles) median {q(copied, .5)}, changed median "
-      f"{q(changed, .5)} p90 {q(changed, .9)} max {max(changed)}; ms median {1e3 * q(seconds, .5):.1f} "
-      f"p90 {1e3 * q(seconds, .9):.1f} max {1e3 * max(seconds):.1f}")
+      f"{q(changed, .5)} p90 {q(changed, .9)} max {max(changed)}; wall ms median {1e3 * q(seconds, .5):.1f} "
+      f"p90 {1e3 * q(seconds, .9):.1f} max {1e3 * max(seconds):.1f}; CPU ms median {1e3 * q(cpu, .5):.1f} "
+      f"p90 {1e3 * q(cpu, .9):.1f} max {1e3 * max(cpu):.1f}")
 PY
 
 echo
