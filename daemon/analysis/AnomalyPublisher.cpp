@@ -116,16 +116,18 @@ void AnomalyPublisher::examine(bool all) {
   std::vector<ChangedTile> changed;
   double voxel_size_m = 0.02;
   std::int64_t latest_stamp_ns = 0;  // data time (a replay's, not the wall clock's): when it was seen
-  // The voxels of the tiles with new observations (their latest stamp moved), copied under the map's lock.
+  // The voxels of the tiles with new observations (their latest stamp moved) or otherwise changed (their
+  // revision moved: a cleared map empties tiles without new stamps), copied under the map's lock.
   stage_.read_map([&](const fusion::ThermalVoxelMap& map) {
     voxel_size_m = map.config().voxel_size_m;
     for (const fusion::TileKey& key : map.tiles()) {
       const std::int64_t stamp = map.tile_stamp_ns(key);
-      auto [it, inserted] = seen_stamps_.try_emplace(key, 0);
-      if (all || stamp > it->second) {
-        changed.push_back({key, inserted ? std::numeric_limits<std::int64_t>::min() : it->second, map.tile_voxels(key)});
+      const std::uint64_t revision = map.tile_revision(key);
+      auto [it, inserted] = seen_tiles_.try_emplace(key, SeenTile{std::numeric_limits<std::int64_t>::min(), 0});
+      if (all || inserted || stamp > it->second.stamp_ns || revision != it->second.revision) {
+        changed.push_back({key, it->second.stamp_ns, map.tile_voxels(key)});
         latest_stamp_ns = std::max(latest_stamp_ns, stamp);
-        it->second = stamp;
+        it->second = {stamp, revision};
       }
     }
   });

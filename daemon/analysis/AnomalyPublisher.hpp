@@ -63,7 +63,11 @@ class AnomalyPublisher {
   dds::Writer<thermolio_msg_Anomaly> writer_;
   std::mutex examine_mutex_;  // one examination at a time; guards what follows up to counters_mutex_
   anomaly::AnomalyTracker tracker_;
-  std::map<fusion::TileKey, std::int64_t> seen_stamps_;  // newest observation stamp examined, per tile
+  struct SeenTile {
+    std::int64_t stamp_ns;  // newest observation stamp examined
+    std::uint64_t revision;
+  };
+  std::map<fusion::TileKey, SeenTile> seen_tiles_;
   std::optional<anomaly::IncrementalAnomalyDetector> detector_;  // from the first examination (voxel size)
   // Per tile, the detector index of each of its voxels (by voxel_id); indices of voxels gone are reused.
   std::map<fusion::TileKey, std::unordered_map<std::uint64_t, std::uint32_t>> tile_indices_;
