@@ -3,8 +3,9 @@
 // step also observes again a share of what is already there (the voxel's mean position, temperature, scatter
 // and count move). On the way a cold patch appears and then grows, a window (a sharp-edged cold rectangle,
 // set aside as a reflection, which takes the second pass) comes into view, part of the wall warms as the sun
-// reaches it, and some voxels go. The full examination is a fresh detector fed the same voxels in another
-// order; the two must report the same anomalies, set-asides and dT map.
+// reaches it, and some voxels go. The patch grows into a cold strip the camera does not see again then. The
+// full examination is a fresh detector fed the same voxels in another order; the two must report the same
+// anomalies, set-asides and dT map.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,6 +33,8 @@ double wall_temperature(double y, double z, int step) {
     const double radius = step >= 5 ? 0.4 : 0.25;
     t += -1.2 * smoothstep_weight(std::hypot(y - 1.0, z - 1.2), radius, 0.15);
   }
+  // A cold strip just above the patch, apart from it until the patch has grown into it: their regions join.
+  if (y >= 0.85 && y <= 1.15 && z >= 1.64 && z <= 1.9) t -= 1.0;
   if (y >= 2.6 && y <= 3.5 && z >= 0.6 && z <= 1.4) t = 17.0;  // the window mirrors the sky
   const double crack = std::abs((y - 3.8) - 0.1 * (z - 1.0));
   if (z > 0.5 && z < 1.7 && crack < 0.02) t -= 0.8;
@@ -170,7 +173,8 @@ TEST(IncrementalAnomalyDetector, EqualsAFullExaminationAfterEveryStepOfAGrowingM
     // step 6 the warmed end of the wall.
     const auto seen = [&](const Eigen::Vector2d& yz) {
       if (yz.x() >= revealed_y - 1.0) return true;
-      if ((step == 3 || step == 5) && (yz - Eigen::Vector2d(1.0, 1.2)).norm() < 0.7) return true;
+      // (not the strip above it: the grown patch reaches an untouched region)
+      if ((step == 3 || step == 5) && (yz - Eigen::Vector2d(1.0, 1.2)).norm() < 0.7 && yz.y() < 1.64) return true;
       return step == 6 && yz.x() < 1.8;
     };
     for (std::uint32_t i : grow(m, revealed_y, step, seen)) incremental.set(i, m.voxels[i]);
@@ -192,7 +196,7 @@ TEST(IncrementalAnomalyDetector, EqualsAFullExaminationAfterEveryStepOfAGrowingM
     }
     const Anomaly* patch = nullptr;
     for (const Anomaly& a : r.anomalies)
-      if ((a.centroid_m - Eigen::Vector3d(0, 1.0, 1.2)).norm() < 0.05) patch = &a;
+      if ((a.centroid_m - Eigen::Vector3d(0, 1.0, 1.2)).norm() < 0.3) patch = &a;
     patch_area_per_step.push_back(patch ? patch->area_m2 : 0.0);
   }
   // The comparisons above were of something: the patch shows up and grows, the window is set aside, the
@@ -241,6 +245,39 @@ TEST(IncrementalAnomalyDetector, ReportsTheRegionWhereAnomaliesChanged) {
     patch_inside = patch_inside || box.contains(Eigen::Vector3d(box.center().x(), 1.0, 1.2));
   }
   EXPECT_TRUE(patch_inside);
+}
+
+// Two cold rectangles a voxel apart, the gap on a cell boundary: when the gap's voxels turn cold the cell
+// holding them is examined again, the rectangle beyond the boundary is not (its background does not move),
+// and its region must still join the new one.
+TEST(IncrementalAnomalyDetector, ARegionNotTouchedJoinsTheOneThatChanged) {
+  std::vector<SurfaceVoxel> voxels;
+  std::mt19937 rng(4);
+  std::normal_distribution<float> noise(0.0f, 0.03f);
+  std::vector<std::uint32_t> gap;
+  for (double y = 0.01; y < 3.0; y += kVoxel)
+    for (double z = 0.01; z < 2.0; z += kVoxel) {
+      float t = 20.0f + noise(rng);
+      const bool in_z = z > 1.0 && z < 1.3;
+      if (in_z && ((y > 0.1 && y < 0.48) || (y > 0.5 && y < 0.9))) t -= 1.0f;
+      if (in_z && std::abs(y - 0.49) < 0.005) gap.push_back(static_cast<std::uint32_t>(voxels.size()));
+      voxels.push_back({Eigen::Vector3f(0.0f, float(y), float(z)), t, 0.03f, 3});
+    }
+  ASSERT_FALSE(gap.empty());
+  IncrementalAnomalyDetector incremental(AnomalyConfig{}, kVoxel);
+  for (std::uint32_t i = 0; i < voxels.size(); ++i) incremental.set(i, voxels[i]);
+  incremental.update();
+  const std::size_t apart = incremental.result().set_aside.size() + incremental.result().anomalies.size();
+  for (std::uint32_t i : gap) {
+    voxels[i].temperature_c -= 1.0f;
+    incremental.set(i, voxels[i]);
+  }
+  const ExaminationWork work = incremental.update();
+  EXPECT_LT(work.reexamined_voxels, voxels.size()) << "the far rectangle was not examined again";
+  const DetectionResult r = incremental.result();
+  const DetectionResult full = AnomalyDetector(AnomalyConfig{}, kVoxel).detect(voxels);
+  expect_same(r, full, 1);
+  EXPECT_LT(r.set_aside.size() + r.anomalies.size(), apart) << "the two rectangles are one region now";
 }
 
 TEST(IncrementalAnomalyDetector, RefusesAPositionWithoutAKey) {
