@@ -19,11 +19,16 @@ namespace thermolio::anomaly {
 
 std::string_view to_string(AnomalyKind kind) {
   switch (kind) {
-    case AnomalyKind::kMoisture: return "moisture";
-    case AnomalyKind::kCrack: return "crack";
-    case AnomalyKind::kDelamination: return "delamination";
-    case AnomalyKind::kThermalBridge: return "thermal_bridge";
-    case AnomalyKind::kUnknown: break;
+    case AnomalyKind::kMoisture:
+      return "moisture";
+    case AnomalyKind::kCrack:
+      return "crack";
+    case AnomalyKind::kDelamination:
+      return "delamination";
+    case AnomalyKind::kThermalBridge:
+      return "thermal_bridge";
+    case AnomalyKind::kUnknown:
+      break;
   }
   return "unknown";
 }
@@ -32,7 +37,8 @@ namespace {
 
 using geometry::VoxelKey;
 constexpr std::int32_t kNone = -1;
-constexpr double kGrowFraction = 0.25;  // clusters grow down to this fraction of their peak (edge width: 25..75 %)
+constexpr double kGrowFraction =
+    0.25;  // clusters grow down to this fraction of their peak (edge width: 25..75 %)
 constexpr std::size_t kMinCoreVoxels = 4;
 // The patches are also indexed by blocks of this many cells per axis: a background gathers its patches from
 // a few blocks instead of looking up every cell of its sphere.
@@ -100,7 +106,7 @@ struct IncrementalAnomalyDetector::State {
   std::vector<float> reflection1, reflection2;
   std::vector<std::uint32_t> visit_stamp;  // scratch: visited in this stage when == stamp
   std::uint32_t stamp = 0;
-  std::vector<std::int32_t> owner;  // scratch for clustering, kNone between uses
+  std::vector<std::int32_t> owner;         // scratch for clustering, kNone between uses
   std::size_t count = 0, index_bound = 0;  // voxels held; 1 + the largest index set
   // Changes not yet examined.
   std::vector<std::uint8_t> pending_kind;  // 0 none, 1 set, 2 erase
@@ -221,7 +227,8 @@ IncrementalAnomalyDetector::State::State(const AnomalyConfig& c, double voxel_m)
 void IncrementalAnomalyDetector::State::grow_to(std::size_t needed) {
   index_bound = std::max(index_bound, needed);
   if (needed <= voxel.size()) return;
-  const std::size_t n = std::max(needed, voxel.size() + voxel.size() / 2);  // a slack: one resize, not one a voxel
+  const std::size_t n =
+      std::max(needed, voxel.size() + voxel.size() / 2);  // a slack: one resize, not one a voxel
   voxel.resize(n);
   alive.resize(n, 0), edge.resize(n, 0), clutter_counted.resize(n, 0), reflection_counted.resize(n, 0);
   next_in_key.resize(n, kNone), patch_of.resize(n, kNone);
@@ -395,7 +402,8 @@ void IncrementalAnomalyDetector::State::refit(std::vector<std::uint32_t>& refit_
         patch.members.push_back(cell.voxels[m]);
         patch_of[cell.voxels[m]] = static_cast<std::int32_t>(id);
       }
-      const VoxelKey b{floor_div(key.x, kBlockCells), floor_div(key.y, kBlockCells), floor_div(key.z, kBlockCells)};
+      const VoxelKey b{floor_div(key.x, kBlockCells), floor_div(key.y, kBlockCells),
+                       floor_div(key.z, kBlockCells)};
       const auto [index, created] = blocks.insert(b);
       if (created) blocks[index].clear();
       blocks[index].push_back(id);
@@ -468,7 +476,8 @@ void IncrementalAnomalyDetector::State::mark_edges(std::uint32_t cell_index) {
         if (q == kNone || q == id) continue;
         const geometry::Plane& other = patches[static_cast<std::size_t>(q)].plane;
         const bool same_orientation = std::abs(other.normal.dot(patch.plane.normal)) >= cos_same;
-        const bool same_offset = std::abs(other.signed_distance_m(patch.plane.centroid_m)) <= config.same_surface_offset_m;
+        const bool same_offset =
+            std::abs(other.signed_distance_m(patch.plane.centroid_m)) <= config.same_surface_offset_m;
         if (!(same_orientation && same_offset)) others.push_back(static_cast<std::uint32_t>(q));
       }
     }
@@ -479,7 +488,8 @@ void IncrementalAnomalyDetector::State::mark_edges(std::uint32_t cell_index) {
       for (std::uint32_t q : others) {
         const Patch& other = patches[q];
         if (std::abs(other.plane.signed_distance_m(x)) > margin) continue;
-        const Eigen::Vector3d lo = geometry::voxel_centre(other.cell, cell_size_m).array() - 0.5 * cell_size_m - margin;
+        const Eigen::Vector3d lo =
+            geometry::voxel_centre(other.cell, cell_size_m).array() - 0.5 * cell_size_m - margin;
         const Eigen::Vector3d hi = lo.array() + cell_size_m + 2 * margin;
         if ((x.array() >= lo.array()).all() && (x.array() <= hi.array()).all()) {
           edge[v] = 1;
@@ -506,7 +516,8 @@ bool IncrementalAnomalyDetector::State::remeasure(std::uint32_t id, int p) {
     mad = median_of(values);
   }
   ++work.remeasured_patches;
-  const bool changed = examined != patch.examined[p] || !same(median, patch.median[p]) || !same(mad, patch.mad[p]);
+  const bool changed =
+      examined != patch.examined[p] || !same(median, patch.median[p]) || !same(mad, patch.mad[p]);
   patch.examined[p] = examined, patch.median[p] = median, patch.mad[p] = mad;
   return changed;
 }
@@ -559,7 +570,8 @@ bool IncrementalAnomalyDetector::State::examine(std::uint32_t i, int p, bool for
   if (!forced && examined == ps.examined[i] && same(residual, ps.residual[i]) && same(noise, ps.noise[i]) &&
       same(background_c, ps.background[i]))
     return false;
-  if (p == 1 && examined != ps.examined[i] && id != kNone) patches[static_cast<std::size_t>(id)].area_stale = true;
+  if (p == 1 && examined != ps.examined[i] && id != kNone)
+    patches[static_cast<std::size_t>(id)].area_stale = true;
   ps.examined[i] = examined, ps.residual[i] = residual, ps.noise[i] = noise, ps.background[i] = background_c;
   return true;
 }
@@ -574,8 +586,10 @@ void IncrementalAnomalyDetector::State::discard(std::uint32_t id, int p, std::ve
       seeds.push_back(v);
     }
   for (std::uint32_t v : region.marked) {
-    if (p == 0) touch_reflection1(v), reflection1[v] = kNaN;
-    else reflection2[v] = kNaN;
+    if (p == 0)
+      touch_reflection1(v), reflection1[v] = kNaN;
+    else
+      reflection2[v] = kNaN;
     if (alive[v]) count_reflection(v, !std::isnan(reflection1[v]) || !std::isnan(reflection2[v]));
   }
   for (std::uint32_t c : region.candidates) {
@@ -596,8 +610,8 @@ void IncrementalAnomalyDetector::State::cluster(std::uint32_t id, int p) {
   const Pass& e = pass[p];
   work.reclustered_voxels += region.voxels.size();
   const auto significant = [&](std::uint32_t i) {
-    return e.examined[i] &&
-           std::abs(e.residual[i]) >= std::max<double>(config.min_detection_delta_c, config.detection_sigma * e.noise[i]);
+    return e.examined[i] && std::abs(e.residual[i]) >= std::max<double>(config.min_detection_delta_c,
+                                                                        config.detection_sigma * e.noise[i]);
   };
   std::vector<std::uint32_t> seeds;
   for (std::uint32_t i : region.voxels)
@@ -642,7 +656,8 @@ void IncrementalAnomalyDetector::State::cluster(std::uint32_t id, int p) {
       const std::uint32_t i = queue.front();
       queue.pop_front();
       for_each_neighbour(i, [&](std::uint32_t j) {
-        if (p == 1 && !std::isnan(reflection1[j]) && std::abs(reflection1[j]) > std::abs(touched_reflection_c))
+        if (p == 1 && !std::isnan(reflection1[j]) &&
+            std::abs(reflection1[j]) > std::abs(touched_reflection_c))
           touched_reflection_c = reflection1[j];
         if (owner[j] == kNone && e.examined[j] && same_sign(j) && std::abs(e.residual[j]) >= grow_threshold) {
           owner[j] = cluster_id;
@@ -654,17 +669,20 @@ void IncrementalAnomalyDetector::State::cluster(std::uint32_t id, int p) {
     ++cluster_id;
     const std::int32_t seed_patch = patch_of[seed];
     const std::optional<Eigen::Vector3d> seed_normal =
-        seed_patch == kNone ? std::nullopt
-                            : std::optional<Eigen::Vector3d>(patches[static_cast<std::size_t>(seed_patch)].plane.normal);
-    std::optional<Anomaly> measured = measure_cluster(grown, e.residual, e.noise, e.background, voxel, seed_normal,
-                                                      seed, peak, config, voxel_size_m);
+        seed_patch == kNone
+            ? std::nullopt
+            : std::optional<Eigen::Vector3d>(patches[static_cast<std::size_t>(seed_patch)].plane.normal);
+    std::optional<Anomaly> measured = measure_cluster(grown, e.residual, e.noise, e.background, voxel,
+                                                      seed_normal, seed, peak, config, voxel_size_m);
     if (!measured) continue;
     Anomaly& a = *measured;
-    if (a.kind == AnomalyKind::kCrack ? a.length_m < config.min_crack_length_m : a.area_m2 < config.min_report_area_m2)
+    if (a.kind == AnomalyKind::kCrack ? a.length_m < config.min_crack_length_m
+                                      : a.area_m2 < config.min_report_area_m2)
       continue;
     if (std::abs(a.delta_temperature_c) > config.max_defect_delta_c) {
-      region.set_aside.push_back({a.centroid_m, a.area_m2, a.delta_temperature_c, a.edge_width_m,
-                                  "stronger than a material defect: a sun and shade boundary or a heat source"});
+      region.set_aside.push_back(
+          {a.centroid_m, a.area_m2, a.delta_temperature_c, a.edge_width_m,
+           "stronger than a material defect: a sun and shade boundary or a heat source"});
       continue;
     }
     // Heat spreads in a material, so a defect's contrast fades over centimetres; a sharp edge belongs to a
@@ -675,14 +693,17 @@ void IncrementalAnomalyDetector::State::cluster(std::uint32_t id, int p) {
                                     (touched_reflection_c > 0) == warm &&
                                     std::abs(a.delta_temperature_c) >= 0.5 * std::abs(touched_reflection_c);
     if (sharp || rest_of_reflection) {
-      region.set_aside.push_back({a.centroid_m, a.area_m2, a.delta_temperature_c, a.edge_width_m,
-                                  sharp_and_large      ? "large region with a sharp edge: a reflection (glass, metal)"
-                                  : rest_of_reflection ? "the rest of a reflection next to it"
-                                                       : "a sharp edge: a reflection or a shadow, not a material defect"});
+      region.set_aside.push_back(
+          {a.centroid_m, a.area_m2, a.delta_temperature_c, a.edge_width_m,
+           sharp_and_large      ? "large region with a sharp edge: a reflection (glass, metal)"
+           : rest_of_reflection ? "the rest of a reflection next to it"
+                                : "a sharp edge: a reflection or a shadow, not a material defect"});
       if (sharp_and_large || rest_of_reflection)
         for (std::uint32_t i : grown) {
-          if (p == 0) touch_reflection1(i), reflection1[i] = static_cast<float>(a.delta_temperature_c);
-          else reflection2[i] = static_cast<float>(a.delta_temperature_c);
+          if (p == 0)
+            touch_reflection1(i), reflection1[i] = static_cast<float>(a.delta_temperature_c);
+          else
+            reflection2[i] = static_cast<float>(a.delta_temperature_c);
           region.marked.push_back(i);
           count_reflection(i, true);
         }
@@ -806,7 +827,8 @@ void IncrementalAnomalyDetector::State::run_pass(int p, const std::vector<std::u
     const bool warm = pass[p].residual[seed] > 0;
     for (std::size_t k = 0; k < voxels.size(); ++k)
       for_each_neighbour(voxels[k], [&](std::uint32_t j) {
-        if (!active(j, p) || (pass[p].residual[j] > 0) != warm || pass[p].region[j] == static_cast<std::int32_t>(id))
+        if (!active(j, p) || (pass[p].residual[j] > 0) != warm ||
+            pass[p].region[j] == static_cast<std::int32_t>(id))
           return;
         // An untouched region joins this one: forget what it gave, it is clustered again as part of this.
         if (pass[p].region[j] != kNone) discard(static_cast<std::uint32_t>(pass[p].region[j]), p, seeds);
@@ -860,7 +882,8 @@ ExaminationWork IncrementalAnomalyDetector::State::update() {
       for (int dy = -r; dy <= r; ++dy)
         for (int dz = -r; dz <= r; ++dz) {
           const auto n = cells.find(k + VoxelKey{dx, dy, dz});
-          if (n != geometry::VoxelGrid<Cell>::kNone && !cells[n].nearby) cells[n].nearby = true, nearby_cells.push_back(n);
+          if (n != geometry::VoxelGrid<Cell>::kNone && !cells[n].nearby)
+            cells[n].nearby = true, nearby_cells.push_back(n);
         }
   }
   for (std::uint32_t c : nearby_cells) mark_edges(c);
@@ -880,9 +903,11 @@ ExaminationWork IncrementalAnomalyDetector::State::update() {
       if (!candidate.alive) continue;
       const VoxelKey lo = key_of(candidate.anomaly.min_m.cast<float>(), reflection_cell_m);
       const VoxelKey hi = key_of(candidate.anomaly.max_m.cast<float>(), reflection_cell_m);
-      const bool affected = std::any_of(toggled_reflection_cells.begin(), toggled_reflection_cells.end(), [&](const VoxelKey& k) {
-        return k.x >= lo.x - 2 && k.x <= hi.x + 2 && k.y >= lo.y - 2 && k.y <= hi.y + 2 && k.z >= lo.z - 2 && k.z <= hi.z + 2;
-      });
+      const bool affected = std::any_of(toggled_reflection_cells.begin(), toggled_reflection_cells.end(),
+                                        [&](const VoxelKey& k) {
+                                          return k.x >= lo.x - 2 && k.x <= hi.x + 2 && k.y >= lo.y - 2 &&
+                                                 k.y <= hi.y + 2 && k.z >= lo.z - 2 && k.z <= hi.z + 2;
+                                        });
       if (!affected) continue;
       const bool near = near_reflection(candidate.anomaly);
       if (near == candidate.near_reflection) continue;
@@ -893,7 +918,8 @@ ExaminationWork IncrementalAnomalyDetector::State::update() {
   for (const Candidate& candidate : candidates)
     if (candidate.alive && !candidate.near_reflection) reported.push_back(candidate.anomaly);
   std::sort(reported.begin(), reported.end(), [](const Anomaly& x, const Anomaly& y) {
-    const double sx = std::abs(x.peak_delta_temperature_c) * x.area_m2, sy = std::abs(y.peak_delta_temperature_c) * y.area_m2;
+    const double sx = std::abs(x.peak_delta_temperature_c) * x.area_m2,
+                 sy = std::abs(y.peak_delta_temperature_c) * y.area_m2;
     if (sx != sy) return sx > sy;
     return position_before(x.centroid_m.cast<float>(), y.centroid_m.cast<float>());
   });
@@ -921,7 +947,8 @@ IncrementalAnomalyDetector::IncrementalAnomalyDetector(const AnomalyConfig& conf
 
 IncrementalAnomalyDetector::~IncrementalAnomalyDetector() = default;
 IncrementalAnomalyDetector::IncrementalAnomalyDetector(IncrementalAnomalyDetector&&) noexcept = default;
-IncrementalAnomalyDetector& IncrementalAnomalyDetector::operator=(IncrementalAnomalyDetector&&) noexcept = default;
+IncrementalAnomalyDetector& IncrementalAnomalyDetector::operator=(IncrementalAnomalyDetector&&) noexcept =
+    default;
 
 void IncrementalAnomalyDetector::set(std::uint32_t index, const SurfaceVoxel& voxel) {
   State& s = *state_;
@@ -930,7 +957,8 @@ void IncrementalAnomalyDetector::set(std::uint32_t index, const SurfaceVoxel& vo
   if (s.config.edge_margin_m > 0) finest_m = std::min(finest_m, s.config.edge_margin_m);
   const Eigen::Vector3d p = voxel.position_m.cast<double>();
   if (!p.allFinite() || !geometry::has_voxel_key(Eigen::Vector3d(p / finest_m)))
-    throw std::invalid_argument("AnomalyDetector: voxel " + std::to_string(index) + " has no usable position");
+    throw std::invalid_argument("AnomalyDetector: voxel " + std::to_string(index) +
+                                " has no usable position");
   s.grow_to(std::size_t{index} + 1);
   if (s.pending_kind[index] == 0) {
     if (s.alive[index] && s.voxel[index] == voxel) return;
@@ -966,7 +994,8 @@ DetectionResult IncrementalAnomalyDetector::result() const {
   r.anomalies = s.reported;
   for (int p = 0; p < 2; ++p)
     for (const State::Region& region : s.regions[p])
-      if (region.alive) r.set_aside.insert(r.set_aside.end(), region.set_aside.begin(), region.set_aside.end());
+      if (region.alive)
+        r.set_aside.insert(r.set_aside.end(), region.set_aside.begin(), region.set_aside.end());
   for (const State::Candidate& c : s.candidates)
     if (c.alive && c.near_reflection)
       r.set_aside.push_back({c.anomaly.centroid_m, c.anomaly.area_m2, c.anomaly.delta_temperature_c,

@@ -55,13 +55,13 @@ struct DetectionResult {
 
 // What one IncrementalAnomalyDetector::update() did (the benchmark prints it).
 struct ExaminationWork {
-  std::size_t changed_voxels = 0;       // set() or erase()d since the last update
-  std::size_t refitted_cells = 0;       // cells whose planes were fitted again
-  std::size_t remeasured_patches = 0;   // patch medians measured again, both passes
-  std::size_t background_patches = 0;   // backgrounds recomputed, both passes
-  std::size_t reexamined_voxels = 0;    // voxels whose dT was recomputed, both passes
-  std::size_t reclustered_voxels = 0;   // voxels of the regions clustered again, both passes
-  std::size_t anomalies_changed = 0;    // reported anomalies that appeared, went or were measured again
+  std::size_t changed_voxels = 0;      // set() or erase()d since the last update
+  std::size_t refitted_cells = 0;      // cells whose planes were fitted again
+  std::size_t remeasured_patches = 0;  // patch medians measured again, both passes
+  std::size_t background_patches = 0;  // backgrounds recomputed, both passes
+  std::size_t reexamined_voxels = 0;   // voxels whose dT was recomputed, both passes
+  std::size_t reclustered_voxels = 0;  // voxels of the regions clustered again, both passes
+  std::size_t anomalies_changed = 0;   // reported anomalies that appeared, went or were measured again
 };
 
 class IncrementalAnomalyDetector {

@@ -19,13 +19,14 @@ namespace thermolio::anomaly {
 std::optional<Anomaly> measure_cluster(std::span<const std::uint32_t> grown, std::span<const float> residual,
                                        std::span<const float> noise, std::span<const float> background,
                                        std::span<const SurfaceVoxel> voxels,
-                                       const std::optional<Eigen::Vector3d>& seed_patch_normal, std::uint32_t seed,
-                                       double peak, const AnomalyConfig& config, double voxel_size_m);
+                                       const std::optional<Eigen::Vector3d>& seed_patch_normal,
+                                       std::uint32_t seed, double peak, const AnomalyConfig& config,
+                                       double voxel_size_m);
 
 // Area of points on a plane (u, v: its axes): the cells of edge cell_m they fall in, after a closing (the
 // LiDAR's scan lines leave gaps of a cell or two between the voxels of a surface seen once).
-double area_on_plane(std::span<const Eigen::Vector3d> points, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
-                     double cell_m);
+double area_on_plane(std::span<const Eigen::Vector3d> points, const Eigen::Vector3d& u,
+                     const Eigen::Vector3d& v, double cell_m);
 
 // The q-quantile (0..1) of `values` (by rank, no interpolation); 0 for none.
 double quantile(std::vector<double> values, double q);

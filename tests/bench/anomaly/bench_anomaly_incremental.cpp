@@ -31,7 +31,8 @@ using thermolio::anomaly::SurfaceVoxel;
 constexpr double kVoxel = 0.02, kHeight = 3.0, kWidth = 2.0;
 
 struct Corridor {
-  // Voxels in the order the walk reveals them: per 2 cm slice along x, the left wall, the right wall, the floor.
+  // Voxels in the order the walk reveals them: per 2 cm slice along x, the left wall, the right wall, the
+  // floor.
   std::vector<SurfaceVoxel> voxels;
   std::vector<std::uint32_t> slice_start;  // first voxel of each slice
   std::mt19937 rng{5};
@@ -49,7 +50,8 @@ struct Corridor {
     return sign * 1.2 * t * t * (3 - 2 * t);
   }
   float temperature(const Eigen::Vector3f& p) const {
-    if (p.z() < 0.01f && p.y() > 0.01f && p.y() < kWidth - 0.01) return 16.0f + float(defect(p.x(), p.y(), 2));
+    if (p.z() < 0.01f && p.y() > 0.01f && p.y() < kWidth - 0.01)
+      return 16.0f + float(defect(p.x(), p.y(), 2));
     return 20.0f + float(defect(p.x(), p.z(), p.y() < 1.0f ? 0 : 1));
   }
   void reveal_to(double x_end) {
@@ -72,7 +74,8 @@ struct Corridor {
     const auto s0 = static_cast<std::size_t>(std::max(0.0, x0 / kVoxel));
     const auto s1 = std::min(slice_start.size(), static_cast<std::size_t>(x1 / kVoxel));
     for (std::size_t s = s0; s < s1; ++s) {
-      const std::uint32_t end = s + 1 < slice_start.size() ? slice_start[s + 1] : static_cast<std::uint32_t>(voxels.size());
+      const std::uint32_t end =
+          s + 1 < slice_start.size() ? slice_start[s + 1] : static_cast<std::uint32_t>(voxels.size());
       for (std::uint32_t i = slice_start[s]; i < end; ++i) {
         SurfaceVoxel& v = voxels[i];
         const float n = static_cast<float>(v.observations);
@@ -109,16 +112,22 @@ int main(int argc, char** argv) {
   double step_m = 0.1, view_m = 1.0;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
-    if (key == "--sizes") sizes = parse_sizes(argv[a + 1]);
-    else if (key == "--updates") updates = std::atoi(argv[a + 1]);
-    else if (key == "--step-m") step_m = std::atof(argv[a + 1]);
-    else if (key == "--view-m") view_m = std::atof(argv[a + 1]);
-    else return std::fprintf(stderr, "unknown option %s\n", argv[a]), 2;
+    if (key == "--sizes")
+      sizes = parse_sizes(argv[a + 1]);
+    else if (key == "--updates")
+      updates = std::atoi(argv[a + 1]);
+    else if (key == "--step-m")
+      step_m = std::atof(argv[a + 1]);
+    else if (key == "--view-m")
+      view_m = std::atof(argv[a + 1]);
+    else
+      return std::fprintf(stderr, "unknown option %s\n", argv[a]), 2;
   }
   std::printf("load average: %s\n", thermolio::bench::load_average().c_str());
-  std::printf("corridor walk: %.2f m per update, the last %.2f m observed again each update\n", step_m, view_m);
-  std::printf("%9s %9s | %8s %8s %8s %8s | %9s %8s %9s %6s | %9s %9s\n", "voxels", "changed", "med_ms", "p90_ms",
-              "max_ms", "cpu_ms", "reexamin", "bg", "reclust", "anom", "grow_s", "grow_cpu");
+  std::printf("corridor walk: %.2f m per update, the last %.2f m observed again each update\n", step_m,
+              view_m);
+  std::printf("%9s %9s | %8s %8s %8s %8s | %9s %8s %9s %6s | %9s %9s\n", "voxels", "changed", "med_ms",
+              "p90_ms", "max_ms", "cpu_ms", "reexamin", "bg", "reclust", "anom", "grow_s", "grow_cpu");
   Corridor corridor;
   IncrementalAnomalyDetector detector(thermolio::anomaly::AnomalyConfig{}, kVoxel);
   double front_m = 0;
@@ -126,7 +135,8 @@ int main(int argc, char** argv) {
   for (std::size_t target : sizes) {
     // Grow to the size in one examination.
     while (corridor.voxels.size() < target) corridor.reveal_to(front_m += 1.0);
-    for (std::size_t i = held; i < corridor.voxels.size(); ++i) detector.set(static_cast<std::uint32_t>(i), corridor.voxels[i]);
+    for (std::size_t i = held; i < corridor.voxels.size(); ++i)
+      detector.set(static_cast<std::uint32_t>(i), corridor.voxels[i]);
     held = corridor.voxels.size();
     const auto g0 = std::chrono::steady_clock::now();
     const double gc0 = thermolio::bench::thread_cpu_s();
@@ -139,7 +149,8 @@ int main(int argc, char** argv) {
       front_m += step_m;
       corridor.reveal_to(front_m);
       std::vector<std::uint32_t> touched = corridor.observe(front_m - view_m, front_m - step_m);
-      for (std::size_t i = held; i < corridor.voxels.size(); ++i) touched.push_back(static_cast<std::uint32_t>(i));
+      for (std::size_t i = held; i < corridor.voxels.size(); ++i)
+        touched.push_back(static_cast<std::uint32_t>(i));
       held = corridor.voxels.size();
       const auto t0 = std::chrono::steady_clock::now();
       const double c0 = thermolio::bench::thread_cpu_s();
@@ -147,24 +158,27 @@ int main(int argc, char** argv) {
       const thermolio::anomaly::ExaminationWork work = detector.update();
       cpu_ms.push_back(1e3 * (thermolio::bench::thread_cpu_s() - c0));
       wall_ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      changed += work.changed_voxels, reexamined += work.reexamined_voxels, background += work.background_patches;
+      changed += work.changed_voxels, reexamined += work.reexamined_voxels,
+          background += work.background_patches;
       reclustered += work.reclustered_voxels;
     }
     const double n = std::max(1, updates);
-    std::printf("%9zu %9.0f | %8.1f %8.1f %8.1f %8.1f | %9.0f %8.0f %9.0f %6zu | %9.2f %9.2f\n", detector.voxel_count(),
-                changed / n, percentile(wall_ms, 0.5), percentile(wall_ms, 0.9), percentile(wall_ms, 1.0),
-                percentile(cpu_ms, 0.5), reexamined / n, background / n, reclustered / n, detector.anomalies().size(),
-                grow_s, grow_cpu);
+    std::printf("%9zu %9.0f | %8.1f %8.1f %8.1f %8.1f | %9.0f %8.0f %9.0f %6zu | %9.2f %9.2f\n",
+                detector.voxel_count(), changed / n, percentile(wall_ms, 0.5), percentile(wall_ms, 0.9),
+                percentile(wall_ms, 1.0), percentile(cpu_ms, 0.5), reexamined / n, background / n,
+                reclustered / n, detector.anomalies().size(), grow_s, grow_cpu);
     std::fflush(stdout);
   }
   // The same final map examined whole by a fresh detector (what the daemon did every interval before).
   IncrementalAnomalyDetector full(thermolio::anomaly::AnomalyConfig{}, kVoxel);
-  for (std::size_t i = 0; i < corridor.voxels.size(); ++i) full.set(static_cast<std::uint32_t>(i), corridor.voxels[i]);
+  for (std::size_t i = 0; i < corridor.voxels.size(); ++i)
+    full.set(static_cast<std::uint32_t>(i), corridor.voxels[i]);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thermolio::bench::thread_cpu_s();
   full.update();
-  std::printf("full examination of the final %zu voxels: %.2f s (CPU %.2f s), %zu anomalies (incremental: %zu)\n",
-              full.voxel_count(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-              thermolio::bench::thread_cpu_s() - c0, full.anomalies().size(), detector.anomalies().size());
+  std::printf(
+      "full examination of the final %zu voxels: %.2f s (CPU %.2f s), %zu anomalies (incremental: %zu)\n",
+      full.voxel_count(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+      thermolio::bench::thread_cpu_s() - c0, full.anomalies().size(), detector.anomalies().size());
   return 0;
 }

@@ -44,7 +44,7 @@ double wall_temperature(double y, double z, int step) {
 
 struct GrowingMap {
   std::vector<SurfaceVoxel> voxels;
-  std::vector<Eigen::Vector2d> wall_yz;  // NaN x for floor voxels
+  std::vector<Eigen::Vector2d> wall_yz;        // NaN x for floor voxels
   std::vector<std::uint8_t> on_wall, present;  // present: 0 not yet seen, 1 in the map, 2 gone
   std::mt19937 rng{11};
   std::normal_distribution<float> noise{0.0f, 0.04f};
@@ -174,7 +174,8 @@ TEST(IncrementalAnomalyDetector, EqualsAFullExaminationAfterEveryStepOfAGrowingM
     const auto seen = [&](const Eigen::Vector2d& yz) {
       if (yz.x() >= revealed_y - 1.0) return true;
       // (not the strip above it: the grown patch reaches an untouched region)
-      if ((step == 3 || step == 5) && (yz - Eigen::Vector2d(1.0, 1.2)).norm() < 0.7 && yz.y() < 1.64) return true;
+      if ((step == 3 || step == 5) && (yz - Eigen::Vector2d(1.0, 1.2)).norm() < 0.7 && yz.y() < 1.64)
+        return true;
       return step == 6 && yz.x() < 1.8;
     };
     for (std::uint32_t i : grow(m, revealed_y, step, seen)) incremental.set(i, m.voxels[i]);
@@ -212,7 +213,8 @@ TEST(IncrementalAnomalyDetector, EqualsAFullExaminationAfterEveryStepOfAGrowingM
 TEST(IncrementalAnomalyDetector, AnUnchangedMapIsNotExaminedAgain) {
   GrowingMap m;
   IncrementalAnomalyDetector detector(AnomalyConfig{}, kVoxel);
-  for (std::uint32_t i : grow(m, 2.0, 4, [](const Eigen::Vector2d&) { return false; })) detector.set(i, m.voxels[i]);
+  for (std::uint32_t i : grow(m, 2.0, 4, [](const Eigen::Vector2d&) { return false; }))
+    detector.set(i, m.voxels[i]);
   detector.update();
   const std::vector<Anomaly> before = detector.anomalies();
   ASSERT_FALSE(before.empty());
@@ -229,12 +231,15 @@ TEST(IncrementalAnomalyDetector, AnUnchangedMapIsNotExaminedAgain) {
 TEST(IncrementalAnomalyDetector, ReportsTheRegionWhereAnomaliesChanged) {
   GrowingMap m;
   IncrementalAnomalyDetector detector(AnomalyConfig{}, kVoxel);
-  for (std::uint32_t i : grow(m, 4.0, 2, [](const Eigen::Vector2d&) { return false; })) detector.set(i, m.voxels[i]);
+  for (std::uint32_t i : grow(m, 4.0, 2, [](const Eigen::Vector2d&) { return false; }))
+    detector.set(i, m.voxels[i]);
   detector.update();
   // The cold patch appears (step 3's temperatures) around (y, z) = (1.0, 1.2).
   for (std::uint32_t i = 0; i < m.voxels.size(); ++i) {
-    if (m.present[i] != 1 || !m.on_wall[i] || (m.wall_yz[i] - Eigen::Vector2d(1.0, 1.2)).norm() > 0.5) continue;
-    m.voxels[i].temperature_c = float(wall_temperature(m.wall_yz[i].x(), m.wall_yz[i].y(), 3)) + m.noise(m.rng);
+    if (m.present[i] != 1 || !m.on_wall[i] || (m.wall_yz[i] - Eigen::Vector2d(1.0, 1.2)).norm() > 0.5)
+      continue;
+    m.voxels[i].temperature_c =
+        float(wall_temperature(m.wall_yz[i].x(), m.wall_yz[i].y(), 3)) + m.noise(m.rng);
     detector.set(i, m.voxels[i]);
   }
   detector.update();
@@ -282,7 +287,8 @@ TEST(IncrementalAnomalyDetector, ARegionNotTouchedJoinsTheOneThatChanged) {
 
 TEST(IncrementalAnomalyDetector, RefusesAPositionWithoutAKey) {
   IncrementalAnomalyDetector detector(AnomalyConfig{}, kVoxel);
-  EXPECT_THROW(detector.set(0, {Eigen::Vector3f(0, std::nanf(""), 0), 20.0f, 0.0f, 1}), std::invalid_argument);
+  EXPECT_THROW(detector.set(0, {Eigen::Vector3f(0, std::nanf(""), 0), 20.0f, 0.0f, 1}),
+               std::invalid_argument);
   EXPECT_THROW(IncrementalAnomalyDetector(AnomalyConfig{}, 0.0), std::invalid_argument);
 }
 
