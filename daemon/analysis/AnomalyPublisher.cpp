@@ -3,12 +3,14 @@
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <set>
+#include <limits>
+#include <unordered_map>
 
 #include "common/anomaly/AnomalyDetector.hpp"
 #include "common/dds/Message.hpp"
@@ -29,6 +31,12 @@ thermolio_msg_AnomalyKind kind_of(anomaly::AnomalyKind k) {
 }
 
 thermolio_msg_Vector3 vector3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 }  // namespace
 
@@ -56,10 +64,10 @@ void AnomalyPublisher::finish() {
   stop();
   examine(true);
   const AnomalyPublisherCounters c = counters();
-  spdlog::info("anomaly: {} examinations, {} anomalies tracked, {} samples written ({} errors); the last of {} "
-               "voxels took {:.2f} s",
+  spdlog::info("anomaly: {} examinations, {} anomalies tracked, {} samples written ({} errors); the last, of {} "
+               "voxels ({} changed), took {:.3f} s, the longest {:.3f} s",
                c.examinations, c.tracked, c.anomalies_written, c.write_errors, static_cast<std::size_t>(c.last_voxels),
-               c.last_examination_s);
+               static_cast<std::size_t>(c.last_changed_voxels), c.last_examination_s, c.max_examination_s);
 }
 
 AnomalyPublisherCounters AnomalyPublisher::counters() const {
@@ -85,57 +93,117 @@ void AnomalyPublisher::loop() {
   }
 }
 
+// A voxel's identity in its tile: its cell at its own level (the map keys voxels so; a record's mean position
+// lies in its cell), packed with 21 bits an axis (+-1 M cells) and the level.
+std::uint64_t AnomalyPublisher::voxel_id(const fusion::VoxelRecord& r, double map_voxel_size_m) {
+  const double size_m = r.voxel_size_m > 0 ? r.voxel_size_m : map_voxel_size_m;
+  const auto axis = [&](float x) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(double(x) / size_m))) & 0x1FFFFFu;
+  };
+  const std::uint64_t fine = size_m < map_voxel_size_m ? 1 : 0;
+  return (axis(r.position_m.x()) << 43) | (axis(r.position_m.y()) << 22) | (axis(r.position_m.z()) << 1) | fine;
+}
+
 void AnomalyPublisher::examine(bool all) {
   std::lock_guard examine_lock(examine_mutex_);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<fusion::TileKey> changed;
-  std::vector<anomaly::SurfaceVoxel> voxels;
-  double tile_size_m = 4.0, voxel_size_m = 0.02;
+  const double cpu0 = thread_cpu_s();
+  struct ChangedTile {
+    fusion::TileKey key;
+    std::int64_t examined_stamp_ns;  // the tile's newest stamp at the previous examination
+    std::vector<fusion::VoxelRecord> voxels;
+  };
+  std::vector<ChangedTile> changed;
+  double voxel_size_m = 0.02;
   std::int64_t latest_stamp_ns = 0;  // data time (a replay's, not the wall clock's): when it was seen
-  // Which tiles have new observations, then their voxels and their neighbours' (the background's reach).
+  // The voxels of the tiles with new observations (their latest stamp moved) or otherwise changed (their
+  // revision moved: a cleared map empties tiles without new stamps), copied under the map's lock.
   stage_.read_map([&](const fusion::ThermalVoxelMap& map) {
-    tile_size_m = map.tile_size_m();
     voxel_size_m = map.config().voxel_size_m;
     for (const fusion::TileKey& key : map.tiles()) {
       const std::int64_t stamp = map.tile_stamp_ns(key);
-      auto [it, inserted] = seen_stamps_.try_emplace(key, 0);
-      if (all || stamp > it->second) {
-        if (map.tile_voxel_count(key) > 0) changed.push_back(key);
+      const std::uint64_t revision = map.tile_revision(key);
+      auto [it, inserted] = seen_tiles_.try_emplace(key, SeenTile{std::numeric_limits<std::int64_t>::min(), 0});
+      if (all || inserted || stamp > it->second.stamp_ns || revision != it->second.revision) {
+        changed.push_back({key, it->second.stamp_ns, map.tile_voxels(key)});
         latest_stamp_ns = std::max(latest_stamp_ns, stamp);
-        it->second = stamp;
+        it->second = {stamp, revision};
       }
     }
-    if (changed.empty()) return;
-    const int reach = static_cast<int>(std::ceil(config_.detection.background_radius_m / tile_size_m));
-    std::set<fusion::TileKey> wanted;
-    for (const fusion::TileKey& k : changed)
-      for (int dx = -reach; dx <= reach; ++dx)
-        for (int dy = -reach; dy <= reach; ++dy)
-          for (int dz = -reach; dz <= reach; ++dz) wanted.insert({k.ix + dx, k.iy + dy, k.iz + dz});
-    for (const fusion::TileKey& k : wanted)
-      for (const fusion::VoxelRecord& r : map.tile_voxels(k))
-        voxels.push_back({r.position_m, r.temperature_c, r.temperature_std_c, r.observations,
-                          r.observations > 0 ? r.weight_sum / float(r.observations) : 1.0f});
   });
+  const auto t1 = std::chrono::steady_clock::now();
   if (changed.empty()) return;
-  const anomaly::DetectionResult result = anomaly::AnomalyDetector(config_.detection, voxel_size_m).detect(voxels);
-  std::vector<Eigen::AlignedBox3d> region;
-  for (const fusion::TileKey& k : changed) {
-    const Eigen::Vector3d lo(k.ix * tile_size_m, k.iy * tile_size_m, k.iz * tile_size_m);
-    region.emplace_back(lo, lo + Eigen::Vector3d::Constant(tile_size_m));
+  if (!detector_) detector_.emplace(config_.detection, voxel_size_m);
+  // Each voxel of those tiles keeps its detector index across examinations; the detector ignores the ones
+  // that did not change and forgets the ones that went.
+  std::size_t records = 0;
+  for (ChangedTile& tile : changed) {
+    records += tile.voxels.size();
+    std::unordered_map<std::uint64_t, std::uint32_t>& held = tile_indices_[tile.key];
+    const auto new_index = [&] {
+      if (free_indices_.empty()) return next_index_++;
+      const std::uint32_t index = free_indices_.back();
+      free_indices_.pop_back();
+      return index;
+    };
+    // Usually only voxels are added and observed again: those last observed after the previous
+    // examination are looked up, the rest are held already. Anything else (voxels gone: the map was
+    // cleared; two records of one cell; an observation older than that examination) shows in the count.
+    if (!all && tile.voxels.size() >= held.size()) {
+      for (const fusion::VoxelRecord& r : tile.voxels) {
+        if (r.last_ns <= tile.examined_stamp_ns) continue;
+        const auto [it, inserted] = held.try_emplace(voxel_id(r, voxel_size_m), 0);
+        if (inserted) it->second = new_index();
+        detector_->set(it->second, anomaly::surface_voxel(r));
+      }
+      if (held.size() == tile.voxels.size()) continue;
+    }
+    std::unordered_map<std::uint64_t, std::uint32_t> now;
+    now.reserve(tile.voxels.size());
+    for (const fusion::VoxelRecord& r : tile.voxels) {
+      std::uint64_t id = voxel_id(r, voxel_size_m);
+      while (now.count(id)) id = id * 0x9E3779B97F4A7C15ULL + 1;  // two records of one cell: rounding at its edge
+      std::uint32_t index;
+      if (const auto it = held.find(id); it != held.end()) {
+        index = it->second;
+        held.erase(it);
+      } else {
+        index = new_index();
+      }
+      now.emplace(id, index);
+      detector_->set(index, anomaly::surface_voxel(r));
+    }
+    for (const auto& [id, index] : held) {
+      detector_->erase(index);
+      free_indices_.push_back(index);
+    }
+    held.swap(now);
   }
-  const anomaly::TrackerUpdate update = tracker_.update(region, result.anomalies, latest_stamp_ns);
-  for (std::uint32_t id : update.changed)
-    if (const anomaly::TrackedAnomaly* t = tracker_.find(id)) write(*t);
+  const anomaly::ExaminationWork work = detector_->update();
+  const auto t2 = std::chrono::steady_clock::now();
+  const double cpu_s = thread_cpu_s() - cpu0;  // the thread is niced: on a busy rig its wall time is longer
+  // The tracker matches what changed against what it holds there.
+  anomaly::TrackerUpdate update;
+  if (!detector_->changed_region().empty()) {
+    update = tracker_.update(detector_->changed_region(), detector_->anomalies(), latest_stamp_ns);
+    for (std::uint32_t id : update.changed)
+      if (const anomaly::TrackedAnomaly* t = tracker_.find(id)) write(*t);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  spdlog::debug("anomaly: examined {} tiles ({} voxels) in {:.2f} s: {} anomalies there, {} dropped, {} tracked",
-                changed.size(), voxels.size(), seconds, update.changed.size(), update.dropped.size(),
+  spdlog::debug("anomaly: {} tiles ({} voxels, {} changed) copied in {:.3f} s, examined in {:.3f} s (CPU {:.3f} s "
+                "with the copy; {} cells refitted, {} backgrounds, {} voxels re-examined, {} re-clustered): {} "
+                "anomalies changed, {} dropped, {} tracked",
+                changed.size(), records, work.changed_voxels, std::chrono::duration<double>(t1 - t0).count(),
+                std::chrono::duration<double>(t2 - t1).count(), cpu_s, work.refitted_cells, work.background_patches,
+                work.reexamined_voxels, work.reclustered_voxels, update.changed.size(), update.dropped.size(),
                 tracker_.tracked().size());
   std::lock_guard lock(counters_mutex_);
   ++counters_.examinations;
   counters_.tracked = tracker_.tracked().size();
   counters_.last_examination_s = seconds;
-  counters_.last_voxels = static_cast<double>(voxels.size());
+  counters_.last_voxels = static_cast<double>(detector_->voxel_count());
+  counters_.last_changed_voxels = static_cast<double>(work.changed_voxels);
+  counters_.max_examination_s = std::max(counters_.max_examination_s, seconds);
 }
 
 void AnomalyPublisher::write(const anomaly::TrackedAnomaly& t) {
