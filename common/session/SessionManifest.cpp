@@ -63,6 +63,12 @@ nlohmann::json to_json(const SessionManifest& m) {
                    {"trajectory_segments", m.trajectory_segments},
                    {"map_voxels", m.map_voxels},
                    {"files", m.files}};
+  if (!m.merged_from.empty()) {
+    nlohmann::json sources = nlohmann::json::array();
+    for (const MergedSource& source : m.merged_from)
+      sources.push_back({{"folder", source.folder}, {"session_id", source.session_id}});
+    j["merged_from"] = sources;
+  }
   if (m.has_data_span()) {
     // For a reader's eye and for scripts; the analysis recomputes them from the stamps and the offset.
     j["start_utc"] = util::format_utc(m.start_ns);
@@ -96,6 +102,14 @@ SessionManifest manifest_from_json(const nlohmann::json& j, const std::string& s
   m.trajectory_segments = field<std::size_t>(j, "trajectory_segments", source);
   m.map_voxels = field<std::size_t>(j, "map_voxels", source);
   m.files = field<std::map<std::string, std::string>>(j, "files", source);
+  if (const auto it = j.find("merged_from"); it != j.end()) {
+    if (!it->is_array()) throw SessionError(source + ": \"merged_from\" is " + std::string(it->type_name()) + ", not an array");
+    for (const nlohmann::json& entry : *it) {
+      const std::string where = source + ": merged_from[" + std::to_string(m.merged_from.size()) + "]";
+      if (!entry.is_object()) throw SessionError(where + " is not an object");
+      m.merged_from.push_back({field<std::string>(entry, "folder", where), field<std::string>(entry, "session_id", where)});
+    }
+  }
   if (m.device_id.empty()) throw SessionError(source + ": empty device_id");
   if (m.start_ns > m.end_ns) throw SessionError(source + ": start_ns after end_ns");
   for (const auto& [role, file] : m.files) {

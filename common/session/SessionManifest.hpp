@@ -12,6 +12,9 @@
 //              "trajectory": "trajectory.tum", "map": "map.tlmap", "cloud": "map.ply"}}
 //
 // A file the daemon did not save (no LIO, so no trajectory; no fusion, so no map) is absent from "files".
+// A session that `thermolio-analyze merge` made from others says so: "merged_from": [{"folder": "west",
+// "session_id": "..."}, ...], the first being the one whose frame (and voxel grid) the merged model is in; a
+// session the daemon saved has no such key.
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -19,6 +22,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace thermolio::session {
 
@@ -31,6 +35,12 @@ class SessionError : public std::runtime_error {
 inline constexpr const char* kManifestFile = "session.json";
 inline constexpr int kManifestVersion = 1;
 
+// One of the sessions a merged session was made from: its folder's name and its session id.
+struct MergedSource {
+  std::string folder, session_id;
+  friend bool operator==(const MergedSource&, const MergedSource&) = default;
+};
+
 struct SessionManifest {
   std::string device_id, site, session_id, software_version;
   int64_t saved_ns = 0;
@@ -38,6 +48,7 @@ struct SessionManifest {
   double utc_offset_h = 0.0;         // the site's offset from UTC (the daemon's session.utc_offset_h)
   std::size_t poses = 0, trajectory_segments = 0, map_voxels = 0;
   std::map<std::string, std::string> files;  // role ("map", "trajectory", "rig", ...) -> file in the folder
+  std::vector<MergedSource> merged_from;     // empty unless `merge` made this session from others
 
   bool has_data_span() const { return start_ns != 0 && end_ns >= start_ns; }
 };
