@@ -5,6 +5,7 @@
 #include <cstring>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/mapio/ExportCommon.hpp"
 #include "common/util/Version.hpp"
@@ -35,6 +36,13 @@ void write_ply(std::ostream& out, std::span<const fusion::VoxelRecord> voxels, c
                const std::string& name) {
   const ResolvedColours colours = resolve_colours(voxels, options, name);
   const bool with_rgb = !colours.rgb.empty();
+  for (const ExportOptions::UintProperty& extra : options.extra_properties) {
+    if (extra.values.size() != voxels.size() || extra.name.empty() ||
+        extra.name.find_first_of(" \t\n") != std::string::npos)
+      throw std::invalid_argument(name + ": extra property '" + extra.name + "' has " +
+                                  std::to_string(extra.values.size()) + " values for " +
+                                  std::to_string(voxels.size()) + " voxels (or a name that is not one word)");
+  }
 
   std::ostringstream header;
   header << "ply\nformat binary_little_endian 1.0\n"
@@ -57,11 +65,13 @@ void write_ply(std::ostream& out, std::span<const fusion::VoxelRecord> voxels, c
          << "property float temperature_min\nproperty float temperature_max\n"
          << "property uint observations\nproperty double first_time\nproperty double last_time\n"
          << "property uint session\nproperty float voxel_size\n";
+  for (const ExportOptions::UintProperty& extra : options.extra_properties)
+    header << "property uint " << extra.name << "\n";
   if (with_rgb) header << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   header << "end_header\n";
 
   constexpr std::size_t kBaseBytes = 3 * 4 + 4 * 4 + 4 + 2 * 8 + 4 + 4;
-  const std::size_t record_bytes = kBaseBytes + (with_rgb ? 3 : 0);
+  const std::size_t record_bytes = kBaseBytes + 4 * options.extra_properties.size() + (with_rgb ? 3 : 0);
   {
     const std::string text = header.str();
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -85,6 +95,7 @@ void write_ply(std::ostream& out, std::span<const fusion::VoxelRecord> voxels, c
         p = put(p, seconds_from_ns(v.last_ns));
         p = put(p, v.session_index);
         p = put(p, v.voxel_size_m);
+        for (const ExportOptions::UintProperty& extra : options.extra_properties) p = put(p, extra.values[i]);
         if (with_rgb) {
           for (uint8_t c : colours.rgb[i]) p = put(p, c);
         }

@@ -13,7 +13,8 @@ namespace thermolio::mapio {
 // Vertex properties, in this order:
 //   x y z float (m, LIO world frame)  temperature temperature_std temperature_min temperature_max float (°C)
 //   observations uint  first_time last_time double (s since 1970-01-01 UTC)  session uint
-//   voxel_size float (m)  [red green blue uchar, when options.colormap is set]
+//   voxel_size float (m)  [options.extra_properties uint, in their order]  [red green blue uchar, when
+//   options.colormap is set]
 // Comments carry the units, the data's temperature extent ("temperature_range_c MIN MAX") and, with colours,
 // "colormap NAME range_c LO HI". Written atomically (PATH.tmp then rename); errors throw std::runtime_error
 // naming the path, a bad options.range std::invalid_argument.
