@@ -1,7 +1,7 @@
 # thermolio-analyze: offline evaluation of what the rig and the simulator produced, one subcommand per
 # file (TrajCommand: `traj`, ExportCommand: `export`, RenderCommand: `render`, FoxgloveCommand: `foxglove`,
 # SessionsCommand: `sessions`, AnomaliesCommand: `anomalies`, SegmentCommand: `segment`, AlignCommand: `align`,
-# EpochsCommand: `epochs`, ReportCommand: `report`).
+# EpochsCommand: `epochs`, ReportCommand: `report`, MergeCommand: `merge`).
 # The maths live in trajectory/ (pure computation, no I/O but file reading), the plot beside them in its own
 # target so only it pulls OpenCV.
 find_package(Eigen3 REQUIRED)
@@ -105,6 +105,19 @@ thermolio_library(thermolio_analyze_align
   PRIVATE_LINK ${PCL_LIBRARIES})
 target_include_directories(thermolio_analyze_align SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
+# Sessions of one structure from several viewpoints fused into one model (`merge`, issue 13 section 4): plain
+# classes without I/O, one stage per file in merge/, SessionMerger only wires them. No PCL.
+thermolio_library(thermolio_analyze_merge
+  SOURCES
+    merge/SurfacePatches.cpp
+    merge/ViewCoverage.cpp
+    merge/ViewFusion.cpp
+    merge/MergedMap.cpp
+    merge/AnomalyPersistence.cpp
+    merge/SessionMerger.cpp
+  PUBLIC_LINK thermolio_analyze_session thermolio_common_fusion thermolio_common_geometry thermolio_common_anomaly
+              thermolio_common_config Eigen3::Eigen)
+
 # The inspection report (`report`): gathering a session's results, its images (renderings, histograms), the
 # HTML and the PDF printed by Chromium. OpenCV in the image files only.
 thermolio_library(thermolio_analyze_report
@@ -129,10 +142,10 @@ target_include_directories(thermolio_analyze_report SYSTEM PRIVATE ${OpenCV_INCL
 thermolio_program(thermolio-analyze
   SOURCES main.cpp TrajCommand.cpp ExportCommand.cpp RenderCommand.cpp MapCommandOptions.cpp FoxgloveCommand.cpp
           SessionsCommand.cpp AnomaliesCommand.cpp SegmentCommand.cpp AlignCommand.cpp EpochsCommand.cpp
-          ReportCommand.cpp
+          ReportCommand.cpp MergeCommand.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_segment thermolio_analyze_session thermolio_analyze_align
        thermolio_analyze_plot thermolio_analyze_map thermolio_analyze_foxglove thermolio_analyze_epochs
-       thermolio_analyze_epochs_plot thermolio_analyze_report
+       thermolio_analyze_epochs_plot thermolio_analyze_report thermolio_analyze_merge
        thermolio_common_mapio thermolio_common_session thermolio_common_anomaly
        thermolio_common_render thermolio_common_config thermolio_common_util thermolio_client_cli CLI11::CLI11
        nlohmann_json::nlohmann_json)

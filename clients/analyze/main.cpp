@@ -8,6 +8,7 @@
 #include "clients/analyze/EpochsCommand.hpp"
 #include "clients/analyze/ExportCommand.hpp"
 #include "clients/analyze/FoxgloveCommand.hpp"
+#include "clients/analyze/MergeCommand.hpp"
 #include "clients/analyze/RenderCommand.hpp"
 #include "clients/analyze/ReportCommand.hpp"
 #include "clients/analyze/SegmentCommand.hpp"
@@ -20,8 +21,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "thermolio-analyze: evaluate what the rig and the simulator produced; export and render the\n"
       "thermal map; make a recording viewable in Foxglove; list saved sessions; find thermal anomalies,\n"
-      "structural components, register one session onto another, compare epochs across the day, and write\n"
-      "an inspection report.\n"
+      "structural components, register one session onto another, compare epochs across the day, fuse\n"
+      "sessions from several viewpoints into one model, and write an inspection report.\n"
       "Exit codes: 0 ok, 1 an output could not be written, 2 bad usage or input (missing file, "
       "malformed line, no overlap)."};
   app.set_version_flag("--version", std::string(thermolio::util::software_version()));
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
                                          add_render_command(app), add_foxglove_command(app),
                                          add_sessions_command(app), add_anomalies_command(app),
                                          add_segment_command(app), add_align_command(app),
-                                         add_epochs_command(app), add_report_command(app)};
+                                         add_epochs_command(app), add_merge_command(app),
+                                         add_report_command(app)};
   return thermolio::cli::run_subcommands(app, commands, "thermolio-analyze", argc, argv);
 }

@@ -23,8 +23,7 @@ SessionMerger::SessionMerger(const MergeConfig& config, const anomaly::AnomalyCo
   schema.check("merge");
 }
 
-MergeResult SessionMerger::merge(std::span<const MergeInput> sessions, double voxel_size_m,
-                                 double stationary_voxel_size_m) const {
+MergeResult SessionMerger::merge(std::span<const MergeInput> sessions, const fusion::FusionConfig& grid) const {
   if (sessions.empty() || sessions.size() > kMaxViews)
     throw std::invalid_argument("merge takes 1 to " + std::to_string(kMaxViews) + " sessions, got " +
                                 std::to_string(sessions.size()));
@@ -57,8 +56,23 @@ MergeResult SessionMerger::merge(std::span<const MergeInput> sessions, double vo
 
   t = std::chrono::steady_clock::now();
   say("fusing the voxels on the reference grid, each patch from its best view");
-  r.fused = fuse_views(moved, patches, voxel_size_m, stationary_voxel_size_m, config_);
+  r.fused = fuse_views(moved, patches, grid.voxel_size_m, grid.stationary_voxel_size_m, config_);
   moved.clear();
+  {
+    std::vector<std::string> ids;
+    for (const MergeInput& s : sessions) ids.push_back(s.session_id);
+    r.merged_map.emplace(build_merged_map(r.fused.voxels, grid, std::move(ids)));
+    // The map's order (a reader of the saved map gets the same); the view masks follow the positions.
+    r.fused.voxels = r.merged_map->map.all_voxels();
+    r.fused.views_mask.clear();
+    r.fused.voxels_kept.assign(sessions.size(), 0);
+    for (const fusion::VoxelRecord& v : r.fused.voxels) {
+      r.fused.views_mask.push_back(
+          views_of_patch(patches, patches.front().key_of(v.position_m), config_.view_tolerance_patches));
+      ++r.fused.voxels_kept[v.session_index];
+    }
+    r.fused.same_cell_voxels += r.merged_map->duplicates;
+  }
   {
     SurfacePatches merged(config_.patch_size_m);
     for (const fusion::VoxelRecord& v : r.fused.voxels) merged.add(v.position_m, v.weight_sum, v.observations);

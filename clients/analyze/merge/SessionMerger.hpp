@@ -4,13 +4,15 @@
 //   1. every session's voxels taken into the reference (first) session's frame by its registration;
 //   2. the patches each session occupies (SurfacePatches) and the area each adds (ViewCoverage);
 //   3. the voxels fused on the reference's grid, each patch from its best view, with per-voxel view masks
-//      (ViewFusion);
+//      (ViewFusion), and made a thermal voxel map (MergedMap); the result's voxels are the map's, in the order a
+//      reader of its saved map.tlmap gets them, so that an analysis of the saved folder sees the same input;
 //   4. anomalies on the merged model and on each session's own model, matched: views, confidence
 //      (AnomalyPersistence).
 // The registrations are the caller's (align's SessionAligner, or transform files): this class does no I/O.
 // Single-threaded; progress through an explicit callback slot.
 #include <Eigen/Geometry>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -18,6 +20,7 @@
 
 #include "clients/analyze/merge/AnomalyPersistence.hpp"
 #include "clients/analyze/merge/MergeConfig.hpp"
+#include "clients/analyze/merge/MergedMap.hpp"
 #include "clients/analyze/merge/ViewCoverage.hpp"
 #include "clients/analyze/merge/ViewFusion.hpp"
 #include "common/anomaly/AnomalyConfig.hpp"
@@ -28,6 +31,7 @@ namespace thermolio::analyze::merge {
 
 struct MergeInput {
   std::string name;                                   // for messages
+  std::string session_id;                             // the merged map's session table
   std::span<const fusion::VoxelRecord> voxels;        // in the session's own frame
   Eigen::Isometry3d reference_from_session = Eigen::Isometry3d::Identity();  // identity for the reference
 };
@@ -38,7 +42,10 @@ struct StageTime {
 };
 
 struct MergeResult {
-  FusedViews fused;                          // the merged voxels, in the reference frame
+  // The merged voxels, in the reference frame, as merged_map's all_voxels() lists them (views_mask and
+  // voxels_kept to match); the counters of the fusion.
+  FusedViews fused;
+  std::optional<MergedMap> merged_map;
   std::vector<ViewCoverage> coverage;        // per session, in the order given
   double merged_area_m2 = 0;                 // of the merged voxels' patches
   std::size_t merged_patches = 0;
@@ -60,9 +67,9 @@ class SessionMerger {
   void set_progress(std::function<void(std::string_view)> progress) { progress_ = std::move(progress); }
   void set_anomaly_finder(AnomalyFinder finder) { find_anomalies_ = std::move(finder); }
 
-  // voxel_size_m, stationary_voxel_size_m: the reference map's grid. Throws std::invalid_argument for fewer
-  // than 1 or more than kMaxViews sessions, or a session without voxels (named).
-  MergeResult merge(std::span<const MergeInput> sessions, double voxel_size_m, double stationary_voxel_size_m) const;
+  // grid: the reference map's configuration (voxel sizes, tiles). Throws std::invalid_argument for fewer than 1
+  // or more than kMaxViews sessions, or a session without voxels (named).
+  MergeResult merge(std::span<const MergeInput> sessions, const fusion::FusionConfig& grid) const;
 
  private:
   MergeConfig config_;
