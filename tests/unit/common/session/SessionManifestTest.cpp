@@ -110,5 +110,20 @@ TEST(SessionManifest, BytesThatAreNoManifestAreASessionErrorWhateverTheirFault) 
   EXPECT_EQ(parse_manifest(to_json(sample()).dump(), "s/session.json").device_id, "sim-rig");
 }
 
+TEST(SessionManifest, AMergedSessionSaysWhatItWasMergedFrom) {
+  EXPECT_FALSE(to_json(sample()).contains("merged_from"));  // a session the daemon saved
+  SessionManifest m = sample();
+  m.merged_from = {{"west", "20260715T044500Z-sim-rig"}, {"east", "20260715T050000Z-sim-rig"}};
+  const nlohmann::json j = to_json(m);
+  ASSERT_TRUE(j["merged_from"].is_array());
+  EXPECT_EQ(j["merged_from"][1]["folder"], "east");
+  EXPECT_EQ(manifest_from_json(nlohmann::json::parse(j.dump()), "test").merged_from, m.merged_from);
+  nlohmann::json wrong = j;
+  wrong["merged_from"] = "west";
+  EXPECT_EQ(error_of(wrong), "s/session.json: \"merged_from\" is string, not an array");
+  wrong["merged_from"] = nlohmann::json::array({{{"folder", "west"}}});
+  EXPECT_EQ(error_of(wrong), "s/session.json: merged_from[0]: no \"session_id\"");
+}
+
 }  // namespace
 }  // namespace thermolio::session
