@@ -8,4 +8,5 @@ thermolio_unit_test(test_clients_analyze_merge
     ViewFusionTest.cpp
     MergedMapTest.cpp
     AnomalyPersistenceTest.cpp
+    SessionMergerTest.cpp
   LINK thermolio_analyze_merge thermolio_common_fusion)
