@@ -84,6 +84,42 @@ TEST(Ply, RoundTripsThroughOurReader) {
   }
 }
 
+TEST(Ply, ExtraUintPropertiesFollowTheVoxelSizeAndOurReaderSkipsThem) {
+  TempDir dir;
+  const auto voxels = make_voxels(5);
+  const std::vector<uint32_t> views{1, 2, 3, 2, 1};
+  const std::string path = dir.file("views.ply");
+  ExportOptions options{.colormap = Colormap::kGrey};
+  options.extra_properties.push_back({"views", views});
+  write_ply(path, voxels, options);
+  const std::string text = test::read_text(path);
+  const std::size_t end = text.find("end_header\n") + 11;
+  EXPECT_NE(text.substr(0, end).find("property float voxel_size\nproperty uint views\nproperty uchar red\n"),
+            std::string::npos);
+  const std::size_t record = 12 + 16 + 4 + 16 + 4 + 4 + 4 + 3;
+  ASSERT_EQ(text.size(), end + 5 * record);
+  for (std::size_t i = 0; i < 5; ++i) {
+    uint32_t v = 0;
+    std::memcpy(&v, text.data() + end + i * record + 56, 4);
+    EXPECT_EQ(v, views[i]) << i;
+  }
+  const PlyCloud cloud = read_ply_cloud(path);
+  ASSERT_EQ(cloud.voxels.size(), voxels.size());
+  for (std::size_t i = 0; i < voxels.size(); ++i) expect_same_voxel(cloud.voxels[i], voxels[i], i);
+  // One value per voxel, or the writer says so naming the file.
+  const std::vector<uint32_t> short_views{1, 2};
+  ExportOptions wrong;
+  wrong.extra_properties.push_back({"views", short_views});
+  try {
+    write_ply(dir.file("wrong.ply"), voxels, wrong);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wrong.ply: extra property 'views' has 2 values for 5 voxels"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Ply, EmptyMapWritesAValidFile) {
   TempDir dir;
   const std::string path = dir.file("empty.ply");
