@@ -213,7 +213,8 @@ nlohmann::json anomaly_json(std::size_t id, const anomaly::Anomaly& a, const mer
 }
 
 // A session's own anomalies (detected on its map alone): where, in its frame and in the reference's.
-nlohmann::json own_anomalies_json(const std::vector<anomaly::Anomaly>& anomalies, const Eigen::Isometry3d& T) {
+nlohmann::json own_anomalies_json(const std::vector<anomaly::Anomaly>& anomalies,
+                                  const Eigen::Isometry3d& T) {
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t i = 0; i < anomalies.size(); ++i) {
     const anomaly::Anomaly& a = anomalies[i];
@@ -232,7 +233,8 @@ int run_merge(MergeOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto progress = [&o, t0](std::string_view line) {
     if (!o.quiet)
-      std::fprintf(stderr, "[merge %6.1f s] %.*s\n", seconds_since(t0), static_cast<int>(line.size()), line.data());
+      std::fprintf(stderr, "[merge %6.1f s] %.*s\n", seconds_since(t0), static_cast<int>(line.size()),
+                   line.data());
   };
   try {
     config::ConfigSchema schema;
@@ -281,7 +283,8 @@ int run_merge(MergeOptions& o) {
         throw MergeInputError(e.what());  // load_map names the file and the offset
       }
       if (v.voxels.empty()) throw MergeInputError(path + ": the map holds no voxels");
-      if (s.manifest.files.count("trajectory")) v.trajectory = read_tum_trajectory(s.file("trajectory").string());
+      if (s.manifest.files.count("trajectory"))
+        v.trajectory = read_tum_trajectory(s.file("trajectory").string());
     }
     timings["load"] = seconds_since(t_load);
     const auto t_register = std::chrono::steady_clock::now();
@@ -305,12 +308,13 @@ int run_merge(MergeOptions& o) {
   try {
     merge::SessionMerger merger(o.config, o.anomaly);
     merger.set_progress(progress);
-    // Anomalies as `anomalies --session` finds them, so that the merged folder lists the same: the segmentation
-    // (for the windows) beside the detection, the anomalies on glass set aside.
+    // Anomalies as `anomalies --session` finds them, so that the merged folder lists the same: the
+    // segmentation (for the windows) beside the detection, the anomalies on glass set aside.
     merger.set_anomaly_finder([&o](std::span<const fusion::VoxelRecord> records) {
       std::future<segment::Segmentation> segmenting;
       if (o.glass_filter)
-        segmenting = std::async(std::launch::async, [records] { return segment::SurfaceSegmenter().segment(records); });
+        segmenting = std::async(std::launch::async,
+                                [records] { return segment::SurfaceSegmenter().segment(records); });
       anomaly::DetectionResult found = detect_session_anomalies(records, o.anomaly).result;
       if (o.glass_filter) segment::set_aside_anomalies_on_glass(found, segmenting.get());
       return found;
@@ -326,9 +330,10 @@ int run_merge(MergeOptions& o) {
     // A view that shares (almost) nothing with those before it is either another structure or misplaced.
     if (c.area_m2 > 0 && c.added_area_m2 >= 0.98 * c.area_m2) {
       char line[256];
-      std::snprintf(line, sizeof line, "%s shares no surface with the sessions before it (adds %.1f of its %.1f m2): "
-                    "check its registration (%s)", views[s].name.c_str(), c.added_area_m2, c.area_m2,
-                    views[s].registration.c_str());
+      std::snprintf(line, sizeof line,
+                    "%s shares no surface with the sessions before it (adds %.1f of its %.1f m2): "
+                    "check its registration (%s)",
+                    views[s].name.c_str(), c.added_area_m2, c.area_m2, views[s].registration.c_str());
       warnings.push_back(line);
       progress(std::string("warning: ") + line);
     }
@@ -395,21 +400,22 @@ int run_merge(MergeOptions& o) {
     for (std::size_t s = 0; s < views.size(); ++s) {
       const View& v = views[s];
       const merge::ViewCoverage& c = r.coverage[s];
-      sessions.push_back({{"name", v.name},
-                          {"folder", v.session->dir.string()},
-                          {"session_id", v.session->manifest.session_id},
-                          {"voxels", v.voxels.size()},
-                          {"area_m2", c.area_m2},
-                          {"added_area_m2", c.added_area_m2},
-                          {"patches", c.patches},
-                          {"added_patches", c.added_patches},
-                          {"voxels_kept", r.fused.voxels_kept[s]},
-                          {"patches_best", r.fused.patches_won[s]},
-                          {"anomalies", own_anomalies_json(r.session_anomalies[s], v.reference_from_session)},
-                          {"registration", v.registration},
-                          {"fitness", v.fitness_m2 ? nlohmann::json(*v.fitness_m2) : nlohmann::json(nullptr)},
-                          {"overlap", std::isfinite(v.overlap) ? nlohmann::json(v.overlap) : nlohmann::json(nullptr)},
-                          {"transform", matrix_json(v.reference_from_session)}});
+      sessions.push_back(
+          {{"name", v.name},
+           {"folder", v.session->dir.string()},
+           {"session_id", v.session->manifest.session_id},
+           {"voxels", v.voxels.size()},
+           {"area_m2", c.area_m2},
+           {"added_area_m2", c.added_area_m2},
+           {"patches", c.patches},
+           {"added_patches", c.added_patches},
+           {"voxels_kept", r.fused.voxels_kept[s]},
+           {"patches_best", r.fused.patches_won[s]},
+           {"anomalies", own_anomalies_json(r.session_anomalies[s], v.reference_from_session)},
+           {"registration", v.registration},
+           {"fitness", v.fitness_m2 ? nlohmann::json(*v.fitness_m2) : nlohmann::json(nullptr)},
+           {"overlap", std::isfinite(v.overlap) ? nlohmann::json(v.overlap) : nlohmann::json(nullptr)},
+           {"transform", matrix_json(v.reference_from_session)}});
     }
     nlohmann::json views_histogram = nlohmann::json::object();
     for (const auto& [count, voxels] : histogram) views_histogram[std::to_string(count)] = voxels;
@@ -449,8 +455,8 @@ int run_merge(MergeOptions& o) {
   } else {
     std::printf("merge: %zu sessions into %s (frame and grid of %s, %.3f m voxels)\n", views.size(),
                 out_dir.string().c_str(), ref.name.c_str(), grid->voxel_size_m);
-    std::printf("  %-16s %10s %12s %14s %10s %12s  %s\n", "session", "voxels", "area m2", "added m2",
-                "kept", "fitness m2", "registration");
+    std::printf("  %-16s %10s %12s %14s %10s %12s  %s\n", "session", "voxels", "area m2", "added m2", "kept",
+                "fitness m2", "registration");
     for (std::size_t s = 0; s < views.size(); ++s) {
       const View& v = views[s];
       std::printf("  %-16s %10zu %12.2f %14.2f %10zu %12s  %s\n", v.name.c_str(), v.voxels.size(),
@@ -463,11 +469,12 @@ int run_merge(MergeOptions& o) {
     for (std::size_t i = 0; i < r.merged_anomalies.anomalies.size(); ++i) {
       const anomaly::Anomaly& a = r.merged_anomalies.anomalies[i];
       const merge::PersistentAnomaly& p = r.persistence[i];
-      std::printf("    %3zu %-14s (%7.2f %7.2f %7.2f) dT %+5.2f  %.2f m2  views %d of %d observing  "
-                  "confidence %.2f (merged %.2f)\n",
-                  i + 1, std::string(anomaly::to_string(a.kind)).c_str(), a.centroid_m.x(), a.centroid_m.y(),
-                  a.centroid_m.z(), a.delta_temperature_c, a.area_m2, p.views, p.observed_by, p.confidence,
-                  p.merged_confidence);
+      std::printf(
+          "    %3zu %-14s (%7.2f %7.2f %7.2f) dT %+5.2f  %.2f m2  views %d of %d observing  "
+          "confidence %.2f (merged %.2f)\n",
+          i + 1, std::string(anomaly::to_string(a.kind)).c_str(), a.centroid_m.x(), a.centroid_m.y(),
+          a.centroid_m.z(), a.delta_temperature_c, a.area_m2, p.views, p.observed_by, p.confidence,
+          p.merged_confidence);
     }
     for (const std::string& w : warnings) std::printf("  warning: %s\n", w.c_str());
   }
@@ -483,15 +490,19 @@ Subcommand add_merge_command(CLI::App& parent) {
   auto o = std::make_shared<merge_cli::MergeOptions>();
   CLI::App* app = parent.add_subcommand(
       "merge",
-      "Fuse sessions of one structure taken from different viewpoints into one model: every session registered\n"
-      "into the first (align, unless --transform NAME=FILE gives its pose; a refused registration is an error\n"
-      "naming the session), each patch of surface from its best view by the fusion's quality weight, per-voxel\n"
+      "Fuse sessions of one structure taken from different viewpoints into one model: every session "
+      "registered\n"
+      "into the first (align, unless --transform NAME=FILE gives its pose; a refused registration is an "
+      "error\n"
+      "naming the session), each patch of surface from its best view by the fusion's quality weight, "
+      "per-voxel\n"
       "view counts; the area each view adds; anomalies with the views that detected them and a confidence\n"
       "raised by persistence. OUT becomes a session folder (anomalies, render, export, report take it).\n"
       "Example:\n"
       "  thermolio-analyze merge --session site/west --session site/east --out site/merged --json");
   add_session_input_options(app, o->inputs);
-  app->add_option("--out", o->out_dir, "The merged session folder to write (new, or an empty folder)")->required();
+  app->add_option("--out", o->out_dir, "The merged session folder to write (new, or an empty folder)")
+      ->required();
   app->add_option("--transform", o->transforms,
                   "NAME=FILE.json, repeatable: session NAME's pose in the first's frame, as `align --json` "
                   "prints it (instead of registering it)");
@@ -505,7 +516,8 @@ Subcommand add_merge_command(CLI::App& parent) {
     const std::string allowed = k.kind->allowed();
     keys += "\n  " + k.name + (allowed.empty() ? "" : " (" + allowed + ")") + ": " + k.help;
   }
-  keys += "\n  anomaly.KEY: a key of `anomalies` (anomalies --help); align.KEY: a key of `align` (align --help)";
+  keys +=
+      "\n  anomaly.KEY: a key of `anomalies` (anomalies --help); align.KEY: a key of `align` (align --help)";
   app->add_option("--set", o->sets, "KEY=VALUE, repeatable: a key of the merge. Keys:" + keys);
   return {app, [o] { return merge_cli::run_merge(*o); }};
 }

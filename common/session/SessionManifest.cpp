@@ -103,11 +103,13 @@ SessionManifest manifest_from_json(const nlohmann::json& j, const std::string& s
   m.map_voxels = field<std::size_t>(j, "map_voxels", source);
   m.files = field<std::map<std::string, std::string>>(j, "files", source);
   if (const auto it = j.find("merged_from"); it != j.end()) {
-    if (!it->is_array()) throw SessionError(source + ": \"merged_from\" is " + std::string(it->type_name()) + ", not an array");
+    if (!it->is_array())
+      throw SessionError(source + ": \"merged_from\" is " + std::string(it->type_name()) + ", not an array");
     for (const nlohmann::json& entry : *it) {
       const std::string where = source + ": merged_from[" + std::to_string(m.merged_from.size()) + "]";
       if (!entry.is_object()) throw SessionError(where + " is not an object");
-      m.merged_from.push_back({field<std::string>(entry, "folder", where), field<std::string>(entry, "session_id", where)});
+      m.merged_from.push_back(
+          {field<std::string>(entry, "folder", where), field<std::string>(entry, "session_id", where)});
     }
   }
   if (m.device_id.empty()) throw SessionError(source + ": empty device_id");

@@ -34,9 +34,11 @@ std::vector<PersistentAnomaly> assess_persistence(std::span<const anomaly::Anoma
         if (views_mask[i] >> s & 1u) ++seen[s];
     for (std::size_t s = 0; s < sessions.size(); ++s)
       if (!m.voxel_indices.empty() &&
-          static_cast<double>(seen[s]) >= config.observed_min_fraction * static_cast<double>(m.voxel_indices.size()))
+          static_cast<double>(seen[s]) >=
+              config.observed_min_fraction * static_cast<double>(m.voxel_indices.size()))
         p.observed_mask |= uint32_t{1} << s;
-    // Detected: the nearest same-sign anomaly of each session, by its centroid's distance to the nearest voxel.
+    // Detected: the nearest same-sign anomaly of each session, by its centroid's distance to the nearest
+    // voxel.
     double miss = 1.0;
     for (std::size_t s = 0; s < sessions.size(); ++s) {
       double best = std::numeric_limits<double>::infinity();

@@ -35,10 +35,10 @@ struct PersistentAnomaly {
   uint32_t detected_mask = 0;  // bit s: session s detected it on its own
   uint32_t observed_mask = 0;  // bit s: session s saw its surface
   int views = 0, observed_by = 0;
-  std::vector<int> match;      // per session: index of its own anomaly that matched, or -1
+  std::vector<int> match;                // per session: index of its own anomaly that matched, or -1
   std::vector<double> match_distance_m;  // per session: its centroid's distance to the nearest voxel, or NaN
-  double merged_confidence = 0;  // the merged detection's own
-  double best_single_confidence = 0;  // the largest c_s of the detecting sessions (0 for none)
+  double merged_confidence = 0;          // the merged detection's own
+  double best_single_confidence = 0;     // the largest c_s of the detecting sessions (0 for none)
   double confidence = 0;
 };
 

@@ -45,7 +45,8 @@ MergedMap build_merged_map(std::span<const fusion::VoxelRecord> voxels, const fu
     s.offset_m = offset.cast<float>();
     s.weight_sum = v.weight_sum;
     s.mean_c = v.temperature_c;
-    s.m2 = v.temperature_std_c * v.temperature_std_c * v.weight_sum;  // record_of: std = sqrt(m2 / weight_sum)
+    s.m2 =
+        v.temperature_std_c * v.temperature_std_c * v.weight_sum;  // record_of: std = sqrt(m2 / weight_sum)
     s.min_c = v.temperature_min_c;
     s.max_c = v.temperature_max_c;
     s.observations = v.observations;

@@ -23,7 +23,8 @@ SessionMerger::SessionMerger(const MergeConfig& config, const anomaly::AnomalyCo
   schema.check("merge");
 }
 
-MergeResult SessionMerger::merge(std::span<const MergeInput> sessions, const fusion::FusionConfig& grid) const {
+MergeResult SessionMerger::merge(std::span<const MergeInput> sessions,
+                                 const fusion::FusionConfig& grid) const {
   if (sessions.empty() || sessions.size() > kMaxViews)
     throw std::invalid_argument("merge takes 1 to " + std::to_string(kMaxViews) + " sessions, got " +
                                 std::to_string(sessions.size()));
@@ -75,16 +76,18 @@ MergeResult SessionMerger::merge(std::span<const MergeInput> sessions, const fus
   }
   {
     SurfacePatches merged(config_.patch_size_m);
-    for (const fusion::VoxelRecord& v : r.fused.voxels) merged.add(v.position_m, v.weight_sum, v.observations);
+    for (const fusion::VoxelRecord& v : r.fused.voxels)
+      merged.add(v.position_m, v.weight_sum, v.observations);
     r.merged_area_m2 = merged.area_m2();
     r.merged_patches = merged.size();
   }
   r.stages.push_back({"fuse", seconds_since(t)});
 
   t = std::chrono::steady_clock::now();
-  const AnomalyFinder find = find_anomalies_ ? find_anomalies_ : [this](std::span<const fusion::VoxelRecord> v) {
-    return detect_session_anomalies(v, anomaly_config_).result;
-  };
+  const AnomalyFinder find =
+      find_anomalies_ ? find_anomalies_ : [this](std::span<const fusion::VoxelRecord> v) {
+        return detect_session_anomalies(v, anomaly_config_).result;
+      };
   std::vector<SessionDetections> detections(sessions.size());
   for (std::size_t s = 0; s < sessions.size(); ++s) {
     say("anomalies of " + sessions[s].name + " on its own");
@@ -93,8 +96,8 @@ MergeResult SessionMerger::merge(std::span<const MergeInput> sessions, const fus
   }
   say("anomalies of the merged model");
   r.merged_anomalies = find(r.fused.voxels);
-  r.persistence = assess_persistence(r.merged_anomalies.anomalies, r.fused.voxels, r.fused.views_mask, detections,
-                                     config_);
+  r.persistence = assess_persistence(r.merged_anomalies.anomalies, r.fused.voxels, r.fused.views_mask,
+                                     detections, config_);
   for (SessionDetections& d : detections) r.session_anomalies.push_back(std::move(d.anomalies));
   r.stages.push_back({"anomalies", seconds_since(t)});
   return r;

@@ -48,7 +48,8 @@ double SurfacePatches::quality(const geometry::VoxelKey& key) const {
 }
 
 void SurfacePatches::for_each_key(const std::function<void(const geometry::VoxelKey&)>& visit) const {
-  grid_.for_each([&](geometry::VoxelGrid<Patch>::Index, const geometry::VoxelKey& key, const Patch&) { visit(key); });
+  grid_.for_each(
+      [&](geometry::VoxelGrid<Patch>::Index, const geometry::VoxelKey& key, const Patch&) { visit(key); });
 }
 
 Eigen::Vector3d SurfacePatches::normal_of(geometry::VoxelGrid<Patch>::Index index) const {
@@ -66,7 +67,8 @@ Eigen::Vector3d SurfacePatches::normal_of(geometry::VoxelGrid<Patch>::Index inde
         const Patch& p = grid_[i];
         const Eigen::Vector3d delta = Eigen::Vector3d(dx, dy, dz) * patch_size_m_;
         const double c = static_cast<double>(p.count);
-        outer += p.sum_outer + p.sum * delta.transpose() + delta * p.sum.transpose() + c * delta * delta.transpose();
+        outer += p.sum_outer + p.sum * delta.transpose() + delta * p.sum.transpose() +
+                 c * delta * delta.transpose();
         sum += p.sum + c * delta;
         n += c;
       }

@@ -1,7 +1,7 @@
 #pragma once
 // The patches of surface one session's voxels occupy: cubes of patch_size_m in the merge's reference frame,
-// each with the moments of the voxel positions in it (for its normal) and the quality of the session's view of
-// it (the sum of the fusion's observation weights and the number of observations). Plain data, no I/O.
+// each with the moments of the voxel positions in it (for its normal) and the quality of the session's view
+// of it (the sum of the fusion's observation weights and the number of observations). Plain data, no I/O.
 //
 // Area (m^2). A patch's normal is the least-variance direction of the voxels in it and its 26 neighbours
 // (PCA). A flat surface crossing a column of patches along its normal's dominant axis a holds patch_size^2 /
@@ -41,8 +41,8 @@ class SurfacePatches {
   // Every patch, in the order they were first added.
   void for_each_key(const std::function<void(const geometry::VoxelKey&)>& visit) const;
 
-  // The area of the patches `keep` accepts (all without it), as described above. Normals come from all of this
-  // session's patches, kept or not.
+  // The area of the patches `keep` accepts (all without it), as described above. Normals come from all of
+  // this session's patches, kept or not.
   double area_m2(const std::function<bool(const geometry::VoxelKey&)>& keep = {}) const;
 
  private:

@@ -22,7 +22,8 @@ float quality_of(const fusion::VoxelRecord& v) {
 
 }  // namespace
 
-uint32_t views_of_patch(std::span<const SurfacePatches> patches, const geometry::VoxelKey& key, int tolerance) {
+uint32_t views_of_patch(std::span<const SurfacePatches> patches, const geometry::VoxelKey& key,
+                        int tolerance) {
   uint32_t mask = 0;
   for (std::size_t s = 0; s < patches.size(); ++s)
     if (patches[s].near(key, tolerance)) mask |= uint32_t{1} << s;
@@ -30,8 +31,8 @@ uint32_t views_of_patch(std::span<const SurfacePatches> patches, const geometry:
 }
 
 FusedViews fuse_views(std::span<const std::vector<fusion::VoxelRecord>> sessions,
-                      std::span<const SurfacePatches> patches, double voxel_size_m, double stationary_voxel_size_m,
-                      const MergeConfig& config) {
+                      std::span<const SurfacePatches> patches, double voxel_size_m,
+                      double stationary_voxel_size_m, const MergeConfig& config) {
   if (sessions.size() > kMaxViews)
     throw std::invalid_argument("merge takes at most " + std::to_string(kMaxViews) + " sessions, got " +
                                 std::to_string(sessions.size()));

@@ -30,12 +30,12 @@ inline constexpr std::size_t kMaxViews = 32;
 
 struct FusedViews {
   std::vector<fusion::VoxelRecord> voxels;
-  std::vector<uint32_t> views_mask;         // per voxel, bit s: session s saw its patch
-  std::vector<std::size_t> voxels_kept;     // per session: its voxels in the merged map
-  std::vector<std::size_t> patches_won;     // per session: patches where it was the best view
-  std::size_t gap_voxels = 0;               // voxels kept from a session that was not the patch's best view
-  std::size_t dropped_voxels = 0;           // voxels of a worse view next to a better one's
-  std::size_t same_cell_voxels = 0;         // voxels of one session that fell into a cell it already held
+  std::vector<uint32_t> views_mask;      // per voxel, bit s: session s saw its patch
+  std::vector<std::size_t> voxels_kept;  // per session: its voxels in the merged map
+  std::vector<std::size_t> patches_won;  // per session: patches where it was the best view
+  std::size_t gap_voxels = 0;            // voxels kept from a session that was not the patch's best view
+  std::size_t dropped_voxels = 0;        // voxels of a worse view next to a better one's
+  std::size_t same_cell_voxels = 0;      // voxels of one session that fell into a cell it already held
 };
 
 // sessions[s]: session s's voxels in the reference frame; patches[s]: its SurfacePatches (of the same voxels,
@@ -43,10 +43,11 @@ struct FusedViews {
 // voxel whose voxel_size_m is below voxel_size_m goes on the stationary (fine) level. Throws
 // std::invalid_argument for more than kMaxViews sessions, sizes that disagree or a grid that is not positive.
 FusedViews fuse_views(std::span<const std::vector<fusion::VoxelRecord>> sessions,
-                      std::span<const SurfacePatches> patches, double voxel_size_m, double stationary_voxel_size_m,
-                      const MergeConfig& config);
+                      std::span<const SurfacePatches> patches, double voxel_size_m,
+                      double stationary_voxel_size_m, const MergeConfig& config);
 
 // Bit s set for every session whose patches come within `tolerance` patches of `key`.
-uint32_t views_of_patch(std::span<const SurfacePatches> patches, const geometry::VoxelKey& key, int tolerance);
+uint32_t views_of_patch(std::span<const SurfacePatches> patches, const geometry::VoxelKey& key,
+                        int tolerance);
 
 }  // namespace thermolio::analyze::merge

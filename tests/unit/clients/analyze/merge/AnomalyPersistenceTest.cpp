@@ -1,9 +1,9 @@
-#include "clients/analyze/merge/AnomalyPersistence.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "clients/analyze/merge/AnomalyPersistence.hpp"
 
 namespace thermolio::analyze::merge {
 namespace {
@@ -42,8 +42,8 @@ TEST(AnomalyPersistence, TwoIndependentDetectionsRaiseTheConfidence) {
   sessions[0].anomalies = {anomaly_at({5.02, 1.05, 0.98}, -1.2, 0.5), anomaly_at({5, 3, 1}, -1.0, 0.9)};
   sessions[1].reference_from_session =
       Eigen::Translation3d(1, 2, 0) * Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ());
-  sessions[1].anomalies = {anomaly_at(sessions[1].reference_from_session.inverse() * Eigen::Vector3d(5.0, 0.9, 1.0),
-                                      -1.4, 0.7)};
+  sessions[1].anomalies = {
+      anomaly_at(sessions[1].reference_from_session.inverse() * Eigen::Vector3d(5.0, 0.9, 1.0), -1.4, 0.7)};
   const auto p = assess_persistence(std::span(&s.merged, 1), s.voxels, both, sessions, MergeConfig{});
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].views, 2);
@@ -73,7 +73,8 @@ TEST(AnomalyPersistence, NoSingleViewLeavesTheMergedConfidence) {
   const Scene s;
   const std::vector<uint32_t> masks(s.voxels.size(), 1u);
   std::vector<SessionDetections> sessions(1);
-  sessions[0].anomalies = {anomaly_at({5, 1.5, 1}, -1.2, 0.5)};  // 0.45 m from the nearest voxel: beyond 0.3 m
+  sessions[0].anomalies = {
+      anomaly_at({5, 1.5, 1}, -1.2, 0.5)};  // 0.45 m from the nearest voxel: beyond 0.3 m
   const auto p = assess_persistence(std::span(&s.merged, 1), s.voxels, masks, sessions, MergeConfig{});
   EXPECT_EQ(p[0].views, 0);
   EXPECT_EQ(p[0].match[0], -1);

@@ -1,11 +1,10 @@
-#include "clients/analyze/merge/MergedMap.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "SyntheticViews.hpp"
+#include "clients/analyze/merge/MergedMap.hpp"
 #include "common/fusion/ThermalMapFile.hpp"
 
 namespace thermolio::analyze::merge {
@@ -13,8 +12,8 @@ namespace {
 
 TEST(MergedMap, VoxelsComeBackFromTheSavedMapAsTheyWent) {
   // Voxels of two sessions across tile boundaries (4 m tiles), with a spread of temperatures.
-  auto voxels = test::plane_voxels({3.5, -0.5, 0.011}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1.0, 1.0,
-                                   0.02, 0.8f, 21.0f);
+  auto voxels = test::plane_voxels({3.5, -0.5, 0.011}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                   1.0, 1.0, 0.02, 0.8f, 21.0f);
   for (std::size_t i = 0; i < voxels.size(); ++i) {
     voxels[i].session_index = static_cast<uint32_t>(i % 2);
     voxels[i].temperature_std_c = 0.25f;

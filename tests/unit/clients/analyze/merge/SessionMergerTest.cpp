@@ -1,32 +1,33 @@
-#include "clients/analyze/merge/SessionMerger.hpp"
-
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <numbers>
 
 #include "SyntheticViews.hpp"
+#include "clients/analyze/merge/SessionMerger.hpp"
 
 namespace thermolio::analyze::merge {
 namespace {
 
-// Three views of a corner of two walls (wall 1: x = 3.013, y 0..4; wall 2: y = 4.013, x 0..3; both 2 m high), each
-// in its own frame: A sees wall 1, B walls 1 and 2 (its frame turned 40 deg and shifted), C wall 2 only.
+// Three views of a corner of two walls (wall 1: x = 3.013, y 0..4; wall 2: y = 4.013, x 0..3; both 2 m high),
+// each in its own frame: A sees wall 1, B walls 1 and 2 (its frame turned 40 deg and shifted), C wall 2 only.
 struct ThreeViews {
   std::vector<std::vector<fusion::VoxelRecord>> voxels;
   std::vector<Eigen::Isometry3d> reference_from_session;
   ThreeViews() {
-    const auto wall1 = test::plane_voxels({3.013, 0.0, 0.0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 4.0,
-                                          2.0, 0.02, 0.8f, 20.0f);
-    const auto wall2 = test::plane_voxels({0.0, 4.013, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 3.0,
-                                          2.0, 0.02, 0.8f, 22.0f);
+    const auto wall1 = test::plane_voxels({3.013, 0.0, 0.0}, Eigen::Vector3d::UnitY(),
+                                          Eigen::Vector3d::UnitZ(), 4.0, 2.0, 0.02, 0.8f, 20.0f);
+    const auto wall2 = test::plane_voxels({0.0, 4.013, 0.0}, Eigen::Vector3d::UnitX(),
+                                          Eigen::Vector3d::UnitZ(), 3.0, 2.0, 0.02, 0.8f, 22.0f);
     const Eigen::Isometry3d T_b(Eigen::Translation3d(1.5, -2.0, 0.1) *
                                 Eigen::AngleAxisd(40 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()));
     const Eigen::Isometry3d T_c(Eigen::Translation3d(-4.0, 0.5, 0.0) *
                                 Eigen::AngleAxisd(-25 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()));
-    const auto in_frame = [](const std::vector<fusion::VoxelRecord>& v, const Eigen::Isometry3d& reference_from) {
+    const auto in_frame = [](const std::vector<fusion::VoxelRecord>& v,
+                             const Eigen::Isometry3d& reference_from) {
       std::vector<fusion::VoxelRecord> out = v;
-      for (fusion::VoxelRecord& r : out) r.position_m = (reference_from.inverse() * r.position_m.cast<double>()).cast<float>();
+      for (fusion::VoxelRecord& r : out)
+        r.position_m = (reference_from.inverse() * r.position_m.cast<double>()).cast<float>();
       return out;
     };
     voxels.push_back(wall1);
@@ -42,7 +43,8 @@ TEST(SessionMerger, EachViewAddsWhatTheOnesBeforeItDidNotSee) {
   const ThreeViews t;
   std::vector<MergeInput> inputs;
   for (std::size_t s = 0; s < 3; ++s)
-    inputs.push_back({"view" + std::to_string(s), "id" + std::to_string(s), t.voxels[s], t.reference_from_session[s]});
+    inputs.push_back(
+        {"view" + std::to_string(s), "id" + std::to_string(s), t.voxels[s], t.reference_from_session[s]});
   SessionMerger merger(MergeConfig{}, anomaly::AnomalyConfig{});
   merger.set_anomaly_finder([](std::span<const fusion::VoxelRecord>) { return anomaly::DetectionResult{}; });
   const MergeResult r = merger.merge(inputs, fusion::FusionConfig{});

@@ -12,9 +12,9 @@ namespace thermolio::analyze::merge::test {
 // Voxels every `step_m` over a `width_m` x `height_m` rectangle in the plane spanned by u and v through
 // `origin`, `layers` deep along u x v (every step_m), each with `weight` per observation and `temperature_c`.
 inline std::vector<fusion::VoxelRecord> plane_voxels(const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
-                                                     const Eigen::Vector3d& v, double width_m, double height_m,
-                                                     double step_m, float weight, float temperature_c,
-                                                     int layers = 1) {
+                                                     const Eigen::Vector3d& v, double width_m,
+                                                     double height_m, double step_m, float weight,
+                                                     float temperature_c, int layers = 1) {
   std::vector<fusion::VoxelRecord> out;
   const Eigen::Vector3d n = u.cross(v).normalized();
   for (double a = step_m / 2; a < width_m; a += step_m)

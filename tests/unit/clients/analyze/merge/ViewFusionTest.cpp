@@ -1,10 +1,9 @@
-#include "clients/analyze/merge/ViewFusion.hpp"
-
 #include <gtest/gtest.h>
 
 #include <bit>
 
 #include "SyntheticViews.hpp"
+#include "clients/analyze/merge/ViewFusion.hpp"
 
 namespace thermolio::analyze::merge {
 namespace {
@@ -24,10 +23,10 @@ std::vector<SurfacePatches> patches_of(const std::vector<std::vector<fusion::Vox
 struct TwoViews {
   std::vector<std::vector<fusion::VoxelRecord>> views;
   TwoViews() {
-    views.push_back(test::plane_voxels({2.011, 0.0, 0.0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 2.0,
-                                       1.0, 0.02, 0.9f, 20.0f));
-    views.push_back(test::plane_voxels({2.021, 1.0, 0.0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 2.0,
-                                       1.0, 0.02, 0.3f, 25.0f));
+    views.push_back(test::plane_voxels({2.011, 0.0, 0.0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+                                       2.0, 1.0, 0.02, 0.9f, 20.0f));
+    views.push_back(test::plane_voxels({2.021, 1.0, 0.0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+                                       2.0, 1.0, 0.02, 0.3f, 25.0f));
   }
 };
 
@@ -66,7 +65,8 @@ TEST(ViewFusion, AWorseViewFillsTheBestViewsHoles) {
   TwoViews t;
   // A has a 20 cm hole at y 1.4..1.6, z 0.4..0.6 (an occlusion); B sees through it.
   std::erase_if(t.views[0], [](const fusion::VoxelRecord& v) {
-    return v.position_m.y() > 1.4f && v.position_m.y() < 1.6f && v.position_m.z() > 0.4f && v.position_m.z() < 0.6f;
+    return v.position_m.y() > 1.4f && v.position_m.y() < 1.6f && v.position_m.z() > 0.4f &&
+           v.position_m.z() < 0.6f;
   });
   const FusedViews f = fuse_views(t.views, patches_of(t.views), 0.02, 0.005, MergeConfig{});
   std::size_t filled = 0;
@@ -80,13 +80,14 @@ TEST(ViewFusion, AWorseViewFillsTheBestViewsHoles) {
 }
 
 TEST(ViewFusion, TheOtherFaceOfAnEdgeStaysWhereTheBestViewIsNext) {
-  // A: a wall x = 2.011 up to y = 1.04, weight 0.9. B (weight 0.3): a side face y = 1.031 from the wall back to
-  // x = 2.5. In the corner patch A is the best view; B's side-face voxels there that are not next to A's stay.
+  // A: a wall x = 2.011 up to y = 1.04, weight 0.9. B (weight 0.3): a side face y = 1.031 from the wall back
+  // to x = 2.5. In the corner patch A is the best view; B's side-face voxels there that are not next to A's
+  // stay.
   std::vector<std::vector<fusion::VoxelRecord>> views;
-  views.push_back(test::plane_voxels({2.011, 0.0, 0.0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 1.04,
-                                     0.5, 0.02, 0.9f, 20.0f));
-  views.push_back(test::plane_voxels({2.011, 1.031, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 0.49,
-                                     0.5, 0.02, 0.3f, 25.0f));
+  views.push_back(test::plane_voxels({2.011, 0.0, 0.0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+                                     1.04, 0.5, 0.02, 0.9f, 20.0f));
+  views.push_back(test::plane_voxels({2.011, 1.031, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
+                                     0.49, 0.5, 0.02, 0.3f, 25.0f));
   const FusedViews f = fuse_views(views, patches_of(views), 0.02, 0.005, MergeConfig{});
   EXPECT_GT(f.gap_voxels, 0u);
   std::size_t side_in_corner = 0;
