@@ -70,7 +70,11 @@ void DdsSource::loop() {
       for (const auto& s : r.calibration.take_reusing(8))
         if (s.meta.valid_data) hub_.on_calibration(*s.sample);
       for (const auto& s : r.anomaly.take_reusing(64))
-        if (s.meta.valid_data) hub_.on_anomaly(*s.sample);
+        if (s.meta.valid_data) {
+          hub_.on_anomaly(*s.sample);
+        } else if (s.meta.instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
+          hub_.on_anomaly_removed(std::string(dds::view(s.sample->device_id)), s.sample->anomaly_id);
+        }
     } catch (const std::exception& e) {
       // A reader error is not worth losing the viewer for: say it, wait a little, go on.
       spdlog::warn("view: DDS: {}", e.what());

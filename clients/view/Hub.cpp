@@ -166,6 +166,17 @@ void Hub::on_anomaly(const thermolio_msg_Anomaly& anomaly) {
   for_pages_locked(device_id, [&](ClientQueue& q) { q.push_control(frame, key); });
 }
 
+void Hub::on_anomaly_removed(const std::string& device_id, std::uint32_t anomaly_id) {
+  const FramePtr frame =
+      text_frame(nlohmann::json{{"type", "anomaly_removed"}, {"device_id", device_id}, {"anomaly_id", anomaly_id}});
+  std::lock_guard lock(mutex_);
+  Rig& rig = rig_locked(device_id);
+  rig.anomalies.erase(anomaly_id);
+  // The same key as the anomaly's: a removal replaces an update still waiting in a slow page's queue.
+  const std::string key = "anomaly\n" + device_id + '\n' + std::to_string(anomaly_id);
+  for_pages_locked(device_id, [&](ClientQueue& q) { q.push_control(frame, key); });
+}
+
 void Hub::broadcast(const nlohmann::json& message, const std::string& coalesce_key) {
   const FramePtr frame = text_frame(message);
   std::lock_guard lock(mutex_);

@@ -70,6 +70,8 @@ class Hub {
   void on_thermal_image(const thermolio_msg_ThermalImage& image, const Stamps& stamps);
   void on_calibration(const thermolio_msg_Calibration& calibration);
   void on_anomaly(const thermolio_msg_Anomaly& anomaly);
+  // The rig no longer finds this anomaly (its instance disposed): pages drop the marker, late pages never see it.
+  void on_anomaly_removed(const std::string& device_id, std::uint32_t anomaly_id);
   // A text message for every page (e.g. the recording's timeline); `coalesce_key` as in ClientQueue.
   void broadcast(const nlohmann::json& message, const std::string& coalesce_key = {});
   // Recording seek: forget every rig's model, poses and anomalies, and stop forwarding while the source

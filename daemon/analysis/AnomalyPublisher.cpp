@@ -188,6 +188,7 @@ void AnomalyPublisher::examine(bool all) {
     update = tracker_.update(detector_->changed_region(), detector_->anomalies(), latest_stamp_ns);
     for (std::uint32_t id : update.changed)
       if (const anomaly::TrackedAnomaly* t = tracker_.find(id)) write(*t);
+    for (std::uint32_t id : update.dropped) dispose(id);  // a viewer removes its marker
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::debug("anomaly: {} tiles ({} voxels, {} changed) copied in {:.3f} s, examined in {:.3f} s (CPU {:.3f} s "
@@ -204,6 +205,15 @@ void AnomalyPublisher::examine(bool all) {
   counters_.last_voxels = static_cast<double>(detector_->voxel_count());
   counters_.last_changed_voxels = static_cast<double>(work.changed_voxels);
   counters_.max_examination_s = std::max(counters_.max_examination_s, seconds);
+}
+
+void AnomalyPublisher::dispose(std::uint32_t id) {
+  // The instance's key is all a dispose needs: the anomaly is no longer found where the map changed.
+  thermolio_msg_Anomaly m{};
+  m.device_id = dds::borrow(device_id_);
+  m.anomaly_id = id;
+  m.session_id = dds::borrow(session_id_);
+  writer_.dispose(m);
 }
 
 void AnomalyPublisher::write(const anomaly::TrackedAnomaly& t) {

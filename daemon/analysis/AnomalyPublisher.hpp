@@ -56,6 +56,7 @@ class AnomalyPublisher {
   void examine(bool all);
   static std::uint64_t voxel_id(const fusion::VoxelRecord& r, double map_voxel_size_m);
   void write(const anomaly::TrackedAnomaly& t);
+  void dispose(std::uint32_t id);
 
   std::string device_id_, session_id_;
   FusionStage& stage_;

@@ -260,6 +260,13 @@ function onMessage(message, payload) {
       rigState(message.device_id).calibration = message;
       if (isCurrent(message.device_id)) scene.setCalibration(message);
       break;
+    case 'anomaly_removed':
+      state.anomalies.delete(`${message.device_id}/${message.anomaly_id}`);
+      if (isCurrent(message.device_id)) {
+        scene.removeAnomaly(message.anomaly_id);
+        refreshPanels();
+      }
+      break;
     case 'anomaly':
       state.anomalies.set(`${message.device_id}/${message.anomaly_id}`, message);
       if (isCurrent(message.device_id)) {

@@ -161,5 +161,48 @@ TEST(Hub, ClearAndResendGiveEveryPageTheModelAgain) {
   EXPECT_EQ(hub.page_count(), 0u);
 }
 
+TEST(Hub, ARemovedAnomalyLeavesEveryPageAndALatePageNeverSeesIt) {
+  Hub hub;
+  HealthSample health("rig-a");
+  hub.on_health(health.msg, dds_guid_t{}, {});
+  auto early = hub.connect("", {{"type", "hello"}}, [] {});
+  drain_parsed(*early);
+  std::string device = "rig-a", session = "s1";
+  thermolio_msg_Anomaly a{};
+  a.device_id = device.data();
+  a.session_id = session.data();
+  a.kind = thermolio_msg_ANOMALY_MOISTURE;
+  a.area_m2 = 0.2;
+  a.delta_temperature_c = -1.5;
+  for (std::uint32_t id : {7u, 8u}) {
+    a.anomaly_id = id;
+    hub.on_anomaly(a);
+  }
+  auto got = drain_parsed(*early);
+  ASSERT_EQ(types(got), (std::vector<std::string>{"anomaly", "anomaly"}));
+
+  hub.on_anomaly_removed("rig-a", 7);
+  got = drain_parsed(*early);
+  ASSERT_EQ(types(got), (std::vector<std::string>{"anomaly_removed"}));
+  EXPECT_EQ(got[0].header["device_id"], "rig-a");
+  EXPECT_EQ(got[0].header["anomaly_id"], 7);
+
+  // A page connecting now hears of anomaly 8 only.
+  auto late = hub.connect("", {{"type", "hello"}}, [] {});
+  std::vector<int> ids;
+  for (const Parsed& m : drain_parsed(*late)) {
+    if (m.header["type"] == "anomaly") ids.push_back(m.header["anomaly_id"]);
+    EXPECT_NE(m.header["type"], "anomaly_removed");
+  }
+  EXPECT_EQ(ids, std::vector<int>{8});
+
+  // An update still queued for a slow page is replaced by the removal, not delivered after it.
+  a.anomaly_id = 8;
+  hub.on_anomaly(a);
+  hub.on_anomaly_removed("rig-a", 8);
+  got = drain_parsed(*late);
+  ASSERT_EQ(types(got), (std::vector<std::string>{"anomaly_removed"}));
+}
+
 }  // namespace
 }  // namespace thermolio::view
