@@ -18,6 +18,7 @@
 #include "common/lio/LioConfig.hpp"
 #include "common/rig/RigCalibration.hpp"
 #include "daemon/drivers/camera/AravisCameraConfig.hpp"
+#include "daemon/drivers/imu/MavlinkImuConfig.hpp"
 #include "daemon/drivers/lidar/LivoxDriverConfig.hpp"
 #include "daemon/fusion/FusionStageConfig.hpp"
 #include "daemon/fusion/MapTilePublisherConfig.hpp"
@@ -40,6 +41,15 @@ struct LidarSettings {
       config::key(&driver, "driver", "none", {"none", "livox"},
                   "LiDAR driver: livox (Livox SDK1 over UDP: Mid-40, Mid-70, Avia, Horizon) or none");
   drivers::LivoxDriverConfig livox = config::group(&livox, "");
+};
+
+// sensors.imu.*: where the rig's IMU comes from, and the MAVLink driver's keys beside it.
+struct ImuSettings {
+  std::string driver =
+      config::key(&driver, "driver", "lidar", {"lidar", "mavlink", "none"},
+                  "IMU: lidar (the LiDAR's built-in one: Avia, Horizon), mavlink (a flight controller's over "
+                  "MAVLink UDP, an external IMU: rig.yaml's T_imu_lidar says where it sits) or none");
+  drivers::MavlinkImuConfig mavlink = config::group(&mavlink, "");
 };
 
 // sensors.camera.*: which driver, and the Aravis camera's own keys beside it.
@@ -125,6 +135,7 @@ struct DaemonConfig {
                   config::runtime);
   LidarSettings lidar = config::group(&lidar, "sensors.lidar");
   CameraSettings camera = config::group(&camera, "sensors.camera");
+  ImuSettings imu = config::group(&imu, "sensors.imu");
   bool start_on_launch = config::key(&start_on_launch, "pipeline.start_on_launch", false,
                                      "Start acquisition at launch instead of on `start`");
   bool raw_publish = config::key(&raw_publish, "raw.publish", false,

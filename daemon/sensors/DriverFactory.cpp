@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "daemon/drivers/camera/AravisCamera.hpp"
+#include "daemon/drivers/imu/MavlinkImuDriver.hpp"
 #include "daemon/drivers/lidar/LivoxDriver.hpp"
 #include "daemon/replay/ReplaySource.hpp"
 #include "daemon/sensors/SensorHub.hpp"
@@ -24,15 +25,28 @@ ReplaySource* add_sensor_drivers(const DaemonConfig& config, SensorHub& hub) {
   }
 
   if (config.lidar.driver == "livox") {
+    drivers::LivoxDriverConfig livox = config.lidar.livox;
+    if (config.imu.driver != "lidar") {
+      livox.enable_imu = false;  // the IMU is another's (mavlink) or none at all
+      livox.report_imu_entry = config.imu.driver == "none" ? livox.report_imu_entry : false;
+    }
     try {
-      hub.add(std::make_unique<drivers::LivoxDriver>(config.lidar.livox, hub.lidar_callbacks()));
+      hub.add(std::make_unique<drivers::LivoxDriver>(livox, hub.lidar_callbacks()));
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(std::string("sensors.lidar: the Livox driver refuses the configuration: ") +
                                e.what());
     }
   } else {
     hub.add_not_configured("lidar", "sensors.lidar.driver is none");
-    hub.add_not_configured("imu", "sensors.lidar.driver is none");
+    if (config.imu.driver != "mavlink") hub.add_not_configured("imu", "sensors.lidar.driver is none");
+  }
+
+  if (config.imu.driver == "mavlink") {
+    try {
+      hub.add(std::make_unique<drivers::MavlinkImuDriver>(config.imu.mavlink, hub.lidar_callbacks().on_imu));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("sensors.imu: the MAVLink driver refuses the configuration: ") + e.what());
+    }
   }
 
   if (config.camera.driver == "aravis") {

@@ -2,7 +2,8 @@
 // Builds the sensor drivers the configuration asks for (or the replay source) and adds them to the hub:
 //   - replay.file set: the replay source serves lidar, imu and thermal, whatever the drivers say;
 //   - otherwise sensors.lidar.driver livox -> a LivoxDriver ("lidar" and "imu"), none -> both entries
-//     "not configured"; sensors.camera.driver aravis -> an AravisCamera ("thermal"), none -> "not configured".
+//     "not configured" (with sensors.imu.driver mavlink the LiDAR's IMU is not asked for and a MavlinkImuDriver
+//     serves "imu"); sensors.camera.driver aravis -> an AravisCamera ("thermal"), none -> "not configured".
 // The drivers get the hub's callbacks; they start with the hub (SensorHub::start()).
 #include "daemon/DaemonConfig.hpp"
 

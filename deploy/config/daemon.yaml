@@ -183,6 +183,50 @@ sensors:
       reacquire_after_s: 2.0
       # Constant (s) added to every mapped stamp, from calibration: the latency no receive-time statistic observes (transit, exposure to stamp) [-1.0 .. 1.0]
       fixed_offset_s: 0.0
+  imu:
+    # IMU: lidar (the LiDAR's built-in one: Avia, Horizon), mavlink (a flight controller's over MAVLink UDP, an external IMU: rig.yaml's T_imu_lidar says where it sits) or none [one of: lidar, mavlink, none]
+    driver: "lidar"
+    # Address the MAVLink socket is bound on (0.0.0.0: every interface) [an IPv4 address (a.b.c.d)]
+    listen_address: "0.0.0.0"
+    # UDP port the flight controller streams to (PX4's onboard link: 14540); 0 = ephemeral [0 .. 65535]
+    listen_port: 14540
+    # MAVLink system id of the vehicle to read (0: the first one heard)
+    system_id: 0
+    # IMU message to read: auto (HIGHRES_IMU if it comes, else SCALED_IMU), highres_imu, scaled_imu [one of: auto, highres_imu, scaled_imu]
+    imu_message: "auto"
+    # The stream's IMU rate, Hz: the expected gap between stamps (losses are counted from it) [> 0.0]
+    imu_rate_hz: 200.0
+    # Seconds between TIMESYNC requests to the flight controller; 0: never [0.0 .. 60.0]
+    timesync_period_s: 1.0
+    # This computer's MAVLink system id (the vehicle's, as a companion)
+    own_system_id: 1
+    # This computer's MAVLink component id (191: MAV_COMP_ID_ONBOARD_COMPUTER)
+    own_component_id: 191
+    # Seconds without an IMU message before the IMU is reported stalled [> 0.0]
+    stall_timeout_s: 0.5
+    # Seconds without any message before the flight controller is reported lost [> 0.0]
+    lost_after_s: 3.0
+    # A jump of the FC's stamps larger than this (or backwards) is a reboot, not lost samples [> 0.0]
+    max_gap_s: 60.0
+    clock_sync:
+      # Sliding window (device time, s) over which the device clock's offset and drift are fitted to the host clock; longer resolves drift better, shorter follows a changing drift sooner [1.0 .. 600.0]
+      window_s: 30.0
+      # Sub-window (s) of which only the lowest-delay sample is kept; at most window_s, and at most 100000 of them in a window [> 0.0]
+      bucket_s: 0.25
+      # Samples needed after a (re)connection before the device stamps are mapped onto the host clock (until then host stamps are receive times) [1 .. 100000]
+      min_samples: 20
+      # Largest drift (ppm) the device clock may have against the host clock; fits beyond it are bounded [0.0 .. 1000.0]
+      max_drift_ppm: 500.0
+      # A sample this far (s) from the mapping is a clock jump candidate (device reboot, clock set); above outlier_delay_s [> 0.0]
+      jump_threshold_s: 0.5
+      # Consecutive consistent jump candidates that declare a jump (fewer are outliers) [1 .. 100000]
+      jump_confirm_samples: 5
+      # Once locked, a sample this far (s) from the mapping is ignored as a delayed outlier; below jump_threshold_s [> 0.0]
+      outlier_delay_s: 0.01
+      # Every sample rejected for this long (s, host time): the mapping is acquired again, as after a jump [> 0.0]
+      reacquire_after_s: 2.0
+      # Constant (s) added to every mapped stamp, from calibration: the latency no receive-time statistic observes (transit, exposure to stamp) [-1.0 .. 1.0]
+      fixed_offset_s: 0.0
 pipeline:
   # Start acquisition at launch instead of on `start` [true or false]
   start_on_launch: false

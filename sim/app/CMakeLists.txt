@@ -20,7 +20,7 @@ thermolio_library(thermolio_sim_app
     BlackbodyCamera.cpp
     BlackbodyBenchRun.cpp
     CheckerboardViewsRun.cpp
-  PUBLIC_LINK thermolio_sim_scene thermolio_sim_thermal thermolio_sim_trajectory thermolio_sim_livox
+  PUBLIC_LINK thermolio_sim_scene thermolio_sim_thermal thermolio_sim_trajectory thermolio_sim_livox thermolio_sim_mavlink
               thermolio_sim_gige thermolio_sim_calib_blackbody thermolio_common_recording thermolio_common_rig thermolio_common_util
               thermolio_sim_calib_checkerboard thermolio_sim_rig spdlog::spdlog yaml-cpp Threads::Threads
   PRIVATE_LINK opencv_imgcodecs)

@@ -17,6 +17,7 @@
 #include "sim/app/TruthFolder.hpp"
 #include "sim/gige/GigECameraServer.hpp"
 #include "sim/livox/LivoxEmulator.hpp"
+#include "sim/mavlink/FlightControllerEmulator.hpp"
 
 namespace thermolio::sim {
 
@@ -34,6 +35,20 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
 
   // Power-on: the emulator's true time 0 is the run's t = 0; its realtime instant anchors the camera too.
   LivoxEmulator emulator(livox.emulator, sensors.points, sensors.livox_imu());
+  // An external IMU live is a flight controller's (a drone rig): its MAVLink stream to the companion
+  // computer. It boots with the LiDAR (within microseconds: both clocks start here), so the IMU source is
+  // asked on the same time axis.
+  std::optional<FlightControllerEmulator> flight_controller;
+  if (ImuSource* external = sensors.external_imu()) {
+    FlightControllerConfig fc;
+    fc.bind_address = o.interface;
+    fc.bind_port = 0;
+    fc.target_address = o.interface;
+    fc.target_port = o.mavlink_port;
+    fc.imu_message = o.mavlink_message;
+    fc.imu_rate_hz = sensors.imu.noise().config().sample_rate_hz;
+    flight_controller.emplace(fc, *external);
+  }
   const int64_t t0_ns = emulator.true_realtime_ns(std::llround(o.lidar_clock_offset_s * 1e9));
   if (sensors.blackbody) {
     // The controller's schedule, at once: an operator (or a test) needs it while the run goes on.
@@ -94,6 +109,12 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
   });
 
   emulator.start();
+  if (flight_controller) {
+    flight_controller->start();
+    spdlog::info("live: flight controller (PX4, system 1) streaming MAVLink {} at {} Hz from {}:{} to {}:{}",
+                 o.mavlink_message, sensors.imu.noise().config().sample_rate_hz, o.interface, flight_controller->port(),
+                 o.interface, o.mavlink_port);
+  }
   if (with_camera) server.start();
   spdlog::info("live: {} {} broadcasting to {}:{} (commands on {}:{}), IMU {}, packet loss {}, {}; scene {}, "
                "trajectory {}", livox.model.name, o.broadcast_code, o.broadcast_address, o.broadcast_port,
@@ -134,6 +155,7 @@ int live_run(const SimOptions& o, const std::atomic<bool>& stop) {
     }
   }
   if (with_camera) server.stop();
+  if (flight_controller) flight_controller->stop();
   emulator.stop();
   const double elapsed_s = double(util::now_ns() - t0_ns) * 1e-9;
   if (!o.truth_directory.empty()) {

@@ -32,13 +32,7 @@ ImuMode resolve_imu_mode(const SimOptions& o, bool model_has_imu) {
     if (!model_has_imu) throw std::invalid_argument("--imu builtin: the " + o.lidar_model + " has no built-in IMU");
     return ImuMode::kBuiltin;
   }
-  if (o.imu == "external") {
-    if (o.live) {
-      throw std::invalid_argument(
-          "--imu external: record mode only (live, the daemon reads IMU samples from the Livox device only)");
-    }
-    return ImuMode::kExternal;
-  }
+  if (o.imu == "external") return ImuMode::kExternal;  // live: over MAVLink, as a flight controller sends it
   if (o.imu == "none") return ImuMode::kNone;
   throw std::invalid_argument("--imu " + o.imu + ": not one of auto, builtin, external, none");
 }

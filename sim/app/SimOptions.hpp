@@ -30,8 +30,12 @@ struct SimOptions {
   double lidar_packet_loss = 0.0;
   // IMU: "auto" (the LiDAR's built-in IMU if the model has one, else an external IMU; live: none), "builtin",
   // "external" (a separate IMU at the body origin, where rig.yaml's T_imu_lidar puts it, on raw/imu at
-  // 200 Hz; record only) or "none".
+  // 200 Hz; live: a flight controller's MAVLink stream to mavlink_port, as on a drone) or "none".
   std::string imu = "auto";
+  // Live, --imu external: the flight controller's MAVLink stream goes to interface:mavlink_port (the companion
+  // computer, PX4's onboard link port 14540) as mavlink_message (highres_imu as PX4, scaled_imu as ArduPilot).
+  std::uint16_t mavlink_port = 14540;
+  std::string mavlink_message = "highres_imu";
   // Camera. Frame rate 0: no camera at all (no raw/thermal; LIO-only runs).
   double thermal_frame_rate_hz = 50.0;
   std::string thermal_pixel_format = "Mono16";  // Mono16 or Mono14

@@ -127,8 +127,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--imu", o.imu,
                  "IMU: auto (the LiDAR's built-in one, else --record: external; --live: none), builtin, external "
-                 "(a separate 200 Hz IMU at the body origin, rig.yaml's T_imu_lidar from the LiDAR; --record "
-                 "only), none")
+                 "(a separate 200 Hz IMU at the body origin, rig.yaml's T_imu_lidar from the LiDAR; --live: a "
+                 "flight controller's MAVLink stream to --mavlink-port), none")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "builtin", "external", "none"}));
   app.add_option("--thermal-rate-hz", o.thermal_frame_rate_hz,
@@ -192,6 +192,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--broadcast-port", o.broadcast_port, "Live: Livox broadcast port")->capture_default_str();
   app.add_option("--command-port", o.command_port, "Live: Livox command port")->capture_default_str();
+  app.add_option("--mavlink-port", o.mavlink_port,
+                 "Live, --imu external: UDP port of the companion computer the flight controller streams MAVLink "
+                 "to (on --interface; PX4's onboard link: 14540)")
+      ->capture_default_str();
+  app.add_option("--mavlink-message", o.mavlink_message,
+                 "Live, --imu external: the IMU message streamed, highres_imu (PX4) or scaled_imu (ArduPilot)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"highres_imu", "scaled_imu"}));
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
   auto* truth = app.add_subcommand("truth-temperature",
                                    "Read 'stamp_ns x y z' lines on stdin, print the true surface temperature "
@@ -324,11 +332,6 @@ int main(int argc, char** argv) {
       cv_options.board.squares_rows = rows;
       sim::run_checkerboard_views(cv_options);
       return 0;
-    }
-    if (o.live && o.imu == "external") {
-      std::fprintf(stderr, "thermolio-sim: --imu external is for --record only (live, the daemon reads the IMU "
-                           "from the Livox device)\n");
-      return kExitUsage;
     }
     if (o.record_path.empty() && !o.live) {
       std::fprintf(stderr, "thermolio-sim: say --record FILE.mcap or --live (see --help)\n");

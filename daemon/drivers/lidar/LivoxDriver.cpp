@@ -644,6 +644,7 @@ struct LivoxDriver::Impl {
         i.detail = l.detail;
       }
     }
+    if (!config.report_imu_entry) return {l};  // another driver serves "imu" (sensors.imu.driver)
     return {l, i};
   }
 };

@@ -102,6 +102,9 @@ struct LivoxDriverConfig {
   // The Mid-70 has no IMU; its "imu" entry is then NOT_CONFIGURED.
   bool enable_imu = config::key(&enable_imu, "imu_enabled", true,
                                 "Ask the device to push its IMU (Avia, Horizon; the Mid-70 has none)");
+  // Not a key: false when another driver serves the rig's IMU (sensors.imu.driver: mavlink), so Health has
+  // one "imu" entry, that driver's.
+  bool report_imu_entry = true;
   // Used for per-point stamps and loss detection.
   double point_interval_ns =
       config::key(&point_interval_ns, "point_interval_ns", 0.0, {0.0, 1e9},

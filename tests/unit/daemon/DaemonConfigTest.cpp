@@ -84,6 +84,18 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"sensors.lidar.point_interval_ns", yaml_number(c.lidar.livox.point_interval_ns)},
       {"sensors.lidar.imu_rate_hz", yaml_number(c.lidar.livox.imu_rate_hz)},
       {"sensors.lidar.max_gap_s", yaml_number(c.lidar.livox.max_gap_s)},
+      {"sensors.imu.driver", q(c.imu.driver)},
+      {"sensors.imu.listen_address", q(c.imu.mavlink.listen_address)},
+      {"sensors.imu.listen_port", std::to_string(c.imu.mavlink.listen_port)},
+      {"sensors.imu.system_id", std::to_string(c.imu.mavlink.system_id)},
+      {"sensors.imu.imu_message", q(c.imu.mavlink.imu_message)},
+      {"sensors.imu.imu_rate_hz", yaml_number(c.imu.mavlink.imu_rate_hz)},
+      {"sensors.imu.timesync_period_s", yaml_number(c.imu.mavlink.timesync_period_s)},
+      {"sensors.imu.own_system_id", std::to_string(c.imu.mavlink.own_system_id)},
+      {"sensors.imu.own_component_id", std::to_string(c.imu.mavlink.own_component_id)},
+      {"sensors.imu.stall_timeout_s", yaml_number(c.imu.mavlink.stall_timeout_s)},
+      {"sensors.imu.lost_after_s", yaml_number(c.imu.mavlink.lost_after_s)},
+      {"sensors.imu.max_gap_s", yaml_number(c.imu.mavlink.max_gap_s)},
       {"sensors.camera.driver", q(c.camera.driver)},
       {"sensors.camera.serial_number", q(c.camera.aravis.selector.serial_number)},
       {"sensors.camera.ip_address", q(c.camera.aravis.selector.ip_address)},
@@ -160,6 +172,7 @@ std::map<std::string, std::string> fields_as_text(const DaemonConfig& c) {
       {"preview.downscale", std::to_string(c.preview.image.downscale)}};
   add_clock_sync_fields(m, "sensors.lidar", c.lidar.livox.clock_sync);
   add_clock_sync_fields(m, "sensors.camera", c.camera.aravis.clock_sync);
+  add_clock_sync_fields(m, "sensors.imu", c.imu.mavlink.clock_sync);
   return m;
 }
 
@@ -251,7 +264,20 @@ DaemonConfig non_default() {
   c.camera.aravis.stall_timeout_s = 0.75;
   c.camera.aravis.lost_timeout_s = 5.0;
   c.camera.aravis.reconnect_period_s = 2.0;
+  c.imu.driver = "mavlink";
+  c.imu.mavlink.listen_address = "192.168.1.20";
+  c.imu.mavlink.listen_port = 14550;
+  c.imu.mavlink.system_id = 2;
+  c.imu.mavlink.imu_message = "scaled_imu";
+  c.imu.mavlink.imu_rate_hz = 250.0;
+  c.imu.mavlink.timesync_period_s = 0.5;
+  c.imu.mavlink.own_system_id = 2;
+  c.imu.mavlink.own_component_id = 190;
+  c.imu.mavlink.stall_timeout_s = 0.25;
+  c.imu.mavlink.lost_after_s = 2.5;
+  c.imu.mavlink.max_gap_s = 30.0;
   c.camera.aravis.clock_sync = non_default_clock_sync(2.0);
+  c.imu.mavlink.clock_sync = non_default_clock_sync(3.0);
   c.start_on_launch = true;
   c.raw_publish = true;
   c.replay_file = "/data/inspection.mcap";
