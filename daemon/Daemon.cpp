@@ -445,6 +445,13 @@ CommandResult Daemon::on_status(const CommandRequest&) {
     std::lock_guard lock(mutex_);
     payload["config_source"] = config_source_;
   }
+  if (lio_) {
+    // Health carries the LIO's status only; the command says which motion model runs and why it waits.
+    const LioSnapshot lio = lio_->latest();
+    payload["lio"] = {{"status", lio::to_string(lio_->status())},
+                      {"mode", lio::to_string(lio.state.mode)},
+                      {"detail", lio.valid ? lio.state.detail : std::string("not started")}};
+  }
   return CommandResult::success(device_id_ + " " + payload["state"].get<std::string>(), payload.dump());
 }
 

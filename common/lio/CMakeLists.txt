@@ -5,6 +5,7 @@
 find_package(Eigen3 REQUIRED)
 thermolio_library(thermolio_common_lio
   SOURCES
+    ConstantVelocity.cpp
     Deskew.cpp
     Downsample.cpp
     Estimator.cpp

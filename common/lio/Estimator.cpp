@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/lio/ConstantVelocity.hpp"
 #include "common/lio/Deskew.hpp"
 #include "common/lio/Downsample.hpp"
 
@@ -35,6 +36,7 @@ Estimator::Estimator(LioConfig config, const Eigen::Isometry3d& T_imu_lidar)
     : config_(validated(config)),
       noise_{config_.gyro_noise_density_rad_s_sqrt_hz, config_.acc_noise_density_m_s2_sqrt_hz,
              config_.gyro_bias_walk_rad_s2_sqrt_hz, config_.acc_bias_walk_m_s3_sqrt_hz},
+      cv_noise_(constant_velocity_noise(config_)),
       initialiser_(initialiser_config(config_)),
       stationary_(stationary_config(config_)),
       update_(config_),
@@ -47,9 +49,54 @@ Estimator::Estimator(LioConfig config, const Eigen::Isometry3d& T_imu_lidar)
   }
   x_.R_il = R;
   x_.t_il = T_imu_lidar.translation();
+  if (config_.motion_model == MotionModel::kImu) mode_ = LioMode::LidarInertial;
+  if (config_.motion_model == MotionModel::kConstantVelocity) {
+    mode_ = LioMode::LidarOnlyConstantVelocity;
+    detail_ = with_mode("waiting for the first scan");
+  }
+  if (config_.motion_model == MotionModel::kAuto) {
+    char text[120];
+    std::snprintf(text, sizeof text, "waiting for IMU (LiDAR-only after %.1f s of scans without one)",
+                  config_.no_imu_after_s);
+    detail_ = text;
+  }
+}
+
+std::string Estimator::with_mode(const std::string& detail) const {
+  if (!lidar_only()) return detail;
+  const std::string mode = to_string(mode_);
+  return detail.empty() ? mode : mode + "; " + detail;
+}
+
+void Estimator::decide_mode() {
+  if (mode_ != LioMode::Undecided || scans_.empty()) return;
+  const int64_t waited_ns = scans_.back().end_ns - scans_.front().start_ns;
+  if (double(waited_ns) * 1e-9 < config_.no_imu_after_s) return;
+  mode_ = LioMode::LidarOnlyConstantVelocity;
+  char text[120];
+  std::snprintf(text, sizeof text, "no IMU sample within %.1f s of scans", config_.no_imu_after_s);
+  detail_ = with_mode(text);
+}
+
+void Estimator::start_lidar_only(int64_t stamp_ns) {
+  constant_velocity_start(config_, x_, P_);
+  gravity_norm_m_s2_ = 0;
+  state_ns_ = stamp_ns;
+  initialised_ = true;
+  map_empty_ = true;
+  poor_scans_ = 0;
+  stationary_.reset();
+  status_ = LioStatus::Tracking;
+  detail_ = with_mode("the first scan seeds the map");
+  reset_reason_.clear();
 }
 
 void Estimator::add_imu(const ImuSample& sample) {
+  if (lidar_only()) {
+    ++stats_.imu_ignored;
+    return;
+  }
+  mode_ = LioMode::LidarInertial;
   const int64_t previous = imu_.newest_ns();
   if (!imu_.add(sample)) {
     ++stats_.imu_dropped;
@@ -119,13 +166,27 @@ ScanResult Estimator::untracked_result(const Scan& scan) const {
   r.state.stamp_ns = scan.end_ns;
   // Not tracked: before the end of initialisation (or waiting for IMU), whatever the status is now.
   r.state.status = LioStatus::Initialising;
-  r.state.detail = initialised_ ? "scan ends before initialisation completed" : detail_;
+  r.state.detail = initialised_ ? with_mode("scan ends before initialisation completed") : detail_;
+  r.state.mode = mode_;
   r.state.T_imu_lidar = T_imu_lidar_;
   return r;
 }
 
 std::vector<ScanResult> Estimator::process() {
   std::vector<ScanResult> results;
+  decide_mode();
+  if (mode_ == LioMode::Undecided && !scans_.empty()) status_ = LioStatus::Initialising;
+  while (!scans_.empty() && lidar_only()) {
+    const Scan& scan = scans_.front();
+    if (!initialised_) start_lidar_only(scan.start_ns);
+    if (scan.end_ns <= state_ns_) {
+      ++stats_.scans_skipped;
+      results.push_back(untracked_result(scan));
+    } else {
+      results.push_back(process_scan(scan));
+    }
+    scans_.pop_front();
+  }
   while (!scans_.empty()) {
     const Scan& scan = scans_.front();
     const bool covered = !imu_.empty() && imu_.newest_ns() >= scan.end_ns;
@@ -160,12 +221,13 @@ std::string Estimator::divergence(const UpdateReport& report) {
     std::snprintf(text, sizeof text, "speed %.1f m/s above %.1f", x_.v.norm(), config_.diverge_max_speed_m_s);
     return text;
   }
-  if (x_.bg.cwiseAbs().maxCoeff() > config_.diverge_max_gyro_bias_rad_s) {
+  // LiDAR-only: b_g and b_a are the angular rate and the (pinned) acceleration, not biases.
+  if (!lidar_only() && x_.bg.cwiseAbs().maxCoeff() > config_.diverge_max_gyro_bias_rad_s) {
     std::snprintf(text, sizeof text, "gyro bias %.3f rad/s above %.3f", x_.bg.cwiseAbs().maxCoeff(),
                   config_.diverge_max_gyro_bias_rad_s);
     return text;
   }
-  if (x_.ba.cwiseAbs().maxCoeff() > config_.diverge_max_acc_bias_m_s2) {
+  if (!lidar_only() && x_.ba.cwiseAbs().maxCoeff() > config_.diverge_max_acc_bias_m_s2) {
     std::snprintf(text, sizeof text, "accelerometer bias %.2f m/s^2 above %.2f", x_.ba.cwiseAbs().maxCoeff(),
                   config_.diverge_max_acc_bias_m_s2);
     return text;
@@ -183,7 +245,11 @@ ScanResult Estimator::process_scan(const Scan& scan) {
   const auto t0 = std::chrono::steady_clock::now();
   ScanResult result;
   track_.clear();
-  propagate_through(x_, P_, state_ns_, scan.end_ns, imu_, noise_, &track_);
+  if (lidar_only()) {
+    propagate_constant_velocity(x_, P_, state_ns_, scan.end_ns, config_.cv_step_s, cv_noise_, &track_);
+  } else {
+    propagate_through(x_, P_, state_ns_, scan.end_ns, imu_, noise_, &track_);
+  }
   state_ns_ = scan.end_ns;
   ++stats_.scans_processed;
 
@@ -208,13 +274,23 @@ ScanResult Estimator::process_scan(const Scan& scan) {
     detail_ = "";
   } else if (int(downsampled_.size()) >= config_.min_points_per_scan) {
     report = update_.update(x_, P_, downsampled_xyz_, map_);
-    x_.g *= gravity_norm_m_s2_ / x_.g.norm();  // the magnitude is known from the static period
+    if (lidar_only()) {
+      // The pinned blocks (ConstantVelocity.hpp) stay what the model says: no acceleration, no gravity.
+      x_.ba.setZero();
+      x_.g.setZero();
+    } else {
+      x_.g *= gravity_norm_m_s2_ / x_.g.norm();  // the magnitude is known from the static period
+    }
     status_ = report.degenerate ? LioStatus::Degenerate : LioStatus::Tracking;
     detail_ = report.degenerate ? "degenerate geometry, weak: " + report.weak_directions : "";
-    if (!report.updated) detail_ = "no valid residuals: IMU only";
+    if (!report.updated) {
+      detail_ = lidar_only() ? "no valid residuals: prediction only" : "no valid residuals: IMU only";
+    }
   } else {
-    detail_ = "scan with " + std::to_string(downsampled_.size()) + " points: IMU only";
+    detail_ = "scan with " + std::to_string(downsampled_.size()) + " points: " +
+              (lidar_only() ? "prediction only" : "IMU only");
   }
+  detail_ = with_mode(detail_);
   if (!map_empty_) diverged = divergence(report);
   result.iterations = report.iterations;
   result.residuals = report.residuals;
@@ -251,11 +327,11 @@ ScanResult Estimator::process_scan(const Scan& scan) {
       result.body_track.push_back(b);
     }
   }
-  stationary_.update(x_.v.norm(), x_.bg);
+  if (!lidar_only()) stationary_.update(x_.v.norm(), x_.bg);  // LiDAR-only: no IMU window, never stationary
   imu_.discard_before(state_ns_);
   if (!diverged.empty()) {
     status_ = LioStatus::Diverged;
-    detail_ = "diverged: " + diverged;
+    detail_ = with_mode("diverged: " + diverged);
   }
   result.state = make_state(x_, P_, state_ns_);
   if (!diverged.empty()) reset("diverged: " + diverged);
@@ -269,9 +345,14 @@ LioState Estimator::make_state(const NavState& x, const ErrorCovariance& P, int6
   s.R_world_body = Eigen::Quaterniond(x.R).normalized();
   s.p_world_body_m = x.p;
   s.v_world_m_s = x.v;
-  s.gyro_bias_rad_s = x.bg;
-  s.acc_bias_m_s2 = x.ba;
-  s.gravity_world_m_s2 = x.g;
+  if (!lidar_only()) {
+    s.gyro_bias_rad_s = x.bg;
+    s.acc_bias_m_s2 = x.ba;
+    s.gravity_world_m_s2 = x.g;
+  } else {
+    s.gravity_world_m_s2.setZero();  // not observed without an IMU (the world is the first scan's body frame)
+  }
+  s.mode = mode_;
   // The filter's rotation error is on the right (body frame); the published one is in the world frame:
   // R Exp(d_body) = Exp(R d_body) R.
   Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Identity();
@@ -289,11 +370,14 @@ LioState Estimator::latest() const {
   if (!initialised_) {
     LioState s;
     s.status = status_;
+    s.mode = mode_;
     s.detail = detail_;
     s.stamp_ns = imu_.empty() ? 0 : imu_.newest_ns();
     s.T_imu_lidar = T_imu_lidar_;
     return s;
   }
+  // LiDAR-only: nothing measures the motion between scans; the last update is the latest state.
+  if (lidar_only()) return make_state(x_, P_, state_ns_);
   NavState x = x_;
   ErrorCovariance P = P_;
   const int64_t to = std::max(state_ns_, imu_.newest_ns());
@@ -310,6 +394,11 @@ void Estimator::reset(const std::string& why) {
   stationary_.reset();
   status_ = LioStatus::Initialising;
   reset_reason_ = "re-initialising (" + why + ")";
+  if (lidar_only()) {
+    // Tracking starts again at the next scan (start_lidar_only).
+    detail_ = with_mode(reset_reason_ + "; restarting at the next scan");
+    return;
+  }
   detail_ = reset_reason_ + "; hold the rig still";
   // IMU already received after the last state time starts the new static window.
   const int64_t from = state_ns_;

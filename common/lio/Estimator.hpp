@@ -5,8 +5,14 @@
 //   per scan: propagate_through (Eq. 14-15) to the scan end -> deskew_to_end -> voxel_downsample ->
 //             IteratedUpdate against the VoxelMap (first scan after init: seeds the map instead) ->
 //             divergence checks -> map insert + recentre -> StationaryDetector
+// LiDAR-only (LioConfig::motion_model constant_velocity, or auto with no IMU sample within
+// lio.no_imu_after_s of the first scan; ConstantVelocity.hpp): no static period to wait for, tracking starts
+// at the first scan; per scan the constant-velocity prediction to the scan end -> the same deskew, update
+// and map. IMU samples are then ignored (counted) until the estimator is rebuilt. The detail of every state
+// says "LiDAR-only (constant velocity)".
 // Frames: body = IMU; world = gravity-aligned at initialisation (z up, origin at the body, yaw 0 = the
-// body's heading then). Stamps: int64 ns on the host clock, as the raw topics carry them.
+// body's heading then); LiDAR-only: the body's frame at the first scan. Stamps: int64 ns on the host clock,
+// as the raw topics carry them.
 // Not thread-safe: one thread feeds it and calls process().
 #include <cstdint>
 #include <deque>
@@ -31,6 +37,7 @@ struct EstimatorStats {
   uint64_t imu_samples = 0;
   uint64_t imu_dropped = 0;        // out of order, duplicate or non-finite
   uint64_t imu_gaps = 0;           // gaps longer than imu_max_gap_s
+  uint64_t imu_ignored = 0;        // LiDAR-only: samples not used
   uint64_t scans_processed = 0;    // scans that went through propagation (tracking)
   uint64_t scans_skipped = 0;      // before initialisation ended
   uint64_t scans_dropped = 0;      // waited too long for IMU (max_queued_scans)
@@ -57,6 +64,7 @@ class Estimator {
   void reset(const std::string& why);
 
   LioStatus status() const { return status_; }
+  LioMode mode() const { return mode_; }
   const std::string& detail() const { return detail_; }
   EstimatorStats stats() const;
   const VoxelMap& map() const { return map_; }
@@ -65,6 +73,12 @@ class Estimator {
  private:
   void feed_initialiser(const ImuSample& s);
   void start_tracking(const StaticInitialisation& init);
+  void start_lidar_only(int64_t stamp_ns);
+  // auto: LiDAR-only once the queued scans span lio.no_imu_after_s without an IMU sample.
+  void decide_mode();
+  bool lidar_only() const { return mode_ == LioMode::LidarOnlyConstantVelocity; }
+  // LiDAR-only: every detail says so.
+  std::string with_mode(const std::string& detail) const;
   ScanResult process_scan(const Scan& scan);
   ScanResult untracked_result(const Scan& scan) const;
   LioState make_state(const NavState& x, const ErrorCovariance& P, int64_t stamp_ns) const;
@@ -72,6 +86,7 @@ class Estimator {
 
   LioConfig config_;
   ImuNoise noise_;
+  ImuNoise cv_noise_;  // the constant-velocity model's (ConstantVelocity.hpp)
   ImuBuffer imu_;
   StaticInitialiser initialiser_;
   StationaryDetector stationary_;
@@ -85,6 +100,7 @@ class Estimator {
   int64_t state_ns_ = 0;
   double gravity_norm_m_s2_ = 9.81;
   LioStatus status_ = LioStatus::NotStarted;
+  LioMode mode_ = LioMode::Undecided;
   std::string detail_ = "waiting for IMU";
   std::string reset_reason_;
   bool map_empty_ = true;

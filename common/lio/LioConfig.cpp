@@ -13,6 +13,12 @@ void LioConfig::validate(const std::string& where) const {
     config::refuse(where, "init_gravity_max_m_s2", init_gravity_max_m_s2,
                    "must be at least init_gravity_min_m_s2");
   }
+  // Scans beyond lio.max_queued_scans are dropped while the motion model is undecided.
+  if (motion_model == MotionModel::kAuto && no_imu_after_s >= max_queued_scans * scan.scan_period_s) {
+    config::refuse(where, "no_imu_after_s", no_imu_after_s,
+                   "must be below max_queued_scans * scan.scan_period_s (" +
+                       std::to_string(max_queued_scans * scan.scan_period_s) + " s): the scans waiting would be dropped");
+  }
 }
 
 LioConfig lio_defaults_for(std::string_view lidar_model) {

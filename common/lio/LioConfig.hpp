@@ -11,6 +11,14 @@
 
 namespace thermolio::lio {
 
+// What drives the filter's prediction (and the deskew) between scans.
+//   imu: the IMU (LiDAR-inertial; waits for a static IMU period, waits for IMU samples for ever);
+//   constant_velocity: no IMU (a Livox Mid-70 on its own): the body keeps its velocity and angular rate, both
+//     random walks the LiDAR updates (ConstantVelocity.hpp); IMU samples are ignored;
+//   auto: the IMU once a sample arrives; constant velocity when none did within lio.no_imu_after_s of the
+//     first scan (the paper's Mid-70 rig has no IMU).
+enum class MotionModel { kAuto, kImu, kConstantVelocity };
+
 struct LioConfig {
   ScanAssemblerConfig scan = config::group(&scan, "scan");  // packets -> 10 Hz scans
   VoxelMapConfig map = config::group(&map, "map");          // the iVox-like local map
@@ -47,6 +55,38 @@ struct LioConfig {
   double imu_max_gap_s =
       config::key(&imu_max_gap_s, "imu_max_gap_s", 0.1, {config::positive, 3600.0},
                   "A longer gap between IMU samples (s) is counted and reported; propagation bridges it");
+
+  // ---- motion model: with the IMU or LiDAR-only (constant velocity)
+  MotionModel motion_model = config::key(
+      &motion_model, "motion_model", MotionModel::kAuto,
+      {{MotionModel::kAuto, "auto"}, {MotionModel::kImu, "imu"}, {MotionModel::kConstantVelocity, "constant_velocity"}},
+      "What predicts the motion between scans: imu (LiDAR-inertial), constant_velocity (LiDAR-only, no IMU), "
+      "auto (the IMU when samples arrive, constant velocity when none did within lio.no_imu_after_s)");
+  // Scans wait for the decision (at most lio.max_queued_scans of them), then the first one starts the map.
+  double no_imu_after_s =
+      config::key(&no_imu_after_s, "no_imu_after_s", 1.0, {0.0, 60.0},
+                  "lio.motion_model auto: LiDAR-only once scans span this long (s, scan time) without an IMU "
+                  "sample; below lio.max_queued_scans scan periods");
+  // A walk changes its velocity by ~0.1-0.3 m/s and its angular rate by ~0.1-0.5 rad/s within a 0.1 s scan
+  // (gait, turns): random walks of 1 per sqrt(s) give a prior sigma of ~0.3 per scan, loose enough that the
+  // LiDAR decides and tight enough that the prediction starts the update near the answer.
+  double cv_velocity_walk_m_s2_sqrt_hz =
+      config::key(&cv_velocity_walk_m_s2_sqrt_hz, "cv_velocity_walk_m_s2_sqrt_hz", 1.0, config::positive,
+                  "LiDAR-only: random walk of the velocity, m/s^2/sqrt(Hz) (how fast the rig may change speed)");
+  double cv_angular_rate_walk_rad_s2_sqrt_hz =
+      config::key(&cv_angular_rate_walk_rad_s2_sqrt_hz, "cv_angular_rate_walk_rad_s2_sqrt_hz", 1.0,
+                  config::positive,
+                  "LiDAR-only: random walk of the angular rate, rad/s^2/sqrt(Hz) (how fast the rig may change "
+                  "its turn rate)");
+  // The rig may already move when the LiDAR starts: the first update finds the velocity.
+  double cv_init_velocity_sigma_m_s =
+      config::key(&cv_init_velocity_sigma_m_s, "cv_init_velocity_sigma_m_s", 0.5, config::positive,
+                  "LiDAR-only: initial 1-sigma of the velocity (m/s; the first scan's motion is unknown)");
+  double cv_init_angular_rate_sigma_rad_s =
+      config::key(&cv_init_angular_rate_sigma_rad_s, "cv_init_angular_rate_sigma_rad_s", 0.5, config::positive,
+                  "LiDAR-only: initial 1-sigma of the angular rate, rad/s");
+  double cv_step_s = config::key(&cv_step_s, "cv_step_s", 0.01, {1e-4, 1.0},
+                                 "LiDAR-only: step (s) of the predicted pose track the deskew and the fusion read");
 
   // ---- initialisation from a static period
   double init_duration_s =

@@ -32,7 +32,9 @@ LioPipeline::LioPipeline(LioPipelineConfig config) : config_(std::move(config)) 
 LioPipeline::~LioPipeline() = default;
 
 void LioPipeline::add_imu(const ImuSample& sample) {
-  if (last_imu_ns_ && config_.reset_after_gap_s > 0) {
+  // LiDAR-only: the estimator ignores the IMU, so its gaps mean nothing.
+  const bool lidar_only = estimator_->mode() == LioMode::LidarOnlyConstantVelocity;
+  if (!lidar_only && last_imu_ns_ && config_.reset_after_gap_s > 0) {
     const int64_t gap_ns = sample.stamp_ns - *last_imu_ns_;
     const auto limit_ns = static_cast<int64_t>(config_.reset_after_gap_s * 1e9);
     if (gap_ns > limit_ns || gap_ns < -limit_ns) {

@@ -13,4 +13,13 @@ const char* to_string(LioStatus status) {
   return "unknown";
 }
 
+const char* to_string(LioMode mode) {
+  switch (mode) {
+    case LioMode::Undecided: return "undecided";
+    case LioMode::LidarInertial: return "LiDAR-inertial";
+    case LioMode::LidarOnlyConstantVelocity: return "LiDAR-only (constant velocity)";
+  }
+  return "unknown";
+}
+
 }  // namespace thermolio::lio

@@ -13,6 +13,12 @@ namespace thermolio::lio {
 enum class LioStatus { NotStarted, Initialising, Tracking, Degenerate, Diverged };
 const char* to_string(LioStatus status);
 
+// Which motion model predicts the state between scans (LioConfig::motion_model; auto decides once the first
+// IMU sample or lio.no_imu_after_s of scans without one arrived).
+enum class LioMode { Undecided, LidarInertial, LidarOnlyConstantVelocity };
+// "undecided", "LiDAR-inertial", "LiDAR-only (constant velocity)": what the status detail shows.
+const char* to_string(LioMode mode);
+
 struct LioState {
   int64_t stamp_ns = 0;
   Eigen::Quaterniond R_world_body{1, 0, 0, 0};
@@ -22,6 +28,7 @@ struct LioState {
   // [rotation (rad, world-frame tangent: R = Exp(dtheta) R_hat), position (m)]
   Eigen::Matrix<double, 6, 6> covariance_rot_pos = Eigen::Matrix<double, 6, 6>::Identity();
   LioStatus status = LioStatus::NotStarted;
+  LioMode mode = LioMode::Undecided;
   bool stationary = false;
   std::string detail;  // human-readable: why initialising / degenerate / diverged
   // The LiDAR -> IMU extrinsic in use (estimated when LioConfig::estimate_extrinsic).

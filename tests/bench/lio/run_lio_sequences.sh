@@ -38,10 +38,14 @@ while (( $# )); do
 done
 
 # name | trajectory | scene | lidar | imu | packet loss | seconds
+# imu none: the paper's Mid-70 on its own; the daemon runs LiDAR-only (lio.motion_model auto -> constant
+# velocity), scored against the same targets beside the same sequence with the IMU.
 SEQUENCES=(
   "overpass-loop-mid70|overpass-loop|overpass|mid70|external|0|120"
+  "overpass-loop-mid70-noimu|overpass-loop|overpass|mid70|none|0|120"
   "overpass-loop-avia|overpass-loop|overpass|avia|builtin|0|120"
   "hall-loop-mid70|hall-loop|hall|mid70|external|0|120"
+  "hall-loop-mid70-noimu|hall-loop|hall|mid70|none|0|120"
   "hall-loop-avia|hall-loop|hall|avia|builtin|0|120"
   "fast-turns-avia|fast-turns|overpass|avia|builtin|0|120"
   "overpass-loop-avia-loss5|overpass-loop|overpass|avia|builtin|0.05|120"

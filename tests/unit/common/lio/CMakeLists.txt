@@ -1,11 +1,13 @@
 # The estimator side of the LIO (common/lio): IMU propagation against closed-form motion and numerical
 # Jacobians, deskew of a known scene under known motion, static initialisation, and full synthetic runs in
-# an analytic box room (pose error, degeneracy, divergence and recovery, waiting for IMU, stationary flag).
+# an analytic box room (pose error, degeneracy, divergence and recovery, waiting for IMU, stationary flag), and
+# LiDAR-only runs without IMU (a known constant twist, the wander, the motion model chosen as configured).
 thermolio_unit_test(test_common_lio_estimator
   SOURCES
     DeskewTest.cpp
     EstimatorTest.cpp
     ImuPropagationTest.cpp
+    LidarOnlyTest.cpp
     StaticInitialiserTest.cpp
     SyntheticRig.cpp
   LINK thermolio_common_lio)

@@ -176,6 +176,7 @@ TEST(Estimator, DivergenceResetsAndTrackingResumes) {
 
 TEST(Estimator, WaitsForImuAndSaysSo) {
   LioConfig c = test_config();
+  c.motion_model = MotionModel::kImu;  // auto would run LiDAR-only (LidarOnlyTest)
   c.max_queued_scans = 3;
   Estimator est(c, test::run_T_imu_lidar());
   const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
