@@ -70,4 +70,18 @@ void propagate_constant_velocity(NavState& x, ErrorCovariance& P, int64_t from_n
   if (track) track->push_back({to_ns, x.R, x.p, x.v, pose.omega_body_rad_s, pose.acc_world_m_s2});
 }
 
+void constant_velocity_track_ending_at(const NavState& x, int64_t from_ns, int64_t to_ns, double step_s,
+                                       std::vector<ImuPose>& track) {
+  track.clear();
+  const Eigen::Vector3d w = angular_rate(x);
+  const Eigen::Vector3d a = x.R * -x.ba + x.g;  // zero: pinned
+  const auto pose_at = [&](int64_t t) {
+    const double back_s = double(to_ns - t) * 1e-9;
+    return ImuPose{t, x.R * so3_exp(-w * back_s), x.p - x.v * back_s, x.v, w, a};
+  };
+  const int64_t step_ns = std::max<int64_t>(1, std::llround(step_s * 1e9));
+  for (int64_t t = from_ns; t < to_ns; t += step_ns) track.push_back(pose_at(t));
+  track.push_back({to_ns, x.R, x.p, x.v, w, a});
+}
+
 }  // namespace thermolio::lio

@@ -41,4 +41,9 @@ void constant_velocity_start(const LioConfig& config, NavState& x, ErrorCovarian
 void propagate_constant_velocity(NavState& x, ErrorCovariance& P, int64_t from_ns, int64_t to_ns, double step_s,
                                  const ImuNoise& noise, std::vector<ImuPose>* track);
 
+// The track of x's constant twist over [from_ns, to_ns] that ends at x (a re-deskew with an updated twist):
+// one pose per step_s and the end pose, replacing `track`.
+void constant_velocity_track_ending_at(const NavState& x, int64_t from_ns, int64_t to_ns, double step_s,
+                                       std::vector<ImuPose>& track);
+
 }  // namespace thermolio::lio

@@ -241,6 +241,18 @@ std::string Estimator::divergence(const UpdateReport& report) {
   return {};
 }
 
+void Estimator::deskew_and_downsample(const Scan& scan) {
+  deskew_to_end(scan.points, track_, x_.R_il, x_.t_il, deskewed_);
+  deskewed_points_.resize(scan.points.size());
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    deskewed_points_[i] = scan.points[i];
+    deskewed_points_[i].position_m = deskewed_[i];
+  }
+  voxel_downsample(deskewed_points_, float(config_.downsample_leaf_m), downsampled_);
+  downsampled_xyz_.resize(downsampled_.size());
+  for (std::size_t i = 0; i < downsampled_.size(); ++i) downsampled_xyz_[i] = downsampled_[i].position_m;
+}
+
 ScanResult Estimator::process_scan(const Scan& scan) {
   const auto t0 = std::chrono::steady_clock::now();
   ScanResult result;
@@ -253,19 +265,13 @@ ScanResult Estimator::process_scan(const Scan& scan) {
   state_ns_ = scan.end_ns;
   ++stats_.scans_processed;
 
-  deskew_to_end(scan.points, track_, x_.R_il, x_.t_il, deskewed_);
-  deskewed_points_.resize(scan.points.size());
-  for (std::size_t i = 0; i < scan.points.size(); ++i) {
-    deskewed_points_[i] = scan.points[i];
-    deskewed_points_[i].position_m = deskewed_[i];
-  }
-  voxel_downsample(deskewed_points_, float(config_.downsample_leaf_m), downsampled_);
-  downsampled_xyz_.resize(downsampled_.size());
-  for (std::size_t i = 0; i < downsampled_.size(); ++i) downsampled_xyz_[i] = downsampled_[i].position_m;
+  const int64_t track_start_ns = track_.front().stamp_ns;
+  deskew_and_downsample(scan);
   result.downsampled_points = int(downsampled_.size());
 
-  const Eigen::Matrix3d R_prior = x_.R;
-  const Eigen::Vector3d p_prior = x_.p;
+  // The end pose of the track the points were deskewed with.
+  Eigen::Matrix3d R_prior = x_.R;
+  Eigen::Vector3d p_prior = x_.p;
   UpdateReport report;
   std::string diverged;
   if (map_empty_) {
@@ -273,7 +279,19 @@ ScanResult Estimator::process_scan(const Scan& scan) {
     status_ = LioStatus::Tracking;
     detail_ = "";
   } else if (int(downsampled_.size()) >= config_.min_points_per_scan) {
+    const NavState x_predicted = x_;
+    const ErrorCovariance P_predicted = P_;
     report = update_.update(x_, P_, downsampled_xyz_, map_);
+    // LiDAR-only: deskew again with the updated twist, update again from the same prediction.
+    for (int pass = 1; lidar_only() && report.updated && pass < config_.cv_deskew_passes; ++pass) {
+      constant_velocity_track_ending_at(x_, track_start_ns, scan.end_ns, config_.cv_step_s, track_);
+      R_prior = x_.R;
+      p_prior = x_.p;
+      deskew_and_downsample(scan);
+      x_ = x_predicted;
+      P_ = P_predicted;
+      report = update_.update(x_, P_, downsampled_xyz_, map_);
+    }
     if (lidar_only()) {
       // The pinned blocks (ConstantVelocity.hpp) stay what the model says: no acceleration, no gravity.
       x_.ba.setZero();

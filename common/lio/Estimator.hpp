@@ -80,6 +80,8 @@ class Estimator {
   // LiDAR-only: every detail says so.
   std::string with_mode(const std::string& detail) const;
   ScanResult process_scan(const Scan& scan);
+  // track_ -> deskewed_, deskewed_points_, downsampled_, downsampled_xyz_
+  void deskew_and_downsample(const Scan& scan);
   ScanResult untracked_result(const Scan& scan) const;
   LioState make_state(const NavState& x, const ErrorCovariance& P, int64_t stamp_ns) const;
   std::string divergence(const UpdateReport& report);

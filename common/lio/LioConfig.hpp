@@ -85,6 +85,13 @@ struct LioConfig {
   double cv_init_angular_rate_sigma_rad_s =
       config::key(&cv_init_angular_rate_sigma_rad_s, "cv_init_angular_rate_sigma_rad_s", 0.5, config::positive,
                   "LiDAR-only: initial 1-sigma of the angular rate, rad/s");
+  // The deskew used the predicted twist; the update corrects it, and a scan deskewed with a wrong twist pulls
+  // the update towards that twist (an oscillation at the gait's frequency on a walk). Each further pass
+  // deskews with the updated twist and updates again from the same prediction (Point-LIO avoids it by
+  // updating per point).
+  int cv_deskew_passes = config::key(&cv_deskew_passes, "cv_deskew_passes", 2, {1, 4},
+                                     "LiDAR-only: deskew-and-update passes per scan (each further pass deskews "
+                                     "with the twist the previous one estimated); 1: the prediction's only");
   double cv_step_s = config::key(&cv_step_s, "cv_step_s", 0.01, {1e-4, 1.0},
                                  "LiDAR-only: step (s) of the predicted pose track the deskew and the fusion read");
 
