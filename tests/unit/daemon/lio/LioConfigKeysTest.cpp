@@ -109,6 +109,16 @@ const std::map<std::string, Field>& fields() {
       {"lio.stationary_exit_factor",
        [](const lio::LioConfig& c) { return double(c.stationary_exit_factor); }},
       {"lio.max_queued_scans", [](const lio::LioConfig& c) { return double(c.max_queued_scans); }},
+      {"lio.cv_velocity_walk_m_s2_sqrt_hz",
+       [](const lio::LioConfig& c) { return double(c.cv_velocity_walk_m_s2_sqrt_hz); }},
+      {"lio.cv_angular_rate_walk_rad_s2_sqrt_hz",
+       [](const lio::LioConfig& c) { return double(c.cv_angular_rate_walk_rad_s2_sqrt_hz); }},
+      {"lio.cv_init_velocity_sigma_m_s", [](const lio::LioConfig& c) { return double(c.cv_init_velocity_sigma_m_s); }},
+      {"lio.cv_init_angular_rate_sigma_rad_s",
+       [](const lio::LioConfig& c) { return double(c.cv_init_angular_rate_sigma_rad_s); }},
+      {"lio.cv_deskew_passes", [](const lio::LioConfig& c) { return double(c.cv_deskew_passes); }},
+      {"lio.cv_step_s", [](const lio::LioConfig& c) { return double(c.cv_step_s); }},
+      {"lio.motion_model", [](const lio::LioConfig& c) { return double(int(c.motion_model)); }},
   };
   return table;
 }
@@ -136,6 +146,8 @@ TEST(LioConfigKeys, EachKeySetsItsFieldAndNoOther) {
     std::string text;
     if (key == "lio.map.search_neighbourhood") {
       text = "19";
+    } else if (key == "lio.motion_model") {
+      text = "constant_velocity";
     } else if (key == "lio.scan.first_return_only" || key == "lio.estimate_extrinsic") {
       text = before != 0 ? "false" : "true";
     } else {
@@ -145,7 +157,7 @@ TEST(LioConfigKeys, EachKeySetsItsFieldAndNoOther) {
       bool integer = false;
       for (const char* k :
            {"max_points_per_voxel", "min_points_per_scan", "plane_neighbours", "max_iterations",
-            "diverge_min_residuals", "diverge_max_poor_scans", "max_queued_scans"}) {
+            "diverge_min_residuals", "diverge_max_poor_scans", "max_queued_scans", "cv_deskew_passes"}) {
         integer |= key.find(k) != std::string::npos;
       }
       if (integer) text = std::to_string(static_cast<long long>(v == before ? v + 1 : v));
