@@ -263,6 +263,22 @@ lio:
   acc_bias_walk_m_s3_sqrt_hz: 0.001
   # A longer gap between IMU samples (s) is counted and reported; propagation bridges it [> 0.0 and <= 3600.0]
   imu_max_gap_s: 0.1
+  # What predicts the motion between scans: imu (LiDAR-inertial), constant_velocity (LiDAR-only, no IMU), auto (the IMU when samples arrive, constant velocity when none did within lio.no_imu_after_s) [one of: auto, imu, constant_velocity]
+  motion_model: auto
+  # lio.motion_model auto: LiDAR-only once scans span this long (s, scan time) without an IMU sample; below lio.max_queued_scans scan periods [0.0 .. 60.0]
+  no_imu_after_s: 1.0
+  # LiDAR-only: random walk of the velocity, m/s^2/sqrt(Hz) (how fast the rig may change speed) [> 0.0]
+  cv_velocity_walk_m_s2_sqrt_hz: 1.0
+  # LiDAR-only: random walk of the angular rate, rad/s^2/sqrt(Hz) (how fast the rig may change its turn rate) [> 0.0]
+  cv_angular_rate_walk_rad_s2_sqrt_hz: 1.0
+  # LiDAR-only: initial 1-sigma of the velocity (m/s; the first scan's motion is unknown) [> 0.0]
+  cv_init_velocity_sigma_m_s: 0.5
+  # LiDAR-only: initial 1-sigma of the angular rate, rad/s [> 0.0]
+  cv_init_angular_rate_sigma_rad_s: 0.5
+  # LiDAR-only: deskew-and-update passes per scan (each further pass deskews with the twist the previous one estimated); 1: the prediction's only [1 .. 4]
+  cv_deskew_passes: 2
+  # LiDAR-only: step (s) of the predicted pose track the deskew and the fusion read [1e-04 .. 1.0]
+  cv_step_s: 0.01
   # Static IMU time (s) needed to initialise gravity and gyro bias before tracking starts [0.05 .. 60.0]
   init_duration_s: 1.0
   # Initialisation waits while the per-axis std of the angular rate (rad/s) is above this (moving) [> 0.0]
