@@ -4,8 +4,9 @@
 # --lidar mid70 --imu none, replayed through the daemon with the stock sim.yaml (lio.motion_model auto), and
 # scored with thermolio-analyze against the simulator's ground truth. Asserts: the daemon exits 0 and says it
 # runs LiDAR-only (constant velocity) instead of waiting for an IMU, the estimate covers the recording from
-# the first scans (no static period to wait for), and ATE RMSE <= 5 cm (the issue's target). Nothing about
-# time.
+# the first scans (no static period to wait for), ATE RMSE <= 5 cm (the issue's target), and a daemon
+# replaying it as recorded answers `thermolio-ctl status` with lio.mode "LiDAR-only (constant velocity)" and
+# status tracking. Nothing about time.
 source "$(dirname "$0")/lib.sh"
 SECONDS_SIM=25
 ATE_BOUND_M=0.05
@@ -54,4 +55,17 @@ log "thermolio-analyze traj"
 ate=$(json "d['ate_rmse_m']" < "$WORK/traj.json")
 log "ATE RMSE $ate m (bound $ATE_BOUND_M m), path $(json "d['path_length_m']" < "$WORK/traj.json") m, end drift $(json "d['end_drift_pct']" < "$WORK/traj.json") %"
 python3 -c "import sys; sys.exit(0 if $ate <= $ATE_BOUND_M else 1)" || fail "ATE RMSE $ate m > $ATE_BOUND_M m"
+
+log "a running daemon's status says LiDAR-only, not waiting for IMU (the recording replayed as recorded)"
+start daemon "$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --replay "$WORK/seq.mcap" \
+  --replay-rate 1
+lio_mode() {
+  "$BIN/thermolio-ctl" --json -t 2 status -d sim-rig > "$WORK/status.json" 2>/dev/null &&
+    [[ "$(json "d['result']['lio']['mode']" < "$WORK/status.json")" == "LiDAR-only (constant velocity)" ]]
+}
+wait_until 20 "status lio.mode 'LiDAR-only (constant velocity)'" lio_mode
+expect_eq "$(json "d['result']['lio']['status']" < "$WORK/status.json")" tracking "status lio.status"
+expect_contains "$(json "d['result']['lio']['detail']" < "$WORK/status.json")" "LiDAR-only (constant velocity)" \
+  "status lio.detail"
+stop_and_wait daemon INT 20
 log "PASS"
