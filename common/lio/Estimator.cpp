@@ -412,6 +412,12 @@ void Estimator::reset(const std::string& why) {
   stationary_.reset();
   status_ = LioStatus::Initialising;
   reset_reason_ = "re-initialising (" + why + ")";
+  // auto decides again: an IMU that arrived since is taken, else LiDAR-only after lio.no_imu_after_s.
+  if (config_.motion_model == MotionModel::kAuto && lidar_only()) {
+    mode_ = LioMode::Undecided;
+    detail_ = reset_reason_ + "; waiting for IMU";
+    return;
+  }
   if (lidar_only()) {
     // Tracking starts again at the next scan (start_lidar_only).
     detail_ = with_mode(reset_reason_ + "; restarting at the next scan");

@@ -8,8 +8,8 @@
 // LiDAR-only (LioConfig::motion_model constant_velocity, or auto with no IMU sample within
 // lio.no_imu_after_s of the first scan; ConstantVelocity.hpp): no static period to wait for, tracking starts
 // at the first scan; per scan the constant-velocity prediction to the scan end -> the same deskew, update
-// and map. IMU samples are then ignored (counted) until the estimator is rebuilt. The detail of every state
-// says "LiDAR-only (constant velocity)".
+// and map. IMU samples are then ignored (counted); under auto a reset() decides again (LioPipeline resets
+// when an IMU starts late). The detail of every state says "LiDAR-only (constant velocity)".
 // Frames: body = IMU; world = gravity-aligned at initialisation (z up, origin at the body, yaw 0 = the
 // body's heading then); LiDAR-only: the body's frame at the first scan. Stamps: int64 ns on the host clock,
 // as the raw topics carry them.

@@ -32,8 +32,13 @@ LioPipeline::LioPipeline(LioPipelineConfig config) : config_(std::move(config)) 
 LioPipeline::~LioPipeline() = default;
 
 void LioPipeline::add_imu(const ImuSample& sample) {
-  // LiDAR-only: the estimator ignores the IMU, so its gaps mean nothing.
-  const bool lidar_only = estimator_->mode() == LioMode::LidarOnlyConstantVelocity;
+  // LiDAR-only: the estimator ignores the IMU, so its gaps mean nothing; but under lio.motion_model auto an
+  // IMU that starts late (after lio.no_imu_after_s of scans) is taken: a re-initialisation with it.
+  bool lidar_only = estimator_->mode() == LioMode::LidarOnlyConstantVelocity;
+  if (lidar_only && config_.lio.motion_model == MotionModel::kAuto) {
+    reset("IMU samples arrived: LiDAR-inertial from now on");
+    lidar_only = false;
+  }
   if (!lidar_only && last_imu_ns_ && config_.reset_after_gap_s > 0) {
     const int64_t gap_ns = sample.stamp_ns - *last_imu_ns_;
     const auto limit_ns = static_cast<int64_t>(config_.reset_after_gap_s * 1e9);

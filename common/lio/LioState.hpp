@@ -24,6 +24,7 @@ struct LioState {
   Eigen::Quaterniond R_world_body{1, 0, 0, 0};
   Eigen::Vector3d p_world_body_m{0, 0, 0};
   Eigen::Vector3d v_world_m_s{0, 0, 0};
+  // LiDAR-only: biases 0 and gravity (0, 0, 0): not observed without an IMU.
   Eigen::Vector3d gyro_bias_rad_s{0, 0, 0}, acc_bias_m_s2{0, 0, 0}, gravity_world_m_s2{0, 0, -9.81};
   // [rotation (rad, world-frame tangent: R = Exp(dtheta) R_hat), position (m)]
   Eigen::Matrix<double, 6, 6> covariance_rot_pos = Eigen::Matrix<double, 6, 6>::Identity();

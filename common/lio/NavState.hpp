@@ -5,6 +5,8 @@
 //   b_g gyro bias (rad/s)            b_a    accelerometer bias (m/s^2)
 //   g   gravity in the world (m/s^2): R^3, renormalised to the initialisation's magnitude after each update
 //   R_il, t_il  the LiDAR -> IMU extrinsic (estimated online only when LioConfig::estimate_extrinsic)
+// LiDAR-only (no IMU, ConstantVelocity.hpp) the same state runs on a virtual IMU that reads zero: -b_g is then
+// the body's angular rate, b_a and g are pinned at zero.
 // Error state (24): [dtheta(3) dp(3) dv(3) db_g(3) db_a(3) dg(3) dphi_il(3) dt_il(3)], rotations perturbed on
 // the right: R = R_hat Exp(dtheta), R_il = R_il_hat Exp(dphi_il); the rest additive.
 #include <Eigen/Core>

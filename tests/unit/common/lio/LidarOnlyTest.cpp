@@ -217,6 +217,41 @@ TEST(LidarOnly, PipelineDoesNotResetOnImuGapsItIgnores) {
   EXPECT_EQ(pipeline.counters().resets, 0u);
 }
 
+TEST(LidarOnly, AnImuThatStartsLateIsTakenUnderAuto) {
+  // 2 s of scans without IMU (LiDAR-only from 1 s), then the IMU starts with the rig still: the pipeline
+  // re-initialises (a new world frame) and tracks LiDAR-inertial.
+  LioPipelineConfig pc;
+  pc.lio = test_config(MotionModel::kAuto);
+  pc.T_imu_lidar = test::run_T_imu_lidar();
+  LioPipeline pipeline(pc);
+  const test::PoseFunction still = [](double) { return wander(0); };
+  const auto planes = test::box_room({-5, -4, 0}, {6, 5, 3.5});
+  const std::vector<Scan> scans = test::simulate_scans(planes, still, 0.0, 6.0, test::run_lidar(0.01));
+  std::vector<LioPipelineScan> out;
+  std::size_t next = 0;
+  for (int64_t t = 0; t <= 6'000'000'000; t += kImuPeriodNs) {
+    if (t >= 2'000'000'000) pipeline.add_imu(test::exact_imu(still, double(t) * 1e-9, t));
+    while (next < scans.size() && scans[next].end_ns <= t) pipeline.add_scan(Scan(scans[next++]));
+    for (LioPipelineScan& s : pipeline.poll()) out.push_back(std::move(s));
+  }
+  ASSERT_FALSE(out.empty());
+  bool lidar_only_seen = false;
+  for (const LioPipelineScan& s : out) {
+    if (s.result.state.stamp_ns < 2'000'000'000 && s.has_pose()) {
+      EXPECT_EQ(s.result.state.mode, LioMode::LidarOnlyConstantVelocity);
+      lidar_only_seen = true;
+    }
+  }
+  EXPECT_TRUE(lidar_only_seen);
+  EXPECT_EQ(pipeline.estimator().mode(), LioMode::LidarInertial);
+  EXPECT_GE(pipeline.counters().resets, 1u);
+  const LioPipelineScan& last = out.back();
+  EXPECT_EQ(last.result.state.status, LioStatus::Tracking) << last.result.state.detail;
+  EXPECT_EQ(last.result.state.mode, LioMode::LidarInertial);
+  EXPECT_NE(last.world_frame, out.front().world_frame);
+  EXPECT_LT(std::abs(last.result.state.gravity_world_m_s2.z() + 9.81), 0.05);
+}
+
 TEST(LidarOnly, ConfigRefusesAWaitLongerThanTheQueue) {
   LioConfig c = test_config(MotionModel::kAuto);
   c.max_queued_scans = 5;
