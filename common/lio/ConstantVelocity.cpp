@@ -44,8 +44,8 @@ void constant_velocity_start(const LioConfig& c, NavState& x, ErrorCovariance& P
   }
 }
 
-void propagate_constant_velocity(NavState& x, ErrorCovariance& P, int64_t from_ns, int64_t to_ns, double step_s,
-                                 const ImuNoise& noise, std::vector<ImuPose>* track) {
+void propagate_constant_velocity(NavState& x, ErrorCovariance& P, int64_t from_ns, int64_t to_ns,
+                                 double step_s, const ImuNoise& noise, std::vector<ImuPose>* track) {
   const ImuInput zero{};  // the virtual IMU
   const auto pose_of = [&x](int64_t t) {
     return ImuPose{t, x.R, x.p, x.v, angular_rate(x), x.R * -x.ba + x.g};

@@ -38,8 +38,8 @@ void constant_velocity_start(const LioConfig& config, NavState& x, ErrorCovarian
 // Propagates x and P from from_ns to to_ns in steps of at most step_s (the covariance of the random walks
 // is exact whatever the step; the steps only set the density of the track). When `track` is given, one
 // ImuPose per step start is appended, then the end pose, as propagate_through does. x.g must be zero.
-void propagate_constant_velocity(NavState& x, ErrorCovariance& P, int64_t from_ns, int64_t to_ns, double step_s,
-                                 const ImuNoise& noise, std::vector<ImuPose>* track);
+void propagate_constant_velocity(NavState& x, ErrorCovariance& P, int64_t from_ns, int64_t to_ns,
+                                 double step_s, const ImuNoise& noise, std::vector<ImuPose>* track);
 
 // The track of x's constant twist over [from_ns, to_ns] that ends at x (a re-deskew with an updated twist):
 // one pose per step_s and the end pose, replacing `track`.

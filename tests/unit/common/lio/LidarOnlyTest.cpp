@@ -48,7 +48,8 @@ Eigen::Isometry3d wander(double t) {
   T.translation() = test::wander_position(t);
   T.linear() = (Eigen::AngleAxisd(bump(0.4, 0.5), Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(0.05 + bump(0.05, 0.7), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(bump(-0.05, 0.9), Eigen::Vector3d::UnitX())).toRotationMatrix();
+                Eigen::AngleAxisd(bump(-0.05, 0.9), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
   return T;
 }
 
@@ -85,12 +86,14 @@ Errors errors(const std::vector<ScanResult>& results, const test::PoseFunction& 
     if (t < from_s) continue;
     const Eigen::Isometry3d truth = truth_in_lidar_only_world(pose, t);
     if (std::getenv("LIO_DEBUG"))
-      std::printf("t %.2f dp %.4f dr %.4f v %s res %d it %d\n", t, (r.state.p_world_body_m - truth.translation()).norm(),
+      std::printf("t %.2f dp %.4f dr %.4f v %s res %d it %d\n", t,
+                  (r.state.p_world_body_m - truth.translation()).norm(),
                   so3_log(truth.linear().transpose() * r.state.R_world_body.toRotationMatrix()).norm(),
-                  ::testing::PrintToString(r.state.v_world_m_s.transpose().eval()).c_str(), r.residuals, r.iterations);
+                  ::testing::PrintToString(r.state.v_world_m_s.transpose().eval()).c_str(), r.residuals,
+                  r.iterations);
     e.worst_p = std::max(e.worst_p, (r.state.p_world_body_m - truth.translation()).norm());
-    e.worst_r =
-        std::max(e.worst_r, so3_log(truth.linear().transpose() * r.state.R_world_body.toRotationMatrix()).norm());
+    e.worst_r = std::max(
+        e.worst_r, so3_log(truth.linear().transpose() * r.state.R_world_body.toRotationMatrix()).norm());
     ++e.tracked;
   }
   return e;
@@ -112,7 +115,8 @@ TEST(LidarOnly, TracksAKnownConstantTwistAndRecoversIt) {
   // The twist is in the state: the world velocity and the body's angular rate (the deskew's track).
   const ScanResult& last = results.back();
   const Eigen::Matrix3d R0_inv = constant_twist(0.1).linear().transpose();
-  EXPECT_LT((last.state.v_world_m_s - R0_inv * kVelocityWorld).norm(), 0.05) << last.state.v_world_m_s.transpose();
+  EXPECT_LT((last.state.v_world_m_s - R0_inv * kVelocityWorld).norm(), 0.05)
+      << last.state.v_world_m_s.transpose();
   ASSERT_FALSE(last.body_track.empty());
   EXPECT_LT((last.body_track.back().omega_body_rad_s - kRateBody).norm(), 0.03)
       << last.body_track.back().omega_body_rad_s.transpose();
