@@ -13,15 +13,23 @@ namespace thermolio::lio {
 enum class LioStatus { NotStarted, Initialising, Tracking, Degenerate, Diverged };
 const char* to_string(LioStatus status);
 
+// Which motion model predicts the state between scans (LioConfig::motion_model; auto decides once the first
+// IMU sample or lio.no_imu_after_s of scans without one arrived).
+enum class LioMode { Undecided, LidarInertial, LidarOnlyConstantVelocity };
+// "undecided", "LiDAR-inertial", "LiDAR-only (constant velocity)": what the status detail shows.
+const char* to_string(LioMode mode);
+
 struct LioState {
   int64_t stamp_ns = 0;
   Eigen::Quaterniond R_world_body{1, 0, 0, 0};
   Eigen::Vector3d p_world_body_m{0, 0, 0};
   Eigen::Vector3d v_world_m_s{0, 0, 0};
+  // LiDAR-only: biases 0 and gravity (0, 0, 0): not observed without an IMU.
   Eigen::Vector3d gyro_bias_rad_s{0, 0, 0}, acc_bias_m_s2{0, 0, 0}, gravity_world_m_s2{0, 0, -9.81};
   // [rotation (rad, world-frame tangent: R = Exp(dtheta) R_hat), position (m)]
   Eigen::Matrix<double, 6, 6> covariance_rot_pos = Eigen::Matrix<double, 6, 6>::Identity();
   LioStatus status = LioStatus::NotStarted;
+  LioMode mode = LioMode::Undecided;
   bool stationary = false;
   std::string detail;  // human-readable: why initialising / degenerate / diverged
   // The LiDAR -> IMU extrinsic in use (estimated when LioConfig::estimate_extrinsic).
