@@ -8,8 +8,10 @@
 // truncated at a radius (a distance transform of the edge mask, computed once).
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <span>
 #include <string>
 
+#include "common/calib/extrinsic/ExtrinsicView.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
 #include "common/camera/PinholeCamera.hpp"
@@ -51,6 +53,13 @@ struct CoarseSearchResult {
 // Requires at least one edge point and one edge pixel (throws std::invalid_argument otherwise).
 CoarseSearchResult coarse_rotation_search(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,
                                           const camera::PinholeCamera& camera,
+                                          const Eigen::Isometry3d& initial_T_cam_lidar,
+                                          const CoarseSearchConfig& config);
+
+// Several still positions: each view's points are scored on its own image's distance transform, and a pose
+// scores the mean over all views' points (max_points spread over the views in proportion to their edge
+// points). One view gives exactly the single-view search. Every view needs edge points and edge pixels.
+CoarseSearchResult coarse_rotation_search(std::span<const ExtrinsicView> views, const camera::PinholeCamera& camera,
                                           const Eigen::Isometry3d& initial_T_cam_lidar,
                                           const CoarseSearchConfig& config);
 

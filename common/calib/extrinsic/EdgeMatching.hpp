@@ -39,6 +39,7 @@ struct EdgeMatchingConfig {
 
 struct EdgeMatch {
   std::size_t point = 0;                                  // index into LidarEdges::points
+  std::size_t view = 0;                                   // of several still positions: whose (ExtrinsicView)
   Eigen::Vector2d projected_px = Eigen::Vector2d::Zero();  // f(pi(T P)), distorted pixel
   Eigen::Vector2d line_point_px = Eigen::Vector2d::Zero(); // q_i
   Eigen::Vector2d line_normal = Eigen::Vector2d::UnitX();  // n_i, unit

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -161,6 +162,63 @@ void add_prior(NormalEquations& eq, const Eigen::Isometry3d& T, const Eigen::Iso
   eq.cost += e.dot(weight.asDiagonal() * e);
 }
 
+void add(NormalEquations& sum, const NormalEquations& part) {
+  sum.information += part.information;
+  sum.gradient += part.gradient;
+  sum.cost += part.cost;
+  sum.used += part.used;
+}
+
+void add(EdgeMatchStats& sum, const EdgeMatchStats& part) {
+  sum.edge_points += part.edge_points;
+  sum.projected += part.projected;
+  sum.too_few_neighbours += part.too_few_neighbours;
+  sum.not_collinear += part.not_collinear;
+  sum.not_parallel += part.not_parallel;
+  sum.matched += part.matched;
+}
+
+// One still position during the solve: its edges, their index and noise model, and its current matches.
+struct ViewState {
+  ViewState(const LidarEdges& lidar, const ThermalEdges& thermal, const camera::PinholeCamera& camera,
+            const ExtrinsicSolverConfig& config)
+      : edges(lidar), index(thermal), model(lidar, camera, config) {}
+  const LidarEdges& edges;
+  const ThermalEdgeIndex index;
+  const ResidualModel model;
+  std::vector<EdgeMatch> matches;
+};
+
+using Views = std::vector<std::unique_ptr<ViewState>>;
+
+std::size_t match_count(const Views& views) {
+  std::size_t n = 0;
+  for (const auto& v : views) n += v->matches.size();
+  return n;
+}
+
+// Data association of every view at T (the matches follow the estimate); the stats summed over the views.
+void match_all(Views& views, const camera::PinholeCamera& camera, const Eigen::Isometry3d& T,
+               const ExtrinsicSolverConfig& config, double radius, EdgeMatchStats& stats) {
+  stats = EdgeMatchStats{};
+  for (auto& v : views) {
+    EdgeMatchStats part;
+    v->matches = match_edges(v->edges, v->index, camera, T, config.matching, radius, &part);
+    add(stats, part);
+  }
+}
+
+void gate_all(Views& views, const Eigen::Isometry3d& T) {
+  for (auto& v : views) v->matches = v->model.inliers(v->matches, T);
+}
+
+NormalEquations build_all(const Views& views, const Eigen::Isometry3d& T, bool robust,
+                          std::vector<double>* residuals = nullptr, std::vector<double>* normalised = nullptr) {
+  NormalEquations sum;
+  for (const auto& v : views) add(sum, v->model.build(v->matches, T, robust, residuals, normalised));
+  return sum;
+}
+
 }  // namespace
 
 void ExtrinsicSolverConfig::validate(const std::string& where) const {
@@ -199,6 +257,12 @@ PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d&
 ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,
                                   const camera::CameraIntrinsics& intrinsics,
                                   const Eigen::Isometry3d& initial_T_cam_lidar, const ExtrinsicSolverConfig& config) {
+  const ExtrinsicView view{&lidar_edges, &thermal_edges};
+  return solve_extrinsic(std::span<const ExtrinsicView>(&view, 1), intrinsics, initial_T_cam_lidar, config);
+}
+
+ExtrinsicSolution solve_extrinsic(std::span<const ExtrinsicView> input, const camera::CameraIntrinsics& intrinsics,
+                                  const Eigen::Isometry3d& initial_T_cam_lidar, const ExtrinsicSolverConfig& config) {
   config.validate();
   const camera::PinholeCamera camera(intrinsics);
   ExtrinsicSolution solution;
@@ -207,18 +271,40 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
   if (!initial_T_cam_lidar.matrix().allFinite()) {
     throw std::invalid_argument("solve_extrinsic: initial_T_cam_lidar is not finite");
   }
-  if (!thermal_edges.mask.empty() &&
-      (thermal_edges.mask.cols != intrinsics.width_px || thermal_edges.mask.rows != intrinsics.height_px)) {
-    throw std::invalid_argument("solve_extrinsic: thermal_edges come from a " + std::to_string(thermal_edges.mask.cols) +
-                                "x" + std::to_string(thermal_edges.mask.rows) + " image, the camera is " +
-                                std::to_string(intrinsics.width_px) + "x" + std::to_string(intrinsics.height_px));
+  if (input.empty()) throw std::invalid_argument("solve_extrinsic: no views");
+  std::size_t thermal_pixels = 0, lidar_points = 0;
+  std::vector<ExtrinsicView> usable;
+  std::vector<std::size_t> usable_index;  // into input
+  for (std::size_t i = 0; i < input.size(); ++i) {
+    const ExtrinsicView& view = input[i];
+    const std::string which = input.size() > 1 ? " of view " + std::to_string(i) : "";
+    if (view.lidar_edges == nullptr || view.thermal_edges == nullptr) {
+      throw std::invalid_argument("solve_extrinsic: the edges" + which + " are missing (null)");
+    }
+    const cv::Mat1b& mask = view.thermal_edges->mask;
+    if (!mask.empty() && (mask.cols != intrinsics.width_px || mask.rows != intrinsics.height_px)) {
+      throw std::invalid_argument("solve_extrinsic: thermal_edges" + which + " come from a " +
+                                  std::to_string(mask.cols) + "x" + std::to_string(mask.rows) +
+                                  " image, the camera is " + std::to_string(intrinsics.width_px) + "x" +
+                                  std::to_string(intrinsics.height_px));
+    }
+    thermal_pixels += view.thermal_edges->pixels.size();
+    lidar_points += view.lidar_edges->points.size();
+    if (!view.thermal_edges->pixels.empty() && !view.lidar_edges->points.empty()) {
+      usable.push_back(view);
+      usable_index.push_back(i);
+    }
   }
-  if (thermal_edges.pixels.empty()) {
+  if (thermal_pixels == 0) {
     solution.verdict = "no thermal edges: the thermal image shows no edge above the contrast threshold";
     return solution;
   }
-  if (lidar_edges.points.empty()) {
+  if (lidar_points == 0) {
     solution.verdict = "no LiDAR edge points: no depth-continuous edge was extracted from the scan";
+    return solution;
+  }
+  if (usable.empty()) {
+    solution.verdict = "no view has both thermal edges and LiDAR edge points";
     return solution;
   }
 
@@ -229,15 +315,16 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
     coarse.rotation_step_deg = config.coarse_rotation_step_deg;
     coarse.refine_step_deg = config.coarse_rotation_step_deg / 4;
     coarse.truncation_px = config.match_radius_px.front();
-    const auto result = coarse_rotation_search(lidar_edges, thermal_edges, camera, T, coarse);
+    const auto result = coarse_rotation_search(usable, camera, T, coarse);
     T = result.T_cam_lidar;
     solution.coarse_initial_score_px = result.initial_score_px;
     solution.coarse_best_score_px = result.best_score_px;
   }
 
-  const ThermalEdgeIndex index(thermal_edges);
-  const ResidualModel model(lidar_edges, camera, config);
-  std::vector<EdgeMatch> matches;
+  Views views;
+  for (const ExtrinsicView& view : usable) {
+    views.push_back(std::make_unique<ViewState>(*view.lidar_edges, *view.thermal_edges, camera, config));
+  }
 
   for (const double radius : config.match_radius_px) {
     ExtrinsicStage stage;
@@ -245,13 +332,13 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
     double lambda = 1e-4;
     for (int iteration = 0; iteration < config.max_iterations; ++iteration) {
       // Data association with the current estimate (the matches follow the estimate).
-      matches = match_edges(lidar_edges, index, camera, T, config.matching, radius, &stage.match_stats);
+      match_all(views, camera, T, config, radius, stage.match_stats);
       ++stage.iterations;
       ++solution.iterations;
-      if (matches.size() < config.min_matches) break;
-      matches = model.inliers(matches, T);
-      if (matches.size() < config.min_matches) break;
-      NormalEquations eq = model.build(matches, T, true);
+      if (match_count(views) < config.min_matches) break;
+      gate_all(views, T);
+      if (match_count(views) < config.min_matches) break;
+      NormalEquations eq = build_all(views, T, true);
       add_prior(eq, T, initial_T_cam_lidar, config);
       // Levenberg-Marquardt around the MLE step of Eq. 13.
       bool accepted = false;
@@ -262,7 +349,7 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
         delta = damped.ldlt().solve(-eq.gradient);
         if (!delta.allFinite()) break;
         const Eigen::Isometry3d candidate = apply_left_perturbation(delta, T);
-        NormalEquations trial = model.build(matches, candidate, true);
+        NormalEquations trial = build_all(views, candidate, true);
         add_prior(trial, candidate, initial_T_cam_lidar, config);
         if (trial.used == eq.used && trial.cost <= eq.cost) {
           T = candidate;
@@ -278,21 +365,21 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
       }
     }
     // The stage's statistics at its final estimate.
-    matches = match_edges(lidar_edges, index, camera, T, config.matching, radius, &stage.match_stats);
-    const std::size_t associated = matches.size();
-    matches = model.inliers(matches, T);
-    stage.outliers = associated - matches.size();
-    stage.matches = matches.size();
+    match_all(views, camera, T, config, radius, stage.match_stats);
+    const std::size_t associated = match_count(views);
+    gate_all(views, T);
+    stage.matches = match_count(views);
+    stage.outliers = associated - stage.matches;
     std::vector<double> residuals;
-    model.build(matches, T, false, &residuals);
+    build_all(views, T, false, &residuals);
     double sum2 = 0;
     for (double r : residuals) sum2 += r * r;
     stage.rms_residual_px = residuals.empty() ? 0 : std::sqrt(sum2 / static_cast<double>(residuals.size()));
     solution.stages.push_back(stage);
-    if (matches.size() < config.min_matches) {
+    if (stage.matches < config.min_matches) {
       const auto& s = stage.match_stats;
       solution.T_cam_lidar = T;
-      solution.verdict = "no matches: only " + std::to_string(matches.size()) + " of " +
+      solution.verdict = "no matches: only " + std::to_string(stage.matches) + " of " +
                          std::to_string(s.edge_points) + " LiDAR edge points (" +
                          std::to_string(s.projected) + " inside the image) lie within " + format(radius, 1) +
                          " px of a parallel thermal edge (need " + std::to_string(config.min_matches) + "; " +
@@ -304,11 +391,18 @@ ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEd
     }
   }
 
+  std::vector<EdgeMatch> matches;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    for (EdgeMatch m : views[i]->matches) {
+      m.view = usable_index[i];
+      matches.push_back(m);
+    }
+  }
   solution.T_cam_lidar = T;
   solution.final_matches = matches;
   solution.matches = matches.size();
   std::vector<double> residuals, normalised;
-  NormalEquations eq = model.build(matches, T, false, &residuals, &normalised);
+  NormalEquations eq = build_all(views, T, false, &residuals, &normalised);
   solution.outliers = solution.stages.back().outliers;
   const Matrix6 data_information = eq.information;
   add_prior(eq, T, initial_T_cam_lidar, config);

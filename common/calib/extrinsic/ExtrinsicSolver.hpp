@@ -16,10 +16,12 @@
 // same pipeline otherwise), and the covariance is scaled by the residuals' sample variance.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "common/calib/extrinsic/EdgeMatching.hpp"
+#include "common/calib/extrinsic/ExtrinsicView.hpp"
 #include "common/calib/extrinsic/LidarPointNoise.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
@@ -162,6 +164,17 @@ struct ExtrinsicSolution {
 // std::invalid_argument naming the field or input.
 ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,
                                   const camera::CameraIntrinsics& intrinsics,
+                                  const Eigen::Isometry3d& initial_T_cam_lidar,
+                                  const ExtrinsicSolverConfig& config = {});
+
+// Several still positions of the rig (ExtrinsicView), one T_cam_lidar: every view's edge points are
+// matched to its own image's edges, and each iteration's normal equations sum the matches of all views (the
+// outlier gate works per view, on its own residual spread); the coarse search scores all views' points.
+// The statistics (matches, stages' match counts, residuals, direction spread) are over all views, and
+// final_matches carry their view's index. A view without thermal edges or LiDAR edge points contributes
+// nothing (the verdicts name the case where no view has any); one view is exactly the call above. Throws
+// std::invalid_argument for no views, a null pointer, or a view whose image size is not the camera's.
+ExtrinsicSolution solve_extrinsic(std::span<const ExtrinsicView> views, const camera::CameraIntrinsics& intrinsics,
                                   const Eigen::Isometry3d& initial_T_cam_lidar,
                                   const ExtrinsicSolverConfig& config = {});
 

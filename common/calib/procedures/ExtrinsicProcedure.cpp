@@ -23,11 +23,17 @@ void ExtrinsicProcedureConfig::validate(const std::string& where) const {
 ExtrinsicSolution solve_extrinsic_best(const LidarEdges& lidar, const ThermalEdges& thermal,
                                        const camera::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& initial,
                                        const ExtrinsicSolverConfig& config) {
-  ExtrinsicSolution coarse = solve_extrinsic(lidar, thermal, intrinsics, initial, config);
+  const ExtrinsicView view{&lidar, &thermal};
+  return solve_extrinsic_best(std::span<const ExtrinsicView>(&view, 1), intrinsics, initial, config);
+}
+
+ExtrinsicSolution solve_extrinsic_best(std::span<const ExtrinsicView> views, const camera::CameraIntrinsics& intrinsics,
+                                       const Eigen::Isometry3d& initial, const ExtrinsicSolverConfig& config) {
+  ExtrinsicSolution coarse = solve_extrinsic(views, intrinsics, initial, config);
   if (!config.coarse_search) return coarse;
   ExtrinsicSolverConfig direct_config = config;
   direct_config.coarse_search = false;
-  ExtrinsicSolution direct = solve_extrinsic(lidar, thermal, intrinsics, initial, direct_config);
+  ExtrinsicSolution direct = solve_extrinsic(views, intrinsics, initial, direct_config);
   if (coarse.converged != direct.converged) return coarse.converged ? coarse : direct;
   const double more = 1.02;
   if (double(direct.matches) > more * double(coarse.matches)) return direct;

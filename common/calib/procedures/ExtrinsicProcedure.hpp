@@ -5,6 +5,7 @@
 // both run it.
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 
 #include "common/calib/capture/CaptureConfig.hpp"
@@ -45,6 +46,9 @@ struct ExtrinsicProcedureResult {
 ExtrinsicSolution solve_extrinsic_best(const LidarEdges& lidar, const ThermalEdges& thermal,
                                        const camera::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& initial,
                                        const ExtrinsicSolverConfig& config);
+// The same over several still positions (solve_extrinsic's multi-view form: all views' matches in one solve).
+ExtrinsicSolution solve_extrinsic_best(std::span<const ExtrinsicView> views, const camera::CameraIntrinsics& intrinsics,
+                                       const Eigen::Isometry3d& initial, const ExtrinsicSolverConfig& config);
 
 // Edges of the capture, then solve_extrinsic_best from `initial`. Refusals (no planes, no thermal edges,
 // the solver's verdicts) come back with ok = false; bad configuration throws as the stages do.

@@ -270,3 +270,71 @@ TEST(ExtrinsicSolverRefusals, InvalidConfigNamesTheField) {
 
 }  // namespace
 }  // namespace thermolio::calib
+
+namespace thermolio::calib {
+namespace {
+
+// Several still positions (ExtrinsicView): two views of which each alone only has edges running one way
+// (degenerate, as in DegenerateWhenAllEdgesRunOneWay): the tall boxes' vertical edges, and the same boxes
+// rolled by 50 deg about their own centres (the rig turned about its forward axis), their edges tilted. Only
+// their matches summed in one solve constrain all six degrees of freedom.
+TEST(ExtrinsicSolverViews, TwoDegenerateViewsTogetherConverge) {
+  const camera::CameraIntrinsics intrinsics = test::test_camera();
+  const Eigen::Isometry3d truth = test::test_T_cam_lidar();
+  const test::SyntheticScene upright = test::vertical_edges_scene();
+  test::SyntheticScene rolled = upright;
+  const Eigen::Matrix3d roll = Eigen::AngleAxisd(50.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (test::SceneBox& box : rolled.boxes) box.pose.linear() = roll * box.pose.linear();
+
+  const LidarEdges upright_edges = test::scene_edges(upright, truth, 0.04, true);
+  const LidarEdges rolled_edges = test::scene_edges(rolled, truth, 0.04, false);
+  // Keep the rolled boxes' long edges (along their rolled z axis), as only_vertical does upright.
+  LidarEdges tilted;
+  tilted.lines = rolled_edges.lines;
+  for (const LidarEdgePoint& p : rolled_edges.points) {
+    if (std::abs(p.direction.dot(roll * Eigen::Vector3d::UnitZ())) > 0.99) tilted.points.push_back(p);
+  }
+  ASSERT_GT(upright_edges.points.size(), 50u);
+  ASSERT_GT(tilted.points.size(), 50u);
+  const ThermalEdges upright_thermal = detect_thermal_edges(test::render_thermal(upright, intrinsics, truth, 2, 0.01, 7));
+  const ThermalEdges rolled_thermal = detect_thermal_edges(test::render_thermal(rolled, intrinsics, truth, 2, 0.01, 8));
+
+  const Eigen::Isometry3d start = test::perturbed(truth, 1.5, 0.05, 21);
+  const auto upright_alone = solve_extrinsic(upright_edges, upright_thermal, intrinsics, start, without_coarse_search());
+  const auto tilted_alone = solve_extrinsic(tilted, rolled_thermal, intrinsics, start, without_coarse_search());
+  EXPECT_FALSE(upright_alone.converged) << upright_alone.verdict;
+  EXPECT_FALSE(tilted_alone.converged) << tilted_alone.verdict;
+  std::printf("alone: %s | %s\n", upright_alone.verdict.c_str(), tilted_alone.verdict.c_str());
+
+  const std::vector<ExtrinsicView> views = {{&upright_edges, &upright_thermal}, {&tilted, &rolled_thermal}};
+  const auto together = solve_extrinsic(views, intrinsics, start, without_coarse_search());
+  expect_within(together, truth, 0.1, 0.01, "two views");
+  std::size_t first = 0, second = 0;
+  for (const EdgeMatch& m : together.final_matches) (m.view == 0 ? first : second)++;
+  EXPECT_GT(first, 30u);
+  EXPECT_GT(second, 30u);
+  EXPECT_EQ(first + second, together.matches);
+  std::printf("together: %zu + %zu matches, direction spread %.3f\n", first, second, together.direction_spread);
+}
+
+// Each view's points are matched to its own image only: a second view of the same scan with an image
+// without edges adds nothing, and one view is exactly the single-view call.
+TEST(ExtrinsicSolverViews, AViewWithoutEdgesAddsNothing) {
+  const auto& view = test::default_view();
+  const ThermalEdges none;
+  const Eigen::Isometry3d start = test::perturbed(view.T_cam_lidar, 2.0, 0.05, 3);
+  const auto single = solve_extrinsic(view.lidar_edges, default_thermal_edges(), view.intrinsics, start,
+                                      without_coarse_search());
+  const std::vector<ExtrinsicView> views = {{&view.lidar_edges, &default_thermal_edges()}, {&view.lidar_edges, &none}};
+  const auto both = solve_extrinsic(views, view.intrinsics, start, without_coarse_search());
+  ASSERT_TRUE(single.converged) << single.verdict;
+  EXPECT_TRUE(both.converged) << both.verdict;
+  EXPECT_EQ(both.matches, single.matches);
+  EXPECT_LT(pose_error(both.T_cam_lidar, single.T_cam_lidar).rotation_deg, 1e-9);
+  EXPECT_THROW(solve_extrinsic(std::vector<ExtrinsicView>{}, view.intrinsics, start), std::invalid_argument);
+  EXPECT_THROW(solve_extrinsic(std::vector<ExtrinsicView>{{nullptr, &none}}, view.intrinsics, start),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace thermolio::calib
