@@ -1,7 +1,8 @@
 // thermolio-calib extrinsic: targetless LiDAR-thermal extrinsic calibration (paper §3.3) on a recording of
-// a static scene, or on one the simulator makes (--sim). Capture (common/calib/capture) -> LiDAR edges
-// (common/calib/lidar_edges) + thermal edges and the MLE solve (common/calib/extrinsic) -> T_cam_lidar,
-// scored against a truth rig, optionally over many random initial errors (--trials).
+// a static scene, on one the simulator makes (--sim), or on files of one or several still positions
+// (--cloud/--image pairs). Capture(s) (common/calib/capture) -> LiDAR edges (common/calib/lidar_edges) +
+// thermal edges per capture, one MLE solve over all of them (common/calib/extrinsic) -> T_cam_lidar, scored
+// against a truth rig, optionally over many random initial errors (--trials).
 #include "clients/calib/extrinsic/ExtrinsicCommand.hpp"
 
 #include <spdlog/spdlog.h>
@@ -11,9 +12,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <numbers>
 #include <random>
 
 #include "clients/calib/command_config/CommandConfig.hpp"
+#include "clients/calib/extrinsic/ExportStillCommand.hpp"
 #include "clients/calib/extrinsic/InitialGuess.hpp"
 #include "clients/calib/extrinsic/PoseScore.hpp"
 #include "clients/calib/extrinsic/SimInput.hpp"
@@ -25,6 +28,7 @@
 #include "common/calib/lidar_edges/LidarEdgeExtractor.hpp"
 #include "common/calib/procedures/ExtrinsicProcedure.hpp"
 #include "common/calib/recording_io/CaptureFromRecording.hpp"
+#include "common/calib/recording_io/StillFiles.hpp"
 #include "common/util/Logging.hpp"
 
 namespace thermolio::calib_cli {
@@ -35,6 +39,7 @@ using nlohmann::json;
 struct ExtrinsicOptions {
   bool sim = false;
   std::string recording;
+  std::vector<std::string> clouds, images;  // --cloud/--image: one pair per still position, in order
   std::string rig_path;
   std::string truth_path;
   std::string write_rig;
@@ -134,14 +139,38 @@ void write_figures(const ExtrinsicOptions& o, const ExtrinsicSettings& settings,
   }
 }
 
+// One still position as the solver sees it: the capture and its edges.
+struct Position {
+  calib::StaticCapture capture;
+  std::string image_kind = "raw_dn16";  // of the mean image, see calib::StillImageKind
+  calib::LidarEdges lidar;
+  calib::ThermalEdges thermal;
+};
+
+// The estimate as a 4x4 row-major matrix (--json's T_cam_lidar).
+json matrix_json(const Eigen::Isometry3d& T) {
+  json rows = json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
+  return rows;
+}
+
 int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) {
   util::setup_logging("thermolio-calib", "info");
-  if (o.sim == !o.recording.empty()) {
-    std::fprintf(stderr, "thermolio-calib extrinsic: give exactly one of --sim and --recording\n");
+  const bool files = !o.clouds.empty() || !o.images.empty();
+  if (int(o.sim) + int(!o.recording.empty()) + int(files) != 1) {
+    std::fprintf(stderr, "thermolio-calib extrinsic: give exactly one of --sim, --recording and --cloud/--image\n");
+    return kExitBadInput;
+  }
+  if (o.clouds.size() != o.images.size()) {
+    std::fprintf(stderr,
+                 "thermolio-calib extrinsic: %zu --cloud but %zu --image: give them in pairs, one pair per still "
+                 "position\n",
+                 o.clouds.size(), o.images.size());
     return kExitBadInput;
   }
   if (!o.sim && o.rig_path.empty()) {
-    std::fprintf(stderr, "thermolio-calib extrinsic: --recording needs --rig RIG.yaml (the initial guess and camera)\n");
+    std::fprintf(stderr, "thermolio-calib extrinsic: %s needs --rig RIG.yaml (the initial guess and camera)\n",
+                 files ? "--cloud/--image" : "--recording");
     return kExitBadInput;
   }
   if (o.trials < 0 || !(o.init_error_deg >= 0) || !(o.init_error_m >= 0)) {
@@ -149,7 +178,7 @@ int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) 
     return kExitBadInput;
   }
 
-  // Inputs: the recording, the rig to start from, the truth to score against.
+  // Inputs: the recording or files, the rig to start from, the truth to score against.
   std::optional<rig::RigCalibration> truth;
   rig::RigCalibration rig;
   std::string recording = o.recording;
@@ -175,27 +204,61 @@ int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) 
     return kExitBadInput;
   }
 
-  json report = {{"procedure", "extrinsic"}, {"source", o.sim ? "sim" : recording}, {"recording", recording}};
-  calib::StaticCapture capture;
+  json report = {{"procedure", "extrinsic"}, {"source", o.sim ? "sim" : files ? "files" : recording}};
+  if (!files) report["recording"] = recording;
+  std::vector<Position> positions;
   try {
     const calib::CaptureConfig& cc = settings.capture;
-    spdlog::info("capture: {} from {:.1f} s for {:.1f} s", recording, cc.start_s, cc.duration_s);
-    capture = calib::capture_from_recording(recording, rig.camera.radiometry, cc);
+    if (files) {
+      for (std::size_t i = 0; i < o.clouds.size(); ++i) {
+        spdlog::info("capture {}/{}: {} + {}", i + 1, o.clouds.size(), o.clouds[i], o.images[i]);
+        calib::StillImageKind kind{};
+        Position p;
+        p.capture = calib::capture_from_files(o.clouds[i], o.images[i], rig.camera.radiometry, cc, &kind);
+        p.image_kind = calib::still_image_kind_name(kind);
+        positions.push_back(std::move(p));
+      }
+    } else {
+      spdlog::info("capture: {} from {:.1f} s for {:.1f} s", recording, cc.start_s, cc.duration_s);
+      Position p;
+      p.capture = calib::capture_from_recording(recording, rig.camera.radiometry, cc);
+      positions.push_back(std::move(p));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "thermolio-calib extrinsic: %s\n", e.what());
     return kExitBadInput;
   }
-  if (capture.mean_dn.cols != rig.camera.intrinsics.width_px || capture.mean_dn.rows != rig.camera.intrinsics.height_px) {
-    std::fprintf(stderr, "thermolio-calib extrinsic: %s: %dx%d thermal frames but the rig's camera is %dx%d\n",
-                 recording.c_str(), capture.mean_dn.cols, capture.mean_dn.rows, rig.camera.intrinsics.width_px,
-                 rig.camera.intrinsics.height_px);
-    return kExitBadInput;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const calib::StaticCapture& c = positions[i].capture;
+    const std::string image = files ? o.images[i] : recording;
+    if (c.temperature_c.cols != rig.camera.intrinsics.width_px || c.temperature_c.rows != rig.camera.intrinsics.height_px) {
+      std::fprintf(stderr, "thermolio-calib extrinsic: %s: %dx%d %s but the rig's camera is %dx%d\n", image.c_str(),
+                   c.temperature_c.cols, c.temperature_c.rows, files ? "image" : "thermal frames",
+                   rig.camera.intrinsics.width_px, rig.camera.intrinsics.height_px);
+      return kExitBadInput;
+    }
   }
-  report["capture"] = {{"points", capture.points_lidar_m.size()},
-                       {"thermal_frames", capture.frames},
-                       {"lidar_duration_s", capture.lidar_duration_s}};
-  spdlog::info("capture: {} LiDAR points over {:.1f} s, {} thermal frames averaged", capture.points_lidar_m.size(),
-               capture.lidar_duration_s, capture.frames);
+  json inputs = json::array();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const calib::StaticCapture& c = positions[i].capture;
+    json entry = {{"points", c.points_lidar_m.size()}, {"thermal_frames", c.frames}};
+    if (files) {
+      entry["cloud"] = o.clouds[i];
+      entry["image"] = o.images[i];
+      entry["image_kind"] = positions[i].image_kind;
+    } else {
+      entry["lidar_duration_s"] = c.lidar_duration_s;
+    }
+    inputs.push_back(entry);
+    spdlog::info("capture {}: {} LiDAR points, {} thermal frame(s){}", i + 1, c.points_lidar_m.size(), c.frames,
+                 files ? ", image " + positions[i].image_kind : "");
+  }
+  // The single capture's figures keep the keys they had; several pairs are listed under "pairs".
+  if (positions.size() == 1) {
+    report["capture"] = inputs[0];
+  } else {
+    report["pairs"] = inputs;
+  }
 
   const auto refuse = [&](const std::string& verdict) {
     report["converged"] = false;
@@ -205,20 +268,45 @@ int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) 
     return kExitRefused;
   };
 
-  spdlog::info("LiDAR edges: voxels, planes, intersections ...");
-  const calib::LidarEdges lidar =
-      calib::extract_lidar_edges(capture.points_lidar_m, settings.procedure.lidar_edges);
-  report["lidar_edges"] = {{"planes", lidar.plane_count}, {"lines", lidar.lines.size()}, {"points", lidar.points.size()}};
-  spdlog::info("LiDAR edges: {} planes, {} depth-continuous lines, {} edge points", lidar.plane_count,
-               lidar.lines.size(), lidar.points.size());
-  if (const std::string verdict = calib::lidar_edges_verdict(lidar); !verdict.empty()) return refuse(verdict);
-
-  const calib::ThermalEdges thermal =
-      calib::detect_thermal_edges(capture.temperature_c, settings.procedure.thermal_edges);
-  report["thermal_edges"] = {{"pixels", thermal.pixels.size()},
-                             {"high_threshold_k_per_px", thermal.high_threshold_k_per_px}};
-  spdlog::info("thermal edges: {} pixels", thermal.pixels.size());
-  if (thermal.pixels.empty()) return refuse("no thermal edges in the mean thermal image (no temperature contrast)");
+  std::vector<calib::ExtrinsicView> views;
+  json lidar_json = json::array(), thermal_json = json::array();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    Position& p = positions[i];
+    const std::string which = positions.size() > 1 ? " (pair " + std::to_string(i + 1) + ")" : "";
+    spdlog::info("LiDAR edges{}: voxels, planes, intersections ...", which);
+    p.lidar = calib::extract_lidar_edges(p.capture.points_lidar_m, settings.procedure.lidar_edges);
+    lidar_json.push_back({{"planes", p.lidar.plane_count}, {"lines", p.lidar.lines.size()}, {"points", p.lidar.points.size()}});
+    spdlog::info("LiDAR edges{}: {} planes, {} depth-continuous lines, {} edge points", which, p.lidar.plane_count,
+                 p.lidar.lines.size(), p.lidar.points.size());
+    p.thermal = calib::detect_thermal_edges(p.capture.temperature_c, settings.procedure.thermal_edges);
+    thermal_json.push_back({{"pixels", p.thermal.pixels.size()},
+                            {"high_threshold_k_per_px", p.thermal.high_threshold_k_per_px}});
+    spdlog::info("thermal edges{}: {} pixels", which, p.thermal.pixels.size());
+  }
+  report["lidar_edges"] = positions.size() == 1 ? lidar_json[0] : lidar_json;
+  report["thermal_edges"] = positions.size() == 1 ? thermal_json[0] : thermal_json;
+  // A pair without edges is refused when it is the only one; among several the others may still carry the
+  // solve (the solver leaves it out), so only all of them failing refuses.
+  std::string lidar_verdict, thermal_verdict;
+  std::size_t with_lidar = 0, with_thermal = 0;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const std::string prefix = positions.size() > 1 ? "pair " + std::to_string(i + 1) + ": " : "";
+    if (std::string v = calib::lidar_edges_verdict(positions[i].lidar); !v.empty()) {
+      if (lidar_verdict.empty()) lidar_verdict = prefix + v;
+      if (positions.size() > 1) spdlog::warn("{}{}", prefix, v);
+    } else {
+      ++with_lidar;
+    }
+    if (!positions[i].thermal.pixels.empty()) {
+      ++with_thermal;
+    } else if (positions.size() > 1) {
+      spdlog::warn("{}no thermal edges in the image", prefix);
+    }
+    views.push_back({&positions[i].lidar, &positions[i].thermal});
+  }
+  if (with_lidar == 0) return refuse(lidar_verdict);
+  if (with_thermal == 0) return refuse("no thermal edges in the mean thermal image (no temperature contrast)");
+  const Position& first = positions.front();
 
   const camera::CameraIntrinsics& intrinsics = rig.camera.intrinsics;
   std::mt19937_64 rng(o.seed);
@@ -231,13 +319,17 @@ int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) 
       initial = perturb_pose(rig.T_cam_lidar, o.init_error_deg, o.init_error_m, rng);
     }
     const calib::ExtrinsicSolverConfig& solver = settings.procedure.solver;
-    const calib::ExtrinsicSolution s =
-        calib::solve_extrinsic_best(lidar, thermal, intrinsics, initial, solver);
+    const calib::ExtrinsicSolution s = calib::solve_extrinsic_best(views, intrinsics, initial, solver);
     report["solver"] = solver.use_noise_model ? "noise_model" : "unweighted";
     report["converged"] = s.converged;
     report["verdict"] = s.verdict;
     report["solution"] = calib::extrinsic_solution_json(s);
     report["initial_T_cam_lidar"] = calib::transform_json(initial);
+    // The estimate and the correction it applies to the initial guess (est * initial^-1, camera frame).
+    report["T_cam_lidar"] = matrix_json(s.T_cam_lidar);
+    const calib::PoseError correction = calib::pose_error(s.T_cam_lidar, initial);
+    report["rotation_deg"] = correction.rotation_deg;
+    report["translation_m"] = correction.translation_m;
     std::string summary = std::string(s.converged ? "converged" : "refused") + ": " + s.verdict + "\n";
     if (truth) {
       const PoseScore initial_score = score_pose(initial, truth->T_cam_lidar);
@@ -247,8 +339,11 @@ int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) 
       report["within_tolerance"] = within_tolerance(score, o.tolerance);
       summary += format_score("initial ", initial_score) + format_score("estimate", score);
     }
-    write_figures(o, settings, capture, thermal, lidar, intrinsics, s.converged ? s.T_cam_lidar : initial,
-                  "extrinsic", report);
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      write_figures(o, settings, positions[i].capture, positions[i].thermal, positions[i].lidar, intrinsics,
+                    s.converged ? s.T_cam_lidar : initial, i == 0 ? "extrinsic" : "extrinsic_pair" + std::to_string(i + 1),
+                    report);
+    }
     if (!s.converged) return refuse(s.verdict);
     if (!o.write_rig.empty()) {
       rig::RigCalibration out = rig;
@@ -278,7 +373,7 @@ int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) 
     json row = {{"trial", i}, {"initial_error", score_json(initial_score)}};
     for (const bool weighted : {true, false}) {
       const calib::ExtrinsicSolution s =
-          calib::solve_extrinsic_best(lidar, thermal, intrinsics, initial, solver_config(settings, weighted));
+          calib::solve_extrinsic_best(views, intrinsics, initial, solver_config(settings, weighted));
       const PoseScore score = score_pose(s.T_cam_lidar, truth->T_cam_lidar);
       (weighted ? noise_model : baseline).add(s.converged, score);
       json r = score_json(score);
@@ -289,7 +384,8 @@ int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) 
       r["rms_residual_px"] = s.rms_residual_px;
       row[weighted ? "noise_model" : "unweighted"] = r;
       if (weighted && i == 0)
-        write_figures(o, settings, capture, thermal, lidar, intrinsics, s.T_cam_lidar, "extrinsic", report);
+        write_figures(o, settings, first.capture, first.thermal, first.lidar, intrinsics, s.T_cam_lidar, "extrinsic",
+                      report);
     }
     spdlog::info("trial {}/{}: initial {:.2f} deg {:.3f} m -> noise model {:.4f} deg {:.4f} m{}, unweighted {:.4f} deg "
                  "{:.4f} m{}",
@@ -349,13 +445,28 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
       "extrinsic",
       "Targetless LiDAR-thermal extrinsic calibration (paper §3.3) from a static scene: LiDAR edges from\n"
       "intersections of fitted planes matched to thermal edges, MLE solve of T_cam_lidar with the LiDAR/pixel\n"
-      "noise model. Input: a recording of the rig standing still (raw/lidar + raw/thermal) or --sim.");
+      "noise model. Input: a recording of the rig standing still (raw/lidar + raw/thermal), --sim, or\n"
+      "--cloud/--image pairs (one per still position: a PCD/PLY/LAS cloud in the LiDAR frame and a 16-bit raw DN,\n"
+      "32-bit float degC, 8-bit grey or 8-bit colour image).");
   auto* sim = app->add_flag("--sim", options->sim,
                             "Record the simulator's calibration scene from a static tripod (thermolio-sim "
                             "--record, into --work-dir)");
   auto* rec = app->add_option("--recording", options->recording, "MCAP recording with raw/lidar and raw/thermal")
                   ->check(CLI::ExistingFile);
   sim->excludes(rec);
+  auto* cloud = app->add_option("--cloud", options->clouds,
+                                "Point cloud of one still position (.pcd, .ply, .las; LiDAR frame, metres); "
+                                "repeatable, paired in order with --image")
+                    ->check(CLI::ExistingFile);
+  cloud->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  auto* image = app->add_option("--image", options->images,
+                                "Thermal image of the same still position (.png, .tif): 16-bit = raw DN (the rig's "
+                                "radiometric model makes degC), 32-bit float = degC, 8-bit grey or colour = "
+                                "intensity; repeatable, paired in order with --cloud")
+                    ->check(CLI::ExistingFile);
+  image->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cloud->excludes(sim)->excludes(rec);
+  image->excludes(sim)->excludes(rec);
   app->add_option("--rig", options->rig_path,
                   "Rig to start from (initial T_cam_lidar, camera model, radiometry); default for --sim: the truth rig")
       ->check(CLI::ExistingFile);
@@ -408,7 +519,8 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
                   "Convergence: translation error per axis at most")
       ->capture_default_str();
   options->config.add_options(*app, "extrinsic");
-  return {{app, [options, ideg, im] {
+  std::vector<Subcommand> commands = add_export_still_command(parent);
+  commands.push_back({app, [options, ideg, im] {
              ExtrinsicOptions o = *options;
              o.init_error_given = ideg->count() > 0 || im->count() > 0;
              if (o.init_error_given && ideg->count() == 0) o.init_error_deg = 0;
@@ -427,7 +539,8 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
                return *exit;
              }
              return run_extrinsic(o, settings);
-           }}};
+           }});
+  return commands;
 }
 
 }  // namespace thermolio::calib_cli
