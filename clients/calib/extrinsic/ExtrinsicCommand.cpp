@@ -519,7 +519,7 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
                   "Convergence: translation error per axis at most")
       ->capture_default_str();
   options->config.add_options(*app, "extrinsic");
-  std::vector<Subcommand> commands = add_export_still_command(parent);
+  std::vector<Subcommand> commands;
   commands.push_back({app, [options, ideg, im] {
              ExtrinsicOptions o = *options;
              o.init_error_given = ideg->count() > 0 || im->count() > 0;
@@ -540,6 +540,7 @@ std::vector<Subcommand> add_extrinsic_commands(CLI::App& parent) {
              }
              return run_extrinsic(o, settings);
            }});
+  for (Subcommand& c : add_export_still_command(parent)) commands.push_back(std::move(c));
   return commands;
 }
 

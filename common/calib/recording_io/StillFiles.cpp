@@ -1,5 +1,7 @@
 #include "common/calib/recording_io/StillFiles.hpp"
 
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
@@ -29,15 +31,38 @@ std::string lower_extension(const std::string& path) {
 
 std::string format_m(double value) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
+  std::snprintf(text, sizeof text, "%.4g", value);
   return text;
 }
 
-// PCD or PLY through PCL: x, y, z, and the intensity when the file has one (0 otherwise).
+// PCD or PLY through PCL: x, y, z, and the intensity when the file has one (0 otherwise; looked up first,
+// so PCL does not warn about a missing field).
 pcl::PointCloud<pcl::PointXYZI> read_pcl_cloud(const std::string& path, const std::string& ext) {
-  pcl::PointCloud<pcl::PointXYZI> cloud;
-  const int status = ext == ".pcd" ? pcl::io::loadPCDFile(path, cloud) : pcl::io::loadPLYFile(path, cloud);
+  pcl::PCLPointCloud2 blob;
+  const int status = ext == ".pcd" ? pcl::io::loadPCDFile(path, blob) : pcl::io::loadPLYFile(path, blob);
   if (status < 0) throw CaptureError(path + ": cannot read the point cloud (PCL's " + ext.substr(1) + " reader failed)");
+  const auto has = [&blob](const char* name) {
+    return std::any_of(blob.fields.begin(), blob.fields.end(), [name](const pcl::PCLPointField& f) { return f.name == name; });
+  };
+  if (blob.width * blob.height > 0 && !(has("x") && has("y") && has("z"))) {
+    throw CaptureError(path + ": the point cloud has no x, y and z fields");
+  }
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  if (has("intensity")) {
+    pcl::fromPCLPointCloud2(blob, cloud);
+  } else {
+    pcl::PointCloud<pcl::PointXYZ> xyz;
+    pcl::fromPCLPointCloud2(blob, xyz);
+    cloud.reserve(xyz.size());
+    for (const auto& p : xyz.points) {
+      pcl::PointXYZI q;
+      q.x = p.x;
+      q.y = p.y;
+      q.z = p.z;
+      q.intensity = 0;
+      cloud.push_back(q);
+    }
+  }
   return cloud;
 }
 
