@@ -324,6 +324,12 @@ int run_extrinsic(const ExtrinsicOptions& o, const ExtrinsicSettings& settings) 
     report["converged"] = s.converged;
     report["verdict"] = s.verdict;
     report["solution"] = calib::extrinsic_solution_json(s);
+    if (positions.size() > 1) {
+      // What each still position contributes to the last stage's matches.
+      std::vector<std::size_t> per_pair(positions.size(), 0);
+      for (const calib::EdgeMatch& m : s.final_matches) ++per_pair[m.view];
+      report["solution"]["matches_per_pair"] = per_pair;
+    }
     report["initial_T_cam_lidar"] = calib::transform_json(initial);
     // The estimate and the correction it applies to the initial guess (est * initial^-1, camera frame).
     report["T_cam_lidar"] = matrix_json(s.T_cam_lidar);
