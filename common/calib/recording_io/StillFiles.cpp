@@ -203,7 +203,8 @@ StillFilePaths write_still_files(const StaticCapture& capture, const std::string
     cloud.push_back(p);
   }
   if (pcl::io::savePCDFileBinary(paths.pcd, cloud) < 0) throw std::runtime_error(paths.pcd + ": cannot write");
-  if (pcl::io::savePLYFileBinary(paths.ply, cloud) < 0) throw std::runtime_error(paths.ply + ": cannot write");
+  // Without PCL's "camera" element, which other readers (and PCL's own) do not know.
+  if (pcl::PLYWriter().write(paths.ply, cloud, true, false) < 0) throw std::runtime_error(paths.ply + ": cannot write");
   std::vector<fusion::VoxelRecord> records(capture.points_lidar_m.size());
   for (std::size_t i = 0; i < records.size(); ++i) {
     records[i].position_m = capture.points_lidar_m[i];
