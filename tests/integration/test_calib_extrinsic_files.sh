@@ -4,8 +4,8 @@
 #   thermolio-calib export-still --recording F.mcap --rig RIG --out DIR
 # as PCD / PLY / LAS clouds and 16-bit raw DN / 8-bit grey / 8-bit colour PNGs, then
 #   thermolio-calib extrinsic --cloud C --image I --rig PERTURBED --json
-# from a rig 5 deg and 10 cm off the truth, for each cloud format and image kind, and from two still
-# positions at once. Each estimate (its 4x4 T_cam_lidar, checked here in Python against the truth rig) must
+# from a rig 5 deg and 10 cm off the truth, for each cloud format and image kind, from two still positions at
+# once, and from 5 deg mostly about one camera axis and from 10 deg. Each estimate (its 4x4 T_cam_lidar, checked here in Python against the truth rig) must
 # be within 0.1 deg and 1 cm per axis, and the 16-bit files must give what the recording gives
 # (extrinsic --recording on the same capture, same start). Bad files are refused naming the file.
 # labels: slow
@@ -31,16 +31,17 @@ TRUTH="$WORK/a.mcap.truth/rig.yaml"
 cmp -s <(grep -A3 T_cam_lidar "$TRUTH") <(grep -A3 T_cam_lidar "$WORK/b.mcap.truth/rig.yaml") ||
   fail "the two recordings' truth rigs differ in T_cam_lidar"
 
-perturb() {  # perturb OUT AX AY AZ: the truth's T_cam_lidar rotated 5 deg about (AX, AY, AZ) (camera frame) and moved 10 cm
+perturb() {  # perturb OUT DEG AX AY AZ: the truth's T_cam_lidar rotated DEG about (AX, AY, AZ) (camera frame), moved 10 cm
   python3 - "$TRUTH" "$@" <<'PY'
 import math, re, sys
 text = open(sys.argv[1]).read()
 block = re.search(r"T_cam_lidar:\n\s*translation_m: \[([^\]]*)\]\n\s*rotation_xyzw: \[([^\]]*)\]", text)
 t = [float(v) for v in block.group(1).split(",")]
 x, y, z, w = [float(v) for v in block.group(2).split(",")]
-axis = [float(v) for v in sys.argv[3:6]]
+angle_deg = float(sys.argv[3])
+axis = [float(v) for v in sys.argv[4:7]]
 n = math.sqrt(sum(a * a for a in axis)); axis = [a / n for a in axis]
-h = math.radians(5.0) / 2
+h = math.radians(angle_deg) / 2
 dx, dy, dz, dw = [a * math.sin(h) for a in axis] + [math.cos(h)]
 q = (dw * x + dx * w + dy * z - dz * y, dw * y - dx * z + dy * w + dz * x, dw * z + dx * y - dy * x + dz * w,
      dw * w - dx * x - dy * y - dz * z)
@@ -52,16 +53,17 @@ out = (text[:block.start(1)] + "%r, %r, %r" % tuple(t) + text[block.end(1):block
 open(sys.argv[2], "w").write(out)
 PY
 }
-# About a tilted axis (at most 3.2 deg about any one camera axis), and mostly about the camera's x axis
-# (4.75 deg: beyond the +-4 deg coarse grid the solver had before issue 14).
-perturb "$WORK/rig.yaml" 0.48 0.6 -0.64
-perturb "$WORK/rig-x.yaml" 0.95 0.1 -0.3
+# 5 deg about a tilted axis (at most 3.2 deg about any one camera axis), mostly about the camera's x axis
+# (4.75 deg: beyond the +-4 deg coarse grid the solver had before issue 14), and 10 deg about another axis.
+perturb "$WORK/rig.yaml" 5 0.48 0.6 -0.64
+perturb "$WORK/rig-x.yaml" 5 0.95 0.1 -0.3
+perturb "$WORK/rig-10.yaml" 10 -0.6 0.64 0.48
 RIG="$WORK/rig.yaml"
 
-# check_estimate FILE.json LABEL: the estimate's 4x4 T_cam_lidar against the truth rig (own reader, own maths);
-# prints "rotation_deg tx ty tz" of the error.
+# check_estimate FILE.json LABEL START_DEG: the estimate's 4x4 T_cam_lidar against the truth rig (own reader,
+# own maths), and the reported correction against the start's; prints "rotation_deg tx ty tz" of the error.
 check_estimate() {
-  python3 - "$1" "$TRUTH" "$2" <<'PY'
+  python3 - "$1" "$TRUTH" "$2" "$3" <<'PY'
 import json, math, re, sys
 report = json.load(open(sys.argv[1]))
 label = sys.argv[3]
@@ -83,10 +85,11 @@ dt = [T[i][3] - t[i] for i in range(3)]
 print("%.4f %.4f %.4f %.4f" % (angle, dt[0], dt[1], dt[2]))
 if angle > 0.1 or max(abs(v) for v in dt) > 0.01:
     sys.exit("%s: error %.4f deg, translation %s m (limits 0.1 deg, 0.01 m per axis)" % (label, angle, dt))
-# The reported correction is the one from the start (5 deg, 10 cm) to the estimate.
-if not (4.0 < report["rotation_deg"] < 6.0 and 0.05 < report["translation_m"] < 0.15):
-    sys.exit("%s: correction %.3f deg %.3f m, expected about 5 deg and 0.1 m" % (label, report["rotation_deg"],
-                                                                                  report["translation_m"]))
+# The reported correction is the one from the start (START_DEG, 10 cm) to the estimate.
+start_deg = float(sys.argv[4])
+if not (abs(report["rotation_deg"] - start_deg) < 1.0 and 0.05 < report["translation_m"] < 0.15):
+    sys.exit("%s: correction %.3f deg %.3f m, expected about %g deg and 0.1 m" % (label, report["rotation_deg"],
+                                                                                   report["translation_m"], start_deg))
 PY
 }
 
@@ -94,7 +97,7 @@ log "the recording path (the reference): extrinsic --recording from the perturbe
 t0=$(date +%s)
 "$CALIB" extrinsic --recording "$WORK/a.mcap" --rig "$RIG" --duration-s "$DURATION" --json --no-figures \
   --out "$WORK/out-rec" >"$WORK/rec.json" 2>"$WORK/rec.log" || fail "extrinsic --recording (rc $?)"
-REC_ERR=$(check_estimate "$WORK/rec.json" recording) || fail "the recording path misses the target"
+REC_ERR=$(check_estimate "$WORK/rec.json" recording 5) || fail "the recording path misses the target"
 log "  $(( $(date +%s) - t0 )) s; error vs truth (deg, m x y z): $REC_ERR"
 
 log "export-still: the captures as files"
@@ -126,22 +129,23 @@ assert struct.unpack("<Q", las[247:255])[0] == points, "LAS point count"
 PY
 [[ $? -eq 0 ]] || fail "the exported files"
 
-run_files() {  # run_files LABEL RIG CLOUD IMAGE [more --cloud/--image]: extrinsic on files, report in $WORK/LABEL.json
-  local label="$1" rig="$2"; shift 2
+run_files() {  # run_files LABEL RIG START_DEG --cloud C --image I [...]: extrinsic on files, report in $WORK/LABEL.json
+  local label="$1" rig="$2" start_deg="$3"; shift 3
   local t0; t0=$(date +%s)
   "$CALIB" extrinsic "$@" --rig "$rig" --json --no-figures --out "$WORK/out-$label" \
     --write-rig "$WORK/$label-rig.yaml" >"$WORK/$label.json" 2>"$WORK/$label.log" || fail "extrinsic $label (rc $?)"
-  local err; err=$(check_estimate "$WORK/$label.json" "$label") || fail "$label misses the target"
+  local err; err=$(check_estimate "$WORK/$label.json" "$label" "$start_deg") || fail "$label misses the target"
   log "  $label: $(( $(date +%s) - t0 )) s; error vs truth (deg, m x y z): $err"
   [[ -s "$WORK/$label-rig.yaml" ]] || fail "$label: --write-rig wrote nothing"
 }
 
-log "extrinsic from files, 5 deg / 10 cm off"
-run_files pcd-dn16 "$RIG" --cloud "$WORK/a/still.pcd" --image "$WORK/a/still_dn16.png"
-run_files ply-grey8 "$RIG" --cloud "$WORK/a/still.ply" --image "$WORK/a/still_grey8.png"
-run_files las-colour "$RIG" --cloud "$WORK/a/still.las" --image "$WORK/a/still_colour.png"
-run_files pcd-dn16-x "$WORK/rig-x.yaml" --cloud "$WORK/a/still.pcd" --image "$WORK/a/still_dn16.png"
-run_files two-pairs "$RIG" --cloud "$WORK/a/still.pcd" --image "$WORK/a/still_dn16.png" \
+log "extrinsic from files, 5 deg (and once 10 deg) / 10 cm off"
+run_files pcd-dn16 "$RIG" 5 --cloud "$WORK/a/still.pcd" --image "$WORK/a/still_dn16.png"
+run_files ply-grey8 "$RIG" 5 --cloud "$WORK/a/still.ply" --image "$WORK/a/still_grey8.png"
+run_files las-colour "$RIG" 5 --cloud "$WORK/a/still.las" --image "$WORK/a/still_colour.png"
+run_files pcd-dn16-x "$WORK/rig-x.yaml" 5 --cloud "$WORK/a/still.pcd" --image "$WORK/a/still_dn16.png"
+run_files pcd-dn16-10deg "$WORK/rig-10.yaml" 10 --cloud "$WORK/a/still.pcd" --image "$WORK/a/still_dn16.png"
+run_files two-pairs "$RIG" 5 --cloud "$WORK/a/still.pcd" --image "$WORK/a/still_dn16.png" \
   --cloud "$WORK/b/still.pcd" --image "$WORK/b/still_dn16.png"
 
 python3 - "$WORK" <<'PY'

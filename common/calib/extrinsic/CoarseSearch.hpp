@@ -22,7 +22,7 @@ namespace thermolio::calib {
 
 struct CoarseSearchConfig {
   double rotation_range_deg =
-      config::key(&rotation_range_deg, "rotation_range_deg", 6.0, {0.0, 30.0},
+      config::key(&rotation_range_deg, "rotation_range_deg", 10.0, {0.0, 30.0},
                   "The rotation grid spans +-this about each axis of the initial guess, degrees");
   double rotation_step_deg =
       config::key(&rotation_step_deg, "rotation_step_deg", 1.0, config::positive,

@@ -81,18 +81,19 @@ struct ExtrinsicSolverConfig {
   // Coarse rotation search around the initial guess before the fine solve (CoarseSearch.hpp): on by
   // default, a CAD guess a few degrees off in a scene of parallel edges converges to a wrong neighbour
   // without it (simulated calibration scene, 3 deg / 10 cm starts: 5 of 20 right without, 18 of 20 with a
-  // 1 deg grid, 20 of 20 with 0.5 deg). The grid is refined at a quarter of the step. It spans +-6 deg: a
-  // start 5 deg off about a random axis (10 cm off too) can be more than 4 deg off about one camera axis, and
-  // then the right pose lies outside a +-4 deg grid (3 of 12 such starts on the simulated scene settled 4 deg
-  // off, accepted; 12 of 12 right with +-6 deg, at no measurable cost in run time).
+  // 1 deg grid, 20 of 20 with 0.5 deg). The grid is refined at a quarter of the step. It spans +-10 deg in
+  // 0.7 deg steps (29^3 poses): a start 5 deg off about a random axis can be more than 4 deg off about one
+  // camera axis, outside the former +-4 deg grid (3 of 12 such simulated starts settled 4 deg off, and were
+  // accepted); with +-10 / 0.7 deg 12 of 12 starts exactly 10 deg off and 20 of 20 random ones up to 3 deg
+  // converge, at no measurable cost in run time.
   bool coarse_search = config::key(&coarse_search, "coarse_search", true,
                                    "Search a grid of rotations about the initial guess before the fine solve "
                                    "(a CAD guess a few degrees off among parallel edges needs it)");
   double coarse_rotation_range_deg = config::key(
-      &coarse_rotation_range_deg, "coarse_rotation_range_deg", 6.0, config::non_negative,
+      &coarse_rotation_range_deg, "coarse_rotation_range_deg", 10.0, config::non_negative,
       "The coarse search's grid spans +-this about each axis, degrees (0: no search; at most 30)");
   double coarse_rotation_step_deg =
-      config::key(&coarse_rotation_step_deg, "coarse_rotation_step_deg", 0.5, config::positive,
+      config::key(&coarse_rotation_step_deg, "coarse_rotation_step_deg", 0.7, config::positive,
                   "Step of the coarse search's grid, degrees (refined at a quarter of it); at least "
                   "coarse_rotation_range_deg / 15");
 
