@@ -16,10 +16,12 @@
 // same pipeline otherwise), and the covariance is scaled by the residuals' sample variance.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "common/calib/extrinsic/EdgeMatching.hpp"
+#include "common/calib/extrinsic/ExtrinsicView.hpp"
 #include "common/calib/extrinsic/LidarPointNoise.hpp"
 #include "common/calib/extrinsic/ThermalEdges.hpp"
 #include "common/calib/lidar_edges/LidarEdge.hpp"
@@ -79,15 +81,19 @@ struct ExtrinsicSolverConfig {
   // Coarse rotation search around the initial guess before the fine solve (CoarseSearch.hpp): on by
   // default, a CAD guess a few degrees off in a scene of parallel edges converges to a wrong neighbour
   // without it (simulated calibration scene, 3 deg / 10 cm starts: 5 of 20 right without, 18 of 20 with a
-  // 1 deg grid, 20 of 20 with 0.5 deg). The grid is refined at a quarter of the step.
+  // 1 deg grid, 20 of 20 with 0.5 deg). The grid is refined at a quarter of the step. It spans +-10 deg in
+  // 0.7 deg steps (29^3 poses): a start 5 deg off about a random axis can be more than 4 deg off about one
+  // camera axis, outside the former +-4 deg grid (3 of 12 such simulated starts settled 4 deg off, and were
+  // accepted); with +-10 / 0.7 deg 12 of 12 starts exactly 10 deg off and 20 of 20 random ones up to 3 deg
+  // converge, at no measurable cost in run time.
   bool coarse_search = config::key(&coarse_search, "coarse_search", true,
                                    "Search a grid of rotations about the initial guess before the fine solve "
                                    "(a CAD guess a few degrees off among parallel edges needs it)");
   double coarse_rotation_range_deg = config::key(
-      &coarse_rotation_range_deg, "coarse_rotation_range_deg", 4.0, config::non_negative,
+      &coarse_rotation_range_deg, "coarse_rotation_range_deg", 10.0, config::non_negative,
       "The coarse search's grid spans +-this about each axis, degrees (0: no search; at most 30)");
   double coarse_rotation_step_deg =
-      config::key(&coarse_rotation_step_deg, "coarse_rotation_step_deg", 0.5, config::positive,
+      config::key(&coarse_rotation_step_deg, "coarse_rotation_step_deg", 0.7, config::positive,
                   "Step of the coarse search's grid, degrees (refined at a quarter of it); at least "
                   "coarse_rotation_range_deg / 15");
 
@@ -162,6 +168,17 @@ struct ExtrinsicSolution {
 // std::invalid_argument naming the field or input.
 ExtrinsicSolution solve_extrinsic(const LidarEdges& lidar_edges, const ThermalEdges& thermal_edges,
                                   const camera::CameraIntrinsics& intrinsics,
+                                  const Eigen::Isometry3d& initial_T_cam_lidar,
+                                  const ExtrinsicSolverConfig& config = {});
+
+// Several still positions of the rig (ExtrinsicView), one T_cam_lidar: every view's edge points are
+// matched to its own image's edges, and each iteration's normal equations sum the matches of all views (the
+// outlier gate works per view, on its own residual spread); the coarse search scores all views' points.
+// The statistics (matches, stages' match counts, residuals, direction spread) are over all views, and
+// final_matches carry their view's index. A view without thermal edges or LiDAR edge points contributes
+// nothing (the verdicts name the case where no view has any); one view is exactly the call above. Throws
+// std::invalid_argument for no views, a null pointer, or a view whose image size is not the camera's.
+ExtrinsicSolution solve_extrinsic(std::span<const ExtrinsicView> views, const camera::CameraIntrinsics& intrinsics,
                                   const Eigen::Isometry3d& initial_T_cam_lidar,
                                   const ExtrinsicSolverConfig& config = {});
 
