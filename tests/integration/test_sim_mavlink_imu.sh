@@ -68,7 +68,7 @@ assert len(imu) == 1, "one imu entry, the MAVLink driver's"
 assert imu[0]["rate_hz"] > 100, imu
 assert "PX4" in imu[0]["detail"], imu
 PY
-wait_until 30 "the LIO tracking on the external IMU" status_is "lio.get('state') in ('tracking', 'degenerate')"
+wait_until 30 "the LIO tracking on the external IMU" status_is "lio.get('status') in ('tracking', 'degenerate') and 'LiDAR-only' not in lio.get('mode', '')"
 "${CTL[@]}" | python3 -c "import json,sys; d=json.load(sys.stdin)['result']; print('lio:', d.get('lio'))"
 stop_and_wait daemon INT 15
 stop_and_wait sim2 INT 10
