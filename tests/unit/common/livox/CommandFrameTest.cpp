@@ -33,12 +33,13 @@ TEST(LivoxFrame, DecodesTheCapturedHeartbeat) {
   EXPECT_TRUE(frame_is<HeartbeatRequest>(frame));
 }
 
-// Handshake to 192.168.1.50 data 55501 cmd 56501 imu 57501, seq 0; bytes from the Python CRCs in CrcTest.
+// The stock Livox SDK 2.3.0's own handshake (tests/data/livox-sdk, seq 2): to 127.0.0.1, data 56001, cmd 55501,
+// IMU 56001, packet type 1 as the SDK sends it; our encoder writes the same 25 bytes, CRCs included.
 TEST(LivoxFrame, EncodesAHandshakeLikeTheReference) {
-  const HandshakeRequest handshake{{192, 168, 1, 50}, 55501, 56501, 57501};
-  EXPECT_EQ(encode_message(handshake, 0),
-            bytes_of({0xaa, 0x01, 0x19, 0x00, 0x00, 0x00, 0x00, 0xdc, 0x58, 0x00, 0x01, 0xc0, 0xa8,
-                      0x01, 0x32, 0xcd, 0xd8, 0xb5, 0xdc, 0x9d, 0xe0, 0xe4, 0x9e, 0x0f, 0x86}));
+  const HandshakeRequest handshake{{127, 0, 0, 1}, 56001, 55501, 56001};
+  EXPECT_EQ(encode_message(handshake, 2),
+            bytes_of({0xaa, 0x01, 0x19, 0x00, 0x01, 0x02, 0x00, 0xb0, 0x31, 0x00, 0x01, 0x7f, 0x00,
+                      0x00, 0x01, 0xc1, 0xda, 0xcd, 0xd8, 0xc1, 0xda, 0x39, 0x89, 0x65, 0xa8}));
 }
 
 TEST(LivoxFrame, RoundTripsEveryPacketTypeAndSeq) {

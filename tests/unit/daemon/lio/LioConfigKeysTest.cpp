@@ -120,6 +120,7 @@ const std::map<std::string, Field>& fields() {
       {"lio.cv_deskew_passes", [](const lio::LioConfig& c) { return double(c.cv_deskew_passes); }},
       {"lio.cv_step_s", [](const lio::LioConfig& c) { return double(c.cv_step_s); }},
       {"lio.motion_model", [](const lio::LioConfig& c) { return double(int(c.motion_model)); }},
+      {"lio.no_imu_after_s", [](const lio::LioConfig& c) { return double(c.no_imu_after_s); }},
   };
   return table;
 }

@@ -142,9 +142,9 @@ TEST(SimRecordOptions, ImuModesFollowTheModel) {
   o.lidar_model = "mid70";
   EXPECT_EQ(livox_setup(o).imu, ImuMode::kExternal);  // auto: the Mid-70 has none of its own
   o.live = true;
-  EXPECT_EQ(livox_setup(o).imu, ImuMode::kNone);  // live: nothing on the wire carries an external IMU
+  EXPECT_EQ(livox_setup(o).imu, ImuMode::kNone);  // live auto: no external IMU unless asked for
   o.imu = "external";
-  EXPECT_THROW(livox_setup(o), std::invalid_argument);
+  EXPECT_EQ(livox_setup(o).imu, ImuMode::kExternal);  // live: a flight controller's MAVLink stream
   o.live = false;
   o.imu = "builtin";
   EXPECT_THROW(livox_setup(o), std::invalid_argument);
