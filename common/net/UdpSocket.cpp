@@ -40,7 +40,7 @@ UdpSocket::UdpSocket(const std::string& ip, std::uint16_t port, const UdpSocketO
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | (options.non_blocking ? SOCK_NONBLOCK : 0), 0);
   if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "UDP socket for " + where);
   const int one = 1;
-  ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  if (options.share_port && port != 0) ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one);
   if (options.receive_buffer_bytes > 0) {
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &options.receive_buffer_bytes,

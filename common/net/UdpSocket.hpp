@@ -30,6 +30,10 @@ struct UdpSocketOptions {
   // Sends too never wait: a full send buffer refuses the datagram (send_to returns false) instead of
   // blocking the thread. Receives never block either way.
   bool non_blocking = false;
+  // SO_REUSEADDR: other sockets may bind the same port (several drivers listening to one broadcast port).
+  // Only for a fixed port: with it, Linux may hand an ephemeral bind (port 0) a port that another sharing
+  // socket already holds, and unicast datagrams then go to whichever bound last.
+  bool share_port = false;
 };
 
 struct ReceivedDatagram {
@@ -42,7 +46,7 @@ struct ReceivedDatagram {
 class UdpSocket {
  public:
   UdpSocket() = default;
-  // Binds ip:port (port 0 = ephemeral) with SO_REUSEADDR (several drivers may listen to one broadcast port).
+  // Binds ip:port (port 0 = ephemeral); SO_REUSEADDR only with options.share_port and a fixed port.
   // Throws std::invalid_argument for a bad address, std::system_error naming ip:port when the socket cannot
   // be made or bound.
   UdpSocket(const std::string& ip, std::uint16_t port, const UdpSocketOptions& options = {});

@@ -518,7 +518,9 @@ struct LivoxDriver::Impl {
     try {
       // Non-blocking: the driver's one thread polls all four and must never wait on a send.
       const UdpSocketOptions options{.non_blocking = true};
-      broadcast_socket = UdpSocket(config.listen_address, config.broadcast_port, options);
+      // Only the broadcast port is shared: several hosts' drivers may listen to one device's broadcasts.
+      broadcast_socket =
+          UdpSocket(config.listen_address, config.broadcast_port, {.non_blocking = true, .share_port = true});
       cmd_socket = UdpSocket(config.host_address, config.cmd_port, options);
       data_socket = UdpSocket(config.host_address, config.data_port,
                               {.receive_buffer_bytes = config.receive_buffer_bytes, .non_blocking = true});

@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
@@ -67,6 +68,25 @@ TEST(UdpSocket, BadAddressesAndBusyPortsAreRefusedNamingTheAddress) {
   } catch (const std::system_error& e) {
     EXPECT_NE(std::string(e.what()).find("192.0.2.1:0"), std::string::npos) << e.what();
   }
+}
+
+// Two drivers in one process (or two tests at once) must never share an ephemeral port: with SO_REUSEADDR on
+// both, Linux may give the second bind(0) the first one's port and unicast then reaches only one of them.
+TEST(UdpSocket, AnEphemeralPortIsNeverShared) {
+  std::vector<UdpSocket> sockets;
+  std::set<std::uint16_t> ports;
+  for (int i = 0; i < 500; ++i) {
+    sockets.emplace_back("127.0.0.1", 0, UdpSocketOptions{.share_port = i % 2 == 0});
+    EXPECT_TRUE(ports.insert(sockets.back().port()).second) << "port " << sockets.back().port() << " given twice";
+  }
+  // A fixed port is shared only when both sides ask for it.
+  EXPECT_THROW(UdpSocket("127.0.0.1", sockets[0].port(), {.share_port = true}), std::system_error);
+  UdpSocket shared("127.0.0.1", 0);
+  const std::uint16_t fixed = shared.port();
+  shared = UdpSocket();
+  UdpSocket first("127.0.0.1", fixed, {.share_port = true});
+  EXPECT_NO_THROW(UdpSocket("127.0.0.1", fixed, {.share_port = true}));
+  EXPECT_THROW(UdpSocket("127.0.0.1", fixed), std::system_error);
 }
 
 TEST(UdpSocket, MovingHandsTheDescriptorOver) {
