@@ -153,7 +153,8 @@ void LioStage::hand_out(std::vector<lio::LioPipelineScan>&& scans) {
         trajectory_.start_segment();
         trajectory_world_frame_ = scan.world_frame;
       }
-      trajectory_.add({s.stamp_ns, s.R_world_body, s.p_world_body_m, 0});
+      const bool degenerate = s.status == lio::LioStatus::Degenerate;
+      trajectory_.add({s.stamp_ns, s.R_world_body, s.p_world_body_m, 0, degenerate, degenerate ? s.detail : ""});
     }
     if (stats_) {
       LioStatsRow row;
@@ -165,6 +166,7 @@ void LioStage::hand_out(std::vector<lio::LioPipelineScan>&& scans) {
       row.stationary = s.stationary;
       row.map_points = scan.map_points;
       row.rss_bytes = ProcessStats::rss_bytes();
+      row.min_eigenvalue = scan.result.normalised_min_eigenvalue;
       stats_->write(row);
     }
     if (!on_scan_) continue;

@@ -18,7 +18,10 @@ void LioStatsFile::write(const LioStatsRow& row) {
   char ms[32];
   std::snprintf(ms, sizeof(ms), "%.3f", row.processing_ms);
   out_ << row.stamp_ns << ',' << ms << ',' << row.iterations << ',' << row.residuals << ',' << row.status << ','
-       << (row.stationary ? 1 : 0) << ',' << row.map_points << ',' << row.rss_bytes << '\n';
+       << (row.stationary ? 1 : 0) << ',' << row.map_points << ',' << row.rss_bytes << ',';
+  char eigenvalue[32];
+  std::snprintf(eigenvalue, sizeof(eigenvalue), "%.3g", row.min_eigenvalue);
+  out_ << eigenvalue << '\n';
   if (!out_) throw std::runtime_error(path_.string() + ": write error");
   ++rows_;
 }

@@ -1,9 +1,11 @@
 #pragma once
 // --lio-stats-out FILE.csv: one line per processed scan, for the benchmark scripts (tests/bench/lio/*.sh
 // read these column names; keep them):
-//   stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes
+//   stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes,min_eigenvalue
 // status is lio::to_string() of the scan's LioStatus (not_started, initialising, tracking, degenerate,
-// diverged), stationary 0 or 1, rss_bytes the daemon's resident memory after the scan.
+// diverged), stationary 0 or 1, rss_bytes the daemon's resident memory after the scan, min_eigenvalue the
+// degeneracy measure of the scan's update (IteratedUpdate.hpp: 0 .. 1, below lio.degenerate_min_eigenvalue
+// the scan is degenerate; 0 when no update ran)
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -20,10 +22,11 @@ struct LioStatsRow {
   bool stationary = false;
   uint64_t map_points = 0;
   uint64_t rss_bytes = 0;
+  double min_eigenvalue = 0;
 };
 
 inline constexpr const char* kLioStatsHeader =
-    "stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes";
+    "stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes,min_eigenvalue";
 
 // Not thread-safe: the LIO thread owns it.
 class LioStatsFile {

@@ -66,11 +66,24 @@ std::size_t TrajectoryRecorder::write_tum(const std::filesystem::path& path) con
     if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing");
     out << "# thermolio-daemon LIO trajectory: t[s] x y z qx qy qz qw, body (IMU) frame in the LIO world frame\n";
     uint32_t segment = copy.empty() ? 0 : copy.front().segment;
+    bool degenerate = false;
+    int64_t degenerate_since_ns = 0;
     for (const auto& p : copy) {
       if (p.segment != segment) {
         out << "# re-initialised: a new world frame from here\n";
         segment = p.segment;
       }
+      if (p.degenerate && !degenerate) {
+        out << "# degenerate from " << format_tum_stamp(p.stamp_ns) << ": " << p.note
+            << " (the poses up to the next comment are the IMU's prediction along it)\n";
+        degenerate_since_ns = p.stamp_ns;
+      } else if (!p.degenerate && degenerate) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.3f", double(p.stamp_ns - degenerate_since_ns) * 1e-9);
+        out << "# constrained again from " << format_tum_stamp(p.stamp_ns) << " (degenerate for " << seconds
+            << " s)\n";
+      }
+      degenerate = p.degenerate;
       out << format_tum_line(p) << '\n';
     }
     out.flush();

@@ -7,7 +7,10 @@
 //
 // TUM: one line per pose, "t x y z qx qy qz qw": t in seconds with all nine decimals of the nanoseconds
 // (integer arithmetic: exact), the body origin in the LIO world frame (m) and the unit quaternion
-// body -> world. A re-initialisation starts a new world frame; its first pose is preceded by a comment.
+// body -> world. A re-initialisation starts a new world frame; its first pose is preceded by a comment. So
+// are a degenerate stretch ("# degenerate from T: <weak directions> ...") and the first pose after it
+// ("# constrained again from T (degenerate for S s)"): where the geometry is less certain, in the file the
+// session keeps.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
@@ -24,6 +27,10 @@ struct TrajectoryPose {
   Eigen::Quaterniond R_world_body{1, 0, 0, 0};
   Eigen::Vector3d p_world_body_m{0, 0, 0};
   uint32_t segment = 0;  // world frame number: increases at every re-initialisation
+  // The LIO reported DEGENERATE for this scan: geometry did not constrain some direction, the pose there is
+  // the IMU's prediction. note: the LIO's detail (the weak directions), kept only on degenerate poses.
+  bool degenerate = false;
+  std::string note;
 };
 
 // "1765000000.000000345": seconds with exactly nine decimals, for any int64 (negative too).

@@ -88,7 +88,7 @@ assert path > 3, f"the truth moved only {path:.1f} m: not a useful test"
 assert err < 0.5, f"final position {err:.3f} m from the truth (loose bound 0.5 m)"
 
 rows = list(csv.DictReader(open(stats_path)))
-assert list(rows[0].keys()) == "stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes".split(','), rows[0].keys()
+assert list(rows[0].keys()) == "stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes,min_eigenvalue".split(','), rows[0].keys()
 assert abs(len(rows) - len(est)) <= 20, f"{len(rows)} stats lines vs {len(est)} poses"
 tracking = sum(r['status'] == 'tracking' for r in rows)
 assert tracking > len(rows) // 2, f"only {tracking} of {len(rows)} scans tracking"

@@ -49,6 +49,14 @@ SEQUENCES=(
   "hall-loop-avia|hall-loop|hall|avia|builtin|0|120"
   "fast-turns-avia|fast-turns|overpass|avia|builtin|0|120"
   "overpass-loop-avia-loss5|overpass-loop|overpass|avia|builtin|0.05|120"
+  # What a user runs: the demo's own walk (60 s: out along the open road, where geometry constrains only the
+  # ground, and back), the hall walk over 60 s.
+  "walk-avia|walk|overpass|avia|builtin|0|60"
+  "hall-walk-avia|hall-walk|hall|avia|builtin|0|60"
+  # Structures nobody tuned on: a culvert headwall with splayed wing walls and a pipe, and a 56 m plain
+  # retaining wall (translation along it is unobservable from geometry).
+  "culvert-walk-avia|culvert-walk|culvert|avia|builtin|0|45"
+  "retaining-wall-walk-avia|retaining-wall-walk|retaining-wall|avia|builtin|0|58"
 )
 (( LONG )) && SEQUENCES+=("long-overpass-mid70|overpass-loop|overpass|mid70|external|0|$(( LONG_MIN * 60 ))")
 if (( LIST )); then printf '%s\n' "${SEQUENCES[@]}" | tr '|' '\t'; exit 0; fi

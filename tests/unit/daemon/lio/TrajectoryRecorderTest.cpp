@@ -69,12 +69,12 @@ TEST(TumLine, EightFieldsReadingBackTheSameDoubles) {
 
 TEST(TrajectoryRecorder, KeepsTimeOrderAndRefusesWhatBreaksIt) {
   TrajectoryRecorder t;
-  EXPECT_TRUE(t.add({100, {1, 0, 0, 0}, {0, 0, 0}, 0}));
-  EXPECT_TRUE(t.add({200, {1, 0, 0, 0}, {1, 0, 0}, 0}));
-  EXPECT_FALSE(t.add({200, {1, 0, 0, 0}, {2, 0, 0}, 0}));  // same stamp
-  EXPECT_FALSE(t.add({150, {1, 0, 0, 0}, {2, 0, 0}, 0}));  // back in time
-  EXPECT_FALSE(t.add({300, {1, 0, 0, 0}, {std::nan(""), 0, 0}, 0}));
-  EXPECT_FALSE(t.add({300, {0, 0, 0, 0}, {0, 0, 0}, 0}));  // no rotation
+  EXPECT_TRUE(t.add({100, {1, 0, 0, 0}, {0, 0, 0}, 0, false, ""}));
+  EXPECT_TRUE(t.add({200, {1, 0, 0, 0}, {1, 0, 0}, 0, false, ""}));
+  EXPECT_FALSE(t.add({200, {1, 0, 0, 0}, {2, 0, 0}, 0, false, ""}));  // same stamp
+  EXPECT_FALSE(t.add({150, {1, 0, 0, 0}, {2, 0, 0}, 0, false, ""}));  // back in time
+  EXPECT_FALSE(t.add({300, {1, 0, 0, 0}, {std::nan(""), 0, 0}, 0, false, ""}));
+  EXPECT_FALSE(t.add({300, {0, 0, 0, 0}, {0, 0, 0}, 0, false, ""}));  // no rotation
   EXPECT_EQ(t.size(), 2u);
   EXPECT_EQ(t.refused(), 4u);
 }
@@ -84,7 +84,7 @@ TEST(TrajectoryRecorder, WritesTumThatReadsBackAndMarksReinitialisations) {
   TrajectoryRecorder t;
   for (int i = 0; i < 5; ++i) {
     Eigen::Quaterniond q(Eigen::AngleAxisd(0.1 * i, Eigen::Vector3d::UnitZ()));
-    t.add({1'796'000'000'000'000'000 + i * 100'000'000LL, q, {0.5 * i, 0, 1.6}, 0});
+    t.add({1'796'000'000'000'000'000 + i * 100'000'000LL, q, {0.5 * i, 0, 1.6}, 0, false, ""});
     if (i == 2) t.start_segment();
   }
   const auto path = dir / "sub" / "est.tum";  // the folder is created
@@ -107,9 +107,31 @@ TEST(TrajectoryRecorder, WritesTumThatReadsBackAndMarksReinitialisations) {
   std::filesystem::remove_all(dir);
 }
 
+// What the rig could not observe, the trajectory says: a degenerate stretch is bracketed by comments (TUM
+// readers skip them), the first naming the weak directions; the poses in it are written as any other.
+TEST(TrajectoryRecorder, MarksDegenerateStretches) {
+  const auto dir = temp_dir("degenerate");
+  TrajectoryRecorder t;
+  const std::string weak = "degenerate geometry, weak: translation along world (1.00, 0.00, 0.00)";
+  for (int i = 0; i < 6; ++i) {
+    const bool degenerate = i == 2 || i == 3;
+    t.add({1'796'000'000'000'000'000 + i * 100'000'000LL, {1, 0, 0, 0}, {0.5 * i, 0, 1.6}, 0, degenerate,
+           degenerate ? weak : ""});
+  }
+  EXPECT_EQ(t.write_tum(dir / "est.tum"), 6u);
+  const auto lines = lines_of(dir / "est.tum");
+  ASSERT_EQ(lines.size(), 9u);  // header, 2 poses, "degenerate", 2 poses, "constrained", 2 poses
+  EXPECT_EQ(lines[3], "# degenerate from 1796000000.200000000: " + weak +
+                          " (the poses up to the next comment are the IMU's prediction along it)");
+  EXPECT_EQ(lines[4].substr(0, 21), "1796000000.200000000 ");
+  EXPECT_EQ(lines[6], "# constrained again from 1796000000.400000000 (degenerate for 0.200 s)");
+  EXPECT_EQ(lines[7].substr(0, 21), "1796000000.400000000 ");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TrajectoryRecorder, UnwritablePathIsNamed) {
   TrajectoryRecorder t;
-  t.add({1, {1, 0, 0, 0}, {0, 0, 0}, 0});
+  t.add({1, {1, 0, 0, 0}, {0, 0, 0}, 0, false, ""});
   try {
     t.write_tum("/proc/no/such/dir/est.tum");
     FAIL() << "no exception";
@@ -122,16 +144,16 @@ TEST(LioStatsFile, HeaderAndRowsAsTheBenchmarkScriptsReadThem) {
   const auto dir = temp_dir("stats");
   {
     LioStatsFile f(dir / "stats.csv");
-    f.write({1'796'000'000'100'000'000, 4.25, 3, 1834, "tracking", true, 120345, 52'000'000});
-    f.write({1'796'000'000'200'000'000, 0.0004, 0, 0, "initialising", false, 0, 1});
+    f.write({1'796'000'000'100'000'000, 4.25, 3, 1834, "tracking", true, 120345, 52'000'000, 0.0213});
+    f.write({1'796'000'000'200'000'000, 0.0004, 0, 0, "initialising", false, 0, 1, 0});
     f.flush();
     EXPECT_EQ(f.rows(), 2u);
   }
   const auto lines = lines_of(dir / "stats.csv");
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_EQ(lines[0], "stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes");
-  EXPECT_EQ(lines[1], "1796000000100000000,4.250,3,1834,tracking,1,120345,52000000");
-  EXPECT_EQ(lines[2], "1796000000200000000,0.000,0,0,initialising,0,0,1");
+  EXPECT_EQ(lines[0], "stamp_ns,processing_ms,iterations,residuals,status,stationary,map_points,rss_bytes,min_eigenvalue");
+  EXPECT_EQ(lines[1], "1796000000100000000,4.250,3,1834,tracking,1,120345,52000000,0.0213");
+  EXPECT_EQ(lines[2], "1796000000200000000,0.000,0,0,initialising,0,0,1,0");
   std::filesystem::remove_all(dir);
 }
 

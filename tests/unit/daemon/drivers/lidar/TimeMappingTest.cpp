@@ -33,7 +33,8 @@ constexpr double kBoundUs = 1000.0;
 constexpr double kDataS = 4.0;
 #else
 constexpr double kBoundUs = 200.0;
-constexpr double kDataS = 2.0;
+// A loaded machine does the same to an unsanitized sender (a cold CI run: -5 ppm fitted from 2 s, 35 off).
+constexpr double kDataS = 4.0;
 #endif
 
 TEST(LivoxLinkTimeMapping, OffsetAndDriftAreRemovedWithinTheLoopbackBound) {
