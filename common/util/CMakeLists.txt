@@ -13,6 +13,6 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp CONTENT
   "#include \"common/util/Version.hpp\"\nnamespace thermolio::util {\nstd::string_view software_version() { return \"@THERMOLIO_VERSION_STRING@\"; }\n}  // namespace thermolio::util\n" @ONLY)
 
 thermolio_library(thermolio_common_util
-  SOURCES Time.cpp Sha256.cpp Crc32.cpp Folders.cpp Logging.cpp TumFormat.cpp TextCells.cpp ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
+  SOURCES Time.cpp Sha256.cpp Crc32.cpp Folders.cpp Logging.cpp TumFormat.cpp TumDegenerateNotes.cpp TextCells.cpp ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
   PUBLIC_LINK spdlog::spdlog
   PRIVATE_LINK OpenSSL::Crypto ZLIB::ZLIB)

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "common/util/Folders.hpp"
+#include "common/util/TumDegenerateNotes.hpp"
 
 namespace thermolio::daemon {
 
@@ -74,14 +75,10 @@ std::size_t TrajectoryRecorder::write_tum(const std::filesystem::path& path) con
         segment = p.segment;
       }
       if (p.degenerate && !degenerate) {
-        out << "# degenerate from " << format_tum_stamp(p.stamp_ns) << ": " << p.note
-            << " (the poses up to the next comment are the IMU's prediction along it)\n";
+        out << util::format_degenerate_start(p.stamp_ns, p.note) << '\n';
         degenerate_since_ns = p.stamp_ns;
       } else if (!p.degenerate && degenerate) {
-        char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%.3f", double(p.stamp_ns - degenerate_since_ns) * 1e-9);
-        out << "# constrained again from " << format_tum_stamp(p.stamp_ns) << " (degenerate for " << seconds
-            << " s)\n";
+        out << util::format_degenerate_end(p.stamp_ns, degenerate_since_ns) << '\n';
       }
       degenerate = p.degenerate;
       out << format_tum_line(p) << '\n';

@@ -414,10 +414,31 @@ std::string run_section(const SessionReport& r) {
                html_escape(std::to_string(segments) +
                            (segments > 1 ? ": tracking restarted during the run (the pieces may not line up)"
                                          : ": tracked from start to end without a restart"))});
+    double degenerate_s = 0;
+    for (const auto& d : tr.degenerate) degenerate_s += d.duration_s();
+    t.add_row({"geometry",
+               tr.degenerate.empty()
+                   ? html_escape("constrained the pose throughout (the LIO never reported degenerate)")
+                   : "<span class=\"warning\">" +
+                         html_escape("did not constrain the pose for " + duration_text(degenerate_s) + " in " +
+                                     std::to_string(tr.degenerate.size()) +
+                                     (tr.degenerate.size() == 1 ? " stretch" : " stretches") +
+                                     ": the model from there is less certain (below)") +
+                         "</span>"});
   } else {
     t.add_row({"trajectory", "<span class=\"warning\">" + html_escape(tr.error) + "</span>"});
   }
   out += t.html();
+  if (tr.error.empty() && !tr.degenerate.empty()) {
+    // Where the rig could not see its own motion: the poses there are the IMU's prediction along the weak
+    // directions, and what was fused from them may sit off by what that prediction drifted.
+    HtmlTable d({{"degenerate from (s)", true}, {"for (s)", true}, {"weak directions"}}, "degenerate");
+    for (const auto& s : tr.degenerate) {
+      const double from_s = double(s.start_ns - tr.first_stamp_ns) * 1e-9;
+      d.add_row({num(from_s, 1), num(s.duration_s(), 1) + (s.ended ? "" : " (to the end)"), html_escape(s.detail)});
+    }
+    out += d.html();
+  }
   const StatusFacts& st = r.status;
   if (!st.error.empty()) {
     out += "<p class=\"warning\">" + html_escape(st.error) + "</p>\n";

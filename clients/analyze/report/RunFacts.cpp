@@ -89,6 +89,8 @@ TrajectoryFacts read_trajectory_facts(const std::filesystem::path& tum) {
     f.max_m = f.max_m.cwiseMax(f.positions_m[i]);
   }
   f.start_to_end_m = (f.positions_m.back() - f.positions_m.front()).norm();
+  f.first_stamp_ns = lines.front().stamp_ns;
+  f.degenerate = util::read_degenerate_stretches(tum.string());
   return f;
 }
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "common/util/TumDegenerateNotes.hpp"
+
 namespace thermolio::analyze::report {
 
 struct SensorFacts {
@@ -44,6 +46,10 @@ struct TrajectoryFacts {
   double start_to_end_m = 0;  // straight distance from the first to the last pose
   Eigen::Vector3d min_m = Eigen::Vector3d::Zero(), max_m = Eigen::Vector3d::Zero();  // box of the positions
   std::vector<Eigen::Vector3d> positions_m;  // every pose's body origin, LIO world frame
+  // Where the LIO reported DEGENERATE (the file's comments, common/util/TumDegenerateNotes.hpp): the geometry
+  // there did not constrain the pose in some direction; times from the first pose.
+  std::vector<util::DegenerateStretch> degenerate;
+  int64_t first_stamp_ns = 0;
 };
 
 TrajectoryFacts read_trajectory_facts(const std::filesystem::path& tum);

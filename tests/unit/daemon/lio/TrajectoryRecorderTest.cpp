@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "daemon/lio/LioStatsFile.hpp"
+#include "common/util/TumDegenerateNotes.hpp"
+#include "common/util/TumFormat.hpp"
 #include "daemon/lio/TrajectoryRecorder.hpp"
 #include "tests/unit/support/ScratchDir.hpp"
 
@@ -126,6 +128,26 @@ TEST(TrajectoryRecorder, MarksDegenerateStretches) {
   EXPECT_EQ(lines[4].substr(0, 21), "1796000000.200000000 ");
   EXPECT_EQ(lines[6], "# constrained again from 1796000000.400000000 (degenerate for 0.200 s)");
   EXPECT_EQ(lines[7].substr(0, 21), "1796000000.400000000 ");
+
+  // What the analysis reads back: the stretch, its end and its words; the poses read as plain TUM.
+  const auto stretches = util::read_degenerate_stretches((dir / "est.tum").string());
+  ASSERT_EQ(stretches.size(), 1u);
+  EXPECT_EQ(stretches[0].start_ns, 1'796'000'000'200'000'000);
+  EXPECT_EQ(stretches[0].end_ns, 1'796'000'000'400'000'000);
+  EXPECT_TRUE(stretches[0].ended);
+  EXPECT_EQ(stretches[0].detail, weak);
+  EXPECT_EQ(util::read_tum_file((dir / "est.tum").string()).size(), 6u);
+
+  // A file that ends inside a stretch: it closes at the last pose.
+  t.add({1'796'000'000'600'000'000, {1, 0, 0, 0}, {3, 0, 1.6}, 0, true, weak});
+  t.add({1'796'000'000'700'000'000, {1, 0, 0, 0}, {3.5, 0, 1.6}, 0, true, weak});
+  t.write_tum(dir / "open.tum");
+  const auto open = util::read_degenerate_stretches((dir / "open.tum").string());
+  ASSERT_EQ(open.size(), 2u);
+  EXPECT_FALSE(open[1].ended);
+  EXPECT_EQ(open[1].start_ns, 1'796'000'000'600'000'000);
+  EXPECT_NEAR(open[1].duration_s(), 0.1, 1e-12);
+  EXPECT_TRUE(util::read_degenerate_stretches((dir / "missing.tum").string()).empty());
   std::filesystem::remove_all(dir);
 }
 

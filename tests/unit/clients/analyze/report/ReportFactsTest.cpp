@@ -68,6 +68,29 @@ TEST(RunFacts, TrajectoryLengthDurationAndLargestStep) {
   EXPECT_DOUBLE_EQ(f.largest_step_m, 5.0);
   EXPECT_NEAR(f.start_to_end_m, std::sqrt(26.0), 1e-12);
   EXPECT_FALSE(read_trajectory_facts(dir.file("none.tum")).error.empty());
+  EXPECT_TRUE(f.degenerate.empty());
+}
+
+// The daemon's comments around a stretch the LIO could not constrain come back as times from the first pose.
+TEST(RunFacts, DegenerateStretchesFromTheTrajectoryComments) {
+  const test::ScratchDir dir("report-degenerate");
+  std::ofstream(dir.file("t.tum"))
+      << "# thermolio-daemon LIO trajectory\n"
+         "100.0 0 0 0 0 0 0 1\n"
+         "# degenerate from 100.500000000: degenerate geometry, weak: translation along world (1.00, 0.00, 0.00)"
+         " (the poses up to the next comment are the IMU's prediction along it)\n"
+         "100.5 1 0 0 0 0 0 1\n"
+         "101.0 2 0 0 0 0 0 1\n"
+         "# constrained again from 102.000000000 (degenerate for 1.500 s)\n"
+         "102.0 3 0 0 0 0 0 1\n";
+  const TrajectoryFacts f = read_trajectory_facts(dir.file("t.tum"));
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  EXPECT_EQ(f.poses, 4u);  // the comments are not poses
+  ASSERT_EQ(f.degenerate.size(), 1u);
+  EXPECT_DOUBLE_EQ(double(f.degenerate[0].start_ns - f.first_stamp_ns) * 1e-9, 0.5);
+  EXPECT_DOUBLE_EQ(f.degenerate[0].duration_s(), 1.5);
+  EXPECT_TRUE(f.degenerate[0].ended);
+  EXPECT_EQ(f.degenerate[0].detail, "degenerate geometry, weak: translation along world (1.00, 0.00, 0.00)");
 }
 
 TEST(ReportText, LocalTimeOfTheSiteAndDurations) {
