@@ -16,6 +16,7 @@ thermolio_library(thermolio_analyze_trajectory
     trajectory/AbsoluteError.cpp
     trajectory/RelativeError.cpp
     trajectory/EndDrift.cpp
+    trajectory/DegenerateDrift.cpp
     trajectory/Evaluation.cpp
     trajectory/EvaluationReport.cpp
   PUBLIC_LINK thermolio_common_util Eigen3::Eigen nlohmann_json::nlohmann_json)

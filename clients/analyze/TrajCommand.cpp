@@ -38,6 +38,7 @@ int run_traj(const TrajOptions& o) {
     const Trajectory estimate = read_tum_trajectory(inputs.estimate_path);
     const Trajectory truth = read_tum_trajectory(inputs.truth_path);
     ev = evaluate_trajectory(estimate, truth, o.evaluation, inputs.estimate_path, inputs.truth_path);
+    add_degenerate_drift(ev, inputs.estimate_path);
   } catch (const InputError& e) {
     std::fprintf(stderr, "thermolio-analyze traj: %s\n", e.what());
     return kExitBadInput;

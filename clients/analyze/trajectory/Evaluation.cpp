@@ -41,4 +41,9 @@ TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate, const Traje
   return ev;
 }
 
+void add_degenerate_drift(TrajectoryEvaluation& ev, const std::string& estimate_path) {
+  ev.degenerate = degenerate_drift(ev.association.poses, ev.ate.alignment,
+                                   util::read_degenerate_stretches(estimate_path));
+}
+
 }  // namespace thermolio::analyze

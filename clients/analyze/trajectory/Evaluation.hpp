@@ -5,6 +5,7 @@
 
 #include "clients/analyze/trajectory/AbsoluteError.hpp"
 #include "clients/analyze/trajectory/Association.hpp"
+#include "clients/analyze/trajectory/DegenerateDrift.hpp"
 #include "clients/analyze/trajectory/EndDrift.hpp"
 #include "clients/analyze/trajectory/RelativeError.hpp"
 
@@ -29,7 +30,12 @@ struct TrajectoryEvaluation {
   AbsoluteError ate;
   std::vector<RelativeError> rpe;     // one per EvaluationConfig::rpe_segment_lengths_m, same order
   EndDrift end_drift;
+  // Filled by the caller that has the estimate's file (its degenerate-stretch comments): add_degenerate_drift.
+  DegenerateDrift degenerate;
 };
+
+// Reads the degenerate stretches of the estimate's TUM file into ev.degenerate (window drift against them).
+void add_degenerate_drift(TrajectoryEvaluation& ev, const std::string& estimate_path);
 
 // Throws InputError naming both inputs when fewer than min_associated_poses estimates overlap the truth.
 TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate, const Trajectory& truth,

@@ -67,6 +67,13 @@ nlohmann::json evaluation_json(const TrajectoryEvaluation& ev, const ReportInput
   j["end_drift_pct"] = ev.end_drift.drift_pct;
   j["end_drift_alignment_poses"] = ev.end_drift.alignment_poses;
   j["end_drift_alignment_span_s"] = ev.end_drift.alignment_span_s;
+  const DegenerateDrift& d = ev.degenerate;
+  j["degenerate_stretches"] = d.stretches;
+  j["degenerate_s"] = d.degenerate_s;
+  j["window_drift_m"] = d.drift_m;
+  j["degenerate_window_drift_m"] = d.degenerate_drift_m;
+  j["drift_caught_pct"] = 100 * d.caught_fraction();
+  j["worst_tracking_drift_m_s"] = d.worst_tracking_drift_m_s;
   return j;
 }
 
@@ -80,6 +87,11 @@ std::string evaluation_table(const TrajectoryEvaluation& ev, const ReportInputs&
               ev.association.poses.size(), ev.association.skipped(), ev.association.skipped_outside_truth,
               ev.association.skipped_truth_gap, config.association.max_time_gap_s);
   s += format("  duration %.2f s, true path length %.2f m\n\n", ev.duration_s, ev.path_length_m);
+  const DegenerateDrift& d = ev.degenerate;
+  s += format("  degenerate: %zu stretches, %.1f s; of the drift over %zu 1-s windows (%.2f m) %.0f %% inside them; "
+              "fastest drift while tracking %.1f cm/s\n\n",
+              d.stretches, d.degenerate_s, d.windows, d.drift_m, 100 * d.caught_fraction(),
+              100 * d.worst_tracking_drift_m_s);
   s += format("  %-40s %-6s %10s %10s %10s %10s\n", "metric", "unit", "rmse", "mean", "median", "max");
   const auto& p = ev.ate.position_m;
   const auto& r = ev.ate.rotation_deg;

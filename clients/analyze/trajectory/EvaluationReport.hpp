@@ -18,7 +18,9 @@ struct ReportInputs {
 // alignment_method, alignment_translation_m [x,y,z], alignment_quaternion_xyzw [x,y,z,w], alignment_angle_deg,
 // per RPE length L (e.g. "1m", "10m", "0.5m"): rpe_<L>_segments, rpe_<L>_trans_pct (mean),
 // rpe_<L>_trans_rmse_pct, rpe_<L>_rot_deg_per_m (mean), rpe_<L>_rot_rmse_deg_per_m (null when no segment),
-// end_drift_m, end_drift_pct, end_drift_alignment_poses, end_drift_alignment_span_s.
+// end_drift_m, end_drift_pct, end_drift_alignment_poses, end_drift_alignment_span_s,
+// degenerate_stretches, degenerate_s, window_drift_m, degenerate_window_drift_m, drift_caught_pct,
+// worst_tracking_drift_m_s (DegenerateDrift.hpp).
 nlohmann::json evaluation_json(const TrajectoryEvaluation& ev, const ReportInputs& inputs,
                                const EvaluationConfig& config);
 

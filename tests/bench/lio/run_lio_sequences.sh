@@ -182,6 +182,9 @@ for arg in sys.argv[1:]:
     ate, rpe1, rpe10, drift, length = (num(traj.get(k)) for k in
         ("ate_rmse_m", "rpe_1m_trans_pct", "rpe_10m_trans_pct", "end_drift_pct", "path_length_m"))
     med, p99 = pct(ms, 0.5), pct(ms, 0.99)
+    # Does the degeneracy flag catch the drift? (thermolio-analyze traj: the estimate's degenerate stretches
+    # against the drift of 1 s windows; a fast drift outside them is degeneracy the LIO did not report.)
+    degen_s, caught, worst = (num(traj.get(k)) for k in ("degenerate_s", "drift_caught_pct", "worst_tracking_drift_m_s"))
     checks = {
         "exit": rc == "0",
         "trajectory": bool(traj),
@@ -196,7 +199,7 @@ for arg in sys.argv[1:]:
     why = ",".join(k for k, v in checks.items() if not v)
     f = lambda v, p=1: "-" if math.isnan(v) else f"{v:.{p}f}"
     table.append([name, lidar, f"{float(seconds):.0f} s", f(length), f(ate * 100, 2), f(rpe1, 2), f(rpe10, 2),
-                  f(drift, 3), f(med, 2), f(p99, 2), f(peak, 0),
+                  f(drift, 3), f(degen_s), f(caught, 0), f(worst * 100), f(med, 2), f(p99, 2), f(peak, 0),
                   "diverged" if diverged else (("tracking" + (f" ({degenerate} degen.)" if degenerate else ""))
                                                if rows else "no stats"),
                   "PASS" if ok else "FAIL " + why])
@@ -214,7 +217,7 @@ for arg in sys.argv[1:]:
                          f"({(b - a) / a * 100:+.1f} %): {'memory flat' if flat else 'MEMORY GROWS'}")
 
 head = ["sequence", "lidar", "duration", "path m", "ATE RMSE cm", "RPE 1 m %", "RPE 10 m %", "end drift %",
-        "median ms", "p99 ms", "peak RSS MB", "status", "result"]
+        "degen. s", "drift caught %", "worst tracking drift cm/s", "median ms", "p99 ms", "peak RSS MB", "status", "result"]
 w = [max(len(str(r[i])) for r in table + [head]) for i in range(len(head))]
 line = lambda r: "| " + " | ".join(str(c).ljust(w[i]) for i, c in enumerate(r)) + " |"
 print(line(head))

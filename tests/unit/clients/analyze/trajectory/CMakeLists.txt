@@ -5,6 +5,7 @@ thermolio_unit_test(test_clients_analyze_trajectory
   SOURCES
     TumTrajectoryTest.cpp
     AssociationTest.cpp
+    DegenerateDriftTest.cpp
     TrajectoryMetricsTest.cpp
     TrajectoryPlotTest.cpp
   LINK thermolio_analyze_trajectory thermolio_analyze_plot opencv_core opencv_imgcodecs)
