@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "clients/analyze/session/AnomalyJson.hpp"
 #include "clients/analyze/session/SessionAnomalies.hpp"
 #include "clients/analyze/segment/AnomaliesOnGlass.hpp"
 #include "clients/analyze/segment/SurfaceSegmenter.hpp"
@@ -30,26 +31,10 @@ struct AnomaliesOptions {
   bool glass_filter = true;  // --no-glass-filter: keep the anomalies on window components
 };
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 nlohmann::json anomaly_json(const anomaly::Anomaly& a, std::size_t id) {
-  return {{"id", id},
-          {"kind", std::string(anomaly::to_string(a.kind))},
-          {"centroid_m", vec(a.centroid_m)},
-          {"extent_m", vec(a.extent_m)},
-          {"min_m", vec(a.min_m)},
-          {"max_m", vec(a.max_m)},
-          {"normal", vec(a.normal)},
-          {"area_m2", a.area_m2},
-          {"length_m", a.length_m},
-          {"width_m", a.width_m},
-          {"delta_temperature_c", a.delta_temperature_c},
-          {"peak_delta_temperature_c", a.peak_delta_temperature_c},
-          {"background_c", a.background_c},
-          {"noise_c", a.noise_c},
-          {"edge_width_m", a.edge_width_m},
-          {"confidence", a.confidence},
-          {"voxels", a.voxels}};
+  nlohmann::json j = analyze::anomaly_json(a);
+  j["id"] = id;
+  return j;
 }
 
 int run_anomalies(AnomaliesOptions o) {
@@ -109,7 +94,7 @@ int run_anomalies(AnomaliesOptions o) {
                    {"timings_s", {{"load", seconds(t0, t1)}, {"detect", seconds(t1, t2)}}}};
   for (std::size_t i = 0; i < result.anomalies.size(); ++i) j["anomalies"].push_back(anomaly_json(result.anomalies[i], i + 1));
   for (const anomaly::SetAside& a : result.set_aside)
-    j["set_aside"].push_back({{"centroid_m", vec(a.centroid_m)},
+    j["set_aside"].push_back({{"centroid_m", vec3_json(a.centroid_m)},
                               {"area_m2", a.area_m2},
                               {"delta_temperature_c", a.delta_temperature_c},
                               {"edge_width_m", a.edge_width_m},

@@ -36,8 +36,9 @@ thermolio_library(thermolio_analyze_map
 # The sessions an analysis command takes (--session, --site), loaded and checked together, their maps, and
 # the anomalies on a session's map (`anomalies` and `report` find the same).
 thermolio_library(thermolio_analyze_session
-  SOURCES session/SessionInputs.cpp session/SessionAnomalies.cpp
-  PUBLIC_LINK thermolio_common_session thermolio_common_fusion thermolio_common_anomaly CLI11::CLI11)
+  SOURCES session/SessionInputs.cpp session/SessionAnomalies.cpp session/AnomalyJson.cpp
+  PUBLIC_LINK thermolio_common_session thermolio_common_fusion thermolio_common_anomaly CLI11::CLI11
+              nlohmann_json::nlohmann_json)
 
 # The structural segmentation of a map (`segment`): a plain class over voxels, no I/O. PCL only in
 # PclRegions.cpp (its headers SYSTEM, so their warnings stay out of -Werror).

@@ -23,6 +23,7 @@
 #include "clients/analyze/merge/SessionMerger.hpp"
 #include "clients/analyze/segment/AnomaliesOnGlass.hpp"
 #include "clients/analyze/segment/SurfaceSegmenter.hpp"
+#include "clients/analyze/session/AnomalyJson.hpp"
 #include "clients/analyze/session/SessionAnomalies.hpp"
 #include "clients/analyze/session/SessionInputs.hpp"
 #include "common/config/ConfigSchema.hpp"
@@ -73,8 +74,6 @@ nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
   for (int r = 0; r < 4; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
   return rows;
 }
-
-nlohmann::json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 struct View {
   const session::SessionFolder* session = nullptr;
@@ -191,25 +190,17 @@ nlohmann::json anomaly_json(std::size_t id, const anomaly::Anomaly& a, const mer
                          {"confidence", own.confidence}});
     }
   }
-  return {{"id", id + 1},
-          {"kind", std::string(anomaly::to_string(a.kind))},
-          {"centroid_m", vec_json(a.centroid_m)},
-          {"extent_m", vec_json(a.extent_m)},
-          {"area_m2", a.area_m2},
-          {"length_m", a.length_m},
-          {"width_m", a.width_m},
-          {"delta_temperature_c", a.delta_temperature_c},
-          {"peak_delta_temperature_c", a.peak_delta_temperature_c},
-          {"background_c", a.background_c},
-          {"voxels", a.voxels},
-          {"views", p.views},
-          {"detected_by", detected},
-          {"observed_by", p.observed_by},
-          {"observed_by_sessions", observed},
-          {"merged_confidence", p.merged_confidence},
-          {"best_single_confidence", p.best_single_confidence},
-          {"confidence", p.confidence},
-          {"matches", matches}};
+  nlohmann::json j = analyze::anomaly_json(a);
+  j["id"] = id + 1;
+  j["views"] = p.views;
+  j["detected_by"] = detected;
+  j["observed_by"] = p.observed_by;
+  j["observed_by_sessions"] = observed;
+  j["merged_confidence"] = p.merged_confidence;
+  j["best_single_confidence"] = p.best_single_confidence;
+  j["confidence"] = p.confidence;  // the merged one (persistence), not the single map's
+  j["matches"] = matches;
+  return j;
 }
 
 // A session's own anomalies (detected on its map alone): where, in its frame and in the reference's.
@@ -218,13 +209,10 @@ nlohmann::json own_anomalies_json(const std::vector<anomaly::Anomaly>& anomalies
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t i = 0; i < anomalies.size(); ++i) {
     const anomaly::Anomaly& a = anomalies[i];
-    out.push_back({{"index", i + 1},
-                   {"kind", std::string(anomaly::to_string(a.kind))},
-                   {"centroid_m", vec_json(a.centroid_m)},
-                   {"centroid_reference_m", vec_json(T * a.centroid_m)},
-                   {"area_m2", a.area_m2},
-                   {"delta_temperature_c", a.delta_temperature_c},
-                   {"confidence", a.confidence}});
+    nlohmann::json j = analyze::anomaly_json(a);
+    j["index"] = i + 1;
+    j["centroid_reference_m"] = vec3_json(T * a.centroid_m);
+    out.push_back(j);
   }
   return out;
 }
