@@ -29,24 +29,14 @@ grep -q "LiDAR-only (constant velocity)" "$WORK/daemon.log" ||
 
 log "the estimate covers the recording"
 python3 - "$WORK/estimate.tum" "$TRUTH_DIR/trajectory.tum" "$WORK/lio-stats.csv" <<'PY' || fail "estimate does not cover the recording"
-import csv, math, sys
-def rows(p):
-    out = [l.split() for l in open(p) if l.strip() and not l.startswith('#')]
-    assert all(len(r) == 8 for r in out), f"{p}: not TUM (8 fields a line)"
-    return [[float(x) for x in r] for r in out]
-est, truth = rows(sys.argv[1]), rows(sys.argv[2])
-t0, t1 = truth[0][0], truth[-1][0]
-e0, e1 = est[0][0], est[-1][0]
-assert all(b[0] > a[0] for a, b in zip(est, est[1:])), "estimate stamps do not increase"
-assert all(abs(math.sqrt(sum(x * x for x in r[4:])) - 1) < 1e-3 for r in est), "quaternions not unit"
+import csv, sys
+from tum_poses import check_covers
 # No static IMU period to wait for: tracking from the first scans (the LiDAR's first second) to the end.
-assert e0 <= t0 + 1.5, f"first pose {e0 - t0:.2f} s after the start"
-assert e1 >= t1 - 0.5, f"last pose {t1 - e1:.2f} s before the end"
-assert len(est) >= 8 * (e1 - e0), f"{len(est)} poses over {e1 - e0:.1f} s"
+summary = check_covers(sys.argv[1], sys.argv[2], first_pose_within_s=1.5)
 status = [r["status"] for r in csv.DictReader(open(sys.argv[3]))]
 assert "diverged" not in status, "the LIO diverged"
 assert status.count("tracking") + status.count("degenerate") >= 0.9 * len(status), f"statuses {set(status)}"
-print(f"estimate {e0 - t0:.2f} .. {e1 - t0:.2f} s of 0 .. {t1 - t0:.2f} s, {len(est)} poses")
+print(summary)
 PY
 
 log "thermolio-analyze traj"

@@ -148,3 +148,19 @@ def compose(Ra, ta, Rb, tb):
 def inverse(R, t):
     Rt = [[R[j][i] for j in range(3)] for i in range(3)]
     return Rt, [-sum(Rt[i][k] * t[k] for k in range(3)) for i in range(3)]
+
+
+def check_covers(estimate_path, truth_path, first_pose_within_s, last_pose_within_s=0.5, min_rate_hz=8.0):
+    """The estimate tracks the recording: stamps increase, quaternions are unit, the first pose comes within
+    first_pose_within_s of the truth's start and the last within last_pose_within_s of its end, at least
+    min_rate_hz poses a second in between. Returns a one-line summary; asserts otherwise."""
+    import math
+    est, truth = read_tum(estimate_path), read_tum(truth_path)
+    t0, t1 = truth[0][0] * 1e-9, truth[-1][0] * 1e-9
+    e0, e1 = est[0][0] * 1e-9, est[-1][0] * 1e-9
+    assert all(b[0] > a[0] for a, b in zip(est, est[1:])), "estimate stamps do not increase"
+    assert all(abs(math.sqrt(sum(x * x for x in q)) - 1) < 1e-3 for _, _, q in est), "quaternions not unit"
+    assert e0 <= t0 + first_pose_within_s, f"first pose {e0 - t0:.2f} s after the start"
+    assert e1 >= t1 - last_pose_within_s, f"last pose {t1 - e1:.2f} s before the end"
+    assert len(est) >= min_rate_hz * (e1 - e0), f"{len(est)} poses over {e1 - e0:.1f} s"
+    return f"estimate {e0 - t0:.2f} .. {e1 - t0:.2f} s of 0 .. {t1 - t0:.2f} s, {len(est)} poses"
