@@ -39,7 +39,8 @@ log "against the truth (areas, view counts, defects)"
 python3 - "$WORK" <<'PY' || fail "the merge against the truth (above)"
 import json, math, sys, time
 from defect_truth import clip_to_faces, match, read_defects
-from merge_truth import area_m2, cells_of, near, read_ply, to_world, world_fit
+from merge_truth import area_m2, cells_of, near, to_world, world_fit
+from ply_vertices import read_ply
 
 work = sys.argv[1]
 t0 = time.time()

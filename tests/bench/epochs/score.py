@@ -29,34 +29,17 @@ import json
 import math
 import os
 import random
-import struct
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "integration"))
+from ply_vertices import read_ply  # noqa: E402
 from tum_poses import read_tum, world_from_lio  # noqa: E402
 
 
 def read_ply_cells(path):
     """(x, y, z, temperature) per vertex of a binary little-endian PLY as mapio writes it."""
-    with open(path, "rb") as f:
-        data = f.read()
-    end = data.index(b"end_header\n") + len(b"end_header\n")
-    header = data[:end].decode("ascii").splitlines()
-    assert header[1] == "format binary_little_endian 1.0", f"{path}: {header[1]}"
-    sizes = {"float": "f", "double": "d", "uint": "I", "int": "i", "uchar": "B", "ushort": "H"}
-    fmt, names, count = "<", [], 0
-    for line in header:
-        w = line.split()
-        if w[:2] == ["element", "vertex"]:
-            count = int(w[2])
-        elif w and w[0] == "property":
-            fmt += sizes[w[1]]
-            names.append(w[2])
-    rec = struct.calcsize(fmt)
-    assert len(data) - end == count * rec, f"{path}: {len(data) - end} bytes for {count} vertices of {rec}"
-    ix, iy, iz, it = (names.index(n) for n in ("x", "y", "z", "temperature"))
-    return [(r[ix], r[iy], r[iz], r[it]) for r in struct.iter_unpack(fmt, data[end:])]
+    return read_ply(path, ("x", "y", "z", "temperature"))
 
 
 def ask_truth(sim, truth_dir, stamp_ns, points, tolerance_m):
