@@ -299,6 +299,19 @@ async function main() {
   log(`late page: ${lateState.tilesReceived} tiles received, ${lateState.voxelsInScene} voxels drawn`);
   await late.close();
 
+  // The trajectory is coloured by the LIO status of each pose (orange where degenerate): the colours the
+  // line's buffer holds are those of the statuses the page received.
+  const traj = await page.evaluate(() => window.thermolioView.trajectory);
+  check(traj.poses > 0, 'no trajectory drawn');
+  const { tracking, degenerate, other } = traj.byStatus;
+  check(tracking + degenerate + other === traj.poses, `statuses ${JSON.stringify(traj.byStatus)} for ${traj.poses} poses`);
+  for (const k of ['tracking', 'degenerate', 'other']) {
+    check((traj.drawnColours[k] ?? 0) === traj.byStatus[k],
+      `${k}: ${traj.drawnColours[k] ?? 0} vertices in its colour, ${traj.byStatus[k]} poses (${JSON.stringify(traj.drawnColours)})`);
+  }
+  check(!traj.drawnColours.unknown, `vertices in no status colour: ${traj.drawnColours.unknown}`);
+  log(`trajectory: ${traj.poses} poses drawn, ${tracking} tracking, ${degenerate} degenerate (orange), ${other} other`);
+
   // The socket drops (gateway restarted on the same port): the page reconnects and has the model again.
   await rig.stop('view');
   await waitForView(page, 'page 1 to see its socket closed', (v) => v.connection !== 'open', { timeoutMs: 20000 });

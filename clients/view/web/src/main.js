@@ -468,4 +468,5 @@ window.thermolioView = Object.freeze({
   get decodeQueue() { return decoder.queued; },
   pick: (clientX, clientY) => copy(tools.pick(clientX, clientY)),
   project: (x, y, z) => scene.project(x, y, z),
+  get trajectory() { return scene.trajectorySummary(); },
 });

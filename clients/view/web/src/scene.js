@@ -8,6 +8,10 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 const FRUSTUM_DEPTH_M = 1.5;
 const TAP_TOLERANCE_PX = 20;
 const BUSY_FRAME_INTERVAL_MS = 500;
+// The trajectory's colour per LIO status: where the geometry did not constrain the pose (degenerate: the
+// pose there is the IMU's prediction along the weak directions) the line turns orange, so the inspector sees
+// where the model is less certain; anything not tracked is grey.
+export const TRAJECTORY_COLOURS = Object.freeze({ tracking: 0x4fc3f7, degenerate: 0xff7043, other: 0x9e9e9e });
 
 export function quaternionFromWxyz([w, x, y, z]) {
   return new THREE.Quaternion(x, y, z, w);
@@ -181,6 +185,7 @@ export class ThermalScene {
     this.retainTiles(() => false);
     this.setScan(null);
     this.trajectoryCount = 0;
+    this.trajectoryStatusCounts = { tracking: 0, degenerate: 0, other: 0 };
     this.trajectory.geometry.setDrawRange(0, 0);
     this.rig.visible = false;
     this.rigPosition = null;
@@ -237,10 +242,12 @@ export class ThermalScene {
   makeTrajectory() {
     this.trajectoryCapacity = 4096;
     this.trajectoryCount = 0;
+    this.trajectoryStatusCounts = { tracking: 0, degenerate: 0, other: 0 };
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(this.trajectoryCapacity * 3), 3));
+    geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(this.trajectoryCapacity * 3), 3));
     geometry.setDrawRange(0, 0);
-    this.trajectory = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: 0x4fc3f7 }));
+    this.trajectory = new THREE.Line(geometry, new THREE.LineBasicMaterial({ vertexColors: true }));
     this.trajectory.frustumCulled = false;
     this.scene.add(this.trajectory);
   }
@@ -258,15 +265,22 @@ export class ThermalScene {
   addPose(pose) {
     const [x, y, z] = pose.position_m;
     if (this.trajectoryCount === this.trajectoryCapacity) {
-      // Double the buffer: poses come at hundreds of hertz for hours.
-      const old = this.trajectory.geometry.getAttribute('position').array;
+      // Double the buffers: poses come at hundreds of hertz for hours.
       this.trajectoryCapacity *= 2;
-      const grown = new Float32Array(this.trajectoryCapacity * 3);
-      grown.set(old);
-      this.trajectory.geometry.setAttribute('position', new THREE.BufferAttribute(grown, 3));
+      for (const name of ['position', 'color']) {
+        const grown = new Float32Array(this.trajectoryCapacity * 3);
+        grown.set(this.trajectory.geometry.getAttribute(name).array);
+        this.trajectory.geometry.setAttribute(name, new THREE.BufferAttribute(grown, 3));
+      }
     }
     const attribute = this.trajectory.geometry.getAttribute('position');
     attribute.array.set([x, y, z], this.trajectoryCount * 3);
+    const status = pose.status === 'tracking' || pose.status === 'degenerate' ? pose.status : 'other';
+    const colour = new THREE.Color(TRAJECTORY_COLOURS[status]);
+    const colours = this.trajectory.geometry.getAttribute('color');
+    colours.array.set([colour.r, colour.g, colour.b], this.trajectoryCount * 3);
+    colours.needsUpdate = true;
+    this.trajectoryStatusCounts[status] += 1;
     this.trajectoryCount += 1;
     attribute.needsUpdate = true;
     this.trajectory.geometry.setDrawRange(0, this.trajectoryCount);
@@ -281,6 +295,19 @@ export class ThermalScene {
       this.controls.target.copy(this.rigPosition);
     }
     this.changed();
+  }
+
+  // How the drawn trajectory is coloured: the poses per status and the colours the buffer really holds (read
+  // back from it, for the browser test).
+  trajectorySummary() {
+    const colours = this.trajectory.geometry.getAttribute('color').array;
+    const drawn = { tracking: 0, degenerate: 0, other: 0 };
+    for (let i = 0; i < this.trajectoryCount; ++i) {
+      const c = new THREE.Color(colours[3 * i], colours[3 * i + 1], colours[3 * i + 2]).getHex();
+      const name = Object.keys(TRAJECTORY_COLOURS).find((k) => TRAJECTORY_COLOURS[k] === c) ?? 'unknown';
+      drawn[name] = (drawn[name] ?? 0) + 1;
+    }
+    return { poses: this.trajectoryCount, byStatus: { ...this.trajectoryStatusCounts }, drawnColours: drawn };
   }
 
   // The camera's frustum in the body frame: T_body_cam = lidar_to_imu ∘ lidar_to_camera⁻¹ (PROTOCOL.md).
