@@ -85,6 +85,12 @@ async function main() {
   }, 10000);
   log(`preview: ${previewText}`);
 
+  // The rig keeps walking until its live anomaly detection has published something: stopped earlier, the
+  // frozen model may hold no defect yet (a CI run stopped at 29 tiles, with the west face only, and the page
+  // rightly showed none). The checks on the anomalies come after the stop, on the frozen model.
+  await waitForView(page, 'the daemon\'s first anomaly while the rig walks',
+    (v, id) => v.anomalies.some((x) => x.device_id === id), { arg: DEVICE, timeoutMs: 120000 });
+
   // A command round trip from the page: stop the rig (which also freezes the model for the comparisons).
   await page.fill('#token', TOKEN);
   await page.click('#command-panel button[data-verb=stop]');
