@@ -43,6 +43,11 @@ lio:
   pose_rate_hz: 50.0                # thermolio/pose rate, IMU-propagated between scans
   publish_cloud: true               # every deskewed scan in the world frame on thermolio/cloud (Draco)
 fusion:
+  # A replay is meant to lose nothing, but the LIO can hand over the scans of up to half its input queue
+  # (~40 at the Avia rate) faster than the fusion paints them: with 20 a loaded CI run dropped 17 of 299 scans
+  # of the overpass walk (and a quiet one 1), which moved the anomaly figures. Until the LIO waits for the
+  # fusion in a replay, this holds them (~0.4 MB a scan).
+  scan_queue_capacity: 100
   # The simulated overpass at 12:45 (thermolio-sim's default scene and walk): what its surfaces reflect.
   # On a real site: the reflector method for the surroundings, a sky-pointed reading for the sky.
   reflected_temperature_c: 32.0     # the air under the deck (scene ambient at 12:45)
