@@ -58,7 +58,9 @@ sys.exit(0 if eval(sys.argv[1], {"s": s, "lio": lio}) else 1)
 PY
 }
 wait_until 30 "lidar and imu streaming" status_is "s['lidar'][0]['state'] == 'streaming' and s['imu'][0]['state'] == 'streaming'"
-wait_until 20 "the TIMESYNC offset in Health" status_is "'TIMESYNC offset' in s['imu'][0]['detail']"
+# The rate is estimated over a window: right after the first TIMESYNC a CI run read 171 samples at 0 Hz.
+wait_until 20 "the TIMESYNC offset and the IMU rate in Health" \
+  status_is "'TIMESYNC offset' in s['imu'][0]['detail'] and s['imu'][0]['rate_hz'] > 100"
 python3 - "$WORK/status.json" <<'PY' || fail "Health with the MAVLink IMU (above)"
 import json, sys
 d = json.load(open(sys.argv[1]))["result"]
