@@ -19,11 +19,11 @@ thermolio_library(thermolio_daemon_core
           analysis/AnomalyPublisher.cpp
           preview/ThermalPreviewPublisher.cpp
           calib/RigCompatibility.cpp calib/CalibrationStore.cpp calib/CalibrationPublisher.cpp calib/CaptureSolvers.cpp
-          calib/RawCapture.cpp calib/CalibrationService.cpp calib/RecordedCamera.cpp
+          calib/RawCapture.cpp calib/CalibrationService.cpp calib/RecordedCamera.cpp calib/OnlineRefinementStage.cpp
   PUBLIC_LINK thermolio_daemon_lidar thermolio_daemon_imu thermolio_daemon_camera
               thermolio_common_lio thermolio_common_fusion thermolio_common_anomaly thermolio_common_preview thermolio_common_mapio thermolio_common_codec thermolio_common_rig
               thermolio_common_dds thermolio_common_livox thermolio_common_livox_scan thermolio_common_mcap thermolio_common_recording thermolio_common_config thermolio_common_status thermolio_common_util
-              thermolio_common_session
+              thermolio_common_session thermolio_common_calib_online
               nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE_LINK PkgConfig::SYSTEMD)
 

@@ -16,6 +16,7 @@
 #include "common/util/Time.hpp"
 #include "common/util/Version.hpp"
 #include "daemon/calib/CalibrationService.hpp"
+#include "daemon/calib/OnlineRefinementStage.hpp"
 #include "daemon/commands/CommandServer.hpp"
 #include "daemon/fusion/FusedCloudPublisher.hpp"
 #include "daemon/fusion/FusionStage.hpp"
@@ -109,6 +110,7 @@ void Daemon::wire_calibration() {
   const Eigen::Isometry3d lio_T_lidar_imu = started.T_imu_lidar.inverse();
   hooks.on_change = [this, lio_T_lidar_imu](const rig::RigCalibration& rig) {
     if (preview_) preview_->set_radiometry(rig.camera.radiometry);
+    if (online_calibration_) online_calibration_->set_in_force(rig);
     if (!fusion_) return;
     fusion_->set_calibration({rig.camera.intrinsics, rig.camera.radiometry, rig.T_cam_lidar * lio_T_lidar_imu,
                               rig.calibration.revision});
@@ -118,6 +120,7 @@ void Daemon::wire_calibration() {
     j["fusion_revision"] =
         fusion_ ? nlohmann::json(fusion_->calibration_revision()) : nlohmann::json(nullptr);
     j["lio_T_imu_lidar_revision"] = lio_ ? nlohmann::json(started_revision) : nlohmann::json(nullptr);
+    j["online"] = online_calibration_ ? online_calibration_->status_json() : nlohmann::json(nullptr);
     return j;
   };
   hooks.sensors_running = [this] { return sensors_->running(); };
@@ -134,6 +137,7 @@ void Daemon::build_lio() {
                sc.pipeline.T_imu_lidar.translation().y(), sc.pipeline.T_imu_lidar.translation().z());
   if (config_.fusion_active()) build_fusion(rig);
   lio_ = std::make_unique<LioStage>(std::move(sc), [this](lio::ScanResult&& r) {
+    if (online_calibration_) online_calibration_->push_scan(r);  // copies a tracked scan
     // With the fusion on, it publishes the cloud (with temperatures); the LIO publisher keeps the pose.
     if (fusion_) {
       fusion_->push_scan(std::move(r));
@@ -165,10 +169,36 @@ void Daemon::build_fusion(const rig::RigCalibration& rig) {
   mc.session_id = session_id_;
   mc.tile_size_m = config_.fusion.config().tile_size_m;
   map_tiles_ = std::make_unique<MapTilePublisher>(*participant_, device_id_, *fusion_, mc);
+  if (config_.calibration_online.enabled) build_online_calibration(rig);
   if (config_.anomaly.enabled) {
     anomalies_ = std::make_unique<AnomalyPublisher>(*participant_, device_id_, session_id_, *fusion_, config_.anomaly);
     spdlog::info("anomaly: examining the changed map tiles every {} s onto thermolio/anomaly", config_.anomaly.interval_s);
   }
+}
+
+void Daemon::build_online_calibration(const rig::RigCalibration& rig) {
+  if (!config_.camera_in_use()) {
+    spdlog::warn("calibration.online: no camera runs, nothing to refine");
+    return;
+  }
+  const bool apply = config_.calibration_online.mode == OnlineRefinementMode::kApply;
+  online_calibration_ = std::make_unique<OnlineRefinementStage>(
+      config_.calibration_online, rig, rig.T_imu_lidar.inverse(),
+      [this, apply](const calib::RefinementProposal& p, int64_t based_on_revision) {
+        const calib::CorrectionTest& c = p.correction;
+        nlohmann::json details{{"rotation_deg", c.correction.rotation_deg},
+                               {"translation_m", c.correction.translation_m},
+                               {"max_sigmas", c.max_sigmas},
+                               {"views", p.views},
+                               {"first_view_stamp_ns", p.first_view_ns},
+                               {"last_view_stamp_ns", p.last_view_ns},
+                               {"matches", p.solution.matches},
+                               {"rms_residual_px", p.solution.rms_residual_px}};
+        calibration_->offer_online({p.T_cam_lidar, p.summary, std::move(details), based_on_revision}, apply);
+      });
+  const calib::OnlineRefinementConfig& oc = config_.calibration_online.refinement;
+  spdlog::info("calibration.online: a view every {} s of {} s of the LIO's cloud, solves over {} views, mode {}",
+               oc.keyframe_interval_s, oc.cloud_window_s, oc.window_views, apply ? "apply" : "propose");
 }
 
 void Daemon::build_preview() {
@@ -238,14 +268,16 @@ bool Daemon::write_map_file() {
 
 void Daemon::build_sensors() {
   if (config_.raw_publish) raw_ = std::make_unique<RawPublisher>(*participant_, device_id_);
-  sensors_ = std::make_unique<SensorHub>(raw_.get(), lio_.get(), fusion_.get(), preview_.get());
+  sensors_ =
+      std::make_unique<SensorHub>(raw_.get(), lio_.get(), fusion_.get(), preview_.get(), online_calibration_.get());
   replay_ = add_sensor_drivers(config_, *sensors_);
   if (replay_ && (raw_ || lio_)) {
     // The replay waits for every consumer that must not lose samples.
     replay_->set_backpressure([raw = raw_.get(), lio = lio_.get(), pub = lio_publisher_.get(),
-                               fusion = fusion_.get(), cloud = fused_cloud_.get()] {
+                               fusion = fusion_.get(), cloud = fused_cloud_.get(), online = online_calibration_.get()] {
       return (raw && raw->backlogged()) || (lio && lio->backlogged()) || (pub && pub->backlogged()) ||
-             (fusion && fusion->backlogged()) || (cloud && cloud->backlogged());
+             (fusion && fusion->backlogged()) || (cloud && cloud->backlogged()) ||
+             (online && online->backlogged());
     });
   }
 }
@@ -303,6 +335,19 @@ int Daemon::run() {
     spdlog::info("preview: {} thermal images published", preview_->images_written());
   }
   stop_lio();
+  if (online_calibration_) {
+    // A replay's last views are solved (and a proposal put in force) before the session is saved.
+    if (!online_calibration_->drain(replay_ && replay_->finished() ? 60.0 : 5.0))
+      spdlog::warn("calibration.online: queued scans not all processed at shutdown");
+    online_calibration_->stop();
+    const nlohmann::json o = online_calibration_->status_json();
+    spdlog::info("calibration.online: {} frames taken ({} uncovered, {} while still, {} while degenerate), {} views ({} without edges: "
+                 "{}; {} evicted), {} solves ({} converged: {}), {} proposals; last decision: {}",
+                 o.value("frames_taken", 0), o.value("frames_uncovered", 0), o.value("frames_still", 0),
+                 o.value("frames_degenerate", 0),                  o.value("views_built", 0), o.value("views_without_edges", 0), o.value("last_view_verdict", ""),
+                 o.value("views_evicted", 0),                  o.value("solves", 0), o.value("solves_converged", 0), o.value("last_solve_verdict", ""),
+                 o.value("proposals", 0), o.value("last_decision", ""));
+  }
   stop_fusion();
   const bool trajectory_ok = write_trajectory_file();
   const bool map_ok = write_map_file();
@@ -354,6 +399,7 @@ status::HealthSnapshot Daemon::snapshot() {
       for (const auto& q : fusion_->queue_health()) h.queues.push_back(q);
     }
     if (fused_cloud_) h.queues.push_back(fused_cloud_->queue_health());
+    if (online_calibration_) h.queues.push_back(online_calibration_->queue_health());
     if (preview_) h.queues.push_back(preview_->queue_health());
     h.disk_free_bytes = ProcessStats::disk_free_bytes(config_.output_directory);
   }
@@ -387,7 +433,7 @@ void Daemon::health_loop() {
       if (replay_ && config_.replay_exit_when_done && replay_->finished() &&
           (!lio_ || lio_->drain(10.0, true)) && (!lio_publisher_ || lio_publisher_->drain(10.0)) &&
           (!fusion_ || fusion_->drain(10.0, true)) && (!fused_cloud_ || fused_cloud_->drain(10.0)) &&
-          (!raw_ || raw_->drain(10.0))) {
+          (!online_calibration_ || online_calibration_->drain(60.0)) && (!raw_ || raw_->drain(10.0))) {
         if (raw_) raw_->wait_for_acks(5.0);
         request_shutdown("replay finished");
       }

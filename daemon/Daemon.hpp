@@ -31,6 +31,7 @@ class AnomalyPublisher;
 class MapTilePublisher;
 class ThermalPreviewPublisher;
 class CalibrationService;
+class OnlineRefinementStage;
 
 class Daemon {
  public:
@@ -59,6 +60,7 @@ class Daemon {
   void build_lio();
   void build_sensors();
   void stop_lio();
+  void build_online_calibration(const rig::RigCalibration& rig);
   void build_fusion(const rig::RigCalibration& rig);
   // thermolio/thermal_image, when preview.rate_hz > 0 and a camera runs (or the replay has frames).
   void build_preview();
@@ -109,6 +111,8 @@ class Daemon {
   std::unique_ptr<FusedCloudPublisher> fused_cloud_;  // with fusion_: thermolio/cloud
   std::unique_ptr<AnomalyPublisher> anomalies_;  // with fusion_ when anomaly.enabled: thermolio/anomaly
   std::unique_ptr<MapTilePublisher> map_tiles_;  // with fusion_: thermolio/map_tile (reads the stage's map)
+  // With fusion_ and a camera when calibration.online.enabled; hands its proposals to calibration_.
+  std::unique_ptr<OnlineRefinementStage> online_calibration_;
   std::unique_ptr<ThermalPreviewPublisher> preview_;  // null unless preview.rate_hz > 0 and a camera runs
   std::unique_ptr<SensorHub> sensors_;     // destroyed (drivers stopped) before lio_ and raw_
   ReplaySource* replay_ = nullptr;         // owned by sensors_ when replaying

@@ -44,6 +44,7 @@ void DaemonConfig::validate(const std::string& source) const {
     lio.estimator().validate("lio");
     fusion.config().validate("fusion");
     preview.validate("preview");
+    calibration_online.validate("calibration.online");
     // The drivers' own rules hold for the settings in the file whichever driver is chosen (switching one on
     // later must not reveal an error); only the camera to open is needed just when the aravis driver runs.
     drivers::validate(livox, "sensors.lidar");

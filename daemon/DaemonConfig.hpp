@@ -13,6 +13,7 @@
 #include "common/config/ConfigSchema.hpp"
 #include "common/config/TextRules.hpp"
 #include "daemon/analysis/AnomalyPublisherConfig.hpp"
+#include "daemon/calib/OnlineRefinementStageConfig.hpp"
 #include "common/dds/Participant.hpp"
 #include "common/fusion/FusionConfig.hpp"
 #include "common/lio/LioConfig.hpp"
@@ -169,6 +170,9 @@ struct DaemonConfig {
   FusionSettings fusion = config::group(&fusion, "");
   // preview.*: thermolio/thermal_image (daemon/preview/), whenever a camera runs.
   ThermalPreviewPublisherConfig preview = config::group(&preview, "preview");
+  // calibration.online.*: T_cam_lidar refined from the running data (daemon/calib/OnlineRefinementStage.hpp),
+  // with the fusion and a camera.
+  OnlineRefinementStageConfig calibration_online = config::group(&calibration_online, "calibration.online");
 
   // The schema binds the keys to the fields of *this: keep the config at a fixed address while it lives.
   config::ConfigSchema schema();

@@ -6,9 +6,10 @@
 #   lidar_edges   depth-continuous edges from intersections of fitted planes (PCL)
 #   extrinsic     thermal edges, matching, the noise model and the SE(3) solve of T_cam_lidar
 #   procedures    whole procedures over those stages, shared by thermolio-calib and the daemon's on-rig solve
+#   online        the same solver fed online, with views gathered on the move from the LIO (issue 14 §5)
 #   recording_io  the I/O: a static capture read out of a recording (MCAP, CDR, Livox packets)
 # The maths (all but recording_io) is pure: checked below, at configure time.
-foreach(stage radiometric intrinsic capture lidar_edges extrinsic procedures recording_io)
+foreach(stage radiometric intrinsic capture lidar_edges extrinsic procedures online recording_io)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
@@ -41,7 +42,7 @@ function(thermolio_calib_require_pure target)
     endforeach()
   endwhile()
 endfunction()
-foreach(stage radiometric intrinsic capture lidar_edges extrinsic procedures)
+foreach(stage radiometric intrinsic capture lidar_edges extrinsic procedures online)
   if(TARGET thermolio_common_calib_${stage})
     thermolio_calib_require_pure(thermolio_common_calib_${stage})
   endif()

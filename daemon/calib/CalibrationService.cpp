@@ -118,6 +118,8 @@ void CalibrationService::register_commands(CommandDispatcher& d) {
         [this](const CommandRequest& r) { return capture(r); });
   d.add("calib-capture-status", {}, "calib-capture-status",
         [this](const CommandRequest& r) { return capture_status(r); });
+  d.add("calib-accept-online", {"by"}, "calib-accept-online [by=CLIENT]",
+        [this](const CommandRequest& r) { return accept_online(r); });
 }
 
 rig::RigCalibration CalibrationService::in_force() const {
@@ -147,6 +149,12 @@ CommandResult CalibrationService::show(const CommandRequest&) {
                    {"capture", capture_json_locked()},
                    {"solvers", solvers_.registered()}};
   if (store_.previous()) j["previous_revision"] = store_.previous()->calibration.revision;
+  j["online_proposal"] = nullptr;
+  if (online_proposal_) {
+    j["online_proposal"] = {{"summary", online_proposal_->summary},
+                            {"based_on_revision", online_proposal_->based_on_revision},
+                            {"details", online_proposal_->details}};
+  }
   if (hooks_.consumers) {
     const nlohmann::json consumers = hooks_.consumers();
     for (const auto& [key, value] : consumers.items()) j[key] = value;
@@ -238,6 +246,46 @@ CommandResult CalibrationService::rollback(const CommandRequest& r) {
   const std::string by = argument(r, "by", "calib-rollback command");
   return put_in_force([&]() -> const rig::RigCalibration& { return store_.rollback(by, util::now_ns()); },
                       "calib-rollback");
+}
+
+void CalibrationService::offer_online(OnlineProposal proposal, bool apply) {
+  std::string yaml;
+  {
+    std::lock_guard lock(mutex_);
+    if (proposal.based_on_revision != store_.revision()) {
+      spdlog::info("calibration.online: a proposal for revision {} dropped, revision {} is in force now",
+                   proposal.based_on_revision, store_.revision());
+      return;
+    }
+    online_proposal_ = proposal;
+    if (!apply) {
+      spdlog::info("calibration.online: proposal held for calib-accept-online: {}", proposal.summary);
+      return;
+    }
+  }
+  const CommandResult r = accept_online(CommandRequest{"calib-accept-online", {{"by", "calibration.online"}}});
+  if (!r.ok) spdlog::warn("calibration.online: not applied: {}", r.message);
+}
+
+CommandResult CalibrationService::accept_online(const CommandRequest& r) {
+  const std::string by = argument(r, "by", "calib-accept-online command");
+  return put_in_force(
+      [&]() -> const rig::RigCalibration& {
+        if (!online_proposal_) {
+          throw CalibrationRefused("no online proposal is held (calibration.online.enabled, and calib-show's "
+                                   "online_proposal)");
+        }
+        if (online_proposal_->based_on_revision != store_.revision()) {
+          online_proposal_.reset();
+          throw CalibrationRefused("the online proposal corrected a revision that is no longer in force");
+        }
+        rig::RigCalibration next = store_.in_force();
+        next.T_cam_lidar = online_proposal_->T_cam_lidar;
+        next.calibration.source = online_proposal_->summary;
+        online_proposal_.reset();
+        return store_.apply(next.to_yaml(), by, config_.running, util::now_ns());
+      },
+      "calib-accept-online");
 }
 
 CommandResult CalibrationService::capture(const CommandRequest& r) {

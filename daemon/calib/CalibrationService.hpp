@@ -10,8 +10,9 @@
 //   calib-rollback [by=CLIENT]               the previous rig back in force, as a new revision
 //   calib-capture procedure=P duration_s=S   record the raw streams for S s into an MCAP (replies at once)
 //   calib-capture-status                     the capture's progress, then its counts, stamps, file and, with
-//   a
-//                                            registered solver (CaptureSolvers.hpp), the solution
+//                                            a registered solver (CaptureSolvers.hpp), the solution
+//   calib-accept-online [by=CLIENT]          the rig the online refinement proposed (calibration.online,
+//                                            OnlineRefinementStage) put in force, as calib-apply would
 // Whatever is refused (malformed YAML, unknown keys, another image size, a huge or hostile argument, a
 // capture while one runs) is an error reply naming what was wrong; the calibration in force stays.
 //
@@ -21,6 +22,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -62,6 +64,14 @@ struct CalibrationHooks {
   std::function<bool()> sensors_running;
 };
 
+// A T_cam_lidar the online refinement found (daemon/calib/OnlineRefinementStage), held until accepted.
+struct OnlineProposal {
+  Eigen::Isometry3d T_cam_lidar = Eigen::Isometry3d::Identity();
+  std::string summary;           // becomes the provenance's source
+  nlohmann::json details;        // correction, sigmas, views, for calib-show
+  int64_t based_on_revision = 0;  // the revision in force it corrects
+};
+
 class CalibrationService {
  public:
   // Publishes `in_force` on thermolio/calibration right away. `previous`: the rig kept from an earlier
@@ -83,6 +93,11 @@ class CalibrationService {
   CommandResult rollback(const CommandRequest&);
   CommandResult capture(const CommandRequest&);
   CommandResult capture_status(const CommandRequest&);
+  CommandResult accept_online(const CommandRequest&);
+
+  // The online refinement's result (any thread): held for calib-accept-online, or with `apply` put in force
+  // at once by "calibration.online". A proposal for a revision no longer in force is dropped.
+  void offer_online(OnlineProposal proposal, bool apply);
 
  private:
   struct CaptureRun;
@@ -101,6 +116,7 @@ class CalibrationService {
   CalibrationStore store_;
   CalibrationHooks hooks_;
   uint64_t captures_started_ = 0;
+  std::optional<OnlineProposal> online_proposal_;
   std::unique_ptr<CaptureRun> capture_;  // the latest capture (running or finished); destroyed first
 };
 

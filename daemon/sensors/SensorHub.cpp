@@ -1,5 +1,6 @@
 #include "daemon/sensors/SensorHub.hpp"
 
+#include "daemon/calib/OnlineRefinementStage.hpp"
 #include "daemon/fusion/FusionStage.hpp"
 #include "daemon/lio/LioStage.hpp"
 #include "daemon/preview/ThermalPreviewPublisher.hpp"
@@ -8,8 +9,9 @@
 
 namespace thermolio::daemon {
 
-SensorHub::SensorHub(RawPublisher* raw, LioStage* lio, FusionStage* fusion, ThermalPreviewPublisher* preview)
-    : raw_(raw), lio_(lio), fusion_(fusion), preview_(preview) {}
+SensorHub::SensorHub(RawPublisher* raw, LioStage* lio, FusionStage* fusion, ThermalPreviewPublisher* preview,
+                     OnlineRefinementStage* online_calibration)
+    : raw_(raw), lio_(lio), fusion_(fusion), preview_(preview), online_calibration_(online_calibration) {}
 
 SensorHub::~SensorHub() { stop(); }
 
@@ -44,6 +46,7 @@ drivers::ThermalCallback SensorHub::thermal_callback() {
   return [this](drivers::ThermalFrame&& frame) {
     ++thermal_frames_;
     if (preview_) preview_->offer(frame);  // copies the pixels only when a preview is due
+    if (online_calibration_) online_calibration_->push_frame(frame);  // copies only a keyframe (every ~2 s)
     // Both take the frame: the fusion gets a copy when the raw topic needs it too.
     if (fusion_) fusion_->push_frame(raw_ ? drivers::ThermalFrame(frame) : std::move(frame));
     if (raw_) raw_->push(std::move(frame));

@@ -20,13 +20,15 @@ class RawPublisher;
 class LioStage;
 class FusionStage;
 class ThermalPreviewPublisher;
+class OnlineRefinementStage;
 
 class SensorHub {
  public:
   // `raw` may be null: raw topics off; `lio` may be null: LIO off; `fusion` may be null: fusion off;
-  // `preview` may be null: no thermal preview. All must outlive the hub's drivers.
+  // `preview` may be null: no thermal preview; `online_calibration` may be null: no online refinement of
+  // T_cam_lidar. All must outlive the hub's drivers.
   explicit SensorHub(RawPublisher* raw, LioStage* lio = nullptr, FusionStage* fusion = nullptr,
-                     ThermalPreviewPublisher* preview = nullptr);
+                     ThermalPreviewPublisher* preview = nullptr, OnlineRefinementStage* online_calibration = nullptr);
   ~SensorHub();
   SensorHub(const SensorHub&) = delete;
   SensorHub& operator=(const SensorHub&) = delete;
@@ -61,6 +63,7 @@ class SensorHub {
   LioStage* lio_;
   FusionStage* fusion_;
   ThermalPreviewPublisher* preview_;
+  OnlineRefinementStage* online_calibration_;
   std::vector<std::unique_ptr<drivers::SensorDriver>> drivers_;
   std::vector<status::SensorStatus> not_configured_;
   std::atomic<bool> running_{false};

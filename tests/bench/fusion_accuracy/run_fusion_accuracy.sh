@@ -52,12 +52,13 @@ record() {  # name scene trajectory duration [sim options...]
     --record "$OUT/$name.mcap" > "$OUT/$name.sim.log" 2>&1 || { tail -5 "$OUT/$name.sim.log" >&2; exit 1; }
 }
 
+EXTRA=()  # more daemon options for the next replay_and_evaluate
 replay_and_evaluate() {  # name label rig_file
   local name=$1 label=$2 rig=$3
   log "$label: daemon replay (rig $(basename "$rig"))"
   local t0=$(date +%s%N)
   "$BIN/thermolio-daemon" --config "${CONFIG:-deploy/config/sim.yaml}" --replay "$OUT/$name.mcap" --rig "$rig" \
-    --trajectory-out "$OUT/$label.tum" --map-out "$OUT/$label.ply" > "$OUT/$label.daemon.log" 2>&1 \
+    --trajectory-out "$OUT/$label.tum" --map-out "$OUT/$label.ply" "${EXTRA[@]}" > "$OUT/$label.daemon.log" 2>&1 \
     || { log "$label: daemon failed: $(tail -3 "$OUT/$label.daemon.log")"; return 0; }
   local wall=$(( ($(date +%s%N) - t0) / 1000000 ))
   log "$label: replay took $wall ms"
@@ -94,6 +95,14 @@ for name in overpass pillar; do
   config_with_reflected "$name"
   CONFIG="$OUT/$name.sim.yaml" replay_and_evaluate "$name" "$name-true-rig" "$OUT/$name.rig-true.yaml"
   CONFIG="$OUT/$name.sim.yaml" replay_and_evaluate "$name" "$name-perturbed-rig" "$OUT/$name.rig-perturbed.yaml"
+  # The same wrong rig with the online refinement putting what it finds in force (issue 14 §5): the map keeps
+  # what was painted before the correction. The daemon rewrites the rig file it was given, so a copy.
+  cp "$OUT/$name.rig-perturbed.yaml" "$OUT/$name.rig-online.yaml"
+  EXTRA=(--set calibration.online.enabled=true --set calibration.online.mode=apply)
+  CONFIG="$OUT/$name.sim.yaml" replay_and_evaluate "$name" "$name-perturbed-rig-online" "$OUT/$name.rig-online.yaml"
+  EXTRA=()
+  log "$name-perturbed-rig-online: $(grep -h 'calibration.online: online refinement from\|calibration.online: .* frames taken' "$OUT/$name-perturbed-rig-online.daemon.log" | sed 's/.*calibration.online: //')"
+  log "$name-perturbed-rig-online: T_cam_lidar against the truth before $(python3 "$SRC/tests/integration/rig_extrinsic.py" error "$OUT/$name.rig-perturbed.yaml" "$OUT/$name.rig-true.yaml"), after $(python3 "$SRC/tests/integration/rig_extrinsic.py" error "$OUT/$name.rig-online.yaml" "$OUT/$name.rig-true.yaml") (deg, |m| per axis)"
 done
 # The shipped configuration as it is (the overpass's reflected and sky temperatures at 12:45) on the overpass.
 CONFIG="$SRC/deploy/config/sim.yaml" replay_and_evaluate overpass overpass-true-rig-default-config "$OUT/overpass.rig-true.yaml"
@@ -124,7 +133,8 @@ python3 - "$OUT" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 print(f"{'run':34} {'voxels':>9} {'RMSE':>7} {'mean':>7} {'p95':>7} {'<=0.5':>7} {'smooth':>7} {'low-e RMSE':>10} {'leaks':>6} {'ATE m':>7}")
-for label in ["overpass-true-rig", "overpass-perturbed-rig", "overpass-true-rig-default-config", "pillar-true-rig", "pillar-perturbed-rig"]:
+for label in ["overpass-true-rig", "overpass-perturbed-rig", "overpass-perturbed-rig-online", "overpass-true-rig-default-config",
+              "pillar-true-rig", "pillar-perturbed-rig", "pillar-perturbed-rig-online"]:
     p = os.path.join(out, label + ".json")
     if not os.path.exists(p):
         print(f"{label:34} (not run)"); continue

@@ -200,6 +200,9 @@ void expect_equal(const DaemonConfig& a, const DaemonConfig& b) {
 std::set<std::string> estimator_keys() {
   std::set<std::string> keys = test::declared_keys<lio::LioConfig>("lio");
   keys.merge(test::declared_keys<fusion::FusionConfig>("fusion"));
+  // The online refinement's keys are a component's Config as well, checked by its own tests
+  // (tests/unit/common/calib/online): here only that the schema binds them.
+  keys.merge(test::declared_keys<OnlineRefinementStageConfig>("calibration.online"));
   return keys;
 }
 

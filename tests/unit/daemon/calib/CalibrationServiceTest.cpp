@@ -114,6 +114,61 @@ TEST_F(CalibrationServiceTest, PublishesAtStartAndAfterEveryChange) {
   EXPECT_EQ(fused_revisions_, (std::vector<int64_t>{1, 2}));
 }
 
+// The online refinement's proposals (OnlineRefinementStage -> offer_online): held for calib-accept-online,
+// shown by calib-show; accepted, they are a new revision whose provenance is the refinement's summary and
+// only T_cam_lidar changes; with `apply` they go in force at once; one for a revision no longer in force is
+// dropped; accepting nothing is refused by name.
+TEST_F(CalibrationServiceTest, OnlineProposalsAreHeldUntilAcceptedOrAppliedAtOnce) {
+  CaptureSolvers none;
+  auto service = make(none);
+  const CommandResult nothing = service->accept_online({"calib-accept-online", {}});
+  EXPECT_FALSE(nothing.ok);
+  EXPECT_NE(nothing.message.find("no online proposal"), std::string::npos) << nothing.message;
+
+  Eigen::Isometry3d corrected = sim::default_rig().T_cam_lidar;
+  corrected.linear() = Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY()).toRotationMatrix() * corrected.linear();
+  service->offer_online({corrected, "online refinement from 6 views", {{"views", 6}}, 0}, false);
+  nlohmann::json show = nlohmann::json::parse(service->show({"calib-show", {}}).payload_json);
+  EXPECT_EQ(show["revision"], 0) << "held, not applied";
+  ASSERT_TRUE(show["online_proposal"].is_object());
+  EXPECT_EQ(show["online_proposal"]["summary"], "online refinement from 6 views");
+  EXPECT_EQ(show["online_proposal"]["details"]["views"], 6);
+  EXPECT_TRUE(fused_revisions_.empty());
+
+  const CommandResult accepted = service->accept_online({"calib-accept-online", {{"by", "inspector"}}});
+  ASSERT_TRUE(accepted.ok) << accepted.message;
+  const auto [version, rig] = latest_published();
+  EXPECT_EQ(version, "r1");
+  EXPECT_EQ(rig.calibration.source, "online refinement from 6 views");
+  EXPECT_EQ(rig.calibration.applied_by, "inspector");
+  EXPECT_TRUE(rig.T_cam_lidar.isApprox(corrected, 1e-9));
+  EXPECT_TRUE(rig.T_imu_lidar.isApprox(sim::default_rig().T_imu_lidar, 1e-12));
+  EXPECT_DOUBLE_EQ(rig.camera.intrinsics.fx_px, sim::default_rig().camera.intrinsics.fx_px);
+  EXPECT_EQ(fused_revisions_, std::vector<int64_t>{1});
+  show = nlohmann::json::parse(service->show({"calib-show", {}}).payload_json);
+  EXPECT_TRUE(show["online_proposal"].is_null()) << "an accepted proposal is no longer held";
+  EXPECT_FALSE(service->accept_online({"calib-accept-online", {}}).ok) << "accepted once only";
+
+  // A proposal computed against revision 0 arrives after revision 1 went in force: dropped.
+  service->offer_online({sim::default_rig().T_cam_lidar, "stale", {}, 0}, true);
+  show = nlohmann::json::parse(service->show({"calib-show", {}}).payload_json);
+  EXPECT_EQ(show["revision"], 1);
+  EXPECT_TRUE(show["online_proposal"].is_null());
+
+  // calibration.online.mode apply: in force at once, by the refinement; calib-rollback undoes it.
+  service->offer_online({sim::default_rig().T_cam_lidar, "online refinement, back", {}, 1}, true);
+  {
+    const auto [v2, r2] = latest_published();
+    EXPECT_EQ(v2, "r2");
+    EXPECT_EQ(r2.calibration.applied_by, "calibration.online");
+    EXPECT_TRUE(r2.T_cam_lidar.isApprox(sim::default_rig().T_cam_lidar, 1e-9));
+  }
+  ASSERT_TRUE(service->rollback({"calib-rollback", {{"by", "inspector"}}}).ok);
+  const auto [v3, r3] = latest_published();
+  EXPECT_EQ(v3, "r3");
+  EXPECT_TRUE(r3.T_cam_lidar.isApprox(corrected, 1e-9)) << "the rollback brings the accepted one back";
+}
+
 TEST_F(CalibrationServiceTest, RefusedRigsKeepTheRevisionAndPublishNothing) {
   CaptureSolvers none;
   auto service = make(none);
