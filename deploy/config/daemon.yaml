@@ -478,3 +478,175 @@ preview:
   max_temperature_c: 60.0
   # The preview is the frame reduced by this factor in each direction (the mean temperature of each block of n x n pixels); 1: full size [1 .. 8]
   downscale: 1
+calibration:
+  online:
+    # Refine T_cam_lidar online: thermal edges of the running frames against the LiDAR edges of the LIO's cloud (needs fusion.enabled and a camera) [true or false]
+    enabled: false
+    # What a refined rig does: propose (it waits in calib-show until calib-accept-online puts it in force) or apply (in force at once, as a new revision calib-rollback undoes) [one of: propose, apply]
+    mode: propose
+    # Niceness of the refinement's thread: the LIO and the fusion come first [0 .. 19]
+    thread_nice: 10
+    # Tracked scans queued for the refinement at most (the oldest is dropped beyond; a replay waits while it is half full) [1 .. 100000]
+    scan_queue_capacity: 64
+    # A thermal frame becomes a view at most this often, seconds of data [0.1 .. 600.0]
+    keyframe_interval_s: 2.0
+    # Each view's LiDAR edges come from the LIO's points within +-half this of the frame's exposure, seconds [0.1 .. 10.0]
+    cloud_window_s: 2.0
+    # A frame becomes a view only when the rig moved at least this far since the last view (or turned min_keyframe_rotation_deg), metres [>= 0.0]
+    min_keyframe_motion_m: 0.3
+    # ... or turned at least this far, degrees [>= 0.0]
+    min_keyframe_rotation_deg: 10.0
+    # A solve uses the newest this many views (older ones are dropped) [2 .. 200]
+    window_views: 12
+    # No solve before this many views with LiDAR and thermal edges [1 .. 200]
+    min_views: 4
+    # Each view contributes at most this many LiDAR edge points (evenly thinned) [10 .. 1000000]
+    max_edge_points_per_view: 1500
+    # A correction is significant beyond this many of the solve's standard deviations [> 0.0]
+    significance_sigma: 3.0
+    # Corrections that rotate less than this (and move less than min_change_m) are never proposed, degrees [>= 0.0]
+    min_change_deg: 0.1
+    # Corrections that move less than this (and rotate less than min_change_deg) are never proposed, metres [>= 0.0]
+    min_change_m: 0.005
+    # Consecutive significant solves that must agree before a proposal [1 .. 100]
+    confirmations: 2
+    # Confirming solves agree within this many standard deviations [> 0.0]
+    agreement_sigma: 3.0
+    # Write each view's figures (thermal edges, LiDAR depth and edges through the rig in force) into this folder as view-N_*.png; empty: none
+    figures_directory: ""
+    # The coarse rotation search spans +-this about the rig in force in steps of a tenth of it, degrees (overrides solver.coarse_*; 0: none) [0.0 .. 10.0]
+    coarse_search_range_deg: 0.0
+    # Match radius of each stage of the online solve, pixels, never growing (overrides solver.match_radius_px) [every item > 0.0]
+    match_radius_px: [12.0, 8.0, 5.0]
+    # Least fraction of the views' edge points inside the image that must match at the last radius (overrides solver.min_match_fraction online) [0.0 .. 1.0]
+    min_match_fraction: 0.3
+    # The translation in force as a prior, 1 sigma per axis, metres (overrides solver.prior_translation_sigma_m online; small: the translation is held) [> 0.0]
+    prior_translation_sigma_m: 5e-04
+    # A solve rotating the rig in force by more than this is refused (recalibrate offline), degrees [> 0.0]
+    max_correction_deg: 2.0
+    # A solve moving the rig in force by more than this is refused (recalibrate offline), metres [> 0.0]
+    max_correction_m: 0.05
+    # A solve whose RMS point-to-line residual exceeds this is refused (poor fit), pixels [> 0.0]
+    max_rms_residual_px: 1.0
+    lidar_edges:
+      beam_cells:
+        # Azimuth and elevation bin of the beam cells, degrees [> 0.0 and <= 10.0]
+        cell_size_deg: 0.2
+        # A larger jump between the sorted ranges of a cell starts another surface, metres [> 0.0]
+        range_gap_m: 0.1
+        # A cell's range cluster with fewer points is dropped (stray returns) [at least 1]
+        min_points: 3
+      # Voxel edge of the beam-cell means' voxelisation, metres [> 0.0]
+      voxel_size_m: 0.03
+      # Normals from the neighbours within this radius, metres; at least voxel_size_m [> 0.0]
+      normal_radius_m: 0.09
+      # Neighbours region growing looks at per point [at least 3]
+      region_neighbours: 20
+      # Region growing joins neighbours whose normals differ by less than this, degrees [> 0.0]
+      smoothness_threshold_deg: 4.0
+      # A region grows on only from points whose curvature is below this [> 0.0]
+      curvature_threshold: 0.03
+      # A region becomes a plane with at least this many voxels (inliers) [at least 3]
+      min_plane_points: 80
+      # Voxels farther than this from a region's least-squares plane are dropped, metres [> 0.0]
+      plane_inlier_distance_m: 0.03
+      # A region is a plane when its inliers' RMS distance is below this, metres [> 0.0]
+      max_plane_rms_m: 0.012
+      # Only planes meeting at more than this angle (and less than 180 minus it) make an edge, degrees [0.0 < x < 90.0]
+      min_plane_angle_deg: 30.0
+      # Depth continuity: scan points within this of a plane support it beside the line, metres [> 0.0]
+      support_inlier_distance_m: 0.03
+      # Depth continuity: the band beside the line starts at least this far from it, metres [> 0.0]
+      support_band_start_m: 0.03
+      # Depth continuity: width of the band beside the line, metres [> 0.0]
+      support_band_m: 0.15
+      # Plane pairs whose inliers come no closer than this to their line are not examined, metres [> 0.0]
+      pair_search_distance_m: 0.5
+      # The line is scanned for support in bins of this length, metres [> 0.0]
+      support_bin_m: 0.04
+      # Support gaps along the line up to this long are bridged, metres [>= 0.0]
+      max_gap_m: 0.12
+      # Kept stretches of a line are at least this long, metres [> 0.0]
+      min_edge_length_m: 0.3
+      # Edge points are sampled this far apart along each kept stretch, metres [> 0.0]
+      sample_spacing_m: 0.02
+    thermal_edges:
+      # Temperatures below this percentile of the image are clipped to it, % [0.0 <= x < 50.0]
+      clip_low_pct: 0.5
+      # Temperatures above this percentile of the image are clipped to it, % [50.0 < x <= 100.0]
+      clip_high_pct: 99.5
+      # Sigma of the Gaussian smoothing before the gradients, pixels (0: none) [0.0 .. 20.0]
+      smoothing_sigma_px: 1.0
+      # Canny's high threshold is this percentile of the image's gradient magnitudes, % [0.0 < x < 100.0]
+      high_threshold_pct: 90.0
+      # Canny's low threshold as a fraction of the high one [> 0.0 and <= 1.0]
+      low_high_ratio: 0.4
+      # Floor of both Canny thresholds, kelvin per pixel [> 0.0]
+      min_gradient_k_per_px: 0.1
+      # Least temperature difference across an edge pixel, kelvin [>= 0.0]
+      min_contrast_k: 0.5
+      # The contrast is taken between the two sides this far along the gradient, pixels [> 0.0 and <= 20.0]
+      contrast_offset_px: 2.5
+      # Connected edge segments with fewer pixels are dropped [at least 1]
+      min_segment_length_px: 15
+      # Edge pixels this close to the image border or a non-finite pixel are dropped, pixels [at least 1]
+      border_margin_px: 3
+      # Locate each edge pixel to a fraction of a pixel along its gradient [true or false]
+      subpixel: true
+    solver:
+      # Weigh each residual by its own variance (the LiDAR/pixel noise model); false: the unweighted point-to-line baseline [true or false]
+      use_noise_model: true
+      # Pixel noise of a thermal edge, 1 sigma (sigma_I of Eq. 10), pixels [> 0.0]
+      pixel_sigma_px: 1.5
+      noise:
+        # LiDAR bearing noise, 1 sigma on the unit sphere (Eq. 6), radians [>= 0.0]
+        bearing_sigma_rad: 0.0017
+        # LiDAR range noise, 1 sigma (Eq. 7), metres [>= 0.0]
+        range_sigma_m: 0.02
+      # Match radius of each stage, pixels: one stage per radius, never growing (wide radii pull a poor start in, narrow ones keep the close, right matches) [every item > 0.0]
+      match_radius_px: [30.0, 20.0, 10.0, 5.0]
+      matching:
+        # Thermal edge pixels the line of a match is fitted through (kappa of Eq. 5) [2 .. 100]
+        k_neighbours: 5
+        # Largest angle between the projected LiDAR edge and the image line, degrees [> 0.0 and <= 90.0]
+        max_direction_angle_deg: 15.0
+        # Largest RMS distance of the neighbours from their line, pixels (collinearity) [> 0.0]
+        max_line_thickness_px: 1.0
+        # Chord along the LiDAR edge whose projection gives its image direction, metres [> 0.0]
+        direction_step_m: 0.05
+      # Levenberg-Marquardt iterations per stage at most [1 .. 1000]
+      max_iterations: 30
+      # A stage ends when its step rotates less than this, radians (and moves less than step_tolerance_m) [> 0.0]
+      step_tolerance_rad: 1e-07
+      # A stage ends when its step moves less than this, metres (and rotates less than step_tolerance_rad) [> 0.0]
+      step_tolerance_m: 1e-06
+      # Huber threshold in standard deviations of each residual (0: plain least squares) [>= 0.0]
+      huber_threshold_sigma: 2.0
+      # Matches whose normalised residual exceeds this many robust standard deviations (1.4826 x MAD) are dropped each iteration (0: keep all) [>= 0.0]
+      outlier_gate_mad: 5.0
+      # The outlier gate never drops a match within this many of its own standard deviations [> 0.0]
+      outlier_floor_sigma: 1.0
+      # The initial guess as a weak prior on the rotation, 1 sigma per axis, degrees (0: none) [>= 0.0]
+      prior_rotation_sigma_deg: 5.0
+      # The initial guess as a weak prior on the translation, 1 sigma per axis, metres (0: none) [>= 0.0]
+      prior_translation_sigma_m: 0.2
+      # Search a grid of rotations about the initial guess before the fine solve (a CAD guess a few degrees off among parallel edges needs it) [true or false]
+      coarse_search: true
+      # The coarse search's grid spans +-this about each axis, degrees (0: no search; at most 30) [>= 0.0]
+      coarse_rotation_range_deg: 10.0
+      # Step of the coarse search's grid, degrees (refined at a quarter of it); at least coarse_rotation_range_deg / 15 [> 0.0]
+      coarse_rotation_step_deg: 0.7
+      # Fewer matches in any stage: refused (six unknowns) [at least 6]
+      min_matches: 30
+      # Least fraction of the edge points inside the image that match at the last radius [0.0 .. 1.0]
+      min_match_fraction: 0.6
+      # Least ratio of the smaller to the larger eigenvalue of the image lines' normals' second moment (edges in one direction only: degenerate) [0.0 .. 1.0]
+      min_direction_spread: 0.05
+      # A result whose rotation is less certain than this, 1 sigma per axis, degrees: degenerate [> 0.0]
+      max_rotation_sigma_deg: 0.5
+      # A result whose translation is less certain than this, 1 sigma per axis, metres: degenerate [> 0.0]
+      max_translation_sigma_m: 0.05
+      # A result rotated further than this from the initial guess, degrees: diverged [> 0.0]
+      max_correction_deg: 15.0
+      # A result moved further than this from the initial guess, metres: diverged [> 0.0]
+      max_correction_m: 0.5

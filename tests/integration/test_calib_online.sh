@@ -53,7 +53,7 @@ grep -Eq "calibration.online: [0-9]+ frames taken .* [1-9][0-9]* solves" "$WORK/
 
 log "a rule across the online keys is refused by name"
 rc=0
-"$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --check-config \
+"$BIN/thermolio-daemon" --config "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" --rig "$S_TRUTH/rig.yaml" --check-config \
   --set calibration.online.min_views=50 > "$WORK/check.log" 2>&1 || rc=$?
 expect_eq "$rc" 2 "--check-config exit code"
 grep -q "calibration.online.min_views" "$WORK/check.log" || fail "the refusal names the key: $(cat "$WORK/check.log")"

@@ -1,4 +1,4 @@
-// thermolio-calib show | apply | rollback | capture: the rig calibration a live daemon has in force, over the
+// thermolio-calib show | apply | rollback | accept-online | capture: the rig calibration a live daemon has in force, over the
 // daemon's calib-* commands (daemon/calib/CalibrationService.hpp) through thermolio-ctl's command client.
 #include "clients/calib/rig/RigCommand.hpp"
 
@@ -216,6 +216,21 @@ Subcommand add_rollback(CLI::App& parent) {
           }};
 }
 
+Subcommand add_accept_online(CLI::App& parent) {
+  auto c = std::make_shared<Common>();
+  CLI::App* app = parent.add_subcommand(
+      "accept-online",
+      "Put the rig calibration the daemon's online refinement proposed (calibration.online, mode propose; "
+      "`show` lists it as online_proposal) in force, as a new revision `rollback` undoes");
+  add_common(*app, *c);
+  return {app, [c] {
+            return guarded([&] {
+              RigConnection rig(c->rig);
+              return print_change(*c, rig, rig.call("calib-accept-online", {{"by", rig.client_id()}}));
+            });
+          }};
+}
+
 struct CaptureOptions {
   std::string procedure;
   double duration_s = 15.0;
@@ -335,7 +350,7 @@ Subcommand add_capture(CLI::App& parent) {
 }  // namespace
 
 std::vector<Subcommand> add_rig_commands(CLI::App& parent) {
-  return {add_show(parent), add_apply(parent), add_rollback(parent), add_capture(parent)};
+  return {add_show(parent), add_apply(parent), add_rollback(parent), add_accept_online(parent), add_capture(parent)};
 }
 
 }  // namespace thermolio::calib_cli

@@ -232,9 +232,10 @@ std::optional<RefinementProposal> OnlineExtrinsicRefiner::solve() {
   p.last_view_ns = views_.back()->stamp_ns;
   p.summary = fmt::format(
       "online refinement from {} views over {:.1f} s: correction {:.3f} deg / {:.1f} mm ({:.1f} sigma), {} "
-      "matches, RMS {:.2f} px",
+      "matches, RMS {:.2f} px, direction spread {:.2f}",
       p.views, double(p.last_view_ns - p.first_view_ns) * 1e-9, p.correction.correction.rotation_deg,
-      p.correction.correction.translation_m * 1e3, p.correction.max_sigmas, s.matches, s.rms_residual_px);
+      p.correction.correction.translation_m * 1e3, p.correction.max_sigmas, s.matches, s.rms_residual_px,
+      s.direction_spread);
   p.solution = std::move(s);
   ++status_.proposals;
   return p;
