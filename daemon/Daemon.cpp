@@ -341,12 +341,13 @@ int Daemon::run() {
       spdlog::warn("calibration.online: queued scans not all processed at shutdown");
     online_calibration_->stop();
     const nlohmann::json o = online_calibration_->status_json();
-    spdlog::info("calibration.online: {} frames taken ({} uncovered, {} while still, {} while degenerate), {} views ({} without edges: "
-                 "{}; {} evicted), {} solves ({} converged: {}), {} proposals; last decision: {}",
+    spdlog::info("calibration.online: {} frames taken ({} uncovered, {} while still, {} while degenerate), {} views "
+                 "({} without edges: {}; {} evicted), {} solves ({} converged: {}), {} proposals; last decision: {}",
                  o.value("frames_taken", 0), o.value("frames_uncovered", 0), o.value("frames_still", 0),
-                 o.value("frames_degenerate", 0),                  o.value("views_built", 0), o.value("views_without_edges", 0), o.value("last_view_verdict", ""),
-                 o.value("views_evicted", 0),                  o.value("solves", 0), o.value("solves_converged", 0), o.value("last_solve_verdict", ""),
-                 o.value("proposals", 0), o.value("last_decision", ""));
+                 o.value("frames_degenerate", 0), o.value("views_built", 0), o.value("views_without_edges", 0),
+                 o.value("last_view_verdict", ""), o.value("views_evicted", 0), o.value("solves", 0),
+                 o.value("solves_converged", 0), o.value("last_solve_verdict", ""), o.value("proposals", 0),
+                 o.value("last_decision", ""));
   }
   stop_fusion();
   const bool trajectory_ok = write_trajectory_file();
