@@ -14,12 +14,13 @@
 #include "common/fusion/ThermalImageView.hpp"
 #include "common/fusion/ThermalVoxelMap.hpp"
 #include "common/radiometry/RadiometricModel.hpp"
+#include "common/util/Nanoseconds.hpp"
 
 namespace thermolio::fusion {
 
 namespace {
 
-int64_t ns_of(double seconds) { return static_cast<int64_t>(std::llround(seconds * 1e9)); }
+using util::ns_of;
 
 bool is_tracked(const lio::ScanResult& r) {
   return (r.state.status == lio::LioStatus::Tracking || r.state.status == lio::LioStatus::Degenerate) &&

@@ -12,6 +12,7 @@
 #include "common/mcap/McapWriter.hpp"
 #include "common/recording/RawMessages.hpp"
 #include "common/recording/TopicChannels.hpp"
+#include "common/util/Nanoseconds.hpp"
 #include "sim/app/SimRuns.hpp"
 #include "sim/app/SimulatedSensors.hpp"
 #include "sim/app/TruthFolder.hpp"
@@ -28,7 +29,7 @@ double process_cpu_s() {
   return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
 }
 
-int64_t ns_of(double s) { return std::llround(s * 1e9); }
+using util::ns_of;
 
 }  // namespace
 
