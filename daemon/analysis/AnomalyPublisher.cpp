@@ -1,8 +1,6 @@
 #include "daemon/analysis/AnomalyPublisher.hpp"
 
 #include <spdlog/spdlog.h>
-#include <sys/resource.h>
-#include <sys/syscall.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -14,6 +12,7 @@
 
 #include "common/anomaly/AnomalyDetector.hpp"
 #include "common/dds/Message.hpp"
+#include "common/util/ThreadPriority.hpp"
 
 namespace thermolio::daemon {
 
@@ -76,8 +75,7 @@ AnomalyPublisherCounters AnomalyPublisher::counters() const {
 }
 
 void AnomalyPublisher::loop() {
-  // Linux: a thread's niceness is its own (setpriority on its thread id).
-  if (setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), config_.thread_nice) != 0)
+  if (!util::lower_this_thread_priority(config_.thread_nice))
     spdlog::debug("anomaly: could not lower the thread's priority");
   const auto interval = std::chrono::duration<double>(config_.interval_s);
   while (true) {

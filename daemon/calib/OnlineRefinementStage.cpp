@@ -1,16 +1,13 @@
 #include "daemon/calib/OnlineRefinementStage.hpp"
 
 #include <spdlog/spdlog.h>
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <limits>
 
 #include "common/radiometry/RadiometricModel.hpp"
 #include "common/radiometry/TemperatureImage.hpp"
-#include "common/util/Angles.hpp"
+#include "common/util/ThreadPriority.hpp"
 
 namespace thermolio::daemon {
 namespace {
@@ -47,9 +44,8 @@ OnlineRefinementStage::OnlineRefinementStage(OnlineRefinementStageConfig config,
   StageWorker::Hooks hooks;
   hooks.take_requests = [this] {
     if (!niced_) {
-      // Linux: a thread's niceness is its own (setpriority on its thread id).
       niced_ = true;
-      if (setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), config_.thread_nice) != 0)
+      if (!util::lower_this_thread_priority(config_.thread_nice))
         spdlog::warn("calibration.online: could not lower the thread's priority");
     }
     std::optional<rig::RigCalibration> next;
