@@ -17,24 +17,9 @@ start sim "$BIN/thermolio-sim" --scene calibration --trajectory calib-tripod --l
   --truth "$WORK/truth" --thermal-rate-hz 10 --thermal-edge-integration
 wait_until 20 "the simulator's truth rig" test -s "$WORK/truth/rig.yaml"
 mkdir -p "$WORK/rig"
-python3 - "$WORK/truth/rig.yaml" "$WORK/rig/rig.yaml" <<'PY'
 # The rig's CAD pose: the truth's T_cam_lidar rotated 2 deg about a tilted axis and moved 6 cm.
-import math, re, sys
-text = open(sys.argv[1]).read()
-block = re.search(r"T_cam_lidar:\n\s*translation_m: \[([^\]]*)\]\n\s*rotation_xyzw: \[([^\]]*)\]", text)
-t = [float(v) for v in block.group(1).split(",")]
-x, y, z, w = [float(v) for v in block.group(2).split(",")]
-axis = [0.6, -0.48, 0.64]
-n = math.sqrt(sum(a * a for a in axis)); axis = [a / n for a in axis]
-h = math.radians(2.0) / 2
-dx, dy, dz, dw = [a * math.sin(h) for a in axis] + [math.cos(h)]
-q = (dw * x + dx * w + dy * z - dz * y, dw * y - dx * z + dy * w + dz * x, dw * z + dx * y - dy * x + dz * w,
-     dw * w - dx * x - dy * y - dz * z)
-t = [t[0] + 0.04, t[1] - 0.03, t[2] + 0.03]
-out = (text[:block.start(1)] + "%r, %r, %r" % tuple(t) + text[block.end(1):block.start(2)] +
-       "%r, %r, %r, %r" % q + text[block.end(2):])
-open(sys.argv[2], "w").write(out)
-PY
+python3 "$THERMOLIO_SOURCE_DIR/tests/integration/rig_extrinsic.py" perturb "$WORK/truth/rig.yaml" "$WORK/rig/rig.yaml" \
+  2.0 0.6 -0.48 0.64 0.04 -0.03 0.03 || fail "perturbing the truth rig"
 grep -q "T_cam_lidar" "$WORK/rig/rig.yaml" || fail "the perturbed rig"
 sed 's/frame_rate_hz: 50.0/frame_rate_hz: 10.0/; /^lio:/,/^[a-z]/ s/enabled: true/enabled: false/' \
   "$THERMOLIO_SOURCE_DIR/deploy/config/sim.yaml" > "$WORK/daemon.yaml"
@@ -43,18 +28,7 @@ start daemon "$BIN/thermolio-daemon" -c "$WORK/daemon.yaml" --rig "$WORK/rig/rig
 wait_until 30 "sensors streaming" bash -c "'$BIN/thermolio-ctl' status --device sim-rig --json --timeout 3 | python3 -c \"import json,sys; d=json.load(sys.stdin); s={e['name']: e for e in d['result']['sensors']}; sys.exit(0 if all(s[n]['state']=='streaming' for n in ('lidar','thermal')) else 1)\""
 
 # error_of FILE: rotation (deg) and per-axis translation (m) of FILE's T_cam_lidar against the truth's.
-error_of() {
-  python3 - "$1" "$WORK/truth/rig.yaml" <<'PY'
-import math, re, sys
-def pose(path):
-    text = open(path).read()
-    b = re.search(r"T_cam_lidar:\n\s*translation_m: \[([^\]]*)\]\n\s*rotation_xyzw: \[([^\]]*)\]", text)
-    return [float(v) for v in b.group(1).split(",")], [float(v) for v in b.group(2).split(",")]
-(ta, qa), (tb, qb) = pose(sys.argv[1]), pose(sys.argv[2])
-dot = abs(sum(a * b for a, b in zip(qa, qb)))
-print("%.4f %.4f %.4f %.4f" % (math.degrees(2 * math.acos(min(1.0, dot))), *[abs(a - b) for a, b in zip(ta, tb)]))
-PY
-}
+error_of() { python3 "$THERMOLIO_SOURCE_DIR/tests/integration/rig_extrinsic.py" error "$1" "$WORK/truth/rig.yaml"; }
 log "before: $(error_of "$WORK/rig/rig.yaml") (deg, m per axis)"
 
 log "capture 10 s on the rig, solve there, apply"
